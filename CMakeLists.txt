@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.22)
+project(tessella VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+add_compile_options(-Wall -Wextra)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(TESSELLA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TESSELLA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(TBB REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XLSXWRITER REQUIRED IMPORTED_TARGET xlsxwriter)
+pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATHS /usr/include/suitesparse REQUIRED)
+
+set(TESSELLA_VERSION ${PROJECT_VERSION})
+
+# One library per folder; arrows only downstream: core <- optimize <- fabricate <- formats <- cli.
+file(GLOB CONFIGURE_DEPENDS core_sources core/*.cpp core/internal/*.cpp)
+add_library(tessella_core STATIC ${core_sources})
+target_include_directories(tessella_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(tessella_core PUBLIC TESSELLA_VERSION="${TESSELLA_VERSION}")
+target_link_libraries(tessella_core PUBLIC Eigen3::Eigen)
+
+file(GLOB CONFIGURE_DEPENDS optimize_sources optimize/*.cpp optimize/internal/*.cpp)
+add_library(tessella_optimize STATIC ${optimize_sources})
+target_include_directories(tessella_optimize PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(tessella_optimize PUBLIC tessella_core
+  PRIVATE CGAL::CGAL Ceres::ceres TBB::tbb ${CHOLMOD_LIBRARY})
+
+file(GLOB CONFIGURE_DEPENDS examples_sources examples/*.cpp)
+add_library(tessella_examples STATIC ${examples_sources})
+target_link_libraries(tessella_examples PUBLIC tessella_core PRIVATE CGAL::CGAL)
+
+file(GLOB CONFIGURE_DEPENDS fabricate_sources fabricate/*.cpp fabricate/internal/*.cpp)
+add_library(tessella_fabricate STATIC ${fabricate_sources})
+target_link_libraries(tessella_fabricate PUBLIC tessella_optimize PRIVATE TBB::tbb)
+
+file(GLOB CONFIGURE_DEPENDS formats_sources formats/*.cpp formats/internal/*.cpp)
+add_library(tessella_formats STATIC ${formats_sources})
+target_compile_definitions(tessella_formats PRIVATE
+  TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
+target_link_libraries(tessella_formats PUBLIC tessella_fabricate
+  PRIVATE OpenMeshCore TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
+          PkgConfig::XLSXWRITER PkgConfig::DXFLIB OpenSSL::Crypto)
+
+file(GLOB CONFIGURE_DEPENDS cli_sources cli/*.cpp)
+list(FILTER cli_sources EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(tessella_cli STATIC ${cli_sources})
+target_link_libraries(tessella_cli PUBLIC tessella_formats tessella_examples
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_executable(tessella cli/main.cpp)
+target_link_libraries(tessella PRIVATE tessella_cli CLI11::CLI11)
+set_target_properties(tessella PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

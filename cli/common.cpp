@@ -1,0 +1,81 @@
+#include "cli/common.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
+
+#include "core/errors.h"
+#include "core/validate_mesh.h"
+#include "formats/file_sha256.h"
+#include "formats/read_mesh.h"
+
+namespace tessella {
+
+void add_common_options(CLI::App& command, CommonOptions& options) {
+  command.add_option("--units", options.units, "model units of the input: m, mm, cm, in, ft")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"m", "mm", "cm", "in", "ft"}));
+  command.add_flag("--triangulate", options.triangulate, "accept polygons and triangulate them");
+  command.add_option("--max-faces", options.max_faces, "refuse inputs with more faces")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command.add_option("--threads", options.threads, "worker threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  command.add_flag("--quiet", options.quiet, "no progress on stderr");
+  command.add_flag("--json", options.json, "print one JSON summary object on stdout");
+}
+
+LoadedInput load_input(const std::string& path, const CommonOptions& options) {
+  LoadedInput input;
+  input.path = path;
+  input.units = parse_length_unit(options.units);
+  input.mesh = read_mesh(path, {.triangulate = options.triangulate});
+  try {
+    ValidatedMesh validated = validate_mesh(input.mesh, {.max_faces = options.max_faces});
+    input.topology = std::move(validated.topology);
+    for (const std::string& warning : validated.warnings) report(options, "warning: " + path + ": " + warning);
+  } catch (const InvalidInput& error) {
+    throw InvalidInput(path + ": " + error.what());
+  }
+  input.sha256 = file_sha256(path);
+  return input;
+}
+
+ThreadLimit::ThreadLimit(int threads) {
+  if (threads > 0)
+    control_ = new tbb::global_control(tbb::global_control::max_allowed_parallelism,
+                                       static_cast<size_t>(threads));
+}
+
+ThreadLimit::~ThreadLimit() { delete static_cast<tbb::global_control*>(control_); }
+
+void report(const CommonOptions& options, const std::string& line) {
+  if (!options.quiet) std::cerr << line << '\n';
+}
+
+namespace {
+void check_parent(const std::filesystem::path& path) {
+  const std::filesystem::path parent =
+      path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(parent))
+    throw InvalidInput(path.string() + ": output folder " + parent.string() + " does not exist");
+}
+}  // namespace
+
+void check_output_folder(const std::string& path) {
+  const std::filesystem::path p(path);
+  if (std::filesystem::exists(p) && !std::filesystem::is_directory(p))
+    throw InvalidInput(path + ": output path is a file, not a folder");
+  check_parent(p);
+}
+
+void check_output_file(const std::string& path) {
+  const std::filesystem::path p(path);
+  if (std::filesystem::is_directory(p)) throw InvalidInput(path + ": output path is a folder");
+  check_parent(p);
+}
+
+}  // namespace tessella

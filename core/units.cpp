@@ -1,0 +1,77 @@
+#include "core/units.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+
+#include "core/errors.h"
+
+namespace tessella {
+namespace {
+
+struct NumberAndSuffix {
+  double number;
+  std::string suffix;
+};
+
+NumberAndSuffix split_number(const std::string& text, const char* what) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  const double number = std::strtod(begin, &end);
+  if (end == begin || !std::isfinite(number))
+    throw InvalidInput(std::string(what) + " '" + text + "' is not a number with a unit");
+  std::string suffix(end);
+  while (!suffix.empty() && std::isspace(static_cast<unsigned char>(suffix.front()))) suffix.erase(0, 1);
+  return {number, suffix};
+}
+
+}  // namespace
+
+double metres_per_unit(LengthUnit unit) {
+  switch (unit) {
+    case LengthUnit::m: return 1.0;
+    case LengthUnit::mm: return 0.001;
+    case LengthUnit::cm: return 0.01;
+    case LengthUnit::in: return 0.0254;
+    case LengthUnit::ft: return 0.3048;
+  }
+  return 1.0;
+}
+
+LengthUnit parse_length_unit(const std::string& text) {
+  if (text == "m") return LengthUnit::m;
+  if (text == "mm") return LengthUnit::mm;
+  if (text == "cm") return LengthUnit::cm;
+  if (text == "in") return LengthUnit::in;
+  if (text == "ft") return LengthUnit::ft;
+  throw InvalidInput("unknown length unit '" + text + "' (expected m, mm, cm, in or ft)");
+}
+
+std::string unit_name(LengthUnit unit) {
+  switch (unit) {
+    case LengthUnit::m: return "m";
+    case LengthUnit::mm: return "mm";
+    case LengthUnit::cm: return "cm";
+    case LengthUnit::in: return "in";
+    case LengthUnit::ft: return "ft";
+  }
+  return "m";
+}
+
+Tolerance parse_tolerance(const std::string& text, LengthUnit model_unit) {
+  const auto [number, suffix] = split_number(text, "tolerance");
+  if (!(number > 0)) throw InvalidInput("tolerance '" + text + "' must be positive");
+  if (suffix == "%") return {number / 100.0, true};
+  if (suffix.empty()) return {number, false};
+  const LengthUnit unit = parse_length_unit(suffix);
+  return {number * metres_per_unit(unit) / metres_per_unit(model_unit), false};
+}
+
+double parse_length_mm(const std::string& text) {
+  const auto [number, suffix] = split_number(text, "length");
+  if (number < 0) throw InvalidInput("length '" + text + "' must not be negative");
+  if (suffix.empty()) return number;
+  return number * metres_per_unit(parse_length_unit(suffix)) * 1000.0;
+}
+
+}  // namespace tessella

@@ -1,0 +1,38 @@
+#pragma once
+#include <string>
+
+namespace tessella {
+
+/// Length units a model may be given in (`--units`). Drawings and schedules are in millimetres,
+/// the glTF in metres.
+enum class LengthUnit { m, mm, cm, in, ft };
+
+/// Metres per one unit.
+double metres_per_unit(LengthUnit unit);
+
+/// "m" → LengthUnit::m …; throws InvalidInput for anything else.
+LengthUnit parse_length_unit(const std::string& text);
+
+std::string unit_name(LengthUnit unit);
+
+/// A tolerance: absolute in model units, or relative to the input's bounding-box diagonal
+/// (DESIGN.md §2). Every report states both forms.
+struct Tolerance {
+  double value = 0.0005;     ///< model units when absolute; a fraction (0.0005 = 0.05 %) when relative
+  bool is_relative = true;
+
+  /// The absolute value in model units for a model whose bounding-box diagonal is `diagonal`.
+  double absolute(double diagonal) const { return is_relative ? value * diagonal : value; }
+  /// The value as a fraction of `diagonal`.
+  double relative(double diagonal) const { return is_relative ? value : value / diagonal; }
+};
+
+/// Parses "0.05%" (relative), "3mm", "0.003m", "0.25in" (absolute, converted to model units `unit`),
+/// or a bare number (absolute, model units). Throws InvalidInput when unparsable or not positive.
+Tolerance parse_tolerance(const std::string& text, LengthUnit model_unit);
+
+/// Parses a length such as "12mm" or "0.5in" into millimetres; a bare number is millimetres.
+/// Throws InvalidInput when unparsable or negative.
+double parse_length_mm(const std::string& text);
+
+}  // namespace tessella

@@ -1,0 +1,138 @@
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/units.h"
+#include "optimize/canonical_triangle.h"
+#include "optimize/panelization.h"
+
+namespace tessella {
+
+/// One panel type (DESIGN.md §5): types are ordered by count (descending), then area, and named
+/// T01, T02, … in that order. Lengths in model units unless a name says otherwise.
+struct PanelType {
+  std::string id;                    ///< "T01"
+  CanonicalTriangle shape;           ///< drawing frame: c0 at origin, c0→c1 along +x, CCW from the front
+  int count = 0;
+  int front_count = 0;
+  int back_count = 0;
+  double area = 0.0;
+  std::array<double, 3> edge_lengths{};  ///< l0 = |c1−c0|, l1 = |c2−c1|, l2 = |c0−c2|
+  std::array<double, 3> angles_deg{};    ///< interior angles at c0, c1, c2
+  double template_deviation = 0.0;       ///< max corner deviation of its panels from their faces
+  std::vector<int> panels;               ///< indices into Package::panels, in sequence order
+};
+
+/// One placed panel. Its corner k stands for surface vertex `nodes[k]`.
+struct Panel {
+  std::string id;         ///< "T03-0127": type and number within the type, in installation order
+  int face = 0;           ///< face index in surface.obj
+  int type = 0;           ///< index into Package::types
+  bool is_back = false;   ///< hand: turned over relative to the type's front face
+  int zone = 0;           ///< breadth-first layer from the support boundary (0 = on the support)
+  int sequence = 0;       ///< 1-based installation order over all panels
+  std::array<int, 3> nodes{};
+  std::array<int, 3> drawing_corner{};  ///< corner k of this panel is corner drawing_corner[k] (c0..c2) of its type
+  Eigen::Matrix3d corners = Eigen::Matrix3d::Zero();  ///< rows: placed corner k, model units
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< outward unit normal (the face's orientation)
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< drawing frame → model, det +1
+  Eigen::Vector4d quaternion_wxyz = Eigen::Vector4d(1, 0, 0, 0);  ///< the same rotation, unit, w ≥ 0
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< model = rotation · drawing + translation
+  double area = 0.0;
+  double max_joint_dev = 0.0;     ///< worst joint deviation on its edges, model units
+  std::vector<int> neighbours;    ///< indices into Package::panels across its edges
+};
+
+/// One interior edge shared by two panels (DESIGN.md §2). Separation d = B_x − A_x at each end is
+/// split into gap (across the joint, in the tangent plane: + opening, − overlap), slip (along the
+/// joint) and step (along the surface normal); the joint's figures are the larger-magnitude end.
+struct Joint {
+  std::string id;          ///< "J00001"
+  int panel_a = 0, panel_b = 0;  ///< indices into Package::panels, a < b by sequence
+  int node_u = 0, node_v = 0;    ///< surface vertices, u < v
+  double length = 0.0;
+  double dev_u = 0.0, dev_v = 0.0, dev = 0.0;
+  double gap = 0.0, slip = 0.0, step = 0.0;
+  bool pass = true;
+};
+
+struct Node {
+  int index = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  int valence = 0;
+  bool is_boundary = false;
+  std::vector<int> panels;   ///< indices into Package::panels
+  std::vector<int> members;  ///< indices into Package::members
+};
+
+struct Member {
+  std::string id;            ///< "M00001"
+  int node_u = 0, node_v = 0;
+  double length = 0.0;
+  double dihedral_deg = 0.0; ///< kink angle between the two panels' normals (0 = flat); 0 on the boundary
+  bool is_boundary = false;
+  std::string member_type;   ///< "L01" …: lengths grouped within the member tolerance
+};
+
+struct JointRef {
+  std::string joint_id;
+  std::string panel_a, panel_b;
+  double dev = 0.0;
+};
+
+/// The audit figures of audit.json (DESIGN.md §6), lengths in model units.
+struct AuditSummary {
+  double tolerance_absolute = 0.0;
+  double tolerance_relative = 0.0;
+  double diagonal = 0.0;
+  int panels = 0, types = 0, joints = 0;
+  double dev_max = 0.0, dev_mean = 0.0, dev_rms = 0.0, dev_p95 = 0.0;
+  double max_opening = 0.0, max_overlap = 0.0, max_slip = 0.0, max_step = 0.0;
+  double corner_dev_max = 0.0, corner_dev_mean = 0.0, corner_dev_rms = 0.0;
+  double surface_dev_max = 0.0, surface_dev_mean = 0.0;
+  int violations = 0;
+  bool pass = true;
+  std::vector<JointRef> worst;  ///< up to 20, worst first
+};
+
+/// Facts about the job that every export states.
+struct JobInfo {
+  std::string input_path;
+  std::string input_sha256;
+  std::string tool_version;
+  std::string project_name = "tessella";
+  LengthUnit units = LengthUnit::m;
+  double joint_width_mm = 12.0;
+  double kerf_mm = 3.0;
+  double glass_thickness_mm = 10.0;
+  double sheet_width_mm = 3210.0, sheet_height_mm = 6000.0;
+};
+
+/// One row of the rationalize history (rationalization.json), for the convergence plot.
+struct IterationRecord {
+  int iteration = 0;
+  int types = 0;
+  double max_joint_dev = 0.0;
+  double mean_joint_dev = 0.0;
+  double energy = 0.0;
+  double seconds = 0.0;
+};
+
+/// Everything the package folder holds, as plain data; formats/ writes it.
+struct Package {
+  JobInfo job;
+  Panelization panelization;
+  std::vector<PanelType> types;
+  std::vector<Panel> panels;   ///< in face order: panels[f] is face f
+  std::vector<Joint> joints;
+  std::vector<Node> nodes;
+  std::vector<Member> members;
+  AuditSummary audit;
+  std::vector<IterationRecord> history;
+};
+
+}  // namespace tessella

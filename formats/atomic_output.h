@@ -1,0 +1,39 @@
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace tessella {
+
+/// Writes a file through `write` into a temporary name in the same folder and renames it over
+/// `path` only when complete, so an existing file is never half-overwritten. Throws IoError naming
+/// the path when the folder is missing or not writable, `path` is a folder, or writing fails.
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(std::ostream&)>& write, bool binary = false);
+
+/// The same for content already in memory.
+void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+/// Assembles an output folder under a temporary sibling name (`.NAME.tmp-PID`) and swaps it in on
+/// commit(); an existing folder is replaced whole only then. Destroyed without commit(), it removes
+/// what it staged. The constructor throws IoError when `path` exists and is a file, or its parent is
+/// missing or not writable. Stale staging folders of dead processes are removed on construction.
+class StagedFolder {
+ public:
+  explicit StagedFolder(const std::filesystem::path& path);
+  ~StagedFolder();
+  StagedFolder(const StagedFolder&) = delete;
+  StagedFolder& operator=(const StagedFolder&) = delete;
+
+  /// Where to write the folder's files until commit().
+  const std::filesystem::path& staging() const { return staging_; }
+  void commit();
+
+ private:
+  std::filesystem::path path_;
+  std::filesystem::path staging_;
+  bool committed_ = false;
+};
+
+}  // namespace tessella

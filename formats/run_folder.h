@@ -1,0 +1,42 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/units.h"
+#include "fabricate/package.h"
+#include "optimize/panelization.h"
+
+namespace tessella {
+
+/// What a run folder (DESIGN.md §6) holds besides the panels: rationalization.json.
+struct RunInfo {
+  std::string options_json = "{}";  ///< the command's options as a JSON object, written verbatim
+  std::string input_path;
+  std::string input_sha256;
+  int input_faces = 0;
+  double input_diagonal = 0.0;      ///< model units
+  LengthUnit units = LengthUnit::m;
+  Tolerance tolerance;
+  std::vector<IterationRecord> history;
+  bool met_tolerance = false;
+  int iterations = 0;
+  double seconds_total = 0.0;
+  double surface_dev_max = 0.0;     ///< optimized surface to the input, model units
+  double surface_dev_mean = 0.0;
+};
+
+struct RunFolder {
+  Panelization panelization;
+  RunInfo info;
+};
+
+/// Writes surface.obj, panels.csv, types.csv and rationalization.json into `folder` (which must
+/// exist; callers stage it with StagedFolder). Numbers are written with round-trip precision.
+void write_run_folder(const std::string& folder, const RunFolder& run);
+
+/// Reads and validates a run folder: missing files, wrong columns, face counts that do not match
+/// surface.obj, type ids out of range and panels not congruent to their type (edge lengths within
+/// 1e-6 relative) throw InvalidInput "FILE: problem".
+RunFolder read_run_folder(const std::string& folder);
+
+}  // namespace tessella
