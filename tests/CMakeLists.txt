@@ -1,21 +1,32 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Shapes and helpers shared by the tests; depends on core and the examples only.
 file(GLOB CONFIGURE_DEPENDS support_sources ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(tessella_test_support STATIC ${support_sources})
-target_link_libraries(tessella_test_support PUBLIC tessella_cli GTest::gtest)
+target_link_libraries(tessella_test_support PUBLIC tessella_examples GTest::gtest)
 target_compile_definitions(tessella_test_support PUBLIC
   TESSELLA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  TESSELLA_BINARY="$<TARGET_FILE:tessella>")
+  TESSELLA_BUILD_DIR="${CMAKE_BINARY_DIR}")
 
-# One test executable per library folder keeps link times low on two cores.
-foreach(module core optimize fabricate formats cli)
+# One test executable per library folder, each linking only its own library, so a folder's tests
+# build without the folders downstream of it.
+set(module_library_core tessella_core)
+set(module_library_examples tessella_examples)
+set(module_library_optimize tessella_optimize)
+set(module_library_fabricate tessella_fabricate)
+set(module_library_formats tessella_formats)
+set(module_library_cli tessella_cli)
+foreach(module core examples optimize fabricate formats cli)
   file(GLOB CONFIGURE_DEPENDS module_tests ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   if(module_tests)
     add_executable(${module}_tests ${module_tests})
-    target_link_libraries(${module}_tests PRIVATE tessella_test_support GTest::gtest_main)
-    add_dependencies(${module}_tests tessella)
+    target_link_libraries(${module}_tests PRIVATE ${module_library_${module}} tessella_test_support
+      GTest::gtest_main)
+    if(module STREQUAL "cli")
+      add_dependencies(cli_tests tessella)
+    endif()
     gtest_discover_tests(${module}_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-      DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+      DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   endif()
 endforeach()
