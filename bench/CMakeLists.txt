@@ -1,5 +1,5 @@
 find_package(benchmark QUIET)
-file(GLOB CONFIGURE_DEPENDS bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 if(benchmark_FOUND AND bench_sources)
   foreach(source ${bench_sources})
     get_filename_component(name ${source} NAME_WE)

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Shapes and helpers shared by the tests; depends on core and the examples only.
-file(GLOB CONFIGURE_DEPENDS support_sources ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(tessella_test_support STATIC ${support_sources})
 target_link_libraries(tessella_test_support PUBLIC tessella_examples GTest::gtest)
 target_compile_definitions(tessella_test_support PUBLIC
@@ -18,7 +18,7 @@ set(module_library_fabricate tessella_fabricate)
 set(module_library_formats tessella_formats)
 set(module_library_cli tessella_cli)
 foreach(module core examples optimize fabricate formats cli)
-  file(GLOB CONFIGURE_DEPENDS module_tests ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  file(GLOB module_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   if(module_tests)
     add_executable(${module}_tests ${module_tests})
     target_link_libraries(${module}_tests PRIVATE ${module_library_${module}} tessella_test_support
