@@ -40,28 +40,36 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATHS /usr/include/suitesparse REQUIRED)
 set(TESSELLA_VERSION ${PROJECT_VERSION})
 
 # One library per folder; arrows only downstream: core <- optimize <- fabricate <- formats <- cli.
+# A folder whose sources are still being written gets an empty translation unit so the tree configures.
+file(WRITE ${CMAKE_BINARY_DIR}/empty.cpp "")
+function(tessella_library name)
+  if(NOT ARGN)
+    set(ARGN ${CMAKE_BINARY_DIR}/empty.cpp)
+  endif()
+  add_library(${name} STATIC ${ARGN})
+endfunction()
 file(GLOB core_sources CONFIGURE_DEPENDS core/*.cpp core/internal/*.cpp)
-add_library(tessella_core STATIC ${core_sources})
+tessella_library(tessella_core ${core_sources})
 target_include_directories(tessella_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(tessella_core PUBLIC TESSELLA_VERSION="${TESSELLA_VERSION}")
 target_link_libraries(tessella_core PUBLIC Eigen3::Eigen)
 
 file(GLOB optimize_sources CONFIGURE_DEPENDS optimize/*.cpp optimize/internal/*.cpp)
-add_library(tessella_optimize STATIC ${optimize_sources})
+tessella_library(tessella_optimize ${optimize_sources})
 target_include_directories(tessella_optimize PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(tessella_optimize PUBLIC tessella_core
   PRIVATE CGAL::CGAL Ceres::ceres TBB::tbb ${CHOLMOD_LIBRARY})
 
 file(GLOB examples_sources CONFIGURE_DEPENDS examples/*.cpp)
-add_library(tessella_examples STATIC ${examples_sources})
+tessella_library(tessella_examples ${examples_sources})
 target_link_libraries(tessella_examples PUBLIC tessella_core PRIVATE CGAL::CGAL)
 
 file(GLOB fabricate_sources CONFIGURE_DEPENDS fabricate/*.cpp fabricate/internal/*.cpp)
-add_library(tessella_fabricate STATIC ${fabricate_sources})
+tessella_library(tessella_fabricate ${fabricate_sources})
 target_link_libraries(tessella_fabricate PUBLIC tessella_optimize PRIVATE TBB::tbb)
 
 file(GLOB formats_sources CONFIGURE_DEPENDS formats/*.cpp formats/internal/*.cpp)
-add_library(tessella_formats STATIC ${formats_sources})
+tessella_library(tessella_formats ${formats_sources})
 target_compile_definitions(tessella_formats PRIVATE
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
 target_link_libraries(tessella_formats PUBLIC tessella_fabricate
@@ -70,7 +78,7 @@ target_link_libraries(tessella_formats PUBLIC tessella_fabricate
 
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
 list(FILTER cli_sources EXCLUDE REGEX ".*/main\\.cpp$")
-add_library(tessella_cli STATIC ${cli_sources})
+tessella_library(tessella_cli ${cli_sources})
 target_link_libraries(tessella_cli PUBLIC tessella_formats tessella_examples
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_executable(tessella cli/main.cpp)
