@@ -1,0 +1,629 @@
+#include "formats/write_report_html.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "core/errors.h"
+#include "core/units.h"
+#include "formats/atomic_output.h"
+#include "formats/internal/export_colours.h"
+
+namespace tessella {
+namespace {
+
+std::string escape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// Fixed decimals for people; "-0.000" becomes "0.000".
+std::string fixed(double value, int decimals) {
+  if (!std::isfinite(value)) return "n/a";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  std::string s = text;
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
+// Round-trip-enough digits for data-value attributes that tests and tools read back.
+std::string exact(double value) {
+  if (!std::isfinite(value)) return "NaN";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.12g", value);
+  return text;
+}
+
+std::string px(double value) { return fixed(value, 2); }
+
+// 1-2-5 steps covering [lo, hi] with about `target` intervals.
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+  if (!(hi > lo)) return {lo};
+  const double raw = (hi - lo) / target;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = magnitude;
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * magnitude >= raw) {
+      step = m * magnitude;
+      break;
+    }
+  std::vector<double> ticks;
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step)
+    ticks.push_back(std::fabs(t) < 1e-12 * step ? 0.0 : t);
+  return ticks;
+}
+
+// The smallest 1-2-5 tick at or above `value` (> 0), so histogram ranges end on a tick.
+double nice_ceiling(double value) {
+  const std::vector<double> ticks = nice_ticks(0.0, value, 8);
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : value;
+  return std::ceil(value / step - 1e-9) * step;
+}
+
+std::string tick_label(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+struct Marker {
+  double x;
+  std::string label;
+};
+
+struct Histogram {
+  std::string key;       // data-key of the figure
+  std::string x_label;
+  double lo = 0.0, hi = 1.0;
+  int bins = 24;
+  double limit = 0.0;    // bins whose centre lies beyond ±limit are drawn as failures
+  std::vector<Marker> markers;
+};
+
+std::string histogram_svg(const std::vector<double>& values, const Histogram& h) {
+  std::vector<int> counts(h.bins, 0);
+  const double width = h.hi - h.lo;
+  for (double v : values) {
+    const int bin = static_cast<int>(std::floor((v - h.lo) / width * h.bins));
+    ++counts[std::clamp(bin, 0, h.bins - 1)];
+  }
+  const int top_count = std::max(1, *std::max_element(counts.begin(), counts.end()));
+  const double W = 760, H = 250, left = 52, right = 16, top = 22, bottom = 44;
+  const double plot_w = W - left - right, plot_h = H - top - bottom;
+  auto x_of = [&](double v) { return left + (v - h.lo) / width * plot_w; };
+  auto y_of = [&](double c) { return top + plot_h - c / top_count * plot_h; };
+
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"figure\" viewBox=\"0 0 " << W << ' ' << H
+    << "\" width=\"" << W << "\" height=\"" << H << "\" role=\"img\" data-key=\"" << h.key
+    << "\" data-count=\"" << values.size() << "\" data-from-mm=\"" << exact(h.lo) << "\" data-to-mm=\""
+    << exact(h.hi) << "\">\n";
+  for (double t : nice_ticks(0, top_count, 4)) {
+    if (t != std::floor(t)) continue;  // counts are whole
+    s << "<line class=\"grid\" x1=\"" << px(left) << "\" x2=\"" << px(W - right) << "\" y1=\"" << px(y_of(t))
+      << "\" y2=\"" << px(y_of(t)) << "\"/><text class=\"tick\" x=\"" << px(left - 6) << "\" y=\""
+      << px(y_of(t) + 4) << "\" text-anchor=\"end\">" << tick_label(t) << "</text>\n";
+  }
+  for (int b = 0; b < h.bins; ++b) {
+    const double from = h.lo + width * b / h.bins, to = h.lo + width * (b + 1) / h.bins;
+    const bool beyond = std::fabs(0.5 * (from + to)) > h.limit;
+    s << "<rect class=\"" << (beyond ? "bar fail" : "bar") << "\" x=\"" << px(x_of(from) + 0.5)
+      << "\" y=\"" << px(y_of(counts[b])) << "\" width=\"" << px(std::max(0.5, x_of(to) - x_of(from) - 1.0))
+      << "\" height=\"" << px(plot_h - (y_of(counts[b]) - top)) << "\" data-from-mm=\"" << exact(from)
+      << "\" data-to-mm=\"" << exact(to) << "\" data-count=\"" << counts[b] << "\"/>\n";
+  }
+  s << "<line class=\"axis\" x1=\"" << px(left) << "\" x2=\"" << px(W - right) << "\" y1=\""
+    << px(top + plot_h) << "\" y2=\"" << px(top + plot_h) << "\"/>\n";
+  for (double t : nice_ticks(h.lo, h.hi, 8))
+    s << "<line class=\"axis\" x1=\"" << px(x_of(t)) << "\" x2=\"" << px(x_of(t)) << "\" y1=\""
+      << px(top + plot_h) << "\" y2=\"" << px(top + plot_h + 4) << "\"/><text class=\"tick\" x=\""
+      << px(x_of(t)) << "\" y=\"" << px(top + plot_h + 16) << "\" text-anchor=\"middle\">" << tick_label(t)
+      << "</text>\n";
+  for (const Marker& m : h.markers)
+    s << "<line class=\"limit\" x1=\"" << px(x_of(m.x)) << "\" x2=\"" << px(x_of(m.x)) << "\" y1=\""
+      << px(top - 4) << "\" y2=\"" << px(top + plot_h) << "\"/><text class=\"limit-label\" x=\""
+      << px(x_of(m.x) + 4) << "\" y=\"" << px(top + 6) << "\">" << escape(m.label) << "</text>\n";
+  s << "<text class=\"axis-label\" x=\"" << px(left + plot_w / 2) << "\" y=\"" << px(H - 6)
+    << "\" text-anchor=\"middle\">" << escape(h.x_label) << "</text>\n";
+  s << "<text class=\"axis-label\" transform=\"translate(14 " << px(top + plot_h / 2)
+    << ") rotate(-90)\" text-anchor=\"middle\">joints</text>\n</svg>\n";
+  return s.str();
+}
+
+class ReportWriter {
+ public:
+  ReportWriter(const Package& package, const ReportOptions& options)
+      : p_(package), o_(options), a_(package.audit) {
+    mm_ = 1000.0 * metres_per_unit(package.job.units);
+    m2_ = metres_per_unit(package.job.units) * metres_per_unit(package.job.units);
+    eps_mm_ = a_.tolerance_absolute * mm_;
+    for (size_t j = 0; j < p_.joints.size(); ++j) joint_of_id_[p_.joints[j].id] = static_cast<int>(j);
+  }
+
+  std::string html() {
+    std::ostringstream s;
+    s << "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n"
+      << "<meta charset=\"utf-8\"/>\n<meta name=\"generator\" content=\"tessella "
+      << escape(p_.job.tool_version) << "\"/>\n<title>Tolerance audit — " << escape(p_.job.project_name)
+      << "</title>\n<style>\n" << css() << "</style>\n</head>\n<body>\n";
+    header(s);
+    banner(s);
+    definitions(s);
+    summary(s);
+    histograms(s);
+    heat_map(s);
+    types(s);
+    worst(s);
+    convergence(s);
+    drawings(s);
+    sign_off(s);
+    s << "<footer>tessella " << escape(p_.job.tool_version) << " · input SHA-256 "
+      << escape(p_.job.input_sha256) << "</footer>\n</body>\n</html>\n";
+    return s.str();
+  }
+
+ private:
+  std::string css() const {
+    std::string page = o_.paper == "A3" ? "A3" : "A4";
+    return "@page { size: " + page + R"( portrait; margin: 14mm 12mm 16mm 12mm; }
+:root { --ink: #1d2430; --muted: #5a6472; --rule: #d3d9e1; --pass: #1c7c3a; --fail: #b3261e; }
+* { box-sizing: border-box; }
+body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: var(--ink);
+  max-width: 1120px; margin: 0 auto; padding: 24px 28px; font-size: 13.5px; line-height: 1.45; }
+h1 { font-size: 24px; margin: 0 0 2px 0; }
+h2 { font-size: 17px; border-bottom: 2px solid var(--ink); padding-bottom: 3px; margin: 26px 0 10px 0; }
+p.lead { color: var(--muted); margin: 0 0 12px 0; }
+table { border-collapse: collapse; width: 100%; }
+th, td { border-bottom: 1px solid var(--rule); padding: 3px 8px; text-align: left; vertical-align: top; }
+th { background: #eef1f5; font-weight: 600; }
+td.num, th.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+table.meta th { width: 30%; background: none; color: var(--muted); font-weight: normal; }
+table.meta td { font-weight: 600; }
+code, .mono { font-family: "DejaVu Sans Mono", Menlo, Consolas, monospace; font-size: 12px; word-break: break-all; }
+.banner { margin: 18px 0; padding: 14px 18px; border-radius: 6px; color: #fff; font-size: 16px; }
+.banner .verdict { font-size: 28px; font-weight: 700; letter-spacing: 2px; margin-right: 16px; }
+.banner.pass { background: var(--pass); }
+.banner.fail { background: var(--fail); }
+dl.definitions { display: grid; grid-template-columns: 11em 1fr; gap: 4px 14px; margin: 0; }
+dl.definitions dt { font-weight: 600; }
+dl.definitions dd { margin: 0; }
+.figure { display: block; width: 100%; height: auto; max-width: 100%; margin: 4px 0 2px 0; }
+.figure text { font-family: "DejaVu Sans", Arial, sans-serif; font-size: 11px; fill: var(--ink); }
+.figure .tick { fill: var(--muted); }
+.figure .axis { stroke: var(--ink); stroke-width: 1; }
+.figure .grid { stroke: #e3e7ec; stroke-width: 1; }
+.figure .bar { fill: #4a77b4; }
+.figure .bar.fail { fill: var(--fail); }
+.figure .limit { stroke: var(--fail); stroke-width: 1.5; stroke-dasharray: 5 3; }
+.figure .limit-label { fill: var(--fail); font-weight: 600; }
+.figure .face { fill: #edf0f4; stroke: #c4ccd6; stroke-width: 0.4; }
+.figure .joint { stroke-linecap: round; fill: none; }
+.figure .series-max { fill: none; stroke: #b3261e; stroke-width: 2; }
+.figure .series-mean { fill: none; stroke: #2f5fa8; stroke-width: 2; stroke-dasharray: 6 3; }
+.figure .point-max { fill: #b3261e; }
+.figure .point-mean { fill: #2f5fa8; }
+.figure .epsilon { stroke: var(--pass); stroke-width: 1.5; stroke-dasharray: 4 3; }
+.figure .epsilon-label { fill: var(--pass); font-weight: 600; }
+.figure .marker { fill: none; stroke: #111; stroke-width: 1.5; }
+.caption { color: var(--muted); font-size: 12px; margin: 0 0 8px 0; }
+.swatch { display: inline-block; width: 14px; height: 14px; border-radius: 3px; border: 1px solid #0003;
+  vertical-align: -2px; }
+.status-pass { color: var(--pass); font-weight: 600; }
+.status-fail { color: var(--fail); font-weight: 600; }
+.two { display: grid; grid-template-columns: 1fr 1fr; gap: 0 24px; }
+ul.links { columns: 4; margin: 0; padding-left: 18px; }
+table.signoff td { height: 46px; }
+table.signoff th:first-child { width: 16%; }
+footer { margin-top: 28px; color: var(--muted); font-size: 11px; border-top: 1px solid var(--rule); padding-top: 6px; }
+section { break-inside: avoid; page-break-inside: avoid; }
+section.new-page { break-before: page; page-break-before: always; }
+@media print {
+  body { max-width: none; padding: 0; font-size: 10pt; }
+  .banner, th, .swatch, .figure { -webkit-print-color-adjust: exact; print-color-adjust: exact; }
+  a { color: inherit; text-decoration: none; }
+  h2 { break-after: avoid; page-break-after: avoid; }
+  tr { break-inside: avoid; page-break-inside: avoid; }
+}
+)";
+  }
+
+  std::string mm_cell(const std::string& key, double value_model, int decimals = 3) const {
+    const double value = value_model * mm_;
+    return "<td class=\"num\" data-key=\"" + key + "\" data-value=\"" + exact(value) +
+           "\" data-unit=\"mm\">" + fixed(value, decimals) + "</td>";
+  }
+
+  void header(std::ostringstream& s) const {
+    const JobInfo& job = p_.job;
+    s << "<header>\n<h1>Tolerance audit report</h1>\n<p class=\"lead\">" << escape(job.project_name)
+      << " — panel joints checked against the tolerance ε</p>\n<table class=\"meta\">\n"
+      << "<tr><th>Input</th><td class=\"mono\" data-key=\"input\">" << escape(job.input_path) << "</td></tr>\n"
+      << "<tr><th>Input SHA-256</th><td class=\"mono\" data-key=\"input_sha256\">" << escape(job.input_sha256)
+      << "</td></tr>\n<tr><th>Tool version</th><td data-key=\"tool_version\">tessella "
+      << escape(job.tool_version) << "</td></tr>\n<tr><th>Model units</th><td data-key=\"units\">"
+      << escape(unit_name(job.units)) << "</td></tr>\n"
+      << "<tr><th>Tolerance ε</th><td><span data-key=\"tolerance_mm\" data-value=\"" << exact(eps_mm_)
+      << "\">" << fixed(eps_mm_, 3) << " mm</span> = <span data-key=\"tolerance_relative_pct\" data-value=\""
+      << exact(a_.tolerance_relative * 100.0) << "\">" << fixed(a_.tolerance_relative * 100.0, 4)
+      << " %</span> of the bounding-box diagonal (" << fixed(a_.diagonal * mm_, 1) << " mm)</td></tr>\n"
+      << "<tr><th>Joint width</th><td data-key=\"joint_width_mm\" data-value=\"" << exact(job.joint_width_mm)
+      << "\">" << fixed(job.joint_width_mm, 1) << " mm</td></tr>\n"
+      << "<tr><th>Glass thickness</th><td data-key=\"glass_thickness_mm\" data-value=\""
+      << exact(job.glass_thickness_mm) << "\">" << fixed(job.glass_thickness_mm, 1) << " mm</td></tr>\n"
+      << "<tr><th>Panels · types · joints</th><td><span data-key=\"panels\" data-value=\"" << a_.panels << "\">"
+      << a_.panels << "</span> panels · <span data-key=\"types\" data-value=\"" << a_.types << "\">" << a_.types
+      << "</span> types · <span data-key=\"joints\" data-value=\"" << a_.joints << "\">" << a_.joints
+      << "</span> joints</td></tr>\n</table>\n</header>\n";
+  }
+
+  void banner(std::ostringstream& s) const {
+    const std::string eps = fixed(eps_mm_, 3) + " mm";
+    s << "<div class=\"banner " << (a_.pass ? "pass" : "fail") << "\" data-key=\"pass\" data-value=\""
+      << (a_.pass ? "true" : "false") << "\"><span class=\"verdict\">" << (a_.pass ? "PASS" : "FAIL")
+      << "</span>";
+    if (a_.pass)
+      s << "all " << a_.joints << " joints within ε = " << eps;
+    else
+      s << a_.violations << " of " << a_.joints << " joints exceed ε = " << eps;
+    s << " · worst joint deviation " << fixed(a_.dev_max * mm_, 3) << " mm ("
+      << fixed(a_.dev_max / a_.tolerance_absolute, 2) << " ε)</div>\n";
+  }
+
+  void definitions(std::ostringstream& s) const {
+    s << "<section id=\"definitions\">\n<h2>Definitions</h2>\n<dl class=\"definitions\">\n"
+      << "<dt>Joint deviation</dt><dd>For an interior edge (u, v) shared by panels A and B with placed "
+         "corners A<sub>u</sub>, A<sub>v</sub>, B<sub>u</sub>, B<sub>v</sub>: dev = max(|A<sub>u</sub> − "
+         "B<sub>u</sub>|, |A<sub>v</sub> − B<sub>v</sub>|). The package passes when every joint has dev ≤ ε."
+         "</dd>\n"
+      << "<dt>Gap</dt><dd>The separation d = B − A at the worse end, across the joint in the surface's "
+         "tangent plane: positive opens the joint, negative is an overlap (the panels would clash).</dd>\n"
+      << "<dt>Slip</dt><dd>The component of d along the joint: the panels are shifted against each other "
+         "along the edge.</dd>\n"
+      << "<dt>Step</dt><dd>The component of d along the surface normal: one panel stands proud of its "
+         "neighbour.</dd>\n"
+      << "<dt>Corner deviation</dt><dd>Distance from a placed panel corner to the surface vertex it stands "
+         "for.</dd>\n"
+      << "<dt>Surface deviation</dt><dd>Distance from the optimized surface to the input surface.</dd>\n"
+      << "<dt>Tolerance ε</dt><dd>" << fixed(eps_mm_, 3) << " mm absolute, "
+      << fixed(a_.tolerance_relative * 100.0, 4) << " % of the input's bounding-box diagonal.</dd>\n"
+      << "</dl>\n</section>\n";
+  }
+
+  void summary(std::ostringstream& s) const {
+    struct Row {
+      const char* key;
+      const char* label;
+      double value;
+    };
+    const Row rows[] = {{"dev_max", "Joint deviation, max", a_.dev_max},
+                        {"dev_mean", "Joint deviation, mean", a_.dev_mean},
+                        {"dev_rms", "Joint deviation, RMS", a_.dev_rms},
+                        {"dev_p95", "Joint deviation, 95th percentile", a_.dev_p95},
+                        {"max_opening", "Gap, max opening", a_.max_opening},
+                        {"max_overlap", "Gap, max overlap", a_.max_overlap},
+                        {"max_slip", "Slip, max", a_.max_slip},
+                        {"max_step", "Step, max", a_.max_step},
+                        {"corner_dev_max", "Corner deviation, max", a_.corner_dev_max},
+                        {"corner_dev_mean", "Corner deviation, mean", a_.corner_dev_mean},
+                        {"corner_dev_rms", "Corner deviation, RMS", a_.corner_dev_rms},
+                        {"surface_dev_max", "Surface deviation, max", a_.surface_dev_max},
+                        {"surface_dev_mean", "Surface deviation, mean", a_.surface_dev_mean}};
+    s << "<section id=\"summary\">\n<h2>Summary figures</h2>\n<table class=\"figures\">\n<tr><th>Figure</th>"
+         "<th class=\"num\">Value [mm]</th><th class=\"num\">Of diagonal [%]</th><th class=\"num\">Of ε [-]</th>"
+         "</tr>\n";
+    for (const Row& row : rows)
+      s << "<tr><td>" << row.label << "</td>" << mm_cell(row.key, row.value) << "<td class=\"num\">"
+        << fixed(a_.diagonal > 0 ? row.value / a_.diagonal * 100.0 : 0.0, 5) << "</td><td class=\"num\">"
+        << fixed(row.value / a_.tolerance_absolute, 3) << "</td></tr>\n";
+    s << "<tr><td>Joints over ε</td><td class=\"num\" data-key=\"violations\" data-value=\"" << a_.violations
+      << "\">" << a_.violations << "</td><td class=\"num\"></td><td class=\"num\"></td></tr>\n</table>\n</section>\n";
+  }
+
+  void histograms(std::ostringstream& s) const {
+    std::vector<double> devs, gaps;
+    double dev_top = eps_mm_, gap_top = eps_mm_;
+    for (const Joint& joint : p_.joints) {
+      devs.push_back(joint.dev * mm_);
+      gaps.push_back(joint.gap * mm_);
+      dev_top = std::max(dev_top, joint.dev * mm_);
+      gap_top = std::max(gap_top, std::fabs(joint.gap * mm_));
+    }
+    const std::string eps = "ε = " + fixed(eps_mm_, 3) + " mm";
+    Histogram dev{.key = "dev_histogram",
+                  .x_label = "joint deviation [mm]",
+                  .lo = 0.0,
+                  .hi = nice_ceiling(dev_top * 1.08),
+                  .bins = o_.histogram_bins,
+                  .limit = eps_mm_,
+                  .markers = {{eps_mm_, eps}}};
+    const double g = nice_ceiling(gap_top * 1.08);
+    Histogram gap{.key = "gap_histogram",
+                  .x_label = "gap [mm]   (− overlap · + opening)",
+                  .lo = -g,
+                  .hi = g,
+                  .bins = o_.histogram_bins % 2 == 0 ? o_.histogram_bins : o_.histogram_bins + 1,
+                  .limit = eps_mm_,
+                  .markers = {{-eps_mm_, "−ε"}, {eps_mm_, "+ε"}}};
+    s << "<section id=\"histograms\">\n<h2>Joint deviation and gap</h2>\n<p class=\"caption\">Number of "
+         "joints per bin; red bins lie beyond ε. "
+      << p_.joints.size() << " joints.</p>\n" << histogram_svg(devs, dev) << histogram_svg(gaps, gap)
+      << "</section>\n";
+  }
+
+  void heat_map(std::ostringstream& s) const {
+    const Mesh& surface = p_.panelization.surface;
+    // A plan view unless the surface faces sideways (a wall): then the elevation it faces.
+    Eigen::Vector3d projected = Eigen::Vector3d::Zero();
+    for (int f = 0; f < surface.F.rows(); ++f) {
+      const Eigen::Matrix3d c = face_corners(surface, f);
+      projected += (c.row(1) - c.row(0)).cross(c.row(2) - c.row(0)).cwiseAbs().transpose();
+    }
+    int ax = 0, ay = 1;
+    std::string view = "Plan view (from above, x → right, y ↑)";
+    if (projected.z() < 0.5 * std::max(projected.x(), projected.y())) {
+      if (projected.y() >= projected.x()) {
+        ax = 0, ay = 2, view = "Elevation (x → right, z ↑); the surface faces sideways, so no plan view";
+      } else {
+        ax = 1, ay = 2, view = "Elevation (y → right, z ↑); the surface faces sideways, so no plan view";
+      }
+    }
+    double lo_a = 0, hi_a = 1, lo_b = 0, hi_b = 1;
+    if (surface.V.rows() > 0) {
+      lo_a = surface.V.col(ax).minCoeff(), hi_a = surface.V.col(ax).maxCoeff();
+      lo_b = surface.V.col(ay).minCoeff(), hi_b = surface.V.col(ay).maxCoeff();
+    }
+    const double span_a = std::max(hi_a - lo_a, 1e-12), span_b = std::max(hi_b - lo_b, 1e-12);
+    const double W = 760, margin = 16, legend = 64;
+    const double scale = std::min((W - 2 * margin) / span_a, 560.0 / span_b);
+    const double H = span_b * scale + 2 * margin + legend;
+    auto X = [&](const Eigen::RowVector3d& p) { return margin + (p[ax] - lo_a) * scale + (W - 2 * margin - span_a * scale) / 2; };
+    auto Y = [&](const Eigen::RowVector3d& p) { return margin + (hi_b - p[ay]) * scale; };
+
+    double edge_px = 0.0;
+    for (const Joint& joint : p_.joints) edge_px += joint.length * scale;
+    edge_px = p_.joints.empty() ? 10.0 : edge_px / p_.joints.size();
+    const double stroke = std::clamp(0.12 * edge_px, 0.6, 3.5);
+
+    s << "<section id=\"heatmap\" class=\"new-page\">\n<h2>Heat map of joint deviation</h2>\n<p class=\"caption\">"
+      << escape(view) << ". Each joint is drawn in the colour of its deviation over ε; the worst joints lie on "
+                         "top. The circle marks the worst joint.</p>\n";
+    s << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"figure\" viewBox=\"0 0 " << W << ' ' << px(H)
+      << "\" width=\"" << W << "\" height=\"" << px(H) << "\" role=\"img\" data-key=\"heat_map\" data-joints=\""
+      << p_.joints.size() << "\">\n<defs><linearGradient id=\"deviation-scale\" x1=\"0\" x2=\"1\" y1=\"0\" y2=\"0\">";
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0})
+      s << "<stop offset=\"" << t << "\" stop-color=\"" << internal::css_hex(internal::deviation_colour(t)) << "\"/>";
+    s << "</linearGradient></defs>\n<g class=\"faces\">\n";
+    for (int f = 0; f < surface.F.rows(); ++f) {
+      s << "<polygon class=\"face\" points=\"";
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::RowVector3d v = surface.V.row(surface.F(f, k));
+        s << (k ? " " : "") << px(X(v)) << ',' << px(Y(v));
+      }
+      s << "\"/>\n";
+    }
+    s << "</g>\n<g class=\"joints\">\n";
+    std::vector<int> order(p_.joints.size());
+    for (size_t j = 0; j < order.size(); ++j) order[j] = static_cast<int>(j);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return p_.joints[a].dev < p_.joints[b].dev; });
+    for (int j : order) {
+      const Joint& joint = p_.joints[j];
+      const Eigen::RowVector3d u = surface.V.row(joint.node_u), v = surface.V.row(joint.node_v);
+      const double ratio = joint.dev / a_.tolerance_absolute;
+      s << "<line class=\"joint\" x1=\"" << px(X(u)) << "\" y1=\"" << px(Y(u)) << "\" x2=\"" << px(X(v))
+        << "\" y2=\"" << px(Y(v)) << "\" stroke=\"" << internal::css_hex(internal::deviation_colour(ratio))
+        << "\" stroke-width=\"" << px(joint.pass ? stroke : 1.6 * stroke) << "\" data-joint=\"" << escape(joint.id)
+        << "\" data-dev-mm=\"" << exact(joint.dev * mm_) << "\"/>\n";
+    }
+    s << "</g>\n";
+    if (!order.empty()) {
+      const Joint& joint = p_.joints[order.back()];
+      const Eigen::RowVector3d m = 0.5 * (surface.V.row(joint.node_u) + surface.V.row(joint.node_v));
+      s << "<circle class=\"marker\" cx=\"" << px(X(m)) << "\" cy=\"" << px(Y(m)) << "\" r=\""
+        << px(std::max(7.0, 0.4 * edge_px)) << "\" data-joint=\"" << escape(joint.id) << "\"/>\n";
+    }
+    // Legend: the colour scale from 0 to ε, and a scale bar in metres.
+    const double ly = H - legend + 18, lx = margin + 40, lw = 260;
+    s << "<text x=\"" << px(margin) << "\" y=\"" << px(ly + 11) << "\">dev</text><rect x=\"" << px(lx) << "\" y=\""
+      << px(ly) << "\" width=\"" << lw << "\" height=\"14\" fill=\"url(#deviation-scale)\"/>\n";
+    for (double t : {0.0, 0.5, 1.0})
+      s << "<text class=\"tick\" x=\"" << px(lx + t * lw) << "\" y=\"" << px(ly + 28) << "\" text-anchor=\"middle\">"
+        << (t == 0.0 ? std::string("0") : t == 0.5 ? "ε/2" : "ε = " + fixed(eps_mm_, 3) + " mm") << "</text>\n";
+    s << "<text class=\"tick\" x=\"" << px(lx + lw + 10) << "\" y=\"" << px(ly + 11) << "\">red: ε and over</text>\n";
+    const double metres = metres_per_unit(p_.job.units);
+    const std::vector<double> bar_ticks = nice_ticks(0.0, span_a * metres * 0.25, 1);
+    const double bar_m = bar_ticks.size() > 1 ? bar_ticks[1] : span_a * metres * 0.25;
+    const double bar_px = bar_m / metres * scale, bx = W - margin - bar_px;
+    s << "<line class=\"axis\" x1=\"" << px(bx) << "\" x2=\"" << px(W - margin) << "\" y1=\"" << px(ly + 7)
+      << "\" y2=\"" << px(ly + 7) << "\" stroke-width=\"3\"/><text class=\"tick\" x=\"" << px(bx + bar_px / 2)
+      << "\" y=\"" << px(ly + 24) << "\" text-anchor=\"middle\">" << tick_label(bar_m) << " m</text>\n</svg>\n</section>\n";
+  }
+
+  void types(std::ostringstream& s) const {
+    s << "<section id=\"types\">\n<h2>Panel types</h2>\n<table class=\"types\">\n<tr><th></th><th>Type</th>"
+         "<th class=\"num\">Quantity</th><th class=\"num\">Front</th><th class=\"num\">Back</th>"
+         "<th class=\"num\">Area [m²]</th><th class=\"num\">l0 [mm]</th><th class=\"num\">l1 [mm]</th>"
+         "<th class=\"num\">l2 [mm]</th><th class=\"num\">Template dev [mm]</th><th>Drawing</th></tr>\n";
+    int total = 0;
+    double total_area = 0.0;
+    for (size_t t = 0; t < p_.types.size(); ++t) {
+      const PanelType& type = p_.types[t];
+      const std::string link = o_.drawings_folder + "/" + type.id + ".svg";
+      s << "<tr data-type=\"" << escape(type.id) << "\"><td><span class=\"swatch\" style=\"background:"
+        << internal::css_hex(internal::type_colour(static_cast<int>(t))) << "\"></span></td><td>" << escape(type.id)
+        << "</td><td class=\"num\" data-key=\"count\" data-value=\"" << type.count << "\">" << type.count
+        << "</td><td class=\"num\" data-key=\"front_count\" data-value=\"" << type.front_count << "\">"
+        << type.front_count << "</td><td class=\"num\" data-key=\"back_count\" data-value=\"" << type.back_count
+        << "\">" << type.back_count << "</td><td class=\"num\" data-key=\"area_m2\" data-value=\""
+        << exact(type.area * m2_) << "\">" << fixed(type.area * m2_, 4) << "</td>";
+      for (int k = 0; k < 3; ++k) s << mm_cell("l" + std::to_string(k), type.edge_lengths[k], 1);
+      s << mm_cell("template_deviation", type.template_deviation) << "<td><a href=\"" << escape(link) << "\">"
+        << escape(type.id) << ".svg</a></td></tr>\n";
+      total += type.count;
+      total_area += type.count * type.area * m2_;
+    }
+    s << "<tr class=\"total\"><th></th><th>Total</th><th class=\"num\" data-key=\"total_count\" data-value=\""
+      << total << "\">" << total << "</th><th></th><th></th><th class=\"num\" data-key=\"total_area_m2\" "
+      << "data-value=\"" << exact(total_area) << "\">" << fixed(total_area, 3)
+      << "</th><th></th><th></th><th></th><th></th><th></th></tr>\n</table>\n</section>\n";
+  }
+
+  void worst(std::ostringstream& s) const {
+    const int rows = std::min<int>(o_.worst_joints, static_cast<int>(a_.worst.size()));
+    s << "<section id=\"worst\">\n<h2>Worst joints</h2>\n<table class=\"worst\">\n<tr><th class=\"num\">#</th>"
+         "<th>Joint</th><th>Panel A</th><th>Panel B</th><th class=\"num\">Dev [mm]</th><th class=\"num\">Of ε</th>"
+         "<th class=\"num\">Gap [mm]</th><th class=\"num\">Slip [mm]</th><th class=\"num\">Step [mm]</th>"
+         "<th>Status</th></tr>\n";
+    for (int i = 0; i < rows; ++i) {
+      const JointRef& ref = a_.worst[i];
+      const auto found = joint_of_id_.find(ref.joint_id);
+      const Joint* joint = found == joint_of_id_.end() ? nullptr : &p_.joints[found->second];
+      const bool pass = ref.dev <= a_.tolerance_absolute;
+      s << "<tr data-joint=\"" << escape(ref.joint_id) << "\"><td class=\"num\">" << i + 1 << "</td><td>"
+        << escape(ref.joint_id) << "</td><td>" << escape(ref.panel_a) << "</td><td>" << escape(ref.panel_b)
+        << "</td>" << mm_cell("dev", ref.dev) << "<td class=\"num\">" << fixed(ref.dev / a_.tolerance_absolute, 3)
+        << "</td>";
+      if (joint != nullptr)
+        s << mm_cell("gap", joint->gap) << mm_cell("slip", joint->slip) << mm_cell("step", joint->step);
+      else
+        s << "<td></td><td></td><td></td>";
+      s << "<td class=\"" << (pass ? "status-pass" : "status-fail") << "\">" << (pass ? "PASS" : "FAIL")
+        << "</td></tr>\n";
+    }
+    s << "</table>\n</section>\n";
+  }
+
+  void convergence(std::ostringstream& s) const {
+    s << "<section id=\"convergence\">\n<h2>Convergence of the rationalization</h2>\n";
+    if (p_.history.empty()) {
+      s << "<p class=\"caption\" data-key=\"history\" data-value=\"0\">No rationalize history in the "
+           "package.</p>\n</section>\n";
+      return;
+    }
+    double lo = eps_mm_, hi = eps_mm_;
+    for (const IterationRecord& r : p_.history)
+      for (double v : {r.max_joint_dev * mm_, r.mean_joint_dev * mm_})
+        if (v > 0.0) lo = std::min(lo, v), hi = std::max(hi, v);
+    const double log_lo = std::floor(std::log10(lo)), log_hi = std::max(std::ceil(std::log10(hi)), log_lo + 1);
+    const int first = p_.history.front().iteration, last = std::max(p_.history.back().iteration, first + 1);
+    const double W = 760, H = 280, left = 64, right = 110, top = 16, bottom = 40;
+    const double plot_w = W - left - right, plot_h = H - top - bottom;
+    auto x_of = [&](int it) { return left + double(it - first) / (last - first) * plot_w; };
+    auto y_of = [&](double v) {
+      const double l = std::log10(std::max(v, std::pow(10.0, log_lo)));
+      return top + plot_h - (l - log_lo) / (log_hi - log_lo) * plot_h;
+    };
+    s << "<p class=\"caption\">Maximum (solid) and mean (dashed) joint deviation per iteration, logarithmic "
+         "scale, with the tolerance ε.</p>\n<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"figure\" viewBox=\"0 0 "
+      << W << ' ' << H << "\" width=\"" << W << "\" height=\"" << H << "\" role=\"img\" data-key=\"convergence\" "
+      << "data-iterations=\"" << p_.history.size() << "\">\n";
+    for (double d = log_lo; d <= log_hi + 1e-9; d += 1.0) {
+      const double y = y_of(std::pow(10.0, d));
+      s << "<line class=\"grid\" x1=\"" << px(left) << "\" x2=\"" << px(left + plot_w) << "\" y1=\"" << px(y)
+        << "\" y2=\"" << px(y) << "\"/><text class=\"tick\" x=\"" << px(left - 6) << "\" y=\"" << px(y + 4)
+        << "\" text-anchor=\"end\">" << tick_label(std::pow(10.0, d)) << "</text>\n";
+    }
+    for (double t : nice_ticks(first, last, 8)) {
+      if (t != std::floor(t)) continue;
+      s << "<text class=\"tick\" x=\"" << px(x_of(static_cast<int>(t))) << "\" y=\"" << px(top + plot_h + 16)
+        << "\" text-anchor=\"middle\">" << tick_label(t) << "</text>\n";
+    }
+    s << "<line class=\"axis\" x1=\"" << px(left) << "\" x2=\"" << px(left + plot_w) << "\" y1=\"" << px(top + plot_h)
+      << "\" y2=\"" << px(top + plot_h) << "\"/><line class=\"axis\" x1=\"" << px(left) << "\" x2=\"" << px(left)
+      << "\" y1=\"" << px(top) << "\" y2=\"" << px(top + plot_h) << "\"/>\n";
+    const double ey = y_of(eps_mm_);
+    s << "<line class=\"epsilon\" x1=\"" << px(left) << "\" x2=\"" << px(left + plot_w) << "\" y1=\"" << px(ey)
+      << "\" y2=\"" << px(ey) << "\"/><text class=\"epsilon-label\" x=\"" << px(left + plot_w + 6) << "\" y=\""
+      << px(ey + 4) << "\">ε = " << fixed(eps_mm_, 3) << " mm</text>\n";
+    for (const char* series : {"max", "mean"}) {
+      const bool is_max = series[1] == 'a';
+      s << "<polyline class=\"series-" << series << "\" points=\"";
+      for (size_t i = 0; i < p_.history.size(); ++i) {
+        const IterationRecord& r = p_.history[i];
+        s << (i ? " " : "") << px(x_of(r.iteration)) << ','
+          << px(y_of((is_max ? r.max_joint_dev : r.mean_joint_dev) * mm_));
+      }
+      s << "\"/>\n";
+    }
+    for (const IterationRecord& r : p_.history)
+      s << "<circle class=\"point-max\" cx=\"" << px(x_of(r.iteration)) << "\" cy=\"" << px(y_of(r.max_joint_dev * mm_))
+        << "\" r=\"3\" data-iteration=\"" << r.iteration << "\" data-types=\"" << r.types << "\" data-max-mm=\""
+        << exact(r.max_joint_dev * mm_) << "\" data-mean-mm=\"" << exact(r.mean_joint_dev * mm_) << "\"/>"
+        << "<circle class=\"point-mean\" cx=\"" << px(x_of(r.iteration)) << "\" cy=\""
+        << px(y_of(r.mean_joint_dev * mm_)) << "\" r=\"2.5\"/>\n";
+    const IterationRecord& end = p_.history.back();
+    s << "<text class=\"tick\" x=\"" << px(left + plot_w + 6) << "\" y=\"" << px(y_of(end.max_joint_dev * mm_) + 4)
+      << "\">max " << fixed(end.max_joint_dev * mm_, 3) << "</text>\n<text class=\"tick\" x=\""
+      << px(left + plot_w + 6) << "\" y=\"" << px(y_of(end.mean_joint_dev * mm_) + 4) << "\">mean "
+      << fixed(end.mean_joint_dev * mm_, 3) << "</text>\n<text class=\"axis-label\" x=\"" << px(left + plot_w / 2)
+      << "\" y=\"" << px(H - 6) << "\" text-anchor=\"middle\">iteration</text>\n<text class=\"axis-label\" "
+      << "transform=\"translate(16 " << px(top + plot_h / 2) << ") rotate(-90)\" text-anchor=\"middle\">joint "
+      << "deviation [mm]</text>\n</svg>\n<p class=\"caption\">" << p_.history.size() << " iterations; "
+      << p_.history.front().types << " → " << end.types << " types.</p>\n</section>\n";
+  }
+
+  void drawings(std::ostringstream& s) const {
+    s << "<section id=\"drawings\">\n<h2>Drawings and package files</h2>\n<p class=\"caption\">Links are relative "
+         "to this report's folder.</p>\n<ul class=\"links\">\n";
+    for (const PanelType& type : p_.types) {
+      const std::string base = o_.drawings_folder + "/" + type.id;
+      s << "<li><a class=\"drawing\" href=\"" << escape(base) << ".svg\">" << escape(type.id) << ".svg</a> · <a href=\""
+        << escape(base) << ".dxf\">dxf</a></li>\n";
+    }
+    s << "</ul>\n<p><a href=\"schedule.xlsx\">schedule.xlsx</a> · <a href=\"assembly.glb\">assembly.glb</a> · "
+         "<a href=\"audit.json\">audit.json</a> · <a href=\"joints.csv\">joints.csv</a> · <a href=\"panels.csv\">"
+         "panels.csv</a> · <a href=\"cutting/\">cutting/</a></p>\n</section>\n";
+  }
+
+  void sign_off(std::ostringstream& s) const {
+    s << "<section id=\"signoff\">\n<h2>Sign-off</h2>\n<p>Audit result: <strong class=\""
+      << (a_.pass ? "status-pass" : "status-fail") << "\">" << (a_.pass ? "PASS" : "FAIL")
+      << "</strong> against ε = " << fixed(eps_mm_, 3) << " mm. ☐ Accepted  ☐ Accepted with comments  ☐ Rejected"
+      << "</p>\n<table class=\"signoff\">\n<tr><th>Role</th><th>Name</th><th>Signature</th><th>Date</th></tr>\n";
+    for (const char* role : {"Prepared by", "Checked by", "Approved by"})
+      s << "<tr><th>" << role << "</th><td></td><td></td><td></td></tr>\n";
+    s << "</table>\n<p class=\"caption\">Comments:</p>\n<table class=\"signoff\"><tr><td></td></tr><tr><td></td></tr>"
+         "</table>\n</section>\n";
+  }
+
+  const Package& p_;
+  const ReportOptions& o_;
+  const AuditSummary& a_;
+  double mm_ = 1000.0, m2_ = 1.0, eps_mm_ = 0.0;
+  std::map<std::string, int> joint_of_id_;
+};
+
+void check_inputs(const Package& package, const ReportOptions& options) {
+  if (options.paper != "A4" && options.paper != "A3")
+    throw InvalidInput("report: paper size '" + options.paper + "' is not A4 or A3");
+  if (options.histogram_bins < 2 || options.histogram_bins > 400)
+    throw InvalidInput("report: histogram bins must be 2 to 400");
+  if (!(package.audit.tolerance_absolute > 0.0)) throw InvalidInput("report: package tolerance is not positive");
+  const long vertices = package.panelization.surface.V.rows();
+  for (const Joint& joint : package.joints)
+    if (joint.node_u < 0 || joint.node_u >= vertices || joint.node_v < 0 || joint.node_v >= vertices)
+      throw InvalidInput("report: joint " + joint.id + " has a node out of range");
+}
+
+}  // namespace
+
+void write_report_html(const std::string& path, const Package& package, const ReportOptions& options) {
+  check_inputs(package, options);
+  write_file_atomically(path, ReportWriter(package, options).html());
+}
+
+}  // namespace tessella

@@ -1,0 +1,25 @@
+#pragma once
+#include <string>
+
+#include "fabricate/package.h"
+
+namespace tessella {
+
+struct ReportOptions {
+  std::string paper = "A4";              ///< print size: "A4" or "A3"
+  std::string drawings_folder = "drawings";  ///< relative link target of the type drawings
+  int histogram_bins = 24;
+  int worst_joints = 20;                 ///< rows in the worst-joint table
+};
+
+/// Writes report.html, the tolerance audit report an engineer signs off: one self-contained,
+/// well-formed XHTML5 file (inline CSS and SVG, no scripts, no network) with the job header,
+/// PASS/FAIL banner, definitions (DESIGN.md §2), summary figures, histograms of joint deviation
+/// and gap against ε, a plan-view heat map of joint deviation, the per-type table, the worst
+/// joints, the rationalize convergence plot, links to the drawings and a sign-off block. Every
+/// figure carries its number as text and as data-key/data-value attributes (lengths in mm).
+/// Deterministic: no dates, no timings. Throws InvalidInput for an inconsistent package or a
+/// paper size other than A4/A3, IoError when writing fails. Written atomically.
+void write_report_html(const std::string& path, const Package& package, const ReportOptions& options = {});
+
+}  // namespace tessella

@@ -1,0 +1,524 @@
+#include "formats/write_schedule_xlsx.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+
+#include <xlsxwriter.h>
+
+#include "core/errors.h"
+#include "core/units.h"
+
+namespace tessella {
+namespace {
+
+// 2000-01-01T00:00:00Z: the document date (docProps/core.xml), fixed so reruns are identical.
+// libxlsxwriter 1.1 stamps every zip entry 1980-01-01 whatever the date, so this is all it takes.
+constexpr time_t kDocumentDate = 946684800;
+
+std::string column_name(int col) {
+  std::string name;
+  for (int c = col + 1; c > 0; c = (c - 1) / 26) name.insert(name.begin(), char('A' + (c - 1) % 26));
+  return name;
+}
+
+// "Panels!AC2:AC41": rows are 0-based data rows [first, last] of `col` on sheet `sheet`.
+std::string range(const std::string& sheet, int col, int first_row, int last_row) {
+  return sheet + "!" + column_name(col) + std::to_string(first_row + 1) + ":" + column_name(col) +
+         std::to_string(last_row + 1);
+}
+
+std::string cell(int row, int col) { return column_name(col) + std::to_string(row + 1); }
+
+struct Formats {
+  lxw_format* header = nullptr;
+  lxw_format* mm = nullptr;        // lengths in mm
+  lxw_format* unitless = nullptr;  // normals, quaternions, ratios
+  lxw_format* area = nullptr;      // m²
+  lxw_format* weight = nullptr;    // kg
+  lxw_format* angle = nullptr;     // degrees
+  lxw_format* percent = nullptr;   // numbers already in %
+  lxw_format* integer = nullptr;
+  lxw_format* fail = nullptr;
+};
+
+struct Column {
+  std::string header;
+  lxw_format* format = nullptr;
+  double width = 0.0;  // 0: from the header
+};
+
+// One worksheet filled row by row; every libxlsxwriter error becomes an IoError naming the file.
+class SheetWriter {
+ public:
+  SheetWriter(lxw_workbook* workbook, const std::string& name, std::vector<Column> columns,
+              const Formats& formats, const std::string& path)
+      : name_(name), columns_(std::move(columns)), path_(path) {
+    sheet_ = workbook_add_worksheet(workbook, name.c_str());
+    if (sheet_ == nullptr) throw IoError(path_ + ": cannot add worksheet " + name);
+    for (size_t c = 0; c < columns_.size(); ++c) {
+      const double width = columns_[c].width > 0.0
+                               ? columns_[c].width
+                               : std::max(9.0, 1.1 * static_cast<double>(columns_[c].header.size()) + 2.0);
+      check(worksheet_set_column(sheet_, c, c, width, nullptr));
+      check(worksheet_write_string(sheet_, 0, c, columns_[c].header.c_str(), formats.header));
+    }
+  }
+
+  const std::string& name() const { return name_; }
+  int row() const { return row_; }  // the data row being written; 1 is the first below the header
+
+  // `format` null: the column's. The Summary's value column mixes formats, so it passes one.
+  void number(int col, double value, lxw_format* format = nullptr) {
+    if (!std::isfinite(value)) return text(col, "n/a");
+    check(worksheet_write_number(sheet_, row_, col, value, format ? format : columns_[col].format));
+  }
+  void integer(int col, long value) { number(col, static_cast<double>(value)); }
+  void text(int col, const std::string& value, lxw_format* format = nullptr) {
+    check(worksheet_write_string(sheet_, row_, col, value.c_str(), format));
+  }
+  // A formula stored with the value it evaluates to, so readers that do not recalculate
+  // (openpyxl, viewers, diff tools) see the number.
+  void formula(int col, const std::string& formula, double value, lxw_format* format = nullptr) {
+    check(worksheet_write_formula_num(sheet_, row_, col, formula.c_str(),
+                                      format ? format : columns_[col].format, value));
+  }
+  void next_row() { ++row_; }
+
+  // Header row and ID column frozen; one autofilter over the header and the data.
+  void finish() {
+    worksheet_freeze_panes(sheet_, 1, 1);
+    check(worksheet_autofilter(sheet_, 0, 0, std::max(row_ - 1, 0), columns_.size() - 1));
+  }
+
+ private:
+  void check(lxw_error error) const {
+    if (error != LXW_NO_ERROR)
+      throw IoError(path_ + ": sheet " + name_ + ": " + lxw_strerror(error));
+  }
+
+  lxw_worksheet* sheet_ = nullptr;
+  std::string name_;
+  std::vector<Column> columns_;
+  std::string path_;
+  int row_ = 1;
+};
+
+void check_package(const Package& package) {
+  const int panels = static_cast<int>(package.panels.size());
+  const int types = static_cast<int>(package.types.size());
+  for (const Panel& panel : package.panels) {
+    if (panel.type < 0 || panel.type >= types)
+      throw InvalidInput("schedule: panel " + panel.id + " has a type index out of range");
+    for (int n : panel.neighbours)
+      if (n < 0 || n >= panels) throw InvalidInput("schedule: panel " + panel.id + " has a neighbour out of range");
+  }
+  for (const Joint& joint : package.joints)
+    if (joint.panel_a < 0 || joint.panel_a >= panels || joint.panel_b < 0 || joint.panel_b >= panels)
+      throw InvalidInput("schedule: joint " + joint.id + " has a panel out of range");
+  for (const Node& node : package.nodes)
+    for (int m : node.members)
+      if (m < 0 || m >= static_cast<int>(package.members.size()))
+        throw InvalidInput("schedule: node " + std::to_string(node.index) + " has a member out of range");
+  if (!(package.audit.tolerance_absolute > 0.0)) throw InvalidInput("schedule: package tolerance is not positive");
+}
+
+std::string joined_ids(const std::vector<int>& indices, const std::vector<Panel>& panels) {
+  std::string text;
+  for (int i : indices) text += (text.empty() ? "" : " ") + panels[i].id;
+  return text;
+}
+
+class ScheduleWriter {
+ public:
+  ScheduleWriter(lxw_workbook* workbook, const Package& package, const ScheduleOptions& options,
+                 const CuttingPlan& plan, const std::string& path)
+      : workbook_(workbook), package_(package), options_(options), plan_(plan), path_(path) {
+    mm_ = 1000.0 * metres_per_unit(package.job.units);
+    m2_ = metres_per_unit(package.job.units) * metres_per_unit(package.job.units);
+    kg_per_m2_ = package.job.glass_thickness_mm / 1000.0 * options.glass_density_kg_m3;
+    make_formats();
+    for (size_t p = 0; p < package.panels.size(); ++p) order_.push_back(static_cast<int>(p));
+    std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) {
+      return package.panels[a].sequence < package.panels[b].sequence;
+    });
+    worst_joint_.assign(package.panels.size(), -1);
+    panel_fails_.assign(package.panels.size(), false);
+    for (size_t j = 0; j < package.joints.size(); ++j) {
+      const Joint& joint = package.joints[j];
+      for (int p : {joint.panel_a, joint.panel_b}) {
+        if (worst_joint_[p] < 0 || joint.dev > package.joints[worst_joint_[p]].dev) worst_joint_[p] = static_cast<int>(j);
+        if (!joint.pass) panel_fails_[p] = true;
+      }
+    }
+  }
+
+  void write() {
+    // Summary first in the workbook, but its formulas read the other sheets: fill it last.
+    SheetWriter summary(workbook_, "Summary", {{"Item", nullptr, 36}, {"Value", nullptr, 68}}, f_, path_);
+    write_types();
+    write_panels();
+    write_joints();
+    write_nodes();
+    write_members();
+    write_cutting();
+    write_summary(summary);
+  }
+
+ private:
+  void make_formats() {
+    f_.header = workbook_add_format(workbook_);
+    format_set_bold(f_.header);
+    format_set_bg_color(f_.header, 0xDDE4EE);
+    format_set_bottom(f_.header, LXW_BORDER_THIN);
+    auto numeric = [&](const char* pattern) {
+      lxw_format* format = workbook_add_format(workbook_);
+      format_set_num_format(format, pattern);
+      return format;
+    };
+    f_.mm = numeric("0.000");
+    f_.unitless = numeric("0.000000");
+    f_.area = numeric("0.0000");
+    f_.weight = numeric("0.00");
+    f_.angle = numeric("0.000");
+    f_.percent = numeric("0.0000");
+    f_.integer = numeric("0");
+    f_.fail = workbook_add_format(workbook_);
+    format_set_bold(f_.fail);
+    format_set_font_color(f_.fail, 0xC00000);
+  }
+
+  int data_rows(const SheetWriter& sheet) const { return sheet.row() - 1; }
+  std::string status(bool pass) const { return pass ? "PASS" : "FAIL"; }
+  lxw_format* status_format(bool pass) const { return pass ? nullptr : f_.fail; }
+
+  void write_types() {
+    SheetWriter s(workbook_, "Types",
+                  {{"Type ID", nullptr}, {"Count", f_.integer}, {"Front", f_.integer}, {"Back", f_.integer},
+                   {"Edge l0 [mm]", f_.mm}, {"Edge l1 [mm]", f_.mm}, {"Edge l2 [mm]", f_.mm},
+                   {"Angle a0 [°]", f_.angle}, {"Angle a1 [°]", f_.angle}, {"Angle a2 [°]", f_.angle},
+                   {"x1 [mm]", f_.mm}, {"x2 [mm]", f_.mm}, {"y2 [mm]", f_.mm},
+                   {"Panel area [m²]", f_.area}, {"Panel weight [kg]", f_.weight},
+                   {"Total area [m²]", f_.area}, {"Template deviation [mm]", f_.mm}},
+                  f_, path_);
+    for (const PanelType& type : package_.types) {
+      s.text(0, type.id);
+      s.integer(1, type.count);
+      s.integer(2, type.front_count);
+      s.integer(3, type.back_count);
+      for (int k = 0; k < 3; ++k) s.number(4 + k, type.edge_lengths[k] * mm_);
+      for (int k = 0; k < 3; ++k) s.number(7 + k, type.angles_deg[k]);
+      s.number(10, type.shape.x1 * mm_);
+      s.number(11, type.shape.x2 * mm_);
+      s.number(12, type.shape.y2 * mm_);
+      const double area_m2 = type.area * m2_;
+      s.number(13, area_m2);
+      s.number(14, area_m2 * kg_per_m2_);
+      s.formula(15, "=" + cell(s.row(), 1) + "*" + cell(s.row(), 13), type.count * area_m2);
+      s.number(16, type.template_deviation * mm_);
+      s.next_row();
+    }
+    types_rows_ = data_rows(s);
+    s.finish();
+  }
+
+  void write_panels() {
+    std::vector<Column> columns = {{"Panel ID", nullptr, 12}, {"Type", nullptr}, {"Hand", nullptr},
+                                   {"Zone", f_.integer}, {"Sequence", f_.integer}, {"Face", f_.integer}};
+    for (int k = 0; k < 3; ++k)
+      for (const char* axis : {"X", "Y", "Z"})
+        columns.push_back({"Corner " + std::to_string(k) + " " + axis + " [mm]", f_.mm});
+    for (const char* axis : {"X", "Y", "Z"}) columns.push_back({std::string("Centroid ") + axis + " [mm]", f_.mm});
+    for (const char* axis : {"X", "Y", "Z"}) columns.push_back({std::string("Normal ") + axis + " [-]", f_.unitless});
+    for (const char* axis : {"W", "X", "Y", "Z"})
+      columns.push_back({std::string("Quaternion ") + axis + " [-]", f_.unitless});
+    for (const char* axis : {"X", "Y", "Z"})
+      columns.push_back({std::string("Translation ") + axis + " [mm]", f_.mm});
+    columns.push_back({"Area [m²]", f_.area});
+    columns.push_back({"Weight [kg]", f_.weight});
+    columns.push_back({"Neighbours", nullptr, 30});
+    columns.push_back({"Worst joint", nullptr});
+    columns.push_back({"Worst joint dev [mm]", f_.mm});
+    columns.push_back({"Status", nullptr});
+    SheetWriter s(workbook_, "Panels", std::move(columns), f_, path_);
+    panel_area_col_ = 28;
+    panel_weight_col_ = 29;
+    for (int p : order_) {
+      const Panel& panel = package_.panels[p];
+      s.text(0, panel.id);
+      s.text(1, package_.types[panel.type].id);
+      s.text(2, panel.is_back ? "back" : "front");
+      s.integer(3, panel.zone);
+      s.integer(4, panel.sequence);
+      s.integer(5, panel.face);
+      for (int k = 0; k < 3; ++k)
+        for (int c = 0; c < 3; ++c) s.number(6 + 3 * k + c, panel.corners(k, c) * mm_);
+      for (int c = 0; c < 3; ++c) s.number(15 + c, panel.centroid[c] * mm_);
+      for (int c = 0; c < 3; ++c) s.number(18 + c, panel.normal[c]);
+      for (int c = 0; c < 4; ++c) s.number(21 + c, panel.quaternion_wxyz[c]);
+      for (int c = 0; c < 3; ++c) s.number(25 + c, panel.translation[c] * mm_);
+      const double area_m2 = panel.area * m2_;
+      s.number(panel_area_col_, area_m2);
+      s.number(panel_weight_col_, area_m2 * kg_per_m2_);
+      s.text(30, joined_ids(panel.neighbours, package_.panels));
+      if (worst_joint_[p] >= 0) {
+        const Joint& joint = package_.joints[worst_joint_[p]];
+        s.text(31, joint.id);
+        s.number(32, joint.dev * mm_);
+      }
+      const bool pass = !panel_fails_[p];
+      s.text(33, status(pass), status_format(pass));
+      total_area_m2_ += area_m2;
+      total_weight_kg_ += area_m2 * kg_per_m2_;
+      s.next_row();
+    }
+    panels_rows_ = data_rows(s);
+    s.finish();
+  }
+
+  void write_joints() {
+    SheetWriter s(workbook_, "Joints",
+                  {{"Joint ID", nullptr}, {"Panel A", nullptr, 12}, {"Panel B", nullptr, 12},
+                   {"Node U", f_.integer}, {"Node V", f_.integer}, {"Length [mm]", f_.mm},
+                   {"Dev U [mm]", f_.mm}, {"Dev V [mm]", f_.mm}, {"Dev [mm]", f_.mm},
+                   {"Dev / tolerance [-]", f_.unitless}, {"Gap [mm]", f_.mm}, {"Slip [mm]", f_.mm},
+                   {"Step [mm]", f_.mm}, {"Status", nullptr}},
+                  f_, path_);
+    const double epsilon = package_.audit.tolerance_absolute;
+    for (const Joint& joint : package_.joints) {
+      s.text(0, joint.id);
+      s.text(1, package_.panels[joint.panel_a].id);
+      s.text(2, package_.panels[joint.panel_b].id);
+      s.integer(3, joint.node_u);
+      s.integer(4, joint.node_v);
+      s.number(5, joint.length * mm_);
+      s.number(6, joint.dev_u * mm_);
+      s.number(7, joint.dev_v * mm_);
+      s.number(8, joint.dev * mm_);
+      s.number(9, joint.dev / epsilon);
+      s.number(10, joint.gap * mm_);
+      s.number(11, joint.slip * mm_);
+      s.number(12, joint.step * mm_);
+      s.text(13, status(joint.pass), status_format(joint.pass));
+      max_dev_mm_ = std::max(max_dev_mm_, joint.dev * mm_);
+      violations_ += joint.pass ? 0 : 1;
+      s.next_row();
+    }
+    joints_rows_ = data_rows(s);
+    s.finish();
+  }
+
+  void write_nodes() {
+    SheetWriter s(workbook_, "Nodes",
+                  {{"Node", f_.integer}, {"X [mm]", f_.mm}, {"Y [mm]", f_.mm}, {"Z [mm]", f_.mm},
+                   {"Valence", f_.integer}, {"Boundary", nullptr}, {"Panel count", f_.integer},
+                   {"Panels", nullptr, 40}, {"Members", nullptr, 40}},
+                  f_, path_);
+    for (const Node& node : package_.nodes) {
+      s.integer(0, node.index);
+      for (int c = 0; c < 3; ++c) s.number(1 + c, node.position[c] * mm_);
+      s.integer(4, node.valence);
+      s.text(5, node.is_boundary ? "yes" : "no");
+      s.integer(6, static_cast<long>(node.panels.size()));
+      s.text(7, joined_ids(node.panels, package_.panels));
+      std::string members;
+      for (int m : node.members) members += (members.empty() ? "" : " ") + package_.members[m].id;
+      s.text(8, members);
+      s.next_row();
+    }
+    s.finish();
+  }
+
+  void write_members() {
+    SheetWriter s(workbook_, "Members",
+                  {{"Member ID", nullptr}, {"Node U", f_.integer}, {"Node V", f_.integer},
+                   {"Length [mm]", f_.mm}, {"Dihedral [°]", f_.angle}, {"Boundary", nullptr},
+                   {"Member type", nullptr}},
+                  f_, path_);
+    for (const Member& member : package_.members) {
+      s.text(0, member.id);
+      s.integer(1, member.node_u);
+      s.integer(2, member.node_v);
+      s.number(3, member.length * mm_);
+      s.number(4, member.dihedral_deg);
+      s.text(5, member.is_boundary ? "yes" : "no");
+      s.text(6, member.member_type);
+      s.next_row();
+    }
+    s.finish();
+  }
+
+  void write_cutting() {
+    SheetWriter s(workbook_, "Cutting",
+                  {{"Type ID", nullptr}, {"Quantity", f_.integer}, {"Front", f_.integer},
+                   {"Back", f_.integer}, {"Panel area [m²]", f_.area}, {"Cut area [m²]", f_.area},
+                   {"Total cut area [m²]", f_.area}, {"Inset [mm]", f_.mm},
+                   {"Sheet width [mm]", f_.mm}, {"Sheet height [mm]", f_.mm}, {"Kerf [mm]", f_.mm},
+                   {"Parts per sheet", f_.integer}, {"Sheets", f_.integer}, {"Yield [%]", f_.percent},
+                   {"Full-sheet yield [%]", f_.percent}, {"Layout", nullptr, 60}},
+                  f_, path_);
+    for (const TypeCuttingPlan& type_plan : plan_.types) {
+      const PanelType& type = package_.types.at(type_plan.type);
+      s.text(0, type.id);
+      s.integer(1, type.count);
+      s.integer(2, type.front_count);
+      s.integer(3, type.back_count);
+      s.number(4, type.area * m2_);
+      const double cut_m2 = type_plan.cut.cut_area_mm2 * 1e-6;
+      s.number(5, cut_m2);
+      s.formula(6, "=" + cell(s.row(), 1) + "*" + cell(s.row(), 5), type.count * cut_m2);
+      s.number(7, type_plan.cut.inset_mm);
+      s.number(8, type_plan.sheet_width_mm);
+      s.number(9, type_plan.sheet_height_mm);
+      s.number(10, type_plan.kerf_mm);
+      s.integer(11, type_plan.parts_per_sheet);
+      s.integer(12, type_plan.sheet_count);
+      s.number(13, type_plan.yield_pct);
+      s.number(14, type_plan.full_sheet_yield_pct);
+      s.text(15, type_plan.layout);
+      sheets_total_ += type_plan.sheet_count;
+      s.next_row();
+    }
+    cutting_rows_ = data_rows(s);
+    s.finish();
+  }
+
+  void write_summary(SheetWriter& s) {
+    const JobInfo& job = package_.job;
+    const AuditSummary& audit = package_.audit;
+    auto text_row = [&](const std::string& item, const std::string& value, lxw_format* format = nullptr) {
+      s.text(0, item);
+      s.text(1, value, format);
+      s.next_row();
+    };
+    auto value_row = [&](const std::string& item, double value, lxw_format* format) {
+      s.text(0, item);
+      s.number(1, value, format);
+      s.next_row();
+    };
+    auto formula_row = [&](const std::string& item, const std::string& formula, double value,
+                           lxw_format* format) {
+      s.text(0, item);
+      s.formula(1, formula, value, format);
+      const int row = s.row();
+      s.next_row();
+      return row;
+    };
+    const int last_type = std::max(types_rows_, 1);
+    const int last_panel = std::max(panels_rows_, 1);
+    const int last_joint = std::max(joints_rows_, 1);
+    text_row("Project", job.project_name);
+    text_row("Input file", job.input_path);
+    text_row("Input SHA-256", job.input_sha256);
+    text_row("Tool version", "tessella " + job.tool_version);
+    text_row("Model units", unit_name(job.units));
+    value_row("Tolerance ε [mm]", audit.tolerance_absolute * mm_, f_.mm);
+    value_row("Tolerance ε [% of diagonal]", audit.tolerance_relative * 100.0, f_.percent);
+    value_row("Bounding-box diagonal [mm]", audit.diagonal * mm_, f_.mm);
+    value_row("Joint width [mm]", job.joint_width_mm, f_.mm);
+    value_row("Glass thickness [mm]", job.glass_thickness_mm, f_.mm);
+    value_row("Glass density [kg/m³]", options_.glass_density_kg_m3, f_.integer);
+    long panel_sum = 0;
+    for (const PanelType& type : package_.types) panel_sum += type.count;
+    const int panels_row =
+        formula_row("Panels", "=SUM(" + range("Types", 1, 1, last_type) + ")", panel_sum, f_.integer);
+    const int types_row = formula_row("Types", "=COUNTA(" + range("Types", 0, 1, last_type) + ")",
+                                      static_cast<double>(types_rows_), f_.integer);
+    formula_row("Repetition ratio (panels / types) [-]",
+                "=" + cell(panels_row, 1) + "/" + cell(types_row, 1),
+                types_rows_ > 0 ? static_cast<double>(panel_sum) / types_rows_ : 0.0, f_.weight);
+    formula_row("Joints", "=COUNTA(" + range("Joints", 0, 1, last_joint) + ")",
+                static_cast<double>(joints_rows_), f_.integer);
+    formula_row("Joint violations", "=COUNTIF(" + range("Joints", 13, 1, last_joint) + ",\"FAIL\")",
+                static_cast<double>(violations_), f_.integer);
+    formula_row("Max joint deviation [mm]", "=MAX(" + range("Joints", 8, 1, last_joint) + ")",
+                max_dev_mm_, f_.mm);
+    formula_row("Total area [m²]", "=SUM(" + range("Panels", panel_area_col_, 1, last_panel) + ")",
+                total_area_m2_, f_.area);
+    formula_row("Total weight [kg]", "=SUM(" + range("Panels", panel_weight_col_, 1, last_panel) + ")",
+                total_weight_kg_, f_.weight);
+    formula_row("Stock sheets", "=SUM(" + range("Cutting", 12, 1, std::max(cutting_rows_, 1)) + ")",
+                static_cast<double>(sheets_total_), f_.integer);
+    text_row("Audit", audit.pass ? "PASS" : "FAIL", status_format(audit.pass));
+    text_row("Cutting sheet", "cutting plan: sheets per type (fabricate/cutting_plan), stock " +
+                                  number_text(job.sheet_width_mm) + " × " +
+                                  number_text(job.sheet_height_mm) + " mm, kerf " +
+                                  number_text(job.kerf_mm) + " mm");
+    s.finish();
+  }
+
+  static std::string number_text(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+  }
+
+  lxw_workbook* workbook_;
+  const Package& package_;
+  const ScheduleOptions& options_;
+  const CuttingPlan& plan_;
+  std::string path_;
+  Formats f_;
+  double mm_ = 1000.0, m2_ = 1.0, kg_per_m2_ = 25.0;
+  std::vector<int> order_;
+  std::vector<int> worst_joint_;
+  std::vector<bool> panel_fails_;
+  int types_rows_ = 0, panels_rows_ = 0, joints_rows_ = 0, cutting_rows_ = 0;
+  int panel_area_col_ = 0, panel_weight_col_ = 0;
+  double total_area_m2_ = 0.0, total_weight_kg_ = 0.0, max_dev_mm_ = 0.0;
+  long violations_ = 0, sheets_total_ = 0;
+};
+
+}  // namespace
+
+void write_schedule_xlsx(const std::string& path, const Package& package, const ScheduleOptions& options) {
+  check_package(package);
+  CuttingPlan computed;
+  if (options.cutting_plan == nullptr) computed = cutting_plan(package);
+  const CuttingPlan& plan = options.cutting_plan != nullptr ? *options.cutting_plan : computed;
+
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code error;
+  if (!fs::is_directory(folder, error)) throw IoError(path + ": folder does not exist");
+  if (fs::is_directory(target, error)) throw IoError(path + ": is a folder");
+  // libxlsxwriter writes to a file name: write beside the target, then rename over it.
+  const fs::path temporary =
+      folder / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
+
+  lxw_workbook* workbook = workbook_new(temporary.c_str());
+  if (workbook == nullptr) throw IoError(path + ": cannot create the workbook");
+  lxw_doc_properties properties{};
+  std::string title = package.job.project_name + " — fabrication schedule";
+  std::string subject = "Panel placement schedule and tolerance audit";
+  std::string generator = "tessella " + package.job.tool_version;
+  properties.title = title.data();
+  properties.subject = subject.data();
+  properties.comments = generator.data();
+  properties.created = kDocumentDate;
+  try {
+    if (workbook_set_properties(workbook, &properties) != LXW_NO_ERROR)
+      throw IoError(path + ": cannot set the document properties");
+    ScheduleWriter(workbook, package, options, plan, path).write();
+  } catch (...) {
+    workbook_close(workbook);
+    fs::remove(temporary, error);
+    throw;
+  }
+  const lxw_error closed = workbook_close(workbook);
+  if (closed != LXW_NO_ERROR) {
+    fs::remove(temporary, error);
+    throw IoError(path + ": " + lxw_strerror(closed));
+  }
+  fs::rename(temporary, target, error);
+  if (error) {
+    fs::remove(temporary, error);
+    throw IoError(path + ": cannot rename the finished workbook into place");
+  }
+}
+
+}  // namespace tessella

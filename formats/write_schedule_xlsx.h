@@ -1,0 +1,24 @@
+#pragma once
+#include <string>
+
+#include "fabricate/cutting_plan.h"
+#include "fabricate/package.h"
+
+namespace tessella {
+
+struct ScheduleOptions {
+  double glass_density_kg_m3 = 2500.0;       ///< float glass; weights use job.glass_thickness_mm
+  const CuttingPlan* cutting_plan = nullptr;  ///< the package's plan; null: cutting_plan(package)
+};
+
+/// Writes schedule.xlsx (DESIGN.md §6) with libxlsxwriter: sheets Summary, Types, Panels (the
+/// placement schedule in installation order), Joints, Nodes, Members and Cutting (sheets per type
+/// from the cutting plan). Lengths in mm, areas in m², weights in kg, the unit in every header;
+/// numbers are numbers; header row and ID column frozen; one autofilter per sheet. Totals are
+/// formulas stored with their computed values; the document date is fixed, so the same package
+/// gives the same bytes. Written under a temporary name and renamed. Throws InvalidInput when the
+/// package is inconsistent, IoError when libxlsxwriter or the rename fails.
+void write_schedule_xlsx(const std::string& path, const Package& package,
+                         const ScheduleOptions& options = {});
+
+}  // namespace tessella

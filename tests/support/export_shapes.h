@@ -1,0 +1,27 @@
+#pragma once
+#include <Eigen/Core>
+
+#include "core/units.h"
+#include "fabricate/package.h"
+
+namespace tessella::testing {
+
+struct VaultPackageOptions {
+  int columns = 5;                   ///< grid cells along the vault's axis (x)
+  int rows = 3;                      ///< strips across the arc; strip j has chord `chord[j % 3]`
+  double cell_length = 1.2;          ///< model units (metres by default)
+  double noise = 0.002;              ///< vertex perturbation amplitude, model units
+  double tolerance_absolute = 0.004; ///< ε, model units
+  LengthUnit units = LengthUnit::m;
+  Eigen::Vector3d site_offset = Eigen::Vector3d::Zero();  ///< added to every vertex (site coordinates)
+};
+
+/// A fabrication package built by hand for the export tests: a faceted barrel vault (columns ×
+/// rows rectangles, diagonals alternating so half the panels are turned over), every vertex
+/// perturbed by a deterministic `noise`, and each face covered by its strip's ideal right triangle
+/// placed by an exact rigid (Kabsch) fit. Joints, nodes, members, types and the audit summary are
+/// filled in from those placements, so corners = rotation · canonical + translation holds exactly
+/// and the joint deviations are real corner mismatches. Scale: lengths scale with `cell_length`.
+Package vault_package(const VaultPackageOptions& options = {});
+
+}  // namespace tessella::testing
