@@ -1,0 +1,102 @@
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include "examples/internal/shape_builders.h"
+
+namespace tessella::examples_internal {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
+using DataStructure = CGAL::Triangulation_data_structure_2<VertexBase>;
+using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, DataStructure>;
+
+constexpr double half_side_m = 5.0;   // the patches cover a 10 m × 10 m square
+constexpr int interior_points = 200;  // seed Chapter IV §H: 200 interior and 40 boundary vertices
+constexpr int boundary_points = 40;
+
+// The plan points of seed §H: 40 boundary points evenly spaced around the square (10 per side,
+// corners included) and 200 random interior points. Interior points keep a small clearance from
+// the sides and from each other (dart throwing), so that no Delaunay triangle is a needle.
+std::vector<Eigen::Vector2d> plan_points() {
+  std::vector<Eigen::Vector2d> points;
+  const int per_side = boundary_points / 4;
+  const std::array<Eigen::Vector2d, 4> corners = {Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, -1),
+                                                  Eigen::Vector2d(1, 1), Eigen::Vector2d(-1, 1)};
+  for (int side = 0; side < 4; ++side)
+    for (int t = 0; t < per_side; ++t) {
+      const double s = static_cast<double>(t) / per_side;
+      points.push_back(half_side_m * ((1.0 - s) * corners[side] + s * corners[(side + 1) % 4]));
+    }
+  // Mean spacing of 240 points on the square is ~0.65 m; the clearances are fractions of it.
+  const double boundary_spacing_m = 2.0 * half_side_m / per_side;
+  const double side_clearance_m = 0.3 * boundary_spacing_m;
+  const double point_clearance_m = 0.25 * boundary_spacing_m;
+  std::mt19937_64 generator(20110901);
+  while (static_cast<int>(points.size()) < boundary_points + interior_points) {
+    const double reach = half_side_m - side_clearance_m;
+    const Eigen::Vector2d candidate(reach * (2.0 * uniform01(generator) - 1.0), reach * (2.0 * uniform01(generator) - 1.0));
+    const bool is_clear = std::all_of(points.begin(), points.end(), [&](const Eigen::Vector2d& q) {
+      return (q - candidate).norm() >= point_clearance_m;
+    });
+    if (is_clear) points.push_back(candidate);
+  }
+  return points;
+}
+
+// Delaunay triangulation of the plan points lifted to z = height(u, v), u = x/a, v = y/a ∈ [−1, 1];
+// the heights are offset so that every patch stands on z = 0.
+// CGAL's finite faces are counter-clockwise in the plan, so the lifted faces point up.
+template <typename Height>
+Mesh lifted_delaunay(Height height) {
+  const std::vector<Eigen::Vector2d> points = plan_points();
+  Delaunay triangulation;
+  for (int i = 0; i < static_cast<int>(points.size()); ++i)
+    triangulation.insert(Kernel::Point_2(points[i].x(), points[i].y()))->info() = i;
+
+  std::vector<std::array<int, 3>> faces;
+  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face) {
+    std::array<int, 3> f = {face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info()};
+    // Start each face at its smallest index (keeping its orientation) and sort, so the face order
+    // does not depend on CGAL's internal storage.
+    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+    faces.push_back(f);
+  }
+  std::sort(faces.begin(), faces.end());
+
+  Mesh mesh;
+  mesh.V.resize(static_cast<int>(points.size()), 3);
+  for (int i = 0; i < static_cast<int>(points.size()); ++i)
+    mesh.V.row(i) << points[i].x(), points[i].y(), height(points[i].x() / half_side_m, points[i].y() / half_side_m);
+  mesh.F.resize(static_cast<int>(faces.size()), 3);
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f) mesh.F.row(f) << faces[f][0], faces[f][1], faces[f][2];
+  return mesh;
+}
+
+}  // namespace
+
+Mesh make_bump() {
+  return lifted_delaunay([](double u, double v) { return 3.0 * std::exp(-4.0 * (u * u + v * v)); });
+}
+
+Mesh make_saddle() {
+  return lifted_delaunay([](double u, double v) { return 2.0 + 2.0 * (u * u - v * v); });
+}
+
+Mesh make_wavy() {
+  return lifted_delaunay([](double u, double v) { return 1.0 + std::sin(std::numbers::pi * u) * std::cos(std::numbers::pi * v); });
+}
+
+Mesh make_paraboloid() {
+  return lifted_delaunay([](double u, double v) { return 2.5 * (u * u + v * v); });
+}
+
+}  // namespace tessella::examples_internal
