@@ -1,0 +1,263 @@
+#include "optimize/cluster_triangles.h"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <string>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "core/errors.h"
+#include "optimize/internal/planar_triangle.h"
+#include "optimize/internal/procrustes.h"
+
+namespace tessella {
+
+namespace {
+
+using internal::PlanarCanonical;
+using internal::PlanarTriangle;
+
+std::array<double, 3> sorted_edge_lengths(const std::array<Eigen::Vector2d, 3>& c) {
+  std::array<double, 3> l{(c[1] - c[0]).norm(), (c[2] - c[1]).norm(), (c[0] - c[2]).norm()};
+  std::sort(l.begin(), l.end());
+  return l;
+}
+
+// Lower bound on the rigid distance from edge lengths: with corner errors d_l,
+// Σ_pairs |d_a − d_b|² = 3 Σ|d_l|² − |Σ d_l|² ≤ 3 D, and each edge-length difference is at most
+// |d_a − d_b|; sorted-to-sorted is the best matching of lengths. Lets assignment skip most classes.
+double distance_lower_bound(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  const double d0 = a[0] - b[0], d1 = a[1] - b[1], d2 = a[2] - b[2];
+  return (d0 * d0 + d1 * d1 + d2 * d2) / 3.0;
+}
+
+}  // namespace
+
+struct CongruenceClasses::State {
+  bool allow_mirror = true;
+  Mesh surface;
+  std::vector<PlanarTriangle> faces;
+  std::vector<std::array<double, 3>> face_lengths;
+  std::vector<char> is_custom;
+  std::vector<CanonicalTriangle> types;
+  std::vector<int> type_of_face;
+  std::vector<double> distance;
+
+  int face_count() const { return static_cast<int>(faces.size()); }
+
+  std::vector<std::vector<const PlanarTriangle*>> members_by_type() const {
+    std::vector<std::vector<const PlanarTriangle*>> members(types.size());
+    for (int f = 0; f < face_count(); ++f)
+      if (type_of_face[f] >= 0) members[type_of_face[f]].push_back(&faces[f]);
+    return members;
+  }
+
+  void update_distances() {
+    std::vector<PlanarCanonical> canonicals;
+    for (const auto& t : types) canonicals.push_back(internal::make_planar(t));
+    tbb::parallel_for(tbb::blocked_range<int>(0, face_count(), 1024), [&](const tbb::blocked_range<int>& r) {
+      for (int f = r.begin(); f < r.end(); ++f) {
+        if (type_of_face[f] < 0) {
+          distance[f] = 0.0;
+          continue;
+        }
+        const PlanarCanonical& c = canonicals[type_of_face[f]];
+        distance[f] = internal::match_planar(c.c, c.norm2, faces[f].q, faces[f].norm2, allow_mirror).squared_distance;
+      }
+    });
+  }
+};
+
+CongruenceClasses::CongruenceClasses(bool allow_mirror) : state_(std::make_unique<State>()) {
+  state_->allow_mirror = allow_mirror;
+}
+CongruenceClasses::~CongruenceClasses() = default;
+CongruenceClasses::CongruenceClasses(CongruenceClasses&&) noexcept = default;
+CongruenceClasses& CongruenceClasses::operator=(CongruenceClasses&&) noexcept = default;
+
+void CongruenceClasses::set_surface(const Mesh& surface) {
+  State& s = *state_;
+  const int face_count = static_cast<int>(surface.F.rows());
+  const bool first = s.faces.size() != static_cast<size_t>(face_count);
+  s.faces.resize(face_count);
+  s.face_lengths.resize(face_count);
+  tbb::parallel_for(tbb::blocked_range<int>(0, face_count, 1024), [&](const tbb::blocked_range<int>& r) {
+    for (int f = r.begin(); f < r.end(); ++f) {
+      s.faces[f] = internal::make_planar(face_corners(surface, f));
+      s.face_lengths[f] = sorted_edge_lengths(s.faces[f].q);
+    }
+  });
+  if (first) {
+    s.is_custom.assign(face_count, 0);
+    s.type_of_face.assign(face_count, -1);
+    s.distance.assign(face_count, 0.0);
+    s.types.clear();
+  }
+  if (!s.types.empty()) s.update_distances();
+}
+
+void CongruenceClasses::reset_to_one_class() {
+  State& s = *state_;
+  if (s.faces.empty()) throw InvalidInput("clustering needs at least one face");
+  int seed = -1;
+  for (int f = 0; f < s.face_count() && seed < 0; ++f)
+    if (!s.is_custom[f]) seed = f;
+  if (seed < 0) seed = 0;
+  // Start from the first face's own shape; the Procrustes refit then moves it to the class mean.
+  Eigen::Matrix3d corners;
+  for (int l = 0; l < 3; ++l) corners.row(l) << s.faces[seed].q[l].x(), s.faces[seed].q[l].y(), 0.0;
+  s.types.assign(1, canonicalize(corners));
+  for (int f = 0; f < s.face_count(); ++f) s.type_of_face[f] = s.is_custom[f] ? -1 : 0;
+  refit();
+}
+
+void CongruenceClasses::add_class_from_face(int f) {
+  State& s = *state_;
+  Eigen::Matrix3d corners;
+  for (int l = 0; l < 3; ++l) corners.row(l) << s.faces[f].q[l].x(), s.faces[f].q[l].y(), 0.0;
+  s.types.push_back(canonicalize(corners));
+  if (!s.is_custom[f]) {
+    s.type_of_face[f] = static_cast<int>(s.types.size()) - 1;
+    s.distance[f] = 0.0;
+  }
+}
+
+void CongruenceClasses::set_custom_faces(const std::vector<char>& is_custom) {
+  State& s = *state_;
+  s.is_custom = is_custom;
+  s.is_custom.resize(s.faces.size(), 0);
+  for (int f = 0; f < s.face_count(); ++f)
+    if (s.is_custom[f]) s.type_of_face[f] = -1;
+    else if (s.type_of_face[f] < 0 && !s.types.empty()) s.type_of_face[f] = 0;
+  if (!s.types.empty()) s.update_distances();
+}
+
+int CongruenceClasses::assign() {
+  State& s = *state_;
+  const int type_count = static_cast<int>(s.types.size());
+  std::vector<PlanarCanonical> canonicals;
+  std::vector<std::array<double, 3>> lengths;
+  for (const auto& t : s.types) {
+    canonicals.push_back(internal::make_planar(t));
+    lengths.push_back(sorted_edge_lengths(canonicals.back().c));
+  }
+  std::vector<int> changed(s.face_count(), 0);
+  tbb::parallel_for(tbb::blocked_range<int>(0, s.face_count(), 512), [&](const tbb::blocked_range<int>& r) {
+    for (int f = r.begin(); f < r.end(); ++f) {
+      if (s.is_custom[f]) continue;
+      const PlanarTriangle& face = s.faces[f];
+      // Start from the current class so that pruning bites at once; ties still go to the lower index.
+      int best = s.type_of_face[f] >= 0 ? s.type_of_face[f] : 0;
+      double best_distance =
+          internal::match_planar(canonicals[best].c, canonicals[best].norm2, face.q, face.norm2, s.allow_mirror)
+              .squared_distance;
+      for (int k = 0; k < type_count; ++k) {
+        if (k == best) continue;
+        const double bound = distance_lower_bound(lengths[k], s.face_lengths[f]);
+        if (bound > best_distance) continue;
+        const double d =
+            internal::match_planar(canonicals[k].c, canonicals[k].norm2, face.q, face.norm2, s.allow_mirror)
+                .squared_distance;
+        if (d < best_distance || (d == best_distance && k < best)) {
+          best = k;
+          best_distance = d;
+        }
+      }
+      changed[f] = best != s.type_of_face[f];
+      s.type_of_face[f] = best;
+      s.distance[f] = best_distance;
+    }
+  });
+  int count = 0;
+  for (int c : changed) count += c;
+  return count;
+}
+
+void CongruenceClasses::refit(int procrustes_iterations) {
+  State& s = *state_;
+  const auto members = s.members_by_type();
+  tbb::parallel_for(0, static_cast<int>(s.types.size()), [&](int k) {
+    if (members[k].empty()) return;  // an empty class keeps its shape; it may win faces back
+    double sum = 0.0;
+    int iterations = 0;
+    s.types[k] = internal::refine_canonical(members[k], s.types[k], s.allow_mirror, procrustes_iterations, 1e-12,
+                                            sum, iterations);
+  });
+  s.update_distances();
+}
+
+int CongruenceClasses::run_kmeans(int max_iterations) {
+  int iteration = 0;
+  while (iteration < max_iterations) {
+    ++iteration;
+    const int changed = assign();
+    refit();
+    if (changed == 0) break;
+  }
+  return iteration;
+}
+
+std::vector<double> CongruenceClasses::grow_to(int types, int max_kmeans_iterations) {
+  std::vector<double> totals;
+  if (state_->types.empty()) reset_to_one_class();
+  run_kmeans(max_kmeans_iterations);
+  totals.push_back(total_distance());
+  while (type_count() < types) {
+    add_class_from_face(worst_face());
+    run_kmeans(max_kmeans_iterations);
+    totals.push_back(total_distance());
+  }
+  return totals;
+}
+
+int CongruenceClasses::type_count() const { return static_cast<int>(state_->types.size()); }
+const std::vector<CanonicalTriangle>& CongruenceClasses::types() const { return state_->types; }
+const std::vector<int>& CongruenceClasses::type_of_face() const { return state_->type_of_face; }
+const std::vector<double>& CongruenceClasses::distance_of_face() const { return state_->distance; }
+
+double CongruenceClasses::total_distance() const {
+  double sum = 0.0;
+  for (double d : state_->distance) sum += d;
+  return sum;
+}
+
+int CongruenceClasses::worst_face() const {
+  const auto& d = state_->distance;
+  int worst = 0;
+  for (int f = 1; f < static_cast<int>(d.size()); ++f)
+    if (d[f] > d[worst]) worst = f;
+  return worst;
+}
+
+TriangleFit CongruenceClasses::fit_of_face(int f) const {
+  const State& s = *state_;
+  const PlanarTriangle& face = s.faces[f];
+  if (s.type_of_face[f] < 0) {
+    TriangleFit identity;
+    return identity;
+  }
+  const PlanarCanonical c = internal::make_planar(s.types[s.type_of_face[f]]);
+  const internal::PlanarMatch match = internal::match_planar(c.c, c.norm2, face.q, face.norm2, s.allow_mirror);
+  return internal::fit_from_match(match, c, face);
+}
+
+ClusterResult cluster_triangles(const Mesh& mesh, const ClusterOptions& options) {
+  const int face_count = static_cast<int>(mesh.F.rows());
+  if (options.types < 1 || options.types > face_count)
+    throw InvalidInput("--types " + std::to_string(options.types) + " must be between 1 and the face count " +
+                       std::to_string(face_count));
+  CongruenceClasses classes(options.allow_mirror);
+  classes.set_surface(mesh);
+  ClusterResult result;
+  result.total_distance_by_types = classes.grow_to(options.types, options.max_kmeans_iterations);
+  result.types = classes.types();
+  result.type_of_face = classes.type_of_face();
+  result.fits.resize(face_count);
+  for (int f = 0; f < face_count; ++f) result.fits[f] = classes.fit_of_face(f);
+  result.total_distance = classes.total_distance();
+  return result;
+}
+
+}  // namespace tessella

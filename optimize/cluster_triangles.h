@@ -1,0 +1,78 @@
+#pragma once
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/mesh.h"
+#include "optimize/canonical_triangle.h"
+#include "optimize/triangle_distance.h"
+
+namespace tessella {
+
+/// The working state of adaptive k-means over a mesh's triangles (DESIGN.md §3.3): canonicals,
+/// the class of each face and its distance. Kept between calls because the rationalize loop
+/// re-clusters the moving surface every iteration. Deterministic: ties go to the lower class
+/// index and the lower face index; parallel loops (TBB) write per-face slots only.
+class CongruenceClasses {
+ public:
+  explicit CongruenceClasses(bool allow_mirror = true);
+  ~CongruenceClasses();
+  CongruenceClasses(CongruenceClasses&&) noexcept;
+  CongruenceClasses& operator=(CongruenceClasses&&) noexcept;
+
+  /// Takes the faces' current shapes (positions may change between calls; F must not).
+  void set_surface(const Mesh& surface);
+  /// Starts over with one class, the Procrustes mean of all faces.
+  void reset_to_one_class();
+  /// Adds a class with face f's own shape (distance 0 for f).
+  void add_class_from_face(int f);
+  /// Faces excluded from the classes (custom panels): assigned nothing, ignored by refits.
+  void set_custom_faces(const std::vector<char>& is_custom);
+
+  /// Each face to its nearest class. Returns how many faces changed class.
+  int assign();
+  /// Each class's canonical refitted to its members (a few Procrustes steps from the current one).
+  void refit(int procrustes_iterations = 100);
+  /// assign + refit until no face changes class or max_iterations; returns the iterations run.
+  int run_kmeans(int max_iterations);
+
+  /// Adaptive k-means up to `types` classes: while fewer, seed the face with the largest distance and
+  /// run k-means to convergence. Returns the summed distance after each class count (index k−1).
+  std::vector<double> grow_to(int types, int max_kmeans_iterations);
+
+  int type_count() const;
+  const std::vector<CanonicalTriangle>& types() const;
+  const std::vector<int>& type_of_face() const;  ///< −1 for custom faces
+  const std::vector<double>& distance_of_face() const;  ///< D(face, its canonical), 0 for custom
+  double total_distance() const;
+  /// The face with the largest distance (lowest index on ties).
+  int worst_face() const;
+  /// The best placement of face f's canonical onto f (for custom faces, the identity onto itself).
+  TriangleFit fit_of_face(int f) const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+struct ClusterOptions {
+  int types = 1;                 ///< classes to reach (1 ≤ types ≤ #F)
+  bool allow_mirror = true;
+  int max_kmeans_iterations = 50;
+};
+
+struct ClusterResult {
+  std::vector<CanonicalTriangle> types;
+  std::vector<int> type_of_face;
+  std::vector<TriangleFit> fits;              ///< per face: canonical → face
+  double total_distance = 0.0;                ///< Σ_f D(face, canonical), model units²
+  std::vector<double> total_distance_by_types;  ///< after converging with k classes, k = 1…types
+};
+
+/// Clusters the faces of `mesh` into `options.types` congruence classes without moving them
+/// (seed §III.B): deterministic adaptive k-means from one class, each new class seeded by the
+/// worst-fitting triangle. Throws InvalidInput when types < 1 or types > #F.
+ClusterResult cluster_triangles(const Mesh& mesh, const ClusterOptions& options = {});
+
+}  // namespace tessella

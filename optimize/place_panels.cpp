@@ -1,0 +1,89 @@
+#include "optimize/place_panels.h"
+
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace tessella {
+
+Panelization place_panels(const Mesh& surface, const CongruenceClasses& classes) {
+  const int face_count = static_cast<int>(surface.F.rows());
+  Panelization p;
+  p.surface = surface;
+  p.types = classes.types();
+  p.type_of_face = classes.type_of_face();
+  p.panel_corners.resize(face_count, 9);
+  p.is_back.assign(face_count, 0);
+  for (int f = 0; f < face_count; ++f) {
+    if (p.type_of_face[f] >= 0) continue;
+    p.type_of_face[f] = static_cast<int>(p.types.size());
+    p.types.push_back(canonicalize(face_corners(surface, f)));
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, face_count, 1024), [&](const tbb::blocked_range<int>& r) {
+    for (int f = r.begin(); f < r.end(); ++f) {
+      if (classes.type_of_face()[f] < 0) {
+        for (int k = 0; k < 3; ++k) p.panel_corners.block<1, 3>(f, 3 * k) = surface.V.row(surface.F(f, k));
+        continue;
+      }
+      const TriangleFit fit = classes.fit_of_face(f);
+      const Eigen::Matrix3d c = canonical_corners(p.types[p.type_of_face[f]]);
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d placed = fit.rotation * c.row(fit.correspondence[k]).transpose() + fit.translation;
+        p.panel_corners.block<1, 3>(f, 3 * k) = placed.transpose();
+      }
+      p.is_back[f] = fit.is_turned_over ? 1 : 0;
+    }
+  });
+  return p;
+}
+
+JointDeviations joint_deviations(const Panelization& panels, const Topology& topology) {
+  const Mesh& mesh = panels.surface;
+  JointDeviations result;
+  result.of_edge.assign(topology.edge_count(), 0.0);
+  auto corner_of = [&](int f, int vertex) -> Eigen::Vector3d {
+    for (int k = 0; k < 3; ++k)
+      if (mesh.F(f, k) == vertex) return panels.panel_corners.block<1, 3>(f, 3 * k).transpose();
+    return Eigen::Vector3d::Zero();
+  };
+  double sum = 0.0;
+  int interior = 0;
+  for (int e = 0; e < topology.edge_count(); ++e) {
+    if (topology.is_boundary_edge(e)) continue;
+    const int a = topology.edge_faces(e, 0), b = topology.edge_faces(e, 1);
+    const int u = topology.edges(e, 0), v = topology.edges(e, 1);
+    const double dev = std::max((corner_of(a, u) - corner_of(b, u)).norm(), (corner_of(a, v) - corner_of(b, v)).norm());
+    result.of_edge[e] = dev;
+    sum += dev;
+    ++interior;
+    if (dev > result.max || result.worst_edge < 0) {
+      result.max = std::max(result.max, dev);
+      result.worst_edge = e;
+    }
+  }
+  result.mean = interior > 0 ? sum / interior : 0.0;
+  return result;
+}
+
+CornerDeviations corner_deviations(const Panelization& panels) {
+  const Mesh& mesh = panels.surface;
+  CornerDeviations result;
+  double sum = 0.0, sum2 = 0.0;
+  const int face_count = static_cast<int>(mesh.F.rows());
+  for (int f = 0; f < face_count; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const double d = (panels.panel_corners.block<1, 3>(f, 3 * k) - mesh.V.row(mesh.F(f, k))).norm();
+      result.max = std::max(result.max, d);
+      sum += d;
+      sum2 += d * d;
+    }
+  const double n = 3.0 * face_count;
+  if (n > 0) {
+    result.mean = sum / n;
+    result.rms = std::sqrt(sum2 / n);
+  }
+  return result;
+}
+
+}  // namespace tessella

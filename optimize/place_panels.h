@@ -1,0 +1,32 @@
+#pragma once
+#include <vector>
+
+#include "core/mesh.h"
+#include "core/topology.h"
+#include "optimize/cluster_triangles.h"
+#include "optimize/panelization.h"
+
+namespace tessella {
+
+/// Places every face's class canonical onto it by its optimal rigid motion (DESIGN.md §3.4, Ĉ_i
+/// without the fairness rotation). Custom faces (type −1 in `classes`) become types of their own,
+/// appended after the classes, each placed exactly on its face.
+Panelization place_panels(const Mesh& surface, const CongruenceClasses& classes);
+
+/// Joint deviations of a panelization (DESIGN.md §2): for each interior edge (u,v) shared by
+/// panels A and B, max(|A_u − B_u|, |A_v − B_v|), model units. Boundary edges get 0.
+struct JointDeviations {
+  std::vector<double> of_edge;  ///< #E
+  double max = 0.0;
+  double mean = 0.0;            ///< over interior edges
+  int worst_edge = -1;
+};
+JointDeviations joint_deviations(const Panelization& panels, const Topology& topology);
+
+/// Corner deviations: distance from each placed corner to the surface vertex it stands for.
+struct CornerDeviations {
+  double max = 0.0, mean = 0.0, rms = 0.0;  ///< model units
+};
+CornerDeviations corner_deviations(const Panelization& panels);
+
+}  // namespace tessella

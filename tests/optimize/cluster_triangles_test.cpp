@@ -1,0 +1,131 @@
+#include "optimize/cluster_triangles.h"
+
+#include <gtest/gtest.h>
+
+#include "optimize/place_panels.h"
+#include "core/topology.h"
+#include "tests/support/random_geometry.h"
+
+namespace tessella {
+namespace {
+
+// A gently curved, irregular sheet: every triangle differs a little.
+Mesh wavy_jittered_grid(int n, unsigned seed) {
+  Mesh mesh = testing::square_grid(n, n, 1.0 / n);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-0.2 / n, 0.2 / n);
+  for (int v = 0; v < mesh.V.rows(); ++v) {
+    mesh.V(v, 0) += u(rng);
+    mesh.V(v, 1) += u(rng);
+    mesh.V(v, 2) = 0.1 * std::sin(3 * mesh.V(v, 0)) * std::cos(2 * mesh.V(v, 1));
+  }
+  return mesh;
+}
+
+TEST(ClusterTriangles, a_grid_of_two_shapes_is_recovered_with_two_classes_at_zero_distance) {
+  // Rectangles 1 × 0.6 split alternately along both diagonals: the four right triangles are all
+  // congruent... so stretch every other column to make exactly two shapes.
+  Mesh mesh = testing::square_grid(6, 5, 1.0);
+  for (int v = 0; v < mesh.V.rows(); ++v) {
+    const double i = mesh.V(v, 0);
+    mesh.V(v, 0) = std::floor(i / 2) * 3.0 + (static_cast<int>(i) % 2 == 1 ? 1.0 : 0.0);
+  }
+  // Columns alternate widths 1 and 2, rows height 1: right triangles 1×1 and 2×1.
+  const ClusterResult one = cluster_triangles(mesh, {.types = 1});
+  EXPECT_GT(one.total_distance, 1e-3);
+  const ClusterResult two = cluster_triangles(mesh, {.types = 2});
+  EXPECT_NEAR(two.total_distance, 0.0, 1e-20);
+  std::vector<int> count(2, 0);
+  for (int t : two.type_of_face) ++count[t];
+  EXPECT_EQ(count[0] + count[1], mesh.F.rows());
+  EXPECT_GT(count[0], 0);
+  EXPECT_GT(count[1], 0);
+}
+
+TEST(ClusterTriangles, a_regular_grid_is_one_class_at_zero_distance) {
+  const ClusterResult result = cluster_triangles(testing::square_grid(8, 8, 0.5), {.types = 1});
+  EXPECT_NEAR(result.total_distance, 0.0, 1e-20);
+}
+
+TEST(ClusterTriangles, adding_a_class_never_raises_the_summed_distance) {
+  const Mesh mesh = wavy_jittered_grid(14, 3);
+  const ClusterResult result = cluster_triangles(mesh, {.types = 16});
+  ASSERT_EQ(result.total_distance_by_types.size(), 16u);
+  for (size_t k = 1; k < result.total_distance_by_types.size(); ++k)
+    EXPECT_LE(result.total_distance_by_types[k], result.total_distance_by_types[k - 1] * (1 + 1e-12)) << k;
+  EXPECT_LT(result.total_distance_by_types.back(), 0.5 * result.total_distance_by_types.front());
+}
+
+TEST(ClusterTriangles, the_error_sum_never_rises_across_kmeans_iterations) {
+  const Mesh mesh = wavy_jittered_grid(12, 4);
+  CongruenceClasses classes;
+  classes.set_surface(mesh);
+  classes.grow_to(5, 2);  // deliberately unconverged
+  double previous = classes.total_distance();
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    classes.assign();
+    const double after_assign = classes.total_distance();
+    EXPECT_LE(after_assign, previous * (1 + 1e-12));
+    classes.refit();
+    const double after_refit = classes.total_distance();
+    EXPECT_LE(after_refit, after_assign * (1 + 1e-12));
+    previous = after_refit;
+  }
+}
+
+TEST(ClusterTriangles, assignment_is_to_the_nearest_canonical) {
+  const Mesh mesh = wavy_jittered_grid(10, 5);
+  const ClusterResult result = cluster_triangles(mesh, {.types = 6});
+  for (int f = 0; f < mesh.F.rows(); ++f) {
+    const double own = triangle_distance(canonical_corners(result.types[result.type_of_face[f]]), face_corners(mesh, f))
+                           .squared_distance;
+    for (const auto& type : result.types)
+      EXPECT_LE(own, triangle_distance(canonical_corners(type), face_corners(mesh, f)).squared_distance * (1 + 1e-9) + 1e-18);
+  }
+}
+
+TEST(ClusterTriangles, is_reproducible_bit_for_bit) {
+  const Mesh mesh = wavy_jittered_grid(12, 6);
+  const ClusterResult a = cluster_triangles(mesh, {.types = 9});
+  const ClusterResult b = cluster_triangles(mesh, {.types = 9});
+  EXPECT_EQ(a.type_of_face, b.type_of_face);
+  ASSERT_EQ(a.types.size(), b.types.size());
+  for (size_t k = 0; k < a.types.size(); ++k) {
+    EXPECT_EQ(a.types[k].x1, b.types[k].x1);
+    EXPECT_EQ(a.types[k].x2, b.types[k].x2);
+    EXPECT_EQ(a.types[k].y2, b.types[k].y2);
+  }
+  EXPECT_EQ(a.total_distance, b.total_distance);
+}
+
+TEST(ClusterTriangles, placed_panels_are_exactly_congruent_to_their_type) {
+  const Mesh mesh = wavy_jittered_grid(10, 7);
+  CongruenceClasses classes;
+  classes.set_surface(mesh);
+  classes.grow_to(4, 50);
+  const Panelization panels = place_panels(mesh, classes);
+  for (int f = 0; f < mesh.F.rows(); ++f) {
+    const Eigen::Matrix3d placed = panel_corner_rows(panels, f);
+    const Eigen::Matrix3d c = canonical_corners(panels.types[panels.type_of_face[f]]);
+    std::array<double, 3> a{(placed.row(1) - placed.row(0)).norm(), (placed.row(2) - placed.row(1)).norm(),
+                            (placed.row(0) - placed.row(2)).norm()};
+    std::array<double, 3> b{(c.row(1) - c.row(0)).norm(), (c.row(2) - c.row(1)).norm(), (c.row(0) - c.row(2)).norm()};
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], 1e-9 * b[k]);
+  }
+  // The corners' squared distances to the face add up to the clustering distance.
+  double sum = 0.0;
+  for (int f = 0; f < mesh.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) sum += (panels.panel_corners.block<1, 3>(f, 3 * k) - mesh.V.row(mesh.F(f, k))).squaredNorm();
+  EXPECT_NEAR(sum, classes.total_distance(), 1e-12 * (1 + sum));
+}
+
+TEST(ClusterTriangles, rejects_type_counts_out_of_range) {
+  const Mesh mesh = testing::square_grid(2, 2, 1.0);
+  EXPECT_THROW(cluster_triangles(mesh, {.types = 0}), std::invalid_argument);
+  EXPECT_THROW(cluster_triangles(mesh, {.types = 9}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tessella
