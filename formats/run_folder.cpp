@@ -1,0 +1,461 @@
+#include "formats/run_folder.h"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+#include "core/topology.h"
+#include "core/validate_mesh.h"
+#include "fabricate/number_panels.h"
+#include "fabricate/place_panel.h"
+#include "formats/atomic_output.h"
+#include "formats/read_mesh.h"
+#include "formats/write_mesh.h"
+
+// Decisions beyond DESIGN.md §6, so that a run folder and the package made from it agree:
+// - type_id is the §5 name (T01 = most panels, then largest, see order_types) while the rows of
+//   types.csv keep the Panelization's type order, so write → read gives the same Panelization;
+// - panel_id is the §5 ID (Tnn-mmmm along the installation sequence), rows in face order;
+// - panels.csv carries hand,cx,cy,cz,nx,ny,nz,qw,qx,qy,qz,tx,ty,tz,area after the 12 fixed
+//   columns; of these only `hand` is read back (without it the hand is recovered from geometry);
+// - rationalization.json adds "tolerance" and "surface_dev" to the §6 keys.
+
+namespace tessella {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+constexpr std::array<const char*, 12> kPanelColumns = {"panel_id", "type_id", "face", "x0", "y0", "z0",
+                                                      "x1",       "y1",      "z1",   "x2", "y2", "z2"};
+constexpr std::array<const char*, 14> kTypeColumns = {"type_id", "count", "front_count", "back_count", "x1",
+                                                     "x2",      "y2",    "l0",          "l1",         "l2",
+                                                     "a0",      "a1",    "a2",          "area"};
+// Congruence and derived figures are checked to this relative precision (the header's contract);
+// files we write round-trip exactly, so only edited or foreign files come near it.
+constexpr double kRelative = 1e-6;
+
+std::string number(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
+}
+
+// A CSV file of plain fields (no quoting: no field we write contains a comma or quote).
+struct Table {
+  std::string path;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<int> lines;  // 1-based file line of each row
+
+  [[noreturn]] void fail(const std::string& problem) const { throw InvalidInput(path + ": " + problem); }
+  [[noreturn]] void fail_at(size_t row, const std::string& problem) const {
+    fail("line " + std::to_string(lines[row]) + ": " + problem);
+  }
+  int column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  }
+  double real(size_t row, int col) const {
+    const std::string& text = rows[row][col];
+    char* end = nullptr;
+    errno = 0;
+    const double value = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+      fail_at(row, "column " + header[col] + " is not a finite number ('" + text + "')");
+    return value;
+  }
+  long integer(size_t row, int col) const {
+    const std::string& text = rows[row][col];
+    char* end = nullptr;
+    errno = 0;
+    const long value = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || errno == ERANGE)
+      fail_at(row, "column " + header[col] + " is not an integer ('" + text + "')");
+    return value;
+  }
+};
+
+std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+template <size_t N>
+Table read_table(const fs::path& path, const std::array<const char*, N>& fixed) {
+  std::ifstream in(path, std::ios::binary);
+  Table table;
+  table.path = path.string();
+  if (!in) throw IoError(table.path + ": cannot open for reading");
+  std::string line;
+  int line_number = 0;
+  bool has_header = false;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<std::string> fields = split_fields(line);
+    if (!has_header) {
+      table.header = std::move(fields);
+      has_header = true;
+      continue;
+    }
+    if (fields.size() != table.header.size())
+      table.fail("line " + std::to_string(line_number) + ": " + std::to_string(fields.size()) + " fields, the header has " +
+                 std::to_string(table.header.size()));
+    table.rows.push_back(std::move(fields));
+    table.lines.push_back(line_number);
+  }
+  if (!has_header) table.fail("empty file (no header row)");
+  for (size_t c = 0; c < N; ++c) {
+    if (c >= table.header.size()) table.fail(std::string("missing column ") + fixed[c]);
+    if (table.header[c] != fixed[c])
+      table.fail("column " + std::to_string(c + 1) + " is '" + table.header[c] + "', expected '" + fixed[c] + "'");
+  }
+  return table;
+}
+
+std::array<double, 3> edge_lengths(const Eigen::Matrix3d& corners) {
+  std::array<double, 3> l{};
+  for (int k = 0; k < 3; ++k) l[k] = (corners.row((k + 1) % 3) - corners.row(k)).norm();
+  return l;
+}
+
+std::array<double, 3> angles_deg(const Eigen::Matrix3d& c) {
+  std::array<double, 3> a{};
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d to_next = (c.row((k + 1) % 3) - c.row(k)).transpose();
+    const Eigen::Vector3d to_prev = (c.row((k + 2) % 3) - c.row(k)).transpose();
+    a[k] = std::acos(std::clamp(to_next.dot(to_prev) / (to_next.norm() * to_prev.norm()), -1.0, 1.0)) * 180.0 /
+           std::numbers::pi;
+  }
+  return a;
+}
+
+Json tolerance_json(const Tolerance& tolerance, double diagonal, LengthUnit units) {
+  Json t;
+  t["value"] = tolerance.value;
+  t["is_relative"] = tolerance.is_relative;
+  t["absolute"] = tolerance.absolute(diagonal);
+  t["relative"] = diagonal > 0 ? tolerance.absolute(diagonal) / diagonal : (tolerance.is_relative ? tolerance.value : 0.0);
+  t["units"] = unit_name(units);
+  return t;
+}
+
+// --- rationalization.json reading: every lookup names the key that is missing or wrong ---------
+
+struct JsonReader {
+  std::string path;
+  [[noreturn]] void fail(const std::string& problem) const { throw InvalidInput(path + ": " + problem); }
+  const Json& at(const Json& object, const std::string& key, const std::string& where) const {
+    if (!object.is_object() || !object.contains(key)) fail("missing '" + where + key + "'");
+    return object.at(key);
+  }
+  double real(const Json& object, const std::string& key, const std::string& where) const {
+    const Json& value = at(object, key, where);
+    if (!value.is_number() || !std::isfinite(value.get<double>())) fail("'" + where + key + "' is not a finite number");
+    return value.get<double>();
+  }
+  double real_or_nan(const Json& object, const std::string& key, const std::string& where) const {
+    if (at(object, key, where).is_null()) return std::nan("");
+    return real(object, key, where);
+  }
+  long integer(const Json& object, const std::string& key, const std::string& where) const {
+    const Json& value = at(object, key, where);
+    if (!value.is_number_integer()) fail("'" + where + key + "' is not an integer");
+    return value.get<long>();
+  }
+  std::string text(const Json& object, const std::string& key, const std::string& where) const {
+    const Json& value = at(object, key, where);
+    if (!value.is_string()) fail("'" + where + key + "' is not a string");
+    return value.get<std::string>();
+  }
+  bool flag(const Json& object, const std::string& key, const std::string& where) const {
+    const Json& value = at(object, key, where);
+    if (!value.is_boolean()) fail("'" + where + key + "' is not true or false");
+    return value.get<bool>();
+  }
+};
+
+}  // namespace
+
+void write_run_folder(const std::string& folder, const RunFolder& run) {
+  const Panelization& p = run.panelization;
+  const fs::path dir(folder);
+  const long face_count = p.surface.F.rows();
+  const int type_count = static_cast<int>(p.types.size());
+  if (static_cast<long>(p.type_of_face.size()) != face_count || p.panel_corners.rows() != face_count ||
+      p.panel_corners.cols() != 9 || static_cast<long>(p.is_back.size()) != face_count)
+    throw InvalidInput(folder + ": panelization has " + std::to_string(face_count) +
+                       " faces but type_of_face, panel_corners or is_back disagree");
+  for (long f = 0; f < face_count; ++f)
+    if (p.type_of_face[f] < 0 || p.type_of_face[f] >= type_count)
+      throw InvalidInput(folder + ": face " + std::to_string(f) + " has type index out of range");
+  Json options;
+  try {
+    options = Json::parse(run.info.options_json);
+  } catch (const Json::exception& error) {
+    throw InvalidInput(folder + "/rationalization.json: options are not valid JSON: " + error.what());
+  }
+  if (!options.is_object()) throw InvalidInput(folder + "/rationalization.json: options are not a JSON object");
+
+  const Topology topology = build_topology(p.surface);
+  const PanelNumbering numbering = number_panels(p, topology);
+
+  write_obj((dir / "surface.obj").string(), p.surface);
+
+  std::vector<int> front(type_count, 0), back(type_count, 0);
+  write_file_atomically(dir / "panels.csv", [&](std::ostream& out) {
+    for (size_t c = 0; c < kPanelColumns.size(); ++c) out << (c ? "," : "") << kPanelColumns[c];
+    out << ",hand,cx,cy,cz,nx,ny,nz,qw,qx,qy,qz,tx,ty,tz,area\n";
+    for (long f = 0; f < face_count; ++f) {
+      const int t = p.type_of_face[f];
+      const Eigen::Matrix3d corners = panel_corner_rows(p, static_cast<int>(f));
+      const PanelPlacement placement = place_panel(corners, p.types[t], p.is_back[f] != 0);
+      out << numbering.panel_id[f] << ',' << numbering.type_id[t] << ',' << f;
+      for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 3; ++i) out << ',' << number(corners(k, i));
+      out << ',' << (p.is_back[f] ? "back" : "front");
+      for (int i = 0; i < 3; ++i) out << ',' << number(placement.centroid[i]);
+      for (int i = 0; i < 3; ++i) out << ',' << number(placement.normal[i]);
+      for (int i = 0; i < 4; ++i) out << ',' << number(placement.quaternion_wxyz[i]);
+      for (int i = 0; i < 3; ++i) out << ',' << number(placement.translation[i]);
+      out << ',' << number(canonical_area(p.types[t])) << '\n';
+    }
+  });
+  for (long f = 0; f < face_count; ++f) ++(p.is_back[f] ? back : front)[p.type_of_face[f]];
+
+  write_file_atomically(dir / "types.csv", [&](std::ostream& out) {
+    for (size_t c = 0; c < kTypeColumns.size(); ++c) out << (c ? "," : "") << kTypeColumns[c];
+    out << '\n';
+    for (int t = 0; t < type_count; ++t) {
+      const CanonicalTriangle& shape = p.types[t];
+      const Eigen::Matrix3d c = canonical_corners(shape);
+      const std::array<double, 3> l = edge_lengths(c), a = angles_deg(c);
+      out << numbering.type_id[t] << ',' << front[t] + back[t] << ',' << front[t] << ',' << back[t] << ','
+          << number(shape.x1) << ',' << number(shape.x2) << ',' << number(shape.y2);
+      for (double v : l) out << ',' << number(v);
+      for (double v : a) out << ',' << number(v);
+      out << ',' << number(canonical_area(shape)) << '\n';
+    }
+  });
+
+  const RunInfo& info = run.info;
+  Json json;
+  json["options"] = options;
+  json["input"] = {{"path", info.input_path},
+                   {"sha256", info.input_sha256},
+                   {"faces", info.input_faces},
+                   {"diagonal", info.input_diagonal},
+                   {"units", unit_name(info.units)}};
+  json["tolerance"] = tolerance_json(info.tolerance, info.input_diagonal, info.units);
+  json["types"] = Json::array();
+  for (int t = 0; t < type_count; ++t)
+    json["types"].push_back(
+        {{"type_id", numbering.type_id[t]}, {"x1", p.types[t].x1}, {"x2", p.types[t].x2}, {"y2", p.types[t].y2}});
+  json["history"] = Json::array();
+  for (const IterationRecord& r : info.history)
+    json["history"].push_back({{"iteration", r.iteration},
+                               {"types", r.types},
+                               {"max_joint_dev", r.max_joint_dev},
+                               {"mean_joint_dev", r.mean_joint_dev},
+                               {"energy", r.energy},
+                               {"seconds", r.seconds}});
+  json["status"] = {
+      {"met_tolerance", info.met_tolerance}, {"iterations", info.iterations}, {"seconds_total", info.seconds_total}};
+  json["surface_dev"] = {{"max", info.surface_dev_max}, {"mean", info.surface_dev_mean}};
+  write_file_atomically(dir / "rationalization.json", json.dump(2) + "\n");
+}
+
+RunFolder read_run_folder(const std::string& folder) {
+  const fs::path dir(folder);
+  if (!fs::exists(dir)) throw InvalidInput(folder + ": run folder does not exist");
+  if (!fs::is_directory(dir)) throw InvalidInput(folder + ": not a folder (expected a run folder)");
+  for (const char* name : {"surface.obj", "panels.csv", "types.csv", "rationalization.json"})
+    if (!fs::is_regular_file(dir / name))
+      throw InvalidInput((dir / name).string() + ": missing (a run folder holds surface.obj, panels.csv, types.csv "
+                                                 "and rationalization.json)");
+
+  RunFolder run;
+  Panelization& p = run.panelization;
+  const std::string surface_path = (dir / "surface.obj").string();
+  p.surface = read_mesh(surface_path);
+  try {
+    validate_mesh(p.surface);
+  } catch (const InvalidInput& error) {
+    throw InvalidInput(surface_path + ": " + error.what());
+  }
+  const long face_count = p.surface.F.rows();
+
+  // types.csv: rows in type order; type_id is a name the panels refer to.
+  const Table types = read_table(dir / "types.csv", kTypeColumns);
+  std::map<std::string, int> type_index;
+  std::vector<std::array<long, 3>> declared_counts;
+  for (size_t r = 0; r < types.rows.size(); ++r) {
+    const std::string& id = types.rows[r][0];
+    if (id.empty()) types.fail_at(r, "empty type_id");
+    if (!type_index.emplace(id, static_cast<int>(r)).second) types.fail_at(r, "duplicate type_id " + id);
+    const CanonicalTriangle shape{types.real(r, 4), types.real(r, 5), types.real(r, 6)};
+    if (!(shape.x1 > 0) || !(shape.y2 > 0)) types.fail_at(r, "type " + id + " needs x1 > 0 and y2 > 0");
+    const std::array<double, 3> l = edge_lengths(canonical_corners(shape));
+    const double scale = std::max({l[0], l[1], l[2]});
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(types.real(r, 7 + k) - l[k]) > kRelative * scale)
+        types.fail_at(r, "type " + id + ": l" + std::to_string(k) + " does not match x1, x2, y2");
+    declared_counts.push_back({types.integer(r, 1), types.integer(r, 2), types.integer(r, 3)});
+    p.types.push_back(shape);
+  }
+  if (p.types.empty()) types.fail("no types");
+
+  // panels.csv: one row per face, any order.
+  const Table panels = read_table(dir / "panels.csv", kPanelColumns);
+  if (static_cast<long>(panels.rows.size()) != face_count)
+    panels.fail(std::to_string(panels.rows.size()) + " panels, but surface.obj has " + std::to_string(face_count) +
+                " faces");
+  const int hand_column = panels.column("hand");
+  p.type_of_face.assign(face_count, -1);
+  p.is_back.assign(face_count, 0);
+  p.panel_corners.setZero(face_count, 9);
+  for (size_t r = 0; r < panels.rows.size(); ++r) {
+    const long f = panels.integer(r, 2);
+    if (f < 0 || f >= face_count)
+      panels.fail_at(r, "face " + std::to_string(f) + " out of range (surface.obj has " + std::to_string(face_count) +
+                            " faces)");
+    if (p.type_of_face[f] >= 0) panels.fail_at(r, "face " + std::to_string(f) + " appears twice");
+    const auto type = type_index.find(panels.rows[r][1]);
+    if (type == type_index.end()) panels.fail_at(r, "unknown type_id '" + panels.rows[r][1] + "' (not in types.csv)");
+    p.type_of_face[f] = type->second;
+    Eigen::Matrix3d corners;
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < 3; ++i) corners(k, i) = panels.real(r, 3 + 3 * k + i);
+    for (int k = 0; k < 3; ++k) p.panel_corners.block<1, 3>(f, 3 * k) = corners.row(k);
+
+    // Congruent to the type: the edge lengths agree under some corner correspondence. All six
+    // permutations of the three lengths are reachable (turning a panel over is a rotation in 3D).
+    const std::array<double, 3> panel_l = edge_lengths(corners);
+    const std::array<double, 3> type_l = edge_lengths(canonical_corners(p.types[type->second]));
+    const double scale = std::max({type_l[0], type_l[1], type_l[2]});
+    const auto matches = [&](const std::array<int, 3>& edge_of) {
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(panel_l[k] - type_l[edge_of[k]]) > kRelative * scale) return false;
+      return true;
+    };
+    const bool cyclic = matches({0, 1, 2}) || matches({1, 2, 0}) || matches({2, 0, 1});
+    const bool mirrored = matches({2, 1, 0}) || matches({1, 0, 2}) || matches({0, 2, 1});
+    if (!cyclic && !mirrored)
+      panels.fail_at(r, "panel " + panels.rows[r][0] + " is not congruent to its type " + type->first + " (edges " +
+                            number(panel_l[0]) + ", " + number(panel_l[1]) + ", " + number(panel_l[2]) +
+                            " vs " + number(type_l[0]) + ", " + number(type_l[1]) + ", " + number(type_l[2]) + ")");
+    if (hand_column >= 0) {
+      const std::string& hand = panels.rows[r][hand_column];
+      if (hand != "front" && hand != "back") panels.fail_at(r, "hand is '" + hand + "', expected front or back");
+      p.is_back[f] = hand == "back";
+    } else {
+      p.is_back[f] = !cyclic;
+    }
+  }
+  for (int t = 0; t < static_cast<int>(p.types.size()); ++t) {
+    long count = 0, back = 0;
+    for (long f = 0; f < face_count; ++f)
+      if (p.type_of_face[f] == t) {
+        ++count;
+        back += p.is_back[f];
+      }
+    const std::array<long, 3>& declared = declared_counts[t];
+    if (declared[0] != count || declared[1] != count - back || declared[2] != back)
+      types.fail_at(t, "type " + types.rows[t][0] + " declares " + std::to_string(declared[0]) + " panels (" +
+                           std::to_string(declared[1]) + " front, " + std::to_string(declared[2]) +
+                           " back) but panels.csv has " + std::to_string(count) + " (" +
+                           std::to_string(count - back) + " front, " + std::to_string(back) + " back)");
+  }
+
+  // rationalization.json
+  const JsonReader reader{(dir / "rationalization.json").string()};
+  Json json;
+  {
+    std::ifstream in(dir / "rationalization.json", std::ios::binary);
+    if (!in) throw IoError(reader.path + ": cannot open for reading");
+    try {
+      json = Json::parse(in);
+    } catch (const Json::exception& error) {
+      reader.fail(std::string("not valid JSON: ") + error.what());
+    }
+  }
+  if (!json.is_object()) reader.fail("not a JSON object");
+  RunInfo& info = run.info;
+  const Json& options = reader.at(json, "options", "");
+  if (!options.is_object()) reader.fail("'options' is not an object");
+  info.options_json = options.dump();
+  const Json& input = reader.at(json, "input", "");
+  info.input_path = reader.text(input, "path", "input.");
+  info.input_sha256 = reader.text(input, "sha256", "input.");
+  info.input_faces = static_cast<int>(reader.integer(input, "faces", "input."));
+  info.input_diagonal = reader.real(input, "diagonal", "input.");
+  if (input.contains("units")) {
+    try {
+      info.units = parse_length_unit(reader.text(input, "units", "input."));
+    } catch (const InvalidInput& error) {
+      reader.fail(std::string("input.units: ") + error.what());
+    }
+  }
+  if (info.input_faces != face_count)
+    reader.fail("input has " + std::to_string(info.input_faces) + " faces but surface.obj has " +
+                std::to_string(face_count));
+  if (json.contains("tolerance")) {
+    const Json& tolerance = json["tolerance"];
+    info.tolerance.value = reader.real(tolerance, "value", "tolerance.");
+    info.tolerance.is_relative = reader.flag(tolerance, "is_relative", "tolerance.");
+    if (!(info.tolerance.value > 0)) reader.fail("'tolerance.value' must be positive");
+  }
+  const Json& json_types = reader.at(json, "types", "");
+  if (!json_types.is_array()) reader.fail("'types' is not an array");
+  if (json_types.size() != p.types.size())
+    reader.fail(std::to_string(json_types.size()) + " types but types.csv has " + std::to_string(p.types.size()));
+  for (size_t t = 0; t < json_types.size(); ++t) {
+    const std::string where = "types[" + std::to_string(t) + "].";
+    if (json_types[t].contains("type_id") && reader.text(json_types[t], "type_id", where) != types.rows[t][0])
+      reader.fail(where + "type_id is not types.csv's " + types.rows[t][0]);
+    const double x1 = reader.real(json_types[t], "x1", where);
+    if (std::abs(x1 - p.types[t].x1) > kRelative * p.types[t].x1)
+      reader.fail(where + "x1 does not match types.csv");
+  }
+  const Json& history = reader.at(json, "history", "");
+  if (!history.is_array()) reader.fail("'history' is not an array");
+  for (size_t i = 0; i < history.size(); ++i) {
+    const std::string where = "history[" + std::to_string(i) + "].";
+    IterationRecord record;
+    record.iteration = static_cast<int>(reader.integer(history[i], "iteration", where));
+    record.types = static_cast<int>(reader.integer(history[i], "types", where));
+    record.max_joint_dev = reader.real_or_nan(history[i], "max_joint_dev", where);
+    record.mean_joint_dev = reader.real_or_nan(history[i], "mean_joint_dev", where);
+    record.energy = reader.real_or_nan(history[i], "energy", where);
+    record.seconds = reader.real_or_nan(history[i], "seconds", where);
+    info.history.push_back(record);
+  }
+  const Json& status = reader.at(json, "status", "");
+  info.met_tolerance = reader.flag(status, "met_tolerance", "status.");
+  info.iterations = static_cast<int>(reader.integer(status, "iterations", "status."));
+  info.seconds_total = reader.real(status, "seconds_total", "status.");
+  if (json.contains("surface_dev")) {
+    info.surface_dev_max = reader.real(json["surface_dev"], "max", "surface_dev.");
+    info.surface_dev_mean = reader.real(json["surface_dev"], "mean", "surface_dev.");
+  }
+  return run;
+}
+
+}  // namespace tessella
