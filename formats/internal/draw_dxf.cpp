@@ -1,0 +1,146 @@
+#include "formats/internal/draw_dxf.h"
+
+#include <dxflib/dl_dxf.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "core/errors.h"
+#include "formats/internal/draw_temp_path.h"
+
+namespace tessella::internal {
+
+namespace {
+
+constexpr int by_layer = 256;
+
+DL_Attributes attributes(DrawLayer layer) {
+  return DL_Attributes(draw_layer_name(layer), by_layer, -1, -1, "BYLAYER");
+}
+
+void write_header(DL_Dxf& dxf, DL_WriterA& dw, const std::array<double, 4>& extent, bool r2000) {
+  dxf.writeHeader(dw);  // $ACADVER (and $HANDSEED in R2000); the section stays open for ours
+  dw.dxfString(9, "$INSUNITS");
+  dw.dxfInt(70, 4);  // millimetres
+  if (r2000) {
+    dw.dxfString(9, "$MEASUREMENT");
+    dw.dxfInt(70, 1);  // metric
+  }
+  dw.dxfString(9, "$EXTMIN");
+  dw.dxfReal(10, extent[0]);
+  dw.dxfReal(20, extent[1]);
+  dw.dxfReal(30, 0.0);
+  dw.dxfString(9, "$EXTMAX");
+  dw.dxfReal(10, extent[2]);
+  dw.dxfReal(20, extent[3]);
+  dw.dxfReal(30, 0.0);
+  dw.sectionEnd();
+}
+
+void write_tables(DL_Dxf& dxf, DL_WriterA& dw, bool r2000) {
+  dw.sectionTables();
+  dxf.writeVPort(dw);
+
+  dw.tableLinetypes(r2000 ? 3 : 1);  // dxflib leaves BYBLOCK and BYLAYER out of R12 itself
+  dxf.writeLinetype(dw, DL_LinetypeData("BYBLOCK", "", 0, 0, 0.0));
+  dxf.writeLinetype(dw, DL_LinetypeData("BYLAYER", "", 0, 0, 0.0));
+  dxf.writeLinetype(dw, DL_LinetypeData("CONTINUOUS", "Solid line", 0, 0, 0.0));
+  dw.tableEnd();
+
+  dw.tableLayers(1 + static_cast<int>(draw_layers.size()));
+  dxf.writeLayer(dw, DL_LayerData("0", 0), DL_Attributes("", 7, -1, -1, "CONTINUOUS"));
+  for (const DrawLayer layer : draw_layers)
+    dxf.writeLayer(dw, DL_LayerData(draw_layer_name(layer), 0),
+                   DL_Attributes("", draw_layer_aci(layer), -1, -1, "CONTINUOUS"));
+  dw.tableEnd();
+
+  dw.tableStyle(1);
+  dxf.writeStyle(dw, DL_StyleData("Standard", 0, 0.0, 1.0, 0.0, 0, 2.5, "txt", ""));
+  dw.tableEnd();
+
+  dxf.writeView(dw);
+  dxf.writeUcs(dw);
+
+  dw.tableAppid(1);
+  dxf.writeAppid(dw, "ACAD");
+  dw.tableEnd();
+
+  dxf.writeDimStyle(dw, 2.5, 1.25, 0.625, 0.625, 2.5);
+  if (r2000) {
+    dxf.writeBlockRecord(dw);  // *Model_Space, *Paper_Space, *Paper_Space0
+    dw.tableEnd();
+  }
+  dw.sectionEnd();
+}
+
+void write_blocks(DL_Dxf& dxf, DL_WriterA& dw, bool r2000) {
+  dw.sectionBlocks();
+  if (r2000)
+    for (const char* name : {"*Model_Space", "*Paper_Space", "*Paper_Space0"}) {
+      dxf.writeBlock(dw, DL_BlockData(name, 0, 0.0, 0.0, 0.0));
+      dxf.writeEndBlock(dw, name);
+    }
+  dw.sectionEnd();
+}
+
+void write_entities(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing) {
+  dw.sectionEntities();
+  for (const DrawPath& path : drawing.paths()) {
+    const DL_Attributes attrib = attributes(path.layer);
+    if (path.points.size() == 2 && !path.closed) {
+      const auto& a = path.points[0];
+      const auto& b = path.points[1];
+      dxf.writeLine(dw, DL_LineData(a.x(), a.y(), 0.0, b.x(), b.y(), 0.0), attrib);
+      continue;
+    }
+    dxf.writePolyline(dw, DL_PolylineData(static_cast<int>(path.points.size()), 0, 0, path.closed ? 1 : 0),
+                      attrib);
+    for (const auto& p : path.points) dxf.writeVertex(dw, DL_VertexData(p.x(), p.y(), 0.0, 0.0));
+    dxf.writePolylineEnd(dw);
+  }
+  for (const DrawText& text : drawing.texts()) {
+    const int h_justification = text.align == TextAlign::left ? 0 : text.align == TextAlign::centre ? 1 : 2;
+    const auto& p = text.position;
+    dxf.writeText(dw,
+                  DL_TextData(p.x(), p.y(), 0.0, p.x(), p.y(), 0.0, text.height_mm, 1.0, 0, h_justification, 0,
+                              text.text, "Standard", text.angle_deg * std::numbers::pi / 180.0),
+                  attributes(text.layer));
+  }
+  dw.sectionEnd();
+}
+
+bool ends_with_eof(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return content.size() >= 4 && content.compare(content.size() - 4, 4, "EOF\n") == 0;
+}
+
+}  // namespace
+
+void write_dxf_drawing(const Drawing& drawing, const std::filesystem::path& path, DxfVersion version) {
+  const bool r2000 = version == DxfVersion::r2000;
+  write_through_temp_path(path, [&](const std::filesystem::path& temp) {
+    DL_Dxf dxf;
+    std::unique_ptr<DL_WriterA> dw(dxf.out(temp.c_str(), r2000 ? DL_Codes::AC1015 : DL_Codes::AC1009));
+    if (!dw) throw IoError(path.string() + ": cannot open for writing");
+    write_header(dxf, *dw, drawing.extent(), r2000);
+    write_tables(dxf, *dw, r2000);
+    write_blocks(dxf, *dw, r2000);
+    write_entities(dxf, *dw, drawing);
+    if (r2000) {
+      dxf.writeObjects(*dw);
+      dxf.writeObjectsEnd(*dw);
+    }
+    dw->dxfEOF();
+    dw->close();
+    dw.reset();
+    // dxflib reports no write errors: check that the whole file reached the disk.
+    if (!ends_with_eof(temp)) throw IoError(path.string() + ": writing failed (disk full?)");
+  });
+}
+
+}  // namespace tessella::internal

@@ -1,0 +1,18 @@
+#pragma once
+#include <filesystem>
+
+#include "formats/internal/draw_model.h"
+#include "formats/write_drawings.h"
+
+namespace tessella::internal {
+
+/// Writes `drawing` as DXF through dxflib, atomically (dxflib writes to a file name, so through a
+/// temporary path in the same folder): header with $INSUNITS = 4 (mm), $MEASUREMENT = 1 (metric)
+/// and the extents; tables VPORT, LTYPE, LAYER (0 and the five drawing layers with their colours),
+/// STYLE, VIEW, UCS, APPID, DIMSTYLE, BLOCK_RECORD; the model and paper space blocks; entities
+/// (LINE for two-point paths, LWPOLYLINE in R2000 or POLYLINE/VERTEX/SEQEND in R12, TEXT), all
+/// BYLAYER; the OBJECTS section (R2000). R12 leaves out what R12 does not know (block records,
+/// objects, *Model_Space blocks, $MEASUREMENT). Throws IoError naming `path` on failure.
+void write_dxf_drawing(const Drawing& drawing, const std::filesystem::path& path, DxfVersion version);
+
+}  // namespace tessella::internal
