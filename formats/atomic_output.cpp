@@ -1,0 +1,160 @@
+#include "formats/atomic_output.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <system_error>
+
+#include "core/errors.h"
+
+namespace tessella {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void fail(const fs::path& path, const std::string& problem) {
+  throw IoError(path.string() + ": " + problem);
+}
+
+fs::path parent_of(const fs::path& path) {
+  const fs::path parent = path.parent_path();
+  return parent.empty() ? fs::path(".") : parent;
+}
+
+// The folder that will hold `path` must exist, be a folder and be writable by us.
+void check_parent(const fs::path& path) {
+  const fs::path parent = parent_of(path);
+  std::error_code error;
+  const fs::file_status status = fs::status(parent, error);
+  if (!fs::exists(status)) fail(path, "folder " + parent.string() + " does not exist");
+  if (!fs::is_directory(status)) fail(path, parent.string() + " is not a folder");
+  if (::access(parent.c_str(), W_OK | X_OK) != 0)
+    fail(path, "folder " + parent.string() + " is not writable (" + std::strerror(errno) + ")");
+}
+
+bool process_is_alive(long pid) {
+  if (pid <= 0) return false;
+  if (pid == ::getpid()) return true;
+  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
+// Removes `.NAME<marker>PID…` siblings of `path` left by processes that no longer run.
+void remove_stale(const fs::path& path, const std::string& marker) {
+  const std::string prefix = "." + path.filename().string() + marker;
+  std::error_code error;
+  for (fs::directory_iterator it(parent_of(path), error), end; !error && it != end;
+       it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    long pid = 0;
+    const auto [ptr, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), pid);
+    if (ec != std::errc() || ptr == rest.data()) continue;
+    if (*ptr != '\0' && *ptr != '-') continue;
+    if (process_is_alive(pid)) continue;
+    std::error_code ignored;
+    fs::remove_all(it->path(), ignored);
+  }
+}
+
+std::string temporary_name(const fs::path& path) {
+  static std::atomic<unsigned> counter{0};
+  return "." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+         std::to_string(counter++);
+}
+
+}  // namespace
+
+void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write,
+                           bool binary) {
+  if (path.filename().empty()) fail(path, "is not a file name");
+  check_parent(path);
+  std::error_code error;
+  if (fs::is_directory(path, error)) fail(path, "is a folder");
+  remove_stale(path, ".tmp-");
+  const fs::path temporary = parent_of(path) / temporary_name(path);
+  struct RemoveOnExit {
+    const fs::path& file;
+    bool armed = true;
+    ~RemoveOnExit() {
+      std::error_code ignored;
+      if (armed) fs::remove(file, ignored);
+    }
+  } cleanup{temporary};
+  {
+    std::ofstream out(temporary, binary ? std::ios::out | std::ios::binary | std::ios::trunc
+                                        : std::ios::out | std::ios::trunc);
+    if (!out) fail(path, std::string("cannot write (") + std::strerror(errno) + ")");
+    write(out);
+    out.flush();
+    if (!out) fail(path, "writing failed (disk full?)");
+    out.close();
+    if (out.fail()) fail(path, "writing failed (disk full?)");
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    fail(path, std::string("cannot replace (") + std::strerror(errno) + ")");
+  cleanup.armed = false;
+}
+
+void write_file_atomically(const fs::path& path, const std::string& content) {
+  write_file_atomically(
+      path, [&](std::ostream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); },
+      true);
+}
+
+StagedFolder::StagedFolder(const fs::path& path) : path_(path) {
+  while (path_.has_filename() == false && path_.has_parent_path() && path_ != path_.root_path())
+    path_ = path_.parent_path();  // "out/" names the folder "out"
+  if (path_.filename().empty() || path_.filename() == "." || path_.filename() == "..")
+    fail(path, "is not a folder name that can be replaced");
+  std::error_code error;
+  const fs::file_status status = fs::symlink_status(path_, error);
+  if (fs::exists(status) && !fs::is_directory(fs::status(path_, error)))
+    fail(path_, "exists and is a file, not a folder");
+  check_parent(path_);
+  remove_stale(path_, ".tmp-");
+  remove_stale(path_, ".old-");
+  staging_ = parent_of(path_) / ("." + path_.filename().string() + ".tmp-" +
+                                 std::to_string(::getpid()));
+  fs::remove_all(staging_, error);
+  if (!fs::create_directory(staging_, error) || error)
+    fail(path_, "cannot create staging folder " + staging_.string() + " (" + error.message() + ")");
+}
+
+StagedFolder::~StagedFolder() {
+  if (committed_) return;
+  std::error_code ignored;
+  fs::remove_all(staging_, ignored);
+}
+
+void StagedFolder::commit() {
+  if (committed_) return;
+  std::error_code error;
+  const fs::path old = parent_of(path_) / ("." + path_.filename().string() + ".old-" +
+                                           std::to_string(::getpid()));
+  const bool replacing = fs::exists(fs::symlink_status(path_, error));
+  if (replacing) {
+    if (!fs::is_directory(fs::status(path_, error)))
+      fail(path_, "exists and is a file, not a folder");
+    fs::remove_all(old, error);
+    if (std::rename(path_.c_str(), old.c_str()) != 0)
+      fail(path_, std::string("cannot move the old folder aside (") + std::strerror(errno) + ")");
+  }
+  if (std::rename(staging_.c_str(), path_.c_str()) != 0) {
+    const int saved = errno;
+    if (replacing) std::rename(old.c_str(), path_.c_str());  // put the old folder back
+    fail(path_, std::string("cannot move the new folder in (") + std::strerror(saved) + ")");
+  }
+  committed_ = true;
+  if (replacing) fs::remove_all(old, error);
+}
+
+}  // namespace tessella

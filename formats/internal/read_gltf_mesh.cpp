@@ -1,0 +1,492 @@
+#include "formats/internal/read_gltf_mesh.h"
+
+#include <tiny_gltf.h>
+
+#include <sys/stat.h>
+
+#include <Eigen/Dense>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "formats/internal/mesh_file_text.h"
+
+namespace tessella::internal {
+
+namespace {
+
+// Larger accessors are refused before anything is allocated for them (validate_mesh refuses
+// more than 5 million faces anyway).
+constexpr std::size_t kMaxAccessorCount = std::size_t{1} << 25;
+constexpr int kMaxJsonDepth = 64;
+constexpr std::uintmax_t kMaxExternalBufferBytes = std::uintmax_t{1} << 31;
+
+constexpr std::uint32_t kChunkJson = 0x4E4F534A;
+constexpr std::uint32_t kChunkBin = 0x004E4942;
+
+std::uint32_t little_endian_u32(const char* p) {
+  std::uint32_t value = 0;
+  for (int k = 3; k >= 0; --k) value = (value << 8) | static_cast<unsigned char>(p[k]);
+  return value;
+}
+
+// Filesystem access for external buffers and images: regular files only (never a FIFO, a device
+// or a folder named by a URI), bounded in size, no path expansion, and no writing.
+bool file_exists(const std::string& path, void*) {
+  std::error_code error;
+  return std::filesystem::is_regular_file(path, error);
+}
+std::string expand_file_path(const std::string& path, void*) { return path; }
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                     void*) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    if (err) *err = "not a regular file: " + path;
+    return false;
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (error || size > kMaxExternalBufferBytes) {
+    if (err) *err = "cannot read or too large: " + path;
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary);
+  out->resize(static_cast<std::size_t>(size));
+  if (size > 0) in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
+  if (!in) {
+    if (err) *err = "cannot read " + path;
+    return false;
+  }
+  return true;
+}
+bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&,
+                      void*) {
+  if (err) *err = "writing is disabled";
+  return false;
+}
+// Images are not geometry: accept them undecoded.
+bool ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                  const unsigned char*, int, void*) {
+  return true;
+}
+
+class GltfReader {
+ public:
+  GltfReader(const std::string& path, std::string_view bytes, bool is_binary)
+      : path_(path), bytes_(bytes), is_binary_(is_binary) {}
+
+  Mesh read() {
+    std::string_view json = bytes_;
+    if (is_binary_) json = check_glb_layout();
+    check_json_depth(json);
+    load();
+    return extract();
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& problem) const { throw_bad_file(path_, problem); }
+
+  // The GLB container: 12-byte header, then chunks of (length, type, data), JSON first.
+  std::string_view check_glb_layout() const {
+    const std::size_t size = bytes_.size();
+    if (size < 12) fail("too short for a GLB file (" + std::to_string(size) + " bytes)");
+    if (bytes_.substr(0, 4) != "glTF") fail("not a GLB file (no 'glTF' magic)");
+    const std::uint32_t version = little_endian_u32(bytes_.data() + 4);
+    if (version != 2)
+      fail("GLB version " + std::to_string(version) + "; only glTF 2.0 is supported");
+    const std::uint32_t length = little_endian_u32(bytes_.data() + 8);
+    if (length > size)
+      fail("truncated: the GLB header says " + std::to_string(length) + " bytes, the file has " +
+           std::to_string(size));
+    if (length < size)
+      fail("the GLB header says " + std::to_string(length) + " bytes but the file has " +
+           std::to_string(size));
+    std::size_t at = 12;
+    std::string_view json;
+    int chunk = 0;
+    while (at < size) {
+      if (size - at < 8) fail("truncated GLB: chunk " + std::to_string(chunk) + " has no header");
+      const std::uint32_t chunk_length = little_endian_u32(bytes_.data() + at);
+      const std::uint32_t chunk_type = little_endian_u32(bytes_.data() + at + 4);
+      if (chunk_length > size - at - 8)
+        fail("truncated GLB: chunk " + std::to_string(chunk) + " claims " +
+             std::to_string(chunk_length) + " bytes, " + std::to_string(size - at - 8) +
+             " remain");
+      if (chunk == 0) {
+        if (chunk_type != kChunkJson) fail("the first GLB chunk is not JSON");
+        if (chunk_length == 0) fail("the GLB JSON chunk is empty");
+        json = bytes_.substr(at + 8, chunk_length);
+      } else if (chunk == 1 && chunk_type != kChunkBin) {
+        fail("the second GLB chunk is not BIN");
+      }
+      at += 8 + std::size_t{chunk_length};
+      ++chunk;
+    }
+    if (chunk == 0) fail("the GLB file has no JSON chunk");
+    return json;
+  }
+
+  // nlohmann::json parses iteratively but destroys recursively; bound the nesting first.
+  void check_json_depth(std::string_view json) const {
+    int depth = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < json.size(); ++i) {
+      const char c = json[i];
+      if (in_string) {
+        if (c == '\\') ++i;
+        else if (c == '"') in_string = false;
+        continue;
+      }
+      if (c == '"') {
+        in_string = true;
+      } else if (c == '[' || c == '{') {
+        if (++depth > kMaxJsonDepth)
+          fail("JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+      } else if (c == ']' || c == '}') {
+        --depth;
+      }
+    }
+  }
+
+  void load() {
+    tinygltf::TinyGLTF loader;
+    loader.SetFsCallbacks({&file_exists, &expand_file_path, &read_whole_file, &write_whole_file,
+                           nullptr});
+    loader.SetImageLoader(&ignore_image, nullptr);
+    std::error_code error;
+    const std::string base_dir =
+        std::filesystem::absolute(path_, error).parent_path().string();
+    std::string err, warn;
+    bool ok = false;
+    try {
+      if (is_binary_)
+        ok = loader.LoadBinaryFromMemory(&model_, &err, &warn,
+                                         reinterpret_cast<const unsigned char*>(bytes_.data()),
+                                         static_cast<unsigned int>(bytes_.size()), base_dir);
+      else
+        ok = loader.LoadASCIIFromString(&model_, &err, &warn, bytes_.data(),
+                                        static_cast<unsigned int>(bytes_.size()), base_dir);
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const std::exception& e) {
+      // tinygltf's JSON library may throw; it is a parse failure like any other.
+      fail(std::string("glTF: ") + e.what());
+    }
+    if (!ok) {
+      const std::size_t newline = err.find('\n');
+      std::string first = err.substr(0, newline);
+      if (first.empty()) first = "tinygltf could not parse the file";
+      fail("glTF: " + first);
+    }
+  }
+
+  Mesh extract() {
+    for (const std::string& extension : model_.extensionsRequired)
+      if (extension == "KHR_draco_mesh_compression" || extension == "EXT_meshopt_compression" ||
+          extension == "KHR_mesh_quantization")
+        fail("requires the glTF extension " + extension + ", which tessella does not read");
+    if (model_.scenes.empty()) fail("the glTF file has no scene");
+    int scene = model_.defaultScene < 0 ? 0 : model_.defaultScene;
+    if (scene >= static_cast<int>(model_.scenes.size()))
+      fail("the default scene " + std::to_string(scene) + " does not exist");
+
+    // Depth-first, children in order, with an explicit stack: a long chain of nodes must not
+    // exhaust the call stack, and a node seen twice (a cycle or a shared child) is an error.
+    struct Visit {
+      int node;
+      Eigen::Matrix4d parent;
+    };
+    std::vector<char> seen(model_.nodes.size(), 0);
+    std::vector<Visit> stack;
+    const auto& roots = model_.scenes[scene].nodes;
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it)
+      stack.push_back({*it, Eigen::Matrix4d::Identity()});
+    while (!stack.empty()) {
+      const Visit visit = stack.back();
+      stack.pop_back();
+      if (visit.node < 0 || visit.node >= static_cast<int>(model_.nodes.size()))
+        fail("node index " + std::to_string(visit.node) + " does not exist");
+      if (seen[visit.node]) fail("node " + std::to_string(visit.node) + " appears twice in the scene");
+      seen[visit.node] = 1;
+      const tinygltf::Node& node = model_.nodes[visit.node];
+      const Eigen::Matrix4d world = visit.parent * local_matrix(node, visit.node);
+      if (node.mesh >= 0) add_mesh(node.mesh, world, visit.node);
+      for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
+        stack.push_back({*it, world});
+    }
+    if (faces_.empty()) fail("no triangles in the default scene");
+    Mesh mesh;
+    mesh.V.resize(static_cast<Eigen::Index>(positions_.size()), 3);
+    for (std::size_t i = 0; i < positions_.size(); ++i)
+      mesh.V.row(static_cast<Eigen::Index>(i)) = positions_[i];
+    mesh.F.resize(static_cast<Eigen::Index>(faces_.size()), 3);
+    for (std::size_t f = 0; f < faces_.size(); ++f)
+      mesh.F.row(static_cast<Eigen::Index>(f)) << faces_[f][0], faces_[f][1], faces_[f][2];
+    return mesh;
+  }
+
+  Eigen::Matrix4d local_matrix(const tinygltf::Node& node, int index) const {
+    const std::string where = "node " + std::to_string(index);
+    auto check_finite = [&](const std::vector<double>& values, const char* what) {
+      for (const double v : values)
+        if (!std::isfinite(v)) fail(where + " has a non-finite " + what);
+    };
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    if (!node.matrix.empty()) {
+      if (node.matrix.size() != 16) fail(where + ": a matrix needs 16 numbers");
+      check_finite(node.matrix, "matrix");
+      for (int column = 0; column < 4; ++column)
+        for (int row = 0; row < 4; ++row) m(row, column) = node.matrix[4 * column + row];
+      return m;
+    }
+    Eigen::Vector3d translation = Eigen::Vector3d::Zero(), scale = Eigen::Vector3d::Ones();
+    Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+    if (!node.translation.empty()) {
+      if (node.translation.size() != 3) fail(where + ": a translation needs 3 numbers");
+      check_finite(node.translation, "translation");
+      translation = {node.translation[0], node.translation[1], node.translation[2]};
+    }
+    if (!node.rotation.empty()) {
+      if (node.rotation.size() != 4) fail(where + ": a rotation needs 4 numbers");
+      check_finite(node.rotation, "rotation");
+      // glTF stores the quaternion as x, y, z, w.
+      rotation = Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1],
+                                    node.rotation[2]);
+      if (rotation.norm() == 0.0) fail(where + " has a zero rotation quaternion");
+      rotation.normalize();
+    }
+    if (!node.scale.empty()) {
+      if (node.scale.size() != 3) fail(where + ": a scale needs 3 numbers");
+      check_finite(node.scale, "scale");
+      scale = {node.scale[0], node.scale[1], node.scale[2]};
+    }
+    m.topLeftCorner<3, 3>() = rotation.toRotationMatrix() * scale.asDiagonal();
+    m.topRightCorner<3, 1>() = translation;
+    return m;
+  }
+
+  void add_mesh(int mesh_index, const Eigen::Matrix4d& world, int node_index) {
+    if (mesh_index >= static_cast<int>(model_.meshes.size()))
+      fail("node " + std::to_string(node_index) + " refers to mesh " +
+           std::to_string(mesh_index) + ", which does not exist");
+    const tinygltf::Mesh& mesh = model_.meshes[mesh_index];
+    // glTF turns the front face over when the transform mirrors; keep faces pointing outward.
+    const bool mirrors = world.topLeftCorner<3, 3>().determinant() < 0.0;
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+      const tinygltf::Primitive& primitive = mesh.primitives[p];
+      if (primitive.mode != -1 && primitive.mode != TINYGLTF_MODE_TRIANGLES) continue;
+      const std::string where = "mesh " + std::to_string(mesh_index) + " primitive " +
+                                std::to_string(p);
+      const auto position = primitive.attributes.find("POSITION");
+      if (position == primitive.attributes.end()) fail(where + " has no POSITION attribute");
+      const std::vector<double> xyz = read_accessor(position->second, where + " POSITION", true);
+      const std::size_t vertex_count = xyz.size() / 3;
+      std::vector<double> indices;
+      if (primitive.indices >= 0) {
+        indices = read_accessor(primitive.indices, where + " indices", false);
+      } else {
+        indices.resize(vertex_count);
+        for (std::size_t i = 0; i < vertex_count; ++i) indices[i] = static_cast<double>(i);
+      }
+      if (indices.size() % 3 != 0)
+        fail(where + " has " + std::to_string(indices.size()) +
+             " indices, not a multiple of 3");
+      for (std::size_t i = 0; i < indices.size(); ++i)
+        if (indices[i] >= static_cast<double>(vertex_count))
+          fail(where + ": index " + std::to_string(static_cast<long long>(indices[i])) +
+               " is out of range (" + std::to_string(vertex_count) + " vertices)");
+
+      // Weld vertices whose stored positions are equal (exporters split them at normal and UV
+      // seams), keeping the order of first appearance.
+      std::vector<int> welded(vertex_count);
+      std::unordered_map<std::array<std::uint32_t, 3>, int, KeyHash> first_of;
+      first_of.reserve(vertex_count);
+      for (std::size_t v = 0; v < vertex_count; ++v) {
+        std::array<std::uint32_t, 3> key;
+        for (int k = 0; k < 3; ++k) {
+          float value = static_cast<float>(xyz[3 * v + k]);
+          if (value == 0.0f) value = 0.0f;  // -0 and +0 are the same position
+          std::memcpy(&key[k], &value, sizeof value);
+        }
+        const auto [it, inserted] = first_of.emplace(key, static_cast<int>(positions_.size()));
+        if (inserted) {
+          if (positions_.size() >= static_cast<std::size_t>(std::numeric_limits<int>::max()))
+            fail("more than 2147483647 vertices");
+          const Eigen::Vector4d p(xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2], 1.0);
+          const Eigen::Vector4d q = world * p;
+          // glTF is Y-up, tessella Z-up: (x, y, z)_glTF = (x, z, -y)_tessella.
+          positions_.emplace_back(q.x(), -q.z(), q.y());
+        }
+        welded[v] = it->second;
+      }
+      for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+        std::array<int, 3> face = {welded[static_cast<std::size_t>(indices[t])],
+                                   welded[static_cast<std::size_t>(indices[t + 1])],
+                                   welded[static_cast<std::size_t>(indices[t + 2])]};
+        if (mirrors) std::swap(face[1], face[2]);
+        faces_.push_back(face);
+      }
+    }
+  }
+
+  struct KeyHash {
+    std::size_t operator()(const std::array<std::uint32_t, 3>& key) const {
+      std::uint64_t h = 1469598103934665603ull;
+      for (const std::uint32_t k : key) h = (h ^ k) * 1099511628211ull;
+      return static_cast<std::size_t>(h);
+    }
+  };
+
+  // An accessor's elements as doubles (3 per element for positions, 1 for indices), every offset
+  // and length checked against its buffer view and buffer; sparse substitution applied.
+  std::vector<double> read_accessor(int index, const std::string& what, bool is_position) const {
+    if (index < 0 || index >= static_cast<int>(model_.accessors.size()))
+      fail(what + " refers to accessor " + std::to_string(index) + ", which does not exist");
+    const tinygltf::Accessor& accessor = model_.accessors[index];
+    const std::string where = what + " (accessor " + std::to_string(index) + ")";
+    const int components = is_position ? 3 : 1;
+    if (is_position) {
+      if (accessor.type != TINYGLTF_TYPE_VEC3) fail(where + " is not VEC3");
+      if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+        fail(where + " is not FLOAT");
+    } else {
+      if (accessor.type != TINYGLTF_TYPE_SCALAR) fail(where + " is not SCALAR");
+      if (component_size(accessor.componentType) == 0 ||
+          accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
+        fail(where + " has a non-integer component type " +
+             std::to_string(accessor.componentType));
+    }
+    if (accessor.count > kMaxAccessorCount)
+      fail(where + " has " + std::to_string(accessor.count) + " elements, more than " +
+           std::to_string(kMaxAccessorCount));
+    const int size = component_size(accessor.componentType);
+    const std::size_t element_size = static_cast<std::size_t>(size) * components;
+    std::vector<double> values(accessor.count * components, 0.0);
+    if (accessor.bufferView >= 0) {
+      const std::string_view view = buffer_view(accessor.bufferView, where);
+      const tinygltf::BufferView& bv = model_.bufferViews[accessor.bufferView];
+      const std::size_t stride = bv.byteStride == 0 ? element_size : bv.byteStride;
+      if (stride < element_size) fail(where + ": byteStride is smaller than an element");
+      if (accessor.count > 0) {
+        const std::uint64_t needed = std::uint64_t{accessor.byteOffset} +
+                                     std::uint64_t{stride} * (accessor.count - 1) + element_size;
+        if (accessor.byteOffset > view.size() || needed > view.size())
+          fail(where + " reaches past the end of buffer view " +
+               std::to_string(accessor.bufferView));
+      }
+      for (std::size_t i = 0; i < accessor.count; ++i)
+        for (int k = 0; k < components; ++k)
+          values[i * components + k] = component(
+              view.data() + accessor.byteOffset + i * stride + static_cast<std::size_t>(k) * size,
+              accessor.componentType, where);
+    }
+    if (accessor.sparse.isSparse) apply_sparse(accessor, components, values, where);
+    return values;
+  }
+
+  void apply_sparse(const tinygltf::Accessor& accessor, int components, std::vector<double>& values,
+                    const std::string& where) const {
+    const auto& sparse = accessor.sparse;
+    if (sparse.count < 0 || static_cast<std::size_t>(sparse.count) > accessor.count)
+      fail(where + ": bad sparse count " + std::to_string(sparse.count));
+    const int index_type = sparse.indices.componentType;
+    if (index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+        index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+      fail(where + ": bad sparse index component type");
+    const std::size_t count = static_cast<std::size_t>(sparse.count);
+    const std::size_t index_size = component_size(index_type);
+    const std::size_t value_size = static_cast<std::size_t>(component_size(accessor.componentType));
+    const std::string_view index_view = buffer_view(sparse.indices.bufferView, where);
+    const std::string_view value_view = buffer_view(sparse.values.bufferView, where);
+    if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0)
+      fail(where + ": negative sparse byteOffset");
+    const std::uint64_t index_end =
+        std::uint64_t(sparse.indices.byteOffset) + std::uint64_t{index_size} * count;
+    const std::uint64_t value_end =
+        std::uint64_t(sparse.values.byteOffset) + std::uint64_t{value_size} * components * count;
+    if (index_end > index_view.size() || value_end > value_view.size())
+      fail(where + ": sparse data reaches past its buffer view");
+    for (std::size_t i = 0; i < count; ++i) {
+      const double target = component(index_view.data() + sparse.indices.byteOffset + i * index_size,
+                                      index_type, where);
+      if (target >= static_cast<double>(accessor.count))
+        fail(where + ": sparse index out of range");
+      for (int k = 0; k < components; ++k)
+        values[static_cast<std::size_t>(target) * components + k] = component(
+            value_view.data() + sparse.values.byteOffset + (i * components + k) * value_size,
+            accessor.componentType, where);
+    }
+  }
+
+  std::string_view buffer_view(int index, const std::string& where) const {
+    if (index < 0 || index >= static_cast<int>(model_.bufferViews.size()))
+      fail(where + " refers to buffer view " + std::to_string(index) + ", which does not exist");
+    const tinygltf::BufferView& bv = model_.bufferViews[index];
+    if (bv.buffer < 0 || bv.buffer >= static_cast<int>(model_.buffers.size()))
+      fail("buffer view " + std::to_string(index) + " refers to a buffer that does not exist");
+    const std::vector<unsigned char>& data = model_.buffers[bv.buffer].data;
+    if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
+      fail("buffer view " + std::to_string(index) + " reaches past the end of buffer " +
+           std::to_string(bv.buffer));
+    return {reinterpret_cast<const char*>(data.data()) + bv.byteOffset, bv.byteLength};
+  }
+
+  static int component_size(int type) {
+    switch (type) {
+      case TINYGLTF_COMPONENT_TYPE_BYTE:
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+      case TINYGLTF_COMPONENT_TYPE_SHORT:
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+      case TINYGLTF_COMPONENT_TYPE_INT:
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+      default: return 0;
+    }
+  }
+
+  double component(const char* p, int type, const std::string& where) const {
+    unsigned char raw[4] = {};
+    std::memcpy(raw, p, component_size(type));
+    const std::uint32_t u32 = raw[0] | (raw[1] << 8) | (raw[2] << 16) | (std::uint32_t{raw[3]} << 24);
+    double value = 0.0;
+    switch (type) {
+      case TINYGLTF_COMPONENT_TYPE_BYTE: value = static_cast<std::int8_t>(raw[0]); break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: value = raw[0]; break;
+      case TINYGLTF_COMPONENT_TYPE_SHORT:
+        value = static_cast<std::int16_t>(raw[0] | (raw[1] << 8));
+        break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: value = raw[0] | (raw[1] << 8); break;
+      case TINYGLTF_COMPONENT_TYPE_INT: value = static_cast<std::int32_t>(u32); break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: value = u32; break;
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float f;
+        std::memcpy(&f, &u32, sizeof f);
+        return f;
+      }
+    }
+    if (value < 0) fail(where + " has a negative index " + std::to_string(static_cast<long long>(value)));
+    return value;
+  }
+
+  const std::string& path_;
+  std::string_view bytes_;
+  bool is_binary_;
+  tinygltf::Model model_;
+  std::vector<Eigen::Vector3d> positions_;
+  std::vector<std::array<int, 3>> faces_;
+};
+
+}  // namespace
+
+Mesh read_gltf_mesh(const std::string& path, std::string_view bytes, bool is_binary) {
+  return GltfReader(path, bytes, is_binary).read();
+}
+
+}  // namespace tessella::internal

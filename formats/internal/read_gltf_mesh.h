@@ -1,0 +1,17 @@
+#pragma once
+#include <string>
+#include <string_view>
+
+#include "core/mesh.h"
+
+namespace tessella::internal {
+
+/// glTF 2.0 (.gltf text when `is_binary` is false, .glb otherwise) through tinygltf: every
+/// TRIANGLES primitive of the default scene (or scene 0), node transforms composed down the
+/// hierarchy and applied, vertices welded per primitive where their stored positions are equal,
+/// then turned from glTF's Y-up to tessella's Z-up. Everything tinygltf leaves unchecked (GLB
+/// layout, JSON depth, accessor bounds, index range, node cycles) is checked here first. Throws
+/// InvalidInput "PATH: problem".
+Mesh read_gltf_mesh(const std::string& path, std::string_view bytes, bool is_binary);
+
+}  // namespace tessella::internal
