@@ -12,7 +12,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("tessella ") + TESSELLA_VERSION);
   app.require_subcommand(1);
   tessella::add_run_command(app);
+  tessella::add_cluster_command(app);
+  tessella::add_rationalize_command(app);
   tessella::add_example_command(app);
+  tessella::add_fabricate_command(app);
+  tessella::add_audit_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,167 @@
+#include "cli/fabricate_command.h"
+
+#include <cctype>
+#include <iostream>
+#include <tuple>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/common.h"
+#include "core/errors.h"
+#include "fabricate/build_package.h"
+#include "fabricate/cutting_plan.h"
+#include "formats/atomic_output.h"
+#include "formats/run_folder.h"
+#include "formats/write_assembly_glb.h"
+#include "formats/write_cutting_plans.h"
+#include "formats/write_drawings.h"
+#include "formats/write_package_tables.h"
+#include "formats/write_report_html.h"
+#include "formats/write_schedule_xlsx.h"
+
+namespace tessella {
+namespace {
+
+// "3210x6000mm" → {3210, 6000} mm; a unit on the second number applies to both.
+std::pair<double, double> parse_sheet_mm(const std::string& text) {
+  const size_t x = text.find_first_of("xX");
+  if (x == std::string::npos || x == 0 || x + 1 >= text.size())
+    throw InvalidInput("--sheet '" + text + "' must be WIDTHxHEIGHT, e.g. 3210x6000mm");
+  std::string width = text.substr(0, x), height = text.substr(x + 1);
+  size_t unit = height.size();
+  while (unit > 0 && std::isalpha(static_cast<unsigned char>(height[unit - 1]))) --unit;
+  if (!width.empty() && std::isdigit(static_cast<unsigned char>(width.back()))) width += height.substr(unit);
+  const double w = parse_length_mm(width), h = parse_length_mm(height);
+  if (!(w > 0) || !(h > 0)) throw InvalidInput("--sheet '" + text + "' must have positive sides");
+  return {w, h};
+}
+
+double parse_positive_mm(const std::string& text, const char* flag, bool allow_zero) {
+  double mm = 0;
+  try {
+    mm = parse_length_mm(text);
+  } catch (const InvalidInput& error) {
+    throw InvalidInput(std::string(flag) + ": " + error.what());
+  }
+  if (!(mm > 0) && !(allow_zero && mm == 0))
+    throw InvalidInput(std::string(flag) + " '" + text + "' must be " + (allow_zero ? "non-negative" : "positive"));
+  return mm;
+}
+
+// The run's options say whether panels may be turned over (`--no-mirror` of rationalize).
+bool run_allows_mirror(const std::string& options_json) {
+  const nlohmann::json options = nlohmann::json::parse(options_json, nullptr, false);
+  if (!options.is_object()) return true;
+  if (options.contains("no_mirror") && options["no_mirror"].is_boolean()) return !options["no_mirror"].get<bool>();
+  if (options.contains("allow_mirror") && options["allow_mirror"].is_boolean())
+    return options["allow_mirror"].get<bool>();
+  return true;
+}
+
+}  // namespace
+
+void write_package_exports(const std::filesystem::path& folder, const Package& package,
+                           const ExportSettings& settings) {
+  const DxfVersion dxf = settings.dxf_version == "r12" ? DxfVersion::r12 : DxfVersion::r2000;
+  const CuttingPlan plan = cutting_plan(package);
+  DrawingOptions drawing;
+  drawing.dxf_version = dxf;
+  write_drawings(package, folder / "drawings", drawing);
+  CuttingPlanFilesOptions sheets;
+  sheets.dxf_version = dxf;
+  write_cutting_plans(package, plan, folder / "cutting", sheets);
+  write_assembly_glb((folder / "assembly.glb").string(), package, {.gpu_instancing = settings.gpu_instancing});
+  write_schedule_xlsx((folder / "schedule.xlsx").string(), package, {.cutting_plan = &plan});
+  write_report_html((folder / "report.html").string(), package);
+}
+
+FabricateResult run_fabricate(const FabricateOptions& options) {
+  if (options.run_folder.empty()) throw InvalidInput("fabricate: give a RUN folder");
+  if (options.output.empty()) throw InvalidInput("fabricate: give an output folder with -o");
+  if (options.dxf_version != "r2000" && options.dxf_version != "r12")
+    throw InvalidInput("--dxf-version '" + options.dxf_version + "' must be r2000 or r12");
+  JobInfo job;
+  job.joint_width_mm = parse_positive_mm(options.joint, "--joint", true);
+  job.kerf_mm = parse_positive_mm(options.kerf, "--kerf", true);
+  job.glass_thickness_mm = parse_positive_mm(options.glass_thickness, "--glass-thickness", false);
+  std::tie(job.sheet_width_mm, job.sheet_height_mm) = parse_sheet_mm(options.sheet);
+  const double member_tolerance_mm = parse_positive_mm(options.member_tolerance, "--member-tolerance", true);
+  job.project_name = options.project;
+  job.tool_version = TESSELLA_VERSION;
+  check_output_folder(options.output);
+
+  RunFolder run = read_run_folder(options.run_folder);
+  const RunInfo& info = run.info;
+  const Tolerance tolerance = options.tolerance.empty() ? info.tolerance : parse_tolerance(options.tolerance, info.units);
+  job.input_path = info.input_path;
+  job.input_sha256 = info.input_sha256;
+  job.units = info.units;
+
+  FabricateResult result;
+  result.package = build_package(run.panelization, {.tolerance = tolerance,
+                                                    .diagonal = info.input_diagonal,
+                                                    .member_tolerance_mm = member_tolerance_mm,
+                                                    .allow_mirror = run_allows_mirror(info.options_json),
+                                                    .surface_dev_max = info.surface_dev_max,
+                                                    .surface_dev_mean = info.surface_dev_mean,
+                                                    .job = job});
+  Package& package = result.package;
+  package.history = info.history;
+  result.pass = package.audit.pass;
+
+  StagedFolder staged(options.output);
+  write_run_folder(staged.staging().string(), {.panelization = package.panelization, .info = info});
+  write_package_tables(staged.staging().string(), package);
+  write_package_exports(staged.staging(), package,
+                        {.dxf_version = options.dxf_version, .gpu_instancing = options.gpu_instancing});
+  staged.commit();
+  return result;
+}
+
+void add_fabricate_command(CLI::App& app) {
+  auto options = std::make_shared<FabricateOptions>();
+  auto json = std::make_shared<bool>(false);
+  CLI::App* command = app.add_subcommand("fabricate", "write the fabrication package of a run folder");
+  command->add_option("RUN", options->run_folder, "run folder written by rationalize or cluster")->required();
+  command->add_option("-o,--output", options->output, "package folder to write")->required();
+  command->add_option("--joint", options->joint, "joint width (cut outline inset by half)")->capture_default_str();
+  command->add_option("--kerf", options->kerf, "saw kerf between parts on a sheet")->capture_default_str();
+  command->add_option("--sheet", options->sheet, "stock sheet WIDTHxHEIGHT")->capture_default_str();
+  command->add_option("--project", options->project, "project name for title blocks")->capture_default_str();
+  command->add_option("--glass-thickness", options->glass_thickness, "glass thickness")->capture_default_str();
+  command->add_option("--dxf-version", options->dxf_version, "DXF flavour: r2000 or r12")->capture_default_str();
+  command->add_flag("--gpu-instancing", options->gpu_instancing, "glTF with EXT_mesh_gpu_instancing");
+  command->add_option("--member-tolerance", options->member_tolerance, "member lengths within this share a type")
+      ->capture_default_str();
+  command->add_option("--tolerance", options->tolerance, "ε for the joint audit (default: the run's)");
+  command->add_flag("--quiet", options->quiet, "no progress on stderr");
+  command->add_flag("--json", *json, "print the audit summary as one JSON object on stdout");
+  command->callback([options, json] {
+    const FabricateResult result = run_fabricate(*options);
+    const AuditSummary& a = result.package.audit;
+    const double mm = metres_per_unit(result.package.job.units) * 1000.0;
+    if (!options->quiet)
+      std::cerr << "wrote " << options->output << ": " << a.panels << " panels, " << a.types << " types, "
+                << a.joints << " joints; joint deviation max " << a.dev_max * mm << " mm against ε "
+                << a.tolerance_absolute * mm << " mm: " << (a.pass ? "PASS" : "FAIL") << " (" << a.violations
+                << " violations)\n";
+    if (*json) {
+      nlohmann::ordered_json out;
+      out["package"] = options->output;
+      out["pass"] = a.pass;
+      out["panels"] = a.panels;
+      out["types"] = a.types;
+      out["joints"] = a.joints;
+      out["violations"] = a.violations;
+      out["joint_dev_max"] = a.dev_max;
+      out["tolerance_absolute"] = a.tolerance_absolute;
+      out["units"] = unit_name(result.package.job.units);
+      std::cout << out.dump() << '\n';
+    }
+    command_exit_code() = result.pass ? 0 : 1;
+  });
+}
+
+}  // namespace tessella

@@ -1,0 +1,48 @@
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include "fabricate/package.h"
+
+namespace tessella {
+
+/// `tessella fabricate RUN … -o PKG` (DESIGN.md §7). Lengths as text with a unit ("12mm").
+struct FabricateOptions {
+  std::string run_folder;
+  std::string output;
+  std::string joint = "12mm";
+  std::string kerf = "3mm";
+  std::string sheet = "3210x6000mm";
+  std::string project = "tessella";
+  std::string glass_thickness = "10mm";
+  std::string dxf_version = "r2000";   ///< r2000 or r12
+  bool gpu_instancing = false;
+  std::string member_tolerance = "1mm";
+  std::string tolerance;                ///< empty: the run's own (rationalization.json)
+  bool quiet = false;
+};
+
+struct FabricateResult {
+  Package package;
+  bool pass = true;  ///< the joint audit passed; the CLI exits 1 otherwise
+};
+
+/// Reads and validates the run folder, builds the package (build_package) and writes the package
+/// folder of DESIGN.md §6, staged and swapped in whole: the run files (types renumbered T01 … as
+/// in §5), the tables (write_package_tables) and the exports (write_package_exports). The package
+/// is written and marked FAIL in audit.json when the audit fails. Options are checked and the run
+/// read before anything is created. Throws InvalidInput / IoError (exit 2, nothing written).
+FabricateResult run_fabricate(const FabricateOptions& options);
+
+/// Settings of the exporters that are not part of the package data.
+struct ExportSettings {
+  std::string dxf_version = "r2000";
+  bool gpu_instancing = false;
+};
+
+/// Writes the package's drawings/, cutting/, assembly.glb, schedule.xlsx and report.html into
+/// `folder` (the staging folder). Throws what the writers throw.
+void write_package_exports(const std::filesystem::path& folder, const Package& package,
+                           const ExportSettings& settings);
+
+}  // namespace tessella
