@@ -9,3 +9,12 @@ if(benchmark_FOUND AND bench_sources)
   endforeach()
   add_custom_target(benchmarks DEPENDS ${bench_targets})
 endif()
+
+# Plain programs that print the README's results tables (bench/*_table.cpp); `make bench` runs them.
+file(GLOB table_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_table.cpp)
+foreach(source ${table_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE tessella_optimize tessella_examples)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endforeach()

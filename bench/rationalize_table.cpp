@@ -1,0 +1,84 @@
+// Prints the README's rationalize results table: one row per built-in example and tolerance,
+// compared with the seed's Table II. Usage: rationalize_table [NAME:TOLERANCE%:MAX_TYPES ...]
+// (default: the rows of the README). Also `--fig26 NAME TYPES` compares incremental and fixed.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "core/topology.h"
+#include "examples/examples.h"
+#include "optimize/rationalize.h"
+
+using namespace tessella;
+
+namespace {
+
+struct Row {
+  std::string shape;
+  double tolerance_percent;
+  int max_types;
+  std::string mode = "incremental";
+  int types = 1;
+  double custom_share = 0.0;
+};
+
+void print_header() {
+  std::printf("| shape | triangles | ε (%% diag) | mode | classes | custom | mean corner dev (%%) | RMS corner dev (%%) | max joint dev (%%) | surface dev max (%%) | met | iterations | seconds |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+}
+
+void run_row(const Row& row) {
+  const Mesh mesh = make_example(row.shape);
+  const Topology topology = build_topology(mesh);
+  RationalizeOptions options;
+  options.tolerance = {row.tolerance_percent / 100.0, true};
+  options.max_types = row.max_types;
+  options.types = row.types;
+  options.custom_share = row.custom_share;
+  options.mode = row.mode == "fixed" ? RationalizeMode::fixed : RationalizeMode::incremental;
+  if (const char* weights = std::getenv("TESSELLA_WEIGHTS"))
+    options.gradient_weights = std::string(weights) == "cotangent" ? GradientWeights::cotangent : GradientWeights::uniform;
+  if (const char* a = std::getenv("TESSELLA_ALPHA")) options.alpha = std::atof(a);
+  if (const char* b = std::getenv("TESSELLA_BETA")) options.beta = std::atof(b);
+  if (const char* s = std::getenv("TESSELLA_STALL")) options.stall_iterations = std::atoi(s);
+  if (const char* d = std::getenv("TESSELLA_DECAY")) options.weight_decay = std::atof(d);
+  if (const char* f = std::getenv("TESSELLA_FAIRNESS")) options.fairness = std::atof(f);
+  if (std::getenv("TESSELLA_TRACE"))
+    options.on_iteration = [](const IterationStats& s) {
+      std::fprintf(stderr, "it %d types %d max %.6g mean %.6g E %.6g %.4fs\n", s.iteration, s.types, s.max_joint_dev,
+                   s.mean_joint_dev, s.energy, s.seconds);
+    };
+  const RationalizeResult r = rationalize(mesh, topology, options);
+  const double pct = 100.0 / r.diagonal;
+  std::printf("| %s | %d | %.3f | %s | %d | %d | %.4f | %.4f | %.4f | %.4f | %s | %d | %.2f |\n", row.shape.c_str(),
+              static_cast<int>(mesh.F.rows()), row.tolerance_percent, row.mode.c_str(), r.class_types, r.custom_panels,
+              r.corner_dev.mean * pct, r.corner_dev.rms * pct, r.max_joint_dev * pct, r.surface_dev_max * pct,
+              r.met_tolerance ? "yes" : "no", r.iterations, r.seconds_total);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<Row> rows;
+  for (int i = 1; i < argc; ++i) {
+    std::string spec = argv[i];
+    Row row;
+    const auto a = spec.find(':'), b = spec.find(':', a + 1);
+    row.shape = spec.substr(0, a);
+    row.tolerance_percent = std::atof(spec.substr(a + 1, b - a - 1).c_str());
+    row.max_types = std::atoi(spec.substr(b + 1).c_str());
+    const auto c = spec.find(':', b + 1);
+    if (c != std::string::npos) {
+      row.mode = spec.substr(c + 1, 5) == "fixed" ? "fixed" : "incremental";
+      row.types = row.mode == "fixed" ? row.max_types : 1;
+    }
+    rows.push_back(row);
+  }
+  if (rows.empty())
+    rows = {{"dome", 0.1, 6}, {"membrane", 0.1, 10}, {"genus3", 0.2, 64}};
+  print_header();
+  for (const Row& row : rows) run_row(row);
+}

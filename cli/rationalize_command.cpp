@@ -1,0 +1,161 @@
+#include "cli/rationalize_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/run_output.h"
+#include "core/errors.h"
+#include "optimize/fair_skew.h"
+
+namespace tessella {
+namespace {
+
+RationalizeOptions to_options(const RationalizeCommandOptions& o, const Tolerance& tolerance) {
+  RationalizeOptions r;
+  r.tolerance = tolerance;
+  r.mode = o.mode == "fixed" ? RationalizeMode::fixed : RationalizeMode::incremental;
+  r.types = o.types;
+  r.max_types = o.mode == "fixed" ? std::max(o.types, o.max_types) : o.max_types;
+  r.allow_mirror = !o.no_mirror;
+  r.fairness = o.fairness;
+  r.alpha = o.alpha;
+  r.beta = o.beta;
+  r.gradient_weights = o.weights == "cotangent" ? GradientWeights::cotangent : GradientWeights::uniform;
+  r.max_iterations = o.max_iterations;
+  r.custom_share = o.custom_share;
+  r.minimize_types = o.min_types;
+  return r;
+}
+
+std::string options_json(const RationalizeCommandOptions& o) {
+  nlohmann::ordered_json j = {{"command", "rationalize"}, {"tolerance", o.tolerance},   {"mode", o.mode},
+                              {"types", o.types},          {"max_types", o.max_types},   {"min_types", o.min_types},
+                              {"allow_mirror", !o.no_mirror}, {"custom_share", o.custom_share},
+                              {"fairness", o.fairness},    {"alpha", o.alpha},           {"beta", o.beta},
+                              {"max_iterations", o.max_iterations}, {"weights", o.weights}, {"fair", o.fair},
+                              {"units", o.common.units}};
+  return j.dump();
+}
+
+}  // namespace
+
+void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
+  command.add_option("--tolerance", o.tolerance, "ε on every joint: 0.05% (of the diagonal) or 3mm")->capture_default_str();
+  command.add_option("--mode", o.mode, "incremental (add classes as needed) or fixed")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"incremental", "fixed"}));
+  command.add_option("--types", o.types, "fixed: the class count; incremental: the starting count")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command.add_option("--max-types", o.max_types, "never more classes than this")->capture_default_str()->check(CLI::PositiveNumber);
+  command.add_flag("--min-types", o.min_types, "search for the least class count that meets ε");
+  command.add_flag("--no-mirror", o.no_mirror, "panels keep their front face outward");
+  command.add_option("--custom-share", o.custom_share, "share of panels that may stay unique (0–1)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.999));
+  command.add_option("--fairness", o.fairness, "share of the normal-alignment rotation (0 off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  command.add_option("--alpha", o.alpha, "surface proximity weight")->capture_default_str()->check(CLI::NonNegativeNumber);
+  command.add_option("--beta", o.beta, "boundary proximity weight")->capture_default_str()->check(CLI::NonNegativeNumber);
+  command.add_option("--max-iterations", o.max_iterations, "iteration cap")->capture_default_str()->check(CLI::PositiveNumber);
+  command.add_option("--weights", o.weights, "gradient term weights: uniform (Σ corner deviations) or cotangent")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"uniform", "cotangent"}));
+  add_common_options(command, o.common);
+}
+
+RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
+  check_output_folder(o.output);
+  const LengthUnit units = parse_length_unit(o.common.units);
+  const Tolerance tolerance = parse_tolerance(o.tolerance, units);
+  ThreadLimit threads(o.common.threads);
+  LoadedInput input = load_input(o.input, o.common);
+  const int faces = static_cast<int>(input.mesh.F.rows());
+  if (o.types > faces || o.max_types > faces)
+    throw InvalidInput(o.input + ": --types/--max-types must not exceed the face count " + std::to_string(faces));
+  if (o.mode == "incremental" && o.max_types < o.types)
+    throw InvalidInput("--max-types " + std::to_string(o.max_types) + " is below --types " + std::to_string(o.types));
+
+  Mesh start = input.mesh;
+  if (o.fair) {
+    start = fair_skew(input.mesh, input.topology).surface;
+    report(o.common, "fair: skew-faired the input before rationalizing");
+  }
+  RationalizeOptions options = to_options(o, tolerance);
+  const CommonOptions common = o.common;
+  const auto begin = std::chrono::steady_clock::now();
+  options.on_iteration = [common, begin](const IterationStats& s) {
+    if (common.quiet) return;
+    if (s.iteration % 10 != 1) return;
+    char line[256];
+    std::snprintf(line, sizeof line, "iteration %5d  classes %3d  max joint dev %.6g  mean %.6g  %.1f s", s.iteration,
+                  s.types, s.max_joint_dev, s.mean_joint_dev,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
+    std::cerr << line << '\n';
+  };
+  RationalizeResult result = rationalize(start, input.topology, options);
+
+  RunInfo info = make_run_info(input, options_json(o), tolerance);
+  if (!o.input_label.empty()) info.input_path = o.input_label;
+  for (const IterationStats& s : result.history)
+    info.history.push_back({s.iteration, s.types, s.max_joint_dev, s.mean_joint_dev, s.energy, s.seconds});
+  info.met_tolerance = result.met_tolerance;
+  info.iterations = result.iterations;
+  info.seconds_total = result.seconds_total;
+  // With --fair the deviation is measured to the faired start, which fair_skew keeps on the input.
+  info.surface_dev_max = result.surface_dev_max;
+  info.surface_dev_mean = result.surface_dev_mean;
+  write_run_output(o.output, result.panels, info);
+  return result;
+}
+
+std::string rationalize_summary_line(const RationalizeResult& r, const std::string& output) {
+  const double pct = 100.0 / r.diagonal;
+  char line[640];
+  std::snprintf(line, sizeof line,
+                "rationalize: %s — %d classes + %d custom, max joint dev %.4g (%.4f%% of diagonal; ε %.4g = %.4f%%), "
+                "corner dev mean %.4f%% RMS %.4f%%, surface dev max %.4f%%, %d iterations, %.2f s -> %s",
+                r.met_tolerance ? "ε met" : "ε NOT met", r.class_types, r.custom_panels, r.max_joint_dev,
+                r.max_joint_dev * pct, r.tolerance_absolute, r.tolerance_absolute * pct, r.corner_dev.mean * pct,
+                r.corner_dev.rms * pct, r.surface_dev_max * pct, r.iterations, r.seconds_total, output.c_str());
+  return line;
+}
+
+std::string rationalize_summary_json(const RationalizeResult& r, const std::string& output) {
+  nlohmann::ordered_json j = {{"command", "rationalize"},
+                              {"output", output},
+                              {"met_tolerance", r.met_tolerance},
+                              {"types", r.class_types},
+                              {"custom_panels", r.custom_panels},
+                              {"tolerance_absolute", r.tolerance_absolute},
+                              {"diagonal", r.diagonal},
+                              {"max_joint_dev", r.max_joint_dev},
+                              {"mean_joint_dev", r.mean_joint_dev},
+                              {"corner_dev", {{"max", r.corner_dev.max}, {"mean", r.corner_dev.mean}, {"rms", r.corner_dev.rms}}},
+                              {"surface_dev", {{"max", r.surface_dev_max}, {"mean", r.surface_dev_mean}}},
+                              {"iterations", r.iterations},
+                              {"seconds", r.seconds_total}};
+  return j.dump();
+}
+
+void add_rationalize_command(CLI::App& app) {
+  auto o = std::make_shared<RationalizeCommandOptions>();
+  CLI::App* command = app.add_subcommand("rationalize", "few congruent panel types within ε on every joint");
+  command->add_option("INPUT", o->input, "input mesh")->required();
+  command->add_option("-o,--output", o->output, "run folder to write")->required();
+  add_rationalize_options(*command, *o);
+  command->callback([o] {
+    const RationalizeResult result = run_rationalize(*o);
+    if (o->common.json) std::cout << rationalize_summary_json(result, o->output) << '\n';
+    if (!o->common.quiet) std::cerr << rationalize_summary_line(result, o->output) << '\n';
+    command_exit_code() = result.met_tolerance ? 0 : 1;
+  });
+}
+
+}  // namespace tessella

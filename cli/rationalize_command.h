@@ -1,0 +1,42 @@
+#pragma once
+#include <string>
+
+#include "cli/common.h"
+#include "optimize/rationalize.h"
+
+namespace tessella {
+
+/// `tessella rationalize INPUT --tolerance T … -o RUN` (DESIGN.md §7).
+struct RationalizeCommandOptions {
+  std::string input;
+  std::string output;
+  std::string tolerance = "0.05%";
+  std::string mode = "incremental";
+  int types = 1;
+  int max_types = 64;
+  bool min_types = false;
+  bool no_mirror = false;
+  double custom_share = 0.0;
+  double fairness = 0.1;
+  double alpha = 0.001;
+  double beta = 0.01;
+  int max_iterations = 2000;
+  std::string weights = "uniform";
+  bool fair = false;  ///< skew-fair the input first (tessella run --fair)
+  std::string input_label;  ///< recorded instead of the input path when set (built-in examples)
+  CommonOptions common;
+};
+
+/// Checks the options, reads and validates the input, rationalizes and writes the run folder
+/// (staged, swapped in whole). Returns the result; met_tolerance false means exit code 1.
+/// Throws InvalidInput/IoError before anything is written.
+RationalizeResult run_rationalize(const RationalizeCommandOptions& options);
+
+/// Registers the rationalize options on `command` (shared with `tessella run`).
+void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& options);
+
+/// The one-line summary and the --json object.
+std::string rationalize_summary_line(const RationalizeResult& result, const std::string& output);
+std::string rationalize_summary_json(const RationalizeResult& result, const std::string& output);
+
+}  // namespace tessella

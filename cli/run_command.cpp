@@ -1,0 +1,95 @@
+// `tessella run [INPUT] --tolerance T … -o OUT`: rationalize, then fabricate the package into OUT.
+// With no INPUT it runs the built-in five-point membrane: what `make demo` shows.
+#include <filesystem>
+#include <iostream>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/fabricate_command.h"
+#include "cli/rationalize_command.h"
+#include "core/errors.h"
+#include "examples/examples.h"
+#include "formats/write_mesh.h"
+
+namespace tessella {
+namespace {
+
+constexpr const char* kBuiltInExample = "membrane";
+
+// Removes a temporary path when the run ends, however it ends.
+struct TemporaryPath {
+  std::filesystem::path path;
+  ~TemporaryPath() {
+    std::error_code ignored;
+    if (!path.empty()) std::filesystem::remove_all(path, ignored);
+  }
+};
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  struct Options {
+    RationalizeCommandOptions rationalize;
+    FabricateOptions fabricate;
+    std::string example = kBuiltInExample;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand("run", "rationalize and fabricate: the whole job (no INPUT: built-in example)");
+  command->add_option("INPUT", o->rationalize.input, "input mesh (default: the built-in membrane)");
+  command->add_option("-o,--output", o->fabricate.output, "package folder to write")->required();
+  command->add_option("--example", o->example, "built-in shape to run when no INPUT is given")->capture_default_str();
+  command->add_flag("--fair", o->rationalize.fair, "skew-fair the input first (DESIGN.md §4)");
+  add_rationalize_options(*command, o->rationalize);
+  command->add_option("--joint", o->fabricate.joint, "joint width")->capture_default_str();
+  command->add_option("--kerf", o->fabricate.kerf, "kerf / cutting allowance")->capture_default_str();
+  command->add_option("--sheet", o->fabricate.sheet, "stock sheet WxH")->capture_default_str();
+  command->add_option("--project", o->fabricate.project, "project name for title blocks")->capture_default_str();
+  command->add_option("--glass-thickness", o->fabricate.glass_thickness, "for panel weights")->capture_default_str();
+  command->add_option("--dxf-version", o->fabricate.dxf_version, "r2000 or r12")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"r2000", "r12"}));
+  command->add_flag("--gpu-instancing", o->fabricate.gpu_instancing, "EXT_mesh_gpu_instancing in assembly.glb");
+  command->add_option("--member-tolerance", o->fabricate.member_tolerance, "member length grouping")->capture_default_str();
+  command->callback([o] {
+    RationalizeCommandOptions r = o->rationalize;
+    FabricateOptions f = o->fabricate;
+    check_output_folder(f.output);
+    const std::filesystem::path out(f.output);
+    const std::filesystem::path parent = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
+    const std::string stem = "." + out.filename().string() + ".run-" + std::to_string(::getpid());
+
+    TemporaryPath example_file, run_folder;
+    if (r.input.empty()) {
+      const Mesh mesh = make_example(o->example);
+      example_file.path = parent / (stem + "-" + o->example + ".obj");
+      write_obj(example_file.path.string(), mesh);
+      r.input = example_file.path.string();
+      r.input_label = "built-in example '" + o->example + "'";
+      report(r.common, "run: built-in example '" + o->example + "' (" + std::to_string(mesh.F.rows()) + " triangles)");
+    }
+    run_folder.path = parent / stem;
+    r.output = run_folder.path.string();
+    const RationalizeResult result = run_rationalize(r);
+    if (!r.common.quiet) std::cerr << rationalize_summary_line(result, f.output) << '\n';
+
+    f.run_folder = run_folder.path.string();
+    f.quiet = r.common.quiet;
+    const FabricateResult package = run_fabricate(f);
+    if (r.common.json) {
+      nlohmann::ordered_json j = nlohmann::ordered_json::parse(rationalize_summary_json(result, f.output));
+      j["command"] = "run";
+      j["audit_pass"] = package.pass;
+      j["panels"] = package.package.panels.size();
+      std::cout << j.dump() << '\n';
+    }
+    if (!r.common.quiet)
+      std::cerr << "run: package " << f.output << " — " << package.package.panels.size() << " panels, "
+                << package.package.types.size() << " types, audit " << (package.pass ? "PASS" : "FAIL") << '\n';
+    command_exit_code() = (result.met_tolerance && package.pass) ? 0 : 1;
+  });
+}
+
+}  // namespace tessella

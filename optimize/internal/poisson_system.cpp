@@ -1,0 +1,152 @@
+#include "optimize/internal/poisson_system.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+
+namespace tessella::internal {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+struct PoissonSystem::Impl {
+  Eigen::MatrixX3i F;
+  int vertex_count = 0;
+  Eigen::SparseMatrix<double> A;                  // 3V × 3V, full 3 × 3 blocks over vertex adjacency
+  std::vector<std::vector<int>> neighbours;       // sorted, including the vertex itself
+  std::vector<std::array<int, 9>> face_block_rank;  // rank of F(f,r) in neighbours[F(f,c)], index 3r + c
+  std::vector<int> diagonal_rank;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> cholesky;
+  bool analysed = false;
+
+  // Pointer to the 3 values of block (row vertex = neighbours[w][rank], column vertex w), column c.
+  double* block_column(int w, int rank, int c) {
+    const int column = 3 * w + c;
+    return A.valuePtr() + A.outerIndexPtr()[column] + 3 * rank;
+  }
+
+  void add_block(int w, int rank, const Eigen::Matrix3d& block) {
+    for (int c = 0; c < 3; ++c) {
+      double* values = block_column(w, rank, c);
+      values[0] += block(0, c);
+      values[1] += block(1, c);
+      values[2] += block(2, c);
+    }
+  }
+  void add_scaled_identity(int w, int rank, double s) {
+    for (int c = 0; c < 3; ++c) block_column(w, rank, c)[c] += s;
+  }
+};
+
+PoissonSystem::PoissonSystem(const Eigen::MatrixX3i& F, int vertex_count) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.F = F;
+  m.vertex_count = vertex_count;
+  m.neighbours.assign(vertex_count, {});
+  for (int v = 0; v < vertex_count; ++v) m.neighbours[v].push_back(v);
+  for (int f = 0; f < F.rows(); ++f)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m.neighbours[F(f, c)].push_back(F(f, r));
+  for (auto& list : m.neighbours) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  auto rank_of = [&](int w, int v) {
+    const auto& list = m.neighbours[w];
+    return static_cast<int>(std::lower_bound(list.begin(), list.end(), v) - list.begin());
+  };
+  m.face_block_rank.resize(F.rows());
+  for (int f = 0; f < F.rows(); ++f)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m.face_block_rank[f][3 * r + c] = rank_of(F(f, c), F(f, r));
+  m.diagonal_rank.resize(vertex_count);
+  for (int v = 0; v < vertex_count; ++v) m.diagonal_rank[v] = rank_of(v, v);
+
+  // Column 3w+c holds rows 3v..3v+2 for every neighbour v of w, in order: the block layout above.
+  std::vector<Eigen::Triplet<double>> pattern;
+  size_t entries = 0;
+  for (const auto& list : m.neighbours) entries += 9 * list.size();
+  pattern.reserve(entries);
+  for (int w = 0; w < vertex_count; ++w)
+    for (int v : m.neighbours[w])
+      for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) pattern.emplace_back(3 * v + r, 3 * w + c, 1.0);
+  m.A.resize(3 * vertex_count, 3 * vertex_count);
+  m.A.setFromTriplets(pattern.begin(), pattern.end());
+  m.A.makeCompressed();
+}
+
+PoissonSystem::~PoissonSystem() = default;
+
+Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
+  Impl& m = *impl_;
+  const auto start = std::chrono::steady_clock::now();
+  std::fill(m.A.valuePtr(), m.A.valuePtr() + m.A.nonZeros(), 0.0);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(3 * m.vertex_count);
+  const Eigen::MatrixXd& targets = *t.targets;
+
+  for (int f = 0; f < m.F.rows(); ++f) {
+    const auto& rank = m.face_block_rank[f];
+    for (int k = 0; k < 3; ++k) {
+      const int k1 = (k + 1) % 3;
+      const int a = m.F(f, k), bb = m.F(f, k1);
+      const double w = (*t.edge_weights)(f, k);
+      const Eigen::Vector3d target = targets.block<1, 3>(f, 3 * k).transpose() - targets.block<1, 3>(f, 3 * k1).transpose();
+      m.add_scaled_identity(a, rank[3 * k + k], w);
+      m.add_scaled_identity(bb, rank[3 * k1 + k1], w);
+      m.add_scaled_identity(bb, rank[3 * k + k1], -w);   // block (row a, column b)
+      m.add_scaled_identity(a, rank[3 * k1 + k], -w);    // block (row b, column a)
+      b.segment<3>(3 * a) += w * target;
+      b.segment<3>(3 * bb) -= w * target;
+    }
+    if (t.alpha > 0) {
+      const Eigen::Vector3d n = t.face_normals->row(f).transpose();
+      const Eigen::Matrix3d block = (t.alpha / 9.0) * n * n.transpose();
+      const Eigen::Vector3d rhs = (t.alpha / 3.0) * n.dot(t.face_feet->row(f).transpose()) * n;
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) m.add_block(m.F(f, c), rank[3 * r + c], block);
+        b.segment<3>(3 * m.F(f, r)) += rhs;
+      }
+    }
+  }
+  if (t.beta > 0 && t.boundary_vertices) {
+    for (size_t i = 0; i < t.boundary_vertices->size(); ++i) {
+      const int v = (*t.boundary_vertices)[i];
+      const Eigen::Vector3d d = t.boundary_directions->row(i).transpose();
+      const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - d * d.transpose();
+      m.add_block(v, m.diagonal_rank[v], t.beta * P);
+      b.segment<3>(3 * v) += t.beta * P * t.boundary_points->row(i).transpose();
+    }
+  }
+  for (int v = 0; v < m.vertex_count; ++v) {
+    m.add_scaled_identity(v, m.diagonal_rank[v], t.mu);
+    b.segment<3>(3 * v) += t.mu * t.anchor->row(v).transpose();
+  }
+  assembly_seconds_ = seconds_since(start);
+
+  const auto factor_start = std::chrono::steady_clock::now();
+  if (!m.analysed) {
+    m.cholesky.analyzePattern(m.A);
+    m.analysed = true;
+  }
+  m.cholesky.factorize(m.A);
+  if (m.cholesky.info() != Eigen::Success) throw std::runtime_error("the global solve's Cholesky factorisation failed");
+  factor_seconds_ = seconds_since(factor_start);
+
+  const auto solve_start = std::chrono::steady_clock::now();
+  const Eigen::VectorXd x = m.cholesky.solve(b);
+  solve_seconds_ = seconds_since(solve_start);
+  Eigen::MatrixX3d V(m.vertex_count, 3);
+  for (int v = 0; v < m.vertex_count; ++v) V.row(v) = x.segment<3>(3 * v).transpose();
+  return V;
+}
+
+}  // namespace tessella::internal

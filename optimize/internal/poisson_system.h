@@ -1,0 +1,50 @@
+#pragma once
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace tessella::internal {
+
+/// The global solve of DESIGN.md §3.4 over vertex positions p (3V unknowns, x y z interleaved):
+///   Σ_f Σ_{edges ab of f} w_ab |(p_a − p_b) − (ĉ_a − ĉ_b)|²      (gradient matching)
+/// + α Σ_f (n_f · (c_f − x_f))²                                      (surface proximity)
+/// + β Σ_boundary |(I − d dᵀ)(p_l − y_l)|²                            (boundary proximity)
+/// + μ Σ_v |p_v − p_v⁰|²                                              (tiny, keeps it definite)
+/// The sparsity pattern (vertex adjacency, 3 × 3 blocks) is fixed by F, so the symbolic Cholesky
+/// analysis (CHOLMOD supernodal) is done once and only the numeric factorisation repeats.
+class PoissonSystem {
+ public:
+  PoissonSystem(const Eigen::MatrixX3i& F, int vertex_count);
+  ~PoissonSystem();
+
+  struct Terms {
+    const Eigen::MatrixXd* targets = nullptr;        ///< #F × 9 target corners ĉ (corner k ↔ F(f,k))
+    const Eigen::MatrixX3d* edge_weights = nullptr;  ///< #F × 3, weight of edge k→k+1 of face f
+    const Eigen::MatrixX3d* face_normals = nullptr;  ///< #F × 3, n_f (unit)
+    const Eigen::MatrixX3d* face_feet = nullptr;     ///< #F × 3, x_f
+    double alpha = 0.0;
+    const std::vector<int>* boundary_vertices = nullptr;
+    const Eigen::MatrixX3d* boundary_points = nullptr;      ///< per boundary vertex, y_l
+    const Eigen::MatrixX3d* boundary_directions = nullptr;  ///< per boundary vertex, d_l (unit)
+    double beta = 0.0;
+    const Eigen::MatrixX3d* anchor = nullptr;  ///< p⁰ for the μ term
+    double mu = 1e-9;
+  };
+
+  /// Assembles, factorises (numerically) and solves; returns the new positions (#V × 3).
+  /// Throws std::runtime_error if the factorisation fails.
+  Eigen::MatrixX3d solve(const Terms& terms);
+
+  /// Seconds spent in the last solve's assembly, factorisation and back-substitution.
+  double assembly_seconds() const { return assembly_seconds_; }
+  double factor_seconds() const { return factor_seconds_; }
+  double solve_seconds() const { return solve_seconds_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  double assembly_seconds_ = 0.0, factor_seconds_ = 0.0, solve_seconds_ = 0.0;
+};
+
+}  // namespace tessella::internal

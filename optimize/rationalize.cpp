@@ -1,0 +1,325 @@
+#include "optimize/rationalize.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include <Eigen/Dense>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "core/errors.h"
+#include "optimize/cluster_triangles.h"
+#include "optimize/internal/poisson_system.h"
+#include "optimize/internal/surface_oracle.h"
+
+namespace tessella {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+void check_options(const Mesh& input, const RationalizeOptions& o) {
+  const int faces = static_cast<int>(input.F.rows());
+  if (o.types < 1 || o.types > faces)
+    throw InvalidInput("--types " + std::to_string(o.types) + " must be between 1 and the face count " + std::to_string(faces));
+  if (o.max_types < 1 || o.max_types > faces)
+    throw InvalidInput("--max-types " + std::to_string(o.max_types) + " must be between 1 and the face count " +
+                       std::to_string(faces));
+  if (o.mode == RationalizeMode::incremental && o.max_types < o.types)
+    throw InvalidInput("--max-types " + std::to_string(o.max_types) + " is below --types " + std::to_string(o.types));
+  if (!(o.tolerance.value > 0)) throw InvalidInput("the tolerance must be positive");
+  if (o.fairness < 0 || o.fairness > 1) throw InvalidInput("--fairness must be between 0 and 1");
+  if (o.custom_share < 0 || o.custom_share >= 1) throw InvalidInput("--custom-share must be in [0, 1)");
+  if (o.alpha < 0 || o.beta < 0) throw InvalidInput("alpha and beta must not be negative");
+}
+
+// Rotation by `angle` about unit `axis` (Rodrigues).
+Eigen::Matrix3d axis_angle(const Eigen::Vector3d& axis, double angle) {
+  return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+}
+
+// One run of the loop at a fixed configuration; `rationalize` wraps it for the type search.
+class Loop {
+ public:
+  Loop(const Mesh& input, const Topology& topology, const RationalizeOptions& options)
+      : options_(options), topology_(topology), classes_(options.allow_mirror) {
+    diagonal_ = bounding_box_diagonal(input);
+    center_ = 0.5 * (input.V.colwise().maxCoeff() + input.V.colwise().minCoeff()).transpose();
+    reference_.F = input.F;
+    reference_.V = (input.V.rowwise() - center_.transpose()) / diagonal_;
+    epsilon_ = options.tolerance.absolute(diagonal_) / diagonal_;
+    oracle_ = std::make_unique<internal::SurfaceOracle>(reference_, topology);
+    system_ = std::make_unique<internal::PoissonSystem>(reference_.F, static_cast<int>(reference_.V.rows()));
+    for (int v = 0; v < topology.is_boundary_vertex.size(); ++v)
+      if (topology.is_boundary_vertex(v)) boundary_vertices_.push_back(v);
+  }
+
+  RationalizeResult run() {
+    const auto start = Clock::now();
+    const int face_count = static_cast<int>(reference_.F.rows());
+    Mesh current = reference_;
+    classes_.set_surface(current);
+    classes_.grow_to(options_.types, 50);
+    std::vector<char> is_custom(face_count, 0);
+    const int custom_budget = static_cast<int>(std::floor(options_.custom_share * face_count));
+    int custom_count = 0;
+
+    double alpha = options_.alpha, beta = options_.beta;
+    double best_max = std::numeric_limits<double>::infinity();
+    double best_since_change = std::numeric_limits<double>::infinity();
+    int since_progress = 0;
+    Panelization best;
+    RationalizeResult result;
+
+    for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
+      const auto iteration_start = Clock::now();
+      IterationStats stats;
+      stats.iteration = iteration;
+
+      auto t = Clock::now();
+      classes_.set_surface(current);
+      classes_.assign();
+      stats.timings.assignment = seconds_since(t);
+      t = Clock::now();
+      classes_.refit(4);
+      stats.timings.canonical_fit = seconds_since(t);
+      t = Clock::now();
+      Panelization panels = place_panels(current, classes_);
+      const JointDeviations joints = joint_deviations(panels, topology_);
+      stats.timings.placement = seconds_since(t);
+
+      stats.types = static_cast<int>(panels.types.size());
+      stats.max_joint_dev = joints.max * diagonal_;
+      stats.mean_joint_dev = joints.mean * diagonal_;
+      const bool met = joints.max <= epsilon_;
+      if (joints.max < best_max || best.types.empty()) {
+        best_max = joints.max;
+        best = panels;
+      }
+
+      if (met) {
+        stats.energy = classes_.total_distance();
+        finish_iteration(stats, iteration_start, result);
+        result.met_tolerance = true;
+        break;
+      }
+
+      // Progress bookkeeping: stalls trigger a custom panel or a new class where the worst joint is.
+      if (joints.max < best_since_change * 0.99) {
+        best_since_change = joints.max;
+        since_progress = 0;
+      } else if (++since_progress >= options_.stall_iterations) {
+        const int e = joints.worst_edge;
+        const int a = topology_.edge_faces(e, 0), b = topology_.edge_faces(e, 1);
+        const auto& distance = classes_.distance_of_face();
+        const int worst = (b >= 0 && distance[b] > distance[a]) ? b : a;
+        const int class_types = classes_.type_count();
+        if (custom_count < custom_budget) {
+          // Custom panels first: each one spares the classes its misfit and costs only itself.
+          const int batch = std::max(1, custom_budget / 10);
+          std::vector<int> order(face_count);
+          std::iota(order.begin(), order.end(), 0);
+          std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return distance[x] > distance[y]; });
+          is_custom[worst] = 1;
+          ++custom_count;
+          for (int i = 0; i < face_count && custom_count < custom_budget && i < batch; ++i)
+            if (!is_custom[order[i]]) {
+              is_custom[order[i]] = 1;
+              ++custom_count;
+            }
+          classes_.set_custom_faces(is_custom);
+        } else if (options_.mode == RationalizeMode::incremental && class_types < options_.max_types) {
+          classes_.add_class_from_face(worst);
+          classes_.run_kmeans(3);
+          alpha = std::max(alpha * options_.weight_decay, options_.alpha * options_.min_weight_share);
+          beta = std::max(beta * options_.weight_decay, options_.beta * options_.min_weight_share);
+        } else if (since_progress >= 3 * options_.stall_iterations) {
+          stats.energy = classes_.total_distance();
+          finish_iteration(stats, iteration_start, result);
+          break;  // at the caps and no longer improving: the best iterate stands
+        } else {
+          goto solve;
+        }
+        since_progress = 0;
+        best_since_change = std::numeric_limits<double>::infinity();
+      }
+    solve:
+      stats.energy = global_step(current, panels, alpha, beta, stats.timings);
+      finish_iteration(stats, iteration_start, result);
+    }
+
+    result.panels = std::move(best);
+    result.seconds_total = seconds_since(start);
+    result.custom_panels = custom_count;
+    result.class_types = static_cast<int>(result.panels.types.size()) - custom_count;
+    finish_result(result);
+    return result;
+  }
+
+ private:
+  void finish_iteration(IterationStats& stats, Clock::time_point start, RationalizeResult& result) {
+    stats.seconds = seconds_since(start);
+    result.history.push_back(stats);
+    result.iterations = stats.iteration;
+    if (options_.on_iteration) options_.on_iteration(stats);
+  }
+
+  // Fairness rotation, closest points, and the Poisson solve; moves `current`. Returns E at the
+  // iterate (before the solve), unit-diagonal frame.
+  double global_step(Mesh& current, const Panelization& panels, double alpha, double beta, IterationTimings& timings) {
+    const int face_count = static_cast<int>(current.F.rows());
+    auto t = Clock::now();
+    Eigen::MatrixX3d normals(face_count, 3), feet(face_count, 3), face_normals(face_count, 3);
+    Eigen::MatrixXd targets = panels.panel_corners;
+    tbb::parallel_for(tbb::blocked_range<int>(0, face_count, 512), [&](const tbb::blocked_range<int>& r) {
+      for (int f = r.begin(); f < r.end(); ++f) {
+        const Eigen::Matrix3d corners = face_corners(current, f);
+        const Eigen::Vector3d centroid = corners.colwise().mean().transpose();
+        const Eigen::Vector3d m =
+            (corners.row(1) - corners.row(0)).cross(corners.row(2) - corners.row(0)).normalized().transpose();
+        const internal::SurfaceOracle::SurfacePoint foot = oracle_->closest_point(centroid);
+        normals.row(f) = foot.normal.transpose();
+        feet.row(f) = foot.point.transpose();
+        face_normals.row(f) = m.transpose();
+        if (options_.fairness > 0) {
+          const Eigen::Vector3d axis = m.cross(foot.normal);
+          const double s = axis.norm();
+          if (s > 1e-12) {
+            const double angle = std::atan2(s, m.dot(foot.normal)) * options_.fairness;
+            const Eigen::Matrix3d R = axis_angle(axis / s, angle);
+            Eigen::Vector3d c = Eigen::Vector3d::Zero();
+            for (int k = 0; k < 3; ++k) c += targets.block<1, 3>(f, 3 * k).transpose() / 3.0;
+            for (int k = 0; k < 3; ++k)
+              targets.block<1, 3>(f, 3 * k) = (c + R * (targets.block<1, 3>(f, 3 * k).transpose() - c)).transpose();
+          }
+        }
+      }
+    });
+    Eigen::MatrixX3d boundary_points(boundary_vertices_.size(), 3), boundary_directions(boundary_vertices_.size(), 3);
+    if (oracle_->has_boundary())
+      tbb::parallel_for(0, static_cast<int>(boundary_vertices_.size()), [&](int i) {
+        const auto hit = oracle_->closest_boundary_point(current.V.row(boundary_vertices_[i]).transpose());
+        boundary_points.row(i) = hit.point.transpose();
+        boundary_directions.row(i) = hit.direction.transpose();
+      });
+    timings.closest_points = seconds_since(t);
+
+    const Eigen::MatrixX3d weights = edge_weights(panels);
+    // E at the iterate: gradient term from the unrotated placement equals Σ D for uniform weights.
+    double energy = 0.0;
+    for (int f = 0; f < face_count; ++f) {
+      const Eigen::Vector3d c = face_corners(current, f).colwise().mean().transpose();
+      const double off = normals.row(f).dot(c - feet.row(f).transpose());
+      energy += alpha * off * off;
+    }
+    energy += classes_.total_distance();
+
+    internal::PoissonSystem::Terms terms;
+    terms.targets = &targets;
+    terms.edge_weights = &weights;
+    terms.face_normals = &normals;
+    terms.face_feet = &feet;
+    terms.alpha = alpha;
+    terms.boundary_vertices = &boundary_vertices_;
+    terms.boundary_points = &boundary_points;
+    terms.boundary_directions = &boundary_directions;
+    terms.beta = oracle_->has_boundary() ? beta : 0.0;
+    terms.anchor = &current.V;
+    current.V = system_->solve(terms);
+    timings.assembly = system_->assembly_seconds();
+    timings.factorisation = system_->factor_seconds();
+    timings.solve = system_->solve_seconds();
+    return energy;
+  }
+
+  Eigen::MatrixX3d edge_weights(const Panelization& panels) const {
+    const int face_count = static_cast<int>(panels.panel_corners.rows());
+    Eigen::MatrixX3d weights(face_count, 3);
+    if (options_.gradient_weights == GradientWeights::uniform) {
+      weights.setConstant(1.0 / 3.0);
+      return weights;
+    }
+    for (int f = 0; f < face_count; ++f) {
+      const Eigen::Matrix3d c = panel_corner_rows(panels, f);
+      for (int k = 0; k < 3; ++k) {
+        // Edge k → k+1 faces the corner k+2.
+        const Eigen::Vector3d u = (c.row(k) - c.row((k + 2) % 3)).transpose();
+        const Eigen::Vector3d v = (c.row((k + 1) % 3) - c.row((k + 2) % 3)).transpose();
+        weights(f, k) = 0.5 * u.dot(v) / std::max(u.cross(v).norm(), 1e-300);
+      }
+    }
+    return weights;
+  }
+
+  void finish_result(RationalizeResult& result) {
+    Panelization& p = result.panels;
+    const JointDeviations joints = joint_deviations(p, topology_);
+    const CornerDeviations corners = corner_deviations(p);
+    const std::vector<double> vertex_dev = oracle_->distances(p.surface.V);
+    Eigen::MatrixX3d corner_points(3 * p.panel_corners.rows(), 3);
+    for (int f = 0; f < p.panel_corners.rows(); ++f)
+      for (int k = 0; k < 3; ++k) corner_points.row(3 * f + k) = p.panel_corners.block<1, 3>(f, 3 * k);
+    const std::vector<double> corner_dev = oracle_->distances(corner_points);
+    double max = 0.0, sum = 0.0;
+    for (double d : vertex_dev) max = std::max(max, d), sum += d;
+    for (double d : corner_dev) max = std::max(max, d);
+    result.surface_dev_max = max * diagonal_;
+    result.surface_dev_mean = vertex_dev.empty() ? 0.0 : sum / vertex_dev.size() * diagonal_;
+    result.max_joint_dev = joints.max * diagonal_;
+    result.mean_joint_dev = joints.mean * diagonal_;
+    result.corner_dev = {corners.max * diagonal_, corners.mean * diagonal_, corners.rms * diagonal_};
+    result.tolerance_absolute = epsilon_ * diagonal_;
+    result.diagonal = diagonal_;
+    // Back to model units: surface and panels scaled and moved; canonicals scaled.
+    p.surface.V = (p.surface.V * diagonal_).rowwise() + center_.transpose();
+    for (int f = 0; f < p.panel_corners.rows(); ++f)
+      for (int k = 0; k < 3; ++k)
+        p.panel_corners.block<1, 3>(f, 3 * k) = p.panel_corners.block<1, 3>(f, 3 * k) * diagonal_ + center_.transpose();
+    for (auto& type : p.types) type = {type.x1 * diagonal_, type.x2 * diagonal_, type.y2 * diagonal_};
+  }
+
+  const RationalizeOptions& options_;
+  const Topology& topology_;
+  CongruenceClasses classes_;
+  Mesh reference_;
+  double diagonal_ = 1.0;
+  Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
+  double epsilon_ = 0.0;
+  std::unique_ptr<internal::SurfaceOracle> oracle_;
+  std::unique_ptr<internal::PoissonSystem> system_;
+  std::vector<int> boundary_vertices_;
+};
+
+}  // namespace
+
+RationalizeResult rationalize(const Mesh& input, const Topology& topology, const RationalizeOptions& options) {
+  check_options(input, options);
+  RationalizeResult result = Loop(input, topology, options).run();
+  if (!options.minimize_types || !result.met_tolerance || result.class_types <= 1) return result;
+
+  // Least class count: bisect over fixed-mode runs below the incremental result, keeping the
+  // smallest count that meets ε (assumes success is monotone in the count, which it is in practice).
+  int low = 1, high = result.class_types - 1;
+  while (low <= high) {
+    const int middle = (low + high) / 2;
+    RationalizeOptions trial = options;
+    trial.mode = RationalizeMode::fixed;
+    trial.types = middle;
+    trial.minimize_types = false;
+    RationalizeResult attempt = Loop(input, topology, trial).run();
+    if (attempt.met_tolerance) {
+      attempt.history.insert(attempt.history.begin(), result.history.begin(), result.history.end());
+      result = std::move(attempt);
+      high = middle - 1;
+    } else {
+      low = middle + 1;
+    }
+  }
+  return result;
+}
+
+}  // namespace tessella

@@ -1,0 +1,83 @@
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/mesh.h"
+#include "core/topology.h"
+#include "core/units.h"
+#include "optimize/panelization.h"
+#include "optimize/place_panels.h"
+
+namespace tessella {
+
+enum class RationalizeMode {
+  incremental,  ///< start with `types` classes, add one where the worst joints are whenever progress stalls
+  fixed,        ///< cluster into `types` classes once and never add
+};
+
+/// How the edges of each triangle weigh in the gradient-matching term (DESIGN.md §3.4).
+enum class GradientWeights {
+  cotangent,  ///< ½ cot of the opposite angle of the target triangle: A|∇P − ∇Ĉ|², the seed's form
+  uniform,    ///< ⅓ per edge: the term then equals the summed squared corner deviation Σ D
+};
+
+/// Timings of one iteration, seconds.
+struct IterationTimings {
+  double assignment = 0, canonical_fit = 0, placement = 0, closest_points = 0, assembly = 0, factorisation = 0,
+         solve = 0;
+};
+
+struct IterationStats {
+  int iteration = 0;
+  int types = 0;
+  double max_joint_dev = 0.0;   ///< model units
+  double mean_joint_dev = 0.0;  ///< model units
+  double energy = 0.0;          ///< E of §3.4 at the iterate, in the unit-diagonal frame
+  double seconds = 0.0;         ///< this iteration's wall time
+  IterationTimings timings;
+};
+
+struct RationalizeOptions {
+  Tolerance tolerance;                    ///< ε on the max joint deviation (default 0.05 % of the diagonal)
+  RationalizeMode mode = RationalizeMode::incremental;
+  int types = 1;                          ///< fixed: the class count; incremental: the starting count
+  int max_types = 64;                     ///< incremental never goes past this
+  bool allow_mirror = true;               ///< false: panels keep their front face outward
+  double fairness = 0.1;                  ///< share of the normal-alignment rotation (§3.4); 0 turns it off
+  double alpha = 0.001;                   ///< surface proximity weight (unit-diagonal frame)
+  double beta = 0.01;                     ///< boundary proximity weight
+  double weight_decay = 0.7;              ///< α, β shrink by this each time a class is added…
+  double min_weight_share = 0.1;          ///< …down to this share of their start
+  GradientWeights gradient_weights = GradientWeights::uniform;
+  int max_iterations = 2000;
+  int stall_iterations = 6;               ///< iterations without 1 % gain before a class is added
+  double custom_share = 0.0;              ///< up to this share of panels may stay unique (custom panels)
+  bool minimize_types = false;            ///< search for the least class count that meets ε
+  std::function<void(const IterationStats&)> on_iteration;  ///< progress; called once per iteration
+};
+
+struct RationalizeResult {
+  Panelization panels;                 ///< the best iterate (lowest max joint deviation)
+  std::vector<IterationStats> history;
+  bool met_tolerance = false;
+  int iterations = 0;
+  double seconds_total = 0.0;
+  double tolerance_absolute = 0.0;     ///< ε in model units
+  double diagonal = 0.0;               ///< input bounding-box diagonal, model units
+  double max_joint_dev = 0.0, mean_joint_dev = 0.0;  ///< of the result, model units
+  CornerDeviations corner_dev;         ///< of the result, model units
+  double surface_dev_max = 0.0, surface_dev_mean = 0.0;  ///< result vertices and panel corners to the input
+  int custom_panels = 0;
+  int class_types = 0;                 ///< types that are congruence classes (the rest are custom)
+  std::vector<std::string> warnings;
+};
+
+/// The rationalize loop of DESIGN.md §3.5 (seed §III.C–D): recluster → refit canonicals → place →
+/// fairness rotation → global Poisson solve, until every joint deviation ≤ ε or the caps are hit;
+/// returns the best iterate either way. Works in a frame scaled to unit bounding-box diagonal;
+/// reports in model units. The surface keeps the input's vertex and face order. Deterministic.
+/// Throws InvalidInput for options out of range (types < 1 or > #F, max_types < types, …).
+RationalizeResult rationalize(const Mesh& input, const Topology& topology, const RationalizeOptions& options = {});
+
+}  // namespace tessella
