@@ -155,8 +155,7 @@ Mesh read_mesh(const std::string& path, const ReadMeshOptions& options) {
       check_no_nul(path, bytes);
       return triangulated(path, internal::read_obj_soup(path, bytes), options);
     case Format::off:
-      check_text_encoding(path, head, false);
-      check_no_nul(path, bytes);
+      check_text_encoding(path, head, false);  // the scan refuses binary OFF and other bytes
       return triangulated(path, internal::read_off_soup(path, bytes), options);
     case Format::ply:
       check_text_encoding(path, head, false);  // the header is text even in binary PLY

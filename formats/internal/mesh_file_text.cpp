@@ -97,6 +97,13 @@ void throw_io_error(const std::string& path, const std::string& problem) {
   throw IoError(path + ": " + one_line(problem));
 }
 
+std::string one_line_excerpt(const std::string& text) {
+  constexpr std::size_t kMaxExcerpt = 160;
+  std::string line = one_line(text);
+  if (line.size() > kMaxExcerpt) line = line.substr(0, kMaxExcerpt) + "...";
+  return line;
+}
+
 std::string shown(std::string_view token) {
   constexpr std::size_t kMaxShown = 24;
   std::string out = "'";

@@ -13,6 +13,9 @@ namespace tessella::internal {
 /// Throws IoError "PATH: problem".
 [[noreturn]] void throw_io_error(const std::string& path, const std::string& problem);
 
+/// A library's message (tinygltf, nlohmann::json) made one line of at most 160 characters.
+std::string one_line_excerpt(const std::string& text);
+
 /// A token quoted for a message: at most 24 characters, control and non-ASCII bytes escaped.
 std::string shown(std::string_view token);
 

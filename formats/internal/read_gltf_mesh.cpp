@@ -176,11 +176,10 @@ class GltfReader {
       throw;
     } catch (const std::exception& e) {
       // tinygltf's JSON library may throw; it is a parse failure like any other.
-      fail(std::string("glTF: ") + e.what());
+      fail("glTF: " + one_line_excerpt(e.what()));
     }
     if (!ok) {
-      const std::size_t newline = err.find('\n');
-      std::string first = err.substr(0, newline);
+      std::string first = one_line_excerpt(err.substr(0, err.find('\n')));
       if (first.empty()) first = "tinygltf could not parse the file";
       fail("glTF: " + first);
     }
