@@ -197,17 +197,20 @@ std::array<double, 4> page_of(const Drawing& d, double margin) {
 
 std::vector<std::filesystem::path> write_drawings(const Package& package, const std::filesystem::path& folder,
                                                   const DrawingOptions& options) {
+  // Every drawing is built before the first file is written: a bad type leaves no partial set.
+  std::vector<Drawing> drawings;
+  for (const PanelType& type : package.types)
+    drawings.push_back(type_drawing(package, type, cut_triangle(type, package.job)));
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   if (!std::filesystem::is_directory(folder)) throw IoError(folder.string() + ": cannot create the folder");
   std::vector<std::filesystem::path> written;
-  for (const PanelType& type : package.types) {
-    const CutTriangle cut = cut_triangle(type, package.job);
-    const Drawing drawing = type_drawing(package, type, cut);
-    const auto svg = folder / (type.id + ".svg"), dxf = folder / (type.id + ".dxf");
-    const auto page = page_of(drawing, 20.0);
-    write_file_atomically(svg, internal::svg_document(drawing, page, options.colours, "tessella " + type.id));
-    internal::write_dxf_drawing(drawing, dxf, options.dxf_version);
+  for (size_t t = 0; t < package.types.size(); ++t) {
+    const std::string& id = package.types[t].id;
+    const auto svg = folder / (id + ".svg"), dxf = folder / (id + ".dxf");
+    write_file_atomically(svg, internal::svg_document(drawings[t], page_of(drawings[t], 20.0), options.colours,
+                                                      "tessella " + id));
+    internal::write_dxf_drawing(drawings[t], dxf, options.dxf_version);
     written.push_back(svg);
     written.push_back(dxf);
   }
