@@ -1,0 +1,108 @@
+#include "optimize/rationalize.h"
+
+#include <gtest/gtest.h>
+
+#include "examples/examples.h"
+#include "optimize/internal/surface_oracle.h"
+#include "tests/support/random_geometry.h"
+
+namespace tessella {
+namespace {
+
+std::array<double, 3> sorted_lengths(const Eigen::Matrix3d& t) {
+  std::array<double, 3> l{(t.row(1) - t.row(0)).norm(), (t.row(2) - t.row(1)).norm(), (t.row(0) - t.row(2)).norm()};
+  std::sort(l.begin(), l.end());
+  return l;
+}
+
+RationalizeResult rationalize_example(const std::string& name, double tolerance_fraction, int max_types) {
+  const Mesh mesh = make_example(name);
+  const Topology topology = build_topology(mesh);
+  return rationalize(mesh, topology, {.tolerance = {tolerance_fraction, true}, .max_types = max_types});
+}
+
+TEST(Rationalize, membrane_meets_a_tenth_of_a_percent_with_few_classes) {
+  const RationalizeResult r = rationalize_example("membrane", 0.001, 16);
+  EXPECT_TRUE(r.met_tolerance);
+  EXPECT_LE(r.max_joint_dev, r.tolerance_absolute);
+  EXPECT_LE(r.class_types, 16);
+  EXPECT_EQ(r.history.size(), static_cast<size_t>(r.iterations));
+}
+
+TEST(Rationalize, keeps_topology_and_places_panels_exactly_congruent_to_their_type) {
+  const Mesh mesh = make_example("membrane");
+  const Topology topology = build_topology(mesh);
+  const RationalizeResult r = rationalize(mesh, topology, {.tolerance = {0.001, true}, .max_types = 16});
+  ASSERT_EQ(r.panels.surface.F, mesh.F);
+  ASSERT_EQ(r.panels.surface.V.rows(), mesh.V.rows());
+  for (int f = 0; f < mesh.F.rows(); ++f) {
+    const auto placed = sorted_lengths(panel_corner_rows(r.panels, f));
+    const auto type = sorted_lengths(canonical_corners(r.panels.types[r.panels.type_of_face[f]]));
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(placed[k], type[k], 1e-9 * type[k]);
+  }
+  // The reported maximum equals the one recomputed from the panels.
+  EXPECT_NEAR(joint_deviations(r.panels, topology).max, r.max_joint_dev, 1e-12 * r.diagonal);
+}
+
+TEST(Rationalize, a_surface_of_congruent_shapes_converges_at_one_class_with_zero_deviation) {
+  const Mesh grid = testing::square_grid(10, 8, 0.5);
+  const Topology topology = build_topology(grid);
+  const RationalizeResult r = rationalize(grid, topology, {.tolerance = {1e-9, true}, .max_types = 4});
+  EXPECT_TRUE(r.met_tolerance);
+  EXPECT_EQ(r.class_types, 1);
+  EXPECT_LT(r.max_joint_dev, 1e-9 * r.diagonal);
+  EXPECT_EQ(r.iterations, 1);
+}
+
+TEST(Rationalize, boundary_vertices_stay_within_the_reported_surface_deviation) {
+  const Mesh mesh = make_example("hypar");
+  const Topology topology = build_topology(mesh);
+  const RationalizeResult r = rationalize(mesh, topology, {.tolerance = {0.001, true}, .max_types = 12});
+  // Distance of each boundary vertex to the input surface (an upper bound on nothing else).
+  internal::SurfaceOracle oracle(mesh, topology);
+  for (int v = 0; v < mesh.V.rows(); ++v) {
+    if (!topology.is_boundary_vertex(v)) continue;
+    const Eigen::Vector3d p = r.panels.surface.V.row(v).transpose();
+    EXPECT_LE((oracle.closest_point(p).point - p).norm(), r.surface_dev_max * (1 + 1e-9) + 1e-12);
+  }
+}
+
+TEST(Rationalize, is_deterministic) {
+  const RationalizeResult a = rationalize_example("dome", 0.002, 6);
+  const RationalizeResult b = rationalize_example("dome", 0.002, 6);
+  EXPECT_EQ(a.panels.surface.V, b.panels.surface.V);
+  EXPECT_EQ(a.panels.panel_corners, b.panels.panel_corners);
+  EXPECT_EQ(a.panels.type_of_face, b.panels.type_of_face);
+  EXPECT_EQ(a.iterations, b.iterations);
+}
+
+TEST(Rationalize, fixed_mode_never_adds_classes) {
+  const Mesh mesh = make_example("dome");
+  const Topology topology = build_topology(mesh);
+  const RationalizeResult r = rationalize(
+      mesh, topology, {.tolerance = {1e-6, true}, .mode = RationalizeMode::fixed, .types = 4, .max_iterations = 60});
+  EXPECT_FALSE(r.met_tolerance);
+  for (const IterationStats& s : r.history) EXPECT_EQ(s.types, 4);
+}
+
+TEST(Rationalize, custom_panels_stay_within_their_share_and_are_types_of_their_own) {
+  const Mesh mesh = make_example("dome");
+  const Topology topology = build_topology(mesh);
+  const RationalizeResult r =
+      rationalize(mesh, topology, {.tolerance = {0.001, true}, .max_types = 6, .max_iterations = 300, .custom_share = 0.05});
+  EXPECT_LE(r.custom_panels, static_cast<int>(0.05 * mesh.F.rows()));
+  EXPECT_EQ(static_cast<int>(r.panels.types.size()), r.class_types + r.custom_panels);
+  EXPECT_LE(r.class_types, 6);
+}
+
+TEST(Rationalize, rejects_options_out_of_range) {
+  const Mesh grid = testing::square_grid(2, 2, 1.0);
+  const Topology topology = build_topology(grid);
+  EXPECT_THROW(rationalize(grid, topology, {.types = 0}), std::invalid_argument);
+  EXPECT_THROW(rationalize(grid, topology, {.types = 9}), std::invalid_argument);
+  EXPECT_THROW(rationalize(grid, topology, {.types = 3, .max_types = 2}), std::invalid_argument);
+  EXPECT_THROW(rationalize(grid, topology, {.tolerance = {-1, true}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tessella
