@@ -1,0 +1,66 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/mesh.h"
+#include "core/topology.h"
+#include "optimize/skew_energy.h"
+
+namespace tessella {
+
+struct FairSkewOptions {
+  SkewMapping mapping = SkewMapping::min;
+  double alpha = 50.0;                ///< surface proximity weight α of eq. 4.10 (unit-diagonal frame)
+  double beta = 50.0;                 ///< boundary proximity weight β of eq. 4.10 (unit-diagonal frame)
+  std::vector<int> pinned_vertices = {};  ///< vertex indices held where they are
+  bool pin_corners = false;           ///< also pin boundary vertices turning by more than corner_angle_deg
+  double corner_angle_deg = 30.0;     ///< turning angle between the two boundary edges at a vertex
+  /// The boundary term pulls a vertex whose closest input boundary point is a corner onto it, so
+  /// that corners are not dragged along an edge's line past the end of the input.
+  bool hold_boundary_corners = true;
+  /// Keep vertices on the input: each solve moves them in the tangent plane at their footpoint, and
+  /// they are projected onto the input surface before every solve and at the end.
+  bool on_surface = false;
+  int max_iterations = 200;           ///< Levenberg–Marquardt iterations, in total over all solves
+  int max_solves = 12;                ///< outer loop: footpoints and mappings refreshed between solves
+  double solve_tolerance = 1e-3;      ///< stop when a solve lowers the objective by less than this share
+};
+
+/// One Levenberg–Marquardt iteration as Ceres reports it (iteration 0 of a solve is its start).
+struct FairSkewStep {
+  int solve = 0;
+  int iteration = 0;
+  double objective = 0.0;  ///< eq. 4.10 (= 2 × Ceres cost) with this solve's footpoints and mappings
+  bool is_accepted = false;
+};
+
+struct FairSkewResult {
+  Mesh surface;                          ///< same topology and vertex order as the input
+  double energy_before = 0.0;            ///< skew energy E_s of the input under options.mapping
+  double energy_after = 0.0;             ///< the same for `surface`
+  double ratio = 0.0;                    ///< energy_after / energy_before (0 when before is 0)
+  double max_surface_deviation = 0.0;    ///< model units: largest vertex distance to the input surface
+  double mean_surface_deviation = 0.0;   ///< model units: mean of the same over all vertices
+  double diagonal = 0.0;                 ///< input bounding-box diagonal (model units)
+  int iterations = 0;                    ///< LM iterations over all solves
+  int solves = 0;
+  double seconds = 0.0;                  ///< wall time of the whole call
+  Eigen::VectorXd face_error_before;     ///< #F, skew_energy face errors of the input
+  Eigen::VectorXd face_error_after;      ///< #F, the same for `surface`
+  std::vector<int> pinned_vertices;      ///< sorted, without duplicates: the vertices that did not move
+  std::vector<FairSkewStep> history;
+  std::vector<std::string> warnings;
+};
+
+/// Skew fairing, seed eq. 4.10: minimises E_s + α Σ_v (n_v·(x_v − p_v))² + β Σ_boundary |(I − d dᵀ)
+/// (x_l − y_1)|² over vertex positions by Levenberg–Marquardt (Ceres, sparse normal Cholesky,
+/// analytic Jacobians), with footpoints p_v and normals n_v on the input (AABB tree) and the closest
+/// input boundary edge y_1 + λd refreshed, and `min` mappings re-chosen, between solves. All terms
+/// are evaluated with the mesh scaled to unit bounding-box diagonal, so α and β do not depend on the
+/// units. Topology is unchanged. Throws InvalidInput for a pinned index out of range, negative
+/// weights, max_iterations < 1, or a topology that does not match the mesh.
+FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairSkewOptions& options = {});
+
+}  // namespace tessella
