@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include <Eigen/Geometry>
 #include <tiny_gltf.h>
 
 #include "core/errors.h"

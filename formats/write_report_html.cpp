@@ -7,6 +7,8 @@
 #include <sstream>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "core/errors.h"
 #include "core/units.h"
 #include "formats/atomic_output.h"
@@ -75,6 +77,14 @@ double nice_ceiling(double value) {
   return std::ceil(value / step - 1e-9) * step;
 }
 
+// The largest 1, 2 or 5 × 10^k at or below `value` (> 0): a scale bar length.
+double nice_floor(double value) {
+  const double magnitude = std::pow(10.0, std::floor(std::log10(value)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * magnitude <= value * (1.0 + 1e-12)) return m * magnitude;
+  return magnitude;
+}
+
 std::string tick_label(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", value);
@@ -99,11 +109,12 @@ std::string histogram_svg(const std::vector<double>& values, const Histogram& h)
   std::vector<int> counts(h.bins, 0);
   const double width = h.hi - h.lo;
   for (double v : values) {
-    const int bin = static_cast<int>(std::floor((v - h.lo) / width * h.bins));
+    // Bins are (from, to]: a joint exactly at ε counts with the joints that pass.
+    const int bin = static_cast<int>(std::ceil((v - h.lo) / width * h.bins - 1e-9)) - 1;
     ++counts[std::clamp(bin, 0, h.bins - 1)];
   }
   const int top_count = std::max(1, *std::max_element(counts.begin(), counts.end()));
-  const double W = 760, H = 250, left = 52, right = 16, top = 22, bottom = 44;
+  const double W = 760, H = 262, left = 52, right = 16, top = 30, bottom = 44;
   const double plot_w = W - left - right, plot_h = H - top - bottom;
   auto x_of = [&](double v) { return left + (v - h.lo) / width * plot_w; };
   auto y_of = [&](double c) { return top + plot_h - c / top_count * plot_h; };
@@ -136,8 +147,9 @@ std::string histogram_svg(const std::vector<double>& values, const Histogram& h)
       << "</text>\n";
   for (const Marker& m : h.markers)
     s << "<line class=\"limit\" x1=\"" << px(x_of(m.x)) << "\" x2=\"" << px(x_of(m.x)) << "\" y1=\""
-      << px(top - 4) << "\" y2=\"" << px(top + plot_h) << "\"/><text class=\"limit-label\" x=\""
-      << px(x_of(m.x) + 4) << "\" y=\"" << px(top + 6) << "\">" << escape(m.label) << "</text>\n";
+      << px(top - 10) << "\" y2=\"" << px(top + plot_h) << "\"/><text class=\"limit-label\" x=\""
+      << px(x_of(m.x)) << "\" y=\"" << px(top - 14) << "\" text-anchor=\"middle\">" << escape(m.label)
+      << "</text>\n";
   s << "<text class=\"axis-label\" x=\"" << px(left + plot_w / 2) << "\" y=\"" << px(H - 6)
     << "\" text-anchor=\"middle\">" << escape(h.x_label) << "</text>\n";
   s << "<text class=\"axis-label\" transform=\"translate(14 " << px(top + plot_h / 2)
@@ -209,7 +221,7 @@ dl.definitions dd { margin: 0; }
 .figure .grid { stroke: #e3e7ec; stroke-width: 1; }
 .figure .bar { fill: #4a77b4; }
 .figure .bar.fail { fill: var(--fail); }
-.figure .limit { stroke: var(--fail); stroke-width: 1.5; stroke-dasharray: 5 3; }
+.figure .limit { stroke: #111; stroke-width: 1.5; stroke-dasharray: 5 3; }
 .figure .limit-label { fill: var(--fail); font-weight: 600; }
 .figure .face { fill: #edf0f4; stroke: #c4ccd6; stroke-width: 0.4; }
 .figure .joint { stroke-linecap: round; fill: none; }
@@ -344,19 +356,32 @@ section.new-page { break-before: page; page-break-before: always; }
       gap_top = std::max(gap_top, std::fabs(joint.gap * mm_));
     }
     const std::string eps = "ε = " + fixed(eps_mm_, 3) + " mm";
+    // Bins of width ε/m put ±ε on a bin edge, so the red bars are exactly the joints beyond it;
+    // when the spread dwarfs ε that would take too many bins, and plain bins are used.
+    const int target = o_.histogram_bins;
+    auto bin_width = [&](double extent) {
+      const int m = std::max(1, static_cast<int>(std::lround(target * eps_mm_ / extent)));
+      const double width = eps_mm_ / m;
+      return extent / width > 4.0 * target ? extent / target : width;
+    };
+    const double dev_extent = dev_top * 1.05;
+    const double dev_width = bin_width(dev_extent);
+    const int dev_bins = std::max(1, static_cast<int>(std::ceil(dev_extent / dev_width - 1e-9)));
     Histogram dev{.key = "dev_histogram",
                   .x_label = "joint deviation [mm]",
                   .lo = 0.0,
-                  .hi = nice_ceiling(dev_top * 1.08),
-                  .bins = o_.histogram_bins,
+                  .hi = dev_bins * dev_width,
+                  .bins = dev_bins,
                   .limit = eps_mm_,
                   .markers = {{eps_mm_, eps}}};
-    const double g = nice_ceiling(gap_top * 1.08);
+    const double gap_extent = gap_top * 1.05;
+    const double gap_width = bin_width(2.0 * gap_extent);
+    const int half = std::max(1, static_cast<int>(std::ceil(gap_extent / gap_width - 1e-9)));
     Histogram gap{.key = "gap_histogram",
                   .x_label = "gap [mm]   (− overlap · + opening)",
-                  .lo = -g,
-                  .hi = g,
-                  .bins = o_.histogram_bins % 2 == 0 ? o_.histogram_bins : o_.histogram_bins + 1,
+                  .lo = -half * gap_width,
+                  .hi = half * gap_width,
+                  .bins = 2 * half,
                   .limit = eps_mm_,
                   .markers = {{-eps_mm_, "−ε"}, {eps_mm_, "+ε"}}};
     s << "<section id=\"histograms\">\n<h2>Joint deviation and gap</h2>\n<p class=\"caption\">Number of "
@@ -434,7 +459,7 @@ section.new-page { break-before: page; page-break-before: always; }
       const Joint& joint = p_.joints[order.back()];
       const Eigen::RowVector3d m = 0.5 * (surface.V.row(joint.node_u) + surface.V.row(joint.node_v));
       s << "<circle class=\"marker\" cx=\"" << px(X(m)) << "\" cy=\"" << px(Y(m)) << "\" r=\""
-        << px(std::max(7.0, 0.4 * edge_px)) << "\" data-joint=\"" << escape(joint.id) << "\"/>\n";
+        << px(std::clamp(0.15 * edge_px, 7.0, 14.0)) << "\" data-joint=\"" << escape(joint.id) << "\"/>\n";
     }
     // Legend: the colour scale from 0 to ε, and a scale bar in metres.
     const double ly = H - legend + 18, lx = margin + 40, lw = 260;
@@ -445,8 +470,7 @@ section.new-page { break-before: page; page-break-before: always; }
         << (t == 0.0 ? std::string("0") : t == 0.5 ? "ε/2" : "ε = " + fixed(eps_mm_, 3) + " mm") << "</text>\n";
     s << "<text class=\"tick\" x=\"" << px(lx + lw + 10) << "\" y=\"" << px(ly + 11) << "\">red: ε and over</text>\n";
     const double metres = metres_per_unit(p_.job.units);
-    const std::vector<double> bar_ticks = nice_ticks(0.0, span_a * metres * 0.25, 1);
-    const double bar_m = bar_ticks.size() > 1 ? bar_ticks[1] : span_a * metres * 0.25;
+    const double bar_m = nice_floor(span_a * metres * 0.25);
     const double bar_px = bar_m / metres * scale, bx = W - margin - bar_px;
     s << "<line class=\"axis\" x1=\"" << px(bx) << "\" x2=\"" << px(W - margin) << "\" y1=\"" << px(ly + 7)
       << "\" y2=\"" << px(ly + 7) << "\" stroke-width=\"3\"/><text class=\"tick\" x=\"" << px(bx + bar_px / 2)
@@ -547,8 +571,7 @@ section.new-page { break-before: page; page-break-before: always; }
       << "\" y1=\"" << px(top) << "\" y2=\"" << px(top + plot_h) << "\"/>\n";
     const double ey = y_of(eps_mm_);
     s << "<line class=\"epsilon\" x1=\"" << px(left) << "\" x2=\"" << px(left + plot_w) << "\" y1=\"" << px(ey)
-      << "\" y2=\"" << px(ey) << "\"/><text class=\"epsilon-label\" x=\"" << px(left + plot_w + 6) << "\" y=\""
-      << px(ey + 4) << "\">ε = " << fixed(eps_mm_, 3) << " mm</text>\n";
+      << "\" y2=\"" << px(ey) << "\"/>\n";
     for (const char* series : {"max", "mean"}) {
       const bool is_max = series[1] == 'a';
       s << "<polyline class=\"series-" << series << "\" points=\"";
@@ -565,11 +588,23 @@ section.new-page { break-before: page; page-break-before: always; }
         << exact(r.max_joint_dev * mm_) << "\" data-mean-mm=\"" << exact(r.mean_joint_dev * mm_) << "\"/>"
         << "<circle class=\"point-mean\" cx=\"" << px(x_of(r.iteration)) << "\" cy=\""
         << px(y_of(r.mean_joint_dev * mm_)) << "\" r=\"2.5\"/>\n";
+    // End labels for the two series and ε, pushed apart vertically so they never overlap.
     const IterationRecord& end = p_.history.back();
-    s << "<text class=\"tick\" x=\"" << px(left + plot_w + 6) << "\" y=\"" << px(y_of(end.max_joint_dev * mm_) + 4)
-      << "\">max " << fixed(end.max_joint_dev * mm_, 3) << "</text>\n<text class=\"tick\" x=\""
-      << px(left + plot_w + 6) << "\" y=\"" << px(y_of(end.mean_joint_dev * mm_) + 4) << "\">mean "
-      << fixed(end.mean_joint_dev * mm_, 3) << "</text>\n<text class=\"axis-label\" x=\"" << px(left + plot_w / 2)
+    struct Label {
+      double y;
+      std::string css, text;
+    };
+    std::vector<Label> labels = {{y_of(end.max_joint_dev * mm_), "tick", "max " + fixed(end.max_joint_dev * mm_, 3)},
+                                 {y_of(end.mean_joint_dev * mm_), "tick", "mean " + fixed(end.mean_joint_dev * mm_, 3)},
+                                 {ey, "epsilon-label", "ε = " + fixed(eps_mm_, 3) + " mm"}};
+    std::stable_sort(labels.begin(), labels.end(), [](const Label& a, const Label& b) { return a.y < b.y; });
+    for (size_t i = 1; i < labels.size(); ++i) labels[i].y = std::max(labels[i].y, labels[i - 1].y + 13.0);
+    const double overflow = labels.back().y - (top + plot_h + 4);
+    for (Label& label : labels) label.y -= std::max(0.0, overflow);
+    for (const Label& label : labels)
+      s << "<text class=\"" << label.css << "\" x=\"" << px(left + plot_w + 6) << "\" y=\"" << px(label.y + 4)
+        << "\">" << label.text << "</text>\n";
+    s << "<text class=\"axis-label\" x=\"" << px(left + plot_w / 2)
       << "\" y=\"" << px(H - 6) << "\" text-anchor=\"middle\">iteration</text>\n<text class=\"axis-label\" "
       << "transform=\"translate(16 " << px(top + plot_h / 2) << ") rotate(-90)\" text-anchor=\"middle\">joint "
       << "deviation [mm]</text>\n</svg>\n<p class=\"caption\">" << p_.history.size() << " iterations; "

@@ -46,15 +46,20 @@ inline Rgb type_colour(int type_index) {
 }
 
 /// The deviation heat-map scale shared by the assembly model and the report: `ratio` = deviation
-/// / ε, clamped to [0, 1], blue (0) → green (½) → red (1 and above).
+/// / ε, clamped to [0, 1]: blue (0) → green (½) → amber (¾) → red (1 and above). The amber knot
+/// keeps the green-to-red half from passing through a muddy olive.
 inline Rgb deviation_colour(double ratio) {
-  static constexpr Rgb blue{0.170, 0.330, 0.860};
-  static constexpr Rgb green{0.150, 0.700, 0.250};
-  static constexpr Rgb red{0.860, 0.110, 0.110};
+  static constexpr std::array<Rgb, 4> knots = {{{0.170, 0.330, 0.860},
+                                                {0.150, 0.700, 0.250},
+                                                {0.960, 0.690, 0.100},
+                                                {0.860, 0.110, 0.110}}};
+  static constexpr std::array<double, 4> at = {0.0, 0.5, 0.75, 1.0};
   const double t = std::isfinite(ratio) ? std::clamp(ratio, 0.0, 1.0) : 1.0;
-  const Rgb& a = t < 0.5 ? blue : green;
-  const Rgb& b = t < 0.5 ? green : red;
-  const double s = t < 0.5 ? 2.0 * t : 2.0 * t - 1.0;
+  int k = 0;
+  while (k < 2 && t > at[k + 1]) ++k;
+  const double s = (t - at[k]) / (at[k + 1] - at[k]);
+  const Rgb& a = knots[k];
+  const Rgb& b = knots[k + 1];
   return {a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), a[2] + s * (b[2] - a[2])};
 }
 

@@ -1,0 +1,163 @@
+#include "formats/write_report_html.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "core/errors.h"
+#include "tests/support/export_readers.h"
+#include "tests/support/export_shapes.h"
+#include "tests/support/paths.h"
+
+namespace tessella {
+namespace {
+
+using nlohmann::json;
+using testing::shell_quote;
+using testing::vault_package;
+
+double value(const json& report, const std::string& key) {
+  if (!report["keys"].contains(key)) {
+    ADD_FAILURE() << "report has no data-key " << key;
+    return NAN;
+  }
+  return std::stod(report["keys"][key].get<std::string>());
+}
+
+// data-value attributes carry 12 significant digits.
+void expect_mm(const json& report, const std::string& key, double model_value) {
+  const double expected = model_value * 1000.0;
+  EXPECT_NEAR(value(report, key), expected, 1e-11 * std::max(1.0, std::fabs(expected))) << key;
+}
+
+TEST(ReportHtml, is_well_formed_and_self_contained) {
+  const Package package = vault_package();
+  const auto dir = testing::fresh_temp_dir("report_html_wellformed");
+  const auto html = dir / "report.html";
+  write_report_html(html.string(), package);
+  const testing::CommandResult xml = testing::run_command("xmllint --noout " + shell_quote(html.string()));
+  EXPECT_EQ(xml.exit_code, 0) << xml.err;
+  const json report = testing::read_report(html);
+  ASSERT_FALSE(report.is_null());
+  EXPECT_EQ(report["scripts"].get<int>(), 0);
+  EXPECT_EQ(report["external"].get<int>(), 0);
+  const std::string text = testing::file_bytes(html);
+  EXPECT_EQ(text.find("<script"), std::string::npos);
+  EXPECT_EQ(text.find("src="), std::string::npos);   // no images, fonts or frames to fetch
+  EXPECT_EQ(text.find("@import"), std::string::npos);
+  EXPECT_NE(text.find("@page { size: A4"), std::string::npos);
+  for (const PanelType& type : package.types) {
+    const std::string link = "drawings/" + type.id + ".svg";
+    EXPECT_NE(std::find(report["links"].begin(), report["links"].end(), link), report["links"].end()) << link;
+  }
+}
+
+TEST(ReportHtml, figures_carry_the_audit_summary_numbers) {
+  const Package package = vault_package();
+  const AuditSummary& a = package.audit;
+  const auto dir = testing::fresh_temp_dir("report_html_figures");
+  write_report_html((dir / "report.html").string(), package);
+  const json report = testing::read_report(dir / "report.html");
+  ASSERT_FALSE(report.is_null());
+  expect_mm(report, "dev_max", a.dev_max);
+  expect_mm(report, "dev_mean", a.dev_mean);
+  expect_mm(report, "dev_rms", a.dev_rms);
+  expect_mm(report, "dev_p95", a.dev_p95);
+  expect_mm(report, "max_opening", a.max_opening);
+  expect_mm(report, "max_overlap", a.max_overlap);
+  expect_mm(report, "max_slip", a.max_slip);
+  expect_mm(report, "max_step", a.max_step);
+  expect_mm(report, "corner_dev_max", a.corner_dev_max);
+  expect_mm(report, "corner_dev_rms", a.corner_dev_rms);
+  expect_mm(report, "surface_dev_max", a.surface_dev_max);
+  expect_mm(report, "tolerance_mm", a.tolerance_absolute);
+  EXPECT_NEAR(value(report, "tolerance_relative_pct"), a.tolerance_relative * 100.0, 1e-12);
+  EXPECT_EQ(value(report, "panels"), a.panels);
+  EXPECT_EQ(value(report, "types"), a.types);
+  EXPECT_EQ(value(report, "joints"), a.joints);
+  EXPECT_EQ(value(report, "violations"), a.violations);
+  EXPECT_EQ(report["keys"]["pass"], a.pass ? "true" : "false");
+  EXPECT_EQ(report["keys"]["input_sha256"], package.job.input_sha256);
+
+  // Histograms count every joint once; the heat map draws every joint with its deviation.
+  for (const char* key : {"dev_histogram", "gap_histogram"}) {
+    const json& h = report["histograms"][key];
+    int total = 0;
+    for (const json& count : h["bins"]) total += count.get<int>();
+    EXPECT_EQ(total, a.joints) << key;
+    EXPECT_EQ(h["count"].get<int>(), a.joints) << key;
+  }
+  EXPECT_GE(report["histograms"]["dev_histogram"]["to_mm"].get<double>(), a.dev_max * 1000.0);
+  EXPECT_GE(report["histograms"]["dev_histogram"]["to_mm"].get<double>(), a.tolerance_absolute * 1000.0);
+  ASSERT_EQ(report["heat_map_joints"].size(), package.joints.size());
+  for (const Joint& joint : package.joints)
+    EXPECT_NEAR(report["heat_map_joints"][joint.id].get<double>(), joint.dev * 1000.0, 1e-9) << joint.id;
+
+  for (const PanelType& type : package.types) {
+    const json& row = report["types"][type.id];
+    EXPECT_EQ(std::stoi(row["count"].get<std::string>()), type.count);
+    EXPECT_EQ(std::stoi(row["front_count"].get<std::string>()), type.front_count);
+    EXPECT_EQ(std::stoi(row["back_count"].get<std::string>()), type.back_count);
+    EXPECT_NEAR(std::stod(row["template_deviation"].get<std::string>()), type.template_deviation * 1000.0, 1e-9);
+  }
+  ASSERT_EQ(report["worst"].size(), a.worst.size());
+  for (size_t i = 0; i < a.worst.size(); ++i) {
+    EXPECT_EQ(report["worst"][i]["joint"], a.worst[i].joint_id);
+    EXPECT_NEAR(report["worst"][i]["dev"].get<double>(), a.worst[i].dev * 1000.0, 1e-9);
+  }
+  ASSERT_EQ(report["convergence"].size(), package.history.size());
+  for (size_t i = 0; i < package.history.size(); ++i) {
+    EXPECT_EQ(report["convergence"][i]["iteration"].get<int>(), package.history[i].iteration);
+    EXPECT_NEAR(report["convergence"][i]["max_mm"].get<double>(), package.history[i].max_joint_dev * 1000.0, 1e-9);
+  }
+}
+
+TEST(ReportHtml, failing_package_shows_a_fail_banner_with_the_violation_count) {
+  const Package package = vault_package({.tolerance_absolute = 0.0015});
+  ASSERT_FALSE(package.audit.pass);
+  const auto dir = testing::fresh_temp_dir("report_html_fail");
+  write_report_html((dir / "report.html").string(), package);
+  const json report = testing::read_report(dir / "report.html");
+  ASSERT_FALSE(report.is_null());
+  EXPECT_EQ(report["keys"]["pass"], "false");
+  const std::string banner = report["banner"];
+  EXPECT_EQ(banner.rfind("FAIL", 0), 0u) << banner;
+  EXPECT_NE(banner.find(std::to_string(package.audit.violations) + " of " + std::to_string(package.audit.joints)),
+            std::string::npos)
+      << banner;
+}
+
+TEST(ReportHtml, renders_in_headless_chromium_to_a_non_blank_page) {
+  const Package package = vault_package();
+  const auto dir = testing::fresh_temp_dir("report_html_chromium");
+  write_report_html((dir / "report.html").string(), package);
+  const auto png = dir / "report.png";
+  const std::string command =
+      "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+      "--disable-background-networking --disable-component-update --disable-sync --user-data-dir=" +
+      shell_quote((dir / "profile").string()) + " --screenshot=" + shell_quote(png.string()) +
+      " --window-size=1240,1754 " + shell_quote("file://" + (dir / "report.html").string());
+  const testing::CommandResult shot = testing::run_command(command);
+  ASSERT_EQ(shot.exit_code, 0) << shot.err.substr(0, 2000);
+  const json report = testing::read_report(dir / "report.html", png);
+  ASSERT_FALSE(report.is_null());
+  EXPECT_EQ(report["png"]["width"].get<int>(), 1240);
+  EXPECT_EQ(report["png"]["height"].get<int>(), 1754);
+  // Text, the green banner and the tables: far more than the one colour of a blank page.
+  EXPECT_GT(report["png"]["distinct_colours"].get<int>(), 16);
+}
+
+TEST(ReportHtml, rerun_gives_identical_bytes_and_a3_is_an_option) {
+  const Package package = vault_package();
+  const auto dir = testing::fresh_temp_dir("report_html_rerun");
+  write_report_html((dir / "a.html").string(), package);
+  write_report_html((dir / "b.html").string(), package);
+  EXPECT_EQ(testing::file_bytes(dir / "a.html"), testing::file_bytes(dir / "b.html"));
+  write_report_html((dir / "a3.html").string(), package, {.paper = "A3"});
+  EXPECT_NE(testing::file_bytes(dir / "a3.html").find("@page { size: A3"), std::string::npos);
+  EXPECT_THROW(write_report_html((dir / "letter.html").string(), package, {.paper = "Letter"}), InvalidInput);
+  EXPECT_FALSE(std::filesystem::exists(dir / "letter.html"));
+}
+
+}  // namespace
+}  // namespace tessella

@@ -1,0 +1,235 @@
+#include "formats/write_schedule_xlsx.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "core/errors.h"
+#include "formats/write_assembly_glb.h"
+#include "tests/support/export_readers.h"
+#include "tests/support/export_shapes.h"
+#include "tests/support/paths.h"
+
+namespace tessella {
+namespace {
+
+using nlohmann::json;
+using testing::vault_package;
+
+const json* sheet(const json& book, const std::string& name) {
+  for (const json& s : book["sheets"])
+    if (s["name"] == name) return &s;
+  return nullptr;
+}
+
+int column(const json& s, const std::string& header) {
+  for (size_t c = 0; c < s["headers"].size(); ++c)
+    if (s["headers"][c] == header) return static_cast<int>(c);
+  ADD_FAILURE() << "no column " << header << " in " << s["name"];
+  return 0;
+}
+
+std::string column_letters(int count) {
+  std::string name;
+  for (int c = count; c > 0; c = (c - 1) / 26) name.insert(name.begin(), char('A' + (c - 1) % 26));
+  return name;
+}
+
+json summary_value(const json& book, const std::string& item) {
+  const json& s = *sheet(book, "Summary");
+  for (const json& row : s["rows"])
+    if (row[0] == item) return row[1];
+  ADD_FAILURE() << "no Summary item " << item;
+  return nullptr;
+}
+
+class ScheduleXlsx : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    package_ = new Package(vault_package());
+    dir_ = new std::filesystem::path(testing::fresh_temp_dir("schedule_xlsx"));
+    write_schedule_xlsx((*dir_ / "schedule.xlsx").string(), *package_);
+    book_ = new json(testing::read_xlsx(*dir_ / "schedule.xlsx"));
+  }
+  static void TearDownTestSuite() {
+    delete package_;
+    delete dir_;
+    delete book_;
+  }
+  static Package* package_;
+  static std::filesystem::path* dir_;
+  static json* book_;
+};
+Package* ScheduleXlsx::package_ = nullptr;
+std::filesystem::path* ScheduleXlsx::dir_ = nullptr;
+json* ScheduleXlsx::book_ = nullptr;
+
+TEST_F(ScheduleXlsx, openpyxl_finds_every_sheet_with_frozen_header_and_id_column_and_one_autofilter) {
+  ASSERT_FALSE(book_->is_null());
+  std::vector<std::string> names;
+  for (const json& s : (*book_)["sheets"]) names.push_back(s["name"]);
+  EXPECT_EQ(names, (std::vector<std::string>{"Summary", "Types", "Panels", "Joints", "Nodes", "Members",
+                                             "Cutting"}));
+  const Package& p = *package_;
+  const std::map<std::string, size_t> rows = {{"Types", p.types.size()},   {"Panels", p.panels.size()},
+                                              {"Joints", p.joints.size()}, {"Nodes", p.nodes.size()},
+                                              {"Members", p.members.size()}, {"Cutting", p.types.size()}};
+  for (const json& s : (*book_)["sheets"]) {
+    const std::string name = s["name"];
+    EXPECT_EQ(s["freeze_panes"], "B2") << name;
+    EXPECT_EQ(s["tables"].get<int>(), 0) << name;  // an autofilter, not a table
+    const int last_row = s["max_row"].get<int>();
+    EXPECT_EQ(s["auto_filter"], "A1:" + column_letters(s["max_column"].get<int>()) + std::to_string(last_row))
+        << name;
+    if (rows.count(name)) EXPECT_EQ(s["rows"].size(), rows.at(name)) << name;
+  }
+  const json& panels = *sheet(*book_, "Panels");
+  EXPECT_EQ(panels["headers"][0], "Panel ID");
+  for (const char* header : {"Type", "Hand", "Zone", "Sequence", "Corner 0 X [mm]", "Corner 2 Z [mm]",
+                             "Centroid X [mm]", "Normal Z [-]", "Quaternion W [-]", "Area [m²]", "Weight [kg]",
+                             "Neighbours", "Worst joint", "Status"})
+    column(panels, header);
+}
+
+TEST_F(ScheduleXlsx, numbers_are_numbers_and_every_fractional_column_names_its_unit) {
+  ASSERT_FALSE(book_->is_null());
+  for (const json& s : (*book_)["sheets"]) {
+    if (s["name"] == "Summary") continue;  // item / value pairs: the unit is in the item
+    for (size_t c = 0; c < s["headers"].size(); ++c) {
+      const std::string header = s["headers"][c];
+      bool any_fraction = false;
+      for (const json& row : s["rows"]) {
+        if (header.find("[mm]") != std::string::npos || header.find("[m²]") != std::string::npos)
+          EXPECT_TRUE(row[c].is_number()) << s["name"] << " " << header << " " << row[c];
+        if (row[c].is_number_float() && row[c].get<double>() != std::floor(row[c].get<double>()))
+          any_fraction = true;
+      }
+      if (any_fraction) EXPECT_NE(header.find('['), std::string::npos) << s["name"] << ": " << header;
+    }
+  }
+}
+
+TEST_F(ScheduleXlsx, formula_cells_cache_the_values_their_formulas_compute) {
+  ASSERT_FALSE(book_->is_null());
+  const json& formulas = (*book_)["formulas"];
+  // Summary totals, per-type totals on Types and Cutting.
+  EXPECT_GE(formulas.size(), 8u + 2 * package_->types.size());
+  for (const json& f : formulas) {
+    ASSERT_FALSE(f["evaluated"].is_null()) << f["formula"];
+    ASSERT_TRUE(f["cached"].is_number()) << f["formula"];
+    const double cached = f["cached"], evaluated = f["evaluated"];
+    EXPECT_NEAR(cached, evaluated, 1e-9 * std::max(1.0, std::fabs(evaluated)))
+        << f["sheet"] << "!" << f["cell"] << " " << f["formula"];
+  }
+  const Package& p = *package_;
+  double area_m2 = 0.0;
+  for (const Panel& panel : p.panels) area_m2 += panel.area;
+  EXPECT_EQ(summary_value(*book_, "Panels").get<double>(), static_cast<double>(p.panels.size()));
+  EXPECT_EQ(summary_value(*book_, "Types").get<double>(), static_cast<double>(p.types.size()));
+  EXPECT_NEAR(summary_value(*book_, "Repetition ratio (panels / types) [-]").get<double>(),
+              double(p.panels.size()) / p.types.size(), 1e-12);
+  EXPECT_NEAR(summary_value(*book_, "Total area [m²]").get<double>(), area_m2, 1e-9);
+  // 10 mm float glass at 2500 kg/m³ is 25 kg/m².
+  EXPECT_NEAR(summary_value(*book_, "Total weight [kg]").get<double>(), 25.0 * area_m2, 1e-9);
+  EXPECT_NEAR(summary_value(*book_, "Max joint deviation [mm]").get<double>(), p.audit.dev_max * 1000.0, 1e-9);
+  EXPECT_NEAR(summary_value(*book_, "Tolerance ε [mm]").get<double>(), p.audit.tolerance_absolute * 1000.0, 1e-9);
+  EXPECT_NEAR(summary_value(*book_, "Tolerance ε [% of diagonal]").get<double>(),
+              p.audit.tolerance_relative * 100.0, 1e-12);
+  EXPECT_EQ(summary_value(*book_, "Input SHA-256"), p.job.input_sha256);
+  EXPECT_EQ(summary_value(*book_, "Audit"), p.audit.pass ? "PASS" : "FAIL");
+}
+
+TEST_F(ScheduleXlsx, placement_schedule_is_in_installation_order_with_corners_in_mm) {
+  ASSERT_FALSE(book_->is_null());
+  const json& panels = *sheet(*book_, "Panels");
+  std::map<std::string, const Panel*> panel_of;
+  for (const Panel& panel : package_->panels) panel_of[panel.id] = &panel;
+  int previous = 0;
+  const int x0 = column(panels, "Corner 0 X [mm]");
+  const int sequence = column(panels, "Sequence");
+  for (const json& row : panels["rows"]) {
+    const Panel& panel = *panel_of.at(row[0].get<std::string>());
+    EXPECT_GT(row[sequence].get<int>(), previous);
+    previous = row[sequence].get<int>();
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) EXPECT_DOUBLE_EQ(row[x0 + 3 * k + c].get<double>(), panel.corners(k, c) * 1000.0);
+  }
+}
+
+TEST_F(ScheduleXlsx, panel_ids_equal_the_assembly_model_ids) {
+  ASSERT_FALSE(book_->is_null());
+  write_assembly_glb((*dir_ / "assembly.glb").string(), *package_);
+  const json glb = testing::validate_gltf(*dir_ / "assembly.glb");
+  ASSERT_FALSE(glb.is_null());
+  std::vector<std::string> glb_ids, xlsx_ids;
+  for (const json& node : glb["gltf"]["nodes"])
+    if (node.contains("extras") && node["extras"].contains("panel_id")) glb_ids.push_back(node["extras"]["panel_id"]);
+  for (const json& row : (*sheet(*book_, "Panels"))["rows"]) xlsx_ids.push_back(row[0]);
+  EXPECT_EQ(glb_ids, xlsx_ids);  // both in installation order
+  EXPECT_EQ(std::set<std::string>(xlsx_ids.begin(), xlsx_ids.end()).size(), xlsx_ids.size());
+}
+
+TEST_F(ScheduleXlsx, cutting_sheet_lists_every_type_with_its_sheet_count) {
+  ASSERT_FALSE(book_->is_null());
+  const json& cutting = *sheet(*book_, "Cutting");
+  const CuttingPlan plan = cutting_plan(*package_);
+  ASSERT_EQ(cutting["rows"].size(), plan.types.size());
+  for (size_t t = 0; t < plan.types.size(); ++t) {
+    const json& row = cutting["rows"][t];
+    EXPECT_EQ(row[0], package_->types[t].id);
+    EXPECT_EQ(row[column(cutting, "Quantity")].get<int>(), package_->types[t].count);
+    EXPECT_EQ(row[column(cutting, "Sheets")].get<int>(), plan.types[t].sheet_count);
+  }
+}
+
+TEST(ScheduleXlsxFile, rerun_gives_identical_bytes) {
+  const Package package = vault_package();
+  const auto dir = testing::fresh_temp_dir("schedule_xlsx_rerun");
+  write_schedule_xlsx((dir / "a.xlsx").string(), package);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2100));  // past the zip's 2 s time resolution
+  write_schedule_xlsx((dir / "b.xlsx").string(), package);
+  const std::string a = testing::file_bytes(dir / "a.xlsx");
+  EXPECT_GT(a.size(), 5000u);
+  EXPECT_EQ(a, testing::file_bytes(dir / "b.xlsx"));
+}
+
+TEST(ScheduleXlsxFile, millimetre_model_gives_the_same_schedule_in_mm) {
+  const Package metres = vault_package();
+  const Package millimetres = vault_package(
+      {.cell_length = 1200.0, .noise = 2.0, .tolerance_absolute = 4.0, .units = LengthUnit::mm});
+  const auto dir = testing::fresh_temp_dir("schedule_xlsx_units");
+  write_schedule_xlsx((dir / "m.xlsx").string(), metres);
+  write_schedule_xlsx((dir / "mm.xlsx").string(), millimetres);
+  const json a = testing::read_xlsx(dir / "m.xlsx");
+  const json b = testing::read_xlsx(dir / "mm.xlsx");
+  ASSERT_FALSE(a.is_null());
+  ASSERT_FALSE(b.is_null());
+  for (const char* name : {"Types", "Panels", "Joints"}) {
+    const json& ra = (*sheet(a, name))["rows"];
+    const json& rb = (*sheet(b, name))["rows"];
+    ASSERT_EQ(ra.size(), rb.size());
+    for (size_t r = 0; r < ra.size(); ++r)
+      for (size_t c = 0; c < ra[r].size(); ++c) {
+        if (ra[r][c].is_number())
+          EXPECT_NEAR(ra[r][c].get<double>(), rb[r][c].get<double>(), 1e-6 * std::max(1.0, std::fabs(ra[r][c].get<double>())))
+              << name << " row " << r << " col " << c;
+        else
+          EXPECT_EQ(ra[r][c], rb[r][c]);
+      }
+  }
+}
+
+TEST(ScheduleXlsxFile, missing_folder_throws_io_error_and_leaves_no_temporary_file) {
+  const auto dir = testing::fresh_temp_dir("schedule_xlsx_errors");
+  EXPECT_THROW(write_schedule_xlsx((dir / "missing" / "s.xlsx").string(), vault_package()), IoError);
+  Package bad = vault_package();
+  bad.joints[0].panel_b = 10000;
+  EXPECT_THROW(write_schedule_xlsx((dir / "s.xlsx").string(), bad), InvalidInput);
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+}  // namespace
+}  // namespace tessella

@@ -1,0 +1,27 @@
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace tessella::testing {
+
+/// The Khronos glTF-Validator's report and the file's content, from tests/support/gltf_validate.js
+/// (see there): {report, gltf, world_positions, instance_world_positions, accessors}. Fails the
+/// calling test (ADD_FAILURE) and returns null when node or the script fails.
+nlohmann::json validate_gltf(const std::filesystem::path& glb, const std::string& accessors = "");
+
+/// The workbook as openpyxl reads it, from tests/support/xlsx_check.py.
+nlohmann::json read_xlsx(const std::filesystem::path& xlsx);
+
+/// The report's embedded figures (and a screenshot's colour count), from
+/// tests/support/export_report_check.py.
+nlohmann::json read_report(const std::filesystem::path& html, const std::filesystem::path& png = {});
+
+/// A file's bytes ("" when missing).
+std::string file_bytes(const std::filesystem::path& path);
+
+/// Single-quoted for the shell.
+std::string shell_quote(const std::string& text);
+
+}  // namespace tessella::testing

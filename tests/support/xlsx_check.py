@@ -1,0 +1,105 @@
+"""Reads a workbook with openpyxl (Debian's /usr/bin/python3) and prints one JSON object:
+  sheets: [{name, max_row, max_column, freeze_panes, auto_filter, tables, headers, rows}]
+    rows: the data rows below the header as cached values (data_only=True)
+  formulas: [{sheet, cell, formula, cached, evaluated}] for every formula cell; `evaluated` is
+    this script's own evaluation of the formula over the cached cell values (SUM, COUNTA, COUNTIF,
+    MAX, MIN, + - * / of cell references), null when it cannot evaluate it.
+Usage: /usr/bin/python3 tests/support/xlsx_check.py FILE.xlsx
+"""
+import json
+import re
+import sys
+
+import openpyxl
+from openpyxl.utils import range_boundaries
+
+path = sys.argv[1]
+formulas_book = openpyxl.load_workbook(path, data_only=False)
+values_book = openpyxl.load_workbook(path, data_only=True)
+
+
+def cell_value(sheet_name, ref):
+    return values_book[sheet_name][ref].value
+
+
+def range_values(sheet_name, ref):
+    min_col, min_row, max_col, max_row = range_boundaries(ref)
+    sheet = values_book[sheet_name]
+    return [sheet.cell(row=r, column=c).value
+            for r in range(min_row, max_row + 1) for c in range(min_col, max_col + 1)]
+
+
+FUNCTION = re.compile(r"(SUM|COUNTA|COUNTIF|MAX|MIN)\(([^()]*)\)")
+REFERENCE = re.compile(r"(?:(\w+)!)?\$?([A-Z]{1,3})\$?([0-9]+)")
+
+
+def evaluate(formula, home_sheet):
+    expression = formula.lstrip("=")
+
+    def reference_range(text):
+        sheet, _, ref = text.rpartition("!")
+        return range_values(sheet or home_sheet, ref.replace("$", ""))
+
+    def call(match):
+        name, args = match.group(1), match.group(2)
+        if name == "COUNTIF":
+            ref, criterion = [a.strip() for a in args.split(",", 1)]
+            criterion = criterion.strip('"')
+            return repr(sum(1 for v in reference_range(ref) if str(v) == criterion))
+        values = reference_range(args.strip())
+        if name == "COUNTA":
+            return repr(sum(1 for v in values if v is not None and v != ""))
+        numbers = [v for v in values if isinstance(v, (int, float)) and not isinstance(v, bool)]
+        if name == "SUM":
+            total = 0.0
+            for v in numbers:
+                total += v
+            return repr(total)
+        if name == "MAX":
+            return repr(max(numbers) if numbers else 0)
+        return repr(min(numbers) if numbers else 0)
+
+    expression = FUNCTION.sub(call, expression)
+
+    def single(match):
+        value = cell_value(match.group(1) or home_sheet, match.group(2) + match.group(3))
+        return repr(float(value))
+
+    expression = REFERENCE.sub(single, expression)
+    if not re.fullmatch(r"[0-9eE+\-*/(). ]+", expression):
+        return None
+    return eval(expression, {"__builtins__": {}})  # only numbers and operators remain
+
+
+def plain(value):
+    if isinstance(value, (int, float, str, bool)) or value is None:
+        return value
+    return str(value)
+
+
+report = {"sheets": [], "formulas": []}
+for sheet in formulas_book.worksheets:
+    values = values_book[sheet.title]
+    headers = [c.value for c in sheet[1]] if sheet.max_row >= 1 else []
+    rows = [[plain(c.value) for c in row] for row in values.iter_rows(min_row=2)]
+    report["sheets"].append({
+        "name": sheet.title,
+        "max_row": sheet.max_row,
+        "max_column": sheet.max_column,
+        "freeze_panes": sheet.freeze_panes,
+        "auto_filter": sheet.auto_filter.ref,
+        "tables": len(sheet.tables),
+        "headers": headers,
+        "rows": rows,
+    })
+    for row in sheet.iter_rows():
+        for c in row:
+            if isinstance(c.value, str) and c.value.startswith("="):
+                report["formulas"].append({
+                    "sheet": sheet.title,
+                    "cell": c.coordinate,
+                    "formula": c.value,
+                    "cached": plain(values[c.coordinate].value),
+                    "evaluated": evaluate(c.value, sheet.title),
+                })
+print(json.dumps(report))
