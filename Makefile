@@ -19,12 +19,17 @@ test: build
 
 demo: build
 	$(BUILD)/tessella run -o demo-out
+	@echo "demo: the package is in $(CURDIR)/demo-out — open demo-out/report.html, demo-out/assembly.glb, demo-out/schedule.xlsx"
 
 bench: build
-	bash bench/run
+	$(BUILD)/bench/rationalize_table | tee bench/results/rationalize.md
 
 test-asan:
 	$(MAKE) test BUILD=build-asan CMAKE_FLAGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DTESSELLA_SANITIZE=ON"
+
+.PHONY: fuzz
+fuzz:
+	bash scripts/fuzz
 
 clean:
 	rm -rf $(BUILD) build-asan demo-out

@@ -9,6 +9,7 @@
 
 #include "core/topology.h"
 #include "examples/examples.h"
+#include "examples/membrane.h"
 #include "optimize/rationalize.h"
 
 using namespace tessella;
@@ -61,7 +62,49 @@ void run_row(const Row& row) {
 
 }  // namespace
 
+// `--iteration-cost N`: mean per-iteration timings of 10 iterations on a form-found membrane of
+// about N triangles (fixed mode, 16 classes), split by stage.
+int iteration_cost(int triangles) {
+  const Mesh mesh = make_membrane(triangles);
+  const Topology topology = build_topology(mesh);
+  std::vector<IterationStats> history;
+  RationalizeOptions options;
+  options.tolerance = {1e-9, true};
+  options.mode = RationalizeMode::fixed;
+  options.types = 16;
+  options.max_types = 16;
+  options.max_iterations = 11;
+  const auto start = std::chrono::steady_clock::now();
+  const RationalizeResult r = rationalize(mesh, topology, options);
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  IterationTimings mean;
+  double seconds = 0;
+  int n = 0;
+  for (const IterationStats& s : r.history) {
+    if (s.iteration == 1) continue;  // the first iteration includes the symbolic analysis
+    ++n;
+    seconds += s.seconds;
+    mean.assignment += s.timings.assignment;
+    mean.canonical_fit += s.timings.canonical_fit;
+    mean.placement += s.timings.placement;
+    mean.closest_points += s.timings.closest_points;
+    mean.assembly += s.timings.assembly;
+    mean.factorisation += s.timings.factorisation;
+    mean.solve += s.timings.solve;
+  }
+  std::printf("| %d | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.2f |\n", static_cast<int>(mesh.F.rows()),
+              seconds / n, mean.assignment / n, mean.canonical_fit / n, mean.placement / n, mean.closest_points / n,
+              mean.assembly / n, mean.factorisation / n, mean.solve / n, total);
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "--iteration-cost") {
+    std::printf("| triangles | s/iteration | assignment | canonical fit | placement | closest points | assembly | factorisation | solve | total s (11 it. + setup) |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+    for (int i = 2; i < argc; ++i) iteration_cost(std::atoi(argv[i]));
+    return 0;
+  }
   std::vector<Row> rows;
   for (int i = 1; i < argc; ++i) {
     std::string spec = argv[i];

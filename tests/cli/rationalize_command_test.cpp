@@ -1,0 +1,118 @@
+// End-to-end checks of `tessella cluster`, `tessella rationalize` and `tessella run` through the
+// real binary: outputs read back, recomputed, and compared byte for byte across reruns.
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "core/topology.h"
+#include "formats/run_folder.h"
+#include "optimize/place_panels.h"
+#include "tests/support/paths.h"
+
+namespace tessella {
+namespace {
+
+using testing::fresh_temp_dir;
+using testing::run_tessella;
+
+std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::filesystem::path example_file(const std::filesystem::path& dir, const std::string& name) {
+  const std::filesystem::path file = dir / (name + ".obj");
+  const auto r = run_tessella("example " + name + " -o '" + file.string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return file;
+}
+
+TEST(RationalizeCommand, reported_max_joint_deviation_equals_the_one_recomputed_from_panels_csv) {
+  const auto dir = fresh_temp_dir("rationalize_recompute");
+  const auto input = example_file(dir, "membrane");
+  const auto r = run_tessella("rationalize '" + input.string() + "' --tolerance 0.1% --json -o '" + (dir / "run").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const RunFolder run = read_run_folder((dir / "run").string());
+  const Topology topology = build_topology(run.panelization.surface);
+  const double recomputed = joint_deviations(run.panelization, topology).max;
+  const auto at = r.out.find("\"max_joint_dev\":");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const double reported = std::stod(r.out.substr(at + 16));
+  EXPECT_NEAR(recomputed, reported, 1e-9 * run.info.input_diagonal);
+  EXPECT_LE(recomputed, 0.001 * run.info.input_diagonal * (1 + 1e-12));
+  EXPECT_TRUE(run.info.met_tolerance);
+  EXPECT_EQ(run.info.history.size(), static_cast<size_t>(run.info.iterations));
+}
+
+TEST(RationalizeCommand, same_input_and_options_give_byte_identical_outputs) {
+  const auto dir = fresh_temp_dir("rationalize_determinism");
+  const auto input = example_file(dir, "dome");
+  for (const char* run : {"a", "b"}) {
+    const auto r = run_tessella("rationalize '" + input.string() + "' --tolerance 0.2% --max-types 6 --quiet -o '" +
+                                (dir / run).string() + "'");
+    ASSERT_LE(r.exit_code, 1) << r.err;
+  }
+  for (const char* file : {"surface.obj", "panels.csv", "types.csv"})
+    EXPECT_EQ(slurp(dir / "a" / file), slurp(dir / "b" / file)) << file;
+}
+
+TEST(RationalizeCommand, tolerance_not_met_writes_the_best_iterate_and_exits_1) {
+  const auto dir = fresh_temp_dir("rationalize_not_met");
+  const auto input = example_file(dir, "dome");
+  const auto r = run_tessella("rationalize '" + input.string() +
+                              "' --tolerance 0.0001% --max-types 2 --max-iterations 40 --quiet -o '" + (dir / "run").string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const RunFolder run = read_run_folder((dir / "run").string());
+  EXPECT_FALSE(run.info.met_tolerance);
+  EXPECT_LE(run.panelization.types.size(), 2u);
+}
+
+TEST(RationalizeCommand, bad_options_exit_2_and_write_nothing) {
+  const auto dir = fresh_temp_dir("rationalize_bad_options");
+  const auto input = example_file(dir, "dome");
+  const std::string out = (dir / "run").string();
+  for (const std::string& options : {std::string("--tolerance -1%"), std::string("--tolerance abc"),
+                                     std::string("--types 100000"), std::string("--types 5 --max-types 2")}) {
+    const auto r = run_tessella("rationalize '" + input.string() + "' " + options + " -o '" + out + "'");
+    EXPECT_EQ(r.exit_code, 2) << options << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << options;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  const auto missing = run_tessella("rationalize '" + (dir / "missing.obj").string() + "' -o '" + out + "'");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("missing.obj"), std::string::npos) << missing.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(ClusterCommand, writes_the_unchanged_surface_and_congruent_panels) {
+  const auto dir = fresh_temp_dir("cluster_command");
+  const auto input = example_file(dir, "hypar");
+  const auto r = run_tessella("cluster '" + input.string() + "' --types 8 --json -o '" + (dir / "run").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const RunFolder run = read_run_folder((dir / "run").string());
+  EXPECT_EQ(run.panelization.types.size(), 8u);
+  EXPECT_EQ(slurp(dir / "run" / "surface.obj").empty(), false);
+  // The surface is the input's: vertex for vertex (OBJ written at round-trip precision).
+  const auto original = run_tessella("example hypar -o '" + (dir / "again.obj").string() + "'");
+  ASSERT_EQ(original.exit_code, 0);
+  EXPECT_EQ(slurp(dir / "run" / "surface.obj"), slurp(dir / "again.obj"));
+}
+
+TEST(RunCommand, with_no_input_runs_the_built_in_example_into_a_package) {
+  const auto dir = fresh_temp_dir("run_command");
+  const auto r = run_tessella("run --tolerance 0.1% --quiet -o '" + (dir / "pkg").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* file : {"surface.obj", "panels.csv", "types.csv", "rationalization.json", "joints.csv", "audit.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "pkg" / file)) << file;
+  // Nothing temporary is left beside the package.
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().rfind(".pkg", 0), std::string::npos) << entry.path();
+  const auto audit = run_tessella("audit '" + (dir / "pkg").string() + "'");
+  EXPECT_EQ(audit.exit_code, 0) << audit.err;
+}
+
+}  // namespace
+}  // namespace tessella
