@@ -20,7 +20,9 @@ std::string mm_text(double value) {
   return text;
 }
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 Eigen::Matrix2d rotation(double angle_rad) {
   Eigen::Matrix2d r;
@@ -49,8 +51,8 @@ Tri moved(const Tri& tri, const Rigid& motion) {
 /// difference points lies inside the hull, so the far end of the line's intersection with all 9
 /// discs and all 36 segments (moved by ±gap along their normals) is the far end of the line's
 /// intersection with the grown hull: exact, no search.
-double last_contact(const Tri& A, const Tri& B, const Eigen::Vector2d& base, const Eigen::Vector2d& u,
-                    double gap) {
+double last_contact(const Tri& A, const Tri& B, const Eigen::Vector2d& base,
+                    const Eigen::Vector2d& u, double gap) {
   std::array<Eigen::Vector2d, 9> d;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) d[3 * i + j] = A[i] - B[j] - base;
@@ -85,9 +87,9 @@ double last_contact(const Tri& A, const Tri& B, const Eigen::Vector2d& base, con
 /// both in the band 0 ≤ y ≤ height; strip order U0 D0 U1 D1 …; every part ≥ kerf from the others.
 struct StripGeometry {
   int edge = 0;
-  Rigid place_u, place_d;      ///< drawing frame → strip frame, for k = 0
-  double pitch = 0.0;          ///< along the strip, U_k → U_k+1
-  double height = 0.0;         ///< band height of the strip
+  Rigid place_u, place_d;           ///< drawing frame → strip frame, for k = 0
+  double pitch = 0.0;               ///< along the strip, U_k → U_k+1
+  double height = 0.0;              ///< band height of the strip
   double u_max = 0.0, d_max = 0.0;  ///< largest x of U0 and D0 (the smallest of both is 0)
 };
 
@@ -131,8 +133,9 @@ struct StripCount {
 
 StripCount strip_count(const StripGeometry& g, double length) {
   const auto last_index = [&](double extent) {
-    return extent > length + fit_slack_mm ? -1
-                                          : static_cast<int>(std::floor((length + fit_slack_mm - extent) / g.pitch));
+    return extent > length + fit_slack_mm
+               ? -1
+               : static_cast<int>(std::floor((length + fit_slack_mm - extent) / g.pitch));
   };
   const int k_u = last_index(g.u_max), k_d = last_index(g.d_max);
   StripCount c;
@@ -147,8 +150,8 @@ StripCount strip_count(const StripGeometry& g, double length) {
 /// A rectangle region filled by rows of strips and, recursively, its two left-over bands.
 struct Fill {
   int count = 0;
-  int geometry = -1;        ///< index into the strip geometries; −1: empty
-  bool along_y = false;     ///< strips run along the region's y
+  int geometry = -1;     ///< index into the strip geometries; −1: empty
+  bool along_y = false;  ///< strips run along the region's y
   int rows = 0;
   int per_strip = 0;
   bool end_full_band = false;  ///< guillotine variant: the end band spans the full band height
@@ -157,7 +160,8 @@ struct Fill {
 
 class SheetFiller {
  public:
-  SheetFiller(std::vector<StripGeometry> strips, double kerf) : strips_(std::move(strips)), kerf_(kerf) {
+  SheetFiller(std::vector<StripGeometry> strips, double kerf)
+      : strips_(std::move(strips)), kerf_(kerf) {
     min_height_ = std::numeric_limits<double>::infinity();
     for (const auto& g : strips_) min_height_ = std::min(min_height_, g.height);
   }
@@ -169,9 +173,10 @@ class SheetFiller {
       for (const bool along_y : {false, true}) {
         const double length = along_y ? height : width, band = along_y ? width : height;
         const StripGeometry& s = strips_[g];
-        const int max_rows = s.height > band + fit_slack_mm
-                                 ? 0
-                                 : static_cast<int>(std::floor((band + kerf_ + fit_slack_mm) / (s.height + kerf_)));
+        const int max_rows =
+            s.height > band + fit_slack_mm
+                ? 0
+                : static_cast<int>(std::floor((band + kerf_ + fit_slack_mm) / (s.height + kerf_)));
         const StripCount strip = strip_count(s, length);
         if (max_rows == 0 || strip.parts == 0) continue;
         for (int rows = max_rows; rows >= std::max(1, max_rows - 1); --rows) {
@@ -179,7 +184,8 @@ class SheetFiller {
             Fill f{rows * strip.parts, g, along_y, rows, strip.parts, end_full_band, strip.used};
             if (depth > 0) {
               const auto [top, end] = leftovers(f, width, height);
-              f.count += best(top[0], top[1], depth - 1).count + best(end[0], end[1], depth - 1).count;
+              f.count +=
+                  best(top[0], top[1], depth - 1).count + best(end[0], end[1], depth - 1).count;
             }
             if (f.count > best_fill.count) best_fill = f;
             if (depth == 0) break;  // variants differ only in their left-overs
@@ -207,9 +213,17 @@ class SheetFiller {
         const Rigid step{0.0, Eigen::Vector2d((k / 2) * s.pitch, row * (s.height + kerf_))};
         out.push_back(compose(to_outer, compose(step, base)));
       }
+    // Described in sheet terms: region frames are quarter turns of the sheet's.
+    const bool quarter = std::abs(std::sin(frame.angle_rad)) > 0.5;
+    Eigen::Vector2d corner = frame(Eigen::Vector2d::Zero());
+    for (const auto& c :
+         {Eigen::Vector2d(width, 0), Eigen::Vector2d(0, height), Eigen::Vector2d(width, height)})
+      corner = corner.cwiseMin(frame(c));
     description.push_back(std::to_string(f.rows) + " x " + std::to_string(f.per_strip) + " on l" +
-                          std::to_string(s.edge) + " along " + (f.along_y ? "y" : "x") + " of " +
-                          mm_text(width) + " x " + mm_text(height) + " mm");
+                          std::to_string(s.edge) + " along " + (f.along_y != quarter ? "y" : "x") +
+                          " in " + mm_text(quarter ? height : width) + " x " +
+                          mm_text(quarter ? width : height) + " mm at " + mm_text(corner.x()) +
+                          "," + mm_text(corner.y()));
     if (depth == 0) return;
     const auto [top, end] = leftovers(f, width, height);
     const auto [top_origin, end_origin] = leftover_origins(f);
@@ -256,8 +270,7 @@ void check_job(const JobInfo& job, const CuttingPlanOptions& options) {
       2 * options.edge_margin_mm >= std::min(job.sheet_width_mm, job.sheet_height_mm))
     throw InvalidInput("sheet edge margin " + mm_text(options.edge_margin_mm) +
                        " mm must be non-negative and leave room on the sheet");
-  if (options.guillotine_depth < 0)
-    throw InvalidInput("guillotine depth must not be negative");
+  if (options.guillotine_depth < 0) throw InvalidInput("guillotine depth must not be negative");
 }
 
 }  // namespace
@@ -265,8 +278,10 @@ void check_job(const JobInfo& job, const CuttingPlanOptions& options) {
 CutTriangle cut_triangle(const PanelType& type, const JobInfo& job) {
   const double mm = metres_per_unit(job.units) * 1000.0;
   const CanonicalTriangle& c = type.shape;
-  if (!std::isfinite(c.x1) || !std::isfinite(c.x2) || !std::isfinite(c.y2) || c.x1 <= 0 || c.y2 <= 0)
-    throw InvalidInput("type " + type.id + ": canonical triangle must be finite with x1 > 0 and y2 > 0");
+  if (!std::isfinite(c.x1) || !std::isfinite(c.x2) || !std::isfinite(c.y2) || c.x1 <= 0 ||
+      c.y2 <= 0)
+    throw InvalidInput("type " + type.id +
+                       ": canonical triangle must be finite with x1 > 0 and y2 > 0");
   if (!std::isfinite(job.joint_width_mm) || job.joint_width_mm < 0)
     throw InvalidInput("joint width " + mm_text(job.joint_width_mm) + " mm must not be negative");
   CutTriangle t;
@@ -295,7 +310,8 @@ CuttingPlan cutting_plan(const Package& package, const CuttingPlanOptions& optio
   const JobInfo& job = package.job;
   check_job(job, options);
   const double margin = options.edge_margin_mm;
-  const double usable_w = job.sheet_width_mm - 2 * margin, usable_h = job.sheet_height_mm - 2 * margin;
+  const double usable_w = job.sheet_width_mm - 2 * margin,
+               usable_h = job.sheet_height_mm - 2 * margin;
   const double sheet_area = job.sheet_width_mm * job.sheet_height_mm;
   CuttingPlan plan;
   for (int type_index = 0; type_index < static_cast<int>(package.types.size()); ++type_index) {
@@ -313,14 +329,15 @@ CuttingPlan cutting_plan(const Package& package, const CuttingPlanOptions& optio
     const SheetFiller filler(strips, job.kerf_mm);
     std::vector<Rigid> slots;
     std::vector<std::string> description;
-    filler.emit(usable_w, usable_h, options.guillotine_depth, Rigid{0.0, Eigen::Vector2d(margin, margin)},
-                slots, description);
+    filler.emit(usable_w, usable_h, options.guillotine_depth,
+                Rigid{0.0, Eigen::Vector2d(margin, margin)}, slots, description);
     if (slots.empty()) {
       const auto& q = tp.cut.cut_mm;
-      throw InvalidInput("type " + type.id + ": cut triangle with edges " + mm_text((q[1] - q[0]).norm()) +
-                         " x " + mm_text((q[2] - q[1]).norm()) + " x " + mm_text((q[0] - q[2]).norm()) +
-                         " mm does not fit the " + mm_text(job.sheet_width_mm) + " x " +
-                         mm_text(job.sheet_height_mm) + " mm sheet" +
+      throw InvalidInput("type " + type.id + ": cut triangle with edges " +
+                         mm_text((q[1] - q[0]).norm()) + " x " + mm_text((q[2] - q[1]).norm()) +
+                         " x " + mm_text((q[0] - q[2]).norm()) + " mm does not fit the " +
+                         mm_text(job.sheet_width_mm) + " x " + mm_text(job.sheet_height_mm) +
+                         " mm sheet" +
                          (margin > 0 ? " less its " + mm_text(margin) + " mm edge margin" : ""));
     }
     tp.parts_per_sheet = static_cast<int>(slots.size());

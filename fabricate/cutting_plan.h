@@ -1,9 +1,8 @@
 #pragma once
+#include <Eigen/Core>
 #include <array>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "fabricate/package.h"
 
@@ -15,7 +14,7 @@ namespace tessella {
 struct CutTriangle {
   std::array<Eigen::Vector2d, 3> nominal_mm;
   std::array<Eigen::Vector2d, 3> cut_mm;
-  double inset_mm = 0.0;           ///< half the joint width
+  double inset_mm = 0.0;  ///< half the joint width
   double nominal_area_mm2 = 0.0;
   double cut_area_mm2 = 0.0;
   double cut_inradius_mm = 0.0;
@@ -36,11 +35,11 @@ struct CuttingPlanOptions {
 
 /// One part on a sheet: sheet point = R(rotation_deg) · drawing-frame point + translation_mm.
 struct PlacedPart {
-  int panel = 0;            ///< index into Package::panels
+  int panel = 0;  ///< index into Package::panels
   std::string panel_id;
-  bool is_back = false;     ///< installed turned over; cut like every other part (front face up)
+  bool is_back = false;  ///< installed turned over; cut like every other part (front face up)
   std::array<Eigen::Vector2d, 3> corners_mm;  ///< cut-outline corners c0, c1, c2 in sheet mm
-  double rotation_deg = 0.0;  ///< counter-clockwise, in [0, 360)
+  double rotation_deg = 0.0;                  ///< counter-clockwise, in [0, 360)
   Eigen::Vector2d translation_mm = Eigen::Vector2d::Zero();
 };
 
@@ -53,15 +52,15 @@ struct SheetLayout {
 
 /// The stock-sheet layout of one type. Yield counts the cut-outline area of the parts.
 struct TypeCuttingPlan {
-  int type = 0;               ///< index into Package::types
+  int type = 0;  ///< index into Package::types
   std::string type_id;
   CutTriangle cut;
   double sheet_width_mm = 0.0, sheet_height_mm = 0.0, kerf_mm = 0.0;
-  int parts_per_sheet = 0;    ///< capacity of one full sheet
+  int parts_per_sheet = 0;  ///< capacity of one full sheet
   int sheet_count = 0;
-  double yield_pct = 0.0;     ///< all parts' cut area / (sheet_count · sheet area) · 100
+  double yield_pct = 0.0;             ///< all parts' cut area / (sheet_count · sheet area) · 100
   double full_sheet_yield_pct = 0.0;  ///< parts_per_sheet parts on one sheet
-  std::string layout;         ///< how the sheet is filled, for people ("l0 strips along y: 3 × 9; …")
+  std::string layout;  ///< how the sheet is filled, for people ("l0 strips along y: 3 × 9; …")
   std::vector<SheetLayout> sheets;
 };
 

@@ -41,21 +41,24 @@ Drawing sheet_drawing(const Package& package, const TypeCuttingPlan& tp, const S
   const double arm = 1.5 * th;
   d.add_line(DrawLayer::dim, Vec(-arm, 0), Vec(arm, 0));
   d.add_line(DrawLayer::dim, Vec(0, -arm), Vec(0, arm));
-  d.add_text({DrawLayer::label, Vec(-0.5 * th, -1.5 * th), th, "origin 0,0", 0.0, TextAlign::right});
+  d.add_text(
+      {DrawLayer::label, Vec(-0.5 * th, -1.5 * th), th, "origin 0,0", 0.0, TextAlign::right});
   const double off = 3.0 * th;
   d.add_line(DrawLayer::dim, Vec(0, -off), Vec(W, -off));
   d.add_line(DrawLayer::dim, Vec(W, -0.5 * th), Vec(W, -off - 0.5 * th));
-  d.add_text({DrawLayer::dim, Vec(W / 2, -off + 0.4 * th), th, fixed(W, 1), 0.0, TextAlign::centre});
+  d.add_text(
+      {DrawLayer::dim, Vec(W / 2, -off + 0.4 * th), th, fixed(W, 1), 0.0, TextAlign::centre});
   d.add_line(DrawLayer::dim, Vec(-off, 0), Vec(-off, H));
   d.add_line(DrawLayer::dim, Vec(-0.5 * th, H), Vec(-off - 0.5 * th, H));
-  d.add_text({DrawLayer::dim, Vec(-off - 0.4 * th, H / 2), th, fixed(H, 1), 90.0, TextAlign::centre});
+  d.add_text(
+      {DrawLayer::dim, Vec(-off - 0.4 * th, H / 2), th, fixed(H, 1), 90.0, TextAlign::centre});
 
   const double label_height = std::clamp(0.2 * tp.cut.cut_inradius_mm, 1.0, 40.0);
   int backs = 0;
   for (const PlacedPart& part : sheet.parts) {
     d.add_path(DrawLayer::cut, {part.corners_mm.begin(), part.corners_mm.end()}, true);
-    d.add_text({DrawLayer::label, incenter(part.corners_mm) - Vec(0, 0.5 * label_height), label_height,
-                part.panel_id, 0.0, TextAlign::centre});
+    d.add_text({DrawLayer::label, incenter(part.corners_mm) - Vec(0, 0.5 * label_height),
+                label_height, part.panel_id, 0.0, TextAlign::centre});
     backs += part.is_back ? 1 : 0;
   }
 
@@ -64,12 +67,13 @@ Drawing sheet_drawing(const Package& package, const TypeCuttingPlan& tp, const S
     d.add_text({DrawLayer::label, Vec(0, y), th, text, 0.0, TextAlign::left});
     y -= 1.8 * th;
   };
-  line("Type " + tp.type_id + " sheet " + std::to_string(sheet.number) + " of " + std::to_string(tp.sheet_count) +
-       ": " + std::to_string(sheet.parts.size()) + " parts (front " +
-       std::to_string(sheet.parts.size() - backs) + ", back " + std::to_string(backs) + "), yield " +
-       fixed(sheet.yield_pct, 1) + " %");
-  line("Sheet " + fixed(W, 1) + " x " + fixed(H, 1) + " mm, kerf " + fixed(tp.kerf_mm, 1) + " mm, cut outline = nominal inset by " +
-       fixed(tp.cut.inset_mm, 1) + " mm; parts cut front face up");
+  line("Type " + tp.type_id + " sheet " + std::to_string(sheet.number) + " of " +
+       std::to_string(tp.sheet_count) + ": " + std::to_string(sheet.parts.size()) +
+       " parts (front " + std::to_string(sheet.parts.size() - backs) + ", back " +
+       std::to_string(backs) + "), yield " + fixed(sheet.yield_pct, 1) + " %");
+  line("Sheet " + fixed(W, 1) + " x " + fixed(H, 1) + " mm, kerf " + fixed(tp.kerf_mm, 1) +
+       " mm, cut outline = nominal inset by " + fixed(tp.cut.inset_mm, 1) +
+       " mm; parts cut front face up");
   line("Layout: " + tp.layout);
   line("Project: " + package.job.project_name + "   Units: mm   Scale: 1:1   Tool: tessella " +
        package.job.tool_version);
@@ -85,15 +89,18 @@ std::string csv_field(const std::string& text) {
 
 }  // namespace
 
-std::vector<std::filesystem::path> write_cutting_plans(const Package& package, const CuttingPlan& plan,
+std::vector<std::filesystem::path> write_cutting_plans(const Package& package,
+                                                       const CuttingPlan& plan,
                                                        const std::filesystem::path& folder,
                                                        const CuttingPlanFilesOptions& options) {
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
-  if (!std::filesystem::is_directory(folder)) throw IoError(folder.string() + ": cannot create the folder");
+  if (!std::filesystem::is_directory(folder))
+    throw IoError(folder.string() + ": cannot create the folder");
   std::vector<std::filesystem::path> written;
   std::ostringstream csv;
-  csv << "type_id,sheet,sheets_of_type,file_stem,sheet_width_mm,sheet_height_mm,kerf_mm,joint_mm,parts,front_parts,"
+  csv << "type_id,sheet,sheets_of_type,file_stem,sheet_width_mm,sheet_height_mm,kerf_mm,joint_mm,"
+         "parts,front_parts,"
          "back_parts,parts_per_sheet,part_cut_area_mm2,yield_pct,type_yield_pct,layout,panel_ids\n";
   for (const TypeCuttingPlan& tp : plan.types) {
     for (const SheetLayout& sheet : tp.sheets) {
@@ -103,7 +110,8 @@ std::vector<std::filesystem::path> write_cutting_plans(const Package& package, c
       const double margin = 20.0;
       page = {page[0] - margin, page[1] - margin, page[2] + margin, page[3] + margin};
       const auto svg = folder / (stem + ".svg"), dxf = folder / (stem + ".dxf");
-      write_file_atomically(svg, internal::svg_document(drawing, page, options.colours, "tessella " + stem));
+      write_file_atomically(
+          svg, internal::svg_document(drawing, page, options.colours, "tessella " + stem));
       internal::write_dxf_drawing(drawing, dxf, options.dxf_version);
       written.push_back(svg);
       written.push_back(dxf);
@@ -114,12 +122,13 @@ std::vector<std::filesystem::path> write_cutting_plans(const Package& package, c
         backs += part.is_back ? 1 : 0;
         ids += (ids.empty() ? "" : " ") + part.panel_id;
       }
-      csv << csv_field(tp.type_id) << ',' << sheet.number << ',' << tp.sheet_count << ',' << csv_field(stem) << ','
-          << fixed(tp.sheet_width_mm, 1) << ',' << fixed(tp.sheet_height_mm, 1) << ',' << fixed(tp.kerf_mm, 2) << ','
+      csv << csv_field(tp.type_id) << ',' << sheet.number << ',' << tp.sheet_count << ','
+          << csv_field(stem) << ',' << fixed(tp.sheet_width_mm, 1) << ','
+          << fixed(tp.sheet_height_mm, 1) << ',' << fixed(tp.kerf_mm, 2) << ','
           << fixed(package.job.joint_width_mm, 2) << ',' << sheet.parts.size() << ','
           << sheet.parts.size() - backs << ',' << backs << ',' << tp.parts_per_sheet << ','
-          << fixed(tp.cut.cut_area_mm2, 1) << ',' << fixed(sheet.yield_pct, 2) << ',' << fixed(tp.yield_pct, 2)
-          << ',' << csv_field(tp.layout) << ',' << csv_field(ids) << '\n';
+          << fixed(tp.cut.cut_area_mm2, 1) << ',' << fixed(sheet.yield_pct, 2) << ','
+          << fixed(tp.yield_pct, 2) << ',' << csv_field(tp.layout) << ',' << csv_field(ids) << '\n';
     }
   }
   const auto csv_path = folder / "plan.csv";

@@ -23,7 +23,8 @@ struct CuttingPlanFilesOptions {
 /// cut-outline area / sheet area), type_yield_pct (over all sheets of the type), layout,
 /// panel_ids (space-separated, in placing order). Files are written atomically and
 /// deterministically; `folder` is created if missing. Returns the files written; throws IoError.
-std::vector<std::filesystem::path> write_cutting_plans(const Package& package, const CuttingPlan& plan,
+std::vector<std::filesystem::path> write_cutting_plans(const Package& package,
+                                                       const CuttingPlan& plan,
                                                        const std::filesystem::path& folder,
                                                        const CuttingPlanFilesOptions& options = {});
 

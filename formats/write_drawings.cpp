@@ -39,9 +39,11 @@ double corner_angle_rad(const std::array<Vec, 3>& p, int k) {
 std::array<double, 4> add_etching(Drawing& d, const CutTriangle& cut, const std::string& id) {
   // Lay out at cap height 1, then scale so that everything keeps within 75 % of the incircle.
   const auto layout = [&](double h) {
-    std::vector<std::vector<Vec>> strokes = internal::stroke_text(id, cut.incenter_mm + Vec(0, 0.7 * h), h, true);
+    std::vector<std::vector<Vec>> strokes =
+        internal::stroke_text(id, cut.incenter_mm + Vec(0, 0.7 * h), h, true);
     const double half = std::max(internal::stroke_text_width_mm(id, h), 2.0 * h) / 2;
-    const Vec tail = cut.incenter_mm + Vec(-half, -0.7 * h), tip = cut.incenter_mm + Vec(half, -0.7 * h);
+    const Vec tail = cut.incenter_mm + Vec(-half, -0.7 * h),
+              tip = cut.incenter_mm + Vec(half, -0.7 * h);
     strokes.push_back({tail, tip});
     strokes.push_back({tip + Vec(-0.4 * h, 0.3 * h), tip, tip + Vec(-0.4 * h, -0.3 * h)});
     return strokes;
@@ -53,7 +55,8 @@ std::array<double, 4> add_etching(Drawing& d, const CutTriangle& cut, const std:
   std::array<double, 4> box{1e300, 1e300, -1e300, -1e300};
   for (auto& stroke : layout(h)) {
     for (const auto& q : stroke)
-      box = {std::min(box[0], q.x()), std::min(box[1], q.y()), std::max(box[2], q.x()), std::max(box[3], q.y())};
+      box = {std::min(box[0], q.x()), std::min(box[1], q.y()), std::max(box[2], q.x()),
+             std::max(box[3], q.y())};
     const bool closed = stroke.size() > 2 && (stroke.front() - stroke.back()).norm() < 1e-9;
     if (closed) stroke.pop_back();
     d.add_path(DrawLayer::etch, stroke, closed);
@@ -63,7 +66,8 @@ std::array<double, 4> add_etching(Drawing& d, const CutTriangle& cut, const std:
 
 /// Edge dimensions outside the nominal outline (extension lines, dimension line with 45° ticks,
 /// length text) and corner angles inside it.
-void add_dimensions(Drawing& d, const CutTriangle& cut, double th, const std::array<double, 4>& etch_box) {
+void add_dimensions(Drawing& d, const CutTriangle& cut, double th,
+                    const std::array<double, 4>& etch_box) {
   const auto& p = cut.nominal_mm;
   const double offset = 3.0 * th, gap = 0.6 * th;
   for (int k = 0; k < 3; ++k) {
@@ -84,14 +88,16 @@ void add_dimensions(Drawing& d, const CutTriangle& cut, double th, const std::ar
     const Vec up(-std::sin(a_rad), std::cos(a_rad));
     const double baseline = offset + 0.5 * th + (up.dot(n) > 0 ? 0.0 : th);
     d.add_text({DrawLayer::dim, 0.5 * (a + b) + baseline * n, th,
-                "l" + std::to_string(k) + " " + fixed((b - a).norm(), 1), angle, TextAlign::centre});
+                "l" + std::to_string(k) + " " + fixed((b - a).norm(), 1), angle,
+                TextAlign::centre});
   }
   // Corner angles inside their corners where the text fits between the outline and the etching;
   // the notes list all three anyway.
   for (int k = 0; k < 3; ++k) {
     const Vec u = (p[(k + 1) % 3] - p[k]).normalized(), v = (p[(k + 2) % 3] - p[k]).normalized();
     const double theta = corner_angle_rad(p, k);
-    const std::string text = "a" + std::to_string(k) + " " + fixed(theta * 180.0 / std::numbers::pi, 2) + "%%d";
+    const std::string text =
+        "a" + std::to_string(k) + " " + fixed(theta * 180.0 / std::numbers::pi, 2) + "%%d";
     const double half_w = internal::estimated_text_width_mm(text, th) / 2, half_h = 0.75 * th;
     const double reach = 2.0 * th / std::sin(theta / 2) + half_w;
     const Vec centre = p[k] + reach * (u + v).normalized();
@@ -100,12 +106,16 @@ void add_dimensions(Drawing& d, const CutTriangle& cut, double th, const std::ar
       for (const double sy : {-1.0, 1.0}) {
         const Vec q = centre + Vec(sx * half_w, sy * half_h);
         for (int e = 0; e < 3; ++e)  // inside the nominal outline, off the cut line
-          fits = fits && cross2(p[(e + 1) % 3] - p[e], q - p[e]) / (p[(e + 1) % 3] - p[e]).norm() > cut.inset_mm + 0.3 * th;
+          fits = fits && cross2(p[(e + 1) % 3] - p[e], q - p[e]) / (p[(e + 1) % 3] - p[e]).norm() >
+                             cut.inset_mm + 0.3 * th;
       }
     const double clear = 0.5 * th;  // keep off the etching's box
-    fits = fits && (centre.x() + half_w + clear < etch_box[0] || centre.x() - half_w - clear > etch_box[2] ||
-                    centre.y() + half_h + clear < etch_box[1] || centre.y() - half_h - clear > etch_box[3]);
-    if (fits) d.add_text({DrawLayer::dim, centre - Vec(0, 0.5 * th), th, text, 0.0, TextAlign::centre});
+    fits =
+        fits &&
+        (centre.x() + half_w + clear < etch_box[0] || centre.x() - half_w - clear > etch_box[2] ||
+         centre.y() + half_h + clear < etch_box[1] || centre.y() - half_h - clear > etch_box[3]);
+    if (fits)
+      d.add_text({DrawLayer::dim, centre - Vec(0, 0.5 * th), th, text, 0.0, TextAlign::centre});
   }
 }
 
@@ -113,7 +123,8 @@ std::vector<std::string> id_lines(const std::vector<std::string>& ids) {
   std::vector<std::string> lines;
   for (size_t i = 0; i < ids.size(); i += ids_per_line) {
     std::string line;
-    for (size_t j = i; j < std::min(ids.size(), i + ids_per_line); ++j) line += (j > i ? "  " : "") + ids[j];
+    for (size_t j = i; j < std::min(ids.size(), i + ids_per_line); ++j)
+      line += (j > i ? "  " : "") + ids[j];
     lines.push_back(line);
   }
   return lines;
@@ -124,7 +135,8 @@ Drawing type_drawing(const Package& package, const PanelType& type, const CutTri
   const auto& p = cut.nominal_mm;
   double longest = 0.0;
   for (int k = 0; k < 3; ++k) longest = std::max(longest, (p[(k + 1) % 3] - p[k]).norm());
-  const double th = std::clamp(longest / 70.0, 2.5, 40.0);  // text height: readable at 1:1 on the table
+  const double th =
+      std::clamp(longest / 70.0, 2.5, 40.0);  // text height: readable at 1:1 on the table
 
   Drawing d;
   d.add_path(DrawLayer::cut, {cut.cut_mm.begin(), cut.cut_mm.end()}, true);
@@ -133,8 +145,8 @@ Drawing type_drawing(const Package& package, const PanelType& type, const CutTri
   add_dimensions(d, cut, th, etch_box);
   for (int k = 0; k < 3; ++k) {
     const Vec out = (p[k] - cut.incenter_mm).normalized();
-    d.add_text({DrawLayer::label, p[k] + 1.6 * th * out - Vec(0, 0.5 * th), th, "c" + std::to_string(k), 0.0,
-                TextAlign::centre});
+    d.add_text({DrawLayer::label, p[k] + 1.6 * th * out - Vec(0, 0.5 * th), th,
+                "c" + std::to_string(k), 0.0, TextAlign::centre});
   }
 
   // Notes and title block below everything drawn so far, flush left.
@@ -146,21 +158,27 @@ Drawing type_drawing(const Package& package, const PanelType& type, const CutTri
     y -= 1.8 * height;
   };
   std::vector<std::string> front, back;
-  for (const int i : type.panels) (package.panels.at(i).is_back ? back : front).push_back(package.panels[i].id);
+  for (const int i : type.panels)
+    (package.panels.at(i).is_back ? back : front).push_back(package.panels[i].id);
   line("Type " + type.id, 2.0 * th);
-  line("Quantity " + std::to_string(type.count) + ": front " + std::to_string(type.front_count) + ", back " +
-           std::to_string(type.back_count) + " (back panels are installed turned over)",
+  line("Quantity " + std::to_string(type.count) + ": front " + std::to_string(type.front_count) +
+           ", back " + std::to_string(type.back_count) + " (back panels are installed turned over)",
        th);
-  line("Area nominal " + fixed(cut.nominal_area_mm2 / 1e6, 4) + " m2, cut " + fixed(cut.cut_area_mm2 / 1e6, 4) +
-           " m2",
+  line("Area nominal " + fixed(cut.nominal_area_mm2 / 1e6, 4) + " m2, cut " +
+           fixed(cut.cut_area_mm2 / 1e6, 4) + " m2",
        th);
-  line("Cut outline (red) = nominal outline inset by " + fixed(cut.inset_mm, 1) + " mm (half of the " +
-           fixed(job.joint_width_mm, 1) + " mm joint)",
+  line("Cut outline (red) = nominal outline inset by " + fixed(cut.inset_mm, 1) +
+           " mm (half of the " + fixed(job.joint_width_mm, 1) + " mm joint)",
        th);
   {
     std::string angles = "Edges";
-    for (int k = 0; k < 3; ++k) angles += " l" + std::to_string(k) + " " + fixed((p[(k + 1) % 3] - p[k]).norm(), 1) + (k < 2 ? "," : " mm; angles");
-    for (int k = 0; k < 3; ++k) angles += " a" + std::to_string(k) + " " + fixed(corner_angle_rad(p, k) * 180.0 / std::numbers::pi, 2) + "%%d" + (k < 2 ? "," : "");
+    for (int k = 0; k < 3; ++k)
+      angles += " l" + std::to_string(k) + " " + fixed((p[(k + 1) % 3] - p[k]).norm(), 1) +
+                (k < 2 ? "," : " mm; angles");
+    for (int k = 0; k < 3; ++k)
+      angles += " a" + std::to_string(k) + " " +
+                fixed(corner_angle_rad(p, k) * 180.0 / std::numbers::pi, 2) + "%%d" +
+                (k < 2 ? "," : "");
     d.add_text({DrawLayer::dim, Vec(left, y), th, angles, 0.0, TextAlign::left});
     y -= 1.8 * th;
   }
@@ -173,17 +191,19 @@ Drawing type_drawing(const Package& package, const PanelType& type, const CutTri
   y -= 0.5 * th;
   const double top = y;
   y -= 1.5 * th;
-  const std::vector<std::string> title{
-      "Project: " + job.project_name, "Drawing: type " + type.id + " shop drawing",
-      "Units: drawing mm (model " + unit_name(job.units) + ")", "Scale: 1:1",
-      "Tool: tessella " + job.tool_version};
+  const std::vector<std::string> title{"Project: " + job.project_name,
+                                       "Drawing: type " + type.id + " shop drawing",
+                                       "Units: drawing mm (model " + unit_name(job.units) + ")",
+                                       "Scale: 1:1", "Tool: tessella " + job.tool_version};
   double width = 0.0;
   for (const auto& text : title) {
     line(text, th);
     width = std::max(width, internal::estimated_text_width_mm(text, th));
   }
-  const double bottom = y + 1.2 * th, right = left + width + 0.75 * th, frame_left = left - 0.75 * th;
-  d.add_path(DrawLayer::label, {Vec(frame_left, bottom), Vec(right, bottom), Vec(right, top), Vec(frame_left, top)},
+  const double bottom = y + 1.2 * th, right = left + width + 0.75 * th,
+               frame_left = left - 0.75 * th;
+  d.add_path(DrawLayer::label,
+             {Vec(frame_left, bottom), Vec(right, bottom), Vec(right, top), Vec(frame_left, top)},
              true);
   return d;
 }
@@ -195,7 +215,8 @@ std::array<double, 4> page_of(const Drawing& d, double margin) {
 
 }  // namespace
 
-std::vector<std::filesystem::path> write_drawings(const Package& package, const std::filesystem::path& folder,
+std::vector<std::filesystem::path> write_drawings(const Package& package,
+                                                  const std::filesystem::path& folder,
                                                   const DrawingOptions& options) {
   // Every drawing is built before the first file is written: a bad type leaves no partial set.
   std::vector<Drawing> drawings;
@@ -203,13 +224,14 @@ std::vector<std::filesystem::path> write_drawings(const Package& package, const 
     drawings.push_back(type_drawing(package, type, cut_triangle(type, package.job)));
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
-  if (!std::filesystem::is_directory(folder)) throw IoError(folder.string() + ": cannot create the folder");
+  if (!std::filesystem::is_directory(folder))
+    throw IoError(folder.string() + ": cannot create the folder");
   std::vector<std::filesystem::path> written;
   for (size_t t = 0; t < package.types.size(); ++t) {
     const std::string& id = package.types[t].id;
     const auto svg = folder / (id + ".svg"), dxf = folder / (id + ".dxf");
-    write_file_atomically(svg, internal::svg_document(drawings[t], page_of(drawings[t], 20.0), options.colours,
-                                                      "tessella " + id));
+    write_file_atomically(svg, internal::svg_document(drawings[t], page_of(drawings[t], 20.0),
+                                                      options.colours, "tessella " + id));
     internal::write_dxf_drawing(drawings[t], dxf, options.dxf_version);
     written.push_back(svg);
     written.push_back(dxf);

@@ -17,8 +17,8 @@ struct SvgColours {
   std::string outline = "#000000";  ///< DXF colour 7 (white on black screens, black on paper)
   std::string etch = "#0000ff";
   std::string label = "#008000";
-  std::string dim = "#b08800";      ///< a yellow that stays readable on white
-  double cut_stroke_mm = 0.1;       ///< hairline
+  std::string dim = "#b08800";  ///< a yellow that stays readable on white
+  double cut_stroke_mm = 0.1;   ///< hairline
   double stroke_mm = 0.25;
 };
 
@@ -37,7 +37,8 @@ struct DrawingOptions {
 /// atomically; the same package gives the same bytes. Creates `folder` if missing. Returns the
 /// files written. Throws IoError when a file cannot be written, InvalidInput for a type whose cut
 /// outline vanishes (joint too wide).
-std::vector<std::filesystem::path> write_drawings(const Package& package, const std::filesystem::path& folder,
+std::vector<std::filesystem::path> write_drawings(const Package& package,
+                                                  const std::filesystem::path& folder,
                                                   const DrawingOptions& options = {});
 
 }  // namespace tessella

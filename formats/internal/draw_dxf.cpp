@@ -97,18 +97,22 @@ void write_entities(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing) {
       dxf.writeLine(dw, DL_LineData(a.x(), a.y(), 0.0, b.x(), b.y(), 0.0), attrib);
       continue;
     }
-    dxf.writePolyline(dw, DL_PolylineData(static_cast<int>(path.points.size()), 0, 0, path.closed ? 1 : 0),
-                      attrib);
+    dxf.writePolyline(
+        dw, DL_PolylineData(static_cast<int>(path.points.size()), 0, 0, path.closed ? 1 : 0),
+        attrib);
     for (const auto& p : path.points) dxf.writeVertex(dw, DL_VertexData(p.x(), p.y(), 0.0, 0.0));
     dxf.writePolylineEnd(dw);
   }
   for (const DrawText& text : drawing.texts()) {
-    const int h_justification = text.align == TextAlign::left ? 0 : text.align == TextAlign::centre ? 1 : 2;
+    const int h_justification = text.align == TextAlign::left     ? 0
+                                : text.align == TextAlign::centre ? 1
+                                                                  : 2;
     const auto& p = text.position;
-    dxf.writeText(dw,
-                  DL_TextData(p.x(), p.y(), 0.0, p.x(), p.y(), 0.0, text.height_mm, 1.0, 0, h_justification, 0,
-                              text.text, "Standard", text.angle_deg * std::numbers::pi / 180.0),
-                  attributes(text.layer));
+    dxf.writeText(
+        dw,
+        DL_TextData(p.x(), p.y(), 0.0, p.x(), p.y(), 0.0, text.height_mm, 1.0, 0, h_justification,
+                    0, text.text, "Standard", text.angle_deg * std::numbers::pi / 180.0),
+        attributes(text.layer));
   }
   dw.sectionEnd();
 }
@@ -121,11 +125,13 @@ bool ends_with_eof(const std::filesystem::path& path) {
 
 }  // namespace
 
-void write_dxf_drawing(const Drawing& drawing, const std::filesystem::path& path, DxfVersion version) {
+void write_dxf_drawing(const Drawing& drawing, const std::filesystem::path& path,
+                       DxfVersion version) {
   const bool r2000 = version == DxfVersion::r2000;
   write_through_temp_path(path, [&](const std::filesystem::path& temp) {
     DL_Dxf dxf;
-    std::unique_ptr<DL_WriterA> dw(dxf.out(temp.c_str(), r2000 ? DL_Codes::AC1015 : DL_Codes::AC1009));
+    std::unique_ptr<DL_WriterA> dw(
+        dxf.out(temp.c_str(), r2000 ? DL_Codes::AC1015 : DL_Codes::AC1009));
     if (!dw) throw IoError(path.string() + ": cannot open for writing");
     write_header(dxf, *dw, drawing.extent(), r2000);
     write_tables(dxf, *dw, r2000);

@@ -13,6 +13,7 @@ namespace tessella::internal {
 /// (LINE for two-point paths, LWPOLYLINE in R2000 or POLYLINE/VERTEX/SEQEND in R12, TEXT), all
 /// BYLAYER; the OBJECTS section (R2000). R12 leaves out what R12 does not know (block records,
 /// objects, *Model_Space blocks, $MEASUREMENT). Throws IoError naming `path` on failure.
-void write_dxf_drawing(const Drawing& drawing, const std::filesystem::path& path, DxfVersion version);
+void write_dxf_drawing(const Drawing& drawing, const std::filesystem::path& path,
+                       DxfVersion version);
 
 }  // namespace tessella::internal

@@ -20,22 +20,32 @@ std::pair<long long, long long> grid(const Eigen::Vector2d& p) {
 
 const char* draw_layer_name(DrawLayer layer) {
   switch (layer) {
-    case DrawLayer::cut: return "CUT";
-    case DrawLayer::outline: return "OUTLINE";
-    case DrawLayer::etch: return "ETCH";
-    case DrawLayer::label: return "LABEL";
-    case DrawLayer::dim: return "DIM";
+    case DrawLayer::cut:
+      return "CUT";
+    case DrawLayer::outline:
+      return "OUTLINE";
+    case DrawLayer::etch:
+      return "ETCH";
+    case DrawLayer::label:
+      return "LABEL";
+    case DrawLayer::dim:
+      return "DIM";
   }
   return "LABEL";
 }
 
 int draw_layer_aci(DrawLayer layer) {
   switch (layer) {
-    case DrawLayer::cut: return 1;
-    case DrawLayer::outline: return 7;
-    case DrawLayer::etch: return 5;
-    case DrawLayer::label: return 3;
-    case DrawLayer::dim: return 2;
+    case DrawLayer::cut:
+      return 1;
+    case DrawLayer::outline:
+      return 7;
+    case DrawLayer::etch:
+      return 5;
+    case DrawLayer::label:
+      return 3;
+    case DrawLayer::dim:
+      return 2;
   }
   return 7;
 }
@@ -44,7 +54,8 @@ void Drawing::add_path(DrawLayer layer, std::vector<Eigen::Vector2d> points, boo
   std::vector<Eigen::Vector2d> kept;
   for (const auto& p : points)
     if (kept.empty() || (p - kept.back()).norm() > same_point_mm) kept.push_back(p);
-  if (closed && kept.size() > 1 && (kept.front() - kept.back()).norm() <= same_point_mm) kept.pop_back();
+  if (closed && kept.size() > 1 && (kept.front() - kept.back()).norm() <= same_point_mm)
+    kept.pop_back();
   if (kept.size() < 2) return;
   if (kept.size() == 2) closed = false;  // a closed two-point path is a line drawn twice
   // The same point set on the same layer is a duplicate whatever the start or direction.
@@ -61,7 +72,9 @@ void Drawing::add_line(DrawLayer layer, const Eigen::Vector2d& a, const Eigen::V
 
 void Drawing::add_text(const DrawText& text) {
   if (text.text.empty()) return;
-  if (!keys_.insert(Key{100 + static_cast<int>(text.layer), false, {grid(text.position)}, text.text}).second)
+  if (!keys_
+           .insert(Key{100 + static_cast<int>(text.layer), false, {grid(text.position)}, text.text})
+           .second)
     return;
   texts_.push_back(text);
 }
@@ -93,7 +106,8 @@ std::array<double, 4> Drawing::extent() const {
     const double a = t.angle_deg * 3.14159265358979323846 / 180.0;
     const Eigen::Vector2d ux(std::cos(a), std::sin(a)), uy(-std::sin(a), std::cos(a));
     for (const double dx : {x0, x0 + w})
-      for (const double dy : {-0.3 * t.height_mm, 1.2 * t.height_mm}) grow(t.position + dx * ux + dy * uy);
+      for (const double dy : {-0.3 * t.height_mm, 1.2 * t.height_mm})
+        grow(t.position + dx * ux + dy * uy);
   }
   if (box[0] > box[2]) return {0.0, 0.0, 1.0, 1.0};
   return box;

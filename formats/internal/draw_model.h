@@ -1,18 +1,17 @@
 #pragma once
+#include <Eigen/Core>
 #include <array>
 #include <set>
 #include <string>
 #include <tuple>
 #include <vector>
 
-#include <Eigen/Core>
-
 namespace tessella::internal {
 
 /// The layers of every drawing and cutting plan (DESIGN.md §6, issue 9), in output order.
 enum class DrawLayer { cut, outline, etch, label, dim };
-inline constexpr std::array<DrawLayer, 5> draw_layers{DrawLayer::cut, DrawLayer::outline, DrawLayer::etch,
-                                                      DrawLayer::label, DrawLayer::dim};
+inline constexpr std::array<DrawLayer, 5> draw_layers{
+    DrawLayer::cut, DrawLayer::outline, DrawLayer::etch, DrawLayer::label, DrawLayer::dim};
 const char* draw_layer_name(DrawLayer layer);  ///< "CUT", "OUTLINE", "ETCH", "LABEL", "DIM"
 int draw_layer_aci(DrawLayer layer);           ///< AutoCAD colour index: 1, 7, 5, 3, 2
 
@@ -29,8 +28,8 @@ struct DrawPath {
 struct DrawText {
   DrawLayer layer = DrawLayer::label;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
-  double height_mm = 3.5;   ///< cap height
-  std::string text;         ///< ASCII; "%%d" stands for the degree sign
+  double height_mm = 3.5;  ///< cap height
+  std::string text;        ///< ASCII; "%%d" stands for the degree sign
   double angle_deg = 0.0;
   TextAlign align = TextAlign::left;
 };

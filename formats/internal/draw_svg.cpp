@@ -35,11 +35,16 @@ std::string escaped(const std::string& text) {
 
 const std::string& colour_of(DrawLayer layer, const SvgColours& colours) {
   switch (layer) {
-    case DrawLayer::cut: return colours.cut;
-    case DrawLayer::outline: return colours.outline;
-    case DrawLayer::etch: return colours.etch;
-    case DrawLayer::label: return colours.label;
-    case DrawLayer::dim: return colours.dim;
+    case DrawLayer::cut:
+      return colours.cut;
+    case DrawLayer::outline:
+      return colours.outline;
+    case DrawLayer::etch:
+      return colours.etch;
+    case DrawLayer::label:
+      return colours.label;
+    case DrawLayer::dim:
+      return colours.dim;
   }
   return colours.outline;
 }
@@ -49,8 +54,8 @@ constexpr double cap_height_per_em = 0.7;
 
 }  // namespace
 
-std::string svg_document(const Drawing& drawing, const std::array<double, 4>& page, const SvgColours& colours,
-                         const std::string& title) {
+std::string svg_document(const Drawing& drawing, const std::array<double, 4>& page,
+                         const SvgColours& colours, const std::string& title) {
   const double width = page[2] - page[0], height = page[3] - page[1];
   const auto X = [&](double x) { return num(x - page[0]); };
   const auto Y = [&](double y) { return num(page[3] - y); };  // y up in the drawing, down in SVG
@@ -58,19 +63,22 @@ std::string svg_document(const Drawing& drawing, const std::array<double, 4>& pa
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
          "<!DOCTYPE svg PUBLIC \"-//W3C//DTD SVG 1.1//EN\" "
          "\"http://www.w3.org/Graphics/SVG/1.1/DTD/svg11.dtd\">\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << num(width) << "mm\" height=\""
-      << num(height) << "mm\" viewBox=\"0 0 " << num(width) << " " << num(height) << "\">\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << num(width)
+      << "mm\" height=\"" << num(height) << "mm\" viewBox=\"0 0 " << num(width) << " "
+      << num(height) << "\">\n"
       << "<title>" << escaped(title) << "</title>\n";
   for (const DrawLayer layer : draw_layers) {
     const std::string& colour = colour_of(layer, colours);
     const double stroke = layer == DrawLayer::cut ? colours.cut_stroke_mm : colours.stroke_mm;
     out << "<g id=\"" << draw_layer_name(layer) << "\" fill=\"none\" stroke=\"" << escaped(colour)
-        << "\" stroke-width=\"" << num(stroke) << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
+        << "\" stroke-width=\"" << num(stroke)
+        << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
     for (const DrawPath& path : drawing.paths()) {
       if (path.layer != layer) continue;
       if (path.points.size() == 2 && !path.closed) {
-        out << "<line x1=\"" << X(path.points[0].x()) << "\" y1=\"" << Y(path.points[0].y()) << "\" x2=\""
-            << X(path.points[1].x()) << "\" y2=\"" << Y(path.points[1].y()) << "\"/>\n";
+        out << "<line x1=\"" << X(path.points[0].x()) << "\" y1=\"" << Y(path.points[0].y())
+            << "\" x2=\"" << X(path.points[1].x()) << "\" y2=\"" << Y(path.points[1].y())
+            << "\"/>\n";
         continue;
       }
       out << (path.closed ? "<polygon" : "<polyline") << " points=\"";
@@ -80,13 +88,16 @@ std::string svg_document(const Drawing& drawing, const std::array<double, 4>& pa
     }
     for (const DrawText& text : drawing.texts()) {
       if (text.layer != layer) continue;
-      const char* anchor = text.align == TextAlign::left ? "start" : text.align == TextAlign::centre ? "middle" : "end";
+      const char* anchor = text.align == TextAlign::left     ? "start"
+                           : text.align == TextAlign::centre ? "middle"
+                                                             : "end";
       const std::string x = X(text.position.x()), y = Y(text.position.y());
       out << "<text x=\"" << x << "\" y=\"" << y << "\" font-family=\"sans-serif\" font-size=\""
-          << num(text.height_mm / cap_height_per_em) << "\" text-anchor=\"" << anchor << "\" fill=\""
-          << escaped(colour) << "\" stroke=\"none\"";
+          << num(text.height_mm / cap_height_per_em) << "\" text-anchor=\"" << anchor
+          << "\" fill=\"" << escaped(colour) << "\" stroke=\"none\"";
       // Counter-clockwise in the drawing is clockwise in SVG's y-down user space.
-      if (text.angle_deg != 0.0) out << " transform=\"rotate(" << num(-text.angle_deg) << " " << x << " " << y << ")\"";
+      if (text.angle_deg != 0.0)
+        out << " transform=\"rotate(" << num(-text.angle_deg) << " " << x << " " << y << ")\"";
       out << ">" << escaped(text.text) << "</text>\n";
     }
     out << "</g>\n";

@@ -12,7 +12,7 @@ namespace tessella::internal {
 /// in drawing mm); y is flipped in the coordinates themselves (no transform), one `<g id=…>` per
 /// layer in draw_layers order, named as in the DXF. Numbers are printed with fixed decimals, so
 /// the text is deterministic.
-std::string svg_document(const Drawing& drawing, const std::array<double, 4>& page, const SvgColours& colours,
-                         const std::string& title);
+std::string svg_document(const Drawing& drawing, const std::array<double, 4>& page,
+                         const SvgColours& colours, const std::string& title);
 
 }  // namespace tessella::internal

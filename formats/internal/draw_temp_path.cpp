@@ -18,8 +18,8 @@ void write_through_temp_path(const std::filesystem::path& path,
   if (fs::is_directory(path, ec)) throw IoError(path.string() + ": is a folder, not a file");
   // Unique per process and call, so parallel writers in one folder never share a temporary.
   static std::atomic<unsigned> counter{0};
-  const fs::path temp = folder / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                                  std::to_string(counter++));
+  const fs::path temp = folder / ("." + path.filename().string() + ".tmp-" +
+                                  std::to_string(::getpid()) + "-" + std::to_string(counter++));
   try {
     write(temp);
   } catch (...) {

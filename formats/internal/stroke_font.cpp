@@ -67,17 +67,20 @@ double stroke_text_width_mm(const std::string& text, double cap_height_mm) {
   return ((text.size() - 1) * advance + glyph_width) * cap_height_mm / grid_height;
 }
 
-std::vector<std::vector<Eigen::Vector2d>> stroke_text(const std::string& text, const Eigen::Vector2d& origin,
+std::vector<std::vector<Eigen::Vector2d>> stroke_text(const std::string& text,
+                                                      const Eigen::Vector2d& origin,
                                                       double cap_height_mm, bool centred) {
   const double unit = cap_height_mm / grid_height;
   Eigen::Vector2d start = origin;
-  if (centred) start -= Eigen::Vector2d(stroke_text_width_mm(text, cap_height_mm) / 2, cap_height_mm / 2);
+  if (centred)
+    start -= Eigen::Vector2d(stroke_text_width_mm(text, cap_height_mm) / 2, cap_height_mm / 2);
   std::vector<std::vector<Eigen::Vector2d>> strokes;
   for (size_t i = 0; i < text.size(); ++i) {
     const char c = static_cast<char>(std::toupper(static_cast<unsigned char>(text[i])));
     const auto glyph = glyphs().find(c);
     if (glyph == glyphs().end())
-      throw InvalidInput(std::string("etched text '") + text + "': no stroke glyph for '" + text[i] + "'");
+      throw InvalidInput(std::string("etched text '") + text + "': no stroke glyph for '" +
+                         text[i] + "'");
     for (const char* stroke : glyph->second) {
       std::vector<Eigen::Vector2d> points;
       for (const char* p = stroke; p[0] && p[1]; p += 2)

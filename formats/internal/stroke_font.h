@@ -1,8 +1,7 @@
 #pragma once
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace tessella::internal {
 
@@ -12,7 +11,8 @@ namespace tessella::internal {
 /// `text` with its baseline from `origin` along +x, scaled to `cap_height_mm`; `centred` puts
 /// the text's middle (horizontally and vertically) at `origin` instead. Throws InvalidInput for
 /// other characters. A closed polyline repeats its first point at the end.
-std::vector<std::vector<Eigen::Vector2d>> stroke_text(const std::string& text, const Eigen::Vector2d& origin,
+std::vector<std::vector<Eigen::Vector2d>> stroke_text(const std::string& text,
+                                                      const Eigen::Vector2d& origin,
                                                       double cap_height_mm, bool centred = false);
 
 /// Width of `text` in stroke_text at `cap_height_mm` (without the trailing spacing).

@@ -22,9 +22,12 @@ using Tri = std::array<Eigen::Vector2d, 3>;
 // below 1e-9 mm; 1e-6 mm is far below anything a cutting table resolves.
 constexpr double geometry_tol_mm = 1e-6;
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
-double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                              const Eigen::Vector2d& b) {
   const Eigen::Vector2d e = b - a;
   const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
   return (a + t * e - p).norm();
@@ -61,7 +64,8 @@ double triangle_distance(const Tri& a, const Tri& b) {
 Tri bisector_inset(const Tri& t, double inset) {
   Tri out;
   for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector2d u = (t[(k + 1) % 3] - t[k]).normalized(), v = (t[(k + 2) % 3] - t[k]).normalized();
+    const Eigen::Vector2d u = (t[(k + 1) % 3] - t[k]).normalized(),
+                          v = (t[(k + 2) % 3] - t[k]).normalized();
     const double theta = std::acos(std::clamp(u.dot(v), -1.0, 1.0));
     out[k] = t[k] + (u + v).normalized() * (inset / std::sin(theta / 2));
   }
@@ -117,10 +121,12 @@ void expect_valid_plan(const Package& package, const CuttingPlan& plan) {
     EXPECT_EQ(tp.sheet_count, (type.count + tp.parts_per_sheet - 1) / tp.parts_per_sheet);
     ASSERT_EQ(static_cast<int>(tp.sheets.size()), tp.sheet_count);
     const double sheet_area = job.sheet_width_mm * job.sheet_height_mm;
-    EXPECT_NEAR(tp.yield_pct, 100.0 * type.count * tp.cut.cut_area_mm2 / (tp.sheet_count * sheet_area), 1e-9);
+    EXPECT_NEAR(tp.yield_pct,
+                100.0 * type.count * tp.cut.cut_area_mm2 / (tp.sheet_count * sheet_area), 1e-9);
     for (const SheetLayout& sheet : tp.sheets) {
       EXPECT_LE(static_cast<int>(sheet.parts.size()), tp.parts_per_sheet);
-      EXPECT_NEAR(sheet.yield_pct, 100.0 * sheet.parts.size() * tp.cut.cut_area_mm2 / sheet_area, 1e-9);
+      EXPECT_NEAR(sheet.yield_pct, 100.0 * sheet.parts.size() * tp.cut.cut_area_mm2 / sheet_area,
+                  1e-9);
       bool back_seen = false;
       for (size_t i = 0; i < sheet.parts.size(); ++i) {
         const PlacedPart& part = sheet.parts[i];
@@ -135,7 +141,8 @@ void expect_valid_plan(const Package& package, const CuttingPlan& plan) {
         Eigen::Matrix2d r;
         r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
         for (int k = 0; k < 3; ++k) {
-          EXPECT_LT((r * tp.cut.cut_mm[k] + part.translation_mm - part.corners_mm[k]).norm(), geometry_tol_mm);
+          EXPECT_LT((r * tp.cut.cut_mm[k] + part.translation_mm - part.corners_mm[k]).norm(),
+                    geometry_tol_mm);
           EXPECT_GE(part.corners_mm[k].x(), -geometry_tol_mm);
           EXPECT_GE(part.corners_mm[k].y(), -geometry_tol_mm);
           EXPECT_LE(part.corners_mm[k].x(), job.sheet_width_mm + geometry_tol_mm);
@@ -143,12 +150,14 @@ void expect_valid_plan(const Package& package, const CuttingPlan& plan) {
         }
         for (size_t j = 0; j < i; ++j) {
           const double d = triangle_distance(part.corners_mm, sheet.parts[j].corners_mm);
-          EXPECT_GE(d, job.kerf_mm - geometry_tol_mm) << part.panel_id << " vs " << sheet.parts[j].panel_id;
+          EXPECT_GE(d, job.kerf_mm - geometry_tol_mm)
+              << part.panel_id << " vs " << sheet.parts[j].panel_id;
         }
       }
     }
   }
-  for (size_t i = 0; i < package.panels.size(); ++i) EXPECT_EQ(seen[static_cast<int>(i)], 1) << package.panels[i].id;
+  for (size_t i = 0; i < package.panels.size(); ++i)
+    EXPECT_EQ(seen[static_cast<int>(i)], 1) << package.panels[i].id;
 }
 
 TEST(CuttingPlan, every_panel_is_placed_once_inside_the_sheet_and_kerf_apart) {
@@ -162,7 +171,8 @@ TEST(CuttingPlan, plain_strips_are_also_valid_and_never_beat_the_guillotine_fill
   const CuttingPlan best = cutting_plan(package);
   expect_valid_plan(package, strips);
   for (size_t t = 0; t < package.types.size(); ++t)
-    EXPECT_GE(best.types[t].parts_per_sheet, strips.types[t].parts_per_sheet) << package.types[t].id;
+    EXPECT_GE(best.types[t].parts_per_sheet, strips.types[t].parts_per_sheet)
+        << package.types[t].id;
 }
 
 TEST(CuttingPlan, equilateral_strips_match_the_hand_count) {
@@ -171,7 +181,8 @@ TEST(CuttingPlan, equilateral_strips_match_the_hand_count) {
   // p/2 = (s + 2·3/sin 60°)/2, and U_k ends at k·p + s, D_k at k·p + p/2 + s: 9 parts per strip.
   const Package package = draw_package({{draw_equilateral(), 27, 0}});
   const CuttingPlan plan = cutting_plan(package, {.guillotine_depth = 0});
-  const double r = 1200.0 / (2 * std::sqrt(3.0)), s = 1200.0 * (r - 6) / r, h = s * std::sqrt(3.0) / 2;
+  const double r = 1200.0 / (2 * std::sqrt(3.0)), s = 1200.0 * (r - 6) / r,
+               h = s * std::sqrt(3.0) / 2;
   const double p = s + 2 * 3.0 / std::sin(std::numbers::pi / 3);
   const int rows = static_cast<int>(std::floor((3210 + 3) / (h + 3)));
   int per_strip = 0;
@@ -209,7 +220,8 @@ TEST(CuttingPlan, is_deterministic) {
     for (size_t s = 0; s < a.types[t].sheets.size(); ++s)
       for (size_t i = 0; i < a.types[t].sheets[s].parts.size(); ++i)
         for (int k = 0; k < 3; ++k)
-          EXPECT_EQ(a.types[t].sheets[s].parts[i].corners_mm[k], b.types[t].sheets[s].parts[i].corners_mm[k]);
+          EXPECT_EQ(a.types[t].sheets[s].parts[i].corners_mm[k],
+                    b.types[t].sheets[s].parts[i].corners_mm[k]);
   }
 }
 
@@ -244,9 +256,9 @@ TEST(CuttingPlan, yields_on_representative_types) {
     const Package package = draw_package({{shape, 1, 0}});
     const auto strips = cutting_plan(package, {.guillotine_depth = 0}).types[0];
     const auto best = cutting_plan(package).types[0];
-    std::printf("[yield] %-24s strips %3d parts %.1f %% | guillotine %3d parts %.1f %% (%s)\n", name.c_str(),
-                strips.parts_per_sheet, strips.full_sheet_yield_pct, best.parts_per_sheet,
-                best.full_sheet_yield_pct, best.layout.c_str());
+    std::printf("[yield] %-24s strips %3d parts %.1f %% | guillotine %3d parts %.1f %% (%s)\n",
+                name.c_str(), strips.parts_per_sheet, strips.full_sheet_yield_pct,
+                best.parts_per_sheet, best.full_sheet_yield_pct, best.layout.c_str());
     EXPECT_GT(best.full_sheet_yield_pct, 0.0);
     EXPECT_LT(best.full_sheet_yield_pct, 100.0);
   }

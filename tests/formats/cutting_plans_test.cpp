@@ -1,5 +1,3 @@
-#include "formats/write_cutting_plans.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +6,7 @@
 #include <regex>
 #include <sstream>
 
+#include "formats/write_cutting_plans.h"
 #include "tests/support/draw_readers.h"
 #include "tests/support/draw_shapes.h"
 #include "tests/support/paths.h"
@@ -59,10 +58,14 @@ std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& path
     bool quoted = false;
     for (size_t i = 0; i < line.size(); ++i) {
       const char c = line[i];
-      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') field += '"', ++i;
-      else if (c == '"') quoted = !quoted;
-      else if (c == ',' && !quoted) row.push_back(field), field.clear();
-      else field += c;
+      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        field += '"', ++i;
+      else if (c == '"')
+        quoted = !quoted;
+      else if (c == ',' && !quoted)
+        row.push_back(field), field.clear();
+      else
+        field += c;
     }
     row.push_back(field);
     rows.push_back(row);
@@ -72,9 +75,10 @@ std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& path
 
 /// Checks every sheet file of `plan` as read back by ezdxf and xmllint/rsvg, and counts how often
 /// each panel ID was found as a part label in the DXFs.
-void check_sheets(const Package& package, const CuttingPlan& plan, const std::filesystem::path& dir, bool r12,
-                  std::map<std::string, int>& labels_seen) {
-  const double W = package.job.sheet_width_mm, H = package.job.sheet_height_mm, kerf = package.job.kerf_mm;
+void check_sheets(const Package& package, const CuttingPlan& plan, const std::filesystem::path& dir,
+                  bool r12, std::map<std::string, int>& labels_seen) {
+  const double W = package.job.sheet_width_mm, H = package.job.sheet_height_mm,
+               kerf = package.job.kerf_mm;
   for (const TypeCuttingPlan& tp : plan.types) {
     // Expected part shape, independently: the nominal triangle in mm inset along the bisectors.
     const PanelType& type = package.types[tp.type];
@@ -85,12 +89,14 @@ void check_sheets(const Package& package, const CuttingPlan& plan, const std::fi
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector2d u = (nominal[(k + 1) % 3] - nominal[k]).normalized();
       const Eigen::Vector2d v = (nominal[(k + 2) % 3] - nominal[k]).normalized();
-      cut[k] = nominal[k] + (u + v).normalized() * (package.job.joint_width_mm / 2 / std::sin(std::acos(u.dot(v)) / 2));
+      cut[k] = nominal[k] + (u + v).normalized() * (package.job.joint_width_mm / 2 /
+                                                    std::sin(std::acos(u.dot(v)) / 2));
     }
     for (int s = 1; s <= tp.sheet_count; ++s) {
       char stem[64];
       std::snprintf(stem, sizeof stem, "%s-sheet%02d", tp.type_id.c_str(), s);
-      const auto dxf_path = dir / (std::string(stem) + ".dxf"), svg_path = dir / (std::string(stem) + ".svg");
+      const auto dxf_path = dir / (std::string(stem) + ".dxf"),
+                 svg_path = dir / (std::string(stem) + ".svg");
       SCOPED_TRACE(dxf_path.string());
       const nlohmann::json dxf = testing::read_dxf_back(dxf_path);
       ASSERT_FALSE(dxf.is_null());
@@ -116,7 +122,8 @@ void check_sheets(const Package& package, const CuttingPlan& plan, const std::fi
           parts.push_back({points[0], points[1], points[2]});
         } else if (e["layer"] == "LABEL" && e["type"] == "TEXT") {
           const std::string text = e["text"];
-          if (std::regex_match(text, std::regex("T[0-9]+-[0-9]+"))) labels.emplace_back(text, points[0]);
+          if (std::regex_match(text, std::regex("T[0-9]+-[0-9]+")))
+            labels.emplace_back(text, points[0]);
         } else if (e["layer"] == "OUTLINE" && points.size() == 4 && e["closed"].get<bool>()) {
           sheet_outline = (points[0] - Eigen::Vector2d(0, 0)).norm() < tol_mm &&
                           (points[1] - Eigen::Vector2d(W, 0)).norm() < tol_mm &&
@@ -128,7 +135,8 @@ void check_sheets(const Package& package, const CuttingPlan& plan, const std::fi
       EXPECT_EQ(parts.size(), tp.sheets[s - 1].parts.size());
       EXPECT_EQ(labels.size(), parts.size());
       for (size_t i = 0; i < parts.size(); ++i) {
-        // Congruent to the cut triangle and not mirrored (counter-clockwise like the drawing frame).
+        // Congruent to the cut triangle and not mirrored (counter-clockwise like the drawing
+        // frame).
         const auto e = sorted_edges(parts[i]), expected = sorted_edges(cut);
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(e[k], expected[k], tol_mm);
         EXPECT_NEAR(signed_area(parts[i]), signed_area(cut), 1.0);
@@ -139,7 +147,8 @@ void check_sheets(const Package& package, const CuttingPlan& plan, const std::fi
           EXPECT_LE(p.y(), H + tol_mm);
         }
         for (size_t j = 0; j < i; ++j)
-          EXPECT_GE(testing::draw_triangle_distance(parts[i], parts[j]), kerf - tol_mm) << "parts " << i << ", " << j;
+          EXPECT_GE(testing::draw_triangle_distance(parts[i], parts[j]), kerf - tol_mm)
+              << "parts " << i << ", " << j;
       }
       // Each label sits inside exactly one part.
       for (const auto& [id, at] : labels) {
@@ -170,13 +179,16 @@ TEST(WriteCuttingPlans, sheets_read_back_with_every_panel_once_and_parts_kerf_ap
   EXPECT_EQ(written.size(), 2u * sheets + 1);
   std::map<std::string, int> seen;
   check_sheets(package, plan, dir / "cutting", false, seen);
-  for (const Panel& panel : package.panels) EXPECT_EQ(seen.count(panel.id) ? seen.at(panel.id) : 0, 1) << panel.id;
+  for (const Panel& panel : package.panels)
+    EXPECT_EQ(seen.count(panel.id) ? seen.at(panel.id) : 0, 1) << panel.id;
   EXPECT_EQ(seen.size(), package.panels.size());
 }
 
 TEST(WriteCuttingPlans, r12_sheets_need_no_fixes) {
   // One full sheet and a part-filled one, with both hands.
-  const int capacity = cutting_plan(testing::draw_package({{testing::draw_obtuse(), 1, 0}})).types[0].parts_per_sheet;
+  const int capacity = cutting_plan(testing::draw_package({{testing::draw_obtuse(), 1, 0}}))
+                           .types[0]
+                           .parts_per_sheet;
   Package package = testing::draw_package({{testing::draw_obtuse(), capacity, 9}});
   const CuttingPlan plan = cutting_plan(package);
   ASSERT_EQ(plan.types[0].sheet_count, 2);
@@ -196,10 +208,11 @@ TEST(WriteCuttingPlans, plan_csv_has_one_row_per_type_and_sheet) {
   write_cutting_plans(package, plan, dir);
   const auto rows = read_csv(dir / "plan.csv");
   ASSERT_FALSE(rows.empty());
-  const std::vector<std::string> header{"type_id", "sheet", "sheets_of_type", "file_stem", "sheet_width_mm",
-                                        "sheet_height_mm", "kerf_mm", "joint_mm", "parts", "front_parts",
-                                        "back_parts", "parts_per_sheet", "part_cut_area_mm2", "yield_pct",
-                                        "type_yield_pct", "layout", "panel_ids"};
+  const std::vector<std::string> header{
+      "type_id",         "sheet",           "sheets_of_type",    "file_stem", "sheet_width_mm",
+      "sheet_height_mm", "kerf_mm",         "joint_mm",          "parts",     "front_parts",
+      "back_parts",      "parts_per_sheet", "part_cut_area_mm2", "yield_pct", "type_yield_pct",
+      "layout",          "panel_ids"};
   EXPECT_EQ(rows[0], header);
   std::map<std::string, int> parts_of_type, ids_seen;
   size_t row = 1;
@@ -211,7 +224,8 @@ TEST(WriteCuttingPlans, plan_csv_has_one_row_per_type_and_sheet) {
       EXPECT_EQ(r[0], tp.type_id);
       EXPECT_EQ(std::stoi(r[1]), sheet.number);
       EXPECT_EQ(std::stoi(r[2]), tp.sheet_count);
-      EXPECT_TRUE(std::filesystem::exists(dir / (r[3] + ".dxf")) && std::filesystem::exists(dir / (r[3] + ".svg")));
+      EXPECT_TRUE(std::filesystem::exists(dir / (r[3] + ".dxf")) &&
+                  std::filesystem::exists(dir / (r[3] + ".svg")));
       const int parts = std::stoi(r[8]);
       EXPECT_EQ(parts, std::stoi(r[9]) + std::stoi(r[10]));
       parts_of_type[r[0]] += parts;
@@ -232,7 +246,8 @@ TEST(WriteCuttingPlans, plan_csv_has_one_row_per_type_and_sheet) {
 TEST(WriteCuttingPlans, same_plan_gives_byte_identical_files) {
   const Package package = testing::draw_sample_package();
   const CuttingPlan plan = cutting_plan(package);
-  const auto a = fresh_temp_dir("WriteCuttingPlans.same_a"), b = fresh_temp_dir("WriteCuttingPlans.same_b");
+  const auto a = fresh_temp_dir("WriteCuttingPlans.same_a"),
+             b = fresh_temp_dir("WriteCuttingPlans.same_b");
   const auto files = write_cutting_plans(package, plan, a);
   write_cutting_plans(package, cutting_plan(package), b);
   for (const auto& f : files) EXPECT_EQ(slurp(f), slurp(b / f.filename())) << f.filename();

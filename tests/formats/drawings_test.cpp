@@ -1,5 +1,3 @@
-#include "formats/write_drawings.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +6,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "formats/write_drawings.h"
 #include "tests/support/draw_readers.h"
 #include "tests/support/draw_shapes.h"
 #include "tests/support/paths.h"
@@ -40,7 +39,8 @@ Tri nominal_mm(const PanelType& type, double mm_per_unit) {
 Tri bisector_inset(const Tri& t, double inset) {
   Tri out;
   for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector2d u = (t[(k + 1) % 3] - t[k]).normalized(), v = (t[(k + 2) % 3] - t[k]).normalized();
+    const Eigen::Vector2d u = (t[(k + 1) % 3] - t[k]).normalized(),
+                          v = (t[(k + 2) % 3] - t[k]).normalized();
     const double theta = std::acos(std::clamp(u.dot(v), -1.0, 1.0));
     out[k] = t[k] + (u + v).normalized() * (inset / std::sin(theta / 2));
   }
@@ -81,7 +81,8 @@ void expect_fixes_only_owner_handles(const nlohmann::json& dxf, bool r12) {
   }
 }
 
-void check_type_dxf(const Package& package, const PanelType& type, const std::filesystem::path& path, bool r12) {
+void check_type_dxf(const Package& package, const PanelType& type,
+                    const std::filesystem::path& path, bool r12) {
   SCOPED_TRACE(path.string());
   const nlohmann::json dxf = testing::read_dxf_back(path);
   ASSERT_FALSE(dxf.is_null());
@@ -91,7 +92,8 @@ void check_type_dxf(const Package& package, const PanelType& type, const std::fi
   if (!r12) {
     EXPECT_EQ(dxf["measurement"], 1);
   }
-  const std::map<std::string, int> colours{{"CUT", 1}, {"OUTLINE", 7}, {"ETCH", 5}, {"LABEL", 3}, {"DIM", 2}};
+  const std::map<std::string, int> colours{
+      {"CUT", 1}, {"OUTLINE", 7}, {"ETCH", 5}, {"LABEL", 3}, {"DIM", 2}};
   for (const auto& [layer, aci] : colours) EXPECT_EQ(dxf["layers"].value(layer, -1), aci) << layer;
   for (const auto& problem : testing::dxf_hygiene_problems(dxf)) ADD_FAILURE() << problem;
 
@@ -104,7 +106,8 @@ void check_type_dxf(const Package& package, const PanelType& type, const std::fi
   EXPECT_TRUE(cut[0]["closed"].get<bool>());
   const auto points = entity_points(cut[0]);
   ASSERT_EQ(points.size(), 3u);
-  for (int k = 0; k < 3; ++k) EXPECT_LT((points[k] - expected_cut[k]).norm(), corner_tol_mm) << "c" << k;
+  for (int k = 0; k < 3; ++k)
+    EXPECT_LT((points[k] - expected_cut[k]).norm(), corner_tol_mm) << "c" << k;
 
   const auto outline = on_layer(dxf, "OUTLINE");
   ASSERT_EQ(outline.size(), 1u);
@@ -119,12 +122,15 @@ void check_type_dxf(const Package& package, const PanelType& type, const std::fi
     EXPECT_NE(e["type"], "TEXT");
     for (const auto& p : entity_points(e)) EXPECT_TRUE(inside(expected_cut, p)) << p.transpose();
   }
-  for (const auto& e : on_layer(dxf, "DIM")) EXPECT_TRUE(e["type"] == "LINE" || e["type"] == "TEXT") << e.dump();
+  for (const auto& e : on_layer(dxf, "DIM"))
+    EXPECT_TRUE(e["type"] == "LINE" || e["type"] == "TEXT") << e.dump();
 
   const std::string labels = all_texts(dxf, "LABEL"), dims = all_texts(dxf, "DIM");
-  for (const char* corner : {"c0\n", "c1\n", "c2\n"}) EXPECT_NE(labels.find(corner), std::string::npos) << corner;
+  for (const char* corner : {"c0\n", "c1\n", "c2\n"})
+    EXPECT_NE(labels.find(corner), std::string::npos) << corner;
   EXPECT_NE(labels.find("Type " + type.id), std::string::npos);
-  EXPECT_NE(labels.find("front " + std::to_string(type.front_count) + ", back " + std::to_string(type.back_count)),
+  EXPECT_NE(labels.find("front " + std::to_string(type.front_count) + ", back " +
+                        std::to_string(type.back_count)),
             std::string::npos);
   EXPECT_NE(labels.find("Project: " + package.job.project_name), std::string::npos);
   EXPECT_NE(labels.find("Scale: 1:1"), std::string::npos);
@@ -147,7 +153,8 @@ void check_type_dxf(const Package& package, const PanelType& type, const std::fi
   }
 }
 
-void check_type_svg(const Package& package, const PanelType& type, const std::filesystem::path& path) {
+void check_type_svg(const Package& package, const PanelType& type,
+                    const std::filesystem::path& path) {
   SCOPED_TRACE(path.string());
   EXPECT_EQ(testing::svg_dtd_errors(path), "");
   const nlohmann::json svg = testing::read_svg_back(path);
@@ -155,7 +162,8 @@ void check_type_svg(const Package& package, const PanelType& type, const std::fi
   const double w = svg["width_mm"], h = svg["height_mm"];
   EXPECT_EQ(svg["viewBox"], nlohmann::json({0.0, 0.0, w, h}));
   EXPECT_EQ(svg["groups"], nlohmann::json({"CUT", "OUTLINE", "ETCH", "LABEL", "DIM"}));
-  EXPECT_EQ(svg["transforms_outside_text"], 0) << "y is flipped in the coordinates, not by a transform";
+  EXPECT_EQ(svg["transforms_outside_text"], 0)
+      << "y is flipped in the coordinates, not by a transform";
   const auto px = testing::rendered_size_px_at_25_4_dpi(path);
   EXPECT_NEAR(px[0], w, 1.0);
   EXPECT_NEAR(px[1], h, 1.0);
@@ -193,7 +201,8 @@ TEST(WriteDrawings, r12_dxf_uses_polylines_and_needs_no_fixes) {
   DrawingOptions options;
   options.dxf_version = DxfVersion::r12;
   write_drawings(package, dir, options);
-  for (const PanelType& type : package.types) check_type_dxf(package, type, dir / (type.id + ".dxf"), true);
+  for (const PanelType& type : package.types)
+    check_type_dxf(package, type, dir / (type.id + ".dxf"), true);
 }
 
 TEST(WriteDrawings, model_units_other_than_metres_are_drawn_in_mm) {
@@ -201,7 +210,8 @@ TEST(WriteDrawings, model_units_other_than_metres_are_drawn_in_mm) {
   for (const LengthUnit unit : {LengthUnit::mm, LengthUnit::ft}) {
     const double scale = 1.0 / metres_per_unit(unit);  // model units per metre
     const CanonicalTriangle e = testing::draw_equilateral();
-    Package package = testing::draw_package({{{e.x1 * scale, e.x2 * scale, e.y2 * scale}, 2, 1}}, unit);
+    Package package =
+        testing::draw_package({{{e.x1 * scale, e.x2 * scale, e.y2 * scale}, 2, 1}}, unit);
     const auto dir = fresh_temp_dir("WriteDrawings.units_" + unit_name(unit));
     write_drawings(package, dir);
     check_type_dxf(package, package.types[0], dir / "T01.dxf", false);
@@ -222,8 +232,9 @@ TEST(WriteDrawings, same_package_gives_byte_identical_files) {
       EXPECT_EQ(slurp(a / name), slurp(b / name)) << name;
     }
   // Only the output files are left: temporaries were renamed into place.
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(a), std::filesystem::directory_iterator()),
-            static_cast<long>(2 * package.types.size()));
+  EXPECT_EQ(
+      std::distance(std::filesystem::directory_iterator(a), std::filesystem::directory_iterator()),
+      static_cast<long>(2 * package.types.size()));
 }
 
 TEST(WriteDrawings, svg_colours_are_configurable) {

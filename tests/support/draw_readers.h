@@ -1,11 +1,10 @@
 #pragma once
+#include <Eigen/Core>
 #include <array>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 namespace tessella::testing {
 
@@ -37,6 +36,7 @@ std::vector<std::string> dxf_hygiene_problems(const nlohmann::json& dxf);
 
 /// Distance between two triangles, 0 when their interiors overlap (separating axes, then
 /// vertex–edge distances).
-double draw_triangle_distance(const std::array<Eigen::Vector2d, 3>& a, const std::array<Eigen::Vector2d, 3>& b);
+double draw_triangle_distance(const std::array<Eigen::Vector2d, 3>& a,
+                              const std::array<Eigen::Vector2d, 3>& b);
 
 }  // namespace tessella::testing

@@ -26,7 +26,8 @@ Package draw_package(const std::vector<DrawTypeSpec>& specs, LengthUnit units) {
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d a = c.row(k), b = c.row((k + 1) % 3), prev = c.row((k + 2) % 3);
       type.edge_lengths[k] = (b - a).norm();
-      type.angles_deg[k] = std::acos((b - a).normalized().dot((prev - a).normalized())) * 180.0 / std::numbers::pi;
+      type.angles_deg[k] =
+          std::acos((b - a).normalized().dot((prev - a).normalized())) * 180.0 / std::numbers::pi;
     }
     package.types.push_back(type);
   }
