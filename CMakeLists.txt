@@ -88,3 +88,6 @@ set_target_properties(tessella PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINAR
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_subdirectory(fuzz)  # libFuzzer harnesses for read_mesh, driven by scripts/fuzz
+endif()
