@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/errors.h"
+#include "formats/write_package_tables.h"
 #include "tests/support/export_readers.h"
 #include "tests/support/export_shapes.h"
 #include "tests/support/paths.h"
@@ -109,6 +110,37 @@ TEST(ReportHtml, figures_carry_the_audit_summary_numbers) {
   for (size_t i = 0; i < package.history.size(); ++i) {
     EXPECT_EQ(report["convergence"][i]["iteration"].get<int>(), package.history[i].iteration);
     EXPECT_NEAR(report["convergence"][i]["max_mm"].get<double>(), package.history[i].max_joint_dev * 1000.0, 1e-9);
+  }
+}
+
+TEST(ReportHtml, figures_equal_the_package_audit_json) {
+  // Both written from one package: the report must state exactly what audit.json states.
+  const Package package = vault_package({.tolerance_absolute = 0.002});
+  const auto dir = testing::fresh_temp_dir("report_html_audit_json");
+  write_package_tables(dir.string(), package);
+  write_report_html((dir / "report.html").string(), package);
+  const json audit = json::parse(testing::file_bytes(dir / "audit.json"));
+  const json report = testing::read_report(dir / "report.html");
+  ASSERT_FALSE(report.is_null());
+  ASSERT_EQ(audit["tolerance"]["units"], "m");
+  const std::map<std::string, json> mm_figures = {
+      {"tolerance_mm", audit["tolerance"]["absolute"]},  {"dev_max", audit["joint_dev"]["max"]},
+      {"dev_mean", audit["joint_dev"]["mean"]},          {"dev_rms", audit["joint_dev"]["rms"]},
+      {"dev_p95", audit["joint_dev"]["p95"]},            {"max_opening", audit["gap"]["max_opening"]},
+      {"max_overlap", audit["gap"]["max_overlap"]},      {"max_slip", audit["slip"]["max"]},
+      {"max_step", audit["step"]["max"]},                {"corner_dev_max", audit["corner_dev"]["max"]},
+      {"corner_dev_mean", audit["corner_dev"]["mean"]},  {"corner_dev_rms", audit["corner_dev"]["rms"]},
+      {"surface_dev_max", audit["surface_dev"]["max"]},  {"surface_dev_mean", audit["surface_dev"]["mean"]}};
+  for (const auto& [key, metres] : mm_figures) expect_mm(report, key, metres.get<double>());
+  EXPECT_NEAR(value(report, "tolerance_relative_pct"), audit["tolerance"]["relative"].get<double>() * 100.0, 1e-12);
+  EXPECT_EQ(value(report, "violations"), audit["violations"].get<int>());
+  EXPECT_EQ(value(report, "panels"), audit["counts"]["panels"].get<int>());
+  EXPECT_EQ(value(report, "joints"), audit["counts"]["joints"].get<int>());
+  EXPECT_EQ(report["keys"]["pass"], audit["pass"].get<bool>() ? "true" : "false");
+  ASSERT_EQ(report["worst"].size(), audit["worst"].size());
+  for (size_t i = 0; i < audit["worst"].size(); ++i) {
+    EXPECT_EQ(report["worst"][i]["joint"], audit["worst"][i]["joint_id"]);
+    EXPECT_NEAR(report["worst"][i]["dev"].get<double>(), audit["worst"][i]["dev"].get<double>() * 1000.0, 1e-9);
   }
 }
 

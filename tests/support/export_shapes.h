@@ -16,12 +16,12 @@ struct VaultPackageOptions {
   Eigen::Vector3d site_offset = Eigen::Vector3d::Zero();  ///< added to every vertex (site coordinates)
 };
 
-/// A fabrication package built by hand for the export tests: a faceted barrel vault (columns ×
-/// rows rectangles, diagonals alternating so half the panels are turned over), every vertex
-/// perturbed by a deterministic `noise`, and each face covered by its strip's ideal right triangle
-/// placed by an exact rigid (Kabsch) fit. Joints, nodes, members, types and the audit summary are
-/// filled in from those placements, so corners = rotation · canonical + translation holds exactly
-/// and the joint deviations are real corner mismatches. Scale: lengths scale with `cell_length`.
+/// A fabrication package for the export tests: a faceted barrel vault (columns × rows rectangles,
+/// diagonals alternating so half the panels are turned over), every vertex perturbed by a
+/// deterministic `noise`, each face covered by its strip's ideal right triangle placed by an exact
+/// rigid (Kabsch) fit, then fabricate/build_package (types, IDs, placement, joint audit, nodes,
+/// members) and a synthetic rationalize history converging onto the audit figures. The joint
+/// deviations are real corner mismatches of about `noise`. Lengths scale with `cell_length`.
 Package vault_package(const VaultPackageOptions& options = {});
 
 }  // namespace tessella::testing
