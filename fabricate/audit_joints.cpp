@@ -39,6 +39,10 @@ JointAudit audit_joints(const Mesh& surface, const Topology& topology, const std
   if (static_cast<int>(panels.size()) != face_count)
     throw InvalidInput("audit: " + std::to_string(panels.size()) + " panels for " +
                        std::to_string(face_count) + " faces");
+  for (int f = 0; f < face_count; ++f)
+    if (panels[f].face != f)
+      throw InvalidInput("audit: panel " + panels[f].id + " at position " + std::to_string(f) + " stands for face " +
+                         std::to_string(panels[f].face) + " (panels must be in face order)");
   const double epsilon = options.tolerance.absolute(options.diagonal);
 
   std::vector<EdgeJoint> order;
