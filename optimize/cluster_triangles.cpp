@@ -193,7 +193,7 @@ int CongruenceClasses::run_kmeans(int max_iterations) {
   while (iteration < max_iterations) {
     ++iteration;
     const int changed = assign();
-    refit();
+    refit(8);  // warm-started: a few Procrustes steps per k-means round suffice
     if (changed == 0) break;
   }
   return iteration;

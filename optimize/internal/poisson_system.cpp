@@ -24,8 +24,14 @@ struct PoissonSystem::Impl {
   std::vector<std::vector<int>> neighbours;       // sorted, including the vertex itself
   std::vector<std::array<int, 9>> face_block_rank;  // rank of F(f,r) in neighbours[F(f,c)], index 3r + c
   std::vector<int> diagonal_rank;
+  // The preconditioner: the isotropic part of A (trace / 3 of every 3 × 3 block), a V × V matrix
+  // with the same layout as A's blocks. M ⊗ I₃ differs from A only by the small anisotropic α and β
+  // terms, so conjugate gradients preconditioned by its Cholesky factor converge in a few steps,
+  // at a 27th of the flops of factorising the coupled 3V × 3V matrix.
+  Eigen::SparseMatrix<double> M;
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> cholesky;
   bool analysed = false;
+  int last_cg_iterations = 0;
 
   // Pointer to the 3 values of block (row vertex = neighbours[w][rank], column vertex w), column c.
   double* block_column(int w, int rank, int c) {
@@ -82,6 +88,13 @@ PoissonSystem::PoissonSystem(const Eigen::MatrixX3i& F, int vertex_count) : impl
   m.A.resize(3 * vertex_count, 3 * vertex_count);
   m.A.setFromTriplets(pattern.begin(), pattern.end());
   m.A.makeCompressed();
+
+  std::vector<Eigen::Triplet<double>> scalar_pattern;
+  for (int w = 0; w < vertex_count; ++w)
+    for (int v : m.neighbours[w]) scalar_pattern.emplace_back(v, w, 1.0);
+  m.M.resize(vertex_count, vertex_count);
+  m.M.setFromTriplets(scalar_pattern.begin(), scalar_pattern.end());
+  m.M.makeCompressed();
 }
 
 PoissonSystem::~PoissonSystem() = default;
@@ -133,16 +146,48 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
   assembly_seconds_ = seconds_since(start);
 
   const auto factor_start = std::chrono::steady_clock::now();
+  for (int w = 0; w < m.vertex_count; ++w)
+    for (size_t rank = 0; rank < m.neighbours[w].size(); ++rank) {
+      double trace = 0.0;
+      for (int c = 0; c < 3; ++c) trace += m.block_column(w, static_cast<int>(rank), c)[c];
+      m.M.valuePtr()[m.M.outerIndexPtr()[w] + rank] = trace / 3.0;
+    }
   if (!m.analysed) {
-    m.cholesky.analyzePattern(m.A);
+    m.cholesky.analyzePattern(m.M);
     m.analysed = true;
   }
-  m.cholesky.factorize(m.A);
+  m.cholesky.factorize(m.M);
   if (m.cholesky.info() != Eigen::Success) throw std::runtime_error("the global solve's Cholesky factorisation failed");
   factor_seconds_ = seconds_since(factor_start);
 
   const auto solve_start = std::chrono::steady_clock::now();
-  const Eigen::VectorXd x = m.cholesky.solve(b);
+  auto precondition = [&](const Eigen::VectorXd& r) {
+    const Eigen::MatrixXd R = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(r.data(), m.vertex_count, 3);
+    const Eigen::MatrixXd Z = m.cholesky.solve(R);
+    Eigen::VectorXd z(3 * m.vertex_count);
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(z.data(), m.vertex_count, 3) = Z;
+    return z;
+  };
+  // Preconditioned conjugate gradients from the current positions.
+  Eigen::VectorXd x(3 * m.vertex_count);
+  for (int v = 0; v < m.vertex_count; ++v) x.segment<3>(3 * v) = t.anchor->row(v).transpose();
+  Eigen::VectorXd r = b - m.A * x;
+  Eigen::VectorXd z = precondition(r);
+  Eigen::VectorXd p = z;
+  double rz = r.dot(z);
+  const double b_norm = std::max(b.norm(), 1e-300);
+  m.last_cg_iterations = 0;
+  for (int k = 0; k < 500 && r.norm() > 1e-10 * b_norm; ++k) {
+    const Eigen::VectorXd Ap = m.A * p;
+    const double step = rz / p.dot(Ap);
+    x += step * p;
+    r -= step * Ap;
+    z = precondition(r);
+    const double rz_next = r.dot(z);
+    p = z + (rz_next / rz) * p;
+    rz = rz_next;
+    m.last_cg_iterations = k + 1;
+  }
   solve_seconds_ = seconds_since(solve_start);
   Eigen::MatrixX3d V(m.vertex_count, 3);
   for (int v = 0; v < m.vertex_count; ++v) V.row(v) = x.segment<3>(3 * v).transpose();
