@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -48,26 +49,20 @@ json summary_value(const json& book, const std::string& item) {
   return nullptr;
 }
 
+// Each test writes and reads its own workbook in its own folder, so ctest may run them in parallel.
 class ScheduleXlsx : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    package_ = new Package(vault_package());
-    dir_ = new std::filesystem::path(testing::fresh_temp_dir("schedule_xlsx"));
-    write_schedule_xlsx((*dir_ / "schedule.xlsx").string(), *package_);
-    book_ = new json(testing::read_xlsx(*dir_ / "schedule.xlsx"));
+  void SetUp() override {
+    package_ = std::make_unique<Package>(vault_package());
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir_ = testing::fresh_temp_dir("schedule_xlsx_" + name);
+    write_schedule_xlsx((dir_ / "schedule.xlsx").string(), *package_);
+    book_ = std::make_unique<json>(testing::read_xlsx(dir_ / "schedule.xlsx"));
   }
-  static void TearDownTestSuite() {
-    delete package_;
-    delete dir_;
-    delete book_;
-  }
-  static Package* package_;
-  static std::filesystem::path* dir_;
-  static json* book_;
+  std::unique_ptr<Package> package_;
+  std::filesystem::path dir_;
+  std::unique_ptr<json> book_;
 };
-Package* ScheduleXlsx::package_ = nullptr;
-std::filesystem::path* ScheduleXlsx::dir_ = nullptr;
-json* ScheduleXlsx::book_ = nullptr;
 
 TEST_F(ScheduleXlsx, openpyxl_finds_every_sheet_with_frozen_header_and_id_column_and_one_autofilter) {
   ASSERT_FALSE(book_->is_null());
@@ -163,9 +158,9 @@ TEST_F(ScheduleXlsx, placement_schedule_is_in_installation_order_with_corners_in
 
 TEST_F(ScheduleXlsx, panel_ids_equal_the_assembly_model_and_panels_csv_ids) {
   ASSERT_FALSE(book_->is_null());
-  write_assembly_glb((*dir_ / "assembly.glb").string(), *package_);
-  write_package_tables(dir_->string(), *package_);
-  const json glb = testing::validate_gltf(*dir_ / "assembly.glb");
+  write_assembly_glb((dir_ / "assembly.glb").string(), *package_);
+  write_package_tables(dir_.string(), *package_);
+  const json glb = testing::validate_gltf(dir_ / "assembly.glb");
   ASSERT_FALSE(glb.is_null());
   std::vector<std::string> glb_ids, xlsx_ids;
   for (const json& node : glb["gltf"]["nodes"])
@@ -174,7 +169,7 @@ TEST_F(ScheduleXlsx, panel_ids_equal_the_assembly_model_and_panels_csv_ids) {
   EXPECT_EQ(glb_ids, xlsx_ids);  // both in installation order
   EXPECT_EQ(std::set<std::string>(xlsx_ids.begin(), xlsx_ids.end()).size(), xlsx_ids.size());
   // panels.csv lists the panels in face order: the same IDs as a set.
-  std::istringstream csv(testing::file_bytes(*dir_ / "panels.csv"));
+  std::istringstream csv(testing::file_bytes(dir_ / "panels.csv"));
   std::string line;
   std::getline(csv, line);
   ASSERT_EQ(line.rfind("panel_id,", 0), 0u) << line;
