@@ -2,6 +2,8 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+# Paths under the checkout are hashed relative to it, so clones in other folders (CI) share ccache hits.
+export CCACHE_BASEDIR := $(CURDIR)
 
 .PHONY: deps configure build test demo bench test-asan clean
 
