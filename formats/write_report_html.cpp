@@ -621,7 +621,7 @@ section.new-page { break-before: page; page-break-before: always; }
     }
     s << "</ul>\n<p><a href=\"schedule.xlsx\">schedule.xlsx</a> · <a href=\"assembly.glb\">assembly.glb</a> · "
          "<a href=\"audit.json\">audit.json</a> · <a href=\"joints.csv\">joints.csv</a> · <a href=\"panels.csv\">"
-         "panels.csv</a> · <a href=\"cutting/\">cutting/</a></p>\n</section>\n";
+         "panels.csv</a> · <a href=\"cutting/plan.csv\">cutting/plan.csv</a></p>\n</section>\n";
   }
 
   void sign_off(std::ostringstream& s) const {

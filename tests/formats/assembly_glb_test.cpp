@@ -267,6 +267,18 @@ TEST(AssemblyGlb, gpu_instancing_puts_each_type_on_one_node_with_per_panel_trans
   EXPECT_EQ(instances, static_cast<int>(package.panels.size()));
 }
 
+TEST(AssemblyGlb, two_panels_of_one_type_validate_clean) {
+  const Package package = vault_package({.columns = 1, .rows = 1});
+  ASSERT_EQ(package.types.size(), 1u);
+  const auto dir = testing::fresh_temp_dir("assembly_glb_tiny");
+  write_assembly_glb((dir / "assembly.glb").string(), package);
+  const json result = testing::validate_gltf(dir / "assembly.glb");
+  ASSERT_FALSE(result.is_null());
+  EXPECT_EQ(issues(result, "numErrors") + issues(result, "numWarnings") + issues(result, "numInfos"), 0)
+      << issue_codes(result);
+  EXPECT_EQ(result["gltf"]["nodes"].size(), 2u + 3u);
+}
+
 TEST(AssemblyGlb, rerun_gives_identical_bytes) {
   const Package package = vault_package();
   const auto dir = testing::fresh_temp_dir("assembly_glb_rerun");

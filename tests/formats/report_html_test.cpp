@@ -159,6 +159,24 @@ TEST(ReportHtml, failing_package_shows_a_fail_banner_with_the_violation_count) {
       << banner;
 }
 
+TEST(ReportHtml, two_panels_without_history_still_give_a_well_formed_report) {
+  Package package = vault_package({.columns = 1, .rows = 1});
+  package.history.clear();
+  ASSERT_EQ(package.joints.size(), 1u);
+  const auto dir = testing::fresh_temp_dir("report_html_tiny");
+  write_report_html((dir / "report.html").string(), package);
+  const testing::CommandResult xml =
+      testing::run_command("xmllint --noout " + shell_quote((dir / "report.html").string()));
+  EXPECT_EQ(xml.exit_code, 0) << xml.err;
+  const json report = testing::read_report(dir / "report.html");
+  ASSERT_FALSE(report.is_null());
+  EXPECT_EQ(report["keys"]["history"], "0");
+  EXPECT_EQ(report["heat_map_joints"].size(), 1u);
+  int total = 0;
+  for (const json& count : report["histograms"]["dev_histogram"]["bins"]) total += count.get<int>();
+  EXPECT_EQ(total, 1);
+}
+
 TEST(ReportHtml, renders_in_headless_chromium_to_a_non_blank_page) {
   const Package package = vault_package();
   const auto dir = testing::fresh_temp_dir("report_html_chromium");
