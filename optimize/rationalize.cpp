@@ -313,6 +313,8 @@ RationalizeResult rationalize(const Mesh& input, const Topology& topology, const
     RationalizeResult attempt = Loop(input, topology, trial).run();
     if (attempt.met_tolerance) {
       attempt.history.insert(attempt.history.begin(), result.history.begin(), result.history.end());
+      for (size_t i = 0; i < attempt.history.size(); ++i) attempt.history[i].iteration = static_cast<int>(i) + 1;
+      attempt.iterations = static_cast<int>(attempt.history.size());
       result = std::move(attempt);
       high = middle - 1;
     } else {

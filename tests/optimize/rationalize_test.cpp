@@ -106,3 +106,21 @@ TEST(Rationalize, rejects_options_out_of_range) {
 
 }  // namespace
 }  // namespace tessella
+
+namespace tessella {
+namespace {
+
+TEST(Rationalize, least_type_search_never_needs_more_classes_than_the_incremental_run) {
+  const Mesh mesh = make_example("membrane");
+  const Topology topology = build_topology(mesh);
+  const RationalizeResult incremental = rationalize(mesh, topology, {.tolerance = {0.001, true}, .max_types = 16});
+  const RationalizeResult least =
+      rationalize(mesh, topology, {.tolerance = {0.001, true}, .max_types = 16, .minimize_types = true});
+  ASSERT_TRUE(least.met_tolerance);
+  EXPECT_LE(least.class_types, incremental.class_types);
+  EXPECT_LE(least.max_joint_dev, least.tolerance_absolute);
+  for (size_t i = 0; i < least.history.size(); ++i) EXPECT_EQ(least.history[i].iteration, static_cast<int>(i) + 1);
+}
+
+}  // namespace
+}  // namespace tessella
