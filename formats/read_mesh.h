@@ -9,11 +9,15 @@ struct ReadMeshOptions {
   bool triangulate = false;  ///< accept polygons and fan-triangulate them; otherwise they are an error
 };
 
-/// Reads OBJ, PLY (ascii/binary), OFF, STL (ascii/binary) through OpenMesh and glTF/GLB through
-/// tinygltf (every triangle primitive of the default scene, node transforms applied), chosen by the
-/// file's extension. Vertices and faces keep the file's order. Throws IoError (missing, unreadable)
-/// or InvalidInput (empty, unknown extension, unparsable, polygons without `triangulate`), with a
-/// one-line message that starts with the path.
+/// Reads OBJ (our parser, double precision: write_obj round-trips exactly), PLY (ascii/binary),
+/// OFF (ascii) and STL (ascii/binary) through OpenMesh (positions at float precision; STL corners
+/// merged by position), and glTF/GLB through tinygltf (every triangle primitive of the default
+/// scene, node transforms applied, vertices welded per primitive, Y-up turned Z-up), chosen by the
+/// file's extension. Vertices and faces keep the file's order; with `triangulate` a polygon becomes
+/// a fan of consecutive triangles in its place. Throws IoError (missing, a folder, unreadable) or
+/// InvalidInput (empty, unknown extension, UTF-16, unparsable, truncated, counts that disagree with
+/// the data, indices out of range, degenerate STL facets, polygons without `triangulate`), with a
+/// one-line message that starts with the path. Never prints (OpenMesh's output is muted).
 Mesh read_mesh(const std::string& path, const ReadMeshOptions& options = {});
 
 }  // namespace tessella

@@ -2,9 +2,9 @@
 
 #include <tiny_gltf.h>
 
-#include <sys/stat.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -22,9 +23,11 @@ namespace tessella::internal {
 
 namespace {
 
-// Larger accessors are refused before anything is allocated for them (validate_mesh refuses
-// more than 5 million faces anyway).
-constexpr std::size_t kMaxAccessorCount = std::size_t{1} << 25;
+// Larger accessors, and scenes that instance meshes into more than this, are refused before
+// anything is allocated for them: a few kilobytes of JSON must not ask for gigabytes (validate_mesh
+// refuses more than 5 million faces anyway).
+constexpr std::size_t kMaxAccessorCount = std::size_t{1} << 24;
+constexpr std::size_t kMaxSceneElements = std::size_t{1} << 23;
 constexpr int kMaxJsonDepth = 64;
 constexpr std::uintmax_t kMaxExternalBufferBytes = std::uintmax_t{1} << 31;
 
@@ -203,6 +206,11 @@ class GltfReader {
     };
     std::vector<char> seen(model_.nodes.size(), 0);
     std::vector<Visit> stack;
+    struct Instance {
+      int mesh;
+      Eigen::Matrix4d world;
+    };
+    std::vector<Instance> instances;  // in scene order
     const auto& roots = model_.scenes[scene].nodes;
     for (auto it = roots.rbegin(); it != roots.rend(); ++it)
       stack.push_back({*it, Eigen::Matrix4d::Identity()});
@@ -215,10 +223,29 @@ class GltfReader {
       seen[visit.node] = 1;
       const tinygltf::Node& node = model_.nodes[visit.node];
       const Eigen::Matrix4d world = visit.parent * local_matrix(node, visit.node);
-      if (node.mesh >= 0) add_mesh(node.mesh, world, visit.node);
+      if (node.mesh >= 0) {
+        if (node.mesh >= static_cast<int>(model_.meshes.size()))
+          fail("node " + std::to_string(visit.node) + " refers to mesh " +
+               std::to_string(node.mesh) + ", which does not exist");
+        instances.push_back({node.mesh, world});
+      }
       for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
         stack.push_back({*it, world});
     }
+    // Size the scene before building it: instancing lets a small file describe a huge one.
+    std::size_t vertex_total = 0, triangle_total = 0;
+    for (const Instance& instance : instances)
+      for (std::size_t p = 0; p < model_.meshes[instance.mesh].primitives.size(); ++p)
+        if (const WeldedPrimitive* welded = welded_primitive(instance.mesh, p)) {
+          vertex_total += welded->positions.size();
+          triangle_total += welded->triangles.size();
+          if (vertex_total > kMaxSceneElements || triangle_total > kMaxSceneElements)
+            fail("the scene has more than " + std::to_string(kMaxSceneElements) +
+                 " vertices or triangles");
+        }
+    positions_.reserve(vertex_total);
+    faces_.reserve(triangle_total);
+    for (const Instance& instance : instances) add_mesh(instance.mesh, instance.world);
     if (faces_.empty()) fail("no triangles in the default scene");
     Mesh mesh;
     mesh.V.resize(static_cast<Eigen::Index>(positions_.size()), 3);
@@ -270,68 +297,80 @@ class GltfReader {
     return m;
   }
 
-  void add_mesh(int mesh_index, const Eigen::Matrix4d& world, int node_index) {
-    if (mesh_index >= static_cast<int>(model_.meshes.size()))
-      fail("node " + std::to_string(node_index) + " refers to mesh " +
-           std::to_string(mesh_index) + ", which does not exist");
-    const tinygltf::Mesh& mesh = model_.meshes[mesh_index];
+  // A triangle primitive read once, however many nodes instance it: its welded positions as
+  // stored, and its triangles in indices of those.
+  struct WeldedPrimitive {
+    std::vector<Eigen::Vector3d> positions;
+    std::vector<std::array<int, 3>> triangles;
+  };
+
+  void add_mesh(int mesh_index, const Eigen::Matrix4d& world) {
     // glTF turns the front face over when the transform mirrors; keep faces pointing outward.
     const bool mirrors = world.topLeftCorner<3, 3>().determinant() < 0.0;
-    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
-      const tinygltf::Primitive& primitive = mesh.primitives[p];
-      if (primitive.mode != -1 && primitive.mode != TINYGLTF_MODE_TRIANGLES) continue;
-      const std::string where = "mesh " + std::to_string(mesh_index) + " primitive " +
-                                std::to_string(p);
-      const auto position = primitive.attributes.find("POSITION");
-      if (position == primitive.attributes.end()) fail(where + " has no POSITION attribute");
-      const std::vector<double> xyz = read_accessor(position->second, where + " POSITION", true);
-      const std::size_t vertex_count = xyz.size() / 3;
-      std::vector<double> indices;
-      if (primitive.indices >= 0) {
-        indices = read_accessor(primitive.indices, where + " indices", false);
-      } else {
-        indices.resize(vertex_count);
-        for (std::size_t i = 0; i < vertex_count; ++i) indices[i] = static_cast<double>(i);
+    for (std::size_t p = 0; p < model_.meshes[mesh_index].primitives.size(); ++p) {
+      const WeldedPrimitive* welded = welded_primitive(mesh_index, p);
+      if (!welded) continue;
+      const int base = static_cast<int>(positions_.size());
+      for (const Eigen::Vector3d& stored : welded->positions) {
+        const Eigen::Vector4d q = world * stored.homogeneous();
+        // glTF is Y-up, tessella Z-up: (x, y, z)_glTF = (x, z, -y)_tessella.
+        positions_.emplace_back(q.x(), -q.z(), q.y());
       }
-      if (indices.size() % 3 != 0)
-        fail(where + " has " + std::to_string(indices.size()) +
-             " indices, not a multiple of 3");
-      for (std::size_t i = 0; i < indices.size(); ++i)
-        if (indices[i] >= static_cast<double>(vertex_count))
-          fail(where + ": index " + std::to_string(static_cast<long long>(indices[i])) +
-               " is out of range (" + std::to_string(vertex_count) + " vertices)");
-
-      // Weld vertices whose stored positions are equal (exporters split them at normal and UV
-      // seams), keeping the order of first appearance.
-      std::vector<int> welded(vertex_count);
-      std::unordered_map<std::array<std::uint32_t, 3>, int, KeyHash> first_of;
-      first_of.reserve(vertex_count);
-      for (std::size_t v = 0; v < vertex_count; ++v) {
-        std::array<std::uint32_t, 3> key;
-        for (int k = 0; k < 3; ++k) {
-          float value = static_cast<float>(xyz[3 * v + k]);
-          if (value == 0.0f) value = 0.0f;  // -0 and +0 are the same position
-          std::memcpy(&key[k], &value, sizeof value);
-        }
-        const auto [it, inserted] = first_of.emplace(key, static_cast<int>(positions_.size()));
-        if (inserted) {
-          if (positions_.size() >= static_cast<std::size_t>(std::numeric_limits<int>::max()))
-            fail("more than 2147483647 vertices");
-          const Eigen::Vector4d p(xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2], 1.0);
-          const Eigen::Vector4d q = world * p;
-          // glTF is Y-up, tessella Z-up: (x, y, z)_glTF = (x, z, -y)_tessella.
-          positions_.emplace_back(q.x(), -q.z(), q.y());
-        }
-        welded[v] = it->second;
-      }
-      for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
-        std::array<int, 3> face = {welded[static_cast<std::size_t>(indices[t])],
-                                   welded[static_cast<std::size_t>(indices[t + 1])],
-                                   welded[static_cast<std::size_t>(indices[t + 2])]};
-        if (mirrors) std::swap(face[1], face[2]);
-        faces_.push_back(face);
-      }
+      for (const std::array<int, 3>& t : welded->triangles)
+        faces_.push_back(mirrors ? std::array<int, 3>{base + t[0], base + t[2], base + t[1]}
+                                 : std::array<int, 3>{base + t[0], base + t[1], base + t[2]});
     }
+  }
+
+  // nullptr for primitives that are not triangles (points, lines, strips, fans).
+  const WeldedPrimitive* welded_primitive(int mesh_index, std::size_t p) {
+    const tinygltf::Primitive& primitive = model_.meshes[mesh_index].primitives[p];
+    if (primitive.mode != -1 && primitive.mode != TINYGLTF_MODE_TRIANGLES) return nullptr;
+    const auto cached = welded_.find({mesh_index, p});
+    if (cached != welded_.end()) return &cached->second;
+    const std::string where = "mesh " + std::to_string(mesh_index) + " primitive " +
+                              std::to_string(p);
+    const auto position = primitive.attributes.find("POSITION");
+    if (position == primitive.attributes.end()) fail(where + " has no POSITION attribute");
+    const std::vector<double> xyz = read_accessor(position->second, where + " POSITION", true);
+    const std::size_t vertex_count = xyz.size() / 3;
+    std::vector<double> indices;
+    if (primitive.indices >= 0) {
+      indices = read_accessor(primitive.indices, where + " indices", false);
+    } else {
+      indices.resize(vertex_count);
+      for (std::size_t i = 0; i < vertex_count; ++i) indices[i] = static_cast<double>(i);
+    }
+    if (indices.size() % 3 != 0)
+      fail(where + " has " + std::to_string(indices.size()) + " indices, not a multiple of 3");
+    for (std::size_t i = 0; i < indices.size(); ++i)
+      if (indices[i] >= static_cast<double>(vertex_count))
+        fail(where + ": index " + std::to_string(static_cast<long long>(indices[i])) +
+             " is out of range (" + std::to_string(vertex_count) + " vertices)");
+
+    // Weld vertices whose stored positions are equal (exporters split them at normal and UV
+    // seams), keeping the order of first appearance.
+    WeldedPrimitive out;
+    std::vector<int> welded(vertex_count);
+    std::unordered_map<std::array<std::uint32_t, 3>, int, KeyHash> first_of;
+    first_of.reserve(vertex_count);
+    for (std::size_t v = 0; v < vertex_count; ++v) {
+      std::array<std::uint32_t, 3> key;
+      for (int k = 0; k < 3; ++k) {
+        float value = static_cast<float>(xyz[3 * v + k]);
+        if (value == 0.0f) value = 0.0f;  // -0 and +0 are the same position
+        std::memcpy(&key[k], &value, sizeof value);
+      }
+      const auto [it, inserted] = first_of.emplace(key, static_cast<int>(out.positions.size()));
+      if (inserted) out.positions.emplace_back(xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]);
+      welded[v] = it->second;
+    }
+    out.triangles.reserve(indices.size() / 3);
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
+      out.triangles.push_back({welded[static_cast<std::size_t>(indices[t])],
+                               welded[static_cast<std::size_t>(indices[t + 1])],
+                               welded[static_cast<std::size_t>(indices[t + 2])]});
+    return &welded_.emplace(std::make_pair(mesh_index, p), std::move(out)).first->second;
   }
 
   struct KeyHash {
@@ -366,6 +405,13 @@ class GltfReader {
            std::to_string(kMaxAccessorCount));
     const int size = component_size(accessor.componentType);
     const std::size_t element_size = static_cast<std::size_t>(size) * components;
+    if (accessor.bufferView < 0) {
+      // No buffer view means zeros, which only sparse substitution makes useful; bound the zeros
+      // by the sparse data actually present.
+      if (!accessor.sparse.isSparse) fail(where + " has no data (no bufferView)");
+      if (accessor.count > std::max<std::size_t>(65536, 64 * std::size_t(std::max(0, accessor.sparse.count))))
+        fail(where + " has " + std::to_string(accessor.count) + " elements but almost no data");
+    }
     std::vector<double> values(accessor.count * components, 0.0);
     if (accessor.bufferView >= 0) {
       const std::string_view view = buffer_view(accessor.bufferView, where);
@@ -480,6 +526,7 @@ class GltfReader {
   tinygltf::Model model_;
   std::vector<Eigen::Vector3d> positions_;
   std::vector<std::array<int, 3>> faces_;
+  std::map<std::pair<int, std::size_t>, WeldedPrimitive> welded_;
 };
 
 }  // namespace

@@ -174,6 +174,26 @@ std::string valid_glb() {
   return glb(json, triangle_buffer());
 }
 
+// 256 nodes instancing one mesh of 33 000 triangles: 140 kB that would expand to 8.4 million
+// triangles.
+std::string instancing_bomb() {
+  constexpr int kTriangles = 33'000, kNodes = 256;
+  std::string buffer = triangle_buffer().substr(0, 36);
+  for (int t = 0; t < kTriangles; ++t) buffer += std::string("\0\x01\x02", 3);
+  while (buffer.size() % 4) buffer += '\0';
+  std::string json = replaced(gltf(buffer), "\"componentType\":5123,\"count\":3",
+                              "\"componentType\":5121,\"count\":" + std::to_string(3 * kTriangles));
+  json = replaced(json, "\"byteOffset\":36,\"byteLength\":6", "\"byteOffset\":36,\"byteLength\":" +
+                                                             std::to_string(3 * kTriangles));
+  std::string nodes = "\"nodes\":[", roots = "\"scenes\":[{\"nodes\":[";
+  for (int n = 0; n < kNodes; ++n) {
+    nodes += std::string(n ? "," : "") + "{\"mesh\":0}";
+    roots += (n ? "," : "") + std::to_string(n);
+  }
+  json = replaced(json, "\"nodes\":[{\"mesh\":0}]", nodes + "]");
+  return replaced(json, "\"scenes\":[{\"nodes\":[0]", roots + "]");
+}
+
 std::vector<BadInput> bad_inputs() {
   using E = Expect;
   std::vector<BadInput> rows = {
@@ -337,6 +357,9 @@ std::vector<BadInput> bad_inputs() {
        bytes(replaced(gltf(), "\"componentType\":5123", "\"componentType\":5126"))},
       {"huge_accessor.gltf", E::invalid_input, "more than",
        bytes(replaced(gltf(), "\"count\":3,\"type\":\"VEC3\"", "\"count\":4000000000,\"type\":\"VEC3\""))},
+      {"no_buffer_view.gltf", E::invalid_input, "has no data",
+       bytes(replaced(gltf(), "{\"bufferView\":0,\"componentType\":5126", "{\"componentType\":5126"))},
+      {"instancing_bomb.gltf", E::invalid_input, "the scene has more than", bytes(instancing_bomb())},
       {"cycle.gltf", E::invalid_input, "appears twice",
        bytes(replaced(gltf(), "\"nodes\":[{\"mesh\":0}]", "\"nodes\":[{\"mesh\":0,\"children\":[1]},{\"children\":[0]}]"))},
       {"missing_node.gltf", E::invalid_input, "does not exist",
