@@ -18,3 +18,9 @@ foreach(source ${table_sources})
   target_link_libraries(${name} PRIVATE tessella_optimize tessella_examples)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
+
+# The scale series (issue 7) also fabricates and exports, and builds its own CHOLMOD reference.
+if(TARGET scale_table)
+  target_link_libraries(scale_table PRIVATE tessella_cli TBB::tbb nlohmann_json::nlohmann_json ${CHOLMOD_LIBRARY})
+  target_include_directories(scale_table PRIVATE ${CHOLMOD_INCLUDE_DIR})
+endif()
