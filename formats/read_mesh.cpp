@@ -56,12 +56,23 @@ std::string load_file(const std::string& path) {
   }
   if (S_ISDIR(info.st_mode)) throw_io_error(path, "is a folder, not a mesh file");
   if (!S_ISREG(info.st_mode)) throw_io_error(path, "is not a regular file");
+  if (static_cast<std::uintmax_t>(info.st_size) > kMaxFileBytes)
+    throw_bad_file(path, "larger than 2 GiB");
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw_io_error(path, std::string("cannot read (") + std::strerror(errno) + ")");
+  // st_size is a hint only: /proc files report 0, and a file may change while we read it.
   std::string bytes;
-  char buffer[1 << 16];
+  std::size_t used = 0;
+  bytes.resize(info.st_size > 0 ? static_cast<std::size_t>(info.st_size) + 1 : std::size_t{1} << 16);
   while (true) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (used == bytes.size()) {
+      if (used >= kMaxFileBytes) {
+        ::close(fd);
+        throw_bad_file(path, "larger than 2 GiB");
+      }
+      bytes.resize(std::min(2 * used, kMaxFileBytes + 1));
+    }
+    const ssize_t n = ::read(fd, bytes.data() + used, bytes.size() - used);
     if (n < 0) {
       if (errno == EINTR) continue;
       const int error = errno;
@@ -69,12 +80,13 @@ std::string load_file(const std::string& path) {
       throw_io_error(path, std::string("cannot read (") + std::strerror(error) + ")");
     }
     if (n == 0) break;
-    if (bytes.size() + static_cast<std::size_t>(n) > kMaxFileBytes) {
-      ::close(fd);
-      throw_bad_file(path, "larger than 2 GiB");
-    }
-    bytes.append(buffer, static_cast<std::size_t>(n));
+    used += static_cast<std::size_t>(n);
   }
+  if (used > kMaxFileBytes) {
+    ::close(fd);
+    throw_bad_file(path, "larger than 2 GiB");
+  }
+  bytes.resize(used);
   ::close(fd);
   return bytes;
 }
