@@ -106,7 +106,10 @@ void write_file_atomically(const fs::path& path, const std::function<void(std::o
 
 void write_file_atomically(const fs::path& path, const std::string& content) {
   write_file_atomically(
-      path, [&](std::ostream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); },
+      path,
+      [&](std::ostream& out) {
+        out.write(content.data(), static_cast<std::streamsize>(content.size()));
+      },
       true);
 }
 
@@ -122,8 +125,8 @@ StagedFolder::StagedFolder(const fs::path& path) : path_(path) {
   check_parent(path_);
   remove_stale(path_, ".tmp-");
   remove_stale(path_, ".old-");
-  staging_ = parent_of(path_) / ("." + path_.filename().string() + ".tmp-" +
-                                 std::to_string(::getpid()));
+  staging_ =
+      parent_of(path_) / ("." + path_.filename().string() + ".tmp-" + std::to_string(::getpid()));
   fs::remove_all(staging_, error);
   if (!fs::create_directory(staging_, error) || error)
     fail(path_, "cannot create staging folder " + staging_.string() + " (" + error.message() + ")");
@@ -138,8 +141,8 @@ StagedFolder::~StagedFolder() {
 void StagedFolder::commit() {
   if (committed_) return;
   std::error_code error;
-  const fs::path old = parent_of(path_) / ("." + path_.filename().string() + ".old-" +
-                                           std::to_string(::getpid()));
+  const fs::path old =
+      parent_of(path_) / ("." + path_.filename().string() + ".old-" + std::to_string(::getpid()));
   const bool replacing = fs::exists(fs::symlink_status(path_, error));
   if (replacing) {
     if (!fs::is_directory(fs::status(path_, error)))

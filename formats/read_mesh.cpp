@@ -42,8 +42,8 @@ Format format_of(const std::string& path) {
   if (extension == ".stl") return Format::stl;
   if (extension == ".gltf") return Format::gltf;
   if (extension == ".glb") return Format::glb;
-  throw_bad_file(path, "unknown extension " + internal::shown(path.substr(dot)) + "; supported: " +
-                           kSupported);
+  throw_bad_file(path, "unknown extension " + internal::shown(path.substr(dot)) +
+                           "; supported: " + kSupported);
 }
 
 // The whole file, read with plain POSIX calls so that every failure has its errno: a missing
@@ -63,7 +63,8 @@ std::string load_file(const std::string& path) {
   // st_size is a hint only: /proc files report 0, and a file may change while we read it.
   std::string bytes;
   std::size_t used = 0;
-  bytes.resize(info.st_size > 0 ? static_cast<std::size_t>(info.st_size) + 1 : std::size_t{1} << 16);
+  bytes.resize(info.st_size > 0 ? static_cast<std::size_t>(info.st_size) + 1
+                                : std::size_t{1} << 16);
   while (true) {
     if (used == bytes.size()) {
       if (used >= kMaxFileBytes) {
@@ -106,7 +107,8 @@ void check_text_encoding(const std::string& path, std::string_view head, bool al
   }
   if (is_utf16) throw_bad_file(path, "is UTF-16 text; save it as UTF-8 or ASCII");
   if (!allow_utf8_bom && head.substr(0, 3) == "\xEF\xBB\xBF")
-    throw_bad_file(path, "starts with a UTF-8 byte-order mark, which OpenMesh cannot read; remove it");
+    throw_bad_file(path,
+                   "starts with a UTF-8 byte-order mark, which OpenMesh cannot read; remove it");
 }
 
 void check_no_nul(const std::string& path, std::string_view text) {
@@ -126,11 +128,11 @@ Mesh triangulated(const std::string& path, const internal::PolygonSoup& soup,
         "face " + std::to_string(f) +
         (soup.face_line.empty() ? "" : " (line " + std::to_string(soup.face_line[f]) + ")");
     if (corners < 3)
-      throw_bad_file(path, where + " has " + std::to_string(corners) + " corner" +
-                               (corners == 1 ? "" : "s"));
+      throw_bad_file(
+          path, where + " has " + std::to_string(corners) + " corner" + (corners == 1 ? "" : "s"));
     if (corners > 3 && !options.triangulate)
-      throw_bad_file(path, where + " has " + std::to_string(corners) +
-                               " corners; use --triangulate");
+      throw_bad_file(path,
+                     where + " has " + std::to_string(corners) + " corners; use --triangulate");
     for (int k = soup.face_start[f]; k < soup.face_start[f + 1]; ++k)
       if (soup.corners[k] < 0 || soup.corners[k] >= vertex_count)
         throw_bad_file(path, where + " has vertex index " + std::to_string(soup.corners[k]) +

@@ -6,7 +6,8 @@
 namespace tessella {
 
 struct ReadMeshOptions {
-  bool triangulate = false;  ///< accept polygons and fan-triangulate them; otherwise they are an error
+  bool triangulate =
+      false;  ///< accept polygons and fan-triangulate them; otherwise they are an error
 };
 
 /// Reads OBJ (our parser, double precision: write_obj round-trips exactly), PLY (ascii/binary),

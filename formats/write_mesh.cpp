@@ -90,8 +90,8 @@ void write_mesh(const std::string& path, const Mesh& mesh) {
     for (const char c : path.substr(dot)) extension += static_cast<char>(std::tolower(c));
   if (extension == ".obj") return write_obj(path, mesh);
   if (extension == ".ply") return write_ply(path, mesh);
-  throw InvalidInput(path + ": cannot write " + (extension.empty() ? "a file without extension"
-                                                                     : "'" + extension + "'") +
+  throw InvalidInput(path + ": cannot write " +
+                     (extension.empty() ? "a file without extension" : "'" + extension + "'") +
                      "; use .obj or .ply");
 }
 

@@ -22,8 +22,8 @@ namespace {
 
 std::string input_path(const char* extension) {
   const char* tmp = std::getenv("TMPDIR");
-  const std::filesystem::path dir = std::filesystem::path(tmp ? tmp : "/tmp") /
-                                    ("tessella-fuzz-" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::path(tmp ? tmp : "/tmp") / ("tessella-fuzz-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return (dir / (std::string("input.") + extension)).string();
 }

@@ -26,7 +26,8 @@ OffScan scan_off(const std::string& path, std::string_view bytes);
 struct StlScan {
   bool is_binary = false;
   long long facet_count = 0;
-  std::vector<long long> degenerate_facets;  ///< facets whose corners coincide (OpenMesh drops them)
+  std::vector<long long>
+      degenerate_facets;  ///< facets whose corners coincide (OpenMesh drops them)
 };
 StlScan scan_stl(const std::string& path, std::string_view bytes);
 

@@ -8,7 +8,6 @@
 #include <OpenMesh/Core/IO/reader/PLYReader.hh>
 #include <OpenMesh/Core/IO/reader/STLReader.hh>
 #include <OpenMesh/Core/System/omstream.hh>
-
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -25,22 +24,20 @@ namespace {
 using OpenMesh::EdgeHandle;
 using OpenMesh::FaceHandle;
 using OpenMesh::HalfedgeHandle;
-using OpenMesh::VertexHandle;
 using OpenMesh::Vec2f;
 using OpenMesh::Vec3d;
 using OpenMesh::Vec3f;
 using OpenMesh::Vec3uc;
 using OpenMesh::Vec4f;
 using OpenMesh::Vec4uc;
+using OpenMesh::VertexHandle;
 using StatusInfo = OpenMesh::Attributes::StatusInfo;
 
 class RecordingImporter : public OpenMesh::IO::BaseImporter {
  public:
   explicit RecordingImporter(PolygonSoup& soup) : soup_(soup) {}
 
-  VertexHandle add_vertex(const Vec3f& p) override {
-    return add_vertex(Vec3d(p[0], p[1], p[2]));
-  }
+  VertexHandle add_vertex(const Vec3f& p) override { return add_vertex(Vec3d(p[0], p[1], p[2])); }
   VertexHandle add_vertex(const Vec3d& p) override {
     soup_.xyz.insert(soup_.xyz.end(), {p[0], p[1], p[2]});
     return VertexHandle(soup_.vertex_count() - 1);

@@ -8,10 +8,10 @@
 namespace tessella::internal {
 
 struct PolygonSoup {
-  std::vector<double> xyz;             ///< 3 per vertex, file order
-  std::vector<int> corners;            ///< vertex indices of all faces, concatenated
-  std::vector<int> face_start = {0};   ///< face f is corners[face_start[f] .. face_start[f+1])
-  std::vector<int> face_line;          ///< OBJ only: the line of each face, for messages
+  std::vector<double> xyz;            ///< 3 per vertex, file order
+  std::vector<int> corners;           ///< vertex indices of all faces, concatenated
+  std::vector<int> face_start = {0};  ///< face f is corners[face_start[f] .. face_start[f+1])
+  std::vector<int> face_line;         ///< OBJ only: the line of each face, for messages
 
   int vertex_count() const { return static_cast<int>(xyz.size() / 3); }
   int face_count() const { return static_cast<int>(face_start.size()) - 1; }

@@ -2,7 +2,6 @@
 
 #include <tiny_gltf.h>
 
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
@@ -119,8 +118,7 @@ class GltfReader {
       const std::uint32_t chunk_type = little_endian_u32(bytes_.data() + at + 4);
       if (chunk_length > size - at - 8)
         fail("truncated GLB: chunk " + std::to_string(chunk) + " claims " +
-             std::to_string(chunk_length) + " bytes, " + std::to_string(size - at - 8) +
-             " remain");
+             std::to_string(chunk_length) + " bytes, " + std::to_string(size - at - 8) + " remain");
       if (chunk == 0) {
         if (chunk_type != kChunkJson) fail("the first GLB chunk is not JSON");
         if (chunk_length == 0) fail("the GLB JSON chunk is empty");
@@ -142,8 +140,10 @@ class GltfReader {
     for (std::size_t i = 0; i < json.size(); ++i) {
       const char c = json[i];
       if (in_string) {
-        if (c == '\\') ++i;
-        else if (c == '"') in_string = false;
+        if (c == '\\')
+          ++i;
+        else if (c == '"')
+          in_string = false;
         continue;
       }
       if (c == '"') {
@@ -159,12 +159,11 @@ class GltfReader {
 
   void load() {
     tinygltf::TinyGLTF loader;
-    loader.SetFsCallbacks({&file_exists, &expand_file_path, &read_whole_file, &write_whole_file,
-                           nullptr});
+    loader.SetFsCallbacks(
+        {&file_exists, &expand_file_path, &read_whole_file, &write_whole_file, nullptr});
     loader.SetImageLoader(&ignore_image, nullptr);
     std::error_code error;
-    const std::string base_dir =
-        std::filesystem::absolute(path_, error).parent_path().string();
+    const std::string base_dir = std::filesystem::absolute(path_, error).parent_path().string();
     std::string err, warn;
     bool ok = false;
     try {
@@ -219,7 +218,8 @@ class GltfReader {
       stack.pop_back();
       if (visit.node < 0 || visit.node >= static_cast<int>(model_.nodes.size()))
         fail("node index " + std::to_string(visit.node) + " does not exist");
-      if (seen[visit.node]) fail("node " + std::to_string(visit.node) + " appears twice in the scene");
+      if (seen[visit.node])
+        fail("node " + std::to_string(visit.node) + " appears twice in the scene");
       seen[visit.node] = 1;
       const tinygltf::Node& node = model_.nodes[visit.node];
       const Eigen::Matrix4d world = visit.parent * local_matrix(node, visit.node);
@@ -328,8 +328,8 @@ class GltfReader {
     if (primitive.mode != -1 && primitive.mode != TINYGLTF_MODE_TRIANGLES) return nullptr;
     const auto cached = welded_.find({mesh_index, p});
     if (cached != welded_.end()) return &cached->second;
-    const std::string where = "mesh " + std::to_string(mesh_index) + " primitive " +
-                              std::to_string(p);
+    const std::string where =
+        "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p);
     const auto position = primitive.attributes.find("POSITION");
     if (position == primitive.attributes.end()) fail(where + " has no POSITION attribute");
     const std::vector<double> xyz = read_accessor(position->second, where + " POSITION", true);
@@ -391,14 +391,12 @@ class GltfReader {
     const int components = is_position ? 3 : 1;
     if (is_position) {
       if (accessor.type != TINYGLTF_TYPE_VEC3) fail(where + " is not VEC3");
-      if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-        fail(where + " is not FLOAT");
+      if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) fail(where + " is not FLOAT");
     } else {
       if (accessor.type != TINYGLTF_TYPE_SCALAR) fail(where + " is not SCALAR");
       if (component_size(accessor.componentType) == 0 ||
           accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
-        fail(where + " has a non-integer component type " +
-             std::to_string(accessor.componentType));
+        fail(where + " has a non-integer component type " + std::to_string(accessor.componentType));
     }
     if (accessor.count > kMaxAccessorCount)
       fail(where + " has " + std::to_string(accessor.count) + " elements, more than " +
@@ -409,7 +407,8 @@ class GltfReader {
       // No buffer view means zeros, which only sparse substitution makes useful; bound the zeros
       // by the sparse data actually present.
       if (!accessor.sparse.isSparse) fail(where + " has no data (no bufferView)");
-      if (accessor.count > std::max<std::size_t>(65536, 64 * std::size_t(std::max(0, accessor.sparse.count))))
+      if (accessor.count >
+          std::max<std::size_t>(65536, 64 * std::size_t(std::max(0, accessor.sparse.count))))
         fail(where + " has " + std::to_string(accessor.count) + " elements but almost no data");
     }
     std::vector<double> values(accessor.count * components, 0.0);
@@ -459,8 +458,8 @@ class GltfReader {
     if (index_end > index_view.size() || value_end > value_view.size())
       fail(where + ": sparse data reaches past its buffer view");
     for (std::size_t i = 0; i < count; ++i) {
-      const double target = component(index_view.data() + sparse.indices.byteOffset + i * index_size,
-                                      index_type, where);
+      const double target = component(
+          index_view.data() + sparse.indices.byteOffset + i * index_size, index_type, where);
       if (target >= static_cast<double>(accessor.count))
         fail(where + ": sparse index out of range");
       for (int k = 0; k < components; ++k)
@@ -486,37 +485,53 @@ class GltfReader {
   static int component_size(int type) {
     switch (type) {
       case TINYGLTF_COMPONENT_TYPE_BYTE:
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return 1;
       case TINYGLTF_COMPONENT_TYPE_SHORT:
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return 2;
       case TINYGLTF_COMPONENT_TYPE_INT:
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-      case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-      default: return 0;
+      case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return 4;
+      default:
+        return 0;
     }
   }
 
   double component(const char* p, int type, const std::string& where) const {
     unsigned char raw[4] = {};
     std::memcpy(raw, p, component_size(type));
-    const std::uint32_t u32 = raw[0] | (raw[1] << 8) | (raw[2] << 16) | (std::uint32_t{raw[3]} << 24);
+    const std::uint32_t u32 =
+        raw[0] | (raw[1] << 8) | (raw[2] << 16) | (std::uint32_t{raw[3]} << 24);
     double value = 0.0;
     switch (type) {
-      case TINYGLTF_COMPONENT_TYPE_BYTE: value = static_cast<std::int8_t>(raw[0]); break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: value = raw[0]; break;
+      case TINYGLTF_COMPONENT_TYPE_BYTE:
+        value = static_cast<std::int8_t>(raw[0]);
+        break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        value = raw[0];
+        break;
       case TINYGLTF_COMPONENT_TYPE_SHORT:
         value = static_cast<std::int16_t>(raw[0] | (raw[1] << 8));
         break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: value = raw[0] | (raw[1] << 8); break;
-      case TINYGLTF_COMPONENT_TYPE_INT: value = static_cast<std::int32_t>(u32); break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: value = u32; break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        value = raw[0] | (raw[1] << 8);
+        break;
+      case TINYGLTF_COMPONENT_TYPE_INT:
+        value = static_cast<std::int32_t>(u32);
+        break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        value = u32;
+        break;
       case TINYGLTF_COMPONENT_TYPE_FLOAT: {
         float f;
         std::memcpy(&f, &u32, sizeof f);
         return f;
       }
     }
-    if (value < 0) fail(where + " has a negative index " + std::to_string(static_cast<long long>(value)));
+    if (value < 0)
+      fail(where + " has a negative index " + std::to_string(static_cast<long long>(value)));
     return value;
   }
 

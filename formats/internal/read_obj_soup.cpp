@@ -193,7 +193,8 @@ class ObjParser {
         // Relative: -1 is the last vertex defined so far.
         if (-index > defined)
           fail(line_number, "relative face index " + std::to_string(index) + " reaches before " +
-                                "the first vertex (" + std::to_string(defined) + " defined so far)");
+                                "the first vertex (" + std::to_string(defined) +
+                                " defined so far)");
         index = defined + index;
       } else {
         index -= 1;

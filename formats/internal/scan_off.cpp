@@ -42,8 +42,8 @@ class OffScanner {
         check_comment(token, cursor.line());
         double value = 0.0;
         if (!parse_stream_float(token, value))
-          fail(cursor.line(), "vertex " + std::to_string(v) + ": " + shown(token) +
-                                  " is not a float");
+          fail(cursor.line(),
+               "vertex " + std::to_string(v) + ": " + shown(token) + " is not a float");
       }
       // OpenMesh takes the rest of the line as colour / texture values (or ignores it).
       std::string_view rest;
@@ -54,15 +54,15 @@ class OffScanner {
       check_comment(token, cursor.line());
       long long corners = 0;
       if (!parse_integer(token, 0, std::numeric_limits<int>::max(), corners))
-        fail(cursor.line(), "face " + std::to_string(f) + " has a bad corner count " +
-                                shown(token));
+        fail(cursor.line(),
+             "face " + std::to_string(f) + " has a bad corner count " + shown(token));
       for (long long k = 0; k < corners; ++k) {
         if (!cursor.next(token)) truncated("face", f, result.face_count);
         long long index = 0;
         if (!parse_integer(token, std::numeric_limits<long long>::min(),
                            std::numeric_limits<long long>::max(), index))
-          fail(cursor.line(), "face " + std::to_string(f) + ": " + shown(token) +
-                                  " is not a vertex index");
+          fail(cursor.line(),
+               "face " + std::to_string(f) + ": " + shown(token) + " is not a vertex index");
         if (index < 0 || index >= result.vertex_count)
           fail(cursor.line(), "face " + std::to_string(f) + " has vertex index " +
                                   std::to_string(index) + ", out of range (the file has " +
@@ -80,8 +80,8 @@ class OffScanner {
     }
     if (!cursor.at_end()) {
       cursor.next(token);
-      fail(cursor.line(), "more data than the header declares (" + shown(token) +
-                              " after the last face)");
+      fail(cursor.line(),
+           "more data than the header declares (" + shown(token) + " after the last face)");
     }
     return result;
   }

@@ -18,13 +18,17 @@ enum class Scalar { int8, uint8, int16, uint16, int32, uint32, float32, float64 
 int size_of(Scalar type) {
   switch (type) {
     case Scalar::int8:
-    case Scalar::uint8: return 1;
+    case Scalar::uint8:
+      return 1;
     case Scalar::int16:
-    case Scalar::uint16: return 2;
+    case Scalar::uint16:
+      return 2;
     case Scalar::int32:
     case Scalar::uint32:
-    case Scalar::float32: return 4;
-    case Scalar::float64: return 8;
+    case Scalar::float32:
+      return 4;
+    case Scalar::float64:
+      return 8;
   }
   return 0;
 }
@@ -33,13 +37,16 @@ bool is_float(Scalar type) { return type == Scalar::float32 || type == Scalar::f
 
 // The type names OpenMesh knows (PLY's classic names and the sized ones).
 bool scalar_from_name(std::string_view name, Scalar& type) {
-  struct Name { const char* text; Scalar type; };
+  struct Name {
+    const char* text;
+    Scalar type;
+  };
   static const Name names[] = {
-      {"char", Scalar::int8},       {"int8", Scalar::int8},       {"uchar", Scalar::uint8},
-      {"uint8", Scalar::uint8},     {"short", Scalar::int16},     {"int16", Scalar::int16},
-      {"ushort", Scalar::uint16},   {"uint16", Scalar::uint16},   {"int", Scalar::int32},
-      {"int32", Scalar::int32},     {"uint", Scalar::uint32},     {"uint32", Scalar::uint32},
-      {"float", Scalar::float32},   {"float32", Scalar::float32}, {"double", Scalar::float64},
+      {"char", Scalar::int8},      {"int8", Scalar::int8},       {"uchar", Scalar::uint8},
+      {"uint8", Scalar::uint8},    {"short", Scalar::int16},     {"int16", Scalar::int16},
+      {"ushort", Scalar::uint16},  {"uint16", Scalar::uint16},   {"int", Scalar::int32},
+      {"int32", Scalar::int32},    {"uint", Scalar::uint32},     {"uint32", Scalar::uint32},
+      {"float", Scalar::float32},  {"float32", Scalar::float32}, {"double", Scalar::float64},
       {"float64", Scalar::float64}};
   for (const Name& n : names)
     if (name == n.text) {
@@ -140,7 +147,8 @@ class PlyScanner {
     if (format_ != "ascii" && format_ != "binary_little_endian" && format_ != "binary_big_endian")
       fail(format_line, "unknown PLY format " + shown(token));
     double ignored = 0.0;
-    if (!parse_stream_float(version, ignored)) fail(format_line, "bad PLY version " + shown(version));
+    if (!parse_stream_float(version, ignored))
+      fail(format_line, "bad PLY version " + shown(version));
 
     // OpenMesh finds binary data from the stream position before the `end_header` token, assuming
     // exactly one newline on each side of it; track that position to check the assumption.
@@ -325,15 +333,15 @@ class PlyScanner {
     }
     if (!cursor.at_end()) {
       cursor.next(token);
-      fail(cursor.line(), "more data than the header declares (" + shown(token) +
-                              " after the last element)");
+      fail(cursor.line(),
+           "more data than the header declares (" + shown(token) + " after the last element)");
     }
   }
 
   void check_ascii_value(TextCursor& cursor, const Element& element, long long item,
                          const Property& p, std::string_view token) {
-    const std::string where = element.name + " " + std::to_string(item) + ", property '" + p.name +
-                              "'";
+    const std::string where =
+        element.name + " " + std::to_string(item) + ", property '" + p.name + "'";
     double value = 0.0;
     long long integer = 0;
     switch (p.role) {
@@ -351,20 +359,21 @@ class PlyScanner {
       case Role::vertex_indices: {
         long long corners = 0;
         if (!parse_integer(token, 0, std::numeric_limits<int>::max(), corners))
-          fail(cursor.line(), "face " + std::to_string(item) + " has a bad corner count " +
-                                  shown(token));
+          fail(cursor.line(),
+               "face " + std::to_string(item) + " has a bad corner count " + shown(token));
         for (long long k = 0; k < corners; ++k) {
           if (!cursor.next(token)) truncated(element, item);
           long long index = 0;
           if (!parse_integer(token, std::numeric_limits<long long>::min(),
                              std::numeric_limits<long long>::max(), index))
-            fail(cursor.line(), "face " + std::to_string(item) + ": " + shown(token) +
-                                    " is not a vertex index");
+            fail(cursor.line(),
+                 "face " + std::to_string(item) + ": " + shown(token) + " is not a vertex index");
           check_index(index, item, cursor.line());
         }
         return;
       }
-      case Role::skipped: return;
+      case Role::skipped:
+        return;
     }
   }
 
@@ -396,10 +405,14 @@ class PlyScanner {
   long long read_integer(std::size_t at, Scalar type) const {
     const std::uint64_t raw = read_unsigned(at, size_of(type));
     switch (type) {
-      case Scalar::int8: return static_cast<std::int8_t>(raw);
-      case Scalar::int16: return static_cast<std::int16_t>(raw);
-      case Scalar::int32: return static_cast<std::int32_t>(raw);
-      default: return static_cast<long long>(raw);
+      case Scalar::int8:
+        return static_cast<std::int8_t>(raw);
+      case Scalar::int16:
+        return static_cast<std::int16_t>(raw);
+      case Scalar::int32:
+        return static_cast<std::int32_t>(raw);
+      default:
+        return static_cast<long long>(raw);
     }
   }
 
@@ -410,8 +423,10 @@ class PlyScanner {
       bool has_list = false;
       std::size_t record = 0;
       for (const Property& p : element.properties) {
-        if (p.is_list) has_list = true;
-        else record += size_of(p.value_type);
+        if (p.is_list)
+          has_list = true;
+        else
+          record += size_of(p.value_type);
       }
       if (!has_list) {
         // Fixed-size records: compare the whole element with what is left, without overflow.

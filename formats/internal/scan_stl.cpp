@@ -109,14 +109,16 @@ class StlScanner {
       const std::string lower = lower_case(line);
       const bool openmesh_sees_facet = line.find("outer") != std::string_view::npos ||
                                        line.find("OUTER") != std::string_view::npos;
-      const bool is_outer_loop = lower.rfind("outer", 0) == 0 && trimmed_words(lower) == "outer loop";
+      const bool is_outer_loop =
+          lower.rfind("outer", 0) == 0 && trimmed_words(lower) == "outer loop";
       if (openmesh_sees_facet && !is_outer_loop)
-        fail(line_number, shown(line) + " contains 'outer', which OpenMesh takes for the start of "
-                                        "a facet");
+        fail(line_number, shown(line) +
+                              " contains 'outer', which OpenMesh takes for the start of "
+                              "a facet");
       if (is_outer_loop) {
         if (!openmesh_sees_facet)
-          fail(line_number, "write 'outer loop' in lower or upper case (OpenMesh misses " +
-                                shown(line) + ")");
+          fail(line_number,
+               "write 'outer loop' in lower or upper case (OpenMesh misses " + shown(line) + ")");
         read_facet(cursor, line_number, result);
         continue;
       }
@@ -143,8 +145,8 @@ class StlScanner {
       TextCursor words(trimmed(line));
       std::string_view word;
       if (!words.next(word) || lower_case(word) != "vertex")
-        fail(line_number, "expected 'vertex X Y Z' (facet " +
-                              std::to_string(result.facet_count) + "), found " + shown(line));
+        fail(line_number, "expected 'vertex X Y Z' (facet " + std::to_string(result.facet_count) +
+                              "), found " + shown(line));
       float xyz[3];
       for (float& value : xyz) {
         double parsed = 0.0;
@@ -152,8 +154,7 @@ class StlScanner {
           fail(line_number, "expected 'vertex X Y Z' with three floats, found " + shown(line));
         value = static_cast<float>(parsed);
       }
-      if (!words.at_end())
-        fail(line_number, "expected 'vertex X Y Z', found more: " + shown(line));
+      if (!words.at_end()) fail(line_number, "expected 'vertex X Y Z', found more: " + shown(line));
       corners[k] = {xyz[0], xyz[1], xyz[2]};
     }
     if (is_degenerate(corners)) result.degenerate_facets.push_back(result.facet_count);

@@ -1,8 +1,7 @@
 #include "formats/atomic_output.h"
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <stdexcept>
@@ -50,7 +49,8 @@ TEST(AtomicOutput, complete_write_replaces_the_file_and_leaves_no_temporary) {
   write_bytes(dir / (std::string(".out.txt.tmp-") + kDeadPid + "-3"), "stale");
   write_file_atomically(dir / "out.txt", std::string("new\n"));
   EXPECT_EQ(read_bytes(dir / "out.txt"), "new\n");
-  write_file_atomically(dir / "bin.dat", [](std::ostream& out) { out.write("\0\r\n", 3); }, true);
+  write_file_atomically(
+      dir / "bin.dat", [](std::ostream& out) { out.write("\0\r\n", 3); }, true);
   EXPECT_EQ(read_bytes(dir / "bin.dat"), std::string("\0\r\n", 3));
   EXPECT_EQ(names_in(dir), (std::vector<std::string>{"bin.dat", "out.txt"}));
 }
@@ -112,8 +112,8 @@ TEST(StagedFolder, creates_a_new_folder_and_removes_stale_staging_of_dead_proces
     write_file_atomically(staged.staging() / "surface.obj", std::string("v 0 0 0\n"));
     staged.commit();
   }
-  EXPECT_EQ(names_in(dir), (std::vector<std::string>{std::string(".other.tmp-") + kDeadPid,
-                                                     live_tmp, "run"}));
+  EXPECT_EQ(names_in(dir),
+            (std::vector<std::string>{std::string(".other.tmp-") + kDeadPid, live_tmp, "run"}));
   EXPECT_EQ(names_in(dir / "run"), std::vector<std::string>{"surface.obj"});
 }
 

@@ -1,10 +1,9 @@
 // Every bad input read_mesh must refuse (DESIGN.md §8 and issue 8): one row per case, each
 // asserting the exception type, that the message is one line starting with the path, that it
 // names the problem, and that nothing was printed (OpenMesh and tinygltf are kept quiet).
+#include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <cstdint>
 #include <cstring>
@@ -29,9 +28,9 @@ using testing::write_bytes;
 enum class Expect { io_error, invalid_input };
 
 struct BadInput {
-  std::string name;      ///< also the file name
+  std::string name;  ///< also the file name
   Expect expect;
-  std::string problem;   ///< a piece of the expected message
+  std::string problem;                        ///< a piece of the expected message
   std::function<void(const fs::path&)> make;  ///< creates the file (or not)
   ReadMeshOptions options = {};
 };
@@ -88,12 +87,16 @@ std::string binary_ply(const std::string& count_type, long long corners,
                        std::vector<std::int32_t> indices, const std::string& extra_header = "") {
   std::string out = "ply\nformat binary_little_endian 1.0\n" + extra_header +
                     "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                    "element face 1\nproperty list " + count_type + " int vertex_indices\n"
+                    "element face 1\nproperty list " +
+                    count_type +
+                    " int vertex_indices\n"
                     "end_header\n";
   const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   for (const float v : xyz) put<float>(out, v);
-  if (count_type == "int") put<std::int32_t>(out, static_cast<std::int32_t>(corners));
-  else put<std::uint8_t>(out, static_cast<std::uint8_t>(corners));
+  if (count_type == "int")
+    put<std::int32_t>(out, static_cast<std::int32_t>(corners));
+  else
+    put<std::uint8_t>(out, static_cast<std::uint8_t>(corners));
   for (const std::int32_t i : indices) put<std::int32_t>(out, i);
   return out;
 }
@@ -149,8 +152,9 @@ std::string gltf(const std::string& buffer = triangle_buffer()) {
          R"({"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}],)"
          R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},)"
          R"({"buffer":0,"byteOffset":36,"byteLength":6}],)"
-         R"("buffers":[{"byteLength":)" + std::to_string(buffer.size()) +
-         R"(,"uri":"data:application/octet-stream;base64,)" + base64(buffer) + R"("}]})";
+         R"("buffers":[{"byteLength":)" +
+         std::to_string(buffer.size()) + R"(,"uri":"data:application/octet-stream;base64,)" +
+         base64(buffer) + R"("}]})";
 }
 
 std::string glb(std::string json, const std::string& bin) {
@@ -183,8 +187,8 @@ std::string instancing_bomb() {
   while (buffer.size() % 4) buffer += '\0';
   std::string json = replaced(gltf(buffer), "\"componentType\":5123,\"count\":3",
                               "\"componentType\":5121,\"count\":" + std::to_string(3 * kTriangles));
-  json = replaced(json, "\"byteOffset\":36,\"byteLength\":6", "\"byteOffset\":36,\"byteLength\":" +
-                                                             std::to_string(3 * kTriangles));
+  json = replaced(json, "\"byteOffset\":36,\"byteLength\":6",
+                  "\"byteOffset\":36,\"byteLength\":" + std::to_string(3 * kTriangles));
   std::string nodes = "\"nodes\":[", roots = "\"scenes\":[{\"nodes\":[";
   for (int n = 0; n < kNodes; ++n) {
     nodes += std::string(n ? "," : "") + "{\"mesh\":0}";
@@ -199,7 +203,8 @@ std::vector<BadInput> bad_inputs() {
   std::vector<BadInput> rows = {
       // Files that cannot be read at all.
       {"missing.obj", E::io_error, "no such file", [](const fs::path&) {}},
-      {"folder.obj", E::io_error, "is a folder", [](const fs::path& p) { fs::create_directory(p); }},
+      {"folder.obj", E::io_error, "is a folder",
+       [](const fs::path& p) { fs::create_directory(p); }},
       {"device.obj", E::io_error, "cannot read",
        [](const fs::path& p) { fs::create_symlink("/proc/self/mem", p); }},
       {"fifo.obj", E::io_error, "not a regular file",
@@ -228,10 +233,12 @@ std::vector<BadInput> bad_inputs() {
        bytes("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n")},
       {"index_zero.obj", E::invalid_input, "index 0", bytes(kObj + "f 0 1 2\n")},
       {"relative_too_far.obj", E::invalid_input, "reaches before", bytes(kObj + "f -1 -2 -5\n")},
-      {"huge_index.obj", E::invalid_input, "out of range", bytes(kObj + "f 1 2 " + digits(1'000'000) + "\n")},
+      {"huge_index.obj", E::invalid_input, "out of range",
+       bytes(kObj + "f 1 2 " + digits(1'000'000) + "\n")},
       {"huge_coordinate.obj", E::invalid_input, "out of range",
        bytes("v 1 2 " + digits(1'000'000) + "\n" + kObj)},
-      {"overflowing_coordinate.obj", E::invalid_input, "out of range", bytes("v 1 2 1e999\n" + kObj)},
+      {"overflowing_coordinate.obj", E::invalid_input, "out of range",
+       bytes("v 1 2 1e999\n" + kObj)},
       {"nan.obj", E::invalid_input, "not a number", bytes("v 1 2 nan\n" + kObj)},
       {"two_corners.obj", E::invalid_input, "has 2 corners", bytes(kObj + "f 1 2\n")},
       {"binary_junk.obj", E::invalid_input, "unparsable", bytes("\x01\x02\x7f\xfe garbage\n")},
@@ -240,7 +247,8 @@ std::vector<BadInput> bad_inputs() {
       // PLY.
       {"no_end_header.ply", E::invalid_input, "no 'end_header'",
        bytes("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n")},
-      {"bad_format.ply", E::invalid_input, "unknown PLY format", bytes(replaced(kAsciiPly, "ascii", "xml"))},
+      {"bad_format.ply", E::invalid_input, "unknown PLY format",
+       bytes(replaced(kAsciiPly, "ascii", "xml"))},
       {"more_faces_declared.ply", E::invalid_input, "ends in face 1 of 2",
        bytes(replaced(kAsciiPly, "element face 1", "element face 2"))},
       {"fewer_faces_declared.ply", E::invalid_input, "more data than the header declares",
@@ -257,7 +265,8 @@ std::vector<BadInput> bad_inputs() {
        bytes(replaced(kAsciiPly, "element vertex 3", "element vertex " + digits(1'000'000)))},
       {"huge_coordinate.ply", E::invalid_input, "is not a float",
        bytes(kAsciiPlyHeader + "0 0 " + digits(1'000'000) + "\n1 0 0\n0 1 0\n3 0 1 2\n")},
-      {"nan.ply", E::invalid_input, "is not a float", bytes(kAsciiPlyHeader + "0 0 nan\n1 0 0\n0 1 0\n3 0 1 2\n")},
+      {"nan.ply", E::invalid_input, "is not a float",
+       bytes(kAsciiPlyHeader + "0 0 nan\n1 0 0\n0 1 0\n3 0 1 2\n")},
       {"garbage_value.ply", E::invalid_input, "'1.5abc' is not a float",
        bytes(kAsciiPlyHeader + "0 0 1.5abc\n1 0 0\n0 1 0\n3 0 1 2\n")},
       {"missing_z.ply", E::invalid_input, "needs properties x, y and z",
@@ -269,9 +278,12 @@ std::vector<BadInput> bad_inputs() {
       {"ushort_list_count.ply", E::invalid_input, "not supported by OpenMesh",
        bytes(replaced(kAsciiPly, "list uchar int", "list ushort int"))},
       {"binary_truncated.ply", E::invalid_input, "ends in face 0 of 1",
-       bytes(binary_ply("uchar", 3, {0, 1, 2}).substr(0, binary_ply("uchar", 3, {0, 1, 2}).size() - 3))},
-      {"binary_too_many_vertices.ply", E::invalid_input, "truncated: the header promises 1000 vertex",
-       bytes(replaced(binary_ply("uchar", 3, {0, 1, 2}), "element vertex 3", "element vertex 1000"))},
+       bytes(binary_ply("uchar", 3, {0, 1, 2})
+                 .substr(0, binary_ply("uchar", 3, {0, 1, 2}).size() - 3))},
+      {"binary_too_many_vertices.ply", E::invalid_input,
+       "truncated: the header promises 1000 vertex",
+       bytes(
+           replaced(binary_ply("uchar", 3, {0, 1, 2}), "element vertex 3", "element vertex 1000"))},
       {"binary_trailing_bytes.ply", E::invalid_input, "bytes after the last element",
        bytes(binary_ply("uchar", 3, {0, 1, 2}) + std::string(13, '\0'))},
       {"binary_index_out_of_range.ply", E::invalid_input, "vertex index 7, out of range",
@@ -283,7 +295,8 @@ std::vector<BadInput> bad_inputs() {
       {"binary_huge_list_size.ply", E::invalid_input, "ends in face 0 of 1",
        bytes(binary_ply("int", 2'000'000'000, {0, 1, 2}))},
       {"binary_comment_before_end_header.ply", E::invalid_input, "wrong offset",
-       bytes(replaced(binary_ply("uchar", 3, {0, 1, 2}), "end_header", "comment last\nend_header"))},
+       bytes(
+           replaced(binary_ply("uchar", 3, {0, 1, 2}), "end_header", "comment last\nend_header"))},
       {"binary_int_coordinates.ply", E::invalid_input, "must be float or double",
        bytes(replaced(binary_ply("uchar", 3, {0, 1, 2}), "property float x", "property int x"))},
       // OFF.
@@ -308,11 +321,13 @@ std::vector<BadInput> bad_inputs() {
        bytes("OFF BINARY\n" + std::string(12, '\0'))},
       {"comment.off", E::invalid_input, "comments are not supported",
        bytes(replaced(kOff, "0 0 0\n", "# origin\n0 0 0\n"))},
-      {"face_colours.off", E::invalid_input, "COFF", bytes(replaced(kOff, "3 0 1 2", "3 0 1 2 255 0 0"))},
+      {"face_colours.off", E::invalid_input, "COFF",
+       bytes(replaced(kOff, "3 0 1 2", "3 0 1 2 255 0 0"))},
       {"four_d.off", E::invalid_input, "3-dimensional", bytes(replaced(kOff, "OFF", "4OFF"))},
       // STL.
       {"truncated_binary.stl", E::invalid_input, "truncated",
-       bytes(binary_stl(2, {{0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 0, 0, 0, 1, 0, 0, 0, 1}}).substr(0, 127))},
+       bytes(binary_stl(2, {{0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 0, 0, 0, 1, 0, 0, 0, 1}})
+                 .substr(0, 127))},
       {"lying_count.stl", E::invalid_input, "declares 1000000 triangles",
        bytes(binary_stl(1'000'000, {{0, 0, 0, 1, 0, 0, 0, 1, 0}}))},
       {"too_short.stl", E::invalid_input, "too short", bytes("abc")},
@@ -328,15 +343,16 @@ std::vector<BadInput> bad_inputs() {
        bytes(replaced(kAsciiStl, "outer loop", "Outer Loop"))},
       {"ends_inside_facet.stl", E::invalid_input, "ends inside facet 0",
        bytes("solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n")},
-      {"garbage_line.stl", E::invalid_input, "unexpected", bytes(replaced(kAsciiStl, "endloop", "endlop"))},
+      {"garbage_line.stl", E::invalid_input, "unexpected",
+       bytes(replaced(kAsciiStl, "endloop", "endlop"))},
       {"no_facets.stl", E::invalid_input, "contains no faces", bytes("solid t\nendsolid t\n")},
       // glTF and GLB.
-      {"bad_magic.glb", E::invalid_input, "no 'glTF' magic", bytes(replaced(valid_glb(), "glTF", "gltf"))},
+      {"bad_magic.glb", E::invalid_input, "no 'glTF' magic",
+       bytes(replaced(valid_glb(), "glTF", "gltf"))},
       {"truncated.glb", E::invalid_input, "truncated", bytes(valid_glb().substr(0, 60))},
       {"version1.glb", E::invalid_input, "GLB version 1",
        bytes(std::string("glTF\x01\0\0\0", 8) + valid_glb().substr(8))},
-      {"lying_chunk.glb", E::invalid_input, "claims",
-       bytes([] {
+      {"lying_chunk.glb", E::invalid_input, "claims", bytes([] {
          std::string g = valid_glb();
          g[15] = '\x70';  // the JSON chunk's length, now far too large
          return g;
@@ -346,33 +362,42 @@ std::vector<BadInput> bad_inputs() {
       {"deep.gltf", E::invalid_input, "nested deeper",
        bytes(std::string(100'000, '[') + std::string(100'000, ']'))},
       {"huge_number.gltf", E::invalid_input, "glTF:",
-       bytes(replaced(gltf(), "\"count\":3,\"type\":\"VEC3\"", "\"count\":" + digits(1'000'000) + ",\"type\":\"VEC3\""))},
+       bytes(replaced(gltf(), "\"count\":3,\"type\":\"VEC3\"",
+                      "\"count\":" + digits(1'000'000) + ",\"type\":\"VEC3\""))},
       {"accessor_past_end.gltf", E::invalid_input, "reaches past the end",
        bytes(replaced(gltf(), "\"count\":3,\"type\":\"VEC3\"", "\"count\":4,\"type\":\"VEC3\""))},
       {"index_out_of_range.gltf", E::invalid_input, "index 9 is out of range",
        bytes(gltf(triangle_buffer(0, 1, 9)))},
       {"negative_index.gltf", E::invalid_input, "negative index",
-       bytes(replaced(gltf(triangle_buffer(0, 1, 0xFFFF)), "\"componentType\":5123", "\"componentType\":5122"))},
+       bytes(replaced(gltf(triangle_buffer(0, 1, 0xFFFF)), "\"componentType\":5123",
+                      "\"componentType\":5122"))},
       {"float_indices.gltf", E::invalid_input, "non-integer",
        bytes(replaced(gltf(), "\"componentType\":5123", "\"componentType\":5126"))},
       {"huge_accessor.gltf", E::invalid_input, "more than",
-       bytes(replaced(gltf(), "\"count\":3,\"type\":\"VEC3\"", "\"count\":4000000000,\"type\":\"VEC3\""))},
+       bytes(replaced(gltf(), "\"count\":3,\"type\":\"VEC3\"",
+                      "\"count\":4000000000,\"type\":\"VEC3\""))},
       {"no_buffer_view.gltf", E::invalid_input, "has no data",
-       bytes(replaced(gltf(), "{\"bufferView\":0,\"componentType\":5126", "{\"componentType\":5126"))},
-      {"instancing_bomb.gltf", E::invalid_input, "the scene has more than", bytes(instancing_bomb())},
+       bytes(replaced(gltf(), "{\"bufferView\":0,\"componentType\":5126",
+                      "{\"componentType\":5126"))},
+      {"instancing_bomb.gltf", E::invalid_input, "the scene has more than",
+       bytes(instancing_bomb())},
       {"cycle.gltf", E::invalid_input, "appears twice",
-       bytes(replaced(gltf(), "\"nodes\":[{\"mesh\":0}]", "\"nodes\":[{\"mesh\":0,\"children\":[1]},{\"children\":[0]}]"))},
+       bytes(replaced(gltf(), "\"nodes\":[{\"mesh\":0}]",
+                      "\"nodes\":[{\"mesh\":0,\"children\":[1]},{\"children\":[0]}]"))},
       {"missing_node.gltf", E::invalid_input, "does not exist",
        bytes(replaced(gltf(), "\"scenes\":[{\"nodes\":[0]}]", "\"scenes\":[{\"nodes\":[5]}]"))},
       {"no_scene.gltf", E::invalid_input, "no scene",
        bytes(replaced(replaced(gltf(), "\"scene\":0,", ""), "\"scenes\":[{\"nodes\":[0]}],", ""))},
-      {"points_only.gltf", E::invalid_input, "no triangles", bytes(replaced(gltf(), "\"mode\":4", "\"mode\":0"))},
+      {"points_only.gltf", E::invalid_input, "no triangles",
+       bytes(replaced(gltf(), "\"mode\":4", "\"mode\":0"))},
       {"draco.gltf", E::invalid_input, "KHR_draco_mesh_compression",
-       bytes(replaced(gltf(), "{\"asset\"", "{\"extensionsRequired\":[\"KHR_draco_mesh_compression\"],\"extensionsUsed\":[\"KHR_draco_mesh_compression\"],\"asset\""))},
+       bytes(replaced(gltf(), "{\"asset\"",
+                      "{\"extensionsRequired\":[\"KHR_draco_mesh_compression\"],\"extensionsUsed\":"
+                      "[\"KHR_draco_mesh_compression\"],\"asset\""))},
       {"missing_buffer_file.gltf", E::invalid_input, "glTF:",
        bytes(replaced(gltf(), "\"uri\":\"data:", "\"uri\":\"missing.bin\",\"x\":\"data:"))},
-      {"device_buffer.gltf", E::invalid_input, "glTF:",
-       bytes(replaced(gltf(), "\"uri\":\"data:", "\"uri\":\"/dev/zero\",\"x\":\"data:"))},
+      {"device_buffer.gltf", E::invalid_input,
+       "glTF:", bytes(replaced(gltf(), "\"uri\":\"data:", "\"uri\":\"/dev/zero\",\"x\":\"data:"))},
   };
   return rows;
 }
@@ -398,8 +423,8 @@ TEST_P(ReadMeshBadInput, is_refused_with_one_line_naming_the_file) {
     message = e.what();
     EXPECT_EQ(row.expect, Expect::invalid_input) << message;
   }
-  const std::string printed = ::testing::internal::GetCapturedStderr() +
-                              ::testing::internal::GetCapturedStdout();
+  const std::string printed =
+      ::testing::internal::GetCapturedStderr() + ::testing::internal::GetCapturedStdout();
   EXPECT_EQ(printed, "") << "read_mesh printed something";
   EXPECT_EQ(message.rfind(name + ": ", 0), 0u) << message;
   EXPECT_EQ(message.find('\n'), std::string::npos) << message;

@@ -1,6 +1,7 @@
 // Inputs that crashed, hung or were misread by a reader (found by the fuzzers of fuzz/, or by
-// hand against OpenMesh's own readers: the "openmesh-*" files) stay in tests/data/fuzz-regressions/.
-// Each must now come back quickly as a mesh with valid indices or as InvalidInput / IoError.
+// hand against OpenMesh's own readers: the "openmesh-*" files) stay in
+// tests/data/fuzz-regressions/. Each must now come back quickly as a mesh with valid indices or as
+// InvalidInput / IoError.
 #include <gtest/gtest.h>
 
 #include <chrono>

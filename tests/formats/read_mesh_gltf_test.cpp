@@ -3,9 +3,8 @@
 #define TINYGLTF_NO_STB_IMAGE
 #define TINYGLTF_NO_STB_IMAGE_WRITE
 #define TINYGLTF_NO_EXTERNAL_IMAGE
-#include <tiny_gltf.h>
-
 #include <gtest/gtest.h>
+#include <tiny_gltf.h>
 
 #include <Eigen/Geometry>
 #include <cstring>
@@ -97,10 +96,12 @@ tinygltf::Model empty_model() {
 void save(const tinygltf::Model& model, const std::filesystem::path& path, bool binary,
           bool embed_buffers = true) {
   tinygltf::TinyGLTF writer;
-  ASSERT_TRUE(writer.WriteGltfSceneToFile(&model, path.string(), true, embed_buffers, false, binary));
+  ASSERT_TRUE(
+      writer.WriteGltfSceneToFile(&model, path.string(), true, embed_buffers, false, binary));
 }
 
-Eigen::Matrix4d trs(const Eigen::Vector3d& t, const Eigen::Quaterniond& r, const Eigen::Vector3d& s) {
+Eigen::Matrix4d trs(const Eigen::Vector3d& t, const Eigen::Quaterniond& r,
+                    const Eigen::Vector3d& s) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
   m.topLeftCorner<3, 3>() = r.toRotationMatrix() * s.asDiagonal();
   m.topRightCorner<3, 1>() = t;
@@ -164,7 +165,8 @@ TEST(ReadMeshGltf, nested_nodes_compose_matrix_and_trs_and_mirrors_flip_winding)
   tinygltf::Model model = empty_model();
   const int mesh_index = add_mesh(model, mesh, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
   Eigen::Matrix4d parent = Eigen::Matrix4d::Identity();
-  parent.topLeftCorner<3, 3>() = Eigen::AngleAxisd(-0.4, Eigen::Vector3d::UnitX()).toRotationMatrix() * 1.5;
+  parent.topLeftCorner<3, 3>() =
+      Eigen::AngleAxisd(-0.4, Eigen::Vector3d::UnitX()).toRotationMatrix() * 1.5;
   parent.topRightCorner<3, 1>() = Eigen::Vector3d(10, 20, 30);
   tinygltf::Node root;  // node 0: a matrix, column-major
   for (int column = 0; column < 4; ++column)
@@ -193,15 +195,16 @@ TEST(ReadMeshGltf, nested_nodes_compose_matrix_and_trs_and_mirrors_flip_winding)
   for (Eigen::Index v = 0; v < n; ++v) {
     EXPECT_LT((read.V.row(v) - z_up(child_world * mesh.V.row(v).transpose().homogeneous())).norm(),
               kTransformTolerance);
-    EXPECT_LT((read.V.row(n + v) - z_up(mirrored_world * mesh.V.row(v).transpose().homogeneous()))
-                  .norm(),
-              kTransformTolerance);
+    EXPECT_LT(
+        (read.V.row(n + v) - z_up(mirrored_world * mesh.V.row(v).transpose().homogeneous())).norm(),
+        kTransformTolerance);
   }
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
     EXPECT_EQ(read.F.row(f), mesh.F.row(f));
     // Mirrored instance: corners 1 and 2 swapped so the faces still point outward.
     const Eigen::Index g = mesh.F.rows() + f;
-    EXPECT_EQ(read.F.row(g), Eigen::RowVector3i(n + mesh.F(f, 0), n + mesh.F(f, 2), n + mesh.F(f, 1)));
+    EXPECT_EQ(read.F.row(g),
+              Eigen::RowVector3i(n + mesh.F(f, 0), n + mesh.F(f, 2), n + mesh.F(f, 1)));
   }
 }
 
@@ -252,7 +255,8 @@ TEST(ReadMeshGltf, split_vertices_are_welded_per_primitive_and_unindexed_primiti
   EXPECT_TRUE(read.V.topRows(mesh.V.rows()) == expected_one.V);
   EXPECT_TRUE(read.V.bottomRows(mesh.V.rows()) == expected_one.V);
   EXPECT_TRUE(read.F.topRows(mesh.F.rows()) == expected_one.F);
-  EXPECT_TRUE((read.F.bottomRows(mesh.F.rows()).array() - mesh.V.rows()).matrix() == expected_one.F);
+  EXPECT_TRUE((read.F.bottomRows(mesh.F.rows()).array() - mesh.V.rows()).matrix() ==
+              expected_one.F);
 }
 
 TEST(ReadMeshGltf, text_gltf_with_an_external_buffer_file) {

@@ -23,8 +23,8 @@ using testing::wavy_grid;
 void expect_same_mesh(const Mesh& actual, const Mesh& expected) {
   ASSERT_EQ(actual.V.rows(), expected.V.rows());
   ASSERT_EQ(actual.F.rows(), expected.F.rows());
-  EXPECT_TRUE(actual.V == expected.V) << "max difference "
-                                      << (actual.V - expected.V).cwiseAbs().maxCoeff();
+  EXPECT_TRUE(actual.V == expected.V)
+      << "max difference " << (actual.V - expected.V).cwiseAbs().maxCoeff();
   EXPECT_TRUE(actual.F == expected.F);
 }
 
@@ -38,13 +38,14 @@ Mesh in_first_appearance_order(const Mesh& mesh) {
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
       const Eigen::RowVector3d p = mesh.V.row(mesh.F(f, k));
-      const auto [it, inserted] =
-          index_of.emplace(std::make_tuple(p.x(), p.y(), p.z()), static_cast<int>(positions.size()));
+      const auto [it, inserted] = index_of.emplace(std::make_tuple(p.x(), p.y(), p.z()),
+                                                   static_cast<int>(positions.size()));
       if (inserted) positions.push_back(p);
       out.F(f, k) = it->second;
     }
   out.V.resize(static_cast<Eigen::Index>(positions.size()), 3);
-  for (std::size_t i = 0; i < positions.size(); ++i) out.V.row(static_cast<Eigen::Index>(i)) = positions[i];
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    out.V.row(static_cast<Eigen::Index>(i)) = positions[i];
   return out;
 }
 
@@ -116,8 +117,8 @@ TEST(ReadMesh, polygons_are_rejected_or_fan_triangulated_in_place) {
     read_mesh((dir / "quads.obj").string());
     FAIL() << "a quad must be rejected without triangulate";
   } catch (const InvalidInput& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "quads.obj").string() +
-                                         ": face 0 (line 7) has 4 corners; use --triangulate");
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "quads.obj").string() + ": face 0 (line 7) has 4 corners; use --triangulate");
   }
   const Mesh mesh = read_mesh((dir / "quads.obj").string(), {.triangulate = true});
   Eigen::MatrixX3i expected(5, 3);

@@ -105,8 +105,8 @@ void write_ascii_stl(const std::filesystem::path& path, const Mesh& mesh) {
 }
 
 void write_ascii_off(const std::filesystem::path& path, const Mesh& mesh) {
-  std::string out = "OFF\n" + std::to_string(mesh.V.rows()) + " " + std::to_string(mesh.F.rows()) +
-                    " 0\n";
+  std::string out =
+      "OFF\n" + std::to_string(mesh.V.rows()) + " " + std::to_string(mesh.F.rows()) + " 0\n";
   for (Eigen::Index v = 0; v < mesh.V.rows(); ++v)
     out += float_text(mesh.V(v, 0)) + " " + float_text(mesh.V(v, 1)) + " " +
            float_text(mesh.V(v, 2)) + "\n";
@@ -132,12 +132,11 @@ void write_ascii_ply(const std::filesystem::path& path, const Mesh& mesh) {
 }
 
 void write_binary_float_ply(const std::filesystem::path& path, const Mesh& mesh, bool big_endian) {
-  std::string out = std::string("ply\nformat ") +
-                    (big_endian ? "binary_big_endian" : "binary_little_endian") +
-                    " 1.0\nelement vertex " + std::to_string(mesh.V.rows()) +
-                    "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
-                    std::to_string(mesh.F.rows()) +
-                    "\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string out =
+      std::string("ply\nformat ") + (big_endian ? "binary_big_endian" : "binary_little_endian") +
+      " 1.0\nelement vertex " + std::to_string(mesh.V.rows()) +
+      "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+      std::to_string(mesh.F.rows()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   for (Eigen::Index v = 0; v < mesh.V.rows(); ++v)
     for (int k = 0; k < 3; ++k) put<float>(out, static_cast<float>(mesh.V(v, k)), big_endian);
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
