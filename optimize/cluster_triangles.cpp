@@ -44,6 +44,7 @@ struct CongruenceClasses::State {
   std::vector<CanonicalTriangle> types;
   std::vector<int> type_of_face;
   std::vector<double> distance;
+  std::vector<char> is_class_changed;  // classes that gained or lost members in the last assign
 
   int face_count() const { return static_cast<int>(faces.size()); }
 
@@ -144,6 +145,7 @@ int CongruenceClasses::assign() {
     lengths.push_back(sorted_edge_lengths(canonicals.back().c));
   }
   std::vector<int> changed(s.face_count(), 0);
+  std::vector<int> previous = s.type_of_face;
   tbb::parallel_for(tbb::blocked_range<int>(0, s.face_count(), 512), [&](const tbb::blocked_range<int>& r) {
     for (int f = r.begin(); f < r.end(); ++f) {
       if (s.is_custom[f]) continue;
@@ -171,14 +173,23 @@ int CongruenceClasses::assign() {
     }
   });
   int count = 0;
-  for (int c : changed) count += c;
+  s.is_class_changed.assign(s.types.size(), 0);
+  for (int f = 0; f < s.face_count(); ++f)
+    if (changed[f]) {
+      ++count;
+      if (previous[f] >= 0) s.is_class_changed[previous[f]] = 1;
+      s.is_class_changed[s.type_of_face[f]] = 1;
+    }
   return count;
 }
 
-void CongruenceClasses::refit(int procrustes_iterations) {
+void CongruenceClasses::refit(int procrustes_iterations) { refit_classes(procrustes_iterations, false); }
+
+void CongruenceClasses::refit_classes(int procrustes_iterations, bool only_changed) {
   State& s = *state_;
   const auto members = s.members_by_type();
   tbb::parallel_for(0, static_cast<int>(s.types.size()), [&](int k) {
+    if (only_changed && (k >= static_cast<int>(s.is_class_changed.size()) || !s.is_class_changed[k])) return;
     if (members[k].empty()) return;  // an empty class keeps its shape; it may win faces back
     double sum = 0.0;
     int iterations = 0;
@@ -188,25 +199,36 @@ void CongruenceClasses::refit(int procrustes_iterations) {
   s.update_distances();
 }
 
-int CongruenceClasses::run_kmeans(int max_iterations) {
+int CongruenceClasses::run_kmeans(int max_iterations, double settled_share) {
   int iteration = 0;
+  const int settled = static_cast<int>(settled_share * state_->face_count());
   while (iteration < max_iterations) {
     ++iteration;
     const int changed = assign();
-    refit(8);  // warm-started: a few Procrustes steps per k-means round suffice
-    if (changed == 0) break;
+    if (changed <= settled) break;
+    // Warm-started, and only where members moved: a few Procrustes steps per round suffice.
+    refit_classes(3, true);
   }
+  refit(20);
   return iteration;
 }
 
-std::vector<double> CongruenceClasses::grow_to(int types, int max_kmeans_iterations) {
+std::vector<double> CongruenceClasses::grow_to(int types, int max_kmeans_iterations, double settled_share) {
+  // Intermediate class counts only seed the next class, so they settle loosely (1 % of faces may
+  // still move); the final count runs to the caller's criterion.
+  const int loose_rounds = std::min(max_kmeans_iterations, 10);
+  const double loose_share = std::max(settled_share, 0.01);
   std::vector<double> totals;
   if (state_->types.empty()) reset_to_one_class();
-  run_kmeans(max_kmeans_iterations);
+  auto settle = [&] {
+    if (type_count() >= types) run_kmeans(max_kmeans_iterations, settled_share);
+    else run_kmeans(loose_rounds, loose_share);
+  };
+  settle();
   totals.push_back(total_distance());
   while (type_count() < types) {
     add_class_from_face(worst_face());
-    run_kmeans(max_kmeans_iterations);
+    settle();
     totals.push_back(total_distance());
   }
   return totals;

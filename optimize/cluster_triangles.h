@@ -34,12 +34,14 @@ class CongruenceClasses {
   int assign();
   /// Each class's canonical refitted to its members (a few Procrustes steps from the current one).
   void refit(int procrustes_iterations = 100);
-  /// assign + refit until no face changes class or max_iterations; returns the iterations run.
-  int run_kmeans(int max_iterations);
+  /// assign + refit (of the classes whose members changed) until at most `settled_share` of the
+  /// faces change class in a round, or max_iterations; then one precise refit of every class.
+  /// Returns the rounds run. The summed distance never rises.
+  int run_kmeans(int max_iterations, double settled_share = 0.0);
 
   /// Adaptive k-means up to `types` classes: while fewer, seed the face with the largest distance and
   /// run k-means to convergence. Returns the summed distance after each class count (index k−1).
-  std::vector<double> grow_to(int types, int max_kmeans_iterations);
+  std::vector<double> grow_to(int types, int max_kmeans_iterations, double settled_share = 1e-3);
 
   int type_count() const;
   const std::vector<CanonicalTriangle>& types() const;
@@ -52,6 +54,7 @@ class CongruenceClasses {
   TriangleFit fit_of_face(int f) const;
 
  private:
+  void refit_classes(int procrustes_iterations, bool only_changed);
   struct State;
   std::unique_ptr<State> state_;
 };
