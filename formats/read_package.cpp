@@ -1,3 +1,4 @@
+#include "formats/internal/csv_table.h"
 #include "formats/read_package.h"
 
 #include <algorithm>
@@ -20,84 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-// A CSV file of plain fields whose columns are looked up by name (the same format run_folder.cpp
-// reads; no field we write contains a comma or a quote).
-struct Table {
-  std::string path;
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  std::vector<int> lines;
+using internal::CsvTable;
 
-  [[noreturn]] void fail(const std::string& problem) const { throw InvalidInput(path + ": " + problem); }
-  [[noreturn]] void fail_at(size_t row, const std::string& problem) const {
-    fail("line " + std::to_string(lines[row]) + ": " + problem);
-  }
-  int column(const std::string& name) const {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) fail("missing column " + name);
-    return static_cast<int>(it - header.begin());
-  }
-  const std::string& text(size_t row, const std::string& name) const { return rows[row][column(name)]; }
-  double real(size_t row, const std::string& name) const {
-    const std::string& field = text(row, name);
-    char* end = nullptr;
-    errno = 0;
-    const double value = std::strtod(field.c_str(), &end);
-    if (field.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
-      fail_at(row, "column " + name + " is not a finite number ('" + field + "')");
-    return value;
-  }
-  long integer(size_t row, const std::string& name, long lo, long hi) const {
-    const std::string& field = text(row, name);
-    char* end = nullptr;
-    errno = 0;
-    const long value = std::strtol(field.c_str(), &end, 10);
-    if (field.empty() || *end != '\0' || errno == ERANGE)
-      fail_at(row, "column " + name + " is not an integer ('" + field + "')");
-    if (value < lo || value > hi)
-      fail_at(row, "column " + name + " = " + field + " is out of range " + std::to_string(lo) + "…" +
-                       std::to_string(hi));
-    return value;
-  }
-  bool flag(size_t row, const std::string& name) const {
-    const std::string& field = text(row, name);
-    if (field != "0" && field != "1") fail_at(row, "column " + name + " is '" + field + "', expected 0 or 1");
-    return field == "1";
-  }
-};
-
-Table read_table(const fs::path& path) {
-  if (!fs::is_regular_file(path)) throw InvalidInput(path.string() + ": missing");
-  std::ifstream in(path, std::ios::binary);
-  Table table;
-  table.path = path.string();
-  if (!in) throw IoError(table.path + ": cannot open for reading");
-  std::string line;
-  int line_number = 0;
-  bool has_header = false;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    std::vector<std::string> fields;
-    std::string field;
-    std::istringstream split(line);
-    while (std::getline(split, field, ',')) fields.push_back(field);
-    if (line.back() == ',') fields.emplace_back();
-    if (!has_header) {
-      table.header = std::move(fields);
-      has_header = true;
-      continue;
-    }
-    if (fields.size() != table.header.size())
-      table.fail("line " + std::to_string(line_number) + ": " + std::to_string(fields.size()) +
-                 " fields, the header has " + std::to_string(table.header.size()));
-    table.rows.push_back(std::move(fields));
-    table.lines.push_back(line_number);
-  }
-  if (!has_header) table.fail("empty file (no header row)");
-  return table;
-}
+CsvTable read_table(const fs::path& path) { return internal::read_csv_table(path); }
 
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> items;
@@ -183,7 +109,7 @@ PackageFolder read_package(const std::string& folder) {
   const long face_count = surface.F.rows(), vertex_count = surface.V.rows();
   const fs::path dir(folder);
 
-  const Table types = read_table(dir / "types.csv");
+  const CsvTable types = read_table(dir / "types.csv");
   package.types.resize(p.types.size());
   for (size_t t = 0; t < types.rows.size(); ++t) {
     PanelType& type = package.types[t];
@@ -201,7 +127,7 @@ PackageFolder read_package(const std::string& folder) {
   }
 
   // panels.csv: read_run_folder checked faces, types and corners; here the package columns.
-  const Table panels = read_table(dir / "panels.csv");
+  const CsvTable panels = read_table(dir / "panels.csv");
   package.panels.resize(face_count);
   std::map<std::string, int> panel_of_id;
   std::vector<size_t> row_of_face(face_count);
@@ -242,7 +168,7 @@ PackageFolder read_package(const std::string& folder) {
     if (sequence_seen[s]) panels.fail_at(row_of_face[f], "sequence " + std::to_string(s) + " appears twice");
     sequence_seen[s] = 1;
   }
-  const auto panel_index = [&](const Table& table, size_t row, const std::string& id) {
+  const auto panel_index = [&](const CsvTable& table, size_t row, const std::string& id) {
     const auto it = panel_of_id.find(id);
     if (it == panel_of_id.end()) table.fail_at(row, "unknown panel ID '" + id + "'");
     return it->second;
@@ -255,7 +181,7 @@ PackageFolder read_package(const std::string& folder) {
   std::sort(by_sequence.begin(), by_sequence.end());
   for (const auto& [sequence, f] : by_sequence) package.types[package.panels[f].type].panels.push_back(f);
 
-  const Table joints = read_table(dir / "joints.csv");
+  const CsvTable joints = read_table(dir / "joints.csv");
   for (size_t r = 0; r < joints.rows.size(); ++r) {
     Joint j;
     j.id = joints.text(r, "joint_id");
@@ -276,7 +202,7 @@ PackageFolder read_package(const std::string& folder) {
     package.joints.push_back(std::move(j));
   }
 
-  const Table members = read_table(dir / "members.csv");
+  const CsvTable members = read_table(dir / "members.csv");
   std::map<std::string, int> member_of_id;
   for (size_t r = 0; r < members.rows.size(); ++r) {
     Member m;
@@ -291,7 +217,7 @@ PackageFolder read_package(const std::string& folder) {
     package.members.push_back(std::move(m));
   }
 
-  const Table nodes = read_table(dir / "nodes.csv");
+  const CsvTable nodes = read_table(dir / "nodes.csv");
   if (static_cast<long>(nodes.rows.size()) != vertex_count)
     nodes.fail(std::to_string(nodes.rows.size()) + " nodes, but surface.obj has " + std::to_string(vertex_count) +
                " vertices");

@@ -20,6 +20,7 @@
 #include "fabricate/number_panels.h"
 #include "fabricate/place_panel.h"
 #include "formats/atomic_output.h"
+#include "formats/internal/csv_table.h"
 #include "formats/read_mesh.h"
 #include "formats/write_mesh.h"
 
@@ -52,81 +53,12 @@ std::string number(double value) {
   return buffer;
 }
 
-// A CSV file of plain fields (no quoting: no field we write contains a comma or quote).
-struct Table {
-  std::string path;
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  std::vector<int> lines;  // 1-based file line of each row
-
-  [[noreturn]] void fail(const std::string& problem) const { throw InvalidInput(path + ": " + problem); }
-  [[noreturn]] void fail_at(size_t row, const std::string& problem) const {
-    fail("line " + std::to_string(lines[row]) + ": " + problem);
-  }
-  int column(const std::string& name) const {
-    const auto it = std::find(header.begin(), header.end(), name);
-    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
-  }
-  double real(size_t row, int col) const {
-    const std::string& text = rows[row][col];
-    char* end = nullptr;
-    errno = 0;
-    const double value = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
-      fail_at(row, "column " + header[col] + " is not a finite number ('" + text + "')");
-    return value;
-  }
-  long integer(size_t row, int col) const {
-    const std::string& text = rows[row][col];
-    char* end = nullptr;
-    errno = 0;
-    const long value = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || errno == ERANGE)
-      fail_at(row, "column " + header[col] + " is not an integer ('" + text + "')");
-    return value;
-  }
-};
-
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) fields.push_back(field);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
+using internal::CsvTable;
 
 template <size_t N>
-Table read_table(const fs::path& path, const std::array<const char*, N>& fixed) {
-  std::ifstream in(path, std::ios::binary);
-  Table table;
-  table.path = path.string();
-  if (!in) throw IoError(table.path + ": cannot open for reading");
-  std::string line;
-  int line_number = 0;
-  bool has_header = false;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    std::vector<std::string> fields = split_fields(line);
-    if (!has_header) {
-      table.header = std::move(fields);
-      has_header = true;
-      continue;
-    }
-    if (fields.size() != table.header.size())
-      table.fail("line " + std::to_string(line_number) + ": " + std::to_string(fields.size()) + " fields, the header has " +
-                 std::to_string(table.header.size()));
-    table.rows.push_back(std::move(fields));
-    table.lines.push_back(line_number);
-  }
-  if (!has_header) table.fail("empty file (no header row)");
-  for (size_t c = 0; c < N; ++c) {
-    if (c >= table.header.size()) table.fail(std::string("missing column ") + fixed[c]);
-    if (table.header[c] != fixed[c])
-      table.fail("column " + std::to_string(c + 1) + " is '" + table.header[c] + "', expected '" + fixed[c] + "'");
-  }
+CsvTable read_table(const fs::path& path, const std::array<const char*, N>& fixed) {
+  CsvTable table = internal::read_csv_table(path);
+  internal::require_leading_columns(table, std::vector<const char*>(fixed.begin(), fixed.end()));
   return table;
 }
 
@@ -303,7 +235,7 @@ RunFolder read_run_folder(const std::string& folder) {
   const long face_count = p.surface.F.rows();
 
   // types.csv: rows in type order; type_id is a name the panels refer to.
-  const Table types = read_table(dir / "types.csv", kTypeColumns);
+  const CsvTable types = read_table(dir / "types.csv", kTypeColumns);
   std::map<std::string, int> type_index;
   std::vector<std::array<long, 3>> declared_counts;
   for (size_t r = 0; r < types.rows.size(); ++r) {
@@ -323,11 +255,11 @@ RunFolder read_run_folder(const std::string& folder) {
   if (p.types.empty()) types.fail("no types");
 
   // panels.csv: one row per face, any order.
-  const Table panels = read_table(dir / "panels.csv", kPanelColumns);
+  const CsvTable panels = read_table(dir / "panels.csv", kPanelColumns);
   if (static_cast<long>(panels.rows.size()) != face_count)
     panels.fail(std::to_string(panels.rows.size()) + " panels, but surface.obj has " + std::to_string(face_count) +
                 " faces");
-  const int hand_column = panels.column("hand");
+  const int hand_column = panels.find_column("hand");
   p.type_of_face.assign(face_count, -1);
   p.is_back.assign(face_count, 0);
   p.panel_corners.setZero(face_count, 9);

@@ -1,0 +1,41 @@
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tessella::internal {
+
+/// A CSV file of plain fields (no quoting: no field tessella writes holds a comma or a quote), as
+/// read back from run and package folders. Every accessor throws InvalidInput "PATH: line N: …"
+/// naming the file, line and column of a bad field.
+struct CsvTable {
+  std::string path;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<int> lines;  ///< 1-based file line of each row
+
+  [[noreturn]] void fail(const std::string& problem) const;
+  [[noreturn]] void fail_at(size_t row, const std::string& problem) const;
+
+  /// Index of a column, or −1 when absent.
+  int find_column(const std::string& name) const;
+  /// Index of a column; throws "missing column NAME" when absent.
+  int column(const std::string& name) const;
+
+  const std::string& text(size_t row, const std::string& name) const { return rows[row][column(name)]; }
+  double real(size_t row, int col) const;
+  double real(size_t row, const std::string& name) const { return real(row, column(name)); }
+  long integer(size_t row, int col) const;
+  long integer(size_t row, const std::string& name, long lo, long hi) const;
+  bool flag(size_t row, const std::string& name) const;
+};
+
+/// Reads a CSV file: the first non-empty line is the header, every row must have as many fields.
+/// Throws InvalidInput for a missing file, an empty one or a row of the wrong width; IoError when
+/// the file cannot be opened.
+CsvTable read_csv_table(const std::filesystem::path& path);
+
+/// Throws unless the header starts with exactly these columns, in this order.
+void require_leading_columns(const CsvTable& table, const std::vector<const char*>& columns);
+
+}  // namespace tessella::internal
