@@ -11,6 +11,7 @@
 #include "core/topology.h"
 #include "fabricate/audit_joints.h"
 #include "formats/read_package.h"
+#include "formats/write_package_tables.h"
 
 namespace tessella {
 namespace {
@@ -110,23 +111,9 @@ void print_summary(const std::string& folder, const AuditCommandResult& result) 
 }
 
 void print_json(const std::string& folder, const AuditCommandResult& result) {
-  const AuditSummary& a = result.summary;
   nlohmann::ordered_json json;
   json["package"] = folder;
-  json["tolerance"] = {
-      {"absolute", a.tolerance_absolute}, {"relative", a.tolerance_relative}, {"units", unit_name(result.units)}};
-  json["counts"] = {{"panels", a.panels}, {"types", a.types}, {"joints", a.joints}};
-  json["joint_dev"] = {{"max", a.dev_max}, {"mean", a.dev_mean}, {"rms", a.dev_rms}, {"p95", a.dev_p95}};
-  json["gap"] = {{"max_opening", a.max_opening}, {"max_overlap", a.max_overlap}};
-  json["slip"] = {{"max", a.max_slip}};
-  json["step"] = {{"max", a.max_step}};
-  json["corner_dev"] = {{"max", a.corner_dev_max}, {"mean", a.corner_dev_mean}, {"rms", a.corner_dev_rms}};
-  json["surface_dev"] = {{"max", a.surface_dev_max}, {"mean", a.surface_dev_mean}};
-  json["violations"] = a.violations;
-  json["pass"] = a.pass;
-  json["worst"] = nlohmann::ordered_json::array();
-  for (const JointRef& w : a.worst)
-    json["worst"].push_back({{"joint_id", w.joint_id}, {"panel_a", w.panel_a}, {"panel_b", w.panel_b}, {"dev", w.dev}});
+  json.update(nlohmann::ordered_json::parse(audit_summary_json(result.summary, result.units)));
   json["matches_stored"] = result.differences.empty();
   json["differences"] = result.differences;
   std::cout << json.dump() << '\n';

@@ -92,23 +92,7 @@ void write_members(const fs::path& path, const Package& package) {
 }
 
 void write_audit(const fs::path& path, const Package& package) {
-  const AuditSummary& a = package.audit;
-  Json json;
-  json["tolerance"] = {
-      {"absolute", a.tolerance_absolute}, {"relative", a.tolerance_relative}, {"units", unit_name(package.job.units)}};
-  json["counts"] = {{"panels", a.panels}, {"types", a.types}, {"joints", a.joints}};
-  json["joint_dev"] = {{"max", a.dev_max}, {"mean", a.dev_mean}, {"rms", a.dev_rms}, {"p95", a.dev_p95}};
-  json["gap"] = {{"max_opening", a.max_opening}, {"max_overlap", a.max_overlap}};
-  json["slip"] = {{"max", a.max_slip}};
-  json["step"] = {{"max", a.max_step}};
-  json["corner_dev"] = {{"max", a.corner_dev_max}, {"mean", a.corner_dev_mean}, {"rms", a.corner_dev_rms}};
-  json["surface_dev"] = {{"max", a.surface_dev_max}, {"mean", a.surface_dev_mean}};
-  json["violations"] = a.violations;
-  json["pass"] = a.pass;
-  json["worst"] = Json::array();
-  for (const JointRef& w : a.worst)
-    json["worst"].push_back({{"joint_id", w.joint_id}, {"panel_a", w.panel_a}, {"panel_b", w.panel_b}, {"dev", w.dev}});
-  write_file_atomically(path, json.dump(2) + "\n");
+  write_file_atomically(path, audit_summary_json(package.audit, package.job.units, 2) + "\n");
 }
 
 }  // namespace
@@ -121,6 +105,25 @@ void write_package_tables(const std::string& folder, const Package& package) {
   write_nodes(dir / "nodes.csv", package);
   write_members(dir / "members.csv", package);
   write_audit(dir / "audit.json", package);
+}
+
+
+std::string audit_summary_json(const AuditSummary& a, LengthUnit units, int indent) {
+  nlohmann::ordered_json json;
+  json["tolerance"] = {{"absolute", a.tolerance_absolute}, {"relative", a.tolerance_relative}, {"units", unit_name(units)}};
+  json["counts"] = {{"panels", a.panels}, {"types", a.types}, {"joints", a.joints}};
+  json["joint_dev"] = {{"max", a.dev_max}, {"mean", a.dev_mean}, {"rms", a.dev_rms}, {"p95", a.dev_p95}};
+  json["gap"] = {{"max_opening", a.max_opening}, {"max_overlap", a.max_overlap}};
+  json["slip"] = {{"max", a.max_slip}};
+  json["step"] = {{"max", a.max_step}};
+  json["corner_dev"] = {{"max", a.corner_dev_max}, {"mean", a.corner_dev_mean}, {"rms", a.corner_dev_rms}};
+  json["surface_dev"] = {{"max", a.surface_dev_max}, {"mean", a.surface_dev_mean}};
+  json["violations"] = a.violations;
+  json["pass"] = a.pass;
+  json["worst"] = nlohmann::ordered_json::array();
+  for (const JointRef& w : a.worst)
+    json["worst"].push_back({{"joint_id", w.joint_id}, {"panel_a", w.panel_a}, {"panel_b", w.panel_b}, {"dev", w.dev}});
+  return json.dump(indent);
 }
 
 }  // namespace tessella
