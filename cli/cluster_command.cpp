@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -57,7 +58,7 @@ void add_cluster_command(CLI::App& app) {
   auto o = std::make_shared<ClusterCommandOptions>();
   CLI::App* command = app.add_subcommand("cluster", "congruence classes of the faces, surface unchanged");
   command->add_option("INPUT", o->input, "input mesh")->required();
-  command->add_option("--types", o->types, "number of classes")->required()->check(CLI::PositiveNumber);
+  command->add_option("--types", o->types, "number of classes")->required()->check(CLI::Range(1, std::numeric_limits<int>::max()));
   command->add_flag("--no-mirror", o->no_mirror, "panels keep their front face outward (no turning over)");
   command->add_option("--tolerance", o->tolerance, "ε recorded for the audit (0.05% or 3mm)")->capture_default_str();
   command->add_option("-o,--output", o->output, "run folder to write")->required();

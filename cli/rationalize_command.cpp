@@ -1,8 +1,10 @@
 #include "cli/rationalize_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -38,6 +40,7 @@ std::string options_json(const RationalizeCommandOptions& o) {
                               {"allow_mirror", !o.no_mirror}, {"custom_share", o.custom_share},
                               {"fairness", o.fairness},    {"alpha", o.alpha},           {"beta", o.beta},
                               {"max_iterations", o.max_iterations}, {"weights", o.weights}, {"fair", o.fair},
+                              {"max_surface_dev", o.max_surface_dev},
                               {"units", o.common.units}};
   return j.dump();
 }
@@ -51,8 +54,8 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
       ->check(CLI::IsMember({"incremental", "fixed"}));
   command.add_option("--types", o.types, "fixed: the class count; incremental: the starting count")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  command.add_option("--max-types", o.max_types, "never more classes than this")->capture_default_str()->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()));
+  command.add_option("--max-types", o.max_types, "never more classes than this")->capture_default_str()->check(CLI::Range(1, std::numeric_limits<int>::max()));
   command.add_flag("--min-types", o.min_types, "search for the least class count that meets ε");
   command.add_flag("--no-mirror", o.no_mirror, "panels keep their front face outward");
   command.add_option("--custom-share", o.custom_share, "share of panels that may stay unique (0–1)")
@@ -63,10 +66,12 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
       ->check(CLI::Range(0.0, 1.0));
   command.add_option("--alpha", o.alpha, "surface proximity weight")->capture_default_str()->check(CLI::NonNegativeNumber);
   command.add_option("--beta", o.beta, "boundary proximity weight")->capture_default_str()->check(CLI::NonNegativeNumber);
-  command.add_option("--max-iterations", o.max_iterations, "iteration cap")->capture_default_str()->check(CLI::PositiveNumber);
+  command.add_option("--max-iterations", o.max_iterations, "iteration cap")->capture_default_str()->check(CLI::Range(1, std::numeric_limits<int>::max()));
   command.add_option("--weights", o.weights, "gradient term weights: uniform (Σ corner deviations) or cotangent")
       ->capture_default_str()
       ->check(CLI::IsMember({"uniform", "cotangent"}));
+  command.add_option("--max-surface-dev", o.max_surface_dev,
+                     "hold the surface this close to the input (50mm, 0.1%): stiffens --alpha/--beta as needed");
   add_common_options(command, o.common);
 }
 
@@ -74,11 +79,13 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   check_output_folder(o.output);
   const LengthUnit units = parse_length_unit(o.common.units);
   const Tolerance tolerance = parse_tolerance(o.tolerance, units);
+  const Tolerance surface_bound = o.max_surface_dev.empty() ? Tolerance{0.0, false} : parse_tolerance(o.max_surface_dev, units);
   ThreadLimit threads(o.common.threads);
   LoadedInput input = load_input(o.input, o.common);
   const int faces = static_cast<int>(input.mesh.F.rows());
-  if (o.types > faces || o.max_types > faces)
-    throw InvalidInput(o.input + ": --types/--max-types must not exceed the face count " + std::to_string(faces));
+  if (o.types > faces)
+    throw InvalidInput(o.input + ": --types " + std::to_string(o.types) + " must not exceed the face count " +
+                       std::to_string(faces));
   if (o.mode == "incremental" && o.max_types < o.types)
     throw InvalidInput("--max-types " + std::to_string(o.max_types) + " is below --types " + std::to_string(o.types));
 
@@ -88,6 +95,9 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
     report(o.common, "fair: skew-faired the input before rationalizing");
   }
   RationalizeOptions options = to_options(o, tolerance);
+  if (!o.max_surface_dev.empty()) options.max_surface_dev = surface_bound;
+  // A cap above the face count caps nothing; the default (64) is above it for small meshes.
+  options.max_types = std::min(options.max_types, faces);
   const CommonOptions common = o.common;
   const auto begin = std::chrono::steady_clock::now();
   options.on_iteration = [common, begin](const IterationStats& s) {
@@ -100,6 +110,7 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
     std::cerr << line << '\n';
   };
   RationalizeResult result = rationalize(start, input.topology, options);
+  for (const std::string& warning : result.warnings) report(o.common, "warning: " + o.input + ": " + warning);
 
   RunInfo info = make_run_info(input, options_json(o), tolerance);
   if (!o.input_label.empty()) info.input_path = o.input_label;
@@ -139,6 +150,8 @@ std::string rationalize_summary_json(const RationalizeResult& r, const std::stri
                               {"mean_joint_dev", r.mean_joint_dev},
                               {"corner_dev", {{"max", r.corner_dev.max}, {"mean", r.corner_dev.mean}, {"rms", r.corner_dev.rms}}},
                               {"surface_dev", {{"max", r.surface_dev_max}, {"mean", r.surface_dev_mean}}},
+                              {"alpha", r.alpha_used},
+                              {"beta", r.beta_used},
                               {"iterations", r.iterations},
                               {"seconds", r.seconds_total}};
   return j.dump();

@@ -22,6 +22,7 @@ struct RationalizeCommandOptions {
   double beta = 0.01;
   int max_iterations = 2000;
   std::string weights = "uniform";
+  std::string max_surface_dev;  ///< empty: unbounded; else a tolerance ("50mm", "0.1%")
   bool fair = false;  ///< skew-fair the input first (tessella run --fair)
   std::string input_label;  ///< recorded instead of the input path when set (built-in examples)
   CommonOptions common;

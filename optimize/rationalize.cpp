@@ -296,9 +296,27 @@ class Loop {
 
 }  // namespace
 
-RationalizeResult rationalize(const Mesh& input, const Topology& topology, const RationalizeOptions& options) {
-  check_options(input, options);
+RationalizeResult rationalize(const Mesh& input, const Topology& topology, const RationalizeOptions& requested) {
+  check_options(input, requested);
+  RationalizeOptions options = requested;
   RationalizeResult result = Loop(input, topology, options).run();
+  // Surface fidelity: the proximity weights trade classes for staying on the input (README); when
+  // the caller bounds the surface deviation, stiffen them until the bound holds.
+  const double surface_bound = requested.max_surface_dev.value > 0 ? requested.max_surface_dev.absolute(result.diagonal) : 0.0;
+  for (int attempt = 0; surface_bound > 0 && result.surface_dev_max > surface_bound && attempt < 4; ++attempt) {
+    options.alpha *= 10.0;
+    options.beta *= 10.0;
+    RationalizeResult stiffer = Loop(input, topology, options).run();
+    stiffer.history.insert(stiffer.history.begin(), result.history.begin(), result.history.end());
+    for (size_t i = 0; i < stiffer.history.size(); ++i) stiffer.history[i].iteration = static_cast<int>(i) + 1;
+    stiffer.iterations = static_cast<int>(stiffer.history.size());
+    stiffer.seconds_total += result.seconds_total;
+    result = std::move(stiffer);
+  }
+  if (surface_bound > 0 && result.surface_dev_max > surface_bound)
+    result.warnings.push_back("the surface deviation stays above --max-surface-dev even with α, β ×10⁴");
+  result.alpha_used = options.alpha;
+  result.beta_used = options.beta;
   if (!options.minimize_types || !result.met_tolerance || result.class_types <= 1) return result;
 
   // Least class count: bisect over fixed-mode runs below the incremental result, keeping the
@@ -311,10 +329,13 @@ RationalizeResult rationalize(const Mesh& input, const Topology& topology, const
     trial.types = middle;
     trial.minimize_types = false;
     RationalizeResult attempt = Loop(input, topology, trial).run();
-    if (attempt.met_tolerance) {
+    const bool within_surface_bound = surface_bound <= 0 || attempt.surface_dev_max <= surface_bound;
+    if (attempt.met_tolerance && within_surface_bound) {
       attempt.history.insert(attempt.history.begin(), result.history.begin(), result.history.end());
       for (size_t i = 0; i < attempt.history.size(); ++i) attempt.history[i].iteration = static_cast<int>(i) + 1;
       attempt.iterations = static_cast<int>(attempt.history.size());
+      attempt.alpha_used = options.alpha;
+      attempt.beta_used = options.beta;
       result = std::move(attempt);
       high = middle - 1;
     } else {

@@ -124,3 +124,22 @@ TEST(Rationalize, least_type_search_never_needs_more_classes_than_the_incrementa
 
 }  // namespace
 }  // namespace tessella
+
+namespace tessella {
+namespace {
+
+TEST(Rationalize, a_surface_deviation_bound_is_kept_by_stiffening_the_proximity_weights) {
+  const Mesh mesh = make_example("membrane");
+  const Topology topology = build_topology(mesh);
+  const RationalizeResult loose = rationalize(mesh, topology, {.tolerance = {0.001, true}, .max_types = 32});
+  const double bound = 0.25 * loose.surface_dev_max;
+  RationalizeOptions options{.tolerance = {0.001, true}, .max_types = 32};
+  options.max_surface_dev = {bound, false};
+  const RationalizeResult held = rationalize(mesh, topology, options);
+  EXPECT_LE(held.surface_dev_max, bound);
+  EXPECT_GT(held.alpha_used, options.alpha);
+  EXPECT_TRUE(held.met_tolerance);
+}
+
+}  // namespace
+}  // namespace tessella
