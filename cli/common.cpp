@@ -1,7 +1,12 @@
 #include "cli/common.h"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
@@ -20,10 +25,10 @@ void add_common_options(CLI::App& command, CommonOptions& options) {
   command.add_flag("--triangulate", options.triangulate, "accept polygons and triangulate them");
   command.add_option("--max-faces", options.max_faces, "refuse inputs with more faces")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
   command.add_option("--threads", options.threads, "worker threads (0: all cores)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   command.add_flag("--quiet", options.quiet, "no progress on stderr");
   command.add_flag("--json", options.json, "print one JSON summary object on stdout");
 }
@@ -62,6 +67,10 @@ void check_parent(const std::filesystem::path& path) {
       path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   if (!std::filesystem::is_directory(parent))
     throw InvalidInput(path.string() + ": output folder " + parent.string() + " does not exist");
+  // Checked here, before any work, rather than when the finished result is written.
+  if (::access(parent.c_str(), W_OK | X_OK) != 0)
+    throw InvalidInput(path.string() + ": output folder " + parent.string() + " is not writable (" +
+                       std::strerror(errno) + ")");
 }
 }  // namespace
 
@@ -69,6 +78,12 @@ void check_output_folder(const std::string& path) {
   const std::filesystem::path p(path);
   if (std::filesystem::exists(p) && !std::filesystem::is_directory(p))
     throw InvalidInput(path + ": output path is a file, not a folder");
+  // The folder is replaced whole: never a folder of other files (the input's own, a home folder).
+  std::error_code error;
+  if (std::filesystem::is_directory(p, error) && !std::filesystem::is_empty(p, error) &&
+      !std::filesystem::exists(p / "rationalization.json", error))
+    throw InvalidInput(path + ": output folder exists and is not a tessella run or package folder "
+                              "(no rationalization.json); give a new or empty folder");
   check_parent(p);
 }
 
