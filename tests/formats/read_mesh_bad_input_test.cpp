@@ -463,6 +463,30 @@ TEST(ReadMeshBadInputTest, valid_templates_of_the_table_are_accepted) {
   }
 }
 
+TEST(ReadMeshBadInputTest, sparse_accessors_substitute_their_values) {
+  // The triangle's vertex 2, (0,1,0), is replaced through a sparse accessor by (0,0,2) in glTF
+  // coordinates, which is (0,−2,0) Z-up.
+  std::string buffer = triangle_buffer();
+  const std::size_t sparse_at = buffer.size();
+  put<std::uint8_t>(buffer, 2);
+  buffer += std::string(3, '\0');
+  for (const float v : {0.0f, 0.0f, 2.0f}) put<float>(buffer, v);
+  std::string json = replaced(gltf(buffer), "\"min\":[0,0,0],\"max\":[1,1,0]}",
+                              "\"min\":[0,0,0],\"max\":[1,1,2],\"sparse\":{\"count\":1,"
+                              "\"indices\":{\"bufferView\":2,\"componentType\":5121},"
+                              "\"values\":{\"bufferView\":3}}}");
+  json = replaced(json, "{\"buffer\":0,\"byteOffset\":36,\"byteLength\":6}",
+                  "{\"buffer\":0,\"byteOffset\":36,\"byteLength\":6},{\"buffer\":0,\"byteOffset\":" +
+                      std::to_string(sparse_at) + ",\"byteLength\":1},{\"buffer\":0,\"byteOffset\":" +
+                      std::to_string(sparse_at + 4) + ",\"byteLength\":12}");
+  const fs::path dir = testing::fresh_temp_dir("ReadMeshBadInput.sparse");
+  write_bytes(dir / "sparse.gltf", json);
+  const Mesh mesh = read_mesh((dir / "sparse.gltf").string());
+  ASSERT_EQ(mesh.V.rows(), 3);
+  EXPECT_EQ(mesh.V.row(1), Eigen::RowVector3d(1, 0, 0));
+  EXPECT_EQ(mesh.V.row(2), Eigen::RowVector3d(0, -2, 0));
+}
+
 TEST(ReadMeshBadInputTest, a_file_without_read_permission_is_an_io_error) {
   if (::geteuid() == 0) GTEST_SKIP() << "root reads every file; the /proc/self/mem row covers this";
   const fs::path dir = testing::fresh_temp_dir("ReadMeshBadInput.permission");
