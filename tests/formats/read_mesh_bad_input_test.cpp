@@ -337,6 +337,8 @@ std::vector<BadInput> bad_inputs() {
        bytes(binary_stl(1, {{0, 0, 0, 1, 0, 0, 0, std::nanf(""), 0}}))},
       {"two_numbers.stl", E::invalid_input, "three floats",
        bytes(replaced(kAsciiStl, "vertex 1 0 0", "vertex 1 0"))},
+      {"huge_coordinate.stl", E::invalid_input, "three floats",
+       bytes(replaced(kAsciiStl, "vertex 1 0 0", "vertex 1 0 " + digits(1'000'000)))},
       {"outer_in_name.stl", E::invalid_input, "contains 'outer'",
        bytes(replaced(kAsciiStl, "solid t", "solid outer_shell"))},
       {"mixed_case.stl", E::invalid_input, "lower or upper case",
