@@ -199,7 +199,7 @@ void CongruenceClasses::refit_classes(int procrustes_iterations, bool only_chang
   s.update_distances();
 }
 
-int CongruenceClasses::run_kmeans(int max_iterations, double settled_share) {
+int CongruenceClasses::run_kmeans(int max_iterations, double settled_share, int polish_steps) {
   int iteration = 0;
   const int settled = static_cast<int>(settled_share * state_->face_count());
   while (iteration < max_iterations) {
@@ -209,7 +209,7 @@ int CongruenceClasses::run_kmeans(int max_iterations, double settled_share) {
     // Warm-started, and only where members moved: a few Procrustes steps per round suffice.
     refit_classes(3, true);
   }
-  refit(20);
+  if (polish_steps > 0) refit(polish_steps);
   return iteration;
 }
 
@@ -222,7 +222,7 @@ std::vector<double> CongruenceClasses::grow_to(int types, int max_kmeans_iterati
   if (state_->types.empty()) reset_to_one_class();
   auto settle = [&] {
     if (type_count() >= types) run_kmeans(max_kmeans_iterations, settled_share);
-    else run_kmeans(loose_rounds, loose_share);
+    else run_kmeans(loose_rounds, loose_share, 3);
   };
   settle();
   totals.push_back(total_distance());

@@ -35,9 +35,9 @@ class CongruenceClasses {
   /// Each class's canonical refitted to its members (a few Procrustes steps from the current one).
   void refit(int procrustes_iterations = 100);
   /// assign + refit (of the classes whose members changed) until at most `settled_share` of the
-  /// faces change class in a round, or max_iterations; then one precise refit of every class.
-  /// Returns the rounds run. The summed distance never rises.
-  int run_kmeans(int max_iterations, double settled_share = 0.0);
+  /// faces change class in a round, or max_iterations; then a refit of every class by up to
+  /// `polish_steps` Procrustes steps. Returns the rounds run. The summed distance never rises.
+  int run_kmeans(int max_iterations, double settled_share = 0.0, int polish_steps = 20);
 
   /// Adaptive k-means up to `types` classes: while fewer, seed the face with the largest distance and
   /// run k-means to convergence. Returns the summed distance after each class count (index k−1).
