@@ -75,7 +75,8 @@ void check_parent(const std::filesystem::path& path) {
 }  // namespace
 
 void check_output_folder(const std::string& path) {
-  const std::filesystem::path p(path);
+  std::filesystem::path p(path);
+  if (!p.has_filename() && p.has_parent_path()) p = p.parent_path();  // "out/" is the folder "out"
   if (std::filesystem::exists(p) && !std::filesystem::is_directory(p))
     throw InvalidInput(path + ": output path is a file, not a folder");
   // The folder is replaced whole: never a folder of other files (the input's own, a home folder).

@@ -77,8 +77,9 @@ void write_package_exports(const std::filesystem::path& folder, const Package& p
   write_report_html((folder / "report.html").string(), package);
 }
 
-FabricateResult run_fabricate(const FabricateOptions& options) {
-  if (options.run_folder.empty()) throw InvalidInput("fabricate: give a RUN folder");
+namespace {
+
+JobInfo parse_job(const FabricateOptions& options, double& member_tolerance_mm) {
   if (options.output.empty()) throw InvalidInput("fabricate: give an output folder with -o");
   if (options.dxf_version != "r2000" && options.dxf_version != "r12")
     throw InvalidInput("--dxf-version '" + options.dxf_version + "' must be r2000 or r12");
@@ -87,10 +88,24 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
   job.kerf_mm = parse_positive_mm(options.kerf, "--kerf", true);
   job.glass_thickness_mm = parse_positive_mm(options.glass_thickness, "--glass-thickness", false);
   std::tie(job.sheet_width_mm, job.sheet_height_mm) = parse_sheet_mm(options.sheet);
-  const double member_tolerance_mm = parse_positive_mm(options.member_tolerance, "--member-tolerance", true);
+  member_tolerance_mm = parse_positive_mm(options.member_tolerance, "--member-tolerance", true);
   job.project_name = options.project;
   job.tool_version = TESSELLA_VERSION;
   check_output_folder(options.output);
+  return job;
+}
+
+}  // namespace
+
+void check_fabricate_options(const FabricateOptions& options) {
+  double member_tolerance_mm = 0;
+  parse_job(options, member_tolerance_mm);
+}
+
+FabricateResult run_fabricate(const FabricateOptions& options) {
+  if (options.run_folder.empty()) throw InvalidInput("fabricate: give a RUN folder");
+  double member_tolerance_mm = 0;
+  JobInfo job = parse_job(options, member_tolerance_mm);
 
   RunFolder run = read_run_folder(options.run_folder);
   const RunInfo& info = run.info;

@@ -34,6 +34,11 @@ struct FabricateResult {
 /// read before anything is created. Throws InvalidInput / IoError (exit 2, nothing written).
 FabricateResult run_fabricate(const FabricateOptions& options);
 
+/// The checks of run_fabricate that need no run folder (lengths, sheet, DXF version, output
+/// path), so that `tessella run` rejects bad fabrication options before rationalizing. Throws
+/// InvalidInput.
+void check_fabricate_options(const FabricateOptions& options);
+
 /// Settings of the exporters that are not part of the package data.
 struct ExportSettings {
   std::string dxf_version = "r2000";

@@ -56,26 +56,31 @@ void add_run_command(CLI::App& app) {
   command->callback([o] {
     RationalizeCommandOptions r = o->rationalize;
     FabricateOptions f = o->fabricate;
-    check_output_folder(f.output);
-    const std::filesystem::path out(f.output);
+    check_fabricate_options(f);  // before the rationalization, which may take long
+    std::filesystem::path out(f.output);
+    if (!out.has_filename()) out = out.parent_path();  // "pkg/"
     const std::filesystem::path parent = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
-    const std::string stem = "." + out.filename().string() + ".run-" + std::to_string(::getpid());
 
-    TemporaryPath example_file, run_folder;
+    // The example and the run folder go to one scratch folder named like the package's staging
+    // folder (.OUT.tmp-PID-run): when a run is killed, the next one's StagedFolder removes it.
+    TemporaryPath scratch;
+    scratch.path = parent / ("." + out.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-run");
+    std::filesystem::remove_all(scratch.path);
+    std::filesystem::create_directory(scratch.path);
     if (r.input.empty()) {
       const Mesh mesh = make_example(o->example);
-      example_file.path = parent / (stem + "-" + o->example + ".obj");
-      write_obj(example_file.path.string(), mesh);
-      r.input = example_file.path.string();
+      const std::filesystem::path example_file = scratch.path / (o->example + ".obj");
+      write_obj(example_file.string(), mesh);
+      r.input = example_file.string();
       r.input_label = "built-in example '" + o->example + "'";
       report(r.common, "run: built-in example '" + o->example + "' (" + std::to_string(mesh.F.rows()) + " triangles)");
     }
-    run_folder.path = parent / stem;
-    r.output = run_folder.path.string();
+    const std::filesystem::path run_folder = scratch.path / "run";
+    r.output = run_folder.string();
     const RationalizeResult result = run_rationalize(r);
     if (!r.common.quiet) std::cerr << rationalize_summary_line(result, f.output) << '\n';
 
-    f.run_folder = run_folder.path.string();
+    f.run_folder = run_folder.string();
     f.quiet = r.common.quiet;
     const FabricateResult package = run_fabricate(f);
     if (r.common.json) {

@@ -369,6 +369,13 @@ std::vector<Row> rows() {
     option_row(command, "max_types_below_types", "--types 4 --max-types 2", {"--max-types 2", "below --types 4"});
   }
 
+  // Fabrication settings: `run` rejects them before rationalizing (one line, no progress first).
+  for (const std::string command : {"run", "fabricate"}) {
+    option_row(command, "joint_unparsable", "--joint wide", {"--joint", "'wide'"});
+    option_row(command, "sheet_zero", "--sheet 0x0", {"--sheet '0x0'", "positive"});
+    option_row(command, "glass_thickness_zero", "--glass-thickness 0mm", {"--glass-thickness '0mm'", "positive"});
+  }
+
   // Outputs: an existing file, a missing parent, a folder of other files, a read-only folder.
   const auto output_row = [&](const std::string& command, const std::string& name, const std::string& output,
                               Make make, std::vector<std::string> expect, bool needs_permissions = false) {

@@ -1,5 +1,6 @@
 #include "tests/support/robust_files.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -96,6 +97,24 @@ std::string grid_obj() {
   std::string out = grid_obj_vertices();
   for (const auto& f : grid_faces())
     out += "f " + std::to_string(f[0] + 1) + " " + std::to_string(f[1] + 1) + " " + std::to_string(f[2] + 1) + "\n";
+  return out;
+}
+
+std::string wavy_sheet_obj(int n) {
+  std::string out;
+  char line[96];
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) {
+      const double x = 0.1 * c, y = 0.1 * r;
+      std::snprintf(line, sizeof line, "v %.9f %.9f %.9f\n", x, y, 0.3 * std::sin(x) * std::cos(1.3 * y));
+      out += line;
+    }
+  for (int r = 0; r + 1 < n; ++r)
+    for (int c = 0; c + 1 < n; ++c) {
+      const int a = r * n + c + 1, b = a + 1, d = a + n, e = d + 1;
+      std::snprintf(line, sizeof line, "f %d %d %d\nf %d %d %d\n", a, b, e, a, e, d);
+      out += line;
+    }
   return out;
 }
 

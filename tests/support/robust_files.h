@@ -29,6 +29,10 @@ std::string grid_binary_stl();
 std::string grid_gltf();
 std::string grid_glb();
 
+/// A wavy n × n vertex sheet (z = 0.3 sin x cos 1.3y on a 0.1 m spacing) of 2(n−1)² triangles as
+/// OBJ text: n = 101 gives the 20 000-triangle input of the safe-write tests.
+std::string wavy_sheet_obj(int n);
+
 /// OBJ text of the grid's vertices only (lines "v x y z"), to which a test appends its faces.
 std::string grid_obj_vertices();
 

@@ -1,0 +1,156 @@
+// Safe writes (issue 8): `tessella fabricate` and `tessella run` are killed with SIGKILL while they
+// write a large package (20 000 panels, ~70 MB) over an existing one. The previous package must
+// stay byte for byte as it was, and the next successful run must leave no temporary or staging
+// file behind (.NAME.tmp-*, .NAME.old-*, .NAME.run-*, *.tmp) for later runs to trip on.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/paths.h"
+#include "tests/support/robust_files.h"
+
+extern char** environ;
+
+namespace tessella {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace testing::robust;
+using Clock = std::chrono::steady_clock;
+
+// Starts tessella with `arguments`, stdout and stderr to /dev/null.
+pid_t spawn_tessella(const std::vector<std::string>& arguments) {
+  const std::string binary = (testing::build_dir() / "tessella").string();
+  std::vector<std::string> all = {binary};
+  all.insert(all.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int error = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  EXPECT_EQ(error, 0) << "cannot start " << binary;
+  return error == 0 ? pid : -1;
+}
+
+struct Watched {
+  bool started_writing = false;  ///< `writing(pid)` became true while the process ran
+  bool killed = false;           ///< ended by our SIGKILL (not by itself)
+  int exit_code = -1;            ///< when it ended by itself
+  double seconds_writing = 0;    ///< from `writing` becoming true to the end
+};
+
+// Runs tessella; once `writing(pid)` holds, waits `delay` (a negative delay: until the end) and
+// kills it with SIGKILL.
+Watched run_and_kill(const std::vector<std::string>& arguments, const std::function<bool(pid_t)>& writing,
+                     std::chrono::milliseconds delay) {
+  Watched watched;
+  const pid_t pid = spawn_tessella(arguments);
+  if (pid < 0) return watched;
+  int status = 0;
+  Clock::time_point began{};
+  while (true) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) break;  // ended by itself
+    if (!watched.started_writing && writing(pid)) {
+      watched.started_writing = true;
+      began = Clock::now();
+    }
+    if (watched.started_writing && delay.count() >= 0 && Clock::now() - began >= delay) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  watched.killed = WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+  if (WIFEXITED(status)) watched.exit_code = WEXITSTATUS(status);
+  if (watched.started_writing) watched.seconds_writing = std::chrono::duration<double>(Clock::now() - began).count();
+  return watched;
+}
+
+std::set<std::string> entries(const fs::path& folder) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder)) names.insert(entry.path().filename().string());
+  return names;
+}
+
+TEST(SafeWrites, a_package_killed_mid_write_leaves_the_previous_one_intact_and_the_next_run_cleans_up) {
+  const fs::path dir = testing::fresh_temp_dir("safe_write");
+  const fs::path input = dir / "sheet.obj", run = dir / "run", pkg = dir / "pkg";
+  write_file(input, wavy_sheet_obj(101));  // 20 000 triangles
+  ASSERT_EQ(testing::run_tessella("cluster '" + input.string() + "' --types 8 --quiet -o '" + run.string() + "'")
+                .exit_code,
+            0);
+  const std::string staging = "." + pkg.filename().string() + ".tmp-";
+  const auto package_staging = [&](pid_t pid) { return fs::exists(dir / (staging + std::to_string(pid))); };
+
+  // The first package, timed from the moment its staging folder appears.
+  const std::vector<std::string> fabricate = {"fabricate", run.string(), "--quiet", "-o", pkg.string()};
+  const Watched first = run_and_kill(fabricate, package_staging, std::chrono::milliseconds(-1));
+  ASSERT_EQ(first.exit_code, 0);
+  ASSERT_TRUE(first.started_writing);
+  const FolderSnapshot previous = snapshot_folder(pkg);
+  ASSERT_GT(previous.size(), 10u);
+  const double write_seconds = first.seconds_writing;
+  RecordProperty("package_write_seconds", std::to_string(write_seconds));
+
+  // Another package (other joint width: every drawing differs) over it, killed at several points.
+  std::vector<std::string> refabricate = fabricate;
+  refabricate.insert(refabricate.begin() + 2, {"--joint", "10mm"});
+  int killed_mid_write = 0;
+  for (const double share : {0.0, 0.1, 0.3, 0.6}) {
+    const auto delay = std::chrono::milliseconds(static_cast<long>(1000 * share * write_seconds));
+    const Watched w = run_and_kill(refabricate, package_staging, delay);
+    SCOPED_TRACE("fabricate killed " + std::to_string(delay.count()) + " ms into writing");
+    ASSERT_TRUE(w.started_writing);
+    if (!w.killed) continue;  // it finished first: nothing to check about this delay
+    ++killed_mid_write;
+    EXPECT_EQ(snapshot_difference(previous, snapshot_folder(pkg)), "");
+    EXPECT_FALSE(leftover_temporaries(dir).empty()) << "the kill left no staging folder: did it land mid-write?";
+  }
+  EXPECT_GE(killed_mid_write, 3);
+
+  // `tessella run` killed while rationalize writes its run folder, then while the package is staged.
+  const std::vector<std::string> whole_run = {"run",   input.string(), "--mode", "fixed", "--types", "8",
+                                              "--max-iterations", "2",  "--tolerance", "5%", "--quiet",
+                                              "-o",    pkg.string()};
+  const auto run_folder_staging = [&](pid_t pid) {
+    const std::string id = std::to_string(pid);
+    return fs::exists(dir / (staging + id + "-run") / (".run.tmp-" + id));
+  };
+  const Watched during_rationalize = run_and_kill(whole_run, run_folder_staging, std::chrono::milliseconds(0));
+  EXPECT_TRUE(during_rationalize.killed);
+  EXPECT_EQ(snapshot_difference(previous, snapshot_folder(pkg)), "");
+  const Watched during_package =
+      run_and_kill(whole_run, package_staging, std::chrono::milliseconds(static_cast<long>(400 * write_seconds)));
+  EXPECT_TRUE(during_package.killed);
+  EXPECT_EQ(snapshot_difference(previous, snapshot_folder(pkg)), "");
+  EXPECT_GE(leftover_temporaries(dir).size(), 2u);  // both dead runs' staging folders
+
+  // The next run completes, replaces the package and removes every dead process's leftovers.
+  const Watched next = run_and_kill(whole_run, package_staging, std::chrono::milliseconds(-1));
+  EXPECT_TRUE(next.exit_code == 0 || next.exit_code == 1) << next.exit_code;  // 1: ε not met, still written
+  EXPECT_NE(snapshot_difference(previous, snapshot_folder(pkg)), "");
+  EXPECT_TRUE(fs::is_regular_file(pkg / "audit.json"));
+  EXPECT_EQ(leftover_temporaries(dir), std::vector<std::string>{});
+  EXPECT_EQ(entries(dir), (std::set<std::string>{"pkg", "run", "sheet.obj"}));
+}
+
+}  // namespace
+}  // namespace tessella
