@@ -24,7 +24,7 @@ demo: build
 	@echo "demo: the package is in $(CURDIR)/demo-out — open demo-out/report.html, demo-out/assembly.glb, demo-out/schedule.xlsx"
 
 bench: build
-	$(BUILD)/bench/rationalize_table | tee bench/results/rationalize.md
+	BUILD=$(BUILD) JOBS=$(JOBS) bash bench/run $(BENCH_ARGS)
 
 test-asan:
 	$(MAKE) test BUILD=build-asan CMAKE_FLAGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DTESSELLA_SANITIZE=ON"

@@ -17,6 +17,7 @@
 // before each stage (/proc/self/clear_refs 5) and read after it (VmHWM), so each stage's peak is
 // its own. CPU time is getrusage user + system over all threads of the process.
 #include <fcntl.h>
+#include <malloc.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -50,13 +51,19 @@
 #include <tbb/task_arena.h>
 
 #include "cli/fabricate_command.h"
+#include "fabricate/cutting_plan.h"
 #include "core/topology.h"
 #include "core/validate_mesh.h"
 #include "examples/membrane.h"
 #include "fabricate/build_package.h"
 #include "formats/read_mesh.h"
+#include "formats/write_assembly_glb.h"
+#include "formats/write_cutting_plans.h"
+#include "formats/write_drawings.h"
 #include "formats/write_mesh.h"
 #include "formats/write_package_tables.h"
+#include "formats/write_report_html.h"
+#include "formats/write_schedule_xlsx.h"
 #include "optimize/cluster_triangles.h"
 #include "optimize/fair_skew.h"
 #include "optimize/rationalize.h"
@@ -98,7 +105,10 @@ bool reset_peak() {
 bool g_peak_resets = true;
 
 // Runs `body` and records wall time, CPU time and the peak RSS reached during it.
+// Freed heap is handed back first (malloc_trim) so that a stage's peak is its own working set plus
+// what is live, not what earlier stages left in glibc's free lists.
 json measure(const std::string& name, const std::function<void(json&)>& body) {
+  malloc_trim(0);
   g_peak_resets = reset_peak() && g_peak_resets;
   const long rss_before = status_kb("VmRSS");
   json stage;
@@ -278,10 +288,12 @@ json cholesky_reference(const Mesh& mesh, const Topology& topology, int repeats)
 
 struct ChildOptions {
   int threads = 0;
-  int iterations = 5;              // fixed-mode iterations; the first (setup) is not counted
+  int iterations = 0;              // fixed-mode iterations (0: 11, 5 or 3 by size); the first is not counted
   int full_max_size = 10000;       // full rationalize only up to this many triangles
   double full_budget_s = 120.0;    // …and capped at about this many seconds
   double cluster_budget_s = 300.0; // grow_to 64 is skipped when estimated above this
+  double cluster16_estimate_s = 0; // > 0: the parent's estimate for grow_to 16 is over budget: skip
+  int split_exports_max = 100000;  // up to this size, each exporter is also timed on its own
 };
 
 json run_one_size(int approx_triangles, const ChildOptions& options) {
@@ -312,13 +324,14 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
   stages.push_back(measure("validate", [&](json&) { validated = validate_mesh(read); }));
   const Topology& topology = validated.topology;
 
-  double cluster16_s = 0.0;
+  double cluster16_s = options.cluster16_estimate_s;
   for (int types : {16, 64}) {
     const std::string name = "cluster " + std::to_string(types);
-    if (types == 64 && cluster16_s * 16.0 > options.cluster_budget_s) {
-      // k-means to convergence for each class count: cost grows about as types².
-      stages.push_back({{"stage", name}, {"skipped", true}, {"estimated_wall_s", cluster16_s * 16.0}});
-      std::fprintf(stderr, "  %-22s skipped (estimated %.0f s)\n", name.c_str(), cluster16_s * 16.0);
+    // k-means to convergence for each class count: the cost grows about as types².
+    const double estimate = types == 16 ? options.cluster16_estimate_s : cluster16_s * 16.0;
+    if (estimate > options.cluster_budget_s) {
+      stages.push_back({{"stage", name}, {"skipped", true}, {"estimated_wall_s", estimate}});
+      std::fprintf(stderr, "  %-22s skipped (estimated %.0f s)\n", name.c_str(), estimate);
       continue;
     }
     json stage = measure(name, [&](json& extra) {
@@ -341,14 +354,15 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
     o.mode = RationalizeMode::fixed;
     o.types = 16;
     o.max_types = 16;
-    o.max_iterations = options.iterations;
+    o.max_iterations = options.iterations > 0 ? options.iterations
+                       : mesh.F.rows() <= 20000 ? 11 : mesh.F.rows() <= 200000 ? 5 : 3;
     fixed = rationalize(read, topology, o);
     extra["iterations"] = fixed.iterations;
     extra["note"] = "setup (oracle, Poisson pattern, grow_to 16) + all iterations";
   }));
   {
     IterationTimings sum;
-    double seconds = 0.0, first = 0.0;
+    double seconds = 0.0, first = 0.0, fastest = 1e300;
     int n = 0;
     for (const IterationStats& s : fixed.history) {
       if (s.iteration == 1) {
@@ -357,6 +371,7 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
       }
       ++n;
       seconds += s.seconds;
+      fastest = std::min(fastest, s.seconds);
       sum.assignment += s.timings.assignment;
       sum.canonical_fit += s.timings.canonical_fit;
       sum.placement += s.timings.placement;
@@ -366,9 +381,13 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
       sum.solve += s.timings.solve;
     }
     const double k = n > 0 ? 1.0 / n : 0.0;
+    double all = 0.0;
+    for (const IterationStats& s : fixed.history) all += s.seconds;
+    iteration["setup_s"] = stages.back()["wall_s"].get<double>() - all;  // oracle, Poisson pattern, grow_to 16
     iteration["measured_iterations"] = n;
     iteration["first_iteration_s"] = first;
     iteration["seconds"] = seconds * k;
+    iteration["min_seconds"] = n > 0 ? fastest : 0.0;
     iteration["assignment"] = sum.assignment * k;
     iteration["canonical_fit"] = sum.canonical_fit * k;
     iteration["placement"] = sum.placement * k;
@@ -428,6 +447,28 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
     stages.push_back(tables);
     stages.push_back(exports);
     stages.push_back(total);
+    fs::remove_all(folder);
+    if (mesh.F.rows() <= options.split_exports_max) {
+      // The body of write_package_exports, one writer at a time (not part of the fabricate total).
+      const fs::path split = temp / "split";
+      fs::create_directories(split);
+      CuttingPlan plan;
+      json parts = json::array();
+      parts.push_back(measure("  cutting plan", [&](json& extra) {
+        plan = cutting_plan(package);
+        int sheets = 0;
+        for (const TypeCuttingPlan& t : plan.types) sheets += t.sheet_count;
+        extra["sheets"] = sheets;
+      }));
+      parts.push_back(measure("  drawings", [&](json&) { write_drawings(package, split / "drawings", {}); }));
+      parts.push_back(measure("  cutting dxf/svg", [&](json&) { write_cutting_plans(package, plan, split / "cutting", {}); }));
+      parts.push_back(measure("  assembly.glb", [&](json&) { write_assembly_glb((split / "assembly.glb").string(), package, {}); }));
+      parts.push_back(measure("  schedule.xlsx", [&](json&) {
+        write_schedule_xlsx((split / "schedule.xlsx").string(), package, {.cutting_plan = &plan});
+      }));
+      parts.push_back(measure("  report.html", [&](json&) { write_report_html((split / "report.html").string(), package); }));
+      out["export_split"] = parts;
+    }
   }
   fs::remove_all(temp);
 
@@ -500,7 +541,9 @@ json run_skew() {
 }
 
 // Cluster assignment + canonical fits (the rationalize iteration's first two stages) at 1 and 2
-// threads, same process, same state: median of `rounds` rounds after one warm-up round.
+// threads, same process, same state, rounds alternating between the two settings so that load from
+// other processes falls on both alike; medians after one warm-up round each. CPU / wall says how
+// many cores the process actually obtained: on a shared machine it bounds the speed-up.
 json run_scaling(int approx_triangles, int rounds) {
   const Mesh mesh = make_membrane(approx_triangles);
   CongruenceClasses classes(true);
@@ -510,11 +553,11 @@ json run_scaling(int approx_triangles, int rounds) {
   out["triangles"] = mesh.F.rows();
   out["classes"] = classes.type_count();
   out["rounds"] = rounds;
-  std::map<int, double> total;
-  for (int threads : {1, 2}) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    std::vector<double> assign_s, refit_s, both_s, cpu_s;
-    for (int round = 0; round <= rounds; ++round) {
+  out["load_before"] = load_average();
+  std::map<int, std::vector<double>> assign_s, refit_s, both_s, cpu_s;
+  for (int round = 0; round <= rounds; ++round)
+    for (int threads : {1, 2}) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
       const double cpu0 = cpu_seconds();
       auto t = Clock::now();
       classes.set_surface(mesh);
@@ -524,27 +567,29 @@ json run_scaling(int approx_triangles, int rounds) {
       classes.refit(4);
       const double f = seconds_since(t);
       if (round == 0) continue;  // warm-up
-      assign_s.push_back(a);
-      refit_s.push_back(f);
-      both_s.push_back(a + f);
-      cpu_s.push_back(cpu_seconds() - cpu0);
+      assign_s[threads].push_back(a);
+      refit_s[threads].push_back(f);
+      both_s[threads].push_back(a + f);
+      cpu_s[threads].push_back(cpu_seconds() - cpu0);
     }
+  for (int threads : {1, 2}) {
     json row;
     row["threads"] = threads;
-    row["assignment_s"] = median(assign_s);
-    row["canonical_fit_s"] = median(refit_s);
-    row["total_s"] = median(both_s);
-    row["cpu_s"] = median(cpu_s);
-    total[threads] = median(both_s);
+    row["assignment_s"] = median(assign_s[threads]);
+    row["canonical_fit_s"] = median(refit_s[threads]);
+    row["total_s"] = median(both_s[threads]);
+    row["min_total_s"] = *std::min_element(both_s[threads].begin(), both_s[threads].end());
+    row["cpu_s"] = median(cpu_s[threads]);
+    row["cores_obtained"] = median(cpu_s[threads]) / median(both_s[threads]);
     out["threads_" + std::to_string(threads)] = row;
-    std::fprintf(stderr, "scaling %d thread(s): assignment %.4f s, fits %.4f s\n", threads, median(assign_s),
-                 median(refit_s));
+    std::fprintf(stderr, "scaling %d thread(s): assignment %.4f s, fits %.4f s, %.2f cores obtained\n", threads,
+                 median(assign_s[threads]), median(refit_s[threads]), row["cores_obtained"].get<double>());
   }
-  out["speedup"] = total[1] / total[2];
-  out["speedup_assignment"] =
-      out["threads_1"]["assignment_s"].get<double>() / out["threads_2"]["assignment_s"].get<double>();
-  out["speedup_canonical_fit"] =
-      out["threads_1"]["canonical_fit_s"].get<double>() / out["threads_2"]["canonical_fit_s"].get<double>();
+  out["load_after"] = load_average();
+  out["speedup"] = median(both_s[1]) / median(both_s[2]);
+  out["speedup_min"] = out["threads_1"]["min_total_s"].get<double>() / out["threads_2"]["min_total_s"].get<double>();
+  out["speedup_assignment"] = median(assign_s[1]) / median(assign_s[2]);
+  out["speedup_canonical_fit"] = median(refit_s[1]) / median(refit_s[2]);
   return out;
 }
 
@@ -723,7 +768,8 @@ std::string markdown(const json& report) {
      << report["threads"].get<int>() << "` (" << (report["threads"].get<int>() == 0 ? "all cores" : "limited")
      << "), load average " << fmt("%.2f", m["load_before"].get<double>()) << " before and "
      << fmt("%.2f", m["load_after"].get<double>())
-     << " after the run (other builds were sharing the machine when the load is above the core count). "
+     << " after the run (other builds were sharing the machine when the load is above the core count); revision "
+     << report["revision"].get<std::string>() << ". "
         "Wall and CPU time in seconds (CPU = user + system over all threads), peak = resident-set high-water "
         "mark during the stage alone.\n\n";
 
@@ -764,19 +810,20 @@ std::string markdown(const json& report) {
   }
 
   md << "\n## One rationalize iteration vs one Cholesky factorisation + solve of the 3V × 3V system\n\n"
-        "Fixed mode, 16 classes, mean of the iterations after the first (which includes setup), seconds. "
+        "Fixed mode, 16 classes, mean (and fastest) of the iterations after the first (which includes setup), seconds; setup = oracle, Poisson pattern and grow_to 16. "
         "Reference: the coupled 3V × 3V matrix of the global solve (uniform Laplacian ⊗ I₃ + α/9 n nᵀ per "
         "face corner pair + β boundary + μ I) built in the bench, CHOLMOD supernodal LLᵀ, symbolic "
         "analysis excluded, median of repeats.\n\n"
-        "| triangles | s/iteration | assignment | canonical fit | placement | closest points | assembly | "
+        "| triangles | setup s | s/iteration | fastest | assignment | canonical fit | placement | closest points | assembly | "
         "factorisation | solve | reference fact. | reference solve | **ratio** | ref nnz(L) | ref GFlop |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const json& s : report["sizes"]) {
     if (!s.contains("iteration")) continue;
     const json& it = s["iteration"];
     const json& ref = s["reference"];
-    md << "| " << thousands(s["triangles"].get<long long>()) << " | **" << fmt("%.4f", it["seconds"].get<double>())
-       << "** |";
+    md << "| " << thousands(s["triangles"].get<long long>()) << " | " << fmt("%.2f", it["setup_s"].get<double>())
+       << " | **" << fmt("%.4f", it["seconds"].get<double>()) << "** | " << fmt("%.4f", it["min_seconds"].get<double>())
+       << " |";
     for (const char* key : {"assignment", "canonical_fit", "placement", "closest_points", "assembly", "factorisation",
                             "solve"})
       md << " " << fmt("%.4f", it[key].get<double>()) << " |";
@@ -786,6 +833,18 @@ std::string markdown(const json& report) {
        << fmt("%.3g", ref["analysis"]["gflop"].get<double>()) << " |\n";
   }
 
+  bool any_split = false;
+  for (const json& s : report["sizes"]) any_split = any_split || s.contains("export_split");
+  if (any_split) {
+    md << "\n## Exports one writer at a time (the body of write_package_exports, outside the fabricate total)\n\n"
+          "| triangles | writer | wall s | CPU s | peak RSS MB |\n|---|---|---|---|---|\n";
+    for (const json& s : report["sizes"])
+      if (s.contains("export_split"))
+        for (const json& st : s["export_split"])
+          md << "| " << thousands(s["triangles"].get<long long>()) << " | " << st["stage"].get<std::string>().substr(2)
+             << " | " << fmt("%.3f", st["wall_s"].get<double>()) << " | " << fmt("%.3f", st["cpu_s"].get<double>())
+             << " | " << fmt("%.0f", st["peak_rss_mb"].get<double>()) << " |\n";
+  }
   if (report.contains("skew")) {
     md << "\n## Skew fairing (fair_skew, default options)\n\n| model | triangles | closed | wall s | CPU s | peak RSS MB | "
           "LM iterations | E_s after / before |\n|---|---|---|---|---|---|---|---|\n";
@@ -800,16 +859,20 @@ std::string markdown(const json& report) {
     md << "\n## Thread scaling: cluster assignment + canonical fits, "
        << thousands(sc["triangles"].get<long long>()) << " triangles, " << sc["classes"].get<int>()
        << " classes (median of " << sc["rounds"].get<int>()
-       << " rounds)\n\n| threads | assignment s | canonical fit s | total s | CPU s |\n|---|---|---|---|---|\n";
+       << " alternating rounds, load average " << fmt("%.1f", sc["load_before"].get<double>()) << " → "
+       << fmt("%.1f", sc["load_after"].get<double>())
+       << ")\n\n| threads | assignment s | canonical fit s | total s | min total s | CPU s | cores obtained (CPU/wall) |\n"
+          "|---|---|---|---|---|---|---|\n";
     for (const char* key : {"threads_1", "threads_2"}) {
       const json& r = sc[key];
       md << "| " << r["threads"].get<int>() << " | " << fmt("%.4f", r["assignment_s"].get<double>()) << " | "
          << fmt("%.4f", r["canonical_fit_s"].get<double>()) << " | " << fmt("%.4f", r["total_s"].get<double>()) << " | "
-         << fmt("%.4f", r["cpu_s"].get<double>()) << " |\n";
+         << fmt("%.4f", r["min_total_s"].get<double>()) << " | " << fmt("%.4f", r["cpu_s"].get<double>()) << " | "
+         << fmt("%.2f", r["cores_obtained"].get<double>()) << " |\n";
     }
     md << "| speed-up | " << fmt("%.2f×", sc["speedup_assignment"].get<double>()) << " | "
        << fmt("%.2f×", sc["speedup_canonical_fit"].get<double>()) << " | **" << fmt("%.2f×", sc["speedup"].get<double>())
-       << "** | |\n";
+       << "** | " << fmt("%.2f×", sc["speedup_min"].get<double>()) << " | | |\n";
   }
 
   md << "\n## Issue 7 targets\n\n| target | limit | measured | met |\n|---|---|---|---|\n";
@@ -854,10 +917,12 @@ int main(int argc, char** argv) {
 
   ChildOptions child;
   child.threads = std::atoi(value_of("--threads", "0").c_str());
-  child.iterations = std::atoi(value_of("--iterations", "5").c_str());
+  child.iterations = std::atoi(value_of("--iterations", "0").c_str());
   child.full_max_size = std::atoi(value_of("--full-max-size", "11000").c_str());
   child.full_budget_s = std::atof(value_of("--full-budget", "120").c_str());
   child.cluster_budget_s = std::atof(value_of("--cluster-budget", "300").c_str());
+  child.cluster16_estimate_s = std::atof(value_of("--cluster16-estimate", "0").c_str());
+  child.split_exports_max = std::atoi(value_of("--split-exports-max", "100000").c_str());
   std::unique_ptr<tbb::global_control> limit;
   if (child.threads > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, child.threads);
@@ -866,6 +931,8 @@ int main(int argc, char** argv) {
     if (has("--profile")) return run_profile(std::atoi(value_of("--profile", "100000").c_str()), child.iterations);
     const std::string result_file = value_of("--result", "");
     if (has("--one")) {
+      // If memory runs out, let the kernel pick this process, not someone's compiler.
+      std::ofstream("/proc/self/oom_score_adj") << "1000";
       json out = run_one_size(std::atoi(value_of("--one", "1000").c_str()), child);
       out["threads"] = child.threads;
       out["max_concurrency"] = tbb::this_task_arena::max_concurrency();
@@ -877,7 +944,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (has("--scaling")) {
-      write_json_file(result_file, run_scaling(std::atoi(value_of("--scaling", "100000").c_str()), 5));
+      write_json_file(result_file, run_scaling(std::atoi(value_of("--scaling", "100000").c_str()), 15));
       return 0;
     }
 
@@ -892,40 +959,58 @@ int main(int argc, char** argv) {
     json report;
     report["machine"] = {{"cpu", cpu_model()}, {"cores", core_count()}, {"load_before", load_average()}};
     report["threads"] = child.threads;
+    report["revision"] = value_of("--revision", "unknown");
     std::fprintf(stderr, "scale_table: %d cores, --threads %d, load average %.2f\n", core_count(), child.threads,
                  load_average());
     const std::vector<std::string> common = {"--threads",       std::to_string(child.threads),
                                              "--iterations",    std::to_string(child.iterations),
                                              "--full-max-size", std::to_string(child.full_max_size),
                                              "--full-budget",   std::to_string(child.full_budget_s),
-                                             "--cluster-budget", std::to_string(child.cluster_budget_s)};
+                                             "--cluster-budget", std::to_string(child.cluster_budget_s),
+                                             "--split-exports-max", std::to_string(child.split_exports_max)};
     report["sizes"] = json::array();
-    for (int n : sizes) {
+    auto save = [&] {
+      report["machine"]["load_after"] = load_average();
+      report["targets"] = evaluate_targets(report);
+      write_json_file((out_dir / "scale.json").string(), report);  // partial results survive a later failure
+      std::ofstream((out_dir / "scale.md").string()) << markdown(report);
+    };
+    auto run_size = [&](int n) {
       std::vector<std::string> a = {"--one", std::to_string(n)};
       a.insert(a.end(), common.begin(), common.end());
+      // grow_to 16 is linear in the faces per k-means round: extrapolate from the last size measured.
+      double estimate = 0.0;
+      for (const json& done : report["sizes"])
+        if (done.contains("stages"))
+          if (const json* c = find_stage(done, "cluster 16"); c && c->contains("wall_s"))
+            estimate = (*c)["wall_s"].get<double>() * n / done["requested_triangles"].get<double>();
+      a.push_back("--cluster16-estimate");
+      a.push_back(std::to_string(estimate));
       ChildRun run = run_child(a, timeout_s);
       json size = run.result ? *run.result : json{{"requested_triangles", n}, {"failure", run.failure}};
       size["process_wall_s"] = run.wall_s;
       size["process_max_rss_mb"] = run.max_rss_kb / 1024.0;
       report["sizes"].push_back(size);
-      report["machine"]["load_after"] = load_average();
-      report["targets"] = evaluate_targets(report);
-      write_json_file((out_dir / "scale.json").string(), report);  // partial results survive a later failure
-    }
+      save();
+    };
+    // Sizes up to 200k first, then skew and scaling, then the large sizes (which take longest).
+    for (int n : sizes)
+      if (n <= 200000) run_size(n);
     if (!has("--no-skew")) {
       ChildRun run = run_child({"--skew", "--threads", std::to_string(child.threads)}, timeout_s);
       report["skew"] = run.result ? *run.result : json::array();
       if (!run.result) report["skew_failure"] = run.failure;
+      save();
     }
     if (!has("--no-scaling")) {
       ChildRun run = run_child({"--scaling", value_of("--scaling-size", "100000")}, timeout_s);
       report["scaling"] = run.result ? *run.result : json{{"failure", run.failure}};
+      save();
     }
-    report["machine"]["load_after"] = load_average();
-    report["targets"] = evaluate_targets(report);
-    write_json_file((out_dir / "scale.json").string(), report);
+    for (int n : sizes)
+      if (n > 200000) run_size(n);
+    save();
     const std::string md = markdown(report);
-    std::ofstream((out_dir / "scale.md").string()) << md;
     std::fwrite(md.data(), 1, md.size(), stdout);
     return 0;
   } catch (const std::exception& error) {
