@@ -1,6 +1,7 @@
 #include "cli/fabricate_command.h"
 
 #include <cctype>
+#include <filesystem>
 #include <iostream>
 #include <tuple>
 
@@ -110,7 +111,10 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
   RunFolder run = read_run_folder(options.run_folder);
   const RunInfo& info = run.info;
   const Tolerance tolerance = options.tolerance.empty() ? info.tolerance : parse_tolerance(options.tolerance, info.units);
-  job.input_path = info.input_path;
+  // Drawings, schedule and report name the input by its file name (its SHA-256 identifies it), so
+  // that they are byte-identical whatever path or working directory it was given from;
+  // rationalization.json keeps the path as given.
+  job.input_path = std::filesystem::path(info.input_path).filename().string();
   job.input_sha256 = info.input_sha256;
   job.units = info.units;
 
