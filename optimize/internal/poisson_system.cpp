@@ -29,6 +29,8 @@ struct PoissonSystem::Impl {
   // terms, so conjugate gradients preconditioned by its Cholesky factor converge in a few steps,
   // at a 27th of the flops of factorising the coupled 3V × 3V matrix.
   Eigen::SparseMatrix<double> M;
+  Eigen::VectorXd factored_values;  // M's values when last factorised: with uniform weights M only
+                                    // changes with α and β, so most iterations reuse the factor
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> cholesky;
   bool analysed = false;
   int last_cg_iterations = 0;
@@ -50,6 +52,9 @@ struct PoissonSystem::Impl {
   void add_scaled_identity(int w, int rank, double s) {
     for (int c = 0; c < 3; ++c) block_column(w, rank, c)[c] += s;
   }
+  // M accumulates the isotropic part of every term directly from the weights (not from A's
+  // traces, whose |n|² ≠ 1 by rounding would change it every iteration and defeat the reuse).
+  void add_isotropic(int w, int rank, double s) { M.valuePtr()[M.outerIndexPtr()[w] + rank] += s; }
 };
 
 PoissonSystem::PoissonSystem(const Eigen::MatrixX3i& F, int vertex_count) : impl_(std::make_unique<Impl>()) {
@@ -103,6 +108,7 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
   Impl& m = *impl_;
   const auto start = std::chrono::steady_clock::now();
   std::fill(m.A.valuePtr(), m.A.valuePtr() + m.A.nonZeros(), 0.0);
+  std::fill(m.M.valuePtr(), m.M.valuePtr() + m.M.nonZeros(), 0.0);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(3 * m.vertex_count);
   const Eigen::MatrixXd& targets = *t.targets;
 
@@ -117,6 +123,10 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
       m.add_scaled_identity(bb, rank[3 * k1 + k1], w);
       m.add_scaled_identity(bb, rank[3 * k + k1], -w);   // block (row a, column b)
       m.add_scaled_identity(a, rank[3 * k1 + k], -w);    // block (row b, column a)
+      m.add_isotropic(a, rank[3 * k + k], w);
+      m.add_isotropic(bb, rank[3 * k1 + k1], w);
+      m.add_isotropic(bb, rank[3 * k + k1], -w);
+      m.add_isotropic(a, rank[3 * k1 + k], -w);
       b.segment<3>(3 * a) += w * target;
       b.segment<3>(3 * bb) -= w * target;
     }
@@ -125,7 +135,10 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
       const Eigen::Matrix3d block = (t.alpha / 9.0) * n * n.transpose();
       const Eigen::Vector3d rhs = (t.alpha / 3.0) * n.dot(t.face_feet->row(f).transpose()) * n;
       for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) m.add_block(m.F(f, c), rank[3 * r + c], block);
+        for (int c = 0; c < 3; ++c) {
+          m.add_block(m.F(f, c), rank[3 * r + c], block);
+          m.add_isotropic(m.F(f, c), rank[3 * r + c], t.alpha / 27.0);  // tr(α/9 n nᵀ) / 3
+        }
         b.segment<3>(3 * m.F(f, r)) += rhs;
       }
     }
@@ -136,28 +149,28 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
       const Eigen::Vector3d d = t.boundary_directions->row(i).transpose();
       const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - d * d.transpose();
       m.add_block(v, m.diagonal_rank[v], t.beta * P);
+      m.add_isotropic(v, m.diagonal_rank[v], t.beta * 2.0 / 3.0);  // tr(β (I − d dᵀ)) / 3
       b.segment<3>(3 * v) += t.beta * P * t.boundary_points->row(i).transpose();
     }
   }
   for (int v = 0; v < m.vertex_count; ++v) {
     m.add_scaled_identity(v, m.diagonal_rank[v], t.mu);
+    m.add_isotropic(v, m.diagonal_rank[v], t.mu);
     b.segment<3>(3 * v) += t.mu * t.anchor->row(v).transpose();
   }
   assembly_seconds_ = seconds_since(start);
 
   const auto factor_start = std::chrono::steady_clock::now();
-  for (int w = 0; w < m.vertex_count; ++w)
-    for (size_t rank = 0; rank < m.neighbours[w].size(); ++rank) {
-      double trace = 0.0;
-      for (int c = 0; c < 3; ++c) trace += m.block_column(w, static_cast<int>(rank), c)[c];
-      m.M.valuePtr()[m.M.outerIndexPtr()[w] + rank] = trace / 3.0;
-    }
   if (!m.analysed) {
     m.cholesky.analyzePattern(m.M);
     m.analysed = true;
   }
-  m.cholesky.factorize(m.M);
-  if (m.cholesky.info() != Eigen::Success) throw std::runtime_error("the global solve's Cholesky factorisation failed");
+  const Eigen::Map<const Eigen::VectorXd> values(m.M.valuePtr(), m.M.nonZeros());
+  if (m.factored_values.size() != values.size() || m.factored_values != values) {
+    m.cholesky.factorize(m.M);
+    if (m.cholesky.info() != Eigen::Success) throw std::runtime_error("the global solve's Cholesky factorisation failed");
+    m.factored_values = values;
+  }
   factor_seconds_ = seconds_since(factor_start);
 
   const auto solve_start = std::chrono::steady_clock::now();
