@@ -190,7 +190,7 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
   double rz = r.dot(z);
   const double b_norm = std::max(b.norm(), 1e-300);
   m.last_cg_iterations = 0;
-  for (int k = 0; k < 500 && r.norm() > 1e-10 * b_norm; ++k) {
+  for (int k = 0; k < 500 && r.norm() > 1e-8 * b_norm; ++k) {
     const Eigen::VectorXd Ap = m.A * p;
     const double step = rz / p.dot(Ap);
     x += step * p;
