@@ -490,7 +490,13 @@ void write_schedule_xlsx(const std::string& path, const Package& package, const 
   const fs::path temporary =
       folder / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
 
-  lxw_workbook* workbook = workbook_new(temporary.c_str());
+  // Constant-memory mode streams each row to disk as it is finished and writes strings inline
+  // instead of through the shared-string table: a 100k-panel schedule holds 100k unique IDs.
+  lxw_workbook_options workbook_options{};
+  workbook_options.constant_memory = LXW_TRUE;
+  const std::string temporary_folder = folder.string();
+  workbook_options.tmpdir = const_cast<char*>(temporary_folder.c_str());
+  lxw_workbook* workbook = workbook_new_opt(temporary.c_str(), &workbook_options);
   if (workbook == nullptr) throw IoError(path + ": cannot create the workbook");
   lxw_doc_properties properties{};
   std::string title = package.job.project_name + " — fabrication schedule";
