@@ -430,9 +430,24 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
       extra["panels"] = package.panels.size();
       extra["types"] = package.types.size();
       extra["joints"] = package.joints.size();
+      // At 1M triangles the membrane's panels are a few cm across: keep the default 12 mm joint
+      // where it fits, else half the smallest type's incircle diameter, so that every type can be cut.
+      double incircle_mm = 1e300;
+      for (const PanelType& t : package.types)
+        incircle_mm = std::min(incircle_mm, 2000.0 * 2.0 * t.area / (t.edge_lengths[0] + t.edge_lengths[1] + t.edge_lengths[2]));
+      package.job.joint_width_mm = std::min(12.0, 0.5 * incircle_mm);
+      extra["joint_width_mm"] = package.job.joint_width_mm;
     });
+    std::string error;
     json tables = measure("write tables", [&](json&) { write_package_tables(folder.string(), package); });
-    json exports = measure("write exports", [&](json&) { write_package_exports(folder, package, {}); });
+    json exports = measure("write exports", [&](json& extra) {
+      try {
+        write_package_exports(folder, package, {});
+      } catch (const std::exception& e) {
+        error = e.what();
+        extra["error"] = error;
+      }
+    });
     std::uintmax_t bytes = 0;
     for (const auto& entry : fs::recursive_directory_iterator(folder))
       if (entry.is_regular_file()) bytes += entry.file_size();
@@ -442,13 +457,15 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
                {"peak_rss_mb", std::max({build["peak_rss_mb"].get<double>(), tables["peak_rss_mb"].get<double>(),
                                          exports["peak_rss_mb"].get<double>()})},
                {"package_bytes", bytes},
-               {"panels", build["panels"]}};
+               {"panels", build["panels"]},
+               {"joint_width_mm", build["joint_width_mm"]}};
+    if (!error.empty()) total["error"] = error;
     stages.push_back(build);
     stages.push_back(tables);
     stages.push_back(exports);
     stages.push_back(total);
     fs::remove_all(folder);
-    if (mesh.F.rows() <= options.split_exports_max) {
+    if (mesh.F.rows() <= options.split_exports_max && error.empty()) {
       // The body of write_package_exports, one writer at a time (not part of the fabricate total).
       const fs::path split = temp / "split";
       fs::create_directories(split);
@@ -744,7 +761,8 @@ json evaluate_targets(const json& report) {
   add("skew fairing, 30k-triangle closed model", "< 5 s", skew, 5.0, true, "s");
   auto fabricate_s = [&](int n) -> std::optional<double> {
     if (const json* s = size_nearest(n))
-      if (const json* st = find_stage(*s, "fabricate")) return (*st)["wall_s"].get<double>();
+      if (const json* st = find_stage(*s, "fabricate"))
+        return st->contains("error") ? 1e9 : (*st)["wall_s"].get<double>();
     return std::nullopt;
   };
   add("fabricate with all exports, 100k panels", "< 5 s", fabricate_s(100000), 5.0, true, "s");
@@ -799,14 +817,18 @@ std::string markdown(const json& report) {
       if (st.contains("bytes")) notes += fmt("%.1f MB file", st["bytes"].get<double>() / 1048576.0);
       if (st.contains("package_bytes"))
         notes += std::to_string(st["panels"].get<int>()) + " panels, " +
-                 fmt("%.1f MB written", st["package_bytes"].get<double>() / 1048576.0);
+                 fmt("%.1f MB written", st["package_bytes"].get<double>() / 1048576.0) +
+                 fmt(", joint %.1f mm", st.value("joint_width_mm", 12.0));
+      if (st.contains("error")) notes += " FAILED: " + st["error"].get<std::string>();
       md << "| " << thousands(s["triangles"].get<long long>()) << " | " << st["stage"].get<std::string>() << " | "
          << fmt("%.3f", st["wall_s"].get<double>()) << " | " << fmt("%.3f", st["cpu_s"].get<double>()) << " | "
          << fmt("%.0f", st["peak_rss_mb"].get<double>()) << " | " << notes << " |\n";
     }
     md << "| " << thousands(s["triangles"].get<long long>()) << " | **pipeline peak** | | | **"
        << fmt("%.0f", s["pipeline_peak_rss_mb"].get<double>()) << "** | "
-       << fmt("%.2f KB/triangle", s["pipeline_peak_kb_per_triangle"].get<double>()) << " |\n";
+       << fmt("%.2f KB/triangle", s["pipeline_peak_kb_per_triangle"].get<double>()) << "; process "
+       << fmt("%.0f s", s["process_wall_s"].get<double>()) << ", load average " << fmt("%.1f", s.value("load_before", -1.0))
+       << " → " << fmt("%.1f", s.value("load_after", -1.0)) << " |\n";
   }
 
   md << "\n## One rationalize iteration vs one Cholesky factorisation + solve of the 3V × 3V system\n\n"
@@ -847,12 +869,13 @@ std::string markdown(const json& report) {
   }
   if (report.contains("skew")) {
     md << "\n## Skew fairing (fair_skew, default options)\n\n| model | triangles | closed | wall s | CPU s | peak RSS MB | "
-          "LM iterations | E_s after / before |\n|---|---|---|---|---|---|---|---|\n";
+          "LM iterations | E_s after / before | load average |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const json& r : report["skew"])
       md << "| " << r["model"].get<std::string>() << " | " << thousands(r["triangles"].get<long long>()) << " | "
          << (r["closed"].get<bool>() ? "yes" : "no") << " | " << fmt("%.2f", r["wall_s"].get<double>()) << " | "
          << fmt("%.2f", r["cpu_s"].get<double>()) << " | " << fmt("%.0f", r["peak_rss_mb"].get<double>()) << " | "
-         << r["iterations"].get<int>() << " | " << fmt("%.1f %%", 100.0 * r["energy_ratio"].get<double>()) << " |\n";
+         << r["iterations"].get<int>() << " | " << fmt("%.1f %%", 100.0 * r["energy_ratio"].get<double>()) << " | "
+         << fmt("%.1f", r.value("load_before", -1.0)) << " → " << fmt("%.1f", r.value("load_after", -1.0)) << " |\n";
   }
   if (report.contains("scaling") && report["scaling"].contains("speedup")) {
     const json& sc = report["scaling"];
@@ -880,7 +903,7 @@ std::string markdown(const json& report) {
     std::string measured = "not measured";
     if (t["measured"].is_number()) {
       const double v = t["measured"].get<double>();
-      measured = v >= 1e8 ? "not met ε" : fmt(v < 0.1 ? "%.4f" : "%.2f", v) + " " + t["unit"].get<std::string>();
+      measured = v >= 1e8 ? "ε not met / failed" : fmt(v < 0.1 ? "%.4f" : "%.2f", v) + " " + t["unit"].get<std::string>();
     } else if (t["measured"].is_string()) {
       measured = "see " + t["measured"].get<std::string>();
     }
@@ -969,6 +992,17 @@ int main(int argc, char** argv) {
                                              "--cluster-budget", std::to_string(child.cluster_budget_s),
                                              "--split-exports-max", std::to_string(child.split_exports_max)};
     report["sizes"] = json::array();
+    // --update: keep the sizes, skew and scaling results of the last run that this one does not redo.
+    if (has("--update") && fs::exists(out_dir / "scale.json")) {
+      std::ifstream in(out_dir / "scale.json");
+      const json previous = json::parse(in);
+      for (const json& s : previous["sizes"])
+        if (std::find(sizes.begin(), sizes.end(), s["requested_triangles"].get<int>()) == sizes.end())
+          report["sizes"].push_back(s);
+      if (has("--no-skew") && previous.contains("skew")) report["skew"] = previous["skew"];
+      if (has("--no-scaling") && previous.contains("scaling")) report["scaling"] = previous["scaling"];
+      report["revision"] = previous.value("revision", std::string("unknown")) + " / " + report["revision"].get<std::string>();
+    }
     auto save = [&] {
       report["machine"]["load_after"] = load_average();
       report["targets"] = evaluate_targets(report);
@@ -986,19 +1020,30 @@ int main(int argc, char** argv) {
             estimate = (*c)["wall_s"].get<double>() * n / done["requested_triangles"].get<double>();
       a.push_back("--cluster16-estimate");
       a.push_back(std::to_string(estimate));
+      const double load_before = load_average();
       ChildRun run = run_child(a, timeout_s);
       json size = run.result ? *run.result : json{{"requested_triangles", n}, {"failure", run.failure}};
+      size["load_before"] = load_before;
+      size["load_after"] = load_average();
       size["process_wall_s"] = run.wall_s;
       size["process_max_rss_mb"] = run.max_rss_kb / 1024.0;
       report["sizes"].push_back(size);
+      std::sort(report["sizes"].begin(), report["sizes"].end(), [](const json& a, const json& b) {
+        return a["requested_triangles"].get<int>() < b["requested_triangles"].get<int>();
+      });
       save();
     };
     // Sizes up to 200k first, then skew and scaling, then the large sizes (which take longest).
     for (int n : sizes)
       if (n <= 200000) run_size(n);
     if (!has("--no-skew")) {
+      const double load_before = load_average();
       ChildRun run = run_child({"--skew", "--threads", std::to_string(child.threads)}, timeout_s);
       report["skew"] = run.result ? *run.result : json::array();
+      for (json& row : report["skew"]) {
+        row["load_before"] = load_before;
+        row["load_after"] = load_average();
+      }
       if (!run.result) report["skew_failure"] = run.failure;
       save();
     }
