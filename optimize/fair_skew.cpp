@@ -200,6 +200,43 @@ class ParallelogramCost final
   double length_;
 };
 
+// A barrier against a face turning over: γ (1/cos θ − 1), θ the angle between the face's normal
+// and its input normal. Negligible while a face tilts moderately (γ = 0.1: 0.04 at 45°), steep
+// towards 90°, so Levenberg–Marquardt's linear model sees the wall that the skew energy (unsigned
+// areas) cannot, instead of a few faces stuck at the wall vetoing every step for the whole mesh.
+class FaceTurnCost final : public ceres::SizedCostFunction<1, 3, 3, 3> {
+ public:
+  explicit FaceTurnCost(const Eigen::Vector3d& input_normal) : input_normal_(input_normal.normalized()) {}
+
+  bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
+    const Eigen::Vector3d a(x[0]), b(x[1]), c(x[2]);
+    const Eigen::Vector3d normal = (b - a).cross(c - a);
+    const double length = normal.norm();
+    if (!(length > 0.0)) return false;
+    const Eigen::Vector3d unit = normal / length;
+    const double cosine = unit.dot(input_normal_);
+    if (cosine <= 0.0) return false;
+    residuals[0] = weight * (1.0 / cosine - 1.0);
+    if (jacobians) {
+      // d cos = g · dn with g = (m − cos n̂)/|n|, and dn = (c − b) × da + (a − c) × db + (b − a) × dc.
+      const Eigen::Vector3d g = (input_normal_ - cosine * unit) / length;
+      const double factor = -weight / (cosine * cosine);
+      const Eigen::Vector3d edges[3] = {c - b, a - c, b - a};
+      for (int k = 0; k < 3; ++k)
+        if (jacobians[k]) {
+          Eigen::Map<Eigen::RowVector3d> out(jacobians[k]);
+          out = factor * g.cross(edges[k]).transpose();
+        }
+    }
+    return true;
+  }
+
+  static constexpr double weight = 0.1;
+
+ private:
+  Eigen::Vector3d input_normal_;
+};
+
 // √α n·(x − p): distance to the tangent plane at the footpoint (eq. 4.9); free to slide along it.
 class SurfaceCost final : public ceres::SizedCostFunction<1, 3> {
  public:
@@ -347,16 +384,21 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
   FairSkewResult result;
   const int vertex_count = static_cast<int>(mesh.V.rows());
 
-  // Working frame: centred on the bounding box and scaled to unit diagonal.
+  // Working frame: centred on the bounding box and scaled to unit mean edge length. The skew
+  // energy is dimension-free per edge; measuring the proximity offsets in edge lengths too keeps
+  // α and β independent of the units and of the mesh resolution (in a unit-diagonal frame α = 50
+  // lets the small triangles of a fine mesh stand up off the surface).
   result.diagonal = bounding_box_diagonal(mesh);
   if (!(result.diagonal > 0.0)) throw InvalidInput("fair_skew: mesh has a zero bounding box");
+  const double mean_edge = internal::mean_edge_length(mesh, topology);
+  if (!(mean_edge > 0.0)) throw InvalidInput("fair_skew: mesh has no edge of positive length");
   const Eigen::RowVector3d centre = 0.5 * (mesh.V.colwise().minCoeff() + mesh.V.colwise().maxCoeff());
-  const double scale = 1.0 / result.diagonal;
+  const double scale = 1.0 / mean_edge;
   const RowMatrixX3d input_V = (mesh.V.rowwise() - centre) * scale;
   RowMatrixX3d X = input_V;
 
   const std::vector<internal::SkewEdgeCorners> corners = internal::skew_edge_corners(mesh, topology);
-  const double parallelogram_length = internal::mean_edge_length(mesh, topology);
+  const double parallelogram_length = mean_edge;
   const SkewEnergyOptions energy_options{.mapping = options.mapping, .parallelogram_length = parallelogram_length};
   const SkewEnergyResult before = skew_energy(mesh, topology, energy_options);
   result.energy_before = before.total;
@@ -390,6 +432,13 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
                                nullptr, blocks, 4);
     }
   }
+  for (int f = 0; f < mesh.F.rows(); ++f) {
+    const int a = mesh.F(f, 0), b = mesh.F(f, 1), c = mesh.F(f, 2);
+    if (a == b || b == c || a == c || (is_pinned[a] && is_pinned[b] && is_pinned[c])) continue;
+    const Eigen::Vector3d xa = X.row(a), xb = X.row(b), xc = X.row(c);
+    problem.AddResidualBlock(new FaceTurnCost((xb - xa).cross(xc - xa)), nullptr, X.row(a).data(), X.row(b).data(),
+                             X.row(c).data());
+  }
   const bool has_boundary_term = options.beta > 0.0 && surface.has_boundary();
   for (int v = 0; v < vertex_count; ++v) {
     if (is_pinned[v] || topology.valence(v) == 0) continue;
@@ -408,6 +457,21 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
       problem.SetManifold(X.row(v).data(), manifolds[v]);
     }
   }
+  // Faces turned over (or collapsed) relative to the input: a projection onto the surface may
+  // produce them where the surface curves sharply between neighbouring vertices.
+  std::vector<Eigen::Vector3d> input_normals(mesh.F.rows());
+  for (int f = 0; f < mesh.F.rows(); ++f)
+    input_normals[f] = (input_V.row(mesh.F(f, 1)) - input_V.row(mesh.F(f, 0)))
+                           .cross(input_V.row(mesh.F(f, 2)) - input_V.row(mesh.F(f, 0)))
+                           .transpose();
+  auto count_turned_faces = [&] {
+    int turned = 0;
+    for (int f = 0; f < mesh.F.rows(); ++f) {
+      const Eigen::Vector3d a = X.row(mesh.F(f, 0)), b = X.row(mesh.F(f, 1)), c = X.row(mesh.F(f, 2));
+      turned += (b - a).cross(c - a).dot(input_normals[f]) <= 0.0;
+    }
+    return turned;
+  };
   auto project_onto_surface = [&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, vertex_count, 256), [&](const tbb::blocked_range<int>& range) {
       for (int v = range.begin(); v < range.end(); ++v) {
@@ -425,19 +489,46 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
   ceres::Solver::Options solver_options;
   solver_options.minimizer_type = ceres::TRUST_REGION;
   solver_options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  solver_options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+  // A sparse Cholesky factorisation costs ~n² here (closed surfaces have long separators, and the
+  // edge residuals couple each vertex with its 2-ring): beyond a few thousand free vertices an
+  // inexact step by a few Jacobi-preconditioned conjugate-gradient iterations is far cheaper per
+  // iteration and, this early in the descent, almost as good.
+  int free_vertices = 0;
+  for (int v = 0; v < vertex_count; ++v) free_vertices += problem.HasParameterBlock(X.row(v).data()) && !is_pinned[v];
+  result.linear_solver = options.linear_solver;
+  if (result.linear_solver == FairLinearSolver::automatic)
+    result.linear_solver = free_vertices <= options.cholesky_vertex_limit ? FairLinearSolver::sparse_cholesky
+                                                                        : FairLinearSolver::conjugate_gradients;
+  if (result.linear_solver == FairLinearSolver::sparse_cholesky) {
+    solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    solver_options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+  } else {
+    solver_options.linear_solver_type = ceres::CGNR;
+    solver_options.preconditioner_type = ceres::JACOBI;
+    solver_options.max_linear_solver_iterations = 10;
+  }
   solver_options.num_threads = 1;  // Ceres sums costs per thread in schedule order: keep it deterministic
   solver_options.logging_type = ceres::SILENT;
   solver_options.minimizer_progress_to_stdout = false;
-  solver_options.function_tolerance = 1e-6;
+  // Most of the gain comes early; footpoint and mapping refreshes between solves matter more than
+  // polishing one linearisation, so each solve stops at a 0.1 % relative decrease per iteration.
+  solver_options.function_tolerance = 1e-3;
   solver_options.gradient_tolerance = 1e-12;
   solver_options.parameter_tolerance = 1e-10;
   solver_options.callbacks.push_back(&recorder);
 
   const bool has_problem = problem.NumResidualBlocks() > 0;
+  // Projects onto the input unless that would turn faces over; false (and X unchanged) then.
+  auto try_projection = [&] {
+    const RowMatrixX3d unprojected = X;
+    project_onto_surface();
+    if (count_turned_faces() == 0) return true;
+    X = unprojected;
+    return false;
+  };
+  bool is_on_surface = true;
   while (has_problem && result.solves < options.max_solves && result.iterations < options.max_iterations) {
-    if (options.on_surface) project_onto_surface();
+    if (options.on_surface && !(is_on_surface = try_projection())) break;
     tbb::parallel_for(tbb::blocked_range<int>(0, vertex_count, 256), [&](const tbb::blocked_range<int>& range) {
       for (int v = range.begin(); v < range.end(); ++v) {
         if (is_pinned[v] || topology.valence(v) == 0) continue;
@@ -475,7 +566,10 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
     if (summary.initial_cost - summary.final_cost <= options.solve_tolerance * summary.initial_cost) break;
   }
 
-  if (options.on_surface) project_onto_surface();
+  if (options.on_surface && is_on_surface) is_on_surface = try_projection();
+  if (options.on_surface && !is_on_surface)
+    result.warnings.push_back("fair_skew: projecting onto the input surface would turn faces over; the vertices "
+                              "were left in the tangent planes of their footpoints");
 
   result.surface.F = mesh.F;
   result.surface.V = (X / scale).rowwise() + centre;

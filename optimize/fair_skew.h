@@ -10,6 +10,13 @@
 
 namespace tessella {
 
+/// How each Levenberg–Marquardt step is solved.
+enum class FairLinearSolver {
+  automatic,            ///< sparse_cholesky up to cholesky_vertex_limit free vertices, else conjugate_gradients
+  sparse_cholesky,      ///< exact step: sparse normal Cholesky (Ceres SPARSE_NORMAL_CHOLESKY, SuiteSparse)
+  conjugate_gradients,  ///< inexact step: Jacobi-preconditioned CG on the normal equations (Ceres CGNR)
+};
+
 struct FairSkewOptions {
   SkewMapping mapping = SkewMapping::min;
   double alpha = 50.0;                ///< surface proximity weight α of eq. 4.10 (unit-diagonal frame)
@@ -23,9 +30,11 @@ struct FairSkewOptions {
   /// Keep vertices on the input: each solve moves them in the tangent plane at their footpoint, and
   /// they are projected onto the input surface before every solve and at the end.
   bool on_surface = false;
-  int max_iterations = 200;           ///< Levenberg–Marquardt iterations, in total over all solves
+  int max_iterations = 50;            ///< Levenberg–Marquardt iterations, in total over all solves
   int max_solves = 12;                ///< outer loop: footpoints and mappings refreshed between solves
-  double solve_tolerance = 1e-3;      ///< stop when a solve lowers the objective by less than this share
+  double solve_tolerance = 1e-2;      ///< stop when a solve lowers the objective by less than this share
+  FairLinearSolver linear_solver = FairLinearSolver::automatic;
+  int cholesky_vertex_limit = 1000;   ///< `automatic` factorises up to this many free vertices
 };
 
 /// One Levenberg–Marquardt iteration as Ceres reports it (iteration 0 of a solve is its start).
@@ -46,6 +55,7 @@ struct FairSkewResult {
   double diagonal = 0.0;                 ///< input bounding-box diagonal (model units)
   int iterations = 0;                    ///< LM iterations over all solves
   int solves = 0;
+  FairLinearSolver linear_solver = FairLinearSolver::automatic;  ///< the one used (never automatic)
   double seconds = 0.0;                  ///< wall time of the whole call
   Eigen::VectorXd face_error_before;     ///< #F, skew_energy face errors of the input
   Eigen::VectorXd face_error_after;      ///< #F, the same for `surface`
@@ -55,11 +65,13 @@ struct FairSkewResult {
 };
 
 /// Skew fairing, seed eq. 4.10: minimises E_s + α Σ_v (n_v·(x_v − p_v))² + β Σ_boundary |(I − d dᵀ)
-/// (x_l − y_1)|² over vertex positions by Levenberg–Marquardt (Ceres, sparse normal Cholesky,
-/// analytic Jacobians), with footpoints p_v and normals n_v on the input (AABB tree) and the closest
-/// input boundary edge y_1 + λd refreshed, and `min` mappings re-chosen, between solves. All terms
-/// are evaluated with the mesh scaled to unit bounding-box diagonal, so α and β do not depend on the
-/// units. Topology is unchanged. Throws InvalidInput for a pinned index out of range, negative
+/// (x_l − y_1)|² over vertex positions by Levenberg–Marquardt (Ceres; analytic Jacobians), with
+/// footpoints p_v and normals n_v on the input (AABB tree) and the closest input boundary edge
+/// y_1 + λd refreshed, and `min` mappings re-chosen, between solves. Offsets are measured in a frame
+/// centred on the bounding box and scaled to unit mean edge length, so α and β depend neither on
+/// the units nor on the resolution. A barrier 0.1 (1/cos θ − 1) per face (θ: turn from its input
+/// normal) and a refusal of steps that turn a face over keep the unsigned-area energy from folding
+/// the mesh. Topology is unchanged. Throws InvalidInput for a pinned index out of range, negative
 /// weights, max_iterations < 1, or a topology that does not match the mesh.
 FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairSkewOptions& options = {});
 

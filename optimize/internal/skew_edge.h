@@ -10,8 +10,8 @@
 
 namespace tessella::internal {
 
-/// Residuals per edge: 4 per direction for the skew mappings, 3 for the parallelogram rule.
-constexpr int skew_edge_residual_count = 8;
+/// Residuals per edge: 3 per direction for the skew mappings, 3 for the parallelogram rule.
+constexpr int skew_edge_residual_count = 6;
 constexpr int parallelogram_residual_count = 3;
 
 /// d residual / d corners, columns [u v p q] × (x y z).
@@ -35,31 +35,33 @@ inline bool triangle_area_gradient(const Eigen::Vector3d& a, const Eigen::Vector
   return true;
 }
 
-/// One direction of eq. 4.7 as the 4 entries of I − R(A)ᵀA (row-major), with the 2×2 affine map
-/// A = [[1, −s], [0, t]] of the canonical frame and R(A) its closest rotation; |r|² = 3 + s² + t² −
-/// 2√(s² + (1+t)²). n = √(s² + (1+t)²) ≥ 1 + t > 1, so r is smooth wherever t > 0. The derivatives
-/// are with respect to s and t.
+/// One direction of eq. 4.7 from the 4 entries of I − R(A)ᵀA, with the 2×2 affine map
+/// A = [[1, −s], [0, t]] of the canonical frame and R(A) its closest rotation: R(A)ᵀA is the
+/// symmetric stretch, so its two off-diagonal entries are equal and are kept as one entry × √2
+/// (the same squared norm and Gauss–Newton matrix, a quarter fewer Jacobian rows). r = (1 − S₀₀,
+/// −√2 S₀₁, 1 − S₁₁) and |r|² = 3 + s² + t² − 2√(s² + (1+t)²). n = √(s² + (1+t)²) ≥ 1 + t > 1, so r
+/// is smooth wherever t > 0 (no square root of the error itself). Derivatives are by s and t.
 inline void skew_direction_residual(double s, double t, double* r, double* dr_ds, double* dr_dt) {
+  constexpr double sqrt2 = 1.4142135623730950488;
   const double one_t = 1.0 + t;
   const double n2 = s * s + one_t * one_t;
   const double n = std::sqrt(n2);
   const double g = s * s + t * one_t;
   r[0] = 1.0 - one_t / n;
-  r[1] = s / n;
-  r[2] = s / n;
-  r[3] = 1.0 - g / n;
+  r[1] = sqrt2 * s / n;
+  r[2] = 1.0 - g / n;
   if (dr_ds) {
     const double n3 = n2 * n;
     dr_ds[0] = one_t * s / n3;
     dr_dt[0] = -s * s / n3;
-    dr_ds[1] = dr_ds[2] = one_t * one_t / n3;
-    dr_dt[1] = dr_dt[2] = -s * one_t / n3;
-    dr_ds[3] = s * (g - 2.0 * n2) / n3;
-    dr_dt[3] = (g * one_t - (1.0 + 2.0 * t) * n2) / n3;
+    dr_ds[1] = sqrt2 * one_t * one_t / n3;
+    dr_dt[1] = -sqrt2 * s * one_t / n3;
+    dr_ds[2] = s * (g - 2.0 * n2) / n3;
+    dr_dt[2] = (g * one_t - (1.0 + 2.0 * t) * n2) / n3;
   }
 }
 
-/// The 8 residuals of edge (u,v) between faces P = (u,v,p) and Q = (v,u,q): Err(P,Q) then Err(Q,P),
+/// The 6 residuals of edge (u,v) between faces P = (u,v,p) and Q = (v,u,q): Err(P,Q) then Err(Q,P),
 /// squared sum = the edge's skew error. Reflection maps u→u, v→v, p→q; rotation maps u→v, v→u, p→q.
 /// In dimension-free form s = d / (2Δ_P) with d = (p − q)·(v − u) (reflection) or
 /// d = (p + q − u − v)·(v − u) (rotation), t = Δ_Q/Δ_P, and the roles of P and Q swapped for the
@@ -78,9 +80,9 @@ inline bool skew_edge_residuals(bool use_rotation, const Eigen::Vector3d& u,
 
   const double s_pq = d / (2.0 * area_p), t_pq = area_q / area_p;
   const double s_qp = d / (2.0 * area_q), t_qp = area_p / area_q;
-  double dr_ds[8], dr_dt[8];
+  double dr_ds[6], dr_dt[6];
   skew_direction_residual(s_pq, t_pq, residuals, jacobian ? dr_ds : nullptr, dr_dt);
-  skew_direction_residual(s_qp, t_qp, residuals + 4, jacobian ? dr_ds + 4 : nullptr, dr_dt + 4);
+  skew_direction_residual(s_qp, t_qp, residuals + 3, jacobian ? dr_ds + 3 : nullptr, dr_dt + 3);
   if (!jacobian) return true;
 
   // Gradients over the 12 coordinates [u v p q].
@@ -101,9 +103,9 @@ inline bool skew_edge_residuals(bool use_rotation, const Eigen::Vector3d& u,
   const Eigen::Matrix<double, 1, 12> ds_qp =
       grad_d / (2.0 * area_q) - (d / (2.0 * area_q * area_q)) * grad_aq;
   const Eigen::Matrix<double, 1, 12> dt_qp = grad_ap / area_q - (area_p / (area_q * area_q)) * grad_aq;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 3; ++i) {
     jacobian->row(i) = dr_ds[i] * ds_pq + dr_dt[i] * dt_pq;
-    jacobian->row(4 + i) = dr_ds[4 + i] * ds_qp + dr_dt[4 + i] * dt_qp;
+    jacobian->row(3 + i) = dr_ds[3 + i] * ds_qp + dr_dt[3 + i] * dt_qp;
   }
   return true;
 }

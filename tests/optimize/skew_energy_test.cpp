@@ -146,13 +146,13 @@ TEST(SkewEnergy, analytic_jacobian_matches_central_differences_on_random_meshes)
         Eigen::Matrix<double, 12, 1> x;
         for (int c = 0; c < 4; ++c) x.segment<3>(3 * c) = mesh.V.row(corner[c]).transpose();
         auto residuals = [&](const Eigen::Matrix<double, 12, 1>& y) {
-          Eigen::Matrix<double, 8, 1> r;
+          Eigen::Matrix<double, internal::skew_edge_residual_count, 1> r;
           EXPECT_TRUE(internal::skew_edge_residuals(rotation, y.segment<3>(0), y.segment<3>(3), y.segment<3>(6),
                                                     y.segment<3>(9), r.data(), nullptr));
           return r;
         };
         internal::SkewEdgeJacobian analytic;
-        Eigen::Matrix<double, 8, 1> r;
+        Eigen::Matrix<double, internal::skew_edge_residual_count, 1> r;
         ASSERT_TRUE(internal::skew_edge_residuals(rotation, x.segment<3>(0), x.segment<3>(3), x.segment<3>(6),
                                                   x.segment<3>(9), r.data(), &analytic));
         EXPECT_NEAR(r.squaredNorm(), internal::skew_edge_error(rotation ? SkewMapping::rotation : SkewMapping::reflection,

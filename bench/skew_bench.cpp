@@ -1,0 +1,261 @@
+// Skew fairing (issue 4): speed benchmarks and the README results table.
+//   skew_bench                       Google Benchmark runs (240-vertex patch, 30k-triangle closed models)
+//   skew_bench --table [--bunny P]   the markdown table of bench/results/skew.md (bench/skew-table)
+// The table reproduces the seed's Chapter IV figures: final skew energy as a share of the initial on
+// the algebraic patches (built-in examples, and the seed's own sampling: uniform random points with
+// no clearance), the paraboloid with its four corners pinned, and closed models.
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <benchmark/benchmark.h>
+
+#include "core/topology.h"
+#include "examples/examples.h"
+#include "formats/read_mesh.h"
+#include "optimize/fair_skew.h"
+
+using namespace tessella;
+
+namespace {
+
+constexpr const char* default_bunny = "/work/shared/data/meshes/bunny_7k.off";
+
+// The seed's §H sampling: 40 boundary points evenly spaced on the square [−5, 5]² (corners
+// included), 200 interior points uniformly at random with no clearance, Delaunay, z = height(u, v)
+// with u, v ∈ [−1, 1].
+Mesh seed_patch(const std::function<double(double, double)>& height, unsigned seed) {
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
+  using DataStructure = CGAL::Triangulation_data_structure_2<VertexBase>;
+  using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, DataStructure>;
+  constexpr double half_side = 5.0;
+  std::vector<Eigen::Vector2d> points;
+  const std::array<Eigen::Vector2d, 4> corners = {Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, -1), Eigen::Vector2d(1, 1),
+                                                  Eigen::Vector2d(-1, 1)};
+  for (int side = 0; side < 4; ++side)
+    for (int t = 0; t < 10; ++t) {
+      const double s = t / 10.0;
+      points.push_back(half_side * ((1.0 - s) * corners[side] + s * corners[(side + 1) % 4]));
+    }
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-0.999, 0.999);
+  while (points.size() < 240) points.emplace_back(half_side * unit(random), half_side * unit(random));
+  Delaunay triangulation;
+  for (int i = 0; i < static_cast<int>(points.size()); ++i)
+    triangulation.insert(Kernel::Point_2(points[i].x(), points[i].y()))->info() = i;
+  std::vector<std::array<int, 3>> faces;
+  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face) {
+    std::array<int, 3> f = {face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info()};
+    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+    faces.push_back(f);
+  }
+  std::sort(faces.begin(), faces.end());
+  Mesh mesh;
+  mesh.V.resize(static_cast<int>(points.size()), 3);
+  for (int i = 0; i < static_cast<int>(points.size()); ++i)
+    mesh.V.row(i) << points[i].x(), points[i].y(), height(points[i].x() / half_side, points[i].y() / half_side);
+  mesh.F.resize(static_cast<int>(faces.size()), 3);
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f) mesh.F.row(f) << faces[f][0], faces[f][1], faces[f][2];
+  return mesh;
+}
+
+// A closed torus (radii 5 and 2) of 2 · nu · nv triangles, its grid jittered by up to 0.3 of a cell
+// in parameter space, so that neighbouring triangles differ as in a scanned model.
+Mesh jittered_torus(int nu, int nv, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(-0.3, 0.3);
+  Mesh mesh;
+  mesh.V.resize(nu * nv, 3);
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double u = 2 * M_PI * (i + unit(random)) / nu, v = 2 * M_PI * (j + unit(random)) / nv;
+      mesh.V.row(i * nv + j) << (5.0 + 2.0 * std::cos(v)) * std::cos(u), (5.0 + 2.0 * std::cos(v)) * std::sin(u),
+          2.0 * std::sin(v);
+    }
+  mesh.F.resize(2 * nu * nv, 3);
+  for (int i = 0, f = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const int a = i * nv + j, b = ((i + 1) % nu) * nv + j, c = ((i + 1) % nu) * nv + (j + 1) % nv,
+                d = i * nv + (j + 1) % nv;
+      mesh.F.row(f++) << a, b, c;
+      mesh.F.row(f++) << a, c, d;
+    }
+  return mesh;
+}
+
+// One step of Loop subdivision of a closed mesh (4× the triangles, Warren's weights).
+Mesh loop_subdivide(const Mesh& mesh) {
+  const Topology topology = build_topology(mesh);
+  const int vertex_count = static_cast<int>(mesh.V.rows());
+  Mesh result;
+  result.V.resize(vertex_count + topology.edge_count(), 3);
+  std::vector<Eigen::RowVector3d> neighbour_sum(vertex_count, Eigen::RowVector3d::Zero());
+  for (int e = 0; e < topology.edge_count(); ++e) {
+    const int a = topology.edges(e, 0), b = topology.edges(e, 1);
+    neighbour_sum[a] += mesh.V.row(b);
+    neighbour_sum[b] += mesh.V.row(a);
+    Eigen::RowVector3d opposite = Eigen::RowVector3d::Zero();
+    for (int side = 0; side < 2; ++side) {
+      const int f = topology.edge_faces(e, side);
+      for (int k = 0; k < 3; ++k)
+        if (topology.face_edges(f, k) == e) opposite += mesh.V.row(mesh.F(f, (k + 2) % 3));
+    }
+    result.V.row(vertex_count + e) = 0.375 * (mesh.V.row(a) + mesh.V.row(b)) + 0.125 * opposite;
+  }
+  for (int v = 0; v < vertex_count; ++v) {
+    const int n = topology.valence(v);
+    const double beta = n == 3 ? 3.0 / 16.0 : 3.0 / (8.0 * n);
+    result.V.row(v) = (1.0 - n * beta) * mesh.V.row(v) + beta * neighbour_sum[v];
+  }
+  result.F.resize(4 * mesh.F.rows(), 3);
+  for (int f = 0; f < mesh.F.rows(); ++f) {
+    const int a = mesh.F(f, 0), b = mesh.F(f, 1), c = mesh.F(f, 2);
+    const int ab = vertex_count + topology.face_edges(f, 0), bc = vertex_count + topology.face_edges(f, 1),
+              ca = vertex_count + topology.face_edges(f, 2);
+    result.F.row(4 * f + 0) << a, ab, ca;
+    result.F.row(4 * f + 1) << ab, b, bc;
+    result.F.row(4 * f + 2) << ca, bc, c;
+    result.F.row(4 * f + 3) << ab, bc, ca;
+  }
+  return result;
+}
+
+std::string bunny_path = default_bunny;
+
+bool has_bunny() { return std::filesystem::is_regular_file(bunny_path); }
+
+const Mesh& cached(const std::string& name, const std::function<Mesh()>& make) {
+  static std::map<std::string, Mesh> meshes;
+  auto found = meshes.find(name);
+  if (found == meshes.end()) found = meshes.emplace(name, make()).first;
+  return found->second;
+}
+
+double bump(double u, double v) { return 3.0 * std::exp(-3.0 * (u * u + v * v)); }
+double saddle(double u, double v) { return 2.0 * (u * u - v * v); }
+double wavy(double u, double v) { return std::sin(M_PI * u) * std::cos(M_PI * v); }
+double paraboloid(double u, double v) { return 2.5 * (u * u + v * v); }
+
+struct Row {
+  std::string shape;
+  std::function<Mesh()> make;
+  FairSkewOptions options;
+  std::string pins = "—";
+  std::string floor;  ///< the seed's figure, as a share of the initial energy
+};
+
+std::vector<Row> table_rows() {
+  std::vector<Row> rows;
+  for (const char* name : {"bump", "saddle", "wavy"})
+    rows.push_back({name, [name] { return make_example(name); }, {}, "—", "< 1 %"});
+  rows.push_back({"paraboloid", [] { return make_example("paraboloid"); }, {.pin_corners = true}, "4 corners", "≤ 2.5 %"});
+  const std::vector<std::pair<std::string, double (*)(double, double)>> seed_shapes = {
+      {"bump", bump}, {"saddle", saddle}, {"wavy", wavy}};
+  for (const auto& [name, height] : seed_shapes)
+    rows.push_back({name + " (seed sampling)", [height] { return seed_patch(height, 7); }, {}, "—", "< 1 %"});
+  rows.push_back({"paraboloid (seed sampling)", [] { return seed_patch(paraboloid, 7); }, {.pin_corners = true}, "4 corners", "≤ 2.5 %"});
+  rows.push_back({"torus", [] { return make_example("torus"); }, {}, "—", "≤ 18 %"});
+  rows.push_back({"torus", [] { return make_example("torus"); }, {.on_surface = true}, "on surface", "≤ 18 %"});
+  rows.push_back({"genus3", [] { return make_example("genus3"); }, {}, "—", "≤ 18 %"});
+  rows.push_back({"jittered torus 30k", [] { return jittered_torus(150, 100, 3); }, {}, "—", "≤ 18 %"});
+  if (has_bunny()) {
+    rows.push_back({"bunny_7k", [] { return read_mesh(bunny_path); }, {}, "—", "≤ 18 %"});
+    rows.push_back({"bunny_7k", [] { return read_mesh(bunny_path); }, {.on_surface = true}, "on surface", "≤ 18 %"});
+    rows.push_back({"bunny_7k Loop ×1 (28k)", [] { return loop_subdivide(read_mesh(bunny_path)); }, {}, "—", "≤ 18 %"});
+  }
+  return rows;
+}
+
+const char* mapping_name(SkewMapping mapping) {
+  switch (mapping) {
+    case SkewMapping::min: return "min";
+    case SkewMapping::reflection: return "reflection";
+    case SkewMapping::rotation: return "rotation";
+    case SkewMapping::parallelogram: return "parallelogram";
+  }
+  return "?";
+}
+
+int print_table() {
+  std::printf("| shape | vertices | triangles | mapping | pins | energy before | energy after | ratio (%%) | seed | "
+              "max surface dev (%% diag) | mean surface dev (%% diag) | iterations | seconds |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const Row& row : table_rows()) {
+    const Mesh mesh = row.make();
+    const Topology topology = build_topology(mesh);
+    const FairSkewResult r = fair_skew(mesh, topology, row.options);
+    std::printf("| %s | %d | %d | %s | %s | %.4g | %.4g | %.2f | %s | %.3f | %.4f | %d | %.2f |\n", row.shape.c_str(),
+                static_cast<int>(mesh.V.rows()), static_cast<int>(mesh.F.rows()), mapping_name(row.options.mapping),
+                row.pins.c_str(), r.energy_before, r.energy_after, 100.0 * r.ratio, row.floor.c_str(),
+                100.0 * r.max_surface_deviation / r.diagonal, 100.0 * r.mean_surface_deviation / r.diagonal,
+                r.iterations, r.seconds);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+void fair_benchmark(benchmark::State& state, const Mesh& mesh, const FairSkewOptions& options) {
+  const Topology topology = build_topology(mesh);
+  FairSkewResult result;
+  for (auto _ : state) {
+    result = fair_skew(mesh, topology, options);
+    benchmark::DoNotOptimize(result.surface.V.data());
+  }
+  state.counters["vertices"] = static_cast<double>(mesh.V.rows());
+  state.counters["triangles"] = static_cast<double>(mesh.F.rows());
+  state.counters["ratio_percent"] = 100.0 * result.ratio;
+  state.counters["iterations"] = result.iterations;
+}
+
+void patch_240(benchmark::State& state) { fair_benchmark(state, cached("bump", [] { return make_example("bump"); }), {}); }
+void patch_240_on_surface(benchmark::State& state) {
+  fair_benchmark(state, cached("bump", [] { return make_example("bump"); }), {.on_surface = true});
+}
+void torus_30k(benchmark::State& state) {
+  fair_benchmark(state, cached("torus30k", [] { return jittered_torus(150, 100, 3); }), {});
+}
+void bunny_28k(benchmark::State& state) {
+  if (!has_bunny()) {
+    state.SkipWithError("bunny_7k.off not found");
+    for (auto _ : state) {
+    }
+    return;
+  }
+  fair_benchmark(state, cached("bunny28k", [] { return loop_subdivide(read_mesh(bunny_path)); }), {});
+}
+
+BENCHMARK(patch_240)->Unit(benchmark::kMillisecond);
+BENCHMARK(patch_240_on_surface)->Unit(benchmark::kMillisecond);
+BENCHMARK(torus_30k)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(bunny_28k)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool table = false;
+  std::vector<char*> rest = {argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--table") table = true;
+    else if (arg == "--bunny" && i + 1 < argc) bunny_path = argv[++i];
+    else rest.push_back(argv[i]);
+  }
+  if (table) return print_table();
+  int count = static_cast<int>(rest.size());
+  benchmark::Initialize(&count, rest.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
