@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -161,6 +162,9 @@ std::vector<Row> table_rows() {
   for (const char* name : {"bump", "saddle", "wavy"})
     rows.push_back({name, [name] { return make_example(name); }, {}, "—", "< 1 %"});
   rows.push_back({"paraboloid", [] { return make_example("paraboloid"); }, {.pin_corners = true}, "4 corners", "≤ 2.5 %"});
+  for (SkewMapping mapping : {SkewMapping::reflection, SkewMapping::rotation, SkewMapping::parallelogram})
+    rows.push_back({"bump", [] { return make_example("bump"); }, {.mapping = mapping}, "—", "—"});
+  rows.push_back({"bump", [] { return make_example("bump"); }, {.on_surface = true}, "on surface", "—"});
   const std::vector<std::pair<std::string, double (*)(double, double)>> seed_shapes = {
       {"bump", bump}, {"saddle", saddle}, {"wavy", wavy}};
   for (const auto& [name, height] : seed_shapes)
@@ -170,10 +174,13 @@ std::vector<Row> table_rows() {
   rows.push_back({"torus", [] { return make_example("torus"); }, {.on_surface = true}, "on surface", "≤ 18 %"});
   rows.push_back({"genus3", [] { return make_example("genus3"); }, {}, "—", "≤ 18 %"});
   rows.push_back({"jittered torus 30k", [] { return jittered_torus(150, 100, 3); }, {}, "—", "≤ 18 %"});
+  rows.push_back({"jittered torus 30k", [] { return jittered_torus(150, 100, 3); }, {.on_surface = true}, "on surface", "≤ 18 %"});
   if (has_bunny()) {
     rows.push_back({"bunny_7k", [] { return read_mesh(bunny_path); }, {}, "—", "≤ 18 %"});
     rows.push_back({"bunny_7k", [] { return read_mesh(bunny_path); }, {.on_surface = true}, "on surface", "≤ 18 %"});
     rows.push_back({"bunny_7k Loop ×1 (28k)", [] { return loop_subdivide(read_mesh(bunny_path)); }, {}, "—", "≤ 18 %"});
+    rows.push_back({"bunny_7k Loop ×1 (28k)", [] { return loop_subdivide(read_mesh(bunny_path)); }, {.on_surface = true},
+                    "on surface", "≤ 18 %"});
   }
   return rows;
 }
@@ -190,17 +197,20 @@ const char* mapping_name(SkewMapping mapping) {
 
 int print_table() {
   std::printf("| shape | vertices | triangles | mapping | pins | energy before | energy after | ratio (%%) | seed | "
-              "max surface dev (%% diag) | mean surface dev (%% diag) | iterations | seconds |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "max surface dev (%% diag) | mean surface dev (%% diag) | iterations | solver | seconds | CPU s |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& row : table_rows()) {
     const Mesh mesh = row.make();
     const Topology topology = build_topology(mesh);
+    const std::clock_t cpu_start = std::clock();
     const FairSkewResult r = fair_skew(mesh, topology, row.options);
-    std::printf("| %s | %d | %d | %s | %s | %.4g | %.4g | %.2f | %s | %.3f | %.4f | %d | %.2f |\n", row.shape.c_str(),
-                static_cast<int>(mesh.V.rows()), static_cast<int>(mesh.F.rows()), mapping_name(row.options.mapping),
-                row.pins.c_str(), r.energy_before, r.energy_after, 100.0 * r.ratio, row.floor.c_str(),
-                100.0 * r.max_surface_deviation / r.diagonal, 100.0 * r.mean_surface_deviation / r.diagonal,
-                r.iterations, r.seconds);
+    const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    std::printf("| %s | %d | %d | %s | %s | %.4g | %.4g | %.2f | %s | %.3f | %.4f | %d | %s | %.2f | %.2f |\n",
+                row.shape.c_str(), static_cast<int>(mesh.V.rows()), static_cast<int>(mesh.F.rows()),
+                mapping_name(row.options.mapping), row.pins.c_str(), r.energy_before, r.energy_after, 100.0 * r.ratio,
+                row.floor.c_str(), 100.0 * r.max_surface_deviation / r.diagonal,
+                100.0 * r.mean_surface_deviation / r.diagonal, r.iterations,
+                r.linear_solver == FairLinearSolver::sparse_cholesky ? "Cholesky" : "CG", r.seconds, cpu_seconds);
     std::fflush(stdout);
   }
   return 0;

@@ -457,25 +457,16 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
       problem.SetManifold(X.row(v).data(), manifolds[v]);
     }
   }
-  // Faces turned over (or collapsed) relative to the input: a projection onto the surface may
-  // produce them where the surface curves sharply between neighbouring vertices.
+  // Input face normals, to tell when a projection onto the surface would turn a face over.
   std::vector<Eigen::Vector3d> input_normals(mesh.F.rows());
   for (int f = 0; f < mesh.F.rows(); ++f)
     input_normals[f] = (input_V.row(mesh.F(f, 1)) - input_V.row(mesh.F(f, 0)))
                            .cross(input_V.row(mesh.F(f, 2)) - input_V.row(mesh.F(f, 0)))
                            .transpose();
-  auto count_turned_faces = [&] {
-    int turned = 0;
-    for (int f = 0; f < mesh.F.rows(); ++f) {
-      const Eigen::Vector3d a = X.row(mesh.F(f, 0)), b = X.row(mesh.F(f, 1)), c = X.row(mesh.F(f, 2));
-      turned += (b - a).cross(c - a).dot(input_normals[f]) <= 0.0;
-    }
-    return turned;
-  };
   auto project_onto_surface = [&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, vertex_count, 256), [&](const tbb::blocked_range<int>& range) {
       for (int v = range.begin(); v < range.end(); ++v) {
-        if (is_pinned[v]) continue;
+        if (is_pinned[v] || topology.valence(v) == 0) continue;
         const Eigen::Vector3d x = X.row(v);
         // Boundary vertices go back onto the input boundary, not just anywhere on the surface.
         X.row(v) = (has_boundary_term && topology.is_boundary_vertex(v) ? surface.closest_boundary_point(x)
@@ -518,17 +509,35 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
   solver_options.callbacks.push_back(&recorder);
 
   const bool has_problem = problem.NumResidualBlocks() > 0;
-  // Projects onto the input unless that would turn faces over; false (and X unchanged) then.
-  auto try_projection = [&] {
+  // Projects onto the input, except the corners of faces that the projection would turn over (a
+  // vertex near a thin part may find its closest point on the far sheet): those stay where they
+  // were, repeatedly until no face is turned (at worst all of them, which was a valid state).
+  // Returns the number of vertices left off the surface.
+  auto project_where_possible = [&] {
     const RowMatrixX3d unprojected = X;
     project_onto_surface();
-    if (count_turned_faces() == 0) return true;
-    X = unprojected;
-    return false;
+    std::vector<char> is_kept(vertex_count, 0);
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (int f = 0; f < mesh.F.rows(); ++f) {
+        const Eigen::Vector3d a = X.row(mesh.F(f, 0)), b = X.row(mesh.F(f, 1)), c = X.row(mesh.F(f, 2));
+        if ((b - a).cross(c - a).dot(input_normals[f]) > 0.0) continue;
+        for (int k = 0; k < 3; ++k) {
+          const int v = mesh.F(f, k);
+          if (is_kept[v]) continue;
+          is_kept[v] = 1;
+          X.row(v) = unprojected.row(v);
+          changed = true;
+        }
+      }
+    }
+    int kept = 0;
+    for (int v = 0; v < vertex_count; ++v) kept += is_kept[v] && !is_pinned[v];
+    return kept;
   };
-  bool is_on_surface = true;
+  int off_surface = 0;
   while (has_problem && result.solves < options.max_solves && result.iterations < options.max_iterations) {
-    if (options.on_surface && !(is_on_surface = try_projection())) break;
+    if (options.on_surface) off_surface = project_where_possible();
     tbb::parallel_for(tbb::blocked_range<int>(0, vertex_count, 256), [&](const tbb::blocked_range<int>& range) {
       for (int v = range.begin(); v < range.end(); ++v) {
         if (is_pinned[v] || topology.valence(v) == 0) continue;
@@ -566,10 +575,10 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
     if (summary.initial_cost - summary.final_cost <= options.solve_tolerance * summary.initial_cost) break;
   }
 
-  if (options.on_surface && is_on_surface) is_on_surface = try_projection();
-  if (options.on_surface && !is_on_surface)
-    result.warnings.push_back("fair_skew: projecting onto the input surface would turn faces over; the vertices "
-                              "were left in the tangent planes of their footpoints");
+  if (options.on_surface) off_surface = project_where_possible();
+  if (off_surface > 0)
+    result.warnings.push_back("fair_skew: " + std::to_string(off_surface) +
+                              " vertices left off the input surface: projecting them would turn faces over");
 
   result.surface.F = mesh.F;
   result.surface.V = (X / scale).rowwise() + centre;
