@@ -179,10 +179,10 @@ void add_fair_command(CLI::App& app) {
   command->add_option("--mapping", o->mapping, "min (default), reflection, rotation or parallelogram")
       ->capture_default_str()
       ->check(CLI::IsMember({"min", "reflection", "rotation", "parallelogram"}));
-  command->add_option("--alpha", o->alpha, "surface proximity weight (unit-diagonal frame)")
+  command->add_option("--alpha", o->alpha, "surface proximity weight (offsets in mean edge lengths)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--beta", o->beta, "boundary proximity weight (unit-diagonal frame)")
+  command->add_option("--beta", o->beta, "boundary proximity weight (offsets in mean edge lengths)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command->add_option("--pin", o->pin, "'corners' (boundary corners) or a file of 0-based vertex indices");

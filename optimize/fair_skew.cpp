@@ -200,38 +200,26 @@ class ParallelogramCost final
   double length_;
 };
 
-// A barrier against a face turning over: γ (1/cos θ − 1), θ the angle between the face's normal
-// and its input normal. Negligible while a face tilts moderately (γ = 0.1: 0.04 at 45°), steep
-// towards 90°, so Levenberg–Marquardt's linear model sees the wall that the skew energy (unsigned
-// areas) cannot, instead of a few faces stuck at the wall vetoing every step for the whole mesh.
+// The face-turn barrier (internal::face_turn_residual): the skew energy uses unsigned areas and
+// cannot see a face turning over, and without a barrier the few faces that reach the refusal wall
+// veto every step for the whole mesh; with it Levenberg–Marquardt's linear model sees the wall.
 class FaceTurnCost final : public ceres::SizedCostFunction<1, 3, 3, 3> {
  public:
   explicit FaceTurnCost(const Eigen::Vector3d& input_normal) : input_normal_(input_normal.normalized()) {}
 
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
-    const Eigen::Vector3d a(x[0]), b(x[1]), c(x[2]);
-    const Eigen::Vector3d normal = (b - a).cross(c - a);
-    const double length = normal.norm();
-    if (!(length > 0.0)) return false;
-    const Eigen::Vector3d unit = normal / length;
-    const double cosine = unit.dot(input_normal_);
-    if (cosine <= 0.0) return false;
-    residuals[0] = weight * (1.0 / cosine - 1.0);
-    if (jacobians) {
-      // d cos = g · dn with g = (m − cos n̂)/|n|, and dn = (c − b) × da + (a − c) × db + (b − a) × dc.
-      const Eigen::Vector3d g = (input_normal_ - cosine * unit) / length;
-      const double factor = -weight / (cosine * cosine);
-      const Eigen::Vector3d edges[3] = {c - b, a - c, b - a};
+    Eigen::Matrix<double, 1, 9> gradient;
+    if (!internal::face_turn_residual(Eigen::Vector3d(x[0]), Eigen::Vector3d(x[1]), Eigen::Vector3d(x[2]),
+                                      input_normal_, residuals[0], jacobians ? &gradient : nullptr))
+      return false;
+    if (jacobians)
       for (int k = 0; k < 3; ++k)
         if (jacobians[k]) {
           Eigen::Map<Eigen::RowVector3d> out(jacobians[k]);
-          out = factor * g.cross(edges[k]).transpose();
+          out = gradient.segment<3>(3 * k);
         }
-    }
     return true;
   }
-
-  static constexpr double weight = 0.1;
 
  private:
   Eigen::Vector3d input_normal_;

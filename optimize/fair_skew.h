@@ -19,8 +19,8 @@ enum class FairLinearSolver {
 
 struct FairSkewOptions {
   SkewMapping mapping = SkewMapping::min;
-  double alpha = 50.0;                ///< surface proximity weight α of eq. 4.10 (unit-diagonal frame)
-  double beta = 50.0;                 ///< boundary proximity weight β of eq. 4.10 (unit-diagonal frame)
+  double alpha = 50.0;                ///< surface proximity weight α of eq. 4.10 (offsets in mean edge lengths)
+  double beta = 50.0;                 ///< boundary proximity weight β of eq. 4.10 (offsets in mean edge lengths)
   std::vector<int> pinned_vertices = {};  ///< vertex indices held where they are
   bool pin_corners = false;           ///< also pin boundary vertices turning by more than corner_angle_deg
   double corner_angle_deg = 30.0;     ///< turning angle between the two boundary edges at a vertex

@@ -122,6 +122,33 @@ inline void parallelogram_edge_residuals(const Eigen::Vector3d& u, const Eigen::
   residuals[2] = r.z();
 }
 
+/// Weight γ of the face-turn barrier below.
+constexpr double face_turn_weight = 0.1;
+
+/// Barrier against a face turning over: γ (1/cos θ − 1), θ the angle between the normal of
+/// triangle (a,b,c) and the unit input normal m. 0 with zero slope at θ = 0, 0.04 at 45°, → ∞ at
+/// 90°. Gradient over [a b c]: with g = (m − cos θ n̂)/|n| and n = (b − a) × (c − a),
+/// ∂cos θ/∂a = g × (c − b), ∂/∂b = g × (a − c), ∂/∂c = g × (b − a). Returns false when the face
+/// is degenerate or turned by 90° or more.
+inline bool face_turn_residual(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                               const Eigen::Vector3d& m, double& residual, Eigen::Matrix<double, 1, 9>* gradient) {
+  const Eigen::Vector3d normal = (b - a).cross(c - a);
+  const double length = normal.norm();
+  if (!(length > 0.0)) return false;
+  const Eigen::Vector3d unit = normal / length;
+  const double cosine = unit.dot(m);
+  if (!(cosine > 0.0)) return false;
+  residual = face_turn_weight * (1.0 / cosine - 1.0);
+  if (gradient) {
+    const Eigen::Vector3d g = (m - cosine * unit) / length;
+    const double factor = -face_turn_weight / (cosine * cosine);
+    gradient->segment<3>(0) = factor * g.cross(c - b).transpose();
+    gradient->segment<3>(3) = factor * g.cross(a - c).transpose();
+    gradient->segment<3>(6) = factor * g.cross(b - a).transpose();
+  }
+  return true;
+}
+
 /// Squared sum of the residuals of one interior edge under a fixed (non-min) mapping; +∞ for a
 /// degenerate triangle.
 inline double skew_edge_error(SkewMapping mapping, const Eigen::Vector3d& u, const Eigen::Vector3d& v,

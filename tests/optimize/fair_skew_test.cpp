@@ -104,7 +104,7 @@ TEST(FairSkew, reported_surface_deviation_bounds_every_vertex) {
   EXPECT_NEAR(max, result.max_surface_deviation, rounding);
   EXPECT_NEAR(sum / mesh.V.rows(), result.mean_surface_deviation, rounding);
   EXPECT_GT(result.max_surface_deviation, 0.0);  // vertices left the input surface ...
-  EXPECT_LT(result.max_surface_deviation, 0.05 * diagonal);  // ... but stayed near it
+  EXPECT_LT(result.max_surface_deviation, 0.02 * diagonal);  // ... but stayed near it
 }
 
 TEST(FairSkew, on_surface_puts_every_vertex_on_the_input) {
@@ -147,11 +147,27 @@ TEST(FairSkew, closed_surface_improves_freely_and_on_the_surface) {
   ASSERT_TRUE(topology.boundary_loops.empty());
   const FairSkewResult free = fair_skew(torus, topology);
   EXPECT_LT(free.ratio, 0.1);
-  // α = 50 in the unit-diagonal frame trades a few per cent of the diagonal for congruence.
-  EXPECT_LT(free.max_surface_deviation, 0.1 * free.diagonal);
+  // Vertices may leave the surface a little (α = 50 per squared mean edge length), never far.
+  EXPECT_LT(free.max_surface_deviation, 0.02 * free.diagonal);
   const FairSkewResult on_surface = fair_skew(torus, topology, {.on_surface = true});
   EXPECT_LT(on_surface.ratio, 0.1);
   EXPECT_LT(on_surface.max_surface_deviation, 1e-12 * on_surface.diagonal);
+}
+
+TEST(FairSkew, both_linear_solvers_descend_and_automatic_factorises_small_meshes) {
+  const Mesh mesh = saddle_patch();
+  const FairSkewResult automatic = fair(mesh);
+  EXPECT_EQ(automatic.linear_solver, FairLinearSolver::sparse_cholesky);  // 81 free vertices
+  const FairSkewResult cholesky = fair(mesh, {.linear_solver = FairLinearSolver::sparse_cholesky});
+  const FairSkewResult cg = fair(mesh, {.linear_solver = FairLinearSolver::conjugate_gradients});
+  EXPECT_EQ(cholesky.linear_solver, FairLinearSolver::sparse_cholesky);
+  EXPECT_EQ(cg.linear_solver, FairLinearSolver::conjugate_gradients);
+  EXPECT_TRUE((automatic.surface.V.array() == cholesky.surface.V.array()).all());
+  EXPECT_LT(cholesky.ratio, 0.3);
+  // Inexact steps reach a neighbouring minimum, not the same one.
+  EXPECT_LT(cg.ratio, 0.3);
+  const FairSkewResult forced = fair(mesh, {.cholesky_vertex_limit = 10});
+  EXPECT_EQ(forced.linear_solver, FairLinearSolver::conjugate_gradients);
 }
 
 TEST(FairSkew, iteration_budget_is_respected) {

@@ -176,6 +176,36 @@ TEST(SkewEnergy, analytic_jacobian_matches_central_differences_on_random_meshes)
   }
 }
 
+TEST(SkewEnergy, face_turn_barrier_gradient_matches_central_differences) {
+  std::mt19937 random(23);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int checked = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Eigen::Matrix<double, 9, 1> x;
+    for (int i = 0; i < 9; ++i) x(i) = unit(random);
+    const Eigen::Vector3d m = Eigen::Vector3d(unit(random), unit(random), unit(random)).normalized();
+    double r = 0.0;
+    Eigen::Matrix<double, 1, 9> analytic;
+    if (!internal::face_turn_residual(x.segment<3>(0), x.segment<3>(3), x.segment<3>(6), m, r, &analytic)) continue;
+    // Near 90° the barrier is too steep for a difference quotient: keep to cos θ > 0.2.
+    if (r > internal::face_turn_weight * 4.0) continue;
+    const double h = 1e-6;
+    Eigen::Matrix<double, 1, 9> numeric;
+    for (int i = 0; i < 9; ++i) {
+      Eigen::Matrix<double, 9, 1> plus = x, minus = x;
+      plus(i) += h;
+      minus(i) -= h;
+      double rp = 0.0, rm = 0.0;
+      ASSERT_TRUE(internal::face_turn_residual(plus.segment<3>(0), plus.segment<3>(3), plus.segment<3>(6), m, rp, nullptr));
+      ASSERT_TRUE(internal::face_turn_residual(minus.segment<3>(0), minus.segment<3>(3), minus.segment<3>(6), m, rm, nullptr));
+      numeric(i) = (rp - rm) / (2 * h);
+    }
+    EXPECT_LT((analytic - numeric).cwiseAbs().maxCoeff(), 1e-6 * std::max(1.0, analytic.cwiseAbs().maxCoeff()));
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
+}
+
 TEST(SkewEnergy, zero_area_face_is_refused) {
   Mesh mesh = equilateral_grid(2, 2);
   mesh.V.row(4) = 0.5 * (mesh.V.row(0) + mesh.V.row(1));  // face (0, 1, 4) collapses onto a line
