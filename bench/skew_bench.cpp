@@ -195,6 +195,27 @@ const char* mapping_name(SkewMapping mapping) {
   return "?";
 }
 
+// `--sweep`: CG iterations per step against time and ratio on the two 30k-triangle closed models.
+int print_sweep() {
+  std::printf("| shape | CG iterations | LM iterations | ratio (%%) | seconds | CPU s |\n|---|---|---|---|---|---|\n");
+  for (const Row& row : table_rows()) {
+    if (row.shape.find("30k") == std::string::npos && row.shape.find("28k") == std::string::npos) continue;
+    if (row.options.on_surface) continue;
+    const Mesh mesh = row.make();
+    const Topology topology = build_topology(mesh);
+    for (int cg : {4, 6, 10, 20}) {
+      FairSkewOptions options = row.options;
+      options.max_cg_iterations = cg;
+      const std::clock_t cpu_start = std::clock();
+      const FairSkewResult r = fair_skew(mesh, topology, options);
+      std::printf("| %s | %d | %d | %.2f | %.2f | %.2f |\n", row.shape.c_str(), cg, r.iterations, 100.0 * r.ratio,
+                  r.seconds, static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
 int print_table() {
   std::printf("| shape | vertices | triangles | mapping | pins | energy before | energy after | ratio (%%) | seed | "
               "max surface dev (%% diag) | mean surface dev (%% diag) | iterations | solver | seconds | CPU s |\n");
@@ -259,6 +280,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--table") table = true;
+    else if (arg == "--sweep") return print_sweep();
     else if (arg == "--bunny" && i + 1 < argc) bunny_path = argv[++i];
     else rest.push_back(argv[i]);
   }

@@ -354,6 +354,7 @@ void check_options(const Mesh& mesh, const Topology& topology, const FairSkewOpt
     throw InvalidInput("fair_skew: beta must be a finite number >= 0");
   if (options.max_iterations < 1) throw InvalidInput("fair_skew: max_iterations must be at least 1");
   if (options.max_solves < 1) throw InvalidInput("fair_skew: max_solves must be at least 1");
+  if (options.max_cg_iterations < 1) throw InvalidInput("fair_skew: max_cg_iterations must be at least 1");
   if ((options.pin_corners || options.hold_boundary_corners) &&
       !(options.corner_angle_deg > 0.0 && options.corner_angle_deg < 180.0))
     throw InvalidInput("fair_skew: corner angle must lie strictly between 0 and 180 degrees");
@@ -484,7 +485,7 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
   } else {
     solver_options.linear_solver_type = ceres::CGNR;
     solver_options.preconditioner_type = ceres::JACOBI;
-    solver_options.max_linear_solver_iterations = 10;
+    solver_options.max_linear_solver_iterations = options.max_cg_iterations;
   }
   solver_options.num_threads = 1;  // Ceres sums costs per thread in schedule order: keep it deterministic
   solver_options.logging_type = ceres::SILENT;

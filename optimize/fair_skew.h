@@ -35,6 +35,7 @@ struct FairSkewOptions {
   double solve_tolerance = 1e-2;      ///< stop when a solve lowers the objective by less than this share
   FairLinearSolver linear_solver = FairLinearSolver::automatic;
   int cholesky_vertex_limit = 1000;   ///< `automatic` factorises up to this many free vertices
+  int max_cg_iterations = 10;         ///< conjugate_gradients: CG iterations per LM step
 };
 
 /// One Levenberg–Marquardt iteration as Ceres reports it (iteration 0 of a solve is its start).
