@@ -42,7 +42,7 @@ struct FairSkewOptions {
 struct FairSkewStep {
   int solve = 0;
   int iteration = 0;
-  double objective = 0.0;  ///< eq. 4.10 (= 2 × Ceres cost) with this solve's footpoints and mappings
+  double objective = 0.0;  ///< eq. 4.10 + face-turn barrier (2 × Ceres cost); may be +∞ on a rejected step
   bool is_accepted = false;
 };
 
