@@ -1,9 +1,15 @@
 // Skew fairing (issue 4): speed benchmarks and the README results table.
-//   skew_bench                       Google Benchmark runs (240-vertex patch, 30k-triangle closed models)
-//   skew_bench --table [--bunny P]   the markdown table of bench/results/skew.md (bench/skew-table)
-// The table reproduces the seed's Chapter IV figures: final skew energy as a share of the initial on
-// the algebraic patches (built-in examples, and the seed's own sampling: uniform random points with
-// no clearance), the paraboloid with its four corners pinned, and closed models.
+//   skew_bench                       Google Benchmark runs (240-vertex patch, 30k-triangle closed
+//   models) skew_bench --table [--bunny P]   the markdown table of bench/results/skew.md
+//   (bench/skew-table)
+// The table reproduces the seed's Chapter IV figures: final skew energy as a share of the initial
+// on the algebraic patches (built-in examples, and the seed's own sampling: uniform random points
+// with no clearance), the paraboloid with its four corners pinned, and closed models.
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -16,11 +22,6 @@
 #include <random>
 #include <string>
 #include <vector>
-
-#include <CGAL/Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
-#include <benchmark/benchmark.h>
 
 #include "core/topology.h"
 #include "examples/examples.h"
@@ -43,8 +44,8 @@ Mesh seed_patch(const std::function<double(double, double)>& height, unsigned se
   using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, DataStructure>;
   constexpr double half_side = 5.0;
   std::vector<Eigen::Vector2d> points;
-  const std::array<Eigen::Vector2d, 4> corners = {Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, -1), Eigen::Vector2d(1, 1),
-                                                  Eigen::Vector2d(-1, 1)};
+  const std::array<Eigen::Vector2d, 4> corners = {Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, -1),
+                                                  Eigen::Vector2d(1, 1), Eigen::Vector2d(-1, 1)};
   for (int side = 0; side < 4; ++side)
     for (int t = 0; t < 10; ++t) {
       const double s = t / 10.0;
@@ -52,13 +53,16 @@ Mesh seed_patch(const std::function<double(double, double)>& height, unsigned se
     }
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(-0.999, 0.999);
-  while (points.size() < 240) points.emplace_back(half_side * unit(random), half_side * unit(random));
+  while (points.size() < 240)
+    points.emplace_back(half_side * unit(random), half_side * unit(random));
   Delaunay triangulation;
   for (int i = 0; i < static_cast<int>(points.size()); ++i)
     triangulation.insert(Kernel::Point_2(points[i].x(), points[i].y()))->info() = i;
   std::vector<std::array<int, 3>> faces;
-  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face) {
-    std::array<int, 3> f = {face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info()};
+  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end();
+       ++face) {
+    std::array<int, 3> f = {face->vertex(0)->info(), face->vertex(1)->info(),
+                            face->vertex(2)->info()};
     std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
     faces.push_back(f);
   }
@@ -66,9 +70,11 @@ Mesh seed_patch(const std::function<double(double, double)>& height, unsigned se
   Mesh mesh;
   mesh.V.resize(static_cast<int>(points.size()), 3);
   for (int i = 0; i < static_cast<int>(points.size()); ++i)
-    mesh.V.row(i) << points[i].x(), points[i].y(), height(points[i].x() / half_side, points[i].y() / half_side);
+    mesh.V.row(i) << points[i].x(), points[i].y(),
+        height(points[i].x() / half_side, points[i].y() / half_side);
   mesh.F.resize(static_cast<int>(faces.size()), 3);
-  for (int f = 0; f < static_cast<int>(faces.size()); ++f) mesh.F.row(f) << faces[f][0], faces[f][1], faces[f][2];
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f)
+    mesh.F.row(f) << faces[f][0], faces[f][1], faces[f][2];
   return mesh;
 }
 
@@ -82,8 +88,8 @@ Mesh jittered_torus(int nu, int nv, unsigned seed) {
   for (int i = 0; i < nu; ++i)
     for (int j = 0; j < nv; ++j) {
       const double u = 2 * M_PI * (i + unit(random)) / nu, v = 2 * M_PI * (j + unit(random)) / nv;
-      mesh.V.row(i * nv + j) << (5.0 + 2.0 * std::cos(v)) * std::cos(u), (5.0 + 2.0 * std::cos(v)) * std::sin(u),
-          2.0 * std::sin(v);
+      mesh.V.row(i * nv + j) << (5.0 + 2.0 * std::cos(v)) * std::cos(u),
+          (5.0 + 2.0 * std::cos(v)) * std::sin(u), 2.0 * std::sin(v);
     }
   mesh.F.resize(2 * nu * nv, 3);
   for (int i = 0, f = 0; i < nu; ++i)
@@ -123,7 +129,8 @@ Mesh loop_subdivide(const Mesh& mesh) {
   result.F.resize(4 * mesh.F.rows(), 3);
   for (int f = 0; f < mesh.F.rows(); ++f) {
     const int a = mesh.F(f, 0), b = mesh.F(f, 1), c = mesh.F(f, 2);
-    const int ab = vertex_count + topology.face_edges(f, 0), bc = vertex_count + topology.face_edges(f, 1),
+    const int ab = vertex_count + topology.face_edges(f, 0),
+              bc = vertex_count + topology.face_edges(f, 1),
               ca = vertex_count + topology.face_edges(f, 2);
     result.F.row(4 * f + 0) << a, ab, ca;
     result.F.row(4 * f + 1) << ab, b, bc;
@@ -161,45 +168,83 @@ std::vector<Row> table_rows() {
   std::vector<Row> rows;
   for (const char* name : {"bump", "saddle", "wavy"})
     rows.push_back({name, [name] { return make_example(name); }, {}, "—", "< 1 %"});
-  rows.push_back({"paraboloid", [] { return make_example("paraboloid"); }, {.pin_corners = true}, "4 corners", "≤ 2.5 %"});
-  for (SkewMapping mapping : {SkewMapping::reflection, SkewMapping::rotation, SkewMapping::parallelogram})
+  rows.push_back({"paraboloid",
+                  [] { return make_example("paraboloid"); },
+                  {.pin_corners = true},
+                  "4 corners",
+                  "≤ 2.5 %"});
+  for (SkewMapping mapping :
+       {SkewMapping::reflection, SkewMapping::rotation, SkewMapping::parallelogram})
     rows.push_back({"bump", [] { return make_example("bump"); }, {.mapping = mapping}, "—", "—"});
-  rows.push_back({"bump", [] { return make_example("bump"); }, {.on_surface = true}, "on surface", "—"});
+  rows.push_back(
+      {"bump", [] { return make_example("bump"); }, {.on_surface = true}, "on surface", "—"});
   const std::vector<std::pair<std::string, double (*)(double, double)>> seed_shapes = {
       {"bump", bump}, {"saddle", saddle}, {"wavy", wavy}};
   for (const auto& [name, height] : seed_shapes)
-    rows.push_back({name + " (seed sampling)", [height] { return seed_patch(height, 7); }, {}, "—", "< 1 %"});
-  rows.push_back({"paraboloid (seed sampling)", [] { return seed_patch(paraboloid, 7); }, {.pin_corners = true}, "4 corners", "≤ 2.5 %"});
+    rows.push_back(
+        {name + " (seed sampling)", [height] { return seed_patch(height, 7); }, {}, "—", "< 1 %"});
+  rows.push_back({"paraboloid (seed sampling)",
+                  [] { return seed_patch(paraboloid, 7); },
+                  {.pin_corners = true},
+                  "4 corners",
+                  "≤ 2.5 %"});
   rows.push_back({"torus", [] { return make_example("torus"); }, {}, "—", "≤ 18 %"});
-  rows.push_back({"torus", [] { return make_example("torus"); }, {.on_surface = true}, "on surface", "≤ 18 %"});
+  rows.push_back({"torus",
+                  [] { return make_example("torus"); },
+                  {.on_surface = true},
+                  "on surface",
+                  "≤ 18 %"});
   rows.push_back({"genus3", [] { return make_example("genus3"); }, {}, "—", "≤ 18 %"});
-  rows.push_back({"jittered torus 30k", [] { return jittered_torus(150, 100, 3); }, {}, "—", "≤ 18 %"});
-  rows.push_back({"jittered torus 30k", [] { return jittered_torus(150, 100, 3); }, {.on_surface = true}, "on surface", "≤ 18 %"});
+  rows.push_back(
+      {"jittered torus 30k", [] { return jittered_torus(150, 100, 3); }, {}, "—", "≤ 18 %"});
+  rows.push_back({"jittered torus 30k",
+                  [] { return jittered_torus(150, 100, 3); },
+                  {.on_surface = true},
+                  "on surface",
+                  "≤ 18 %"});
   if (has_bunny()) {
     rows.push_back({"bunny_7k", [] { return read_mesh(bunny_path); }, {}, "—", "≤ 18 %"});
-    rows.push_back({"bunny_7k", [] { return read_mesh(bunny_path); }, {.on_surface = true}, "on surface", "≤ 18 %"});
-    rows.push_back({"bunny_7k Loop ×1 (28k)", [] { return loop_subdivide(read_mesh(bunny_path)); }, {}, "—", "≤ 18 %"});
-    rows.push_back({"bunny_7k Loop ×1 (28k)", [] { return loop_subdivide(read_mesh(bunny_path)); }, {.on_surface = true},
-                    "on surface", "≤ 18 %"});
+    rows.push_back({"bunny_7k",
+                    [] { return read_mesh(bunny_path); },
+                    {.on_surface = true},
+                    "on surface",
+                    "≤ 18 %"});
+    rows.push_back({"bunny_7k Loop ×1 (28k)",
+                    [] { return loop_subdivide(read_mesh(bunny_path)); },
+                    {},
+                    "—",
+                    "≤ 18 %"});
+    rows.push_back({"bunny_7k Loop ×1 (28k)",
+                    [] { return loop_subdivide(read_mesh(bunny_path)); },
+                    {.on_surface = true},
+                    "on surface",
+                    "≤ 18 %"});
   }
   return rows;
 }
 
 const char* mapping_name(SkewMapping mapping) {
   switch (mapping) {
-    case SkewMapping::min: return "min";
-    case SkewMapping::reflection: return "reflection";
-    case SkewMapping::rotation: return "rotation";
-    case SkewMapping::parallelogram: return "parallelogram";
+    case SkewMapping::min:
+      return "min";
+    case SkewMapping::reflection:
+      return "reflection";
+    case SkewMapping::rotation:
+      return "rotation";
+    case SkewMapping::parallelogram:
+      return "parallelogram";
   }
   return "?";
 }
 
 // `--sweep`: CG iterations per step against time and ratio on the two 30k-triangle closed models.
 int print_sweep() {
-  std::printf("| shape | CG iterations | LM iterations | ratio (%%) | seconds | CPU s |\n|---|---|---|---|---|---|\n");
+  std::printf(
+      "| shape | CG iterations | LM iterations | ratio (%%) | seconds | CPU s "
+      "|\n|---|---|---|---|---|---|\n");
   for (const Row& row : table_rows()) {
-    if (row.shape.find("30k") == std::string::npos && row.shape.find("28k") == std::string::npos) continue;
+    if (row.shape.find("30k") == std::string::npos && row.shape.find("28k") == std::string::npos)
+      continue;
     if (row.options.on_surface) continue;
     const Mesh mesh = row.make();
     const Topology topology = build_topology(mesh);
@@ -208,8 +253,9 @@ int print_sweep() {
       options.max_cg_iterations = cg;
       const std::clock_t cpu_start = std::clock();
       const FairSkewResult r = fair_skew(mesh, topology, options);
-      std::printf("| %s | %d | %d | %.2f | %.2f | %.2f |\n", row.shape.c_str(), cg, r.iterations, 100.0 * r.ratio,
-                  r.seconds, static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
+      std::printf("| %s | %d | %d | %.2f | %.2f | %.2f |\n", row.shape.c_str(), cg, r.iterations,
+                  100.0 * r.ratio, r.seconds,
+                  static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
       std::fflush(stdout);
     }
   }
@@ -217,8 +263,11 @@ int print_sweep() {
 }
 
 int print_table() {
-  std::printf("| shape | vertices | triangles | mapping | pins | energy before | energy after | ratio (%%) | seed | "
-              "max surface dev (%% diag) | mean surface dev (%% diag) | iterations | solver | seconds | CPU s |\n");
+  std::printf(
+      "| shape | vertices | triangles | mapping | pins | energy before | energy after | ratio (%%) "
+      "| seed | "
+      "max surface dev (%% diag) | mean surface dev (%% diag) | iterations | solver | seconds | "
+      "CPU s |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& row : table_rows()) {
     const Mesh mesh = row.make();
@@ -226,12 +275,15 @@ int print_table() {
     const std::clock_t cpu_start = std::clock();
     const FairSkewResult r = fair_skew(mesh, topology, row.options);
     const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-    std::printf("| %s | %d | %d | %s | %s | %.4g | %.4g | %.2f | %s | %.3f | %.4f | %d | %s | %.2f | %.2f |\n",
-                row.shape.c_str(), static_cast<int>(mesh.V.rows()), static_cast<int>(mesh.F.rows()),
-                mapping_name(row.options.mapping), row.pins.c_str(), r.energy_before, r.energy_after, 100.0 * r.ratio,
-                row.floor.c_str(), 100.0 * r.max_surface_deviation / r.diagonal,
-                100.0 * r.mean_surface_deviation / r.diagonal, r.iterations,
-                r.linear_solver == FairLinearSolver::sparse_cholesky ? "Cholesky" : "CG", r.seconds, cpu_seconds);
+    std::printf(
+        "| %s | %d | %d | %s | %s | %.4g | %.4g | %.2f | %s | %.3f | %.4f | %d | %s | %.2f | %.2f "
+        "|\n",
+        row.shape.c_str(), static_cast<int>(mesh.V.rows()), static_cast<int>(mesh.F.rows()),
+        mapping_name(row.options.mapping), row.pins.c_str(), r.energy_before, r.energy_after,
+        100.0 * r.ratio, row.floor.c_str(), 100.0 * r.max_surface_deviation / r.diagonal,
+        100.0 * r.mean_surface_deviation / r.diagonal, r.iterations,
+        r.linear_solver == FairLinearSolver::sparse_cholesky ? "Cholesky" : "CG", r.seconds,
+        cpu_seconds);
     std::fflush(stdout);
   }
   return 0;
@@ -250,7 +302,9 @@ void fair_benchmark(benchmark::State& state, const Mesh& mesh, const FairSkewOpt
   state.counters["iterations"] = result.iterations;
 }
 
-void patch_240(benchmark::State& state) { fair_benchmark(state, cached("bump", [] { return make_example("bump"); }), {}); }
+void patch_240(benchmark::State& state) {
+  fair_benchmark(state, cached("bump", [] { return make_example("bump"); }), {});
+}
 void patch_240_on_surface(benchmark::State& state) {
   fair_benchmark(state, cached("bump", [] { return make_example("bump"); }), {.on_surface = true});
 }
@@ -264,7 +318,8 @@ void bunny_28k(benchmark::State& state) {
     }
     return;
   }
-  fair_benchmark(state, cached("bunny28k", [] { return loop_subdivide(read_mesh(bunny_path)); }), {});
+  fair_benchmark(state, cached("bunny28k", [] { return loop_subdivide(read_mesh(bunny_path)); }),
+                 {});
 }
 
 BENCHMARK(patch_240)->Unit(benchmark::kMillisecond);
@@ -279,10 +334,14 @@ int main(int argc, char** argv) {
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--table") table = true;
-    else if (arg == "--sweep") return print_sweep();
-    else if (arg == "--bunny" && i + 1 < argc) bunny_path = argv[++i];
-    else rest.push_back(argv[i]);
+    if (arg == "--table")
+      table = true;
+    else if (arg == "--sweep")
+      return print_sweep();
+    else if (arg == "--bunny" && i + 1 < argc)
+      bunny_path = argv[++i];
+    else
+      rest.push_back(argv[i]);
   }
   if (table) return print_table();
   int count = static_cast<int>(rest.size());

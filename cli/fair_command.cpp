@@ -1,15 +1,14 @@
 #include "cli/fair_command.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sstream>
-
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli/commands.h"
 #include "core/errors.h"
@@ -29,7 +28,8 @@ SkewMapping parse_mapping(const std::string& text) {
 
 // Vertex indices separated by white space or commas; '#' starts a comment.
 std::vector<int> read_pin_file(const std::string& path, int vertex_count) {
-  if (!std::filesystem::is_regular_file(path)) throw IoError(path + ": pin file does not exist or is not a file");
+  if (!std::filesystem::is_regular_file(path))
+    throw IoError(path + ": pin file does not exist or is not a file");
   std::ifstream in(path);
   if (!in) throw IoError(path + ": cannot read the pin file");
   std::vector<int> pins;
@@ -52,7 +52,8 @@ std::vector<int> read_pin_file(const std::string& path, int vertex_count) {
                            "' is not a vertex index (0-based integer)");
       if (index >= vertex_count)
         throw InvalidInput(path + ": line " + std::to_string(line_number) + ": vertex " + token +
-                           " is out of range (the input has " + std::to_string(vertex_count) + " vertices)");
+                           " is out of range (the input has " + std::to_string(vertex_count) +
+                           " vertices)");
       pins.push_back(static_cast<int>(index));
     }
   }
@@ -64,7 +65,8 @@ std::string errors_csv(const FairSkewResult& result) {
   std::string csv = "face,error_before,error_after\n";
   char line[96];
   for (int f = 0; f < result.face_error_before.size(); ++f) {
-    std::snprintf(line, sizeof line, "%d,%.10g,%.10g\n", f, result.face_error_before(f), result.face_error_after(f));
+    std::snprintf(line, sizeof line, "%d,%.10g,%.10g\n", f, result.face_error_before(f),
+                  result.face_error_after(f));
     csv += line;
   }
   return csv;
@@ -79,7 +81,8 @@ FairOutputPaths fair_output_paths(const std::string& output) {
   return {output, base + "-errors.csv", base + "-errors-before.ply", base + "-errors-after.ply"};
 }
 
-Eigen::Matrix<unsigned char, Eigen::Dynamic, 3> error_colours(const Eigen::VectorXd& error, double scale) {
+Eigen::Matrix<unsigned char, Eigen::Dynamic, 3> error_colours(const Eigen::VectorXd& error,
+                                                              double scale) {
   Eigen::Matrix<unsigned char, Eigen::Dynamic, 3> colours(error.size(), 3);
   for (int f = 0; f < error.size(); ++f) {
     const double s = scale > 0.0 ? std::clamp(error(f) / scale, 0.0, 1.0) : 0.0;
@@ -93,8 +96,10 @@ Eigen::Matrix<unsigned char, Eigen::Dynamic, 3> error_colours(const Eigen::Vecto
 FairSkewResult run_fair(const FairCommandOptions& o) {
   // Everything is checked before the first file is written.
   const SkewMapping mapping = parse_mapping(o.mapping);
-  if (!(o.alpha >= 0.0) || !std::isfinite(o.alpha)) throw InvalidInput("--alpha must be a number >= 0");
-  if (!(o.beta >= 0.0) || !std::isfinite(o.beta)) throw InvalidInput("--beta must be a number >= 0");
+  if (!(o.alpha >= 0.0) || !std::isfinite(o.alpha))
+    throw InvalidInput("--alpha must be a number >= 0");
+  if (!(o.beta >= 0.0) || !std::isfinite(o.beta))
+    throw InvalidInput("--beta must be a number >= 0");
   if (!(o.pin_angle_deg > 0.0 && o.pin_angle_deg < 180.0))
     throw InvalidInput("--pin-angle must lie strictly between 0 and 180 degrees");
   if (o.iterations < 1) throw InvalidInput("--iterations must be at least 1");
@@ -103,14 +108,17 @@ FairSkewResult run_fair(const FairCommandOptions& o) {
   if (extension != ".obj" && extension != ".ply")
     throw InvalidInput(o.output + ": output must be an .obj or .ply file");
   const FairOutputPaths paths = fair_output_paths(o.output);
-  for (const std::string& path : {paths.mesh, paths.errors_csv, paths.errors_before_ply, paths.errors_after_ply})
+  for (const std::string& path :
+       {paths.mesh, paths.errors_csv, paths.errors_before_ply, paths.errors_after_ply})
     check_output_file(path);
   ThreadLimit threads(o.common.threads);
   const LoadedInput input = load_input(o.input, o.common);
 
   FairSkewOptions options{.mapping = mapping, .alpha = o.alpha, .beta = o.beta};
-  if (o.pin == "corners") options.pin_corners = true;
-  else if (!o.pin.empty()) options.pinned_vertices = read_pin_file(o.pin, static_cast<int>(input.mesh.V.rows()));
+  if (o.pin == "corners")
+    options.pin_corners = true;
+  else if (!o.pin.empty())
+    options.pinned_vertices = read_pin_file(o.pin, static_cast<int>(input.mesh.V.rows()));
   options.corner_angle_deg = o.pin_angle_deg;
   options.on_surface = o.on_surface;
   options.max_iterations = o.iterations;
@@ -123,7 +131,8 @@ FairSkewResult run_fair(const FairCommandOptions& o) {
   write_mesh(paths.mesh, result.surface);
   write_file_atomically(paths.errors_csv, errors_csv(result));
   // One colour scale for both, set by the input, so that the two can be compared by eye.
-  const double scale = result.face_error_before.size() > 0 ? result.face_error_before.maxCoeff() : 0.0;
+  const double scale =
+      result.face_error_before.size() > 0 ? result.face_error_before.maxCoeff() : 0.0;
   write_ply(paths.errors_before_ply, input.mesh, error_colours(result.face_error_before, scale));
   write_ply(paths.errors_after_ply, result.surface, error_colours(result.face_error_after, scale));
   return result;
@@ -133,63 +142,79 @@ std::string fair_summary_line(const FairSkewResult& r, const FairCommandOptions&
   const double pct = r.diagonal > 0.0 ? 100.0 / r.diagonal : 0.0;
   char line[512];
   std::snprintf(line, sizeof line,
-                "fair: skew energy %.6g -> %.6g (%.3f%% of the input), surface dev max %.4g (%.4f%% of diagonal) "
+                "fair: skew energy %.6g -> %.6g (%.3f%% of the input), surface dev max %.4g "
+                "(%.4f%% of diagonal) "
                 "mean %.4g (%.4f%%), %zu pinned, %d iterations in %d solves, %.2f s -> %s",
                 r.energy_before, r.energy_after, 100.0 * r.ratio, r.max_surface_deviation,
-                r.max_surface_deviation * pct, r.mean_surface_deviation, r.mean_surface_deviation * pct,
-                r.pinned_vertices.size(), r.iterations, r.solves, r.seconds, o.output.c_str());
+                r.max_surface_deviation * pct, r.mean_surface_deviation,
+                r.mean_surface_deviation * pct, r.pinned_vertices.size(), r.iterations, r.solves,
+                r.seconds, o.output.c_str());
   return line;
 }
 
 std::string fair_summary_json(const FairSkewResult& r, const FairCommandOptions& o) {
   const FairOutputPaths paths = fair_output_paths(o.output);
   const double relative = r.diagonal > 0.0 ? 1.0 / r.diagonal : 0.0;
-  nlohmann::ordered_json j = {
-      {"command", "fair"},
-      {"input", o.input},
-      {"output", o.output},
-      {"files", {{"errors_csv", paths.errors_csv}, {"errors_before_ply", paths.errors_before_ply},
-                 {"errors_after_ply", paths.errors_after_ply}}},
-      {"mapping", o.mapping},
-      {"alpha", o.alpha},
-      {"beta", o.beta},
-      {"on_surface", o.on_surface},
-      {"pinned", r.pinned_vertices.size()},
-      {"vertices", r.surface.V.rows()},
-      {"faces", r.surface.F.rows()},
-      {"energy_before", r.energy_before},
-      {"energy_after", r.energy_after},
-      {"ratio", r.ratio},
-      {"diagonal", r.diagonal},
-      {"surface_dev", {{"max", r.max_surface_deviation}, {"mean", r.mean_surface_deviation},
-                       {"max_relative", r.max_surface_deviation * relative},
-                       {"mean_relative", r.mean_surface_deviation * relative}, {"units", o.common.units}}},
-      {"iterations", r.iterations},
-      {"solves", r.solves},
-      {"seconds", r.seconds},
-      {"warnings", r.warnings}};
+  nlohmann::ordered_json j = {{"command", "fair"},
+                              {"input", o.input},
+                              {"output", o.output},
+                              {"files",
+                               {{"errors_csv", paths.errors_csv},
+                                {"errors_before_ply", paths.errors_before_ply},
+                                {"errors_after_ply", paths.errors_after_ply}}},
+                              {"mapping", o.mapping},
+                              {"alpha", o.alpha},
+                              {"beta", o.beta},
+                              {"on_surface", o.on_surface},
+                              {"pinned", r.pinned_vertices.size()},
+                              {"vertices", r.surface.V.rows()},
+                              {"faces", r.surface.F.rows()},
+                              {"energy_before", r.energy_before},
+                              {"energy_after", r.energy_after},
+                              {"ratio", r.ratio},
+                              {"diagonal", r.diagonal},
+                              {"surface_dev",
+                               {{"max", r.max_surface_deviation},
+                                {"mean", r.mean_surface_deviation},
+                                {"max_relative", r.max_surface_deviation * relative},
+                                {"mean_relative", r.mean_surface_deviation * relative},
+                                {"units", o.common.units}}},
+                              {"iterations", r.iterations},
+                              {"solves", r.solves},
+                              {"seconds", r.seconds},
+                              {"warnings", r.warnings}};
   return j.dump();
 }
 
 void add_fair_command(CLI::App& app) {
   auto o = std::make_shared<FairCommandOptions>();
-  CLI::App* command = app.add_subcommand("fair", "skew fairing: make neighbouring triangles alike (seed Ch. IV)");
+  CLI::App* command =
+      app.add_subcommand("fair", "skew fairing: make neighbouring triangles alike (seed Ch. IV)");
   command->add_option("INPUT", o->input, "input mesh")->required();
-  command->add_option("-o,--output", o->output, "faired mesh (.obj or .ply); error CSV and PLYs beside it")->required();
-  command->add_option("--mapping", o->mapping, "min (default), reflection, rotation or parallelogram")
+  command
+      ->add_option("-o,--output", o->output,
+                   "faired mesh (.obj or .ply); error CSV and PLYs beside it")
+      ->required();
+  command
+      ->add_option("--mapping", o->mapping, "min (default), reflection, rotation or parallelogram")
       ->capture_default_str()
       ->check(CLI::IsMember({"min", "reflection", "rotation", "parallelogram"}));
-  command->add_option("--alpha", o->alpha, "surface proximity weight (offsets in mean edge lengths)")
+  command
+      ->add_option("--alpha", o->alpha, "surface proximity weight (offsets in mean edge lengths)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command->add_option("--beta", o->beta, "boundary proximity weight (offsets in mean edge lengths)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--pin", o->pin, "'corners' (boundary corners) or a file of 0-based vertex indices");
-  command->add_option("--pin-angle", o->pin_angle_deg, "boundary turning angle (degrees) that makes a corner")
+  command->add_option("--pin", o->pin,
+                      "'corners' (boundary corners) or a file of 0-based vertex indices");
+  command
+      ->add_option("--pin-angle", o->pin_angle_deg,
+                   "boundary turning angle (degrees) that makes a corner")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 180.0));
-  command->add_flag("--on-surface", o->on_surface, "keep every vertex exactly on the input surface");
+  command->add_flag("--on-surface", o->on_surface,
+                    "keep every vertex exactly on the input surface");
   command->add_option("--iterations", o->iterations, "Levenberg–Marquardt iterations in total")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -1,12 +1,5 @@
 #include "optimize/fair_skew.h"
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <limits>
-#include <memory>
-#include <string>
-
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
@@ -14,6 +7,13 @@
 #include <ceres/ceres.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
 
 #include "core/errors.h"
 #include "optimize/internal/skew_edge.h"
@@ -45,9 +45,9 @@ struct BoundaryLine {
 CgalPoint to_cgal(const Eigen::Vector3d& x) { return {x.x(), x.y(), x.z()}; }
 Eigen::Vector3d to_eigen(const CgalPoint& p) { return {p.x(), p.y(), p.z()}; }
 
-// The input surface, built once: closest points (AABB tree), normals interpolated from area-weighted
-// vertex normals (so that a vertex sitting on an input vertex sees that vertex's normal, not one
-// arbitrary face's), and the input boundary edges.
+// The input surface, built once: closest points (AABB tree), normals interpolated from
+// area-weighted vertex normals (so that a vertex sitting on an input vertex sees that vertex's
+// normal, not one arbitrary face's), and the input boundary edges.
 class InputSurface {
  public:
   InputSurface(const RowMatrixX3d& V, const Eigen::MatrixX3i& F, const Topology& topology,
@@ -70,7 +70,8 @@ class InputSurface {
     tree_.build();
     tree_.accelerate_distance_queries();
     for (int e = 0; e < topology.edge_count(); ++e)
-      if (topology.is_boundary_edge(e)) boundary_edges_.push_back({topology.edges(e, 0), topology.edges(e, 1)});
+      if (topology.is_boundary_edge(e))
+        boundary_edges_.push_back({topology.edges(e, 0), topology.edges(e, 1)});
   }
 
   Footpoint closest(const Eigen::Vector3d& x) const {
@@ -89,11 +90,14 @@ class InputSurface {
                                     wb * normals_.row(F_(f, 1)).transpose() +
                                     wc * normals_.row(F_(f, 2)).transpose();
     const double length = blended.norm();
-    foot.normal = length > 1e-12 ? Eigen::Vector3d(blended / length) : Eigen::Vector3d(e0.cross(e1).normalized());
+    foot.normal = length > 1e-12 ? Eigen::Vector3d(blended / length)
+                                 : Eigen::Vector3d(e0.cross(e1).normalized());
     return foot;
   }
 
-  double squared_distance(const Eigen::Vector3d& x) const { return tree_.squared_distance(to_cgal(x)); }
+  double squared_distance(const Eigen::Vector3d& x) const {
+    return tree_.squared_distance(to_cgal(x));
+  }
 
   bool has_boundary() const { return !boundary_edges_.empty(); }
 
@@ -104,7 +108,8 @@ class InputSurface {
     for (const auto& [i, j] : boundary_edges_) {
       const Eigen::Vector3d a = V_.row(i), b = V_.row(j);
       const Eigen::Vector3d ab = b - a;
-      const Eigen::Vector3d point = a + std::clamp((x - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) * ab;
+      const Eigen::Vector3d point =
+          a + std::clamp((x - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) * ab;
       const double distance = (point - x).squaredNorm();
       if (distance < best) {
         best = distance;
@@ -153,21 +158,26 @@ class InputSurface {
 // loop last chose for it. A step that turns one of the two faces over relative to the input is
 // refused (Evaluate returns false, so Levenberg–Marquardt rejects the step): the energy uses
 // unsigned areas and would otherwise not notice a fold.
-class SkewEdgeCost final : public ceres::SizedCostFunction<internal::skew_edge_residual_count, 3, 3, 3, 3> {
+class SkewEdgeCost final
+    : public ceres::SizedCostFunction<internal::skew_edge_residual_count, 3, 3, 3, 3> {
  public:
-  SkewEdgeCost(const char* uses_rotation, const Eigen::Vector3d& normal_p, const Eigen::Vector3d& normal_q)
+  SkewEdgeCost(const char* uses_rotation, const Eigen::Vector3d& normal_p,
+               const Eigen::Vector3d& normal_q)
       : uses_rotation_(uses_rotation), normal_p_(normal_p), normal_q_(normal_q) {}
 
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
     const Eigen::Vector3d u(x[0]), v(x[1]), p(x[2]), q(x[3]);
-    if ((v - u).cross(p - u).dot(normal_p_) <= 0.0 || (v - u).cross(q - u).dot(normal_q_) <= 0.0) return false;
+    if ((v - u).cross(p - u).dot(normal_p_) <= 0.0 || (v - u).cross(q - u).dot(normal_q_) <= 0.0)
+      return false;
     internal::SkewEdgeJacobian jacobian;
-    if (!internal::skew_edge_residuals(*uses_rotation_ != 0, u, v, p, q, residuals, jacobians ? &jacobian : nullptr))
+    if (!internal::skew_edge_residuals(*uses_rotation_ != 0, u, v, p, q, residuals,
+                                       jacobians ? &jacobian : nullptr))
       return false;
     if (jacobians)
       for (int block = 0; block < 4; ++block)
         if (jacobians[block]) {
-          Eigen::Map<Eigen::Matrix<double, internal::skew_edge_residual_count, 3, Eigen::RowMajor>> out(jacobians[block]);
+          Eigen::Map<Eigen::Matrix<double, internal::skew_edge_residual_count, 3, Eigen::RowMajor>>
+              out(jacobians[block]);
           out = jacobian.block<internal::skew_edge_residual_count, 3>(0, 3 * block);
         }
     return true;
@@ -185,8 +195,9 @@ class ParallelogramCost final
   explicit ParallelogramCost(double length) : length_(length) {}
 
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
-    internal::parallelogram_edge_residuals(Eigen::Vector3d(x[0]), Eigen::Vector3d(x[1]), Eigen::Vector3d(x[2]),
-                                           Eigen::Vector3d(x[3]), length_, residuals);
+    internal::parallelogram_edge_residuals(Eigen::Vector3d(x[0]), Eigen::Vector3d(x[1]),
+                                           Eigen::Vector3d(x[2]), Eigen::Vector3d(x[3]), length_,
+                                           residuals);
     if (jacobians)
       for (int block = 0; block < 4; ++block)
         if (jacobians[block]) {
@@ -205,12 +216,14 @@ class ParallelogramCost final
 // veto every step for the whole mesh; with it Levenberg–Marquardt's linear model sees the wall.
 class FaceTurnCost final : public ceres::SizedCostFunction<1, 3, 3, 3> {
  public:
-  explicit FaceTurnCost(const Eigen::Vector3d& input_normal) : input_normal_(input_normal.normalized()) {}
+  explicit FaceTurnCost(const Eigen::Vector3d& input_normal)
+      : input_normal_(input_normal.normalized()) {}
 
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
     Eigen::Matrix<double, 1, 9> gradient;
-    if (!internal::face_turn_residual(Eigen::Vector3d(x[0]), Eigen::Vector3d(x[1]), Eigen::Vector3d(x[2]),
-                                      input_normal_, residuals[0], jacobians ? &gradient : nullptr))
+    if (!internal::face_turn_residual(Eigen::Vector3d(x[0]), Eigen::Vector3d(x[1]),
+                                      Eigen::Vector3d(x[2]), input_normal_, residuals[0],
+                                      jacobians ? &gradient : nullptr))
       return false;
     if (jacobians)
       for (int k = 0; k < 3; ++k)
@@ -248,11 +261,13 @@ class SurfaceCost final : public ceres::SizedCostFunction<1, 3> {
 // boundary edge (seed §IV.G, DESIGN.md §3.4).
 class BoundaryCost final : public ceres::SizedCostFunction<3, 3> {
  public:
-  BoundaryCost(const BoundaryLine* line, double sqrt_weight) : line_(line), sqrt_weight_(sqrt_weight) {}
+  BoundaryCost(const BoundaryLine* line, double sqrt_weight)
+      : line_(line), sqrt_weight_(sqrt_weight) {}
 
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
     const Eigen::Matrix3d projector =
-        sqrt_weight_ * (Eigen::Matrix3d::Identity() - line_->direction * line_->direction.transpose());
+        sqrt_weight_ *
+        (Eigen::Matrix3d::Identity() - line_->direction * line_->direction.transpose());
     Eigen::Map<Eigen::Vector3d> r(residuals);
     r = projector * (Eigen::Vector3d(x[0]) - line_->origin);
     if (jacobians && jacobians[0]) {
@@ -275,7 +290,8 @@ class BoundaryCost final : public ceres::SizedCostFunction<3, 3> {
 class SlidingManifold final : public ceres::Manifold {
  public:
   void set_plane(const Eigen::Vector3d& normal) {
-    const Eigen::Vector3d axis = std::abs(normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d axis =
+        std::abs(normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
     basis_.col(0) = normal.cross(axis).normalized();
     basis_.col(1) = normal.cross(basis_.col(0));
   }
@@ -339,7 +355,8 @@ std::vector<int> boundary_corners(const Mesh& mesh, const Topology& topology, do
                             b = mesh.V.row(loop[(i + 1) % n]);
       const Eigen::Vector3d incoming = v - a, outgoing = b - v;
       const double denominator = incoming.norm() * outgoing.norm();
-      if (denominator > 0.0 && incoming.dot(outgoing) / denominator < cos_limit) corners.push_back(loop[i]);
+      if (denominator > 0.0 && incoming.dot(outgoing) / denominator < cos_limit)
+        corners.push_back(loop[i]);
     }
   }
   return corners;
@@ -352,22 +369,26 @@ void check_options(const Mesh& mesh, const Topology& topology, const FairSkewOpt
     throw InvalidInput("fair_skew: alpha must be a finite number >= 0");
   if (!(options.beta >= 0.0) || !std::isfinite(options.beta))
     throw InvalidInput("fair_skew: beta must be a finite number >= 0");
-  if (options.max_iterations < 1) throw InvalidInput("fair_skew: max_iterations must be at least 1");
+  if (options.max_iterations < 1)
+    throw InvalidInput("fair_skew: max_iterations must be at least 1");
   if (options.max_solves < 1) throw InvalidInput("fair_skew: max_solves must be at least 1");
-  if (options.max_cg_iterations < 1) throw InvalidInput("fair_skew: max_cg_iterations must be at least 1");
+  if (options.max_cg_iterations < 1)
+    throw InvalidInput("fair_skew: max_cg_iterations must be at least 1");
   if ((options.pin_corners || options.hold_boundary_corners) &&
       !(options.corner_angle_deg > 0.0 && options.corner_angle_deg < 180.0))
     throw InvalidInput("fair_skew: corner angle must lie strictly between 0 and 180 degrees");
   for (int v : options.pinned_vertices)
     if (v < 0 || v >= mesh.V.rows())
-      throw InvalidInput("fair_skew: pinned vertex " + std::to_string(v) + " is out of range (mesh has " +
-                         std::to_string(mesh.V.rows()) + " vertices)");
+      throw InvalidInput("fair_skew: pinned vertex " + std::to_string(v) +
+                         " is out of range (mesh has " + std::to_string(mesh.V.rows()) +
+                         " vertices)");
   if (mesh.V.rows() == 0 || mesh.F.rows() == 0) throw InvalidInput("fair_skew: mesh has no faces");
 }
 
 }  // namespace
 
-FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairSkewOptions& options) {
+FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
+                         const FairSkewOptions& options) {
   const auto start_time = std::chrono::steady_clock::now();
   check_options(mesh, topology, options);
   FairSkewResult result;
@@ -381,14 +402,17 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
   if (!(result.diagonal > 0.0)) throw InvalidInput("fair_skew: mesh has a zero bounding box");
   const double mean_edge = internal::mean_edge_length(mesh, topology);
   if (!(mean_edge > 0.0)) throw InvalidInput("fair_skew: mesh has no edge of positive length");
-  const Eigen::RowVector3d centre = 0.5 * (mesh.V.colwise().minCoeff() + mesh.V.colwise().maxCoeff());
+  const Eigen::RowVector3d centre =
+      0.5 * (mesh.V.colwise().minCoeff() + mesh.V.colwise().maxCoeff());
   const double scale = 1.0 / mean_edge;
   const RowMatrixX3d input_V = (mesh.V.rowwise() - centre) * scale;
   RowMatrixX3d X = input_V;
 
-  const std::vector<internal::SkewEdgeCorners> corners = internal::skew_edge_corners(mesh, topology);
+  const std::vector<internal::SkewEdgeCorners> corners =
+      internal::skew_edge_corners(mesh, topology);
   const double parallelogram_length = mean_edge;
-  const SkewEnergyOptions energy_options{.mapping = options.mapping, .parallelogram_length = parallelogram_length};
+  const SkewEnergyOptions energy_options{.mapping = options.mapping,
+                                         .parallelogram_length = parallelogram_length};
   const SkewEnergyResult before = skew_energy(mesh, topology, energy_options);
   result.energy_before = before.total;
   result.face_error_before = before.face_error;
@@ -406,35 +430,41 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
                                  : std::vector<int>{});
   std::vector<Footpoint> feet(vertex_count);
   std::vector<BoundaryLine> lines(vertex_count);
-  std::vector<char> uses_rotation(topology.edge_count(), options.mapping == SkewMapping::rotation ? 1 : 0);
+  std::vector<char> uses_rotation(topology.edge_count(),
+                                  options.mapping == SkewMapping::rotation ? 1 : 0);
 
   ceres::Problem problem;
   for (int e = 0; e < topology.edge_count(); ++e) {
     const internal::SkewEdgeCorners& c = corners[e];
     if (c.p < 0 || c.p == c.q || c.p == c.u || c.p == c.v || c.q == c.u || c.q == c.v) continue;
-    double* blocks[4] = {X.row(c.u).data(), X.row(c.v).data(), X.row(c.p).data(), X.row(c.q).data()};
+    double* blocks[4] = {X.row(c.u).data(), X.row(c.v).data(), X.row(c.p).data(),
+                         X.row(c.q).data()};
     if (options.mapping == SkewMapping::parallelogram) {
-      problem.AddResidualBlock(new ParallelogramCost(parallelogram_length * scale), nullptr, blocks, 4);
+      problem.AddResidualBlock(new ParallelogramCost(parallelogram_length * scale), nullptr, blocks,
+                               4);
     } else {
       const Eigen::Vector3d u = X.row(c.u), v = X.row(c.v), p = X.row(c.p), q = X.row(c.q);
-      problem.AddResidualBlock(new SkewEdgeCost(&uses_rotation[e], (v - u).cross(p - u), (v - u).cross(q - u)),
-                               nullptr, blocks, 4);
+      problem.AddResidualBlock(
+          new SkewEdgeCost(&uses_rotation[e], (v - u).cross(p - u), (v - u).cross(q - u)), nullptr,
+          blocks, 4);
     }
   }
   for (int f = 0; f < mesh.F.rows(); ++f) {
     const int a = mesh.F(f, 0), b = mesh.F(f, 1), c = mesh.F(f, 2);
     if (a == b || b == c || a == c || (is_pinned[a] && is_pinned[b] && is_pinned[c])) continue;
     const Eigen::Vector3d xa = X.row(a), xb = X.row(b), xc = X.row(c);
-    problem.AddResidualBlock(new FaceTurnCost((xb - xa).cross(xc - xa)), nullptr, X.row(a).data(), X.row(b).data(),
-                             X.row(c).data());
+    problem.AddResidualBlock(new FaceTurnCost((xb - xa).cross(xc - xa)), nullptr, X.row(a).data(),
+                             X.row(b).data(), X.row(c).data());
   }
   const bool has_boundary_term = options.beta > 0.0 && surface.has_boundary();
   for (int v = 0; v < vertex_count; ++v) {
     if (is_pinned[v] || topology.valence(v) == 0) continue;
     if (options.alpha > 0.0)
-      problem.AddResidualBlock(new SurfaceCost(&feet[v], std::sqrt(options.alpha)), nullptr, X.row(v).data());
+      problem.AddResidualBlock(new SurfaceCost(&feet[v], std::sqrt(options.alpha)), nullptr,
+                               X.row(v).data());
     if (has_boundary_term && topology.is_boundary_vertex(v))
-      problem.AddResidualBlock(new BoundaryCost(&lines[v], std::sqrt(options.beta)), nullptr, X.row(v).data());
+      problem.AddResidualBlock(new BoundaryCost(&lines[v], std::sqrt(options.beta)), nullptr,
+                               X.row(v).data());
   }
   std::vector<SlidingManifold*> manifolds(vertex_count, nullptr);
   for (int v = 0; v < vertex_count; ++v) {
@@ -453,16 +483,19 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
                            .cross(input_V.row(mesh.F(f, 2)) - input_V.row(mesh.F(f, 0)))
                            .transpose();
   auto project_onto_surface = [&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, vertex_count, 256), [&](const tbb::blocked_range<int>& range) {
-      for (int v = range.begin(); v < range.end(); ++v) {
-        if (is_pinned[v] || topology.valence(v) == 0) continue;
-        const Eigen::Vector3d x = X.row(v);
-        // Boundary vertices go back onto the input boundary, not just anywhere on the surface.
-        X.row(v) = (has_boundary_term && topology.is_boundary_vertex(v) ? surface.closest_boundary_point(x)
-                                                                          : surface.closest(x).point)
-                       .transpose();
-      }
-    });
+    tbb::parallel_for(tbb::blocked_range<int>(0, vertex_count, 256),
+                      [&](const tbb::blocked_range<int>& range) {
+                        for (int v = range.begin(); v < range.end(); ++v) {
+                          if (is_pinned[v] || topology.valence(v) == 0) continue;
+                          const Eigen::Vector3d x = X.row(v);
+                          // Boundary vertices go back onto the input boundary, not just anywhere on
+                          // the surface.
+                          X.row(v) = (has_boundary_term && topology.is_boundary_vertex(v)
+                                          ? surface.closest_boundary_point(x)
+                                          : surface.closest(x).point)
+                                         .transpose();
+                        }
+                      });
   };
 
   HistoryRecorder recorder(result.history);
@@ -474,11 +507,13 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
   // inexact step by a few Jacobi-preconditioned conjugate-gradient iterations is far cheaper per
   // iteration and, this early in the descent, almost as good.
   int free_vertices = 0;
-  for (int v = 0; v < vertex_count; ++v) free_vertices += problem.HasParameterBlock(X.row(v).data()) && !is_pinned[v];
+  for (int v = 0; v < vertex_count; ++v)
+    free_vertices += problem.HasParameterBlock(X.row(v).data()) && !is_pinned[v];
   result.linear_solver = options.linear_solver;
   if (result.linear_solver == FairLinearSolver::automatic)
-    result.linear_solver = free_vertices <= options.cholesky_vertex_limit ? FairLinearSolver::sparse_cholesky
-                                                                        : FairLinearSolver::conjugate_gradients;
+    result.linear_solver = free_vertices <= options.cholesky_vertex_limit
+                               ? FairLinearSolver::sparse_cholesky
+                               : FairLinearSolver::conjugate_gradients;
   if (result.linear_solver == FairLinearSolver::sparse_cholesky) {
     solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
     solver_options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
@@ -487,7 +522,8 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
     solver_options.preconditioner_type = ceres::JACOBI;
     solver_options.max_linear_solver_iterations = options.max_cg_iterations;
   }
-  solver_options.num_threads = 1;  // Ceres sums costs per thread in schedule order: keep it deterministic
+  solver_options.num_threads =
+      1;  // Ceres sums costs per thread in schedule order: keep it deterministic
   solver_options.logging_type = ceres::SILENT;
   solver_options.minimizer_progress_to_stdout = false;
   // Most of the gain comes early; footpoint and mapping refreshes between solves matter more than
@@ -509,7 +545,8 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
     for (bool changed = true; changed;) {
       changed = false;
       for (int f = 0; f < mesh.F.rows(); ++f) {
-        const Eigen::Vector3d a = X.row(mesh.F(f, 0)), b = X.row(mesh.F(f, 1)), c = X.row(mesh.F(f, 2));
+        const Eigen::Vector3d a = X.row(mesh.F(f, 0)), b = X.row(mesh.F(f, 1)),
+                              c = X.row(mesh.F(f, 2));
         if ((b - a).cross(c - a).dot(input_normals[f]) > 0.0) continue;
         for (int k = 0; k < 3; ++k) {
           const int v = mesh.F(f, k);
@@ -525,31 +562,38 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
     return kept;
   };
   int off_surface = 0;
-  while (has_problem && result.solves < options.max_solves && result.iterations < options.max_iterations) {
+  while (has_problem && result.solves < options.max_solves &&
+         result.iterations < options.max_iterations) {
     if (options.on_surface) off_surface = project_where_possible();
-    tbb::parallel_for(tbb::blocked_range<int>(0, vertex_count, 256), [&](const tbb::blocked_range<int>& range) {
-      for (int v = range.begin(); v < range.end(); ++v) {
-        if (is_pinned[v] || topology.valence(v) == 0) continue;
-        const Eigen::Vector3d x = X.row(v);
-        if (options.alpha > 0.0 || manifolds[v]) feet[v] = surface.closest(x);
-        const bool is_boundary = has_boundary_term && topology.is_boundary_vertex(v);
-        if (is_boundary) lines[v] = surface.closest_boundary_line(x);
-        if (manifolds[v] && is_boundary) manifolds[v]->set_line(lines[v].direction);
-        else if (manifolds[v]) manifolds[v]->set_plane(feet[v].normal);
-      }
-    });
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, vertex_count, 256), [&](const tbb::blocked_range<int>& range) {
+          for (int v = range.begin(); v < range.end(); ++v) {
+            if (is_pinned[v] || topology.valence(v) == 0) continue;
+            const Eigen::Vector3d x = X.row(v);
+            if (options.alpha > 0.0 || manifolds[v]) feet[v] = surface.closest(x);
+            const bool is_boundary = has_boundary_term && topology.is_boundary_vertex(v);
+            if (is_boundary) lines[v] = surface.closest_boundary_line(x);
+            if (manifolds[v] && is_boundary)
+              manifolds[v]->set_line(lines[v].direction);
+            else if (manifolds[v])
+              manifolds[v]->set_plane(feet[v].normal);
+          }
+        });
     if (options.mapping == SkewMapping::min) {
-      tbb::parallel_for(tbb::blocked_range<int>(0, topology.edge_count(), 512), [&](const tbb::blocked_range<int>& range) {
-        for (int e = range.begin(); e < range.end(); ++e) {
-          const internal::SkewEdgeCorners& c = corners[e];
-          if (c.p < 0) continue;
-          const Eigen::Vector3d u = X.row(c.u), v = X.row(c.v), p = X.row(c.p), q = X.row(c.q);
-          uses_rotation[e] = internal::skew_edge_error(SkewMapping::rotation, u, v, p, q, 0.0) <
-                                     internal::skew_edge_error(SkewMapping::reflection, u, v, p, q, 0.0)
-                                 ? 1
-                                 : 0;
-        }
-      });
+      tbb::parallel_for(
+          tbb::blocked_range<int>(0, topology.edge_count(), 512),
+          [&](const tbb::blocked_range<int>& range) {
+            for (int e = range.begin(); e < range.end(); ++e) {
+              const internal::SkewEdgeCorners& c = corners[e];
+              if (c.p < 0) continue;
+              const Eigen::Vector3d u = X.row(c.u), v = X.row(c.v), p = X.row(c.p), q = X.row(c.q);
+              uses_rotation[e] =
+                  internal::skew_edge_error(SkewMapping::rotation, u, v, p, q, 0.0) <
+                          internal::skew_edge_error(SkewMapping::reflection, u, v, p, q, 0.0)
+                      ? 1
+                      : 0;
+            }
+          });
     }
     solver_options.max_num_iterations = options.max_iterations - result.iterations;
     recorder.start_solve(result.solves);
@@ -558,26 +602,30 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
     ++result.solves;
     result.iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
     if (summary.termination_type == ceres::FAILURE) {
-      result.warnings.push_back("fair_skew: solve " + std::to_string(result.solves) + " failed: " + summary.message);
+      result.warnings.push_back("fair_skew: solve " + std::to_string(result.solves) +
+                                " failed: " + summary.message);
       break;
     }
-    if (summary.initial_cost - summary.final_cost <= options.solve_tolerance * summary.initial_cost) break;
+    if (summary.initial_cost - summary.final_cost <= options.solve_tolerance * summary.initial_cost)
+      break;
   }
 
   if (options.on_surface) off_surface = project_where_possible();
   if (off_surface > 0)
-    result.warnings.push_back("fair_skew: " + std::to_string(off_surface) +
-                              " vertices left off the input surface: projecting them would turn faces over");
+    result.warnings.push_back(
+        "fair_skew: " + std::to_string(off_surface) +
+        " vertices left off the input surface: projecting them would turn faces over");
 
   result.surface.F = mesh.F;
   result.surface.V = (X / scale).rowwise() + centre;
   for (int v : result.pinned_vertices) result.surface.V.row(v) = mesh.V.row(v);
 
   Eigen::VectorXd deviation(vertex_count);
-  tbb::parallel_for(tbb::blocked_range<int>(0, vertex_count, 256), [&](const tbb::blocked_range<int>& range) {
-    for (int v = range.begin(); v < range.end(); ++v)
-      deviation(v) = std::sqrt(surface.squared_distance(X.row(v).transpose())) / scale;
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, vertex_count, 256), [&](const tbb::blocked_range<int>& range) {
+        for (int v = range.begin(); v < range.end(); ++v)
+          deviation(v) = std::sqrt(surface.squared_distance(X.row(v).transpose())) / scale;
+      });
   result.max_surface_deviation = deviation.maxCoeff();
   result.mean_surface_deviation = deviation.mean();
 
@@ -585,7 +633,8 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairS
   result.energy_after = after.total;
   result.face_error_after = after.face_error;
   result.ratio = result.energy_before > 0.0 ? result.energy_after / result.energy_before : 0.0;
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   return result;
 }
 

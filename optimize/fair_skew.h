@@ -1,8 +1,7 @@
 #pragma once
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/mesh.h"
 #include "core/topology.h"
@@ -12,55 +11,61 @@ namespace tessella {
 
 /// How each Levenberg–Marquardt step is solved.
 enum class FairLinearSolver {
-  automatic,            ///< sparse_cholesky up to cholesky_vertex_limit free vertices, else conjugate_gradients
-  sparse_cholesky,      ///< exact step: sparse normal Cholesky (Ceres SPARSE_NORMAL_CHOLESKY, SuiteSparse)
-  conjugate_gradients,  ///< inexact step: Jacobi-preconditioned CG on the normal equations (Ceres CGNR)
+  automatic,            ///< sparse_cholesky up to cholesky_vertex_limit free vertices, else
+                        ///< conjugate_gradients
+  sparse_cholesky,      ///< exact step: sparse normal Cholesky (Ceres SPARSE_NORMAL_CHOLESKY,
+                        ///< SuiteSparse)
+  conjugate_gradients,  ///< inexact step: Jacobi-preconditioned CG on the normal equations (Ceres
+                        ///< CGNR)
 };
 
 struct FairSkewOptions {
   SkewMapping mapping = SkewMapping::min;
-  double alpha = 50.0;                ///< surface proximity weight α of eq. 4.10 (offsets in mean edge lengths)
-  double beta = 50.0;                 ///< boundary proximity weight β of eq. 4.10 (offsets in mean edge lengths)
+  double alpha = 50.0;  ///< surface proximity weight α of eq. 4.10 (offsets in mean edge lengths)
+  double beta = 50.0;   ///< boundary proximity weight β of eq. 4.10 (offsets in mean edge lengths)
   std::vector<int> pinned_vertices = {};  ///< vertex indices held where they are
-  bool pin_corners = false;           ///< also pin boundary vertices turning by more than corner_angle_deg
-  double corner_angle_deg = 30.0;     ///< turning angle between the two boundary edges at a vertex
+  bool pin_corners = false;  ///< also pin boundary vertices turning by more than corner_angle_deg
+  double corner_angle_deg = 30.0;  ///< turning angle between the two boundary edges at a vertex
   /// The boundary term pulls a vertex whose closest input boundary point is a corner onto it, so
   /// that corners are not dragged along an edge's line past the end of the input.
   bool hold_boundary_corners = true;
   /// Keep vertices on the input: each solve moves them in the tangent plane at their footpoint, and
   /// they are projected onto the input surface before every solve and at the end.
   bool on_surface = false;
-  int max_iterations = 50;            ///< Levenberg–Marquardt iterations, in total over all solves
-  int max_solves = 12;                ///< outer loop: footpoints and mappings refreshed between solves
-  double solve_tolerance = 1e-2;      ///< stop when a solve lowers the objective by less than this share
+  int max_iterations = 50;  ///< Levenberg–Marquardt iterations, in total over all solves
+  int max_solves = 12;      ///< outer loop: footpoints and mappings refreshed between solves
+  double solve_tolerance =
+      1e-2;  ///< stop when a solve lowers the objective by less than this share
   FairLinearSolver linear_solver = FairLinearSolver::automatic;
-  int cholesky_vertex_limit = 1000;   ///< `automatic` factorises up to this many free vertices
-  int max_cg_iterations = 10;         ///< conjugate_gradients: CG iterations per LM step
+  int cholesky_vertex_limit = 1000;  ///< `automatic` factorises up to this many free vertices
+  int max_cg_iterations = 10;        ///< conjugate_gradients: CG iterations per LM step
 };
 
 /// One Levenberg–Marquardt iteration as Ceres reports it (iteration 0 of a solve is its start).
 struct FairSkewStep {
   int solve = 0;
   int iteration = 0;
-  double objective = 0.0;  ///< eq. 4.10 + face-turn barrier (2 × Ceres cost); may be +∞ on a rejected step
+  double objective =
+      0.0;  ///< eq. 4.10 + face-turn barrier (2 × Ceres cost); may be +∞ on a rejected step
   bool is_accepted = false;
 };
 
 struct FairSkewResult {
-  Mesh surface;                          ///< same topology and vertex order as the input
-  double energy_before = 0.0;            ///< skew energy E_s of the input under options.mapping
-  double energy_after = 0.0;             ///< the same for `surface`
-  double ratio = 0.0;                    ///< energy_after / energy_before (0 when before is 0)
-  double max_surface_deviation = 0.0;    ///< model units: largest vertex distance to the input surface
-  double mean_surface_deviation = 0.0;   ///< model units: mean of the same over all vertices
-  double diagonal = 0.0;                 ///< input bounding-box diagonal (model units)
-  int iterations = 0;                    ///< LM iterations over all solves
+  Mesh surface;                ///< same topology and vertex order as the input
+  double energy_before = 0.0;  ///< skew energy E_s of the input under options.mapping
+  double energy_after = 0.0;   ///< the same for `surface`
+  double ratio = 0.0;          ///< energy_after / energy_before (0 when before is 0)
+  double max_surface_deviation =
+      0.0;  ///< model units: largest vertex distance to the input surface
+  double mean_surface_deviation = 0.0;  ///< model units: mean of the same over all vertices
+  double diagonal = 0.0;                ///< input bounding-box diagonal (model units)
+  int iterations = 0;                   ///< LM iterations over all solves
   int solves = 0;
   FairLinearSolver linear_solver = FairLinearSolver::automatic;  ///< the one used (never automatic)
-  double seconds = 0.0;                  ///< wall time of the whole call
-  Eigen::VectorXd face_error_before;     ///< #F, skew_energy face errors of the input
-  Eigen::VectorXd face_error_after;      ///< #F, the same for `surface`
-  std::vector<int> pinned_vertices;      ///< sorted, without duplicates: the vertices that did not move
+  double seconds = 0.0;                                          ///< wall time of the whole call
+  Eigen::VectorXd face_error_before;  ///< #F, skew_energy face errors of the input
+  Eigen::VectorXd face_error_after;   ///< #F, the same for `surface`
+  std::vector<int> pinned_vertices;  ///< sorted, without duplicates: the vertices that did not move
   std::vector<FairSkewStep> history;
   std::vector<std::string> warnings;
 };
@@ -68,12 +73,13 @@ struct FairSkewResult {
 /// Skew fairing, seed eq. 4.10: minimises E_s + α Σ_v (n_v·(x_v − p_v))² + β Σ_boundary |(I − d dᵀ)
 /// (x_l − y_1)|² over vertex positions by Levenberg–Marquardt (Ceres; analytic Jacobians), with
 /// footpoints p_v and normals n_v on the input (AABB tree) and the closest input boundary edge
-/// y_1 + λd refreshed, and `min` mappings re-chosen, between solves. Offsets are measured in a frame
-/// centred on the bounding box and scaled to unit mean edge length, so α and β depend neither on
-/// the units nor on the resolution. A barrier 0.1 (1/cos θ − 1) per face (θ: turn from its input
+/// y_1 + λd refreshed, and `min` mappings re-chosen, between solves. Offsets are measured in a
+/// frame centred on the bounding box and scaled to unit mean edge length, so α and β depend neither
+/// on the units nor on the resolution. A barrier 0.1 (1/cos θ − 1) per face (θ: turn from its input
 /// normal) and a refusal of steps that turn a face over keep the unsigned-area energy from folding
 /// the mesh. Topology is unchanged. Throws InvalidInput for a pinned index out of range, negative
 /// weights, max_iterations < 1, or a topology that does not match the mesh.
-FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology, const FairSkewOptions& options = {});
+FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
+                         const FairSkewOptions& options = {});
 
 }  // namespace tessella

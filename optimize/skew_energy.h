@@ -6,7 +6,8 @@
 
 namespace tessella {
 
-/// How the two triangles on an interior edge are put in correspondence (seed §IV.E, DESIGN.md §4.2).
+/// How the two triangles on an interior edge are put in correspondence (seed §IV.E, DESIGN.md
+/// §4.2).
 enum class SkewMapping {
   min,            ///< per edge the smaller of reflection and rotation (keeps parameter lines)
   reflection,     ///< shared corners to themselves, apex to apex: zero for mirror-image pairs
@@ -22,9 +23,9 @@ struct SkewEnergyOptions {
 };
 
 struct SkewEnergyResult {
-  double total = 0.0;                            ///< Σ over interior edges of edge_error
-  Eigen::VectorXd edge_error;                    ///< #E; Err²(P,Q) + Err²(Q,P), 0 on boundary edges
-  Eigen::VectorXd face_error;                    ///< #F; sum over the face's edges (Σ = 2 total)
+  double total = 0.0;          ///< Σ over interior edges of edge_error
+  Eigen::VectorXd edge_error;  ///< #E; Err²(P,Q) + Err²(Q,P), 0 on boundary edges
+  Eigen::VectorXd face_error;  ///< #F; sum over the face's edges (Σ = 2 total)
   Eigen::Matrix<bool, Eigen::Dynamic, 1> edge_uses_rotation;  ///< #E; the mapping `min` chose
 };
 

@@ -1,10 +1,9 @@
 #pragma once
 // The residuals of one interior edge for the skew energy (seed eq. 4.7/4.8, DESIGN.md §4.1) and
 // their analytic Jacobian, shared by skew_energy() and the Levenberg–Marquardt cost of fair_skew().
-#include <cmath>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "optimize/skew_energy.h"
 
@@ -17,8 +16,8 @@ constexpr int parallelogram_residual_count = 3;
 /// d residual / d corners, columns [u v p q] × (x y z).
 using SkewEdgeJacobian = Eigen::Matrix<double, skew_edge_residual_count, 12, Eigen::RowMajor>;
 
-/// Unsigned area of triangle (a,b,c) and its gradient with respect to a, b, c (∂Δ/∂a = ½ n̂ × (c − b),
-/// cyclically). Returns false for a triangle whose area is not positive.
+/// Unsigned area of triangle (a,b,c) and its gradient with respect to a, b, c (∂Δ/∂a = ½ n̂ × (c −
+/// b), cyclically). Returns false for a triangle whose area is not positive.
 inline bool triangle_area_gradient(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                    const Eigen::Vector3d& c, double& area,
                                    Eigen::Matrix<double, 1, 9>* gradient) {
@@ -99,10 +98,12 @@ inline bool skew_edge_residuals(bool use_rotation, const Eigen::Vector3d& u,
 
   const Eigen::Matrix<double, 1, 12> ds_pq =
       grad_d / (2.0 * area_p) - (d / (2.0 * area_p * area_p)) * grad_ap;
-  const Eigen::Matrix<double, 1, 12> dt_pq = grad_aq / area_p - (area_q / (area_p * area_p)) * grad_ap;
+  const Eigen::Matrix<double, 1, 12> dt_pq =
+      grad_aq / area_p - (area_q / (area_p * area_p)) * grad_ap;
   const Eigen::Matrix<double, 1, 12> ds_qp =
       grad_d / (2.0 * area_q) - (d / (2.0 * area_q * area_q)) * grad_aq;
-  const Eigen::Matrix<double, 1, 12> dt_qp = grad_ap / area_q - (area_p / (area_q * area_q)) * grad_aq;
+  const Eigen::Matrix<double, 1, 12> dt_qp =
+      grad_ap / area_q - (area_p / (area_q * area_q)) * grad_aq;
   for (int i = 0; i < 3; ++i) {
     jacobian->row(i) = dr_ds[i] * ds_pq + dr_dt[i] * dt_pq;
     jacobian->row(3 + i) = dr_ds[3 + i] * ds_qp + dr_dt[3 + i] * dt_qp;
@@ -130,8 +131,9 @@ constexpr double face_turn_weight = 0.1;
 /// 90°. Gradient over [a b c]: with g = (m − cos θ n̂)/|n| and n = (b − a) × (c − a),
 /// ∂cos θ/∂a = g × (c − b), ∂/∂b = g × (a − c), ∂/∂c = g × (b − a). Returns false when the face
 /// is degenerate or turned by 90° or more.
-inline bool face_turn_residual(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                               const Eigen::Vector3d& m, double& residual, Eigen::Matrix<double, 1, 9>* gradient) {
+inline bool face_turn_residual(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                               const Eigen::Vector3d& c, const Eigen::Vector3d& m, double& residual,
+                               Eigen::Matrix<double, 1, 9>* gradient) {
   const Eigen::Vector3d normal = (b - a).cross(c - a);
   const double length = normal.norm();
   if (!(length > 0.0)) return false;
@@ -151,9 +153,9 @@ inline bool face_turn_residual(const Eigen::Vector3d& a, const Eigen::Vector3d& 
 
 /// Squared sum of the residuals of one interior edge under a fixed (non-min) mapping; +∞ for a
 /// degenerate triangle.
-inline double skew_edge_error(SkewMapping mapping, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
-                              const Eigen::Vector3d& p, const Eigen::Vector3d& q,
-                              double parallelogram_length) {
+inline double skew_edge_error(SkewMapping mapping, const Eigen::Vector3d& u,
+                              const Eigen::Vector3d& v, const Eigen::Vector3d& p,
+                              const Eigen::Vector3d& q, double parallelogram_length) {
   if (mapping == SkewMapping::parallelogram) {
     double r[parallelogram_residual_count];
     parallelogram_edge_residuals(u, v, p, q, parallelogram_length, r);

@@ -1,9 +1,9 @@
 #include "optimize/fair_skew.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <gtest/gtest.h>
 
 #include "core/errors.h"
 #include "core/topology.h"
@@ -21,7 +21,9 @@ Mesh bump_patch(unsigned seed = 4) {
 }
 
 Mesh saddle_patch() {
-  return height_grid({.cells = 8, .jitter = 0.4, .seed = 9, .height = [](double x, double y) { return 0.3 * (x * x - y * y); }});
+  return height_grid({.cells = 8, .jitter = 0.4, .seed = 9, .height = [](double x, double y) {
+                        return 0.3 * (x * x - y * y);
+                      }});
 }
 
 FairSkewResult fair(const Mesh& mesh, const FairSkewOptions& options = {}) {
@@ -40,14 +42,17 @@ TEST(FairSkew, lowers_the_skew_energy_and_keeps_the_topology) {
   EXPECT_GE(result.solves, 1);
   ASSERT_EQ(result.face_error_before.size(), mesh.F.rows());
   ASSERT_EQ(result.face_error_after.size(), mesh.F.rows());
-  EXPECT_NEAR(result.face_error_before.sum(), 2.0 * result.energy_before, 1e-10 * result.energy_before);
-  EXPECT_NEAR(result.face_error_after.sum(), 2.0 * result.energy_after, 1e-10 * result.energy_before);
+  EXPECT_NEAR(result.face_error_before.sum(), 2.0 * result.energy_before,
+              1e-10 * result.energy_before);
+  EXPECT_NEAR(result.face_error_after.sum(), 2.0 * result.energy_after,
+              1e-10 * result.energy_before);
   const SkewEnergyResult recomputed = skew_energy(result.surface, build_topology(result.surface));
   EXPECT_NEAR(recomputed.total, result.energy_after, 1e-12 * result.energy_before);
 }
 
 TEST(FairSkew, objective_never_rises_across_accepted_steps) {
-  for (SkewMapping mapping : {SkewMapping::min, SkewMapping::reflection, SkewMapping::rotation, SkewMapping::parallelogram}) {
+  for (SkewMapping mapping : {SkewMapping::min, SkewMapping::reflection, SkewMapping::rotation,
+                              SkewMapping::parallelogram}) {
     const FairSkewResult result = fair(saddle_patch(), {.mapping = mapping});
     ASSERT_FALSE(result.history.empty());
     int accepted = 0;
@@ -61,7 +66,8 @@ TEST(FairSkew, objective_never_rises_across_accepted_steps) {
       if (!step.is_accepted) continue;
       ++accepted;
       // Ceres reports the cost after each accepted step; relative rounding of the cost sum only.
-      EXPECT_LE(step.objective, last * (1.0 + 1e-12)) << "solve " << step.solve << " iteration " << step.iteration;
+      EXPECT_LE(step.objective, last * (1.0 + 1e-12))
+          << "solve " << step.solve << " iteration " << step.iteration;
       last = step.objective;
     }
     EXPECT_GT(accepted, 0);
@@ -94,7 +100,8 @@ TEST(FairSkew, reported_surface_deviation_bounds_every_vertex) {
   EXPECT_NEAR(result.diagonal, diagonal, 1e-15 * diagonal);
   double max = 0.0, sum = 0.0;
   for (int v = 0; v < mesh.V.rows(); ++v) {
-    const double distance = testing::brute_force_distance(mesh, result.surface.V.row(v).transpose());
+    const double distance =
+        testing::brute_force_distance(mesh, result.surface.V.row(v).transpose());
     max = std::max(max, distance);
     sum += distance;
   }
@@ -103,7 +110,7 @@ TEST(FairSkew, reported_surface_deviation_bounds_every_vertex) {
   EXPECT_LE(max, result.max_surface_deviation + rounding);
   EXPECT_NEAR(max, result.max_surface_deviation, rounding);
   EXPECT_NEAR(sum / mesh.V.rows(), result.mean_surface_deviation, rounding);
-  EXPECT_GT(result.max_surface_deviation, 0.0);  // vertices left the input surface ...
+  EXPECT_GT(result.max_surface_deviation, 0.0);              // vertices left the input surface ...
   EXPECT_LT(result.max_surface_deviation, 0.02 * diagonal);  // ... but stayed near it
 }
 
@@ -113,14 +120,16 @@ TEST(FairSkew, on_surface_puts_every_vertex_on_the_input) {
   const double diagonal = bounding_box_diagonal(mesh);
   EXPECT_LT(result.max_surface_deviation, 1e-12 * diagonal);
   for (int v = 0; v < mesh.V.rows(); v += 7)
-    EXPECT_LT(testing::brute_force_distance(mesh, result.surface.V.row(v).transpose()), 1e-12 * diagonal);
+    EXPECT_LT(testing::brute_force_distance(mesh, result.surface.V.row(v).transpose()),
+              1e-12 * diagonal);
   EXPECT_LT(result.ratio, 0.5);
 }
 
 TEST(FairSkew, result_does_not_depend_on_units) {
   const Mesh mesh = bump_patch(10);
   // A power-of-two scale commutes with every rounding: the same iterations, bit for bit.
-  const Mesh scaled = testing::moved(mesh, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), 1024.0);
+  const Mesh scaled =
+      testing::moved(mesh, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), 1024.0);
   const FairSkewResult a = fair(mesh), b = fair(scaled);
   EXPECT_EQ(a.iterations, b.iterations);
   EXPECT_EQ(a.ratio, b.ratio);
@@ -128,10 +137,12 @@ TEST(FairSkew, result_does_not_depend_on_units) {
   EXPECT_EQ(b.max_surface_deviation, 1024.0 * a.max_surface_deviation);
   // Metres to millimetres and a shift: rounding differs, and a non-convex descent amplifies it
   // (an edge whose two mappings are nearly tied may choose differently), so only close.
-  const Mesh millimetres = testing::moved(mesh, Eigen::Matrix3d::Identity(), {2500.0, -400.0, 30.0}, 1000.0);
+  const Mesh millimetres =
+      testing::moved(mesh, Eigen::Matrix3d::Identity(), {2500.0, -400.0, 30.0}, 1000.0);
   const FairSkewResult c = fair(millimetres);
   EXPECT_NEAR(c.ratio, a.ratio, 0.1 * a.ratio);
-  EXPECT_NEAR(c.max_surface_deviation, 1000.0 * a.max_surface_deviation, 0.25 * c.max_surface_deviation);
+  EXPECT_NEAR(c.max_surface_deviation, 1000.0 * a.max_surface_deviation,
+              0.25 * c.max_surface_deviation);
 }
 
 TEST(FairSkew, is_deterministic) {

@@ -1,11 +1,10 @@
 #include "tests/support/skew_shapes.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
-
-#include <Eigen/Geometry>
 
 namespace tessella::testing {
 namespace {
@@ -30,8 +29,8 @@ Mesh grid_mesh(int nx, int ny, At at) {
 }
 
 // Closest point on triangle abc to x (Ericson, Real-Time Collision Detection, §5.1.5).
-Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                    const Eigen::Vector3d& c) {
+Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
+                                    const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   const Eigen::Vector3d ab = b - a, ac = c - a, ax = x - a;
   const double d1 = ab.dot(ax), d2 = ac.dot(ax);
   if (d1 <= 0 && d2 <= 0) return a;
@@ -46,7 +45,8 @@ Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& x, const Eigen::Vecto
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
   const double denominator = 1.0 / (va + vb + vc);
   return a + ab * (vb * denominator) + ac * (vc * denominator);
 }
@@ -73,19 +73,23 @@ Mesh height_grid(const HeightGridOptions& options) {
   return grid_mesh(n, n, [&](int i, int j) {
     double x = -0.5 * options.size + i * cell, y = -0.5 * options.size + j * cell;
     const bool on_x_side = i == 0 || i == n, on_y_side = j == 0 || j == n;
-    const double dx = options.jitter * cell * unit(random), dy = options.jitter * cell * unit(random);
+    const double dx = options.jitter * cell * unit(random),
+                 dy = options.jitter * cell * unit(random);
     if (!on_x_side && !on_y_side) {
       x += dx;
       y += dy;
     } else if (options.jitter_boundary && on_x_side != on_y_side) {
-      if (on_x_side) y += dy;
-      else x += dx;
+      if (on_x_side)
+        y += dy;
+      else
+        x += dx;
     }
     return Eigen::Vector3d(x, y, options.height(x, y));
   });
 }
 
-Mesh jittered_torus(int n_major, int n_minor, double major, double minor, double jitter, unsigned seed) {
+Mesh jittered_torus(int n_major, int n_minor, double major, double minor, double jitter,
+                    unsigned seed) {
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   Mesh mesh;
@@ -102,7 +106,8 @@ Mesh jittered_torus(int n_major, int n_minor, double major, double minor, double
   for (int i = 0; i < n_major; ++i)
     for (int j = 0; j < n_minor; ++j) {
       const int a = i * n_minor + j, b = ((i + 1) % n_major) * n_minor + j;
-      const int c = ((i + 1) % n_major) * n_minor + (j + 1) % n_minor, d = i * n_minor + (j + 1) % n_minor;
+      const int c = ((i + 1) % n_major) * n_minor + (j + 1) % n_minor,
+                d = i * n_minor + (j + 1) % n_minor;
       // d(position)/du × d(position)/dv points outward for this parametrisation.
       mesh.F.row(f++) << a, b, c;
       mesh.F.row(f++) << a, c, d;
@@ -117,7 +122,8 @@ Eigen::Matrix3d random_rotation(unsigned seed) {
   return q.normalized().toRotationMatrix();
 }
 
-Mesh moved(const Mesh& mesh, const Eigen::Matrix3d& R, const Eigen::Vector3d& t, double scale, bool mirror) {
+Mesh moved(const Mesh& mesh, const Eigen::Matrix3d& R, const Eigen::Vector3d& t, double scale,
+           bool mirror) {
   Mesh result = mesh;
   for (int v = 0; v < mesh.V.rows(); ++v) {
     Eigen::Vector3d x = mesh.V.row(v).transpose();
@@ -131,8 +137,8 @@ Mesh moved(const Mesh& mesh, const Eigen::Matrix3d& R, const Eigen::Vector3d& t,
 double brute_force_distance(const Mesh& mesh, const Eigen::Vector3d& x) {
   double best = std::numeric_limits<double>::infinity();
   for (int f = 0; f < mesh.F.rows(); ++f) {
-    const Eigen::Vector3d closest =
-        closest_on_triangle(x, mesh.V.row(mesh.F(f, 0)), mesh.V.row(mesh.F(f, 1)), mesh.V.row(mesh.F(f, 2)));
+    const Eigen::Vector3d closest = closest_on_triangle(
+        x, mesh.V.row(mesh.F(f, 0)), mesh.V.row(mesh.F(f, 1)), mesh.V.row(mesh.F(f, 2)));
     best = std::min(best, (closest - x).squaredNorm());
   }
   return std::sqrt(best);
