@@ -91,7 +91,7 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
 
   Mesh start = input.mesh;
   if (o.fair) {
-    start = fair_skew(input.mesh, input.topology).surface;
+    start = fair_skew(input.mesh, input.topology, {.on_surface = true}).surface;
     report(o.common, "fair: skew-faired the input before rationalizing");
   }
   RationalizeOptions options = to_options(o, tolerance);
@@ -119,7 +119,7 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   info.met_tolerance = result.met_tolerance;
   info.iterations = result.iterations;
   info.seconds_total = result.seconds_total;
-  // With --fair the deviation is measured to the faired start, which fair_skew keeps on the input.
+  // With --fair the deviation is measured to the faired start, projected onto the input (on_surface).
   info.surface_dev_max = result.surface_dev_max;
   info.surface_dev_mean = result.surface_dev_mean;
   write_run_output(o.output, result.panels, info);
