@@ -348,6 +348,7 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
   // Fixed mode, 16 classes, a few iterations: per-stage timings from IterationStats.
   RationalizeResult fixed;
   json iteration;
+  std::vector<double> cpu_at_iteration_end;  // process CPU seconds when each iteration finished
   stages.push_back(measure("rationalize fixed", [&](json& extra) {
     RationalizeOptions o;
     o.tolerance = {1e-9, true};
@@ -356,6 +357,7 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
     o.max_types = 16;
     o.max_iterations = options.iterations > 0 ? options.iterations
                        : mesh.F.rows() <= 20000 ? 11 : mesh.F.rows() <= 200000 ? 5 : 3;
+    o.on_iteration = [&](const IterationStats&) { cpu_at_iteration_end.push_back(cpu_seconds()); };
     fixed = rationalize(read, topology, o);
     extra["iterations"] = fixed.iterations;
     extra["note"] = "setup (oracle, Poisson pattern, grow_to 16) + all iterations";
@@ -388,6 +390,10 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
     iteration["first_iteration_s"] = first;
     iteration["seconds"] = seconds * k;
     iteration["min_seconds"] = n > 0 ? fastest : 0.0;
+    // CPU of iterations 2…: between the ends of the first and the last (all threads, whole process).
+    iteration["cpu_seconds"] = n > 0 && cpu_at_iteration_end.size() >= 2
+                                   ? (cpu_at_iteration_end.back() - cpu_at_iteration_end.front()) * k
+                                   : 0.0;
     iteration["assignment"] = sum.assignment * k;
     iteration["canonical_fit"] = sum.canonical_fit * k;
     iteration["placement"] = sum.placement * k;
@@ -859,16 +865,16 @@ std::string markdown(const json& report) {
         "Reference: the coupled 3V × 3V matrix of the global solve (uniform Laplacian ⊗ I₃ + α/9 n nᵀ per "
         "face corner pair + β boundary + μ I) built in the bench, CHOLMOD supernodal LLᵀ, symbolic "
         "analysis excluded, median of repeats.\n\n"
-        "| triangles | setup s | s/iteration | fastest | assignment | canonical fit | placement | closest points | assembly | "
+        "| triangles | setup s | s/iteration | fastest | CPU s/iteration | assignment | canonical fit | placement | closest points | assembly | "
         "factorisation | solve | reference fact. | reference solve | **ratio** | ref nnz(L) | ref GFlop |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const json& s : report["sizes"]) {
     if (!s.contains("iteration")) continue;
     const json& it = s["iteration"];
     const json& ref = s["reference"];
     md << "| " << thousands(s["triangles"].get<long long>()) << " | " << fmt("%.2f", it["setup_s"].get<double>())
        << " | **" << fmt("%.4f", it["seconds"].get<double>()) << "** | " << fmt("%.4f", it["min_seconds"].get<double>())
-       << " |";
+       << " | " << (it.value("cpu_seconds", 0.0) > 0 ? fmt("%.4f", it["cpu_seconds"].get<double>()) : std::string("—")) << " |";
     for (const char* key : {"assignment", "canonical_fit", "placement", "closest_points", "assembly", "factorisation",
                             "solve"})
       md << " " << fmt("%.4f", it[key].get<double>()) << " |";
