@@ -20,6 +20,9 @@ option(TESSELLA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 if(TESSELLA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Debian's static libceres.a carries unsanitized Eigen code; ASan changes Eigen's aligned-malloc
+  # rule, so both sides must agree that malloc is already aligned (ASan's is, to 16 bytes).
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
