@@ -65,7 +65,7 @@ struct CongruenceClasses::State {
           continue;
         }
         const PlanarCanonical& c = canonicals[type_of_face[f]];
-        distance[f] = internal::match_planar(c.c, c.norm2, faces[f].q, faces[f].norm2, allow_mirror).squared_distance;
+        distance[f] = internal::match_planar(c.c, faces[f].q, allow_mirror).squared_distance;
       }
     });
   }
@@ -153,14 +153,14 @@ int CongruenceClasses::assign() {
       // Start from the current class so that pruning bites at once; ties still go to the lower index.
       int best = s.type_of_face[f] >= 0 ? s.type_of_face[f] : 0;
       double best_distance =
-          internal::match_planar(canonicals[best].c, canonicals[best].norm2, face.q, face.norm2, s.allow_mirror)
+          internal::match_planar(canonicals[best].c, face.q, s.allow_mirror)
               .squared_distance;
       for (int k = 0; k < type_count; ++k) {
         if (k == best) continue;
         const double bound = distance_lower_bound(lengths[k], s.face_lengths[f]);
         if (bound > best_distance) continue;
         const double d =
-            internal::match_planar(canonicals[k].c, canonicals[k].norm2, face.q, face.norm2, s.allow_mirror)
+            internal::match_planar(canonicals[k].c, face.q, s.allow_mirror)
                 .squared_distance;
         if (d < best_distance || (d == best_distance && k < best)) {
           best = k;
@@ -261,7 +261,7 @@ TriangleFit CongruenceClasses::fit_of_face(int f) const {
     return identity;
   }
   const PlanarCanonical c = internal::make_planar(s.types[s.type_of_face[f]]);
-  const internal::PlanarMatch match = internal::match_planar(c.c, c.norm2, face.q, face.norm2, s.allow_mirror);
+  const internal::PlanarMatch match = internal::match_planar(c.c, face.q, s.allow_mirror);
   return internal::fit_from_match(match, c, face);
 }
 

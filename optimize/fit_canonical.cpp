@@ -21,7 +21,7 @@ double summed_distance(const std::vector<internal::PlanarTriangle>& planar, cons
                        bool allow_mirror) {
   const internal::PlanarCanonical c = internal::make_planar(shape);
   double sum = 0.0;
-  for (const auto& t : planar) sum += internal::match_planar(c.c, c.norm2, t.q, t.norm2, allow_mirror).squared_distance;
+  for (const auto& t : planar) sum += internal::match_planar(c.c, t.q, allow_mirror).squared_distance;
   return sum;
 }
 
@@ -44,7 +44,7 @@ struct CanonicalResiduals {
     for (size_t i = 0; i < planar->size(); ++i) {
       const auto& t = (*planar)[i];
       residuals(static_cast<Eigen::Index>(i)) =
-          std::sqrt(internal::match_planar(c.c, c.norm2, t.q, t.norm2, allow_mirror).squared_distance);
+          std::sqrt(internal::match_planar(c.c, t.q, allow_mirror).squared_distance);
     }
     return 0;
   }

@@ -117,22 +117,14 @@ class Loop {
         const int a = topology_.edge_faces(e, 0), b = topology_.edge_faces(e, 1);
         const auto& distance = classes_.distance_of_face();
         const int worst = (b >= 0 && distance[b] > distance[a]) ? b : a;
-        const int class_types = classes_.type_count();
+        const bool may_add_class =
+            options_.mode == RationalizeMode::incremental && classes_.type_count() < options_.max_types;
+        bool acted = true;
         if (custom_count < custom_budget) {
           // Custom panels first: each one spares the classes its misfit and costs only itself.
-          const int batch = std::max(1, custom_budget / 10);
-          std::vector<int> order(face_count);
-          std::iota(order.begin(), order.end(), 0);
-          std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return distance[x] > distance[y]; });
-          is_custom[worst] = 1;
-          ++custom_count;
-          for (int i = 0; i < face_count && custom_count < custom_budget && i < batch; ++i)
-            if (!is_custom[order[i]]) {
-              is_custom[order[i]] = 1;
-              ++custom_count;
-            }
+          custom_count += mark_custom_faces(worst, std::max(1, custom_budget / 10), custom_budget - custom_count, is_custom);
           classes_.set_custom_faces(is_custom);
-        } else if (options_.mode == RationalizeMode::incremental && class_types < options_.max_types) {
+        } else if (may_add_class) {
           classes_.add_class_from_face(worst);
           classes_.run_kmeans(3);
           alpha = std::max(alpha * options_.weight_decay, options_.alpha * options_.min_weight_share);
@@ -142,12 +134,13 @@ class Loop {
           finish_iteration(stats, iteration_start, result);
           break;  // at the caps and no longer improving: the best iterate stands
         } else {
-          goto solve;
+          acted = false;  // at the caps: keep iterating a while before giving up
         }
-        since_progress = 0;
-        best_since_change = std::numeric_limits<double>::infinity();
+        if (acted) {
+          since_progress = 0;
+          best_since_change = std::numeric_limits<double>::infinity();
+        }
       }
-    solve:
       stats.energy = global_step(current, panels, alpha, beta, stats.timings);
       finish_iteration(stats, iteration_start, result);
     }
@@ -161,6 +154,22 @@ class Loop {
   }
 
  private:
+  // Marks `worst` and then the faces fitting their class worst as custom panels: at most `batch`
+  // more, never more than `room` in all. Returns how many were marked.
+  int mark_custom_faces(int worst, int batch, int room, std::vector<char>& is_custom) const {
+    const auto& distance = classes_.distance_of_face();
+    const int face_count = static_cast<int>(distance.size());
+    if (room <= 0) return 0;
+    std::vector<int> order(face_count);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return distance[x] > distance[y]; });
+    int marked = 0;
+    if (!is_custom[worst] && marked < room) is_custom[worst] = 1, ++marked;
+    for (int i = 0; i < face_count && marked < room && i < batch; ++i)
+      if (!is_custom[order[i]]) is_custom[order[i]] = 1, ++marked;
+    return marked;
+  }
+
   void finish_iteration(IterationStats& stats, Clock::time_point start, RationalizeResult& result) {
     stats.seconds = seconds_since(start);
     result.history.push_back(stats);

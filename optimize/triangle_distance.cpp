@@ -9,7 +9,7 @@ namespace tessella {
 TriangleFit triangle_distance(const Eigen::Matrix3d& p, const Eigen::Matrix3d& q, bool allow_mirror) {
   const internal::PlanarTriangle pp = internal::make_planar(p);
   const internal::PlanarTriangle qq = internal::make_planar(q);
-  const internal::PlanarMatch match = internal::match_planar(pp.q, pp.norm2, qq.q, qq.norm2, allow_mirror);
+  const internal::PlanarMatch match = internal::match_planar(pp.q, qq.q, allow_mirror);
 
   TriangleFit fit;
   fit.squared_distance = match.squared_distance;

@@ -16,7 +16,6 @@ struct PlanarTriangle {
   Eigen::Vector3d centroid;
   Eigen::Matrix3d frame;                 ///< columns u, w, n
   std::array<Eigen::Vector2d, 3> q;      ///< centred 2D corners
-  double norm2 = 0.0;                    ///< Σ |q_l|²
 };
 
 inline PlanarTriangle make_planar(const Eigen::Matrix3d& corners) {
@@ -30,11 +29,9 @@ inline PlanarTriangle make_planar(const Eigen::Matrix3d& corners) {
   t.frame.col(0) = u;
   t.frame.col(1) = w;
   t.frame.col(2) = n;
-  t.norm2 = 0.0;
   for (int l = 0; l < 3; ++l) {
     const Eigen::Vector3d d = corners.row(l).transpose() - t.centroid;
     t.q[l] = Eigen::Vector2d(d.dot(u), d.dot(w));
-    t.norm2 += t.q[l].squaredNorm();
   }
   return t;
 }
@@ -43,7 +40,6 @@ inline PlanarTriangle make_planar(const Eigen::Matrix3d& corners) {
 struct PlanarCanonical {
   std::array<Eigen::Vector2d, 3> c;
   Eigen::Vector2d centroid;
-  double norm2 = 0.0;
 };
 
 inline PlanarCanonical make_planar(const CanonicalTriangle& shape) {
@@ -52,7 +48,6 @@ inline PlanarCanonical make_planar(const CanonicalTriangle& shape) {
   const Eigen::Vector2d corners[3] = {{0, 0}, {shape.x1, 0}, {shape.x2, shape.y2}};
   for (int l = 0; l < 3; ++l) {
     p.c[l] = corners[l] - p.centroid;
-    p.norm2 += p.c[l].squaredNorm();
   }
   return p;
 }
@@ -73,8 +68,7 @@ struct PlanarMatch {
 /// Least Σ_l |Rθ p_σ(l) − q_l|² over θ for each allowed (σ, flip); ties keep the earlier candidate.
 /// With allow_mirror all 6 correspondences on both sides (= the 3D optimum over proper rotations);
 /// without it the 3 cyclic correspondences, unflipped.
-inline PlanarMatch match_planar(const std::array<Eigen::Vector2d, 3>& p, double p_norm2,
-                                const std::array<Eigen::Vector2d, 3>& q, double q_norm2,
+inline PlanarMatch match_planar(const std::array<Eigen::Vector2d, 3>& p, const std::array<Eigen::Vector2d, 3>& q,
                                 bool allow_mirror) {
   PlanarMatch best;
   double best_score = -1.0;  // sqrt(A² + B²): larger is closer
@@ -114,8 +108,6 @@ inline PlanarMatch match_planar(const std::array<Eigen::Vector2d, 3>& p, double 
     const double ry = best.sin_theta * px + best.cos_theta * py - q[l].y();
     best.squared_distance += rx * rx + ry * ry;
   }
-  (void)p_norm2;
-  (void)q_norm2;
   return best;
 }
 

@@ -8,7 +8,7 @@ CanonicalTriangle procrustes_step(const std::vector<const PlanarTriangle*>& memb
   std::array<Eigen::Vector2d, 3> mean{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   sum_before = 0.0;
   for (const PlanarTriangle* t : members) {
-    const PlanarMatch match = match_planar(canonical.c, canonical.norm2, t->q, t->norm2, allow_mirror);
+    const PlanarMatch match = match_planar(canonical.c, t->q, allow_mirror);
     sum_before += match.squared_distance;
     const auto& sigma = kCorrespondences[match.correspondence];
     const double s = match.flipped ? -1.0 : 1.0;

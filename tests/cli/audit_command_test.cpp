@@ -17,15 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_tessella;
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // A package made by the binary from a hand-built run: an equilateral grid whose panels were moved
 // by up to `jiggle_m`, audited against 3 mm.
 fs::path fabricated_package(const fs::path& dir, double jiggle_m) {
@@ -40,15 +31,15 @@ fs::path fabricated_package(const fs::path& dir, double jiggle_m) {
   run.info.surface_dev_mean = 0.0002;
   fs::create_directories(dir / "run");
   write_run_folder((dir / "run").string(), run);
-  const testing::CommandResult made = run_tessella("fabricate " + quoted(dir / "run") + " -o " + quoted(dir / "pkg"));
+  const testing::CommandResult made = run_tessella("fabricate " + testing::quoted(dir / "run") + " -o " + testing::quoted(dir / "pkg"));
   EXPECT_TRUE(made.exit_code == 0 || made.exit_code == 1) << made.err;
   return dir / "pkg";
 }
 
 TEST(AuditCommand, recomputed_audit_equals_the_package_s_audit_json) {
   const fs::path pkg = fabricated_package(testing::fresh_temp_dir("audit_equals"), 0.002);
-  const nlohmann::json stored = nlohmann::json::parse(slurp(pkg / "audit.json"));
-  const testing::CommandResult result = run_tessella("audit " + quoted(pkg) + " --json");
+  const nlohmann::json stored = nlohmann::json::parse(testing::read_file(pkg / "audit.json"));
+  const testing::CommandResult result = run_tessella("audit " + testing::quoted(pkg) + " --json");
   ASSERT_TRUE(result.exit_code == 0 || result.exit_code == 1) << result.err;
   const nlohmann::json recomputed = nlohmann::json::parse(result.out);
   // Every figure, bit for bit: the same corners and topology give the same arithmetic.
@@ -61,10 +52,10 @@ TEST(AuditCommand, recomputed_audit_equals_the_package_s_audit_json) {
 
 TEST(AuditCommand, exits_1_on_a_violation_and_0_under_a_looser_tolerance) {
   const fs::path pkg = fabricated_package(testing::fresh_temp_dir("audit_tolerance"), 0.002);
-  const testing::CommandResult strict = run_tessella("audit " + quoted(pkg));
+  const testing::CommandResult strict = run_tessella("audit " + testing::quoted(pkg));
   EXPECT_EQ(strict.exit_code, 1);
   EXPECT_NE(strict.out.find("FAIL"), std::string::npos) << strict.out;
-  const testing::CommandResult loose = run_tessella("audit " + quoted(pkg) + " --tolerance 0.05m");
+  const testing::CommandResult loose = run_tessella("audit " + testing::quoted(pkg) + " --tolerance 0.05m");
   EXPECT_EQ(loose.exit_code, 0) << loose.out << loose.err;
   EXPECT_NE(loose.out.find("PASS"), std::string::npos);
   EXPECT_NE(loose.out.find("violations       0"), std::string::npos) << loose.out;
@@ -72,7 +63,7 @@ TEST(AuditCommand, exits_1_on_a_violation_and_0_under_a_looser_tolerance) {
 
 TEST(AuditCommand, a_clean_package_passes) {
   const fs::path pkg = fabricated_package(testing::fresh_temp_dir("audit_clean"), 0.0002);
-  const testing::CommandResult result = run_tessella("audit " + quoted(pkg));
+  const testing::CommandResult result = run_tessella("audit " + testing::quoted(pkg));
   EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
 }
 
@@ -80,8 +71,8 @@ TEST(AuditCommand, recomputes_from_the_panel_corners_not_from_the_stored_figures
   // Move one panel rigidly by 10 mm in panels.csv: it stays congruent to its type, so the folder
   // is valid, but its joints now open by about 10 mm, which the stored joints.csv does not say.
   const fs::path pkg = fabricated_package(testing::fresh_temp_dir("audit_tampered"), 0.0002);
-  ASSERT_EQ(run_tessella("audit " + quoted(pkg)).exit_code, 0);
-  std::istringstream in(slurp(pkg / "panels.csv"));
+  ASSERT_EQ(run_tessella("audit " + testing::quoted(pkg)).exit_code, 0);
+  std::istringstream in(testing::read_file(pkg / "panels.csv"));
   std::ostringstream out;
   std::string line;
   for (int row = 0; std::getline(in, line); ++row) {
@@ -100,17 +91,17 @@ TEST(AuditCommand, recomputes_from_the_panel_corners_not_from_the_stored_figures
   EXPECT_GT(result.summary.violations, 0);
   EXPECT_GT(result.summary.dev_max, 0.009);
   EXPECT_FALSE(result.differences.empty());
-  const testing::CommandResult binary = run_tessella("audit " + quoted(pkg));
+  const testing::CommandResult binary = run_tessella("audit " + testing::quoted(pkg));
   EXPECT_EQ(binary.exit_code, 1);
   EXPECT_NE(binary.out.find("differs from the files"), std::string::npos) << binary.out;
 }
 
 TEST(AuditCommand, a_missing_or_broken_package_exits_2) {
   const fs::path dir = testing::fresh_temp_dir("audit_broken");
-  EXPECT_EQ(run_tessella("audit " + quoted(dir / "none")).exit_code, 2);
+  EXPECT_EQ(run_tessella("audit " + testing::quoted(dir / "none")).exit_code, 2);
   const fs::path pkg = fabricated_package(dir, 0.0002);
   fs::remove(pkg / "joints.csv");
-  const testing::CommandResult result = run_tessella("audit " + quoted(pkg));
+  const testing::CommandResult result = run_tessella("audit " + testing::quoted(pkg));
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("joints.csv"), std::string::npos) << result.err;
 }

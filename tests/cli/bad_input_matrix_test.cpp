@@ -45,8 +45,6 @@ struct Row {
 
 void PrintTo(const Row& row, std::ostream* out) { *out << row.name; }
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
-
 std::string output_of(const Row& row) {
   if (!row.output.empty()) return row.output;
   return row.command == "fair" ? "out.obj" : "out";
@@ -54,10 +52,10 @@ std::string output_of(const Row& row) {
 
 std::string command_line(const Row& row, const fs::path& dir) {
   std::string line = row.command;
-  if (!row.input.empty()) line += " " + quoted(dir / row.input);
+  if (!row.input.empty()) line += " " + testing::quoted(dir / row.input);
   if (row.command == "cluster" && row.extra.find("--types") == std::string::npos) line += " --types 1";
   if (!row.extra.empty()) line += " " + row.extra;
-  if (row.command != "audit") line += " -o " + quoted(dir / output_of(row));
+  if (row.command != "audit") line += " -o " + testing::quoted(dir / output_of(row));
   return line;
 }
 

@@ -17,15 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_tessella;
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // A run folder of a flat 4 × 5 equilateral grid (1.2 m panels), its panels moved by `jiggle_m`:
 // with 0 every joint closes exactly.
 fs::path write_grid_run(const fs::path& dir, double jiggle_m, const std::string& tolerance = "3mm") {
@@ -46,26 +37,26 @@ fs::path write_grid_run(const fs::path& dir, double jiggle_m, const std::string&
 TEST(FabricateCommand, a_closing_package_passes_and_holds_every_file_of_the_design) {
   const fs::path dir = testing::fresh_temp_dir("fabricate_pass");
   const fs::path run = write_grid_run(dir / "run", 0.0);
-  const testing::CommandResult result = run_tessella("fabricate " + quoted(run) + " -o " + quoted(dir / "pkg"));
+  const testing::CommandResult result = run_tessella("fabricate " + testing::quoted(run) + " -o " + testing::quoted(dir / "pkg"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   for (const char* name : {"surface.obj", "panels.csv", "types.csv", "rationalization.json", "joints.csv",
                            "nodes.csv", "members.csv", "audit.json", "assembly.glb", "schedule.xlsx",
                            "report.html", "drawings/T01.svg", "drawings/T01.dxf"})
     EXPECT_TRUE(fs::is_regular_file(dir / "pkg" / name)) << name;
   EXPECT_TRUE(fs::is_directory(dir / "pkg" / "cutting"));
-  EXPECT_NE(slurp(dir / "pkg" / "audit.json").find("\"pass\": true"), std::string::npos);
+  EXPECT_NE(testing::read_file(dir / "pkg" / "audit.json").find("\"pass\": true"), std::string::npos);
 }
 
 TEST(FabricateCommand, a_failing_audit_exits_1_and_still_writes_the_package_marked_fail) {
   const fs::path dir = testing::fresh_temp_dir("fabricate_fail");
   const fs::path run = write_grid_run(dir / "run", 0.004);
-  const testing::CommandResult result = run_tessella("fabricate " + quoted(run) + " -o " + quoted(dir / "pkg"));
+  const testing::CommandResult result = run_tessella("fabricate " + testing::quoted(run) + " -o " + testing::quoted(dir / "pkg"));
   EXPECT_EQ(result.exit_code, 1) << result.err;
-  EXPECT_NE(slurp(dir / "pkg" / "audit.json").find("\"pass\": false"), std::string::npos);
+  EXPECT_NE(testing::read_file(dir / "pkg" / "audit.json").find("\"pass\": false"), std::string::npos);
   EXPECT_NE(result.err.find("FAIL"), std::string::npos);
   // A looser ε for the same run passes.
   const testing::CommandResult loose =
-      run_tessella("fabricate " + quoted(run) + " --tolerance 50mm -o " + quoted(dir / "pkg-loose"));
+      run_tessella("fabricate " + testing::quoted(run) + " --tolerance 50mm -o " + testing::quoted(dir / "pkg-loose"));
   EXPECT_EQ(loose.exit_code, 0) << loose.err;
 }
 
@@ -73,30 +64,30 @@ TEST(FabricateCommand, a_bad_run_folder_exits_2_and_creates_no_output) {
   const fs::path dir = testing::fresh_temp_dir("fabricate_bad_run");
   const fs::path run = write_grid_run(dir / "run", 0.0);
   fs::remove(run / "types.csv");
-  const testing::CommandResult missing = run_tessella("fabricate " + quoted(run) + " -o " + quoted(dir / "pkg"));
+  const testing::CommandResult missing = run_tessella("fabricate " + testing::quoted(run) + " -o " + testing::quoted(dir / "pkg"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find((run / "types.csv").string()), std::string::npos) << missing.err;
   EXPECT_FALSE(fs::exists(dir / "pkg"));
 
   // A panel edited out of congruence.
   const fs::path run2 = write_grid_run(dir / "run2", 0.0);
-  std::string panels = slurp(run2 / "panels.csv");
+  std::string panels = testing::read_file(run2 / "panels.csv");
   const size_t row = panels.find('\n') + 1;
   const size_t x0 = panels.find(',', panels.find(',', panels.find(',', row) + 1) + 1) + 1;
   panels.insert(x0, "0.01");  // prefix the x0 field: 0.01… changes the corner by centimetres or more
   std::ofstream(run2 / "panels.csv", std::ios::binary) << panels;
-  const testing::CommandResult bent = run_tessella("fabricate " + quoted(run2) + " -o " + quoted(dir / "pkg"));
+  const testing::CommandResult bent = run_tessella("fabricate " + testing::quoted(run2) + " -o " + testing::quoted(dir / "pkg"));
   EXPECT_EQ(bent.exit_code, 2);
   EXPECT_NE(bent.err.find("panels.csv"), std::string::npos) << bent.err;
   EXPECT_FALSE(fs::exists(dir / "pkg"));
 
   const testing::CommandResult absent =
-      run_tessella("fabricate " + quoted(dir / "no-such-run") + " -o " + quoted(dir / "pkg"));
+      run_tessella("fabricate " + testing::quoted(dir / "no-such-run") + " -o " + testing::quoted(dir / "pkg"));
   EXPECT_EQ(absent.exit_code, 2);
   EXPECT_FALSE(fs::exists(dir / "pkg"));
 
   const testing::CommandResult bad_option =
-      run_tessella("fabricate " + quoted(run2) + " --sheet 3210mm -o " + quoted(dir / "pkg"));
+      run_tessella("fabricate " + testing::quoted(run2) + " --sheet 3210mm -o " + testing::quoted(dir / "pkg"));
   EXPECT_EQ(bad_option.exit_code, 2);
   EXPECT_FALSE(fs::exists(dir / "pkg"));
 }
@@ -104,13 +95,13 @@ TEST(FabricateCommand, a_bad_run_folder_exits_2_and_creates_no_output) {
 TEST(FabricateCommand, the_same_run_gives_byte_identical_packages) {
   const fs::path dir = testing::fresh_temp_dir("fabricate_deterministic");
   const fs::path run = write_grid_run(dir / "run", 0.002);
-  run_tessella("fabricate " + quoted(run) + " -o " + quoted(dir / "a"));
-  run_tessella("fabricate " + quoted(run) + " -o " + quoted(dir / "b"));
+  run_tessella("fabricate " + testing::quoted(run) + " -o " + testing::quoted(dir / "a"));
+  run_tessella("fabricate " + testing::quoted(run) + " -o " + testing::quoted(dir / "b"));
   int files = 0;
   for (const fs::directory_entry& entry : fs::recursive_directory_iterator(dir / "a")) {
     if (!entry.is_regular_file()) continue;
     const fs::path relative = fs::relative(entry.path(), dir / "a");
-    EXPECT_EQ(slurp(entry.path()), slurp(dir / "b" / relative)) << relative;
+    EXPECT_EQ(testing::read_file(entry.path()), testing::read_file(dir / "b" / relative)) << relative;
     ++files;
   }
   EXPECT_GT(files, 12);

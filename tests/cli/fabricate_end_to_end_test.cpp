@@ -13,8 +13,6 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_tessella;
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
-
 nlohmann::json read_json(const fs::path& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in);
@@ -23,14 +21,14 @@ nlohmann::json read_json(const fs::path& path) {
 TEST(FabricateEndToEnd, rationalize_fabricate_and_audit_agree_on_the_dome) {
   // The dome example (576 faces, 30 m diagonal) at ε = 20 mm: rationalize reaches it in ~2 s.
   const fs::path dir = testing::fresh_temp_dir("fabricate_end_to_end");
-  ASSERT_EQ(run_tessella("example dome -o " + quoted(dir / "dome.obj")).exit_code, 0);
+  ASSERT_EQ(run_tessella("example dome -o " + testing::quoted(dir / "dome.obj")).exit_code, 0);
   const testing::CommandResult rationalized =
-      run_tessella("rationalize " + quoted(dir / "dome.obj") + " --tolerance 20mm --quiet -o " + quoted(dir / "run"));
+      run_tessella("rationalize " + testing::quoted(dir / "dome.obj") + " --tolerance 20mm --quiet -o " + testing::quoted(dir / "run"));
   ASSERT_TRUE(rationalized.exit_code == 0 || rationalized.exit_code == 1) << rationalized.err;
   const testing::CommandResult fabricated =
-      run_tessella("fabricate " + quoted(dir / "run") + " --quiet -o " + quoted(dir / "pkg"));
+      run_tessella("fabricate " + testing::quoted(dir / "run") + " --quiet -o " + testing::quoted(dir / "pkg"));
   ASSERT_TRUE(fabricated.exit_code == 0 || fabricated.exit_code == 1) << fabricated.err;
-  const testing::CommandResult audited = run_tessella("audit " + quoted(dir / "pkg") + " --json");
+  const testing::CommandResult audited = run_tessella("audit " + testing::quoted(dir / "pkg") + " --json");
   EXPECT_EQ(audited.exit_code, fabricated.exit_code);
 
   const nlohmann::json run = read_json(dir / "run" / "rationalization.json");

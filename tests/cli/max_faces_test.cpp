@@ -16,11 +16,9 @@ namespace {
 namespace fs = std::filesystem;
 using namespace testing::robust;
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
-
 std::string output_arguments(const std::string& command, const fs::path& dir) {
   const std::string types = command == "cluster" ? " --types 1" : "";
-  return types + " -o " + quoted(dir / (command == "fair" ? "out.obj" : "out"));
+  return types + " -o " + testing::quoted(dir / (command == "fair" ? "out.obj" : "out"));
 }
 
 TEST(MaxFaces, a_larger_input_is_refused_with_exit_2_before_any_work_by_every_command) {
@@ -30,7 +28,7 @@ TEST(MaxFaces, a_larger_input_is_refused_with_exit_2_before_any_work_by_every_co
   for (const std::string command : {"run", "rationalize", "cluster", "fair"}) {
     for (const auto& [input, extra] : {std::pair{"grid.obj", ""}, std::pair{"quads.obj", " --triangulate"}}) {
       const FolderSnapshot before = snapshot_folder(dir);
-      const testing::CommandResult r = testing::run_tessella(command + " " + quoted(dir / input) + extra +
+      const testing::CommandResult r = testing::run_tessella(command + " " + testing::quoted(dir / input) + extra +
                                                              " --max-faces 7" + output_arguments(command, dir));
       SCOPED_TRACE(command + " " + input);
       EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -45,7 +43,7 @@ TEST(MaxFaces, an_input_at_the_limit_is_accepted) {
   write_file(dir / "grid.obj", grid_obj());
   for (const std::string command : {"run", "rationalize", "cluster", "fair"}) {
     const testing::CommandResult r =
-        testing::run_tessella(command + " " + quoted(dir / "grid.obj") + " --max-faces 8 --quiet" +
+        testing::run_tessella(command + " " + testing::quoted(dir / "grid.obj") + " --max-faces 8 --quiet" +
                               output_arguments(command, dir));
     EXPECT_EQ(r.exit_code, 0) << command << ": " << r.err;
     fs::remove_all(dir / "out");
@@ -56,14 +54,14 @@ TEST(MaxFaces, a_large_input_is_refused_at_once_and_the_default_limit_is_five_mi
   const fs::path dir = testing::fresh_temp_dir("max_faces_large");
   write_file(dir / "sheet.obj", wavy_sheet_obj(101));  // 20 000 faces
   const testing::CommandResult r =
-      testing::run_tessella("rationalize " + quoted(dir / "sheet.obj") + " --max-faces 19999 -o " + quoted(dir / "out"));
+      testing::run_tessella("rationalize " + testing::quoted(dir / "sheet.obj") + " --max-faces 19999 -o " + testing::quoted(dir / "out"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("the mesh has 20000 faces, more than --max-faces 19999"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // no progress: refused before the work
   EXPECT_FALSE(fs::exists(dir / "out"));
 
-  const testing::CommandResult zero = testing::run_tessella("cluster " + quoted(dir / "sheet.obj") +
-                                                            " --types 1 --max-faces 0 -o " + quoted(dir / "out"));
+  const testing::CommandResult zero = testing::run_tessella("cluster " + testing::quoted(dir / "sheet.obj") +
+                                                            " --types 1 --max-faces 0 -o " + testing::quoted(dir / "out"));
   EXPECT_EQ(zero.exit_code, 2);
   EXPECT_NE(zero.err.find("--max-faces"), std::string::npos) << zero.err;
 

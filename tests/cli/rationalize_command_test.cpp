@@ -16,13 +16,6 @@ namespace {
 using testing::fresh_temp_dir;
 using testing::run_tessella;
 
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::filesystem::path example_file(const std::filesystem::path& dir, const std::string& name) {
   const std::filesystem::path file = dir / (name + ".obj");
   const auto r = run_tessella("example " + name + " -o '" + file.string() + "'");
@@ -56,7 +49,7 @@ TEST(RationalizeCommand, same_input_and_options_give_byte_identical_outputs) {
     ASSERT_LE(r.exit_code, 1) << r.err;
   }
   for (const char* file : {"surface.obj", "panels.csv", "types.csv"})
-    EXPECT_EQ(slurp(dir / "a" / file), slurp(dir / "b" / file)) << file;
+    EXPECT_EQ(testing::read_file(dir / "a" / file), testing::read_file(dir / "b" / file)) << file;
 }
 
 TEST(RationalizeCommand, tolerance_not_met_writes_the_best_iterate_and_exits_1) {
@@ -94,11 +87,10 @@ TEST(ClusterCommand, writes_the_unchanged_surface_and_congruent_panels) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const RunFolder run = read_run_folder((dir / "run").string());
   EXPECT_EQ(run.panelization.types.size(), 8u);
-  EXPECT_EQ(slurp(dir / "run" / "surface.obj").empty(), false);
   // The surface is the input's: vertex for vertex (OBJ written at round-trip precision).
   const auto original = run_tessella("example hypar -o '" + (dir / "again.obj").string() + "'");
   ASSERT_EQ(original.exit_code, 0);
-  EXPECT_EQ(slurp(dir / "run" / "surface.obj"), slurp(dir / "again.obj"));
+  EXPECT_EQ(testing::read_file(dir / "run" / "surface.obj"), testing::read_file(dir / "again.obj"));
 }
 
 TEST(RunCommand, with_no_input_runs_the_built_in_example_into_a_package) {

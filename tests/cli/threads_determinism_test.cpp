@@ -14,13 +14,6 @@ namespace {
 using testing::fresh_temp_dir;
 using testing::run_tessella;
 
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Runs `command INPUT ARGS --threads N -o DIR/tN` for N = 1 and 2 and compares the run files.
 void expect_same_with_one_and_two_threads(const std::filesystem::path& dir, const std::string& command,
                                           const std::string& input, const std::string& arguments) {
@@ -30,7 +23,7 @@ void expect_same_with_one_and_two_threads(const std::filesystem::path& dir, cons
     ASSERT_EQ(r.exit_code, 0) << command << " --threads " << threads << ": " << r.err;
   }
   for (const char* file : {"surface.obj", "panels.csv", "types.csv"}) {
-    const std::string one = slurp(dir / "t1" / file), two = slurp(dir / "t2" / file);
+    const std::string one = testing::read_file(dir / "t1" / file), two = testing::read_file(dir / "t2" / file);
     ASSERT_FALSE(one.empty()) << file << " missing or empty";
     EXPECT_TRUE(one == two) << file << " differs between --threads 1 and --threads 2 (" << one.size() << " vs "
                             << two.size() << " bytes)";

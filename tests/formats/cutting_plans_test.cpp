@@ -22,13 +22,6 @@ using Tri = std::array<Eigen::Vector2d, 3>;
 // and far above rounding, far below the 3 mm kerf that is being checked.
 constexpr double tol_mm = 0.01;
 
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::array<double, 3> sorted_edges(const Tri& t) {
   std::array<double, 3> e{(t[1] - t[0]).norm(), (t[2] - t[1]).norm(), (t[0] - t[2]).norm()};
   std::sort(e.begin(), e.end());
@@ -50,7 +43,7 @@ bool inside(const Tri& t, const Eigen::Vector2d& p) {
 
 std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& path) {
   std::vector<std::vector<std::string>> rows;
-  std::istringstream in(slurp(path));
+  std::istringstream in(testing::read_file(path));
   std::string line;
   while (std::getline(in, line)) {
     std::vector<std::string> row;
@@ -250,7 +243,7 @@ TEST(WriteCuttingPlans, same_plan_gives_byte_identical_files) {
              b = fresh_temp_dir("WriteCuttingPlans.same_b");
   const auto files = write_cutting_plans(package, plan, a);
   write_cutting_plans(package, cutting_plan(package), b);
-  for (const auto& f : files) EXPECT_EQ(slurp(f), slurp(b / f.filename())) << f.filename();
+  for (const auto& f : files) EXPECT_EQ(testing::read_file(f), testing::read_file(b / f.filename())) << f.filename();
 }
 
 }  // namespace

@@ -23,13 +23,6 @@ using Tri = std::array<Eigen::Vector2d, 3>;
 // decimals in mm (SVG), so this leaves room only for real errors.
 constexpr double corner_tol_mm = 0.01;
 
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 Tri nominal_mm(const PanelType& type, double mm_per_unit) {
   return {Eigen::Vector2d(0, 0), Eigen::Vector2d(type.shape.x1, 0) * mm_per_unit,
           Eigen::Vector2d(type.shape.x2, type.shape.y2) * mm_per_unit};
@@ -228,8 +221,8 @@ TEST(WriteDrawings, same_package_gives_byte_identical_files) {
   for (const PanelType& type : package.types)
     for (const char* ext : {".svg", ".dxf"}) {
       const std::string name = type.id + ext;
-      EXPECT_FALSE(slurp(a / name).empty());
-      EXPECT_EQ(slurp(a / name), slurp(b / name)) << name;
+      EXPECT_FALSE(testing::read_file(a / name).empty());
+      EXPECT_EQ(testing::read_file(a / name), testing::read_file(b / name)) << name;
     }
   // Only the output files are left: temporaries were renamed into place.
   EXPECT_EQ(
@@ -244,7 +237,7 @@ TEST(WriteDrawings, svg_colours_are_configurable) {
   options.colours.cut = "#123456";
   options.colours.etch = "#654321";
   write_drawings(package, dir, options);
-  const std::string svg = slurp(dir / "T01.svg");
+  const std::string svg = testing::read_file(dir / "T01.svg");
   EXPECT_NE(svg.find("<g id=\"CUT\" fill=\"none\" stroke=\"#123456\""), std::string::npos);
   EXPECT_NE(svg.find("<g id=\"ETCH\" fill=\"none\" stroke=\"#654321\""), std::string::npos);
   EXPECT_EQ(testing::svg_dtd_errors(dir / "T01.svg"), "");

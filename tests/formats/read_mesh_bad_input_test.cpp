@@ -116,21 +116,6 @@ const std::string kAsciiStl =
     "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
     "endloop\nendfacet\nendsolid t\n";
 
-std::string base64(const std::string& data) {
-  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < data.size(); i += 3) {
-    std::uint32_t n = static_cast<unsigned char>(data[i]) << 16;
-    if (i + 1 < data.size()) n |= static_cast<unsigned char>(data[i + 1]) << 8;
-    if (i + 2 < data.size()) n |= static_cast<unsigned char>(data[i + 2]);
-    out += table[(n >> 18) & 63];
-    out += table[(n >> 12) & 63];
-    out += i + 1 < data.size() ? table[(n >> 6) & 63] : '=';
-    out += i + 2 < data.size() ? table[n & 63] : '=';
-  }
-  return out;
-}
-
 // One triangle: 36 bytes of float positions, then 3 uint16 indices and 2 bytes of padding.
 std::string triangle_buffer(std::uint16_t a = 0, std::uint16_t b = 1, std::uint16_t c = 2) {
   std::string out;
@@ -154,7 +139,7 @@ std::string gltf(const std::string& buffer = triangle_buffer()) {
          R"({"buffer":0,"byteOffset":36,"byteLength":6}],)"
          R"("buffers":[{"byteLength":)" +
          std::to_string(buffer.size()) + R"(,"uri":"data:application/octet-stream;base64,)" +
-         base64(buffer) + R"("}]})";
+         testing::base64(buffer) + R"("}]})";
 }
 
 std::string glb(std::string json, const std::string& bin) {

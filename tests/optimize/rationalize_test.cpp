@@ -90,6 +90,8 @@ TEST(Rationalize, custom_panels_stay_within_their_share_and_are_types_of_their_o
   const Topology topology = build_topology(mesh);
   const RationalizeResult r =
       rationalize(mesh, topology, {.tolerance = {0.001, true}, .max_types = 6, .max_iterations = 300, .custom_share = 0.05});
+  // ε = 0.1 % is out of reach at 6 classes on the dome (README), so the budget gets used.
+  EXPECT_GT(r.custom_panels, 0);
   EXPECT_LE(r.custom_panels, static_cast<int>(0.05 * mesh.F.rows()));
   EXPECT_EQ(static_cast<int>(r.panels.types.size()), r.class_types + r.custom_panels);
   EXPECT_LE(r.class_types, 6);

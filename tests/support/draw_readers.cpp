@@ -15,12 +15,10 @@ namespace tessella::testing {
 
 namespace {
 
-std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
-
 nlohmann::json run_script(const std::string& mode, const std::filesystem::path& file) {
   const auto script = source_dir() / "tests" / "support" / "draw_check.py";
-  const CommandResult r = run_command(std::string(debian_python()) + " " + quoted(script) + " " +
-                                      mode + " " + quoted(file));
+  const CommandResult r = run_command(std::string(debian_python()) + " " + testing::quoted(script) + " " +
+                                      mode + " " + testing::quoted(file));
   if (r.exit_code != 0) {
     ADD_FAILURE() << "draw_check.py " << mode << " " << file << " failed (" << r.exit_code
                   << "): " << r.err;
@@ -42,14 +40,14 @@ std::string svg_dtd_errors(const std::filesystem::path& svg) {
   if (!std::filesystem::exists(svg11_dtd()))
     return "missing " + svg11_dtd().string() + " (w3c-sgml-lib)";
   const CommandResult r =
-      run_command("xmllint --noout --nonet --dtdvalid " + quoted(svg11_dtd()) + " " + quoted(svg));
+      run_command("xmllint --noout --nonet --dtdvalid " + testing::quoted(svg11_dtd()) + " " + testing::quoted(svg));
   return r.exit_code == 0 ? "" : "exit " + std::to_string(r.exit_code) + ": " + r.err + r.out;
 }
 
 std::array<int, 2> rendered_size_px_at_25_4_dpi(const std::filesystem::path& svg) {
   const auto png = svg.parent_path() / (svg.stem().string() + ".render.png");
   const CommandResult r = run_command("rsvg-convert --dpi-x 25.4 --dpi-y 25.4 -f png -o " +
-                                      quoted(png) + " " + quoted(svg));
+                                      testing::quoted(png) + " " + testing::quoted(svg));
   if (r.exit_code != 0) return {-1, -1};
   std::ifstream in(png, std::ios::binary);
   unsigned char header[24] = {};

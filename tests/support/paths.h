@@ -21,6 +21,13 @@ CommandResult run_command(const std::string& command);
 /// Runs build_dir()/tessella with the given arguments (already shell-quoted where needed).
 CommandResult run_tessella(const std::string& arguments);
 
+/// A file's whole contents (binary); empty when it cannot be opened.
+std::string read_file(const std::filesystem::path& path);
+/// A path in single quotes for run_command (test paths hold no quote).
+inline std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+/// Standard base64 of `data` (glTF data URIs in test files).
+std::string base64(const std::string& data);
+
 /// Debian's python (the one that can import ezdxf and openpyxl).
 inline const char* debian_python() { return "/usr/bin/python3"; }
 

@@ -1,3 +1,4 @@
+#include "tests/support/paths.h"
 #include "tests/support/robust_files.h"
 
 #include <cmath>
@@ -24,21 +25,6 @@ std::string number(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.17g", value);
   return text;
-}
-
-std::string base64(const std::string& data) {
-  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < data.size(); i += 3) {
-    std::uint32_t n = static_cast<unsigned char>(data[i]) << 16;
-    if (i + 1 < data.size()) n |= static_cast<unsigned char>(data[i + 1]) << 8;
-    if (i + 2 < data.size()) n |= static_cast<unsigned char>(data[i + 2]);
-    out += table[(n >> 18) & 63];
-    out += table[(n >> 12) & 63];
-    out += i + 1 < data.size() ? table[(n >> 6) & 63] : '=';
-    out += i + 2 < data.size() ? table[n & 63] : '=';
-  }
-  return out;
 }
 
 std::string float_positions() {
@@ -205,7 +191,7 @@ std::string grid_glb_bin(const std::vector<std::uint16_t>& indices) {
 std::string grid_gltf_with(const std::vector<std::uint16_t>& indices, int component_type) {
   const std::string bin = grid_glb_bin(indices);
   return gltf_document(static_cast<int>(indices.size()), component_type, static_cast<int>(bin.size()),
-                       "data:application/octet-stream;base64," + base64(bin));
+                       "data:application/octet-stream;base64," + testing::base64(bin));
 }
 
 std::string grid_gltf() { return grid_gltf_with(grid_indices()); }
