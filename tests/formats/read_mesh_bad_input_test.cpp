@@ -393,7 +393,7 @@ class ReadMeshBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(ReadMeshBadInput, is_refused_with_one_line_naming_the_file) {
   const BadInput& row = GetParam();
-  const fs::path dir = testing::fresh_temp_dir("ReadMeshBadInput");
+  const fs::path dir = testing::fresh_temp_dir("ReadMeshBadInput/" + row.name);
   const fs::path path = dir / row.name;
   row.make(path);
   const std::string name = path.string();
