@@ -1,6 +1,7 @@
-# libFuzzer harnesses for read_mesh, one per format (issue 8): fuzz_read_obj, fuzz_read_ply,
-# fuzz_read_off, fuzz_read_stl, fuzz_read_gltf (.gltf and .glb). Only clang has libFuzzer; the
-# top-level CMakeLists adds this folder for clang builds, and scripts/fuzz drives it.
+# libFuzzer harnesses (issue 8): read_mesh, one per format (fuzz_read_obj, fuzz_read_ply,
+# fuzz_read_off, fuzz_read_stl, fuzz_read_gltf for .gltf and .glb), and read_run_folder
+# (fuzz_read_run_folder). Only clang has libFuzzer; the top-level CMakeLists adds this folder
+# for clang builds, and scripts/fuzz drives it.
 #
 # The readers are compiled again here with coverage and sanitizers, without the rest of
 # tessella_formats (and so without CGAL, Ceres and the writers). OpenMesh and tinygltf are
@@ -32,3 +33,27 @@ foreach(format obj ply off stl gltf)
   target_link_options(fuzz_read_${format} PRIVATE ${fuzz_link_flags})
   target_link_libraries(fuzz_read_${format} PRIVATE tessella_fuzz_readers)
 endforeach()
+
+# fuzz_read_run_folder: read_run_folder with its CSV and JSON parsing, on top of the OBJ reader
+# above (surface.obj). The write side of run_folder.cpp pulls in panel numbering and placement,
+# compiled here too so that the harness needs nothing from the main libraries.
+add_library(tessella_fuzz_run_folder STATIC
+  ${CMAKE_SOURCE_DIR}/formats/run_folder.cpp
+  ${CMAKE_SOURCE_DIR}/formats/internal/csv_table.cpp
+  ${CMAKE_SOURCE_DIR}/formats/atomic_output.cpp
+  ${CMAKE_SOURCE_DIR}/formats/write_mesh.cpp
+  ${CMAKE_SOURCE_DIR}/core/topology.cpp
+  ${CMAKE_SOURCE_DIR}/core/units.cpp
+  ${CMAKE_SOURCE_DIR}/core/validate_mesh.cpp
+  ${CMAKE_SOURCE_DIR}/fabricate/installation_sequence.cpp
+  ${CMAKE_SOURCE_DIR}/fabricate/number_panels.cpp
+  ${CMAKE_SOURCE_DIR}/fabricate/numbered_id.cpp
+  ${CMAKE_SOURCE_DIR}/fabricate/order_types.cpp
+  ${CMAKE_SOURCE_DIR}/fabricate/place_panel.cpp)
+target_compile_options(tessella_fuzz_run_folder PRIVATE ${fuzz_compile_flags})
+target_link_libraries(tessella_fuzz_run_folder PUBLIC tessella_fuzz_readers nlohmann_json::nlohmann_json)
+
+add_executable(fuzz_read_run_folder read_run_folder_fuzzer.cpp)
+target_compile_options(fuzz_read_run_folder PRIVATE ${fuzz_compile_flags})
+target_link_options(fuzz_read_run_folder PRIVATE ${fuzz_link_flags})
+target_link_libraries(fuzz_read_run_folder PRIVATE tessella_fuzz_run_folder)
