@@ -1,12 +1,13 @@
 #include "formats/atomic_output.h"
 
+#include <fcntl.h>  // AT_FDCWD
 #include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <charconv>
-#include <cstdio>
+#include <cstdio>  // renameat2, RENAME_EXCHANGE (glibc 2.28, _GNU_SOURCE)
 #include <cstring>
 #include <fstream>
 #include <string>
@@ -141,12 +142,24 @@ StagedFolder::~StagedFolder() {
 void StagedFolder::commit() {
   if (committed_) return;
   std::error_code error;
-  const fs::path old =
-      parent_of(path_) / ("." + path_.filename().string() + ".old-" + std::to_string(::getpid()));
   const bool replacing = fs::exists(fs::symlink_status(path_, error));
   if (replacing) {
     if (!fs::is_directory(fs::status(path_, error)))
       fail(path_, "exists and is a file, not a folder");
+    // One atomic exchange: the package path names the old folder, then the new one, and is never
+    // missing in between. The old folder ends up under the staging name (a killed process leaves
+    // it for remove_stale). Filesystems without RENAME_EXCHANGE get the two-rename path below.
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, path_.c_str(), RENAME_EXCHANGE) == 0) {
+      committed_ = true;
+      fs::remove_all(staging_, error);
+      return;
+    }
+    if (errno != EINVAL && errno != ENOSYS && errno != EOPNOTSUPP)
+      fail(path_, std::string("cannot swap the new folder in (") + std::strerror(errno) + ")");
+  }
+  const fs::path old =
+      parent_of(path_) / ("." + path_.filename().string() + ".old-" + std::to_string(::getpid()));
+  if (replacing) {
     fs::remove_all(old, error);
     if (std::rename(path_.c_str(), old.c_str()) != 0)
       fail(path_, std::string("cannot move the old folder aside (") + std::strerror(errno) + ")");

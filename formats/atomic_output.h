@@ -16,7 +16,9 @@ void write_file_atomically(const std::filesystem::path& path,
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
 /// Assembles an output folder under a temporary sibling name (`.NAME.tmp-PID`) and swaps it in on
-/// commit(); an existing folder is replaced whole only then. Destroyed without commit(), it removes
+/// commit(); an existing folder is replaced whole only then, in one atomic exchange (Linux
+/// renameat2 RENAME_EXCHANGE; two renames where the filesystem lacks it), so the path never goes
+/// missing. Destroyed without commit(), it removes
 /// what it staged. The constructor throws IoError when `path` exists and is a file, or its parent is
 /// missing or not writable. Stale staging folders of dead processes are removed on construction.
 class StagedFolder {
