@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <climits>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -21,6 +24,7 @@
 #include "fabricate/place_panel.h"
 #include "formats/atomic_output.h"
 #include "formats/internal/csv_table.h"
+#include "formats/internal/mesh_file_text.h"
 #include "formats/read_mesh.h"
 #include "formats/write_mesh.h"
 
@@ -54,6 +58,7 @@ std::string number(double value) {
 }
 
 using internal::CsvTable;
+using internal::shown;
 
 template <size_t N>
 CsvTable read_table(const fs::path& path, const std::array<const char*, N>& fixed) {
@@ -107,10 +112,12 @@ struct JsonReader {
     if (at(object, key, where).is_null()) return std::nan("");
     return real(object, key, where);
   }
-  long integer(const Json& object, const std::string& key, const std::string& where) const {
+  int int_value(const Json& object, const std::string& key, const std::string& where) const {
     const Json& value = at(object, key, where);
-    if (!value.is_number_integer()) fail("'" + where + key + "' is not an integer");
-    return value.get<long>();
+    if (!value.is_number_integer() || (value.is_number_unsigned() && value.get<std::uint64_t>() > INT_MAX) ||
+        (!value.is_number_unsigned() && (value.get<std::int64_t>() < INT_MIN || value.get<std::int64_t>() > INT_MAX)))
+      fail("'" + where + key + "' is not an integer within ±2147483647");
+    return static_cast<int>(value.get<std::int64_t>());
   }
   std::string text(const Json& object, const std::string& key, const std::string& where) const {
     const Json& value = at(object, key, where);
@@ -241,14 +248,14 @@ RunFolder read_run_folder(const std::string& folder) {
   for (size_t r = 0; r < types.rows.size(); ++r) {
     const std::string& id = types.rows[r][0];
     if (id.empty()) types.fail_at(r, "empty type_id");
-    if (!type_index.emplace(id, static_cast<int>(r)).second) types.fail_at(r, "duplicate type_id " + id);
+    if (!type_index.emplace(id, static_cast<int>(r)).second) types.fail_at(r, "duplicate type_id " + shown(id));
     const CanonicalTriangle shape{types.real(r, 4), types.real(r, 5), types.real(r, 6)};
-    if (!(shape.x1 > 0) || !(shape.y2 > 0)) types.fail_at(r, "type " + id + " needs x1 > 0 and y2 > 0");
+    if (!(shape.x1 > 0) || !(shape.y2 > 0)) types.fail_at(r, "type " + shown(id) + " needs x1 > 0 and y2 > 0");
     const std::array<double, 3> l = edge_lengths(canonical_corners(shape));
     const double scale = std::max({l[0], l[1], l[2]});
     for (int k = 0; k < 3; ++k)
       if (std::abs(types.real(r, 7 + k) - l[k]) > kRelative * scale)
-        types.fail_at(r, "type " + id + ": l" + std::to_string(k) + " does not match x1, x2, y2");
+        types.fail_at(r, "type " + shown(id) + ": l" + std::to_string(k) + " does not match x1, x2, y2");
     declared_counts.push_back({types.integer(r, 1), types.integer(r, 2), types.integer(r, 3)});
     p.types.push_back(shape);
   }
@@ -270,7 +277,7 @@ RunFolder read_run_folder(const std::string& folder) {
                             " faces)");
     if (p.type_of_face[f] >= 0) panels.fail_at(r, "face " + std::to_string(f) + " appears twice");
     const auto type = type_index.find(panels.rows[r][1]);
-    if (type == type_index.end()) panels.fail_at(r, "unknown type_id '" + panels.rows[r][1] + "' (not in types.csv)");
+    if (type == type_index.end()) panels.fail_at(r, "unknown type_id " + shown(panels.rows[r][1]) + " (not in types.csv)");
     p.type_of_face[f] = type->second;
     Eigen::Matrix3d corners;
     for (int k = 0; k < 3; ++k)
@@ -290,12 +297,12 @@ RunFolder read_run_folder(const std::string& folder) {
     const bool cyclic = matches({0, 1, 2}) || matches({1, 2, 0}) || matches({2, 0, 1});
     const bool mirrored = matches({2, 1, 0}) || matches({1, 0, 2}) || matches({0, 2, 1});
     if (!cyclic && !mirrored)
-      panels.fail_at(r, "panel " + panels.rows[r][0] + " is not congruent to its type " + type->first + " (edges " +
+      panels.fail_at(r, "panel " + shown(panels.rows[r][0]) + " is not congruent to its type " + shown(type->first) + " (edges " +
                             number(panel_l[0]) + ", " + number(panel_l[1]) + ", " + number(panel_l[2]) +
                             " vs " + number(type_l[0]) + ", " + number(type_l[1]) + ", " + number(type_l[2]) + ")");
     if (hand_column >= 0) {
       const std::string& hand = panels.rows[r][hand_column];
-      if (hand != "front" && hand != "back") panels.fail_at(r, "hand is '" + hand + "', expected front or back");
+      if (hand != "front" && hand != "back") panels.fail_at(r, "hand is " + shown(hand) + ", expected front or back");
       p.is_back[f] = hand == "back";
     } else {
       p.is_back[f] = !cyclic;
@@ -310,7 +317,7 @@ RunFolder read_run_folder(const std::string& folder) {
       }
     const std::array<long, 3>& declared = declared_counts[t];
     if (declared[0] != count || declared[1] != count - back || declared[2] != back)
-      types.fail_at(t, "type " + types.rows[t][0] + " declares " + std::to_string(declared[0]) + " panels (" +
+      types.fail_at(t, "type " + shown(types.rows[t][0]) + " declares " + std::to_string(declared[0]) + " panels (" +
                            std::to_string(declared[1]) + " front, " + std::to_string(declared[2]) +
                            " back) but panels.csv has " + std::to_string(count) + " (" +
                            std::to_string(count - back) + " front, " + std::to_string(back) + " back)");
@@ -322,10 +329,14 @@ RunFolder read_run_folder(const std::string& folder) {
   {
     std::ifstream in(dir / "rationalization.json", std::ios::binary);
     if (!in) throw IoError(reader.path + ": cannot open for reading");
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw IoError(reader.path + ": read error");
+    internal::check_utf8_text(reader.path, bytes);
     try {
-      json = Json::parse(in);
+      json = Json::parse(bytes);
     } catch (const Json::exception& error) {
-      reader.fail(std::string("not valid JSON: ") + error.what());
+      // nlohmann quotes the token it stopped at, which may be a million digits long.
+      reader.fail("not valid JSON: " + internal::one_line_excerpt(error.what()));
     }
   }
   if (!json.is_object()) reader.fail("not a JSON object");
@@ -336,13 +347,14 @@ RunFolder read_run_folder(const std::string& folder) {
   const Json& input = reader.at(json, "input", "");
   info.input_path = reader.text(input, "path", "input.");
   info.input_sha256 = reader.text(input, "sha256", "input.");
-  info.input_faces = static_cast<int>(reader.integer(input, "faces", "input."));
+  info.input_faces = reader.int_value(input, "faces", "input.");
   info.input_diagonal = reader.real(input, "diagonal", "input.");
   if (input.contains("units")) {
+    const std::string units = reader.text(input, "units", "input.");
     try {
-      info.units = parse_length_unit(reader.text(input, "units", "input."));
-    } catch (const InvalidInput& error) {
-      reader.fail(std::string("input.units: ") + error.what());
+      info.units = parse_length_unit(units);
+    } catch (const InvalidInput&) {
+      reader.fail("'input.units' is " + shown(units) + ", expected m, mm, cm, in or ft");
     }
   }
   if (info.input_faces != face_count)
@@ -361,7 +373,7 @@ RunFolder read_run_folder(const std::string& folder) {
   for (size_t t = 0; t < json_types.size(); ++t) {
     const std::string where = "types[" + std::to_string(t) + "].";
     if (json_types[t].contains("type_id") && reader.text(json_types[t], "type_id", where) != types.rows[t][0])
-      reader.fail(where + "type_id is not types.csv's " + types.rows[t][0]);
+      reader.fail(where + "type_id is not types.csv's " + shown(types.rows[t][0]));
     const double x1 = reader.real(json_types[t], "x1", where);
     if (std::abs(x1 - p.types[t].x1) > kRelative * p.types[t].x1)
       reader.fail(where + "x1 does not match types.csv");
@@ -371,8 +383,8 @@ RunFolder read_run_folder(const std::string& folder) {
   for (size_t i = 0; i < history.size(); ++i) {
     const std::string where = "history[" + std::to_string(i) + "].";
     IterationRecord record;
-    record.iteration = static_cast<int>(reader.integer(history[i], "iteration", where));
-    record.types = static_cast<int>(reader.integer(history[i], "types", where));
+    record.iteration = reader.int_value(history[i], "iteration", where);
+    record.types = reader.int_value(history[i], "types", where);
     record.max_joint_dev = reader.real_or_nan(history[i], "max_joint_dev", where);
     record.mean_joint_dev = reader.real_or_nan(history[i], "mean_joint_dev", where);
     record.energy = reader.real_or_nan(history[i], "energy", where);
@@ -381,7 +393,7 @@ RunFolder read_run_folder(const std::string& folder) {
   }
   const Json& status = reader.at(json, "status", "");
   info.met_tolerance = reader.flag(status, "met_tolerance", "status.");
-  info.iterations = static_cast<int>(reader.integer(status, "iterations", "status."));
+  info.iterations = reader.int_value(status, "iterations", "status.");
   info.seconds_total = reader.real(status, "seconds_total", "status.");
   if (json.contains("surface_dev")) {
     info.surface_dev_max = reader.real(json["surface_dev"], "max", "surface_dev.");

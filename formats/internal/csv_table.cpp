@@ -5,9 +5,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
+#include <iterator>
+#include <string_view>
 
 #include "core/errors.h"
+#include "formats/internal/mesh_file_text.h"
 
 namespace tessella::internal {
 
@@ -34,7 +36,7 @@ double CsvTable::real(size_t row, int col) const {
   errno = 0;
   const double value = std::strtod(field.c_str(), &end);
   if (field.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
-    fail_at(row, "column " + header[col] + " is not a finite number ('" + field + "')");
+    fail_at(row, "column " + header[col] + " is not a finite number (" + shown(field) + ")");
   return value;
 }
 
@@ -44,7 +46,7 @@ long CsvTable::integer(size_t row, int col) const {
   errno = 0;
   const long value = std::strtol(field.c_str(), &end, 10);
   if (field.empty() || *end != '\0' || errno == ERANGE)
-    fail_at(row, "column " + header[col] + " is not an integer ('" + field + "')");
+    fail_at(row, "column " + header[col] + " is not an integer (" + shown(field) + ")");
   return value;
 }
 
@@ -58,8 +60,24 @@ long CsvTable::integer(size_t row, const std::string& name, long lo, long hi) co
 
 bool CsvTable::flag(size_t row, const std::string& name) const {
   const std::string& field = text(row, name);
-  if (field != "0" && field != "1") fail_at(row, "column " + name + " is '" + field + "', expected 0 or 1");
+  if (field != "0" && field != "1") fail_at(row, "column " + name + " is " + shown(field) + ", expected 0 or 1");
   return field == "1";
+}
+
+void check_utf8_text(const std::string& path, std::string_view bytes) {
+  const bool utf16_mark = bytes.size() >= 2 && ((bytes[0] == '\xFF' && bytes[1] == '\xFE') ||
+                                                (bytes[0] == '\xFE' && bytes[1] == '\xFF'));
+  const std::size_t nul = bytes.find('\0');
+  if (!utf16_mark && nul == std::string_view::npos) return;
+  // Without a byte-order mark, UTF-16 shows as NUL bytes between the (ASCII) characters.
+  std::size_t even_nul = 0, odd_nul = 0;
+  const std::size_t pairs = std::min<std::size_t>(bytes.size(), 64) / 2;
+  for (std::size_t i = 0; i < 2 * pairs; ++i)
+    if (bytes[i] == '\0') ++(i % 2 ? odd_nul : even_nul);
+  const bool utf16 =
+      utf16_mark || (pairs >= 2 && ((odd_nul == pairs && even_nul == 0) || (even_nul == pairs && odd_nul == 0)));
+  if (utf16) throw InvalidInput(path + ": is UTF-16 text; save it as UTF-8");
+  throw InvalidInput(path + ": contains a NUL byte at offset " + std::to_string(nul) + ": binary data, not text");
 }
 
 CsvTable read_csv_table(const std::filesystem::path& path) {
@@ -68,18 +86,28 @@ CsvTable read_csv_table(const std::filesystem::path& path) {
   CsvTable table;
   table.path = path.string();
   if (!in) throw IoError(table.path + ": cannot open for reading");
-  std::string line;
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw IoError(table.path + ": read error");
+  check_utf8_text(table.path, bytes);
+  // A UTF-8 byte-order mark (spreadsheets write one with "CSV UTF-8") is not part of the header.
+  std::string_view text(bytes);
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   int line_number = 0;
   bool has_header = false;
-  while (std::getline(in, line)) {
+  while (!text.empty()) {
     ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::size_t end = text.find('\n');
+    std::string_view line = text.substr(0, end);
+    text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty()) continue;
     std::vector<std::string> fields;
-    std::string field;
-    std::istringstream split(line);
-    while (std::getline(split, field, ',')) fields.push_back(field);
-    if (line.back() == ',') fields.emplace_back();
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = line.find(',', start);
+      fields.emplace_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
     if (!has_header) {
       table.header = std::move(fields);
       has_header = true;
@@ -99,7 +127,7 @@ void require_leading_columns(const CsvTable& table, const std::vector<const char
   for (size_t c = 0; c < columns.size(); ++c) {
     if (c >= table.header.size()) table.fail(std::string("missing column ") + columns[c]);
     if (table.header[c] != columns[c])
-      table.fail("column " + std::to_string(c + 1) + " is '" + table.header[c] + "', expected '" + columns[c] + "'");
+      table.fail("column " + std::to_string(c + 1) + " is " + shown(table.header[c]) + ", expected '" + columns[c] + "'");
   }
 }
 

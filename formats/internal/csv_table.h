@@ -1,6 +1,7 @@
 #pragma once
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace tessella::internal {
@@ -30,10 +31,15 @@ struct CsvTable {
   bool flag(size_t row, const std::string& name) const;
 };
 
-/// Reads a CSV file: the first non-empty line is the header, every row must have as many fields.
-/// Throws InvalidInput for a missing file, an empty one or a row of the wrong width; IoError when
-/// the file cannot be opened.
+/// Reads a CSV file: the first non-empty line is the header, every row must have as many fields; a
+/// UTF-8 byte-order mark is skipped. Throws InvalidInput for a missing file, an empty one, UTF-16
+/// or binary content (check_utf8_text) or a row of the wrong width; IoError when the file cannot
+/// be opened. Field text in messages is cut short (internal::shown).
 CsvTable read_csv_table(const std::filesystem::path& path);
+
+/// Throws InvalidInput "PATH: is UTF-16 text; save it as UTF-8" for a UTF-16 byte-order mark or
+/// NUL bytes between ASCII characters, and "PATH: contains a NUL byte…" for other binary data.
+void check_utf8_text(const std::string& path, std::string_view bytes);
 
 /// Throws unless the header starts with exactly these columns, in this order.
 void require_leading_columns(const CsvTable& table, const std::vector<const char*>& columns);

@@ -218,7 +218,7 @@ TEST(RunFolder, rejects_a_panel_that_is_not_congruent_to_its_type) {
       }
     }
   });
-  expect_rejected(relabel, "panels.csv", "is not congruent to its type T01");
+  expect_rejected(relabel, "panels.csv", "is not congruent to its type 'T01'");
 }
 
 TEST(RunFolder, rejects_unknown_types_bad_numbers_and_mismatched_counts) {
