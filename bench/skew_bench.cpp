@@ -34,9 +34,12 @@ namespace {
 
 constexpr const char* default_bunny = "/work/shared/data/meshes/bunny_7k.off";
 
-// The seed's §H sampling: 40 boundary points evenly spaced on the square [−5, 5]² (corners
-// included), 200 interior points uniformly at random with no clearance, Delaunay, z = height(u, v)
-// with u, v ∈ [−1, 1].
+// The seed's §H sampling as examples/algebraic_patches.cpp draws it: 40 boundary points evenly
+// spaced on the square [−5, 5]² (corners included), 200 interior points uniformly at random with no
+// clearance, Delaunay, z = height(u, v) with u, v ∈ [−1, 1]. With the examples' generator seed the
+// mesh is the built-in example (checked by `--spread`); other seeds show how much the ratio owes to
+// the draw.
+constexpr unsigned example_seed = 20110901;
 Mesh seed_patch(const std::function<double(double, double)>& height, unsigned seed) {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
@@ -52,9 +55,12 @@ Mesh seed_patch(const std::function<double(double, double)>& height, unsigned se
       points.push_back(half_side * ((1.0 - s) * corners[side] + s * corners[(side + 1) % 4]));
     }
   std::mt19937_64 random(seed);
-  std::uniform_real_distribution<double> unit(-0.999, 0.999);
-  while (points.size() < 240)
-    points.emplace_back(half_side * unit(random), half_side * unit(random));
+  const auto unit = [&random] { return static_cast<double>(random() >> 11) * 0x1.0p-53; };
+  while (points.size() < 240) {
+    const double x = 0.999 * half_side * (2.0 * unit() - 1.0);
+    const double y = 0.999 * half_side * (2.0 * unit() - 1.0);
+    points.emplace_back(x, y);
+  }
   Delaunay triangulation;
   for (int i = 0; i < static_cast<int>(points.size()); ++i)
     triangulation.insert(Kernel::Point_2(points[i].x(), points[i].y()))->info() = i;
@@ -141,6 +147,33 @@ Mesh loop_subdivide(const Mesh& mesh) {
 }
 
 std::string bunny_path = default_bunny;
+std::string only_rows;  // `--only TEXT`: table rows whose shape contains TEXT
+std::vector<std::pair<std::string, double>> overrides;  // `--set key=value` on every row's options
+
+void apply_overrides(FairSkewOptions& options) {
+  for (const auto& [key, value] : overrides) {
+    if (key == "alpha")
+      options.alpha = value;
+    else if (key == "beta")
+      options.beta = value;
+    else if (key == "max_iterations")
+      options.max_iterations = static_cast<int>(value);
+    else if (key == "max_solves")
+      options.max_solves = static_cast<int>(value);
+    else if (key == "solve_tolerance")
+      options.solve_tolerance = value;
+    else if (key == "function_tolerance")
+      options.function_tolerance = value;
+    else if (key == "face_turn_weight")
+      options.face_turn_weight = value;
+    else if (key == "max_cg_iterations")
+      options.max_cg_iterations = static_cast<int>(value);
+    else if (key == "cholesky_vertex_limit")
+      options.cholesky_vertex_limit = static_cast<int>(value);
+    else
+      std::fprintf(stderr, "skew_bench: unknown option %s\n", key.c_str());
+  }
+}
 
 bool has_bunny() { return std::filesystem::is_regular_file(bunny_path); }
 
@@ -151,9 +184,10 @@ const Mesh& cached(const std::string& name, const std::function<Mesh()>& make) {
   return found->second;
 }
 
-double bump(double u, double v) { return 3.0 * std::exp(-3.0 * (u * u + v * v)); }
-double saddle(double u, double v) { return 2.0 * (u * u - v * v); }
-double wavy(double u, double v) { return std::sin(M_PI * u) * std::cos(M_PI * v); }
+// The heights of the built-in patches (examples/algebraic_patches.cpp).
+double bump(double u, double v) { return 3.0 * std::exp(-4.0 * (u * u + v * v)); }
+double saddle(double u, double v) { return 2.0 + 2.0 * (u * u - v * v); }
+double wavy(double u, double v) { return 1.0 + std::sin(M_PI * u) * std::cos(M_PI * v); }
 double paraboloid(double u, double v) { return 2.5 * (u * u + v * v); }
 
 struct Row {
@@ -178,16 +212,6 @@ std::vector<Row> table_rows() {
     rows.push_back({"bump", [] { return make_example("bump"); }, {.mapping = mapping}, "—", "—"});
   rows.push_back(
       {"bump", [] { return make_example("bump"); }, {.on_surface = true}, "on surface", "—"});
-  const std::vector<std::pair<std::string, double (*)(double, double)>> seed_shapes = {
-      {"bump", bump}, {"saddle", saddle}, {"wavy", wavy}};
-  for (const auto& [name, height] : seed_shapes)
-    rows.push_back(
-        {name + " (seed sampling)", [height] { return seed_patch(height, 7); }, {}, "—", "< 1 %"});
-  rows.push_back({"paraboloid (seed sampling)",
-                  [] { return seed_patch(paraboloid, 7); },
-                  {.pin_corners = true},
-                  "4 corners",
-                  "≤ 2.5 %"});
   rows.push_back({"torus", [] { return make_example("torus"); }, {}, "—", "≤ 18 %"});
   rows.push_back({"torus",
                   [] { return make_example("torus"); },
@@ -237,6 +261,48 @@ const char* mapping_name(SkewMapping mapping) {
   return "?";
 }
 
+// `--spread`: the ratio on the seed's sampling for random seeds 1..10 of each patch.
+int print_spread() {
+  const std::vector<std::pair<std::string, double (*)(double, double)>> shapes = {
+      {"bump", bump}, {"saddle", saddle}, {"wavy", wavy}, {"paraboloid", paraboloid}};
+  std::printf(
+      "| shape | pins | ratio (%%), generator seeds 1..10 | median (%%) | built-in (%%) "
+      "|\n|---|---|---|---|---|\n");
+  for (const auto& [name, height] : shapes) {
+    std::vector<double> ratios;
+    std::string cells;
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+      const Mesh mesh = seed_patch(height, seed);
+      if (seed == 1) {
+        const Mesh example = make_example(name);
+        const Mesh same = seed_patch(height, example_seed);
+        if (!(example.F == same.F && example.V == same.V)) {
+          std::fprintf(stderr, "skew_bench: seed_patch does not reproduce example %s\n",
+                       name.c_str());
+          return 3;
+        }
+      }
+      FairSkewOptions options{.pin_corners = name == "paraboloid"};
+      apply_overrides(options);
+      const FairSkewResult r = fair_skew(mesh, build_topology(mesh), options);
+      ratios.push_back(100.0 * r.ratio);
+      char cell[32];
+      std::snprintf(cell, sizeof cell, "%s%.2f", seed == 1 ? "" : ", ", 100.0 * r.ratio);
+      cells += cell;
+    }
+    std::sort(ratios.begin(), ratios.end());
+    const Mesh example = make_example(name);
+    FairSkewOptions options{.pin_corners = name == "paraboloid"};
+    apply_overrides(options);
+    const double example_ratio = fair_skew(example, build_topology(example), options).ratio;
+    std::printf("| %s | %s | %s | %.2f | %.2f |\n", name.c_str(),
+                name == "paraboloid" ? "4 corners" : "—", cells.c_str(),
+                0.5 * (ratios[4] + ratios[5]), 100.0 * example_ratio);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 // `--sweep`: CG iterations per step against time and ratio on the two 30k-triangle closed models.
 int print_sweep() {
   std::printf(
@@ -270,10 +336,13 @@ int print_table() {
       "CPU s |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& row : table_rows()) {
+    if (row.shape.find(only_rows) == std::string::npos) continue;
     const Mesh mesh = row.make();
     const Topology topology = build_topology(mesh);
+    FairSkewOptions options = row.options;
+    apply_overrides(options);
     const std::clock_t cpu_start = std::clock();
-    const FairSkewResult r = fair_skew(mesh, topology, row.options);
+    const FairSkewResult r = fair_skew(mesh, topology, options);
     const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     std::printf(
         "| %s | %d | %d | %s | %s | %.4g | %.4g | %.2f | %s | %.3f | %.4f | %d | %s | %.2f | %.2f "
@@ -330,7 +399,7 @@ BENCHMARK(bunny_28k)->Unit(benchmark::kMillisecond)->Iterations(1);
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool table = false;
+  bool table = false, spread = false;
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -338,11 +407,22 @@ int main(int argc, char** argv) {
       table = true;
     else if (arg == "--sweep")
       return print_sweep();
+    else if (arg == "--spread")
+      spread = true;
     else if (arg == "--bunny" && i + 1 < argc)
       bunny_path = argv[++i];
-    else
+    else if (arg == "--only" && i + 1 < argc)
+      only_rows = argv[++i];
+    else if (arg == "--set" && i + 1 < argc) {
+      const std::string assignment = argv[++i];
+      const size_t equals = assignment.find('=');
+      if (equals == std::string::npos) return 2;
+      overrides.emplace_back(assignment.substr(0, equals),
+                             std::stod(assignment.substr(equals + 1)));
+    } else
       rest.push_back(argv[i]);
   }
+  if (spread) return print_spread();
   if (table) return print_table();
   int count = static_cast<int>(rest.size());
   benchmark::Initialize(&count, rest.data());

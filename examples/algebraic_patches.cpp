@@ -24,8 +24,10 @@ constexpr int interior_points = 200;  // seed Chapter IV §H: 200 interior and 4
 constexpr int boundary_points = 40;
 
 // The plan points of seed §H: 40 boundary points evenly spaced around the square (10 per side,
-// corners included) and 200 random interior points. Interior points keep a small clearance from
-// the sides and from each other (dart throwing), so that no Delaunay triangle is a needle.
+// corners included) and 200 interior points drawn uniformly at random, as the seed samples them
+// (no clearance: the Delaunay triangulation keeps the needles and slivers such sampling makes, which
+// is what the seed's skew fairing starts from). Interior points stay inside 99.9 % of the half side
+// so that none lands on a side.
 std::vector<Eigen::Vector2d> plan_points() {
   std::vector<Eigen::Vector2d> points;
   const int per_side = boundary_points / 4;
@@ -36,18 +38,12 @@ std::vector<Eigen::Vector2d> plan_points() {
       const double s = static_cast<double>(t) / per_side;
       points.push_back(half_side_m * ((1.0 - s) * corners[side] + s * corners[(side + 1) % 4]));
     }
-  // Mean spacing of 240 points on the square is ~0.65 m; the clearances are fractions of it.
-  const double boundary_spacing_m = 2.0 * half_side_m / per_side;
-  const double side_clearance_m = 0.3 * boundary_spacing_m;
-  const double point_clearance_m = 0.25 * boundary_spacing_m;
+  const double reach_m = 0.999 * half_side_m;
   std::mt19937_64 generator(20110901);
   while (static_cast<int>(points.size()) < boundary_points + interior_points) {
-    const double reach = half_side_m - side_clearance_m;
-    const Eigen::Vector2d candidate(reach * (2.0 * uniform01(generator) - 1.0), reach * (2.0 * uniform01(generator) - 1.0));
-    const bool is_clear = std::all_of(points.begin(), points.end(), [&](const Eigen::Vector2d& q) {
-      return (q - candidate).norm() >= point_clearance_m;
-    });
-    if (is_clear) points.push_back(candidate);
+    const double x = reach_m * (2.0 * uniform01(generator) - 1.0);
+    const double y = reach_m * (2.0 * uniform01(generator) - 1.0);
+    points.emplace_back(x, y);
   }
   return points;
 }

@@ -216,14 +216,14 @@ class ParallelogramCost final
 // veto every step for the whole mesh; with it Levenberg–Marquardt's linear model sees the wall.
 class FaceTurnCost final : public ceres::SizedCostFunction<1, 3, 3, 3> {
  public:
-  explicit FaceTurnCost(const Eigen::Vector3d& input_normal)
-      : input_normal_(input_normal.normalized()) {}
+  FaceTurnCost(const Eigen::Vector3d& input_normal, double weight)
+      : input_normal_(input_normal.normalized()), weight_(weight) {}
 
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
     Eigen::Matrix<double, 1, 9> gradient;
     if (!internal::face_turn_residual(Eigen::Vector3d(x[0]), Eigen::Vector3d(x[1]),
                                       Eigen::Vector3d(x[2]), input_normal_, residuals[0],
-                                      jacobians ? &gradient : nullptr))
+                                      jacobians ? &gradient : nullptr, weight_))
       return false;
     if (jacobians)
       for (int k = 0; k < 3; ++k)
@@ -236,37 +236,39 @@ class FaceTurnCost final : public ceres::SizedCostFunction<1, 3, 3, 3> {
 
  private:
   Eigen::Vector3d input_normal_;
+  double weight_;
 };
 
 // √α n·(x − p): distance to the tangent plane at the footpoint (eq. 4.9); free to slide along it.
 class SurfaceCost final : public ceres::SizedCostFunction<1, 3> {
  public:
-  SurfaceCost(const Footpoint* foot, double sqrt_weight) : foot_(foot), sqrt_weight_(sqrt_weight) {}
+  SurfaceCost(const Footpoint* foot, const double* sqrt_weight)
+      : foot_(foot), sqrt_weight_(sqrt_weight) {}
 
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
-    residuals[0] = sqrt_weight_ * foot_->normal.dot(Eigen::Vector3d(x[0]) - foot_->point);
+    residuals[0] = *sqrt_weight_ * foot_->normal.dot(Eigen::Vector3d(x[0]) - foot_->point);
     if (jacobians && jacobians[0]) {
       Eigen::Map<Eigen::RowVector3d> out(jacobians[0]);
-      out = sqrt_weight_ * foot_->normal.transpose();
+      out = *sqrt_weight_ * foot_->normal.transpose();
     }
     return true;
   }
 
  private:
   const Footpoint* foot_;
-  double sqrt_weight_;
+  const double* sqrt_weight_;
 };
 
 // √β (I − d dᵀ)(x − y1): the offset of a boundary vertex from the line of its closest input
 // boundary edge (seed §IV.G, DESIGN.md §3.4).
 class BoundaryCost final : public ceres::SizedCostFunction<3, 3> {
  public:
-  BoundaryCost(const BoundaryLine* line, double sqrt_weight)
+  BoundaryCost(const BoundaryLine* line, const double* sqrt_weight)
       : line_(line), sqrt_weight_(sqrt_weight) {}
 
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
     const Eigen::Matrix3d projector =
-        sqrt_weight_ *
+        *sqrt_weight_ *
         (Eigen::Matrix3d::Identity() - line_->direction * line_->direction.transpose());
     Eigen::Map<Eigen::Vector3d> r(residuals);
     r = projector * (Eigen::Vector3d(x[0]) - line_->origin);
@@ -279,7 +281,7 @@ class BoundaryCost final : public ceres::SizedCostFunction<3, 3> {
 
  private:
   const BoundaryLine* line_;
-  double sqrt_weight_;
+  const double* sqrt_weight_;
 };
 
 // In `on_surface` mode a free vertex moves, during a solve, in the tangent plane of its footpoint
@@ -449,22 +451,21 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
           blocks, 4);
     }
   }
-  for (int f = 0; f < mesh.F.rows(); ++f) {
+  for (int f = 0; f < mesh.F.rows() && options.face_turn_weight > 0.0; ++f) {
     const int a = mesh.F(f, 0), b = mesh.F(f, 1), c = mesh.F(f, 2);
     if (a == b || b == c || a == c || (is_pinned[a] && is_pinned[b] && is_pinned[c])) continue;
     const Eigen::Vector3d xa = X.row(a), xb = X.row(b), xc = X.row(c);
-    problem.AddResidualBlock(new FaceTurnCost((xb - xa).cross(xc - xa)), nullptr, X.row(a).data(),
-                             X.row(b).data(), X.row(c).data());
+    problem.AddResidualBlock(new FaceTurnCost((xb - xa).cross(xc - xa), options.face_turn_weight),
+                             nullptr, X.row(a).data(), X.row(b).data(), X.row(c).data());
   }
   const bool has_boundary_term = options.beta > 0.0 && surface.has_boundary();
+  const double sqrt_alpha = std::sqrt(options.alpha), sqrt_beta = std::sqrt(options.beta);
   for (int v = 0; v < vertex_count; ++v) {
     if (is_pinned[v] || topology.valence(v) == 0) continue;
     if (options.alpha > 0.0)
-      problem.AddResidualBlock(new SurfaceCost(&feet[v], std::sqrt(options.alpha)), nullptr,
-                               X.row(v).data());
+      problem.AddResidualBlock(new SurfaceCost(&feet[v], &sqrt_alpha), nullptr, X.row(v).data());
     if (has_boundary_term && topology.is_boundary_vertex(v))
-      problem.AddResidualBlock(new BoundaryCost(&lines[v], std::sqrt(options.beta)), nullptr,
-                               X.row(v).data());
+      problem.AddResidualBlock(new BoundaryCost(&lines[v], &sqrt_beta), nullptr, X.row(v).data());
   }
   std::vector<SlidingManifold*> manifolds(vertex_count, nullptr);
   for (int v = 0; v < vertex_count; ++v) {
@@ -528,7 +529,7 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
   solver_options.minimizer_progress_to_stdout = false;
   // Most of the gain comes early; footpoint and mapping refreshes between solves matter more than
   // polishing one linearisation, so each solve stops at a 0.1 % relative decrease per iteration.
-  solver_options.function_tolerance = 1e-3;
+  solver_options.function_tolerance = options.function_tolerance;
   solver_options.gradient_tolerance = 1e-12;
   solver_options.parameter_tolerance = 1e-10;
   solver_options.callbacks.push_back(&recorder);

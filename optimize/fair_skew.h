@@ -36,6 +36,8 @@ struct FairSkewOptions {
   int max_solves = 12;      ///< outer loop: footpoints and mappings refreshed between solves
   double solve_tolerance =
       1e-2;  ///< stop when a solve lowers the objective by less than this share
+  double function_tolerance = 1e-3;  ///< a solve stops at this relative decrease per LM iteration
+  double face_turn_weight = 0.1;     ///< weight γ of the face-turn barrier γ (1/cos θ − 1)
   FairLinearSolver linear_solver = FairLinearSolver::automatic;
   int cholesky_vertex_limit = 1000;  ///< `automatic` factorises up to this many free vertices
   int max_cg_iterations = 10;        ///< conjugate_gradients: CG iterations per LM step
@@ -61,6 +63,8 @@ struct FairSkewResult {
   double diagonal = 0.0;                ///< input bounding-box diagonal (model units)
   int iterations = 0;                   ///< LM iterations over all solves
   int solves = 0;
+  double function_tolerance = 1e-3;  ///< a solve stops at this relative decrease per LM iteration
+  double face_turn_weight = 0.1;     ///< weight γ of the face-turn barrier γ (1/cos θ − 1)
   FairLinearSolver linear_solver = FairLinearSolver::automatic;  ///< the one used (never automatic)
   double seconds = 0.0;                                          ///< wall time of the whole call
   Eigen::VectorXd face_error_before;  ///< #F, skew_energy face errors of the input

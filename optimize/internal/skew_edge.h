@@ -123,7 +123,7 @@ inline void parallelogram_edge_residuals(const Eigen::Vector3d& u, const Eigen::
   residuals[2] = r.z();
 }
 
-/// Weight γ of the face-turn barrier below.
+/// Default weight γ of the face-turn barrier below.
 constexpr double face_turn_weight = 0.1;
 
 /// Barrier against a face turning over: γ (1/cos θ − 1), θ the angle between the normal of
@@ -133,17 +133,18 @@ constexpr double face_turn_weight = 0.1;
 /// is degenerate or turned by 90° or more.
 inline bool face_turn_residual(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                const Eigen::Vector3d& c, const Eigen::Vector3d& m, double& residual,
-                               Eigen::Matrix<double, 1, 9>* gradient) {
+                               Eigen::Matrix<double, 1, 9>* gradient,
+                               double weight = face_turn_weight) {
   const Eigen::Vector3d normal = (b - a).cross(c - a);
   const double length = normal.norm();
   if (!(length > 0.0)) return false;
   const Eigen::Vector3d unit = normal / length;
   const double cosine = unit.dot(m);
   if (!(cosine > 0.0)) return false;
-  residual = face_turn_weight * (1.0 / cosine - 1.0);
+  residual = weight * (1.0 / cosine - 1.0);
   if (gradient) {
     const Eigen::Vector3d g = (m - cosine * unit) / length;
-    const double factor = -face_turn_weight / (cosine * cosine);
+    const double factor = -weight / (cosine * cosine);
     gradient->segment<3>(0) = factor * g.cross(c - b).transpose();
     gradient->segment<3>(3) = factor * g.cross(a - c).transpose();
     gradient->segment<3>(6) = factor * g.cross(b - a).transpose();
