@@ -35,6 +35,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(ZLIB REQUIRED)
 pkg_check_modules(XLSXWRITER REQUIRED IMPORTED_TARGET xlsxwriter)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
@@ -77,13 +78,13 @@ target_compile_definitions(tessella_formats PRIVATE
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
 target_link_libraries(tessella_formats PUBLIC tessella_fabricate
   PRIVATE OpenMeshCore TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
-          PkgConfig::XLSXWRITER PkgConfig::DXFLIB OpenSSL::Crypto)
+          PkgConfig::XLSXWRITER PkgConfig::DXFLIB OpenSSL::Crypto ZLIB::ZLIB)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
 list(FILTER cli_sources EXCLUDE REGEX ".*/main\\.cpp$")
 tessella_library(tessella_cli ${cli_sources})
 target_link_libraries(tessella_cli PUBLIC tessella_formats tessella_examples
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 add_executable(tessella cli/main.cpp)
 target_link_libraries(tessella PRIVATE tessella_cli CLI11::CLI11)
 set_target_properties(tessella PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

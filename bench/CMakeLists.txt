@@ -24,3 +24,8 @@ if(TARGET scale_table)
   target_link_libraries(scale_table PRIVATE tessella_cli TBB::tbb nlohmann_json::nlohmann_json ${CHOLMOD_LIBRARY})
   target_include_directories(scale_table PRIVATE ${CHOLMOD_INCLUDE_DIR})
 endif()
+
+# Fabrication-export timings (bench/export_table.cpp): needs the writers and the fabricate command.
+if(TARGET export_table)
+  target_link_libraries(export_table PRIVATE tessella_cli)
+endif()

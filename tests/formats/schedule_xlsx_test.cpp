@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "formats/write_assembly_glb.h"
+#include "formats/internal/schedule_sheet_rows.h"
 #include "formats/write_package_tables.h"
 #include "tests/support/export_readers.h"
 #include "tests/support/export_shapes.h"
@@ -236,6 +237,94 @@ TEST(ScheduleXlsxFile, missing_folder_throws_io_error_and_leaves_no_temporary_fi
   bad.joints[0].panel_b = 10000;
   EXPECT_THROW(write_schedule_xlsx((dir / "s.xlsx").string(), bad), InvalidInput);
   EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+}  // namespace
+}  // namespace tessella
+
+namespace tessella {
+namespace {
+
+std::vector<std::string> sheet_names(const json& book) {
+  std::vector<std::string> names;
+  for (const json& s : book["sheets"]) names.push_back(s["name"]);
+  return names;
+}
+
+// Excel stops at 1,048,576 rows; with the limit lowered to a few rows the vault's tables continue
+// on "Panels (2)", "Joints (2)", "Joints (3)", … exactly as a 1M-panel schedule's Joints do.
+TEST(ScheduleXlsxFile, tables_longer_than_a_sheet_continue_on_numbered_sheets_with_the_header_repeated) {
+  const Package package = vault_package();
+  const auto dir = testing::fresh_temp_dir("schedule_xlsx_continued");
+  const long data_rows = std::max<long>(1, static_cast<long>(package.panels.size() - 1) / 2);
+  ASSERT_GT(static_cast<long>(package.joints.size()), 2 * data_rows);  // Joints needs three sheets or more
+  internal::write_schedule_xlsx_with_sheet_rows((dir / "paged.xlsx").string(), package, {}, data_rows + 1);
+  write_schedule_xlsx((dir / "single.xlsx").string(), package);
+  const json paged = testing::read_xlsx(dir / "paged.xlsx");
+  const json single = testing::read_xlsx(dir / "single.xlsx");
+  ASSERT_FALSE(paged.is_null());
+  ASSERT_FALSE(single.is_null());
+
+  std::vector<std::string> expected;
+  for (const std::string& name : sheet_names(single)) {
+    const long rows = static_cast<long>((*sheet(single, name))["rows"].size());
+    const long parts = name == "Summary" ? 1 : std::max(1L, (rows + data_rows - 1) / data_rows);
+    for (long part = 0; part < parts; ++part)
+      expected.push_back(part == 0 ? name : name + " (" + std::to_string(part + 1) + ")");
+  }
+  EXPECT_EQ(sheet_names(paged), expected);
+  EXPECT_NE(std::find(expected.begin(), expected.end(), "Joints (3)"), expected.end());
+
+  // Every continuation repeats the header, freezes it and filters it; its rows follow on.
+  for (const std::string& name : sheet_names(single)) {
+    const json& whole = *sheet(single, name);
+    json rows = json::array();
+    for (const json& s : paged["sheets"]) {
+      const std::string title = s["name"];
+      if (title != name && title.rfind(name + " (", 0) != 0) continue;
+      EXPECT_EQ(s["headers"], whole["headers"]) << title;
+      EXPECT_EQ(s["freeze_panes"], "B2") << title;
+      EXPECT_EQ(s["auto_filter"], "A1:" + column_letters(s["max_column"].get<int>()) +
+                                      std::to_string(s["max_row"].get<int>()))
+          << title;
+      if (name != "Summary") EXPECT_LE(static_cast<long>(s["rows"].size()), data_rows) << title;
+      for (const json& row : s["rows"]) rows.push_back(row);
+    }
+    if (name != "Summary") EXPECT_EQ(rows, whole["rows"]) << name;
+  }
+
+  // The Summary's totals cover every sheet of their table: same values, formulas that say so.
+  for (const json& row : (*sheet(single, "Summary"))["rows"]) {
+    const json value = summary_value(paged, row[0].get<std::string>());
+    if (row[1].is_number())
+      EXPECT_NEAR(value.get<double>(), row[1].get<double>(), 1e-9 * std::max(1.0, std::fabs(row[1].get<double>())))
+          << row[0];
+    else
+      EXPECT_EQ(value, row[1]) << row[0];
+  }
+  int covering = 0;
+  for (const json& f : paged["formulas"]) {
+    ASSERT_FALSE(f["evaluated"].is_null()) << f["formula"];
+    EXPECT_NEAR(f["cached"].get<double>(), f["evaluated"].get<double>(),
+                1e-9 * std::max(1.0, std::fabs(f["evaluated"].get<double>())))
+        << f["sheet"] << "!" << f["cell"] << " " << f["formula"];
+    const std::string formula = f["formula"];
+    if (formula.find("'Joints (3)'!") != std::string::npos) ++covering;
+  }
+  EXPECT_EQ(covering, 3);  // joint count, violations, max deviation
+}
+
+TEST(ScheduleXlsxFile, default_row_limit_is_excels) {
+  EXPECT_EQ(internal::kExcelMaxRows, 1048576);
+  const Package package = vault_package();
+  const auto dir = testing::fresh_temp_dir("schedule_xlsx_default_rows");
+  write_schedule_xlsx((dir / "a.xlsx").string(), package);
+  internal::write_schedule_xlsx_with_sheet_rows((dir / "b.xlsx").string(), package, {}, 1048576);
+  EXPECT_EQ(testing::file_bytes(dir / "a.xlsx"), testing::file_bytes(dir / "b.xlsx"));
+  EXPECT_THROW(internal::write_schedule_xlsx_with_sheet_rows((dir / "c.xlsx").string(), package, {}, 1),
+               InvalidInput);
+  EXPECT_THROW(internal::write_schedule_xlsx_with_sheet_rows((dir / "c.xlsx").string(), package, {}, 1048577),
+               InvalidInput);
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
     rows: the data rows below the header as cached values (data_only=True)
   formulas: [{sheet, cell, formula, cached, evaluated}] for every formula cell; `evaluated` is
     this script's own evaluation of the formula over the cached cell values (SUM, COUNTA, COUNTIF,
-    MAX, MIN, + - * / of cell references), null when it cannot evaluate it.
+    MAX, MIN over one or more ranges, also on quoted sheet names such as 'Joints (2)'; + - * / of
+    cell references), null when it cannot evaluate it.
 Usage: /usr/bin/python3 tests/support/xlsx_check.py FILE.xlsx
 """
 import json
@@ -29,7 +30,7 @@ def range_values(sheet_name, ref):
             for r in range(min_row, max_row + 1) for c in range(min_col, max_col + 1)]
 
 
-FUNCTION = re.compile(r"(SUM|COUNTA|COUNTIF|MAX|MIN)\(([^()]*)\)")
+FUNCTION = re.compile(r"(SUM|COUNTA|COUNTIF|MAX|MIN)\(((?:'[^']*'|[^()'])*)\)")
 REFERENCE = re.compile(r"(?:(\w+)!)?\$?([A-Z]{1,3})\$?([0-9]+)")
 
 
@@ -38,15 +39,32 @@ def evaluate(formula, home_sheet):
 
     def reference_range(text):
         sheet, _, ref = text.rpartition("!")
+        if sheet.startswith("'") and sheet.endswith("'"):
+            sheet = sheet[1:-1].replace("''", "'")
         return range_values(sheet or home_sheet, ref.replace("$", ""))
+
+    def arguments(text):  # split at commas outside quoted sheet names and strings
+        parts, current, quote = [], "", None
+        for ch in text:
+            if quote:
+                quote = None if ch == quote else quote
+            elif ch in "'\"":
+                quote = ch
+            elif ch == ",":
+                parts.append(current.strip())
+                current = ""
+                continue
+            current += ch
+        parts.append(current.strip())
+        return parts
 
     def call(match):
         name, args = match.group(1), match.group(2)
         if name == "COUNTIF":
-            ref, criterion = [a.strip() for a in args.split(",", 1)]
+            ref, criterion = arguments(args)
             criterion = criterion.strip('"')
             return repr(sum(1 for v in reference_range(ref) if str(v) == criterion))
-        values = reference_range(args.strip())
+        values = [v for ref in arguments(args) for v in reference_range(ref)]
         if name == "COUNTA":
             return repr(sum(1 for v in values if v is not None and v != ""))
         numbers = [v for v in values if isinstance(v, (int, float)) and not isinstance(v, bool)]
