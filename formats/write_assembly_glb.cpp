@@ -1,14 +1,19 @@
 #include "formats/write_assembly_glb.h"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
-#include <sstream>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include <Eigen/Geometry>
-#include <tiny_gltf.h>
 
 #include "core/errors.h"
 #include "core/units.h"
@@ -18,84 +23,14 @@
 namespace tessella {
 namespace {
 
-using tinygltf::Value;
-
-constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
-constexpr int kUnsignedInt = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-
-Value number_array(const std::vector<double>& values) {
-  Value::Array array;
-  for (double v : values) array.emplace_back(v);
-  return Value(std::move(array));
-}
-
-Value text(const std::string& s) { return Value(s); }
-
-// The root nodes turn the Z-up model into glTF's Y-up frame: −90° about x, as [x, y, z, w].
-std::vector<double> z_up_to_y_up() { return {-std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)}; }
-
-// Appends typed arrays to the single binary buffer, one buffer view per accessor, every view
-// starting on a 4-byte boundary.
-class BufferBuilder {
- public:
-  explicit BufferBuilder(tinygltf::Model& model) : model_(model) {
-    model_.buffers.emplace_back();
-  }
-
-  // `components` per element (1 = SCALAR … 4 = VEC4); `target` 0 for data that is no vertex or
-  // index data (instancing attributes). POSITION needs min and max (glTF 2.0 §5.1.1).
-  int add_floats(const std::vector<float>& values, int components, int target, bool with_bounds) {
-    const int view = add_view(values.data(), values.size() * sizeof(float), target);
-    tinygltf::Accessor accessor;
-    accessor.bufferView = view;
-    accessor.componentType = kFloat;
-    accessor.count = values.size() / components;
-    accessor.type = components == 1 ? TINYGLTF_TYPE_SCALAR
-                  : components == 2 ? TINYGLTF_TYPE_VEC2
-                  : components == 3 ? TINYGLTF_TYPE_VEC3
-                                    : TINYGLTF_TYPE_VEC4;
-    if (with_bounds) {
-      accessor.minValues.assign(components, std::numeric_limits<double>::infinity());
-      accessor.maxValues.assign(components, -std::numeric_limits<double>::infinity());
-      for (size_t i = 0; i < values.size(); ++i) {
-        const int c = static_cast<int>(i % components);
-        accessor.minValues[c] = std::min(accessor.minValues[c], static_cast<double>(values[i]));
-        accessor.maxValues[c] = std::max(accessor.maxValues[c], static_cast<double>(values[i]));
-      }
-    }
-    model_.accessors.push_back(std::move(accessor));
-    return static_cast<int>(model_.accessors.size()) - 1;
-  }
-
-  int add_indices(const std::vector<std::uint32_t>& indices) {
-    const int view = add_view(indices.data(), indices.size() * sizeof(std::uint32_t),
-                              TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-    tinygltf::Accessor accessor;
-    accessor.bufferView = view;
-    accessor.componentType = kUnsignedInt;
-    accessor.count = indices.size();
-    accessor.type = TINYGLTF_TYPE_SCALAR;
-    model_.accessors.push_back(std::move(accessor));
-    return static_cast<int>(model_.accessors.size()) - 1;
-  }
-
- private:
-  int add_view(const void* bytes, size_t length, int target) {
-    std::vector<unsigned char>& data = model_.buffers[0].data;
-    data.resize((data.size() + 3) / 4 * 4, 0);
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = data.size();
-    view.byteLength = length;
-    view.target = target;
-    const auto* first = static_cast<const unsigned char*>(bytes);
-    data.insert(data.end(), first, first + length);
-    model_.bufferViews.push_back(std::move(view));
-    return static_cast<int>(model_.bufferViews.size()) - 1;
-  }
-
-  tinygltf::Model& model_;
-};
+// The GLB is written directly (glTF 2.0 §4.4): the binary chunk assembled in one buffer, the JSON
+// chunk streamed twice from the package, once to count its bytes for the headers and once to
+// write it. A 1M-panel assembly has a million nodes with extras; a JSON document tree of them
+// took gigabytes.
+constexpr int kFloat = 5126;
+constexpr int kUnsignedInt = 5125;
+constexpr int kArrayBuffer = 34962;
+constexpr int kElementArrayBuffer = 34963;
 
 void check_package(const Package& package) {
   const long faces = package.panelization.surface.F.rows();
@@ -132,64 +67,6 @@ Eigen::Vector3d project_origin_m(const Package& package, double metres_per_unit,
   return {std::round(centre.x()), std::round(centre.y()), std::round(centre.z())};
 }
 
-int add_type_mesh(tinygltf::Model& model, BufferBuilder& buffer, const PanelType& type,
-                  int material, double metres_per_unit) {
-  const Eigen::Matrix3d corners = canonical_corners(type.shape) * metres_per_unit;
-  std::vector<float> positions;
-  std::vector<float> normals;
-  for (int k = 0; k < 3; ++k) {
-    for (int c = 0; c < 3; ++c) positions.push_back(static_cast<float>(corners(k, c)));
-    normals.insert(normals.end(), {0.0f, 0.0f, 1.0f});  // the front face looks along +z
-  }
-  tinygltf::Primitive primitive;
-  primitive.attributes["POSITION"] = buffer.add_floats(positions, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-  primitive.attributes["NORMAL"] = buffer.add_floats(normals, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  primitive.material = material;
-  primitive.mode = TINYGLTF_MODE_TRIANGLES;
-  tinygltf::Mesh mesh;
-  mesh.name = type.id;
-  mesh.primitives.push_back(std::move(primitive));
-  model.meshes.push_back(std::move(mesh));
-  return static_cast<int>(model.meshes.size()) - 1;
-}
-
-int add_glass_material(tinygltf::Model& model, const PanelType& type, int type_index) {
-  const internal::Rgb rgb = internal::srgb_to_linear(internal::type_colour(type_index));
-  tinygltf::Material material;
-  material.name = type.id + " glass";
-  material.pbrMetallicRoughness.baseColorFactor = {rgb[0], rgb[1], rgb[2], 0.6};
-  material.pbrMetallicRoughness.metallicFactor = 0.0;
-  material.pbrMetallicRoughness.roughnessFactor = 0.1;
-  material.alphaMode = "BLEND";
-  material.doubleSided = true;  // back panels show their back face to the viewer
-  model.materials.push_back(std::move(material));
-  return static_cast<int>(model.materials.size()) - 1;
-}
-
-std::vector<double> rotation_xyzw(const Panel& panel) {
-  const Eigen::Vector4d q = panel.quaternion_wxyz.normalized();
-  return {q[1], q[2], q[3], q[0]};
-}
-
-Value panel_extras(const Panel& panel, const PanelType& type, double mm_per_unit) {
-  Value::Array corners;
-  for (int k = 0; k < 3; ++k)
-    corners.push_back(number_array({panel.corners(k, 0) * mm_per_unit,
-                                    panel.corners(k, 1) * mm_per_unit,
-                                    panel.corners(k, 2) * mm_per_unit}));
-  Value::Object extras;
-  extras["panel_id"] = text(panel.id);
-  extras["type_id"] = text(type.id);
-  extras["hand"] = text(panel.is_back ? "back" : "front");
-  extras["zone"] = Value(panel.zone);
-  extras["sequence"] = Value(panel.sequence);
-  extras["face"] = Value(panel.face);
-  extras["corners_mm"] = Value(std::move(corners));
-  extras["max_joint_dev"] = Value(panel.max_joint_dev);
-  extras["max_joint_dev_mm"] = Value(panel.max_joint_dev * mm_per_unit);
-  return Value(std::move(extras));
-}
-
 // Per-vertex deviation ratio for the audit surface: the worst joint end at the vertex (dev_u at
 // node_u, dev_v at node_v) over ε, so the colour shows where the corners fail to meet.
 std::vector<double> vertex_deviation_ratio(const Package& package) {
@@ -202,8 +79,120 @@ std::vector<double> vertex_deviation_ratio(const Package& package) {
   return ratio;
 }
 
-int add_audit_mesh(tinygltf::Model& model, BufferBuilder& buffer, const Package& package,
-                   double metres_per_unit, const Eigen::Vector3d& origin_m) {
+
+struct Accessor {
+  int view = 0;
+  int component_type = kFloat;
+  std::size_t count = 0;
+  const char* type = "VEC3";
+  std::vector<double> min, max;  // POSITION only (glTF 2.0 §5.1.1)
+};
+
+struct View {
+  std::size_t offset = 0, length = 0;
+  int target = 0;  // 0: no vertex or index data (instancing attributes)
+};
+
+// The binary chunk: typed arrays, one buffer view per accessor, every view 4-byte aligned.
+class BinaryChunk {
+ public:
+  int add_floats(const std::vector<float>& values, int components, int target, bool with_bounds) {
+    Accessor accessor;
+    accessor.view = add_view(values.data(), values.size() * sizeof(float), target);
+    accessor.count = values.size() / components;
+    accessor.type = components == 1 ? "SCALAR" : components == 2 ? "VEC2" : components == 3 ? "VEC3" : "VEC4";
+    if (with_bounds) {
+      accessor.min.assign(components, std::numeric_limits<double>::infinity());
+      accessor.max.assign(components, -std::numeric_limits<double>::infinity());
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        const std::size_t c = i % components;
+        accessor.min[c] = std::min(accessor.min[c], static_cast<double>(values[i]));
+        accessor.max[c] = std::max(accessor.max[c], static_cast<double>(values[i]));
+      }
+    }
+    accessors.push_back(std::move(accessor));
+    return static_cast<int>(accessors.size()) - 1;
+  }
+
+  int add_indices(const std::vector<std::uint32_t>& indices) {
+    Accessor accessor;
+    accessor.view = add_view(indices.data(), indices.size() * sizeof(std::uint32_t), kElementArrayBuffer);
+    accessor.component_type = kUnsignedInt;
+    accessor.count = indices.size();
+    accessor.type = "SCALAR";
+    accessors.push_back(std::move(accessor));
+    return static_cast<int>(accessors.size()) - 1;
+  }
+
+  std::vector<unsigned char> bytes;
+  std::vector<Accessor> accessors;
+  std::vector<View> views;
+
+ private:
+  int add_view(const void* data, std::size_t length, int target) {
+    bytes.resize((bytes.size() + 3) / 4 * 4, 0);
+    views.push_back({bytes.size(), length, target});
+    const auto* first = static_cast<const unsigned char*>(data);
+    bytes.insert(bytes.end(), first, first + length);
+    return static_cast<int>(views.size()) - 1;
+  }
+};
+
+struct Material {
+  std::string name;
+  std::array<double, 4> base_colour{1, 1, 1, 1};
+  bool has_base_colour = false;
+  double roughness = 1.0;
+  bool blend = false;
+};
+
+struct MeshRef {
+  std::string name;
+  int position = -1, normal = -1, colour = -1, indices = -1;
+  int material = -1;
+};
+
+// Everything but the per-panel nodes, which are written straight from the package.
+struct Assembly {
+  BinaryChunk bin;
+  std::vector<Material> materials;
+  std::vector<MeshRef> meshes;
+  std::vector<int> mesh_of_type;       // −1: the type has no panels
+  std::vector<int> by_sequence;        // panels in installation order: the node order
+  std::vector<std::array<int, 2>> instancing;  // per type: TRANSLATION, ROTATION accessors
+  int audit_mesh = -1;
+  double metres_per_unit = 1.0, mm_per_unit = 1000.0;
+  Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();
+};
+
+std::array<double, 4> rotation_xyzw(const Panel& panel) {
+  const Eigen::Vector4d q = panel.quaternion_wxyz.normalized();
+  return {q[1], q[2], q[3], q[0]};
+}
+
+int add_type_mesh(Assembly& a, const PanelType& type, int material) {
+  const Eigen::Matrix3d corners = canonical_corners(type.shape) * a.metres_per_unit;
+  std::vector<float> positions, normals;
+  for (int k = 0; k < 3; ++k) {
+    for (int c = 0; c < 3; ++c) positions.push_back(static_cast<float>(corners(k, c)));
+    normals.insert(normals.end(), {0.0f, 0.0f, 1.0f});  // the front face looks along +z
+  }
+  MeshRef mesh;
+  mesh.name = type.id;
+  mesh.position = a.bin.add_floats(positions, 3, kArrayBuffer, true);
+  mesh.normal = a.bin.add_floats(normals, 3, kArrayBuffer, false);
+  mesh.material = material;
+  a.meshes.push_back(std::move(mesh));
+  return static_cast<int>(a.meshes.size()) - 1;
+}
+
+int add_glass_material(Assembly& a, const PanelType& type, int type_index) {
+  const internal::Rgb rgb = internal::srgb_to_linear(internal::type_colour(type_index));
+  a.materials.push_back({type.id + " glass", {rgb[0], rgb[1], rgb[2], 0.6}, true, 0.1, true});
+  return static_cast<int>(a.materials.size()) - 1;
+}
+
+void add_audit_mesh(Assembly& a, const Package& package) {
   const Mesh& surface = package.panelization.surface;
   Eigen::MatrixX3d vertex_normals = Eigen::MatrixX3d::Zero(surface.V.rows(), 3);
   for (int f = 0; f < surface.F.rows(); ++f) {
@@ -214,8 +203,11 @@ int add_audit_mesh(tinygltf::Model& model, BufferBuilder& buffer, const Package&
   }
   const std::vector<double> ratio = vertex_deviation_ratio(package);
   std::vector<float> positions, normals, colours;
+  positions.reserve(3 * surface.V.rows());
+  normals.reserve(3 * surface.V.rows());
+  colours.reserve(3 * surface.V.rows());
   for (int v = 0; v < surface.V.rows(); ++v) {
-    const Eigen::Vector3d p = surface.V.row(v).transpose() * metres_per_unit - origin_m;
+    const Eigen::Vector3d p = surface.V.row(v).transpose() * a.metres_per_unit - a.origin_m;
     Eigen::Vector3d n = vertex_normals.row(v).transpose();
     n = n.norm() > 0.0 ? n.normalized() : Eigen::Vector3d::UnitZ();
     const internal::Rgb rgb = internal::srgb_to_linear(internal::deviation_colour(ratio[v]));
@@ -226,163 +218,282 @@ int add_audit_mesh(tinygltf::Model& model, BufferBuilder& buffer, const Package&
     }
   }
   std::vector<std::uint32_t> indices;
+  indices.reserve(3 * surface.F.rows());
   for (int f = 0; f < surface.F.rows(); ++f)
     for (int k = 0; k < 3; ++k) indices.push_back(static_cast<std::uint32_t>(surface.F(f, k)));
 
-  tinygltf::Material material;
-  material.name = "Audit joint deviation";
-  material.pbrMetallicRoughness.metallicFactor = 0.0;
-  material.pbrMetallicRoughness.roughnessFactor = 0.9;
-  material.doubleSided = true;
-  model.materials.push_back(std::move(material));
-
-  tinygltf::Primitive primitive;
-  primitive.attributes["POSITION"] = buffer.add_floats(positions, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-  primitive.attributes["NORMAL"] = buffer.add_floats(normals, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  primitive.attributes["COLOR_0"] = buffer.add_floats(colours, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  primitive.indices = buffer.add_indices(indices);
-  primitive.material = static_cast<int>(model.materials.size()) - 1;
-  primitive.mode = TINYGLTF_MODE_TRIANGLES;
-  tinygltf::Mesh mesh;
+  a.materials.push_back({"Audit joint deviation", {1, 1, 1, 1}, false, 0.9, false});
+  MeshRef mesh;
   mesh.name = "Audit surface";
-  mesh.primitives.push_back(std::move(primitive));
-  model.meshes.push_back(std::move(mesh));
-  return static_cast<int>(model.meshes.size()) - 1;
+  mesh.position = a.bin.add_floats(positions, 3, kArrayBuffer, true);
+  mesh.normal = a.bin.add_floats(normals, 3, kArrayBuffer, false);
+  mesh.colour = a.bin.add_floats(colours, 3, kArrayBuffer, false);
+  mesh.indices = a.bin.add_indices(indices);
+  mesh.material = static_cast<int>(a.materials.size()) - 1;
+  a.meshes.push_back(std::move(mesh));
+  a.audit_mesh = static_cast<int>(a.meshes.size()) - 1;
 }
 
-int add_node(tinygltf::Model& model, tinygltf::Node node) {
-  model.nodes.push_back(std::move(node));
-  return static_cast<int>(model.nodes.size()) - 1;
-}
-
-tinygltf::Model build_model(const Package& package, const AssemblyOptions& options) {
-  const double metres_per_unit = tessella::metres_per_unit(package.job.units);
-  const double mm_per_unit = 1000.0 * metres_per_unit;
-  const Eigen::Vector3d origin_m =
-      project_origin_m(package, metres_per_unit, options.far_from_origin_m);
-
-  tinygltf::Model model;
-  BufferBuilder buffer(model);
-  model.asset.version = "2.0";
-  model.asset.generator = "tessella " + package.job.tool_version;
-  {
-    Value::Object extras;
-    extras["units"] = text("m");
-    extras["up_axis"] = text("Y");
-    extras["source_units"] = text(unit_name(package.job.units));
-    extras["source_up_axis"] = text("Z");
-    extras["project"] = text(package.job.project_name);
-    extras["input_sha256"] = text(package.job.input_sha256);
-    extras["tolerance_mm"] = Value(package.audit.tolerance_absolute * mm_per_unit);
-    extras["corners_mm"] = text("panel corners in source (site) coordinates, Z up, millimetres");
-    extras["max_joint_dev"] = text("in source units; max_joint_dev_mm in millimetres");
-    model.asset.extras = Value(std::move(extras));
-  }
-
-  // Panels of a type in installation order: the node order of the file.
-  std::vector<int> by_sequence(package.panels.size());
-  for (size_t i = 0; i < by_sequence.size(); ++i) by_sequence[i] = static_cast<int>(i);
-  std::stable_sort(by_sequence.begin(), by_sequence.end(), [&](int a, int b) {
-    return package.panels[a].sequence < package.panels[b].sequence;
+Assembly build_assembly(const Package& package, const AssemblyOptions& options) {
+  Assembly a;
+  a.metres_per_unit = tessella::metres_per_unit(package.job.units);
+  a.mm_per_unit = 1000.0 * a.metres_per_unit;
+  a.origin_m = project_origin_m(package, a.metres_per_unit, options.far_from_origin_m);
+  a.by_sequence.resize(package.panels.size());
+  for (std::size_t i = 0; i < a.by_sequence.size(); ++i) a.by_sequence[i] = static_cast<int>(i);
+  std::stable_sort(a.by_sequence.begin(), a.by_sequence.end(), [&](int x, int y) {
+    return package.panels[x].sequence < package.panels[y].sequence;
   });
   std::vector<int> panel_count(package.types.size(), 0);
   for (const Panel& panel : package.panels) ++panel_count[panel.type];
-
-  std::vector<int> mesh_of_type(package.types.size(), -1);  // types without panels get none
-  for (size_t t = 0; t < package.types.size(); ++t) {
+  a.mesh_of_type.assign(package.types.size(), -1);
+  for (std::size_t t = 0; t < package.types.size(); ++t) {
     if (panel_count[t] == 0) continue;
-    const int material = add_glass_material(model, package.types[t], static_cast<int>(t));
-    mesh_of_type[t] = add_type_mesh(model, buffer, package.types[t], material, metres_per_unit);
+    const int material = add_glass_material(a, package.types[t], static_cast<int>(t));
+    a.mesh_of_type[t] = add_type_mesh(a, package.types[t], material);
   }
-
-  std::vector<int> facade_children;
-  if (!options.gpu_instancing) {
-    for (int p : by_sequence) {
-      const Panel& panel = package.panels[p];
-      tinygltf::Node node;
-      node.name = panel.id;
-      node.mesh = mesh_of_type[panel.type];
-      node.rotation = rotation_xyzw(panel);
-      const Eigen::Vector3d t = panel.translation * metres_per_unit - origin_m;
-      node.translation = {t.x(), t.y(), t.z()};
-      node.extras = panel_extras(panel, package.types[panel.type], mm_per_unit);
-      facade_children.push_back(add_node(model, std::move(node)));
-    }
-  } else {
-    model.extensionsUsed.push_back("EXT_mesh_gpu_instancing");
-    for (size_t t = 0; t < package.types.size(); ++t) {
-      if (mesh_of_type[t] < 0) continue;
+  if (options.gpu_instancing) {
+    a.instancing.assign(package.types.size(), {-1, -1});
+    for (std::size_t t = 0; t < package.types.size(); ++t) {
+      if (a.mesh_of_type[t] < 0) continue;
       std::vector<float> translations, rotations;
-      Value::Array panel_ids;
-      for (int p : by_sequence) {
+      for (int p : a.by_sequence) {
         const Panel& panel = package.panels[p];
         if (panel.type != static_cast<int>(t)) continue;
-        const Eigen::Vector3d position = panel.translation * metres_per_unit - origin_m;
+        const Eigen::Vector3d position = panel.translation * a.metres_per_unit - a.origin_m;
         for (int c = 0; c < 3; ++c) translations.push_back(static_cast<float>(position[c]));
         for (double q : rotation_xyzw(panel)) rotations.push_back(static_cast<float>(q));
-        panel_ids.push_back(text(panel.id));
       }
-      Value::Object attributes;
-      attributes["TRANSLATION"] = Value(buffer.add_floats(translations, 3, 0, false));
-      attributes["ROTATION"] = Value(buffer.add_floats(rotations, 4, 0, false));
-      Value::Object instancing;
-      instancing["attributes"] = Value(std::move(attributes));
-      tinygltf::Node node;
-      node.name = package.types[t].id;
-      node.mesh = mesh_of_type[t];
-      node.extensions["EXT_mesh_gpu_instancing"] = Value(std::move(instancing));
-      Value::Object extras;
-      extras["type_id"] = text(package.types[t].id);
-      extras["count"] = Value(static_cast<int>(panel_ids.size()));
-      extras["panel_ids"] = Value(std::move(panel_ids));
-      node.extras = Value(std::move(extras));
-      facade_children.push_back(add_node(model, std::move(node)));
+      a.instancing[t] = {a.bin.add_floats(translations, 3, 0, false), a.bin.add_floats(rotations, 4, 0, false)};
     }
   }
+  add_audit_mesh(a, package);
+  a.bin.bytes.resize((a.bin.bytes.size() + 3) / 4 * 4, 0);
+  return a;
+}
 
-  tinygltf::Node facade;
-  facade.name = "Facade";
-  facade.rotation = z_up_to_y_up();
-  facade.children = facade_children;
-  const int facade_node = add_node(model, std::move(facade));
+// JSON text into a sink: Counter only counts, Stream buffers and writes.
+struct Counter {
+  std::uint64_t bytes = 0;
+  void operator()(std::string_view text) { bytes += text.size(); }
+};
 
-  tinygltf::Node surface;
-  surface.name = "Audit surface";
-  surface.mesh = add_audit_mesh(model, buffer, package, metres_per_unit, origin_m);
-  const int surface_node = add_node(model, std::move(surface));
-  tinygltf::Node audit;
-  audit.name = "Audit";
-  audit.rotation = z_up_to_y_up();
-  audit.children = {surface_node};
-  {
-    Value::Object extras;
-    extras["hidden"] = Value(true);
-    extras["colour_scale"] =
-        text("vertex colour = worst joint-end deviation at the vertex / tolerance: "
-             "blue 0, green 0.5, red 1 and above");
-    extras["tolerance_mm"] = Value(package.audit.tolerance_absolute * mm_per_unit);
-    audit.extras = Value(std::move(extras));
+struct Stream {
+  std::ostream& out;
+  std::string buffer;
+  void operator()(std::string_view text) {
+    buffer.append(text);
+    if (buffer.size() >= (1u << 20)) flush();
   }
-  const int audit_node = add_node(model, std::move(audit));
+  void flush() {
+    out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    buffer.clear();
+  }
+};
 
-  Value::Object origin_extras;
-  origin_extras["project_origin_m"] = number_array({origin_m.x(), origin_m.y(), origin_m.z()});
-  origin_extras["project_origin_applied"] = Value(origin_m.norm() > 0.0);
-  origin_extras["project_origin_frame"] =
-      text("source axes (Z up), metres; site position = node translation + project_origin_m");
-  tinygltf::Scene facade_scene;
-  facade_scene.name = "Facade";
-  facade_scene.nodes = {facade_node};
-  facade_scene.extras = Value(origin_extras);
-  tinygltf::Scene audit_scene;
-  audit_scene.name = "Audit";
-  audit_scene.nodes = {audit_node};
-  audit_scene.extras = Value(origin_extras);
-  model.scenes = {std::move(facade_scene), std::move(audit_scene)};
-  model.defaultScene = 0;
+template <class Sink>
+class Json {
+ public:
+  explicit Json(Sink& sink) : sink_(sink) {}
+  Json& raw(std::string_view text) {
+    sink_(text);
+    return *this;
+  }
+  Json& number(double value) {
+    if (!std::isfinite(value)) return raw("null");
+    char text[32];
+    const auto result = std::to_chars(text, text + sizeof text, value);  // shortest round trip
+    return raw(std::string_view(text, result.ptr - text));
+  }
+  Json& integer(long long value) {
+    char text[24];
+    const auto result = std::to_chars(text, text + sizeof text, value);
+    return raw(std::string_view(text, result.ptr - text));
+  }
+  Json& string(std::string_view value) {
+    std::size_t plain = 0;
+    raw("\"");
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const unsigned char c = static_cast<unsigned char>(value[i]);
+      if (c >= 0x20 && c != '"' && c != '\\') continue;
+      raw(value.substr(plain, i - plain));
+      char escape[8];
+      if (c == '"' || c == '\\') {
+        escape[0] = '\\';
+        escape[1] = static_cast<char>(c);
+        raw(std::string_view(escape, 2));
+      } else {
+        std::snprintf(escape, sizeof escape, "\\u%04x", c);
+        raw(escape);
+      }
+      plain = i + 1;
+    }
+    raw(value.substr(plain));
+    return raw("\"");
+  }
+  Json& key(std::string_view name) { return string(name).raw(":"); }
+  template <class Range>
+  Json& numbers(const Range& values) {
+    raw("[");
+    bool first = true;
+    for (double v : values) {
+      if (!first) raw(",");
+      first = false;
+      number(v);
+    }
+    return raw("]");
+  }
 
-  model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4, 0);
-  return model;
+ private:
+  Sink& sink_;
+};
+
+template <class Sink>
+void write_json(Sink& sink, const Package& package, const Assembly& a, const AssemblyOptions& options) {
+  Json<Sink> j(sink);
+  const double mm = a.mm_per_unit;
+  j.raw("{").key("asset").raw("{").key("extras").raw("{");
+  j.key("corners_mm").string("panel corners in source (site) coordinates, Z up, millimetres").raw(",");
+  j.key("input_sha256").string(package.job.input_sha256).raw(",");
+  j.key("max_joint_dev").string("in source units; max_joint_dev_mm in millimetres").raw(",");
+  j.key("project").string(package.job.project_name).raw(",");
+  j.key("source_units").string(unit_name(package.job.units)).raw(",");
+  j.key("source_up_axis").string("Z").raw(",");
+  j.key("tolerance_mm").number(package.audit.tolerance_absolute * mm).raw(",");
+  j.key("units").string("m").raw(",").key("up_axis").string("Y").raw("},");
+  j.key("generator").string("tessella " + package.job.tool_version).raw(",").key("version").string("2.0").raw("},");
+  if (options.gpu_instancing) j.key("extensionsUsed").raw("[").string("EXT_mesh_gpu_instancing").raw("],");
+
+  // Nodes: the panels (or one per type), then Facade, Audit surface, Audit.
+  j.key("nodes").raw("[");
+  int node_count = 0;
+  const std::array<double, 4> z_up_to_y_up{-std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)};
+  if (!options.gpu_instancing) {
+    for (int p : a.by_sequence) {
+      const Panel& panel = package.panels[p];
+      const PanelType& type = package.types[panel.type];
+      if (node_count++ > 0) j.raw(",");
+      j.raw("{").key("extras").raw("{").key("corners_mm").raw("[");
+      for (int k = 0; k < 3; ++k) {
+        if (k > 0) j.raw(",");
+        j.numbers(std::array<double, 3>{panel.corners(k, 0) * mm, panel.corners(k, 1) * mm, panel.corners(k, 2) * mm});
+      }
+      j.raw("],").key("face").integer(panel.face).raw(",");
+      j.key("hand").string(panel.is_back ? "back" : "front").raw(",");
+      j.key("max_joint_dev").number(panel.max_joint_dev).raw(",");
+      j.key("max_joint_dev_mm").number(panel.max_joint_dev * mm).raw(",");
+      j.key("panel_id").string(panel.id).raw(",");
+      j.key("sequence").integer(panel.sequence).raw(",");
+      j.key("type_id").string(type.id).raw(",");
+      j.key("zone").integer(panel.zone).raw("},");
+      j.key("mesh").integer(a.mesh_of_type[panel.type]).raw(",");
+      j.key("name").string(panel.id).raw(",");
+      j.key("rotation").numbers(rotation_xyzw(panel)).raw(",");
+      const Eigen::Vector3d t = panel.translation * a.metres_per_unit - a.origin_m;
+      j.key("translation").numbers(std::array<double, 3>{t.x(), t.y(), t.z()}).raw("}");
+    }
+  } else {
+    for (std::size_t t = 0; t < package.types.size(); ++t) {
+      if (a.mesh_of_type[t] < 0) continue;
+      if (node_count++ > 0) j.raw(",");
+      j.raw("{").key("extensions").raw("{").key("EXT_mesh_gpu_instancing").raw("{").key("attributes").raw("{");
+      j.key("ROTATION").integer(a.instancing[t][1]).raw(",").key("TRANSLATION").integer(a.instancing[t][0]);
+      j.raw("}}},").key("extras").raw("{");
+      int count = 0;
+      for (const Panel& panel : package.panels) count += panel.type == static_cast<int>(t) ? 1 : 0;
+      j.key("count").integer(count).raw(",").key("panel_ids").raw("[");
+      bool first = true;
+      for (int p : a.by_sequence) {
+        if (package.panels[p].type != static_cast<int>(t)) continue;
+        if (!first) j.raw(",");
+        first = false;
+        j.string(package.panels[p].id);
+      }
+      j.raw("],").key("type_id").string(package.types[t].id).raw("},");
+      j.key("mesh").integer(a.mesh_of_type[t]).raw(",").key("name").string(package.types[t].id).raw("}");
+    }
+  }
+  const int facade = node_count, surface = node_count + 1, audit = node_count + 2;
+  if (node_count > 0) j.raw(",");
+  j.raw("{").key("children").raw("[");
+  for (int n = 0; n < node_count; ++n) {
+    if (n > 0) j.raw(",");
+    j.integer(n);
+  }
+  j.raw("],").key("name").string("Facade").raw(",").key("rotation").numbers(z_up_to_y_up).raw("},");
+  j.raw("{").key("mesh").integer(a.audit_mesh).raw(",").key("name").string("Audit surface").raw("},");
+  j.raw("{").key("children").raw("[").integer(surface).raw("],").key("extras").raw("{");
+  j.key("colour_scale")
+      .string("vertex colour = worst joint-end deviation at the vertex / tolerance: blue 0, green 0.5, red 1 and above")
+      .raw(",");
+  j.key("hidden").raw("true,").key("tolerance_mm").number(package.audit.tolerance_absolute * mm).raw("},");
+  j.key("name").string("Audit").raw(",").key("rotation").numbers(z_up_to_y_up).raw("}],");
+
+  j.key("scene").integer(0).raw(",").key("scenes").raw("[");
+  for (int s = 0; s < 2; ++s) {
+    if (s > 0) j.raw(",");
+    j.raw("{").key("extras").raw("{");
+    j.key("project_origin_applied").raw(a.origin_m.norm() > 0.0 ? "true" : "false").raw(",");
+    j.key("project_origin_frame")
+        .string("source axes (Z up), metres; site position = node translation + project_origin_m")
+        .raw(",");
+    j.key("project_origin_m").numbers(std::array<double, 3>{a.origin_m.x(), a.origin_m.y(), a.origin_m.z()});
+    j.raw("},").key("name").string(s == 0 ? "Facade" : "Audit").raw(",");
+    j.key("nodes").raw("[").integer(s == 0 ? facade : audit).raw("]}");
+  }
+  j.raw("],");
+
+  j.key("meshes").raw("[");
+  for (std::size_t m = 0; m < a.meshes.size(); ++m) {
+    const MeshRef& mesh = a.meshes[m];
+    if (m > 0) j.raw(",");
+    j.raw("{").key("name").string(mesh.name).raw(",").key("primitives").raw("[{").key("attributes").raw("{");
+    if (mesh.colour >= 0) j.key("COLOR_0").integer(mesh.colour).raw(",");
+    j.key("NORMAL").integer(mesh.normal).raw(",").key("POSITION").integer(mesh.position).raw("},");
+    if (mesh.indices >= 0) j.key("indices").integer(mesh.indices).raw(",");
+    j.key("material").integer(mesh.material).raw(",").key("mode").integer(4).raw("}]}");
+  }
+  j.raw("],").key("materials").raw("[");
+  for (std::size_t m = 0; m < a.materials.size(); ++m) {
+    const Material& material = a.materials[m];
+    if (m > 0) j.raw(",");
+    j.raw("{");
+    if (material.blend) j.key("alphaMode").string("BLEND").raw(",");
+    j.key("doubleSided").raw("true,").key("name").string(material.name).raw(",");
+    j.key("pbrMetallicRoughness").raw("{");
+    if (material.has_base_colour) j.key("baseColorFactor").numbers(material.base_colour).raw(",");
+    j.key("metallicFactor").number(0.0).raw(",").key("roughnessFactor").number(material.roughness).raw("}}");
+  }
+  j.raw("],").key("accessors").raw("[");
+  for (std::size_t i = 0; i < a.bin.accessors.size(); ++i) {
+    const Accessor& accessor = a.bin.accessors[i];
+    if (i > 0) j.raw(",");
+    j.raw("{").key("bufferView").integer(accessor.view).raw(",");
+    j.key("componentType").integer(accessor.component_type).raw(",");
+    j.key("count").integer(static_cast<long long>(accessor.count)).raw(",");
+    if (!accessor.max.empty()) {
+      j.key("max").numbers(accessor.max).raw(",");
+      j.key("min").numbers(accessor.min).raw(",");
+    }
+    j.key("type").string(accessor.type).raw("}");
+  }
+  j.raw("],").key("bufferViews").raw("[");
+  for (std::size_t i = 0; i < a.bin.views.size(); ++i) {
+    const View& view = a.bin.views[i];
+    if (i > 0) j.raw(",");
+    j.raw("{").key("buffer").integer(0).raw(",").key("byteLength").integer(static_cast<long long>(view.length));
+    if (view.offset > 0) j.raw(",").key("byteOffset").integer(static_cast<long long>(view.offset));
+    if (view.target != 0) j.raw(",").key("target").integer(view.target);
+    j.raw("}");
+  }
+  j.raw("],").key("buffers").raw("[{").key("byteLength").integer(static_cast<long long>(a.bin.bytes.size()));
+  j.raw("}]}");
+}
+
+void put_u32(std::ostream& out, std::uint64_t value) {
+  const unsigned char bytes[4] = {static_cast<unsigned char>(value), static_cast<unsigned char>(value >> 8),
+                                  static_cast<unsigned char>(value >> 16), static_cast<unsigned char>(value >> 24)};
+  out.write(reinterpret_cast<const char*>(bytes), 4);
 }
 
 }  // namespace
@@ -390,14 +501,30 @@ tinygltf::Model build_model(const Package& package, const AssemblyOptions& optio
 void write_assembly_glb(const std::string& path, const Package& package,
                         const AssemblyOptions& options) {
   check_package(package);
-  const tinygltf::Model model = build_model(package, options);
-  std::ostringstream bytes(std::ios::out | std::ios::binary);
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, bytes, false, true))
-    throw IoError(path + ": cannot serialise the glTF model");
-  const std::string content = bytes.str();
+  const Assembly assembly = build_assembly(package, options);
+  Counter counter;
+  write_json(counter, package, assembly, options);
+  const std::uint64_t json_padded = (counter.bytes + 3) / 4 * 4;
+  const std::uint64_t total = 12 + 8 + json_padded + 8 + assembly.bin.bytes.size();
+  if (total > std::numeric_limits<std::uint32_t>::max())
+    throw IoError(path + ": the assembly exceeds the 4 GiB a GLB file can hold");
   write_file_atomically(
-      path, [&](std::ostream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); },
+      path,
+      [&](std::ostream& out) {
+        out.write("glTF", 4);
+        put_u32(out, 2);
+        put_u32(out, total);
+        put_u32(out, json_padded);
+        out.write("JSON", 4);
+        Stream stream{out, {}};
+        write_json(stream, package, assembly, options);
+        stream.flush();
+        out.write("   ", static_cast<std::streamsize>(json_padded - counter.bytes));  // spaces pad JSON
+        put_u32(out, assembly.bin.bytes.size());
+        out.write("BIN\0", 4);
+        out.write(reinterpret_cast<const char*>(assembly.bin.bytes.data()),
+                  static_cast<std::streamsize>(assembly.bin.bytes.size()));
+      },
       true);
 }
 
