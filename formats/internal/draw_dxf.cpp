@@ -2,21 +2,87 @@
 
 #include <dxflib/dl_dxf.h>
 
+#include <charconv>
 #include <cmath>
-#include <fstream>
-#include <iterator>
+#include <cstdio>
+#include <cstring>
 #include <memory>
 #include <numbers>
 #include <string>
 
 #include "core/errors.h"
-#include "formats/internal/draw_temp_path.h"
+#include "formats/atomic_output.h"
 
 namespace tessella::internal {
 
 namespace {
 
 constexpr int by_layer = 256;
+
+// dxflib's ASCII writer, byte for byte, into a string: DL_WriterA flushes its stream after every
+// real (a system call per coordinate) and can only write to a file name, so the DXF is built in
+// memory and written atomically like every other output. dxflib's DL_Dxf takes a DL_WriterA, whose
+// dxf* members are virtual: this subclass overrides all of them and never uses the base's stream.
+class StringWriter : public DL_WriterA {
+ public:
+  explicit StringWriter(DL_Codes::version version) : DL_WriterA("", version), version_(version) {}
+  mutable std::string text;
+
+  // "%.16f" (or "%.6f" for DL_Codes::AC1009_MIN) with the trailing zeros after the first
+  // decimal cut, as DL_WriterA::dxfReal does.
+  void dxfReal(int gc, double value) const override {
+    char str[400];
+    const auto result =
+        std::to_chars(str, str + sizeof str - 1, value, std::chars_format::fixed, version_ == DL_Codes::AC1009_MIN ? 6 : 16);
+    *result.ptr = '\0';
+    const int length = static_cast<int>(result.ptr - str);
+    bool dot = false;
+    int end = -1;
+    for (int i = 0; i < length; ++i) {
+      if (str[i] == '.') {
+        dot = true;
+        end = i + 2;
+      } else if (dot && str[i] != '0') {
+        end = i + 1;
+      }
+    }
+    if (end > 0 && end < length) str[end] = '\0';
+    dxfString(gc, str);
+  }
+  void dxfInt(int gc, int value) const override {
+    group(gc);
+    char digits[16];
+    const auto result = std::to_chars(digits, digits + sizeof digits, value);
+    text.append(digits, result.ptr);
+    text += '\n';
+  }
+  void dxfHex(int gc, int value) const override {
+    char str[12];
+    std::snprintf(str, sizeof str, "%0X", static_cast<unsigned>(value));
+    dxfString(gc, str);
+  }
+  void dxfString(int gc, const char* value) const override {
+    if (value == nullptr) return;
+    group(gc);
+    text += value;
+    text += '\n';
+  }
+  void dxfString(int gc, const std::string& value) const override {
+    group(gc);
+    text += value;
+    text += '\n';
+  }
+
+ private:
+  void group(int gc) const {
+    text += gc < 10 ? "  " : gc < 100 ? " " : "";
+    char digits[16];
+    const auto result = std::to_chars(digits, digits + sizeof digits, gc);
+    text.append(digits, result.ptr);
+    text += '\n';
+  }
+  DL_Codes::version version_;
+};
 
 DL_Attributes attributes(DrawLayer layer) {
   return DL_Attributes(draw_layer_name(layer), by_layer, -1, -1, "BYLAYER");
@@ -117,36 +183,28 @@ void write_entities(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing) {
   dw.sectionEnd();
 }
 
-bool ends_with_eof(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return content.size() >= 4 && content.compare(content.size() - 4, 4, "EOF\n") == 0;
-}
-
 }  // namespace
 
 void write_dxf_drawing(const Drawing& drawing, const std::filesystem::path& path,
                        DxfVersion version) {
   const bool r2000 = version == DxfVersion::r2000;
-  write_through_temp_path(path, [&](const std::filesystem::path& temp) {
-    DL_Dxf dxf;
-    std::unique_ptr<DL_WriterA> dw(
-        dxf.out(temp.c_str(), r2000 ? DL_Codes::AC1015 : DL_Codes::AC1009));
-    if (!dw) throw IoError(path.string() + ": cannot open for writing");
-    write_header(dxf, *dw, drawing.extent(), r2000);
-    write_tables(dxf, *dw, r2000);
-    write_blocks(dxf, *dw, r2000);
-    write_entities(dxf, *dw, drawing);
-    if (r2000) {
-      dxf.writeObjects(*dw);
-      dxf.writeObjectsEnd(*dw);
-    }
-    dw->dxfEOF();
-    dw->close();
-    dw.reset();
-    // dxflib reports no write errors: check that the whole file reached the disk.
-    if (!ends_with_eof(temp)) throw IoError(path.string() + ": writing failed (disk full?)");
-  });
+  const DL_Codes::version code = r2000 ? DL_Codes::AC1015 : DL_Codes::AC1009;
+  DL_Dxf dxf;
+  // DL_Dxf learns the version only from out(); the writer it opens on /dev/null is dropped.
+  std::unique_ptr<DL_WriterA> version_only(dxf.out("/dev/null", code));
+  if (!version_only) throw IoError(path.string() + ": dxflib cannot open /dev/null");
+  version_only.reset();
+  StringWriter dw(code);
+  write_header(dxf, dw, drawing.extent(), r2000);
+  write_tables(dxf, dw, r2000);
+  write_blocks(dxf, dw, r2000);
+  write_entities(dxf, dw, drawing);
+  if (r2000) {
+    dxf.writeObjects(dw);
+    dxf.writeObjectsEnd(dw);
+  }
+  dw.dxfEOF();
+  write_file_atomically(path, dw.text);
 }
 
 }  // namespace tessella::internal

@@ -6,8 +6,8 @@
 
 namespace tessella::internal {
 
-/// Writes `drawing` as DXF through dxflib, atomically (dxflib writes to a file name, so through a
-/// temporary path in the same folder): header with $INSUNITS = 4 (mm), $MEASUREMENT = 1 (metric)
+/// Writes `drawing` as DXF through dxflib's DL_Dxf, rendered in memory by a DL_WriterA that keeps
+/// dxflib's ASCII format and written with write_file_atomically: header with $INSUNITS = 4 (mm), $MEASUREMENT = 1 (metric)
 /// and the extents; tables VPORT, LTYPE, LAYER (0 and the five drawing layers with their colours),
 /// STYLE, VIEW, UCS, APPID, DIMSTYLE, BLOCK_RECORD; the model and paper space blocks; entities
 /// (LINE for two-point paths, LWPOLYLINE in R2000 or POLYLINE/VERTEX/SEQEND in R12, TEXT), all
