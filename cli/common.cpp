@@ -37,7 +37,7 @@ LoadedInput load_input(const std::string& path, const CommonOptions& options) {
   LoadedInput input;
   input.path = path;
   input.units = parse_length_unit(options.units);
-  input.mesh = read_mesh(path, {.triangulate = options.triangulate});
+  input.mesh = read_mesh(path, {.triangulate = options.triangulate, .max_faces = options.max_faces});
   try {
     ValidatedMesh validated = validate_mesh(input.mesh, {.max_faces = options.max_faces});
     input.topology = std::move(validated.topology);

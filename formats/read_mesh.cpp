@@ -141,6 +141,9 @@ Mesh triangulated(const std::string& path, const internal::PolygonSoup& soup,
     triangle_count += corners - 2;
   }
   if (triangle_count > std::numeric_limits<int>::max()) throw_bad_file(path, "too many faces");
+  if (triangle_count > options.max_faces)
+    throw_bad_file(path, "has " + std::to_string(triangle_count) + " triangles after triangulation, more than --max-faces " +
+                             std::to_string(options.max_faces));
   Mesh mesh;
   mesh.V.resize(vertex_count, 3);
   for (int v = 0; v < vertex_count; ++v)
@@ -167,13 +170,13 @@ Mesh read_mesh(const std::string& path, const ReadMeshOptions& options) {
     case Format::obj:
       check_text_encoding(path, head, true);
       check_no_nul(path, bytes);
-      return triangulated(path, internal::read_obj_soup(path, bytes), options);
+      return triangulated(path, internal::read_obj_soup(path, bytes, options.max_faces), options);
     case Format::off:
       check_text_encoding(path, head, false);  // the scan refuses binary OFF and other bytes
-      return triangulated(path, internal::read_off_soup(path, bytes), options);
+      return triangulated(path, internal::read_off_soup(path, bytes, options.max_faces), options);
     case Format::ply:
       check_text_encoding(path, head, false);  // the header is text even in binary PLY
-      return triangulated(path, internal::read_ply_soup(path, bytes), options);
+      return triangulated(path, internal::read_ply_soup(path, bytes, options.max_faces), options);
     case Format::stl: {
       // A binary STL's 80-byte header is arbitrary; only a file that is not binary-sized is text.
       const bool binary_sized =
@@ -184,14 +187,14 @@ Mesh read_mesh(const std::string& path, const ReadMeshOptions& options) {
                                   std::uint64_t(static_cast<unsigned char>(bytes[83])) << 24) ==
               bytes.size();
       if (!binary_sized) check_text_encoding(path, head, false);
-      return triangulated(path, internal::read_stl_soup(path, bytes), options);
+      return triangulated(path, internal::read_stl_soup(path, bytes, options.max_faces), options);
     }
     case Format::gltf:
       check_text_encoding(path, head, true);
       check_no_nul(path, bytes);
-      return internal::read_gltf_mesh(path, bytes, false);
+      return internal::read_gltf_mesh(path, bytes, false, options.max_faces);
     case Format::glb:
-      return internal::read_gltf_mesh(path, bytes, true);
+      return internal::read_gltf_mesh(path, bytes, true, options.max_faces);
   }
   throw_bad_file(path, "unsupported format");
 }

@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 #include <string>
 
 #include "core/mesh.h"
@@ -8,6 +9,10 @@ namespace tessella {
 struct ReadMeshOptions {
   bool triangulate =
       false;  ///< accept polygons and fan-triangulate them; otherwise they are an error
+  /// Refuse files with more faces (triangles after triangulation), checked from header counts
+  /// (PLY, OFF, binary STL, glTF accessors) before anything is allocated, or by stopping once the
+  /// count passes it (OBJ, ascii STL): a 10⁹-face header fails at once, in little memory.
+  long long max_faces = std::numeric_limits<long long>::max();
 };
 
 /// Reads OBJ (our parser, double precision: write_obj round-trips exactly), PLY (ascii/binary),

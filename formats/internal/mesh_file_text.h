@@ -19,6 +19,12 @@ std::string one_line_excerpt(const std::string& text);
 /// A token quoted for a message: at most 24 characters, control and non-ASCII bytes escaped.
 std::string shown(std::string_view token);
 
+/// The --max-faces refusal of a header count, worded like validate_mesh's: "declares N faces, more
+/// than --max-faces M" (readers that count as they go say "line L: more faces than --max-faces M").
+inline std::string more_faces_than_allowed(long long faces, long long max_faces) {
+  return "declares " + std::to_string(faces) + " faces, more than --max-faces " + std::to_string(max_faces);
+}
+
 /// Whitespace as `std::isspace` in the C locale.
 inline bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';

@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,13 +16,16 @@ struct PlyScan {
   long long vertex_count = 0;
   long long face_count = 0;
 };
-PlyScan scan_ply(const std::string& path, std::string_view bytes);
+// Each scan refuses more than `max_faces` faces (facets) from the header's count, before walking
+// the data, or for ascii STL as soon as the count passes it.
+constexpr long long kNoFaceLimit = std::numeric_limits<long long>::max();
+PlyScan scan_ply(const std::string& path, std::string_view bytes, long long max_faces = kNoFaceLimit);
 
 struct OffScan {
   long long vertex_count = 0;
   long long face_count = 0;
 };
-OffScan scan_off(const std::string& path, std::string_view bytes);
+OffScan scan_off(const std::string& path, std::string_view bytes, long long max_faces = kNoFaceLimit);
 
 struct StlScan {
   bool is_binary = false;
@@ -29,6 +33,6 @@ struct StlScan {
   std::vector<long long>
       degenerate_facets;  ///< facets whose corners coincide (OpenMesh drops them)
 };
-StlScan scan_stl(const std::string& path, std::string_view bytes);
+StlScan scan_stl(const std::string& path, std::string_view bytes, long long max_faces = kNoFaceLimit);
 
 }  // namespace tessella::internal

@@ -146,8 +146,8 @@ void check_counts(const std::string& path, const PolygonSoup& soup, long long ve
 
 }  // namespace
 
-PolygonSoup read_ply_soup(const std::string& path, std::string_view bytes) {
-  const PlyScan scan = scan_ply(path, bytes);
+PolygonSoup read_ply_soup(const std::string& path, std::string_view bytes, long long max_faces) {
+  const PlyScan scan = scan_ply(path, bytes, max_faces);
   PolygonSoup soup;
   RecordingImporter importer(soup);
   OpenMesh::IO::Options options;  // nothing but positions and faces
@@ -161,8 +161,8 @@ PolygonSoup read_ply_soup(const std::string& path, std::string_view bytes) {
   return soup;
 }
 
-PolygonSoup read_off_soup(const std::string& path, std::string_view bytes) {
-  const OffScan scan = scan_off(path, bytes);
+PolygonSoup read_off_soup(const std::string& path, std::string_view bytes, long long max_faces) {
+  const OffScan scan = scan_off(path, bytes, max_faces);
   PolygonSoup soup;
   RecordingImporter importer(soup);
   OpenMesh::IO::Options options;
@@ -179,8 +179,8 @@ PolygonSoup read_off_soup(const std::string& path, std::string_view bytes) {
   return soup;
 }
 
-PolygonSoup read_stl_soup(const std::string& path, std::string_view bytes) {
-  const StlScan scan = scan_stl(path, bytes);
+PolygonSoup read_stl_soup(const std::string& path, std::string_view bytes, long long max_faces) {
+  const StlScan scan = scan_stl(path, bytes, max_faces);
   if (!scan.degenerate_facets.empty())
     throw_bad_file(path, "facet " + std::to_string(scan.degenerate_facets.front()) +
                              " is degenerate (two corners coincide)");

@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,13 +20,19 @@ struct PolygonSoup {
 };
 
 /// OBJ: our own parser (double precision, strict; see read_obj_soup.cpp for why not OpenMesh's).
-PolygonSoup read_obj_soup(const std::string& path, std::string_view bytes);
+/// Every reader refuses more than `max_faces` faces before storing them: from the header's count
+/// (PLY, OFF, binary STL) or by stopping once the count passes it (OBJ, ascii STL).
+PolygonSoup read_obj_soup(const std::string& path, std::string_view bytes,
+                          long long max_faces = std::numeric_limits<long long>::max());
 
 /// PLY (ascii, binary little/big endian), OFF (ascii) and STL (ascii, binary) through OpenMesh's
 /// readers, each behind a pre-scan of `bytes` (the file's content) that rejects what OpenMesh
 /// would misread, loop on or crash on. Throws InvalidInput "PATH: problem".
-PolygonSoup read_ply_soup(const std::string& path, std::string_view bytes);
-PolygonSoup read_off_soup(const std::string& path, std::string_view bytes);
-PolygonSoup read_stl_soup(const std::string& path, std::string_view bytes);
+PolygonSoup read_ply_soup(const std::string& path, std::string_view bytes,
+                          long long max_faces = std::numeric_limits<long long>::max());
+PolygonSoup read_off_soup(const std::string& path, std::string_view bytes,
+                          long long max_faces = std::numeric_limits<long long>::max());
+PolygonSoup read_stl_soup(const std::string& path, std::string_view bytes,
+                          long long max_faces = std::numeric_limits<long long>::max());
 
 }  // namespace tessella::internal

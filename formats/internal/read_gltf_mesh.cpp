@@ -80,8 +80,8 @@ bool ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, 
 
 class GltfReader {
  public:
-  GltfReader(const std::string& path, std::string_view bytes, bool is_binary)
-      : path_(path), bytes_(bytes), is_binary_(is_binary) {}
+  GltfReader(const std::string& path, std::string_view bytes, bool is_binary, long long max_faces)
+      : path_(path), bytes_(bytes), is_binary_(is_binary), max_faces_(max_faces) {}
 
   Mesh read() {
     std::string_view json = bytes_;
@@ -239,6 +239,9 @@ class GltfReader {
         if (const WeldedPrimitive* welded = welded_primitive(instance.mesh, p)) {
           vertex_total += welded->positions.size();
           triangle_total += welded->triangles.size();
+          if (static_cast<unsigned long long>(triangle_total) > static_cast<unsigned long long>(max_faces_))
+            fail("the scene has more triangles than --max-faces " + std::to_string(max_faces_) +
+                 " (instances included)");
           if (vertex_total > kMaxSceneElements || triangle_total > kMaxSceneElements)
             fail("the scene has more than " + std::to_string(kMaxSceneElements) +
                  " vertices or triangles");
@@ -538,6 +541,7 @@ class GltfReader {
   const std::string& path_;
   std::string_view bytes_;
   bool is_binary_;
+  long long max_faces_;
   tinygltf::Model model_;
   std::vector<Eigen::Vector3d> positions_;
   std::vector<std::array<int, 3>> faces_;
@@ -546,8 +550,9 @@ class GltfReader {
 
 }  // namespace
 
-Mesh read_gltf_mesh(const std::string& path, std::string_view bytes, bool is_binary) {
-  return GltfReader(path, bytes, is_binary).read();
+Mesh read_gltf_mesh(const std::string& path, std::string_view bytes, bool is_binary,
+                    long long max_faces) {
+  return GltfReader(path, bytes, is_binary, max_faces).read();
 }
 
 }  // namespace tessella::internal

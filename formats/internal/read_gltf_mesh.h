@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -11,7 +12,9 @@ namespace tessella::internal {
 /// hierarchy and applied, vertices welded per primitive where their stored positions are equal,
 /// then turned from glTF's Y-up to tessella's Z-up. Everything tinygltf leaves unchecked (GLB
 /// layout, JSON depth, accessor bounds, index range, node cycles) is checked here first. Throws
-/// InvalidInput "PATH: problem".
-Mesh read_gltf_mesh(const std::string& path, std::string_view bytes, bool is_binary);
+/// InvalidInput "PATH: problem", also for a scene of more than `max_faces` triangles (counted from
+/// the accessors, instances included, before the mesh is built).
+Mesh read_gltf_mesh(const std::string& path, std::string_view bytes, bool is_binary,
+                    long long max_faces = std::numeric_limits<long long>::max());
 
 }  // namespace tessella::internal

@@ -44,7 +44,8 @@ class LineTokens {
 
 class ObjParser {
  public:
-  ObjParser(const std::string& path, std::string_view text) : path_(path), text_(text) {}
+  ObjParser(const std::string& path, std::string_view text, long long max_faces)
+      : path_(path), text_(text), max_faces_(max_faces) {}
 
   PolygonSoup parse() {
     if (text_.size() >= 3 && text_.substr(0, 3) == "\xEF\xBB\xBF") text_.remove_prefix(3);
@@ -158,6 +159,8 @@ class ObjParser {
   }
 
   void parse_face(LineTokens& tokens, int line_number) {
+    if (soup_.face_count() >= max_faces_)
+      fail(line_number, "more faces than --max-faces " + std::to_string(max_faces_));
     std::string_view token;
     const long long defined = soup_.vertex_count();
     while (tokens.next(token)) {
@@ -220,14 +223,15 @@ class ObjParser {
   const std::string& path_;
   std::string_view text_;
   PolygonSoup soup_;
+  long long max_faces_;
   long long max_index_ = -1;
   int max_index_line_ = 0;
 };
 
 }  // namespace
 
-PolygonSoup read_obj_soup(const std::string& path, std::string_view bytes) {
-  return ObjParser(path, bytes).parse();
+PolygonSoup read_obj_soup(const std::string& path, std::string_view bytes, long long max_faces) {
+  return ObjParser(path, bytes, max_faces).parse();
 }
 
 }  // namespace tessella::internal

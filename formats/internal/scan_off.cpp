@@ -13,7 +13,8 @@ namespace {
 
 class OffScanner {
  public:
-  OffScanner(const std::string& path, std::string_view bytes) : path_(path), bytes_(bytes) {}
+  OffScanner(const std::string& path, std::string_view bytes, long long max_faces)
+      : path_(path), bytes_(bytes), max_faces_(max_faces) {}
 
   OffScan scan() {
     TextCursor cursor(bytes_);
@@ -34,6 +35,7 @@ class OffScanner {
     OffScan result;
     result.vertex_count = counts[0];
     result.face_count = counts[1];
+    if (result.face_count > max_faces_) fail(more_faces_than_allowed(result.face_count, max_faces_));
 
     const int values_per_vertex = has_normals_ ? 6 : 3;
     for (long long v = 0; v < result.vertex_count; ++v) {
@@ -127,14 +129,15 @@ class OffScanner {
 
   const std::string& path_;
   std::string_view bytes_;
+  long long max_faces_;
   bool has_colours_ = false;
   bool has_normals_ = false;
 };
 
 }  // namespace
 
-OffScan scan_off(const std::string& path, std::string_view bytes) {
-  return OffScanner(path, bytes).scan();
+OffScan scan_off(const std::string& path, std::string_view bytes, long long max_faces) {
+  return OffScanner(path, bytes, max_faces).scan();
 }
 
 }  // namespace tessella::internal

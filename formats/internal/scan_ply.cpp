@@ -103,11 +103,14 @@ Role role_of(const std::string& element, const std::string& property, bool is_li
 
 class PlyScanner {
  public:
-  PlyScanner(const std::string& path, std::string_view bytes) : path_(path), bytes_(bytes) {}
+  PlyScanner(const std::string& path, std::string_view bytes, long long max_faces)
+      : path_(path), bytes_(bytes), max_faces_(max_faces) {}
 
   PlyScan scan() {
     parse_header();
     check_elements();
+    for (const Element& e : elements_)
+      if (e.name == "face" && e.count > max_faces_) fail(more_faces_than_allowed(e.count, max_faces_));
     if (format_ == "ascii")
       walk_ascii();
     else
@@ -476,12 +479,13 @@ class PlyScanner {
   std::size_t ascii_start_ = 0;
   int ascii_line_ = 1;
   long long vertex_count_ = 0;
+  long long max_faces_;
 };
 
 }  // namespace
 
-PlyScan scan_ply(const std::string& path, std::string_view bytes) {
-  return PlyScanner(path, bytes).scan();
+PlyScan scan_ply(const std::string& path, std::string_view bytes, long long max_faces) {
+  return PlyScanner(path, bytes, max_faces).scan();
 }
 
 }  // namespace tessella::internal

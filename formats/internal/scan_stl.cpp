@@ -51,13 +51,18 @@ std::string_view trimmed(std::string_view line) {
 
 class StlScanner {
  public:
-  StlScanner(const std::string& path, std::string_view bytes) : path_(path), bytes_(bytes) {}
+  StlScanner(const std::string& path, std::string_view bytes, long long max_faces)
+      : path_(path), bytes_(bytes), max_faces_(max_faces) {}
 
   StlScan scan() {
     const std::size_t size = bytes_.size();
     if (size >= 84) {
       const std::uint64_t count = little_endian_u32(bytes_.data() + 80);
-      if (84 + 50 * count == size) return scan_binary(count);
+      if (84 + 50 * count == size) {
+        if (static_cast<long long>(count) > max_faces_)
+          fail(more_faces_than_allowed(static_cast<long long>(count), max_faces_));
+        return scan_binary(count);
+      }
     }
     std::string_view start = trimmed(bytes_.substr(0, 256));
     if (lower_case(start.substr(0, 5)) == "solid") return scan_ascii();
@@ -65,6 +70,7 @@ class StlScanner {
       fail("not an STL file: too short for binary STL (" + std::to_string(size) +
            " bytes) and no ascii 'solid' header");
     const std::uint64_t count = little_endian_u32(bytes_.data() + 80);
+    if (static_cast<long long>(count) > max_faces_) fail(more_faces_than_allowed(static_cast<long long>(count), max_faces_));
     fail("binary STL declares " + std::to_string(count) + " triangles (" +
          std::to_string(84 + 50 * count) + " bytes) but the file has " + std::to_string(size) +
          " bytes: truncated or not an STL file");
@@ -158,7 +164,8 @@ class StlScanner {
       corners[k] = {xyz[0], xyz[1], xyz[2]};
     }
     if (is_degenerate(corners)) result.degenerate_facets.push_back(result.facet_count);
-    ++result.facet_count;
+    if (++result.facet_count > max_faces_)
+      fail(line_number, "more facets than --max-faces " + std::to_string(max_faces_));
   }
 
   static std::string first_word(const std::string& line) {
@@ -179,12 +186,13 @@ class StlScanner {
 
   const std::string& path_;
   std::string_view bytes_;
+  long long max_faces_;
 };
 
 }  // namespace
 
-StlScan scan_stl(const std::string& path, std::string_view bytes) {
-  return StlScanner(path, bytes).scan();
+StlScan scan_stl(const std::string& path, std::string_view bytes, long long max_faces) {
+  return StlScanner(path, bytes, max_faces).scan();
 }
 
 }  // namespace tessella::internal
