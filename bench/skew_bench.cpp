@@ -33,6 +33,7 @@ using namespace tessella;
 namespace {
 
 constexpr const char* default_bunny = "/work/shared/data/meshes/bunny_7k.off";
+constexpr const char* default_kitten = "/work/shared/data/meshes/kitten_genus1.ply";
 
 // The seed's §H sampling as examples/algebraic_patches.cpp draws it: 40 boundary points evenly
 // spaced on the square [−5, 5]² (corners included), 200 interior points uniformly at random with no
@@ -176,6 +177,8 @@ void apply_overrides(FairSkewOptions& options) {
 }
 
 bool has_bunny() { return std::filesystem::is_regular_file(bunny_path); }
+std::string kitten_path = default_kitten;  // a scanned closed genus-1 model of 25k triangles
+bool has_kitten() { return std::filesystem::is_regular_file(kitten_path); }
 
 const Mesh& cached(const std::string& name, const std::function<Mesh()>& make) {
   static std::map<std::string, Mesh> meshes;
@@ -226,6 +229,14 @@ std::vector<Row> table_rows() {
                   {.on_surface = true},
                   "on surface",
                   "≤ 18 %"});
+  if (has_kitten()) {
+    rows.push_back({"kitten (25k)", [] { return read_mesh(kitten_path); }, {}, "—", "≤ 18 %"});
+    rows.push_back({"kitten (25k)",
+                    [] { return read_mesh(kitten_path); },
+                    {.on_surface = true},
+                    "on surface",
+                    "≤ 18 %"});
+  }
   if (has_bunny()) {
     rows.push_back({"bunny_7k", [] { return read_mesh(bunny_path); }, {}, "—", "≤ 18 %"});
     rows.push_back({"bunny_7k",
@@ -394,6 +405,17 @@ void bunny_28k(benchmark::State& state) {
 BENCHMARK(patch_240)->Unit(benchmark::kMillisecond);
 BENCHMARK(patch_240_on_surface)->Unit(benchmark::kMillisecond);
 BENCHMARK(torus_30k)->Unit(benchmark::kMillisecond)->Iterations(1);
+void kitten_25k(benchmark::State& state) {
+  if (!has_kitten()) {
+    state.SkipWithError("kitten_genus1.ply not found");
+    for (auto _ : state) {
+    }
+    return;
+  }
+  fair_benchmark(state, cached("kitten", [] { return read_mesh(kitten_path); }), {});
+}
+
+BENCHMARK(kitten_25k)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(bunny_28k)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
@@ -411,6 +433,8 @@ int main(int argc, char** argv) {
       spread = true;
     else if (arg == "--bunny" && i + 1 < argc)
       bunny_path = argv[++i];
+    else if (arg == "--kitten" && i + 1 < argc)
+      kitten_path = argv[++i];
     else if (arg == "--only" && i + 1 < argc)
       only_rows = argv[++i];
     else if (arg == "--set" && i + 1 < argc) {

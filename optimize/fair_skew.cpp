@@ -18,6 +18,7 @@
 #include "core/errors.h"
 #include "optimize/internal/skew_edge.h"
 #include "optimize/internal/skew_edge_corners.h"
+#include "optimize/internal/skew_lm.h"
 
 namespace tessella {
 namespace {
@@ -435,8 +436,22 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
   std::vector<char> uses_rotation(topology.edge_count(),
                                   options.mapping == SkewMapping::rotation ? 1 : 0);
 
+  // A sparse Cholesky factorisation costs ~n² here (closed surfaces have long separators, and the
+  // edge residuals couple each vertex with its 2-ring): beyond a thousand free vertices an inexact
+  // step by a few block-Jacobi preconditioned conjugate-gradient iterations is far cheaper per
+  // iteration and, this early in the descent, almost as good. The exact path solves with Ceres;
+  // the inexact one with internal::block_levenberg_marquardt (below) on the same terms.
+  int free_vertices = 0;
+  for (int v = 0; v < vertex_count; ++v) free_vertices += topology.valence(v) > 0 && !is_pinned[v];
+  result.linear_solver = options.linear_solver;
+  if (result.linear_solver == FairLinearSolver::automatic)
+    result.linear_solver = free_vertices <= options.cholesky_vertex_limit
+                               ? FairLinearSolver::sparse_cholesky
+                               : FairLinearSolver::conjugate_gradients;
+  const bool use_block_lm = result.linear_solver == FairLinearSolver::conjugate_gradients;
+
   ceres::Problem problem;
-  for (int e = 0; e < topology.edge_count(); ++e) {
+  for (int e = 0; e < topology.edge_count() && !use_block_lm; ++e) {
     const internal::SkewEdgeCorners& c = corners[e];
     if (c.p < 0 || c.p == c.q || c.p == c.u || c.p == c.v || c.q == c.u || c.q == c.v) continue;
     double* blocks[4] = {X.row(c.u).data(), X.row(c.v).data(), X.row(c.p).data(),
@@ -451,7 +466,7 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
           blocks, 4);
     }
   }
-  for (int f = 0; f < mesh.F.rows() && options.face_turn_weight > 0.0; ++f) {
+  for (int f = 0; f < mesh.F.rows() && options.face_turn_weight > 0.0 && !use_block_lm; ++f) {
     const int a = mesh.F(f, 0), b = mesh.F(f, 1), c = mesh.F(f, 2);
     if (a == b || b == c || a == c || (is_pinned[a] && is_pinned[b] && is_pinned[c])) continue;
     const Eigen::Vector3d xa = X.row(a), xb = X.row(b), xc = X.row(c);
@@ -460,7 +475,7 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
   }
   const bool has_boundary_term = options.beta > 0.0 && surface.has_boundary();
   const double sqrt_alpha = std::sqrt(options.alpha), sqrt_beta = std::sqrt(options.beta);
-  for (int v = 0; v < vertex_count; ++v) {
+  for (int v = 0; v < vertex_count && !use_block_lm; ++v) {
     if (is_pinned[v] || topology.valence(v) == 0) continue;
     if (options.alpha > 0.0)
       problem.AddResidualBlock(new SurfaceCost(&feet[v], &sqrt_alpha), nullptr, X.row(v).data());
@@ -503,18 +518,6 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
   ceres::Solver::Options solver_options;
   solver_options.minimizer_type = ceres::TRUST_REGION;
   solver_options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  // A sparse Cholesky factorisation costs ~n² here (closed surfaces have long separators, and the
-  // edge residuals couple each vertex with its 2-ring): beyond a few thousand free vertices an
-  // inexact step by a few Jacobi-preconditioned conjugate-gradient iterations is far cheaper per
-  // iteration and, this early in the descent, almost as good.
-  int free_vertices = 0;
-  for (int v = 0; v < vertex_count; ++v)
-    free_vertices += problem.HasParameterBlock(X.row(v).data()) && !is_pinned[v];
-  result.linear_solver = options.linear_solver;
-  if (result.linear_solver == FairLinearSolver::automatic)
-    result.linear_solver = free_vertices <= options.cholesky_vertex_limit
-                               ? FairLinearSolver::sparse_cholesky
-                               : FairLinearSolver::conjugate_gradients;
   if (result.linear_solver == FairLinearSolver::sparse_cholesky) {
     solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
     solver_options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
@@ -534,7 +537,7 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
   solver_options.parameter_tolerance = 1e-10;
   solver_options.callbacks.push_back(&recorder);
 
-  const bool has_problem = problem.NumResidualBlocks() > 0;
+  bool has_problem = problem.NumResidualBlocks() > 0;
   // Projects onto the input, except the corners of faces that the projection would turn over (a
   // vertex near a thin part may find its closest point on the far sheet): those stay where they
   // were, repeatedly until no face is turned (at worst all of them, which was a valid state).
@@ -562,6 +565,146 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
     for (int v = 0; v < vertex_count; ++v) kept += is_kept[v] && !is_pinned[v];
     return kept;
   };
+  // The conjugate-gradient path runs internal::block_levenberg_marquardt on the same terms as the
+  // Ceres problem above (same residuals, refusals and step rule), with JᵀJ assembled in vertex
+  // blocks: far cheaper per iteration on large meshes than Ceres' CGNR.
+  struct EdgeTerm {
+    int e = 0;
+    int vertex[4] = {0, 0, 0, 0};
+    int block[16] = {};
+    Eigen::Vector3d normal_p, normal_q;  // input orientations of the two faces
+  };
+  struct FaceTerm {
+    int vertex[3] = {0, 0, 0};
+    int block[9] = {};
+    Eigen::Vector3d normal;  // unit input normal
+  };
+  std::vector<EdgeTerm> edge_terms;
+  std::vector<FaceTerm> face_terms;
+  std::vector<Eigen::Matrix3d> projector;
+  std::unique_ptr<internal::BlockHessian> hessian;
+  std::vector<int> diagonal_block;
+  if (use_block_lm) {
+    std::vector<std::vector<int>> stencils;
+    for (int e = 0; e < topology.edge_count(); ++e) {
+      const internal::SkewEdgeCorners& c = corners[e];
+      if (c.p < 0 || c.p == c.q || c.p == c.u || c.p == c.v || c.q == c.u || c.q == c.v) continue;
+      EdgeTerm term{.e = e, .vertex = {c.u, c.v, c.p, c.q}};
+      const Eigen::Vector3d u = X.row(c.u), v = X.row(c.v), p = X.row(c.p), q = X.row(c.q);
+      term.normal_p = (v - u).cross(p - u);
+      term.normal_q = (v - u).cross(q - u);
+      edge_terms.push_back(term);
+      stencils.push_back({c.u, c.v, c.p, c.q});
+    }
+    for (int f = 0; f < mesh.F.rows() && options.face_turn_weight > 0.0; ++f) {
+      const int a = mesh.F(f, 0), b = mesh.F(f, 1), c = mesh.F(f, 2);
+      if (a == b || b == c || a == c || (is_pinned[a] && is_pinned[b] && is_pinned[c])) continue;
+      face_terms.push_back({.vertex = {a, b, c}, .normal = input_normals[f].normalized()});
+      stencils.push_back({a, b, c});
+    }
+    hessian = std::make_unique<internal::BlockHessian>(vertex_count, stencils);
+    for (EdgeTerm& term : edge_terms)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          term.block[4 * i + j] = hessian->find(term.vertex[i], term.vertex[j]);
+    for (FaceTerm& term : face_terms)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          term.block[3 * i + j] = hessian->find(term.vertex[i], term.vertex[j]);
+    projector.assign(vertex_count, Eigen::Matrix3d::Zero());
+    for (int v = 0; v < vertex_count; ++v) diagonal_block.push_back(hessian->find(v, v));
+    has_problem =
+        !edge_terms.empty() || !face_terms.empty() || (options.alpha > 0.0 && free_vertices > 0);
+  }
+  const double parallelogram_scaled = parallelogram_length * scale;
+  const internal::BlockLmEvaluate evaluate = [&](const internal::VertexMatrix& x, double& cost,
+                                                 internal::BlockHessian* H,
+                                                 internal::VertexMatrix* gradient) {
+    double sum = 0.0;  // Σ r²
+    for (const EdgeTerm& term : edge_terms) {
+      const Eigen::Vector3d u = x.row(term.vertex[0]), v = x.row(term.vertex[1]),
+                            p = x.row(term.vertex[2]), q = x.row(term.vertex[3]);
+      if (options.mapping == SkewMapping::parallelogram) {
+        double r[internal::parallelogram_residual_count];
+        internal::parallelogram_edge_residuals(u, v, p, q, parallelogram_scaled, r);
+        sum += r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+        if (!H) continue;
+        const Eigen::Vector3d residual(r[0], r[1], r[2]);
+        const double sign[4] = {-1.0, -1.0, 1.0, 1.0};
+        const double inverse_length = 1.0 / parallelogram_scaled;
+        for (int i = 0; i < 4; ++i) {
+          gradient->row(term.vertex[i]) += (sign[i] * inverse_length * residual).transpose();
+          for (int j = 0; j < 4; ++j)
+            H->block(term.block[4 * i + j]).diagonal().array() +=
+                sign[i] * sign[j] * inverse_length * inverse_length;
+        }
+        continue;
+      }
+      if ((v - u).cross(p - u).dot(term.normal_p) <= 0.0 ||
+          (v - u).cross(q - u).dot(term.normal_q) <= 0.0)
+        return false;
+      double r[internal::skew_edge_residual_count];
+      internal::SkewEdgeJacobian jacobian;
+      if (!internal::skew_edge_residuals(uses_rotation[term.e] != 0, u, v, p, q, r,
+                                         H ? &jacobian : nullptr))
+        return false;
+      const Eigen::Map<const Eigen::Matrix<double, internal::skew_edge_residual_count, 1>> residual(
+          r);
+      sum += residual.squaredNorm();
+      if (!H) continue;
+      const Eigen::Matrix<double, 12, 1> g = jacobian.transpose() * residual;
+      const Eigen::Matrix<double, 12, 12> JtJ = jacobian.transpose().lazyProduct(jacobian);
+      for (int i = 0; i < 4; ++i) {
+        gradient->row(term.vertex[i]) += g.segment<3>(3 * i).transpose();
+        for (int j = 0; j < 4; ++j)
+          H->block(term.block[4 * i + j]) += JtJ.block<3, 3>(3 * i, 3 * j);
+      }
+    }
+    for (const FaceTerm& term : face_terms) {
+      double r = 0.0;
+      Eigen::Matrix<double, 1, 9> row;
+      if (!internal::face_turn_residual(x.row(term.vertex[0]).transpose(),
+                                        x.row(term.vertex[1]).transpose(),
+                                        x.row(term.vertex[2]).transpose(), term.normal, r,
+                                        H ? &row : nullptr, options.face_turn_weight))
+        return false;
+      sum += r * r;
+      if (!H) continue;
+      for (int i = 0; i < 3; ++i) {
+        gradient->row(term.vertex[i]) += r * row.segment<3>(3 * i);
+        for (int j = 0; j < 3; ++j)
+          H->block(term.block[3 * i + j]) +=
+              row.segment<3>(3 * i).transpose() * row.segment<3>(3 * j);
+      }
+    }
+    for (int v = 0; v < vertex_count; ++v) {
+      if (is_pinned[v] || topology.valence(v) == 0) continue;
+      const Eigen::Vector3d xv = x.row(v).transpose();
+      if (options.alpha > 0.0) {
+        const Eigen::Vector3d n = sqrt_alpha * feet[v].normal;
+        const double r = n.dot(xv - feet[v].point);
+        sum += r * r;
+        if (H) {
+          gradient->row(v) += r * n.transpose();
+          H->block(diagonal_block[v]) += n * n.transpose();
+        }
+      }
+      if (has_boundary_term && topology.is_boundary_vertex(v)) {
+        const Eigen::Vector3d& d = lines[v].direction;
+        const Eigen::Matrix3d projection =
+            sqrt_beta * (Eigen::Matrix3d::Identity() - d * d.transpose());
+        const Eigen::Vector3d r = projection * (xv - lines[v].origin);
+        sum += r.squaredNorm();
+        if (H) {
+          gradient->row(v) += (projection.transpose() * r).transpose();
+          H->block(diagonal_block[v]) += projection.transpose() * projection;
+        }
+      }
+    }
+    cost = 0.5 * sum;
+    return std::isfinite(cost);
+  };
+
   int off_surface = 0;
   while (has_problem && result.solves < options.max_solves &&
          result.iterations < options.max_iterations) {
@@ -578,6 +721,14 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
               manifolds[v]->set_line(lines[v].direction);
             else if (manifolds[v])
               manifolds[v]->set_plane(feet[v].normal);
+            if (use_block_lm) {
+              const Eigen::Vector3d& n = feet[v].normal;
+              const Eigen::Vector3d& d = lines[v].direction;
+              projector[v] = !options.on_surface ? Eigen::Matrix3d::Identity()
+                             : is_boundary
+                                 ? Eigen::Matrix3d(d * d.transpose())
+                                 : Eigen::Matrix3d(Eigen::Matrix3d::Identity() - n * n.transpose());
+            }
           }
         });
     if (options.mapping == SkewMapping::min) {
@@ -595,6 +746,29 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
                       : 0;
             }
           });
+    }
+    if (use_block_lm) {
+      const int solve = result.solves;
+      const internal::BlockLmResult lm = internal::block_levenberg_marquardt(
+          X, *hessian, projector, evaluate,
+          {.max_iterations = options.max_iterations - result.iterations,
+           .max_cg_iterations = options.max_cg_iterations,
+           .function_tolerance = options.function_tolerance},
+          [&](const internal::BlockLmIteration& step) {
+            result.history.push_back({.solve = solve,
+                                      .iteration = step.iteration,
+                                      .objective = 2.0 * step.cost,
+                                      .is_accepted = step.is_accepted});
+          });
+      ++result.solves;
+      result.iterations += lm.iterations;
+      if (lm.failed) {
+        result.warnings.push_back("fair_skew: solve " + std::to_string(result.solves) +
+                                  " failed: the start turns a face over");
+        break;
+      }
+      if (lm.initial_cost - lm.final_cost <= options.solve_tolerance * lm.initial_cost) break;
+      continue;
     }
     solver_options.max_num_iterations = options.max_iterations - result.iterations;
     recorder.start_solve(result.solves);
