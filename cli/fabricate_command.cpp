@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <tbb/parallel_invoke.h>
 
 #include "cli/commands.h"
 #include "cli/common.h"
@@ -67,15 +68,20 @@ void write_package_exports(const std::filesystem::path& folder, const Package& p
                            const ExportSettings& settings) {
   const DxfVersion dxf = settings.dxf_version == "r12" ? DxfVersion::r12 : DxfVersion::r2000;
   const CuttingPlan plan = cutting_plan(package);
-  DrawingOptions drawing;
-  drawing.dxf_version = dxf;
-  write_drawings(package, folder / "drawings", drawing);
-  CuttingPlanFilesOptions sheets;
-  sheets.dxf_version = dxf;
-  write_cutting_plans(package, plan, folder / "cutting", sheets);
-  write_assembly_glb((folder / "assembly.glb").string(), package, {.gpu_instancing = settings.gpu_instancing});
-  write_schedule_xlsx((folder / "schedule.xlsx").string(), package, {.cutting_plan = &plan});
-  write_report_html((folder / "report.html").string(), package);
+  // Each writer reads the package and writes only its own files, so the schedule (the longest)
+  // runs beside the others; the bytes do not depend on the order (--threads 1 runs them in turn).
+  tbb::parallel_invoke(
+      [&] { write_schedule_xlsx((folder / "schedule.xlsx").string(), package, {.cutting_plan = &plan}); },
+      [&] {
+        DrawingOptions drawing;
+        drawing.dxf_version = dxf;
+        write_drawings(package, folder / "drawings", drawing);
+        CuttingPlanFilesOptions sheets;
+        sheets.dxf_version = dxf;
+        write_cutting_plans(package, plan, folder / "cutting", sheets);
+        write_assembly_glb((folder / "assembly.glb").string(), package, {.gpu_instancing = settings.gpu_instancing});
+        write_report_html((folder / "report.html").string(), package);
+      });
 }
 
 namespace {
@@ -107,6 +113,7 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
   if (options.run_folder.empty()) throw InvalidInput("fabricate: give a RUN folder");
   double member_tolerance_mm = 0;
   JobInfo job = parse_job(options, member_tolerance_mm);
+  ThreadLimit threads(options.threads);
 
   RunFolder run = read_run_folder(options.run_folder);
   const RunInfo& info = run.info;
@@ -131,10 +138,15 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
   result.pass = package.audit.pass;
 
   StagedFolder staged(options.output);
-  write_run_folder(staged.staging().string(), {.panelization = package.panelization, .info = info});
-  write_package_tables(staged.staging().string(), package);
-  write_package_exports(staged.staging(), package,
-                        {.dxf_version = options.dxf_version, .gpu_instancing = options.gpu_instancing});
+  tbb::parallel_invoke(
+      [&] {
+        write_run_folder(staged.staging().string(), {.panelization = package.panelization, .info = info});
+        write_package_tables(staged.staging().string(), package);
+      },
+      [&] {
+        write_package_exports(staged.staging(), package,
+                              {.dxf_version = options.dxf_version, .gpu_instancing = options.gpu_instancing});
+      });
   staged.commit();
   return result;
 }
@@ -155,6 +167,9 @@ void add_fabricate_command(CLI::App& app) {
   command->add_option("--member-tolerance", options->member_tolerance, "member lengths within this share a type")
       ->capture_default_str();
   command->add_option("--tolerance", options->tolerance, "ε for the joint audit (default: the run's)");
+  command->add_option("--threads", options->threads, "worker threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   command->add_flag("--quiet", options->quiet, "no progress on stderr");
   command->add_flag("--json", *json, "print the audit summary as one JSON object on stdout");
   command->callback([options, json] {

@@ -19,6 +19,7 @@ struct FabricateOptions {
   bool gpu_instancing = false;
   std::string member_tolerance = "1mm";
   std::string tolerance;                ///< empty: the run's own (rationalization.json)
+  int threads = 0;                      ///< TBB worker threads, 0: all cores; outputs do not depend on it
   bool quiet = false;
 };
 
@@ -46,7 +47,8 @@ struct ExportSettings {
 };
 
 /// Writes the package's drawings/, cutting/, assembly.glb, schedule.xlsx and report.html into
-/// `folder` (the staging folder). Throws what the writers throw.
+/// `folder` (the staging folder), schedule.xlsx beside the others on TBB's threads (each writer
+/// owns its files, so the bytes do not depend on the thread count). Throws what the writers throw.
 void write_package_exports(const std::filesystem::path& folder, const Package& package,
                            const ExportSettings& settings);
 
