@@ -5,14 +5,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "cli/commands.h"
 #include "core/errors.h"
 #include "formats/atomic_output.h"
+#include "formats/read_pin_file.h"
 #include "formats/write_mesh.h"
 
 namespace tessella {
@@ -24,41 +23,6 @@ SkewMapping parse_mapping(const std::string& text) {
   if (text == "rotation") return SkewMapping::rotation;
   if (text == "parallelogram") return SkewMapping::parallelogram;
   throw InvalidInput("--mapping " + text + ": expected min, reflection, rotation or parallelogram");
-}
-
-// Vertex indices separated by white space or commas; '#' starts a comment.
-std::vector<int> read_pin_file(const std::string& path, int vertex_count) {
-  if (!std::filesystem::is_regular_file(path))
-    throw IoError(path + ": pin file does not exist or is not a file");
-  std::ifstream in(path);
-  if (!in) throw IoError(path + ": cannot read the pin file");
-  std::vector<int> pins;
-  std::string line;
-  for (int line_number = 1; std::getline(in, line); ++line_number) {
-    line = line.substr(0, line.find('#'));
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream tokens(line);
-    std::string token;
-    while (tokens >> token) {
-      size_t used = 0;
-      long long index = -1;
-      try {
-        index = std::stoll(token, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != token.size() || index < 0)
-        throw InvalidInput(path + ": line " + std::to_string(line_number) + ": '" + token +
-                           "' is not a vertex index (0-based integer)");
-      if (index >= vertex_count)
-        throw InvalidInput(path + ": line " + std::to_string(line_number) + ": vertex " + token +
-                           " is out of range (the input has " + std::to_string(vertex_count) +
-                           " vertices)");
-      pins.push_back(static_cast<int>(index));
-    }
-  }
-  if (in.bad()) throw IoError(path + ": cannot read the pin file");
-  return pins;
 }
 
 std::string errors_csv(const FairSkewResult& result) {
@@ -128,13 +92,19 @@ FairSkewResult run_fair(const FairCommandOptions& o) {
   const FairSkewResult result = fair_skew(input.mesh, input.topology, options);
   for (const std::string& warning : result.warnings) report(o.common, "warning: " + warning);
 
-  write_mesh(paths.mesh, result.surface);
-  write_file_atomically(paths.errors_csv, errors_csv(result));
+  // The four files are one result: all are written under temporary names first and renamed
+  // together, so a failure (disk full, a folder in the way) leaves the previous set, not a mix.
+  StagedFiles staged;
+  write_mesh(staged.stage(paths.mesh).string(), result.surface);
+  write_file_atomically(staged.stage(paths.errors_csv), errors_csv(result));
   // One colour scale for both, set by the input, so that the two can be compared by eye.
   const double scale =
       result.face_error_before.size() > 0 ? result.face_error_before.maxCoeff() : 0.0;
-  write_ply(paths.errors_before_ply, input.mesh, error_colours(result.face_error_before, scale));
-  write_ply(paths.errors_after_ply, result.surface, error_colours(result.face_error_after, scale));
+  write_ply(staged.stage(paths.errors_before_ply).string(), input.mesh,
+            error_colours(result.face_error_before, scale));
+  write_ply(staged.stage(paths.errors_after_ply).string(), result.surface,
+            error_colours(result.face_error_after, scale));
+  staged.commit();
   return result;
 }
 

@@ -173,4 +173,55 @@ void StagedFolder::commit() {
   if (replacing) fs::remove_all(old, error);
 }
 
+StagedFiles::~StagedFiles() {
+  if (committed_) return;
+  std::error_code ignored;
+  for (const Entry& entry : entries_) fs::remove(entry.staged, ignored);
+}
+
+fs::path StagedFiles::stage(const fs::path& path) {
+  if (path.filename().empty()) fail(path, "is not a file name");
+  check_parent(path);
+  std::error_code error;
+  if (fs::is_directory(path, error)) fail(path, "is a folder");
+  remove_stale(path, ".tmp-");
+  remove_stale(path, ".old-");
+  const std::string tag = "-set" + std::to_string(entries_.size());
+  Entry entry;
+  entry.path = path;
+  entry.staged = parent_of(path) / (temporary_name(path) + tag + path.extension().string());
+  entry.backup = parent_of(path) / ("." + path.filename().string() + ".old-" + std::to_string(::getpid()) + tag);
+  entries_.push_back(entry);
+  return entry.staged;
+}
+
+void StagedFiles::commit() {
+  if (committed_) return;
+  std::error_code error;
+  for (const Entry& entry : entries_)
+    if (!fs::is_regular_file(entry.staged, error)) fail(entry.path, "was staged but not written");
+  // Keep a hard link to each file about to be replaced, so that a failed rename can put it back.
+  std::vector<char> has_backup(entries_.size(), 0);
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    fs::remove(entries_[i].backup, error);
+    has_backup[i] = ::link(entries_[i].path.c_str(), entries_[i].backup.c_str()) == 0;
+  }
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    if (std::rename(entries_[i].staged.c_str(), entries_[i].path.c_str()) == 0) continue;
+    const int saved = errno;
+    for (std::size_t j = 0; j < i; ++j) {  // undo: the set stays as it was
+      if (has_backup[j])
+        std::rename(entries_[j].backup.c_str(), entries_[j].path.c_str());
+      else
+        fs::remove(entries_[j].path, error);
+    }
+    for (std::size_t j = 0; j < entries_.size(); ++j)
+      if (has_backup[j]) fs::remove(entries_[j].backup, error);
+    fail(entries_[i].path, std::string("cannot replace (") + std::strerror(saved) + ")");
+  }
+  committed_ = true;
+  for (std::size_t i = 0; i < entries_.size(); ++i)
+    if (has_backup[i]) fs::remove(entries_[i].backup, error);
+}
+
 }  // namespace tessella

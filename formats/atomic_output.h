@@ -3,6 +3,7 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace tessella {
 
@@ -35,6 +36,30 @@ class StagedFolder {
  private:
   std::filesystem::path path_;
   std::filesystem::path staging_;
+  bool committed_ = false;
+};
+
+/// A set of files that appear together or not at all (`tessella fair`'s mesh and error files):
+/// stage(PATH) names a temporary sibling (`.NAME.tmp-PID-set…`, PATH's extension kept, so writers
+/// that go by extension still work) to write to; commit() renames every one over its PATH, and
+/// should a rename fail, puts back the files already replaced. Destroyed without commit(), it
+/// removes what it staged. stage() throws IoError like write_file_atomically; stale staged files of
+/// dead processes are removed.
+class StagedFiles {
+ public:
+  StagedFiles() = default;
+  ~StagedFiles();
+  StagedFiles(const StagedFiles&) = delete;
+  StagedFiles& operator=(const StagedFiles&) = delete;
+
+  std::filesystem::path stage(const std::filesystem::path& path);
+  void commit();
+
+ private:
+  struct Entry {
+    std::filesystem::path path, staged, backup;
+  };
+  std::vector<Entry> entries_;
   bool committed_ = false;
 };
 
