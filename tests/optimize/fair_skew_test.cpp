@@ -181,6 +181,46 @@ TEST(FairSkew, both_linear_solvers_descend_and_automatic_factorises_small_meshes
   EXPECT_EQ(forced.linear_solver, FairLinearSolver::conjugate_gradients);
 }
 
+// The conjugate-gradient path (internal::block_levenberg_marquardt): the same guarantees as the
+// Ceres path — monotone accepted steps, exact pins, on-surface vertices, determinism.
+TEST(FairSkew, block_solver_path_keeps_every_guarantee) {
+  constexpr FairLinearSolver cg = FairLinearSolver::conjugate_gradients;
+  for (SkewMapping mapping : {SkewMapping::min, SkewMapping::reflection, SkewMapping::rotation,
+                              SkewMapping::parallelogram}) {
+    const FairSkewResult result = fair(saddle_patch(), {.mapping = mapping, .linear_solver = cg});
+    EXPECT_EQ(result.linear_solver, cg);
+    double last = 0.0;
+    int accepted = 0;
+    for (const FairSkewStep& step : result.history) {
+      if (step.iteration == 0) {
+        last = step.objective;
+        continue;
+      }
+      if (!step.is_accepted) continue;
+      ++accepted;
+      EXPECT_LE(step.objective, last * (1.0 + 1e-12)) << static_cast<int>(mapping);
+      last = step.objective;
+    }
+    EXPECT_GT(accepted, 0);
+    EXPECT_LT(result.ratio, mapping == SkewMapping::parallelogram ? 1.0 : 0.3)
+        << static_cast<int>(mapping);
+  }
+  const Mesh mesh = bump_patch(6);
+  const FairSkewResult pinned =
+      fair(mesh, {.pinned_vertices = {0, 17, 33, 50}, .linear_solver = cg});
+  for (int v : {0, 17, 33, 50}) EXPECT_EQ(pinned.surface.V.row(v), mesh.V.row(v)) << v;
+  EXPECT_GT((pinned.surface.V - mesh.V).rowwise().norm().maxCoeff(), 1e-3);
+  const FairSkewResult on_surface = fair(mesh, {.on_surface = true, .linear_solver = cg});
+  EXPECT_LT(on_surface.max_surface_deviation, 1e-12 * on_surface.diagonal);
+  EXPECT_LT(on_surface.ratio, 0.5);
+  const FairSkewResult again = fair(mesh, {.on_surface = true, .linear_solver = cg});
+  EXPECT_TRUE((again.surface.V.array() == on_surface.surface.V.array()).all());
+  EXPECT_EQ(again.iterations, on_surface.iterations);
+  const FairSkewResult budget = fair(mesh, {.max_iterations = 3, .linear_solver = cg});
+  EXPECT_LE(budget.iterations, 3);
+  EXPECT_LT(budget.ratio, 1.0);
+}
+
 TEST(FairSkew, iteration_budget_is_respected) {
   const FairSkewResult result = fair(bump_patch(), {.max_iterations = 3});
   EXPECT_LE(result.iterations, 3);
