@@ -1,14 +1,15 @@
 // libFuzzer harness for read_mesh, built once per format (TESSELLA_FUZZ_FORMAT = obj, ply, off,
 // stl or gltf). OpenMesh reads by file name, so each input is written to a file with the
 // format's extension first. InvalidInput and IoError are read_mesh's documented answers to bad
-// input; any other exception, a crash, a sanitizer report, a hang or a mesh with indices out of
-// range is a finding.
+// input; any other exception, a crash, a sanitizer report, a hang, a mesh with indices out of
+// range or more faces than max_faces is a finding.
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "core/errors.h"
@@ -43,9 +44,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size > 0 && std::fwrite(data, 1, size, file) != size) std::abort();
   std::fclose(file);
   try {
-    // Odd sizes also exercise fan triangulation; even sizes the polygon rejection.
-    const tessella::Mesh mesh = tessella::read_mesh(path, {.triangulate = size % 2 == 1});
-    if (mesh.F.rows() == 0) std::abort();  // read_mesh promises faces
+    // Odd sizes also exercise fan triangulation; even sizes the polygon rejection. One input in
+    // three runs under a small face limit (--max-faces), which read_mesh must never exceed.
+    const long long max_faces = size % 3 == 0 ? 16 : std::numeric_limits<long long>::max();
+    const tessella::Mesh mesh = tessella::read_mesh(path, {.triangulate = size % 2 == 1, .max_faces = max_faces});
+    if (mesh.F.rows() == 0 || mesh.F.rows() > max_faces) std::abort();  // read_mesh promises faces
     if (mesh.F.minCoeff() < 0 || mesh.F.maxCoeff() >= mesh.V.rows()) std::abort();
   } catch (const tessella::InvalidInput&) {
   } catch (const tessella::IoError&) {
