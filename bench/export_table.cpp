@@ -1,12 +1,13 @@
 // Fabrication-export measurements of issue 7, one writer at a time, in one process:
 //   export_table membrane N OUT.obj   the form-found membrane (examples/membrane.h) nearest to N
 //                                     triangles as OBJ, the surface the scale series fabricates;
-//   export_table time RUN OUT         reads a run folder (e.g. `tessella rationalize --mode fixed`
+//   export_table time RUN OUT [STEP]  reads a run folder (e.g. `tessella rationalize --mode fixed`
 //                                     of that OBJ), builds the package as `tessella fabricate`
 //                                     does and writes each table and export into OUT (replaced),
 //                                     then write_package_exports whole; prints a Markdown table of
 //                                     wall s, CPU s (all threads) and each step's own peak RSS
-//                                     (/proc/self/clear_refs 5 before, VmHWM after).
+//                                     (/proc/self/clear_refs 5 before, VmHWM after); with STEP,
+//                                     only the steps whose name contains it (for perf record).
 #include <malloc.h>
 #include <sys/resource.h>
 
@@ -48,7 +49,13 @@ long status_kb(const std::string& key) {
   return -1;
 }
 
+std::string g_only;  // run only the steps whose name contains this (and the reading and building)
+
 void step(const char* name, const std::function<void()>& body) {
+  const std::string text = name;
+  if (!g_only.empty() && text != "read run folder" && text != "build package" && text != "cutting plan" &&
+      text.find(g_only) == std::string::npos)
+    return;
   malloc_trim(0);
   std::ofstream("/proc/self/clear_refs") << "5";
   const double cpu0 = cpu_seconds();
@@ -118,11 +125,14 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   try {
     if (mode == "membrane" && argc == 4) return write_membrane(std::atoi(argv[2]), argv[3]);
-    if (mode == "time" && argc == 4) return time_exports(argv[2], argv[3]);
+    if (mode == "time" && (argc == 4 || argc == 5)) {
+      if (argc == 5) g_only = argv[4];
+      return time_exports(argv[2], argv[3]);
+    }
   } catch (const std::exception& error) {
     std::fprintf(stderr, "export_table: %s\n", error.what());
     return 2;
   }
-  std::fprintf(stderr, "usage: export_table membrane N OUT.obj | export_table time RUN OUT\n");
+  std::fprintf(stderr, "usage: export_table membrane N OUT.obj | export_table time RUN OUT [STEP]\n");
   return 2;
 }

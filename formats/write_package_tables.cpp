@@ -1,8 +1,11 @@
 #include "formats/write_package_tables.h"
 
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <ostream>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -14,80 +17,134 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-std::string number(double value) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
+// CSV text into a buffer handed to the stream a megabyte at a time; numbers by std::to_chars
+// (shortest text that reads back to the same double), not through iostreams or printf.
+class CsvOut {
+ public:
+  explicit CsvOut(std::ostream& out) : out_(out) { text_.reserve(kFlush + 4096); }
+  CsvOut& operator<<(std::string_view s) {
+    text_.append(s);
+    return *this;
+  }
+  CsvOut& operator<<(char c) {
+    text_ += c;
+    return *this;
+  }
+  CsvOut& operator<<(int v) {
+    char digits[16];
+    text_.append(digits, std::to_chars(digits, digits + sizeof digits, v).ptr);
+    return *this;
+  }
+  CsvOut& field(double v) {  // ",v"
+    text_ += ',';
+    return number(v);
+  }
+  CsvOut& number(double v) {
+    char digits[32];
+    text_.append(digits, std::to_chars(digits, digits + sizeof digits, v).ptr);
+    return *this;
+  }
+  void end_line() {
+    text_ += '\n';
+    if (text_.size() >= kFlush) flush();
+  }
+  void flush() {
+    out_.write(text_.data(), static_cast<std::streamsize>(text_.size()));
+    text_.clear();
+  }
+
+ private:
+  static constexpr std::size_t kFlush = 1 << 20;
+  std::ostream& out_;
+  std::string text_;
+};
+
+void write_csv(const fs::path& path, const std::function<void(CsvOut&)>& rows) {
+  write_file_atomically(
+      path,
+      [&](std::ostream& stream) {
+        CsvOut out(stream);
+        rows(out);
+        out.flush();
+      },
+      true);
 }
 
 void write_panels(const fs::path& path, const Package& package) {
-  write_file_atomically(path, [&](std::ostream& out) {
+  write_csv(path, [&](CsvOut& out) {
     out << "panel_id,type_id,face,x0,y0,z0,x1,y1,z1,x2,y2,z2,hand,zone,sequence,cx,cy,cz,nx,ny,nz,"
            "qw,qx,qy,qz,tx,ty,tz,area,max_joint_dev,node0,node1,node2,dc0,dc1,dc2,neighbours\n";
     for (const Panel& panel : package.panels) {
       out << panel.id << ',' << package.types[panel.type].id << ',' << panel.face;
       for (int k = 0; k < 3; ++k)
-        for (int i = 0; i < 3; ++i) out << ',' << number(panel.corners(k, i));
+        for (int i = 0; i < 3; ++i) out.field(panel.corners(k, i));
       out << ',' << (panel.is_back ? "back" : "front") << ',' << panel.zone << ',' << panel.sequence;
-      for (int i = 0; i < 3; ++i) out << ',' << number(panel.centroid[i]);
-      for (int i = 0; i < 3; ++i) out << ',' << number(panel.normal[i]);
-      for (int i = 0; i < 4; ++i) out << ',' << number(panel.quaternion_wxyz[i]);
-      for (int i = 0; i < 3; ++i) out << ',' << number(panel.translation[i]);
-      out << ',' << number(panel.area) << ',' << number(panel.max_joint_dev);
+      for (int i = 0; i < 3; ++i) out.field(panel.centroid[i]);
+      for (int i = 0; i < 3; ++i) out.field(panel.normal[i]);
+      for (int i = 0; i < 4; ++i) out.field(panel.quaternion_wxyz[i]);
+      for (int i = 0; i < 3; ++i) out.field(panel.translation[i]);
+      out.field(panel.area).field(panel.max_joint_dev);
       for (int k = 0; k < 3; ++k) out << ',' << panel.nodes[k];
       for (int k = 0; k < 3; ++k) out << ',' << panel.drawing_corner[k];
       out << ',';
       for (size_t i = 0; i < panel.neighbours.size(); ++i)
         out << (i ? ";" : "") << package.panels[panel.neighbours[i]].id;
-      out << '\n';
+      out.end_line();
     }
   });
 }
 
 void write_types(const fs::path& path, const Package& package) {
-  write_file_atomically(path, [&](std::ostream& out) {
+  write_csv(path, [&](CsvOut& out) {
     out << "type_id,count,front_count,back_count,x1,x2,y2,l0,l1,l2,a0,a1,a2,area,template_dev\n";
     for (const PanelType& type : package.types) {
-      out << type.id << ',' << type.count << ',' << type.front_count << ',' << type.back_count << ','
-          << number(type.shape.x1) << ',' << number(type.shape.x2) << ',' << number(type.shape.y2);
-      for (double l : type.edge_lengths) out << ',' << number(l);
-      for (double a : type.angles_deg) out << ',' << number(a);
-      out << ',' << number(type.area) << ',' << number(type.template_deviation) << '\n';
+      out << type.id << ',' << type.count << ',' << type.front_count << ',' << type.back_count;
+      for (double v : {type.shape.x1, type.shape.x2, type.shape.y2}) out.field(v);
+      for (double l : type.edge_lengths) out.field(l);
+      for (double a : type.angles_deg) out.field(a);
+      out.field(type.area);
+      out.field(type.template_deviation);
+      out.end_line();
     }
   });
 }
 
 void write_joints(const fs::path& path, const Package& package) {
-  write_file_atomically(path, [&](std::ostream& out) {
+  write_csv(path, [&](CsvOut& out) {
     out << "joint_id,panel_a,panel_b,node_u,node_v,length,dev_u,dev_v,dev,gap,slip,step,status\n";
-    for (const Joint& j : package.joints)
+    for (const Joint& j : package.joints) {
       out << j.id << ',' << package.panels[j.panel_a].id << ',' << package.panels[j.panel_b].id << ',' << j.node_u
-          << ',' << j.node_v << ',' << number(j.length) << ',' << number(j.dev_u) << ',' << number(j.dev_v) << ','
-          << number(j.dev) << ',' << number(j.gap) << ',' << number(j.slip) << ',' << number(j.step) << ','
-          << (j.pass ? "pass" : "fail") << '\n';
+          << ',' << j.node_v;
+      for (double v : {j.length, j.dev_u, j.dev_v, j.dev, j.gap, j.slip, j.step}) out.field(v);
+      out << ',' << (j.pass ? "pass" : "fail");
+      out.end_line();
+    }
   });
 }
 
 void write_nodes(const fs::path& path, const Package& package) {
-  write_file_atomically(path, [&](std::ostream& out) {
+  write_csv(path, [&](CsvOut& out) {
     out << "node,x,y,z,valence,boundary,panels,members\n";
     for (const Node& node : package.nodes) {
-      out << node.index << ',' << number(node.position.x()) << ',' << number(node.position.y()) << ','
-          << number(node.position.z()) << ',' << node.valence << ',' << (node.is_boundary ? 1 : 0) << ',';
+      out << node.index;
+      for (int i = 0; i < 3; ++i) out.field(node.position[i]);
+      out << ',' << node.valence << ',' << (node.is_boundary ? '1' : '0') << ',';
       for (size_t i = 0; i < node.panels.size(); ++i) out << (i ? ";" : "") << package.panels[node.panels[i]].id;
       out << ',';
       for (size_t i = 0; i < node.members.size(); ++i) out << (i ? ";" : "") << package.members[node.members[i]].id;
-      out << '\n';
+      out.end_line();
     }
   });
 }
 
 void write_members(const fs::path& path, const Package& package) {
-  write_file_atomically(path, [&](std::ostream& out) {
+  write_csv(path, [&](CsvOut& out) {
     out << "member_id,node_u,node_v,length,dihedral_deg,boundary,member_type\n";
-    for (const Member& m : package.members)
-      out << m.id << ',' << m.node_u << ',' << m.node_v << ',' << number(m.length) << ',' << number(m.dihedral_deg)
-          << ',' << (m.is_boundary ? 1 : 0) << ',' << m.member_type << '\n';
+    for (const Member& m : package.members) {
+      out << m.id << ',' << m.node_u << ',' << m.node_v;
+      out.field(m.length).field(m.dihedral_deg) << ',' << (m.is_boundary ? '1' : '0') << ',' << m.member_type;
+      out.end_line();
+    }
   });
 }
 
