@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -19,7 +20,7 @@
 namespace tessella {
 
 void add_common_options(CLI::App& command, CommonOptions& options) {
-  command.add_option("--units", options.units, "model units of the input: m, mm, cm, in, ft")
+  command.add_option("--units", options.units, "model units of the input: m, mm, cm, in, ft (glTF is always m)")
       ->capture_default_str()
       ->check(CLI::IsMember({"m", "mm", "cm", "in", "ft"}));
   command.add_flag("--triangulate", options.triangulate, "accept polygons and triangulate them");
@@ -37,6 +38,14 @@ LoadedInput load_input(const std::string& path, const CommonOptions& options) {
   LoadedInput input;
   input.path = path;
   input.units = parse_length_unit(options.units);
+  // glTF is metres by definition (glTF 2.0 §3.1). An explicit other unit contradicts the file:
+  // honouring it would make the package disagree with every glTF viewer, ignoring it would drop
+  // an option the user gave, so it is refused.
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if ((extension == ".gltf" || extension == ".glb") && input.units != LengthUnit::m)
+    throw InvalidInput(path + ": glTF is in metres by definition; --units " + options.units +
+                       " does not apply (omit --units, or convert the file)");
   input.mesh = read_mesh(path, {.triangulate = options.triangulate, .max_faces = options.max_faces});
   try {
     ValidatedMesh validated = validate_mesh(input.mesh, {.max_faces = options.max_faces});

@@ -33,7 +33,9 @@ struct LoadedInput {
   std::string sha256;
 };
 
-/// Reads and validates an input mesh; InvalidInput/IoError messages start with the path.
+/// Reads and validates an input mesh (at most options.max_faces faces, checked while reading); a
+/// glTF/GLB input with --units other than m is refused (glTF is metres). InvalidInput/IoError
+/// messages start with the path.
 LoadedInput load_input(const std::string& path, const CommonOptions& options);
 
 /// Limits the worker threads of TBB for the lifetime of the returned handle (0 = all cores).

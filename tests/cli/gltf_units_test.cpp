@@ -1,0 +1,48 @@
+// glTF/GLB input is metres by definition (issue 8): an explicit --units other than m is refused
+// with exit 2 and one line naming the file, before any work; --units m and no --units are accepted.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "tests/support/paths.h"
+#include "tests/support/robust_files.h"
+
+namespace tessella {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace testing::robust;
+
+TEST(GltfUnits, an_explicit_unit_other_than_metres_is_refused_for_gltf_and_glb) {
+  const fs::path dir = testing::fresh_temp_dir("gltf_units_refused");
+  write_file(dir / "grid.gltf", grid_gltf());
+  write_file(dir / "GRID.GLB", grid_glb());
+  for (const char* name : {"grid.gltf", "GRID.GLB"}) {
+    for (const char* units : {"mm", "ft"}) {
+      const FolderSnapshot before = snapshot_folder(dir);
+      const testing::CommandResult r = testing::run_tessella("cluster " + testing::quoted(dir / name) +
+                                                             " --types 1 --units " + units + " -o " +
+                                                             testing::quoted(dir / "out"));
+      EXPECT_EQ(r.exit_code, 2) << r.err;
+      EXPECT_EQ(r.err, "tessella: error: " + (dir / name).string() + ": glTF is in metres by definition; --units " +
+                           units + " does not apply (omit --units, or convert the file)\n");
+      EXPECT_EQ(snapshot_difference(before, snapshot_folder(dir)), "");
+    }
+  }
+}
+
+TEST(GltfUnits, metres_given_or_implied_are_accepted_and_other_formats_keep_their_units) {
+  const fs::path dir = testing::fresh_temp_dir("gltf_units_accepted");
+  write_file(dir / "grid.glb", grid_glb());
+  write_file(dir / "grid.obj", grid_obj());
+  for (const std::string arguments : {"grid.glb --units m", "grid.glb", "grid.obj --units mm"}) {
+    const testing::CommandResult r = testing::run_tessella("cluster " + testing::quoted(dir) + "/" + arguments +
+                                                           " --types 1 --quiet -o " + testing::quoted(dir / "out"));
+    EXPECT_EQ(r.exit_code, 0) << arguments << ": " << r.err;
+    fs::remove_all(dir / "out");
+  }
+}
+
+}  // namespace
+}  // namespace tessella
