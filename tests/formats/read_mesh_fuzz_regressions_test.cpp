@@ -25,7 +25,8 @@ TEST(ReadMeshFuzzRegressions, every_saved_input_is_answered_quickly_with_a_mesh_
   const fs::path folder = testing::source_dir() / "tests" / "data" / "fuzz-regressions";
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(folder))
-    if (entry.is_regular_file()) files.push_back(entry.path());
+    if (entry.is_regular_file() && entry.path().extension() != ".runfolder")  // run_folder_fuzz_regressions_test
+      files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   ASSERT_FALSE(files.empty());
   for (const fs::path& file : files) {
