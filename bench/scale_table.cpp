@@ -650,7 +650,12 @@ int run_profile(int approx_triangles, int iterations) {
   o.max_types = 16;
   o.max_iterations = iterations;
   o.on_iteration = [iterations](const IterationStats& s) {
-    std::fprintf(stderr, "iteration %d: %.3f s\n", s.iteration, s.seconds);
+    const IterationTimings& t = s.timings;
+    std::fprintf(stderr,
+                 "iteration %d: %.3f s (assignment %.3f, fit %.3f, placement %.3f, closest %.3f, assembly %.3f, "
+                 "factor %.3f, solve %.3f, %d CG steps), max joint %.6g\n",
+                 s.iteration, s.seconds, t.assignment, t.canonical_fit, t.placement, t.closest_points, t.assembly,
+                 t.factorisation, t.solve, s.solver_iterations, s.max_joint_dev);
     if (s.iteration == 1) CALLGRIND_START_INSTRUMENTATION;
     if (s.iteration == iterations) CALLGRIND_STOP_INSTRUMENTATION;
   };

@@ -78,7 +78,7 @@ CongruenceClasses::~CongruenceClasses() = default;
 CongruenceClasses::CongruenceClasses(CongruenceClasses&&) noexcept = default;
 CongruenceClasses& CongruenceClasses::operator=(CongruenceClasses&&) noexcept = default;
 
-void CongruenceClasses::set_surface(const Mesh& surface) {
+void CongruenceClasses::set_surface(const Mesh& surface, bool refresh_distances) {
   State& s = *state_;
   const int face_count = static_cast<int>(surface.F.rows());
   const bool first = s.faces.size() != static_cast<size_t>(face_count);
@@ -96,7 +96,7 @@ void CongruenceClasses::set_surface(const Mesh& surface) {
     s.distance.assign(face_count, 0.0);
     s.types.clear();
   }
-  if (!s.types.empty()) s.update_distances();
+  if (!s.types.empty() && refresh_distances) s.update_distances();
 }
 
 void CongruenceClasses::reset_to_one_class() {

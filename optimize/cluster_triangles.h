@@ -22,7 +22,9 @@ class CongruenceClasses {
   CongruenceClasses& operator=(CongruenceClasses&&) noexcept;
 
   /// Takes the faces' current shapes (positions may change between calls; F must not).
-  void set_surface(const Mesh& surface);
+  /// `refresh_distances` false leaves distance_of_face() stale until the next assign() or refit(),
+  /// for callers that assign at once (assign recomputes every distance).
+  void set_surface(const Mesh& surface, bool refresh_distances = true);
   /// Starts over with one class, the Procrustes mean of all faces.
   void reset_to_one_class();
   /// Adds a class with face f's own shape (distance 0 for f).

@@ -56,6 +56,9 @@ class Loop {
     system_ = std::make_unique<internal::PoissonSystem>(reference_.F, static_cast<int>(reference_.V.rows()));
     for (int v = 0; v < topology.is_boundary_vertex.size(); ++v)
       if (topology.is_boundary_vertex(v)) boundary_vertices_.push_back(v);
+    // Closest-point hints: each face's last answer; at first the face itself.
+    foot_face_.resize(reference_.F.rows());
+    std::iota(foot_face_.begin(), foot_face_.end(), 0);
   }
 
   RationalizeResult run() {
@@ -81,7 +84,7 @@ class Loop {
       stats.iteration = iteration;
 
       auto t = Clock::now();
-      classes_.set_surface(current);
+      classes_.set_surface(current, false);  // assign() recomputes the distances
       classes_.assign();
       stats.timings.assignment = seconds_since(t);
       t = Clock::now();
@@ -142,6 +145,7 @@ class Loop {
         }
       }
       stats.energy = global_step(current, panels, alpha, beta, stats.timings);
+      stats.solver_iterations = system_->solver_iterations();
       finish_iteration(stats, iteration_start, result);
     }
 
@@ -190,7 +194,8 @@ class Loop {
         const Eigen::Vector3d centroid = corners.colwise().mean().transpose();
         const Eigen::Vector3d m =
             (corners.row(1) - corners.row(0)).cross(corners.row(2) - corners.row(0)).normalized().transpose();
-        const internal::SurfaceOracle::SurfacePoint foot = oracle_->closest_point(centroid);
+        const internal::SurfaceOracle::SurfacePoint foot = oracle_->closest_point(centroid, foot_face_[f]);
+        foot_face_[f] = foot.face;
         normals.row(f) = foot.normal.transpose();
         feet.row(f) = foot.point.transpose();
         face_normals.row(f) = m.transpose();
@@ -268,11 +273,14 @@ class Loop {
     Panelization& p = result.panels;
     const JointDeviations joints = joint_deviations(p, topology_);
     const CornerDeviations corners = corner_deviations(p);
-    const std::vector<double> vertex_dev = oracle_->distances(p.surface.V);
+    std::vector<int> vertex_hint(p.surface.V.rows(), 0), corner_hint(3 * p.panel_corners.rows());
+    for (int f = 0; f < p.surface.F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) vertex_hint[p.surface.F(f, k)] = foot_face_[f], corner_hint[3 * f + k] = foot_face_[f];
+    const std::vector<double> vertex_dev = oracle_->distances(p.surface.V, &vertex_hint);
     Eigen::MatrixX3d corner_points(3 * p.panel_corners.rows(), 3);
     for (int f = 0; f < p.panel_corners.rows(); ++f)
       for (int k = 0; k < 3; ++k) corner_points.row(3 * f + k) = p.panel_corners.block<1, 3>(f, 3 * k);
-    const std::vector<double> corner_dev = oracle_->distances(corner_points);
+    const std::vector<double> corner_dev = oracle_->distances(corner_points, &corner_hint);
     double max = 0.0, sum = 0.0;
     for (double d : vertex_dev) max = std::max(max, d), sum += d;
     for (double d : corner_dev) max = std::max(max, d);
@@ -301,6 +309,7 @@ class Loop {
   std::unique_ptr<internal::SurfaceOracle> oracle_;
   std::unique_ptr<internal::PoissonSystem> system_;
   std::vector<int> boundary_vertices_;
+  std::vector<int> foot_face_;         // per face: the reference face of its last closest point
 };
 
 }  // namespace

@@ -35,6 +35,7 @@ struct IterationStats {
   double mean_joint_dev = 0.0;  ///< model units
   double energy = 0.0;          ///< E of §3.4 at the iterate, in the unit-diagonal frame
   double seconds = 0.0;         ///< this iteration's wall time
+  int solver_iterations = 0;    ///< conjugate-gradient steps of the global solve (0 when none)
   IterationTimings timings;
 };
 

@@ -1,12 +1,16 @@
 #include "optimize/internal/poisson_system.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
-#include <Eigen/CholmodSupport>
+#include <cholmod.h>
 #include <Eigen/Dense>
-#include <Eigen/Sparse>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 namespace tessella::internal {
 namespace {
@@ -15,196 +19,388 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Fixed-size chunks, so that every parallel loop below computes each output from the same inputs
+// in the same order whatever the thread count (sums are per output, never across chunks).
+constexpr int kGrain = 2048;
+
+template <typename Body>
+void for_each_index(int count, const Body& body) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, count, kGrain), [&](const tbb::blocked_range<int>& r) {
+    for (int i = r.begin(); i < r.end(); ++i) body(i);
+  });
+}
+
+// One CHOLMOD supernodal LLᵀ factor with its own cholmod_common and solve workspace, so that two
+// factors can be solved with at the same time on two threads.
+class Factor {
+ public:
+  Factor() {
+    cholmod_start(&common_);
+    common_.supernodal = CHOLMOD_SUPERNODAL;
+    common_.final_asis = 1;
+  }
+  ~Factor() {
+    if (x_) cholmod_free_dense(&x_, &common_);
+    if (y_) cholmod_free_dense(&y_, &common_);
+    if (e_) cholmod_free_dense(&e_, &common_);
+    if (factor_) cholmod_free_factor(&factor_, &common_);
+    if (symbolic_) cholmod_free_factor(&symbolic_, &common_);
+    cholmod_finish(&common_);
+  }
+  Factor(const Factor&) = delete;
+  Factor& operator=(const Factor&) = delete;
+
+  bool analysed() const { return symbolic_ != nullptr; }
+  void analyse(cholmod_sparse* matrix) {
+    symbolic_ = cholmod_analyze(matrix, &common_);
+    if (!symbolic_) throw std::runtime_error("the global solve's Cholesky analysis failed");
+  }
+  // Takes a copy of another factor's symbolic analysis (the two matrices share their pattern).
+  void copy_analysis(const Factor& other) {
+    symbolic_ = cholmod_copy_factor(other.symbolic_, &common_);
+    if (!symbolic_) throw std::runtime_error("the global solve's Cholesky analysis failed");
+  }
+  // Supernodal numeric factorisation (BLAS-3, fast), then converted to the simplicial form for
+  // the solves: with 1 or 3 right-hand sides CHOLMOD's unrolled simplicial kernels beat the
+  // supernodal ones, whose small dense blocks go through BLAS calls.
+  // Drops the numeric factor (keeps the analysis).
+  void release() {
+    if (factor_) cholmod_free_factor(&factor_, &common_);
+  }
+  void factorise(cholmod_sparse* matrix) {
+    release();
+    factor_ = cholmod_copy_factor(symbolic_, &common_);
+    if (!factor_ || !cholmod_factorize(matrix, factor_, &common_) || common_.status != CHOLMOD_OK)
+      throw std::runtime_error("the global solve's Cholesky factorisation failed");
+    if (!cholmod_change_factor(CHOLMOD_REAL, true, false, true, true, factor_, &common_))
+      throw std::runtime_error("the global solve's Cholesky factor conversion failed");
+  }
+  // Solves in place: `values` holds `columns` right-hand sides of length n, column-major.
+  void solve(double* values, int n, int columns) {
+    cholmod_dense b;
+    b.nrow = n;
+    b.ncol = columns;
+    b.nzmax = static_cast<size_t>(n) * columns;
+    b.d = n;
+    b.x = values;
+    b.z = nullptr;
+    b.xtype = CHOLMOD_REAL;
+    b.dtype = CHOLMOD_DOUBLE;
+    if (!cholmod_solve2(CHOLMOD_A, factor_, &b, nullptr, &x_, nullptr, &y_, &e_, &common_))
+      throw std::runtime_error("the global solve's triangular solve failed");
+    std::copy_n(static_cast<const double*>(x_->x), b.nzmax, values);
+  }
+
+ private:
+  cholmod_common common_;
+  cholmod_factor* symbolic_ = nullptr;  // supernodal analysis, kept for refactorisations
+  cholmod_factor* factor_ = nullptr;
+  cholmod_dense *x_ = nullptr, *y_ = nullptr, *e_ = nullptr;  // reused workspace
+};
+
 }  // namespace
 
+// The operator A is never assembled: A p = (L ⊗ I₃) p + α/9 Σ_f n_f (n_f · Σ_k p_{f_k}) at each
+// corner of f + β (I − d dᵀ) p at boundary vertices + μ p, with L the scalar Laplacian of the edge
+// weights (one V × V matrix instead of a 3V × 3V one with 9 times the entries).
+//
+// Two preconditioners from scalar V × V matrices (CHOLMOD), factored when α, β or the weights change:
+// - isotropic: z = (M ⊗ I₃)⁻¹ r with M = L + α/27 (corner pairs) + 2β/3 + μ, the trace / 3 of
+//   every 3 × 3 block of A. Exact for L; gives α/3 to every direction where A gives α to the
+//   normal one and none to the tangential ones, so it needs more steps the finer the mesh, as the
+//   Laplacian's low modes fall below α (21 steps at 100k triangles, ~40 at 1M).
+// - split: the normal part of r (along the current vertex normals ν) and its tangential part get
+//   their own matrices, M_n = L + α/9 (corner pairs) + β + μ and M_t = L + β/2 + μ:
+//     z = Π (M_t⁻¹ ⊗ I₃) Π r + ν M_n⁻¹ νᵀ r,   Π = I − ν νᵀ per vertex  (symmetric positive definite).
+//   Right for α on a smooth fine mesh (7–9 steps from 100k to 1M triangles), but it does not
+//   commute with L where normals turn fast between neighbours, and without a boundary M_t is
+//   only held by μ (coarse or closed meshes: hundreds of steps).
+// When the matrices change, the isotropic one is tried first and, unless it converged at once,
+// the split one too; the one that costs fewer triangular solves (3 per isotropic step, 4 per
+// split step) is kept until the next change. Step counts, hence the choice, are deterministic.
+// At most two factors exist at a time (memory: each is ~12 bytes per entry of L).
 struct PoissonSystem::Impl {
   Eigen::MatrixX3i F;
   int vertex_count = 0;
-  Eigen::SparseMatrix<double> A;                  // 3V × 3V, full 3 × 3 blocks over vertex adjacency
-  std::vector<std::vector<int>> neighbours;       // sorted, including the vertex itself
-  std::vector<std::array<int, 9>> face_block_rank;  // rank of F(f,r) in neighbours[F(f,c)], index 3r + c
-  std::vector<int> diagonal_rank;
-  // The preconditioner: the isotropic part of A (trace / 3 of every 3 × 3 block), a V × V matrix
-  // with the same layout as A's blocks. M ⊗ I₃ differs from A only by the small anisotropic α and β
-  // terms, so conjugate gradients preconditioned by its Cholesky factor converge in a few steps,
-  // at a 27th of the flops of factorising the coupled 3V × 3V matrix.
-  Eigen::SparseMatrix<double> M;
-  Eigen::VectorXd factored_values;  // M's values when last factorised: with uniform weights M only
-                                    // changes with α and β, so most iterations reuse the factor
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> cholesky;
-  bool analysed = false;
+  // The V × V pattern (vertex adjacency including the vertex itself), column-compressed, sorted.
+  std::vector<int> outer, inner;
+  std::vector<std::array<int, 9>> face_entry;  // entry index of (row F(f,r), column F(f,c)), at 3r + c
+  std::vector<int> diagonal_entry;
+  std::vector<int> face_outer, face_list;  // faces around each vertex, ascending
+  std::vector<double> laplacian, isotropic, tangential, normal;  // values on the pattern: L, M, M_t, M_n
+  // slot 0 holds M (isotropic mode) or M_n (split mode), slot 1 M_t (split mode only).
+  Factor factor[2];
+  std::vector<double> factored[2];
+  bool use_split = false;
   int last_cg_iterations = 0;
 
-  // Pointer to the 3 values of block (row vertex = neighbours[w][rank], column vertex w), column c.
-  double* block_column(int w, int rank, int c) {
-    const int column = 3 * w + c;
-    return A.valuePtr() + A.outerIndexPtr()[column] + 3 * rank;
+  cholmod_sparse view(std::vector<double>& values) {
+    cholmod_sparse s{};
+    s.nrow = s.ncol = vertex_count;
+    s.nzmax = values.size();
+    s.p = outer.data();
+    s.i = inner.data();
+    s.x = values.data();
+    s.stype = -1;  // symmetric, lower triangle used
+    s.itype = CHOLMOD_INT;
+    s.xtype = CHOLMOD_REAL;
+    s.dtype = CHOLMOD_DOUBLE;
+    s.sorted = 1;
+    s.packed = 1;
+    return s;
   }
-
-  void add_block(int w, int rank, const Eigen::Matrix3d& block) {
-    for (int c = 0; c < 3; ++c) {
-      double* values = block_column(w, rank, c);
-      values[0] += block(0, c);
-      values[1] += block(1, c);
-      values[2] += block(2, c);
-    }
-  }
-  void add_scaled_identity(int w, int rank, double s) {
-    for (int c = 0; c < 3; ++c) block_column(w, rank, c)[c] += s;
-  }
-  // M accumulates the isotropic part of every term directly from the weights (not from A's
-  // traces, whose |n|² ≠ 1 by rounding would change it every iteration and defeat the reuse).
-  void add_isotropic(int w, int rank, double s) { M.valuePtr()[M.outerIndexPtr()[w] + rank] += s; }
 };
 
 PoissonSystem::PoissonSystem(const Eigen::MatrixX3i& F, int vertex_count) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.F = F;
   m.vertex_count = vertex_count;
-  m.neighbours.assign(vertex_count, {});
-  for (int v = 0; v < vertex_count; ++v) m.neighbours[v].push_back(v);
-  for (int f = 0; f < F.rows(); ++f)
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) m.neighbours[F(f, c)].push_back(F(f, r));
-  for (auto& list : m.neighbours) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
+  const int face_count = static_cast<int>(F.rows());
+
+  // Faces around each vertex (counting sort: ascending face order).
+  m.face_outer.assign(vertex_count + 1, 0);
+  for (int f = 0; f < face_count; ++f)
+    for (int k = 0; k < 3; ++k) ++m.face_outer[F(f, k) + 1];
+  for (int v = 0; v < vertex_count; ++v) m.face_outer[v + 1] += m.face_outer[v];
+  m.face_list.resize(m.face_outer[vertex_count]);
+  {
+    std::vector<int> fill(m.face_outer.begin(), m.face_outer.end() - 1);
+    for (int f = 0; f < face_count; ++f)
+      for (int k = 0; k < 3; ++k) m.face_list[fill[F(f, k)]++] = f;
   }
-  auto rank_of = [&](int w, int v) {
-    const auto& list = m.neighbours[w];
-    return static_cast<int>(std::lower_bound(list.begin(), list.end(), v) - list.begin());
+
+  // Adjacency: the vertex itself and the corners of its faces, sorted and deduplicated in place.
+  m.outer.assign(vertex_count + 1, 0);
+  std::vector<int> candidates;
+  candidates.reserve(64);
+  for (int w = 0; w < vertex_count; ++w) {
+    candidates.assign(1, w);
+    for (int i = m.face_outer[w]; i < m.face_outer[w + 1]; ++i)
+      for (int k = 0; k < 3; ++k) candidates.push_back(F(m.face_list[i], k));
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    m.inner.insert(m.inner.end(), candidates.begin(), candidates.end());
+    m.outer[w + 1] = static_cast<int>(m.inner.size());
+  }
+  m.inner.shrink_to_fit();
+  auto entry_of = [&](int row, int column) {
+    const auto begin = m.inner.begin() + m.outer[column], end = m.inner.begin() + m.outer[column + 1];
+    return static_cast<int>(std::lower_bound(begin, end, row) - m.inner.begin());
   };
-  m.face_block_rank.resize(F.rows());
-  for (int f = 0; f < F.rows(); ++f)
+  m.face_entry.resize(face_count);
+  for (int f = 0; f < face_count; ++f)
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) m.face_block_rank[f][3 * r + c] = rank_of(F(f, c), F(f, r));
-  m.diagonal_rank.resize(vertex_count);
-  for (int v = 0; v < vertex_count; ++v) m.diagonal_rank[v] = rank_of(v, v);
-
-  // Column 3w+c holds rows 3v..3v+2 for every neighbour v of w, in order: the block layout above.
-  std::vector<Eigen::Triplet<double>> pattern;
-  size_t entries = 0;
-  for (const auto& list : m.neighbours) entries += 9 * list.size();
-  pattern.reserve(entries);
-  for (int w = 0; w < vertex_count; ++w)
-    for (int v : m.neighbours[w])
-      for (int c = 0; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) pattern.emplace_back(3 * v + r, 3 * w + c, 1.0);
-  m.A.resize(3 * vertex_count, 3 * vertex_count);
-  m.A.setFromTriplets(pattern.begin(), pattern.end());
-  m.A.makeCompressed();
-
-  std::vector<Eigen::Triplet<double>> scalar_pattern;
-  for (int w = 0; w < vertex_count; ++w)
-    for (int v : m.neighbours[w]) scalar_pattern.emplace_back(v, w, 1.0);
-  m.M.resize(vertex_count, vertex_count);
-  m.M.setFromTriplets(scalar_pattern.begin(), scalar_pattern.end());
-  m.M.makeCompressed();
+      for (int c = 0; c < 3; ++c) m.face_entry[f][3 * r + c] = entry_of(F(f, r), F(f, c));
+  m.diagonal_entry.resize(vertex_count);
+  for (int v = 0; v < vertex_count; ++v) m.diagonal_entry[v] = entry_of(v, v);
+  m.laplacian.assign(m.inner.size(), 0.0);
+  m.isotropic.assign(m.inner.size(), 0.0);
+  m.tangential.assign(m.inner.size(), 0.0);
+  m.normal.assign(m.inner.size(), 0.0);
 }
 
 PoissonSystem::~PoissonSystem() = default;
 
+int PoissonSystem::solver_iterations() const { return impl_->last_cg_iterations; }
+
 Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
   Impl& m = *impl_;
   const auto start = std::chrono::steady_clock::now();
-  std::fill(m.A.valuePtr(), m.A.valuePtr() + m.A.nonZeros(), 0.0);
-  std::fill(m.M.valuePtr(), m.M.valuePtr() + m.M.nonZeros(), 0.0);
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(3 * m.vertex_count);
+  const int n = m.vertex_count;
+  const int face_count = static_cast<int>(m.F.rows());
   const Eigen::MatrixXd& targets = *t.targets;
+  const bool has_boundary = t.beta > 0 && t.boundary_vertices && !t.boundary_vertices->empty();
 
-  for (int f = 0; f < m.F.rows(); ++f) {
-    const auto& rank = m.face_block_rank[f];
-    for (int k = 0; k < 3; ++k) {
-      const int k1 = (k + 1) % 3;
-      const int a = m.F(f, k), bb = m.F(f, k1);
-      const double w = (*t.edge_weights)(f, k);
-      const Eigen::Vector3d target = targets.block<1, 3>(f, 3 * k).transpose() - targets.block<1, 3>(f, 3 * k1).transpose();
-      m.add_scaled_identity(a, rank[3 * k + k], w);
-      m.add_scaled_identity(bb, rank[3 * k1 + k1], w);
-      m.add_scaled_identity(bb, rank[3 * k + k1], -w);   // block (row a, column b)
-      m.add_scaled_identity(a, rank[3 * k1 + k], -w);    // block (row b, column a)
-      m.add_isotropic(a, rank[3 * k + k], w);
-      m.add_isotropic(bb, rank[3 * k1 + k1], w);
-      m.add_isotropic(bb, rank[3 * k + k1], -w);
-      m.add_isotropic(a, rank[3 * k1 + k], -w);
-      b.segment<3>(3 * a) += w * target;
-      b.segment<3>(3 * bb) -= w * target;
-    }
-    if (t.alpha > 0) {
-      const Eigen::Vector3d n = t.face_normals->row(f).transpose();
-      const Eigen::Matrix3d block = (t.alpha / 9.0) * n * n.transpose();
-      const Eigen::Vector3d rhs = (t.alpha / 3.0) * n.dot(t.face_feet->row(f).transpose()) * n;
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) {
-          m.add_block(m.F(f, c), rank[3 * r + c], block);
-          m.add_isotropic(m.F(f, c), rank[3 * r + c], t.alpha / 27.0);  // tr(α/9 n nᵀ) / 3
-        }
-        b.segment<3>(3 * m.F(f, r)) += rhs;
+  // The scalar matrices, and b, vertex by vertex from the faces around it (parallel, fixed order).
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> b(n, 3);
+  std::fill(m.laplacian.begin(), m.laplacian.end(), 0.0);
+  std::fill(m.normal.begin(), m.normal.end(), 0.0);
+  std::fill(m.isotropic.begin(), m.isotropic.end(), 0.0);
+  std::fill(m.tangential.begin(), m.tangential.end(), 0.0);
+  for_each_index(n, [&](int v) {
+    Eigen::Vector3d bv = t.mu * t.anchor->row(v).transpose();
+    for (int i = m.face_outer[v]; i < m.face_outer[v + 1]; ++i) {
+      const int f = m.face_list[i];
+      const auto& entry = m.face_entry[f];
+      const int kv = m.F(f, 0) == v ? 0 : m.F(f, 1) == v ? 1 : 2;
+      // Column v gathers the edges of f at v: edge kv → kv+1 and edge kv+2 → kv.
+      for (int e : {kv, (kv + 2) % 3}) {
+        const int e1 = (e + 1) % 3;
+        const double w = (*t.edge_weights)(f, e);
+        const int other = e == kv ? e1 : e;
+        m.laplacian[entry[3 * kv + kv]] += w;
+        m.laplacian[entry[3 * other + kv]] -= w;
+        const Eigen::Vector3d target =
+            targets.block<1, 3>(f, 3 * e).transpose() - targets.block<1, 3>(f, 3 * e1).transpose();
+        bv += (e == kv ? w : -w) * target;
+      }
+      if (t.alpha > 0) {
+        for (int r = 0; r < 3; ++r) m.normal[entry[3 * r + kv]] += t.alpha / 9.0;
+        for (int r = 0; r < 3; ++r) m.isotropic[entry[3 * r + kv]] += t.alpha / 27.0;  // tr(α/9 n nᵀ) / 3
+        const Eigen::Vector3d normal = t.face_normals->row(f).transpose();
+        bv += (t.alpha / 3.0) * normal.dot(t.face_feet->row(f).transpose()) * normal;
       }
     }
-  }
-  if (t.beta > 0 && t.boundary_vertices) {
+    b.row(v) = bv.transpose();
+  });
+  std::vector<double> boundary_beta(n, 0.0);
+  if (has_boundary) {
     for (size_t i = 0; i < t.boundary_vertices->size(); ++i) {
       const int v = (*t.boundary_vertices)[i];
       const Eigen::Vector3d d = t.boundary_directions->row(i).transpose();
-      const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - d * d.transpose();
-      m.add_block(v, m.diagonal_rank[v], t.beta * P);
-      m.add_isotropic(v, m.diagonal_rank[v], t.beta * 2.0 / 3.0);  // tr(β (I − d dᵀ)) / 3
-      b.segment<3>(3 * v) += t.beta * P * t.boundary_points->row(i).transpose();
+      const Eigen::Vector3d y = t.boundary_points->row(i).transpose();
+      b.row(v) += (t.beta * (y - d * d.dot(y))).transpose();
+      boundary_beta[v] += t.beta;
     }
   }
-  for (int v = 0; v < m.vertex_count; ++v) {
-    m.add_scaled_identity(v, m.diagonal_rank[v], t.mu);
-    m.add_isotropic(v, m.diagonal_rank[v], t.mu);
-    b.segment<3>(3 * v) += t.mu * t.anchor->row(v).transpose();
-  }
+  for_each_index(n, [&](int v) {
+    for (int i = m.outer[v]; i < m.outer[v + 1]; ++i) {
+      m.isotropic[i] += m.laplacian[i];
+      m.tangential[i] = m.laplacian[i];
+      m.normal[i] += m.laplacian[i];
+    }
+    const int d = m.diagonal_entry[v];
+    m.isotropic[d] += t.mu + 2.0 / 3.0 * boundary_beta[v];  // tr(β (I − d dᵀ)) / 3
+    m.tangential[d] += t.mu + 0.5 * boundary_beta[v];        // tr(β Π (I − d dᵀ) Π) / 2
+    m.normal[d] += t.mu + boundary_beta[v];
+  });
+  // Vertex normals of the current surface (area-weighted), for the preconditioner's split.
+  const Eigen::MatrixX3d& P0 = *t.anchor;
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> nu(n, 3);
+  for_each_index(n, [&](int v) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int i = m.face_outer[v]; i < m.face_outer[v + 1]; ++i) {
+      const int f = m.face_list[i];
+      const Eigen::Vector3d a = P0.row(m.F(f, 0)), bb = P0.row(m.F(f, 1)), c = P0.row(m.F(f, 2));
+      sum += (bb - a).cross(c - a);
+    }
+    const double length = sum.norm();
+    nu.row(v) = length > 0 ? (sum / length).transpose() : Eigen::RowVector3d(0, 0, 1);
+  });
   assembly_seconds_ = seconds_since(start);
 
   const auto factor_start = std::chrono::steady_clock::now();
-  if (!m.analysed) {
-    m.cholesky.analyzePattern(m.M);
-    m.analysed = true;
+  if (!m.factor[0].analysed()) {
+    cholmod_sparse s = m.view(m.isotropic);
+    m.factor[0].analyse(&s);
+    m.factor[1].copy_analysis(m.factor[0]);
   }
-  const Eigen::Map<const Eigen::VectorXd> values(m.M.valuePtr(), m.M.nonZeros());
-  if (m.factored_values.size() != values.size() || m.factored_values != values) {
-    m.cholesky.factorize(m.M);
-    if (m.cholesky.info() != Eigen::Success) throw std::runtime_error("the global solve's Cholesky factorisation failed");
-    m.factored_values = values;
+  auto factorise = [&](int slot, std::vector<double>& values) {
+    cholmod_sparse s = m.view(values);
+    m.factor[slot].factorise(&s);
+    m.factored[slot] = values;
+  };
+  const bool current = m.use_split ? m.factored[0] == m.normal && m.factored[1] == m.tangential
+                                   : m.factored[0] == m.isotropic;
+  if (!current) {
+    m.factor[1].release();
+    m.factored[1].clear();
+    factorise(0, m.isotropic);
   }
   factor_seconds_ = seconds_since(factor_start);
 
   const auto solve_start = std::chrono::steady_clock::now();
-  auto precondition = [&](const Eigen::VectorXd& r) {
-    const Eigen::MatrixXd R = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(r.data(), m.vertex_count, 3);
-    const Eigen::MatrixXd Z = m.cholesky.solve(R);
-    Eigen::VectorXd z(3 * m.vertex_count);
-    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(z.data(), m.vertex_count, 3) = Z;
-    return z;
+  using Field = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;  // x y z interleaved
+  const double alpha9 = t.alpha / 9.0;
+  std::vector<double> face_sum(t.alpha > 0 ? face_count : 0);
+  // y = A x, matrix-free; each output row from its own inputs in a fixed order.
+  auto apply = [&](const Field& x, Field& y) {
+    if (t.alpha > 0)
+      for_each_index(face_count, [&](int f) {
+        const Eigen::RowVector3d s = x.row(m.F(f, 0)) + x.row(m.F(f, 1)) + x.row(m.F(f, 2));
+        face_sum[f] = alpha9 * t.face_normals->row(f).dot(s);
+      });
+    for_each_index(n, [&](int v) {
+      Eigen::RowVector3d sum = t.mu * x.row(v);
+      for (int i = m.outer[v]; i < m.outer[v + 1]; ++i) sum += m.laplacian[i] * x.row(m.inner[i]);
+      if (t.alpha > 0)
+        for (int i = m.face_outer[v]; i < m.face_outer[v + 1]; ++i)
+          sum += face_sum[m.face_list[i]] * t.face_normals->row(m.face_list[i]);
+      y.row(v) = sum;
+    });
+    if (has_boundary)
+      for (size_t i = 0; i < t.boundary_vertices->size(); ++i) {
+        const int v = (*t.boundary_vertices)[i];
+        const Eigen::RowVector3d d = t.boundary_directions->row(i);
+        y.row(v) += t.beta * (x.row(v) - d.dot(x.row(v)) * d);
+      }
   };
-  // Preconditioned conjugate gradients from the current positions.
-  Eigen::VectorXd x(3 * m.vertex_count);
-  for (int v = 0; v < m.vertex_count; ++v) x.segment<3>(3 * v) = t.anchor->row(v).transpose();
-  Eigen::VectorXd r = b - m.A * x;
-  Eigen::VectorXd z = precondition(r);
-  Eigen::VectorXd p = z;
-  double rz = r.dot(z);
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::ColMajor> tangential_rhs(n, 3);
+  Eigen::VectorXd normal_rhs(n);
+  auto precondition_isotropic = [&](const Field& r, Field& z) {
+    tangential_rhs = r;
+    m.factor[0].solve(tangential_rhs.data(), n, 3);
+    z = tangential_rhs;
+  };
+  auto precondition_split = [&](const Field& r, Field& z) {
+    for_each_index(n, [&](int v) {
+      const double s = nu.row(v).dot(r.row(v));
+      normal_rhs(v) = s;
+      tangential_rhs.row(v) = r.row(v) - s * nu.row(v);
+    });
+    tbb::parallel_invoke([&] { m.factor[1].solve(tangential_rhs.data(), n, 3); },
+                         [&] { m.factor[0].solve(normal_rhs.data(), n, 1); });
+    for_each_index(n, [&](int v) {
+      const Eigen::RowVector3d tangent = tangential_rhs.row(v);
+      z.row(v) = tangent - nu.row(v).dot(tangent) * nu.row(v) + normal_rhs(v) * nu.row(v);
+    });
+  };
+  auto dot = [](const Field& a, const Field& c) {
+    return Eigen::Map<const Eigen::VectorXd>(a.data(), a.size()).dot(Eigen::Map<const Eigen::VectorXd>(c.data(), c.size()));
+  };
   const double b_norm = std::max(b.norm(), 1e-300);
-  m.last_cg_iterations = 0;
-  for (int k = 0; k < 500 && r.norm() > 1e-8 * b_norm; ++k) {
-    const Eigen::VectorXd Ap = m.A * p;
-    const double step = rz / p.dot(Ap);
-    x += step * p;
-    r -= step * Ap;
-    z = precondition(r);
-    const double rz_next = r.dot(z);
-    p = z + (rz_next / rz) * p;
-    rz = rz_next;
-    m.last_cg_iterations = k + 1;
+  Field r(n, 3), z(n, 3), p(n, 3), q(n, 3);
+  // Preconditioned conjugate gradients from the current positions; returns the step count.
+  auto conjugate_gradients = [&](auto&& precondition, Field& x) {
+    apply(x, q);
+    r = b - q;
+    precondition(r, z);
+    p = z;
+    double rz = dot(r, z);
+    int steps = 0;
+    for (; steps < 500 && r.norm() > 1e-8 * b_norm; ++steps) {
+      apply(p, q);
+      const double step = rz / dot(p, q);
+      x += step * p;
+      r -= step * q;
+      precondition(r, z);
+      const double rz_next = dot(r, z);
+      p = z + (rz_next / rz) * p;
+      rz = rz_next;
+    }
+    return steps;
+  };
+  Field x = P0;
+  double trial_factor_seconds = 0.0;
+  if (current) {
+    m.last_cg_iterations = m.use_split ? conjugate_gradients(precondition_split, x)
+                                       : conjugate_gradients(precondition_isotropic, x);
+  } else {
+    const int isotropic_steps = conjugate_gradients(precondition_isotropic, x);
+    m.use_split = false;
+    m.last_cg_iterations = isotropic_steps;
+    if (isotropic_steps > 4) {  // the split preconditioner could win only with fewer than 3 steps
+      const auto trial_start = std::chrono::steady_clock::now();
+      tbb::parallel_invoke([&] { factorise(0, m.normal); }, [&] { factorise(1, m.tangential); });
+      trial_factor_seconds += seconds_since(trial_start);
+      Field x_split = P0;
+      const int split_steps = conjugate_gradients(precondition_split, x_split);
+      if (4 * split_steps < 3 * isotropic_steps) {
+        m.use_split = true;
+        m.last_cg_iterations = split_steps;
+        x = std::move(x_split);
+      } else {  // back to the isotropic factor for the next solves
+        const auto back_start = std::chrono::steady_clock::now();
+        m.factor[1].release();
+        m.factored[1].clear();
+        factorise(0, m.isotropic);
+        trial_factor_seconds += seconds_since(back_start);
+      }
+    }
   }
-  solve_seconds_ = seconds_since(solve_start);
-  Eigen::MatrixX3d V(m.vertex_count, 3);
-  for (int v = 0; v < m.vertex_count; ++v) V.row(v) = x.segment<3>(3 * v).transpose();
-  return V;
+  solve_seconds_ = seconds_since(solve_start) - trial_factor_seconds;
+  factor_seconds_ += trial_factor_seconds;
+  return x;
 }
 
 }  // namespace tessella::internal

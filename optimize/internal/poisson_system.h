@@ -11,8 +11,11 @@ namespace tessella::internal {
 /// + α Σ_f (n_f · (c_f − x_f))²                                      (surface proximity)
 /// + β Σ_boundary |(I − d dᵀ)(p_l − y_l)|²                            (boundary proximity)
 /// + μ Σ_v |p_v − p_v⁰|²                                              (tiny, keeps it definite)
-/// The sparsity pattern (vertex adjacency, 3 × 3 blocks) is fixed by F, so the symbolic Cholesky
-/// analysis (CHOLMOD supernodal) is done once and only the numeric factorisation repeats.
+/// Solved by preconditioned conjugate gradients, matrix-free on the 3V unknowns; the preconditioner
+/// factors two scalar V × V matrices (normal and tangential displacements, CHOLMOD supernodal) whose
+/// pattern is fixed by F: one symbolic analysis, numeric factorisations only when α, β or the edge
+/// weights change. Parallel (TBB) with every output summed in a fixed order: results do not depend
+/// on the thread count.
 class PoissonSystem {
  public:
   PoissonSystem(const Eigen::MatrixX3i& F, int vertex_count);
@@ -40,6 +43,8 @@ class PoissonSystem {
   double assembly_seconds() const { return assembly_seconds_; }
   double factor_seconds() const { return factor_seconds_; }
   double solve_seconds() const { return solve_seconds_; }
+  /// Conjugate-gradient steps of the last solve.
+  int solver_iterations() const;
 
  private:
   struct Impl;

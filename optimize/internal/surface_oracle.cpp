@@ -1,5 +1,7 @@
 #include "optimize/internal/surface_oracle.h"
 
+#include <algorithm>
+
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -54,9 +56,11 @@ SurfaceOracle::SurfaceOracle(const Mesh& reference, const Topology& topology) : 
     const double n = t.vertex_normals.row(v).norm();
     if (n > 0) t.vertex_normals.row(v) /= n;
   }
+  // Callers pass hints (the rationalize loop: last iteration's answers), so the trees need no
+  // KD-tree of sample points for a first guess: less memory and setup.
+  t.triangle_tree.do_not_accelerate_distance_queries();
   t.triangle_tree.insert(t.triangles.begin(), t.triangles.end());
   t.triangle_tree.build();
-  t.triangle_tree.accelerate_distance_queries();
   for (int e = 0; e < topology.edge_count(); ++e) {
     if (!topology.is_boundary_edge(e)) continue;
     const Eigen::Vector3d a = reference.V.row(topology.edges(e, 0)), b = reference.V.row(topology.edges(e, 1));
@@ -73,8 +77,14 @@ SurfaceOracle::SurfaceOracle(const Mesh& reference, const Topology& topology) : 
 SurfaceOracle::~SurfaceOracle() = default;
 
 SurfaceOracle::SurfacePoint SurfaceOracle::closest_point(const Eigen::Vector3d& query) const {
+  return closest_point(query, 0);
+}
+
+SurfaceOracle::SurfacePoint SurfaceOracle::closest_point(const Eigen::Vector3d& query, int hint_face) const {
   const Trees& t = *trees_;
-  const auto [point, primitive] = t.triangle_tree.closest_point_and_primitive(to_point(query));
+  const TriangleIterator hint = t.triangles.begin() + hint_face;
+  const auto [point, primitive] =
+      t.triangle_tree.closest_point_and_primitive(to_point(query), {CGAL::centroid(*hint), hint});
   const int f = static_cast<int>(primitive - t.triangles.begin());
   const Eigen::Vector3d p = to_eigen(point);
   const Eigen::Vector3d a = to_eigen(t.triangles[f].vertex(0)), b = to_eigen(t.triangles[f].vertex(1)),
@@ -91,24 +101,29 @@ SurfaceOracle::SurfacePoint SurfaceOracle::closest_point(const Eigen::Vector3d& 
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   for (int k = 0; k < 3; ++k) normal += weights(k) * t.vertex_normals.row(t.F(f, k)).transpose();
   if (normal.squaredNorm() < 1e-24) normal = n;
-  return {p, normal.normalized()};
+  return {p, normal.normalized(), f};
 }
 
 bool SurfaceOracle::has_boundary() const { return !trees_->segments.empty(); }
 
 SurfaceOracle::BoundaryPoint SurfaceOracle::closest_boundary_point(const Eigen::Vector3d& query) const {
   const Trees& t = *trees_;
+  // No hint here: a boundary vertex is equidistant from its two edges, and which one wins (its
+  // direction enters β's term) follows the KD-tree's first guess; the tree is small.
   const auto [point, primitive] = t.segment_tree.closest_point_and_primitive(to_point(query));
   const int s = static_cast<int>(primitive - t.segments.begin());
   return {to_eigen(point), t.segment_directions[s]};
 }
 
-std::vector<double> SurfaceOracle::distances(const Eigen::MatrixX3d& points) const {
+
+std::vector<double> SurfaceOracle::distances(const Eigen::MatrixX3d& points, const std::vector<int>* hint_faces) const {
   std::vector<double> result(points.rows());
   tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(points.rows()), 256),
                     [&](const tbb::blocked_range<int>& r) {
-                      for (int i = r.begin(); i < r.end(); ++i)
-                        result[i] = std::sqrt(trees_->triangle_tree.squared_distance(to_point(points.row(i).transpose())));
+                      for (int i = r.begin(); i < r.end(); ++i) {
+                        const Eigen::Vector3d q = points.row(i).transpose();
+                        result[i] = (closest_point(q, hint_faces ? (*hint_faces)[i] : 0).point - q).norm();
+                      }
                     });
   return result;
 }

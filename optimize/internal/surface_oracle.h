@@ -10,7 +10,10 @@
 namespace tessella::internal {
 
 /// Closest-point queries on a fixed reference surface (the input), built once: a CGAL AABB tree
-/// over its triangles and one over its boundary edges. Queries are thread-safe.
+/// over its triangles and one over its boundary edges. Queries are thread-safe. A hint (a face
+/// near the answer, e.g. the previous answer for a point that moved a little) starts
+/// the search with a small sphere; the answer does not depend on the hint except between
+/// equidistant primitives, so callers that keep hints per query stay deterministic.
 class SurfaceOracle {
  public:
   SurfaceOracle(const Mesh& reference, const Topology& topology);
@@ -19,8 +22,10 @@ class SurfaceOracle {
   struct SurfacePoint {
     Eigen::Vector3d point;
     Eigen::Vector3d normal;  ///< unit, interpolated from area-weighted vertex normals
+    int face = -1;           ///< reference face the point lies on
   };
   SurfacePoint closest_point(const Eigen::Vector3d& query) const;
+  SurfacePoint closest_point(const Eigen::Vector3d& query, int hint_face) const;
 
   struct BoundaryPoint {
     Eigen::Vector3d point;      ///< closest point on the closest boundary edge
@@ -29,8 +34,9 @@ class SurfaceOracle {
   bool has_boundary() const;
   BoundaryPoint closest_boundary_point(const Eigen::Vector3d& query) const;
 
-  /// Distances from each point to the reference surface, in parallel.
-  std::vector<double> distances(const Eigen::MatrixX3d& points) const;
+  /// Distances from each point to the reference surface, in parallel; `hint_faces` (optional, one
+  /// per point) as for closest_point.
+  std::vector<double> distances(const Eigen::MatrixX3d& points, const std::vector<int>* hint_faces = nullptr) const;
 
  private:
   struct Trees;
