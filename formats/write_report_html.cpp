@@ -1,6 +1,7 @@
 #include "formats/write_report_html.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -36,9 +37,8 @@ std::string escape(const std::string& text) {
 // Fixed decimals for people; "-0.000" becomes "0.000".
 std::string fixed(double value, int decimals) {
   if (!std::isfinite(value)) return "n/a";
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  std::string s = text;
+  char text[400];  // std::to_chars is printf's "%.*f", without its locale and format parsing
+  std::string s(text, std::to_chars(text, text + sizeof text, value, std::chars_format::fixed, decimals).ptr);
   if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
   return s;
 }
@@ -46,9 +46,8 @@ std::string fixed(double value, int decimals) {
 // Round-trip-enough digits for data-value attributes that tests and tools read back.
 std::string exact(double value) {
   if (!std::isfinite(value)) return "NaN";
-  char text[64];
-  std::snprintf(text, sizeof text, "%.12g", value);
-  return text;
+  char text[64];  // "%.12g"
+  return std::string(text, std::to_chars(text, text + sizeof text, value, std::chars_format::general, 12).ptr);
 }
 
 std::string px(double value) { return fixed(value, 2); }
@@ -167,8 +166,7 @@ class ReportWriter {
     for (size_t j = 0; j < p_.joints.size(); ++j) joint_of_id_[p_.joints[j].id] = static_cast<int>(j);
   }
 
-  std::string html() {
-    std::ostringstream s;
+  void write(std::ostream& s) {
     s << "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n"
       << "<meta charset=\"utf-8\"/>\n<meta name=\"generator\" content=\"tessella "
       << escape(p_.job.tool_version) << "\"/>\n<title>Tolerance audit — " << escape(p_.job.project_name)
@@ -186,7 +184,6 @@ class ReportWriter {
     sign_off(s);
     s << "<footer>tessella " << escape(p_.job.tool_version) << " · input SHA-256 "
       << escape(p_.job.input_sha256) << "</footer>\n</body>\n</html>\n";
-    return s.str();
   }
 
  private:
@@ -260,7 +257,7 @@ section.new-page { break-before: page; page-break-before: always; }
            "\" data-unit=\"mm\">" + fixed(value, decimals) + "</td>";
   }
 
-  void header(std::ostringstream& s) const {
+  void header(std::ostream& s) const {
     const JobInfo& job = p_.job;
     s << "<header>\n<h1>Tolerance audit report</h1>\n<p class=\"lead\">" << escape(job.project_name)
       << " — panel joints checked against the tolerance ε</p>\n<table class=\"meta\">\n"
@@ -283,7 +280,7 @@ section.new-page { break-before: page; page-break-before: always; }
       << "</span> joints</td></tr>\n</table>\n</header>\n";
   }
 
-  void banner(std::ostringstream& s) const {
+  void banner(std::ostream& s) const {
     const std::string eps = fixed(eps_mm_, 3) + " mm";
     s << "<div class=\"banner " << (a_.pass ? "pass" : "fail") << "\" data-key=\"pass\" data-value=\""
       << (a_.pass ? "true" : "false") << "\"><span class=\"verdict\">" << (a_.pass ? "PASS" : "FAIL")
@@ -296,7 +293,7 @@ section.new-page { break-before: page; page-break-before: always; }
       << fixed(a_.dev_max / a_.tolerance_absolute, 2) << " ε)</div>\n";
   }
 
-  void definitions(std::ostringstream& s) const {
+  void definitions(std::ostream& s) const {
     s << "<section id=\"definitions\">\n<h2>Definitions</h2>\n<dl class=\"definitions\">\n"
       << "<dt>Joint deviation</dt><dd>For an interior edge (u, v) shared by panels A and B with placed "
          "corners A<sub>u</sub>, A<sub>v</sub>, B<sub>u</sub>, B<sub>v</sub>: dev = max(|A<sub>u</sub> − "
@@ -316,7 +313,7 @@ section.new-page { break-before: page; page-break-before: always; }
       << "</dl>\n</section>\n";
   }
 
-  void summary(std::ostringstream& s) const {
+  void summary(std::ostream& s) const {
     struct Row {
       const char* key;
       const char* label;
@@ -346,7 +343,7 @@ section.new-page { break-before: page; page-break-before: always; }
       << "\">" << a_.violations << "</td><td class=\"num\"></td><td class=\"num\"></td></tr>\n</table>\n</section>\n";
   }
 
-  void histograms(std::ostringstream& s) const {
+  void histograms(std::ostream& s) const {
     std::vector<double> devs, gaps;
     double dev_top = eps_mm_, gap_top = eps_mm_;
     for (const Joint& joint : p_.joints) {
@@ -390,7 +387,7 @@ section.new-page { break-before: page; page-break-before: always; }
       << "</section>\n";
   }
 
-  void heat_map(std::ostringstream& s) const {
+  void heat_map(std::ostream& s) const {
     const Mesh& surface = p_.panelization.surface;
     // A plan view unless the surface faces sideways (a wall): then the elevation it faces.
     Eigen::Vector3d projected = Eigen::Vector3d::Zero();
@@ -477,7 +474,7 @@ section.new-page { break-before: page; page-break-before: always; }
       << "\" y=\"" << px(ly + 24) << "\" text-anchor=\"middle\">" << tick_label(bar_m) << " m</text>\n</svg>\n</section>\n";
   }
 
-  void types(std::ostringstream& s) const {
+  void types(std::ostream& s) const {
     s << "<section id=\"types\">\n<h2>Panel types</h2>\n<table class=\"types\">\n<tr><th></th><th>Type</th>"
          "<th class=\"num\">Quantity</th><th class=\"num\">Front</th><th class=\"num\">Back</th>"
          "<th class=\"num\">Area [m²]</th><th class=\"num\">l0 [mm]</th><th class=\"num\">l1 [mm]</th>"
@@ -506,7 +503,7 @@ section.new-page { break-before: page; page-break-before: always; }
       << "</th><th></th><th></th><th></th><th></th><th></th></tr>\n</table>\n</section>\n";
   }
 
-  void worst(std::ostringstream& s) const {
+  void worst(std::ostream& s) const {
     const int rows = std::min<int>(o_.worst_joints, static_cast<int>(a_.worst.size()));
     s << "<section id=\"worst\">\n<h2>Worst joints</h2>\n<table class=\"worst\">\n<tr><th class=\"num\">#</th>"
          "<th>Joint</th><th>Panel A</th><th>Panel B</th><th class=\"num\">Dev [mm]</th><th class=\"num\">Of ε</th>"
@@ -531,7 +528,7 @@ section.new-page { break-before: page; page-break-before: always; }
     s << "</table>\n</section>\n";
   }
 
-  void convergence(std::ostringstream& s) const {
+  void convergence(std::ostream& s) const {
     s << "<section id=\"convergence\">\n<h2>Convergence of the rationalization</h2>\n";
     if (p_.history.empty()) {
       s << "<p class=\"caption\" data-key=\"history\" data-value=\"0\">No rationalize history in the "
@@ -611,7 +608,7 @@ section.new-page { break-before: page; page-break-before: always; }
       << p_.history.front().types << " → " << end.types << " types.</p>\n</section>\n";
   }
 
-  void drawings(std::ostringstream& s) const {
+  void drawings(std::ostream& s) const {
     s << "<section id=\"drawings\">\n<h2>Drawings and package files</h2>\n<p class=\"caption\">Links are relative "
          "to this report's folder.</p>\n<ul class=\"links\">\n";
     for (const PanelType& type : p_.types) {
@@ -624,7 +621,7 @@ section.new-page { break-before: page; page-break-before: always; }
          "panels.csv</a> · <a href=\"cutting/plan.csv\">cutting/plan.csv</a></p>\n</section>\n";
   }
 
-  void sign_off(std::ostringstream& s) const {
+  void sign_off(std::ostream& s) const {
     s << "<section id=\"signoff\">\n<h2>Sign-off</h2>\n<p>Audit result: <strong class=\""
       << (a_.pass ? "status-pass" : "status-fail") << "\">" << (a_.pass ? "PASS" : "FAIL")
       << "</strong> against ε = " << fixed(eps_mm_, 3) << " mm. ☐ Accepted  ☐ Accepted with comments  ☐ Rejected"
@@ -658,7 +655,9 @@ void check_inputs(const Package& package, const ReportOptions& options) {
 
 void write_report_html(const std::string& path, const Package& package, const ReportOptions& options) {
   check_inputs(package, options);
-  write_file_atomically(path, ReportWriter(package, options).html());
+  ReportWriter writer(package, options);
+  // Streamed into the file: a 1M-panel report is hundreds of MB of SVG.
+  write_file_atomically(path, [&](std::ostream& out) { writer.write(out); }, true);
 }
 
 }  // namespace tessella
