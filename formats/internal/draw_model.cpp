@@ -1,5 +1,6 @@
 #include "formats/internal/draw_model.h"
 
+#include <charconv>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -114,9 +115,8 @@ std::array<double, 4> Drawing::extent() const {
 }
 
 std::string fixed(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  std::string s = text;
+  char text[400];  // std::to_chars is printf's "%.*f", without its locale and format parsing
+  std::string s(text, std::to_chars(text, text + sizeof text, value, std::chars_format::fixed, decimals).ptr);
   if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);
   return s;
 }
