@@ -169,6 +169,8 @@ void apply_overrides(FairSkewOptions& options) {
       options.face_turn_weight = value;
     else if (key == "max_cg_iterations")
       options.max_cg_iterations = static_cast<int>(value);
+    else if (key == "ceres")
+      options.linear_solver = FairLinearSolver::ceres_sparse_cholesky;
     else if (key == "cholesky_vertex_limit")
       options.cholesky_vertex_limit = static_cast<int>(value);
     else
@@ -256,6 +258,20 @@ std::vector<Row> table_rows() {
                     "≤ 18 %"});
   }
   return rows;
+}
+
+const char* solver_name(FairLinearSolver solver) {
+  switch (solver) {
+    case FairLinearSolver::sparse_cholesky:
+      return "Cholesky";
+    case FairLinearSolver::conjugate_gradients:
+      return "CG";
+    case FairLinearSolver::ceres_sparse_cholesky:
+      return "Ceres Cholesky";
+    case FairLinearSolver::automatic:
+      break;
+  }
+  return "?";
 }
 
 const char* mapping_name(SkewMapping mapping) {
@@ -361,9 +377,8 @@ int print_table() {
         row.shape.c_str(), static_cast<int>(mesh.V.rows()), static_cast<int>(mesh.F.rows()),
         mapping_name(row.options.mapping), row.pins.c_str(), r.energy_before, r.energy_after,
         100.0 * r.ratio, row.floor.c_str(), 100.0 * r.max_surface_deviation / r.diagonal,
-        100.0 * r.mean_surface_deviation / r.diagonal, r.iterations,
-        r.linear_solver == FairLinearSolver::sparse_cholesky ? "Cholesky" : "CG", r.seconds,
-        cpu_seconds);
+        100.0 * r.mean_surface_deviation / r.diagonal, r.iterations, solver_name(r.linear_solver),
+        r.seconds, cpu_seconds);
     std::fflush(stdout);
   }
   return 0;

@@ -448,7 +448,7 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
     result.linear_solver = free_vertices <= options.cholesky_vertex_limit
                                ? FairLinearSolver::sparse_cholesky
                                : FairLinearSolver::conjugate_gradients;
-  const bool use_block_lm = result.linear_solver == FairLinearSolver::conjugate_gradients;
+  const bool use_block_lm = result.linear_solver != FairLinearSolver::ceres_sparse_cholesky;
 
   ceres::Problem problem;
   for (int e = 0; e < topology.edge_count() && !use_block_lm; ++e) {
@@ -518,14 +518,8 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
   ceres::Solver::Options solver_options;
   solver_options.minimizer_type = ceres::TRUST_REGION;
   solver_options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  if (result.linear_solver == FairLinearSolver::sparse_cholesky) {
-    solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-    solver_options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
-  } else {
-    solver_options.linear_solver_type = ceres::CGNR;
-    solver_options.preconditioner_type = ceres::JACOBI;
-    solver_options.max_linear_solver_iterations = options.max_cg_iterations;
-  }
+  solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  solver_options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
   solver_options.num_threads =
       1;  // Ceres sums costs per thread in schedule order: keep it deterministic
   solver_options.logging_type = ceres::SILENT;
@@ -752,6 +746,7 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
       const internal::BlockLmResult lm = internal::block_levenberg_marquardt(
           X, *hessian, projector, evaluate,
           {.max_iterations = options.max_iterations - result.iterations,
+           .exact_steps = result.linear_solver == FairLinearSolver::sparse_cholesky,
            .max_cg_iterations = options.max_cg_iterations,
            .function_tolerance = options.function_tolerance},
           [&](const internal::BlockLmIteration& step) {

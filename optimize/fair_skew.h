@@ -9,14 +9,16 @@
 
 namespace tessella {
 
-/// How each Levenberg–Marquardt step is solved.
+/// How each Levenberg–Marquardt step is solved. All but ceres_sparse_cholesky run
+/// internal::block_levenberg_marquardt (JᵀJ assembled in 3×3 vertex blocks, Ceres' LM step rule);
+/// the Ceres path is the reference implementation the others are checked against.
 enum class FairLinearSolver {
   automatic,            ///< sparse_cholesky up to cholesky_vertex_limit free vertices, else
                         ///< conjugate_gradients
-  sparse_cholesky,      ///< exact step: sparse normal Cholesky (Ceres SPARSE_NORMAL_CHOLESKY,
-                        ///< SuiteSparse)
-  conjugate_gradients,  ///< inexact step: Jacobi-preconditioned CG on the normal equations (Ceres
-                        ///< CGNR)
+  sparse_cholesky,      ///< exact step: sparse LDLᵀ of the damped JᵀJ (Eigen; symbolic analysis
+                        ///< once per call)
+  conjugate_gradients,  ///< inexact step: block-Jacobi preconditioned CG on the damped JᵀJ
+  ceres_sparse_cholesky,  ///< exact step in Ceres (SPARSE_NORMAL_CHOLESKY, SuiteSparse)
 };
 
 struct FairSkewOptions {
@@ -39,8 +41,10 @@ struct FairSkewOptions {
   double function_tolerance = 1e-3;  ///< a solve stops at this relative decrease per LM iteration
   double face_turn_weight = 0.1;     ///< weight γ of the face-turn barrier γ (1/cos θ − 1)
   FairLinearSolver linear_solver = FairLinearSolver::automatic;
-  int cholesky_vertex_limit = 1000;  ///< `automatic` factorises up to this many free vertices
-  int max_cg_iterations = 10;        ///< conjugate_gradients: CG iterations per LM step
+  /// `automatic` factorises up to this many free vertices. 0 by default: block-Jacobi CG steps
+  /// reach the same ratios as exact steps on the 240-vertex patches in a third of the time.
+  int cholesky_vertex_limit = 0;
+  int max_cg_iterations = 10;  ///< conjugate_gradients: CG iterations per LM step
 };
 
 /// One Levenberg–Marquardt iteration as Ceres reports it (iteration 0 of a solve is its start).

@@ -1,9 +1,11 @@
 #include "optimize/internal/skew_lm.h"
 
 #include <Eigen/LU>
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace tessella::internal {
 
@@ -113,6 +115,57 @@ void solve_step(const BlockHessian& H, const std::vector<Eigen::Matrix3d>& proje
   }
 }
 
+// Exact steps: A = P (H + diag(damping)) P + (I − P) as a scalar sparse matrix (lower triangle)
+// with the block pattern of H, factorised by LDLᵀ; the fill-reducing ordering and symbolic
+// analysis are done once, since the pattern never changes.
+class ExactStepSolver {
+ public:
+  explicit ExactStepSolver(const BlockHessian& H) {
+    const int n = H.vertex_count();
+    std::vector<Eigen::Triplet<double>> entries;
+    for (int v = 0; v < n; ++v)
+      for (int k = H.row_start()[v]; k < H.row_start()[v + 1]; ++k)
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j)
+            if (3 * H.columns()[k] + j <= 3 * v + i)
+              entries.emplace_back(3 * v + i, 3 * H.columns()[k] + j, 1.0);
+    matrix_.resize(3 * n, 3 * n);
+    matrix_.setFromTriplets(entries.begin(), entries.end());
+    matrix_.makeCompressed();
+    solver_.analyzePattern(matrix_);
+  }
+
+  bool solve(const BlockHessian& H, const std::vector<Eigen::Matrix3d>& projector,
+             const VertexMatrix& damping, const VertexMatrix& b, VertexMatrix& x) {
+    const int n = H.vertex_count();
+    for (int k = 0; k < matrix_.nonZeros(); ++k) matrix_.valuePtr()[k] = 0.0;
+    for (int v = 0; v < n; ++v)
+      for (int k = H.row_start()[v]; k < H.row_start()[v + 1]; ++k) {
+        const int w = H.columns()[k];
+        if (w > v) continue;
+        Eigen::Matrix3d block = projector[v] * H.stored(k) * projector[w];
+        if (w == v)
+          block += projector[v] * Eigen::Matrix3d(damping.row(v).asDiagonal()) * projector[v] +
+                   (Eigen::Matrix3d::Identity() - projector[v]);
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j)
+            if (3 * w + j <= 3 * v + i) matrix_.coeffRef(3 * v + i, 3 * w + j) = block(i, j);
+      }
+    solver_.factorize(matrix_);
+    if (solver_.info() != Eigen::Success) return false;
+    Eigen::VectorXd rhs(3 * n);
+    for (int v = 0; v < n; ++v) rhs.segment<3>(3 * v) = b.row(v).transpose();
+    const Eigen::VectorXd solution = solver_.solve(rhs);
+    x.resize(n, 3);
+    for (int v = 0; v < n; ++v) x.row(v) = solution.segment<3>(3 * v).transpose();
+    return solution.allFinite();
+  }
+
+ private:
+  Eigen::SparseMatrix<double> matrix_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
+};
+
 }  // namespace
 
 BlockLmResult block_levenberg_marquardt(
@@ -136,6 +189,8 @@ BlockLmResult block_levenberg_marquardt(
   constexpr double min_diagonal = 1e-6, max_diagonal = 1e32, max_radius = 1e16, min_radius = 1e-32,
                    min_relative_decrease = 1e-3;
   VertexMatrix damping(n, 3), step(n, 3), candidate(n, 3), projected_gradient(n, 3);
+  std::unique_ptr<ExactStepSolver> exact;
+  if (options.exact_steps) exact = std::make_unique<ExactStepSolver>(H);
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
     for (int v = 0; v < n; ++v)
       projected_gradient.row(v) = (projector[v] * gradient.row(v).transpose()).transpose();
@@ -143,7 +198,11 @@ BlockLmResult block_levenberg_marquardt(
     for (int v = 0; v < n; ++v)
       for (int k = 0; k < 3; ++k)
         damping(v, k) = std::clamp(H.diagonal(v)(k, k), min_diagonal, max_diagonal) / radius;
-    solve_step(H, projector, damping, -projected_gradient, options.max_cg_iterations, step);
+    if (exact) {
+      if (!exact->solve(H, projector, damping, -projected_gradient, step)) step.setZero(n, 3);
+    } else {
+      solve_step(H, projector, damping, -projected_gradient, options.max_cg_iterations, step);
+    }
     for (int v = 0; v < n; ++v) step.row(v) = (projector[v] * step.row(v).transpose()).transpose();
     // Decrease the undamped Gauss–Newton model promises.
     const double predicted = -(dot(gradient, step) + 0.5 * H.quadratic(step));

@@ -31,6 +31,10 @@ class BlockHessian {
                 const VertexMatrix& damping, VertexMatrix& y) const;
   /// x·(H x), unprojected and undamped (the model's curvature along x).
   double quadratic(const VertexMatrix& x) const;
+  /// The pattern for sparse factorisation: (row start, column) per block row, as stored.
+  const std::vector<int>& row_start() const { return row_start_; }
+  const std::vector<int>& columns() const { return column_; }
+  const Eigen::Matrix3d& stored(int index) const { return blocks_[index]; }
 
  private:
   std::vector<int> row_start_, column_, diagonal_;
@@ -39,6 +43,7 @@ class BlockHessian {
 
 struct BlockLmOptions {
   int max_iterations = 50;
+  bool exact_steps = false;  ///< sparse Cholesky (Eigen, symbolic analysis once) instead of CG
   int max_cg_iterations = 10;
   double function_tolerance = 1e-3;  ///< stop at |Δcost| ≤ this × cost on an accepted step
   double gradient_tolerance = 1e-12;

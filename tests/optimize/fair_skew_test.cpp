@@ -165,20 +165,26 @@ TEST(FairSkew, closed_surface_improves_freely_and_on_the_surface) {
   EXPECT_LT(on_surface.max_surface_deviation, 1e-12 * on_surface.diagonal);
 }
 
-TEST(FairSkew, both_linear_solvers_descend_and_automatic_factorises_small_meshes) {
+TEST(FairSkew, every_linear_solver_descends_and_automatic_follows_the_vertex_limit) {
   const Mesh mesh = saddle_patch();
   const FairSkewResult automatic = fair(mesh);
-  EXPECT_EQ(automatic.linear_solver, FairLinearSolver::sparse_cholesky);  // 81 free vertices
-  const FairSkewResult cholesky = fair(mesh, {.linear_solver = FairLinearSolver::sparse_cholesky});
+  EXPECT_EQ(automatic.linear_solver, FairLinearSolver::conjugate_gradients);
   const FairSkewResult cg = fair(mesh, {.linear_solver = FairLinearSolver::conjugate_gradients});
+  EXPECT_TRUE((automatic.surface.V.array() == cg.surface.V.array()).all());
+  const FairSkewResult cholesky = fair(mesh, {.linear_solver = FairLinearSolver::sparse_cholesky});
+  const FairSkewResult ceres =
+      fair(mesh, {.linear_solver = FairLinearSolver::ceres_sparse_cholesky});
   EXPECT_EQ(cholesky.linear_solver, FairLinearSolver::sparse_cholesky);
-  EXPECT_EQ(cg.linear_solver, FairLinearSolver::conjugate_gradients);
-  EXPECT_TRUE((automatic.surface.V.array() == cholesky.surface.V.array()).all());
-  EXPECT_LT(cholesky.ratio, 0.3);
-  // Inexact steps reach a neighbouring minimum, not the same one.
-  EXPECT_LT(cg.ratio, 0.3);
-  const FairSkewResult forced = fair(mesh, {.cholesky_vertex_limit = 10});
-  EXPECT_EQ(forced.linear_solver, FairLinearSolver::conjugate_gradients);
+  EXPECT_EQ(ceres.linear_solver, FairLinearSolver::ceres_sparse_cholesky);
+  // Exact and inexact steps reach neighbouring minima, not the same one.
+  for (const FairSkewResult* r : {&cg, &cholesky, &ceres}) EXPECT_LT(r->ratio, 0.3);
+  // Our exact path and Ceres' take the same steps up to rounding of different factorisations.
+  EXPECT_NEAR(cholesky.ratio, ceres.ratio, 0.1 * ceres.ratio);
+  const FairSkewResult factorised = fair(mesh, {.cholesky_vertex_limit = 81});  // 81 free vertices
+  EXPECT_EQ(factorised.linear_solver, FairLinearSolver::sparse_cholesky);
+  EXPECT_TRUE((factorised.surface.V.array() == cholesky.surface.V.array()).all());
+  const FairSkewResult too_many = fair(mesh, {.cholesky_vertex_limit = 80});
+  EXPECT_EQ(too_many.linear_solver, FairLinearSolver::conjugate_gradients);
 }
 
 // The conjugate-gradient path (internal::block_levenberg_marquardt): the same guarantees as the
