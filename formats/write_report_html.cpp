@@ -163,7 +163,12 @@ class ReportWriter {
     mm_ = 1000.0 * metres_per_unit(package.job.units);
     m2_ = metres_per_unit(package.job.units) * metres_per_unit(package.job.units);
     eps_mm_ = a_.tolerance_absolute * mm_;
-    for (size_t j = 0; j < p_.joints.size(); ++j) joint_of_id_[p_.joints[j].id] = static_cast<int>(j);
+    // Only the worst joints are looked up: a map of every joint ID cost seconds at 1M panels.
+    for (const JointRef& ref : a_.worst) joint_of_id_[ref.joint_id] = -1;
+    for (size_t j = 0; j < p_.joints.size(); ++j) {
+      const auto found = joint_of_id_.find(p_.joints[j].id);
+      if (found != joint_of_id_.end()) found->second = static_cast<int>(j);
+    }
   }
 
   void write(std::ostream& s) {
@@ -512,7 +517,7 @@ section.new-page { break-before: page; page-break-before: always; }
     for (int i = 0; i < rows; ++i) {
       const JointRef& ref = a_.worst[i];
       const auto found = joint_of_id_.find(ref.joint_id);
-      const Joint* joint = found == joint_of_id_.end() ? nullptr : &p_.joints[found->second];
+      const Joint* joint = found == joint_of_id_.end() || found->second < 0 ? nullptr : &p_.joints[found->second];
       const bool pass = ref.dev <= a_.tolerance_absolute;
       s << "<tr data-joint=\"" << escape(ref.joint_id) << "\"><td class=\"num\">" << i + 1 << "</td><td>"
         << escape(ref.joint_id) << "</td><td>" << escape(ref.panel_a) << "</td><td>" << escape(ref.panel_b)
@@ -636,7 +641,7 @@ section.new-page { break-before: page; page-break-before: always; }
   const ReportOptions& o_;
   const AuditSummary& a_;
   double mm_ = 1000.0, m2_ = 1.0, eps_mm_ = 0.0;
-  std::map<std::string, int> joint_of_id_;
+  std::map<std::string, int> joint_of_id_;  // the worst joints' IDs → index, −1 when absent
 };
 
 void check_inputs(const Package& package, const ReportOptions& options) {
