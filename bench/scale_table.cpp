@@ -9,6 +9,9 @@
 //   scale_table [--sizes 1000,2000,10000,100000,1000000] [--max-size N] [--threads N]
 //               [--iterations N] [--full-max-size N] [--full-budget S] [--cluster-budget S]
 //               [--child-timeout S] [--scaling-size N] [--no-skew] [--no-scaling] [--out DIR]
+//               [--update] [--rationalize-only]   (--update: keep the sizes not rerun; with
+//               --rationalize-only, only the stages up to rationalize + the reference are rerun
+//               and merged into the last run's entry for each size)
 //   scale_table --profile N [--iterations K]   (under valgrind --tool=callgrind --instr-atstart=no:
 //                                               collects iterations 2…K of a fixed-mode run only)
 //
@@ -294,6 +297,7 @@ struct ChildOptions {
   double cluster_budget_s = 300.0; // grow_to 64 is skipped when estimated above this
   double cluster16_estimate_s = 0; // > 0: the parent's estimate for grow_to 16 is over budget: skip
   int split_exports_max = 100000;  // up to this size, each exporter is also timed on its own
+  bool rationalize_only = false;   // stop after the rationalize stages (and the Cholesky reference)
 };
 
 json run_one_size(int approx_triangles, const ChildOptions& options) {
@@ -365,7 +369,7 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
   {
     IterationTimings sum;
     double seconds = 0.0, first = 0.0, fastest = 1e300;
-    int n = 0;
+    int n = 0, cg_steps = 0;
     for (const IterationStats& s : fixed.history) {
       if (s.iteration == 1) {
         first = s.seconds;
@@ -381,6 +385,7 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
       sum.assembly += s.timings.assembly;
       sum.factorisation += s.timings.factorisation;
       sum.solve += s.timings.solve;
+      cg_steps += s.solver_iterations;
     }
     const double k = n > 0 ? 1.0 / n : 0.0;
     double all = 0.0;
@@ -401,6 +406,7 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
     iteration["assembly"] = sum.assembly * k;
     iteration["factorisation"] = sum.factorisation * k;
     iteration["solve"] = sum.solve * k;
+    iteration["cg_steps"] = cg_steps * k;
     iteration["max_joint_dev_percent"] = 100.0 * fixed.max_joint_dev / fixed.diagonal;
   }
 
@@ -423,7 +429,7 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
   }
 
   // Fabricate the fixed run's best iterate (16 types) with every table and export.
-  {
+  if (!options.rationalize_only) {
     Package package;
     const fs::path folder = temp / "package";
     fs::create_directories(folder);
@@ -871,8 +877,8 @@ std::string markdown(const json& report) {
         "face corner pair + β boundary + μ I) built in the bench, CHOLMOD supernodal LLᵀ, symbolic "
         "analysis excluded, median of repeats.\n\n"
         "| triangles | setup s | s/iteration | fastest | CPU s/iteration | assignment | canonical fit | placement | closest points | assembly | "
-        "factorisation | solve | reference fact. | reference solve | **ratio** | ref nnz(L) | ref GFlop |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "factorisation | solve | CG steps | reference fact. | reference solve | **ratio** | ref nnz(L) | ref GFlop | load average |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const json& s : report["sizes"]) {
     if (!s.contains("iteration")) continue;
     const json& it = s["iteration"];
@@ -883,10 +889,13 @@ std::string markdown(const json& report) {
     for (const char* key : {"assignment", "canonical_fit", "placement", "closest_points", "assembly", "factorisation",
                             "solve"})
       md << " " << fmt("%.4f", it[key].get<double>()) << " |";
+    md << " " << (it.contains("cg_steps") ? fmt("%.1f", it["cg_steps"].get<double>()) : std::string("—")) << " |";
     md << " " << fmt("%.4f", ref["factorise_s"].get<double>()) << " | " << fmt("%.4f", ref["solve_s"].get<double>())
        << " | **" << fmt("%.2f", it["ratio_to_reference"].get<double>()) << "×** | "
        << fmt("%.3g", ref["analysis"]["nnz_L"].get<double>()) << " | "
-       << fmt("%.3g", ref["analysis"]["gflop"].get<double>()) << " |\n";
+       << fmt("%.3g", ref["analysis"]["gflop"].get<double>()) << " | ";
+    const json& load = s.contains("rationalize_rerun") ? s["rationalize_rerun"] : s;
+    md << fmt("%.1f", load.value("load_before", -1.0)) << " → " << fmt("%.1f", load.value("load_after", -1.0)) << " |\n";
   }
 
   bool any_split = false;
@@ -982,6 +991,7 @@ int main(int argc, char** argv) {
   child.cluster_budget_s = std::atof(value_of("--cluster-budget", "300").c_str());
   child.cluster16_estimate_s = std::atof(value_of("--cluster16-estimate", "0").c_str());
   child.split_exports_max = std::atoi(value_of("--split-exports-max", "100000").c_str());
+  child.rationalize_only = has("--rationalize-only");
   std::unique_ptr<tbb::global_control> limit;
   if (child.threads > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, child.threads);
@@ -1021,13 +1031,15 @@ int main(int argc, char** argv) {
     report["revision"] = value_of("--revision", "unknown");
     std::fprintf(stderr, "scale_table: %d cores, --threads %d, load average %.2f\n", core_count(), child.threads,
                  load_average());
-    const std::vector<std::string> common = {"--threads",       std::to_string(child.threads),
+    std::vector<std::string> common = {"--threads",       std::to_string(child.threads),
                                              "--iterations",    std::to_string(child.iterations),
                                              "--full-max-size", std::to_string(child.full_max_size),
                                              "--full-budget",   std::to_string(child.full_budget_s),
                                              "--cluster-budget", std::to_string(child.cluster_budget_s),
                                              "--split-exports-max", std::to_string(child.split_exports_max)};
+    if (child.rationalize_only) common.push_back("--rationalize-only");
     report["sizes"] = json::array();
+    json previous_sizes = json::array();  // --update --rationalize-only: merged into, stage by stage
     // --update: keep the sizes, skew and scaling results of the last run that this one does not redo.
     if (has("--update") && fs::exists(out_dir / "scale.json")) {
       std::ifstream in(out_dir / "scale.json");
@@ -1035,6 +1047,8 @@ int main(int argc, char** argv) {
       for (const json& s : previous["sizes"])
         if (std::find(sizes.begin(), sizes.end(), s["requested_triangles"].get<int>()) == sizes.end())
           report["sizes"].push_back(s);
+        else
+          previous_sizes.push_back(s);
       if (has("--no-skew") && previous.contains("skew")) report["skew"] = previous["skew"];
       if (has("--no-scaling") && previous.contains("scaling")) report["scaling"] = previous["scaling"];
       report["revision"] = previous.value("revision", std::string("unknown")) + " / " + report["revision"].get<std::string>();
@@ -1063,6 +1077,27 @@ int main(int argc, char** argv) {
       size["load_after"] = load_average();
       size["process_wall_s"] = run.wall_s;
       size["process_max_rss_mb"] = run.max_rss_kb / 1024.0;
+      // --rationalize-only --update: the new stages replace their namesakes in the last run's
+      // entry for this size; the fabricate stages stay from that run (their load is noted).
+      for (const json& old : previous_sizes)
+        if (child.rationalize_only && run.result && old["requested_triangles"].get<int>() == n) {
+          json merged = old;
+          for (const json& stage : size["stages"]) {
+            bool replaced = false;
+            for (json& o : merged["stages"])
+              if (o["stage"] == stage["stage"]) o = stage, replaced = true;
+            if (!replaced) merged["stages"].push_back(stage);
+          }
+          for (const char* key : {"iteration", "reference"}) merged[key] = size[key];
+          merged["rationalize_rerun"] = {{"load_before", load_before}, {"load_after", size["load_after"]},
+                                         {"revision", report["revision"]}, {"process_max_rss_mb", size["process_max_rss_mb"]}};
+          double peak = 0.0;
+          for (const json& st : merged["stages"])
+            if (st.contains("peak_rss_mb")) peak = std::max(peak, st["peak_rss_mb"].get<double>());
+          merged["pipeline_peak_rss_mb"] = peak;
+          merged["pipeline_peak_kb_per_triangle"] = peak * 1024.0 / merged["triangles"].get<double>();
+          size = merged;
+        }
       report["sizes"].push_back(size);
       std::sort(report["sizes"].begin(), report["sizes"].end(), [](const json& a, const json& b) {
         return a["requested_triangles"].get<int>() < b["requested_triangles"].get<int>();

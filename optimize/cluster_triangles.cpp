@@ -45,6 +45,10 @@ struct CongruenceClasses::State {
   std::vector<int> type_of_face;
   std::vector<double> distance;
   std::vector<char> is_class_changed;  // classes that gained or lost members in the last assign
+  // Each face's match to its class's canonical, as of the last assign or distance update (the
+  // placement reuses it instead of matching again); stale once faces or canonicals change.
+  std::vector<internal::PlanarMatch> match;
+  bool match_current = false;
 
   int face_count() const { return static_cast<int>(faces.size()); }
 
@@ -65,9 +69,11 @@ struct CongruenceClasses::State {
           continue;
         }
         const PlanarCanonical& c = canonicals[type_of_face[f]];
-        distance[f] = internal::match_planar(c.c, faces[f].q, allow_mirror).squared_distance;
+        match[f] = internal::match_planar(c.c, faces[f].q, allow_mirror);
+        distance[f] = match[f].squared_distance;
       }
     });
+    match_current = true;
   }
 };
 
@@ -84,6 +90,8 @@ void CongruenceClasses::set_surface(const Mesh& surface, bool refresh_distances)
   const bool first = s.faces.size() != static_cast<size_t>(face_count);
   s.faces.resize(face_count);
   s.face_lengths.resize(face_count);
+  s.match.resize(face_count);
+  s.match_current = false;
   tbb::parallel_for(tbb::blocked_range<int>(0, face_count, 1024), [&](const tbb::blocked_range<int>& r) {
     for (int f = r.begin(); f < r.end(); ++f) {
       s.faces[f] = internal::make_planar(face_corners(surface, f));
@@ -110,6 +118,7 @@ void CongruenceClasses::reset_to_one_class() {
   Eigen::Matrix3d corners;
   for (int l = 0; l < 3; ++l) corners.row(l) << s.faces[seed].q[l].x(), s.faces[seed].q[l].y(), 0.0;
   s.types.assign(1, canonicalize(corners));
+  s.match_current = false;
   for (int f = 0; f < s.face_count(); ++f) s.type_of_face[f] = s.is_custom[f] ? -1 : 0;
   refit();
 }
@@ -119,6 +128,7 @@ void CongruenceClasses::add_class_from_face(int f) {
   Eigen::Matrix3d corners;
   for (int l = 0; l < 3; ++l) corners.row(l) << s.faces[f].q[l].x(), s.faces[f].q[l].y(), 0.0;
   s.types.push_back(canonicalize(corners));
+  s.match_current = false;
   if (!s.is_custom[f]) {
     s.type_of_face[f] = static_cast<int>(s.types.size()) - 1;
     s.distance[f] = 0.0;
@@ -152,26 +162,25 @@ int CongruenceClasses::assign() {
       const PlanarTriangle& face = s.faces[f];
       // Start from the current class so that pruning bites at once; ties still go to the lower index.
       int best = s.type_of_face[f] >= 0 ? s.type_of_face[f] : 0;
-      double best_distance =
-          internal::match_planar(canonicals[best].c, face.q, s.allow_mirror)
-              .squared_distance;
+      internal::PlanarMatch best_match = internal::match_planar(canonicals[best].c, face.q, s.allow_mirror);
       for (int k = 0; k < type_count; ++k) {
         if (k == best) continue;
         const double bound = distance_lower_bound(lengths[k], s.face_lengths[f]);
-        if (bound > best_distance) continue;
-        const double d =
-            internal::match_planar(canonicals[k].c, face.q, s.allow_mirror)
-                .squared_distance;
-        if (d < best_distance || (d == best_distance && k < best)) {
+        if (bound > best_match.squared_distance) continue;
+        const internal::PlanarMatch m = internal::match_planar(canonicals[k].c, face.q, s.allow_mirror);
+        if (m.squared_distance < best_match.squared_distance ||
+            (m.squared_distance == best_match.squared_distance && k < best)) {
           best = k;
-          best_distance = d;
+          best_match = m;
         }
       }
       changed[f] = best != s.type_of_face[f];
       s.type_of_face[f] = best;
-      s.distance[f] = best_distance;
+      s.distance[f] = best_match.squared_distance;
+      s.match[f] = best_match;
     }
   });
+  s.match_current = true;
   int count = 0;
   s.is_class_changed.assign(s.types.size(), 0);
   for (int f = 0; f < s.face_count(); ++f)
@@ -261,6 +270,7 @@ TriangleFit CongruenceClasses::fit_of_face(int f) const {
     return identity;
   }
   const PlanarCanonical c = internal::make_planar(s.types[s.type_of_face[f]]);
+  if (s.match_current) return internal::fit_from_match(s.match[f], c, face);
   const internal::PlanarMatch match = internal::match_planar(c.c, face.q, s.allow_mirror);
   return internal::fit_from_match(match, c, face);
 }

@@ -47,14 +47,21 @@ JointDeviations joint_deviations(const Panelization& panels, const Topology& top
       if (mesh.F(f, k) == vertex) return panels.panel_corners.block<1, 3>(f, 3 * k).transpose();
     return Eigen::Vector3d::Zero();
   };
+  // Per edge in parallel; the sum and the maximum in edge order, so thread counts agree.
+  tbb::parallel_for(tbb::blocked_range<int>(0, topology.edge_count(), 2048), [&](const tbb::blocked_range<int>& r) {
+    for (int e = r.begin(); e < r.end(); ++e) {
+      if (topology.is_boundary_edge(e)) continue;
+      const int a = topology.edge_faces(e, 0), b = topology.edge_faces(e, 1);
+      const int u = topology.edges(e, 0), v = topology.edges(e, 1);
+      result.of_edge[e] =
+          std::max((corner_of(a, u) - corner_of(b, u)).norm(), (corner_of(a, v) - corner_of(b, v)).norm());
+    }
+  });
   double sum = 0.0;
   int interior = 0;
   for (int e = 0; e < topology.edge_count(); ++e) {
     if (topology.is_boundary_edge(e)) continue;
-    const int a = topology.edge_faces(e, 0), b = topology.edge_faces(e, 1);
-    const int u = topology.edges(e, 0), v = topology.edges(e, 1);
-    const double dev = std::max((corner_of(a, u) - corner_of(b, u)).norm(), (corner_of(a, v) - corner_of(b, v)).norm());
-    result.of_edge[e] = dev;
+    const double dev = result.of_edge[e];
     sum += dev;
     ++interior;
     if (dev > result.max || result.worst_edge < 0) {

@@ -99,10 +99,12 @@ class Loop {
       stats.max_joint_dev = joints.max * diagonal_;
       stats.mean_joint_dev = joints.mean * diagonal_;
       const bool met = joints.max <= epsilon_;
-      if (joints.max < best_max || best.types.empty()) {
+      const bool improved = joints.max < best_max || best.types.empty();
+      if (improved) {
         best_max = joints.max;
-        best = panels;
+        best = std::move(panels);  // no copy of #F × 9 corners per iteration
       }
+      const Panelization& placed = improved ? best : panels;
 
       if (met) {
         stats.energy = classes_.total_distance();
@@ -144,7 +146,7 @@ class Loop {
           best_since_change = std::numeric_limits<double>::infinity();
         }
       }
-      stats.energy = global_step(current, panels, alpha, beta, stats.timings);
+      stats.energy = global_step(current, placed, alpha, beta, stats.timings);
       stats.solver_iterations = system_->solver_iterations();
       finish_iteration(stats, iteration_start, result);
     }
