@@ -1,6 +1,7 @@
 #include "formats/internal/draw_svg.h"
 
-#include <sstream>
+#include <charconv>
+#include <string_view>
 
 namespace tessella::internal {
 
@@ -8,6 +9,17 @@ namespace {
 
 // 0.001 mm: finer than any cutter, and fixed so that the same drawing prints the same bytes.
 std::string num(double value) { return fixed(value, 3); }
+
+// The same text as num(), appended without a temporary string (a cutting sheet has ~10⁵ points).
+void append_num(std::string& out, double value) {
+  char text[400];
+  const char* end = std::to_chars(text, text + sizeof text, value, std::chars_format::fixed, 3).ptr;
+  const std::string_view digits(text, end - text);
+  if (digits[0] == '-' && digits.find_first_not_of("-0.") == std::string_view::npos)
+    out.append(digits.substr(1));  // "-0.000" is "0.000"
+  else
+    out.append(digits);
+}
 
 std::string escaped(const std::string& text) {
   std::string out;
@@ -59,32 +71,43 @@ std::string svg_document(const Drawing& drawing, const std::array<double, 4>& pa
   const double width = page[2] - page[0], height = page[3] - page[1];
   const auto X = [&](double x) { return num(x - page[0]); };
   const auto Y = [&](double y) { return num(page[3] - y); };  // y up in the drawing, down in SVG
-  std::ostringstream out;
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
+  std::string out;
+  out.reserve(4096 + 48 * drawing.paths().size());
+  out += "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
          "<!DOCTYPE svg PUBLIC \"-//W3C//DTD SVG 1.1//EN\" "
-         "\"http://www.w3.org/Graphics/SVG/1.1/DTD/svg11.dtd\">\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << num(width)
-      << "mm\" height=\"" << num(height) << "mm\" viewBox=\"0 0 " << num(width) << " "
-      << num(height) << "\">\n"
-      << "<title>" << escaped(title) << "</title>\n";
+         "\"http://www.w3.org/Graphics/SVG/1.1/DTD/svg11.dtd\">\n";
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + num(width) + "mm\" height=\"" +
+         num(height) + "mm\" viewBox=\"0 0 " + num(width) + " " + num(height) + "\">\n";
+  out += "<title>" + escaped(title) + "</title>\n";
+  const auto x_of = [&](double x) { append_num(out, x - page[0]); };
+  const auto y_of = [&](double y) { append_num(out, page[3] - y); };  // y up in the drawing, down in SVG
   for (const DrawLayer layer : draw_layers) {
     const std::string& colour = colour_of(layer, colours);
     const double stroke = layer == DrawLayer::cut ? colours.cut_stroke_mm : colours.stroke_mm;
-    out << "<g id=\"" << draw_layer_name(layer) << "\" fill=\"none\" stroke=\"" << escaped(colour)
-        << "\" stroke-width=\"" << num(stroke)
-        << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
+    out += std::string("<g id=\"") + draw_layer_name(layer) + "\" fill=\"none\" stroke=\"" + escaped(colour) +
+           "\" stroke-width=\"" + num(stroke) + "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
     for (const DrawPath& path : drawing.paths()) {
       if (path.layer != layer) continue;
       if (path.points.size() == 2 && !path.closed) {
-        out << "<line x1=\"" << X(path.points[0].x()) << "\" y1=\"" << Y(path.points[0].y())
-            << "\" x2=\"" << X(path.points[1].x()) << "\" y2=\"" << Y(path.points[1].y())
-            << "\"/>\n";
+        out += "<line x1=\"";
+        x_of(path.points[0].x());
+        out += "\" y1=\"";
+        y_of(path.points[0].y());
+        out += "\" x2=\"";
+        x_of(path.points[1].x());
+        out += "\" y2=\"";
+        y_of(path.points[1].y());
+        out += "\"/>\n";
         continue;
       }
-      out << (path.closed ? "<polygon" : "<polyline") << " points=\"";
-      for (size_t i = 0; i < path.points.size(); ++i)
-        out << (i ? " " : "") << X(path.points[i].x()) << "," << Y(path.points[i].y());
-      out << "\"/>\n";
+      out += path.closed ? "<polygon points=\"" : "<polyline points=\"";
+      for (size_t i = 0; i < path.points.size(); ++i) {
+        if (i) out += ' ';
+        x_of(path.points[i].x());
+        out += ',';
+        y_of(path.points[i].y());
+      }
+      out += "\"/>\n";
     }
     for (const DrawText& text : drawing.texts()) {
       if (text.layer != layer) continue;
@@ -92,18 +115,17 @@ std::string svg_document(const Drawing& drawing, const std::array<double, 4>& pa
                            : text.align == TextAlign::centre ? "middle"
                                                              : "end";
       const std::string x = X(text.position.x()), y = Y(text.position.y());
-      out << "<text x=\"" << x << "\" y=\"" << y << "\" font-family=\"sans-serif\" font-size=\""
-          << num(text.height_mm / cap_height_per_em) << "\" text-anchor=\"" << anchor
-          << "\" fill=\"" << escaped(colour) << "\" stroke=\"none\"";
+      out += "<text x=\"" + x + "\" y=\"" + y + "\" font-family=\"sans-serif\" font-size=\"" +
+             num(text.height_mm / cap_height_per_em) + "\" text-anchor=\"" + anchor + "\" fill=\"" +
+             escaped(colour) + "\" stroke=\"none\"";
       // Counter-clockwise in the drawing is clockwise in SVG's y-down user space.
-      if (text.angle_deg != 0.0)
-        out << " transform=\"rotate(" << num(-text.angle_deg) << " " << x << " " << y << ")\"";
-      out << ">" << escaped(text.text) << "</text>\n";
+      if (text.angle_deg != 0.0) out += " transform=\"rotate(" + num(-text.angle_deg) + " " + x + " " + y + ")\"";
+      out += ">" + escaped(text.text) + "</text>\n";
     }
-    out << "</g>\n";
+    out += "</g>\n";
   }
-  out << "</svg>\n";
-  return out.str();
+  out += "</svg>\n";
+  return out;
 }
 
 }  // namespace tessella::internal
