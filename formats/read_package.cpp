@@ -1,4 +1,5 @@
 #include "formats/internal/csv_table.h"
+#include "formats/internal/mesh_file_text.h"
 #include "formats/read_package.h"
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -52,10 +54,14 @@ AuditSummary read_audit(const fs::path& path) {
   Json json;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(name + ": cannot open for reading");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw IoError(name + ": read error");
+  internal::check_utf8_text(name, bytes);
   try {
-    json = Json::parse(in);
+    json = Json::parse(bytes);
   } catch (const Json::exception& error) {
-    throw InvalidInput(name + ": not valid JSON: " + error.what());
+    // nlohmann quotes the token it stopped at, which may be a million digits long.
+    throw InvalidInput(name + ": not valid JSON: " + internal::one_line_excerpt(error.what()));
   }
   if (!json.is_object()) throw InvalidInput(name + ": not a JSON object");
   AuditSummary a;

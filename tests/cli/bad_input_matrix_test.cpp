@@ -296,13 +296,25 @@ std::vector<Case> folder_cases(const std::string& f) {
        {p, "'1.5abc'"}},
       {"nan_corner", f, panels([column](auto& rows) { rows[1][column(rows, "z1")] = "nan"; }), {p, "'nan'"}},
       {"huge_number", f, panels([column](auto& rows) { rows[1][column(rows, "x0")] = std::string(1'000'000, '9'); }),
-       {p, "x0"}, "", false,
-       "formats/run_folder.cpp quotes the whole 10^6-digit cell in its message (a 1 MB stderr line)"},
+       {p, "column x0 is not a finite number ('99999999", "(1000000 characters)"}},
       {"empty_panels_csv", f, spoil([](const fs::path& folder) { write_file(folder / "panels.csv", ""); }),
        {p, "empty"}},
       {"utf16_panels_csv", f,
        spoil([](const fs::path& folder) { write_file(folder / "panels.csv", utf16_le(read_file(folder / "panels.csv"))); }),
-       {p}},
+       {p, "is UTF-16 text; save it as UTF-8"}},
+      {"utf16_rationalization_json", f,
+       spoil([](const fs::path& folder) {
+         write_file(folder / "rationalization.json", utf16_le(read_file(folder / "rationalization.json")));
+       }),
+       {"@" + f + "/rationalization.json", "is UTF-16 text; save it as UTF-8"}},
+      {"huge_json_number", f,
+       spoil([](const fs::path& folder) {
+         std::string json = read_file(folder / "rationalization.json");
+         const std::size_t at = json.find("\"diagonal\": ");
+         json.insert(at + 12, std::string(1'000'000, '9') + "e");
+         write_file(folder / "rationalization.json", json);
+       }),
+       {"@" + f + "/rationalization.json", "not valid JSON"}},
       {"unparsable_json", f,
        spoil([](const fs::path& folder) { write_file(folder / "rationalization.json", "{\"options\": [1, 2"); }),
        {"@" + f + "/rationalization.json", "JSON"}},
@@ -313,6 +325,16 @@ std::vector<Case> folder_cases(const std::string& f) {
   if (f == "pkg") {
     cases.push_back({"missing_joints_csv", f, remove("joints.csv"), {"@pkg/joints.csv", "missing"}});
     cases.push_back({"missing_audit_json", f, remove("audit.json"), {"@pkg/audit.json", "missing"}});
+    cases.push_back({"huge_audit_json_number", f,
+                     spoil([](const fs::path& folder) {
+                       std::string json = read_file(folder / "audit.json");
+                       json.insert(json.find(':') + 1, " 1." + std::string(1'000'000, '5') + "e");
+                       write_file(folder / "audit.json", json);
+                     }),
+                     {"@pkg/audit.json", "not valid JSON"}});
+    cases.push_back({"utf16_audit_json", f,
+                     spoil([](const fs::path& folder) { write_file(folder / "audit.json", utf16_le(read_file(folder / "audit.json"))); }),
+                     {"@pkg/audit.json", "is UTF-16 text; save it as UTF-8"}});
     cases.push_back({"joints_missing_column", f,
                      spoil([](const fs::path& folder) {
                        edit_csv(folder / "joints.csv", [](auto& rows) {
