@@ -217,6 +217,11 @@ std::vector<Row> table_rows() {
     rows.push_back({"bump", [] { return make_example("bump"); }, {.mapping = mapping}, "—", "—"});
   rows.push_back(
       {"bump", [] { return make_example("bump"); }, {.on_surface = true}, "on surface", "—"});
+  rows.push_back({"bump",
+                  [] { return make_example("bump"); },
+                  {.linear_solver = FairLinearSolver::ceres_sparse_cholesky},
+                  "—",
+                  "< 1 %"});
   rows.push_back({"torus", [] { return make_example("torus"); }, {}, "—", "≤ 18 %"});
   rows.push_back({"torus",
                   [] { return make_example("torus"); },
@@ -326,6 +331,32 @@ int print_spread() {
                 name == "paraboloid" ? "4 corners" : "—", cells.c_str(),
                 0.5 * (ratios[4] + ratios[5]), 100.0 * example_ratio);
     std::fflush(stdout);
+  }
+  return 0;
+}
+
+// `--where`: where the final skew energy of the built-in patches lies — on edges touching the
+// boundary, and on interior edges by whether an endpoint has a valence other than 6.
+int print_where() {
+  std::printf("| shape | boundary-touching edges (%% of energy) | interior, an endpoint valence ≠ 6 "
+              "(%%) | interior, both valence 6 (%%) |\n|---|---|---|---|\n");
+  for (const char* name : {"bump", "saddle", "wavy", "paraboloid"}) {
+    const Mesh mesh = make_example(name);
+    const Topology topology = build_topology(mesh);
+    FairSkewOptions options{.pin_corners = std::string(name) == "paraboloid"};
+    apply_overrides(options);
+    const FairSkewResult r = fair_skew(mesh, topology, options);
+    const SkewEnergyResult e = skew_energy(r.surface, topology);
+    double shares[3] = {0, 0, 0};
+    for (int k = 0; k < topology.edge_count(); ++k) {
+      const int a = topology.edges(k, 0), b = topology.edges(k, 1);
+      const int kind = topology.is_boundary_vertex(a) || topology.is_boundary_vertex(b) ? 0
+                       : topology.valence(a) != 6 || topology.valence(b) != 6          ? 1
+                                                                                        : 2;
+      shares[kind] += e.edge_error(k);
+    }
+    std::printf("| %s | %.1f | %.1f | %.1f |\n", name, 100 * shares[0] / e.total,
+                100 * shares[1] / e.total, 100 * shares[2] / e.total);
   }
   return 0;
 }
@@ -446,6 +477,8 @@ int main(int argc, char** argv) {
       return print_sweep();
     else if (arg == "--spread")
       spread = true;
+    else if (arg == "--where")
+      return print_where();
     else if (arg == "--bunny" && i + 1 < argc)
       bunny_path = argv[++i];
     else if (arg == "--kitten" && i + 1 < argc)

@@ -375,6 +375,10 @@ void check_options(const Mesh& mesh, const Topology& topology, const FairSkewOpt
   if (options.max_iterations < 1)
     throw InvalidInput("fair_skew: max_iterations must be at least 1");
   if (options.max_solves < 1) throw InvalidInput("fair_skew: max_solves must be at least 1");
+  if (!(options.function_tolerance >= 0.0) || !std::isfinite(options.function_tolerance))
+    throw InvalidInput("fair_skew: function tolerance must be a finite number >= 0");
+  if (!(options.face_turn_weight >= 0.0) || !std::isfinite(options.face_turn_weight))
+    throw InvalidInput("fair_skew: face-turn weight must be a finite number >= 0");
   if (options.max_cg_iterations < 1)
     throw InvalidInput("fair_skew: max_cg_iterations must be at least 1");
   if ((options.pin_corners || options.hold_boundary_corners) &&

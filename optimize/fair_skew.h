@@ -67,8 +67,6 @@ struct FairSkewResult {
   double diagonal = 0.0;                ///< input bounding-box diagonal (model units)
   int iterations = 0;                   ///< LM iterations over all solves
   int solves = 0;
-  double function_tolerance = 1e-3;  ///< a solve stops at this relative decrease per LM iteration
-  double face_turn_weight = 0.1;     ///< weight γ of the face-turn barrier γ (1/cos θ − 1)
   FairLinearSolver linear_solver = FairLinearSolver::automatic;  ///< the one used (never automatic)
   double seconds = 0.0;                                          ///< wall time of the whole call
   Eigen::VectorXd face_error_before;  ///< #F, skew_energy face errors of the input
@@ -79,14 +77,15 @@ struct FairSkewResult {
 };
 
 /// Skew fairing, seed eq. 4.10: minimises E_s + α Σ_v (n_v·(x_v − p_v))² + β Σ_boundary |(I − d dᵀ)
-/// (x_l − y_1)|² over vertex positions by Levenberg–Marquardt (Ceres; analytic Jacobians), with
-/// footpoints p_v and normals n_v on the input (AABB tree) and the closest input boundary edge
-/// y_1 + λd refreshed, and `min` mappings re-chosen, between solves. Offsets are measured in a
-/// frame centred on the bounding box and scaled to unit mean edge length, so α and β depend neither
-/// on the units nor on the resolution. A barrier 0.1 (1/cos θ − 1) per face (θ: turn from its input
-/// normal) and a refusal of steps that turn a face over keep the unsigned-area energy from folding
-/// the mesh. Topology is unchanged. Throws InvalidInput for a pinned index out of range, negative
-/// weights, max_iterations < 1, or a topology that does not match the mesh.
+/// (x_l − y_1)|² over vertex positions by Levenberg–Marquardt (analytic Jacobians; Ceres' step
+/// rule, JᵀJ in 3×3 vertex blocks, or Ceres itself with ceres_sparse_cholesky), with footpoints p_v
+/// and normals n_v on the input (AABB tree) and the closest input boundary edge y_1 + λd refreshed,
+/// and `min` mappings re-chosen, between solves. Offsets are measured in a frame centred on the
+/// bounding box and scaled to unit mean edge length, so α and β depend neither on the units nor on
+/// the resolution. A barrier 0.1 (1/cos θ − 1) per face (θ: turn from its input normal; weight
+/// options.face_turn_weight) and a refusal of steps that turn a face over keep the unsigned-area
+/// energy from folding the mesh. Topology is unchanged. Throws InvalidInput for a pinned index out
+/// of range, negative weights, max_iterations < 1, or a topology that does not match the mesh.
 FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
                          const FairSkewOptions& options = {});
 

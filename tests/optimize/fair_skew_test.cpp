@@ -240,6 +240,8 @@ TEST(FairSkew, refuses_bad_options) {
   EXPECT_THROW(fair(mesh, {.alpha = -1.0}), InvalidInput);
   EXPECT_THROW(fair(mesh, {.beta = NAN}), InvalidInput);
   EXPECT_THROW(fair(mesh, {.max_iterations = 0}), InvalidInput);
+  EXPECT_THROW(fair(mesh, {.function_tolerance = -1e-3}), InvalidInput);
+  EXPECT_THROW(fair(mesh, {.face_turn_weight = INFINITY}), InvalidInput);
   EXPECT_THROW(fair(mesh, {.pin_corners = true, .corner_angle_deg = 180.0}), InvalidInput);
 }
 
