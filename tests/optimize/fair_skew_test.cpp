@@ -1,6 +1,7 @@
 #include "optimize/fair_skew.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
@@ -150,6 +151,24 @@ TEST(FairSkew, is_deterministic) {
   const FairSkewResult a = fair(mesh), b = fair(mesh);
   EXPECT_TRUE((a.surface.V.array() == b.surface.V.array()).all());
   EXPECT_EQ(a.iterations, b.iterations);
+}
+
+TEST(FairSkew, result_does_not_depend_on_the_thread_count) {
+  // 1600 vertices: the per-vertex footpoint loops split into several TBB tasks.
+  const Mesh torus = testing::jittered_torus(40, 40, 2.0, 0.7, 0.3, 8);
+  const Topology topology = build_topology(torus);
+  FairSkewResult one, two;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = fair_skew(torus, topology, {.on_surface = true, .max_iterations = 20});
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = fair_skew(torus, topology, {.on_surface = true, .max_iterations = 20});
+  }
+  EXPECT_TRUE((one.surface.V.array() == two.surface.V.array()).all());
+  EXPECT_EQ(one.energy_after, two.energy_after);
+  EXPECT_EQ(one.iterations, two.iterations);
 }
 
 TEST(FairSkew, closed_surface_improves_freely_and_on_the_surface) {
