@@ -22,6 +22,9 @@ NodesAndMembers build_nodes_and_members(const Mesh& surface, const Topology& top
     node.position = surface.V.row(v).transpose();
     node.valence = topology.valence(v);
     node.is_boundary = topology.is_boundary_vertex(v);
+    // One allocation each: a vertex has `valence` edges and at most as many faces.
+    node.panels.reserve(node.valence);
+    node.members.reserve(node.valence);
   }
   for (int f = 0; f < static_cast<int>(surface.F.rows()); ++f)
     for (int k = 0; k < 3; ++k) result.nodes[surface.F(f, k)].panels.push_back(f);

@@ -89,6 +89,7 @@ Package build_package(const Panelization& input, const PackageOptions& options) 
     panel.quaternion_wxyz = placement.quaternion_wxyz;
     panel.translation = placement.translation;
     panel.area = type.area;
+    panel.neighbours.reserve(3);
     for (int k = 0; k < 3; ++k) {
       panel.nodes[k] = p.surface.F(f, k);
       const int g = topology.face_neighbours(f, k);
