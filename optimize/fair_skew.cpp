@@ -441,10 +441,11 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
                                   options.mapping == SkewMapping::rotation ? 1 : 0);
 
   // A sparse Cholesky factorisation costs ~n² here (closed surfaces have long separators, and the
-  // edge residuals couple each vertex with its 2-ring): beyond a thousand free vertices an inexact
-  // step by a few block-Jacobi preconditioned conjugate-gradient iterations is far cheaper per
-  // iteration and, this early in the descent, almost as good. The exact path solves with Ceres;
-  // the inexact one with internal::block_levenberg_marquardt (below) on the same terms.
+  // edge residuals couple each vertex with its 2-ring; Ceres needed 2 s per step on 30k triangles):
+  // an inexact step by a few block-Jacobi preconditioned CG iterations is far cheaper and, this
+  // early in the descent, almost as good (same ratios on the patches and the 30k models).
+  // internal::block_levenberg_marquardt (below) takes both kinds of step; Ceres, the reference,
+  // solves the same terms when asked for ceres_sparse_cholesky.
   int free_vertices = 0;
   for (int v = 0; v < vertex_count; ++v) free_vertices += topology.valence(v) > 0 && !is_pinned[v];
   result.linear_solver = options.linear_solver;
