@@ -271,8 +271,8 @@ struct SummaryRow {
 class ScheduleWriter {
  public:
   ScheduleWriter(const Package& package, const ScheduleOptions& options, const CuttingPlan& plan,
-                 const std::string& path, long max_rows_per_sheet)
-      : package_(package), options_(options), plan_(plan), path_(path) {
+                 const std::string& path, long max_rows_per_sheet, std::uint64_t zip64_offsets_above)
+      : package_(package), options_(options), plan_(plan), path_(path), zip64_above_(zip64_offsets_above) {
     mm_ = 1000.0 * metres_per_unit(package.job.units);
     m2_ = metres_per_unit(package.job.units) * metres_per_unit(package.job.units);
     kg_per_m2_ = package.job.glass_thickness_mm / 1000.0 * options.glass_density_kg_m3;
@@ -305,7 +305,7 @@ class ScheduleWriter {
   }
 
   void write(std::ostream& out) {
-    internal::ZipWriter zip(out, path_, kDeflateLevel);
+    internal::ZipWriter zip(out, path_, kDeflateLevel, zip64_above_);
     write_package_parts(zip);
     write_summary(zip);
     write_types(zip);
@@ -783,6 +783,7 @@ class ScheduleWriter {
   const ScheduleOptions& options_;
   const CuttingPlan& plan_;
   std::string path_;
+  std::uint64_t zip64_above_;
   double mm_ = 1000.0, m2_ = 1.0, kg_per_m2_ = 25.0;
   std::vector<int> order_;
   std::vector<int> worst_joint_;
@@ -799,14 +800,15 @@ class ScheduleWriter {
 namespace internal {
 
 void write_schedule_xlsx_with_sheet_rows(const std::string& path, const Package& package,
-                                         const ScheduleOptions& options, long max_rows_per_sheet) {
+                                         const ScheduleOptions& options, long max_rows_per_sheet,
+                                         std::uint64_t zip64_offsets_above) {
   if (max_rows_per_sheet < 2 || max_rows_per_sheet > kExcelMaxRows)
     throw InvalidInput("schedule: rows per sheet must be 2.." + std::to_string(kExcelMaxRows));
   check_package(package);
   CuttingPlan computed;
   if (options.cutting_plan == nullptr) computed = cutting_plan(package);
   const CuttingPlan& plan = options.cutting_plan != nullptr ? *options.cutting_plan : computed;
-  ScheduleWriter writer(package, options, plan, path, max_rows_per_sheet);
+  ScheduleWriter writer(package, options, plan, path, max_rows_per_sheet, zip64_offsets_above);
   write_file_atomically(path, [&](std::ostream& out) { writer.write(out); }, true);
 }
 

@@ -27,6 +27,9 @@ struct Bytes {
   void u32(std::uint64_t v) {
     for (int i = 0; i < 4; ++i) data.push_back(static_cast<unsigned char>(v >> (8 * i)));
   }
+  void u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) data.push_back(static_cast<unsigned char>(v >> (8 * i)));
+  }
   void text(const std::string& s) { data.insert(data.end(), s.begin(), s.end()); }
 };
 
@@ -34,8 +37,8 @@ z_stream& zs(void* stream) { return *static_cast<z_stream*>(stream); }
 
 }  // namespace
 
-ZipWriter::ZipWriter(std::ostream& out, std::string path, int level)
-    : out_(out), path_(std::move(path)), level_(level), buffer_(kBufferBytes) {}
+ZipWriter::ZipWriter(std::ostream& out, std::string path, int level, std::uint64_t zip64_offsets_above)
+    : out_(out), path_(std::move(path)), level_(level), zip64_above_(zip64_offsets_above), buffer_(kBufferBytes) {}
 
 ZipWriter::~ZipWriter() {
   if (stream_ != nullptr) {
@@ -68,7 +71,6 @@ void ZipWriter::begin_entry(const std::string& name) {
   } else if (deflateReset(&zs(stream_)) != Z_OK) {
     throw IoError(path_ + ": cannot reset zlib");
   }
-  check_32bit(written_, "the archive");
   Entry entry;
   entry.name = name;
   entry.offset = written_;
@@ -146,13 +148,15 @@ void ZipWriter::end_entry() {
 
 void ZipWriter::finish() {
   end_entry();
-  check_32bit(written_, "the archive");
   const std::uint64_t directory_offset = written_;
+  bool zip64 = entries_.size() > 0xFFFF || directory_offset > zip64_above_;
   Bytes c;
   for (const Entry& entry : entries_) {
+    const bool far = entry.offset > zip64_above_;  // its offset goes in a ZIP64 extra field
+    zip64 = zip64 || far;
     c.u32(0x02014b50);
-    c.u16(kVersion);  // made by: MS-DOS attributes, version 2.0
-    c.u16(kVersion);
+    c.u16(far ? 45 : kVersion);  // made by: MS-DOS attributes; 4.5: ZIP64
+    c.u16(far ? 45 : kVersion);
     c.u16(kFlags);
     c.u16(kDeflate);
     c.u16(kDosTime);
@@ -161,24 +165,46 @@ void ZipWriter::finish() {
     c.u32(entry.compressed);
     c.u32(entry.uncompressed);
     c.u16(static_cast<std::uint32_t>(entry.name.size()));
-    c.u16(0);  // extra
+    c.u16(far ? 12 : 0);  // extra
     c.u16(0);  // comment
     c.u16(0);  // disk
     c.u16(0);  // internal attributes
     c.u32(0);  // external attributes
-    c.u32(entry.offset);
+    c.u32(far ? 0xFFFFFFFFu : entry.offset);
     c.text(entry.name);
+    if (far) {
+      c.u16(0x0001);  // ZIP64 extended information: the local header offset only
+      c.u16(8);
+      c.u64(entry.offset);
+    }
   }
-  if (entries_.size() > 0xFFFF) throw IoError(path_ + ": more than 65535 zip entries");
   const std::uint64_t directory_bytes = c.data.size();
-  check_32bit(directory_offset + directory_bytes, "the archive");
+  zip64 = zip64 || directory_bytes > zip64_above_;
+  if (zip64) {
+    const std::uint64_t record_offset = directory_offset + directory_bytes;
+    c.u32(0x06064b50);  // ZIP64 end of central directory record
+    c.u64(44);
+    c.u16(45);
+    c.u16(45);
+    c.u32(0);
+    c.u32(0);
+    c.u64(entries_.size());
+    c.u64(entries_.size());
+    c.u64(directory_bytes);
+    c.u64(directory_offset);
+    c.u32(0x07064b50);  // its locator
+    c.u32(0);
+    c.u64(record_offset);
+    c.u32(1);
+  }
+  const std::uint32_t count = entries_.size() > 0xFFFF ? 0xFFFF : static_cast<std::uint32_t>(entries_.size());
   c.u32(0x06054b50);
   c.u16(0);
   c.u16(0);
-  c.u16(static_cast<std::uint32_t>(entries_.size()));
-  c.u16(static_cast<std::uint32_t>(entries_.size()));
-  c.u32(directory_bytes);
-  c.u32(directory_offset);
+  c.u16(count);
+  c.u16(count);
+  c.u32(zip64 ? 0xFFFFFFFFu : directory_bytes);
+  c.u32(zip64 ? 0xFFFFFFFFu : directory_offset);
   c.u16(0);
   put(c.data.data(), c.data.size());
 }

@@ -10,11 +10,14 @@ namespace tessella::internal {
 /// Streams a ZIP archive (PKWARE APPNOTE 6.3) to `out`: entries are deflated with zlib as their
 /// bytes arrive and never held whole in memory, so their local headers carry a data descriptor
 /// (flag bit 3) with the CRC-32 and sizes after the data. Every entry is dated 1980-01-01 00:00,
-/// so the same entries give the same bytes. No ZIP64: an entry or the archive past 4 GiB throws
-/// IoError naming `path`, as does a stream failure. `level` is zlib's (1 fastest … 9 smallest).
+/// so the same entries give the same bytes. Entries that start past 4 GiB (`zip64_offsets_above`,
+/// lowered by tests) get ZIP64 offsets in the central directory and the archive a ZIP64 end
+/// record; an entry itself larger than 4 GiB throws IoError naming `path`, as does a stream
+/// failure. `level` is zlib's (1 fastest … 9 smallest).
 class ZipWriter {
  public:
-  ZipWriter(std::ostream& out, std::string path, int level);
+  ZipWriter(std::ostream& out, std::string path, int level,
+            std::uint64_t zip64_offsets_above = 0xFFFFFFFFu);
   ~ZipWriter();
   ZipWriter(const ZipWriter&) = delete;
   ZipWriter& operator=(const ZipWriter&) = delete;
@@ -38,6 +41,7 @@ class ZipWriter {
   std::ostream& out_;
   std::string path_;
   int level_;
+  std::uint64_t zip64_above_;
   void* stream_ = nullptr;  // z_stream, kept out of the header
   std::vector<unsigned char> buffer_;
   std::vector<Entry> entries_;

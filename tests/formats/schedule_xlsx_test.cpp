@@ -314,6 +314,26 @@ TEST(ScheduleXlsxFile, tables_longer_than_a_sheet_continue_on_numbered_sheets_wi
   EXPECT_EQ(covering, 3);  // joint count, violations, max deviation
 }
 
+// A schedule over 4 GiB (about 5M panels) needs ZIP64 offsets; with the threshold lowered to a few
+// kB every sheet after the first starts "past" it, and openpyxl must read the same workbook.
+TEST(ScheduleXlsxFile, zip64_offsets_read_back_as_the_same_workbook) {
+  const Package package = vault_package();
+  const auto dir = testing::fresh_temp_dir("schedule_xlsx_zip64");
+  write_schedule_xlsx((dir / "plain.xlsx").string(), package);
+  internal::write_schedule_xlsx_with_sheet_rows((dir / "zip64.xlsx").string(), package, {}, internal::kExcelMaxRows,
+                                                4096);
+  const std::string plain = testing::file_bytes(dir / "plain.xlsx");
+  const std::string zip64 = testing::file_bytes(dir / "zip64.xlsx");
+  EXPECT_EQ(plain.find("PK\x06\x06"), std::string::npos);
+  EXPECT_NE(zip64.find("PK\x06\x06"), std::string::npos);  // ZIP64 end of central directory record
+  EXPECT_NE(zip64.find("PK\x06\x07"), std::string::npos);  // and its locator
+  const json a = testing::read_xlsx(dir / "plain.xlsx");
+  const json b = testing::read_xlsx(dir / "zip64.xlsx");
+  ASSERT_FALSE(a.is_null());
+  ASSERT_FALSE(b.is_null());
+  EXPECT_EQ(a, b);
+}
+
 TEST(ScheduleXlsxFile, default_row_limit_is_excels) {
   EXPECT_EQ(internal::kExcelMaxRows, 1048576);
   const Package package = vault_package();
