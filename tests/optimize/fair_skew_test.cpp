@@ -246,6 +246,27 @@ TEST(FairSkew, block_solver_path_keeps_every_guarantee) {
   EXPECT_LT(budget.ratio, 1.0);
 }
 
+// The Ceres reference path keeps the same guarantees (it is no longer the default).
+TEST(FairSkew, ceres_reference_path_keeps_pins_and_the_surface) {
+  constexpr FairLinearSolver ceres = FairLinearSolver::ceres_sparse_cholesky;
+  const Mesh mesh = bump_patch(6);
+  const FairSkewResult pinned =
+      fair(mesh, {.pinned_vertices = {0, 17, 33, 50}, .linear_solver = ceres});
+  EXPECT_EQ(pinned.linear_solver, ceres);
+  for (int v : {0, 17, 33, 50}) EXPECT_EQ(pinned.surface.V.row(v), mesh.V.row(v)) << v;
+  EXPECT_LT(pinned.ratio, 0.3);
+  const FairSkewResult on_surface = fair(mesh, {.on_surface = true, .linear_solver = ceres});
+  EXPECT_LT(on_surface.max_surface_deviation, 1e-12 * on_surface.diagonal);
+  EXPECT_LT(on_surface.ratio, 0.5);
+  double last = 0.0;
+  for (const FairSkewStep& step : on_surface.history) {
+    if (step.iteration == 0) last = step.objective;
+    if (step.iteration == 0 || !step.is_accepted) continue;
+    EXPECT_LE(step.objective, last * (1.0 + 1e-12));
+    last = step.objective;
+  }
+}
+
 TEST(FairSkew, iteration_budget_is_respected) {
   const FairSkewResult result = fair(bump_patch(), {.max_iterations = 3});
   EXPECT_LE(result.iterations, 3);
