@@ -188,7 +188,7 @@ class Loop {
   double global_step(Mesh& current, const Panelization& panels, double alpha, double beta, IterationTimings& timings) {
     const int face_count = static_cast<int>(current.F.rows());
     auto t = Clock::now();
-    Eigen::MatrixX3d normals(face_count, 3), feet(face_count, 3), face_normals(face_count, 3);
+    Eigen::MatrixX3d normals(face_count, 3), feet(face_count, 3);
     Eigen::MatrixXd targets = panels.panel_corners;
     tbb::parallel_for(tbb::blocked_range<int>(0, face_count, 512), [&](const tbb::blocked_range<int>& r) {
       for (int f = r.begin(); f < r.end(); ++f) {
@@ -200,7 +200,6 @@ class Loop {
         foot_face_[f] = foot.face;
         normals.row(f) = foot.normal.transpose();
         feet.row(f) = foot.point.transpose();
-        face_normals.row(f) = m.transpose();
         if (options_.fairness > 0) {
           const Eigen::Vector3d axis = m.cross(foot.normal);
           const double s = axis.norm();
@@ -236,7 +235,7 @@ class Loop {
 
     internal::PoissonSystem::Terms terms;
     terms.targets = &targets;
-    terms.edge_weights = &weights;
+    terms.edge_weights = weights.rows() > 0 ? &weights : nullptr;  // none: uniform ⅓
     terms.face_normals = &normals;
     terms.face_feet = &feet;
     terms.alpha = alpha;
@@ -254,11 +253,8 @@ class Loop {
 
   Eigen::MatrixX3d edge_weights(const Panelization& panels) const {
     const int face_count = static_cast<int>(panels.panel_corners.rows());
+    if (options_.gradient_weights == GradientWeights::uniform) return {};  // the solve's default, ⅓
     Eigen::MatrixX3d weights(face_count, 3);
-    if (options_.gradient_weights == GradientWeights::uniform) {
-      weights.setConstant(1.0 / 3.0);
-      return weights;
-    }
     for (int f = 0; f < face_count; ++f) {
       const Eigen::Matrix3d c = panel_corner_rows(panels, f);
       for (int k = 0; k < 3; ++k) {

@@ -54,6 +54,7 @@ class Factor {
   void analyse(cholmod_sparse* matrix) {
     symbolic_ = cholmod_analyze(matrix, &common_);
     if (!symbolic_) throw std::runtime_error("the global solve's Cholesky analysis failed");
+
   }
   // Takes a copy of another factor's symbolic analysis (the two matrices share their pattern).
   void copy_analysis(const Factor& other) {
@@ -127,11 +128,33 @@ struct PoissonSystem::Impl {
   std::vector<std::array<int, 9>> face_entry;  // entry index of (row F(f,r), column F(f,c)), at 3r + c
   std::vector<int> diagonal_entry;
   std::vector<int> face_outer, face_list;  // faces around each vertex, ascending
-  std::vector<double> laplacian, isotropic, tangential, normal;  // values on the pattern: L, M, M_t, M_n
-  // slot 0 holds M (isotropic mode) or M_n (split mode), slot 1 M_t (split mode only).
+  std::vector<double> laplacian;  // L's values on the pattern
+  std::vector<int> face_pairs;     // per entry: faces holding both its vertices (the α terms' count)
+  // slot 0 holds M (isotropic mode) or M_n (split mode), slot 1 M_t (split mode only); both were
+  // factored from these terms (M, M_t, M_n are rebuilt from them only to factorise).
   Factor factor[2];
-  std::vector<double> factored[2];
+  std::vector<double> factored_laplacian, factored_boundary_beta;
+  double factored_alpha = -1.0, factored_mu = -1.0;
   bool use_split = false;
+
+  enum class Kind { isotropic, tangential, normal };
+  // M, M_t or M_n: L + (α/27, 0 or α/9) per face pair + μ + (2/3, 1/2 or 1) β at boundary vertices.
+  std::vector<double> matrix(Kind kind, double alpha, double mu, const std::vector<double>& boundary_beta) const {
+    std::vector<double> values(laplacian.size());
+    const double pair = kind == Kind::isotropic ? alpha / 27.0 : kind == Kind::normal ? alpha / 9.0 : 0.0;
+    const double beta_share = kind == Kind::isotropic ? 2.0 / 3.0 : kind == Kind::normal ? 1.0 : 0.5;
+    for_each_index(vertex_count, [&](int v) {
+      for (int i = outer[v]; i < outer[v + 1]; ++i) {
+        double a = 0.0;
+        if (pair > 0)
+          for (int k = 0; k < face_pairs[i]; ++k) a += pair;
+        values[i] = a + laplacian[i];
+      }
+      // tr(β (I − d dᵀ)) / 3 for M, tr(β Π (I − d dᵀ) Π) / 2 for M_t, νᵀ β (I − d dᵀ) ν ≈ β for M_n.
+      values[diagonal_entry[v]] += mu + beta_share * boundary_beta[v];
+    });
+    return values;
+  }
   int last_cg_iterations = 0;
 
   cholmod_sparse view(std::vector<double>& values) {
@@ -194,9 +217,9 @@ PoissonSystem::PoissonSystem(const Eigen::MatrixX3i& F, int vertex_count) : impl
   m.diagonal_entry.resize(vertex_count);
   for (int v = 0; v < vertex_count; ++v) m.diagonal_entry[v] = entry_of(v, v);
   m.laplacian.assign(m.inner.size(), 0.0);
-  m.isotropic.assign(m.inner.size(), 0.0);
-  m.tangential.assign(m.inner.size(), 0.0);
-  m.normal.assign(m.inner.size(), 0.0);
+  m.face_pairs.assign(m.inner.size(), 0);
+  for (int f = 0; f < face_count; ++f)
+    for (int entry : m.face_entry[f]) ++m.face_pairs[entry];
 }
 
 PoissonSystem::~PoissonSystem() = default;
@@ -214,9 +237,6 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
   // The scalar matrices, and b, vertex by vertex from the faces around it (parallel, fixed order).
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> b(n, 3);
   std::fill(m.laplacian.begin(), m.laplacian.end(), 0.0);
-  std::fill(m.normal.begin(), m.normal.end(), 0.0);
-  std::fill(m.isotropic.begin(), m.isotropic.end(), 0.0);
-  std::fill(m.tangential.begin(), m.tangential.end(), 0.0);
   for_each_index(n, [&](int v) {
     Eigen::Vector3d bv = t.mu * t.anchor->row(v).transpose();
     for (int i = m.face_outer[v]; i < m.face_outer[v + 1]; ++i) {
@@ -226,7 +246,7 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
       // Column v gathers the edges of f at v: edge kv → kv+1 and edge kv+2 → kv.
       for (int e : {kv, (kv + 2) % 3}) {
         const int e1 = (e + 1) % 3;
-        const double w = (*t.edge_weights)(f, e);
+        const double w = t.edge_weights ? (*t.edge_weights)(f, e) : 1.0 / 3.0;
         const int other = e == kv ? e1 : e;
         m.laplacian[entry[3 * kv + kv]] += w;
         m.laplacian[entry[3 * other + kv]] -= w;
@@ -235,8 +255,6 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
         bv += (e == kv ? w : -w) * target;
       }
       if (t.alpha > 0) {
-        for (int r = 0; r < 3; ++r) m.normal[entry[3 * r + kv]] += t.alpha / 9.0;
-        for (int r = 0; r < 3; ++r) m.isotropic[entry[3 * r + kv]] += t.alpha / 27.0;  // tr(α/9 n nᵀ) / 3
         const Eigen::Vector3d normal = t.face_normals->row(f).transpose();
         bv += (t.alpha / 3.0) * normal.dot(t.face_feet->row(f).transpose()) * normal;
       }
@@ -253,17 +271,6 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
       boundary_beta[v] += t.beta;
     }
   }
-  for_each_index(n, [&](int v) {
-    for (int i = m.outer[v]; i < m.outer[v + 1]; ++i) {
-      m.isotropic[i] += m.laplacian[i];
-      m.tangential[i] = m.laplacian[i];
-      m.normal[i] += m.laplacian[i];
-    }
-    const int d = m.diagonal_entry[v];
-    m.isotropic[d] += t.mu + 2.0 / 3.0 * boundary_beta[v];  // tr(β (I − d dᵀ)) / 3
-    m.tangential[d] += t.mu + 0.5 * boundary_beta[v];        // tr(β Π (I − d dᵀ) Π) / 2
-    m.normal[d] += t.mu + boundary_beta[v];
-  });
   // Vertex normals of the current surface (area-weighted), for the preconditioner's split.
   const Eigen::MatrixX3d& P0 = *t.anchor;
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> nu(n, 3);
@@ -280,22 +287,28 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
   assembly_seconds_ = seconds_since(start);
 
   const auto factor_start = std::chrono::steady_clock::now();
+  using Kind = Impl::Kind;
+  const double alpha = t.alpha > 0 ? t.alpha : 0.0;
   if (!m.factor[0].analysed()) {
-    cholmod_sparse s = m.view(m.isotropic);
+    std::vector<double> values = m.matrix(Kind::isotropic, alpha, t.mu, boundary_beta);
+    cholmod_sparse s = m.view(values);
     m.factor[0].analyse(&s);
     m.factor[1].copy_analysis(m.factor[0]);
   }
-  auto factorise = [&](int slot, std::vector<double>& values) {
+  auto factorise = [&](int slot, Kind kind) {
+    std::vector<double> values = m.matrix(kind, alpha, t.mu, boundary_beta);
     cholmod_sparse s = m.view(values);
     m.factor[slot].factorise(&s);
-    m.factored[slot] = values;
   };
-  const bool current = m.use_split ? m.factored[0] == m.normal && m.factored[1] == m.tangential
-                                   : m.factored[0] == m.isotropic;
+  const bool current = m.factored_alpha == alpha && m.factored_mu == t.mu &&
+                       m.factored_boundary_beta == boundary_beta && m.factored_laplacian == m.laplacian;
   if (!current) {
     m.factor[1].release();
-    m.factored[1].clear();
-    factorise(0, m.isotropic);
+    factorise(0, Kind::isotropic);
+    m.factored_laplacian = m.laplacian;
+    m.factored_boundary_beta = boundary_beta;
+    m.factored_alpha = alpha;
+    m.factored_mu = t.mu;
   }
   factor_seconds_ = seconds_since(factor_start);
 
@@ -381,7 +394,10 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
     m.last_cg_iterations = isotropic_steps;
     if (isotropic_steps > 4) {  // the split preconditioner could win only with fewer than 3 steps
       const auto trial_start = std::chrono::steady_clock::now();
-      tbb::parallel_invoke([&] { factorise(0, m.normal); }, [&] { factorise(1, m.tangential); });
+      // One after the other: each factorisation briefly holds its supernodal and its simplicial
+      // form (~20 bytes per entry of L), and two at once would set the run's memory peak.
+      factorise(0, Kind::normal);
+      factorise(1, Kind::tangential);
       trial_factor_seconds += seconds_since(trial_start);
       Field x_split = P0;
       const int split_steps = conjugate_gradients(precondition_split, x_split);
@@ -392,8 +408,7 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
       } else {  // back to the isotropic factor for the next solves
         const auto back_start = std::chrono::steady_clock::now();
         m.factor[1].release();
-        m.factored[1].clear();
-        factorise(0, m.isotropic);
+        factorise(0, Kind::isotropic);
         trial_factor_seconds += seconds_since(back_start);
       }
     }

@@ -23,7 +23,7 @@ class PoissonSystem {
 
   struct Terms {
     const Eigen::MatrixXd* targets = nullptr;        ///< #F × 9 target corners ĉ (corner k ↔ F(f,k))
-    const Eigen::MatrixX3d* edge_weights = nullptr;  ///< #F × 3, weight of edge k→k+1 of face f
+    const Eigen::MatrixX3d* edge_weights = nullptr;  ///< #F × 3, weight of edge k→k+1 of face f; none: ⅓
     const Eigen::MatrixX3d* face_normals = nullptr;  ///< #F × 3, n_f (unit)
     const Eigen::MatrixX3d* face_feet = nullptr;     ///< #F × 3, x_f
     double alpha = 0.0;
