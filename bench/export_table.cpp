@@ -11,6 +11,7 @@
 #include <malloc.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -104,6 +105,13 @@ int time_exports(const std::string& run_path, const fs::path& out) {
                                                .surface_dev_mean = run.info.surface_dev_mean,
                                                .job = job});
     package.history = run.info.history;
+    // As the scale series: the default 12 mm joint where it fits, else half the smallest type's
+    // incircle diameter (a 1M-panel membrane has panels a few cm across).
+    double incircle_mm = 1e300;
+    for (const PanelType& t : package.types)
+      incircle_mm = std::min(incircle_mm, 1000.0 * metres_per_unit(package.job.units) * 4.0 * t.area /
+                                              (t.edge_lengths[0] + t.edge_lengths[1] + t.edge_lengths[2]));
+    package.job.joint_width_mm = std::min(12.0, 0.5 * incircle_mm);
   });
   const fs::path steps = out / "steps";
   step("write run folder", [&] { write_run_folder(steps.string(), {package.panelization, run.info}); });
@@ -115,7 +123,8 @@ int time_exports(const std::string& run_path, const fs::path& out) {
   step("schedule.xlsx", [&] { write_schedule_xlsx((steps / "schedule.xlsx").string(), package, {.cutting_plan = &plan}); });
   step("report.html", [&] { write_report_html((steps / "report.html").string(), package); });
   step("**write_package_exports**", [&] { write_package_exports(out / "whole", package, {}); });
-  std::printf("\n%zu panels, %zu joints, %zu types\n", package.panels.size(), package.joints.size(), package.types.size());
+  std::printf("\n%zu panels, %zu joints, %zu types, joint %.1f mm\n", package.panels.size(), package.joints.size(),
+              package.types.size(), package.job.joint_width_mm);
   return 0;
 }
 
