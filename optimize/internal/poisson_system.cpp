@@ -61,19 +61,24 @@ class Factor {
     symbolic_ = cholmod_copy_factor(other.symbolic_, &common_);
     if (!symbolic_) throw std::runtime_error("the global solve's Cholesky analysis failed");
   }
-  // Supernodal numeric factorisation (BLAS-3, fast), then converted to the simplicial form for
-  // the solves: with 1 or 3 right-hand sides CHOLMOD's unrolled simplicial kernels beat the
-  // supernodal ones, whose small dense blocks go through BLAS calls.
   // Drops the numeric factor (keeps the analysis).
   void release() {
     if (factor_) cholmod_free_factor(&factor_, &common_);
   }
+  // Supernodal numeric factorisation (BLAS-3, fast), then, for factors up to kSimplicialEntries
+  // values, converted to the simplicial form for the solves: with 1 or 3 right-hand sides
+  // CHOLMOD's unrolled simplicial kernels beat the supernodal ones, whose small dense blocks go
+  // through BLAS calls (callgrind, 30k triangles: 38 % fewer instructions). The simplicial form
+  // takes 12 bytes per entry against ~9, and the conversion briefly holds both: at 1M triangles
+  // (2.6e7 entries) that would set the run's memory peak, so large factors stay supernodal.
+  static constexpr size_t kSimplicialEntries = 10'000'000;
   void factorise(cholmod_sparse* matrix) {
     release();
     factor_ = cholmod_copy_factor(symbolic_, &common_);
     if (!factor_ || !cholmod_factorize(matrix, factor_, &common_) || common_.status != CHOLMOD_OK)
       throw std::runtime_error("the global solve's Cholesky factorisation failed");
-    if (!cholmod_change_factor(CHOLMOD_REAL, true, false, true, true, factor_, &common_))
+    if (factor_->xsize <= kSimplicialEntries &&
+        !cholmod_change_factor(CHOLMOD_REAL, true, false, true, true, factor_, &common_))
       throw std::runtime_error("the global solve's Cholesky factor conversion failed");
   }
   // Solves in place: `values` holds `columns` right-hand sides of length n, column-major.
