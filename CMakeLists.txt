@@ -35,7 +35,6 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(PkgConfig REQUIRED)
-find_package(ZLIB REQUIRED)
 pkg_check_modules(XLSXWRITER REQUIRED IMPORTED_TARGET xlsxwriter)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
@@ -78,7 +77,7 @@ target_compile_definitions(tessella_formats PRIVATE
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
 target_link_libraries(tessella_formats PUBLIC tessella_fabricate
   PRIVATE OpenMeshCore TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
-          PkgConfig::XLSXWRITER PkgConfig::DXFLIB OpenSSL::Crypto ZLIB::ZLIB)
+          PkgConfig::XLSXWRITER PkgConfig::DXFLIB OpenSSL::Crypto)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
 list(FILTER cli_sources EXCLUDE REGEX ".*/main\\.cpp$")

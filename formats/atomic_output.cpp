@@ -105,6 +105,28 @@ void write_file_atomically(const fs::path& path, const std::function<void(std::o
   cleanup.armed = false;
 }
 
+void write_file_atomically_by_name(const fs::path& path, const std::function<void(const fs::path&)>& write) {
+  if (path.filename().empty()) fail(path, "is not a file name");
+  check_parent(path);
+  std::error_code error;
+  if (fs::is_directory(path, error)) fail(path, "is a folder");
+  remove_stale(path, ".tmp-");
+  const fs::path temporary = parent_of(path) / temporary_name(path);
+  struct RemoveOnExit {
+    const fs::path& file;
+    bool armed = true;
+    ~RemoveOnExit() {
+      std::error_code ignored;
+      if (armed) fs::remove(file, ignored);
+    }
+  } cleanup{temporary};
+  write(temporary);
+  if (!fs::is_regular_file(temporary, error)) fail(path, "writing failed (no file was written)");
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    fail(path, std::string("cannot replace (") + std::strerror(errno) + ")");
+  cleanup.armed = false;
+}
+
 void write_file_atomically(const fs::path& path, const std::string& content) {
   write_file_atomically(
       path,

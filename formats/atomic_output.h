@@ -16,6 +16,12 @@ void write_file_atomically(const std::filesystem::path& path,
 /// The same for content already in memory.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
+/// The same for writers that can only write to a file name (libxlsxwriter, dxflib): `write`
+/// gets a temporary name in the same folder, which is renamed over `path` once `write` returns,
+/// or removed when it throws.
+void write_file_atomically_by_name(const std::filesystem::path& path,
+                                   const std::function<void(const std::filesystem::path& temporary)>& write);
+
 /// Assembles an output folder under a temporary sibling name (`.NAME.tmp-PID`) and swaps it in on
 /// commit(); an existing folder is replaced whole only then, in one atomic exchange (Linux
 /// renameat2 RENAME_EXCHANGE; two renames where the filesystem lacks it), so the path never goes

@@ -1,45 +1,23 @@
 #include "formats/write_schedule_xlsx.h"
 
 #include <algorithm>
-#include <cctype>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <optional>
-#include <ostream>
-#include <string_view>
+#include <filesystem>
+#include <system_error>
+
+#include <xlsxwriter.h>
 
 #include "core/errors.h"
 #include "core/units.h"
 #include "formats/atomic_output.h"
 #include "formats/internal/schedule_sheet_rows.h"
-#include "formats/internal/zip_writer.h"
 
 namespace tessella {
 namespace {
 
-// SpreadsheetML (ECMA-376 Part 1 §18) written directly into a streamed ZIP: a 1M-panel schedule
-// has tens of millions of cells, and per-cell formatting through a general library dominated the
-// whole fabrication export. Deflate level 1: several times faster than the default on this XML
-// for a file about a third larger.
-constexpr int kDeflateLevel = 1;
-constexpr std::size_t kFlushBytes = 1 << 20;
-
-// Cell styles: the cellXfs of styles.xml, in this order.
-enum Style : int {
-  kPlain = 0,
-  kHeader = 1,    // bold on blue-grey, thin bottom border
-  kInteger = 2,   // 0
-  kMm = 3,        // 0.000: lengths in mm, angles in degrees
-  kArea = 4,      // 0.0000: m², and numbers already in %
-  kWeight = 5,    // 0.00: kg, ratios
-  kUnitless = 6,  // 0.000000: normals, quaternions
-  kFail = 7,      // bold dark red text
-  kColumn = -1,   // the column's style
-};
-constexpr Style kAngle = kMm, kPercent = kArea;
-
-constexpr std::string_view kXmlDeclaration = "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"yes\"?>\n";
+// 2000-01-01T00:00:00Z: the document date (docProps/core.xml), fixed so reruns are identical.
+// libxlsxwriter 1.1 stamps every zip entry 1980-01-01 whatever the date, so this is all it takes.
+constexpr time_t kDocumentDate = 946684800;
 
 std::string column_name(int col) {
   std::string name;
@@ -47,9 +25,7 @@ std::string column_name(int col) {
   return name;
 }
 
-std::string cell(long row, int col) { return column_name(col) + std::to_string(row + 1); }
-
-// A sheet name as a formula or defined name refers to it: quoted unless plain letters and digits.
+// A sheet name as a formula refers to it: quoted unless plain letters, digits and underscores.
 std::string sheet_reference(const std::string& name) {
   const bool plain = std::all_of(name.begin(), name.end(), [](char c) {
     return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
@@ -60,181 +36,138 @@ std::string sheet_reference(const std::string& name) {
   return quoted + "'";
 }
 
-// Text as XML character data. Control characters XML 1.0 cannot carry become Excel's _xHHHH_.
-void append_escaped(std::string& out, std::string_view text) {
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
-          char code[16];
-          std::snprintf(code, sizeof code, "_x%04X_", static_cast<unsigned>(static_cast<unsigned char>(c)));
-          out += code;
-        } else {
-          out += c;
-        }
-    }
-  }
+// "=FUNCTION(range,range,…)" over every sheet of a table.
+std::string over_all(const char* function, const std::vector<std::string>& ranges) {
+  std::string formula = std::string("=") + function + "(";
+  for (size_t i = 0; i < ranges.size(); ++i) formula += (i ? "," : "") + ranges[i];
+  return formula + ")";
 }
 
-std::string escaped(std::string_view text) {
-  std::string out;
-  append_escaped(out, text);
-  return out;
-}
+std::string cell(int row, int col) { return column_name(col) + std::to_string(row + 1); }
 
-void append_number(std::string& out, double value) {
-  char text[32];
-  const auto result = std::to_chars(text, text + sizeof text, value);  // shortest round trip
-  out.append(text, result.ptr);
-}
-
-void append_integer(std::string& out, long value) {
-  char text[24];
-  const auto result = std::to_chars(text, text + sizeof text, value);
-  out.append(text, result.ptr);
-}
+struct Formats {
+  lxw_format* header = nullptr;
+  lxw_format* mm = nullptr;        // lengths in mm
+  lxw_format* unitless = nullptr;  // normals, quaternions, ratios
+  lxw_format* area = nullptr;      // m²
+  lxw_format* weight = nullptr;    // kg
+  lxw_format* angle = nullptr;     // degrees
+  lxw_format* percent = nullptr;   // numbers already in %
+  lxw_format* integer = nullptr;
+  lxw_format* fail = nullptr;
+};
 
 struct Column {
   std::string header;
-  int style = kPlain;
+  lxw_format* format = nullptr;
   double width = 0.0;  // 0: from the header
 };
 
-// One table of the schedule: a sheet, or a sheet and its continuations when it has more rows
-// than fit on one.
-struct Table {
-  Table() = default;
-  Table(std::string name_, std::vector<Column> columns_, long rows_ = 0)
-      : name(std::move(name_)), columns(std::move(columns_)), rows(rows_) {}
-  std::string name;
-  std::vector<Column> columns;
-  long rows = 0;            // data rows, header not counted
-  std::vector<int> sheets;  // indices into the workbook's sheet list
-};
-
-struct Sheet {
-  std::string name;
-  int table = 0;
-  long rows = 0;  // data rows on this sheet
-};
-
-// Streams one worksheet part into the archive, row by row.
-class SheetXml {
+// One table filled row by row: a worksheet, continued on "NAME (2)", "NAME (3)", … with the
+// header repeated when it outgrows `max_rows` (Excel's limit: 1,048,576 rows, header included).
+// Every libxlsxwriter error becomes an IoError naming the file.
+class SheetWriter {
  public:
-  SheetXml(internal::ZipWriter& zip, int number, const Sheet& sheet, const Table& table, bool selected)
-      : zip_(zip), table_(table), letters_(table.columns.size()) {
-    for (size_t c = 0; c < letters_.size(); ++c) letters_[c] = column_name(static_cast<int>(c));
-    const long last_row = std::max(sheet.rows, 0L) + 1;  // 1-based, header included
-    last_ = "A1:" + letters_.back() + std::to_string(last_row);
-    zip_.begin_entry("xl/worksheets/sheet" + std::to_string(number) + ".xml");
-    out_.reserve(kFlushBytes + 4096);
-    out_ += kXmlDeclaration;
-    out_ += "<worksheet xmlns=\"http://schemas.openxmlformats.org/spreadsheetml/2006/main\" "
-            "xmlns:r=\"http://schemas.openxmlformats.org/officeDocument/2006/relationships\">";
-    out_ += "<dimension ref=\"" + last_ + "\"/>";
-    out_ += std::string("<sheetViews><sheetView ") + (selected ? "tabSelected=\"1\" " : "") +
-            "workbookViewId=\"0\"><pane xSplit=\"1\" ySplit=\"1\" topLeftCell=\"B2\" "
-            "activePane=\"bottomRight\" state=\"frozen\"/><selection pane=\"topRight\" activeCell=\"B1\" "
-            "sqref=\"B1\"/><selection pane=\"bottomLeft\" activeCell=\"A2\" sqref=\"A2\"/><selection "
-            "pane=\"bottomRight\"/></sheetView></sheetViews><sheetFormatPr defaultRowHeight=\"15\"/><cols>";
-    for (size_t c = 0; c < table.columns.size(); ++c) {
-      const Column& column = table.columns[c];
-      const double width = column.width > 0.0
-                               ? column.width
-                               : std::max(9.0, 1.1 * static_cast<double>(column.header.size()) + 2.0);
-      out_ += "<col min=\"";
-      append_integer(out_, static_cast<long>(c + 1));
-      out_ += "\" max=\"";
-      append_integer(out_, static_cast<long>(c + 1));
-      out_ += "\" width=\"";
-      append_number(out_, width);
-      out_ += "\" customWidth=\"1\"/>";
-    }
-    out_ += "</cols><sheetData>";
-    begin_row();
-    for (size_t c = 0; c < table.columns.size(); ++c) text(static_cast<int>(c), table.columns[c].header, kHeader);
-    end_row();
+  SheetWriter(lxw_workbook* workbook, const std::string& name, std::vector<Column> columns,
+              const Formats& formats, const std::string& path, long max_rows)
+      : workbook_(workbook), name_(name), columns_(std::move(columns)), header_format_(formats.header),
+        path_(path), max_rows_(max_rows) {
+    open_sheet();
   }
 
-  long row() const { return row_; }  // the 0-based sheet row being written (1: first data row)
+  const std::string& name() const { return name_; }
+  int row() const { return row_; }  // the data row being written on the current sheet; 1 is the first
 
-  void begin_row() {
-    row_text_.clear();
-    append_integer(row_text_, row_ + 1);
-    out_ += "<row r=\"";
-    out_ += row_text_;
-    out_ += "\">";
+  // `format` null: the column's. The Summary's value column mixes formats, so it passes one.
+  void number(int col, double value, lxw_format* format = nullptr) {
+    if (!std::isfinite(value)) return text(col, "n/a");
+    make_room();
+    check(worksheet_write_number(sheet_, row_, col, value, format ? format : columns_[col].format));
   }
-  void end_row() {
-    out_ += "</row>";
-    ++row_;
-    if (out_.size() >= kFlushBytes) flush();
-  }
-
-  void number(int col, double value, int style) {
-    if (!std::isfinite(value)) return text(col, "n/a", kPlain);
-    open_cell(col, style);
-    out_ += "><v>";
-    append_number(out_, value);
-    out_ += "</v></c>";
-  }
-  void text(int col, std::string_view value, int style) {
-    open_cell(col, style);
-    const bool keep_spaces = !value.empty() && (std::isspace(static_cast<unsigned char>(value.front())) ||
-                                                std::isspace(static_cast<unsigned char>(value.back())));
-    out_ += keep_spaces ? " t=\"inlineStr\"><is><t xml:space=\"preserve\">" : " t=\"inlineStr\"><is><t>";
-    append_escaped(out_, value);
-    out_ += "</t></is></c>";
+  void integer(int col, long value) { number(col, static_cast<double>(value)); }
+  void text(int col, const std::string& value, lxw_format* format = nullptr) {
+    make_room();
+    check(worksheet_write_string(sheet_, row_, col, value.c_str(), format));
   }
   // A formula stored with the value it evaluates to, so readers that do not recalculate
-  // (openpyxl, viewers, diff tools) see the number.
-  void formula(int col, std::string_view formula, double value, int style) {
-    open_cell(col, style);
-    out_ += "><f>";
-    append_escaped(out_, formula);
-    out_ += "</f><v>";
-    append_number(out_, value);
-    out_ += "</v></c>";
+  // (openpyxl, viewers, diff tools) see the number. Within-row references use row(), so a row's
+  // first cell must not be a formula (that cell is what moves a full table to its next sheet).
+  void formula(int col, const std::string& formula, double value, lxw_format* format = nullptr) {
+    make_room();
+    check(worksheet_write_formula_num(sheet_, row_, col, formula.c_str(),
+                                      format ? format : columns_[col].format, value));
+  }
+  void next_row() {
+    ++row_;
+    ++data_rows_.back();
   }
 
-  // One autofilter over the header and the data; the entry ends here.
+  // The last sheet: header row and ID column frozen; one autofilter over the header and the data.
   void finish() {
-    out_ += "</sheetData><autoFilter ref=\"" + last_ +
-            "\"/><pageMargins left=\"0.7\" right=\"0.7\" top=\"0.75\" bottom=\"0.75\" header=\"0.3\" "
-            "footer=\"0.3\"/></worksheet>";
-    flush();
-    zip_.end_entry();
+    if (finished_) return;
+    finish_sheet();
+    finished_ = true;
+  }
+
+  // "Joints!I2:I1048576,'Joints (2)'!I2:I4001": column `col` of the data rows on every sheet of
+  // the table (row 2 alone for an empty table, so formulas stay well-formed).
+  std::vector<std::string> ranges(int col) const {
+    std::vector<std::string> parts;
+    for (size_t part = 0; part < data_rows_.size(); ++part) {
+      const long rows = data_rows_[part];
+      if (rows == 0 && part > 0) continue;
+      parts.push_back(sheet_reference(sheet_name(part)) + "!" + column_name(col) + "2:" + column_name(col) +
+                      std::to_string(std::max(rows, 1L) + 1));
+    }
+    return parts;
   }
 
  private:
-  void open_cell(int col, int style) {
-    if (style == kColumn) style = table_.columns[col].style;
-    out_ += "<c r=\"";
-    out_ += letters_[col];
-    out_ += row_text_;
-    out_ += '"';
-    if (style != kPlain) {
-      out_ += " s=\"";
-      append_integer(out_, style);
-      out_ += '"';
+  std::string sheet_name(size_t part) const { return part == 0 ? name_ : name_ + " (" + std::to_string(part + 1) + ")"; }
+
+  void open_sheet() {
+    const std::string title = sheet_name(data_rows_.size());
+    sheet_ = workbook_add_worksheet(workbook_, title.c_str());
+    if (sheet_ == nullptr) throw IoError(path_ + ": cannot add worksheet " + title);
+    data_rows_.push_back(0);
+    row_ = 1;
+    for (size_t c = 0; c < columns_.size(); ++c) {
+      const double width = columns_[c].width > 0.0
+                               ? columns_[c].width
+                               : std::max(9.0, 1.1 * static_cast<double>(columns_[c].header.size()) + 2.0);
+      check(worksheet_set_column(sheet_, c, c, width, nullptr));
+      check(worksheet_write_string(sheet_, 0, c, columns_[c].header.c_str(), header_format_));
     }
   }
-  void flush() {
-    zip_.write(out_);
-    out_.clear();
+
+  void finish_sheet() {
+    worksheet_freeze_panes(sheet_, 1, 1);
+    check(worksheet_autofilter(sheet_, 0, 0, std::max(row_ - 1, 0), columns_.size() - 1));
   }
 
-  internal::ZipWriter& zip_;
-  const Table& table_;
-  std::vector<std::string> letters_;
-  std::string last_;
-  std::string out_;
-  std::string row_text_;
-  long row_ = 0;
+  // A full sheet continues on the next one when the first cell of another row arrives, so a table
+  // that exactly fills its sheets gets no empty continuation.
+  void make_room() {
+    if (row_ < max_rows_) return;
+    finish_sheet();
+    open_sheet();
+  }
+
+  void check(lxw_error error) const {
+    if (error != LXW_NO_ERROR)
+      throw IoError(path_ + ": sheet " + sheet_name(data_rows_.size() - 1) + ": " + lxw_strerror(error));
+  }
+
+  lxw_workbook* workbook_;
+  lxw_worksheet* sheet_ = nullptr;
+  std::string name_;
+  std::vector<Column> columns_;
+  lxw_format* header_format_;
+  std::string path_;
+  long max_rows_;
+  std::vector<long> data_rows_;  // per sheet of the table
+  int row_ = 1;
+  bool finished_ = false;
 };
 
 void check_package(const Package& package) {
@@ -256,26 +189,21 @@ void check_package(const Package& package) {
   if (!(package.audit.tolerance_absolute > 0.0)) throw InvalidInput("schedule: package tolerance is not positive");
 }
 
-enum TableId { kSummary, kTypes, kPanels, kJoints, kNodes, kMembers, kCutting, kTableCount };
-
-// The Summary's rows; values are computed before any sheet is written so that the Summary can be
-// the first sheet of the archive as of the workbook.
-struct SummaryRow {
-  std::string item;
-  enum Kind { text, number, formula } kind = text;
-  std::string value;  // text, or the formula
-  double number_value = 0.0;
-  int style = kPlain;
-};
+std::string joined_ids(const std::vector<int>& indices, const std::vector<Panel>& panels) {
+  std::string text;
+  for (int i : indices) text += (text.empty() ? "" : " ") + panels[i].id;
+  return text;
+}
 
 class ScheduleWriter {
  public:
-  ScheduleWriter(const Package& package, const ScheduleOptions& options, const CuttingPlan& plan,
-                 const std::string& path, long max_rows_per_sheet, std::uint64_t zip64_offsets_above)
-      : package_(package), options_(options), plan_(plan), path_(path), zip64_above_(zip64_offsets_above) {
+  ScheduleWriter(lxw_workbook* workbook, const Package& package, const ScheduleOptions& options,
+                 const CuttingPlan& plan, const std::string& path, long max_rows)
+      : workbook_(workbook), package_(package), options_(options), plan_(plan), path_(path), max_rows_(max_rows) {
     mm_ = 1000.0 * metres_per_unit(package.job.units);
     m2_ = metres_per_unit(package.job.units) * metres_per_unit(package.job.units);
     kg_per_m2_ = package.job.glass_thickness_mm / 1000.0 * options.glass_density_kg_m3;
+    make_formats();
     for (size_t p = 0; p < package.panels.size(); ++p) order_.push_back(static_cast<int>(p));
     std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) {
       return package.panels[a].sequence < package.panels[b].sequence;
@@ -288,487 +216,300 @@ class ScheduleWriter {
         if (worst_joint_[p] < 0 || joint.dev > package.joints[worst_joint_[p]].dev) worst_joint_[p] = static_cast<int>(j);
         if (!joint.pass) panel_fails_[p] = true;
       }
-      max_dev_mm_ = std::max(max_dev_mm_, joint.dev * mm_);
-      violations_ += joint.pass ? 0 : 1;
     }
-    for (int p : order_) {
-      const double area_m2 = package.panels[p].area * m2_;
-      total_area_m2_ += area_m2;
-      total_weight_kg_ += area_m2 * kg_per_m2_;
-    }
-    for (const TypeCuttingPlan& type_plan : plan.types) sheets_total_ += type_plan.sheet_count;
-    define_tables();
-    // The Summary's formulas name the sheets, whose layout needs the Summary's row count.
-    tables_[kSummary].rows = static_cast<long>(summary_rows().size());
-    lay_out_sheets(max_rows_per_sheet - 1);
-    summary_ = summary_rows();
   }
 
-  void write(std::ostream& out) {
-    internal::ZipWriter zip(out, path_, kDeflateLevel, zip64_above_);
-    write_package_parts(zip);
-    write_summary(zip);
-    write_types(zip);
-    write_panels(zip);
-    write_joints(zip);
-    write_nodes(zip);
-    write_members(zip);
-    write_cutting(zip);
-    zip.finish();
+  void write() {
+    // Summary first in the workbook, but its formulas read the other sheets: fill it last.
+    // A score of rows: the Summary always stays on one sheet.
+    SheetWriter summary(workbook_, "Summary", {{"Item", nullptr, 36}, {"Value", nullptr, 68}}, f_, path_,
+                        internal::kExcelMaxRows);
+    write_types();
+    write_panels();
+    write_joints();
+    write_nodes();
+    write_members();
+    write_cutting();
+    write_summary(summary);
   }
 
  private:
-  // Rows of one table, moving on to its next sheet when one is full.
-  class TableRows {
-   public:
-    TableRows(ScheduleWriter& writer, internal::ZipWriter& zip, int table)
-        : writer_(writer), zip_(zip), table_(writer.tables_[table]) {}
-    ~TableRows() = default;
+  void make_formats() {
+    f_.header = workbook_add_format(workbook_);
+    format_set_bold(f_.header);
+    format_set_bg_color(f_.header, 0xDDE4EE);
+    format_set_bottom(f_.header, LXW_BORDER_THIN);
+    auto numeric = [&](const char* pattern) {
+      lxw_format* format = workbook_add_format(workbook_);
+      format_set_num_format(format, pattern);
+      return format;
+    };
+    f_.mm = numeric("0.000");
+    f_.unitless = numeric("0.000000");
+    f_.area = numeric("0.0000");
+    f_.weight = numeric("0.00");
+    f_.angle = numeric("0.000");
+    f_.percent = numeric("0.0000");
+    f_.integer = numeric("0");
+    f_.fail = workbook_add_format(workbook_);
+    format_set_bold(f_.fail);
+    format_set_font_color(f_.fail, 0xC00000);
+  }
 
-    SheetXml& begin_row() {
-      while (!sheet_ || sheet_->row() > writer_.sheets_[table_.sheets[part_]].rows) next_sheet();
-      sheet_->begin_row();
-      return *sheet_;
-    }
-    void end_row() { sheet_->end_row(); }
-    void finish() {
-      if (!sheet_) next_sheet();
-      sheet_->finish();
-    }
+  std::string status(bool pass) const { return pass ? "PASS" : "FAIL"; }
+  lxw_format* status_format(bool pass) const { return pass ? nullptr : f_.fail; }
 
-   private:
-    void next_sheet() {
-      if (sheet_) {
-        sheet_->finish();
-        ++part_;
-      }
-      if (part_ >= static_cast<int>(table_.sheets.size())) throw InvalidInput("schedule: more rows than laid out");
-      const int index = table_.sheets[part_];
-      sheet_.emplace(zip_, index + 1, writer_.sheets_[index], table_, index == 0);
+  void write_types() {
+    SheetWriter s(workbook_, "Types",
+                  {{"Type ID", nullptr}, {"Count", f_.integer}, {"Front", f_.integer}, {"Back", f_.integer},
+                   {"Edge l0 [mm]", f_.mm}, {"Edge l1 [mm]", f_.mm}, {"Edge l2 [mm]", f_.mm},
+                   {"Angle a0 [°]", f_.angle}, {"Angle a1 [°]", f_.angle}, {"Angle a2 [°]", f_.angle},
+                   {"x1 [mm]", f_.mm}, {"x2 [mm]", f_.mm}, {"y2 [mm]", f_.mm},
+                   {"Panel area [m²]", f_.area}, {"Panel weight [kg]", f_.weight},
+                   {"Total area [m²]", f_.area}, {"Template deviation [mm]", f_.mm}},
+                  f_, path_, max_rows_);
+    for (const PanelType& type : package_.types) {
+      s.text(0, type.id);
+      s.integer(1, type.count);
+      s.integer(2, type.front_count);
+      s.integer(3, type.back_count);
+      for (int k = 0; k < 3; ++k) s.number(4 + k, type.edge_lengths[k] * mm_);
+      for (int k = 0; k < 3; ++k) s.number(7 + k, type.angles_deg[k]);
+      s.number(10, type.shape.x1 * mm_);
+      s.number(11, type.shape.x2 * mm_);
+      s.number(12, type.shape.y2 * mm_);
+      const double area_m2 = type.area * m2_;
+      s.number(13, area_m2);
+      s.number(14, area_m2 * kg_per_m2_);
+      s.formula(15, "=" + cell(s.row(), 1) + "*" + cell(s.row(), 13), type.count * area_m2);
+      s.number(16, type.template_deviation * mm_);
+      s.next_row();
     }
-    ScheduleWriter& writer_;
-    internal::ZipWriter& zip_;
-    const Table& table_;
-    std::optional<SheetXml> sheet_;
-    int part_ = 0;
-  };
+    type_ids_ = s.ranges(0);
+    type_counts_ = s.ranges(1);
+    s.finish();
+  }
 
-  void define_tables() {
-    tables_.resize(kTableCount);
-    tables_[kSummary] = {"Summary", {{"Item", kPlain, 36}, {"Value", kPlain, 68}}};
-    tables_[kTypes] = {"Types",
-                       {{"Type ID", kPlain}, {"Count", kInteger}, {"Front", kInteger}, {"Back", kInteger},
-                        {"Edge l0 [mm]", kMm}, {"Edge l1 [mm]", kMm}, {"Edge l2 [mm]", kMm},
-                        {"Angle a0 [°]", kAngle}, {"Angle a1 [°]", kAngle}, {"Angle a2 [°]", kAngle},
-                        {"x1 [mm]", kMm}, {"x2 [mm]", kMm}, {"y2 [mm]", kMm},
-                        {"Panel area [m²]", kArea}, {"Panel weight [kg]", kWeight},
-                        {"Total area [m²]", kArea}, {"Template deviation [mm]", kMm}},
-                       static_cast<long>(package_.types.size())};
-    std::vector<Column> panels = {{"Panel ID", kPlain, 12}, {"Type", kPlain}, {"Hand", kPlain},
-                                  {"Zone", kInteger}, {"Sequence", kInteger}, {"Face", kInteger}};
+  void write_panels() {
+    std::vector<Column> columns = {{"Panel ID", nullptr, 12}, {"Type", nullptr}, {"Hand", nullptr},
+                                   {"Zone", f_.integer}, {"Sequence", f_.integer}, {"Face", f_.integer}};
     for (int k = 0; k < 3; ++k)
       for (const char* axis : {"X", "Y", "Z"})
-        panels.push_back({"Corner " + std::to_string(k) + " " + axis + " [mm]", kMm});
-    for (const char* axis : {"X", "Y", "Z"}) panels.push_back({std::string("Centroid ") + axis + " [mm]", kMm});
-    for (const char* axis : {"X", "Y", "Z"}) panels.push_back({std::string("Normal ") + axis + " [-]", kUnitless});
+        columns.push_back({"Corner " + std::to_string(k) + " " + axis + " [mm]", f_.mm});
+    for (const char* axis : {"X", "Y", "Z"}) columns.push_back({std::string("Centroid ") + axis + " [mm]", f_.mm});
+    for (const char* axis : {"X", "Y", "Z"}) columns.push_back({std::string("Normal ") + axis + " [-]", f_.unitless});
     for (const char* axis : {"W", "X", "Y", "Z"})
-      panels.push_back({std::string("Quaternion ") + axis + " [-]", kUnitless});
-    for (const char* axis : {"X", "Y", "Z"}) panels.push_back({std::string("Translation ") + axis + " [mm]", kMm});
-    panels.push_back({"Area [m²]", kArea});
-    panels.push_back({"Weight [kg]", kWeight});
-    panels.push_back({"Neighbours", kPlain, 30});
-    panels.push_back({"Worst joint", kPlain});
-    panels.push_back({"Worst joint dev [mm]", kMm});
-    panels.push_back({"Status", kPlain});
-    tables_[kPanels] = {"Panels", std::move(panels), static_cast<long>(package_.panels.size())};
-    tables_[kJoints] = {"Joints",
-                        {{"Joint ID", kPlain}, {"Panel A", kPlain, 12}, {"Panel B", kPlain, 12},
-                         {"Node U", kInteger}, {"Node V", kInteger}, {"Length [mm]", kMm},
-                         {"Dev U [mm]", kMm}, {"Dev V [mm]", kMm}, {"Dev [mm]", kMm},
-                         {"Dev / tolerance [-]", kUnitless}, {"Gap [mm]", kMm}, {"Slip [mm]", kMm},
-                         {"Step [mm]", kMm}, {"Status", kPlain}},
-                        static_cast<long>(package_.joints.size())};
-    tables_[kNodes] = {"Nodes",
-                       {{"Node", kInteger}, {"X [mm]", kMm}, {"Y [mm]", kMm}, {"Z [mm]", kMm},
-                        {"Valence", kInteger}, {"Boundary", kPlain}, {"Panel count", kInteger},
-                        {"Panels", kPlain, 40}, {"Members", kPlain, 40}},
-                       static_cast<long>(package_.nodes.size())};
-    tables_[kMembers] = {"Members",
-                         {{"Member ID", kPlain}, {"Node U", kInteger}, {"Node V", kInteger},
-                          {"Length [mm]", kMm}, {"Dihedral [°]", kAngle}, {"Boundary", kPlain},
-                          {"Member type", kPlain}},
-                         static_cast<long>(package_.members.size())};
-    tables_[kCutting] = {"Cutting",
-                         {{"Type ID", kPlain}, {"Quantity", kInteger}, {"Front", kInteger},
-                          {"Back", kInteger}, {"Panel area [m²]", kArea}, {"Cut area [m²]", kArea},
-                          {"Total cut area [m²]", kArea}, {"Inset [mm]", kMm},
-                          {"Sheet width [mm]", kMm}, {"Sheet height [mm]", kMm}, {"Kerf [mm]", kMm},
-                          {"Parts per sheet", kInteger}, {"Sheets", kInteger}, {"Yield [%]", kPercent},
-                          {"Full-sheet yield [%]", kPercent}, {"Layout", kPlain, 60}},
-                         static_cast<long>(plan_.types.size())};
-  }
-
-  // A table longer than a sheet continues on "NAME (2)", "NAME (3)", …, each with the header row.
-  // The Summary (a score of rows) always stays on one sheet.
-  void lay_out_sheets(long data_rows_per_sheet) {
-    for (int t = 0; t < kTableCount; ++t) {
-      Table& table = tables_[t];
-      if (t == kSummary) {
-        table.sheets.push_back(static_cast<int>(sheets_.size()));
-        sheets_.push_back({table.name, t, table.rows});
-        continue;
+      columns.push_back({std::string("Quaternion ") + axis + " [-]", f_.unitless});
+    for (const char* axis : {"X", "Y", "Z"})
+      columns.push_back({std::string("Translation ") + axis + " [mm]", f_.mm});
+    columns.push_back({"Area [m²]", f_.area});
+    columns.push_back({"Weight [kg]", f_.weight});
+    columns.push_back({"Neighbours", nullptr, 30});
+    columns.push_back({"Worst joint", nullptr});
+    columns.push_back({"Worst joint dev [mm]", f_.mm});
+    columns.push_back({"Status", nullptr});
+    SheetWriter s(workbook_, "Panels", std::move(columns), f_, path_, max_rows_);
+    panel_area_col_ = 28;
+    panel_weight_col_ = 29;
+    for (int p : order_) {
+      const Panel& panel = package_.panels[p];
+      s.text(0, panel.id);
+      s.text(1, package_.types[panel.type].id);
+      s.text(2, panel.is_back ? "back" : "front");
+      s.integer(3, panel.zone);
+      s.integer(4, panel.sequence);
+      s.integer(5, panel.face);
+      for (int k = 0; k < 3; ++k)
+        for (int c = 0; c < 3; ++c) s.number(6 + 3 * k + c, panel.corners(k, c) * mm_);
+      for (int c = 0; c < 3; ++c) s.number(15 + c, panel.centroid[c] * mm_);
+      for (int c = 0; c < 3; ++c) s.number(18 + c, panel.normal[c]);
+      for (int c = 0; c < 4; ++c) s.number(21 + c, panel.quaternion_wxyz[c]);
+      for (int c = 0; c < 3; ++c) s.number(25 + c, panel.translation[c] * mm_);
+      const double area_m2 = panel.area * m2_;
+      s.number(panel_area_col_, area_m2);
+      s.number(panel_weight_col_, area_m2 * kg_per_m2_);
+      s.text(30, joined_ids(panel.neighbours, package_.panels));
+      if (worst_joint_[p] >= 0) {
+        const Joint& joint = package_.joints[worst_joint_[p]];
+        s.text(31, joint.id);
+        s.number(32, joint.dev * mm_);
       }
-      const long parts = std::max(1L, (table.rows + data_rows_per_sheet - 1) / data_rows_per_sheet);
-      for (long part = 0; part < parts; ++part) {
-        table.sheets.push_back(static_cast<int>(sheets_.size()));
-        sheets_.push_back({part == 0 ? table.name : table.name + " (" + std::to_string(part + 1) + ")", t,
-                           std::min(data_rows_per_sheet, table.rows - part * data_rows_per_sheet)});
-      }
+      const bool pass = !panel_fails_[p];
+      s.text(33, status(pass), status_format(pass));
+      total_area_m2_ += area_m2;
+      total_weight_kg_ += area_m2 * kg_per_m2_;
+      s.next_row();
     }
+    panel_areas_ = s.ranges(panel_area_col_);
+    panel_weights_ = s.ranges(panel_weight_col_);
+    s.finish();
   }
 
-  // The data of column `col` of a table over all its sheets, as formula ranges.
-  std::vector<std::string> ranges(int table, int col) const {
-    std::vector<std::string> out;
-    const std::string letters = column_name(col);
-    for (int s : tables_[table].sheets)
-      out.push_back(sheet_reference(sheets_[s].name) + "!" + letters + "2:" + letters +
-                    std::to_string(std::max(sheets_[s].rows, 1L) + 1));
-    return out;
-  }
-  std::string over_all(const char* function, int table, int col) const {
-    std::string formula = std::string(function) + "(";
-    const std::vector<std::string> parts = ranges(table, col);
-    for (size_t i = 0; i < parts.size(); ++i) formula += (i ? "," : "") + parts[i];
-    return formula + ")";
+  void write_joints() {
+    SheetWriter s(workbook_, "Joints",
+                  {{"Joint ID", nullptr}, {"Panel A", nullptr, 12}, {"Panel B", nullptr, 12},
+                   {"Node U", f_.integer}, {"Node V", f_.integer}, {"Length [mm]", f_.mm},
+                   {"Dev U [mm]", f_.mm}, {"Dev V [mm]", f_.mm}, {"Dev [mm]", f_.mm},
+                   {"Dev / tolerance [-]", f_.unitless}, {"Gap [mm]", f_.mm}, {"Slip [mm]", f_.mm},
+                   {"Step [mm]", f_.mm}, {"Status", nullptr}},
+                  f_, path_, max_rows_);
+    const double epsilon = package_.audit.tolerance_absolute;
+    for (const Joint& joint : package_.joints) {
+      s.text(0, joint.id);
+      s.text(1, package_.panels[joint.panel_a].id);
+      s.text(2, package_.panels[joint.panel_b].id);
+      s.integer(3, joint.node_u);
+      s.integer(4, joint.node_v);
+      s.number(5, joint.length * mm_);
+      s.number(6, joint.dev_u * mm_);
+      s.number(7, joint.dev_v * mm_);
+      s.number(8, joint.dev * mm_);
+      s.number(9, joint.dev / epsilon);
+      s.number(10, joint.gap * mm_);
+      s.number(11, joint.slip * mm_);
+      s.number(12, joint.step * mm_);
+      s.text(13, status(joint.pass), status_format(joint.pass));
+      max_dev_mm_ = std::max(max_dev_mm_, joint.dev * mm_);
+      violations_ += joint.pass ? 0 : 1;
+      s.next_row();
+    }
+    joint_ids_ = s.ranges(0);
+    joint_devs_ = s.ranges(8);
+    joint_statuses_ = s.ranges(13);
+    s.finish();
   }
 
-  std::vector<SummaryRow> summary_rows() const {
+  void write_nodes() {
+    SheetWriter s(workbook_, "Nodes",
+                  {{"Node", f_.integer}, {"X [mm]", f_.mm}, {"Y [mm]", f_.mm}, {"Z [mm]", f_.mm},
+                   {"Valence", f_.integer}, {"Boundary", nullptr}, {"Panel count", f_.integer},
+                   {"Panels", nullptr, 40}, {"Members", nullptr, 40}},
+                  f_, path_, max_rows_);
+    for (const Node& node : package_.nodes) {
+      s.integer(0, node.index);
+      for (int c = 0; c < 3; ++c) s.number(1 + c, node.position[c] * mm_);
+      s.integer(4, node.valence);
+      s.text(5, node.is_boundary ? "yes" : "no");
+      s.integer(6, static_cast<long>(node.panels.size()));
+      s.text(7, joined_ids(node.panels, package_.panels));
+      std::string members;
+      for (int m : node.members) members += (members.empty() ? "" : " ") + package_.members[m].id;
+      s.text(8, members);
+      s.next_row();
+    }
+    s.finish();
+  }
+
+  void write_members() {
+    SheetWriter s(workbook_, "Members",
+                  {{"Member ID", nullptr}, {"Node U", f_.integer}, {"Node V", f_.integer},
+                   {"Length [mm]", f_.mm}, {"Dihedral [°]", f_.angle}, {"Boundary", nullptr},
+                   {"Member type", nullptr}},
+                  f_, path_, max_rows_);
+    for (const Member& member : package_.members) {
+      s.text(0, member.id);
+      s.integer(1, member.node_u);
+      s.integer(2, member.node_v);
+      s.number(3, member.length * mm_);
+      s.number(4, member.dihedral_deg);
+      s.text(5, member.is_boundary ? "yes" : "no");
+      s.text(6, member.member_type);
+      s.next_row();
+    }
+    s.finish();
+  }
+
+  void write_cutting() {
+    SheetWriter s(workbook_, "Cutting",
+                  {{"Type ID", nullptr}, {"Quantity", f_.integer}, {"Front", f_.integer},
+                   {"Back", f_.integer}, {"Panel area [m²]", f_.area}, {"Cut area [m²]", f_.area},
+                   {"Total cut area [m²]", f_.area}, {"Inset [mm]", f_.mm},
+                   {"Sheet width [mm]", f_.mm}, {"Sheet height [mm]", f_.mm}, {"Kerf [mm]", f_.mm},
+                   {"Parts per sheet", f_.integer}, {"Sheets", f_.integer}, {"Yield [%]", f_.percent},
+                   {"Full-sheet yield [%]", f_.percent}, {"Layout", nullptr, 60}},
+                  f_, path_, max_rows_);
+    for (const TypeCuttingPlan& type_plan : plan_.types) {
+      const PanelType& type = package_.types.at(type_plan.type);
+      s.text(0, type.id);
+      s.integer(1, type.count);
+      s.integer(2, type.front_count);
+      s.integer(3, type.back_count);
+      s.number(4, type.area * m2_);
+      const double cut_m2 = type_plan.cut.cut_area_mm2 * 1e-6;
+      s.number(5, cut_m2);
+      s.formula(6, "=" + cell(s.row(), 1) + "*" + cell(s.row(), 5), type.count * cut_m2);
+      s.number(7, type_plan.cut.inset_mm);
+      s.number(8, type_plan.sheet_width_mm);
+      s.number(9, type_plan.sheet_height_mm);
+      s.number(10, type_plan.kerf_mm);
+      s.integer(11, type_plan.parts_per_sheet);
+      s.integer(12, type_plan.sheet_count);
+      s.number(13, type_plan.yield_pct);
+      s.number(14, type_plan.full_sheet_yield_pct);
+      s.text(15, type_plan.layout);
+      sheets_total_ += type_plan.sheet_count;
+      s.next_row();
+    }
+    cutting_sheets_ = s.ranges(12);
+    s.finish();
+  }
+
+  void write_summary(SheetWriter& s) {
     const JobInfo& job = package_.job;
     const AuditSummary& audit = package_.audit;
-    std::vector<SummaryRow> rows;
-    auto text_row = [&](const std::string& item, const std::string& value, int style = kPlain) {
-      rows.push_back({item, SummaryRow::text, value, 0.0, style});
+    auto text_row = [&](const std::string& item, const std::string& value, lxw_format* format = nullptr) {
+      s.text(0, item);
+      s.text(1, value, format);
+      s.next_row();
     };
-    auto value_row = [&](const std::string& item, double value, int style) {
-      rows.push_back({item, SummaryRow::number, "", value, style});
+    auto value_row = [&](const std::string& item, double value, lxw_format* format) {
+      s.text(0, item);
+      s.number(1, value, format);
+      s.next_row();
     };
-    auto formula_row = [&](const std::string& item, const std::string& formula, double value, int style) {
-      rows.push_back({item, SummaryRow::formula, formula, value, style});
-      return static_cast<long>(rows.size());  // its 0-based sheet row: the header is row 0
+    auto formula_row = [&](const std::string& item, const std::string& formula, double value,
+                           lxw_format* format) {
+      s.text(0, item);
+      s.formula(1, formula, value, format);
+      const int row = s.row();
+      s.next_row();
+      return row;
     };
     text_row("Project", job.project_name);
     text_row("Input file", job.input_path);
     text_row("Input SHA-256", job.input_sha256);
     text_row("Tool version", "tessella " + job.tool_version);
     text_row("Model units", unit_name(job.units));
-    value_row("Tolerance ε [mm]", audit.tolerance_absolute * mm_, kMm);
-    value_row("Tolerance ε [% of diagonal]", audit.tolerance_relative * 100.0, kPercent);
-    value_row("Bounding-box diagonal [mm]", audit.diagonal * mm_, kMm);
-    value_row("Joint width [mm]", job.joint_width_mm, kMm);
-    value_row("Glass thickness [mm]", job.glass_thickness_mm, kMm);
-    value_row("Glass density [kg/m³]", options_.glass_density_kg_m3, kInteger);
+    value_row("Tolerance ε [mm]", audit.tolerance_absolute * mm_, f_.mm);
+    value_row("Tolerance ε [% of diagonal]", audit.tolerance_relative * 100.0, f_.percent);
+    value_row("Bounding-box diagonal [mm]", audit.diagonal * mm_, f_.mm);
+    value_row("Joint width [mm]", job.joint_width_mm, f_.mm);
+    value_row("Glass thickness [mm]", job.glass_thickness_mm, f_.mm);
+    value_row("Glass density [kg/m³]", options_.glass_density_kg_m3, f_.integer);
     long panel_sum = 0;
     for (const PanelType& type : package_.types) panel_sum += type.count;
-    const long types = static_cast<long>(package_.types.size());
-    const long panels_row = formula_row("Panels", over_all("SUM", kTypes, 1), panel_sum, kInteger);
-    const long types_row = formula_row("Types", over_all("COUNTA", kTypes, 0), static_cast<double>(types), kInteger);
-    formula_row("Repetition ratio (panels / types) [-]", cell(panels_row, 1) + "/" + cell(types_row, 1),
-                types > 0 ? static_cast<double>(panel_sum) / types : 0.0, kWeight);
-    formula_row("Joints", over_all("COUNTA", kJoints, 0), static_cast<double>(package_.joints.size()), kInteger);
+    const double types = static_cast<double>(package_.types.size());
+    const int panels_row = formula_row("Panels", over_all("SUM", type_counts_), panel_sum, f_.integer);
+    const int types_row = formula_row("Types", over_all("COUNTA", type_ids_), types, f_.integer);
+    formula_row("Repetition ratio (panels / types) [-]",
+                "=" + cell(panels_row, 1) + "/" + cell(types_row, 1),
+                types > 0 ? static_cast<double>(panel_sum) / types : 0.0, f_.weight);
+    formula_row("Joints", over_all("COUNTA", joint_ids_), static_cast<double>(package_.joints.size()), f_.integer);
+    // COUNTIF takes one range: one term per sheet.
     std::string violations;
-    for (const std::string& range : ranges(kJoints, 13))
-      violations += (violations.empty() ? "" : "+") + ("COUNTIF(" + range + ",\"FAIL\")");
-    formula_row("Joint violations", violations, static_cast<double>(violations_), kInteger);
-    formula_row("Max joint deviation [mm]", over_all("MAX", kJoints, 8), max_dev_mm_, kMm);
-    formula_row("Total area [m²]", over_all("SUM", kPanels, kPanelAreaCol), total_area_m2_, kArea);
-    formula_row("Total weight [kg]", over_all("SUM", kPanels, kPanelWeightCol), total_weight_kg_, kWeight);
-    formula_row("Stock sheets", over_all("SUM", kCutting, 12), static_cast<double>(sheets_total_), kInteger);
-    text_row("Audit", audit.pass ? "PASS" : "FAIL", status_style(audit.pass));
+    for (const std::string& range : joint_statuses_)
+      violations += (violations.empty() ? "=" : "+") + ("COUNTIF(" + range + ",\"FAIL\")");
+    formula_row("Joint violations", violations, static_cast<double>(violations_), f_.integer);
+    formula_row("Max joint deviation [mm]", over_all("MAX", joint_devs_), max_dev_mm_, f_.mm);
+    formula_row("Total area [m²]", over_all("SUM", panel_areas_), total_area_m2_, f_.area);
+    formula_row("Total weight [kg]", over_all("SUM", panel_weights_), total_weight_kg_, f_.weight);
+    formula_row("Stock sheets", over_all("SUM", cutting_sheets_), static_cast<double>(sheets_total_), f_.integer);
+    text_row("Audit", audit.pass ? "PASS" : "FAIL", status_format(audit.pass));
     text_row("Cutting sheet", "cutting plan: sheets per type (fabricate/cutting_plan), stock " +
-                                  number_text(job.sheet_width_mm) + " × " + number_text(job.sheet_height_mm) +
-                                  " mm, kerf " + number_text(job.kerf_mm) + " mm");
-    return rows;
-  }
-
-  void write_summary(internal::ZipWriter& zip) {
-    TableRows rows(*this, zip, kSummary);
-    for (const SummaryRow& row : summary_) {
-      SheetXml& s = rows.begin_row();
-      s.text(0, row.item, kPlain);
-      if (row.kind == SummaryRow::text) s.text(1, row.value, row.style);
-      if (row.kind == SummaryRow::number) s.number(1, row.number_value, row.style);
-      if (row.kind == SummaryRow::formula) s.formula(1, row.value, row.number_value, row.style);
-      rows.end_row();
-    }
-    rows.finish();
-  }
-
-  int status_style(bool pass) const { return pass ? kPlain : kFail; }
-  static std::string_view status(bool pass) { return pass ? "PASS" : "FAIL"; }
-
-  void write_types(internal::ZipWriter& zip) {
-    TableRows rows(*this, zip, kTypes);
-    for (const PanelType& type : package_.types) {
-      SheetXml& s = rows.begin_row();
-      s.text(0, type.id, kPlain);
-      s.number(1, type.count, kColumn);
-      s.number(2, type.front_count, kColumn);
-      s.number(3, type.back_count, kColumn);
-      for (int k = 0; k < 3; ++k) s.number(4 + k, type.edge_lengths[k] * mm_, kColumn);
-      for (int k = 0; k < 3; ++k) s.number(7 + k, type.angles_deg[k], kColumn);
-      s.number(10, type.shape.x1 * mm_, kColumn);
-      s.number(11, type.shape.x2 * mm_, kColumn);
-      s.number(12, type.shape.y2 * mm_, kColumn);
-      const double area_m2 = type.area * m2_;
-      s.number(13, area_m2, kColumn);
-      s.number(14, area_m2 * kg_per_m2_, kColumn);
-      s.formula(15, cell(s.row(), 1) + "*" + cell(s.row(), 13), type.count * area_m2, kColumn);
-      s.number(16, type.template_deviation * mm_, kColumn);
-      rows.end_row();
-    }
-    rows.finish();
-  }
-
-  void append_ids(std::string& text, const std::vector<int>& panels) const {
-    text.clear();
-    for (int i : panels) {
-      if (!text.empty()) text += ' ';
-      text += package_.panels[i].id;
-    }
-  }
-
-  void write_panels(internal::ZipWriter& zip) {
-    TableRows rows(*this, zip, kPanels);
-    std::string ids;
-    for (int p : order_) {
-      const Panel& panel = package_.panels[p];
-      SheetXml& s = rows.begin_row();
-      s.text(0, panel.id, kPlain);
-      s.text(1, package_.types[panel.type].id, kPlain);
-      s.text(2, panel.is_back ? "back" : "front", kPlain);
-      s.number(3, panel.zone, kColumn);
-      s.number(4, panel.sequence, kColumn);
-      s.number(5, panel.face, kColumn);
-      for (int k = 0; k < 3; ++k)
-        for (int c = 0; c < 3; ++c) s.number(6 + 3 * k + c, panel.corners(k, c) * mm_, kColumn);
-      for (int c = 0; c < 3; ++c) s.number(15 + c, panel.centroid[c] * mm_, kColumn);
-      for (int c = 0; c < 3; ++c) s.number(18 + c, panel.normal[c], kColumn);
-      for (int c = 0; c < 4; ++c) s.number(21 + c, panel.quaternion_wxyz[c], kColumn);
-      for (int c = 0; c < 3; ++c) s.number(25 + c, panel.translation[c] * mm_, kColumn);
-      const double area_m2 = panel.area * m2_;
-      s.number(kPanelAreaCol, area_m2, kColumn);
-      s.number(kPanelWeightCol, area_m2 * kg_per_m2_, kColumn);
-      append_ids(ids, panel.neighbours);
-      s.text(30, ids, kPlain);
-      if (worst_joint_[p] >= 0) {
-        const Joint& joint = package_.joints[worst_joint_[p]];
-        s.text(31, joint.id, kPlain);
-        s.number(32, joint.dev * mm_, kColumn);
-      }
-      const bool pass = !panel_fails_[p];
-      s.text(33, status(pass), status_style(pass));
-      rows.end_row();
-    }
-    rows.finish();
-  }
-
-  void write_joints(internal::ZipWriter& zip) {
-    TableRows rows(*this, zip, kJoints);
-    const double epsilon = package_.audit.tolerance_absolute;
-    for (const Joint& joint : package_.joints) {
-      SheetXml& s = rows.begin_row();
-      s.text(0, joint.id, kPlain);
-      s.text(1, package_.panels[joint.panel_a].id, kPlain);
-      s.text(2, package_.panels[joint.panel_b].id, kPlain);
-      s.number(3, joint.node_u, kColumn);
-      s.number(4, joint.node_v, kColumn);
-      s.number(5, joint.length * mm_, kColumn);
-      s.number(6, joint.dev_u * mm_, kColumn);
-      s.number(7, joint.dev_v * mm_, kColumn);
-      s.number(8, joint.dev * mm_, kColumn);
-      s.number(9, joint.dev / epsilon, kColumn);
-      s.number(10, joint.gap * mm_, kColumn);
-      s.number(11, joint.slip * mm_, kColumn);
-      s.number(12, joint.step * mm_, kColumn);
-      s.text(13, status(joint.pass), status_style(joint.pass));
-      rows.end_row();
-    }
-    rows.finish();
-  }
-
-  void write_nodes(internal::ZipWriter& zip) {
-    TableRows rows(*this, zip, kNodes);
-    std::string ids;
-    for (const Node& node : package_.nodes) {
-      SheetXml& s = rows.begin_row();
-      s.number(0, node.index, kColumn);
-      for (int c = 0; c < 3; ++c) s.number(1 + c, node.position[c] * mm_, kColumn);
-      s.number(4, node.valence, kColumn);
-      s.text(5, node.is_boundary ? "yes" : "no", kPlain);
-      s.number(6, static_cast<double>(node.panels.size()), kColumn);
-      append_ids(ids, node.panels);
-      s.text(7, ids, kPlain);
-      ids.clear();
-      for (int m : node.members) {
-        if (!ids.empty()) ids += ' ';
-        ids += package_.members[m].id;
-      }
-      s.text(8, ids, kPlain);
-      rows.end_row();
-    }
-    rows.finish();
-  }
-
-  void write_members(internal::ZipWriter& zip) {
-    TableRows rows(*this, zip, kMembers);
-    for (const Member& member : package_.members) {
-      SheetXml& s = rows.begin_row();
-      s.text(0, member.id, kPlain);
-      s.number(1, member.node_u, kColumn);
-      s.number(2, member.node_v, kColumn);
-      s.number(3, member.length * mm_, kColumn);
-      s.number(4, member.dihedral_deg, kColumn);
-      s.text(5, member.is_boundary ? "yes" : "no", kPlain);
-      s.text(6, member.member_type, kPlain);
-      rows.end_row();
-    }
-    rows.finish();
-  }
-
-  void write_cutting(internal::ZipWriter& zip) {
-    TableRows rows(*this, zip, kCutting);
-    for (const TypeCuttingPlan& type_plan : plan_.types) {
-      const PanelType& type = package_.types.at(type_plan.type);
-      SheetXml& s = rows.begin_row();
-      s.text(0, type.id, kPlain);
-      s.number(1, type.count, kColumn);
-      s.number(2, type.front_count, kColumn);
-      s.number(3, type.back_count, kColumn);
-      s.number(4, type.area * m2_, kColumn);
-      const double cut_m2 = type_plan.cut.cut_area_mm2 * 1e-6;
-      s.number(5, cut_m2, kColumn);
-      s.formula(6, cell(s.row(), 1) + "*" + cell(s.row(), 5), type.count * cut_m2, kColumn);
-      s.number(7, type_plan.cut.inset_mm, kColumn);
-      s.number(8, type_plan.sheet_width_mm, kColumn);
-      s.number(9, type_plan.sheet_height_mm, kColumn);
-      s.number(10, type_plan.kerf_mm, kColumn);
-      s.number(11, type_plan.parts_per_sheet, kColumn);
-      s.number(12, type_plan.sheet_count, kColumn);
-      s.number(13, type_plan.yield_pct, kColumn);
-      s.number(14, type_plan.full_sheet_yield_pct, kColumn);
-      s.text(15, type_plan.layout, kPlain);
-      rows.end_row();
-    }
-    rows.finish();
-  }
-
-  static void entry(internal::ZipWriter& zip, const std::string& name, const std::string& xml) {
-    zip.begin_entry(name);
-    zip.write(kXmlDeclaration);
-    zip.write(xml);
-    zip.end_entry();
-  }
-
-  // Everything but the worksheets: content types, relationships, document properties (the date
-  // fixed, so reruns are identical), the workbook with its sheets and filter ranges, the styles.
-  void write_package_parts(internal::ZipWriter& zip) const {
-    const std::string sheet_type = "application/vnd.openxmlformats-officedocument.spreadsheetml.worksheet+xml";
-    std::string types =
-        "<Types xmlns=\"http://schemas.openxmlformats.org/package/2006/content-types\"><Default Extension=\"rels\" "
-        "ContentType=\"application/vnd.openxmlformats-package.relationships+xml\"/><Default Extension=\"xml\" "
-        "ContentType=\"application/xml\"/><Override PartName=\"/docProps/app.xml\" "
-        "ContentType=\"application/vnd.openxmlformats-officedocument.extended-properties+xml\"/><Override "
-        "PartName=\"/docProps/core.xml\" ContentType=\"application/vnd.openxmlformats-package.core-properties+xml\"/>"
-        "<Override PartName=\"/xl/styles.xml\" "
-        "ContentType=\"application/vnd.openxmlformats-officedocument.spreadsheetml.styles+xml\"/><Override "
-        "PartName=\"/xl/workbook.xml\" "
-        "ContentType=\"application/vnd.openxmlformats-officedocument.spreadsheetml.sheet.main+xml\"/>";
-    for (size_t s = 0; s < sheets_.size(); ++s)
-      types += "<Override PartName=\"/xl/worksheets/sheet" + std::to_string(s + 1) + ".xml\" ContentType=\"" +
-               sheet_type + "\"/>";
-    types += "</Types>";
-    entry(zip, "[Content_Types].xml", types);
-    entry(zip, "_rels/.rels",
-          "<Relationships xmlns=\"http://schemas.openxmlformats.org/package/2006/relationships\"><Relationship "
-          "Id=\"rId1\" Type=\"http://schemas.openxmlformats.org/officeDocument/2006/relationships/officeDocument\" "
-          "Target=\"xl/workbook.xml\"/><Relationship Id=\"rId2\" "
-          "Type=\"http://schemas.openxmlformats.org/package/2006/relationships/metadata/core-properties\" "
-          "Target=\"docProps/core.xml\"/><Relationship Id=\"rId3\" "
-          "Type=\"http://schemas.openxmlformats.org/officeDocument/2006/relationships/extended-properties\" "
-          "Target=\"docProps/app.xml\"/></Relationships>");
-
-    std::string app =
-        "<Properties xmlns=\"http://schemas.openxmlformats.org/officeDocument/2006/extended-properties\" "
-        "xmlns:vt=\"http://schemas.openxmlformats.org/officeDocument/2006/docPropsVTypes\"><Application>tessella"
-        "</Application><DocSecurity>0</DocSecurity><ScaleCrop>false</ScaleCrop><HeadingPairs><vt:vector size=\"2\" "
-        "baseType=\"variant\"><vt:variant><vt:lpstr>Worksheets</vt:lpstr></vt:variant><vt:variant><vt:i4>" +
-        std::to_string(sheets_.size()) + "</vt:i4></vt:variant></vt:vector></HeadingPairs><TitlesOfParts><vt:vector size=\"" +
-        std::to_string(sheets_.size()) + "\" baseType=\"lpstr\">";
-    for (const Sheet& sheet : sheets_) app += "<vt:lpstr>" + escaped(sheet.name) + "</vt:lpstr>";
-    app += "</vt:vector></TitlesOfParts><LinksUpToDate>false</LinksUpToDate><SharedDoc>false</SharedDoc>"
-           "<HyperlinksChanged>false</HyperlinksChanged><AppVersion>12.0000</AppVersion></Properties>";
-    entry(zip, "docProps/app.xml", app);
-    entry(zip, "docProps/core.xml",
-          "<cp:coreProperties xmlns:cp=\"http://schemas.openxmlformats.org/package/2006/metadata/core-properties\" "
-          "xmlns:dc=\"http://purl.org/dc/elements/1.1/\" xmlns:dcterms=\"http://purl.org/dc/terms/\" "
-          "xmlns:dcmitype=\"http://purl.org/dc/dcmitype/\" xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\">"
-          "<dc:title>" + escaped(package_.job.project_name + " — fabrication schedule") +
-          "</dc:title><dc:subject>Panel placement schedule and tolerance audit</dc:subject><dc:creator></dc:creator>"
-          "<dc:description>" + escaped("tessella " + package_.job.tool_version) +
-          "</dc:description><cp:lastModifiedBy></cp:lastModifiedBy><dcterms:created xsi:type=\"dcterms:W3CDTF\">"
-          "2000-01-01T00:00:00Z</dcterms:created><dcterms:modified xsi:type=\"dcterms:W3CDTF\">2000-01-01T00:00:00Z"
-          "</dcterms:modified></cp:coreProperties>");
-
-    std::string workbook =
-        "<workbook xmlns=\"http://schemas.openxmlformats.org/spreadsheetml/2006/main\" "
-        "xmlns:r=\"http://schemas.openxmlformats.org/officeDocument/2006/relationships\"><workbookPr/><bookViews>"
-        "<workbookView xWindow=\"240\" yWindow=\"15\" windowWidth=\"16095\" windowHeight=\"9660\"/></bookViews><sheets>";
-    std::string relationships =
-        "<Relationships xmlns=\"http://schemas.openxmlformats.org/package/2006/relationships\">";
-    std::string filters;
-    for (size_t s = 0; s < sheets_.size(); ++s) {
-      const std::string id = std::to_string(s + 1);
-      workbook += "<sheet name=\"" + escaped(sheets_[s].name) + "\" sheetId=\"" + id + "\" r:id=\"rId" + id + "\"/>";
-      relationships += "<Relationship Id=\"rId" + id +
-                       "\" Type=\"http://schemas.openxmlformats.org/officeDocument/2006/relationships/worksheet\" "
-                       "Target=\"worksheets/sheet" + id + ".xml\"/>";
-      const Table& table = tables_[sheets_[s].table];
-      filters += "<definedName name=\"_xlnm._FilterDatabase\" localSheetId=\"" + std::to_string(s) +
-                 "\" hidden=\"1\">" + escaped(sheet_reference(sheets_[s].name)) + "!$A$1:$" +
-                 column_name(static_cast<int>(table.columns.size()) - 1) + "$" +
-                 std::to_string(std::max(sheets_[s].rows, 0L) + 1) + "</definedName>";
-    }
-    workbook += "</sheets><definedNames>" + filters + "</definedNames><calcPr calcId=\"124519\" fullCalcOnLoad=\"1\"/></workbook>";
-    relationships += "<Relationship Id=\"rId" + std::to_string(sheets_.size() + 1) +
-                     "\" Type=\"http://schemas.openxmlformats.org/officeDocument/2006/relationships/styles\" "
-                     "Target=\"styles.xml\"/></Relationships>";
-    entry(zip, "xl/workbook.xml", workbook);
-    entry(zip, "xl/_rels/workbook.xml.rels", relationships);
-    entry(zip, "xl/styles.xml",
-          "<styleSheet xmlns=\"http://schemas.openxmlformats.org/spreadsheetml/2006/main\"><numFmts count=\"5\">"
-          "<numFmt numFmtId=\"164\" formatCode=\"0\"/><numFmt numFmtId=\"165\" formatCode=\"0.000\"/>"
-          "<numFmt numFmtId=\"166\" formatCode=\"0.0000\"/><numFmt numFmtId=\"167\" formatCode=\"0.00\"/>"
-          "<numFmt numFmtId=\"168\" formatCode=\"0.000000\"/></numFmts><fonts count=\"3\"><font><sz val=\"11\"/>"
-          "<color rgb=\"FF000000\"/><name val=\"Calibri\"/><family val=\"2\"/></font><font><b/><sz val=\"11\"/>"
-          "<color rgb=\"FF000000\"/><name val=\"Calibri\"/><family val=\"2\"/></font><font><b/><sz val=\"11\"/>"
-          "<color rgb=\"FFC00000\"/><name val=\"Calibri\"/><family val=\"2\"/></font></fonts><fills count=\"3\">"
-          "<fill><patternFill patternType=\"none\"/></fill><fill><patternFill patternType=\"gray125\"/></fill>"
-          "<fill><patternFill patternType=\"solid\"><fgColor rgb=\"FFDDE4EE\"/><bgColor indexed=\"64\"/>"
-          "</patternFill></fill></fills><borders count=\"2\"><border><left/><right/><top/><bottom/><diagonal/>"
-          "</border><border><left/><right/><top/><bottom style=\"thin\"><color auto=\"1\"/></bottom><diagonal/>"
-          "</border></borders><cellStyleXfs count=\"1\"><xf numFmtId=\"0\" fontId=\"0\" fillId=\"0\" borderId=\"0\"/>"
-          "</cellStyleXfs><cellXfs count=\"8\"><xf numFmtId=\"0\" fontId=\"0\" fillId=\"0\" borderId=\"0\" xfId=\"0\"/>"
-          "<xf numFmtId=\"0\" fontId=\"1\" fillId=\"2\" borderId=\"1\" xfId=\"0\" applyFont=\"1\" applyFill=\"1\" "
-          "applyBorder=\"1\"/><xf numFmtId=\"164\" fontId=\"0\" fillId=\"0\" borderId=\"0\" xfId=\"0\" "
-          "applyNumberFormat=\"1\"/><xf numFmtId=\"165\" fontId=\"0\" fillId=\"0\" borderId=\"0\" xfId=\"0\" "
-          "applyNumberFormat=\"1\"/><xf numFmtId=\"166\" fontId=\"0\" fillId=\"0\" borderId=\"0\" xfId=\"0\" "
-          "applyNumberFormat=\"1\"/><xf numFmtId=\"167\" fontId=\"0\" fillId=\"0\" borderId=\"0\" xfId=\"0\" "
-          "applyNumberFormat=\"1\"/><xf numFmtId=\"168\" fontId=\"0\" fillId=\"0\" borderId=\"0\" xfId=\"0\" "
-          "applyNumberFormat=\"1\"/><xf numFmtId=\"0\" fontId=\"2\" fillId=\"0\" borderId=\"0\" xfId=\"0\" "
-          "applyFont=\"1\"/></cellXfs><cellStyles count=\"1\"><cellStyle name=\"Normal\" xfId=\"0\" builtinId=\"0\"/>"
-          "</cellStyles><dxfs count=\"0\"/><tableStyles count=\"0\" defaultTableStyle=\"TableStyleMedium9\" "
-          "defaultPivotStyle=\"PivotStyleLight16\"/></styleSheet>");
+                                  number_text(job.sheet_width_mm) + " × " +
+                                  number_text(job.sheet_height_mm) + " mm, kerf " +
+                                  number_text(job.kerf_mm) + " mm");
+    s.finish();
   }
 
   static std::string number_text(double value) {
@@ -777,20 +518,21 @@ class ScheduleWriter {
     return text;
   }
 
-  static constexpr int kPanelAreaCol = 28, kPanelWeightCol = 29;
-
+  lxw_workbook* workbook_;
   const Package& package_;
   const ScheduleOptions& options_;
   const CuttingPlan& plan_;
   std::string path_;
-  std::uint64_t zip64_above_;
+  Formats f_;
   double mm_ = 1000.0, m2_ = 1.0, kg_per_m2_ = 25.0;
   std::vector<int> order_;
   std::vector<int> worst_joint_;
   std::vector<bool> panel_fails_;
-  std::vector<Table> tables_;
-  std::vector<Sheet> sheets_;
-  std::vector<SummaryRow> summary_;
+  long max_rows_;
+  // The data ranges the Summary's formulas cover, one per sheet of the table.
+  std::vector<std::string> type_ids_, type_counts_, panel_areas_, panel_weights_, joint_ids_, joint_devs_,
+      joint_statuses_, cutting_sheets_;
+  int panel_area_col_ = 0, panel_weight_col_ = 0;
   double total_area_m2_ = 0.0, total_weight_kg_ = 0.0, max_dev_mm_ = 0.0;
   long violations_ = 0, sheets_total_ = 0;
 };
@@ -800,16 +542,45 @@ class ScheduleWriter {
 namespace internal {
 
 void write_schedule_xlsx_with_sheet_rows(const std::string& path, const Package& package,
-                                         const ScheduleOptions& options, long max_rows_per_sheet,
-                                         std::uint64_t zip64_offsets_above) {
+                                         const ScheduleOptions& options, long max_rows_per_sheet, int zip64) {
   if (max_rows_per_sheet < 2 || max_rows_per_sheet > kExcelMaxRows)
     throw InvalidInput("schedule: rows per sheet must be 2.." + std::to_string(kExcelMaxRows));
   check_package(package);
   CuttingPlan computed;
   if (options.cutting_plan == nullptr) computed = cutting_plan(package);
   const CuttingPlan& plan = options.cutting_plan != nullptr ? *options.cutting_plan : computed;
-  ScheduleWriter writer(package, options, plan, path, max_rows_per_sheet, zip64_offsets_above);
-  write_file_atomically(path, [&](std::ostream& out) { writer.write(out); }, true);
+
+  // libxlsxwriter writes to a file name: it gets the temporary one.
+  write_file_atomically_by_name(path, [&](const std::filesystem::path& temporary) {
+    // Constant-memory mode streams each row to disk as it is finished and writes strings inline
+    // instead of through the shared-string table: a 100k-panel schedule holds 100k unique IDs.
+    lxw_workbook_options workbook_options{};
+    workbook_options.constant_memory = LXW_TRUE;
+    const bool large = static_cast<long>(package.panels.size()) >= kZip64FromPanels;
+    workbook_options.use_zip64 = (zip64 < 0 ? large : zip64 > 0) ? LXW_TRUE : LXW_FALSE;
+    const std::string temporary_folder = temporary.parent_path().string();
+    workbook_options.tmpdir = const_cast<char*>(temporary_folder.c_str());
+    lxw_workbook* workbook = workbook_new_opt(temporary.c_str(), &workbook_options);
+    if (workbook == nullptr) throw IoError(path + ": cannot create the workbook");
+    lxw_doc_properties properties{};
+    std::string title = package.job.project_name + " — fabrication schedule";
+    std::string subject = "Panel placement schedule and tolerance audit";
+    std::string generator = "tessella " + package.job.tool_version;
+    properties.title = title.data();
+    properties.subject = subject.data();
+    properties.comments = generator.data();
+    properties.created = kDocumentDate;
+    try {
+      if (workbook_set_properties(workbook, &properties) != LXW_NO_ERROR)
+        throw IoError(path + ": cannot set the document properties");
+      ScheduleWriter(workbook, package, options, plan, path, max_rows_per_sheet).write();
+    } catch (...) {
+      workbook_close(workbook);
+      throw;
+    }
+    const lxw_error closed = workbook_close(workbook);
+    if (closed != LXW_NO_ERROR) throw IoError(path + ": " + lxw_strerror(closed));
+  });
 }
 
 }  // namespace internal

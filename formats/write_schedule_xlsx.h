@@ -11,15 +11,15 @@ struct ScheduleOptions {
   const CuttingPlan* cutting_plan = nullptr;  ///< the package's plan; null: cutting_plan(package)
 };
 
-/// Writes schedule.xlsx (DESIGN.md §6, SpreadsheetML streamed into a ZIP with zlib): sheets
-/// Summary, Types, Panels (the placement schedule in installation order), Joints, Nodes, Members
-/// and Cutting (sheets per type from the cutting plan). A table over Excel's 1,048,576 rows
-/// continues on "Joints (2)", "Joints (3)", … with the header repeated, and the Summary's formulas
-/// cover all of its sheets. Lengths in mm, areas in m², weights in kg, the unit in every header;
-/// numbers are numbers; header row and ID column frozen; one autofilter per sheet. Totals are
-/// formulas stored with their computed values; dates are fixed, so the same package gives the
-/// same bytes. Written atomically (write_file_atomically). Throws InvalidInput when the package
-/// is inconsistent, IoError when writing fails.
+/// Writes schedule.xlsx (DESIGN.md §6) with libxlsxwriter: sheets Summary, Types, Panels (the
+/// placement schedule in installation order), Joints, Nodes, Members and Cutting (sheets per type
+/// from the cutting plan). A table over Excel's 1,048,576 rows continues on "Joints (2)",
+/// "Joints (3)", … with the header repeated, and the Summary's formulas cover all of its sheets.
+/// Lengths in mm, areas in m², weights in kg, the unit in every header; numbers are numbers;
+/// header row and ID column frozen; one autofilter per sheet. Totals are formulas stored with
+/// their computed values; the document date is fixed, so the same package gives the same bytes.
+/// Written atomically. Throws InvalidInput when the package is inconsistent, IoError when
+/// libxlsxwriter or the file system fails.
 void write_schedule_xlsx(const std::string& path, const Package& package,
                          const ScheduleOptions& options = {});
 

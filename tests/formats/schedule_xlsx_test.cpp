@@ -314,19 +314,22 @@ TEST(ScheduleXlsxFile, tables_longer_than_a_sheet_continue_on_numbered_sheets_wi
   EXPECT_EQ(covering, 3);  // joint count, violations, max deviation
 }
 
-// A schedule over 4 GiB (about 5M panels) needs ZIP64 offsets; with the threshold lowered to a few
-// kB every sheet after the first starts "past" it, and openpyxl must read the same workbook.
+// A schedule of millions of panels passes the 4 GiB of a plain ZIP and is written with ZIP64
+// records; forced on for a small package, openpyxl must read the same workbook.
 TEST(ScheduleXlsxFile, zip64_offsets_read_back_as_the_same_workbook) {
   const Package package = vault_package();
   const auto dir = testing::fresh_temp_dir("schedule_xlsx_zip64");
   write_schedule_xlsx((dir / "plain.xlsx").string(), package);
   internal::write_schedule_xlsx_with_sheet_rows((dir / "zip64.xlsx").string(), package, {}, internal::kExcelMaxRows,
-                                                4096);
+                                                1);
   const std::string plain = testing::file_bytes(dir / "plain.xlsx");
   const std::string zip64 = testing::file_bytes(dir / "zip64.xlsx");
-  EXPECT_EQ(plain.find("PK\x06\x06"), std::string::npos);
-  EXPECT_NE(zip64.find("PK\x06\x06"), std::string::npos);  // ZIP64 end of central directory record
-  EXPECT_NE(zip64.find("PK\x06\x07"), std::string::npos);  // and its locator
+  // Local headers: "version needed" 4.5 and a ZIP64 extra field (id 1, 16 bytes) after the name.
+  const std::string zip64_field = std::string("[Content_Types].xml") + std::string("\x01\x00\x10\x00", 4);
+  EXPECT_EQ(plain.substr(4, 2), std::string("\x14\x00", 2));
+  EXPECT_EQ(zip64.substr(4, 2), std::string("\x2d\x00", 2));
+  EXPECT_EQ(plain.find(zip64_field), std::string::npos);
+  EXPECT_NE(zip64.find(zip64_field), std::string::npos);
   const json a = testing::read_xlsx(dir / "plain.xlsx");
   const json b = testing::read_xlsx(dir / "zip64.xlsx");
   ASSERT_FALSE(a.is_null());
