@@ -56,9 +56,12 @@ class Loop {
     system_ = std::make_unique<internal::PoissonSystem>(reference_.F, static_cast<int>(reference_.V.rows()));
     for (int v = 0; v < topology.is_boundary_vertex.size(); ++v)
       if (topology.is_boundary_vertex(v)) boundary_vertices_.push_back(v);
-    // Closest-point hints: each face's last answer; at first the face itself.
+    // Closest-point hints: each face's last answer; at first the face itself and its centroid.
     foot_face_.resize(reference_.F.rows());
     std::iota(foot_face_.begin(), foot_face_.end(), 0);
+    foot_point_.resize(reference_.F.rows(), 3);
+    for (int f = 0; f < reference_.F.rows(); ++f)
+      foot_point_.row(f) = face_corners(reference_, f).colwise().mean();
   }
 
   RationalizeResult run() {
@@ -188,7 +191,8 @@ class Loop {
   double global_step(Mesh& current, const Panelization& panels, double alpha, double beta, IterationTimings& timings) {
     const int face_count = static_cast<int>(current.F.rows());
     auto t = Clock::now();
-    Eigen::MatrixX3d normals(face_count, 3), feet(face_count, 3);
+    Eigen::MatrixX3d normals(face_count, 3);
+    Eigen::MatrixX3d& feet = foot_point_;  // last iteration's feet: each query's hint
     Eigen::MatrixXd targets = panels.panel_corners;
     tbb::parallel_for(tbb::blocked_range<int>(0, face_count, 512), [&](const tbb::blocked_range<int>& r) {
       for (int f = r.begin(); f < r.end(); ++f) {
@@ -196,7 +200,8 @@ class Loop {
         const Eigen::Vector3d centroid = corners.colwise().mean().transpose();
         const Eigen::Vector3d m =
             (corners.row(1) - corners.row(0)).cross(corners.row(2) - corners.row(0)).normalized().transpose();
-        const internal::SurfaceOracle::SurfacePoint foot = oracle_->closest_point(centroid, foot_face_[f]);
+        const Eigen::Vector3d hint = feet.row(f).transpose();
+        const internal::SurfaceOracle::SurfacePoint foot = oracle_->closest_point(centroid, foot_face_[f], &hint);
         foot_face_[f] = foot.face;
         normals.row(f) = foot.normal.transpose();
         feet.row(f) = foot.point.transpose();
@@ -308,6 +313,7 @@ class Loop {
   std::unique_ptr<internal::PoissonSystem> system_;
   std::vector<int> boundary_vertices_;
   std::vector<int> foot_face_;         // per face: the reference face of its last closest point
+  Eigen::MatrixX3d foot_point_;        // …and that point (at first the face's own centroid)
 };
 
 }  // namespace

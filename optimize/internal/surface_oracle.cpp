@@ -80,11 +80,12 @@ SurfaceOracle::SurfacePoint SurfaceOracle::closest_point(const Eigen::Vector3d& 
   return closest_point(query, 0);
 }
 
-SurfaceOracle::SurfacePoint SurfaceOracle::closest_point(const Eigen::Vector3d& query, int hint_face) const {
+SurfaceOracle::SurfacePoint SurfaceOracle::closest_point(const Eigen::Vector3d& query, int hint_face,
+                                                         const Eigen::Vector3d* hint_point) const {
   const Trees& t = *trees_;
   const TriangleIterator hint = t.triangles.begin() + hint_face;
-  const auto [point, primitive] =
-      t.triangle_tree.closest_point_and_primitive(to_point(query), {CGAL::centroid(*hint), hint});
+  const Point start = hint_point ? to_point(*hint_point) : CGAL::centroid(*hint);
+  const auto [point, primitive] = t.triangle_tree.closest_point_and_primitive(to_point(query), {start, hint});
   const int f = static_cast<int>(primitive - t.triangles.begin());
   const Eigen::Vector3d p = to_eigen(point);
   const Eigen::Vector3d a = to_eigen(t.triangles[f].vertex(0)), b = to_eigen(t.triangles[f].vertex(1)),

@@ -25,7 +25,8 @@ class SurfaceOracle {
     int face = -1;           ///< reference face the point lies on
   };
   SurfacePoint closest_point(const Eigen::Vector3d& query) const;
-  SurfacePoint closest_point(const Eigen::Vector3d& query, int hint_face) const;
+  /// `hint_point` (optional) must lie on `hint_face`; without it the face's centroid is used.
+  SurfacePoint closest_point(const Eigen::Vector3d& query, int hint_face, const Eigen::Vector3d* hint_point = nullptr) const;
 
   struct BoundaryPoint {
     Eigen::Vector3d point;      ///< closest point on the closest boundary edge
