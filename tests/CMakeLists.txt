@@ -5,7 +5,9 @@ include(GoogleTest)
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(tessella_test_support STATIC ${support_sources})
 target_link_libraries(tessella_test_support PUBLIC tessella_examples GTest::gtest)
-target_compile_definitions(tessella_test_support PUBLIC
+# PRIVATE: only tests/support/paths.cpp reads them, and absolute paths in every test's flags would
+# keep ccache from sharing test objects between clones in different folders.
+target_compile_definitions(tessella_test_support PRIVATE
   TESSELLA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   TESSELLA_BUILD_DIR="${CMAKE_BINARY_DIR}")
 
