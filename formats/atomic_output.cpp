@@ -74,37 +74,6 @@ std::string temporary_name(const fs::path& path) {
 
 }  // namespace
 
-void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write,
-                           bool binary) {
-  if (path.filename().empty()) fail(path, "is not a file name");
-  check_parent(path);
-  std::error_code error;
-  if (fs::is_directory(path, error)) fail(path, "is a folder");
-  remove_stale(path, ".tmp-");
-  const fs::path temporary = parent_of(path) / temporary_name(path);
-  struct RemoveOnExit {
-    const fs::path& file;
-    bool armed = true;
-    ~RemoveOnExit() {
-      std::error_code ignored;
-      if (armed) fs::remove(file, ignored);
-    }
-  } cleanup{temporary};
-  {
-    std::ofstream out(temporary, binary ? std::ios::out | std::ios::binary | std::ios::trunc
-                                        : std::ios::out | std::ios::trunc);
-    if (!out) fail(path, std::string("cannot write (") + std::strerror(errno) + ")");
-    write(out);
-    out.flush();
-    if (!out) fail(path, "writing failed (disk full?)");
-    out.close();
-    if (out.fail()) fail(path, "writing failed (disk full?)");
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-    fail(path, std::string("cannot replace (") + std::strerror(errno) + ")");
-  cleanup.armed = false;
-}
-
 void write_file_atomically_by_name(const fs::path& path, const std::function<void(const fs::path&)>& write) {
   if (path.filename().empty()) fail(path, "is not a file name");
   check_parent(path);
@@ -125,6 +94,20 @@ void write_file_atomically_by_name(const fs::path& path, const std::function<voi
   if (std::rename(temporary.c_str(), path.c_str()) != 0)
     fail(path, std::string("cannot replace (") + std::strerror(errno) + ")");
   cleanup.armed = false;
+}
+
+void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write,
+                           bool binary) {
+  write_file_atomically_by_name(path, [&](const fs::path& temporary) {
+    std::ofstream out(temporary, binary ? std::ios::out | std::ios::binary | std::ios::trunc
+                                        : std::ios::out | std::ios::trunc);
+    if (!out) fail(path, std::string("cannot write (") + std::strerror(errno) + ")");
+    write(out);
+    out.flush();
+    if (!out) fail(path, "writing failed (disk full?)");
+    out.close();
+    if (out.fail()) fail(path, "writing failed (disk full?)");
+  });
 }
 
 void write_file_atomically(const fs::path& path, const std::string& content) {
