@@ -32,8 +32,10 @@ using namespace tessella;
 
 namespace {
 
-constexpr const char* default_bunny = "/work/shared/data/meshes/bunny_7k.off";
-constexpr const char* default_kitten = "/work/shared/data/meshes/kitten_genus1.ply";
+// The scanned closed models kept in the repository (tests/data/SOURCES.md), relative to its root,
+// where bench/skew-table runs.
+constexpr const char* default_bunny = "tests/data/io/bunny_7k.off";
+constexpr const char* default_kitten = "tests/data/models/kitten_genus1.ply";
 
 // The seed's §H sampling as examples/algebraic_patches.cpp draws it: 40 boundary points evenly
 // spaced on the square [−5, 5]² (corners included), 200 interior points uniformly at random with no
