@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "formats/atomic_output.h"
+#include "tests/support/folder_listing.h"
 #include "tests/support/paths.h"
 
 namespace tessella {
@@ -17,12 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> names_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using testing::names_in;
 
 void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 

@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "formats/atomic_output.h"
+#include "tests/support/folder_listing.h"
 #include "tests/support/mesh_files_io.h"
 #include "tests/support/paths.h"
 
@@ -16,6 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::fresh_temp_dir;
+using testing::names_in;
 using testing::read_bytes;
 using testing::write_bytes;
 
@@ -47,12 +50,7 @@ TEST(StagedFolderExchange, the_package_path_never_disappears_while_it_is_replace
   EXPECT_GT(looks.load(), kCommits);  // the observer really ran alongside
   EXPECT_EQ(read_bytes(package / "version.txt"), std::to_string(kCommits));
   // Only the package is left: no staging folder and no old folder beside it.
-  int entries = 0;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    ++entries;
-    EXPECT_EQ(entry.path().filename(), "package");
-  }
-  EXPECT_EQ(entries, 1);
+  EXPECT_EQ(names_in(dir), std::vector<std::string>{"package"});
 }
 
 TEST(StagedFolderExchange, replaces_a_folder_reached_through_a_trailing_slash) {
@@ -66,9 +64,7 @@ TEST(StagedFolderExchange, replaces_a_folder_reached_through_a_trailing_slash) {
   }
   EXPECT_FALSE(fs::exists(dir / "out" / "old.txt"));
   EXPECT_EQ(read_bytes(dir / "out" / "new.txt"), "new");
-  int entries = 0;
-  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++entries;
-  EXPECT_EQ(entries, 1);
+  EXPECT_EQ(names_in(dir), std::vector<std::string>{"out"});
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "tests/support/folder_listing.h"
 #include "tests/support/mesh_files_io.h"
 #include "tests/support/paths.h"
 
@@ -20,12 +21,7 @@ using testing::fresh_temp_dir;
 using testing::read_bytes;
 using testing::write_bytes;
 
-std::vector<std::string> names_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using testing::names_in;
 
 // pid_max is at most 2^22 on Linux: this process id never runs.
 constexpr const char* kDeadPid = "99999999";

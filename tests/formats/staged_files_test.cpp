@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "formats/atomic_output.h"
+#include "tests/support/folder_listing.h"
 #include "tests/support/mesh_files_io.h"
 #include "tests/support/paths.h"
 
@@ -17,12 +18,7 @@ namespace fs = std::filesystem;
 using testing::read_bytes;
 using testing::write_bytes;
 
-std::vector<std::string> names_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using testing::names_in;
 
 const std::vector<std::string> kSet = {"a.obj", "a-errors.csv", "a-before.ply"};
 
