@@ -300,6 +300,35 @@ struct ChildOptions {
   bool rationalize_only = false;   // stop after the rationalize stages (and the Cholesky reference)
 };
 
+// "rationalize to 0.05%": incremental from one class with the CLI's defaults, at most `cap` iterations.
+json measure_full_rationalize(const Mesh& mesh, const Topology& topology, int cap) {
+  return measure("rationalize to 0.05%", [&](json& extra) {
+    RationalizeOptions o;
+    o.tolerance = {0.0005, true};
+    o.max_iterations = cap;
+    const RationalizeResult r = rationalize(mesh, topology, o);
+    extra["met"] = r.met_tolerance;
+    extra["iterations"] = r.iterations;
+    extra["iteration_cap"] = cap;
+    extra["capped"] = !r.met_tolerance && r.iterations >= cap;
+    extra["classes"] = r.class_types;
+    extra["max_joint_dev_percent"] = 100.0 * r.max_joint_dev / r.diagonal;
+    extra["seconds_total"] = r.seconds_total;
+  });
+}
+
+// `--full N`: the membrane of about N triangles rationalized to ε = 0.05 % in a process of its own;
+// the iteration cap assumes ~3.5 µs per triangle and iteration (the 1M-triangle figure, with margin).
+json run_full_rationalize(int approx_triangles, const ChildOptions& options) {
+  const Mesh mesh = make_membrane(approx_triangles);
+  const ValidatedMesh validated = validate_mesh(mesh);
+  const double per_iteration = 3.5e-6 * static_cast<double>(mesh.F.rows());
+  const int cap = static_cast<int>(std::clamp(options.full_budget_s / per_iteration, 10.0, 2000.0));
+  json stage = measure_full_rationalize(mesh, validated.topology, cap);
+  stage["note"] = "own process";
+  return stage;
+}
+
 json run_one_size(int approx_triangles, const ChildOptions& options) {
   json out;
   out["requested_triangles"] = approx_triangles;
@@ -410,22 +439,12 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
     iteration["max_joint_dev_percent"] = 100.0 * fixed.max_joint_dev / fixed.diagonal;
   }
 
+  // Larger sizes get this stage from a child of their own (`--full`, see run_full_rationalize), so
+  // that its memory does not stack on the fixed run's, which the fabricate stages still use.
   if (mesh.F.rows() <= options.full_max_size) {
     const double per_iteration = std::max(iteration["seconds"].get<double>(), 1e-4);
     const int cap = static_cast<int>(std::clamp(options.full_budget_s / per_iteration, 10.0, 2000.0));
-    stages.push_back(measure("rationalize to 0.05%", [&](json& extra) {
-      RationalizeOptions o;  // incremental from one class, the CLI's defaults
-      o.tolerance = {0.0005, true};
-      o.max_iterations = cap;
-      const RationalizeResult r = rationalize(read, topology, o);
-      extra["met"] = r.met_tolerance;
-      extra["iterations"] = r.iterations;
-      extra["iteration_cap"] = cap;
-      extra["capped"] = !r.met_tolerance && r.iterations >= cap;
-      extra["classes"] = r.class_types;
-      extra["max_joint_dev_percent"] = 100.0 * r.max_joint_dev / r.diagonal;
-      extra["seconds_total"] = r.seconds_total;
-    }));
+    stages.push_back(measure_full_rationalize(read, topology, cap));
   }
 
   // Fabricate the fixed run's best iterate (16 types) with every table and export.
@@ -859,6 +878,7 @@ std::string markdown(const json& report) {
         notes += std::to_string(st["panels"].get<int>()) + " panels, " +
                  fmt("%.1f MB written", st["package_bytes"].get<double>() / 1048576.0) +
                  fmt(", joint %.1f mm", st.value("joint_width_mm", 12.0));
+      if (st.value("note", std::string()) == "own process") notes += " (own process)";
       if (st.contains("error")) notes += " FAILED: " + st["error"].get<std::string>();
       md << "| " << thousands(s["triangles"].get<long long>()) << " | " << st["stage"].get<std::string>() << " | "
          << fmt("%.3f", st["wall_s"].get<double>()) << " | " << fmt("%.3f", st["cpu_s"].get<double>()) << " | "
@@ -1008,6 +1028,10 @@ int main(int argc, char** argv) {
       write_json_file(result_file, out);
       return 0;
     }
+    if (has("--full")) {
+      write_json_file(result_file, run_full_rationalize(std::atoi(value_of("--full", "100000").c_str()), child));
+      return 0;
+    }
     if (has("--skew")) {
       write_json_file(result_file, run_skew());
       return 0;
@@ -1073,6 +1097,19 @@ int main(int argc, char** argv) {
       const double load_before = load_average();
       ChildRun run = run_child(a, timeout_s);
       json size = run.result ? *run.result : json{{"requested_triangles", n}, {"failure", run.failure}};
+      // Above --full-max-size the full rationalize runs in its own child; its row goes in after
+      // the fixed run's (the pipeline peak of the size stays that of the --one child).
+      if (run.result && !child.rationalize_only && size["triangles"].get<int>() > child.full_max_size) {
+        ChildRun full = run_child({"--full", std::to_string(n), "--threads", std::to_string(child.threads),
+                                   "--full-budget", std::to_string(child.full_budget_s)},
+                                  timeout_s);
+        json stage = full.result ? *full.result : json{{"stage", "rationalize to 0.05%"}, {"wall_s", full.wall_s}, {"cpu_s", 0.0},
+                                                              {"peak_rss_mb", full.max_rss_kb / 1024.0}, {"error", full.failure}};
+        stage["process_max_rss_mb"] = full.max_rss_kb / 1024.0;
+        json& list = size["stages"];
+        auto at = std::find_if(list.begin(), list.end(), [](const json& st) { return st["stage"] == "rationalize fixed"; });
+        list.insert(at == list.end() ? list.end() : at + 1, stage);
+      }
       size["load_before"] = load_before;
       size["load_after"] = load_average();
       size["process_wall_s"] = run.wall_s;
