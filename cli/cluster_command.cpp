@@ -50,6 +50,8 @@ ClusterSummary run_cluster(const ClusterCommandOptions& o) {
   info.history.push_back({0, summary.types, joints.max, joints.mean, summary.summed_distance, 0.0});
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   info.seconds_total = summary.seconds;
+  info.max_joint_dev = joints.max;  // history entry 0 (result_iteration 0) is the clustering itself
+  info.mean_joint_dev = joints.mean;
   write_run_output(o.output, panels, info);
   return summary;
 }

@@ -31,12 +31,14 @@ RationalizeOptions to_options(const RationalizeCommandOptions& o, const Toleranc
   r.max_iterations = o.max_iterations;
   r.custom_share = o.custom_share;
   r.minimize_types = o.min_types;
+  r.merge_types = !o.no_merge;
   return r;
 }
 
 std::string options_json(const RationalizeCommandOptions& o) {
   nlohmann::ordered_json j = {{"command", "rationalize"}, {"tolerance", o.tolerance},   {"mode", o.mode},
                               {"types", o.types},          {"max_types", o.max_types},   {"min_types", o.min_types},
+                              {"merge_types", !o.no_merge},
                               {"allow_mirror", !o.no_mirror}, {"custom_share", o.custom_share},
                               {"fairness", o.fairness},    {"alpha", o.alpha},           {"beta", o.beta},
                               {"max_iterations", o.max_iterations}, {"weights", o.weights}, {"fair", o.fair},
@@ -57,6 +59,8 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
       ->check(CLI::Range(1, std::numeric_limits<int>::max()));
   command.add_option("--max-types", o.max_types, "never more classes than this")->capture_default_str()->check(CLI::Range(1, std::numeric_limits<int>::max()));
   command.add_flag("--min-types", o.min_types, "search for the least class count that meets ε");
+  command.add_flag("--no-merge", o.no_merge,
+                   "incremental: keep every class added, without trying to merge classes once ε is met");
   command.add_flag("--no-mirror", o.no_mirror, "panels keep their front face outward");
   command.add_option("--custom-share", o.custom_share, "share of panels that may stay unique (0–1)")
       ->capture_default_str()
@@ -119,6 +123,9 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   info.met_tolerance = result.met_tolerance;
   info.iterations = result.iterations;
   info.seconds_total = result.seconds_total;
+  info.result_iteration = result.result_iteration;
+  info.max_joint_dev = result.max_joint_dev;
+  info.mean_joint_dev = result.mean_joint_dev;
   // With --fair the deviation is measured to the faired start, projected onto the input (on_surface).
   info.surface_dev_max = result.surface_dev_max;
   info.surface_dev_mean = result.surface_dev_mean;

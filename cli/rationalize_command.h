@@ -15,6 +15,7 @@ struct RationalizeCommandOptions {
   int types = 1;
   int max_types = 64;
   bool min_types = false;
+  bool no_merge = false;  ///< keep every class the incremental growth added
   bool no_mirror = false;
   double custom_share = 0.0;
   double fairness = 0.1;

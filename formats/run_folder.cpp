@@ -215,8 +215,12 @@ void write_run_folder(const std::string& folder, const RunFolder& run) {
                                {"mean_joint_dev", r.mean_joint_dev},
                                {"energy", r.energy},
                                {"seconds", r.seconds}});
-  json["status"] = {
-      {"met_tolerance", info.met_tolerance}, {"iterations", info.iterations}, {"seconds_total", info.seconds_total}};
+  json["status"] = {{"met_tolerance", info.met_tolerance},
+                    {"iterations", info.iterations},
+                    {"seconds_total", info.seconds_total},
+                    {"result_iteration", info.result_iteration},
+                    {"max_joint_dev", info.max_joint_dev},
+                    {"mean_joint_dev", info.mean_joint_dev}};
   json["surface_dev"] = {{"max", info.surface_dev_max}, {"mean", info.surface_dev_mean}};
   write_file_atomically(dir / "rationalization.json", json.dump(2) + "\n");
 }
@@ -395,6 +399,12 @@ RunFolder read_run_folder(const std::string& folder) {
   info.met_tolerance = reader.flag(status, "met_tolerance", "status.");
   info.iterations = reader.int_value(status, "iterations", "status.");
   info.seconds_total = reader.real(status, "seconds_total", "status.");
+  // Folders written before these fields existed lack them: 0, "unknown".
+  if (status.is_object() && status.contains("result_iteration")) {
+    info.result_iteration = reader.int_value(status, "result_iteration", "status.");
+    info.max_joint_dev = reader.real(status, "max_joint_dev", "status.");
+    info.mean_joint_dev = reader.real(status, "mean_joint_dev", "status.");
+  }
   if (json.contains("surface_dev")) {
     info.surface_dev_max = reader.real(json["surface_dev"], "max", "surface_dev.");
     info.surface_dev_mean = reader.real(json["surface_dev"], "mean", "surface_dev.");

@@ -21,6 +21,9 @@ struct RunInfo {
   bool met_tolerance = false;
   int iterations = 0;
   double seconds_total = 0.0;
+  int result_iteration = 0;         ///< the history entry whose panels the folder holds (0: unknown)
+  double max_joint_dev = 0.0;       ///< of the panels in the folder, model units
+  double mean_joint_dev = 0.0;
   double surface_dev_max = 0.0;     ///< optimized surface to the input, model units
   double surface_dev_mean = 0.0;
 };

@@ -135,6 +135,53 @@ void CongruenceClasses::add_class_from_face(int f) {
   }
 }
 
+void CongruenceClasses::remove_class(int k) {
+  State& s = *state_;
+  if (s.types.size() < 2 || k < 0 || k >= static_cast<int>(s.types.size()))
+    throw InvalidInput("remove_class: class out of range or the last class");
+  s.types.erase(s.types.begin() + k);
+  // The removed class's members start their search at class 0 (assign keeps the nearest).
+  for (int& t : s.type_of_face) t = t == k ? 0 : (t > k ? t - 1 : t);  // −1 (custom) stays
+  s.match_current = false;
+  assign();
+}
+
+std::vector<double> CongruenceClasses::removal_costs() const {
+  const State& s = *state_;
+  const int type_count = static_cast<int>(s.types.size());
+  if (type_count < 2) throw InvalidInput("removal_costs: needs at least two classes");
+  std::vector<PlanarCanonical> canonicals;
+  std::vector<std::array<double, 3>> lengths;
+  for (const auto& t : s.types) {
+    canonicals.push_back(internal::make_planar(t));
+    lengths.push_back(sorted_edge_lengths(canonicals.back().c));
+  }
+  // Per face: the rise of its distance when its class is gone, i.e. the nearest other class's.
+  std::vector<double> rise(s.face_count(), 0.0);
+  tbb::parallel_for(tbb::blocked_range<int>(0, s.face_count(), 512), [&](const tbb::blocked_range<int>& r) {
+    for (int f = r.begin(); f < r.end(); ++f) {
+      const int own = s.type_of_face[f];
+      if (own < 0) continue;
+      double best = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < type_count; ++k) {
+        if (k == own || distance_lower_bound(lengths[k], s.face_lengths[f]) > best) continue;
+        best = std::min(best, internal::match_planar(canonicals[k].c, s.faces[f].q, s.allow_mirror).squared_distance);
+      }
+      rise[f] = best - s.distance[f];
+    }
+  });
+  std::vector<double> cost(type_count, 0.0);
+  for (int f = 0; f < s.face_count(); ++f)  // in face order: the same sums whatever the threads
+    if (s.type_of_face[f] >= 0) cost[s.type_of_face[f]] += rise[f];
+  return cost;
+}
+
+CongruenceClasses CongruenceClasses::copy() const {
+  CongruenceClasses other(state_->allow_mirror);
+  *other.state_ = *state_;
+  return other;
+}
+
 void CongruenceClasses::set_custom_faces(const std::vector<char>& is_custom) {
   State& s = *state_;
   s.is_custom = is_custom;

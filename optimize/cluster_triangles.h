@@ -29,6 +29,14 @@ class CongruenceClasses {
   void reset_to_one_class();
   /// Adds a class with face f's own shape (distance 0 for f).
   void add_class_from_face(int f);
+  /// Removes class k: its members go to their nearest remaining class and later classes shift down
+  /// by one. Needs at least two classes.
+  void remove_class(int k);
+  /// Per class: how much the summed distance would rise if the class were removed and each of its
+  /// members moved to its nearest other class (no refit). Needs at least two classes.
+  std::vector<double> removal_costs() const;
+  /// An independent copy of the whole state (to try a change and go back).
+  CongruenceClasses copy() const;
   /// Faces excluded from the classes (custom panels): assigned nothing, ignored by refits.
   void set_custom_faces(const std::vector<char>& is_custom);
 

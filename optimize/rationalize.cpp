@@ -79,6 +79,7 @@ class Loop {
     double best_since_change = std::numeric_limits<double>::infinity();
     int since_progress = 0;
     Panelization best;
+    int best_iteration = 0;
     RationalizeResult result;
 
     for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
@@ -106,6 +107,7 @@ class Loop {
       if (improved) {
         best_max = joints.max;
         best = std::move(panels);  // no copy of #F × 9 corners per iteration
+        best_iteration = iteration;
       }
       const Panelization& placed = improved ? best : panels;
 
@@ -113,14 +115,38 @@ class Loop {
         stats.energy = classes_.total_distance();
         finish_iteration(stats, iteration_start, result);
         result.met_tolerance = true;
-        break;
+        if (merge_) merge_->attempt_open = false;
+        // Merging: ε holds at this class count; try one fewer, from here. The classes grew one at
+        // a time where joints stalled, and the surface has moved since: some are no longer needed.
+        if (!may_merge(custom_budget)) break;
+        save_merge_point(current, alpha, beta, best, best_iteration);
+        try_next_merge(current, alpha, beta);
+        best_max = std::numeric_limits<double>::infinity();
+        best_since_change = std::numeric_limits<double>::infinity();
+        since_progress = 0;
+        continue;
       }
 
       // Progress bookkeeping: stalls trigger a custom panel or a new class where the worst joint is.
       if (joints.max < best_since_change * 0.99) {
         best_since_change = joints.max;
         since_progress = 0;
-      } else if (++since_progress >= options_.stall_iterations) {
+      } else if (++since_progress >= options_.stall_iterations && attempt_open()) {
+        // The attempt with one class fewer stalled short of ε: back to the last count that met
+        // it, and try removing the next class in line; after a few failures the count stands.
+        stats.energy = classes_.total_distance();
+        finish_iteration(stats, iteration_start, result);
+        if (!try_next_merge(current, alpha, beta)) {
+          best = std::move(merge_->met);
+          best_iteration = merge_->met_iteration;
+          merge_->attempt_open = false;
+          break;
+        }
+        best_max = std::numeric_limits<double>::infinity();
+        best_since_change = std::numeric_limits<double>::infinity();
+        since_progress = 0;
+        continue;
+      } else if (since_progress >= options_.stall_iterations) {
         const int e = joints.worst_edge;
         const int a = topology_.edge_faces(e, 0), b = topology_.edge_faces(e, 1);
         const auto& distance = classes_.distance_of_face();
@@ -154,7 +180,10 @@ class Loop {
       finish_iteration(stats, iteration_start, result);
     }
 
+    // The iteration budget ran out during a merge attempt: the last count that met ε stands.
+    if (attempt_open()) best = std::move(merge_->met), best_iteration = merge_->met_iteration;
     result.panels = std::move(best);
+    result.result_iteration = best_iteration;
     result.seconds_total = seconds_since(start);
     result.custom_panels = custom_count;
     result.class_types = static_cast<int>(result.panels.types.size()) - custom_count;
@@ -163,6 +192,58 @@ class Loop {
   }
 
  private:
+  // The last state that met ε while merging classes: where a failed attempt returns.
+  struct MergePoint {
+    Panelization met;             // the panels that met ε
+    int met_iteration = 0;        // …and the iteration that placed them
+    CongruenceClasses classes;    // the classes then, and the surface and weights they had
+    Eigen::MatrixX3d vertices;
+    double alpha = 0.0, beta = 0.0;
+    std::vector<int> candidates;  // classes to try removing, cheapest first
+    int tried = 0;                // how many of them have been tried from this point
+    bool attempt_open = false;    // a class was removed since, and ε is not met again yet
+  };
+
+  // Removal attempts per class count before the count stands: most removable classes are among
+  // the first few by cost, and each failed attempt costs a stall's worth of iterations.
+  static constexpr int kMergeCandidates = 4;
+
+  bool may_merge(int custom_budget) const {
+    return options_.merge_types && options_.mode == RationalizeMode::incremental && custom_budget == 0 &&
+           classes_.type_count() >= 2;
+  }
+
+  // ε holds: this state becomes the fallback, with its classes ordered by removal cost.
+  void save_merge_point(const Mesh& current, double alpha, double beta, Panelization& met, int met_iteration) {
+    const std::vector<double> cost = classes_.removal_costs();
+    std::vector<int> order(cost.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost[a] < cost[b]; });
+    order.resize(std::min<size_t>(order.size(), kMergeCandidates));
+    merge_ = std::make_unique<MergePoint>(
+        MergePoint{std::move(met), met_iteration, classes_.copy(), current.V, alpha, beta, std::move(order), 0, false});
+    met = Panelization{};
+  }
+
+  // From the saved point, removes the next candidate class; false when none is left to try.
+  bool try_next_merge(Mesh& current, double& alpha, double& beta) {
+    MergePoint& m = *merge_;
+    if (m.tried >= static_cast<int>(m.candidates.size())) return false;
+    const int k = m.candidates[m.tried++];
+    classes_ = m.classes.copy();
+    current.V = m.vertices;
+    alpha = m.alpha;
+    beta = m.beta;
+    classes_.set_surface(current);
+    classes_.remove_class(k);
+    classes_.run_kmeans(3);
+    m.attempt_open = true;
+    return true;
+  }
+
+  // A merge attempt is under way: it has not met ε yet.
+  bool attempt_open() const { return merge_ && merge_->attempt_open; }
+
   // Marks `worst` and then the faces fitting their class worst as custom panels: at most `batch`
   // more, never more than `room` in all. Returns how many were marked.
   int mark_custom_faces(int worst, int batch, int room, std::vector<char>& is_custom) const {
@@ -311,6 +392,7 @@ class Loop {
   double epsilon_ = 0.0;
   std::unique_ptr<internal::SurfaceOracle> oracle_;
   std::unique_ptr<internal::PoissonSystem> system_;
+  std::unique_ptr<MergePoint> merge_;  // set once ε has been met and classes are being merged
   std::vector<int> boundary_vertices_;
   std::vector<int> foot_face_;         // per face: the reference face of its last closest point
   Eigen::MatrixX3d foot_point_;        // …and that point (at first the face's own centroid)
@@ -329,6 +411,7 @@ RationalizeResult rationalize(const Mesh& input, const Topology& topology, const
     options.alpha *= 10.0;
     options.beta *= 10.0;
     RationalizeResult stiffer = Loop(input, topology, options).run();
+    stiffer.result_iteration += static_cast<int>(result.history.size());
     stiffer.history.insert(stiffer.history.begin(), result.history.begin(), result.history.end());
     for (size_t i = 0; i < stiffer.history.size(); ++i) stiffer.history[i].iteration = static_cast<int>(i) + 1;
     stiffer.iterations = static_cast<int>(stiffer.history.size());
@@ -353,6 +436,7 @@ RationalizeResult rationalize(const Mesh& input, const Topology& topology, const
     RationalizeResult attempt = Loop(input, topology, trial).run();
     const bool within_surface_bound = surface_bound <= 0 || attempt.surface_dev_max <= surface_bound;
     if (attempt.met_tolerance && within_surface_bound) {
+      attempt.result_iteration += static_cast<int>(result.history.size());
       attempt.history.insert(attempt.history.begin(), result.history.begin(), result.history.end());
       for (size_t i = 0; i < attempt.history.size(); ++i) attempt.history[i].iteration = static_cast<int>(i) + 1;
       attempt.iterations = static_cast<int>(attempt.history.size());

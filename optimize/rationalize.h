@@ -55,6 +55,9 @@ struct RationalizeOptions {
   int stall_iterations = 6;               ///< iterations without 1 % gain before a class is added
   double custom_share = 0.0;              ///< up to this share of panels may stay unique (custom panels)
   bool minimize_types = false;            ///< search for the least class count that meets ε
+  /// Incremental mode: once ε is met, remove the cheapest class and iterate on; repeat while ε is
+  /// met again before progress stalls (the last count that met it is returned).
+  bool merge_types = true;
   Tolerance max_surface_dev = {0.0, false};  ///< > 0: raise α and β ×10 (up to 4 times) until the
                                              ///< surface stays this close to the input
   std::function<void(const IterationStats&)> on_iteration;  ///< progress; called once per iteration
@@ -72,6 +75,9 @@ struct RationalizeResult {
   CornerDeviations corner_dev;         ///< of the result, model units
   double surface_dev_max = 0.0, surface_dev_mean = 0.0;  ///< result vertices and panel corners to the input
   int custom_panels = 0;
+  /// The iteration whose panels are returned: with merge_types, later iterations may be attempts
+  /// with fewer classes that did not meet ε, and the history lists them too.
+  int result_iteration = 0;
   double alpha_used = 0.0, beta_used = 0.0;  ///< the proximity weights of the returned run
   int class_types = 0;                 ///< types that are congruence classes (the rest are custom)
   std::vector<std::string> warnings;

@@ -41,7 +41,12 @@ TEST(FabricateEndToEnd, rationalize_fabricate_and_audit_agree_on_the_dome) {
   EXPECT_EQ(met, audit["pass"].get<bool>());
   EXPECT_EQ(rationalized.exit_code, met ? 0 : 1);
   if (met) {
-    EXPECT_NEAR(run["history"].back()["max_joint_dev"].get<double>(), audit["joint_dev"]["max"].get<double>(), 1e-9);
+    // The history also lists merge attempts after the returned iterate: status names which it is.
+    const int kept = run["status"]["result_iteration"].get<int>();
+    ASSERT_GE(kept, 1);
+    ASSERT_LE(kept, static_cast<int>(run["history"].size()));
+    EXPECT_NEAR(run["history"][kept - 1]["max_joint_dev"].get<double>(), audit["joint_dev"]["max"].get<double>(), 1e-9);
+    EXPECT_NEAR(run["status"]["max_joint_dev"].get<double>(), audit["joint_dev"]["max"].get<double>(), 1e-9);
   }
   EXPECT_EQ(audit["counts"]["panels"], 576);
   EXPECT_EQ(audit["counts"]["types"], run["types"].size());

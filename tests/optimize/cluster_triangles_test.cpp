@@ -2,8 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "optimize/place_panels.h"
+#include "core/errors.h"
 #include "core/topology.h"
+#include "optimize/place_panels.h"
 #include "tests/support/random_geometry.h"
 
 namespace tessella {
@@ -82,6 +83,39 @@ TEST(ClusterTriangles, assignment_is_to_the_nearest_canonical) {
     for (const auto& type : result.types)
       EXPECT_LE(own, triangle_distance(canonical_corners(type), face_corners(mesh, f)).squared_distance * (1 + 1e-9) + 1e-18);
   }
+}
+
+// Removing a class moves each member to its nearest other class: from a fresh assignment, the
+// summed distance rises by exactly that class's removal cost, and the other canonicals stay.
+TEST(ClusterTriangles, removing_a_class_raises_the_sum_by_its_removal_cost) {
+  CongruenceClasses classes;
+  classes.set_surface(wavy_jittered_grid(10, 7));
+  classes.grow_to(6, 50);
+  classes.assign();  // every face at its nearest canonical
+  const std::vector<double> cost = classes.removal_costs();
+  ASSERT_EQ(cost.size(), 6u);
+  const double before = classes.total_distance();
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_GE(cost[k], 0.0);
+    CongruenceClasses trial = classes.copy();
+    trial.remove_class(k);
+    EXPECT_EQ(trial.type_count(), 5);
+    EXPECT_NEAR(trial.total_distance() - before, cost[k], 1e-9 * before) << "class " << k;
+    for (int j = 0, kept = 0; j < 6; ++j) {
+      if (j == k) continue;
+      EXPECT_EQ(trial.types()[kept].x1, classes.types()[j].x1);
+      EXPECT_EQ(trial.types()[kept].y2, classes.types()[j].y2);
+      ++kept;
+    }
+    for (int t : trial.type_of_face()) EXPECT_TRUE(t >= 0 && t < 5);
+  }
+  EXPECT_EQ(classes.type_count(), 6);  // the copies were independent
+  EXPECT_EQ(classes.total_distance(), before);
+  CongruenceClasses one;
+  one.set_surface(wavy_jittered_grid(4, 1));
+  one.grow_to(1, 10);
+  EXPECT_THROW(one.remove_class(0), InvalidInput);
+  EXPECT_THROW(one.removal_costs(), InvalidInput);
 }
 
 TEST(ClusterTriangles, is_reproducible_bit_for_bit) {

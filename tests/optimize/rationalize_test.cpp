@@ -29,6 +29,32 @@ TEST(Rationalize, membrane_meets_a_tenth_of_a_percent_with_few_classes) {
   EXPECT_EQ(r.history.size(), static_cast<size_t>(r.iterations));
 }
 
+// Merging (the default): once ε is met, classes are removed one at a time while ε can be met
+// again. It never needs more classes than growth alone, the returned panels meet ε, and
+// result_iteration names the history entry they come from (later entries are failed attempts).
+TEST(Rationalize, merging_classes_after_growth_meets_epsilon_with_no_more_classes) {
+  const Mesh mesh = make_example("genus3");
+  const Topology topology = build_topology(mesh);
+  RationalizeOptions options{.tolerance = {0.002, true}};
+  const RationalizeResult merged = rationalize(mesh, topology, options);
+  options.merge_types = false;
+  const RationalizeResult grown = rationalize(mesh, topology, options);
+  ASSERT_TRUE(grown.met_tolerance);
+  ASSERT_TRUE(merged.met_tolerance);
+  // Growth adds a class wherever the worst joint stalls (10 here); most are not needed at the end.
+  EXPECT_LT(merged.class_types, grown.class_types);
+  const JointDeviations joints = joint_deviations(merged.panels, topology);
+  EXPECT_LE(joints.max * (1 - 1e-12), merged.tolerance_absolute);
+  EXPECT_NEAR(joints.max, merged.max_joint_dev, 1e-12 * merged.diagonal);
+  ASSERT_GE(merged.result_iteration, 1);
+  ASSERT_LE(merged.result_iteration, merged.iterations);
+  const IterationStats& kept = merged.history[merged.result_iteration - 1];
+  EXPECT_EQ(kept.types, merged.class_types);
+  EXPECT_NEAR(kept.max_joint_dev, merged.max_joint_dev, 1e-12 * merged.diagonal);
+  // Without merging the returned panels are those of the last iteration.
+  EXPECT_EQ(grown.result_iteration, grown.iterations);
+}
+
 TEST(Rationalize, keeps_topology_and_places_panels_exactly_congruent_to_their_type) {
   const Mesh mesh = make_example("membrane");
   const Topology topology = build_topology(mesh);
