@@ -119,8 +119,12 @@ class Loop {
         // Merging: ε holds at this class count; try one fewer, from here. The classes grew one at
         // a time where joints stalled, and the surface has moved since: some are no longer needed.
         if (!may_merge(custom_budget)) break;
+        if (growth_iterations_ == 0) growth_iterations_ = iteration;
         save_merge_point(current, alpha, beta, best, best_iteration);
-        try_next_merge(current, alpha, beta);
+        if (!try_next_merge(current, alpha, beta, iteration)) {
+          best = std::move(merge_->met);
+          break;
+        }
         best_max = std::numeric_limits<double>::infinity();
         best_since_change = std::numeric_limits<double>::infinity();
         since_progress = 0;
@@ -133,10 +137,10 @@ class Loop {
         since_progress = 0;
       } else if (++since_progress >= options_.stall_iterations && attempt_open()) {
         // The attempt with one class fewer stalled short of ε: back to the last count that met
-        // it, and try removing the next class in line; after a few failures the count stands.
+        // it, and try removing the next class in line, until the candidates or the budget run out.
         stats.energy = classes_.total_distance();
         finish_iteration(stats, iteration_start, result);
-        if (!try_next_merge(current, alpha, beta)) {
+        if (!try_next_merge(current, alpha, beta, iteration)) {
           best = std::move(merge_->met);
           best_iteration = merge_->met_iteration;
           merge_->attempt_open = false;
@@ -204,9 +208,9 @@ class Loop {
     bool attempt_open = false;    // a class was removed since, and ε is not met again yet
   };
 
-  // Removal attempts per class count before the count stands: most removable classes are among
-  // the first few by cost, and each failed attempt costs a stall's worth of iterations.
-  static constexpr int kMergeCandidates = 4;
+  // Merging may take as many iterations as growth did (at least kMinMergeIterations): each failed
+  // attempt costs a stall's worth of iterations, and most removable classes come early by cost.
+  static constexpr int kMinMergeIterations = 50;
 
   bool may_merge(int custom_budget) const {
     return options_.merge_types && options_.mode == RationalizeMode::incremental && custom_budget == 0 &&
@@ -219,23 +223,23 @@ class Loop {
     std::vector<int> order(cost.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost[a] < cost[b]; });
-    order.resize(std::min<size_t>(order.size(), kMergeCandidates));
     merge_ = std::make_unique<MergePoint>(
         MergePoint{std::move(met), met_iteration, classes_.copy(), current.V, alpha, beta, std::move(order), 0, false});
     met = Panelization{};
   }
 
-  // From the saved point, removes the next candidate class; false when none is left to try.
-  bool try_next_merge(Mesh& current, double& alpha, double& beta) {
+  // From the saved point, removes the next candidate class; false when none is left to try or
+  // the merge budget is spent.
+  bool try_next_merge(Mesh& current, double& alpha, double& beta, int iteration) {
     MergePoint& m = *merge_;
     if (m.tried >= static_cast<int>(m.candidates.size())) return false;
+    if (iteration - growth_iterations_ >= std::max(kMinMergeIterations, growth_iterations_)) return false;
     const int k = m.candidates[m.tried++];
     classes_ = m.classes.copy();
     current.V = m.vertices;
     alpha = m.alpha;
     beta = m.beta;
-    classes_.set_surface(current);
-    classes_.remove_class(k);
+    classes_.remove_class(k);  // the copy already holds that surface's faces
     classes_.run_kmeans(3);
     m.attempt_open = true;
     return true;
@@ -393,6 +397,7 @@ class Loop {
   std::unique_ptr<internal::SurfaceOracle> oracle_;
   std::unique_ptr<internal::PoissonSystem> system_;
   std::unique_ptr<MergePoint> merge_;  // set once ε has been met and classes are being merged
+  int growth_iterations_ = 0;          // the iteration that first met ε
   std::vector<int> boundary_vertices_;
   std::vector<int> foot_face_;         // per face: the reference face of its last closest point
   Eigen::MatrixX3d foot_point_;        // …and that point (at first the face's own centroid)
