@@ -1,6 +1,7 @@
 // Prints the README's rationalize results table: one row per built-in example and tolerance,
 // compared with the seed's Table II. Usage: rationalize_table [NAME:TOLERANCE%:MAX_TYPES ...]
-// (default: the rows of the README). Also `--fig26 NAME TYPES` compares incremental and fixed.
+// (default: the rows of the README; each incremental row is also run without merging classes, the
+// "growth alone" column). Also `--fig26 NAME TYPES` compares incremental and fixed.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -26,8 +27,8 @@ struct Row {
 };
 
 void print_header() {
-  std::printf("| shape | triangles | ε (%% diag) | mode | classes | custom | mean corner dev (%%) | RMS corner dev (%%) | max joint dev (%%) | surface dev max (%%) | met | iterations | seconds |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| shape | triangles | ε (%% diag) | mode | classes | growth alone | custom | mean corner dev (%%) | RMS corner dev (%%) | max joint dev (%%) | surface dev max (%%) | met | iterations | seconds |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 }
 
 void run_row(const Row& row) {
@@ -52,9 +53,17 @@ void run_row(const Row& row) {
                    s.mean_joint_dev, s.energy, s.seconds);
     };
   const RationalizeResult r = rationalize(mesh, topology, options);
+  // The same run without merging classes once ε is met: what growth alone needs.
+  std::string grown = "—";
+  if (options.mode == RationalizeMode::incremental) {
+    options.merge_types = false;
+    options.on_iteration = nullptr;
+    const RationalizeResult g = rationalize(mesh, topology, options);
+    grown = std::to_string(g.class_types) + (g.met_tolerance ? "" : " (not met)");
+  }
   const double pct = 100.0 / r.diagonal;
-  std::printf("| %s | %d | %.3f | %s | %d | %d | %.4f | %.4f | %.4f | %.4f | %s | %d | %.2f |\n", row.shape.c_str(),
-              static_cast<int>(mesh.F.rows()), row.tolerance_percent, row.mode.c_str(), r.class_types, r.custom_panels,
+  std::printf("| %s | %d | %.3f | %s | %d | %s | %d | %.4f | %.4f | %.4f | %.4f | %s | %d | %.2f |\n", row.shape.c_str(),
+              static_cast<int>(mesh.F.rows()), row.tolerance_percent, row.mode.c_str(), r.class_types, grown.c_str(), r.custom_panels,
               r.corner_dev.mean * pct, r.corner_dev.rms * pct, r.max_joint_dev * pct, r.surface_dev_max * pct,
               r.met_tolerance ? "yes" : "no", r.iterations, r.seconds_total);
   std::fflush(stdout);
@@ -121,7 +130,9 @@ int main(int argc, char** argv) {
     rows.push_back(row);
   }
   if (rows.empty())
-    rows = {{"dome", 0.1, 6}, {"membrane", 0.1, 10}, {"genus3", 0.2, 64}};
+    rows = {{"dome", 0.1, 6},       {"dome", 0.1, 64},     {"dome", 0.05, 64},   {"membrane", 0.1, 64},
+            {"membrane", 0.05, 64}, {"genus3", 0.2, 64},   {"genus3", 0.1, 64},  {"torus", 0.1, 64},
+            {"hypar", 0.05, 64},    {"membrane", 0.05, 10, "fixed", 10}};
   print_header();
   for (const Row& row : rows) run_row(row);
 }
