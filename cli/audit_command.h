@@ -9,7 +9,7 @@ namespace tessella {
 /// `tessella audit PKG [--tolerance T]` (DESIGN.md §7).
 struct AuditCommandOptions {
   std::string package_folder;
-  std::string tolerance;  ///< empty: the absolute ε stored in the package's audit.json
+  std::string tolerance = {};  ///< empty: the absolute ε stored in the package's audit.json
 };
 
 struct AuditCommandResult {

@@ -6,13 +6,13 @@
 namespace tessella {
 
 struct PackageOptions {
-  Tolerance tolerance;              ///< ε of the joint audit
+  Tolerance tolerance = {};         ///< ε of the joint audit
   double diagonal = 0.0;            ///< the input's bounding-box diagonal (model units); 0: the surface's
   double member_tolerance_mm = 1.0; ///< member lengths within this share a member type
   bool allow_mirror = true;         ///< false: a turned-over (back) panel is an error
   double surface_dev_max = 0.0;     ///< optimized surface to the input, from the run (model units)
   double surface_dev_mean = 0.0;
-  JobInfo job;                      ///< copied into the package; job.units converts member_tolerance_mm
+  JobInfo job = {};                 ///< copied into the package; job.units converts member_tolerance_mm
 };
 
 /// The fabrication package of DESIGN.md §5 as plain data: types reordered and named (order_types),

@@ -69,13 +69,6 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   return ticks;
 }
 
-// The smallest 1-2-5 tick at or above `value` (> 0), so histogram ranges end on a tick.
-double nice_ceiling(double value) {
-  const std::vector<double> ticks = nice_ticks(0.0, value, 8);
-  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : value;
-  return std::ceil(value / step - 1e-9) * step;
-}
-
 // The largest 1, 2 or 5 × 10^k at or below `value` (> 0): a scale bar length.
 double nice_floor(double value) {
   const double magnitude = std::pow(10.0, std::floor(std::log10(value)));

@@ -571,7 +571,7 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
     int e = 0;
     int vertex[4] = {0, 0, 0, 0};
     int block[16] = {};
-    Eigen::Vector3d normal_p, normal_q;  // input orientations of the two faces
+    Eigen::Vector3d normal_p = Eigen::Vector3d::Zero(), normal_q = Eigen::Vector3d::Zero();  // input orientations of the two faces
   };
   struct FaceTerm {
     int vertex[3] = {0, 0, 0};

@@ -40,7 +40,7 @@ struct IterationStats {
 };
 
 struct RationalizeOptions {
-  Tolerance tolerance;                    ///< ε on the max joint deviation (default 0.05 % of the diagonal)
+  Tolerance tolerance = {};               ///< ε on the max joint deviation (default 0.05 % of the diagonal)
   RationalizeMode mode = RationalizeMode::incremental;
   int types = 1;                          ///< fixed: the class count; incremental: the starting count
   int max_types = 64;                     ///< incremental never goes past this
@@ -60,7 +60,7 @@ struct RationalizeOptions {
   bool merge_types = true;
   Tolerance max_surface_dev = {0.0, false};  ///< > 0: raise α and β ×10 (up to 4 times) until the
                                              ///< surface stays this close to the input
-  std::function<void(const IterationStats&)> on_iteration;  ///< progress; called once per iteration
+  std::function<void(const IterationStats&)> on_iteration = {};  ///< progress; called once per iteration
 };
 
 struct RationalizeResult {

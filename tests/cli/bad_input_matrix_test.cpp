@@ -541,7 +541,7 @@ TEST_P(AcceptedInput, exits_0_writes_the_output_and_warns_on_stderr) {
   const fs::path output = dir / output_of(as_row);
   const fs::path written = row.command == "fair" ? output : output / "rationalization.json";
   EXPECT_TRUE(fs::is_regular_file(written)) << written;
-  if (row.command == "run") EXPECT_TRUE(fs::is_regular_file(output / "audit.json"));
+  if (row.command == "run") { EXPECT_TRUE(fs::is_regular_file(output / "audit.json")); }
   EXPECT_EQ(leftover_temporaries(dir), std::vector<std::string>{});
 }
 

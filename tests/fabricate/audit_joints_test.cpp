@@ -118,7 +118,7 @@ TEST(AuditJoints, summary_statistics_match_their_definitions) {
   ASSERT_EQ(s.worst.size(), 20u);
   for (size_t i = 1; i < s.worst.size(); ++i) {
     EXPECT_GE(s.worst[i - 1].dev, s.worst[i].dev);
-    if (s.worst[i - 1].dev == s.worst[i].dev) EXPECT_LT(s.worst[i - 1].joint_id, s.worst[i].joint_id);
+    if (s.worst[i - 1].dev == s.worst[i].dev) { EXPECT_LT(s.worst[i - 1].joint_id, s.worst[i].joint_id); }
   }
   EXPECT_EQ(s.worst[0].dev, s.dev_max);
   double corner_max = 0;

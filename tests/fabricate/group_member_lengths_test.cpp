@@ -16,9 +16,9 @@ void expect_grouping_contract(const std::vector<double>& lengths, double toleran
   ASSERT_EQ(group.size(), lengths.size());
   for (size_t i = 0; i < lengths.size(); ++i)
     for (size_t j = 0; j < lengths.size(); ++j) {
-      if (std::abs(lengths[i] - lengths[j]) <= tolerance) EXPECT_EQ(group[i], group[j]) << i << " " << j;
-      if (group[i] != group[j]) EXPECT_GT(std::abs(lengths[i] - lengths[j]), tolerance);
-      if (group[i] < group[j]) EXPECT_LT(lengths[i], lengths[j]);
+      if (std::abs(lengths[i] - lengths[j]) <= tolerance) { EXPECT_EQ(group[i], group[j]) << i << " " << j; }
+      if (group[i] != group[j]) { EXPECT_GT(std::abs(lengths[i] - lengths[j]), tolerance); }
+      if (group[i] < group[j]) { EXPECT_LT(lengths[i], lengths[j]); }
     }
   const int groups = group.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
   for (int g = 0; g < groups; ++g) {

@@ -179,8 +179,9 @@ TEST(AssemblyGlb, site_coordinates_in_millimetres_move_to_a_whole_metre_project_
   }
   // The audit surface's float32 positions stay near the project origin, so they keep precision.
   for (const json& accessor : gltf["accessors"])
-    if (accessor.contains("max"))
+    if (accessor.contains("max")) {
       for (const json& bound : accessor["max"]) EXPECT_LT(std::fabs(bound.get<double>()), 20.0);
+    }
 }
 
 TEST(AssemblyGlb, audit_scene_is_separate_and_coloured_by_joint_deviation_over_the_tolerance) {

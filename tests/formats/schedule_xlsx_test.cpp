@@ -82,7 +82,7 @@ TEST_F(ScheduleXlsx, openpyxl_finds_every_sheet_with_frozen_header_and_id_column
     const int last_row = s["max_row"].get<int>();
     EXPECT_EQ(s["auto_filter"], "A1:" + column_letters(s["max_column"].get<int>()) + std::to_string(last_row))
         << name;
-    if (rows.count(name)) EXPECT_EQ(s["rows"].size(), rows.at(name)) << name;
+    if (rows.count(name)) { EXPECT_EQ(s["rows"].size(), rows.at(name)) << name; }
   }
   const json& panels = *sheet(*book_, "Panels");
   EXPECT_EQ(panels["headers"][0], "Panel ID");
@@ -100,12 +100,13 @@ TEST_F(ScheduleXlsx, numbers_are_numbers_and_every_fractional_column_names_its_u
       const std::string header = s["headers"][c];
       bool any_fraction = false;
       for (const json& row : s["rows"]) {
-        if (header.find("[mm]") != std::string::npos || header.find("[m²]") != std::string::npos)
+        if (header.find("[mm]") != std::string::npos || header.find("[m²]") != std::string::npos) {
           EXPECT_TRUE(row[c].is_number()) << s["name"] << " " << header << " " << row[c];
+        }
         if (row[c].is_number_float() && row[c].get<double>() != std::floor(row[c].get<double>()))
           any_fraction = true;
       }
-      if (any_fraction) EXPECT_NE(header.find('['), std::string::npos) << s["name"] << ": " << header;
+      if (any_fraction) { EXPECT_NE(header.find('['), std::string::npos) << s["name"] << ": " << header; }
     }
   }
 }
@@ -287,10 +288,10 @@ TEST(ScheduleXlsxFile, tables_longer_than_a_sheet_continue_on_numbered_sheets_wi
       EXPECT_EQ(s["auto_filter"], "A1:" + column_letters(s["max_column"].get<int>()) +
                                       std::to_string(s["max_row"].get<int>()))
           << title;
-      if (name != "Summary") EXPECT_LE(static_cast<long>(s["rows"].size()), data_rows) << title;
+      if (name != "Summary") { EXPECT_LE(static_cast<long>(s["rows"].size()), data_rows) << title; }
       for (const json& row : s["rows"]) rows.push_back(row);
     }
-    if (name != "Summary") EXPECT_EQ(rows, whole["rows"]) << name;
+    if (name != "Summary") { EXPECT_EQ(rows, whole["rows"]) << name; }
   }
 
   // The Summary's totals cover every sheet of their table: same values, formulas that say so.

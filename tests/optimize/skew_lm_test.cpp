@@ -91,7 +91,7 @@ TEST(BlockLevenbergMarquardt, solves_linear_least_squares_and_respects_projector
   EXPECT_LT((X - VertexMatrix(target)).cwiseAbs().maxCoeff(), 1e-6);
   ASSERT_FALSE(steps.empty());
   for (size_t i = 1; i < steps.size(); ++i)
-    if (steps[i].is_accepted) EXPECT_LE(steps[i].cost, steps[i - 1].cost * (1.0 + 1e-15));
+    if (steps[i].is_accepted) { EXPECT_LE(steps[i].cost, steps[i - 1].cost * (1.0 + 1e-15)); }
 
   std::vector<Eigen::Matrix3d> constrained = free;
   constrained[5].setZero();

@@ -73,7 +73,7 @@ TEST(TriangleDistance, turned_over_copies_are_at_zero_distance_only_when_mirrori
     const Eigen::Vector3d l(
         (p.row(1) - p.row(0)).norm(), (p.row(2) - p.row(1)).norm(), (p.row(0) - p.row(2)).norm());
     const double min_length_gap = std::min({std::abs(l(0) - l(1)), std::abs(l(1) - l(2)), std::abs(l(2) - l(0))});
-    if (min_length_gap > 0.05) EXPECT_GT(triangle_distance(p, q, false).squared_distance, 1e-6);
+    if (min_length_gap > 0.05) { EXPECT_GT(triangle_distance(p, q, false).squared_distance, 1e-6); }
   }
 }
 
