@@ -135,6 +135,7 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
                                                     .job = job});
   Package& package = result.package;
   package.history = info.history;
+  package.result_iteration = info.result_iteration;
   result.pass = package.audit.pass;
 
   StagedFolder staged(options.output);

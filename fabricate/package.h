@@ -133,6 +133,9 @@ struct Package {
   std::vector<Member> members;
   AuditSummary audit;
   std::vector<IterationRecord> history;
+  /// The history entry whose panels these are (0: the last). With class merging, later entries are
+  /// attempts with fewer classes that did not meet ε.
+  int result_iteration = 0;
 };
 
 }  // namespace tessella

@@ -107,6 +107,7 @@ PackageFolder read_package(const std::string& folder) {
   Package& package = result.package;
   package.panelization = std::move(run.panelization);
   package.history = result.run.history;
+  package.result_iteration = result.run.result_iteration;
   package.job.input_path = result.run.input_path;
   package.job.input_sha256 = result.run.input_sha256;
   package.job.units = result.run.units;

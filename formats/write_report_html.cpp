@@ -226,6 +226,7 @@ dl.definitions dd { margin: 0; }
 .figure .point-mean { fill: #2f5fa8; }
 .figure .epsilon { stroke: var(--pass); stroke-width: 1.5; stroke-dasharray: 4 3; }
 .figure .epsilon-label { fill: var(--pass); font-weight: 600; }
+.figure .kept { stroke: var(--muted); stroke-width: 1; stroke-dasharray: 2 3; }
 .figure .marker { fill: none; stroke: #111; stroke-width: 1.5; }
 .caption { color: var(--muted); font-size: 12px; margin: 0 0 8px 0; }
 .swatch { display: inline-block; width: 14px; height: 14px; border-radius: 3px; border: 1px solid #0003;
@@ -583,8 +584,18 @@ section.new-page { break-before: page; page-break-before: always; }
         << exact(r.max_joint_dev * mm_) << "\" data-mean-mm=\"" << exact(r.mean_joint_dev * mm_) << "\"/>"
         << "<circle class=\"point-mean\" cx=\"" << px(x_of(r.iteration)) << "\" cy=\""
         << px(y_of(r.mean_joint_dev * mm_)) << "\" r=\"2.5\"/>\n";
+    // The iteration whose panels the package holds: with class merging, the iterations after it
+    // tried fewer classes and did not meet ε. Marked, and the labels give its figures.
+    const IterationRecord* kept_record = &p_.history.back();
+    for (const IterationRecord& r : p_.history)
+      if (r.iteration == p_.result_iteration) kept_record = &r;
+    const IterationRecord& end = *kept_record;
+    const bool kept_before_end = &end != &p_.history.back();
+    if (kept_before_end)
+      s << "<line class=\"kept\" x1=\"" << px(x_of(end.iteration)) << "\" x2=\"" << px(x_of(end.iteration))
+        << "\" y1=\"" << px(top) << "\" y2=\"" << px(top + plot_h) << "\" data-key=\"kept_iteration\" data-value=\""
+        << end.iteration << "\"/>\n";
     // End labels for the two series and ε, pushed apart vertically so they never overlap.
-    const IterationRecord& end = p_.history.back();
     struct Label {
       double y;
       std::string css, text;
@@ -603,7 +614,14 @@ section.new-page { break-before: page; page-break-before: always; }
       << "\" y=\"" << px(H - 6) << "\" text-anchor=\"middle\">iteration</text>\n<text class=\"axis-label\" "
       << "transform=\"translate(16 " << px(top + plot_h / 2) << ") rotate(-90)\" text-anchor=\"middle\">joint "
       << "deviation [mm]</text>\n</svg>\n<p class=\"caption\">" << p_.history.size() << " iterations; "
-      << p_.history.front().types << " → " << end.types << " types.</p>\n</section>\n";
+      << p_.history.front().types << " → " << end.types << " types";
+    if (kept_before_end) {
+      int most = 0;
+      for (const IterationRecord& r : p_.history) most = std::max(most, r.types);
+      s << " (up to " << most << " while growing, then merged); the panels are those of iteration " << end.iteration
+        << " (marked), the last to meet ε — the iterations after it tried fewer types";
+    }
+    s << ".</p>\n</section>\n";
   }
 
   void drawings(std::ostream& s) const {

@@ -40,6 +40,35 @@ TEST(RationalizeCommand, reported_max_joint_deviation_equals_the_one_recomputed_
   EXPECT_EQ(run.info.history.size(), static_cast<size_t>(run.info.iterations));
 }
 
+// Class merging is the default; --no-merge keeps growth alone. Both are recorded in the run
+// folder, and status.result_iteration names the history entry of the panels written.
+TEST(RationalizeCommand, no_merge_keeps_every_grown_class_and_the_run_folder_says_which_iterate_it_holds) {
+  const auto dir = fresh_temp_dir("rationalize_merge");
+  const auto input = example_file(dir, "membrane");
+  RunFolder runs[2];
+  for (int merge = 0; merge < 2; ++merge) {
+    const auto out = dir / (merge ? "merged" : "grown");
+    const auto r = run_tessella("rationalize '" + input.string() + "' --tolerance 0.1% --quiet" +
+                                (merge ? "" : " --no-merge") + " -o '" + out.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    runs[merge] = read_run_folder(out.string());
+    const RunInfo& info = runs[merge].info;
+    EXPECT_NE(info.options_json.find(merge ? "\"merge_types\":true" : "\"merge_types\":false"), std::string::npos)
+        << info.options_json;
+    ASSERT_GE(info.result_iteration, 1);
+    ASSERT_LE(info.result_iteration, static_cast<int>(info.history.size()));
+    const IterationRecord& kept = info.history[info.result_iteration - 1];
+    EXPECT_EQ(kept.types, static_cast<int>(runs[merge].panelization.types.size()));
+    const double recomputed =
+        joint_deviations(runs[merge].panelization, build_topology(runs[merge].panelization.surface)).max;
+    EXPECT_NEAR(kept.max_joint_dev, recomputed, 1e-9 * info.input_diagonal);
+    EXPECT_NEAR(info.max_joint_dev, recomputed, 1e-9 * info.input_diagonal);
+    EXPECT_LE(recomputed, 0.001 * info.input_diagonal * (1 + 1e-12));
+  }
+  EXPECT_LE(runs[1].panelization.types.size(), runs[0].panelization.types.size());
+  EXPECT_EQ(runs[0].info.result_iteration, static_cast<int>(runs[0].info.history.size()));
+}
+
 TEST(RationalizeCommand, same_input_and_options_give_byte_identical_outputs) {
   const auto dir = fresh_temp_dir("rationalize_determinism");
   const auto input = example_file(dir, "dome");

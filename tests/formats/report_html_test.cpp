@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
+#include <string>
 
 #include "core/errors.h"
 #include "formats/write_package_tables.h"
@@ -157,6 +159,36 @@ TEST(ReportHtml, failing_package_shows_a_fail_banner_with_the_violation_count) {
   EXPECT_NE(banner.find(std::to_string(package.audit.violations) + " of " + std::to_string(package.audit.joints)),
             std::string::npos)
       << banner;
+}
+
+// With class merging the history goes on past the iteration whose panels the package holds
+// (failed attempts with fewer types): the plot marks that iteration and its labels are its figures.
+TEST(ReportHtml, marks_the_kept_iteration_when_merge_attempts_follow_it) {
+  Package package = vault_package({});
+  const IterationRecord kept = package.history.back();
+  for (int k = 1; k <= 3; ++k) {
+    IterationRecord attempt = kept;
+    attempt.iteration = kept.iteration + k;
+    attempt.types = kept.types - 1;
+    attempt.max_joint_dev = kept.max_joint_dev * 3.0;
+    package.history.push_back(attempt);
+  }
+  package.result_iteration = kept.iteration;
+  const auto dir = testing::fresh_temp_dir("report_html_kept");
+  write_report_html((dir / "report.html").string(), package);
+  const json report = testing::read_report(dir / "report.html");
+  ASSERT_FALSE(report.is_null());
+  EXPECT_EQ(report["keys"]["kept_iteration"], std::to_string(kept.iteration));
+  EXPECT_EQ(report["convergence"].size(), package.history.size());  // every iteration is still drawn
+  const std::string html = testing::read_file(dir / "report.html");
+  char label[64];
+  std::snprintf(label, sizeof label, "max %.3f", kept.max_joint_dev * 1000.0);
+  EXPECT_NE(html.find(label), std::string::npos) << label;
+  EXPECT_NE(html.find("the panels are those of iteration " + std::to_string(kept.iteration)), std::string::npos);
+  // Without attempts after it, nothing is marked.
+  package.history.resize(package.history.size() - 3);
+  write_report_html((dir / "plain.html").string(), package);
+  EXPECT_FALSE(testing::read_report(dir / "plain.html")["keys"].contains("kept_iteration"));
 }
 
 TEST(ReportHtml, two_panels_without_history_still_give_a_well_formed_report) {
