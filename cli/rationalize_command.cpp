@@ -108,9 +108,10 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
     if (common.quiet) return;
     if (s.iteration % 10 != 1) return;
     char line[256];
-    std::snprintf(line, sizeof line, "iteration %5d  classes %3d  max joint dev %.6g  mean %.6g  %.1f s", s.iteration,
+    std::snprintf(line, sizeof line, "iteration %5d  classes %3d  max joint dev %.6g  mean %.6g  %.1f s%s", s.iteration,
                   s.types, s.max_joint_dev, s.mean_joint_dev,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(),
+                  s.merging ? "  (merging: trying one class fewer)" : "");
     std::cerr << line << '\n';
   };
   RationalizeResult result = rationalize(start, input.topology, options);

@@ -86,6 +86,7 @@ class Loop {
       const auto iteration_start = Clock::now();
       IterationStats stats;
       stats.iteration = iteration;
+      stats.merging = attempt_open();
 
       auto t = Clock::now();
       classes_.set_surface(current, false);  // assign() recomputes the distances

@@ -36,6 +36,7 @@ struct IterationStats {
   double energy = 0.0;          ///< E of §3.4 at the iterate, in the unit-diagonal frame
   double seconds = 0.0;         ///< this iteration's wall time
   int solver_iterations = 0;    ///< conjugate-gradient steps of the global solve (0 when none)
+  bool merging = false;         ///< an attempt with one class fewer than the last count that met ε
   IterationTimings timings;
 };
 

@@ -51,6 +51,10 @@ TEST(Rationalize, merging_classes_after_growth_meets_epsilon_with_no_more_classe
   const IterationStats& kept = merged.history[merged.result_iteration - 1];
   EXPECT_EQ(kept.types, merged.class_types);
   EXPECT_NEAR(kept.max_joint_dev, merged.max_joint_dev, 1e-12 * merged.diagonal);
+  for (int i = merged.result_iteration; i < merged.iterations; ++i) {
+    EXPECT_TRUE(merged.history[i].merging) << "iteration " << i + 1;  // failed attempts only
+  }
+  for (const IterationStats& s : grown.history) EXPECT_FALSE(s.merging);
   // Without merging the returned panels are those of the last iteration.
   EXPECT_EQ(grown.result_iteration, grown.iterations);
 }
