@@ -4,6 +4,7 @@
 #include <array>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -51,6 +52,16 @@ struct CongruenceClasses::State {
   bool match_current = false;
 
   int face_count() const { return static_cast<int>(faces.size()); }
+
+  // Each canonical in the plane, with its sorted edge lengths (for the distance lower bound).
+  std::pair<std::vector<PlanarCanonical>, std::vector<std::array<double, 3>>> planar_canonicals() const {
+    std::pair<std::vector<PlanarCanonical>, std::vector<std::array<double, 3>>> out;
+    for (const auto& t : types) {
+      out.first.push_back(internal::make_planar(t));
+      out.second.push_back(sorted_edge_lengths(out.first.back().c));
+    }
+    return out;
+  }
 
   std::vector<std::vector<const PlanarTriangle*>> members_by_type() const {
     std::vector<std::vector<const PlanarTriangle*>> members(types.size());
@@ -150,12 +161,7 @@ std::vector<double> CongruenceClasses::removal_costs() const {
   const State& s = *state_;
   const int type_count = static_cast<int>(s.types.size());
   if (type_count < 2) throw InvalidInput("removal_costs: needs at least two classes");
-  std::vector<PlanarCanonical> canonicals;
-  std::vector<std::array<double, 3>> lengths;
-  for (const auto& t : s.types) {
-    canonicals.push_back(internal::make_planar(t));
-    lengths.push_back(sorted_edge_lengths(canonicals.back().c));
-  }
+  const auto [canonicals, lengths] = s.planar_canonicals();
   // Per face: the rise of its distance when its class is gone, i.e. the nearest other class's.
   std::vector<double> rise(s.face_count(), 0.0);
   tbb::parallel_for(tbb::blocked_range<int>(0, s.face_count(), 512), [&](const tbb::blocked_range<int>& r) {
@@ -195,12 +201,7 @@ void CongruenceClasses::set_custom_faces(const std::vector<char>& is_custom) {
 int CongruenceClasses::assign() {
   State& s = *state_;
   const int type_count = static_cast<int>(s.types.size());
-  std::vector<PlanarCanonical> canonicals;
-  std::vector<std::array<double, 3>> lengths;
-  for (const auto& t : s.types) {
-    canonicals.push_back(internal::make_planar(t));
-    lengths.push_back(sorted_edge_lengths(canonicals.back().c));
-  }
+  const auto [canonicals, lengths] = s.planar_canonicals();
   std::vector<int> changed(s.face_count(), 0);
   std::vector<int> previous = s.type_of_face;
   tbb::parallel_for(tbb::blocked_range<int>(0, s.face_count(), 512), [&](const tbb::blocked_range<int>& r) {
