@@ -32,13 +32,14 @@ RationalizeOptions to_options(const RationalizeCommandOptions& o, const Toleranc
   r.custom_share = o.custom_share;
   r.minimize_types = o.min_types;
   r.merge_types = !o.no_merge;
+  r.merge_budget = o.merge_budget;
   return r;
 }
 
 std::string options_json(const RationalizeCommandOptions& o) {
   nlohmann::ordered_json j = {{"command", "rationalize"}, {"tolerance", o.tolerance},   {"mode", o.mode},
                               {"types", o.types},          {"max_types", o.max_types},   {"min_types", o.min_types},
-                              {"merge_types", !o.no_merge},
+                              {"merge_types", !o.no_merge}, {"merge_budget", o.merge_budget},
                               {"allow_mirror", !o.no_mirror}, {"custom_share", o.custom_share},
                               {"fairness", o.fairness},    {"alpha", o.alpha},           {"beta", o.beta},
                               {"max_iterations", o.max_iterations}, {"weights", o.weights}, {"fair", o.fair},
@@ -61,6 +62,10 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
   command.add_flag("--min-types", o.min_types, "search for the least class count that meets ε");
   command.add_flag("--no-merge", o.no_merge,
                    "incremental: keep every class added, without trying to merge classes once ε is met");
+  command.add_option("--merge-budget", o.merge_budget,
+                     "merging may take this many times the iterations growth took (more: fewer classes, slower)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   command.add_flag("--no-mirror", o.no_mirror, "panels keep their front face outward");
   command.add_option("--custom-share", o.custom_share, "share of panels that may stay unique (0–1)")
       ->capture_default_str()

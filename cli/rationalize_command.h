@@ -16,6 +16,7 @@ struct RationalizeCommandOptions {
   int max_types = 64;
   bool min_types = false;
   bool no_merge = false;  ///< keep every class the incremental growth added
+  double merge_budget = 1.0;  ///< merging's iterations as a multiple of growth's
   bool no_mirror = false;
   double custom_share = 0.0;
   double fairness = 0.1;

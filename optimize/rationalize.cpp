@@ -35,6 +35,8 @@ void check_options(const Mesh& input, const RationalizeOptions& o) {
   if (o.fairness < 0 || o.fairness > 1) throw InvalidInput("--fairness must be between 0 and 1");
   if (o.custom_share < 0 || o.custom_share >= 1) throw InvalidInput("--custom-share must be in [0, 1)");
   if (o.alpha < 0 || o.beta < 0) throw InvalidInput("alpha and beta must not be negative");
+  if (!(o.merge_budget >= 0) || !std::isfinite(o.merge_budget))
+    throw InvalidInput("--merge-budget must be a finite number >= 0");
 }
 
 // Rotation by `angle` about unit `axis` (Rodrigues).
@@ -209,8 +211,9 @@ class Loop {
     bool attempt_open = false;    // a class was removed since, and ε is not met again yet
   };
 
-  // Merging may take as many iterations as growth did (at least kMinMergeIterations): each failed
-  // attempt costs a stall's worth of iterations, and most removable classes come early by cost.
+  // Merging may take options_.merge_budget × the iterations growth took, and at least
+  // kMinMergeIterations: each failed attempt costs a stall's worth of iterations, and most removable
+  // classes come early by cost.
   static constexpr int kMinMergeIterations = 50;
 
   bool may_merge(int custom_budget) const {
@@ -234,7 +237,8 @@ class Loop {
   bool try_next_merge(Mesh& current, double& alpha, double& beta, int iteration) {
     MergePoint& m = *merge_;
     if (m.tried >= static_cast<int>(m.candidates.size())) return false;
-    if (iteration - growth_iterations_ >= std::max(kMinMergeIterations, growth_iterations_)) return false;
+    const double budget = std::max<double>(kMinMergeIterations, options_.merge_budget * growth_iterations_);
+    if (iteration - growth_iterations_ >= budget) return false;
     const int k = m.candidates[m.tried++];
     classes_ = m.classes.copy();
     current.V = m.vertices;

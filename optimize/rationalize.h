@@ -59,6 +59,9 @@ struct RationalizeOptions {
   /// Incremental mode: once ε is met, remove the cheapest class and iterate on; repeat while ε is
   /// met again before progress stalls (the last count that met it is returned).
   bool merge_types = true;
+  /// Merging may take this many times the iterations growth took (and at least 50): more finds
+  /// fewer classes, slowly (the same attempts in the same order, continued).
+  double merge_budget = 1.0;
   Tolerance max_surface_dev = {0.0, false};  ///< > 0: raise α and β ×10 (up to 4 times) until the
                                              ///< surface stays this close to the input
   std::function<void(const IterationStats&)> on_iteration = {};  ///< progress; called once per iteration

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/errors.h"
 #include "examples/examples.h"
 #include "optimize/internal/surface_oracle.h"
 #include "tests/support/random_geometry.h"
@@ -57,6 +58,24 @@ TEST(Rationalize, merging_classes_after_growth_meets_epsilon_with_no_more_classe
   for (const IterationStats& s : grown.history) EXPECT_FALSE(s.merging);
   // Without merging the returned panels are those of the last iteration.
   EXPECT_EQ(grown.result_iteration, grown.iterations);
+}
+
+// A larger merge budget continues the same attempts in the same order: never more classes, and
+// the iterations up to the smaller budget's end are the same ones.
+TEST(Rationalize, a_larger_merge_budget_never_ends_with_more_classes) {
+  const Mesh mesh = make_example("dome");
+  const Topology topology = build_topology(mesh);
+  const RationalizeResult one = rationalize(mesh, topology, {.tolerance = {0.002, true}, .merge_budget = 1.0});
+  const RationalizeResult three = rationalize(mesh, topology, {.tolerance = {0.002, true}, .merge_budget = 3.0});
+  ASSERT_TRUE(one.met_tolerance);
+  ASSERT_TRUE(three.met_tolerance);
+  EXPECT_LE(three.class_types, one.class_types);
+  EXPECT_GE(three.iterations, one.iterations);
+  for (int i = 0; i < one.result_iteration; ++i) {
+    EXPECT_EQ(three.history[i].types, one.history[i].types) << "iteration " << i + 1;
+    EXPECT_EQ(three.history[i].max_joint_dev, one.history[i].max_joint_dev) << "iteration " << i + 1;
+  }
+  EXPECT_THROW(rationalize(mesh, topology, {.merge_budget = -1.0}), InvalidInput);
 }
 
 TEST(Rationalize, keeps_topology_and_places_panels_exactly_congruent_to_their_type) {
