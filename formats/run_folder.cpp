@@ -402,6 +402,9 @@ RunFolder read_run_folder(const std::string& folder) {
   // Folders written before these fields existed lack them: 0, "unknown".
   if (status.is_object() && status.contains("result_iteration")) {
     info.result_iteration = reader.int_value(status, "result_iteration", "status.");
+    if (info.result_iteration < 0 || info.result_iteration > static_cast<int>(info.history.size()))
+      reader.fail("status.result_iteration " + std::to_string(info.result_iteration) +
+                  " is not an entry of the history (" + std::to_string(info.history.size()) + " entries)");
     info.max_joint_dev = reader.real(status, "max_joint_dev", "status.");
     info.mean_joint_dev = reader.real(status, "mean_joint_dev", "status.");
   }

@@ -71,8 +71,7 @@ struct CongruenceClasses::State {
   }
 
   void update_distances() {
-    std::vector<PlanarCanonical> canonicals;
-    for (const auto& t : types) canonicals.push_back(internal::make_planar(t));
+    const std::vector<PlanarCanonical> canonicals = planar_canonicals().first;
     tbb::parallel_for(tbb::blocked_range<int>(0, face_count(), 1024), [&](const tbb::blocked_range<int>& r) {
       for (int f = r.begin(); f < r.end(); ++f) {
         if (type_of_face[f] < 0) {

@@ -123,8 +123,8 @@ class Loop {
         // a time where joints stalled, and the surface has moved since: some are no longer needed.
         if (!may_merge(custom_budget)) break;
         if (growth_iterations_ == 0) growth_iterations_ = iteration;
-        save_merge_point(current, alpha, beta, best, best_iteration);
-        if (!try_next_merge(current, alpha, beta, iteration)) {
+        save_merge_point(current, best, best_iteration);
+        if (!try_next_merge(current, iteration)) {
           best = std::move(merge_->met);
           break;
         }
@@ -143,7 +143,7 @@ class Loop {
         // it, and try removing the next class in line, until the candidates or the budget run out.
         stats.energy = classes_.total_distance();
         finish_iteration(stats, iteration_start, result);
-        if (!try_next_merge(current, alpha, beta, iteration)) {
+        if (!try_next_merge(current, iteration)) {
           best = std::move(merge_->met);
           best_iteration = merge_->met_iteration;
           merge_->attempt_open = false;
@@ -203,9 +203,10 @@ class Loop {
   struct MergePoint {
     Panelization met;             // the panels that met ε
     int met_iteration = 0;        // …and the iteration that placed them
-    CongruenceClasses classes;    // the classes then, and the surface and weights they had
+    // The classes and vertices then. α and β need no saving: no class is added once merging has
+    // begun (a stalled attempt returns here instead), so they no longer decay.
+    CongruenceClasses classes;
     Eigen::MatrixX3d vertices;
-    double alpha = 0.0, beta = 0.0;
     std::vector<int> candidates;  // classes to try removing, cheapest first
     int tried = 0;                // how many of them have been tried from this point
     bool attempt_open = false;    // a class was removed since, and ε is not met again yet
@@ -222,19 +223,19 @@ class Loop {
   }
 
   // ε holds: this state becomes the fallback, with its classes ordered by removal cost.
-  void save_merge_point(const Mesh& current, double alpha, double beta, Panelization& met, int met_iteration) {
+  void save_merge_point(const Mesh& current, Panelization& met, int met_iteration) {
     const std::vector<double> cost = classes_.removal_costs();
     std::vector<int> order(cost.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost[a] < cost[b]; });
     merge_ = std::make_unique<MergePoint>(
-        MergePoint{std::move(met), met_iteration, classes_.copy(), current.V, alpha, beta, std::move(order), 0, false});
+        MergePoint{std::move(met), met_iteration, classes_.copy(), current.V, std::move(order), 0, false});
     met = Panelization{};
   }
 
   // From the saved point, removes the next candidate class; false when none is left to try or
   // the merge budget is spent.
-  bool try_next_merge(Mesh& current, double& alpha, double& beta, int iteration) {
+  bool try_next_merge(Mesh& current, int iteration) {
     MergePoint& m = *merge_;
     if (m.tried >= static_cast<int>(m.candidates.size())) return false;
     const double budget = std::max<double>(kMinMergeIterations, options_.merge_budget * growth_iterations_);
@@ -242,8 +243,6 @@ class Loop {
     const int k = m.candidates[m.tried++];
     classes_ = m.classes.copy();
     current.V = m.vertices;
-    alpha = m.alpha;
-    beta = m.beta;
     classes_.remove_class(k);  // the copy already holds that surface's faces
     classes_.run_kmeans(3);
     m.attempt_open = true;

@@ -176,6 +176,9 @@ TEST(ReportHtml, marks_the_kept_iteration_when_merge_attempts_follow_it) {
   package.result_iteration = kept.iteration;
   const auto dir = testing::fresh_temp_dir("report_html_kept");
   write_report_html((dir / "report.html").string(), package);
+  const testing::CommandResult xml =
+      testing::run_command("xmllint --noout " + shell_quote((dir / "report.html").string()));
+  EXPECT_EQ(xml.exit_code, 0) << xml.err;
   const json report = testing::read_report(dir / "report.html");
   ASSERT_FALSE(report.is_null());
   EXPECT_EQ(report["keys"]["kept_iteration"], std::to_string(kept.iteration));
