@@ -33,14 +33,20 @@ void expect_mm(const json& report, const std::string& key, double model_value) {
   EXPECT_NEAR(value(report, key), expected, 1e-11 * std::max(1.0, std::fabs(expected))) << key;
 }
 
+// Writes the report of `package` to `html`, checks it with xmllint (well-formed XHTML) and reads
+// its data-key values back (tests/support/export_report_check.py); null when unreadable.
+json written_report(const std::filesystem::path& html, const Package& package) {
+  write_report_html(html.string(), package);
+  const testing::CommandResult xml = testing::run_command("xmllint --noout " + shell_quote(html.string()));
+  EXPECT_EQ(xml.exit_code, 0) << xml.err;
+  return testing::read_report(html);
+}
+
 TEST(ReportHtml, is_well_formed_and_self_contained) {
   const Package package = vault_package();
   const auto dir = testing::fresh_temp_dir("report_html_wellformed");
   const auto html = dir / "report.html";
-  write_report_html(html.string(), package);
-  const testing::CommandResult xml = testing::run_command("xmllint --noout " + shell_quote(html.string()));
-  EXPECT_EQ(xml.exit_code, 0) << xml.err;
-  const json report = testing::read_report(html);
+  const json report = written_report(html, package);
   ASSERT_FALSE(report.is_null());
   EXPECT_EQ(report["scripts"].get<int>(), 0);
   EXPECT_EQ(report["external"].get<int>(), 0);
@@ -175,11 +181,7 @@ TEST(ReportHtml, marks_the_kept_iteration_when_merge_attempts_follow_it) {
   }
   package.result_iteration = kept.iteration;
   const auto dir = testing::fresh_temp_dir("report_html_kept");
-  write_report_html((dir / "report.html").string(), package);
-  const testing::CommandResult xml =
-      testing::run_command("xmllint --noout " + shell_quote((dir / "report.html").string()));
-  EXPECT_EQ(xml.exit_code, 0) << xml.err;
-  const json report = testing::read_report(dir / "report.html");
+  const json report = written_report(dir / "report.html", package);
   ASSERT_FALSE(report.is_null());
   EXPECT_EQ(report["keys"]["kept_iteration"], std::to_string(kept.iteration));
   EXPECT_EQ(report["convergence"].size(), package.history.size());  // every iteration is still drawn
@@ -190,8 +192,7 @@ TEST(ReportHtml, marks_the_kept_iteration_when_merge_attempts_follow_it) {
   EXPECT_NE(html.find("the panels are those of iteration " + std::to_string(kept.iteration)), std::string::npos);
   // Without attempts after it, nothing is marked.
   package.history.resize(package.history.size() - 3);
-  write_report_html((dir / "plain.html").string(), package);
-  EXPECT_FALSE(testing::read_report(dir / "plain.html")["keys"].contains("kept_iteration"));
+  EXPECT_FALSE(written_report(dir / "plain.html", package)["keys"].contains("kept_iteration"));
 }
 
 TEST(ReportHtml, two_panels_without_history_still_give_a_well_formed_report) {
@@ -199,11 +200,7 @@ TEST(ReportHtml, two_panels_without_history_still_give_a_well_formed_report) {
   package.history.clear();
   ASSERT_EQ(package.joints.size(), 1u);
   const auto dir = testing::fresh_temp_dir("report_html_tiny");
-  write_report_html((dir / "report.html").string(), package);
-  const testing::CommandResult xml =
-      testing::run_command("xmllint --noout " + shell_quote((dir / "report.html").string()));
-  EXPECT_EQ(xml.exit_code, 0) << xml.err;
-  const json report = testing::read_report(dir / "report.html");
+  const json report = written_report(dir / "report.html", package);
   ASSERT_FALSE(report.is_null());
   EXPECT_EQ(report["keys"]["history"], "0");
   EXPECT_EQ(report["heat_map_joints"].size(), 1u);
