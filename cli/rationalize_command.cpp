@@ -29,10 +29,12 @@ RationalizeOptions to_options(const RationalizeCommandOptions& o, const Toleranc
   r.beta = o.beta;
   r.gradient_weights = o.weights == "cotangent" ? GradientWeights::cotangent : GradientWeights::uniform;
   r.max_iterations = o.max_iterations;
+  r.stall_iterations = o.stall_iterations;
   r.custom_share = o.custom_share;
   r.minimize_types = o.min_types;
   r.merge_types = !o.no_merge;
   r.merge_budget = o.merge_budget;
+  r.accelerate = !o.no_accel;
   return r;
 }
 
@@ -42,8 +44,8 @@ std::string options_json(const RationalizeCommandOptions& o) {
                               {"merge_types", !o.no_merge}, {"merge_budget", o.merge_budget},
                               {"allow_mirror", !o.no_mirror}, {"custom_share", o.custom_share},
                               {"fairness", o.fairness},    {"alpha", o.alpha},           {"beta", o.beta},
-                              {"max_iterations", o.max_iterations}, {"weights", o.weights}, {"fair", o.fair},
-                              {"max_surface_dev", o.max_surface_dev},
+                              {"max_iterations", o.max_iterations}, {"stall_iterations", o.stall_iterations}, {"weights", o.weights}, {"fair", o.fair},
+                              {"surface_tolerance", o.surface_tolerance}, {"accelerate", !o.no_accel},
                               {"units", o.common.units}};
   return j.dump();
 }
@@ -76,11 +78,17 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
   command.add_option("--alpha", o.alpha, "surface proximity weight")->capture_default_str()->check(CLI::NonNegativeNumber);
   command.add_option("--beta", o.beta, "boundary proximity weight")->capture_default_str()->check(CLI::NonNegativeNumber);
   command.add_option("--max-iterations", o.max_iterations, "iteration cap")->capture_default_str()->check(CLI::Range(1, std::numeric_limits<int>::max()));
+  command.add_option("--stall-iterations", o.stall_iterations,
+                     "iterations without 1 % progress before a class is added")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   command.add_option("--weights", o.weights, "gradient term weights: uniform (Σ corner deviations) or cotangent")
       ->capture_default_str()
       ->check(CLI::IsMember({"uniform", "cotangent"}));
-  command.add_option("--max-surface-dev", o.max_surface_dev,
-                     "hold the surface this close to the input (50mm, 0.1%): stiffens --alpha/--beta as needed");
+  command.add_option("--surface-tolerance,--max-surface-dev", o.surface_tolerance,
+                     "every vertex and panel corner within this of the input surface (50mm, 0.1%), or none")
+      ->capture_default_str();
+  command.add_flag("--no-accel", o.no_accel, "the plain loop, without Anderson acceleration (for comparison)");
   add_common_options(command, o.common);
 }
 
@@ -88,7 +96,8 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   check_output_folder(o.output);
   const LengthUnit units = parse_length_unit(o.common.units);
   const Tolerance tolerance = parse_tolerance(o.tolerance, units);
-  const Tolerance surface_bound = o.max_surface_dev.empty() ? Tolerance{0.0, false} : parse_tolerance(o.max_surface_dev, units);
+  const Tolerance surface_bound =
+      o.surface_tolerance == "none" ? Tolerance{0.0, false} : parse_tolerance(o.surface_tolerance, units);
   ThreadLimit threads(o.common.threads);
   LoadedInput input = load_input(o.input, o.common);
   const int faces = static_cast<int>(input.mesh.F.rows());
@@ -104,7 +113,7 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
     report(o.common, "fair: skew-faired the input before rationalizing");
   }
   RationalizeOptions options = to_options(o, tolerance);
-  if (!o.max_surface_dev.empty()) options.max_surface_dev = surface_bound;
+  options.surface_tolerance = surface_bound;
   // A cap above the face count caps nothing; the default (64) is above it for small meshes.
   options.max_types = std::min(options.max_types, faces);
   const CommonOptions common = o.common;

@@ -23,8 +23,10 @@ struct RationalizeCommandOptions {
   double alpha = 0.001;
   double beta = 0.01;
   int max_iterations = 2000;
+  int stall_iterations = 6;
   std::string weights = "uniform";
-  std::string max_surface_dev;  ///< empty: unbounded; else a tolerance ("50mm", "0.1%")
+  std::string surface_tolerance = "none";  ///< "50mm", "0.1%" or "none" (the surface moves freely)
+  bool no_accel = false;  ///< the plain loop, without Anderson acceleration
   bool fair = false;  ///< skew-fair the input first (tessella run --fair)
   std::string input_label;  ///< recorded instead of the input path when set (built-in examples)
   CommonOptions common;

@@ -12,7 +12,9 @@
 
 #include "core/errors.h"
 #include "optimize/cluster_triangles.h"
+#include "optimize/internal/anderson.h"
 #include "optimize/internal/poisson_system.h"
+#include "optimize/internal/surface_band.h"
 #include "optimize/internal/surface_oracle.h"
 
 namespace tessella {
@@ -37,6 +39,17 @@ void check_options(const Mesh& input, const RationalizeOptions& o) {
   if (o.alpha < 0 || o.beta < 0) throw InvalidInput("alpha and beta must not be negative");
   if (!(o.merge_budget >= 0) || !std::isfinite(o.merge_budget))
     throw InvalidInput("--merge-budget must be a finite number >= 0");
+  if (!(o.surface_tolerance.value >= 0) || !std::isfinite(o.surface_tolerance.value))
+    throw InvalidInput("the surface tolerance must be a finite length >= 0");
+  if (o.anderson_depth < 0 || o.anderson_depth > 50) throw InvalidInput("the Anderson depth must be between 0 and 50");
+  if (!(o.growth_share >= 0 && o.growth_share <= 1)) throw InvalidInput("the growth share must be between 0 and 1");
+}
+
+// The band's half-width: the surface tolerance less a margin for the panel corners, which stand
+// up to about a joint deviation off their vertices (unit frame; 0 without a surface tolerance).
+double band_half_width(double surface_tolerance, double epsilon) {
+  if (surface_tolerance <= 0) return 0.0;
+  return std::max(0.5 * surface_tolerance, surface_tolerance - 1.5 * epsilon);
 }
 
 // Rotation by `angle` about unit `axis` (Rodrigues).
@@ -54,10 +67,12 @@ class Loop {
     reference_.F = input.F;
     reference_.V = (input.V.rowwise() - center_.transpose()) / diagonal_;
     epsilon_ = options.tolerance.absolute(diagonal_) / diagonal_;
+    surface_tolerance_ = options.surface_tolerance.value > 0 ? options.surface_tolerance.absolute(diagonal_) / diagonal_ : 0.0;
     oracle_ = std::make_unique<internal::SurfaceOracle>(reference_, topology);
     system_ = std::make_unique<internal::PoissonSystem>(reference_.F, static_cast<int>(reference_.V.rows()));
-    for (int v = 0; v < topology.is_boundary_vertex.size(); ++v)
-      if (topology.is_boundary_vertex(v)) boundary_vertices_.push_back(v);
+    band_ = std::make_unique<internal::SurfaceBand>(reference_, topology, *oracle_,
+                                                    internal::SurfaceBandOptions{.half_width = band_half_width(surface_tolerance_, epsilon_)});
+    boundary_vertices_ = band_->boundary_vertices();
     // Closest-point hints: each face's last answer; at first the face itself and its centroid.
     foot_face_.resize(reference_.F.rows());
     std::iota(foot_face_.begin(), foot_face_.end(), 0);
@@ -77,38 +92,46 @@ class Loop {
     int custom_count = 0;
 
     double alpha = options_.alpha, beta = options_.beta;
-    double best_max = std::numeric_limits<double>::infinity();
+    Rank best_rank;
     double best_since_change = std::numeric_limits<double>::infinity();
     int since_progress = 0;
     Panelization best;
     int best_iteration = 0;
     RationalizeResult result;
+    // After a change of classes the loop's map changes: the acceleration starts afresh.
+    auto restart = [&] {
+      best_rank = Rank{};
+      best_since_change = std::numeric_limits<double>::infinity();
+      since_progress = 0;
+      anderson_.reset();
+      last_merit_ = std::numeric_limits<double>::infinity();
+    };
 
     for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
       const auto iteration_start = Clock::now();
       IterationStats stats;
       stats.iteration = iteration;
       stats.merging = attempt_open();
-
-      auto t = Clock::now();
-      classes_.set_surface(current, false);  // assign() recomputes the distances
-      classes_.assign();
-      stats.timings.assignment = seconds_since(t);
-      t = Clock::now();
-      classes_.refit(4);
-      stats.timings.canonical_fit = seconds_since(t);
-      t = Clock::now();
-      Panelization panels = place_panels(current, classes_);
-      const JointDeviations joints = joint_deviations(panels, topology_);
-      stats.timings.placement = seconds_since(t);
-
-      stats.types = static_cast<int>(panels.types.size());
+      Evaluation now = evaluate(current, stats.timings);
+      if (was_accelerated_ && now.merit > last_merit_) {
+        // Safeguard: the accelerated iterate raised the energy; take the plain step instead.
+        current.V = plain_step_;
+        now = evaluate(current, stats.timings);
+        was_accelerated_ = false;
+      }
+      stats.accelerated = was_accelerated_;
+      last_merit_ = now.merit;
+      const JointDeviations& joints = now.joints;
+      stats.types = static_cast<int>(now.panels.types.size());
       stats.max_joint_dev = joints.max * diagonal_;
       stats.mean_joint_dev = joints.mean * diagonal_;
-      const bool met = joints.max <= epsilon_;
-      const bool improved = joints.max < best_max || best.types.empty();
+      stats.surface_dev_max = band_->max_vertex_distance() * diagonal_;
+      const bool met = joints.max <= epsilon_ && now.within_surface;
+      const Rank rank{now.within_surface, joints.max};
+      const bool improved = rank.better_than(best_rank) || best.types.empty();
+      Panelization panels = std::move(now.panels);
       if (improved) {
-        best_max = joints.max;
+        best_rank = rank;
         best = std::move(panels);  // no copy of #F × 9 corners per iteration
         best_iteration = iteration;
       }
@@ -117,7 +140,6 @@ class Loop {
       if (met) {
         stats.energy = classes_.total_distance();
         finish_iteration(stats, iteration_start, result);
-        result.met_tolerance = true;
         if (merge_) merge_->attempt_open = false;
         // Merging: ε holds at this class count; try one fewer, from here. The classes grew one at
         // a time where joints stalled, and the surface has moved since: some are no longer needed.
@@ -128,15 +150,14 @@ class Loop {
           best = std::move(merge_->met);
           break;
         }
-        best_max = std::numeric_limits<double>::infinity();
-        best_since_change = std::numeric_limits<double>::infinity();
-        since_progress = 0;
+        restart();
         continue;
       }
 
       // Progress bookkeeping: stalls trigger a custom panel or a new class where the worst joint is.
-      if (joints.max < best_since_change * 0.99) {
-        best_since_change = joints.max;
+      const double progress = now.within_surface ? joints.max : joints.max + 1.0;  // the band comes first
+      if (progress < best_since_change * 0.99) {
+        best_since_change = progress;
         since_progress = 0;
       } else if (++since_progress >= options_.stall_iterations && attempt_open()) {
         // The attempt with one class fewer stalled short of ε: back to the last count that met
@@ -149,9 +170,7 @@ class Loop {
           merge_->attempt_open = false;
           break;
         }
-        best_max = std::numeric_limits<double>::infinity();
-        best_since_change = std::numeric_limits<double>::infinity();
-        since_progress = 0;
+        restart();
         continue;
       } else if (since_progress >= options_.stall_iterations) {
         const int e = joints.worst_edge;
@@ -166,7 +185,7 @@ class Loop {
           custom_count += mark_custom_faces(worst, std::max(1, custom_budget / 10), custom_budget - custom_count, is_custom);
           classes_.set_custom_faces(is_custom);
         } else if (may_add_class) {
-          classes_.add_class_from_face(worst);
+          add_classes(worst, joints);
           classes_.run_kmeans(3);
           alpha = std::max(alpha * options_.weight_decay, options_.alpha * options_.min_weight_share);
           beta = std::max(beta * options_.weight_decay, options_.beta * options_.min_weight_share);
@@ -178,12 +197,16 @@ class Loop {
           acted = false;  // at the caps: keep iterating a while before giving up
         }
         if (acted) {
-          since_progress = 0;
-          best_since_change = std::numeric_limits<double>::infinity();
+          const double kept = best_rank.joint_max;
+          const bool kept_within = best_rank.within_surface;
+          restart();
+          best_rank = Rank{kept_within, kept};  // the best iterate so far stays the one to beat
         }
       }
+      const Eigen::MatrixX3d before = current.V;
       stats.energy = global_step(current, placed, alpha, beta, stats.timings);
       stats.solver_iterations = system_->solver_iterations();
+      accelerate(before, current);
       finish_iteration(stats, iteration_start, result);
     }
 
@@ -199,6 +222,75 @@ class Loop {
   }
 
  private:
+  // How iterates rank: within the surface tolerance first, then by the largest joint deviation.
+  struct Rank {
+    bool within_surface = false;
+    double joint_max = std::numeric_limits<double>::infinity();
+    bool better_than(const Rank& other) const {
+      if (within_surface != other.within_surface) return within_surface;
+      return joint_max < other.joint_max;
+    }
+  };
+
+  // The local step at an iterate: classes assigned and refitted, panels placed, joints measured.
+  struct Evaluation {
+    Panelization panels;
+    JointDeviations joints;
+    double merit = 0.0;           // Σ D + the band's excess: the energy the acceleration must not raise
+    bool within_surface = true;   // every vertex and panel corner within the surface tolerance
+  };
+
+  Evaluation evaluate(const Mesh& current, IterationTimings& timings) {
+    auto t = Clock::now();
+    band_->measure(current.V);
+    timings.closest_points = seconds_since(t);
+    t = Clock::now();
+    classes_.set_surface(current, false);  // assign() recomputes the distances
+    classes_.assign();
+    timings.assignment = seconds_since(t);
+    t = Clock::now();
+    classes_.refit(4);
+    timings.canonical_fit = seconds_since(t);
+    t = Clock::now();
+    Evaluation e;
+    e.panels = place_panels(current, classes_);
+    e.joints = joint_deviations(e.panels, topology_);
+    timings.placement = seconds_since(t);
+    e.merit = classes_.total_distance() + band_->excess_energy();
+    e.within_surface = surface_bound(current, e.panels) <= surface_tolerance_ || surface_tolerance_ <= 0;
+    return e;
+  }
+
+  // An upper bound of the largest distance of a vertex or panel corner to the input: each corner
+  // is at most its distance to its vertex farther than that vertex (unit frame).
+  double surface_bound(const Mesh& current, const Panelization& panels) const {
+    if (surface_tolerance_ <= 0) return 0.0;
+    const std::vector<double>& distance = band_->vertex_distance();
+    double bound = 0.0;
+    for (int f = 0; f < current.F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int v = current.F(f, k);
+        const double corner = (panels.panel_corners.block<1, 3>(f, 3 * k) - current.V.row(v)).norm();
+        bound = std::max(bound, distance[v] + corner);
+      }
+    return bound;
+  }
+
+  // Anderson acceleration of the step just taken from `before` to `current`; the plain result is
+  // kept for the safeguard.
+  void accelerate(const Eigen::MatrixX3d& before, Mesh& current) {
+    was_accelerated_ = false;
+    if (!options_.accelerate || options_.anderson_depth == 0) return;
+    plain_step_ = current.V;
+    const Eigen::Index n = current.V.size();
+    const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(before.data(), n);
+    const Eigen::VectorXd g = Eigen::Map<const Eigen::VectorXd>(current.V.data(), n);
+    const Eigen::VectorXd next = anderson_.next(x, g);
+    if (anderson_.history_size() == 0) return;
+    current.V = Eigen::Map<const Eigen::MatrixX3d>(next.data(), current.V.rows(), 3);
+    was_accelerated_ = true;
+  }
+
   // The last state that met ε while merging classes: where a failed attempt returns.
   struct MergePoint {
     Panelization met;             // the panels that met ε
@@ -308,14 +400,11 @@ class Loop {
         }
       }
     });
-    Eigen::MatrixX3d boundary_points(boundary_vertices_.size(), 3), boundary_directions(boundary_vertices_.size(), 3);
-    if (oracle_->has_boundary())
-      tbb::parallel_for(0, static_cast<int>(boundary_vertices_.size()), [&](int i) {
-        const auto hit = oracle_->closest_boundary_point(current.V.row(boundary_vertices_[i]).transpose());
-        boundary_points.row(i) = hit.point.transpose();
-        boundary_directions.row(i) = hit.direction.transpose();
-      });
-    timings.closest_points = seconds_since(t);
+    Eigen::MatrixX3d boundary_points, boundary_directions;
+    std::vector<double> boundary_weights;
+    std::vector<internal::PoissonSystem::Terms::Hold> holds;
+    band_->terms(oracle_->has_boundary() ? beta : 0.0, holds, boundary_points, boundary_directions, boundary_weights);
+    timings.closest_points += seconds_since(t);
 
     const Eigen::MatrixX3d weights = edge_weights(panels);
     // E at the iterate: gradient term from the unrotated placement equals Σ D for uniform weights.
@@ -337,12 +426,41 @@ class Loop {
     terms.boundary_points = &boundary_points;
     terms.boundary_directions = &boundary_directions;
     terms.beta = oracle_->has_boundary() ? beta : 0.0;
+    terms.boundary_weights = oracle_->has_boundary() ? &boundary_weights : nullptr;
+    terms.holds = &holds;
     terms.anchor = &current.V;
     current.V = system_->solve(terms);
     timings.assembly = system_->assembly_seconds();
     timings.factorisation = system_->factor_seconds();
     timings.solve = system_->solve_seconds();
     return energy;
+  }
+
+  // Adds classes where the joints are worst: the face at the worst joint, and, growing with the
+  // count, more faces among the worst-fitting ones, each away from the others' vertices.
+  void add_classes(int worst, const JointDeviations& joints) {
+    const int room = options_.max_types - classes_.type_count();
+    const int batch = std::clamp(static_cast<int>(std::floor(options_.growth_share * classes_.type_count())), 1, room);
+    classes_.add_class_from_face(worst);
+    if (batch == 1) return;
+    const int face_count = static_cast<int>(reference_.F.rows());
+    std::vector<double> residual(face_count, 0.0);
+    for (int f = 0; f < face_count; ++f)
+      for (int k = 0; k < 3; ++k) residual[f] = std::max(residual[f], joints.of_edge[topology_.face_edges(f, k)]);
+    std::vector<int> order(face_count);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return residual[a] > residual[b]; });
+    std::vector<char> near(reference_.V.rows(), 0);
+    auto mark = [&](int f) { for (int k = 0; k < 3; ++k) near[reference_.F(f, k)] = 1; };
+    mark(worst);
+    int added = 1;
+    for (int f : order) {
+      if (added >= batch || residual[f] <= epsilon_) break;
+      if (near[reference_.F(f, 0)] || near[reference_.F(f, 1)] || near[reference_.F(f, 2)]) continue;
+      classes_.add_class_from_face(f);
+      mark(f);
+      ++added;
+    }
   }
 
   Eigen::MatrixX3d edge_weights(const Panelization& panels) const {
@@ -376,6 +494,12 @@ class Loop {
     double max = 0.0, sum = 0.0;
     for (double d : vertex_dev) max = std::max(max, d), sum += d;
     for (double d : corner_dev) max = std::max(max, d);
+    double boundary_max = 0.0;
+    for (int v : boundary_vertices_)
+      boundary_max = std::max(boundary_max, oracle_->boundary_distance(p.surface.V.row(v).transpose()));
+    result.boundary_dev_max = boundary_max * diagonal_;
+    result.vertex_surface_dev.resize(vertex_dev.size());
+    for (size_t v = 0; v < vertex_dev.size(); ++v) result.vertex_surface_dev[v] = vertex_dev[v] * diagonal_;
     result.surface_dev_max = max * diagonal_;
     result.surface_dev_mean = vertex_dev.empty() ? 0.0 : sum / vertex_dev.size() * diagonal_;
     result.max_joint_dev = joints.max * diagonal_;
@@ -383,6 +507,10 @@ class Loop {
     result.corner_dev = {corners.max * diagonal_, corners.mean * diagonal_, corners.rms * diagonal_};
     result.tolerance_absolute = epsilon_ * diagonal_;
     result.diagonal = diagonal_;
+    result.surface_tolerance_absolute = surface_tolerance_ * diagonal_;
+    result.met_joint_tolerance = joints.max <= epsilon_;
+    result.met_surface_tolerance = surface_tolerance_ <= 0 || std::max(max, boundary_max) <= surface_tolerance_;
+    result.met_tolerance = result.met_joint_tolerance && result.met_surface_tolerance;
     // Back to model units: surface and panels scaled and moved; canonicals scaled.
     p.surface.V = (p.surface.V * diagonal_).rowwise() + center_.transpose();
     for (int f = 0; f < p.panel_corners.rows(); ++f)
@@ -400,6 +528,12 @@ class Loop {
   double epsilon_ = 0.0;
   std::unique_ptr<internal::SurfaceOracle> oracle_;
   std::unique_ptr<internal::PoissonSystem> system_;
+  std::unique_ptr<internal::SurfaceBand> band_;
+  double surface_tolerance_ = 0.0;     // unit frame; 0: none
+  internal::AndersonAcceleration anderson_{options_.anderson_depth};
+  Eigen::MatrixX3d plain_step_;        // the last global step's own result, before acceleration
+  bool was_accelerated_ = false;       // the current iterate came from the acceleration
+  double last_merit_ = std::numeric_limits<double>::infinity();
   std::unique_ptr<MergePoint> merge_;  // set once ε has been met and classes are being merged
   int growth_iterations_ = 0;          // the iteration that first met ε
   std::vector<int> boundary_vertices_;
@@ -413,22 +547,10 @@ RationalizeResult rationalize(const Mesh& input, const Topology& topology, const
   check_options(input, requested);
   RationalizeOptions options = requested;
   RationalizeResult result = Loop(input, topology, options).run();
-  // Surface fidelity: the proximity weights trade classes for staying on the input (README); when
-  // the caller bounds the surface deviation, stiffen them until the bound holds.
-  const double surface_bound = requested.max_surface_dev.value > 0 ? requested.max_surface_dev.absolute(result.diagonal) : 0.0;
-  for (int attempt = 0; surface_bound > 0 && result.surface_dev_max > surface_bound && attempt < 4; ++attempt) {
-    options.alpha *= 10.0;
-    options.beta *= 10.0;
-    RationalizeResult stiffer = Loop(input, topology, options).run();
-    stiffer.result_iteration += static_cast<int>(result.history.size());
-    stiffer.history.insert(stiffer.history.begin(), result.history.begin(), result.history.end());
-    for (size_t i = 0; i < stiffer.history.size(); ++i) stiffer.history[i].iteration = static_cast<int>(i) + 1;
-    stiffer.iterations = static_cast<int>(stiffer.history.size());
-    stiffer.seconds_total += result.seconds_total;
-    result = std::move(stiffer);
-  }
-  if (surface_bound > 0 && result.surface_dev_max > surface_bound)
-    result.warnings.push_back("the surface deviation stays above --max-surface-dev even with α, β ×10⁴");
+  if (!result.met_surface_tolerance)
+    result.warnings.push_back("surface tolerance not met: the surface deviates up to " +
+                              std::to_string(result.surface_dev_max) + " from the input (tolerance " +
+                              std::to_string(result.surface_tolerance_absolute) + ")");
   result.alpha_used = options.alpha;
   result.beta_used = options.beta;
   if (!options.minimize_types || !result.met_tolerance || result.class_types <= 1) return result;
@@ -443,8 +565,7 @@ RationalizeResult rationalize(const Mesh& input, const Topology& topology, const
     trial.types = middle;
     trial.minimize_types = false;
     RationalizeResult attempt = Loop(input, topology, trial).run();
-    const bool within_surface_bound = surface_bound <= 0 || attempt.surface_dev_max <= surface_bound;
-    if (attempt.met_tolerance && within_surface_bound) {
+    if (attempt.met_tolerance) {
       attempt.result_iteration += static_cast<int>(result.history.size());
       attempt.history.insert(attempt.history.begin(), result.history.begin(), result.history.end());
       for (size_t i = 0; i < attempt.history.size(); ++i) attempt.history[i].iteration = static_cast<int>(i) + 1;

@@ -37,6 +37,8 @@ struct IterationStats {
   double seconds = 0.0;         ///< this iteration's wall time
   int solver_iterations = 0;    ///< conjugate-gradient steps of the global solve (0 when none)
   bool merging = false;         ///< an attempt with one class fewer than the last count that met ε
+  double surface_dev_max = 0.0; ///< vertices' largest distance to the input (model units), measured each iteration
+  bool accelerated = false;     ///< the iterate came from Anderson acceleration (and was kept)
   IterationTimings timings;
 };
 
@@ -54,6 +56,9 @@ struct RationalizeOptions {
   GradientWeights gradient_weights = GradientWeights::uniform;
   int max_iterations = 2000;
   int stall_iterations = 6;               ///< iterations without 1 % gain before a class is added
+  /// A stall adds this share of the current class count at once (at least one), at the worst
+  /// joints away from each other: fewer iterations, usually more classes left for merging.
+  double growth_share = 0.0;
   double custom_share = 0.0;              ///< up to this share of panels may stay unique (custom panels)
   bool minimize_types = false;            ///< search for the least class count that meets ε
   /// Incremental mode: once ε is met, remove the cheapest class and iterate on; repeat while ε is
@@ -62,15 +67,26 @@ struct RationalizeOptions {
   /// Merging may take this many times the iterations growth took (and at least 50): more finds
   /// fewer classes, slowly (the same attempts in the same order, continued).
   double merge_budget = 1.0;
-  Tolerance max_surface_dev = {0.0, false};  ///< > 0: raise α and β ×10 (up to 4 times) until the
-                                             ///< surface stays this close to the input
+  /// The surface tolerance: every vertex and panel corner within this distance of the input
+  /// surface, every boundary vertex within it of the input boundary curve, the boundary's corners
+  /// where they are; sliding along the surface is free. A constraint of the global solve (a band
+  /// held by an active set, docs/design.md §3.6), and part of `met_tolerance`'s test. value 0: none,
+  /// the surface moves as the proximity weights let it (the seed's behaviour).
+  Tolerance surface_tolerance = {0.0, false};
+  /// Anderson acceleration of the loop's fixed-point iteration (Peng et al. 2018), safeguarded by
+  /// the loop's energy; false keeps the plain alternation (for comparison).
+  bool accelerate = true;
+  int anderson_depth = 5;                 ///< residuals kept by the acceleration
   std::function<void(const IterationStats&)> on_iteration = {};  ///< progress; called once per iteration
 };
 
 struct RationalizeResult {
-  Panelization panels;                 ///< the best iterate (lowest max joint deviation)
+  Panelization panels;                 ///< the best iterate (within the surface tolerance first, then the lowest max joint deviation)
   std::vector<IterationStats> history;
-  bool met_tolerance = false;
+  bool met_tolerance = false;          ///< every joint within ε (and, with a surface tolerance, the surface within it)
+  bool met_joint_tolerance = false;    ///< every joint within ε
+  bool met_surface_tolerance = true;   ///< the surface within its tolerance (true when there is none)
+  double surface_tolerance_absolute = 0.0;  ///< model units; 0: none
   int iterations = 0;
   double seconds_total = 0.0;
   double tolerance_absolute = 0.0;     ///< ε in model units
@@ -78,6 +94,8 @@ struct RationalizeResult {
   double max_joint_dev = 0.0, mean_joint_dev = 0.0;  ///< of the result, model units
   CornerDeviations corner_dev;         ///< of the result, model units
   double surface_dev_max = 0.0, surface_dev_mean = 0.0;  ///< result vertices and panel corners to the input
+  double boundary_dev_max = 0.0;       ///< result boundary vertices to the input boundary curve
+  std::vector<double> vertex_surface_dev;  ///< #V: each result vertex's distance to the input, model units
   int custom_panels = 0;
   /// The iteration whose panels are returned: with merge_types, later iterations may be attempts
   /// with fewer classes that did not meet ε, and the history lists them too.

@@ -138,12 +138,16 @@ struct PoissonSystem::Impl {
   // slot 0 holds M (isotropic mode) or M_n (split mode), slot 1 M_t (split mode only); both were
   // factored from these terms (M, M_t, M_n are rebuilt from them only to factorise).
   Factor factor[2];
-  std::vector<double> factored_laplacian, factored_boundary_beta;
+  std::vector<double> factored_laplacian, factored_boundary_beta, factored_hold_normal, factored_hold_full;
   double factored_alpha = -1.0, factored_mu = -1.0;
   bool use_split = false;
 
   enum class Kind { isotropic, tangential, normal };
-  // M, M_t or M_n: L + (α/27, 0 or α/9) per face pair + μ + (2/3, 1/2 or 1) β at boundary vertices.
+  // Per vertex: the holds' γ (normal) and κ (full) weights, 0 where none.
+  std::vector<double> hold_normal, hold_full;
+
+  // M, M_t or M_n: L + (α/27, 0 or α/9) per face pair + μ + (2/3, 1/2 or 1) β at boundary vertices
+  // + (1/3, 0 or 1) γ + κ at held vertices.
   std::vector<double> matrix(Kind kind, double alpha, double mu, const std::vector<double>& boundary_beta) const {
     std::vector<double> values(laplacian.size());
     const double pair = kind == Kind::isotropic ? alpha / 27.0 : kind == Kind::normal ? alpha / 9.0 : 0.0;
@@ -157,6 +161,8 @@ struct PoissonSystem::Impl {
       }
       // tr(β (I − d dᵀ)) / 3 for M, tr(β Π (I − d dᵀ) Π) / 2 for M_t, νᵀ β (I − d dᵀ) ν ≈ β for M_n.
       values[diagonal_entry[v]] += mu + beta_share * boundary_beta[v];
+      const double hold_share = kind == Kind::isotropic ? 1.0 / 3.0 : kind == Kind::normal ? 1.0 : 0.0;
+      values[diagonal_entry[v]] += hold_share * hold_normal[v] + hold_full[v];
     });
     return values;
   }
@@ -237,7 +243,8 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
   const int n = m.vertex_count;
   const int face_count = static_cast<int>(m.F.rows());
   const Eigen::MatrixXd& targets = *t.targets;
-  const bool has_boundary = t.beta > 0 && t.boundary_vertices && !t.boundary_vertices->empty();
+  const bool has_boundary =
+      (t.beta > 0 || t.boundary_weights) && t.boundary_vertices && !t.boundary_vertices->empty();
 
   // The scalar matrices, and b, vertex by vertex from the faces around it (parallel, fixed order).
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> b(n, 3);
@@ -267,15 +274,26 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
     b.row(v) = bv.transpose();
   });
   std::vector<double> boundary_beta(n, 0.0);
+  // Each boundary vertex's β: its own where given, else the common one.
+  auto beta_of = [&](size_t i) { return t.boundary_weights ? (*t.boundary_weights)[i] : t.beta; };
   if (has_boundary) {
     for (size_t i = 0; i < t.boundary_vertices->size(); ++i) {
       const int v = (*t.boundary_vertices)[i];
       const Eigen::Vector3d d = t.boundary_directions->row(i).transpose();
       const Eigen::Vector3d y = t.boundary_points->row(i).transpose();
-      b.row(v) += (t.beta * (y - d * d.dot(y))).transpose();
-      boundary_beta[v] += t.beta;
+      b.row(v) += (beta_of(i) * (y - d * d.dot(y))).transpose();
+      boundary_beta[v] += beta_of(i);
     }
   }
+  m.hold_normal.assign(n, 0.0);
+  m.hold_full.assign(n, 0.0);
+  const bool has_holds = t.holds && !t.holds->empty();
+  if (has_holds)
+    for (const Terms::Hold& h : *t.holds) {
+      b.row(h.vertex) += (h.normal_weight * h.normal.dot(h.point) * h.normal + h.full_weight * h.point).transpose();
+      m.hold_normal[h.vertex] = h.normal_weight;
+      m.hold_full[h.vertex] = h.full_weight;
+    }
   // Vertex normals of the current surface (area-weighted), for the preconditioner's split.
   const Eigen::MatrixX3d& P0 = *t.anchor;
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> nu(n, 3);
@@ -306,12 +324,15 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
     m.factor[slot].factorise(&s);
   };
   const bool current = m.factored_alpha == alpha && m.factored_mu == t.mu &&
-                       m.factored_boundary_beta == boundary_beta && m.factored_laplacian == m.laplacian;
+                       m.factored_boundary_beta == boundary_beta && m.factored_laplacian == m.laplacian &&
+                       m.factored_hold_normal == m.hold_normal && m.factored_hold_full == m.hold_full;
   if (!current) {
     m.factor[1].release();
     factorise(0, Kind::isotropic);
     m.factored_laplacian = m.laplacian;
     m.factored_boundary_beta = boundary_beta;
+    m.factored_hold_normal = m.hold_normal;
+    m.factored_hold_full = m.hold_full;
     m.factored_alpha = alpha;
     m.factored_mu = t.mu;
   }
@@ -340,7 +361,12 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
       for (size_t i = 0; i < t.boundary_vertices->size(); ++i) {
         const int v = (*t.boundary_vertices)[i];
         const Eigen::RowVector3d d = t.boundary_directions->row(i);
-        y.row(v) += t.beta * (x.row(v) - d.dot(x.row(v)) * d);
+        y.row(v) += beta_of(i) * (x.row(v) - d.dot(x.row(v)) * d);
+      }
+    if (has_holds)
+      for (const Terms::Hold& h : *t.holds) {
+        const Eigen::RowVector3d normal = h.normal.transpose();
+        y.row(h.vertex) += h.normal_weight * normal.dot(x.row(h.vertex)) * normal + h.full_weight * x.row(h.vertex);
       }
   };
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::ColMajor> tangential_rhs(n, 3);

@@ -10,6 +10,8 @@ namespace tessella::internal {
 ///   Σ_f Σ_{edges ab of f} w_ab |(p_a − p_b) − (ĉ_a − ĉ_b)|²      (gradient matching)
 /// + α Σ_f (n_f · (c_f − x_f))²                                      (surface proximity)
 /// + β Σ_boundary |(I − d dᵀ)(p_l − y_l)|²                            (boundary proximity)
+/// + Σ_held γ_v (n_v · (p_v − q_v))² + κ_v |p_v − q_v|²               (vertex holds: the surface
+///                                                                     band, pinned corners)
 /// + μ Σ_v |p_v − p_v⁰|²                                              (tiny, keeps it definite)
 /// Solved by preconditioned conjugate gradients, matrix-free on the 3V unknowns; the preconditioner
 /// factors two scalar V × V matrices (normal and tangential displacements, CHOLMOD supernodal) whose
@@ -31,6 +33,19 @@ class PoissonSystem {
     const Eigen::MatrixX3d* boundary_points = nullptr;      ///< per boundary vertex, y_l
     const Eigen::MatrixX3d* boundary_directions = nullptr;  ///< per boundary vertex, d_l (unit)
     double beta = 0.0;
+    /// Optional, per boundary vertex: its own β (replaces `beta` there), e.g. stiffer where a
+    /// vertex has left the surface band around the boundary curve.
+    const std::vector<double>* boundary_weights = nullptr;
+    /// Optional vertex holds (each vertex at most once): the normal part of p_v − q_v weighted by
+    /// γ_v (a vertex held at the surface band's edge, free to slide), all of it by κ_v (a pin).
+    struct Hold {
+      int vertex = 0;
+      Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< q_v
+      Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< n_v (unit)
+      double normal_weight = 0.0;                        ///< γ_v
+      double full_weight = 0.0;                          ///< κ_v
+    };
+    const std::vector<Hold>* holds = nullptr;
     const Eigen::MatrixX3d* anchor = nullptr;  ///< p⁰ for the μ term
     double mu = 1e-9;
   };

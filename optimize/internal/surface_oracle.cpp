@@ -116,6 +116,10 @@ SurfaceOracle::BoundaryPoint SurfaceOracle::closest_boundary_point(const Eigen::
   return {to_eigen(point), t.segment_directions[s]};
 }
 
+double SurfaceOracle::boundary_distance(const Eigen::Vector3d& query) const {
+  if (!has_boundary()) return 0.0;
+  return (closest_boundary_point(query).point - query).norm();
+}
 
 std::vector<double> SurfaceOracle::distances(const Eigen::MatrixX3d& points, const std::vector<int>* hint_faces) const {
   std::vector<double> result(points.rows());

@@ -34,6 +34,8 @@ class SurfaceOracle {
   };
   bool has_boundary() const;
   BoundaryPoint closest_boundary_point(const Eigen::Vector3d& query) const;
+  /// Distance from `query` to the reference's boundary curve (0 when it has none).
+  double boundary_distance(const Eigen::Vector3d& query) const;
 
   /// Distances from each point to the reference surface, in parallel; `hint_faces` (optional, one
   /// per point) as for closest_point.

@@ -179,17 +179,19 @@ TEST(Rationalize, least_type_search_never_needs_more_classes_than_the_incrementa
 namespace tessella {
 namespace {
 
-TEST(Rationalize, a_surface_deviation_bound_is_kept_by_stiffening_the_proximity_weights) {
+TEST(Rationalize, a_surface_tolerance_holds_every_vertex_and_corner_within_it_and_epsilon_is_still_met) {
   const Mesh mesh = make_example("membrane");
   const Topology topology = build_topology(mesh);
   const RationalizeResult loose = rationalize(mesh, topology, {.tolerance = {0.001, true}, .max_types = 32});
   const double bound = 0.25 * loose.surface_dev_max;
   RationalizeOptions options{.tolerance = {0.001, true}, .max_types = 32};
-  options.max_surface_dev = {bound, false};
+  options.surface_tolerance = {bound, false};
   const RationalizeResult held = rationalize(mesh, topology, options);
-  EXPECT_LE(held.surface_dev_max, bound);
-  EXPECT_GT(held.alpha_used, options.alpha);
-  EXPECT_TRUE(held.met_tolerance);
+  ASSERT_TRUE(held.met_tolerance);
+  EXPECT_TRUE(held.met_surface_tolerance);
+  EXPECT_LE(held.surface_dev_max, bound);   // vertices and panel corners, measured exactly
+  EXPECT_LE(held.boundary_dev_max, bound);  // boundary vertices to the input boundary curve
+  EXPECT_LE(held.max_joint_dev, held.tolerance_absolute);
 }
 
 }  // namespace

@@ -1,0 +1,134 @@
+#include "optimize/internal/surface_band.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace tessella::internal {
+namespace {
+
+// Boundary vertices whose boundary turns by more than `angle_deg` there: the corners of a roof's
+// outline, which the band pins.
+std::vector<int> boundary_corners(const Mesh& mesh, const Topology& topology, double angle_deg) {
+  std::vector<int> corners;
+  const double limit = std::cos(angle_deg * M_PI / 180.0);
+  for (const std::vector<int>& loop : topology.boundary_loops) {
+    const int n = static_cast<int>(loop.size());
+    if (n < 3) continue;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector3d before = mesh.V.row(loop[(i + n - 1) % n]), here = mesh.V.row(loop[i]),
+                            after = mesh.V.row(loop[(i + 1) % n]);
+      const Eigen::Vector3d a = (here - before).normalized(), b = (after - here).normalized();
+      if (a.dot(b) < limit) corners.push_back(loop[i]);
+    }
+  }
+  std::sort(corners.begin(), corners.end());
+  return corners;
+}
+
+}  // namespace
+
+SurfaceBand::SurfaceBand(const Mesh& reference, const Topology& topology, const SurfaceOracle& oracle,
+                         const SurfaceBandOptions& options)
+    : reference_(reference), oracle_(oracle), options_(options) {
+  const int n = static_cast<int>(reference.V.rows());
+  for (int v = 0; v < n; ++v)
+    if (topology.is_boundary_vertex(v)) boundary_vertices_.push_back(v);
+  if (enabled()) corners_ = boundary_corners(reference, topology, options.corner_angle_deg);
+  foot_face_.assign(n, 0);
+  for (int f = static_cast<int>(reference.F.rows()) - 1; f >= 0; --f)
+    for (int k = 0; k < 3; ++k) foot_face_[reference.F(f, k)] = f;  // the lowest face at each vertex
+  foot_point_ = reference.V;
+  foot_normal_ = Eigen::MatrixX3d::Zero(n, 3);
+  offset_.assign(n, 0.0);
+  distance_.assign(n, 0.0);
+  const int b = static_cast<int>(boundary_vertices_.size());
+  boundary_point_ = Eigen::MatrixX3d::Zero(b, 3);
+  boundary_direction_ = Eigen::MatrixX3d::Zero(b, 3);
+  boundary_offset_ = Eigen::MatrixX3d::Zero(b, 3);
+}
+
+void SurfaceBand::measure(const Eigen::MatrixX3d& V) {
+  const int n = static_cast<int>(V.rows());
+  // Without a band only the boundary's closest points are needed (for β's term).
+  if (enabled()) tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& r) {
+    for (int v = r.begin(); v < r.end(); ++v) {
+      const Eigen::Vector3d p = V.row(v).transpose();
+      const Eigen::Vector3d hint = foot_point_.row(v).transpose();
+      const SurfaceOracle::SurfacePoint foot = oracle_.closest_point(p, foot_face_[v], &hint);
+      foot_face_[v] = foot.face;
+      foot_point_.row(v) = foot.point.transpose();
+      foot_normal_.row(v) = foot.normal.transpose();
+      offset_[v] = foot.normal.dot(p - foot.point);
+      distance_[v] = (p - foot.point).norm();
+    }
+  });
+  if (!oracle_.has_boundary()) return;
+  tbb::parallel_for(0, static_cast<int>(boundary_vertices_.size()), [&](int i) {
+    const int v = boundary_vertices_[i];
+    const Eigen::Vector3d p = V.row(v).transpose();
+    const SurfaceOracle::BoundaryPoint hit = oracle_.closest_boundary_point(p);
+    boundary_point_.row(i) = hit.point.transpose();
+    boundary_direction_.row(i) = hit.direction.transpose();
+    const Eigen::Vector3d across = (p - hit.point) - hit.direction * hit.direction.dot(p - hit.point);
+    boundary_offset_.row(i) = across.transpose();
+    if (enabled()) distance_[v] = std::max(distance_[v], across.norm());
+  });
+}
+
+double SurfaceBand::max_vertex_distance() const {
+  return distance_.empty() ? 0.0 : *std::max_element(distance_.begin(), distance_.end());
+}
+
+double SurfaceBand::excess_energy() const {
+  if (!enabled()) return 0.0;
+  const double held = options_.hold_share * options_.half_width;
+  double energy = 0.0;
+  for (double h : offset_) {
+    const double excess = std::max(0.0, std::abs(h) - held);
+    energy += options_.hold_weight * excess * excess;
+  }
+  for (int i = 0; i < boundary_offset_.rows(); ++i) {
+    const double excess = std::max(0.0, boundary_offset_.row(i).norm() - held);
+    energy += options_.hold_weight * excess * excess;
+  }
+  return energy;
+}
+
+void SurfaceBand::terms(double beta, std::vector<PoissonSystem::Terms::Hold>& holds, Eigen::MatrixX3d& boundary_points,
+                        Eigen::MatrixX3d& boundary_directions, std::vector<double>& boundary_weights) const {
+  holds.clear();
+  boundary_points = boundary_point_;
+  boundary_directions = boundary_direction_;
+  boundary_weights.assign(boundary_vertices_.size(), beta);
+  if (!enabled()) return;
+  const double held = options_.hold_share * options_.half_width;
+  std::vector<char> is_corner(offset_.size(), 0);
+  for (int v : corners_) is_corner[v] = 1;
+  for (int v = 0; v < static_cast<int>(offset_.size()); ++v) {
+    PoissonSystem::Terms::Hold hold;
+    hold.vertex = v;
+    if (is_corner[v]) {
+      hold.point = reference_.V.row(v).transpose();
+      hold.full_weight = options_.pin_weight;
+    }
+    if (std::abs(offset_[v]) >= held) {
+      hold.normal = foot_normal_.row(v).transpose();
+      hold.normal_weight = options_.hold_weight;
+      if (!is_corner[v]) hold.point = foot_point_.row(v).transpose() + hold.normal * std::copysign(held, offset_[v]);
+    }
+    // A corner's pin and a normal hold share one target: the input vertex, inside the band.
+    if (hold.full_weight > 0 || hold.normal_weight > 0) holds.push_back(hold);
+  }
+  for (size_t i = 0; i < boundary_vertices_.size(); ++i) {
+    const Eigen::Vector3d across = boundary_offset_.row(i).transpose();
+    const double distance = across.norm();
+    if (distance < held) continue;
+    boundary_weights[i] = options_.hold_weight;
+    boundary_points.row(i) += (across * (held / distance)).transpose();
+  }
+}
+
+}  // namespace tessella::internal

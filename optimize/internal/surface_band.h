@@ -1,0 +1,68 @@
+#pragma once
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/mesh.h"
+#include "core/topology.h"
+#include "optimize/internal/poisson_system.h"
+#include "optimize/internal/surface_oracle.h"
+
+namespace tessella::internal {
+
+/// The surface tolerance as a constraint of the global solve (an active set, as in projected
+/// local/global solvers): every vertex must stay within `half_width` of the input surface, every
+/// boundary vertex within it of the input boundary curve, and the boundary's corners where they
+/// are. Sliding along the surface or along the boundary is free: only the normal offset (for the
+/// boundary, the offset across the curve) is bounded. A vertex whose offset reaches
+/// `hold_share` × half_width is held at that offset by a stiff normal spring for the next solve;
+/// once the solve pulls it back inside it is free again. The margin between the held offset and
+/// the tolerance absorbs what one step can overshoot. With half_width = 0 (no surface tolerance)
+/// nothing is held and boundary vertices keep the common β of today's loop.
+struct SurfaceBandOptions {
+  double half_width = 0.0;        ///< unit-diagonal frame; 0: no band
+  double hold_share = 0.9;        ///< offsets are held at this share of the half-width
+  double hold_weight = 100.0;     ///< γ of a held vertex (the Laplacian's diagonal is ~4)
+  double pin_weight = 1e4;        ///< κ of a boundary corner
+  double corner_angle_deg = 30.0; ///< a boundary vertex turning more than this is a corner
+};
+
+class SurfaceBand {
+ public:
+  SurfaceBand(const Mesh& reference, const Topology& topology, const SurfaceOracle& oracle,
+              const SurfaceBandOptions& options);
+
+  bool enabled() const { return options_.half_width > 0; }
+  /// Closest points of every vertex of V (#V × 3, unit frame) on the input and, for boundary
+  /// vertices, on the input boundary; hints from the last call keep it cheap and deterministic.
+  void measure(const Eigen::MatrixX3d& V);
+
+  /// Per vertex: distance to the input surface at the last measure(); for boundary vertices the
+  /// larger of that and the distance to the input boundary curve.
+  const std::vector<double>& vertex_distance() const { return distance_; }
+  double max_vertex_distance() const;
+  /// Σ γ (offset beyond the held share)² over vertices and boundary vertices: the band's share of
+  /// the loop's energy.
+  double excess_energy() const;
+
+  /// The solve's terms for the band: holds (held vertices, pinned corners) and, per boundary
+  /// vertex, its target point, curve direction and β (`beta` where it is inside the band).
+  void terms(double beta, std::vector<PoissonSystem::Terms::Hold>& holds, Eigen::MatrixX3d& boundary_points,
+             Eigen::MatrixX3d& boundary_directions, std::vector<double>& boundary_weights) const;
+
+  const std::vector<int>& boundary_vertices() const { return boundary_vertices_; }
+  const std::vector<int>& corners() const { return corners_; }
+
+ private:
+  const Mesh& reference_;
+  const SurfaceOracle& oracle_;
+  SurfaceBandOptions options_;
+  std::vector<int> boundary_vertices_, corners_;
+  std::vector<int> foot_face_;
+  Eigen::MatrixX3d foot_point_, foot_normal_;
+  std::vector<double> offset_;    // signed normal offset n · (p − x)
+  std::vector<double> distance_;  // as vertex_distance()
+  Eigen::MatrixX3d boundary_point_, boundary_direction_, boundary_offset_;  // per boundary vertex
+};
+
+}  // namespace tessella::internal
