@@ -1,4 +1,5 @@
 #include "cli/audit_command.h"
+#include "cli/audit_lines.h"
 
 #include <cstdio>
 #include <iostream>
@@ -41,6 +42,10 @@ void compare_summaries(std::vector<std::string>& d, const AuditSummary& s, const
   compare(d, "audit.json corner_dev.mean", s.corner_dev_mean, r.corner_dev_mean);
   compare(d, "audit.json corner_dev.rms", s.corner_dev_rms, r.corner_dev_rms);
   compare(d, "audit.json violations", s.violations, r.violations);
+  compare(d, "audit.json joint_width.clashes", s.clashes, r.clashes);
+  compare(d, "audit.json joint_width.out_of_range", s.out_of_range, r.out_of_range);
+  if (s.surface_pass != r.surface_pass)
+    d.emplace_back("audit.json surface_tolerance.pass: stored " + std::string(s.surface_pass ? "true" : "false"));
   if (s.pass != r.pass) d.emplace_back("audit.json pass: stored " + std::string(s.pass ? "true" : "false"));
   if (s.worst.size() != r.worst.size()) {
     d.emplace_back("audit.json worst: " + std::to_string(s.worst.size()) + " entries, recomputed " +
@@ -82,6 +87,7 @@ void print_summary(const std::string& folder, const AuditCommandResult& result) 
   const double mm = metres_per_unit(result.units) * 1000.0;
   char line[256];
   std::cout << "audit " << folder << ": " << (a.pass ? "PASS" : "FAIL") << '\n';
+  for (const std::string& check : audit_check_lines(a, result.units)) std::cout << "  " << check << '\n';
   std::snprintf(line, sizeof line, "  tolerance        %.4g mm (%.4g %% of the %.4g %s diagonal)\n",
                 a.tolerance_absolute * mm, a.tolerance_relative * 100.0, a.diagonal, unit_name(result.units).c_str());
   std::cout << line;
@@ -134,8 +140,12 @@ AuditCommandResult run_audit(const AuditCommandOptions& options) {
   JointAudit audit = audit_joints(surface, topology, package.panels,
                                   {.tolerance = tolerance,
                                    .diagonal = diagonal,
-                                   .surface_dev_max = folder.run.surface_dev_max,
-                                   .surface_dev_mean = folder.run.surface_dev_mean});
+                                   .surface_dev_max = std::max(folder.run.surface_dev_max, folder.run.boundary_dev_max),
+                                   .surface_dev_mean = folder.run.surface_dev_mean,
+                                   .joint_width = package.audit.joint_width,
+                                   .joint_min = package.audit.joint_min,
+                                   .joint_max = package.audit.joint_max,
+                                   .surface_tolerance = package.audit.surface_tolerance});
   AuditCommandResult result;
   result.units = folder.run.units;
   result.summary = std::move(audit.summary);

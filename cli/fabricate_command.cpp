@@ -10,6 +10,7 @@
 #include <tbb/parallel_invoke.h>
 
 #include "cli/commands.h"
+#include "cli/audit_lines.h"
 #include "cli/common.h"
 #include "core/errors.h"
 #include "fabricate/build_package.h"
@@ -126,14 +127,24 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
   job.units = info.units;
 
   FabricateResult result;
-  result.package = build_package(run.panelization, {.tolerance = tolerance,
-                                                    .diagonal = info.input_diagonal,
-                                                    .member_tolerance_mm = member_tolerance_mm,
-                                                    .allow_mirror = run_allows_mirror(info.options_json),
-                                                    .surface_dev_max = info.surface_dev_max,
-                                                    .surface_dev_mean = info.surface_dev_mean,
-                                                    .job = job});
+  const double joint_min_mm = options.joint_min.empty() ? -1.0 : parse_positive_mm(options.joint_min, "--joint-min", true);
+  const double joint_max_mm = options.joint_max.empty() ? -1.0 : parse_positive_mm(options.joint_max, "--joint-max", false);
+  result.package = build_package(run.panelization,
+                                 {.tolerance = tolerance,
+                                  .diagonal = info.input_diagonal,
+                                  .member_tolerance_mm = member_tolerance_mm,
+                                  .allow_mirror = run_allows_mirror(info.options_json),
+                                  .surface_dev_max = std::max(info.surface_dev_max, info.boundary_dev_max),
+                                  .surface_dev_mean = info.surface_dev_mean,
+                                  .surface_tolerance = info.surface_tolerance.value > 0
+                                                           ? info.surface_tolerance.absolute(info.input_diagonal)
+                                                           : 0.0,
+                                  .joint_min_mm = joint_min_mm,
+                                  .joint_max_mm = joint_max_mm,
+                                  .job = job});
   Package& package = result.package;
+  package.vertex_surface_dev = info.vertex_surface_dev;
+  package.sweep = info.sweep;
   package.history = info.history;
   package.result_iteration = info.result_iteration;
   result.pass = package.audit.pass;
@@ -168,6 +179,8 @@ void add_fabricate_command(CLI::App& app) {
   command->add_option("--member-tolerance", options->member_tolerance, "member lengths within this share a type")
       ->capture_default_str();
   command->add_option("--tolerance", options->tolerance, "ε for the joint audit (default: the run's)");
+  command->add_option("--joint-min", options->joint_min, "least glass-to-glass joint width allowed (default: half --joint)");
+  command->add_option("--joint-max", options->joint_max, "largest glass-to-glass joint width allowed (default: 1.5 × --joint)");
   command->add_option("--threads", options->threads, "worker threads (0: all cores)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
@@ -177,11 +190,11 @@ void add_fabricate_command(CLI::App& app) {
     const FabricateResult result = run_fabricate(*options);
     const AuditSummary& a = result.package.audit;
     const double mm = metres_per_unit(result.package.job.units) * 1000.0;
-    if (!options->quiet)
+    if (!options->quiet) {
       std::cerr << "wrote " << options->output << ": " << a.panels << " panels, " << a.types << " types, "
-                << a.joints << " joints; joint deviation max " << a.dev_max * mm << " mm against ε "
-                << a.tolerance_absolute * mm << " mm: " << (a.pass ? "PASS" : "FAIL") << " (" << a.violations
-                << " violations)\n";
+                << a.joints << " joints: " << (a.pass ? "PASS" : "FAIL") << '\n';
+      for (const std::string& line : audit_check_lines(a, result.package.job.units)) std::cerr << "  " << line << '\n';
+    }
     if (*json) {
       nlohmann::ordered_json out;
       out["package"] = options->output;

@@ -19,6 +19,8 @@ struct FabricateOptions {
   bool gpu_instancing = false;
   std::string member_tolerance = "1mm";
   std::string tolerance;                ///< empty: the run's own (rationalization.json)
+  std::string joint_min;                ///< glass-to-glass joint width allowed; empty: half the joint
+  std::string joint_max;                ///< …and at most; empty: one and a half times the joint
   int threads = 0;                      ///< TBB worker threads, 0: all cores; outputs do not depend on it
   bool quiet = false;
 };

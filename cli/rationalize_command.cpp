@@ -38,6 +38,37 @@ RationalizeOptions to_options(const RationalizeCommandOptions& o, const Toleranc
   return r;
 }
 
+// "50mm", "none" or a sweep "20mm,50mm,100mm,none"; a value of 0 stands for none.
+std::vector<Tolerance> parse_surface_tolerances(const std::string& text, LengthUnit units) {
+  std::vector<Tolerance> bounds;
+  size_t begin = 0;
+  while (begin <= text.size()) {
+    const size_t comma = std::min(text.find(',', begin), text.size());
+    const std::string item = text.substr(begin, comma - begin);
+    if (item == "none") {
+      bounds.push_back({0.0, false});
+    } else {
+      try {
+        bounds.push_back(parse_tolerance(item, units));
+      } catch (const InvalidInput& error) {
+        throw InvalidInput("--surface-tolerance '" + text + "': " + error.what() + " (or give none)");
+      }
+    }
+    begin = comma + 1;
+  }
+  return bounds;
+}
+
+std::string sweep_line(const SweepRecord& r, LengthUnit units) {
+  const double mm = metres_per_unit(units) * 1000.0;
+  char line[256];
+  const std::string bound = r.surface_tolerance > 0 ? std::to_string(r.surface_tolerance * mm) + " mm" : "none";
+  std::snprintf(line, sizeof line, "sweep: surface tolerance %-14s %4d types  max joint %.3g mm  surface dev max %.4g mm  %s  %d iterations  %.1f s%s",
+                bound.c_str(), r.types, r.max_joint_dev * mm, r.surface_dev_max * mm, r.met_tolerance ? "met" : "NOT met",
+                r.iterations, r.seconds, r.kept ? "  (kept)" : "");
+  return line;
+}
+
 std::string options_json(const RationalizeCommandOptions& o) {
   nlohmann::ordered_json j = {{"command", "rationalize"}, {"tolerance", o.tolerance},   {"mode", o.mode},
                               {"types", o.types},          {"max_types", o.max_types},   {"min_types", o.min_types},
@@ -60,7 +91,9 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
   command.add_option("--types", o.types, "fixed: the class count; incremental: the starting count")
       ->capture_default_str()
       ->check(CLI::Range(1, std::numeric_limits<int>::max()));
-  command.add_option("--max-types", o.max_types, "never more classes than this")->capture_default_str()->check(CLI::Range(1, std::numeric_limits<int>::max()));
+  command.add_option("--max-types", o.max_types, "never more classes than this (0: a quarter of the panels, at least 64)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   command.add_flag("--min-types", o.min_types, "search for the least class count that meets ε");
   command.add_flag("--no-merge", o.no_merge,
                    "incremental: keep every class added, without trying to merge classes once ε is met");
@@ -96,15 +129,14 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   check_output_folder(o.output);
   const LengthUnit units = parse_length_unit(o.common.units);
   const Tolerance tolerance = parse_tolerance(o.tolerance, units);
-  const Tolerance surface_bound =
-      o.surface_tolerance == "none" ? Tolerance{0.0, false} : parse_tolerance(o.surface_tolerance, units);
+  const std::vector<Tolerance> surface_bounds = parse_surface_tolerances(o.surface_tolerance, units);
   ThreadLimit threads(o.common.threads);
   LoadedInput input = load_input(o.input, o.common);
   const int faces = static_cast<int>(input.mesh.F.rows());
   if (o.types > faces)
     throw InvalidInput(o.input + ": --types " + std::to_string(o.types) + " must not exceed the face count " +
                        std::to_string(faces));
-  if (o.mode == "incremental" && o.max_types < o.types)
+  if (o.mode == "incremental" && o.max_types > 0 && o.max_types < o.types)
     throw InvalidInput("--max-types " + std::to_string(o.max_types) + " is below --types " + std::to_string(o.types));
 
   Mesh start = input.mesh;
@@ -113,8 +145,8 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
     report(o.common, "fair: skew-faired the input before rationalizing");
   }
   RationalizeOptions options = to_options(o, tolerance);
-  options.surface_tolerance = surface_bound;
-  // A cap above the face count caps nothing; the default (64) is above it for small meshes.
+  // A cap above the face count caps nothing; the default is above it for small meshes.
+  if (o.max_types == 0) options.max_types = std::max({64, faces / 4, o.types});
   options.max_types = std::min(options.max_types, faces);
   const CommonOptions common = o.common;
   const auto begin = std::chrono::steady_clock::now();
@@ -122,13 +154,31 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
     if (common.quiet) return;
     if (s.iteration % 10 != 1) return;
     char line[256];
-    std::snprintf(line, sizeof line, "iteration %5d  classes %3d  max joint dev %.6g  mean %.6g  %.1f s%s", s.iteration,
-                  s.types, s.max_joint_dev, s.mean_joint_dev,
+    std::snprintf(line, sizeof line, "iteration %5d  classes %3d  max joint dev %.6g  mean %.6g  surface dev %.4g  %.1f s%s",
+                  s.iteration, s.types, s.max_joint_dev, s.mean_joint_dev, s.surface_dev_max,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(),
                   s.merging ? "  (merging: trying one class fewer)" : "");
     std::cerr << line << '\n';
   };
-  RationalizeResult result = rationalize(start, input.topology, options);
+  // One run per surface tolerance of the list; the first is the one the folder keeps.
+  std::vector<SweepRecord> sweep;
+  RationalizeResult result;
+  for (size_t i = 0; i < surface_bounds.size(); ++i) {
+    options.surface_tolerance = surface_bounds[i];
+    RationalizeResult run = rationalize(start, input.topology, options);
+    if (surface_bounds.size() > 1) {
+      sweep.push_back({.surface_tolerance = run.surface_tolerance_absolute,
+                       .types = static_cast<int>(run.panels.types.size()),
+                       .met_tolerance = run.met_tolerance,
+                       .max_joint_dev = run.max_joint_dev,
+                       .surface_dev_max = run.surface_dev_max,
+                       .iterations = run.iterations,
+                       .seconds = run.seconds_total,
+                       .kept = i == 0});
+      report(o.common, sweep_line(sweep.back(), input.units));
+    }
+    if (i == 0) result = std::move(run);
+  }
   for (const std::string& warning : result.warnings) report(o.common, "warning: " + o.input + ": " + warning);
 
   RunInfo info = make_run_info(input, options_json(o), tolerance);
@@ -136,6 +186,9 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   for (const IterationStats& s : result.history)
     info.history.push_back({s.iteration, s.types, s.max_joint_dev, s.mean_joint_dev, s.energy, s.seconds});
   info.met_tolerance = result.met_tolerance;
+  info.met_joint_tolerance = result.met_joint_tolerance;
+  info.met_surface_tolerance = result.met_surface_tolerance;
+  info.surface_tolerance = surface_bounds.front();
   info.iterations = result.iterations;
   info.seconds_total = result.seconds_total;
   info.result_iteration = result.result_iteration;
@@ -144,19 +197,29 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   // With --fair the deviation is measured to the faired start, projected onto the input (on_surface).
   info.surface_dev_max = result.surface_dev_max;
   info.surface_dev_mean = result.surface_dev_mean;
+  info.boundary_dev_max = result.boundary_dev_max;
+  info.vertex_surface_dev = result.vertex_surface_dev;
+  info.sweep = std::move(sweep);
   write_run_output(o.output, result.panels, info);
   return result;
 }
 
 std::string rationalize_summary_line(const RationalizeResult& r, const std::string& output) {
   const double pct = 100.0 / r.diagonal;
-  char line[640];
+  std::string verdict = r.met_joint_tolerance ? "ε met" : "ε NOT met";
+  if (r.surface_tolerance_absolute > 0)
+    verdict += r.met_surface_tolerance ? ", surface tolerance met" : ", surface tolerance NOT met";
+  char surface[160] = "no surface tolerance";
+  if (r.surface_tolerance_absolute > 0)
+    std::snprintf(surface, sizeof surface, "surface tolerance %.4g = %.4f%%", r.surface_tolerance_absolute,
+                  r.surface_tolerance_absolute * pct);
+  char line[800];
   std::snprintf(line, sizeof line,
                 "rationalize: %s — %d classes + %d custom, max joint dev %.4g (%.4f%% of diagonal; ε %.4g = %.4f%%), "
-                "corner dev mean %.4f%% RMS %.4f%%, surface dev max %.4f%%, %d iterations, %.2f s -> %s",
-                r.met_tolerance ? "ε met" : "ε NOT met", r.class_types, r.custom_panels, r.max_joint_dev,
-                r.max_joint_dev * pct, r.tolerance_absolute, r.tolerance_absolute * pct, r.corner_dev.mean * pct,
-                r.corner_dev.rms * pct, r.surface_dev_max * pct, r.iterations, r.seconds_total, output.c_str());
+                "corner dev mean %.4f%% RMS %.4f%%, surface dev max %.4g (%.4f%%; %s), %d iterations, %.2f s -> %s",
+                verdict.c_str(), r.class_types, r.custom_panels, r.max_joint_dev, r.max_joint_dev * pct,
+                r.tolerance_absolute, r.tolerance_absolute * pct, r.corner_dev.mean * pct, r.corner_dev.rms * pct,
+                r.surface_dev_max, r.surface_dev_max * pct, surface, r.iterations, r.seconds_total, output.c_str());
   return line;
 }
 
@@ -164,6 +227,9 @@ std::string rationalize_summary_json(const RationalizeResult& r, const std::stri
   nlohmann::ordered_json j = {{"command", "rationalize"},
                               {"output", output},
                               {"met_tolerance", r.met_tolerance},
+                              {"met_joint_tolerance", r.met_joint_tolerance},
+                              {"met_surface_tolerance", r.met_surface_tolerance},
+                              {"surface_tolerance_absolute", r.surface_tolerance_absolute},
                               {"types", r.class_types},
                               {"custom_panels", r.custom_panels},
                               {"tolerance_absolute", r.tolerance_absolute},
@@ -171,7 +237,8 @@ std::string rationalize_summary_json(const RationalizeResult& r, const std::stri
                               {"max_joint_dev", r.max_joint_dev},
                               {"mean_joint_dev", r.mean_joint_dev},
                               {"corner_dev", {{"max", r.corner_dev.max}, {"mean", r.corner_dev.mean}, {"rms", r.corner_dev.rms}}},
-                              {"surface_dev", {{"max", r.surface_dev_max}, {"mean", r.surface_dev_mean}}},
+                              {"surface_dev", {{"max", r.surface_dev_max}, {"mean", r.surface_dev_mean},
+                                               {"boundary_max", r.boundary_dev_max}}},
                               {"alpha", r.alpha_used},
                               {"beta", r.beta_used},
                               {"iterations", r.iterations},

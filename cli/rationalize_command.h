@@ -10,10 +10,10 @@ namespace tessella {
 struct RationalizeCommandOptions {
   std::string input;
   std::string output;
-  std::string tolerance = "0.05%";
+  std::string tolerance = "3mm";  ///< a glazing contractor's joint tolerance
   std::string mode = "incremental";
   int types = 1;
-  int max_types = 64;
+  int max_types = 0;  ///< 0: a quarter of the panels, at least 64
   bool min_types = false;
   bool no_merge = false;  ///< keep every class the incremental growth added
   double merge_budget = 1.0;  ///< merging's iterations as a multiple of growth's
@@ -22,10 +22,10 @@ struct RationalizeCommandOptions {
   double fairness = 0.1;
   double alpha = 0.001;
   double beta = 0.01;
-  int max_iterations = 2000;
+  int max_iterations = 10000;
   int stall_iterations = 6;
   std::string weights = "uniform";
-  std::string surface_tolerance = "none";  ///< "50mm", "0.1%" or "none" (the surface moves freely)
+  std::string surface_tolerance = "50mm";  ///< "50mm", "0.1%", "none" (the surface moves freely) or a sweep "20mm,50mm,none"
   bool no_accel = false;  ///< the plain loop, without Anderson acceleration
   bool fair = false;  ///< skew-fair the input first (tessella run --fair)
   std::string input_label;  ///< recorded instead of the input path when set (built-in examples)

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "cli/audit_lines.h"
 #include "cli/commands.h"
 #include "cli/fabricate_command.h"
 #include "cli/rationalize_command.h"
@@ -90,9 +91,12 @@ void add_run_command(CLI::App& app) {
       j["panels"] = package.package.panels.size();
       std::cout << j.dump() << '\n';
     }
-    if (!r.common.quiet)
+    if (!r.common.quiet) {
       std::cerr << "run: package " << f.output << " — " << package.package.panels.size() << " panels, "
                 << package.package.types.size() << " types, audit " << (package.pass ? "PASS" : "FAIL") << '\n';
+      for (const std::string& line : audit_check_lines(package.package.audit, package.package.job.units))
+        std::cerr << "  " << line << '\n';
+    }
     command_exit_code() = (result.met_tolerance && package.pass) ? 0 : 1;
   });
 }

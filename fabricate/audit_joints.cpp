@@ -102,6 +102,15 @@ JointAudit audit_joints(const Mesh& surface, const Topology& topology, const std
     joint.slip = parts.slip[end];
     joint.step = parts.step[end];
     joint.pass = joint.dev <= epsilon;
+    if (options.joint_width > 0) {
+      const double narrowest = options.joint_width + std::min(parts.gap[0], parts.gap[1]);
+      const double widest = options.joint_width + std::max(parts.gap[0], parts.gap[1]);
+      if (narrowest < 0) ++s.clashes;
+      if (narrowest < options.joint_min || widest > options.joint_max) {
+        ++s.out_of_range;
+        joint.pass = false;
+      }
+    }
     for (int x = 0; x < 2; ++x) {
       s.max_opening = std::max(s.max_opening, parts.gap[x]);
       s.max_overlap = std::max(s.max_overlap, -parts.gap[x]);
@@ -113,7 +122,7 @@ JointAudit audit_joints(const Mesh& surface, const Topology& topology, const std
     devs.push_back(joint.dev);
     dev_sum += joint.dev;
     dev_sq_sum += joint.dev * joint.dev;
-    if (!joint.pass) ++s.violations;
+    if (joint.dev > epsilon) ++s.violations;
     audit.joints.push_back(std::move(joint));
   }
 
@@ -150,7 +159,12 @@ JointAudit audit_joints(const Mesh& surface, const Topology& topology, const std
   }
   s.surface_dev_max = options.surface_dev_max;
   s.surface_dev_mean = options.surface_dev_mean;
-  s.pass = s.violations == 0;
+  s.joint_width = options.joint_width;
+  s.joint_min = options.joint_min;
+  s.joint_max = options.joint_max;
+  s.surface_tolerance = options.surface_tolerance;
+  s.surface_pass = options.surface_tolerance <= 0 || options.surface_dev_max <= options.surface_tolerance;
+  s.pass = s.violations == 0 && s.clashes == 0 && s.out_of_range == 0 && s.surface_pass;
 
   std::vector<int> worst(joint_count);
   for (int j = 0; j < joint_count; ++j) worst[j] = j;

@@ -105,11 +105,18 @@ Package build_package(const Panelization& input, const PackageOptions& options) 
   for (int f : by_sequence) package.types[p.type_of_face[f]].panels.push_back(f);
 
   const double diagonal = options.diagonal > 0 ? options.diagonal : bounding_box_diagonal(p.surface);
-  JointAudit audit = audit_joints(p.surface, topology, package.panels,
-                                  {.tolerance = options.tolerance,
-                                   .diagonal = diagonal,
-                                   .surface_dev_max = options.surface_dev_max,
-                                   .surface_dev_mean = options.surface_dev_mean});
+  const double model_per_mm = 0.001 / metres_per_unit(options.job.units);
+  const double joint_width = options.job.joint_width_mm * model_per_mm;
+  JointAudit audit = audit_joints(
+      p.surface, topology, package.panels,
+      {.tolerance = options.tolerance,
+       .diagonal = diagonal,
+       .surface_dev_max = options.surface_dev_max,
+       .surface_dev_mean = options.surface_dev_mean,
+       .joint_width = joint_width,
+       .joint_min = options.joint_min_mm >= 0 ? options.joint_min_mm * model_per_mm : 0.5 * joint_width,
+       .joint_max = options.joint_max_mm >= 0 ? options.joint_max_mm * model_per_mm : 1.5 * joint_width,
+       .surface_tolerance = options.surface_tolerance});
   for (int f = 0; f < face_count; ++f) package.panels[f].max_joint_dev = audit.panel_max_joint_dev[f];
   package.joints = std::move(audit.joints);
   package.audit = std::move(audit.summary);

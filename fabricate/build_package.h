@@ -12,6 +12,9 @@ struct PackageOptions {
   bool allow_mirror = true;         ///< false: a turned-over (back) panel is an error
   double surface_dev_max = 0.0;     ///< optimized surface to the input, from the run (model units)
   double surface_dev_mean = 0.0;
+  double surface_tolerance = 0.0;   ///< model units; 0: none stated
+  /// Allowed glass-to-glass joint width, mm; negative: half and one and a half times the joint width.
+  double joint_min_mm = -1.0, joint_max_mm = -1.0;
   JobInfo job = {};                 ///< copied into the package; job.units converts member_tolerance_mm
 };
 

@@ -94,8 +94,18 @@ struct AuditSummary {
   double max_opening = 0.0, max_overlap = 0.0, max_slip = 0.0, max_step = 0.0;
   double corner_dev_max = 0.0, corner_dev_mean = 0.0, corner_dev_rms = 0.0;
   double surface_dev_max = 0.0, surface_dev_mean = 0.0;
-  int violations = 0;
-  bool pass = true;
+  int violations = 0;           ///< joints with dev > ε
+  /// The physical checks beside ε (model units). The cut outline is inset by half the joint width
+  /// on every edge, so the glass-to-glass width of a joint end is joint_width + gap: panels clash
+  /// where it is below 0 (an overlap wider than the joint), and it must stay within
+  /// [joint_min, joint_max] for the sealant or gasket.
+  double joint_width = 0.0;     ///< nominal joint width; 0: not checked (a cluster-only package)
+  double joint_min = 0.0, joint_max = 0.0;  ///< the allowed glass-to-glass range
+  int clashes = 0;              ///< joints where joint_width + gap < 0 at an end
+  int out_of_range = 0;         ///< joints whose glass-to-glass width leaves [joint_min, joint_max]
+  double surface_tolerance = 0.0;  ///< 0: none stated
+  bool surface_pass = true;     ///< surface_dev_max ≤ surface_tolerance (true when none)
+  bool pass = true;             ///< every check: ε, clashes, joint range, surface tolerance
   std::vector<JointRef> worst;  ///< up to 20, worst first
 };
 
@@ -122,6 +132,17 @@ struct IterationRecord {
   double seconds = 0.0;
 };
 
+/// One run of a surface-tolerance sweep (rationalize at several bounds for the same ε).
+struct SweepRecord {
+  double surface_tolerance = 0.0;  ///< model units; 0: none
+  int types = 0;
+  bool met_tolerance = false;      ///< ε and the surface tolerance
+  double max_joint_dev = 0.0, surface_dev_max = 0.0;  ///< model units
+  int iterations = 0;
+  double seconds = 0.0;
+  bool kept = false;               ///< the run whose panels the folder holds
+};
+
 /// Everything the package folder holds, as plain data; formats/ writes it.
 struct Package {
   JobInfo job;
@@ -136,6 +157,8 @@ struct Package {
   /// The history entry whose panels these are (0: the last). With class merging, later entries are
   /// attempts with fewer classes that did not meet ε.
   int result_iteration = 0;
+  std::vector<double> vertex_surface_dev;  ///< #V (or empty: unknown): each node's distance to the input, model units
+  std::vector<SweepRecord> sweep;          ///< the surface-tolerance sweep of the run (empty: none)
 };
 
 }  // namespace tessella

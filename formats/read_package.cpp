@@ -85,6 +85,19 @@ AuditSummary read_audit(const fs::path& path) {
   a.surface_dev_max = json_real(name, json, "surface_dev", "max");
   a.surface_dev_mean = json_real(name, json, "surface_dev", "mean");
   a.violations = static_cast<int>(json_real(name, json, "", "violations"));
+  // Packages written before the physical checks lack them: none stated.
+  if (json.contains("surface_tolerance") && json["surface_tolerance"].is_object()) {
+    const Json& t = json["surface_tolerance"];
+    if (t.contains("absolute") && t["absolute"].is_number()) a.surface_tolerance = t["absolute"].get<double>();
+    if (t.contains("pass") && t["pass"].is_boolean()) a.surface_pass = t["pass"].get<bool>();
+  }
+  if (json.contains("joint_width") && json["joint_width"].is_object()) {
+    a.joint_width = json_real(name, json, "joint_width", "nominal");
+    a.joint_min = json_real(name, json, "joint_width", "min");
+    a.joint_max = json_real(name, json, "joint_width", "max");
+    a.clashes = static_cast<int>(json_real(name, json, "joint_width", "clashes"));
+    a.out_of_range = static_cast<int>(json_real(name, json, "joint_width", "out_of_range"));
+  }
   if (!json.contains("pass") || !json["pass"].is_boolean()) throw InvalidInput(name + ": missing 'pass'");
   a.pass = json["pass"].get<bool>();
   if (!json.contains("worst") || !json["worst"].is_array()) throw InvalidInput(name + ": missing 'worst'");

@@ -60,6 +60,8 @@ std::string number(double value) {
 using internal::CsvTable;
 using internal::shown;
 
+constexpr std::array<const char*, 2> kSurfaceDevColumns = {"vertex", "surface_dev"};
+
 template <size_t N>
 CsvTable read_table(const fs::path& path, const std::array<const char*, N>& fixed) {
   CsvTable table = internal::read_csv_table(path);
@@ -221,8 +223,67 @@ void write_run_folder(const std::string& folder, const RunFolder& run) {
                     {"result_iteration", info.result_iteration},
                     {"max_joint_dev", info.max_joint_dev},
                     {"mean_joint_dev", info.mean_joint_dev}};
-  json["surface_dev"] = {{"max", info.surface_dev_max}, {"mean", info.surface_dev_mean}};
+  json["status"]["met_joint_tolerance"] = info.met_joint_tolerance;
+  json["status"]["met_surface_tolerance"] = info.met_surface_tolerance;
+  json["surface_dev"] = {{"max", info.surface_dev_max}, {"mean", info.surface_dev_mean},
+                         {"boundary_max", info.boundary_dev_max}};
+  json["surface_tolerance"] = info.surface_tolerance.value > 0
+                                  ? tolerance_json(info.surface_tolerance, info.input_diagonal, info.units)
+                                  : Json(nullptr);
+  if (!info.sweep.empty()) {
+    json["sweep"] = Json::array();
+    for (const SweepRecord& r : info.sweep)
+      json["sweep"].push_back({{"surface_tolerance", r.surface_tolerance > 0 ? Json(r.surface_tolerance) : Json(nullptr)},
+                               {"types", r.types},
+                               {"met_tolerance", r.met_tolerance},
+                               {"max_joint_dev", r.max_joint_dev},
+                               {"surface_dev_max", r.surface_dev_max},
+                               {"iterations", r.iterations},
+                               {"seconds", r.seconds},
+                               {"kept", r.kept}});
+  }
   write_file_atomically(dir / "rationalization.json", json.dump(2) + "\n");
+  if (!info.vertex_surface_dev.empty()) {
+    std::string text = "vertex,surface_dev\n";
+    for (size_t v = 0; v < info.vertex_surface_dev.size(); ++v)
+      text += std::to_string(v) + ',' + number(info.vertex_surface_dev[v]) + '\n';
+    write_file_atomically(dir / "surface_dev.csv", text);
+  }
+}
+
+// Folders written before the surface tolerance existed have none: status met as before.
+void read_surface_tolerance(const JsonReader& reader, const Json& json, RunInfo& info) {
+  const Json& status = json["status"];
+  info.met_joint_tolerance = info.met_tolerance;
+  if (status.contains("met_joint_tolerance"))
+    info.met_joint_tolerance = reader.flag(status, "met_joint_tolerance", "status.");
+  if (status.contains("met_surface_tolerance"))
+    info.met_surface_tolerance = reader.flag(status, "met_surface_tolerance", "status.");
+  if (!json.contains("surface_tolerance") || json["surface_tolerance"].is_null()) return;
+  const Json& t = json["surface_tolerance"];
+  info.surface_tolerance.value = reader.real(t, "value", "surface_tolerance.");
+  info.surface_tolerance.is_relative = reader.flag(t, "is_relative", "surface_tolerance.");
+  if (!(info.surface_tolerance.value > 0)) reader.fail("'surface_tolerance.value' must be positive");
+}
+
+void read_sweep(const JsonReader& reader, const Json& json, RunInfo& info) {
+  if (!json.contains("sweep")) return;
+  const Json& sweep = json["sweep"];
+  if (!sweep.is_array()) reader.fail("'sweep' is not an array");
+  for (size_t i = 0; i < sweep.size(); ++i) {
+    const std::string where = "sweep[" + std::to_string(i) + "].";
+    SweepRecord r;
+    const Json& bound = reader.at(sweep[i], "surface_tolerance", where);
+    r.surface_tolerance = bound.is_null() ? 0.0 : reader.real(sweep[i], "surface_tolerance", where);
+    r.types = reader.int_value(sweep[i], "types", where);
+    r.met_tolerance = reader.flag(sweep[i], "met_tolerance", where);
+    r.max_joint_dev = reader.real(sweep[i], "max_joint_dev", where);
+    r.surface_dev_max = reader.real(sweep[i], "surface_dev_max", where);
+    r.iterations = reader.int_value(sweep[i], "iterations", where);
+    r.seconds = reader.real(sweep[i], "seconds", where);
+    r.kept = reader.flag(sweep[i], "kept", where);
+    info.sweep.push_back(r);
+  }
 }
 
 RunFolder read_run_folder(const std::string& folder) {
@@ -411,6 +472,21 @@ RunFolder read_run_folder(const std::string& folder) {
   if (json.contains("surface_dev")) {
     info.surface_dev_max = reader.real(json["surface_dev"], "max", "surface_dev.");
     info.surface_dev_mean = reader.real(json["surface_dev"], "mean", "surface_dev.");
+    if (json["surface_dev"].contains("boundary_max"))
+      info.boundary_dev_max = reader.real(json["surface_dev"], "boundary_max", "surface_dev.");
+  }
+  read_surface_tolerance(reader, json, info);
+  read_sweep(reader, json, info);
+  if (fs::is_regular_file(dir / "surface_dev.csv")) {
+    const CsvTable table = read_table(dir / "surface_dev.csv", kSurfaceDevColumns);
+    if (table.rows.size() != static_cast<size_t>(p.surface.V.rows()))
+      table.fail(std::to_string(table.rows.size()) + " rows but surface.obj has " + std::to_string(p.surface.V.rows()) +
+                 " vertices");
+    info.vertex_surface_dev.resize(table.rows.size());
+    for (size_t r = 0; r < table.rows.size(); ++r) {
+      if (table.integer(r, 0) != static_cast<long>(r)) table.fail_at(r, "vertex " + table.rows[r][0] + " out of order");
+      info.vertex_surface_dev[r] = table.real(r, 1);
+    }
   }
   return run;
 }

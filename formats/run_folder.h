@@ -26,6 +26,12 @@ struct RunInfo {
   double mean_joint_dev = 0.0;
   double surface_dev_max = 0.0;     ///< optimized surface to the input, model units
   double surface_dev_mean = 0.0;
+  double boundary_dev_max = 0.0;    ///< boundary vertices to the input boundary curve, model units
+  Tolerance surface_tolerance = {0.0, false};  ///< value 0: none
+  bool met_joint_tolerance = false; ///< every joint within ε (met_tolerance adds the surface tolerance)
+  bool met_surface_tolerance = true;
+  std::vector<double> vertex_surface_dev;  ///< #V or empty; written to surface_dev.csv
+  std::vector<SweepRecord> sweep;          ///< the surface-tolerance sweep, if one was run
 };
 
 struct RunFolder {
@@ -34,7 +40,8 @@ struct RunFolder {
 };
 
 /// Writes surface.obj, panels.csv, types.csv and rationalization.json into `folder` (which must
-/// exist; callers stage it with StagedFolder). Numbers are written with round-trip precision.
+/// exist; callers stage it with StagedFolder), and surface_dev.csv (vertex,surface_dev) when the
+/// per-vertex deviations are known. Numbers are written with round-trip precision.
 void write_run_folder(const std::string& folder, const RunFolder& run);
 
 /// Reads and validates a run folder: missing files, wrong columns, face counts that do not match

@@ -175,7 +175,18 @@ std::string audit_summary_json(const AuditSummary& a, LengthUnit units, int inde
   json["step"] = {{"max", a.max_step}};
   json["corner_dev"] = {{"max", a.corner_dev_max}, {"mean", a.corner_dev_mean}, {"rms", a.corner_dev_rms}};
   json["surface_dev"] = {{"max", a.surface_dev_max}, {"mean", a.surface_dev_mean}};
+  json["surface_tolerance"] = {{"absolute", a.surface_tolerance > 0 ? nlohmann::ordered_json(a.surface_tolerance)
+                                                                  : nlohmann::ordered_json(nullptr)},
+                               {"pass", a.surface_pass}};
+  json["joint_width"] = {{"nominal", a.joint_width}, {"min", a.joint_min}, {"max", a.joint_max},
+                         {"narrowest", a.joint_width - a.max_overlap}, {"widest", a.joint_width + a.max_opening},
+                         {"clashes", a.clashes}, {"out_of_range", a.out_of_range}};
   json["violations"] = a.violations;
+  // One verdict per check, so that a reader sees which one failed.
+  json["checks"] = {{"joint_tolerance", a.violations == 0},
+                    {"surface_tolerance", a.surface_pass},
+                    {"joint_clash", a.clashes == 0},
+                    {"joint_range", a.out_of_range == 0}};
   json["pass"] = a.pass;
   json["worst"] = nlohmann::ordered_json::array();
   for (const JointRef& w : a.worst)

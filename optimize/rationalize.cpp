@@ -207,6 +207,7 @@ class Loop {
       stats.energy = global_step(current, placed, alpha, beta, stats.timings);
       stats.solver_iterations = system_->solver_iterations();
       accelerate(before, current);
+      band_->project(current.V);
       finish_iteration(stats, iteration_start, result);
     }
 

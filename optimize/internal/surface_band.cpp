@@ -60,9 +60,13 @@ void SurfaceBand::measure(const Eigen::MatrixX3d& V) {
       const SurfaceOracle::SurfacePoint foot = oracle_.closest_point(p, foot_face_[v], &hint);
       foot_face_[v] = foot.face;
       foot_point_.row(v) = foot.point.transpose();
-      foot_normal_.row(v) = foot.normal.transpose();
-      offset_[v] = foot.normal.dot(p - foot.point);
-      distance_[v] = (p - foot.point).norm();
+      // Held along the direction to the closest point, not the interpolated normal: at a crease or
+      // past the input's edge the two differ, and only the distance is bounded.
+      const Eigen::Vector3d away = p - foot.point;
+      const double distance = away.norm();
+      foot_normal_.row(v) = (distance > 0 ? Eigen::Vector3d(away / distance) : foot.normal).transpose();
+      offset_[v] = distance;
+      distance_[v] = distance;
     }
   });
   if (!oracle_.has_boundary()) return;
@@ -76,6 +80,19 @@ void SurfaceBand::measure(const Eigen::MatrixX3d& V) {
     boundary_offset_.row(i) = across.transpose();
     if (enabled()) distance_[v] = std::max(distance_[v], across.norm());
   });
+}
+
+void SurfaceBand::project(Eigen::MatrixX3d& V) {
+  if (!enabled()) return;
+  measure(V);
+  const double edge = options_.half_width;
+  for (int v = 0; v < static_cast<int>(offset_.size()); ++v)
+    if (offset_[v] > edge) V.row(v) = foot_point_.row(v) + foot_normal_.row(v) * edge;
+  for (size_t i = 0; i < boundary_vertices_.size(); ++i) {
+    const double across = boundary_offset_.row(i).norm();
+    if (across > edge) V.row(boundary_vertices_[i]) -= boundary_offset_.row(i) * (1.0 - edge / across);
+  }
+  for (int v : corners_) V.row(v) = reference_.V.row(v);
 }
 
 double SurfaceBand::max_vertex_distance() const {
@@ -114,10 +131,10 @@ void SurfaceBand::terms(double beta, std::vector<PoissonSystem::Terms::Hold>& ho
       hold.point = reference_.V.row(v).transpose();
       hold.full_weight = options_.pin_weight;
     }
-    if (std::abs(offset_[v]) >= held) {
+    if (offset_[v] >= held) {
       hold.normal = foot_normal_.row(v).transpose();
       hold.normal_weight = options_.hold_weight;
-      if (!is_corner[v]) hold.point = foot_point_.row(v).transpose() + hold.normal * std::copysign(held, offset_[v]);
+      if (!is_corner[v]) hold.point = foot_point_.row(v).transpose() + hold.normal * held;
     }
     // A corner's pin and a normal hold share one target: the input vertex, inside the band.
     if (hold.full_weight > 0 || hold.normal_weight > 0) holds.push_back(hold);

@@ -13,9 +13,10 @@ namespace tessella::internal {
 /// The surface tolerance as a constraint of the global solve (an active set, as in projected
 /// local/global solvers): every vertex must stay within `half_width` of the input surface, every
 /// boundary vertex within it of the input boundary curve, and the boundary's corners where they
-/// are. Sliding along the surface or along the boundary is free: only the normal offset (for the
-/// boundary, the offset across the curve) is bounded. A vertex whose offset reaches
-/// `hold_share` × half_width is held at that offset by a stiff normal spring for the next solve;
+/// are. Sliding along the surface or along the boundary is free: only the distance to the closest
+/// point (for the boundary, the offset across the curve) is bounded. A vertex whose distance reaches
+/// `hold_share` × half_width is held at that distance by a stiff spring along the direction to its
+/// closest point (the surface normal there, except at creases and edges) for the next solve;
 /// once the solve pulls it back inside it is free again. The margin between the held offset and
 /// the tolerance absorbs what one step can overshoot. With half_width = 0 (no surface tolerance)
 /// nothing is held and boundary vertices keep the common β of today's loop.
@@ -36,6 +37,11 @@ class SurfaceBand {
   /// Closest points of every vertex of V (#V × 3, unit frame) on the input and, for boundary
   /// vertices, on the input boundary; hints from the last call keep it cheap and deterministic.
   void measure(const Eigen::MatrixX3d& V);
+
+  /// Moves every vertex farther than the half-width from the input (or from the input boundary,
+  /// for boundary vertices) back onto the band's edge, and pins the corners: a solve may overshoot
+  /// the band with vertices that were free when it began. Measures V first (as measure()).
+  void project(Eigen::MatrixX3d& V);
 
   /// Per vertex: distance to the input surface at the last measure(); for boundary vertices the
   /// larger of that and the distance to the input boundary curve.
@@ -59,8 +65,8 @@ class SurfaceBand {
   SurfaceBandOptions options_;
   std::vector<int> boundary_vertices_, corners_;
   std::vector<int> foot_face_;
-  Eigen::MatrixX3d foot_point_, foot_normal_;
-  std::vector<double> offset_;    // signed normal offset n · (p − x)
+  Eigen::MatrixX3d foot_point_, foot_normal_;  // x, and the unit direction from x to p (the hold's)
+  std::vector<double> offset_;    // distance |p − x| to the closest point x
   std::vector<double> distance_;  // as vertex_distance()
   Eigen::MatrixX3d boundary_point_, boundary_direction_, boundary_offset_;  // per boundary vertex
 };
