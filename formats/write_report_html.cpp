@@ -171,10 +171,13 @@ class ReportWriter {
       << "</title>\n<style>\n" << css() << "</style>\n</head>\n<body>\n";
     header(s);
     banner(s);
+    checks(s);
     definitions(s);
     summary(s);
     histograms(s);
     heat_map(s);
+    surface_heat_map(s);
+    sweep(s);
     types(s);
     worst(s);
     convergence(s);
@@ -269,8 +272,14 @@ section.new-page { break-before: page; page-break-before: always; }
       << "\">" << fixed(eps_mm_, 3) << " mm</span> = <span data-key=\"tolerance_relative_pct\" data-value=\""
       << exact(a_.tolerance_relative * 100.0) << "\">" << fixed(a_.tolerance_relative * 100.0, 4)
       << " %</span> of the bounding-box diagonal (" << fixed(a_.diagonal * mm_, 1) << " mm)</td></tr>\n"
+      << "<tr><th>Surface tolerance</th><td data-key=\"surface_tolerance_mm\" data-value=\""
+      << exact(a_.surface_tolerance * mm_) << "\">"
+      << (a_.surface_tolerance > 0 ? fixed(a_.surface_tolerance * mm_, 1) + " mm from the design surface (every node and panel corner; boundary nodes from the design boundary)"
+                                   : std::string("none stated: the surface was free to move"))
+      << "</td></tr>\n"
       << "<tr><th>Joint width</th><td data-key=\"joint_width_mm\" data-value=\"" << exact(job.joint_width_mm)
-      << "\">" << fixed(job.joint_width_mm, 1) << " mm</td></tr>\n"
+      << "\">" << fixed(job.joint_width_mm, 1) << " mm nominal; glass to glass " << fixed(a_.joint_min * mm_, 1) << "–"
+      << fixed(a_.joint_max * mm_, 1) << " mm allowed</td></tr>\n"
       << "<tr><th>Glass thickness</th><td data-key=\"glass_thickness_mm\" data-value=\""
       << exact(job.glass_thickness_mm) << "\">" << fixed(job.glass_thickness_mm, 1) << " mm</td></tr>\n"
       << "<tr><th>Panels · types · joints</th><td><span data-key=\"panels\" data-value=\"" << a_.panels << "\">"
@@ -286,8 +295,10 @@ section.new-page { break-before: page; page-break-before: always; }
       << "</span>";
     if (a_.pass)
       s << "all " << a_.joints << " joints within ε = " << eps;
-    else
+    else if (a_.violations > 0)
       s << a_.violations << " of " << a_.joints << " joints exceed ε = " << eps;
+    else
+      s << "every joint within ε = " << eps << ", but " << failed_checks();
     s << " · worst joint deviation " << fixed(a_.dev_max * mm_, 3) << " mm ("
       << fixed(a_.dev_max / a_.tolerance_absolute, 2) << " ε)</div>\n";
   }
@@ -306,7 +317,11 @@ section.new-page { break-before: page; page-break-before: always; }
          "neighbour.</dd>\n"
       << "<dt>Corner deviation</dt><dd>Distance from a placed panel corner to the surface vertex it stands "
          "for.</dd>\n"
-      << "<dt>Surface deviation</dt><dd>Distance from the optimized surface to the input surface.</dd>\n"
+      << "<dt>Surface deviation</dt><dd>Distance from the optimized surface (its nodes and the placed panel "
+         "corners) to the input design surface; boundary nodes are also measured to the design boundary. Sliding "
+         "along the surface does not count: it does not change the design.</dd>\n"
+      << "<dt>Joint width</dt><dd>Each panel is cut inset by half the joint width on every edge, so the glass-to-glass "
+         "width at a joint end is the joint width plus the gap. Panels clash where that is below zero.</dd>\n"
       << "<dt>Tolerance ε</dt><dd>" << fixed(eps_mm_, 3) << " mm absolute, "
       << fixed(a_.tolerance_relative * 100.0, 4) << " % of the input's bounding-box diagonal.</dd>\n"
       << "</dl>\n</section>\n";
@@ -386,34 +401,186 @@ section.new-page { break-before: page; page-break-before: always; }
       << "</section>\n";
   }
 
-  void heat_map(std::ostream& s) const {
+  // The drawing frame of the heat maps: a plan view unless the surface faces sideways (a wall),
+  // then the elevation it faces; fitted into a 760 px wide figure.
+  struct Projection {
+    int ax = 0, ay = 1;
+    std::string view;
+    double lo_a = 0, hi_a = 1, lo_b = 0, hi_b = 1, span_a = 1, span_b = 1;
+    double W = 760, margin = 16, legend = 64, scale = 1, H = 1;
+    double x(const Eigen::RowVector3d& p) const { return margin + (p[ax] - lo_a) * scale + (W - 2 * margin - span_a * scale) / 2; }
+    double y(const Eigen::RowVector3d& p) const { return margin + (hi_b - p[ay]) * scale; }
+  };
+
+  Projection projection() const {
     const Mesh& surface = p_.panelization.surface;
-    // A plan view unless the surface faces sideways (a wall): then the elevation it faces.
     Eigen::Vector3d projected = Eigen::Vector3d::Zero();
     for (int f = 0; f < surface.F.rows(); ++f) {
       const Eigen::Matrix3d c = face_corners(surface, f);
       projected += (c.row(1) - c.row(0)).cross(c.row(2) - c.row(0)).cwiseAbs().transpose();
     }
-    int ax = 0, ay = 1;
-    std::string view = "Plan view (from above, x → right, y ↑)";
+    Projection P;
+    P.view = "Plan view (from above, x → right, y ↑)";
     if (projected.z() < 0.5 * std::max(projected.x(), projected.y())) {
       if (projected.y() >= projected.x()) {
-        ax = 0, ay = 2, view = "Elevation (x → right, z ↑); the surface faces sideways, so no plan view";
+        P.ax = 0, P.ay = 2, P.view = "Elevation (x → right, z ↑); the surface faces sideways, so no plan view";
       } else {
-        ax = 1, ay = 2, view = "Elevation (y → right, z ↑); the surface faces sideways, so no plan view";
+        P.ax = 1, P.ay = 2, P.view = "Elevation (y → right, z ↑); the surface faces sideways, so no plan view";
       }
     }
-    double lo_a = 0, hi_a = 1, lo_b = 0, hi_b = 1;
     if (surface.V.rows() > 0) {
-      lo_a = surface.V.col(ax).minCoeff(), hi_a = surface.V.col(ax).maxCoeff();
-      lo_b = surface.V.col(ay).minCoeff(), hi_b = surface.V.col(ay).maxCoeff();
+      P.lo_a = surface.V.col(P.ax).minCoeff(), P.hi_a = surface.V.col(P.ax).maxCoeff();
+      P.lo_b = surface.V.col(P.ay).minCoeff(), P.hi_b = surface.V.col(P.ay).maxCoeff();
     }
-    const double span_a = std::max(hi_a - lo_a, 1e-12), span_b = std::max(hi_b - lo_b, 1e-12);
-    const double W = 760, margin = 16, legend = 64;
-    const double scale = std::min((W - 2 * margin) / span_a, 560.0 / span_b);
-    const double H = span_b * scale + 2 * margin + legend;
-    auto X = [&](const Eigen::RowVector3d& p) { return margin + (p[ax] - lo_a) * scale + (W - 2 * margin - span_a * scale) / 2; };
-    auto Y = [&](const Eigen::RowVector3d& p) { return margin + (hi_b - p[ay]) * scale; };
+    P.span_a = std::max(P.hi_a - P.lo_a, 1e-12), P.span_b = std::max(P.hi_b - P.lo_b, 1e-12);
+    P.scale = std::min((P.W - 2 * P.margin) / P.span_a, 560.0 / P.span_b);
+    P.H = P.span_b * P.scale + 2 * P.margin + P.legend;
+    return P;
+  }
+
+  // The scale bar in metres at the legend's right.
+  void scale_bar(std::ostream& s, const Projection& P, double ly) const {
+    const double metres = metres_per_unit(p_.job.units);
+    const double bar_m = nice_floor(P.span_a * metres * 0.25);
+    const double bar_px = bar_m / metres * P.scale, bx = P.W - P.margin - bar_px;
+    s << "<line class=\"axis\" x1=\"" << px(bx) << "\" x2=\"" << px(P.W - P.margin) << "\" y1=\"" << px(ly + 7)
+      << "\" y2=\"" << px(ly + 7) << "\" stroke-width=\"3\"/><text class=\"tick\" x=\"" << px(bx + bar_px / 2)
+      << "\" y=\"" << px(ly + 24) << "\" text-anchor=\"middle\">" << tick_label(bar_m) << " m</text>\n";
+  }
+
+  std::string failed_checks() const {
+    std::string text;
+    auto add = [&](bool failed, const std::string& what) {
+      if (failed) text += (text.empty() ? "" : "; ") + what;
+    };
+    add(!a_.surface_pass, "surface tolerance not met");
+    add(a_.clashes > 0, std::to_string(a_.clashes) + " joints clash");
+    add(a_.out_of_range > 0, std::to_string(a_.out_of_range) + " joints out of the allowed width");
+    return text;
+  }
+
+  // One row per check the package is judged on: what, the limit, the figure, the verdict.
+  void checks(std::ostream& s) const {
+    struct Check {
+      const char* key;
+      std::string what, limit, figure;
+      bool pass;
+    };
+    std::vector<Check> rows;
+    rows.push_back({"joint_tolerance", "Joint deviation (every joint)", "≤ ε = " + fixed(eps_mm_, 3) + " mm",
+                    fixed(a_.dev_max * mm_, 3) + " mm max; " + std::to_string(a_.violations) + " over", a_.violations == 0});
+    if (a_.surface_tolerance > 0)
+      rows.push_back({"surface_tolerance", "Surface deviation from the design",
+                      "≤ " + fixed(a_.surface_tolerance * mm_, 1) + " mm", fixed(a_.surface_dev_max * mm_, 1) + " mm max",
+                      a_.surface_pass});
+    if (a_.joint_width > 0) {
+      rows.push_back({"joint_clash", "Panels clash (overlap wider than the joint)",
+                      "overlap < " + fixed(a_.joint_width * mm_, 1) + " mm",
+                      fixed(a_.max_overlap * mm_, 2) + " mm max overlap; " + std::to_string(a_.clashes) + " clashes",
+                      a_.clashes == 0});
+      rows.push_back({"joint_range", "Glass-to-glass joint width",
+                      fixed(a_.joint_min * mm_, 1) + "–" + fixed(a_.joint_max * mm_, 1) + " mm",
+                      fixed((a_.joint_width - a_.max_overlap) * mm_, 2) + "–" +
+                          fixed((a_.joint_width + a_.max_opening) * mm_, 2) + " mm; " +
+                          std::to_string(a_.out_of_range) + " out of range",
+                      a_.out_of_range == 0});
+    }
+    s << "<section id=\"checks\">\n<h2>Checks</h2>\n<table class=\"checks\">\n<tr><th>Check</th><th>Limit</th>"
+         "<th>Figure</th><th>Result</th></tr>\n";
+    for (const Check& c : rows)
+      s << "<tr data-key=\"check_" << c.key << "\" data-value=\"" << (c.pass ? "pass" : "fail") << "\"><td>"
+        << escape(c.what) << "</td><td>" << escape(c.limit) << "</td><td>" << escape(c.figure) << "</td><td class=\""
+        << (c.pass ? "status-pass\">PASS" : "status-fail\">FAIL") << "</td></tr>\n";
+    if (a_.surface_tolerance <= 0)
+      s << "<tr data-key=\"check_surface_tolerance\" data-value=\"none\"><td>Surface deviation from the design</td>"
+           "<td>none stated</td><td>" << fixed(a_.surface_dev_max * mm_, 1) << " mm max</td><td>not checked</td></tr>\n";
+    s << "</table>\n</section>\n";
+  }
+
+  // Faces coloured by their nodes' mean distance to the design surface, over the surface tolerance
+  // (or over the largest deviation when none is stated).
+  void surface_heat_map(std::ostream& s) const {
+    const std::vector<double>& dev = p_.vertex_surface_dev;
+    const Mesh& surface = p_.panelization.surface;
+    if (dev.size() != static_cast<size_t>(surface.V.rows()) || dev.empty()) return;
+    const Projection P = projection();
+    const double reference = a_.surface_tolerance > 0 ? a_.surface_tolerance : std::max(*std::max_element(dev.begin(), dev.end()), 1e-300);
+    const std::string ref_label = a_.surface_tolerance > 0 ? "tolerance " + fixed(reference * mm_, 1) + " mm"
+                                                           : "max " + fixed(reference * mm_, 1) + " mm";
+    s << "<section id=\"surface-heatmap\" class=\"new-page\">\n<h2>Heat map of surface deviation</h2>\n<p class=\"caption\">"
+      << escape(P.view) << ". Each panel is drawn in the colour of its nodes' mean distance to the design surface, over the "
+      << escape(ref_label) << ".</p>\n";
+    s << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"figure\" viewBox=\"0 0 " << P.W << ' ' << px(P.H)
+      << "\" width=\"" << P.W << "\" height=\"" << px(P.H) << "\" role=\"img\" data-key=\"surface_heat_map\" data-faces=\""
+      << surface.F.rows() << "\">\n<defs><linearGradient id=\"surface-scale\" x1=\"0\" x2=\"1\" y1=\"0\" y2=\"0\">";
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0})
+      s << "<stop offset=\"" << t << "\" stop-color=\"" << internal::css_hex(internal::deviation_colour(t)) << "\"/>";
+    s << "</linearGradient></defs>\n<g class=\"surface-dev\">\n";
+    for (int f = 0; f < surface.F.rows(); ++f) {
+      double mean = 0.0;
+      for (int k = 0; k < 3; ++k) mean += dev[surface.F(f, k)] / 3.0;
+      s << "<polygon points=\"";
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::RowVector3d v = surface.V.row(surface.F(f, k));
+        s << (k ? " " : "") << px(P.x(v)) << ',' << px(P.y(v));
+      }
+      s << "\" fill=\"" << internal::css_hex(internal::deviation_colour(mean / reference)) << "\" stroke=\"none\" data-dev-mm=\""
+        << exact(mean * mm_) << "\"/>\n";
+    }
+    const double ly = P.H - P.legend + 18, lx = P.margin + 40, lw = 260;
+    s << "</g>\n<text x=\"" << px(P.margin) << "\" y=\"" << px(ly + 11) << "\">dev</text><rect x=\"" << px(lx) << "\" y=\""
+      << px(ly) << "\" width=\"" << lw << "\" height=\"14\" fill=\"url(#surface-scale)\"/>\n";
+    for (double t : {0.0, 0.5, 1.0})
+      s << "<text class=\"tick\" x=\"" << px(lx + t * lw) << "\" y=\"" << px(ly + 28) << "\" text-anchor=\"middle\">"
+        << fixed(t * reference * mm_, 1) << " mm</text>\n";
+    scale_bar(s, P, ly);
+    s << "</svg>\n</section>\n";
+  }
+
+  // The surface-tolerance sweep: classes against the surface deviation reached at each bound.
+  void sweep(std::ostream& s) const {
+    if (p_.sweep.empty()) return;
+    s << "<section id=\"sweep\">\n<h2>Trade-off: panel types against surface tolerance</h2>\n<p class=\"caption\">The "
+         "rationalization run at each surface tolerance for the same ε; the package holds the run marked kept.</p>\n"
+         "<table class=\"sweep\">\n<tr><th>Surface tolerance [mm]</th><th class=\"num\">Types</th>"
+         "<th class=\"num\">Max joint dev [mm]</th><th class=\"num\">Surface dev max [mm]</th><th>Met</th>"
+         "<th class=\"num\">Iterations</th><th class=\"num\">Seconds</th><th></th></tr>\n";
+    int most = 1;
+    double widest = 1e-300;
+    for (const SweepRecord& r : p_.sweep) most = std::max(most, r.types), widest = std::max(widest, r.surface_dev_max);
+    for (const SweepRecord& r : p_.sweep)
+      s << "<tr data-key=\"sweep_row\"><td>" << (r.surface_tolerance > 0 ? fixed(r.surface_tolerance * mm_, 1) : "none")
+        << "</td><td class=\"num\">" << r.types << "</td><td class=\"num\">" << fixed(r.max_joint_dev * mm_, 3)
+        << "</td><td class=\"num\">" << fixed(r.surface_dev_max * mm_, 1) << "</td><td class=\""
+        << (r.met_tolerance ? "status-pass\">yes" : "status-fail\">no") << "</td><td class=\"num\">" << r.iterations
+        << "</td><td class=\"num\">" << fixed(r.seconds, 2) << "</td><td>" << (r.kept ? "kept" : "") << "</td></tr>\n";
+    s << "</table>\n";
+    const double W = 520, H = 300, left = 56, bottom = 40, top = 24, right = 100;
+    auto X = [&](double dev) { return left + dev / widest * (W - left - right); };
+    auto Y = [&](int types) { return H - bottom - static_cast<double>(types) / most * (H - bottom - top); };
+    s << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"figure\" style=\"max-width: " << W << "px\" viewBox=\"0 0 "
+      << W << ' ' << H << "\" width=\"" << W << "\" height=\"" << H << "\" role=\"img\" data-key=\"sweep_plot\">\n<line class=\"axis\" x1=\"" << left << "\" y1=\""
+      << H - bottom << "\" x2=\"" << W - right << "\" y2=\"" << H - bottom << "\"/><line class=\"axis\" x1=\"" << left
+      << "\" y1=\"" << top << "\" x2=\"" << left << "\" y2=\"" << H - bottom << "\"/>\n";
+    for (const SweepRecord& r : p_.sweep) {
+      const std::string label = r.surface_tolerance > 0 ? fixed(r.surface_tolerance * mm_, 0) + " mm" : "none";
+      s << "<circle cx=\"" << px(X(r.surface_dev_max)) << "\" cy=\"" << px(Y(r.types)) << "\" r=\"5\" fill=\""
+        << (r.met_tolerance ? "#1c7c3a" : "#b3261e") << "\"/><text class=\"tick\" x=\"" << px(X(r.surface_dev_max) + 8)
+        << "\" y=\"" << px(Y(r.types) - 6) << "\">" << escape(label) << " · " << r.types << "</text>\n";
+    }
+    s << "<text class=\"tick\" x=\"" << px((W + left) / 2) << "\" y=\"" << H - 8
+      << "\" text-anchor=\"middle\">surface deviation reached, max [mm] (0–" << fixed(widest * mm_, 1)
+      << ")</text><text class=\"tick\" x=\"14\" y=\"" << px(H / 2) << "\" transform=\"rotate(-90 14 " << px(H / 2)
+      << ")\" text-anchor=\"middle\">panel types (0–" << most << ")</text>\n</svg>\n</section>\n";
+  }
+
+  void heat_map(std::ostream& s) const {
+    const Mesh& surface = p_.panelization.surface;
+    const Projection P = projection();
+    const double W = P.W, H = P.H, margin = P.margin, legend = P.legend, scale = P.scale;
+    const std::string& view = P.view;
+    auto X = [&](const Eigen::RowVector3d& p) { return P.x(p); };
+    auto Y = [&](const Eigen::RowVector3d& p) { return P.y(p); };
 
     double edge_px = 0.0;
     for (const Joint& joint : p_.joints) edge_px += joint.length * scale;
@@ -465,12 +632,8 @@ section.new-page { break-before: page; page-break-before: always; }
       s << "<text class=\"tick\" x=\"" << px(lx + t * lw) << "\" y=\"" << px(ly + 28) << "\" text-anchor=\"middle\">"
         << (t == 0.0 ? std::string("0") : t == 0.5 ? "ε/2" : "ε = " + fixed(eps_mm_, 3) + " mm") << "</text>\n";
     s << "<text class=\"tick\" x=\"" << px(lx + lw + 10) << "\" y=\"" << px(ly + 11) << "\">red: ε and over</text>\n";
-    const double metres = metres_per_unit(p_.job.units);
-    const double bar_m = nice_floor(span_a * metres * 0.25);
-    const double bar_px = bar_m / metres * scale, bx = W - margin - bar_px;
-    s << "<line class=\"axis\" x1=\"" << px(bx) << "\" x2=\"" << px(W - margin) << "\" y1=\"" << px(ly + 7)
-      << "\" y2=\"" << px(ly + 7) << "\" stroke-width=\"3\"/><text class=\"tick\" x=\"" << px(bx + bar_px / 2)
-      << "\" y=\"" << px(ly + 24) << "\" text-anchor=\"middle\">" << tick_label(bar_m) << " m</text>\n</svg>\n</section>\n";
+    scale_bar(s, P, ly);
+    s << "</svg>\n</section>\n";
   }
 
   void types(std::ostream& s) const {
