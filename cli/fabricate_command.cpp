@@ -1,6 +1,7 @@
 #include "cli/fabricate_command.h"
 
 #include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <tuple>
@@ -17,6 +18,7 @@
 #include "formats/atomic_output.h"
 #include "formats/run_folder.h"
 #include "formats/write_assembly_glb.h"
+#include "formats/write_assembly_ifc.h"
 #include "formats/write_cutting_plans.h"
 #include "formats/write_drawings.h"
 #include "formats/write_package_tables.h"
@@ -52,6 +54,15 @@ double parse_positive_mm(const std::string& text, const char* flag, bool allow_z
   return mm;
 }
 
+// "60x120mm" → {60, 120}: a member's width (across the surface) and depth (along its normal).
+std::pair<double, double> parse_member_section_mm(const std::string& text) {
+  try {
+    return parse_sheet_mm(text);
+  } catch (const InvalidInput&) {
+    throw InvalidInput("--member-section '" + text + "' must be WIDTHxDEPTH with positive sides, e.g. 60x120mm");
+  }
+}
+
 // The run's options say whether panels may be turned over (`--no-mirror` of rationalize).
 bool run_allows_mirror(const std::string& options_json) {
   const nlohmann::json options = nlohmann::json::parse(options_json, nullptr, false);
@@ -81,10 +92,29 @@ void write_package_exports(const std::filesystem::path& folder, const Package& p
         write_cutting_plans(package, plan, folder / "cutting", sheets);
         write_assembly_glb((folder / "assembly.glb").string(), package, {.gpu_instancing = settings.gpu_instancing});
         write_report_html((folder / "report.html").string(), package);
+      },
+      [&] {
+        if (!settings.ifc) return;
+        write_assembly_ifc((folder / "assembly.ifc").string(), package, plan,
+                           {.member_width_mm = settings.member_width_mm,
+                            .member_depth_mm = settings.member_depth_mm,
+                            .timestamp_unix = settings.timestamp_unix});
       });
 }
 
 namespace {
+
+// Reproducible builds' convention (reproducible-builds.org): SOURCE_DATE_EPOCH, when set, is the
+// time stamp to write; otherwise a fixed epoch, never the clock, so reruns give the same bytes.
+std::int64_t source_date_epoch() {
+  const char* text = std::getenv("SOURCE_DATE_EPOCH");
+  if (text == nullptr || *text == '\0') return 0;
+  char* end = nullptr;
+  const long long seconds = std::strtoll(text, &end, 10);
+  if (*end != '\0' || seconds < 0)
+    throw InvalidInput(std::string("SOURCE_DATE_EPOCH '") + text + "' must be a non-negative whole number of seconds");
+  return seconds;
+}
 
 JobInfo parse_job(const FabricateOptions& options, double& member_tolerance_mm) {
   if (options.output.empty()) throw InvalidInput("fabricate: give an output folder with -o");
@@ -96,6 +126,8 @@ JobInfo parse_job(const FabricateOptions& options, double& member_tolerance_mm) 
   job.glass_thickness_mm = parse_positive_mm(options.glass_thickness, "--glass-thickness", false);
   std::tie(job.sheet_width_mm, job.sheet_height_mm) = parse_sheet_mm(options.sheet);
   member_tolerance_mm = parse_positive_mm(options.member_tolerance, "--member-tolerance", true);
+  parse_member_section_mm(options.member_section);
+  source_date_epoch();
   job.project_name = options.project;
   job.tool_version = TESSELLA_VERSION;
   check_output_folder(options.output);
@@ -145,8 +177,14 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
         write_package_tables(staged.staging().string(), package);
       },
       [&] {
+        const auto [member_width_mm, member_depth_mm] = parse_member_section_mm(options.member_section);
         write_package_exports(staged.staging(), package,
-                              {.dxf_version = options.dxf_version, .gpu_instancing = options.gpu_instancing});
+                              {.dxf_version = options.dxf_version,
+                               .gpu_instancing = options.gpu_instancing,
+                               .ifc = options.ifc,
+                               .member_width_mm = member_width_mm,
+                               .member_depth_mm = member_depth_mm,
+                               .timestamp_unix = source_date_epoch()});
       });
   staged.commit();
   return result;
@@ -165,6 +203,9 @@ void add_fabricate_command(CLI::App& app) {
   command->add_option("--glass-thickness", options->glass_thickness, "glass thickness")->capture_default_str();
   command->add_option("--dxf-version", options->dxf_version, "DXF flavour: r2000 or r12")->capture_default_str();
   command->add_flag("--gpu-instancing", options->gpu_instancing, "glTF with EXT_mesh_gpu_instancing");
+  command->add_flag("--ifc,!--no-ifc", options->ifc, "write assembly.ifc (IFC4; default on)");
+  command->add_option("--member-section", options->member_section, "member WIDTHxDEPTH in assembly.ifc")
+      ->capture_default_str();
   command->add_option("--member-tolerance", options->member_tolerance, "member lengths within this share a type")
       ->capture_default_str();
   command->add_option("--tolerance", options->tolerance, "ε for the joint audit (default: the run's)");

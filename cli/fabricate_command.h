@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -17,6 +18,8 @@ struct FabricateOptions {
   std::string glass_thickness = "10mm";
   std::string dxf_version = "r2000";   ///< r2000 or r12
   bool gpu_instancing = false;
+  bool ifc = true;                      ///< write assembly.ifc (`--no-ifc` skips it)
+  std::string member_section = "60x120mm";  ///< WIDTHxDEPTH of the members in assembly.ifc
   std::string member_tolerance = "1mm";
   std::string tolerance;                ///< empty: the run's own (rationalization.json)
   int threads = 0;                      ///< TBB worker threads, 0: all cores; outputs do not depend on it
@@ -44,9 +47,13 @@ void check_fabricate_options(const FabricateOptions& options);
 struct ExportSettings {
   std::string dxf_version = "r2000";
   bool gpu_instancing = false;
+  bool ifc = true;
+  double member_width_mm = 60.0, member_depth_mm = 120.0;
+  std::int64_t timestamp_unix = 0;  ///< assembly.ifc's FILE_NAME time stamp (SOURCE_DATE_EPOCH)
 };
 
-/// Writes the package's drawings/, cutting/, assembly.glb, schedule.xlsx and report.html into
+/// Writes the package's drawings/, cutting/, assembly.glb, assembly.ifc (unless settings.ifc is
+/// false), schedule.xlsx and report.html into
 /// `folder` (the staging folder), schedule.xlsx beside the others on TBB's threads (each writer
 /// owns its files, so the bytes do not depend on the thread count). Throws what the writers throw.
 void write_package_exports(const std::filesystem::path& folder, const Package& package,

@@ -37,6 +37,11 @@ nlohmann::json validate_gltf(const std::filesystem::path& glb, const std::string
   return run_json("node " + shell_quote(script.string()) + " " + shell_quote(glb.string()) + " " + accessors);
 }
 
+nlohmann::json validate_ifc(const std::filesystem::path& ifc) {
+  const std::filesystem::path script = source_dir() / "tests/support/ifc_validate.js";
+  return run_json("node " + shell_quote(script.string()) + " " + shell_quote(ifc.string()));
+}
+
 nlohmann::json read_xlsx(const std::filesystem::path& xlsx) {
   const std::filesystem::path script = source_dir() / "tests/support/xlsx_check.py";
   return run_json(std::string(debian_python()) + " " + shell_quote(script.string()) + " " +

@@ -11,6 +11,11 @@ namespace tessella::testing {
 /// calling test (ADD_FAILURE) and returns null when node or the script fails.
 nlohmann::json validate_gltf(const std::filesystem::path& glb, const std::string& accessors = "");
 
+/// The IFC file as web-ifc reads it, from tests/support/ifc_validate.js (see there): {schema,
+/// counts, elements, storey_elements}. Fails the calling test and returns null when node or the
+/// script fails.
+nlohmann::json validate_ifc(const std::filesystem::path& ifc);
+
 /// The workbook as openpyxl reads it, from tests/support/xlsx_check.py.
 nlohmann::json read_xlsx(const std::filesystem::path& xlsx);
 
