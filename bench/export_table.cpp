@@ -26,6 +26,7 @@
 #include "fabricate/cutting_plan.h"
 #include "formats/run_folder.h"
 #include "formats/write_assembly_glb.h"
+#include "formats/write_assembly_ifc.h"
 #include "formats/write_cutting_plans.h"
 #include "formats/write_drawings.h"
 #include "formats/write_package_tables.h"
@@ -120,6 +121,7 @@ int time_exports(const std::string& run_path, const fs::path& out) {
   step("drawings", [&] { write_drawings(package, steps / "drawings", {}); });
   step("cutting dxf/svg", [&] { write_cutting_plans(package, plan, steps / "cutting", {}); });
   step("assembly.glb", [&] { write_assembly_glb((steps / "assembly.glb").string(), package, {}); });
+  step("assembly.ifc", [&] { write_assembly_ifc((steps / "assembly.ifc").string(), package, plan, {}); });
   step("schedule.xlsx", [&] { write_schedule_xlsx((steps / "schedule.xlsx").string(), package, {.cutting_plan = &plan}); });
   step("report.html", [&] { write_report_html((steps / "report.html").string(), package); });
   step("**write_package_exports**", [&] { write_package_exports(out / "whole", package, {}); });

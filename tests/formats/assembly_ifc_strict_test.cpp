@@ -209,7 +209,7 @@ TEST(AssemblyIfcStrict, every_line_matches_the_ifc4_subset_and_every_reference_r
   // A representation map belongs to one type at most (IfcRepresentationMap.RepresentsType [0:1]).
   std::map<long, int> map_owners;
   for (const auto& [id, e] : content.entities)
-    if (e.name.size() > 4 && e.name.compare(e.name.size() - 4, 4, "TYPE") == 0 &&
+    if ((e.name == "IFCPLATETYPE" || e.name == "IFCMEMBERTYPE" || e.name == "IFCBUILDINGELEMENTPROXYTYPE") &&
         e.attributes.at(6).kind == StepValue::Kind::list)
       for (const StepValue& map : e.attributes[6].items) ++map_owners[map.ref];
   for (const auto& [map, owners] : map_owners) EXPECT_EQ(owners, 1) << "#" << map;
@@ -241,8 +241,12 @@ TEST(AssemblyIfcStrict, units_are_si_metres_and_project_names_round_trip_through
   EXPECT_TRUE(strict_problems(content).empty());
   std::set<std::string> units;
   for (const auto& [id, e] : content.entities) {
-    if (e.name == "IFCPROJECT") EXPECT_EQ(e.attributes[2].text, package.job.project_name);
-    if (e.name == "IFCSITE") EXPECT_EQ(e.attributes[2].text, "Quai 7 — Nord");
+    if (e.name == "IFCPROJECT") {
+      EXPECT_EQ(e.attributes[2].text, package.job.project_name);
+    }
+    if (e.name == "IFCSITE") {
+      EXPECT_EQ(e.attributes[2].text, "Quai 7 — Nord");
+    }
     if (e.name == "IFCSIUNIT")
       units.insert(e.attributes[1].text + " " + (e.attributes[2].kind == StepValue::Kind::unset ? "" : e.attributes[2].text) +
                    " " + e.attributes[3].text);

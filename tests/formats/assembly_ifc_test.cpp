@@ -66,10 +66,10 @@ TEST(AssemblyIfc, web_ifc_reads_one_typed_named_plate_per_panel_with_its_propert
   const json result = testing::validate_ifc(written_ifc(package, "assembly_ifc_plates"));
   ASSERT_FALSE(result.is_null());
   EXPECT_EQ(result["schema"], "IFC4");
-  EXPECT_EQ(result["counts"]["IFCPLATE"].get<int>(), static_cast<int>(package.panels.size()));
-  EXPECT_EQ(result["counts"]["IFCPLATETYPE"].get<int>(), static_cast<int>(package.types.size()));
-  EXPECT_EQ(result["counts"]["IFCPROJECT"].get<int>(), 1);
-  EXPECT_EQ(result["counts"]["IFCBUILDINGSTOREY"].get<int>(), 1);
+  EXPECT_EQ(result["counts"]["IfcPlate"].get<int>(), static_cast<int>(package.panels.size()));
+  EXPECT_EQ(result["counts"]["IfcPlateType"].get<int>(), static_cast<int>(package.types.size()));
+  EXPECT_EQ(result["counts"]["IfcProject"].get<int>(), 1);
+  EXPECT_EQ(result["counts"]["IfcBuildingStorey"].get<int>(), 1);
   EXPECT_EQ(result["storey_elements"].get<size_t>(),
             package.panels.size() + package.members.size() + package.nodes.size());
   const auto plates = elements_by_name(result, "IfcPlate");
@@ -95,7 +95,8 @@ TEST(AssemblyIfc, web_ifc_reads_one_typed_named_plate_per_panel_with_its_propert
       EXPECT_NEAR(own["EdgeLength" + std::to_string(k + 1)].get<double>(),
                   (panel.corners.row((k + 1) % 3) - panel.corners.row(k)).norm() * m, 1e-12);
     EXPECT_EQ(plate["property_sets"]["Pset_PlateCommon"]["Reference"], type.id);
-    EXPECT_EQ(plate["property_sets"]["Pset_PlateCommon"]["IsExternal"], "T");
+    EXPECT_EQ(plate["property_sets"]["Pset_PlateCommon"]["IsExternal"], true);
+    EXPECT_EQ(plate["property_sets"]["Pset_PlateCommon"]["LoadBearing"], false);
     const json& qto = plate["property_sets"]["Qto_PlateBaseQuantities"];
     EXPECT_NEAR(qto["GrossArea"].get<double>(), plan.types[panel.type].cut.cut_area_mm2 * 1e-6, 1e-12);
     EXPECT_NEAR(qto["Width"].get<double>(), package.job.glass_thickness_mm / 1000.0, 1e-15);
@@ -164,9 +165,10 @@ TEST(AssemblyIfc, members_and_nodes_stand_on_the_package_nodes_with_the_given_se
     EXPECT_EQ(e["type_name"], "V" + std::to_string(node.valence));
     EXPECT_EQ(e["property_sets"]["Tessella_Node"]["Valence"].get<int>(), node.valence);
     const Eigen::Vector3d p = node.position * m, lo = vec(e["world_min"]), hi = vec(e["world_max"]);
-    // The disc's top centre is the node: inside its box, the box no larger than the disc.
+    // The disc's top centre is the node: inside its box; no point of the disc (radius 50 mm,
+    // 100 mm deep) lies farther from it than hypot(r, depth), whatever its tilt.
     EXPECT_TRUE((p.array() >= lo.array() - kWorldTolerance_m).all() && (p.array() <= hi.array() + kWorldTolerance_m).all());
-    EXPECT_LT((hi - lo).norm(), std::hypot(2 * 0.05 * std::sqrt(2.0), 0.1) + kWorldTolerance_m);
+    EXPECT_LT(std::max((hi - p).maxCoeff(), (p - lo).maxCoeff()), std::hypot(0.05, 0.1) + kWorldTolerance_m);
     EXPECT_GT((hi - lo).maxCoeff(), 0.05);  // a real solid, not a point
   }
 }

@@ -76,7 +76,7 @@ std::string global_id_hex(const std::string& id) {
 TEST(StepFile, global_ids_are_the_first_128_bits_of_sha256_in_ifc_base64) {
   const std::string id = ifc_global_id("tessella\nIfcPlate\nT01-0001");
   // coreutils' sha256sum as the independent hash.
-  const testing::CommandResult sha = testing::run_command("printf 'tessella\\nIfcPlate\\nT01-0001' | sha256sum");
+  const testing::CommandResult sha = testing::run_command("{ printf 'tessella\\nIfcPlate\\nT01-0001' | sha256sum; }");
   ASSERT_EQ(sha.exit_code, 0);
   EXPECT_EQ(global_id_hex(id), sha.out.substr(0, 32));
   std::set<std::string> ids;
