@@ -87,7 +87,9 @@ class IfcWriter {
  public:
   IfcWriter(StepFile& file, const Package& package, const CuttingPlan& plan, const IfcAssemblyOptions& options)
       : f_(file), package_(package), plan_(plan), options_(options),
-        m_(metres_per_unit(package.job.units)), thickness_m_(package.job.glass_thickness_mm / 1000.0) {}
+        m_(metres_per_unit(package.job.units)), thickness_m_(package.job.glass_thickness_mm / 1000.0) {
+    global_ids_.reserve(4 * (package.panels.size() + package.members.size() + package.nodes.size()) + 64);
+  }
 
   void write(const std::string& file_name) {
     header(file_name);
@@ -206,34 +208,38 @@ class IfcWriter {
     s_.steel = f_.begin("IFCMATERIAL", 3).string("Steel").unset().string("Steel").end();
   }
 
-  // Property instances with equal text are written once and shared (a pset's properties are
-  // references): a hand, a zone or a type ID repeats over thousands of panels.
+  // Properties whose values repeat over thousands of elements (a hand, a zone, a type ID) are
+  // written once per distinct value and shared (a pset's properties are references); unique
+  // values (IDs, lengths) are written straight, sparing the lookup.
+  enum class Sharing { unique, shared };
   template <class Value>
-  StepRef property(std::string_view name, const Value& write_value) {
+  StepRef property(std::string_view name, Sharing sharing, const Value& write_value) {
     f_.begin("IFCPROPERTYSINGLEVALUE", 4).string(name).unset();
     write_value();
     f_.unset();
-    const std::string key(f_.pending());
+    if (sharing == Sharing::unique) return f_.end();
+    std::string key(f_.pending());
     const auto found = shared_properties_.find(key);
     if (found != shared_properties_.end()) {
       f_.discard();
       return found->second;
     }
     const StepRef ref = f_.end();
-    shared_properties_.emplace(key, ref);
+    shared_properties_.emplace(std::move(key), ref);
     return ref;
   }
-  StepRef text_property(std::string_view name, std::string_view type, std::string_view text) {
-    return property(name, [&] { f_.typed_string(type, text); });
+  StepRef text_property(std::string_view name, std::string_view type, std::string_view text,
+                        Sharing sharing = Sharing::shared) {
+    return property(name, sharing, [&] { f_.typed_string(type, text); });
   }
   StepRef real_property(std::string_view name, std::string_view type, double value) {
-    return property(name, [&] { f_.typed_real(type, value); });
+    return property(name, Sharing::unique, [&] { f_.typed_real(type, value); });
   }
-  StepRef integer_property(std::string_view name, long long value) {
-    return property(name, [&] { f_.typed_integer("IFCINTEGER", value); });
+  StepRef integer_property(std::string_view name, long long value, Sharing sharing = Sharing::shared) {
+    return property(name, sharing, [&] { f_.typed_integer("IFCINTEGER", value); });
   }
   StepRef boolean_property(std::string_view name, bool value) {
-    return property(name, [&] { f_.typed_boolean("IFCBOOLEAN", value); });
+    return property(name, Sharing::shared, [&] { f_.typed_boolean("IFCBOOLEAN", value); });
   }
 
   StepRef property_set(std::string_view kind, std::string_view id, std::string_view name,
@@ -378,14 +384,20 @@ StepRef IfcWriter::plate(const Panel& panel) {
   std::string nodes;
   for (int k = 0; k < 3; ++k) nodes += (k ? ";" : "") + std::to_string(panel.nodes[k]);
   std::vector<StepRef> properties = {
-      text_property("PanelId", "IFCIDENTIFIER", panel.id), text_property("TypeId", "IFCIDENTIFIER", type.id),
-      integer_property("Face", panel.face), text_property("Hand", "IFCLABEL", panel.is_back ? "back" : "front"),
-      integer_property("Zone", panel.zone), integer_property("Sequence", panel.sequence),
+      text_property("PanelId", "IFCIDENTIFIER", panel.id, Sharing::unique), text_property("TypeId", "IFCIDENTIFIER", type.id),
+      integer_property("Face", panel.face, Sharing::unique), text_property("Hand", "IFCLABEL", panel.is_back ? "back" : "front"),
+      integer_property("Zone", panel.zone), integer_property("Sequence", panel.sequence, Sharing::unique),
       real_property("MaxJointDeviation", "IFCLENGTHMEASURE", panel.max_joint_dev * m_),
-      text_property("Nodes", "IFCLABEL", nodes)};
-  for (int k = 0; k < 3; ++k)
-    properties.push_back(real_property("EdgeLength" + std::to_string(k + 1), "IFCPOSITIVELENGTHMEASURE",
-                                       (panel.corners.row((k + 1) % 3) - panel.corners.row(k)).norm() * m_));
+      text_property("Nodes", "IFCLABEL", nodes, Sharing::unique)};
+  // Edge k runs from corner k to corner k+1: the type's edge between the drawing corners they are
+  // (l0 = c0c1, l1 = c1c2, l2 = c2c0), so panels of a type share the exact figures.
+  for (int k = 0; k < 3; ++k) {
+    const int a = panel.drawing_corner[k], b = panel.drawing_corner[(k + 1) % 3];
+    const int edge = (a + b == 1) ? 0 : (a + b == 3) ? 1 : 2;
+    properties.push_back(property("EdgeLength" + std::to_string(k + 1), Sharing::shared, [&] {
+      f_.typed_real("IFCPOSITIVELENGTHMEASURE", type.edge_lengths[edge] * m_);
+    }));
+  }
   const StepRef set = property_set("IfcPlate", panel.id, "Tessella_Panel", properties);
   define_by_properties("Tessella_Panel " + panel.id, {plate_ref}, set);
   return plate_ref;
@@ -433,9 +445,9 @@ void IfcWriter::members() {
     members_of_type[member.member_type].push_back(member_ref);
     const StepRef set = property_set(
         "IfcMember", member.id, "Tessella_Member",
-        {text_property("MemberId", "IFCIDENTIFIER", member.id),
-         text_property("MemberType", "IFCIDENTIFIER", member.member_type), integer_property("NodeU", member.node_u),
-         integer_property("NodeV", member.node_v), real_property("Length", "IFCPOSITIVELENGTHMEASURE", member.length * m_),
+        {text_property("MemberId", "IFCIDENTIFIER", member.id, Sharing::unique),
+         text_property("MemberType", "IFCIDENTIFIER", member.member_type), integer_property("NodeU", member.node_u, Sharing::unique),
+         integer_property("NodeV", member.node_v, Sharing::unique), real_property("Length", "IFCPOSITIVELENGTHMEASURE", member.length * m_),
          real_property("DihedralAngle", "IFCPLANEANGLEMEASURE", member.dihedral_deg * M_PI / 180.0),
          boolean_property("IsBoundary", member.is_boundary)});
     define_by_properties("Tessella_Member " + member.id, {member_ref}, set);
@@ -478,7 +490,7 @@ void IfcWriter::nodes() {
     s_.elements.push_back(proxy);
     nodes_of_valence[node.valence].push_back(proxy);
     const StepRef set = property_set("IfcBuildingElementProxy", name, "Tessella_Node",
-                                     {integer_property("NodeIndex", node.index),
+                                     {integer_property("NodeIndex", node.index, Sharing::unique),
                                       integer_property("Valence", node.valence),
                                       integer_property("Panels", static_cast<long long>(node.panels.size())),
                                       boolean_property("IsBoundary", node.is_boundary)});
