@@ -40,11 +40,43 @@ TEST(FabricateCommand, a_closing_package_passes_and_holds_every_file_of_the_desi
   const testing::CommandResult result = run_tessella("fabricate " + testing::quoted(run) + " -o " + testing::quoted(dir / "pkg"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   for (const char* name : {"surface.obj", "panels.csv", "types.csv", "rationalization.json", "joints.csv",
-                           "nodes.csv", "members.csv", "audit.json", "assembly.glb", "schedule.xlsx",
+                           "nodes.csv", "members.csv", "audit.json", "assembly.glb", "assembly.ifc", "schedule.xlsx",
                            "report.html", "drawings/T01.svg", "drawings/T01.dxf"})
     EXPECT_TRUE(fs::is_regular_file(dir / "pkg" / name)) << name;
   EXPECT_TRUE(fs::is_directory(dir / "pkg" / "cutting"));
   EXPECT_NE(testing::read_file(dir / "pkg" / "audit.json").find("\"pass\": true"), std::string::npos);
+}
+
+TEST(FabricateCommand, no_ifc_skips_assembly_ifc_and_source_date_epoch_and_member_section_reach_it) {
+  const fs::path dir = testing::fresh_temp_dir("fabricate_ifc_switches");
+  const fs::path run = write_grid_run(dir / "run", 0.0);
+  const testing::CommandResult skipped =
+      run_tessella("fabricate " + testing::quoted(run) + " --no-ifc -o " + testing::quoted(dir / "pkg-no-ifc"));
+  ASSERT_EQ(skipped.exit_code, 0) << skipped.err;
+  EXPECT_TRUE(fs::is_regular_file(dir / "pkg-no-ifc" / "assembly.glb"));
+  EXPECT_FALSE(fs::exists(dir / "pkg-no-ifc" / "assembly.ifc"));
+
+  const std::string tessella = testing::quoted(testing::build_dir() / "tessella");
+  const testing::CommandResult stamped =
+      testing::run_command("SOURCE_DATE_EPOCH=1700000000 " + tessella + " fabricate " + testing::quoted(run) +
+                           " --member-section 50x100mm -o " + testing::quoted(dir / "pkg"));
+  ASSERT_EQ(stamped.exit_code, 0) << stamped.err;
+  const std::string ifc = testing::read_file(dir / "pkg" / "assembly.ifc");
+  EXPECT_NE(ifc.find("FILE_NAME('assembly.ifc','2023-11-14T22:13:20',"), std::string::npos);
+  EXPECT_NE(ifc.find("=IFCRECTANGLEPROFILEDEF(.AREA.,'50x100mm',"), std::string::npos);
+  EXPECT_NE(ifc.find(",0.1,0.05);"), std::string::npos);  // XDim = depth, YDim = width, metres
+
+  for (const std::string& bad : {std::string("--member-section 50mm"), std::string("--member-section 0x100mm")}) {
+    const testing::CommandResult refused =
+        run_tessella("fabricate " + testing::quoted(run) + " " + bad + " -o " + testing::quoted(dir / "pkg-bad"));
+    EXPECT_EQ(refused.exit_code, 2) << bad;
+    EXPECT_NE(refused.err.find("--member-section"), std::string::npos) << refused.err;
+  }
+  const testing::CommandResult bad_epoch = testing::run_command(
+      "SOURCE_DATE_EPOCH=yesterday " + tessella + " fabricate " + testing::quoted(run) + " -o " + testing::quoted(dir / "pkg-bad"));
+  EXPECT_EQ(bad_epoch.exit_code, 2);
+  EXPECT_NE(bad_epoch.err.find("SOURCE_DATE_EPOCH"), std::string::npos) << bad_epoch.err;
+  EXPECT_FALSE(fs::exists(dir / "pkg-bad"));
 }
 
 TEST(FabricateCommand, a_failing_audit_exits_1_and_still_writes_the_package_marked_fail) {
