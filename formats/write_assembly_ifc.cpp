@@ -74,6 +74,18 @@ Eigen::Vector3d perpendicular(const Eigen::Vector3d& axis, const Eigen::Vector3d
   return v.normalized();
 }
 
+// Whole metres near the middle of the model when it lies farther than `far_m` from the origin
+// (survey coordinates), else zero; the same rule as assembly.glb's project origin.
+Eigen::Vector3d site_origin_m(const Package& package, double far_m) {
+  const Eigen::MatrixX3d& V = package.panelization.surface.V;
+  if (V.rows() == 0) return Eigen::Vector3d::Zero();
+  const double m = metres_per_unit(package.job.units);
+  const Eigen::Vector3d lo = V.colwise().minCoeff().transpose() * m, hi = V.colwise().maxCoeff().transpose() * m;
+  if (std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()) <= far_m) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d centre = 0.5 * (lo + hi);
+  return {std::round(centre.x()), std::round(centre.y()), std::round(centre.z())};
+}
+
 // The instances every part of the file refers to.
 struct Shared {
   StepRef origin, z_axis, x_axis, down_axis, world, body;
@@ -87,7 +99,8 @@ class IfcWriter {
  public:
   IfcWriter(StepFile& file, const Package& package, const CuttingPlan& plan, const IfcAssemblyOptions& options)
       : f_(file), package_(package), plan_(plan), options_(options),
-        m_(metres_per_unit(package.job.units)), thickness_m_(package.job.glass_thickness_mm / 1000.0) {
+        m_(metres_per_unit(package.job.units)), site_origin_m_(site_origin_m(package, options.far_from_origin_m)),
+        thickness_m_(package.job.glass_thickness_mm / 1000.0) {
     global_ids_.reserve(4 * (package.panels.size() + package.members.size() + package.nodes.size()) + 64);
   }
 
@@ -139,7 +152,7 @@ class IfcWriter {
   }
   // An element's placement in the storey: local z = axis, local x = ref_direction, metres.
   StepRef local_placement(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& axis, const Eigen::Vector3d& x) {
-    const StepRef location = point(origin_m);
+    const StepRef location = point(origin_m - site_origin_m_);
     const StepRef z_ref = direction(axis), x_ref = direction(x);
     const StepRef placement = axis_placement(location, z_ref, x_ref);
     return f_.begin("IFCLOCALPLACEMENT", 2).ref(s_.storey_placement).ref(placement).end();
@@ -181,7 +194,10 @@ class IfcWriter {
     const StepRef project = f_.begin("IFCPROJECT", 9).string(gid("IfcProject", "project")).unset()
                                 .string(package_.job.project_name).unset().unset().unset().unset()
                                 .refs({model}).ref(unit_assignment).end();
-    const StepRef site_placement = f_.begin("IFCLOCALPLACEMENT", 2).unset().ref(s_.world).end();
+    // Site coordinates stay in the site's placement; elements are placed relative to it in small
+    // numbers, as viewers that render in float32 need.
+    const StepRef site_axes = site_origin_m_.isZero() ? s_.world : axis_placement(point(site_origin_m_), {}, {});
+    const StepRef site_placement = f_.begin("IFCLOCALPLACEMENT", 2).unset().ref(site_axes).end();
     const StepRef site = f_.begin("IFCSITE", 14).string(gid("IfcSite", "site")).unset().string(options_.site_name)
                              .unset().unset().ref(site_placement).unset().unset().enumeration("ELEMENT")
                              .unset().unset().unset().unset().unset().end();
@@ -273,6 +289,7 @@ class IfcWriter {
   const CuttingPlan& plan_;
   const IfcAssemblyOptions& options_;
   const double m_;            // metres per model unit
+  const Eigen::Vector3d site_origin_m_;  // the site's placement in the file's world frame
   const double thickness_m_;  // glass
   Shared s_;
   std::unordered_set<std::string> global_ids_;

@@ -14,6 +14,9 @@ struct IfcAssemblyOptions {
   double member_width_mm = 60.0;   ///< rectangular member section, across the surface
   double member_depth_mm = 120.0;  ///< along the surface normal, hanging below the glass
   double glass_density_kg_m3 = 2500.0;  ///< for the panel weights of Qto_PlateBaseQuantities
+  /// Beyond this the site's placement holds whole-metre survey coordinates near the model's middle
+  /// and elements are placed relative to it (world coordinates unchanged).
+  double far_from_origin_m = 1000.0;
   /// FILE_NAME time stamp, seconds since 1970 (UTC): the CLI passes SOURCE_DATE_EPOCH when set.
   /// Never the wall clock, so a rerun writes the same bytes.
   std::int64_t timestamp_unix = 0;

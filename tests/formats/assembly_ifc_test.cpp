@@ -180,8 +180,23 @@ TEST(AssemblyIfc, millimetre_site_coordinates_are_written_in_metres) {
                                          .units = LengthUnit::mm,
                                          .site_offset = {3.2e6, 5.1e6, 41.0e3}});
   const CuttingPlan plan = cutting_plan(package);
-  const json result = testing::validate_ifc(written_ifc(package, "assembly_ifc_mm"));
+  const auto path = written_ifc(package, "assembly_ifc_mm");
+  const json result = testing::validate_ifc(path);
   ASSERT_FALSE(result.is_null());
+  // The survey offset sits in one point, the site's placement (whole metres); every other point is
+  // within the roof's extent of it, so float32 viewers keep sub-millimetre precision.
+  int far_points = 0;
+  for (const auto& [id, e] : testing::read_step_file(testing::file_bytes(path)).entities) {
+    if (e.name != "IFCCARTESIANPOINT") continue;
+    double largest = 0.0;
+    for (const StepValue& c : e.attributes.at(0).items) largest = std::max(largest, std::fabs(std::stod(c.text)));
+    if (largest < 100.0) continue;
+    ++far_points;
+    const auto& xyz = e.attributes[0].items;
+    EXPECT_NEAR(std::stod(xyz.at(0).text), 3203.0, 5.0);
+    EXPECT_EQ(std::stod(xyz.at(1).text), std::round(std::stod(xyz.at(1).text)));
+  }
+  EXPECT_EQ(far_points, 1);
   const auto plates = elements_by_name(result, "IfcPlate");
   for (const Panel& panel : package.panels) {
     const auto [lo, hi] = expected_glass_box(package, plan, panel);
