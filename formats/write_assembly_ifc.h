@@ -11,8 +11,8 @@ struct IfcAssemblyOptions {
   std::string site_name = "Site";
   std::string building_name = "Building";
   std::string storey_name = "Roof";
-  double member_width_mm = 60.0;   ///< rectangular member section, across the surface
-  double member_depth_mm = 120.0;  ///< along the surface normal, hanging below the glass
+  double member_width_mm = 60.0;        ///< rectangular member section, across the surface
+  double member_depth_mm = 120.0;       ///< along the surface normal, hanging below the glass
   double glass_density_kg_m3 = 2500.0;  ///< for the panel weights of Qto_PlateBaseQuantities
   /// Beyond this the site's placement holds whole-metre survey coordinates near the model's middle
   /// and elements are placed relative to it (world coordinates unchanged).

@@ -18,7 +18,11 @@ namespace {
 char32_t next_code_point(std::string_view text, std::size_t& i) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
   const unsigned char lead = byte(i);
-  int length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 0;
+  int length = lead < 0x80           ? 1
+               : (lead >> 5) == 0x6  ? 2
+               : (lead >> 4) == 0xE  ? 3
+               : (lead >> 3) == 0x1E ? 4
+                                     : 0;
   if (length == 0 || i + length > text.size()) {
     ++i;
     return 0xFFFD;
@@ -33,7 +37,8 @@ char32_t next_code_point(std::string_view text, std::size_t& i) {
   }
   static constexpr char32_t kSmallest[5] = {0, 0, 0x80, 0x800, 0x10000};
   i += length;
-  if (code < kSmallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0xFFFD;
+  if (code < kSmallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF))
+    return 0xFFFD;
   return code;
 }
 
@@ -56,11 +61,16 @@ std::string step_string(std::string_view text) {
       if (wanted != 0) out += wanted == 2 ? "\\X2\\" : "\\X4\\";
       open = wanted;
     }
-    if (wanted == 2) append_hex(out, static_cast<unsigned>(c), 4);
-    else if (wanted == 4) append_hex(out, static_cast<unsigned>(c), 8);
-    else if (c == '\'') out += "''";
-    else if (c == '\\') out += "\\\\";
-    else out += static_cast<char>(c);
+    if (wanted == 2)
+      append_hex(out, static_cast<unsigned>(c), 4);
+    else if (wanted == 4)
+      append_hex(out, static_cast<unsigned>(c), 8);
+    else if (c == '\'')
+      out += "''";
+    else if (c == '\\')
+      out += "\\\\";
+    else
+      out += static_cast<char>(c);
   }
   if (open != 0) out += "\\X0\\";
   return out + "'";
@@ -81,9 +91,11 @@ std::string step_real(double value) {
 std::string ifc_global_id(std::string_view key) {
   std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
   unsigned int length = 0;
-  if (EVP_Digest(key.data(), key.size(), digest.data(), &length, EVP_sha256(), nullptr) != 1 || length < 16)
+  if (EVP_Digest(key.data(), key.size(), digest.data(), &length, EVP_sha256(), nullptr) != 1 ||
+      length < 16)
     throw std::runtime_error("ifc_global_id: SHA-256 failed (OpenSSL)");
-  static constexpr char kAlphabet[] = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_$";
+  static constexpr char kAlphabet[] =
+      "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_$";
   // 128 bits = 2 + 21 · 6: the first character takes the top 2 bits, each further one 6 bits.
   std::string id(22, '0');
   unsigned __int128 bits = 0;
@@ -98,7 +110,8 @@ std::string ifc_global_id(std::string_view key) {
 void StepFile::raw(std::string_view text) { put(text); }
 
 StepFile& StepFile::begin(std::string_view entity, int attribute_count) {
-  if (!first_.empty()) throw std::logic_error("STEP: " + std::string(entity) + " begun inside " + entity_);
+  if (!first_.empty())
+    throw std::logic_error("STEP: " + std::string(entity) + " begun inside " + entity_);
   char number[24];
   const auto result = std::to_chars(number, number + sizeof number, next_id_);
   put("#");
@@ -117,8 +130,8 @@ StepFile& StepFile::begin(std::string_view entity, int attribute_count) {
 StepRef StepFile::end() {
   if (first_.size() != 1) throw std::logic_error("STEP: " + entity_ + " ended inside a list");
   if (written_ != expected_)
-    throw std::logic_error("STEP: " + entity_ + " has " + std::to_string(written_) + " attributes, the schema " +
-                           std::to_string(expected_));
+    throw std::logic_error("STEP: " + entity_ + " has " + std::to_string(written_) +
+                           " attributes, the schema " + std::to_string(expected_));
   put(");\n");
   first_.clear();
   if (buffer_.size() >= (1u << 20)) flush();
@@ -150,7 +163,8 @@ StepFile& StepFile::derived() {
 }
 
 StepFile& StepFile::ref(StepRef target) {
-  if (target.id == 0 && first_.size() > 1) throw std::logic_error("STEP: " + entity_ + ": an unset reference in a list");
+  if (target.id == 0 && first_.size() > 1)
+    throw std::logic_error("STEP: " + entity_ + ": an unset reference in a list");
   if (target.id == 0) return unset();
   separate();
   char number[24];
@@ -238,7 +252,8 @@ StepFile& StepFile::begin_list() {
 }
 
 StepFile& StepFile::end_list() {
-  if (first_.size() < 2) throw std::logic_error("STEP: " + entity_ + ": end_list without begin_list");
+  if (first_.size() < 2)
+    throw std::logic_error("STEP: " + entity_ + ": end_list without begin_list");
   first_.pop_back();
   put(")");
   return *this;

@@ -43,9 +43,9 @@ class StepFile {
   StepFile& begin(std::string_view entity, int attribute_count);
   StepRef end();
 
-  StepFile& unset();                    ///< $
-  StepFile& derived();                  ///< *: only where the schema redeclares the attribute DERIVE
-  StepFile& ref(StepRef target);        ///< #n, or $ when target.id == 0
+  StepFile& unset();              ///< $
+  StepFile& derived();            ///< *: only where the schema redeclares the attribute DERIVE
+  StepFile& ref(StepRef target);  ///< #n, or $ when target.id == 0
   StepFile& string(std::string_view text);
   StepFile& real(double value);
   StepFile& integer(long long value);
@@ -80,8 +80,8 @@ class StepFile {
   long next_id_ = 1;
   std::size_t entity_start_ = 0;
   int expected_ = 0;
-  int written_ = 0;             // top-level attributes of the open entity
-  std::vector<bool> first_;     // per open list level (level 0: the attribute list)
+  int written_ = 0;          // top-level attributes of the open entity
+  std::vector<bool> first_;  // per open list level (level 0: the attribute list)
   std::string entity_;
 };
 

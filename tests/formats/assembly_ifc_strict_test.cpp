@@ -89,12 +89,14 @@ const std::map<std::pair<std::string, int>, std::set<std::string>>& reference_ta
       {{"IFCAXIS2PLACEMENT3D", 0}, {"IFCCARTESIANPOINT"}},
       {{"IFCAXIS2PLACEMENT3D", 1}, {"IFCDIRECTION"}},
       {{"IFCAXIS2PLACEMENT3D", 2}, {"IFCDIRECTION"}},
-      {{"IFCRELDEFINESBYTYPE", 5}, {"IFCPLATETYPE", "IFCMEMBERTYPE", "IFCBUILDINGELEMENTPROXYTYPE"}},
+      {{"IFCRELDEFINESBYTYPE", 5},
+       {"IFCPLATETYPE", "IFCMEMBERTYPE", "IFCBUILDINGELEMENTPROXYTYPE"}},
       {{"IFCRELDEFINESBYPROPERTIES", 5}, {"IFCPROPERTYSET", "IFCELEMENTQUANTITY"}},
       {{"IFCRELCONTAINEDINSPATIALSTRUCTURE", 5}, {"IFCBUILDINGSTOREY"}},
       {{"IFCMAPPEDITEM", 0}, {"IFCREPRESENTATIONMAP"}},
       {{"IFCMAPPEDITEM", 1}, {"IFCCARTESIANTRANSFORMATIONOPERATOR3D"}},
-      {{"IFCEXTRUDEDAREASOLID", 0}, {"IFCARBITRARYCLOSEDPROFILEDEF", "IFCRECTANGLEPROFILEDEF", "IFCCIRCLEPROFILEDEF"}},
+      {{"IFCEXTRUDEDAREASOLID", 0},
+       {"IFCARBITRARYCLOSEDPROFILEDEF", "IFCRECTANGLEPROFILEDEF", "IFCCIRCLEPROFILEDEF"}},
       {{"IFCSHAPEREPRESENTATION", 0}, {"IFCGEOMETRICREPRESENTATIONSUBCONTEXT"}},
       {{"IFCRELASSOCIATESMATERIAL", 5}, {"IFCMATERIAL"}},
   };
@@ -102,8 +104,10 @@ const std::map<std::pair<std::string, int>, std::set<std::string>>& reference_ta
 }
 
 bool valid_global_id(const std::string& id) {
-  static const std::string alphabet = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_$";
-  return id.size() == 22 && id[0] >= '0' && id[0] <= '3' && id.find_first_not_of(alphabet) == std::string::npos;
+  static const std::string alphabet =
+      "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_$";
+  return id.size() == 22 && id[0] >= '0' && id[0] <= '3' &&
+         id.find_first_not_of(alphabet) == std::string::npos;
 }
 
 bool kind_fits(char kind, const StepValue& v) {
@@ -111,15 +115,24 @@ bool kind_fits(char kind, const StepValue& v) {
   if (kind == '*') return v.kind == K::derived;
   if (std::isupper(static_cast<unsigned char>(kind)) && v.kind == K::unset) return true;
   switch (std::tolower(static_cast<unsigned char>(kind))) {
-    case 'g': return v.kind == K::string && valid_global_id(v.text);
-    case 's': return v.kind == K::string;
-    case 'r': return v.kind == K::ref;
-    case 'l': return v.kind == K::list && !v.items.empty();  // IFC lists are [1:?]: never ()
-    case 'e': return v.kind == K::enumeration;
-    case 'n': return v.kind == K::real;
-    case 'i': return v.kind == K::integer;
-    case 'v': return v.kind == K::typed;
-    case 'b': return v.kind == K::enumeration && (v.text == "T" || v.text == "F");
+    case 'g':
+      return v.kind == K::string && valid_global_id(v.text);
+    case 's':
+      return v.kind == K::string;
+    case 'r':
+      return v.kind == K::ref;
+    case 'l':
+      return v.kind == K::list && !v.items.empty();  // IFC lists are [1:?]: never ()
+    case 'e':
+      return v.kind == K::enumeration;
+    case 'n':
+      return v.kind == K::real;
+    case 'i':
+      return v.kind == K::integer;
+    case 'v':
+      return v.kind == K::typed;
+    case 'b':
+      return v.kind == K::enumeration && (v.text == "T" || v.text == "F");
   }
   return false;
 }
@@ -148,7 +161,8 @@ std::vector<std::string> strict_problems(const StepFileContent& content) {
     }
     for (size_t a = 0; a < kinds.size(); ++a) {
       if (!kind_fits(kinds[a], e.attributes[a]))
-        problems.push_back(where + "attribute " + std::to_string(a + 1) + " is not of kind '" + kinds[a] + "'");
+        problems.push_back(where + "attribute " + std::to_string(a + 1) + " is not of kind '" +
+                           kinds[a] + "'");
       std::vector<long> refs;
       collect_refs(e.attributes[a], refs);
       for (long r : refs) {
@@ -159,7 +173,8 @@ std::vector<std::string> strict_problems(const StepFileContent& content) {
         }
         const auto allowed = reference_targets().find({e.name, static_cast<int>(a)});
         if (allowed != reference_targets().end() && !allowed->second.count(target->second.name))
-          problems.push_back(where + "attribute " + std::to_string(a + 1) + " points to " + target->second.name);
+          problems.push_back(where + "attribute " + std::to_string(a + 1) + " points to " +
+                             target->second.name);
       }
     }
     if (kinds[0] == 'g' && !global_ids.insert(e.attributes[0].text).second)
@@ -180,7 +195,8 @@ std::filesystem::path written_ifc(const Package& package, const std::string& tes
 }
 
 // How often each element occurs in the related-objects list of relationships named `rel`.
-std::map<long, int> related_counts(const StepFileContent& content, const std::string& rel, int attribute) {
+std::map<long, int> related_counts(const StepFileContent& content, const std::string& rel,
+                                   int attribute) {
   std::map<long, int> counts;
   for (const auto& [id, e] : content.entities)
     if (e.name == rel)
@@ -200,22 +216,27 @@ TEST(AssemblyIfcStrict, every_line_matches_the_ifc4_subset_and_every_reference_r
   const auto typed = related_counts(content, "IFCRELDEFINESBYTYPE", 4);
   int elements = 0;
   for (const auto& [id, e] : content.entities) {
-    if (e.name != "IFCPLATE" && e.name != "IFCMEMBER" && e.name != "IFCBUILDINGELEMENTPROXY") continue;
+    if (e.name != "IFCPLATE" && e.name != "IFCMEMBER" && e.name != "IFCBUILDINGELEMENTPROXY")
+      continue;
     ++elements;
-    EXPECT_EQ(contained.count(id) ? contained.at(id) : 0, 1) << e.name << " " << e.attributes[2].text;
+    EXPECT_EQ(contained.count(id) ? contained.at(id) : 0, 1)
+        << e.name << " " << e.attributes[2].text;
     EXPECT_EQ(typed.count(id) ? typed.at(id) : 0, 1) << e.name << " " << e.attributes[2].text;
   }
-  EXPECT_EQ(elements, static_cast<int>(package.panels.size() + package.members.size() + package.nodes.size()));
+  EXPECT_EQ(elements, static_cast<int>(package.panels.size() + package.members.size() +
+                                       package.nodes.size()));
   // A representation map belongs to one type at most (IfcRepresentationMap.RepresentsType [0:1]).
   std::map<long, int> map_owners;
   for (const auto& [id, e] : content.entities)
-    if ((e.name == "IFCPLATETYPE" || e.name == "IFCMEMBERTYPE" || e.name == "IFCBUILDINGELEMENTPROXYTYPE") &&
+    if ((e.name == "IFCPLATETYPE" || e.name == "IFCMEMBERTYPE" ||
+         e.name == "IFCBUILDINGELEMENTPROXYTYPE") &&
         e.attributes.at(6).kind == StepValue::Kind::list)
       for (const StepValue& map : e.attributes[6].items) ++map_owners[map.ref];
   for (const auto& [map, owners] : map_owners) EXPECT_EQ(owners, 1) << "#" << map;
 }
 
-TEST(AssemblyIfcStrict, the_strict_check_catches_a_dropped_attribute_a_misspelt_entity_and_a_dangling_reference) {
+TEST(AssemblyIfcStrict,
+     the_strict_check_catches_a_dropped_attribute_a_misspelt_entity_and_a_dangling_reference) {
   // The check above could pass vacuously; break a written file three ways and expect three reports.
   const Package package = vault_package();
   std::string text = testing::file_bytes(written_ifc(package, "assembly_ifc_strict_broken"));
@@ -227,10 +248,11 @@ TEST(AssemblyIfcStrict, the_strict_check_catches_a_dropped_attribute_a_misspelt_
   text.replace(text.find(',', placement) - 1, 0, "9999999");  // PlacementRelTo → #…9999999
   const std::vector<std::string> problems = strict_problems(testing::read_step_file(text));
   ASSERT_EQ(problems.size(), 3u) << (problems.empty() ? "" : problems.front());
-  for (const char* expected : {"8 attributes, IFC4 has 9", "IFCMEMBRE: not in the IFC4 subset", "9999999"})
-    EXPECT_TRUE(std::any_of(problems.begin(), problems.end(),
-                            [&](const std::string& p) { return p.find(expected) != std::string::npos; }))
-        << expected;
+  for (const char* expected :
+       {"8 attributes, IFC4 has 9", "IFCMEMBRE: not in the IFC4 subset", "9999999"})
+    EXPECT_TRUE(std::any_of(problems.begin(), problems.end(), [&](const std::string& p) {
+      return p.find(expected) != std::string::npos;
+    })) << expected;
 }
 
 TEST(AssemblyIfcStrict, units_are_si_metres_and_project_names_round_trip_through_the_escapes) {
@@ -248,22 +270,27 @@ TEST(AssemblyIfcStrict, units_are_si_metres_and_project_names_round_trip_through
       EXPECT_EQ(e.attributes[2].text, "Quai 7 — Nord");
     }
     if (e.name == "IFCSIUNIT")
-      units.insert(e.attributes[1].text + " " + (e.attributes[2].kind == StepValue::Kind::unset ? "" : e.attributes[2].text) +
+      units.insert(e.attributes[1].text + " " +
+                   (e.attributes[2].kind == StepValue::Kind::unset ? "" : e.attributes[2].text) +
                    " " + e.attributes[3].text);
   }
   // No prefix on the length unit: metres, though the model is in feet (converted on writing).
-  EXPECT_EQ(units, (std::set<std::string>{"LENGTHUNIT  METRE", "AREAUNIT  SQUARE_METRE", "VOLUMEUNIT  CUBIC_METRE",
-                                          "PLANEANGLEUNIT  RADIAN", "MASSUNIT KILO GRAM"}));
+  EXPECT_EQ(units, (std::set<std::string>{"LENGTHUNIT  METRE", "AREAUNIT  SQUARE_METRE",
+                                          "VOLUMEUNIT  CUBIC_METRE", "PLANEANGLEUNIT  RADIAN",
+                                          "MASSUNIT KILO GRAM"}));
 }
 
 TEST(AssemblyIfcStrict, reruns_are_byte_identical_and_the_time_stamp_is_the_one_given) {
   const Package package = vault_package();
-  const std::string first = testing::file_bytes(written_ifc(package, "assembly_ifc_rerun_a", {.timestamp_unix = 1700000000}));
-  const std::string second = testing::file_bytes(written_ifc(package, "assembly_ifc_rerun_b", {.timestamp_unix = 1700000000}));
+  const std::string first = testing::file_bytes(
+      written_ifc(package, "assembly_ifc_rerun_a", {.timestamp_unix = 1700000000}));
+  const std::string second = testing::file_bytes(
+      written_ifc(package, "assembly_ifc_rerun_b", {.timestamp_unix = 1700000000}));
   ASSERT_FALSE(first.empty());
   EXPECT_TRUE(first == second);
   EXPECT_NE(first.find("FILE_NAME('assembly.ifc','2023-11-14T22:13:20',"), std::string::npos);
-  EXPECT_NE(testing::file_bytes(written_ifc(package, "assembly_ifc_rerun_c")).find("'1970-01-01T00:00:00'"),
+  EXPECT_NE(testing::file_bytes(written_ifc(package, "assembly_ifc_rerun_c"))
+                .find("'1970-01-01T00:00:00'"),
             std::string::npos);
 }
 

@@ -1,5 +1,3 @@
-#include "formats/write_assembly_ifc.h"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -10,6 +8,7 @@
 
 #include "core/errors.h"
 #include "fabricate/cutting_plan.h"
+#include "formats/write_assembly_ifc.h"
 #include "tests/support/export_readers.h"
 #include "tests/support/export_shapes.h"
 #include "tests/support/paths.h"
@@ -35,7 +34,9 @@ std::filesystem::path written_ifc(const Package& package, const std::string& tes
   return dir / "assembly.ifc";
 }
 
-Eigen::Vector3d vec(const json& v) { return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
+Eigen::Vector3d vec(const json& v) {
+  return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+}
 
 std::map<std::string, json> elements_by_name(const json& result, const std::string& entity) {
   std::map<std::string, json> out;
@@ -46,14 +47,17 @@ std::map<std::string, json> elements_by_name(const json& result, const std::stri
 
 // The glass prism of a placed panel, in metres: the cut triangle at local z ∈ [0, t] (front) or
 // [−t, 0] (turned over), moved by the panel's rotation and translation.
-std::pair<Eigen::Vector3d, Eigen::Vector3d> expected_glass_box(const Package& package, const CuttingPlan& plan,
+std::pair<Eigen::Vector3d, Eigen::Vector3d> expected_glass_box(const Package& package,
+                                                               const CuttingPlan& plan,
                                                                const Panel& panel) {
   const double m = metres_per_unit(package.job.units), t = package.job.glass_thickness_mm / 1000.0;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
   for (const Eigen::Vector2d& c : plan.types[panel.type].cut.cut_mm)
-    for (double z : panel.is_back ? std::array<double, 2>{-t, 0.0} : std::array<double, 2>{0.0, t}) {
-      const Eigen::Vector3d p = panel.rotation * Eigen::Vector3d(c.x() / 1000.0, c.y() / 1000.0, z) +
-                                panel.translation * m;
+    for (double z :
+         panel.is_back ? std::array<double, 2>{-t, 0.0} : std::array<double, 2>{0.0, t}) {
+      const Eigen::Vector3d p =
+          panel.rotation * Eigen::Vector3d(c.x() / 1000.0, c.y() / 1000.0, z) +
+          panel.translation * m;
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
@@ -82,7 +86,8 @@ TEST(AssemblyIfc, web_ifc_reads_one_typed_named_plate_per_panel_with_its_propert
     EXPECT_EQ(plate["tag"], panel.id);
     EXPECT_EQ(plate["predefined_type"], "CURTAIN_PANEL");
     EXPECT_EQ(plate["type_name"], type.id);
-    EXPECT_EQ(plate["triangles"].get<int>(), 8) << panel.id;  // a triangular prism: 2 caps + 3 quads
+    EXPECT_EQ(plate["triangles"].get<int>(), 8)
+        << panel.id;  // a triangular prism: 2 caps + 3 quads
     const json& own = plate["property_sets"]["Tessella_Panel"];
     EXPECT_EQ(own["PanelId"], panel.id);
     EXPECT_EQ(own["TypeId"], type.id);
@@ -98,7 +103,8 @@ TEST(AssemblyIfc, web_ifc_reads_one_typed_named_plate_per_panel_with_its_propert
     EXPECT_EQ(plate["property_sets"]["Pset_PlateCommon"]["IsExternal"], true);
     EXPECT_EQ(plate["property_sets"]["Pset_PlateCommon"]["LoadBearing"], false);
     const json& qto = plate["property_sets"]["Qto_PlateBaseQuantities"];
-    EXPECT_NEAR(qto["GrossArea"].get<double>(), plan.types[panel.type].cut.cut_area_mm2 * 1e-6, 1e-12);
+    EXPECT_NEAR(qto["GrossArea"].get<double>(), plan.types[panel.type].cut.cut_area_mm2 * 1e-6,
+                1e-12);
     EXPECT_NEAR(qto["Width"].get<double>(), package.job.glass_thickness_mm / 1000.0, 1e-15);
     EXPECT_NEAR(qto["GrossWeight"].get<double>(), 2500.0 * qto["GrossVolume"].get<double>(), 1e-9);
     EXPECT_EQ(plate["groups"], json::array({"Zone " + std::to_string(panel.zone)}));
@@ -145,17 +151,22 @@ TEST(AssemblyIfc, members_and_nodes_stand_on_the_package_nodes_with_the_given_se
     EXPECT_EQ(e["type_name"], member.member_type);
     EXPECT_EQ(e["triangles"].get<int>(), 12) << member.id;  // a box
     EXPECT_EQ(e["property_sets"]["Tessella_Member"]["MemberType"], member.member_type);
-    EXPECT_NEAR(e["property_sets"]["Tessella_Member"]["Length"].get<double>(), member.length * m, 1e-12);
+    EXPECT_NEAR(e["property_sets"]["Tessella_Member"]["Length"].get<double>(), member.length * m,
+                1e-12);
     const Eigen::Vector3d lo = vec(e["world_min"]), hi = vec(e["world_max"]);
-    const Eigen::Vector3d a = package.nodes[member.node_u].position * m, b = package.nodes[member.node_v].position * m;
+    const Eigen::Vector3d a = package.nodes[member.node_u].position * m,
+                          b = package.nodes[member.node_v].position * m;
     // Both ends lie on the member's top face, so inside its box; nothing reaches farther from the
     // axis than the section's diagonal.
     for (const Eigen::Vector3d& p : {a, b}) {
-      EXPECT_TRUE((p.array() >= lo.array() - kWorldTolerance_m).all() && (p.array() <= hi.array() + kWorldTolerance_m).all())
+      EXPECT_TRUE((p.array() >= lo.array() - kWorldTolerance_m).all() &&
+                  (p.array() <= hi.array() + kWorldTolerance_m).all())
           << member.id;
     }
-    EXPECT_LT((lo - a.cwiseMin(b)).cwiseAbs().maxCoeff(), section_diagonal_m + kWorldTolerance_m) << member.id;
-    EXPECT_LT((hi - a.cwiseMax(b)).cwiseAbs().maxCoeff(), section_diagonal_m + kWorldTolerance_m) << member.id;
+    EXPECT_LT((lo - a.cwiseMin(b)).cwiseAbs().maxCoeff(), section_diagonal_m + kWorldTolerance_m)
+        << member.id;
+    EXPECT_LT((hi - a.cwiseMax(b)).cwiseAbs().maxCoeff(), section_diagonal_m + kWorldTolerance_m)
+        << member.id;
     EXPECT_GT((hi - lo).norm(), (b - a).norm() - kWorldTolerance_m);
   }
   const auto nodes = elements_by_name(result, "IfcBuildingElementProxy");
@@ -167,8 +178,10 @@ TEST(AssemblyIfc, members_and_nodes_stand_on_the_package_nodes_with_the_given_se
     const Eigen::Vector3d p = node.position * m, lo = vec(e["world_min"]), hi = vec(e["world_max"]);
     // The disc's top centre is the node: inside its box; no point of the disc (radius 50 mm,
     // 100 mm deep) lies farther from it than hypot(r, depth), whatever its tilt.
-    EXPECT_TRUE((p.array() >= lo.array() - kWorldTolerance_m).all() && (p.array() <= hi.array() + kWorldTolerance_m).all());
-    EXPECT_LT(std::max((hi - p).maxCoeff(), (p - lo).maxCoeff()), std::hypot(0.05, 0.1) + kWorldTolerance_m);
+    EXPECT_TRUE((p.array() >= lo.array() - kWorldTolerance_m).all() &&
+                (p.array() <= hi.array() + kWorldTolerance_m).all());
+    EXPECT_LT(std::max((hi - p).maxCoeff(), (p - lo).maxCoeff()),
+              std::hypot(0.05, 0.1) + kWorldTolerance_m);
     EXPECT_GT((hi - lo).maxCoeff(), 0.05);  // a real solid, not a point
   }
 }
@@ -189,7 +202,8 @@ TEST(AssemblyIfc, millimetre_site_coordinates_are_written_in_metres) {
   for (const auto& [id, e] : testing::read_step_file(testing::file_bytes(path)).entities) {
     if (e.name != "IFCCARTESIANPOINT") continue;
     double largest = 0.0;
-    for (const StepValue& c : e.attributes.at(0).items) largest = std::max(largest, std::fabs(std::stod(c.text)));
+    for (const StepValue& c : e.attributes.at(0).items)
+      largest = std::max(largest, std::fabs(std::stod(c.text)));
     if (largest < 100.0) continue;
     ++far_points;
     const auto& xyz = e.attributes[0].items;
@@ -201,10 +215,13 @@ TEST(AssemblyIfc, millimetre_site_coordinates_are_written_in_metres) {
   for (const Panel& panel : package.panels) {
     const auto [lo, hi] = expected_glass_box(package, plan, panel);
     EXPECT_NEAR(lo.x(), 3200.0, 20.0);  // metres: 3.2 km east, not 3.2e6
-    EXPECT_LT((vec(plates.at(panel.id)["world_min"]) - lo).cwiseAbs().maxCoeff(), kWorldTolerance_m) << panel.id;
-    EXPECT_LT((vec(plates.at(panel.id)["world_max"]) - hi).cwiseAbs().maxCoeff(), kWorldTolerance_m) << panel.id;
-    EXPECT_NEAR(plates.at(panel.id)["property_sets"]["Tessella_Panel"]["MaxJointDeviation"].get<double>(),
-                panel.max_joint_dev / 1000.0, 1e-15);
+    EXPECT_LT((vec(plates.at(panel.id)["world_min"]) - lo).cwiseAbs().maxCoeff(), kWorldTolerance_m)
+        << panel.id;
+    EXPECT_LT((vec(plates.at(panel.id)["world_max"]) - hi).cwiseAbs().maxCoeff(), kWorldTolerance_m)
+        << panel.id;
+    EXPECT_NEAR(
+        plates.at(panel.id)["property_sets"]["Tessella_Panel"]["MaxJointDeviation"].get<double>(),
+        panel.max_joint_dev / 1000.0, 1e-15);
   }
 }
 

@@ -58,8 +58,9 @@ TEST(StepFile, strings_escape_quotes_backslashes_and_everything_outside_printabl
   EXPECT_EQ(step_string("\xC0\x80"), "'\\X2\\FFFD\\X0\\'");  // overlong NUL: one replacement
   // The strict reader decodes them back to the UTF-8 that went in.
   const std::string name = "Roof 'North' \\ D\xC3\xB4me \xE2\x82\xAC \xF0\x9F\x98\x80";
-  const testing::StepFileContent content = testing::read_step_file(
-      "ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\n#1=IFCLABEL(" + step_string(name) + ");\nENDSEC;\nEND-ISO-10303-21;\n");
+  const testing::StepFileContent content =
+      testing::read_step_file("ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\n#1=IFCLABEL(" +
+                              step_string(name) + ");\nENDSEC;\nEND-ISO-10303-21;\n");
   ASSERT_TRUE(content.errors.empty()) << content.errors.front();
   EXPECT_EQ(content.entities.at(1).attributes.at(0).text, name);
 }
@@ -69,14 +70,16 @@ std::string global_id_hex(const std::string& id) {
   unsigned __int128 bits = 0;
   for (char c : id) bits = (bits << 6) | static_cast<unsigned>(std::string(kIfcAlphabet).find(c));
   std::string hex;
-  for (int k = 31; k >= 0; --k) hex += "0123456789abcdef"[static_cast<unsigned>(bits >> (4 * k)) & 0xF];
+  for (int k = 31; k >= 0; --k)
+    hex += "0123456789abcdef"[static_cast<unsigned>(bits >> (4 * k)) & 0xF];
   return hex;
 }
 
 TEST(StepFile, global_ids_are_the_first_128_bits_of_sha256_in_ifc_base64) {
   const std::string id = ifc_global_id("tessella\nIfcPlate\nT01-0001");
   // coreutils' sha256sum as the independent hash.
-  const testing::CommandResult sha = testing::run_command("{ printf 'tessella\\nIfcPlate\\nT01-0001' | sha256sum; }");
+  const testing::CommandResult sha =
+      testing::run_command("{ printf 'tessella\\nIfcPlate\\nT01-0001' | sha256sum; }");
   ASSERT_EQ(sha.exit_code, 0);
   EXPECT_EQ(global_id_hex(id), sha.out.substr(0, 32));
   std::set<std::string> ids;
@@ -95,9 +98,20 @@ TEST(StepFile, numbers_lines_in_order_and_refuses_a_wrong_attribute_count) {
   std::ostringstream out;
   internal::StepFile file(out);
   const internal::StepRef a = file.begin("IFCCARTESIANPOINT", 1).reals({0.0, 1.5, -2.0}).end();
-  const internal::StepRef b = file.begin("IFCSIUNIT", 4).derived().enumeration("LENGTHUNIT").unset()
-                                  .enumeration("METRE").end();
-  file.begin("IFCX", 3).ref(a).begin_list().ref(b).ref(a).end_list().typed_boolean("IFCBOOLEAN", true).end();
+  const internal::StepRef b = file.begin("IFCSIUNIT", 4)
+                                  .derived()
+                                  .enumeration("LENGTHUNIT")
+                                  .unset()
+                                  .enumeration("METRE")
+                                  .end();
+  file.begin("IFCX", 3)
+      .ref(a)
+      .begin_list()
+      .ref(b)
+      .ref(a)
+      .end_list()
+      .typed_boolean("IFCBOOLEAN", true)
+      .end();
   EXPECT_THROW(file.begin("IFCDIRECTION", 1).end(), std::logic_error);  // no attribute given
   file.discard();
   EXPECT_THROW(file.begin("IFCY", 2).begin_list().ref({}), std::logic_error);  // $ inside a list

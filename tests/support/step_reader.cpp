@@ -45,7 +45,8 @@ class Parser {
         StepEntity entity = instance();
         const long id = entity.id;
         if (!content.entities.emplace(id, std::move(entity)).second)
-          content.errors.push_back("line " + std::to_string(line_) + ": #" + std::to_string(id) + " defined twice");
+          content.errors.push_back("line " + std::to_string(line_) + ": #" + std::to_string(id) +
+                                   " defined twice");
       }
       expect_keyword("ENDSEC;");
       expect_keyword("END-ISO-10303-21;");
@@ -62,7 +63,8 @@ class Parser {
     throw ParseError("line " + std::to_string(line_) + ": " + problem);
   }
   void skip_space() {
-    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\n' || s_[i_] == '\r' || s_[i_] == '\t')) {
+    while (i_ < s_.size() &&
+           (s_[i_] == ' ' || s_[i_] == '\n' || s_[i_] == '\r' || s_[i_] == '\t')) {
       if (s_[i_] == '\n') ++line_;
       ++i_;
     }
@@ -82,8 +84,10 @@ class Parser {
   std::string statement() {
     const std::size_t start = i_;
     while (peek() != ';') {
-      if (s_[i_] == '\'') string_value();
-      else ++i_;
+      if (s_[i_] == '\'')
+        string_value();
+      else
+        ++i_;
     }
     ++i_;
     return s_.substr(start, i_ - start);
@@ -91,9 +95,11 @@ class Parser {
 
   std::string keyword() {
     const std::size_t start = i_;
-    while (i_ < s_.size() && (std::isupper(static_cast<unsigned char>(s_[i_])) || std::isdigit(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_'))
+    while (i_ < s_.size() && (std::isupper(static_cast<unsigned char>(s_[i_])) ||
+                              std::isdigit(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_'))
       ++i_;
-    if (i_ == start || !std::isupper(static_cast<unsigned char>(s_[start]))) fail("expected an upper-case keyword");
+    if (i_ == start || !std::isupper(static_cast<unsigned char>(s_[start])))
+      fail("expected an upper-case keyword");
     return s_.substr(start, i_ - start);
   }
 
@@ -163,7 +169,8 @@ class Parser {
       v.text = keyword();
       if (peek() != '(') fail("expected ( after typed value " + v.text);
       v.items = list();
-      if (v.items.size() != 1) fail("typed value " + v.text + " holds " + std::to_string(v.items.size()) + " values");
+      if (v.items.size() != 1)
+        fail("typed value " + v.text + " holds " + std::to_string(v.items.size()) + " values");
     } else {
       number(v);
     }
@@ -186,7 +193,8 @@ class Parser {
         integer_token();
       }
     }
-    if (i_ < s_.size() && (s_[i_] == 'e' || s_[i_] == 'E')) fail("exponent without a decimal point or lower-case e");
+    if (i_ < s_.size() && (s_[i_] == 'e' || s_[i_] == 'E'))
+      fail("exponent without a decimal point or lower-case e");
     v.text = s_.substr(start, i_ - start);
   }
 
@@ -194,7 +202,8 @@ class Parser {
     unsigned long value = 0;
     for (int d = 0; d < digits; ++d) {
       const char c = peek();
-      if (!std::isxdigit(static_cast<unsigned char>(c)) || std::islower(static_cast<unsigned char>(c)))
+      if (!std::isxdigit(static_cast<unsigned char>(c)) ||
+          std::islower(static_cast<unsigned char>(c)))
         fail("bad hex digit in a string escape");
       value = value * 16 + (std::isdigit(static_cast<unsigned char>(c)) ? c - '0' : c - 'A' + 10);
       ++i_;

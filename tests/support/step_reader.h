@@ -9,9 +9,9 @@ namespace tessella::testing {
 struct StepValue {
   enum class Kind { unset, derived, ref, string, enumeration, integer, real, list, typed };
   Kind kind = Kind::unset;
-  std::string text;              ///< string: decoded to UTF-8; enumeration: without dots; typed: the type name;
-                                 ///< integer, real: the token as written
-  long ref = 0;                  ///< Kind::ref
+  std::string text;  ///< string: decoded to UTF-8; enumeration: without dots; typed: the type name;
+                     ///< integer, real: the token as written
+  long ref = 0;      ///< Kind::ref
   std::vector<StepValue> items;  ///< list elements; typed: its one value
 };
 
