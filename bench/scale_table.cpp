@@ -61,6 +61,7 @@
 #include "fabricate/build_package.h"
 #include "formats/read_mesh.h"
 #include "formats/write_assembly_glb.h"
+#include "formats/write_assembly_ifc.h"
 #include "formats/write_cutting_plans.h"
 #include "formats/write_drawings.h"
 #include "formats/write_mesh.h"
@@ -521,6 +522,9 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
       parts.push_back(writer("  drawings", [&] { write_drawings(package, split / "drawings", {}); }));
       parts.push_back(writer("  cutting dxf/svg", [&] { write_cutting_plans(package, plan, split / "cutting", {}); }));
       parts.push_back(writer("  assembly.glb", [&] { write_assembly_glb((split / "assembly.glb").string(), package, {}); }));
+      parts.push_back(writer("  assembly.ifc", [&] {
+        write_assembly_ifc((split / "assembly.ifc").string(), package, plan, {});
+      }));
       parts.push_back(writer("  schedule.xlsx", [&] {
         write_schedule_xlsx((split / "schedule.xlsx").string(), package, {.cutting_plan = &plan});
       }));
