@@ -1,5 +1,6 @@
 // End-to-end checks of `tessella cluster`, `tessella rationalize` and `tessella run` through the
 // real binary: outputs read back, recomputed, and compared byte for byte across reruns.
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -8,6 +9,7 @@
 #include "core/topology.h"
 #include "formats/run_folder.h"
 #include "optimize/place_panels.h"
+#include "tests/support/export_readers.h"
 #include "tests/support/paths.h"
 
 namespace tessella {
@@ -126,13 +128,32 @@ TEST(RunCommand, with_no_input_runs_the_built_in_example_into_a_package) {
   const auto dir = fresh_temp_dir("run_command");
   const auto r = run_tessella("run --tolerance 0.1% --quiet -o '" + (dir / "pkg").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* file : {"surface.obj", "panels.csv", "types.csv", "rationalization.json", "joints.csv", "audit.json"})
+  for (const char* file : {"surface.obj", "panels.csv", "types.csv", "rationalization.json", "joints.csv", "audit.json",
+                           "assembly.ifc"})
     EXPECT_TRUE(std::filesystem::exists(dir / "pkg" / file)) << file;
   // Nothing temporary is left beside the package.
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     EXPECT_EQ(entry.path().filename().string().rfind(".pkg", 0), std::string::npos) << entry.path();
   const auto audit = run_tessella("audit '" + (dir / "pkg").string() + "'");
   EXPECT_EQ(audit.exit_code, 0) << audit.err;
+}
+
+TEST(RunCommand, writes_an_assembly_ifc_web_ifc_reads_whole_unless_told_no_ifc) {
+  const auto dir = fresh_temp_dir("run_command_ifc");
+  const auto r = run_tessella("run --tolerance 0.1% --quiet -o '" + (dir / "pkg").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json ifc = testing::validate_ifc(dir / "pkg" / "assembly.ifc");
+  ASSERT_FALSE(ifc.is_null());
+  const std::string panels = testing::read_file(dir / "pkg" / "panels.csv");
+  const long rows = std::count(panels.begin(), panels.end(), '\n') - 1;  // less the header
+  EXPECT_EQ(ifc["counts"]["IfcPlate"].get<long>(), rows);
+  int without_geometry = 0;
+  for (const nlohmann::json& e : ifc["elements"]) without_geometry += e["triangles"].get<int>() > 0 ? 0 : 1;
+  EXPECT_EQ(without_geometry, 0);  // every plate, member and node tessellates in web-ifc
+  const auto skipped = run_tessella("run --tolerance 0.1% --quiet --no-ifc -o '" + (dir / "pkg2").string() + "'");
+  ASSERT_EQ(skipped.exit_code, 0) << skipped.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "pkg2" / "assembly.glb"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "pkg2" / "assembly.ifc"));
 }
 
 }  // namespace
