@@ -18,6 +18,7 @@
 #include "core/errors.h"
 #include "core/units.h"
 #include "formats/atomic_output.h"
+#include "formats/internal/export_colours.h"
 #include "formats/internal/step_file.h"
 
 namespace tessella {
@@ -96,7 +97,7 @@ struct Shared {
   StepRef origin, z_axis, x_axis, down_axis, world, body;
   StepRef origin_2d, world_2d;
   StepRef storey, storey_placement;
-  StepRef glass, steel;
+  StepRef glass, steel, steel_style;
   std::vector<StepRef> elements;  // contained in the storey
 };
 
@@ -327,6 +328,23 @@ class IfcWriter {
   void materials() {
     s_.glass = f_.begin("IFCMATERIAL", 3).string("Glass").unset().string("Glass").end();
     s_.steel = f_.begin("IFCMATERIAL", 3).string("Steel").unset().string("Steel").end();
+    s_.steel_style = surface_style("Steel", {0.55, 0.57, 0.6}, 0.0, "METAL");
+  }
+
+  // A colour for viewers: glass in its type's colour (as assembly.glb and the report), 60 %
+  // opaque; steel grey.
+  StepRef surface_style(const std::string& name, const internal::Rgb& rgb, double transparency,
+                        std::string_view reflectance) {
+    const StepRef colour =
+        f_.begin("IFCCOLOURRGB", 4).unset().real(rgb[0]).real(rgb[1]).real(rgb[2]).end();
+    f_.begin("IFCSURFACESTYLERENDERING", 9).ref(colour).real(transparency);
+    for (int unset = 0; unset < 6; ++unset) f_.unset();
+    const StepRef rendering = f_.enumeration(reflectance).end();
+    return f_.begin("IFCSURFACESTYLE", 3).string(name).enumeration("BOTH").refs({rendering}).end();
+  }
+
+  void style(StepRef item, StepRef surface_style) {
+    f_.begin("IFCSTYLEDITEM", 3).ref(item).refs({surface_style}).unset().end();
   }
 
   // Properties whose values repeat over thousands of elements (a hand, a zone, a type ID) are
@@ -455,6 +473,7 @@ void IfcWriter::plate_type(int t, std::vector<StepRef>& plate_types) {
                             .ref(s_.z_axis)
                             .real(thickness_m_)
                             .end();
+  style(solid, surface_style(type.id + " glass", internal::type_colour(t), 0.4, "GLASS"));
   const StepRef body = f_.begin("IFCSHAPEREPRESENTATION", 4)
                            .ref(s_.body)
                            .string("Body")
@@ -676,6 +695,7 @@ void IfcWriter::members() {
                               .ref(s_.z_axis)
                               .real(length_m)
                               .end();
+    style(solid, s_.steel_style);
     const StepRef body = f_.begin("IFCSHAPEREPRESENTATION", 4)
                              .ref(s_.body)
                              .string("Body")
@@ -740,6 +760,7 @@ void IfcWriter::nodes() {
                             .ref(s_.down_axis)
                             .real(depth_m)
                             .end();
+  style(solid, s_.steel_style);
   const StepRef body = f_.begin("IFCSHAPEREPRESENTATION", 4)
                            .ref(s_.body)
                            .string("Body")

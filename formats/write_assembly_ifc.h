@@ -37,7 +37,8 @@ struct IfcAssemblyOptions {
 /// from SHA-256 of project name, entity kind and ID (ifc_global_id). Survey coordinates beyond
 /// far_from_origin_m go into the site's placement, elements relative to it. Written atomically;
 /// deterministic bytes. Throws InvalidInput when the package is inconsistent (also: duplicate panel
-/// IDs, a plan of other types), IoError when writing fails.
+/// IDs, a plan of other types), IoError when writing fails. Styles: glass in the type's colour
+/// of assembly.glb, 40 % transparent; steel grey.
 void write_assembly_ifc(const std::string& path, const Package& package, const CuttingPlan& plan,
                         const IfcAssemblyOptions& options = {});
 

@@ -73,6 +73,10 @@ const std::map<std::string, std::string>& ifc4_subset() {
       {"IFCQUANTITYWEIGHT", "sSRnS"},
       {"IFCMATERIAL", "sSS"},
       {"IFCRELASSOCIATESMATERIAL", "gRSSlr"},
+      {"IFCCOLOURRGB", "Snnn"},
+      {"IFCSURFACESTYLERENDERING", "rNRRRRRRE"},
+      {"IFCSURFACESTYLE", "Sel"},
+      {"IFCSTYLEDITEM", "RlS"},
   };
   return schema;
 }
@@ -99,6 +103,8 @@ const std::map<std::pair<std::string, int>, std::set<std::string>>& reference_ta
        {"IFCARBITRARYCLOSEDPROFILEDEF", "IFCRECTANGLEPROFILEDEF", "IFCCIRCLEPROFILEDEF"}},
       {{"IFCSHAPEREPRESENTATION", 0}, {"IFCGEOMETRICREPRESENTATIONSUBCONTEXT"}},
       {{"IFCRELASSOCIATESMATERIAL", 5}, {"IFCMATERIAL"}},
+      {{"IFCSTYLEDITEM", 0}, {"IFCEXTRUDEDAREASOLID"}},
+      {{"IFCSTYLEDITEM", 1}, {"IFCSURFACESTYLE"}},
   };
   return targets;
 }

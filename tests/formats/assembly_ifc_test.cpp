@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "fabricate/cutting_plan.h"
+#include "formats/internal/export_colours.h"
 #include "formats/write_assembly_ifc.h"
 #include "tests/support/export_readers.h"
 #include "tests/support/export_shapes.h"
@@ -108,6 +109,11 @@ TEST(AssemblyIfc, web_ifc_reads_one_typed_named_plate_per_panel_with_its_propert
     EXPECT_NEAR(qto["Width"].get<double>(), package.job.glass_thickness_mm / 1000.0, 1e-15);
     EXPECT_NEAR(qto["GrossWeight"].get<double>(), 2500.0 * qto["GrossVolume"].get<double>(), 1e-9);
     EXPECT_EQ(plate["groups"], json::array({"Zone " + std::to_string(panel.zone)}));
+    // Viewers show the type's colour (as assembly.glb), translucent: web-ifc's alpha = 1 − 0.4.
+    ASSERT_TRUE(plate["colour"].is_array()) << panel.id << " has no style";
+    const internal::Rgb rgb = internal::type_colour(panel.type);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(plate["colour"][c].get<double>(), rgb[c], 1e-6);
+    EXPECT_NEAR(plate["colour"][3].get<double>(), 0.6, 1e-6);
   }
 }
 
@@ -150,6 +156,8 @@ TEST(AssemblyIfc, members_and_nodes_stand_on_the_package_nodes_with_the_given_se
     const json& e = members.at(member.id);
     EXPECT_EQ(e["type_name"], member.member_type);
     EXPECT_EQ(e["triangles"].get<int>(), 12) << member.id;  // a box
+    ASSERT_TRUE(e["colour"].is_array()) << member.id;
+    EXPECT_NEAR(e["colour"][3].get<double>(), 1.0, 1e-6);  // steel: opaque
     EXPECT_EQ(e["property_sets"]["Tessella_Member"]["MemberType"], member.member_type);
     EXPECT_NEAR(e["property_sets"]["Tessella_Member"]["Length"].get<double>(), member.length * m,
                 1e-12);

@@ -6,7 +6,8 @@
 //                  global_id, name, tag, predefined_type, type_name (IfcRelDefinesByType),
 //                  property_sets {Pset name: {property: value}} (IfcRelDefinesByProperties;
 //                  quantity sets too), groups (IfcRelAssignsToGroup), triangles (of the
-//                  tessellated body) and world_min / world_max: the bounding box of its
+//                  tessellated body), colour ([r, g, b, a] of its first styled geometry, null
+//                  without a style) and world_min / world_max: the bounding box of its
 //                  triangles' vertices in the file's Z-up frame (web-ifc's Y-up output turned back).
 //   storey_elements  how many elements IfcRelContainedInSpatialStructure puts in storeys
 // Usage: node tests/support/ifc_validate.js FILE.ifc
@@ -47,7 +48,7 @@ async function main() {
       const line = api.GetLine(model, id);
       elements[id] = { express_id: id, entity, global_id: value(line.GlobalId), name: value(line.Name),
         tag: value(line.Tag), predefined_type: value(line.PredefinedType), object_type: value(line.ObjectType),
-        type_name: null, property_sets: {}, groups: [], triangles: 0, world_min: null, world_max: null };
+        type_name: null, property_sets: {}, groups: [], triangles: 0, colour: null, world_min: null, world_max: null };
     }
   }
   for (const id of lines(WebIFC.IFCRELDEFINESBYTYPE)) {
@@ -95,6 +96,8 @@ async function main() {
     if (!element) return;
     for (let g = 0; g < mesh.geometries.size(); ++g) {
       const placed = mesh.geometries.get(g);
+      if (placed.hasColor && !element.colour)
+        element.colour = [placed.color.x, placed.color.y, placed.color.z, placed.color.w];
       const geometry = api.GetGeometry(model, placed.geometryExpressID);
       const vertices = api.GetVertexArray(geometry.GetVertexData(), geometry.GetVertexDataSize());
       const indices = api.GetIndexArray(geometry.GetIndexData(), geometry.GetIndexDataSize());
