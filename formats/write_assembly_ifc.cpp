@@ -416,6 +416,7 @@ class IfcWriter {
   StepRef member_type(const std::string& name);
   void members();
   void nodes();
+  void node_types(const std::map<int, std::vector<StepRef>>& nodes_of_valence);
   void zones(const std::map<int, std::vector<StepRef>>& plates_of_zone);
   std::vector<int> by_sequence() const;
   Eigen::Vector3d node_position_m(int node) const { return package_.nodes[node].position * m_; }
@@ -812,6 +813,12 @@ void IfcWriter::nodes() {
     define_by_properties("Tessella_Node " + name, {proxy}, set);
   }
   // The disc's map serves every node; a map may belong to one type at most, so the types have none.
+  node_types(nodes_of_valence);
+}
+
+// One IfcBuildingElementProxyType per valence (material Steel).
+void IfcWriter::node_types(const std::map<int, std::vector<StepRef>>& nodes_of_valence) {
+  std::vector<StepRef> types;
   for (const auto& [valence, related] : nodes_of_valence) {
     const std::string name = "V" + std::to_string(valence);
     const StepRef type = f_.begin("IFCBUILDINGELEMENTPROXYTYPE", 10)
@@ -834,7 +841,16 @@ void IfcWriter::nodes() {
         .refs(related)
         .ref(type)
         .end();
+    types.push_back(type);
   }
+  f_.begin("IFCRELASSOCIATESMATERIAL", 6)
+      .string(gid("IfcRelAssociatesMaterial", "node types"))
+      .unset()
+      .unset()
+      .unset()
+      .refs(types)
+      .ref(s_.steel)
+      .end();
 }
 
 void IfcWriter::zones(const std::map<int, std::vector<StepRef>>& plates_of_zone) {
