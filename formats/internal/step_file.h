@@ -1,5 +1,4 @@
 #pragma once
-#include <cstdint>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -69,7 +68,6 @@ class StepFile {
 
   /// Writes what is buffered; call once after the last line.
   void flush();
-  long last_id() const { return next_id_ - 1; }
 
  private:
   void separate();

@@ -114,14 +114,18 @@ TEST(SafeWrites, a_package_killed_mid_write_leaves_the_previous_one_intact_and_t
   std::vector<std::string> refabricate = fabricate;
   refabricate.insert(refabricate.begin() + 2, {"--joint", "10mm"});
   int killed_mid_write = 0;
+  FolderSnapshot last_complete = previous;  // what a killed write must leave in place
   for (const double share : {0.0, 0.1, 0.3, 0.6}) {
     const auto delay = std::chrono::milliseconds(static_cast<long>(1000 * share * write_seconds));
     const Watched w = run_and_kill(refabricate, package_staging, delay);
     SCOPED_TRACE("fabricate killed " + std::to_string(delay.count()) + " ms into writing");
     ASSERT_TRUE(w.started_writing);
-    if (!w.killed) continue;  // it finished first: nothing to check about this delay
+    if (!w.killed) {  // it finished first: its package is now the one to keep
+      last_complete = snapshot_folder(pkg);
+      continue;
+    }
     ++killed_mid_write;
-    EXPECT_EQ(snapshot_difference(previous, snapshot_folder(pkg)), "");
+    EXPECT_EQ(snapshot_difference(last_complete, snapshot_folder(pkg)), "");
     EXPECT_FALSE(leftover_temporaries(dir).empty()) << "the kill left no staging folder: did it land mid-write?";
   }
   EXPECT_GE(killed_mid_write, 3);
@@ -136,17 +140,17 @@ TEST(SafeWrites, a_package_killed_mid_write_leaves_the_previous_one_intact_and_t
   };
   const Watched during_rationalize = run_and_kill(whole_run, run_folder_staging, std::chrono::milliseconds(0));
   EXPECT_TRUE(during_rationalize.killed);
-  EXPECT_EQ(snapshot_difference(previous, snapshot_folder(pkg)), "");
+  EXPECT_EQ(snapshot_difference(last_complete, snapshot_folder(pkg)), "");
   const Watched during_package =
       run_and_kill(whole_run, package_staging, std::chrono::milliseconds(static_cast<long>(400 * write_seconds)));
   EXPECT_TRUE(during_package.killed);
-  EXPECT_EQ(snapshot_difference(previous, snapshot_folder(pkg)), "");
+  EXPECT_EQ(snapshot_difference(last_complete, snapshot_folder(pkg)), "");
   EXPECT_GE(leftover_temporaries(dir).size(), 2u);  // both dead runs' staging folders
 
   // The next run completes, replaces the package and removes every dead process's leftovers.
   const Watched next = run_and_kill(whole_run, package_staging, std::chrono::milliseconds(-1));
   EXPECT_TRUE(next.exit_code == 0 || next.exit_code == 1) << next.exit_code;  // 1: ε not met, still written
-  EXPECT_NE(snapshot_difference(previous, snapshot_folder(pkg)), "");
+  EXPECT_NE(snapshot_difference(last_complete, snapshot_folder(pkg)), "");
   EXPECT_TRUE(fs::is_regular_file(pkg / "audit.json"));
   EXPECT_EQ(leftover_temporaries(dir), std::vector<std::string>{});
   EXPECT_EQ(entries(dir), (std::set<std::string>{"pkg", "run", "sheet.obj"}));
