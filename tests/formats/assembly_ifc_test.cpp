@@ -123,7 +123,6 @@ TEST(AssemblyIfc, web_ifc_world_boxes_are_the_placed_glass_prisms_on_the_outward
   const json result = testing::validate_ifc(written_ifc(package, "assembly_ifc_boxes"));
   ASSERT_FALSE(result.is_null());
   const auto plates = elements_by_name(result, "IfcPlate");
-  const double t = package.job.glass_thickness_mm / 1000.0;
   int backs = 0;
   for (const Panel& panel : package.panels) {
     const json& plate = plates.at(panel.id);
@@ -140,7 +139,6 @@ TEST(AssemblyIfc, web_ifc_world_boxes_are_the_placed_glass_prisms_on_the_outward
     backs += panel.is_back ? 1 : 0;
   }
   EXPECT_GT(backs, 0);  // the fixture turns half the panels over, so the hand offset is exercised
-  (void)t;
 }
 
 TEST(AssemblyIfc, members_and_nodes_stand_on_the_package_nodes_with_the_given_section) {
