@@ -91,7 +91,7 @@ void write_package_exports(const std::filesystem::path& folder, const Package& p
         sheets.dxf_version = dxf;
         write_cutting_plans(package, plan, folder / "cutting", sheets);
         write_assembly_glb((folder / "assembly.glb").string(), package, {.gpu_instancing = settings.gpu_instancing});
-        write_report_html((folder / "report.html").string(), package);
+        write_report_html((folder / "report.html").string(), package, {.links_ifc = settings.ifc});
       },
       [&] {
         if (!settings.ifc) return;

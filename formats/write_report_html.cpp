@@ -632,8 +632,9 @@ section.new-page { break-before: page; page-break-before: always; }
       s << "<li><a class=\"drawing\" href=\"" << escape(base) << ".svg\">" << escape(type.id) << ".svg</a> · <a href=\""
         << escape(base) << ".dxf\">dxf</a></li>\n";
     }
-    s << "</ul>\n<p><a href=\"schedule.xlsx\">schedule.xlsx</a> · <a href=\"assembly.glb\">assembly.glb</a> · "
-         "<a href=\"audit.json\">audit.json</a> · <a href=\"joints.csv\">joints.csv</a> · <a href=\"panels.csv\">"
+    s << "</ul>\n<p><a href=\"schedule.xlsx\">schedule.xlsx</a> · <a href=\"assembly.glb\">assembly.glb</a> · ";
+    if (o_.links_ifc) s << "<a href=\"assembly.ifc\">assembly.ifc</a> · ";
+    s << "<a href=\"audit.json\">audit.json</a> · <a href=\"joints.csv\">joints.csv</a> · <a href=\"panels.csv\">"
          "panels.csv</a> · <a href=\"cutting/plan.csv\">cutting/plan.csv</a></p>\n</section>\n";
   }
 

@@ -10,6 +10,7 @@ struct ReportOptions {
   std::string drawings_folder = "drawings";  ///< relative link target of the type drawings
   int histogram_bins = 24;
   int worst_joints = 20;                 ///< rows in the worst-joint table
+  bool links_ifc = false;                ///< the package holds assembly.ifc: link it too
 };
 
 /// Writes report.html, the tolerance audit report an engineer signs off: one self-contained,

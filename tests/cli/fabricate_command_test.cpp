@@ -55,6 +55,7 @@ TEST(FabricateCommand, no_ifc_skips_assembly_ifc_and_source_date_epoch_and_membe
   ASSERT_EQ(skipped.exit_code, 0) << skipped.err;
   EXPECT_TRUE(fs::is_regular_file(dir / "pkg-no-ifc" / "assembly.glb"));
   EXPECT_FALSE(fs::exists(dir / "pkg-no-ifc" / "assembly.ifc"));
+  EXPECT_EQ(testing::read_file(dir / "pkg-no-ifc" / "report.html").find("href=\"assembly.ifc\""), std::string::npos);
 
   const std::string tessella = testing::quoted(testing::build_dir() / "tessella");
   const testing::CommandResult stamped =
@@ -62,6 +63,7 @@ TEST(FabricateCommand, no_ifc_skips_assembly_ifc_and_source_date_epoch_and_membe
                            " --member-section 50x100mm -o " + testing::quoted(dir / "pkg"));
   ASSERT_EQ(stamped.exit_code, 0) << stamped.err;
   const std::string ifc = testing::read_file(dir / "pkg" / "assembly.ifc");
+  EXPECT_NE(testing::read_file(dir / "pkg" / "report.html").find("href=\"assembly.ifc\""), std::string::npos);
   EXPECT_NE(ifc.find("FILE_NAME('assembly.ifc','2023-11-14T22:13:20',"), std::string::npos);
   EXPECT_NE(ifc.find("=IFCRECTANGLEPROFILEDEF(.AREA.,'50x100mm',"), std::string::npos);
   EXPECT_NE(ifc.find(",0.1,0.05);"), std::string::npos);  // XDim = depth, YDim = width, metres
