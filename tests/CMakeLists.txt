@@ -11,6 +11,16 @@ target_compile_definitions(tessella_test_support PRIVATE
   TESSELLA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   TESSELLA_BUILD_DIR="${CMAKE_BINARY_DIR}")
 
+# IFC++ (Debian's libifcplusplus) reads assembly.ifc as a second opinion beside web-ifc: a program
+# of its own (tests/support/ifcpp), so its headers and its 2019 code stay out of the test binaries.
+# Its headers are in /usr/include already: no include directory (a SYSTEM /usr/include breaks
+# libstdc++'s #include_next).
+find_library(IFCPP_LIBRARY IfcPlusPlus REQUIRED)
+find_path(IFCPP_INCLUDE_DIR ifcpp/reader/ReaderSTEP.h REQUIRED)
+add_executable(ifcpp_read ${CMAKE_CURRENT_SOURCE_DIR}/support/ifcpp/ifcpp_read.cpp)
+target_link_libraries(ifcpp_read PRIVATE ${IFCPP_LIBRARY})
+set_target_properties(ifcpp_read PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
 # One test executable per library folder, each linking only its own library, so a folder's tests
 # build without the folders downstream of it.
 set(module_library_core tessella_core)
@@ -27,6 +37,9 @@ foreach(module core examples optimize fabricate formats cli)
       GTest::gtest_main)
     if(module STREQUAL "cli")
       add_dependencies(cli_tests tessella)
+    endif()
+    if(module STREQUAL "formats")
+      add_dependencies(formats_tests ifcpp_read)
     endif()
     gtest_discover_tests(${module}_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

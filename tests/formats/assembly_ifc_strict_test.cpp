@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
 #include <map>
 #include <set>
 #include <string>
@@ -212,9 +213,17 @@ std::map<long, int> related_counts(const StepFileContent& content, const std::st
 
 TEST(AssemblyIfcStrict, every_line_matches_the_ifc4_subset_and_every_reference_resolves) {
   const Package package = vault_package();
-  const StepFileContent content = strictly_read(written_ifc(package, "assembly_ifc_strict"));
+  const auto path = written_ifc(package, "assembly_ifc_strict");
+  const StepFileContent content = strictly_read(path);
   const std::vector<std::string> problems = strict_problems(content);
   EXPECT_TRUE(problems.empty()) << problems.size() << " problems, first: " << problems.front();
+  // IFC++'s ReaderSTEP, a second opinion: parameter counts and references by its own IFC4 classes.
+  const nlohmann::json ifcpp = testing::read_ifc_with_ifcpp(path);
+  ASSERT_FALSE(ifcpp.is_null());
+  EXPECT_EQ(ifcpp["errors"].get<int>(), 0) << ifcpp["messages"].dump();
+  EXPECT_EQ(ifcpp["warnings"].get<int>(), 0) << ifcpp["messages"].dump();
+  EXPECT_EQ(ifcpp["entities"].get<size_t>(), content.entities.size());
+  EXPECT_EQ(ifcpp["counts"]["IfcPlate"].get<size_t>(), package.panels.size());
   ASSERT_EQ(content.header_lines.size(), 3u);
   EXPECT_EQ(content.header_lines[2], "FILE_SCHEMA(('IFC4'));");
   // IfcElement.ContainedInStructure is SET [0:1] and IsTypedBy SET [0:1]: each element once.
@@ -253,7 +262,20 @@ TEST(AssemblyIfcStrict,
   const size_t placement = text.find("=IFCLOCALPLACEMENT(#");
   text.replace(text.find(',', placement) - 1, 0, "9999999");  // PlacementRelTo → #…9999999
   const std::vector<std::string> problems = strict_problems(testing::read_step_file(text));
-  ASSERT_EQ(problems.size(), 3u) << (problems.empty() ? "" : problems.front());
+  EXPECT_EQ(problems.size(), 3u) << (problems.empty() ? "" : problems.front());
+  // IFC++ sees all three too: the count, the unknown entity (whose references then dangle) and the
+  // dangling placement.
+  const auto broken = testing::fresh_temp_dir("assembly_ifc_strict_broken_file") / "broken.ifc";
+  std::ofstream(broken, std::ios::binary) << text;
+  const nlohmann::json ifcpp = testing::read_ifc_with_ifcpp(broken);
+  ASSERT_FALSE(ifcpp.is_null());
+  const std::string messages = ifcpp["messages"].dump();
+  EXPECT_NE(messages.find("Wrong parameter count for entity IfcPlate"), std::string::npos)
+      << messages;
+  EXPECT_NE(messages.find("9999999"), std::string::npos) << messages;  // the dangling placement
+  EXPECT_NE(messages.find("not found"), std::string::npos) << messages;
+  EXPECT_EQ(ifcpp["entities"].get<size_t>(), testing::read_step_file(text).entities.size() - 1)
+      << messages;
   for (const char* expected :
        {"8 attributes, IFC4 has 9", "IFCMEMBRE: not in the IFC4 subset", "9999999"})
     EXPECT_TRUE(std::any_of(problems.begin(), problems.end(), [&](const std::string& p) {

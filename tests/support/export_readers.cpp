@@ -42,6 +42,10 @@ nlohmann::json validate_ifc(const std::filesystem::path& ifc) {
   return run_json("node " + shell_quote(script.string()) + " " + shell_quote(ifc.string()));
 }
 
+nlohmann::json read_ifc_with_ifcpp(const std::filesystem::path& ifc) {
+  return run_json(shell_quote((build_dir() / "tests" / "ifcpp_read").string()) + " " + shell_quote(ifc.string()));
+}
+
 nlohmann::json read_xlsx(const std::filesystem::path& xlsx) {
   const std::filesystem::path script = source_dir() / "tests/support/xlsx_check.py";
   return run_json(std::string(debian_python()) + " " + shell_quote(script.string()) + " " +

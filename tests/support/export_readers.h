@@ -16,6 +16,11 @@ nlohmann::json validate_gltf(const std::filesystem::path& glb, const std::string
 /// script fails.
 nlohmann::json validate_ifc(const std::filesystem::path& ifc);
 
+/// The IFC file as IFC++'s ReaderSTEP reads it, from build/tests/ifcpp_read (see there):
+/// {errors, warnings, entities, counts, messages}. Fails the calling test and returns null when the
+/// program fails.
+nlohmann::json read_ifc_with_ifcpp(const std::filesystem::path& ifc);
+
 /// The workbook as openpyxl reads it, from tests/support/xlsx_check.py.
 nlohmann::json read_xlsx(const std::filesystem::path& xlsx);
 
