@@ -91,9 +91,8 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
   command.add_option("--types", o.types, "fixed: the class count; incremental: the starting count")
       ->capture_default_str()
       ->check(CLI::Range(1, std::numeric_limits<int>::max()));
-  command.add_option("--max-types", o.max_types, "never more classes than this (0: a quarter of the panels, at least 64)")
-      ->capture_default_str()
-      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+  command.add_option("--max-types", o.max_types, "never more classes than this (default: a quarter of the panels, at least 64)")
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()));
   command.add_flag("--min-types", o.min_types, "search for the least class count that meets ε");
   command.add_flag("--no-merge", o.no_merge,
                    "incremental: keep every class added, without trying to merge classes once ε is met");

@@ -45,6 +45,8 @@ void add_run_command(CLI::App& app) {
   command->add_flag("--fair", o->rationalize.fair, "skew-fair the input first (DESIGN.md §4)");
   add_rationalize_options(*command, o->rationalize);
   command->add_option("--joint", o->fabricate.joint, "joint width")->capture_default_str();
+  command->add_option("--joint-min", o->fabricate.joint_min, "least glass-to-glass joint width allowed (default: half --joint)");
+  command->add_option("--joint-max", o->fabricate.joint_max, "largest glass-to-glass joint width allowed (default: 1.5 × --joint)");
   command->add_option("--kerf", o->fabricate.kerf, "kerf / cutting allowance")->capture_default_str();
   command->add_option("--sheet", o->fabricate.sheet, "stock sheet WxH")->capture_default_str();
   command->add_option("--project", o->fabricate.project, "project name for title blocks")->capture_default_str();

@@ -487,7 +487,12 @@ class Loop {
     std::vector<int> vertex_hint(p.surface.V.rows(), 0), corner_hint(3 * p.panel_corners.rows());
     for (int f = 0; f < p.surface.F.rows(); ++f)
       for (int k = 0; k < 3; ++k) vertex_hint[p.surface.F(f, k)] = foot_face_[f], corner_hint[3 * f + k] = foot_face_[f];
-    const std::vector<double> vertex_dev = oracle_->distances(p.surface.V, &vertex_hint);
+    std::vector<double> vertex_dev = oracle_->distances(p.surface.V, &vertex_hint);
+    std::vector<char> is_used(vertex_dev.size(), 0);
+    for (int f = 0; f < p.surface.F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) is_used[p.surface.F(f, k)] = 1;
+    for (size_t v = 0; v < vertex_dev.size(); ++v)
+      if (!is_used[v]) vertex_dev[v] = 0.0;  // isolated vertices are no part of the surface
     Eigen::MatrixX3d corner_points(3 * p.panel_corners.rows(), 3);
     for (int f = 0; f < p.panel_corners.rows(); ++f)
       for (int k = 0; k < 3; ++k) corner_points.row(3 * f + k) = p.panel_corners.block<1, 3>(f, 3 * k);
@@ -502,7 +507,8 @@ class Loop {
     result.vertex_surface_dev.resize(vertex_dev.size());
     for (size_t v = 0; v < vertex_dev.size(); ++v) result.vertex_surface_dev[v] = vertex_dev[v] * diagonal_;
     result.surface_dev_max = max * diagonal_;
-    result.surface_dev_mean = vertex_dev.empty() ? 0.0 : sum / vertex_dev.size() * diagonal_;
+    const long used = std::count(is_used.begin(), is_used.end(), 1);
+    result.surface_dev_mean = used == 0 ? 0.0 : sum / used * diagonal_;
     result.max_joint_dev = joints.max * diagonal_;
     result.mean_joint_dev = joints.mean * diagonal_;
     result.corner_dev = {corners.max * diagonal_, corners.mean * diagonal_, corners.rms * diagonal_};

@@ -38,8 +38,9 @@ SurfaceBand::SurfaceBand(const Mesh& reference, const Topology& topology, const 
     if (topology.is_boundary_vertex(v)) boundary_vertices_.push_back(v);
   if (enabled()) corners_ = boundary_corners(reference, topology, options.corner_angle_deg);
   foot_face_.assign(n, 0);
+  is_used_.assign(n, 0);
   for (int f = static_cast<int>(reference.F.rows()) - 1; f >= 0; --f)
-    for (int k = 0; k < 3; ++k) foot_face_[reference.F(f, k)] = f;  // the lowest face at each vertex
+    for (int k = 0; k < 3; ++k) foot_face_[reference.F(f, k)] = f, is_used_[reference.F(f, k)] = 1;  // the lowest face
   foot_point_ = reference.V;
   foot_normal_ = Eigen::MatrixX3d::Zero(n, 3);
   offset_.assign(n, 0.0);
@@ -55,6 +56,7 @@ void SurfaceBand::measure(const Eigen::MatrixX3d& V) {
   // Without a band only the boundary's closest points are needed (for β's term).
   if (enabled()) tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& r) {
     for (int v = r.begin(); v < r.end(); ++v) {
+      if (!is_used_[v]) continue;  // an isolated vertex is no part of the surface
       const Eigen::Vector3d p = V.row(v).transpose();
       const Eigen::Vector3d hint = foot_point_.row(v).transpose();
       const SurfaceOracle::SurfacePoint foot = oracle_.closest_point(p, foot_face_[v], &hint);
@@ -86,8 +88,12 @@ void SurfaceBand::project(Eigen::MatrixX3d& V) {
   if (!enabled()) return;
   measure(V);
   const double edge = options_.half_width;
+  // A boundary vertex within the band across the boundary curve is within it of the surface too
+  // (the curve lies on the surface), so it is projected across the curve only.
+  std::vector<char> on_boundary(offset_.size(), 0);
+  for (int v : boundary_vertices_) on_boundary[v] = 1;
   for (int v = 0; v < static_cast<int>(offset_.size()); ++v)
-    if (offset_[v] > edge) V.row(v) = foot_point_.row(v) + foot_normal_.row(v) * edge;
+    if (!on_boundary[v] && offset_[v] > edge) V.row(v) = foot_point_.row(v) + foot_normal_.row(v) * edge;
   for (size_t i = 0; i < boundary_vertices_.size(); ++i) {
     const double across = boundary_offset_.row(i).norm();
     if (across > edge) V.row(boundary_vertices_[i]) -= boundary_offset_.row(i) * (1.0 - edge / across);

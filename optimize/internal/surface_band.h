@@ -65,6 +65,7 @@ class SurfaceBand {
   SurfaceBandOptions options_;
   std::vector<int> boundary_vertices_, corners_;
   std::vector<int> foot_face_;
+  std::vector<char> is_used_;     // referenced by a face (isolated vertices are never measured)
   Eigen::MatrixX3d foot_point_, foot_normal_;  // x, and the unit direction from x to p (the hold's)
   std::vector<double> offset_;    // distance |p − x| to the closest point x
   std::vector<double> distance_;  // as vertex_distance()

@@ -88,9 +88,9 @@ TEST(FabricateCommand, a_failing_audit_exits_1_and_still_writes_the_package_mark
   EXPECT_EQ(result.exit_code, 1) << result.err;
   EXPECT_NE(testing::read_file(dir / "pkg" / "audit.json").find("\"pass\": false"), std::string::npos);
   EXPECT_NE(result.err.find("FAIL"), std::string::npos);
-  // A looser ε for the same run passes.
-  const testing::CommandResult loose =
-      run_tessella("fabricate " + testing::quoted(run) + " --tolerance 50mm -o " + testing::quoted(dir / "pkg-loose"));
+  // A looser ε (and a joint that takes the jiggle's gaps) for the same run passes.
+  const testing::CommandResult loose = run_tessella("fabricate " + testing::quoted(run) +
+                                                    " --tolerance 50mm --joint-min 0mm --joint-max 40mm -o " + testing::quoted(dir / "pkg-loose"));
   EXPECT_EQ(loose.exit_code, 0) << loose.err;
 }
 

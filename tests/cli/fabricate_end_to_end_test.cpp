@@ -36,9 +36,12 @@ TEST(FabricateEndToEnd, rationalize_fabricate_and_audit_agree_on_the_dome) {
   const nlohmann::json recomputed = nlohmann::json::parse(audited.out);
   EXPECT_EQ(recomputed["joint_dev"], audit["joint_dev"]);
   EXPECT_EQ(recomputed["matches_stored"], true);
-  // Two independent computations of the ε test: rationalize's own and the package audit's.
+  // Two independent computations of the ε test: rationalize's own and the package audit's (which
+  // also checks the joints physically: a 20 mm ε may let panels clash on a 12 mm joint).
   const bool met = run["status"]["met_tolerance"].get<bool>();
-  EXPECT_EQ(met, audit["pass"].get<bool>());
+  EXPECT_EQ(met, audit["checks"]["joint_tolerance"].get<bool>() && audit["checks"]["surface_tolerance"].get<bool>());
+  EXPECT_EQ(audit["pass"].get<bool>(), met && audit["checks"]["joint_clash"].get<bool>() &&
+                                           audit["checks"]["joint_range"].get<bool>());
   EXPECT_EQ(rationalized.exit_code, met ? 0 : 1);
   if (met) {
     // The history also lists merge attempts after the returned iterate: status names which it is.

@@ -124,9 +124,11 @@ TEST(ClusterCommand, writes_the_unchanged_surface_and_congruent_panels) {
   EXPECT_EQ(testing::read_file(dir / "run" / "surface.obj"), testing::read_file(dir / "again.obj"));
 }
 
+// The demo: `tessella run` with every default (ε 3 mm, surface tolerance 50 mm, 12 mm joints)
+// must give a package that passes every check it states.
 TEST(RunCommand, with_no_input_runs_the_built_in_example_into_a_package) {
   const auto dir = fresh_temp_dir("run_command");
-  const auto r = run_tessella("run --tolerance 0.1% --quiet -o '" + (dir / "pkg").string() + "'");
+  const auto r = run_tessella("run --quiet -o '" + (dir / "pkg").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* file : {"surface.obj", "panels.csv", "types.csv", "rationalization.json", "joints.csv", "audit.json",
                            "assembly.ifc"})
@@ -140,7 +142,7 @@ TEST(RunCommand, with_no_input_runs_the_built_in_example_into_a_package) {
 
 TEST(RunCommand, writes_an_assembly_ifc_web_ifc_reads_whole_unless_told_no_ifc) {
   const auto dir = fresh_temp_dir("run_command_ifc");
-  const auto r = run_tessella("run --tolerance 0.1% --quiet -o '" + (dir / "pkg").string() + "'");
+  const auto r = run_tessella("run --tolerance 0.1% --joint 80mm --joint-max 120mm --quiet -o '" + (dir / "pkg").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json ifc = testing::validate_ifc(dir / "pkg" / "assembly.ifc");
   ASSERT_FALSE(ifc.is_null());
@@ -150,7 +152,7 @@ TEST(RunCommand, writes_an_assembly_ifc_web_ifc_reads_whole_unless_told_no_ifc) 
   int without_geometry = 0;
   for (const nlohmann::json& e : ifc["elements"]) without_geometry += e["triangles"].get<int>() > 0 ? 0 : 1;
   EXPECT_EQ(without_geometry, 0);  // every plate, member and node tessellates in web-ifc
-  const auto skipped = run_tessella("run --tolerance 0.1% --quiet --no-ifc -o '" + (dir / "pkg2").string() + "'");
+  const auto skipped = run_tessella("run --tolerance 0.1% --joint 80mm --joint-max 120mm --quiet --no-ifc -o '" + (dir / "pkg2").string() + "'");
   ASSERT_EQ(skipped.exit_code, 0) << skipped.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "pkg2" / "assembly.glb"));
   EXPECT_FALSE(std::filesystem::exists(dir / "pkg2" / "assembly.ifc"));

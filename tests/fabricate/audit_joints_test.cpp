@@ -144,3 +144,59 @@ TEST(AuditJoints, relative_tolerance_uses_the_given_diagonal) {
 
 }  // namespace
 }  // namespace tessella
+
+namespace tessella {
+namespace {
+
+// The physical joint checks: the glass-to-glass width of a joint end is the joint width plus the
+// gap (each panel is cut inset by half the joint on every edge).
+Package package_with_joint(const Panelization& p, double tolerance_m, double joint_mm) {
+  JobInfo job;
+  job.joint_width_mm = joint_mm;
+  return build_package(p, {.tolerance = {.value = tolerance_m, .is_relative = false}, .job = job});
+}
+
+TEST(AuditJoints, an_overlap_wider_than_the_joint_is_a_clash_that_fails_the_audit_even_within_epsilon) {
+  Panelization p = testing::two_panel_square();
+  testing::shift_panel(p, 1, -0.005 * testing::two_panel_across());  // 5 mm overlap
+  const Package wide = package_with_joint(p, 0.010, 12.0);           // ε 10 mm, 12 mm joint: 7 mm glass to glass
+  EXPECT_EQ(wide.audit.violations, 0);
+  EXPECT_EQ(wide.audit.clashes, 0);
+  EXPECT_EQ(wide.audit.out_of_range, 0);
+  EXPECT_TRUE(wide.audit.pass);
+  const Package narrow = package_with_joint(p, 0.010, 4.0);  // 4 mm joint: the glass overlaps by 1 mm
+  EXPECT_EQ(narrow.audit.violations, 0);                    // ε alone would pass
+  EXPECT_EQ(narrow.audit.clashes, 1);
+  EXPECT_FALSE(narrow.audit.pass);
+  EXPECT_FALSE(narrow.joints[0].pass);
+  EXPECT_NEAR(narrow.audit.joint_width - narrow.audit.max_overlap, -0.001, kExact);
+}
+
+TEST(AuditJoints, an_opening_beyond_the_allowed_glass_to_glass_width_fails_the_audit) {
+  Panelization p = testing::two_panel_square();
+  testing::shift_panel(p, 1, 0.007 * testing::two_panel_across());  // 7 mm opening: 19 mm glass to glass
+  const Package package = package_with_joint(p, 0.010, 12.0);       // default range 6–18 mm
+  EXPECT_NEAR(package.audit.joint_max, 0.018, kExact);
+  EXPECT_EQ(package.audit.violations, 0);
+  EXPECT_EQ(package.audit.clashes, 0);
+  EXPECT_EQ(package.audit.out_of_range, 1);
+  EXPECT_FALSE(package.audit.pass);
+}
+
+TEST(AuditJoints, a_surface_deviation_above_the_surface_tolerance_fails_the_audit) {
+  const Panelization p = testing::two_panel_square();
+  const auto audit_with = [&](double surface_dev) {
+    return build_package(p, {.tolerance = {.value = 0.001, .is_relative = false},
+                             .surface_dev_max = surface_dev,
+                             .surface_tolerance = 0.050})
+        .audit;
+  };
+  EXPECT_TRUE(audit_with(0.049).pass);
+  const AuditSummary over = audit_with(0.051);
+  EXPECT_FALSE(over.surface_pass);
+  EXPECT_FALSE(over.pass);
+  EXPECT_EQ(over.violations, 0);
+}
+
+}  // namespace
+}  // namespace tessella

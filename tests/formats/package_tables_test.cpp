@@ -157,8 +157,12 @@ TEST(PackageTables, audit_json_has_exactly_the_keys_of_the_design) {
     return names;
   };
   using Names = std::set<std::string>;
-  EXPECT_EQ(keys(json), (Names{"tolerance", "counts", "joint_dev", "gap", "slip", "step", "corner_dev",
-                               "surface_dev", "violations", "pass", "worst"}));
+  EXPECT_EQ(keys(json), (Names{"tolerance", "counts", "joint_dev", "gap", "slip", "step", "corner_dev", "surface_dev",
+                               "surface_tolerance", "joint_width", "violations", "checks", "pass", "worst"}));
+  EXPECT_EQ(keys(json["surface_tolerance"]), (Names{"absolute", "pass"}));
+  EXPECT_EQ(keys(json["joint_width"]),
+            (Names{"nominal", "min", "max", "narrowest", "widest", "clashes", "out_of_range"}));
+  EXPECT_EQ(keys(json["checks"]), (Names{"joint_tolerance", "surface_tolerance", "joint_clash", "joint_range"}));
   EXPECT_EQ(keys(json["tolerance"]), (Names{"absolute", "relative", "units"}));
   EXPECT_EQ(keys(json["counts"]), (Names{"panels", "types", "joints"}));
   EXPECT_EQ(keys(json["joint_dev"]), (Names{"max", "mean", "rms", "p95"}));
