@@ -24,11 +24,12 @@ struct Row {
   std::string mode = "incremental";
   int types = 1;
   double custom_share = 0.0;
+  double surface_percent = 0.0;  ///< surface tolerance, % of the diagonal; 0: none (the surface is free)
 };
 
 void print_header() {
-  std::printf("| shape | triangles | ε (%% diag) | mode | classes | growth alone | custom | mean corner dev (%%) | RMS corner dev (%%) | max joint dev (%%) | surface dev max (%%) | met | iterations | seconds |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| shape | triangles | ε (%% diag) | surface tol (%% diag) | mode | classes | growth alone | custom | mean corner dev (%%) | RMS corner dev (%%) | max joint dev (%%) | surface dev max (%%) | met | iterations | seconds |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 }
 
 void run_row(const Row& row) {
@@ -39,6 +40,7 @@ void run_row(const Row& row) {
   options.max_types = row.max_types;
   options.types = row.types;
   options.custom_share = row.custom_share;
+  options.surface_tolerance = {row.surface_percent / 100.0, true};
   options.mode = row.mode == "fixed" ? RationalizeMode::fixed : RationalizeMode::incremental;
   if (const char* weights = std::getenv("TESSELLA_WEIGHTS"))
     options.gradient_weights = std::string(weights) == "cotangent" ? GradientWeights::cotangent : GradientWeights::uniform;
@@ -62,8 +64,10 @@ void run_row(const Row& row) {
     grown = std::to_string(g.class_types) + (g.met_tolerance ? "" : " (not met)");
   }
   const double pct = 100.0 / r.diagonal;
-  std::printf("| %s | %d | %.3f | %s | %d | %s | %d | %.4f | %.4f | %.4f | %.4f | %s | %d | %.2f |\n", row.shape.c_str(),
-              static_cast<int>(mesh.F.rows()), row.tolerance_percent, row.mode.c_str(), r.class_types, grown.c_str(), r.custom_panels,
+  char surface[32] = "none";
+  if (row.surface_percent > 0) std::snprintf(surface, sizeof surface, "%.3f", row.surface_percent);
+  std::printf("| %s | %d | %.3f | %s | %s | %d | %s | %d | %.4f | %.4f | %.4f | %.4f | %s | %d | %.2f |\n", row.shape.c_str(),
+              static_cast<int>(mesh.F.rows()), row.tolerance_percent, surface, row.mode.c_str(), r.class_types, grown.c_str(), r.custom_panels,
               r.corner_dev.mean * pct, r.corner_dev.rms * pct, r.max_joint_dev * pct, r.surface_dev_max * pct,
               r.met_tolerance ? "yes" : "no", r.iterations, r.seconds_total);
   std::fflush(stdout);
@@ -126,13 +130,19 @@ int main(int argc, char** argv) {
     if (c != std::string::npos) {
       row.mode = spec.substr(c + 1, 5) == "fixed" ? "fixed" : "incremental";
       row.types = row.mode == "fixed" ? row.max_types : 1;
+      const auto d = spec.find(':', c + 1);  // NAME:ε%:MAX:MODE:SURFACE%
+      if (d != std::string::npos) row.surface_percent = std::atof(spec.substr(d + 1).c_str());
     }
     rows.push_back(row);
   }
   if (rows.empty())
     rows = {{"dome", 0.1, 6},       {"dome", 0.1, 64},     {"dome", 0.05, 64},   {"membrane", 0.1, 64},
             {"membrane", 0.05, 64}, {"genus3", 0.2, 64},   {"genus3", 0.1, 64},  {"torus", 0.1, 64},
-            {"hypar", 0.05, 64},    {"membrane", 0.05, 10, "fixed", 10}};
+            {"hypar", 0.05, 64},    {"membrane", 0.05, 10, "fixed", 10},
+            // The same shapes with the surface held to 0.1 % of the diagonal (32 mm on the membrane).
+            {"dome", 0.05, 200, "incremental", 1, 0.0, 0.1}, {"membrane", 0.05, 200, "incremental", 1, 0.0, 0.1},
+            {"genus3", 0.1, 200, "incremental", 1, 0.0, 0.1}, {"torus", 0.1, 200, "incremental", 1, 0.0, 0.1},
+            {"hypar", 0.05, 200, "incremental", 1, 0.0, 0.1}};
   print_header();
   for (const Row& row : rows) run_row(row);
 }

@@ -70,7 +70,7 @@ struct RationalizeOptions {
   /// The surface tolerance: every vertex and panel corner within this distance of the input
   /// surface, every boundary vertex within it of the input boundary curve, the boundary's corners
   /// where they are; sliding along the surface is free. A constraint of the global solve (a band
-  /// held by an active set, docs/design.md §3.6), and part of `met_tolerance`'s test. value 0: none,
+  /// held by an active set, docs/design.md §3.3), and part of `met_tolerance`'s test. value 0: none,
   /// the surface moves as the proximity weights let it (the seed's behaviour).
   Tolerance surface_tolerance = {0.0, false};
   /// Anderson acceleration of the loop's fixed-point iteration (Peng et al. 2018), safeguarded by

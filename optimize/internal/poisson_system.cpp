@@ -167,6 +167,8 @@ struct PoissonSystem::Impl {
     return values;
   }
   int last_cg_iterations = 0;
+  int solves_since_factor = 0;
+  static constexpr int kStaleSolves = 8;
 
   cholmod_sparse view(std::vector<double>& values) {
     cholmod_sparse s{};
@@ -323,9 +325,14 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
     cholmod_sparse s = m.view(values);
     m.factor[slot].factorise(&s);
   };
-  const bool current = m.factored_alpha == alpha && m.factored_mu == t.mu &&
-                       m.factored_boundary_beta == boundary_beta && m.factored_laplacian == m.laplacian &&
-                       m.factored_hold_normal == m.hold_normal && m.factored_hold_full == m.hold_full;
+  // The factors only precondition: PCG solves the current operator exactly whatever they were
+  // factored from. When only the holds and boundary weights moved (the surface band's active set,
+  // which changes a little every iteration) the old factors stay for up to kStaleSolves solves.
+  const bool same_structure = m.factored_alpha == alpha && m.factored_mu == t.mu && m.factored_laplacian == m.laplacian;
+  const bool same_holds = m.factored_boundary_beta == boundary_beta && m.factored_hold_normal == m.hold_normal &&
+                          m.factored_hold_full == m.hold_full;
+  const bool current = same_structure && (same_holds || m.solves_since_factor < Impl::kStaleSolves);
+  ++m.solves_since_factor;
   if (!current) {
     m.factor[1].release();
     factorise(0, Kind::isotropic);
@@ -333,6 +340,7 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
     m.factored_boundary_beta = boundary_beta;
     m.factored_hold_normal = m.hold_normal;
     m.factored_hold_full = m.hold_full;
+    m.solves_since_factor = 0;
     m.factored_alpha = alpha;
     m.factored_mu = t.mu;
   }

@@ -51,42 +51,50 @@ SurfaceBand::SurfaceBand(const Mesh& reference, const Topology& topology, const 
   boundary_offset_ = Eigen::MatrixX3d::Zero(b, 3);
 }
 
+void SurfaceBand::measure_vertex(const Eigen::MatrixX3d& V, int v) {
+  const Eigen::Vector3d p = V.row(v).transpose();
+  const Eigen::Vector3d hint = foot_point_.row(v).transpose();
+  const SurfaceOracle::SurfacePoint foot = oracle_.closest_point(p, foot_face_[v], &hint);
+  foot_face_[v] = foot.face;
+  foot_point_.row(v) = foot.point.transpose();
+  // Held along the direction to the closest point, not the interpolated normal: at a crease or
+  // past the input's edge the two differ, and only the distance is bounded.
+  const Eigen::Vector3d away = p - foot.point;
+  const double distance = away.norm();
+  foot_normal_.row(v) = (distance > 0 ? Eigen::Vector3d(away / distance) : foot.normal).transpose();
+  offset_[v] = distance;
+  distance_[v] = distance;
+}
+
+void SurfaceBand::measure_boundary_vertex(const Eigen::MatrixX3d& V, int i) {
+  const int v = boundary_vertices_[i];
+  const Eigen::Vector3d p = V.row(v).transpose();
+  const SurfaceOracle::BoundaryPoint hit = oracle_.closest_boundary_point(p);
+  boundary_point_.row(i) = hit.point.transpose();
+  boundary_direction_.row(i) = hit.direction.transpose();
+  const Eigen::Vector3d across = (p - hit.point) - hit.direction * hit.direction.dot(p - hit.point);
+  boundary_offset_.row(i) = across.transpose();
+  if (enabled()) distance_[v] = std::max(distance_[v], across.norm());
+}
+
 void SurfaceBand::measure(const Eigen::MatrixX3d& V) {
+  if (V.rows() == measured_.rows() && V == measured_) return;  // project() measured these positions
   const int n = static_cast<int>(V.rows());
   // Without a band only the boundary's closest points are needed (for β's term).
-  if (enabled()) tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& r) {
-    for (int v = r.begin(); v < r.end(); ++v) {
-      if (!is_used_[v]) continue;  // an isolated vertex is no part of the surface
-      const Eigen::Vector3d p = V.row(v).transpose();
-      const Eigen::Vector3d hint = foot_point_.row(v).transpose();
-      const SurfaceOracle::SurfacePoint foot = oracle_.closest_point(p, foot_face_[v], &hint);
-      foot_face_[v] = foot.face;
-      foot_point_.row(v) = foot.point.transpose();
-      // Held along the direction to the closest point, not the interpolated normal: at a crease or
-      // past the input's edge the two differ, and only the distance is bounded.
-      const Eigen::Vector3d away = p - foot.point;
-      const double distance = away.norm();
-      foot_normal_.row(v) = (distance > 0 ? Eigen::Vector3d(away / distance) : foot.normal).transpose();
-      offset_[v] = distance;
-      distance_[v] = distance;
-    }
-  });
-  if (!oracle_.has_boundary()) return;
-  tbb::parallel_for(0, static_cast<int>(boundary_vertices_.size()), [&](int i) {
-    const int v = boundary_vertices_[i];
-    const Eigen::Vector3d p = V.row(v).transpose();
-    const SurfaceOracle::BoundaryPoint hit = oracle_.closest_boundary_point(p);
-    boundary_point_.row(i) = hit.point.transpose();
-    boundary_direction_.row(i) = hit.direction.transpose();
-    const Eigen::Vector3d across = (p - hit.point) - hit.direction * hit.direction.dot(p - hit.point);
-    boundary_offset_.row(i) = across.transpose();
-    if (enabled()) distance_[v] = std::max(distance_[v], across.norm());
-  });
+  if (enabled())
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& r) {
+      for (int v = r.begin(); v < r.end(); ++v)
+        if (is_used_[v]) measure_vertex(V, v);  // an isolated vertex is no part of the surface
+    });
+  if (oracle_.has_boundary())
+    tbb::parallel_for(0, static_cast<int>(boundary_vertices_.size()), [&](int i) { measure_boundary_vertex(V, i); });
+  measured_.resize(0, 3);
 }
 
 void SurfaceBand::project(Eigen::MatrixX3d& V) {
   if (!enabled()) return;
   measure(V);
+  const Eigen::MatrixX3d before = V;
   const double edge = options_.half_width;
   // A boundary vertex within the band across the boundary curve is within it of the surface too
   // (the curve lies on the surface), so it is projected across the curve only.
@@ -99,6 +107,17 @@ void SurfaceBand::project(Eigen::MatrixX3d& V) {
     if (across > edge) V.row(boundary_vertices_[i]) -= boundary_offset_.row(i) * (1.0 - edge / across);
   }
   for (int v : corners_) V.row(v) = reference_.V.row(v);
+  // The moved vertices measured again (few), so that the next measure() of V can be skipped.
+  std::vector<int> moved;
+  for (int v = 0; v < V.rows(); ++v)
+    if (V.row(v) != before.row(v)) moved.push_back(v);
+  for (int v : moved) {
+    if (!is_used_[v]) continue;
+    measure_vertex(V, v);
+    const auto at = std::lower_bound(boundary_vertices_.begin(), boundary_vertices_.end(), v);
+    if (at != boundary_vertices_.end() && *at == v) measure_boundary_vertex(V, static_cast<int>(at - boundary_vertices_.begin()));
+  }
+  measured_ = V;
 }
 
 double SurfaceBand::max_vertex_distance() const {

@@ -60,6 +60,9 @@ class SurfaceBand {
   const std::vector<int>& corners() const { return corners_; }
 
  private:
+  void measure_vertex(const Eigen::MatrixX3d& V, int v);
+  void measure_boundary_vertex(const Eigen::MatrixX3d& V, int i);
+
   const Mesh& reference_;
   const SurfaceOracle& oracle_;
   SurfaceBandOptions options_;
@@ -70,6 +73,7 @@ class SurfaceBand {
   std::vector<double> offset_;    // distance |p − x| to the closest point x
   std::vector<double> distance_;  // as vertex_distance()
   Eigen::MatrixX3d boundary_point_, boundary_direction_, boundary_offset_;  // per boundary vertex
+  Eigen::MatrixX3d measured_;     // the positions project() left measured (empty: none)
 };
 
 }  // namespace tessella::internal
