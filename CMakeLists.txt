@@ -37,6 +37,7 @@ find_package(OpenSSL REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XLSXWRITER REQUIRED IMPORTED_TARGET xlsxwriter)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo-pdf)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATHS /usr/include/suitesparse REQUIRED)
 
@@ -77,7 +78,7 @@ target_compile_definitions(tessella_formats PRIVATE
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
 target_link_libraries(tessella_formats PUBLIC tessella_fabricate
   PRIVATE OpenMeshCore TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
-          PkgConfig::XLSXWRITER PkgConfig::DXFLIB OpenSSL::Crypto)
+          PkgConfig::XLSXWRITER PkgConfig::DXFLIB PkgConfig::CAIRO OpenSSL::Crypto)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
 list(FILTER cli_sources EXCLUDE REGEX ".*/main\\.cpp$")

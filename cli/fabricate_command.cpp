@@ -1,6 +1,9 @@
 #include "cli/fabricate_command.h"
 
 #include <cctype>
+#include <cstdlib>
+#include <ctime>
+#include <optional>
 #include <filesystem>
 #include <iostream>
 #include <tuple>
@@ -14,10 +17,13 @@
 #include "core/errors.h"
 #include "fabricate/build_package.h"
 #include "fabricate/cutting_plan.h"
+#include "fabricate/key_plan.h"
 #include "formats/atomic_output.h"
 #include "formats/run_folder.h"
 #include "formats/write_assembly_glb.h"
 #include "formats/write_cutting_plans.h"
+#include "formats/read_project_file.h"
+#include "formats/write_drawing_set_pdf.h"
 #include "formats/write_drawings.h"
 #include "formats/write_package_tables.h"
 #include "formats/write_report_html.h"
@@ -62,12 +68,60 @@ bool run_allows_mirror(const std::string& options_json) {
   return true;
 }
 
+
+SheetSize parse_sheet_size(const std::string& text) {
+  std::string upper;
+  for (const char c : text) upper += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (upper == "A0") return SheetSize::a0;
+  if (upper == "A1") return SheetSize::a1;
+  if (upper == "A2") return SheetSize::a2;
+  if (upper == "A3") return SheetSize::a3;
+  throw InvalidInput("--sheet-size '" + text + "' must be A0, A1, A2 or A3");
+}
+
+// The issue date: the option, else the project file's, else SOURCE_DATE_EPOCH's (reproducible
+// builds), else today's in UTC — so reruns on one day, or with either set, give the same bytes.
+std::string resolve_date(const std::string& option, const std::optional<std::string>& from_file) {
+  if (!option.empty()) {
+    if (!is_iso_date(option)) throw InvalidInput("--date '" + option + "' must be YYYY-MM-DD");
+    return option;
+  }
+  if (from_file) return *from_file;
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch && *epoch) {
+    char* end = nullptr;
+    const long long seconds = std::strtoll(epoch, &end, 10);
+    if (*end != '\0') throw InvalidInput(std::string("SOURCE_DATE_EPOCH '") + epoch + "' must be an integer");
+    return iso_date_of_epoch(seconds);
+  }
+  return iso_date_of_epoch(static_cast<long long>(std::time(nullptr)));
+}
+
+void apply_title_block(const FabricateOptions& options, JobInfo& job) {
+  ProjectFile file;
+  if (!options.project_file.empty()) file = read_project_file(options.project_file);
+  const auto pick = [](const std::string& option, const std::optional<std::string>& from_file,
+                       const std::string& fallback) {
+    return !option.empty() ? option : from_file ? *from_file : fallback;
+  };
+  job.project_name = options.project != "tessella" ? options.project : file.project.value_or(options.project);
+  job.client = pick(options.client, file.client, "");
+  job.revision = pick(options.revision, file.revision, "A");
+  job.drawn_by = pick(options.drawn_by, file.drawn_by, "");
+  job.checked_by = pick(options.checked_by, file.checked_by, "");
+  job.drawing_prefix = pick(options.drawing_prefix, file.drawing_prefix, "TS");
+  job.glass_makeup = pick(options.glass_makeup, file.glass_makeup, "");
+  job.issue_date = resolve_date(options.date, file.date);
+}
+
 }  // namespace
 
 void write_package_exports(const std::filesystem::path& folder, const Package& package,
                            const ExportSettings& settings) {
   const DxfVersion dxf = settings.dxf_version == "r12" ? DxfVersion::r12 : DxfVersion::r2000;
-  const CuttingPlan plan = cutting_plan(package);
+  const CuttingPlan plan = cutting_plan(package, {.edge_margin_mm = settings.sheet_trim_mm});
+  const SheetSize sheet_size = parse_sheet_size(settings.sheet_size);
+  const auto area = drawing_area_mm(sheet_size);
+  const KeyPlan key = key_plan(package, {.area_width_mm = area[0], .area_height_mm = area[1]});
   // Each writer reads the package and writes only its own files, so the schedule (the longest)
   // runs beside the others; the bytes do not depend on the order (--threads 1 runs them in turn).
   tbb::parallel_invoke(
@@ -76,6 +130,7 @@ void write_package_exports(const std::filesystem::path& folder, const Package& p
         DrawingOptions drawing;
         drawing.dxf_version = dxf;
         write_drawings(package, folder / "drawings", drawing);
+        write_drawing_set_pdf(folder / "drawings" / "set.pdf", package, plan, key, {.sheet = sheet_size});
         CuttingPlanFilesOptions sheets;
         sheets.dxf_version = dxf;
         write_cutting_plans(package, plan, folder / "cutting", sheets);
@@ -96,8 +151,11 @@ JobInfo parse_job(const FabricateOptions& options, double& member_tolerance_mm) 
   job.glass_thickness_mm = parse_positive_mm(options.glass_thickness, "--glass-thickness", false);
   std::tie(job.sheet_width_mm, job.sheet_height_mm) = parse_sheet_mm(options.sheet);
   member_tolerance_mm = parse_positive_mm(options.member_tolerance, "--member-tolerance", true);
-  job.project_name = options.project;
   job.tool_version = TESSELLA_VERSION;
+  parse_sheet_size(options.sheet_size);
+  parse_positive_mm(options.sheet_trim, "--sheet-trim", true);
+  if (options.zone_size < 1) throw InvalidInput("--zone-size must be at least 1");
+  apply_title_block(options, job);
   check_output_folder(options.output);
   return job;
 }
@@ -125,13 +183,16 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
   job.input_sha256 = info.input_sha256;
   job.units = info.units;
 
+  const bool allow_mirror = run_allows_mirror(info.options_json);
+  job.allow_mirror = allow_mirror;
   FabricateResult result;
   result.package = build_package(run.panelization, {.tolerance = tolerance,
                                                     .diagonal = info.input_diagonal,
                                                     .member_tolerance_mm = member_tolerance_mm,
-                                                    .allow_mirror = run_allows_mirror(info.options_json),
+                                                    .allow_mirror = allow_mirror,
                                                     .surface_dev_max = info.surface_dev_max,
                                                     .surface_dev_mean = info.surface_dev_mean,
+                                                    .max_zone_panels = options.zone_size,
                                                     .job = job});
   Package& package = result.package;
   package.history = info.history;
@@ -146,10 +207,28 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
       },
       [&] {
         write_package_exports(staged.staging(), package,
-                              {.dxf_version = options.dxf_version, .gpu_instancing = options.gpu_instancing});
+                              {.dxf_version = options.dxf_version,
+                               .gpu_instancing = options.gpu_instancing,
+                               .sheet_size = options.sheet_size,
+                               .sheet_trim_mm = parse_positive_mm(options.sheet_trim, "--sheet-trim", true)});
       });
   staged.commit();
   return result;
+}
+
+void add_drawing_set_flags(CLI::App& command, FabricateOptions& options) {
+  command.add_option("--sheet-size", options.sheet_size, "drawing set sheets: A0, A1, A2 or A3")->capture_default_str();
+  command.add_option("--project-file", options.project_file,
+                     "JSON: project, client, drawing_prefix, revision, date, drawn_by, checked_by, glass_makeup");
+  command.add_option("--client", options.client, "client for title blocks");
+  command.add_option("--revision", options.revision, "drawing revision (default A)");
+  command.add_option("--drawn-by", options.drawn_by, "title blocks: drawn by");
+  command.add_option("--checked-by", options.checked_by, "title blocks: checked by");
+  command.add_option("--drawing-prefix", options.drawing_prefix, "drawing numbers PREFIX-001 … (default TS)");
+  command.add_option("--date", options.date, "issue date YYYY-MM-DD (default: project file, SOURCE_DATE_EPOCH, today)");
+  command.add_option("--glass-makeup", options.glass_makeup, "glass make-up stated on drawings and schedule");
+  command.add_option("--sheet-trim", options.sheet_trim, "edge trim kept clear on stock sheets")->capture_default_str();
+  command.add_option("--zone-size", options.zone_size, "panels per installation zone")->capture_default_str();
 }
 
 void add_fabricate_command(CLI::App& app) {
@@ -171,6 +250,7 @@ void add_fabricate_command(CLI::App& app) {
   command->add_option("--threads", options->threads, "worker threads (0: all cores)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  add_drawing_set_flags(*command, *options);
   command->add_flag("--quiet", options->quiet, "no progress on stderr");
   command->add_flag("--json", *json, "print the audit summary as one JSON object on stdout");
   command->callback([options, json] {

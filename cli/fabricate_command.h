@@ -4,9 +4,14 @@
 
 #include "fabricate/package.h"
 
+namespace CLI {
+class App;
+}
+
 namespace tessella {
 
 /// `tessella fabricate RUN … -o PKG` (DESIGN.md §7). Lengths as text with a unit ("12mm").
+/// Options shared with `tessella run` are added to a command by add_fabrication_flags.
 struct FabricateOptions {
   std::string run_folder;
   std::string output;
@@ -19,6 +24,13 @@ struct FabricateOptions {
   bool gpu_instancing = false;
   std::string member_tolerance = "1mm";
   std::string tolerance;                ///< empty: the run's own (rationalization.json)
+  // Drawing set and title blocks; empty text: from the project file, or blank.
+  std::string sheet_size = "A1";        ///< A0, A1, A2 or A3 (landscape) for drawings/set.pdf
+  std::string project_file;             ///< JSON with title-block facts (read_project_file)
+  std::string client, revision, drawn_by, checked_by, drawing_prefix, glass_makeup;
+  std::string date;                     ///< YYYY-MM-DD; else the file's, SOURCE_DATE_EPOCH's or today's (UTC)
+  std::string sheet_trim = "0mm";       ///< clear border along stock-sheet edges
+  int zone_size = 100;                  ///< panels per installation zone
   int threads = 0;                      ///< TBB worker threads, 0: all cores; outputs do not depend on it
   bool quiet = false;
 };
@@ -40,13 +52,19 @@ FabricateResult run_fabricate(const FabricateOptions& options);
 /// InvalidInput.
 void check_fabricate_options(const FabricateOptions& options);
 
+/// The drawing-set and title-block flags (--sheet-size, --project-file, --client, --revision,
+/// --drawn-by, --checked-by, --drawing-prefix, --date, --glass-makeup, --sheet-trim, --zone-size).
+void add_drawing_set_flags(CLI::App& command, FabricateOptions& options);
+
 /// Settings of the exporters that are not part of the package data.
 struct ExportSettings {
   std::string dxf_version = "r2000";
   bool gpu_instancing = false;
+  std::string sheet_size = "A1";
+  double sheet_trim_mm = 0.0;
 };
 
-/// Writes the package's drawings/, cutting/, assembly.glb, schedule.xlsx and report.html into
+/// Writes the package's drawings/ (set.pdf and per type SVG + DXF), cutting/, assembly.glb, schedule.xlsx and report.html into
 /// `folder` (the staging folder), schedule.xlsx beside the others on TBB's threads (each writer
 /// owns its files, so the bytes do not depend on the thread count). Throws what the writers throw.
 void write_package_exports(const std::filesystem::path& folder, const Package& package,

@@ -52,6 +52,7 @@ void add_run_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember({"r2000", "r12"}));
   command->add_flag("--gpu-instancing", o->fabricate.gpu_instancing, "EXT_mesh_gpu_instancing in assembly.glb");
+  add_drawing_set_flags(*command, o->fabricate);
   command->add_option("--member-tolerance", o->fabricate.member_tolerance, "member length grouping")->capture_default_str();
   command->callback([o] {
     RationalizeCommandOptions r = o->rationalize;

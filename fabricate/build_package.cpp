@@ -53,7 +53,7 @@ PanelType describe_type(const CanonicalTriangle& shape) {
 Package build_package(const Panelization& input, const PackageOptions& options) {
   check_panelization(input, options.allow_mirror);
   const Topology topology = build_topology(input.surface);
-  const PanelNumbering numbering = number_panels(input, topology);
+  const PanelNumbering numbering = number_panels(input, topology, {.max_zone_panels = options.max_zone_panels});
   const int type_count = static_cast<int>(input.types.size());
   const int face_count = static_cast<int>(input.surface.F.rows());
 
@@ -80,6 +80,7 @@ Package build_package(const Panelization& input, const PackageOptions& options) 
     panel.is_back = p.is_back[f] != 0;
     panel.zone = numbering.zone[f];
     panel.sequence = numbering.sequence[f];
+    panel.is_closing = numbering.is_closing[f] != 0;
     panel.corners = panel_corner_rows(p, f);
     const PanelPlacement placement = place_panel(panel.corners, type.shape, panel.is_back);
     panel.drawing_corner = placement.drawing_corner;

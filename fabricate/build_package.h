@@ -12,6 +12,7 @@ struct PackageOptions {
   bool allow_mirror = true;         ///< false: a turned-over (back) panel is an error
   double surface_dev_max = 0.0;     ///< optimized surface to the input, from the run (model units)
   double surface_dev_mean = 0.0;
+  int max_zone_panels = 100;        ///< installation zone size (installation_sequence)
   JobInfo job = {};                 ///< copied into the package; job.units converts member_tolerance_mm
 };
 

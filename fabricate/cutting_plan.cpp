@@ -323,6 +323,7 @@ CuttingPlan cutting_plan(const Package& package, const CuttingPlanOptions& optio
     tp.sheet_width_mm = job.sheet_width_mm;
     tp.sheet_height_mm = job.sheet_height_mm;
     tp.kerf_mm = job.kerf_mm;
+    tp.edge_margin_mm = margin;
 
     std::vector<StripGeometry> strips;
     for (int e = 0; e < 3; ++e) strips.push_back(strip_geometry(tp.cut.cut_mm, e, job.kerf_mm));

@@ -56,6 +56,7 @@ struct TypeCuttingPlan {
   std::string type_id;
   CutTriangle cut;
   double sheet_width_mm = 0.0, sheet_height_mm = 0.0, kerf_mm = 0.0;
+  double edge_margin_mm = 0.0;  ///< trim kept clear along the sheet edges (CuttingPlanOptions)
   int parts_per_sheet = 0;  ///< capacity of one full sheet
   int sheet_count = 0;
   double yield_pct = 0.0;             ///< all parts' cut area / (sheet_count · sheet area) · 100

@@ -6,18 +6,29 @@
 
 namespace tessella {
 
-/// Installation order of the panels (DESIGN.md §5).
-struct InstallationSequence {
-  std::vector<int> zone;      ///< #F, breadth-first layer from the support (0 = on the support)
-  std::vector<int> sequence;  ///< #F, 1-based installation order over all faces
-  std::vector<int> order;     ///< #F, the faces in installation order (order[sequence − 1] = face)
+struct InstallationSequenceOptions {
+  int max_zone_panels = 100;  ///< a zone is closed after this many panels and the next one begins
 };
 
-/// Breadth-first layers over face adjacency (faces sharing an edge). The support is the boundary
-/// loop with the lowest mean z (ties: the earlier loop); layer 0 holds every face with a corner on
-/// it. A closed component starts from its lowest face (least centroid z, ties by index). Within a
-/// layer faces go by index. Components not reached are sequenced afterwards, each from its own
-/// support, their zones restarting at 0. Deterministic. Precondition: topology built from mesh.
-InstallationSequence installation_sequence(const Mesh& mesh, const Topology& topology);
+/// Installation order of the panels (DESIGN.md §5).
+struct InstallationSequence {
+  std::vector<int> zone;        ///< #F, installation zone from 1 (runs of consecutive panels of the order)
+  std::vector<int> sequence;    ///< #F, 1-based installation order over all faces
+  std::vector<int> order;       ///< #F, the faces in installation order (order[sequence − 1] = face)
+  std::vector<char> is_closing; ///< #F, 1: all three neighbours were placed before it (fitted into a gap)
+  std::vector<int> start_faces; ///< the first face of each connected component, in order
+};
+
+/// The order a site would install in: each connected component starts at its supported boundary
+/// edge — the lowest edge (least mean z of its ends; ties by face, then corner) of the boundary
+/// loop with the lowest mean z — and grows breadth-first over edge adjacency from the face on it,
+/// neighbours in corner order. So every panel but a component's first has an already placed
+/// neighbour (contiguous growth), and the work moves away from the start edge instead of closing in
+/// from the whole boundary. A closed component starts from its lowest face (least centroid z, ties
+/// by index). Zones are runs of at most max_zone_panels consecutive panels, a new one at each
+/// component; they do not change the order. Deterministic. Precondition: topology built from
+/// mesh; throws InvalidInput when max_zone_panels < 1.
+InstallationSequence installation_sequence(const Mesh& mesh, const Topology& topology,
+                                           const InstallationSequenceOptions& options = {});
 
 }  // namespace tessella

@@ -6,7 +6,8 @@
 
 namespace tessella {
 
-PanelNumbering number_panels(const Panelization& panelization, const Topology& topology) {
+PanelNumbering number_panels(const Panelization& panelization, const Topology& topology,
+                             const InstallationSequenceOptions& sequence_options) {
   const int type_count = static_cast<int>(panelization.types.size());
   PanelNumbering numbering;
   numbering.type_order = order_types(panelization);
@@ -18,9 +19,10 @@ PanelNumbering number_panels(const Panelization& panelization, const Topology& t
     numbering.type_id[t] = numbered_id("T", rank + 1, 2, type_count);
   }
 
-  const InstallationSequence sequence = installation_sequence(panelization.surface, topology);
+  const InstallationSequence sequence = installation_sequence(panelization.surface, topology, sequence_options);
   numbering.zone = sequence.zone;
   numbering.sequence = sequence.sequence;
+  numbering.is_closing = sequence.is_closing;
 
   std::vector<int> count(type_count, 0);
   for (int t : panelization.type_of_face) ++count[t];

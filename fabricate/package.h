@@ -32,8 +32,9 @@ struct Panel {
   int face = 0;           ///< face index in surface.obj
   int type = 0;           ///< index into Package::types
   bool is_back = false;   ///< hand: turned over relative to the type's front face
-  int zone = 0;           ///< breadth-first layer from the support boundary (0 = on the support)
+  int zone = 0;           ///< installation zone from 1 (installation_sequence: zone 1 holds the start edge)
   int sequence = 0;       ///< 1-based installation order over all panels
+  bool is_closing = false;  ///< fitted last between panels on all three sides (not read back from CSV)
   std::array<int, 3> nodes{};
   std::array<int, 3> drawing_corner{};  ///< corner k of this panel is corner drawing_corner[k] (c0..c2) of its type
   Eigen::Matrix3d corners = Eigen::Matrix3d::Zero();  ///< rows: placed corner k, model units
@@ -105,6 +106,14 @@ struct JobInfo {
   std::string input_sha256;
   std::string tool_version;
   std::string project_name = "tessella";
+  // Title-block facts (`--project-file` or options); empty text prints as a blank field.
+  std::string client;
+  std::string drawing_prefix = "TS";  ///< drawing numbers are PREFIX-001 …
+  std::string revision = "A";
+  std::string issue_date;             ///< ISO 8601 "YYYY-MM-DD"; the CLI resolves it deterministically
+  std::string drawn_by, checked_by;
+  std::string glass_makeup;           ///< e.g. "10 mm monolithic toughened, uncoated"; empty: from the thickness
+  bool allow_mirror = true;           ///< the run let panels be turned over (no `--no-mirror`)
   LengthUnit units = LengthUnit::m;
   double joint_width_mm = 12.0;
   double kerf_mm = 3.0;

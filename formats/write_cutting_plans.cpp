@@ -9,6 +9,7 @@
 #include "formats/internal/draw_dxf.h"
 #include "formats/internal/draw_model.h"
 #include "formats/internal/draw_svg.h"
+#include "formats/internal/stroke_font.h"
 
 namespace tessella {
 
@@ -36,6 +37,8 @@ Drawing sheet_drawing(const Package& package, const TypeCuttingPlan& tp, const S
   const double th = std::clamp(std::max(W, H) / 150.0, 3.5, 40.0);
   Drawing d;
   d.add_path(DrawLayer::outline, {Vec(0, 0), Vec(W, 0), Vec(W, H), Vec(0, H)}, true);
+  if (const double m = tp.edge_margin_mm; m > 0)  // the trim line: parts stay inside it
+    d.add_path(DrawLayer::dim, {Vec(m, m), Vec(W - m, m), Vec(W - m, H - m), Vec(m, H - m)}, true);
 
   // Origin cross at the sheet corner and the sheet size, outside the sheet.
   const double arm = 1.5 * th;
@@ -55,10 +58,22 @@ Drawing sheet_drawing(const Package& package, const TypeCuttingPlan& tp, const S
 
   const double label_height = std::clamp(0.2 * tp.cut.cut_inradius_mm, 1.0, 40.0);
   int backs = 0;
+  // The etched ID: single-stroke, read from above (every part is cut front face up), below the
+  // LABEL text so that both stay inside the part's incircle.
+  const double etch_height = std::clamp(0.18 * tp.cut.cut_inradius_mm, 2.0, 40.0);
   for (const PlacedPart& part : sheet.parts) {
     d.add_path(DrawLayer::cut, {part.corners_mm.begin(), part.corners_mm.end()}, true);
-    d.add_text({DrawLayer::label, incenter(part.corners_mm) - Vec(0, 0.5 * label_height),
-                label_height, part.panel_id, 0.0, TextAlign::centre});
+    const Vec c = incenter(part.corners_mm);
+    d.add_text({DrawLayer::label, c + Vec(0, 0.25 * label_height), label_height, part.panel_id, 0.0,
+                TextAlign::centre});
+    if (part.is_back)  // the face mark of the key plans: installed back face out
+      d.add_text({DrawLayer::label, c - Vec(0, 1.5 * etch_height + 1.1 * label_height), label_height, "B", 0.0,
+                  TextAlign::centre});
+    for (auto& stroke : internal::stroke_text(part.panel_id, c - Vec(0, 0.9 * etch_height), etch_height, true)) {
+      const bool closed = stroke.size() > 2 && (stroke.front() - stroke.back()).norm() < 1e-9;
+      if (closed) stroke.pop_back();
+      d.add_path(DrawLayer::etch, stroke, closed);
+    }
     backs += part.is_back ? 1 : 0;
   }
 
@@ -71,9 +86,12 @@ Drawing sheet_drawing(const Package& package, const TypeCuttingPlan& tp, const S
        std::to_string(tp.sheet_count) + ": " + std::to_string(sheet.parts.size()) +
        " parts (front " + std::to_string(sheet.parts.size() - backs) + ", back " +
        std::to_string(backs) + "), yield " + fixed(sheet.yield_pct, 1) + " %");
-  line("Sheet " + fixed(W, 1) + " x " + fixed(H, 1) + " mm, kerf " + fixed(tp.kerf_mm, 1) +
-       " mm, cut outline = nominal inset by " + fixed(tp.cut.inset_mm, 1) +
-       " mm; parts cut front face up");
+  line("Sheet " + fixed(W, 1) + " x " + fixed(H, 1) + " mm" +
+       (tp.edge_margin_mm > 0 ? ", edge trim " + fixed(tp.edge_margin_mm, 1) + " mm" : "") + ", kerf " +
+       fixed(tp.kerf_mm, 1) + " mm, cut outline = nominal inset by " + fixed(tp.cut.inset_mm, 1) + " mm");
+  line(backs == 0 ? "All parts cut front face up (ID etched on the front face) and installed front face out (F)"
+                  : "All parts cut front face up (ID etched on the front face); " + std::to_string(backs) +
+                        " parts marked B are installed turned over, back face out");
   line("Layout: " + tp.layout);
   line("Project: " + package.job.project_name + "   Units: mm   Scale: 1:1   Tool: tessella " +
        package.job.tool_version);
@@ -110,8 +128,11 @@ std::vector<std::filesystem::path> write_cutting_plans(const Package& package,
       const double margin = 20.0;
       page = {page[0] - margin, page[1] - margin, page[2] + margin, page[3] + margin};
       const auto svg = folder / (stem + ".svg"), dxf = folder / (stem + ".dxf");
-      write_file_atomically(
-          svg, internal::svg_document(drawing, page, options.colours, "tessella " + stem));
+      // A hairline vanishes when a 6 m sheet fits a screen: the SVG draws cut lines about a pixel
+      // wide at that zoom (cutting software reads the geometry, not the stroke).
+      SvgColours colours = options.colours;
+      colours.cut_stroke_mm = std::max(colours.cut_stroke_mm, std::max(tp.sheet_width_mm, tp.sheet_height_mm) / 1500.0);
+      write_file_atomically(svg, internal::svg_document(drawing, page, colours, "tessella " + stem));
       internal::write_dxf_drawing(drawing, dxf, options.dxf_version);
       written.push_back(svg);
       written.push_back(dxf);

@@ -74,6 +74,15 @@ void add_dimensions(Drawing& d, const CutTriangle& cut, double th,
     const Vec a = p[k], b = p[(k + 1) % 3];
     const Vec e = (b - a).normalized();
     const Vec n(e.y(), -e.x());  // outward: the outline is counter-clockwise
+    double angle = std::atan2(e.y(), e.x()) * 180.0 / std::numbers::pi;
+    if (angle > 90.0 + 1e-9) angle -= 180.0;
+    if (angle <= -90.0 + 1e-9) angle += 180.0;
+    const double a_rad = angle * std::numbers::pi / 180.0;
+    const Vec up(-std::sin(a_rad), std::cos(a_rad));
+    const double baseline = offset + 0.5 * th + (up.dot(n) > 0 ? 0.0 : th);
+    const std::string text = "l" + std::to_string(k) + " " + fixed((b - a).norm(), 1);
+    d.begin_dimension({DrawLayer::dim, a, b, b + offset * n, 0.5 * (a + b) + baseline * n + 0.5 * th * up, text, th,
+                       angle});
     d.add_line(DrawLayer::dim, a + gap * n, a + (offset + gap) * n);
     d.add_line(DrawLayer::dim, b + gap * n, b + (offset + gap) * n);
     const Vec da = a + offset * n, db = b + offset * n;
@@ -81,15 +90,8 @@ void add_dimensions(Drawing& d, const CutTriangle& cut, double th,
     const Vec tick = 0.35 * th * (e + n).normalized();
     d.add_line(DrawLayer::dim, da - tick, da + tick);
     d.add_line(DrawLayer::dim, db - tick, db + tick);
-    double angle = std::atan2(e.y(), e.x()) * 180.0 / std::numbers::pi;
-    if (angle > 90.0 + 1e-9) angle -= 180.0;
-    if (angle <= -90.0 + 1e-9) angle += 180.0;
-    const double a_rad = angle * std::numbers::pi / 180.0;
-    const Vec up(-std::sin(a_rad), std::cos(a_rad));
-    const double baseline = offset + 0.5 * th + (up.dot(n) > 0 ? 0.0 : th);
-    d.add_text({DrawLayer::dim, 0.5 * (a + b) + baseline * n, th,
-                "l" + std::to_string(k) + " " + fixed((b - a).norm(), 1), angle,
-                TextAlign::centre});
+    d.add_text({DrawLayer::dim, 0.5 * (a + b) + baseline * n, th, text, angle, TextAlign::centre});
+    d.end_dimension();
   }
   // Corner angles inside their corners where the text fits between the outline and the etching;
   // the notes list all three anyway.

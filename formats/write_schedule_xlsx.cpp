@@ -1,6 +1,8 @@
 #include "formats/write_schedule_xlsx.h"
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <cmath>
 #include <filesystem>
 #include <system_error>
@@ -10,6 +12,7 @@
 #include "core/errors.h"
 #include "core/units.h"
 #include "formats/atomic_output.h"
+#include "formats/read_project_file.h"
 #include "formats/internal/schedule_sheet_rows.h"
 
 namespace tessella {
@@ -55,6 +58,7 @@ struct Formats {
   lxw_format* percent = nullptr;   // numbers already in %
   lxw_format* integer = nullptr;
   lxw_format* fail = nullptr;
+  std::string print_header;  // page header of every sheet: project, sheet name, issue date
 };
 
 struct Column {
@@ -71,7 +75,7 @@ class SheetWriter {
   SheetWriter(lxw_workbook* workbook, const std::string& name, std::vector<Column> columns,
               const Formats& formats, const std::string& path, long max_rows)
       : workbook_(workbook), name_(name), columns_(std::move(columns)), header_format_(formats.header),
-        path_(path), max_rows_(max_rows) {
+        print_header_(formats.print_header), path_(path), max_rows_(max_rows) {
     open_sheet();
   }
 
@@ -140,7 +144,20 @@ class SheetWriter {
     }
   }
 
+  // Prints landscape on A4, one page wide, the header row on every page, and says on each page
+  // what it is: 530 portrait pages of clipped columns helped nobody.
+  void page_setup() {
+    worksheet_set_landscape(sheet_);
+    worksheet_set_paper(sheet_, 9);  // A4
+    worksheet_fit_to_pages(sheet_, 1, 0);
+    check(worksheet_repeat_rows(sheet_, 0, 0));
+    worksheet_set_margins(sheet_, 0.5, 0.5, 0.75, 0.75);
+    check(worksheet_set_header(sheet_, print_header_.c_str()));
+    check(worksheet_set_footer(sheet_, "&CPage &P of &N"));
+  }
+
   void finish_sheet() {
+    page_setup();
     worksheet_freeze_panes(sheet_, 1, 1);
     check(worksheet_autofilter(sheet_, 0, 0, std::max(row_ - 1, 0), columns_.size() - 1));
   }
@@ -163,6 +180,7 @@ class SheetWriter {
   std::string name_;
   std::vector<Column> columns_;
   lxw_format* header_format_;
+  std::string print_header_;
   std::string path_;
   long max_rows_;
   std::vector<long> data_rows_;  // per sheet of the table
@@ -230,11 +248,16 @@ class ScheduleWriter {
     write_nodes();
     write_members();
     write_cutting();
+    write_legend();
     write_summary(summary);
   }
 
  private:
   void make_formats() {
+    std::string project;
+    for (const char c : package_.job.project_name) project += c == '&' ? std::string("&&") : std::string(1, c);
+    f_.print_header = ("&L" + project + "&C&A&RIssued " + package_.job.issue_date + ", revision " +
+                       package_.job.revision).substr(0, 250);
     f_.header = workbook_add_format(workbook_);
     format_set_bold(f_.header);
     format_set_bg_color(f_.header, 0xDDE4EE);
@@ -454,6 +477,62 @@ class ScheduleWriter {
     s.finish();
   }
 
+  // Every column code a reader could not guess, once, with the unit policy.
+  void write_legend() {
+    SheetWriter s(workbook_, "Legend", {{"Column", nullptr, 24}, {"Sheets", nullptr, 22}, {"Meaning", nullptr, 110}},
+                  f_, path_, max_rows_);
+    const std::vector<std::array<std::string, 3>> rows{
+        {"Units", "all", "Lengths in mm, areas in m², weights in kg, angles in degrees; the unit is in every "
+                         "header ([-] = no unit). The CSV files of the package state theirs the same way."},
+        {"Panel ID", "Panels, Joints, Nodes", "Tnn-mmmm: type Tnn and number mmmm within the type, counted "
+                                              "in installation order."},
+        {"Type", "Panels, Types, Cutting", "Panel type T01, T02, …: panels of one type are congruent and cut "
+                                           "alike; T01 has the most panels."},
+        {"Hand", "Panels", "front: installed front face out (face mark F on the drawings). back: the same part "
+                           "turned over, back face out (face mark B)."},
+        {"Front / Back", "Types, Cutting", "How many panels of the type are installed front face out / turned "
+                                           "over."},
+        {"Mirror policy", "all", mirror_policy_text()},
+        {"Zone", "Panels", "Installation zone, from 1: runs of at most " + std::to_string(zone_limit()) +
+                               " consecutive panels of the sequence; zone 1 starts at the supported edge "
+                               "(START Z1 on the key plans)."},
+        {"Sequence", "Panels", "Installation order over all panels, from 1. Every panel after a zone's first is "
+                               "set against a panel already placed."},
+        {"Face", "Panels", "Face index of the triangle in surface.obj (0-based), for software; not a face mark."},
+        {"Corner k", "Panels", "Placed corner k (0, 1, 2) in model coordinates, mm."},
+        {"Normal", "Panels", "Outward unit normal of the panel."},
+        {"Quaternion / Translation", "Panels", "The rigid motion from the type's drawing frame to the model: "
+                                               "model = R · drawing + T."},
+        {"Status", "Panels, Joints", "PASS: every joint deviation within the tolerance ε; FAIL: above it."},
+        {"Dev, Gap, Slip, Step", "Joints", "Joint deviation and its parts: gap across the joint (+ opening, − "
+                                           "overlap), slip along it, step out of the surface."},
+        {"Node U / V", "Joints, Members", "Surface vertex indices (0-based) of the edge's ends."},
+        {"Dihedral", "Members", "Kink between the two panels' normals across the member; 0 on the boundary."},
+        {"Member type", "Members", "L01, L02, …: member lengths grouped within the member tolerance."},
+        {"Inset", "Cutting", "Half the joint width: the cut outline is the nominal one moved inward by this."},
+        {"Yield", "Cutting", "Cut-outline area of the parts / stock-sheet area."},
+    };
+    for (const auto& row : rows) {
+      for (int c = 0; c < 3; ++c) s.text(c, row[c]);
+      s.next_row();
+    }
+    s.finish();
+  }
+
+  int zone_limit() const {
+    std::map<int, int> size;
+    int largest = 0;
+    for (const Panel& panel : package_.panels) largest = std::max(largest, ++size[panel.zone]);
+    return largest;
+  }
+
+  std::string mirror_policy_text() const {
+    if (!package_.job.allow_mirror)
+      return "No turned-over panels: the run used --no-mirror, every panel is installed front face out.";
+    return "Turned-over (back) panels are acceptable only for uncoated monolithic glass; for coated, laminated "
+           "or insulating glass re-run rationalize with --no-mirror.";
+  }
+
   void write_summary(SheetWriter& s) {
     const JobInfo& job = package_.job;
     const AuditSummary& audit = package_.audit;
@@ -476,6 +555,12 @@ class ScheduleWriter {
       return row;
     };
     text_row("Project", job.project_name);
+    text_row("Client", job.client);
+    text_row("Revision", job.revision);
+    text_row("Issue date", job.issue_date);
+    text_row("Glass make-up", job.glass_makeup.empty() ? number_text(job.glass_thickness_mm) + " mm (make-up not specified)"
+                                                       : job.glass_makeup);
+    text_row("Mirror policy", mirror_policy_text());
     text_row("Input file", job.input_path);
     text_row("Input SHA-256", job.input_sha256);
     text_row("Tool version", "tessella " + job.tool_version);
@@ -505,7 +590,7 @@ class ScheduleWriter {
     formula_row("Total weight [kg]", over_all("SUM", panel_weights_), total_weight_kg_, f_.weight);
     formula_row("Stock sheets", over_all("SUM", cutting_sheets_), static_cast<double>(sheets_total_), f_.integer);
     text_row("Audit", audit.pass ? "PASS" : "FAIL", status_format(audit.pass));
-    text_row("Cutting sheet", "cutting plan: sheets per type (fabricate/cutting_plan), stock " +
+    text_row("Cutting sheet", "cutting plan: sheets per type (drawings/set.pdf, cutting/), stock " +
                                   number_text(job.sheet_width_mm) + " × " +
                                   number_text(job.sheet_height_mm) + " mm, kerf " +
                                   number_text(job.kerf_mm) + " mm");
@@ -569,7 +654,8 @@ void write_schedule_xlsx_with_sheet_rows(const std::string& path, const Package&
     properties.title = title.data();
     properties.subject = subject.data();
     properties.comments = generator.data();
-    properties.created = kDocumentDate;
+    properties.created = package.job.issue_date.empty() ? kDocumentDate
+                                                        : static_cast<time_t>(epoch_of_iso_date(package.job.issue_date));
     try {
       if (workbook_set_properties(workbook, &properties) != LXW_NO_ERROR)
         throw IoError(path + ": cannot set the document properties");

@@ -156,6 +156,7 @@ void write_blocks(DL_Dxf& dxf, DL_WriterA& dw, bool r2000) {
 void write_entities(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing) {
   dw.sectionEntities();
   for (const DrawPath& path : drawing.paths()) {
+    if (path.dimension >= 0) continue;  // drawn by its DIMENSION entity
     const DL_Attributes attrib = attributes(path.layer);
     if (path.points.size() == 2 && !path.closed) {
       const auto& a = path.points[0];
@@ -169,7 +170,17 @@ void write_entities(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing) {
     for (const auto& p : path.points) dxf.writeVertex(dw, DL_VertexData(p.x(), p.y(), 0.0, 0.0));
     dxf.writePolylineEnd(dw);
   }
+  for (const DrawDimension& dim : drawing.dimensions()) {
+    // Aligned (70 = 1), text centred on its middle point (71 = 5), the text given as an override
+    // so that it reads like the SVG's ("l0 800.0"); readers draw the lines from the points.
+    dxf.writeDimAligned(dw,
+                        DL_DimensionData(dim.line_point.x(), dim.line_point.y(), 0.0, dim.text_point.x(),
+                                         dim.text_point.y(), 0.0, 1, 5, 1, 1.0, dim.text, "Standard",
+                                         dim.text_angle_deg),
+                        DL_DimAlignedData(dim.a.x(), dim.a.y(), 0.0, dim.b.x(), dim.b.y(), 0.0), attributes(dim.layer));
+  }
   for (const DrawText& text : drawing.texts()) {
+    if (text.dimension >= 0) continue;
     const int h_justification = text.align == TextAlign::left     ? 0
                                 : text.align == TextAlign::centre ? 1
                                                                   : 2;

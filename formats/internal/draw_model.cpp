@@ -64,7 +64,7 @@ void Drawing::add_path(DrawLayer layer, std::vector<Eigen::Vector2d> points, boo
   for (const auto& p : kept) key_points.push_back(grid(p));
   std::sort(key_points.begin(), key_points.end());
   if (!keys_.insert(Key{static_cast<int>(layer), closed, key_points, ""}).second) return;
-  paths_.push_back({layer, std::move(kept), closed});
+  paths_.push_back({layer, std::move(kept), closed, scope_});
 }
 
 void Drawing::add_line(DrawLayer layer, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -78,6 +78,12 @@ void Drawing::add_text(const DrawText& text) {
            .second)
     return;
   texts_.push_back(text);
+  texts_.back().dimension = scope_;
+}
+
+void Drawing::begin_dimension(const DrawDimension& dimension) {
+  dimensions_.push_back(dimension);
+  scope_ = static_cast<int>(dimensions_.size()) - 1;
 }
 
 double estimated_text_width_mm(const std::string& text, double height_mm) {

@@ -22,6 +22,7 @@ struct DrawPath {
   DrawLayer layer = DrawLayer::outline;
   std::vector<Eigen::Vector2d> points;
   bool closed = false;
+  int dimension = -1;  ///< index of the DrawDimension it draws; -1: a plain path
 };
 
 /// Single-line text for people; `position` is on the baseline (left end, centre or right end).
@@ -32,6 +33,19 @@ struct DrawText {
   std::string text;        ///< ASCII; "%%d" stands for the degree sign
   double angle_deg = 0.0;
   TextAlign align = TextAlign::left;
+  int dimension = -1;  ///< index of the DrawDimension it labels; -1: plain text
+};
+
+/// An aligned dimension between a and b: DXF writes it as one DIMENSION entity, SVG draws the
+/// paths and texts added inside its scope (Drawing::begin_dimension … end_dimension).
+struct DrawDimension {
+  DrawLayer layer = DrawLayer::dim;
+  Eigen::Vector2d a = Eigen::Vector2d::Zero(), b = Eigen::Vector2d::Zero();  ///< measured points
+  Eigen::Vector2d line_point = Eigen::Vector2d::Zero();  ///< where the dimension line meets the extension line of b
+  Eigen::Vector2d text_point = Eigen::Vector2d::Zero();  ///< middle of the text
+  std::string text;        ///< as shown ("l0 800.0")
+  double height_mm = 3.5;
+  double text_angle_deg = 0.0;
 };
 
 /// A format-neutral 2D drawing in mm (y up) that the DXF and SVG writers both render, so the two
@@ -42,9 +56,13 @@ class Drawing {
   void add_path(DrawLayer layer, std::vector<Eigen::Vector2d> points, bool closed);
   void add_line(DrawLayer layer, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
   void add_text(const DrawText& text);
+  /// Paths and texts added until end_dimension() draw this dimension (they carry its index).
+  void begin_dimension(const DrawDimension& dimension);
+  void end_dimension() { scope_ = -1; }
 
   const std::vector<DrawPath>& paths() const { return paths_; }
   const std::vector<DrawText>& texts() const { return texts_; }
+  const std::vector<DrawDimension>& dimensions() const { return dimensions_; }
 
   /// Bounding box of the paths and (estimated) text boxes: {min_x, min_y, max_x, max_y}.
   std::array<double, 4> extent() const;
@@ -53,6 +71,8 @@ class Drawing {
   using Key = std::tuple<int, bool, std::vector<std::pair<long long, long long>>, std::string>;
   std::vector<DrawPath> paths_;
   std::vector<DrawText> texts_;
+  std::vector<DrawDimension> dimensions_;
+  int scope_ = -1;
   std::set<Key> keys_;
 };
 

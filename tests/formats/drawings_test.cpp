@@ -58,7 +58,7 @@ std::vector<nlohmann::json> on_layer(const nlohmann::json& dxf, const std::strin
 std::string all_texts(const nlohmann::json& dxf, const std::string& layer) {
   std::string s;
   for (const auto& e : on_layer(dxf, layer))
-    if (e["type"] == "TEXT") s += e["text"].get<std::string>() + "\n";
+    if (e["type"] == "TEXT" || e["type"] == "DIMENSION") s += e["text"].get<std::string>() + "\n";
   return s;
 }
 
@@ -115,8 +115,20 @@ void check_type_dxf(const Package& package, const PanelType& type,
     EXPECT_NE(e["type"], "TEXT");
     for (const auto& p : entity_points(e)) EXPECT_TRUE(inside(expected_cut, p)) << p.transpose();
   }
-  for (const auto& e : on_layer(dxf, "DIM"))
-    EXPECT_TRUE(e["type"] == "LINE" || e["type"] == "TEXT") << e.dump();
+  int dimensions = 0;
+  for (const auto& e : on_layer(dxf, "DIM")) {
+    EXPECT_TRUE(e["type"] == "DIMENSION" || e["type"] == "TEXT") << e.dump();
+    if (e["type"] != "DIMENSION") continue;
+    ++dimensions;  // an aligned dimension measuring one nominal edge
+    const auto ends = entity_points(e);
+    ASSERT_EQ(ends.size(), 2u);
+    bool on_edge = false;
+    for (int k = 0; k < 3; ++k)
+      on_edge = on_edge || ((ends[0] - nominal[k]).norm() < corner_tol_mm &&
+                            (ends[1] - nominal[(k + 1) % 3]).norm() < corner_tol_mm);
+    EXPECT_TRUE(on_edge) << e.dump();
+  }
+  EXPECT_EQ(dimensions, 3) << "one DIMENSION entity per edge";
 
   const std::string labels = all_texts(dxf, "LABEL"), dims = all_texts(dxf, "DIM");
   for (const char* corner : {"c0\n", "c1\n", "c2\n"})

@@ -44,6 +44,10 @@ def read_dxf(path):
         elif e.dxftype() == "POLYLINE":
             item["points"] = [[v.dxf.location.x, v.dxf.location.y] for v in e.vertices]
             item["closed"] = bool(e.is_closed)
+        elif e.dxftype() == "DIMENSION":
+            item["text"] = e.dxf.get("text", "")
+            item["points"] = [[e.dxf.defpoint2.x, e.dxf.defpoint2.y], [e.dxf.defpoint3.x, e.dxf.defpoint3.y]]
+            item["dimtype"] = e.dxf.dimtype
         elif e.dxftype() == "TEXT":
             item["text"] = e.dxf.text
             item["points"] = [[e.dxf.insert.x, e.dxf.insert.y]]
