@@ -84,10 +84,15 @@ void north_arrow(Canvas& canvas, const PaperPoint& at) {
 void panel_label(Canvas& canvas, const Package& package, int p, const PaperPoint& c, bool is_start) {
   const Panel& panel = package.panels[p];
   canvas.text({c.x(), c.y() - 0.15}, id_text_mm, panel.id, Anchor::centre, true);
-  const std::string info = std::to_string(panel.sequence) + " " + (panel.is_back ? "B" : "F") +
-                           (panel.is_closing ? " *" : "");
-  canvas.text({c.x(), c.y() + 0.85 * id_text_mm + 0.3}, info_text_mm, info, Anchor::centre, false,
-              panel.is_back ? blue : black);
+  // Sequence and face mark as two words a clear gap apart (a condensed space is narrower than what
+  // text extraction takes for a word break).
+  const std::string sequence = std::to_string(panel.sequence);
+  const std::string mark = std::string(panel.is_back ? "B" : "F") + (panel.is_closing ? " *" : "");
+  const double gap = 0.6 * info_text_mm, w1 = canvas.text_width(sequence, info_text_mm),
+               w2 = canvas.text_width(mark, info_text_mm, true);
+  const double left = c.x() - 0.5 * (w1 + gap + w2), y = c.y() + 0.85 * id_text_mm + 0.3;
+  canvas.text({left, y}, info_text_mm, sequence);
+  canvas.text({left + w1 + gap, y}, info_text_mm, mark, Anchor::left, true, panel.is_back ? blue : black);
   if (is_start)
     canvas.text({c.x(), c.y() - 0.85 * id_text_mm - 0.4}, info_text_mm, "START Z" + std::to_string(panel.zone),
                 Anchor::centre, true, red);

@@ -104,7 +104,8 @@ TEST(DrawingSetPdf, key_plans_name_every_panel_with_its_sequence_and_face) {
   for (const Panel& panel : w.package.panels) {
     EXPECT_NE(text.find(panel.id), std::string::npos) << panel.id;
     const std::string info = std::to_string(panel.sequence) + (panel.is_back ? " B" : " F");
-    EXPECT_NE(text.find(info), std::string::npos) << panel.id << ": " << info;
+    EXPECT_NE(text.find(info), std::string::npos) << panel.id << ": " << info << " on view "
+                                                   << key_view_name(w.key.view_of_panel[&panel - &w.package.panels[0]]);
   }
   EXPECT_NE(text.find("START Z1"), std::string::npos);
   EXPECT_NE(text.find("--no-mirror"), std::string::npos);  // the mirror policy names the option
@@ -116,12 +117,18 @@ TEST(DrawingSetPdf, type_sheets_dimension_nominal_and_cut_edges) {
   for (size_t t = 0; t < w.package.types.size(); ++t) {
     const std::string text = pdf_text(w.pdf, first + static_cast<int>(t), first + static_cast<int>(t));
     const CutTriangle& cut = w.plan.types[t].cut;
+    // Every edge in the edge table, nominal and cut; the dimension on c0–c1 (horizontal: pdftotext
+    // drops slanted text) names both.
     for (int k = 0; k < 3; ++k) {
       char nominal[64], cut_len[64];
-      std::snprintf(nominal, sizeof nominal, "nominal l%d = %.1f", k, (cut.nominal_mm[(k + 1) % 3] - cut.nominal_mm[k]).norm());
-      std::snprintf(cut_len, sizeof cut_len, "cut l%d = %.1f", k, (cut.cut_mm[(k + 1) % 3] - cut.cut_mm[k]).norm());
+      std::snprintf(nominal, sizeof nominal, "%.1f", (cut.nominal_mm[(k + 1) % 3] - cut.nominal_mm[k]).norm());
+      std::snprintf(cut_len, sizeof cut_len, "%.1f", (cut.cut_mm[(k + 1) % 3] - cut.cut_mm[k]).norm());
       EXPECT_NE(text.find(nominal), std::string::npos) << nominal;
       EXPECT_NE(text.find(cut_len), std::string::npos) << cut_len;
+      if (k == 0) {
+        EXPECT_NE(text.find(std::string("nominal l0 = ") + nominal), std::string::npos) << nominal;
+        EXPECT_NE(text.find(std::string("cut l0 = ") + cut_len), std::string::npos) << cut_len;
+      }
     }
     EXPECT_NE(text.find("Quantity " + std::to_string(w.package.types[t].count)), std::string::npos);
     EXPECT_NE(text.find("Glass make-up"), std::string::npos);
