@@ -27,6 +27,8 @@
 #include "formats/run_folder.h"
 #include "formats/write_assembly_glb.h"
 #include "formats/write_cutting_plans.h"
+#include "fabricate/key_plan.h"
+#include "formats/write_drawing_set_pdf.h"
 #include "formats/write_drawings.h"
 #include "formats/write_package_tables.h"
 #include "formats/write_report_html.h"
@@ -118,6 +120,12 @@ int time_exports(const std::string& run_path, const fs::path& out) {
   step("write tables", [&] { write_package_tables(steps.string(), package); });
   step("cutting plan", [&] { plan = cutting_plan(package); });
   step("drawings", [&] { write_drawings(package, steps / "drawings", {}); });
+  step("set.pdf (key plan + cairo)", [&] {
+    const auto area = drawing_area_mm(SheetSize::a1);
+    const KeyPlan key = key_plan(package, {.area_width_mm = area[0], .area_height_mm = area[1]});
+    fs::create_directories(steps / "drawings");
+    write_drawing_set_pdf(steps / "drawings" / "set.pdf", package, plan, key, {});
+  });
   step("cutting dxf/svg", [&] { write_cutting_plans(package, plan, steps / "cutting", {}); });
   step("assembly.glb", [&] { write_assembly_glb((steps / "assembly.glb").string(), package, {}); });
   step("schedule.xlsx", [&] { write_schedule_xlsx((steps / "schedule.xlsx").string(), package, {.cutting_plan = &plan}); });

@@ -1,6 +1,7 @@
 #include "fabricate/installation_sequence.h"
 
 #include <deque>
+#include <queue>
 #include <limits>
 #include <tuple>
 
@@ -68,6 +69,22 @@ int start_face(const Mesh& mesh, const Topology& topology,
 
 }  // namespace
 
+// Breadth-first distance over edge adjacency from `start` to every face of its component (-1 elsewhere).
+std::vector<int> distances_from(const Topology& topology, int start, int face_count) {
+  std::vector<int> distance(face_count, -1);
+  std::deque<int> queue{start};
+  distance[start] = 0;
+  while (!queue.empty()) {
+    const int f = queue.front();
+    queue.pop_front();
+    for (int k = 0; k < 3; ++k) {
+      const int g = topology.face_neighbours(f, k);
+      if (g >= 0 && distance[g] < 0) distance[g] = distance[f] + 1, queue.push_back(g);
+    }
+  }
+  return distance;
+}
+
 InstallationSequence installation_sequence(const Mesh& mesh, const Topology& topology,
                                            const InstallationSequenceOptions& options) {
   if (options.max_zone_panels < 1)
@@ -82,33 +99,55 @@ InstallationSequence installation_sequence(const Mesh& mesh, const Topology& top
   result.sequence.assign(face_count, 0);
   result.is_closing.assign(face_count, 0);
   result.order.reserve(face_count);
-  std::vector<char> queued(face_count, 0);
-  int zone = 0, in_zone = 0;  // zones are numbered from 1, like the sequence
+  std::vector<char> placed(face_count, 0), in_zone(face_count, 0);
+  std::vector<int> placed_count(face_count, 0);  // placed neighbours of each face
+  const auto place = [&](int f, int zone) {
+    placed[f] = 1;
+    result.zone[f] = zone;
+    result.order.push_back(f);
+    result.sequence[f] = static_cast<int>(result.order.size());
+    result.is_closing[f] = placed_count[f] == 3;
+  };
+  int zone = 0;  // numbered from 1, like the sequence
   while (static_cast<int>(result.order.size()) < face_count) {
-    const int start = start_face(mesh, topology, faces_at_vertex, queued);
+    const int start = start_face(mesh, topology, faces_at_vertex, placed);
     result.start_faces.push_back(start);
-    ++zone, in_zone = 0;
-    std::deque<int> queue{start};
-    queued[start] = 1;
-    while (!queue.empty()) {
-      const int f = queue.front();
-      queue.pop_front();
-      if (in_zone == options.max_zone_panels) ++zone, in_zone = 0;
-      ++in_zone;
-      result.zone[f] = zone;
-      result.order.push_back(f);
-      result.sequence[f] = static_cast<int>(result.order.size());
-      int placed_neighbours = 0;
-      for (int k = 0; k < 3; ++k) {
-        const int g = topology.face_neighbours(f, k);
-        if (g < 0) continue;
-        if (result.sequence[g] > 0 && g != f) ++placed_neighbours;
-        if (!queued[g]) {
-          queued[g] = 1;
-          queue.push_back(g);
+    // Zones are compact patches: each grows breadth-first from its seed, and the next seed is the
+    // placed region's neighbour nearest the start edge, so the work moves away from the support.
+    const std::vector<int> distance = distances_from(topology, start, face_count);
+    using Entry = std::pair<int, int>;  // distance from the start face, face
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> frontier;
+    frontier.push({0, start});
+    while (!frontier.empty()) {
+      const int seed = frontier.top().second;
+      frontier.pop();
+      if (placed[seed]) continue;
+      ++zone;
+      // Within a zone, the candidate with most placed neighbours goes first (ties: first found), so
+      // notches are filled as the patch grows instead of being left as pockets for later zones.
+      using Candidate = std::tuple<int, long, int>;  // −placed neighbours, order found, face
+      std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue;
+      long found = 0;
+      queue.push({-placed_count[seed], found++, seed});
+      std::vector<int> queued{seed};
+      in_zone[seed] = 1;
+      int size = 0;
+      while (!queue.empty() && size < options.max_zone_panels) {
+        const auto [minus_count, order, f] = queue.top();
+        queue.pop();
+        if (placed[f] || -minus_count != placed_count[f]) continue;  // placed, or a stale entry
+        place(f, zone);
+        ++size;
+        for (int k = 0; k < 3; ++k) {
+          const int g = topology.face_neighbours(f, k);
+          if (g < 0 || placed[g]) continue;
+          ++placed_count[g];
+          frontier.push({distance[g], g});
+          if (!in_zone[g]) in_zone[g] = 1, queued.push_back(g);
+          queue.push({-placed_count[g], found++, g});
         }
       }
-      result.is_closing[f] = placed_neighbours == 3;
+      for (const int f : queued) in_zone[f] = 0;
     }
   }
   return result;

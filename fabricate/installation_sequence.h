@@ -20,14 +20,16 @@ struct InstallationSequence {
 };
 
 /// The order a site would install in: each connected component starts at its supported boundary
-/// edge — the lowest edge (least mean z of its ends; ties by face, then corner) of the boundary
-/// loop with the lowest mean z — and grows breadth-first over edge adjacency from the face on it,
-/// neighbours in corner order. So every panel but a component's first has an already placed
-/// neighbour (contiguous growth), and the work moves away from the start edge instead of closing in
-/// from the whole boundary. A closed component starts from its lowest face (least centroid z, ties
-/// by index). Zones are runs of at most max_zone_panels consecutive panels, a new one at each
-/// component; they do not change the order. Deterministic. Precondition: topology built from
-/// mesh; throws InvalidInput when max_zone_panels < 1.
+/// edge — the lowest edge (least mean z of its ends; ties by face index) of the boundary loop with
+/// the lowest mean z — or, when closed, at its lowest face (least centroid z, ties by index). It is
+/// laid in zones, compact patches of at most max_zone_panels panels, each grown from its seed over
+/// edge adjacency, the candidate with most placed neighbours first (ties: the first found, so
+/// breadth-first, neighbours in corner order); the next zone's seed is the unplaced
+/// neighbour of the placed panels nearest the start face (breadth-first distance; ties by index).
+/// So every panel but a component's first has an already placed neighbour (contiguous growth) and
+/// the work moves away from the start edge instead of closing in from the whole boundary. Panels
+/// whose three neighbours were all placed first are marked closing. Deterministic. Precondition:
+/// topology built from mesh; throws InvalidInput when max_zone_panels < 1.
 InstallationSequence installation_sequence(const Mesh& mesh, const Topology& topology,
                                            const InstallationSequenceOptions& options = {});
 
