@@ -107,7 +107,9 @@ void write_header(DL_Dxf& dxf, DL_WriterA& dw, const std::array<double, 4>& exte
   dw.sectionEnd();
 }
 
-void write_tables(DL_Dxf& dxf, DL_WriterA& dw, bool r2000) {
+std::string dimension_block(size_t i);
+
+void write_tables(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing, bool r2000) {
   dw.sectionTables();
   dxf.writeVPort(dw);
 
@@ -138,59 +140,89 @@ void write_tables(DL_Dxf& dxf, DL_WriterA& dw, bool r2000) {
   dxf.writeDimStyle(dw, 2.5, 1.25, 0.625, 0.625, 2.5);
   if (r2000) {
     dxf.writeBlockRecord(dw);  // *Model_Space, *Paper_Space, *Paper_Space0
+    for (size_t i = 0; i < drawing.dimensions().size(); ++i) dxf.writeBlockRecord(dw, dimension_block(i));
     dw.tableEnd();
   }
   dw.sectionEnd();
 }
 
-void write_blocks(DL_Dxf& dxf, DL_WriterA& dw, bool r2000) {
+void write_dimension_blocks(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing);
+
+void write_blocks(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing, bool r2000) {
   dw.sectionBlocks();
   if (r2000)
     for (const char* name : {"*Model_Space", "*Paper_Space", "*Paper_Space0"}) {
       dxf.writeBlock(dw, DL_BlockData(name, 0, 0.0, 0.0, 0.0));
       dxf.writeEndBlock(dw, name);
     }
+  write_dimension_blocks(dxf, dw, drawing);
   dw.sectionEnd();
 }
 
-void write_entities(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing) {
+void write_path(DL_Dxf& dxf, DL_WriterA& dw, const DrawPath& path) {
+  const DL_Attributes attrib = attributes(path.layer);
+  if (path.points.size() == 2 && !path.closed) {
+    const auto& a = path.points[0];
+    const auto& b = path.points[1];
+    dxf.writeLine(dw, DL_LineData(a.x(), a.y(), 0.0, b.x(), b.y(), 0.0), attrib);
+    return;
+  }
+  dxf.writePolyline(dw, DL_PolylineData(static_cast<int>(path.points.size()), 0, 0, path.closed ? 1 : 0),
+                    attrib);
+  for (const auto& p : path.points) dxf.writeVertex(dw, DL_VertexData(p.x(), p.y(), 0.0, 0.0));
+  dxf.writePolylineEnd(dw);
+}
+
+void write_text(DL_Dxf& dxf, DL_WriterA& dw, const DrawText& text) {
+  const int h_justification = text.align == TextAlign::left ? 0 : text.align == TextAlign::centre ? 1 : 2;
+  const auto& p = text.position;
+  dxf.writeText(dw,
+                DL_TextData(p.x(), p.y(), 0.0, p.x(), p.y(), 0.0, text.height_mm, 1.0, 0, h_justification, 0,
+                            text.text, "Standard", text.angle_deg * std::numbers::pi / 180.0),
+                attributes(text.layer));
+}
+
+std::string dimension_block(size_t i) { return "*D" + std::to_string(i + 1); }
+
+// An aligned DIMENSION (70 = 1 aligned + 32: its block belongs to it alone) whose geometry block
+// *Dn holds the lines and text drawn for it, so every reader shows the same picture and CAD can
+// re-dimension from the points. Written group by group: dxflib's writeDimAligned leaves the
+// block name out (readers then drop the entity) and writes uninitialised values in 74/75.
+void write_dimension(DL_WriterA& dw, const DrawDimension& dim, size_t i, bool r2000) {
+  dw.entity("DIMENSION");
+  if (r2000) dw.dxfString(100, "AcDbEntity");
+  dw.dxfString(8, draw_layer_name(dim.layer));
+  if (r2000) dw.dxfString(100, "AcDbDimension");
+  dw.dxfString(2, dimension_block(i));
+  dw.coord(10, dim.line_point.x(), dim.line_point.y());
+  dw.coord(11, dim.text_point.x(), dim.text_point.y());
+  dw.dxfInt(70, 33);
+  dw.dxfString(1, dim.text);
+  dw.dxfString(3, "Standard");
+  if (r2000) dw.dxfString(100, "AcDbAlignedDimension");
+  dw.coord(13, dim.a.x(), dim.a.y());
+  dw.coord(14, dim.b.x(), dim.b.y());
+}
+
+void write_dimension_blocks(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing) {
+  for (size_t i = 0; i < drawing.dimensions().size(); ++i) {
+    const std::string name = dimension_block(i);
+    dxf.writeBlock(dw, DL_BlockData(name, 1, 0.0, 0.0, 0.0));
+    for (const DrawPath& path : drawing.paths())
+      if (path.dimension == static_cast<int>(i)) write_path(dxf, dw, path);
+    for (const DrawText& text : drawing.texts())
+      if (text.dimension == static_cast<int>(i)) write_text(dxf, dw, text);
+    dxf.writeEndBlock(dw, name);
+  }
+}
+
+void write_entities(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing, bool r2000) {
   dw.sectionEntities();
-  for (const DrawPath& path : drawing.paths()) {
-    if (path.dimension >= 0) continue;  // drawn by its DIMENSION entity
-    const DL_Attributes attrib = attributes(path.layer);
-    if (path.points.size() == 2 && !path.closed) {
-      const auto& a = path.points[0];
-      const auto& b = path.points[1];
-      dxf.writeLine(dw, DL_LineData(a.x(), a.y(), 0.0, b.x(), b.y(), 0.0), attrib);
-      continue;
-    }
-    dxf.writePolyline(
-        dw, DL_PolylineData(static_cast<int>(path.points.size()), 0, 0, path.closed ? 1 : 0),
-        attrib);
-    for (const auto& p : path.points) dxf.writeVertex(dw, DL_VertexData(p.x(), p.y(), 0.0, 0.0));
-    dxf.writePolylineEnd(dw);
-  }
-  for (const DrawDimension& dim : drawing.dimensions()) {
-    // Aligned (70 = 1), text centred on its middle point (71 = 5), the text given as an override
-    // so that it reads like the SVG's ("l0 800.0"); readers draw the lines from the points.
-    dxf.writeDimAligned(dw,
-                        DL_DimensionData(dim.line_point.x(), dim.line_point.y(), 0.0, dim.text_point.x(),
-                                         dim.text_point.y(), 0.0, 1, 5, 1, 1.0, dim.text, "Standard",
-                                         dim.text_angle_deg),
-                        DL_DimAlignedData(dim.a.x(), dim.a.y(), 0.0, dim.b.x(), dim.b.y(), 0.0), attributes(dim.layer));
-  }
-  for (const DrawText& text : drawing.texts()) {
-    if (text.dimension >= 0) continue;
-    const int h_justification = text.align == TextAlign::left     ? 0
-                                : text.align == TextAlign::centre ? 1
-                                                                  : 2;
-    const auto& p = text.position;
-    dxf.writeText(
-        dw,
-        DL_TextData(p.x(), p.y(), 0.0, p.x(), p.y(), 0.0, text.height_mm, 1.0, 0, h_justification,
-                    0, text.text, "Standard", text.angle_deg * std::numbers::pi / 180.0),
-        attributes(text.layer));
-  }
+  for (const DrawPath& path : drawing.paths())
+    if (path.dimension < 0) write_path(dxf, dw, path);
+  for (size_t i = 0; i < drawing.dimensions().size(); ++i) write_dimension(dw, drawing.dimensions()[i], i, r2000);
+  for (const DrawText& text : drawing.texts())
+    if (text.dimension < 0) write_text(dxf, dw, text);
   dw.sectionEnd();
 }
 
@@ -207,9 +239,9 @@ void write_dxf_drawing(const Drawing& drawing, const std::filesystem::path& path
   version_only.reset();
   StringWriter dw(code);
   write_header(dxf, dw, drawing.extent(), r2000);
-  write_tables(dxf, dw, r2000);
-  write_blocks(dxf, dw, r2000);
-  write_entities(dxf, dw, drawing);
+  write_tables(dxf, dw, drawing, r2000);
+  write_blocks(dxf, dw, drawing, r2000);
+  write_entities(dxf, dw, drawing, r2000);
   if (r2000) {
     dxf.writeObjects(dw);
     dxf.writeObjectsEnd(dw);
