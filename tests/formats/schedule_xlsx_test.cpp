@@ -70,7 +70,7 @@ TEST_F(ScheduleXlsx, openpyxl_finds_every_sheet_with_frozen_header_and_id_column
   std::vector<std::string> names;
   for (const json& s : (*book_)["sheets"]) names.push_back(s["name"]);
   EXPECT_EQ(names, (std::vector<std::string>{"Summary", "Types", "Panels", "Joints", "Nodes", "Members",
-                                             "Cutting"}));
+                                             "Cutting", "Legend"}));
   const Package& p = *package_;
   const std::map<std::string, size_t> rows = {{"Types", p.types.size()},   {"Panels", p.panels.size()},
                                               {"Joints", p.joints.size()}, {"Nodes", p.nodes.size()},
@@ -90,6 +90,36 @@ TEST_F(ScheduleXlsx, openpyxl_finds_every_sheet_with_frozen_header_and_id_column
                              "Centroid X [mm]", "Normal Z [-]", "Quaternion W [-]", "Area [m²]", "Weight [kg]",
                              "Neighbours", "Worst joint", "Status"})
     column(panels, header);
+}
+
+TEST_F(ScheduleXlsx, every_sheet_prints_landscape_one_page_wide_with_its_header_row_repeated) {
+  ASSERT_FALSE(book_->is_null());
+  for (const json& s : (*book_)["sheets"]) {
+    SCOPED_TRACE(s["name"].get<std::string>());
+    EXPECT_EQ(s["orientation"], "landscape");
+    EXPECT_EQ(s["paper_size"], 9);  // A4
+    EXPECT_TRUE(s["fit_to_page"].get<bool>());
+    // libxlsxwriter leaves out fitToWidth="1", the OOXML default; openpyxl then reads null.
+    EXPECT_TRUE(s["fit_to_width"].is_null() || s["fit_to_width"] == 1) << s["fit_to_width"];
+    EXPECT_EQ(s["fit_to_height"], 0);  // as many pages down as it takes
+    EXPECT_EQ(s["print_title_rows"], "$1:$1");
+    EXPECT_EQ(s["header_left"], package_->job.project_name);
+  }
+}
+
+TEST_F(ScheduleXlsx, the_legend_explains_every_column_code_and_the_mirror_policy) {
+  ASSERT_FALSE(book_->is_null());
+  const json* legend = sheet(*book_, "Legend");
+  ASSERT_NE(legend, nullptr);
+  std::string text;
+  for (const json& row : (*legend)["rows"])
+    for (const json& cell : row) text += cell.is_string() ? cell.get<std::string>() + "\n" : "";
+  for (const char* code : {"Zone", "Sequence", "Face", "Hand", "Status", "Units", "Mirror policy", "--no-mirror"})
+    EXPECT_NE(text.find(code), std::string::npos) << code;
+  for (const json& s : (*book_)["sheets"])
+    for (const json& row : s["rows"])
+      for (const json& cell : row)
+        if (cell.is_string()) EXPECT_EQ(cell.get<std::string>().find("fabricate/"), std::string::npos) << cell;
 }
 
 TEST_F(ScheduleXlsx, numbers_are_numbers_and_every_fractional_column_names_its_unit) {

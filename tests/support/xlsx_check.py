@@ -1,5 +1,6 @@
 """Reads a workbook with openpyxl (Debian's /usr/bin/python3) and prints one JSON object:
-  sheets: [{name, max_row, max_column, freeze_panes, auto_filter, tables, headers, rows}]
+  sheets: [{name, max_row, max_column, freeze_panes, auto_filter, tables, orientation, paper_size,
+            fit_to_page, fit_to_width, fit_to_height, print_title_rows, header_left, headers, rows}]
     rows: the data rows below the header as cached values (data_only=True)
   formulas: [{sheet, cell, formula, cached, evaluated}] for every formula cell; `evaluated` is
     this script's own evaluation of the formula over the cached cell values (SUM, COUNTA, COUNTIF,
@@ -107,6 +108,13 @@ for sheet in formulas_book.worksheets:
         "freeze_panes": sheet.freeze_panes,
         "auto_filter": sheet.auto_filter.ref,
         "tables": len(sheet.tables),
+        "orientation": sheet.page_setup.orientation,
+        "paper_size": sheet.page_setup.paperSize,
+        "fit_to_page": bool(sheet.sheet_properties.pageSetUpPr and sheet.sheet_properties.pageSetUpPr.fitToPage),
+        "fit_to_width": sheet.page_setup.fitToWidth,
+        "fit_to_height": sheet.page_setup.fitToHeight,
+        "print_title_rows": sheet.print_title_rows,
+        "header_left": sheet.oddHeader.left.text,
         "headers": headers,
         "rows": rows,
     })
