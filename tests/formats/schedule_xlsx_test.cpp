@@ -55,6 +55,7 @@ class ScheduleXlsx : public ::testing::Test {
  protected:
   void SetUp() override {
     package_ = std::make_unique<Package>(vault_package());
+    package_->job.issue_date = "2026-03-14";
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
     dir_ = testing::fresh_temp_dir("schedule_xlsx_" + name);
     write_schedule_xlsx((dir_ / "schedule.xlsx").string(), *package_);
@@ -120,6 +121,20 @@ TEST_F(ScheduleXlsx, the_legend_explains_every_column_code_and_the_mirror_policy
     for (const json& row : s["rows"])
       for (const json& cell : row)
         if (cell.is_string()) EXPECT_EQ(cell.get<std::string>().find("fabricate/"), std::string::npos) << cell;
+}
+
+// LibreOffice, headless, recomputes and saves the first sheet as CSV: the Summary opens without
+// repair and states the issue date and the counts.
+TEST_F(ScheduleXlsx, libreoffice_opens_it_and_reads_the_summary) {
+  const auto out = dir_ / "libreoffice";
+  const auto r = testing::run_command("soffice --headless --norestore -env:UserInstallation=file://" +
+                                      (dir_ / "lo-profile").string() + " --convert-to csv --outdir " +
+                                      testing::quoted(out) + " " + testing::quoted(dir_ / "schedule.xlsx"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = testing::read_file(out / "schedule.csv");
+  EXPECT_NE(csv.find("Issue date," + package_->job.issue_date), std::string::npos) << csv;
+  EXPECT_NE(csv.find("Panels," + std::to_string(package_->panels.size())), std::string::npos) << csv;
+  EXPECT_NE(csv.find("--no-mirror"), std::string::npos);
 }
 
 TEST_F(ScheduleXlsx, numbers_are_numbers_and_every_fractional_column_names_its_unit) {
