@@ -276,7 +276,20 @@ section.new-page { break-before: page; page-break-before: always; }
       << "<tr><th>Panels · types · joints</th><td><span data-key=\"panels\" data-value=\"" << a_.panels << "\">"
       << a_.panels << "</span> panels · <span data-key=\"types\" data-value=\"" << a_.types << "\">" << a_.types
       << "</span> types · <span data-key=\"joints\" data-value=\"" << a_.joints << "\">" << a_.joints
-      << "</span> joints</td></tr>\n</table>\n</header>\n";
+      << "</span> joints</td></tr>\n"
+      << "<tr><th>Mirror policy</th><td data-key=\"mirror_policy\">" << escape(mirror_policy()) << "</td></tr>\n"
+      << "</table>\n</header>\n";
+  }
+
+  // The same policy the drawings and the schedule state.
+  std::string mirror_policy() const {
+    int back = 0;
+    for (const PanelType& type : p_.types) back += type.back_count;
+    if (!p_.job.allow_mirror)
+      return "No turned-over panels: the run used --no-mirror; every panel is installed front face out.";
+    return std::to_string(back) + " of " + std::to_string(a_.panels) +
+           " panels are installed turned over (back face out). That is acceptable only for uncoated monolithic "
+           "glass; for coated, laminated or insulating glass re-run rationalize with --no-mirror.";
   }
 
   void banner(std::ostream& s) const {

@@ -61,6 +61,19 @@ TEST(ReportHtml, is_well_formed_and_self_contained) {
   }
 }
 
+TEST(ReportHtml, states_the_mirror_policy_and_the_option_that_avoids_turned_over_panels) {
+  Package package = vault_package();  // half its panels are turned over
+  const auto dir = testing::fresh_temp_dir("report_html_mirror");
+  written_report(dir / "report.html", package);
+  const std::string text = testing::file_bytes(dir / "report.html");
+  EXPECT_NE(text.find("uncoated monolithic glass"), std::string::npos);
+  EXPECT_NE(text.find("--no-mirror"), std::string::npos);
+  package.job.allow_mirror = false;
+  written_report(dir / "no_mirror.html", package);
+  EXPECT_NE(testing::file_bytes(dir / "no_mirror.html").find("every panel is installed front face out"),
+            std::string::npos);
+}
+
 TEST(ReportHtml, figures_carry_the_audit_summary_numbers) {
   const Package package = vault_package();
   const AuditSummary& a = package.audit;
