@@ -41,10 +41,38 @@ TEST(FabricateCommand, a_closing_package_passes_and_holds_every_file_of_the_desi
   ASSERT_EQ(result.exit_code, 0) << result.err;
   for (const char* name : {"surface.obj", "panels.csv", "types.csv", "rationalization.json", "joints.csv",
                            "nodes.csv", "members.csv", "audit.json", "assembly.glb", "schedule.xlsx",
-                           "report.html", "drawings/T01.svg", "drawings/T01.dxf"})
+                           "report.html", "drawings/T01.svg", "drawings/T01.dxf", "drawings/set.pdf"})
     EXPECT_TRUE(fs::is_regular_file(dir / "pkg" / name)) << name;
   EXPECT_TRUE(fs::is_directory(dir / "pkg" / "cutting"));
   EXPECT_NE(testing::read_file(dir / "pkg" / "audit.json").find("\"pass\": true"), std::string::npos);
+}
+
+TEST(FabricateCommand, the_project_file_fills_the_title_blocks_and_options_override_it) {
+  const fs::path dir = testing::fresh_temp_dir("fabricate_project_file");
+  const fs::path run = write_grid_run(dir / "run", 0.0);
+  std::ofstream(dir / "project.json") << R"({"project": "Winter Garden", "client": "City of Ghent",
+    "drawing_prefix": "WG", "revision": "B", "date": "2026-02-28", "drawn_by": "AB", "checked_by": "CD",
+    "glass_makeup": "10 mm toughened, uncoated"})";
+  const testing::CommandResult result =
+      run_tessella("fabricate " + testing::quoted(run) + " --project-file " + testing::quoted(dir / "project.json") +
+                   " --revision C --sheet-size A3 -o " + testing::quoted(dir / "pkg"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const fs::path pdf = dir / "pkg" / "drawings" / "set.pdf";
+  const auto info = testing::run_command("pdfinfo " + testing::quoted(pdf));
+  EXPECT_NE(info.out.find("(A3)"), std::string::npos) << info.out;
+  const auto text = testing::run_command("pdftotext -f 1 -l 1 " + testing::quoted(pdf) + " -").out;
+  for (const char* field : {"Winter Garden", "City of Ghent", "WG-001", "2026-02-28", "AB", "CD",
+                            "10 mm toughened, uncoated"})
+    EXPECT_NE(text.find(field), std::string::npos) << field;
+  EXPECT_NE(text.find("revision C"), std::string::npos) << "the option overrides the file";
+
+  std::ofstream(dir / "typo.json") << R"({"projet": "x"})";
+  const testing::CommandResult bad =
+      run_tessella("fabricate " + testing::quoted(run) + " --project-file " + testing::quoted(dir / "typo.json") +
+                   " -o " + testing::quoted(dir / "pkg-bad"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("projet"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "pkg-bad"));
 }
 
 TEST(FabricateCommand, a_failing_audit_exits_1_and_still_writes_the_package_marked_fail) {
