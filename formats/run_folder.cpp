@@ -160,8 +160,15 @@ void write_run_folder(const std::string& folder, const RunFolder& run) {
 
   std::vector<int> front(type_count, 0), back(type_count, 0);
   write_file_atomically(dir / "panels.csv", [&](std::ostream& out) {
-    for (size_t c = 0; c < kPanelColumns.size(); ++c) out << (c ? "," : "") << kPanelColumns[c];
-    out << ",hand,cx,cy,cz,nx,ny,nz,qw,qx,qy,qz,tx,ty,tz,area\n";
+    using internal::ColumnUnit;
+    std::vector<internal::UnitColumn> columns;
+    for (size_t c = 0; c < kPanelColumns.size(); ++c)
+      columns.push_back({kPanelColumns[c], c >= 3 ? ColumnUnit::length : ColumnUnit::none});
+    for (const char* name : {"hand", "cx", "cy", "cz", "nx", "ny", "nz", "qw", "qx", "qy", "qz", "tx", "ty", "tz", "area"})
+      columns.push_back({name, name[0] == 'c' || name[0] == 't' ? ColumnUnit::length
+                               : name[0] == 'a'                 ? ColumnUnit::area
+                                                                : ColumnUnit::none});
+    out << internal::units_header(columns, run.info.units) << '\n';
     for (long f = 0; f < face_count; ++f) {
       const int t = p.type_of_face[f];
       const Eigen::Matrix3d corners = panel_corner_rows(p, static_cast<int>(f));
@@ -180,8 +187,13 @@ void write_run_folder(const std::string& folder, const RunFolder& run) {
   for (long f = 0; f < face_count; ++f) ++(p.is_back[f] ? back : front)[p.type_of_face[f]];
 
   write_file_atomically(dir / "types.csv", [&](std::ostream& out) {
-    for (size_t c = 0; c < kTypeColumns.size(); ++c) out << (c ? "," : "") << kTypeColumns[c];
-    out << '\n';
+    std::vector<internal::UnitColumn> columns;
+    for (size_t c = 0; c < kTypeColumns.size(); ++c)  // x1 … l2 lengths, a0 … a2 angles, area
+      columns.push_back({kTypeColumns[c], c < 4 ? internal::ColumnUnit::none
+                                          : c < 10 ? internal::ColumnUnit::length
+                                          : c < 13 ? internal::ColumnUnit::angle
+                                                   : internal::ColumnUnit::area});
+    out << internal::units_header(columns, run.info.units) << '\n';
     for (int t = 0; t < type_count; ++t) {
       const CanonicalTriangle& shape = p.types[t];
       const Eigen::Matrix3d c = canonical_corners(shape);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "formats/atomic_output.h"
+#include "formats/internal/csv_table.h"
 
 namespace tessella {
 namespace {
@@ -72,8 +73,7 @@ void write_csv(const fs::path& path, const std::function<void(CsvOut&)>& rows) {
 
 void write_panels(const fs::path& path, const Package& package) {
   write_csv(path, [&](CsvOut& out) {
-    out << "panel_id,type_id,face,x0,y0,z0,x1,y1,z1,x2,y2,z2,hand,zone,sequence,cx,cy,cz,nx,ny,nz,"
-           "qw,qx,qy,qz,tx,ty,tz,area,max_joint_dev,node0,node1,node2,dc0,dc1,dc2,neighbours\n";
+    out << internal::units_header({{"panel_id"}, {"type_id"}, {"face"}, {"x0", internal::ColumnUnit::length}, {"y0", internal::ColumnUnit::length}, {"z0", internal::ColumnUnit::length}, {"x1", internal::ColumnUnit::length}, {"y1", internal::ColumnUnit::length}, {"z1", internal::ColumnUnit::length}, {"x2", internal::ColumnUnit::length}, {"y2", internal::ColumnUnit::length}, {"z2", internal::ColumnUnit::length}, {"hand"}, {"zone"}, {"sequence"}, {"cx", internal::ColumnUnit::length}, {"cy", internal::ColumnUnit::length}, {"cz", internal::ColumnUnit::length}, {"nx"}, {"ny"}, {"nz"}, {"qw"}, {"qx"}, {"qy"}, {"qz"}, {"tx", internal::ColumnUnit::length}, {"ty", internal::ColumnUnit::length}, {"tz", internal::ColumnUnit::length}, {"area", internal::ColumnUnit::area}, {"max_joint_dev", internal::ColumnUnit::length}, {"node0"}, {"node1"}, {"node2"}, {"dc0"}, {"dc1"}, {"dc2"}, {"neighbours"}}, package.job.units) << "\n";
     for (const Panel& panel : package.panels) {
       out << panel.id << ',' << package.types[panel.type].id << ',' << panel.face;
       for (int k = 0; k < 3; ++k)
@@ -96,7 +96,7 @@ void write_panels(const fs::path& path, const Package& package) {
 
 void write_types(const fs::path& path, const Package& package) {
   write_csv(path, [&](CsvOut& out) {
-    out << "type_id,count,front_count,back_count,x1,x2,y2,l0,l1,l2,a0,a1,a2,area,template_dev\n";
+    out << internal::units_header({{"type_id"}, {"count"}, {"front_count"}, {"back_count"}, {"x1", internal::ColumnUnit::length}, {"x2", internal::ColumnUnit::length}, {"y2", internal::ColumnUnit::length}, {"l0", internal::ColumnUnit::length}, {"l1", internal::ColumnUnit::length}, {"l2", internal::ColumnUnit::length}, {"a0", internal::ColumnUnit::angle}, {"a1", internal::ColumnUnit::angle}, {"a2", internal::ColumnUnit::angle}, {"area", internal::ColumnUnit::area}, {"template_dev", internal::ColumnUnit::length}}, package.job.units) << "\n";
     for (const PanelType& type : package.types) {
       out << type.id << ',' << type.count << ',' << type.front_count << ',' << type.back_count;
       for (double v : {type.shape.x1, type.shape.x2, type.shape.y2}) out.field(v);
@@ -111,7 +111,7 @@ void write_types(const fs::path& path, const Package& package) {
 
 void write_joints(const fs::path& path, const Package& package) {
   write_csv(path, [&](CsvOut& out) {
-    out << "joint_id,panel_a,panel_b,node_u,node_v,length,dev_u,dev_v,dev,gap,slip,step,status\n";
+    out << internal::units_header({{"joint_id"}, {"panel_a"}, {"panel_b"}, {"node_u"}, {"node_v"}, {"length", internal::ColumnUnit::length}, {"dev_u", internal::ColumnUnit::length}, {"dev_v", internal::ColumnUnit::length}, {"dev", internal::ColumnUnit::length}, {"gap", internal::ColumnUnit::length}, {"slip", internal::ColumnUnit::length}, {"step", internal::ColumnUnit::length}, {"status"}}, package.job.units) << "\n";
     for (const Joint& j : package.joints) {
       out << j.id << ',' << package.panels[j.panel_a].id << ',' << package.panels[j.panel_b].id << ',' << j.node_u
           << ',' << j.node_v;
@@ -124,7 +124,7 @@ void write_joints(const fs::path& path, const Package& package) {
 
 void write_nodes(const fs::path& path, const Package& package) {
   write_csv(path, [&](CsvOut& out) {
-    out << "node,x,y,z,valence,boundary,panels,members\n";
+    out << internal::units_header({{"node"}, {"x", internal::ColumnUnit::length}, {"y", internal::ColumnUnit::length}, {"z", internal::ColumnUnit::length}, {"valence"}, {"boundary"}, {"panels"}, {"members"}}, package.job.units) << "\n";
     for (const Node& node : package.nodes) {
       out << node.index;
       for (int i = 0; i < 3; ++i) out.field(node.position[i]);
@@ -139,7 +139,7 @@ void write_nodes(const fs::path& path, const Package& package) {
 
 void write_members(const fs::path& path, const Package& package) {
   write_csv(path, [&](CsvOut& out) {
-    out << "member_id,node_u,node_v,length,dihedral_deg,boundary,member_type\n";
+    out << internal::units_header({{"member_id"}, {"node_u"}, {"node_v"}, {"length", internal::ColumnUnit::length}, {"dihedral_deg"}, {"boundary"}, {"member_type"}}, package.job.units) << "\n";
     for (const Member& m : package.members) {
       out << m.id << ',' << m.node_u << ',' << m.node_v;
       out.field(m.length).field(m.dihedral_deg) << ',' << (m.is_boundary ? '1' : '0') << ',' << m.member_type;

@@ -19,9 +19,33 @@ void CsvTable::fail_at(size_t row, const std::string& problem) const {
   fail("line " + std::to_string(lines[row]) + ": " + problem);
 }
 
+std::string units_header(const std::vector<UnitColumn>& columns, LengthUnit units) {
+  const std::string length = unit_name(units);
+  std::string line;
+  for (const UnitColumn& c : columns) {
+    line += (line.empty() ? "" : ",") + std::string(c.name);
+    if (c.unit == ColumnUnit::length) line += "_" + length;
+    if (c.unit == ColumnUnit::area) line += "_" + length + "2";
+    if (c.unit == ColumnUnit::angle) line += "_deg";
+  }
+  return line;
+}
+
+std::string bare_column_name(const std::string& header) {
+  for (const char* unit : {"m", "mm", "cm", "in", "ft", "m2", "mm2", "cm2", "in2", "ft2", "deg"}) {
+    const std::string suffix = std::string("_") + unit;
+    if (header.size() > suffix.size() && header.compare(header.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return header.substr(0, header.size() - suffix.size());
+  }
+  return header;
+}
+
 int CsvTable::find_column(const std::string& name) const {
   const auto it = std::find(header.begin(), header.end(), name);
-  return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  if (it != header.end()) return static_cast<int>(it - header.begin());
+  for (size_t c = 0; c < header.size(); ++c)
+    if (bare_column_name(header[c]) == name) return static_cast<int>(c);
+  return -1;
 }
 
 int CsvTable::column(const std::string& name) const {
@@ -126,7 +150,7 @@ CsvTable read_csv_table(const std::filesystem::path& path) {
 void require_leading_columns(const CsvTable& table, const std::vector<const char*>& columns) {
   for (size_t c = 0; c < columns.size(); ++c) {
     if (c >= table.header.size()) table.fail(std::string("missing column ") + columns[c]);
-    if (table.header[c] != columns[c])
+    if (table.header[c] != columns[c] && bare_column_name(table.header[c]) != columns[c])
       table.fail("column " + std::to_string(c + 1) + " is " + shown(table.header[c]) + ", expected '" + columns[c] + "'");
   }
 }

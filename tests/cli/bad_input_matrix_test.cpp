@@ -248,10 +248,12 @@ std::vector<Case> folder_cases(const std::string& f) {
   const auto panels = [spoil](std::function<void(std::vector<std::vector<std::string>>&)> edit) {
     return spoil([edit](const fs::path& folder) { edit_csv(folder / "panels.csv", edit); });
   };
-  // Column index by header name.
+  // Column index by header name, with or without the unit suffix of the CSV unit policy.
   const auto column = [](const std::vector<std::vector<std::string>>& rows, const std::string& name) {
     const auto& header = rows.at(0);
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+    for (std::size_t c = 0; c < header.size(); ++c)
+      if (header[c] == name || header[c].rfind(name + "_", 0) == 0) return c;
+    return header.size();
   };
   const std::string p = "@" + f + "/panels.csv";
   std::vector<Case> cases = {

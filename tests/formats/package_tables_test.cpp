@@ -179,7 +179,7 @@ TEST(PackageTables, joints_csv_has_the_contract_header_and_one_row_per_interior_
   std::ifstream in(dir / "joints.csv");
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header, "joint_id,panel_a,panel_b,node_u,node_v,length,dev_u,dev_v,dev,gap,slip,step,status");
+  EXPECT_EQ(header, "joint_id,panel_a,panel_b,node_u,node_v,length_m,dev_u_m,dev_v_m,dev_m,gap_m,slip_m,step_m,status");
   int rows = 0;
   for (std::string line; std::getline(in, line);) ++rows;
   EXPECT_EQ(rows, static_cast<int>(package.joints.size()));

@@ -150,13 +150,14 @@ TEST(RunFolder, writing_is_deterministic_and_names_types_in_section_5_order) {
   // h = 0.5 has 14 (T01), h = 0.8 has 10 (T02).
   const std::vector<std::string> types = lines_of(first / "types.csv");
   ASSERT_EQ(types.size(), 4u);
-  EXPECT_EQ(types[0], "type_id,count,front_count,back_count,x1,x2,y2,l0,l1,l2,a0,a1,a2,area");
+  // The unit policy: lengths in the model unit, areas in its square, angles in degrees.
+  EXPECT_EQ(types[0], "type_id,count,front_count,back_count,x1_m,x2_m,y2_m,l0_m,l1_m,l2_m,a0_deg,a1_deg,a2_deg,area_m2");
   EXPECT_EQ(fields_of(types[1])[0], "T03");
   EXPECT_EQ(fields_of(types[1])[1], "6");
   EXPECT_EQ(fields_of(types[2])[0], "T01");
   EXPECT_EQ(fields_of(types[3])[0], "T02");
   const std::vector<std::string> panels = lines_of(first / "panels.csv");
-  EXPECT_EQ(panels[0].rfind("panel_id,type_id,face,x0,y0,z0,x1,y1,z1,x2,y2,z2,hand,", 0), 0u);
+  EXPECT_EQ(panels[0].rfind("panel_id,type_id,face,x0_m,y0_m,z0_m,x1_m,y1_m,z1_m,x2_m,y2_m,z2_m,hand,", 0), 0u);
   EXPECT_EQ(panels.size(), 30u + 1u);
 }
 
