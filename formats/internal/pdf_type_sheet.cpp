@@ -41,18 +41,13 @@ struct Column {
   }
 };
 
-}  // namespace
-
-std::string draw_type_sheet(Canvas& canvas, const SetContext& set, int t) {
-  const Package& package = set.package;
-  const JobInfo& job = package.job;
-  const PanelType& type = package.types[t];
+// The type at the largest standard scale that fits the left 60 % of the drawing area with 34 mm of
+// paper around it for the two dimension chains: fill, nominal and cut outlines, both chains,
+// corner names, angles and the etched front-face mark. Returns the scale 1:n.
+int draw_type_outline(Canvas& canvas, const SetContext& set, int t, double text_mm) {
+  const PanelType& type = set.package.types[t];
   const CutTriangle& cut = set.plan.types[t].cut;
   const auto& nominal = cut.nominal_mm;
-  const bool large = set.format.width_mm > 600;
-  const double text_mm = large ? 3.0 : 2.4;
-
-  // The drawing: left 60 % of the area, 30 mm of paper kept around it for the two dimension chains.
   const double room_w = 0.6 * set.area_w, room_h = set.area_h;
   const double margin = 34.0;
   double min_x = 1e300, max_x = -1e300, min_y = 1e300, max_y = -1e300;
@@ -95,6 +90,21 @@ std::string draw_type_sheet(Canvas& canvas, const SetContext& set, int t) {
   canvas.arrow(centre + PaperPoint(-8 * e01.x(), 3 - 8 * e01.y()), centre + PaperPoint(8 * e01.x(), 3 + 8 * e01.y()), 0.4,
                blue);
   canvas.text(centre + PaperPoint(0, 3.0 + 1.3 * text_mm), 0.8 * text_mm, "etch, front face", Anchor::centre, false, blue);
+
+  return scale;
+}
+
+}  // namespace
+
+std::string draw_type_sheet(Canvas& canvas, const SetContext& set, int t) {
+  const Package& package = set.package;
+  const JobInfo& job = package.job;
+  const PanelType& type = package.types[t];
+  const CutTriangle& cut = set.plan.types[t].cut;
+  const auto& nominal = cut.nominal_mm;
+  const bool large = set.format.width_mm > 600;
+  const double text_mm = large ? 3.0 : 2.4;
+  const int scale = draw_type_outline(canvas, set, t, text_mm);
 
   // Right column: quantities, sizes, glass, face and hand.
   Column col{canvas, set.area_x + 0.62 * set.area_w, set.area_y + 2 * text_mm, 0.38 * set.area_w, text_mm};

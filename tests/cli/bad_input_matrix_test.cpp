@@ -298,7 +298,7 @@ std::vector<Case> folder_cases(const std::string& f) {
        {p, "'1.5abc'"}},
       {"nan_corner", f, panels([column](auto& rows) { rows[1][column(rows, "z1")] = "nan"; }), {p, "'nan'"}},
       {"huge_number", f, panels([column](auto& rows) { rows[1][column(rows, "x0")] = std::string(1'000'000, '9'); }),
-       {p, "column x0 is not a finite number ('99999999", "(1000000 characters)"}},
+       {p, "column x0_m is not a finite number ('99999999", "(1000000 characters)"}},
       {"empty_panels_csv", f, spoil([](const fs::path& folder) { write_file(folder / "panels.csv", ""); }),
        {p, "empty"}},
       {"utf16_panels_csv", f,

@@ -105,9 +105,16 @@ void check_sheets(const Package& package, const CuttingPlan& plan, const std::fi
 
       std::vector<Tri> parts;
       std::vector<std::pair<std::string, Eigen::Vector2d>> labels;
+      std::vector<Eigen::Vector2d> etched;
+      std::string label_text;
       bool sheet_outline = false;
       for (const auto& e : dxf["entities"]) {
         const auto points = entity_points(e);
+        if (e["layer"] == "ETCH") {
+          EXPECT_NE(e["type"], "TEXT") << "etching is strokes: machines ignore TEXT";
+          etched.insert(etched.end(), points.begin(), points.end());
+        }
+        if (e["layer"] == "LABEL" && e["type"] == "TEXT") label_text += e["text"].get<std::string>() + "\n";
         if (e["layer"] == "CUT") {
           ASSERT_NE(e["type"], "TEXT");
           ASSERT_TRUE(e["closed"].get<bool>());
@@ -143,6 +150,20 @@ void check_sheets(const Package& package, const CuttingPlan& plan, const std::fi
           EXPECT_GE(testing::draw_triangle_distance(parts[i], parts[j]), kerf - tol_mm)
               << "parts " << i << ", " << j;
       }
+      // Every part carries its etched ID, inside it; the face note matches the parts' hands.
+      for (const auto& part : parts) {
+        int inside_part = 0;
+        for (const auto& p : etched) inside_part += inside(part, p) ? 1 : 0;
+        EXPECT_GT(inside_part, 0) << "a part without etching";
+      }
+      for (const auto& p : etched) {
+        int holders = 0;
+        for (const auto& part : parts) holders += inside(part, p) ? 1 : 0;
+        EXPECT_EQ(holders, 1) << "etch point outside every part " << p.transpose();
+      }
+      int backs = 0;
+      for (const PlacedPart& part : tp.sheets[s - 1].parts) backs += part.is_back ? 1 : 0;
+      EXPECT_EQ(label_text.find("installed turned over") != std::string::npos, backs > 0) << label_text;
       // Each label sits inside exactly one part.
       for (const auto& [id, at] : labels) {
         ++labels_seen[id];
@@ -175,6 +196,34 @@ TEST(WriteCuttingPlans, sheets_read_back_with_every_panel_once_and_parts_kerf_ap
   for (const Panel& panel : package.panels)
     EXPECT_EQ(seen.count(panel.id) ? seen.at(panel.id) : 0, 1) << panel.id;
   EXPECT_EQ(seen.size(), package.panels.size());
+}
+
+TEST(WriteCuttingPlans, an_edge_trim_keeps_every_part_inside_the_trim_line) {
+  const Package package = testing::draw_sample_package();
+  const double trim = 25.0;
+  const CuttingPlan plan = cutting_plan(package, {.edge_margin_mm = trim});
+  const auto dir = fresh_temp_dir("WriteCuttingPlans.trim");
+  write_cutting_plans(package, plan, dir);
+  const double W = package.job.sheet_width_mm, H = package.job.sheet_height_mm;
+  for (const TypeCuttingPlan& tp : plan.types) {
+    EXPECT_EQ(tp.edge_margin_mm, trim);
+    const nlohmann::json dxf = testing::read_dxf_back(dir / (tp.type_id + "-sheet01.dxf"));
+    bool trim_line = false;
+    for (const auto& e : dxf["entities"]) {
+      const auto points = entity_points(e);
+      if (e["layer"] == "DIM" && points.size() == 4)
+        trim_line = trim_line || ((points[0] - Eigen::Vector2d(trim, trim)).norm() < tol_mm &&
+                                  (points[2] - Eigen::Vector2d(W - trim, H - trim)).norm() < tol_mm);
+      if (e["layer"] != "CUT") continue;
+      for (const auto& p : points) {
+        EXPECT_GE(p.x(), trim - tol_mm);
+        EXPECT_GE(p.y(), trim - tol_mm);
+        EXPECT_LE(p.x(), W - trim + tol_mm);
+        EXPECT_LE(p.y(), H - trim + tol_mm);
+      }
+    }
+    EXPECT_TRUE(trim_line) << tp.type_id;
+  }
 }
 
 TEST(WriteCuttingPlans, r12_sheets_need_no_fixes) {

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <functional>
 #include <sstream>
 
@@ -94,6 +95,20 @@ void expect_rejected(const fs::path& dir, const std::string& file, const std::st
   }
 }
 
+TEST(RunFolder, folders_written_before_the_unit_policy_still_read) {
+  const fs::path dir = written_run("run_folder_bare_headers");
+  const RunFolder with_units = read_run_folder(dir.string());
+  for (const char* name : {"panels.csv", "types.csv"}) {  // headers as tessella wrote them before
+    std::vector<std::string> lines = lines_of(dir / name);
+    lines[0] = std::regex_replace(lines[0], std::regex("_(mm2|mm|deg)(,|$)"), "$2");
+    write_lines(dir / name, lines);
+  }
+  EXPECT_EQ(lines_of(dir / "types.csv")[0], "type_id,count,front_count,back_count,x1,x2,y2,l0,l1,l2,a0,a1,a2,area");
+  const RunFolder bare = read_run_folder(dir.string());
+  EXPECT_EQ(bare.panelization.panel_corners, with_units.panelization.panel_corners);
+  EXPECT_EQ(bare.panelization.type_of_face, with_units.panelization.type_of_face);
+}
+
 TEST(RunFolder, write_then_read_gives_the_same_panelization_and_info) {
   const RunFolder original = sample_run();
   const fs::path dir = written_run("run_folder_round_trip");
@@ -150,14 +165,15 @@ TEST(RunFolder, writing_is_deterministic_and_names_types_in_section_5_order) {
   // h = 0.5 has 14 (T01), h = 0.8 has 10 (T02).
   const std::vector<std::string> types = lines_of(first / "types.csv");
   ASSERT_EQ(types.size(), 4u);
-  // The unit policy: lengths in the model unit, areas in its square, angles in degrees.
-  EXPECT_EQ(types[0], "type_id,count,front_count,back_count,x1_m,x2_m,y2_m,l0_m,l1_m,l2_m,a0_deg,a1_deg,a2_deg,area_m2");
+  // The unit policy: lengths in the model unit (this run's is mm), areas in its square, angles in degrees.
+  EXPECT_EQ(types[0],
+            "type_id,count,front_count,back_count,x1_mm,x2_mm,y2_mm,l0_mm,l1_mm,l2_mm,a0_deg,a1_deg,a2_deg,area_mm2");
   EXPECT_EQ(fields_of(types[1])[0], "T03");
   EXPECT_EQ(fields_of(types[1])[1], "6");
   EXPECT_EQ(fields_of(types[2])[0], "T01");
   EXPECT_EQ(fields_of(types[3])[0], "T02");
   const std::vector<std::string> panels = lines_of(first / "panels.csv");
-  EXPECT_EQ(panels[0].rfind("panel_id,type_id,face,x0_m,y0_m,z0_m,x1_m,y1_m,z1_m,x2_m,y2_m,z2_m,hand,", 0), 0u);
+  EXPECT_EQ(panels[0].rfind("panel_id,type_id,face,x0_mm,y0_mm,z0_mm,x1_mm,y1_mm,z1_mm,x2_mm,y2_mm,z2_mm,hand,", 0), 0u);
   EXPECT_EQ(panels.size(), 30u + 1u);
 }
 
@@ -244,7 +260,7 @@ TEST(RunFolder, rejects_unknown_types_bad_numbers_and_mismatched_counts) {
     fields[7] = "1.0abc";
     lines[2] = joined(fields);
   });
-  expect_rejected(bad_number, "panels.csv", "line 3: column y1 is not a finite number");
+  expect_rejected(bad_number, "panels.csv", "line 3: column y1_mm is not a finite number");
 
   const fs::path face_range = written_run("run_folder_face_range");
   edit_lines(face_range / "panels.csv", [](std::vector<std::string>& lines) {
