@@ -189,6 +189,10 @@ Drawing type_drawing(const Package& package, const PanelType& type, const CutTri
   for (const auto& text : id_lines(front)) line("  " + text, th);
   line("Back panels (" + std::to_string(back.size()) + "), turned over:", th);
   for (const auto& text : id_lines(back)) line("  " + text, th);
+  line(job.allow_mirror ? "Mirror policy: turned-over panels only for uncoated monolithic glass; else rationalize with "
+                          "--no-mirror"
+                        : "Mirror policy: no turned-over panels (the run used --no-mirror)",
+       th);
 
   y -= 0.5 * th;
   const double top = y;

@@ -173,6 +173,12 @@ void check_sheets(const Package& package, const CuttingPlan& plan, const std::fi
       }
 
       EXPECT_EQ(testing::svg_dtd_errors(svg_path), "") << svg_path;
+      {  // cut lines about a pixel wide when the whole sheet fits a 1,500-pixel screen
+        const std::string svg_text = testing::read_file(svg_path);
+        std::smatch m;
+        ASSERT_TRUE(std::regex_search(svg_text, m, std::regex(R"re(<g id="CUT"[^>]*stroke-width="([0-9.]+)")re")));
+        EXPECT_GE(std::stod(m[1]), std::max(W, H) / 1500.0 - 1e-3);
+      }
       const nlohmann::json svg = testing::read_svg_back(svg_path);
       ASSERT_FALSE(svg.is_null());
       EXPECT_EQ(svg["cut_polygons"].size(), parts.size());

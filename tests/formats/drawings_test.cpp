@@ -139,6 +139,8 @@ void check_type_dxf(const Package& package, const PanelType& type,
             std::string::npos);
   EXPECT_NE(labels.find("Project: " + package.job.project_name), std::string::npos);
   EXPECT_NE(labels.find("Scale: 1:1"), std::string::npos);
+  EXPECT_NE(labels.find("Mirror policy:"), std::string::npos);
+  EXPECT_NE(labels.find("--no-mirror"), std::string::npos);
   EXPECT_NE(labels.find("tessella " + package.job.tool_version), std::string::npos);
   // Back panels are listed after the "Back panels" heading, front ones before it.
   const size_t back_heading = labels.find("Back panels (" + std::to_string(type.back_count) + ")");
