@@ -5,7 +5,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <map>
+#include <set>
+#include <vector>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -226,6 +230,44 @@ void write_entities(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing, bool r2
   dw.sectionEnd();
 }
 
+// dxflib's writeObjects writes its fixed OBJECTS section without owner handles (group 330), which
+// readers repair (ezdxf: 13 "invalid owner handle" fixes per file). Every object but the root
+// dictionary is owned by the dictionary that lists it (a 350 entry), so the owners are added
+// from those entries, each right after the object's own handle.
+std::string with_object_owners(const std::string& section) {
+  std::vector<std::pair<std::string, std::string>> pairs;  // group code line, value line
+  for (size_t at = 0; at < section.size();) {
+    const size_t code_end = section.find('\n', at);
+    if (code_end == std::string::npos) break;
+    const size_t value_end = section.find('\n', code_end + 1);
+    if (value_end == std::string::npos) break;
+    pairs.emplace_back(section.substr(at, code_end - at), section.substr(code_end + 1, value_end - code_end - 1));
+    at = value_end + 1;
+  }
+  const auto code = [](const std::string& line) { return std::atoi(line.c_str()); };
+  std::map<std::string, std::string> owner;
+  std::set<std::string> owned;  // objects that already name an owner (a 330 before their first 100;
+                                // a LAYOUT's later 330 is its block record, not its owner)
+  std::string current;
+  bool in_subclass = false;
+  for (const auto& [c, value] : pairs) {
+    if (code(c) == 0) current.clear(), in_subclass = false;
+    if (code(c) == 5) current = value;
+    if (code(c) == 100) in_subclass = true;
+    if (code(c) == 350 && !current.empty()) owner.emplace(value, current);
+    if (code(c) == 330 && !current.empty() && !in_subclass) owned.insert(current);
+  }
+  std::string out;
+  out.reserve(section.size() + 16 * owner.size());
+  for (const auto& [c, value] : pairs) {
+    out += c + "\n" + value + "\n";
+    if (code(c) != 5) continue;
+    const auto it = owner.find(value);
+    if (it != owner.end() && !owned.count(value)) out += "330\n" + it->second + "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 void write_dxf_drawing(const Drawing& drawing, const std::filesystem::path& path,
@@ -243,8 +285,10 @@ void write_dxf_drawing(const Drawing& drawing, const std::filesystem::path& path
   write_blocks(dxf, dw, drawing, r2000);
   write_entities(dxf, dw, drawing, r2000);
   if (r2000) {
+    const size_t objects = dw.text.size();
     dxf.writeObjects(dw);
     dxf.writeObjectsEnd(dw);
+    dw.text = dw.text.substr(0, objects) + with_object_owners(dw.text.substr(objects));
   }
   dw.dxfEOF();
   write_file_atomically(path, dw.text);

@@ -12,9 +12,8 @@ namespace tessella::internal {
 /// STYLE, VIEW, UCS, APPID, DIMSTYLE, BLOCK_RECORD; the model and paper space blocks; entities
 /// (LINE for two-point paths, LWPOLYLINE in R2000 or POLYLINE/VERTEX/SEQEND in R12, TEXT, and one
 /// aligned DIMENSION per DrawDimension with its geometry in an anonymous block *Dn), all BYLAYER;
-/// the OBJECTS section (R2000). ezdxf's audit finds no errors; on R2000 it re-owns the 13 objects of
-/// dxflib's fixed OBJECTS section (writeObjects writes no owner handles, code 202), which readers
-/// repair silently; R12 has no OBJECTS and audits with no fixes. R12 leaves out what R12 does not know (block records,
+/// the OBJECTS section (R2000: dxflib's fixed one, with the owner handles it leaves out written in).
+/// ezdxf recovers and audits both versions with no error and no fix. R12 leaves out what R12 does not know (block records,
 /// objects, *Model_Space blocks, $MEASUREMENT). Throws IoError naming `path` on failure.
 void write_dxf_drawing(const Drawing& drawing, const std::filesystem::path& path,
                        DxfVersion version);

@@ -93,13 +93,10 @@ void check_sheets(const Package& package, const CuttingPlan& plan, const std::fi
       SCOPED_TRACE(dxf_path.string());
       const nlohmann::json dxf = testing::read_dxf_back(dxf_path);
       ASSERT_FALSE(dxf.is_null());
-      EXPECT_TRUE(dxf["recover_errors"].empty() && dxf["audit_errors"].empty());
-      for (const char* list : {"recover_fixes", "audit_fixes"}) {
-        if (r12) {
-          EXPECT_TRUE(dxf[list].empty()) << dxf[list].dump();
-        }
-        for (const auto& fix : dxf[list]) EXPECT_EQ(fix["code"], 202) << fix.dump();
-      }
+      EXPECT_EQ(dxf["version"], r12 ? "AC1009" : "AC1015");
+      // No error and no fix in either version (R2000: the OBJECTS owners are written in).
+      for (const char* list : {"recover_errors", "audit_errors", "recover_fixes", "audit_fixes"})
+        EXPECT_TRUE(dxf[list].empty()) << list << ": " << dxf[list].dump();
       EXPECT_EQ(dxf["insunits"], 4);
       for (const auto& problem : testing::dxf_hygiene_problems(dxf)) ADD_FAILURE() << problem;
 

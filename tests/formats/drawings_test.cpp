@@ -62,16 +62,11 @@ std::string all_texts(const nlohmann::json& dxf, const std::string& layer) {
   return s;
 }
 
-void expect_fixes_only_owner_handles(const nlohmann::json& dxf, bool r12) {
-  EXPECT_TRUE(dxf["recover_errors"].empty()) << dxf["recover_errors"].dump();
-  EXPECT_TRUE(dxf["audit_errors"].empty()) << dxf["audit_errors"].dump();
-  for (const char* list : {"recover_fixes", "audit_fixes"}) {
-    if (r12) {
-      EXPECT_TRUE(dxf[list].empty()) << list << ": " << dxf[list].dump();
-    }
-    for (const auto& fix : dxf[list])  // dxflib's fixed OBJECTS section lacks owner handles (202)
-      EXPECT_EQ(fix["code"], 202) << list << ": " << fix.dump();
-  }
+// ezdxf recovers and audits the file without an error or a fix, R2000 and R12 alike (the owners of
+// dxflib's OBJECTS section are written in, draw_dxf.h).
+void expect_clean_audit(const nlohmann::json& dxf) {
+  for (const char* list : {"recover_errors", "audit_errors", "recover_fixes", "audit_fixes"})
+    EXPECT_TRUE(dxf[list].empty()) << list << ": " << dxf[list].dump();
 }
 
 void check_type_dxf(const Package& package, const PanelType& type,
@@ -80,7 +75,7 @@ void check_type_dxf(const Package& package, const PanelType& type,
   const nlohmann::json dxf = testing::read_dxf_back(path);
   ASSERT_FALSE(dxf.is_null());
   EXPECT_EQ(dxf["version"], r12 ? "AC1009" : "AC1015");
-  expect_fixes_only_owner_handles(dxf, r12);
+  expect_clean_audit(dxf);
   EXPECT_EQ(dxf["insunits"], 4);
   if (!r12) {
     EXPECT_EQ(dxf["measurement"], 1);
