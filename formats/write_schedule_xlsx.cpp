@@ -493,9 +493,10 @@ class ScheduleWriter {
         {"Front / Back", "Types, Cutting", "How many panels of the type are installed front face out / turned "
                                            "over."},
         {"Mirror policy", "all", mirror_policy_text()},
-        {"Zone", "Panels", "Installation zone, from 1: runs of at most " + std::to_string(zone_limit()) +
-                               " consecutive panels of the sequence; zone 1 starts at the supported edge "
-                               "(START Z1 on the key plans)."},
+        {"Zone", "Panels", "Installation zone, from 1: a compact patch of panels installed one after "
+                               "another (the largest here holds " + std::to_string(zone_limit()) +
+                               "); zone 1 starts at the supported edge, each zone's first panel is marked "
+                               "START Zn on the key plans (drawings/set.pdf)."},
         {"Sequence", "Panels", "Installation order over all panels, from 1. Every panel after a zone's first is "
                                "set against a panel already placed."},
         {"Face", "Panels", "Face index of the triangle in surface.obj (0-based), for software; not a face mark."},
