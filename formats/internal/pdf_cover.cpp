@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <set>
 
 #include "formats/internal/draw_model.h"
 #include "formats/internal/pdf_pages.h"
@@ -36,6 +37,9 @@ std::vector<ListRow> drawing_list(const SetContext& set) {
 
 std::vector<std::string> general_notes(const SetContext& set) {
   const JobInfo& job = set.package.job;
+  std::set<int> zones;
+  int closing = 0;
+  for (const Panel& panel : set.package.panels) zones.insert(panel.zone), closing += panel.is_closing ? 1 : 0;
   const AuditSummary& a = set.package.audit;
   const double mm = metres_per_unit(job.units) * 1000.0;
   return {
@@ -49,8 +53,9 @@ std::vector<std::string> general_notes(const SetContext& set) {
           " joints. Joint deviation max " + fixed(a.dev_max * mm, 2) + " mm against tolerance " +
           fixed(a.tolerance_absolute * mm, 2) + " mm: " + (a.pass ? "PASS" : "FAIL") + ".",
       mirror_policy(job),
-      "Installation: panels are placed in sequence order, zone by zone, starting at the supported edge "
-      "marked START on the key plans; every panel after a zone's first is set against a placed neighbour. "
+      "Installation: panels are placed in sequence order, in " + std::to_string(zones.size()) +
+          " zones, starting at the supported edge marked START Z1 on the key plans; every panel after the "
+          "first is set against a placed neighbour. " + std::to_string(closing) + " closing panels. "
       "Closing panels (marked *) are fitted between placed panels on all three sides: survey their openings "
       "before they are installed.",
       "Panel IDs Tnn-mmmm: type and number within the type in installation order; full schedule in "

@@ -108,6 +108,12 @@ TEST_F(ScheduleXlsx, every_sheet_prints_landscape_one_page_wide_with_its_header_
   }
 }
 
+TEST_F(ScheduleXlsx, the_document_date_is_the_issue_date) {
+  ASSERT_FALSE(book_->is_null());
+  EXPECT_EQ((*book_)["created"], "2026-03-14");
+  EXPECT_EQ(summary_value(*book_, "Issue date"), "2026-03-14");
+}
+
 TEST_F(ScheduleXlsx, the_legend_explains_every_column_code_and_the_mirror_policy) {
   ASSERT_FALSE(book_->is_null());
   const json* legend = sheet(*book_, "Legend");

@@ -96,7 +96,8 @@ def plain(value):
     return str(value)
 
 
-report = {"sheets": [], "formulas": []}
+created = formulas_book.properties.created
+report = {"sheets": [], "formulas": [], "created": created.strftime("%Y-%m-%d") if created else None}
 for sheet in formulas_book.worksheets:
     values = values_book[sheet.title]
     headers = [c.value for c in sheet[1]] if sheet.max_row >= 1 else []
