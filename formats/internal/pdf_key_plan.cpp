@@ -81,20 +81,32 @@ void north_arrow(Canvas& canvas, const PaperPoint& at) {
   canvas.text({at.x(), at.y() + 17}, 3.5, "N", Anchor::centre, true);
 }
 
-void panel_label(Canvas& canvas, const Package& package, int p, const PaperPoint& c, bool is_start) {
+// Inradius of a paper triangle, mm.
+double paper_inradius(const std::vector<PaperPoint>& t) {
+  const double a = (t[1] - t[0]).norm(), b = (t[2] - t[1]).norm(), c = (t[0] - t[2]).norm();
+  const Eigen::Vector2d e = t[1] - t[0], f = t[2] - t[0];
+  return a + b + c > 0 ? std::abs(e.x() * f.y() - e.y() * f.x()) / (a + b + c) : 0.0;
+}
+
+// The label of a panel whose incircle is smaller than the scale was chosen for is drawn smaller,
+// down to a 2.75 mm font (cap height 2 mm), so it overlaps its neighbours less.
+void panel_label(Canvas& canvas, const Package& package, int p, const PaperPoint& c, bool is_start,
+                 double inradius_mm) {
   const Panel& panel = package.panels[p];
-  canvas.text({c.x(), c.y() - 0.15}, id_text_mm, panel.id, Anchor::centre, true);
+  const double k = std::clamp(inradius_mm / 7.0, 2.75 / id_text_mm, 1.0);
+  const double id_text = k * id_text_mm, info_text = std::max(2.75, k * info_text_mm);
+  canvas.text({c.x(), c.y() - 0.15}, id_text, panel.id, Anchor::centre, true);
   // Sequence and face mark as two words a clear gap apart (a condensed space is narrower than what
   // text extraction takes for a word break).
   const std::string sequence = std::to_string(panel.sequence);
   const std::string mark = std::string(panel.is_back ? "B" : "F") + (panel.is_closing ? " *" : "");
-  const double gap = 0.6 * info_text_mm, w1 = canvas.text_width(sequence, info_text_mm),
-               w2 = canvas.text_width(mark, info_text_mm, true);
-  const double left = c.x() - 0.5 * (w1 + gap + w2), y = c.y() + 0.85 * id_text_mm + 0.3;
-  canvas.text({left, y}, info_text_mm, sequence);
-  canvas.text({left + w1 + gap, y}, info_text_mm, mark, Anchor::left, true, panel.is_back ? blue : black);
+  const double gap = 0.6 * info_text, w1 = canvas.text_width(sequence, info_text),
+               w2 = canvas.text_width(mark, info_text, true);
+  const double left = c.x() - 0.5 * (w1 + gap + w2), y = c.y() + 0.85 * id_text + 0.3;
+  canvas.text({left, y}, info_text, sequence);
+  canvas.text({left + w1 + gap, y}, info_text, mark, Anchor::left, true, panel.is_back ? blue : black);
   if (is_start)
-    canvas.text({c.x(), c.y() - 0.85 * id_text_mm - 0.4}, info_text_mm, "START Z" + std::to_string(panel.zone),
+    canvas.text({c.x(), c.y() - 0.85 * id_text - 0.4}, info_text, "START Z" + std::to_string(panel.zone),
                 Anchor::centre, true, red);
 }
 
@@ -137,7 +149,8 @@ void draw_key_tile(Canvas& canvas, const SetContext& set, int key_sheet) {
     if (package.panels[p].is_closing)
       canvas.stroke_polyline(paper_triangle(map, set.key.projected_mm[p]), true, 0.35, red);
     const auto it = starts.find(package.panels[p].zone);
-    panel_label(canvas, package, p, map(set.key.label_mm[p]), it != starts.end() && it->second == p);
+    panel_label(canvas, package, p, map(set.key.label_mm[p]), it != starts.end() && it->second == p,
+                paper_inradius(paper_triangle(map, set.key.projected_mm[p])));
   }
   canvas.reset_clip();
 
