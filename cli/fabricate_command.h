@@ -5,9 +5,14 @@
 
 #include "fabricate/package.h"
 
+namespace CLI {
+class App;
+}
+
 namespace tessella {
 
 /// `tessella fabricate RUN … -o PKG` (DESIGN.md §7). Lengths as text with a unit ("12mm").
+/// Options shared with `tessella run` are added to a command by add_fabrication_flags.
 struct FabricateOptions {
   std::string run_folder;
   std::string output;
@@ -24,6 +29,13 @@ struct FabricateOptions {
   std::string tolerance;                ///< empty: the run's own (rationalization.json)
   std::string joint_min;                ///< glass-to-glass joint width allowed; empty: half the joint
   std::string joint_max;                ///< …and at most; empty: one and a half times the joint
+  // Drawing set and title blocks; empty text: from the project file, or blank.
+  std::string sheet_size = "A1";        ///< A0, A1, A2 or A3 (landscape) for drawings/set.pdf
+  std::string project_file;             ///< JSON with title-block facts (read_project_file)
+  std::string client, revision, drawn_by, checked_by, drawing_prefix, glass_makeup;
+  std::string date;                     ///< YYYY-MM-DD; else the file's, SOURCE_DATE_EPOCH's or today's (UTC)
+  std::string sheet_trim = "0mm";       ///< clear border along stock-sheet edges
+  int zone_size = 100;                  ///< panels per installation zone
   int threads = 0;                      ///< TBB worker threads, 0: all cores; outputs do not depend on it
   bool quiet = false;
 };
@@ -45,6 +57,10 @@ FabricateResult run_fabricate(const FabricateOptions& options);
 /// InvalidInput.
 void check_fabricate_options(const FabricateOptions& options);
 
+/// The drawing-set and title-block flags (--sheet-size, --project-file, --client, --revision,
+/// --drawn-by, --checked-by, --drawing-prefix, --date, --glass-makeup, --sheet-trim, --zone-size).
+void add_drawing_set_flags(CLI::App& command, FabricateOptions& options);
+
 /// Settings of the exporters that are not part of the package data.
 struct ExportSettings {
   std::string dxf_version = "r2000";
@@ -52,10 +68,12 @@ struct ExportSettings {
   bool ifc = true;
   double member_width_mm = 60.0, member_depth_mm = 120.0;
   std::int64_t timestamp_unix = 0;  ///< assembly.ifc's FILE_NAME time stamp (SOURCE_DATE_EPOCH)
+  std::string sheet_size = "A1";
+  double sheet_trim_mm = 0.0;
 };
 
-/// Writes the package's drawings/, cutting/, assembly.glb, assembly.ifc (unless settings.ifc is
-/// false), schedule.xlsx and report.html into
+/// Writes the package's drawings/ (set.pdf and per type SVG + DXF), cutting/, assembly.glb,
+/// assembly.ifc (unless settings.ifc is false), schedule.xlsx and report.html into
 /// `folder` (the staging folder), schedule.xlsx beside the others on TBB's threads (each writer
 /// owns its files, so the bytes do not depend on the thread count). Throws what the writers throw.
 void write_package_exports(const std::filesystem::path& folder, const Package& package,

@@ -58,6 +58,7 @@ void add_run_command(CLI::App& app) {
   command->add_flag("--ifc,!--no-ifc", o->fabricate.ifc, "write assembly.ifc (IFC4; default on)");
   command->add_option("--member-section", o->fabricate.member_section, "member WIDTHxDEPTH in assembly.ifc")
       ->capture_default_str();
+  add_drawing_set_flags(*command, o->fabricate);
   command->add_option("--member-tolerance", o->fabricate.member_tolerance, "member length grouping")->capture_default_str();
   command->callback([o] {
     RationalizeCommandOptions r = o->rationalize;

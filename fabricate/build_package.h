@@ -15,6 +15,7 @@ struct PackageOptions {
   double surface_tolerance = 0.0;   ///< model units; 0: none stated
   /// Allowed glass-to-glass joint width, mm; negative: half and one and a half times the joint width.
   double joint_min_mm = -1.0, joint_max_mm = -1.0;
+  int max_zone_panels = 100;        ///< installation zone size (installation_sequence)
   JobInfo job = {};                 ///< copied into the package; job.units converts member_tolerance_mm
 };
 

@@ -1,7 +1,11 @@
 #include "fabricate/installation_sequence.h"
 
-#include <algorithm>
+#include <deque>
+#include <queue>
 #include <limits>
+#include <tuple>
+
+#include "core/errors.h"
 
 namespace tessella {
 namespace {
@@ -10,9 +14,9 @@ double centroid_z(const Mesh& mesh, int f) {
   return (mesh.V(mesh.F(f, 0), 2) + mesh.V(mesh.F(f, 1), 2) + mesh.V(mesh.F(f, 2), 2)) / 3.0;
 }
 
-// The seed faces of the not yet sequenced component with the lowest support: faces touching the
-// lowest boundary loop that still has unsequenced faces, or else the lowest unsequenced face.
-std::vector<int> support_faces(const Mesh& mesh, const Topology& topology,
+// The boundary loop with the lowest mean z among those that still touch an unplaced face, as a
+// per-vertex mark; all false when none does (the rest is closed).
+std::vector<char> support_loop(const Mesh& mesh, const Topology& topology,
                                const std::vector<std::vector<int>>& faces_at_vertex,
                                const std::vector<char>& done) {
   int best_loop = -1;
@@ -32,31 +36,59 @@ std::vector<int> support_faces(const Mesh& mesh, const Topology& topology,
       best_loop = l;
     }
   }
-  std::vector<int> seeds;
-  if (best_loop >= 0) {
-    for (int v : topology.boundary_loops[best_loop])
-      for (int f : faces_at_vertex[v])
-        if (!done[f]) seeds.push_back(f);
-    std::sort(seeds.begin(), seeds.end());
-    seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
-    return seeds;
-  }
-  // A closed component (or the rest of one): its lowest face. Reached only when no boundary loop
-  // touches an unsequenced face, so this face's whole component is closed.
-  int lowest = -1;
-  double lowest_z = std::numeric_limits<double>::infinity();
-  for (int f = 0; f < static_cast<int>(mesh.F.rows()); ++f)
-    if (!done[f] && centroid_z(mesh, f) < lowest_z) {
-      lowest_z = centroid_z(mesh, f);
-      lowest = f;
+  std::vector<char> on_loop(mesh.V.rows(), 0);
+  if (best_loop >= 0)
+    for (int v : topology.boundary_loops[best_loop]) on_loop[v] = 1;
+  return on_loop;
+}
+
+// The first face of the next component: the unplaced face on the lowest boundary edge of the
+// support loop, or else the lowest unplaced face. A loop touching an unplaced face through a
+// corner only (its edges' faces all placed) falls through to the lowest face of that component.
+int start_face(const Mesh& mesh, const Topology& topology,
+               const std::vector<std::vector<int>>& faces_at_vertex, const std::vector<char>& done) {
+  const std::vector<char> on_loop = support_loop(mesh, topology, faces_at_vertex, done);
+  const int face_count = static_cast<int>(mesh.F.rows());
+  int best = -1;
+  double best_z = std::numeric_limits<double>::infinity();
+  for (int f = 0; f < face_count; ++f) {
+    if (done[f]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int u = mesh.F(f, k), v = mesh.F(f, (k + 1) % 3);
+      if (topology.face_neighbours(f, k) >= 0 || !on_loop[u] || !on_loop[v]) continue;
+      const double z = 0.5 * (mesh.V(u, 2) + mesh.V(v, 2));
+      if (z < best_z) best_z = z, best = f;
     }
-  if (lowest >= 0) seeds.push_back(lowest);
-  return seeds;
+  }
+  if (best >= 0) return best;
+  double lowest_z = std::numeric_limits<double>::infinity();
+  for (int f = 0; f < face_count; ++f)
+    if (!done[f] && centroid_z(mesh, f) < lowest_z) lowest_z = centroid_z(mesh, f), best = f;
+  return best;
 }
 
 }  // namespace
 
-InstallationSequence installation_sequence(const Mesh& mesh, const Topology& topology) {
+// Breadth-first distance over edge adjacency from `start` to every face of its component (-1 elsewhere).
+std::vector<int> distances_from(const Topology& topology, int start, int face_count) {
+  std::vector<int> distance(face_count, -1);
+  std::deque<int> queue{start};
+  distance[start] = 0;
+  while (!queue.empty()) {
+    const int f = queue.front();
+    queue.pop_front();
+    for (int k = 0; k < 3; ++k) {
+      const int g = topology.face_neighbours(f, k);
+      if (g >= 0 && distance[g] < 0) distance[g] = distance[f] + 1, queue.push_back(g);
+    }
+  }
+  return distance;
+}
+
+InstallationSequence installation_sequence(const Mesh& mesh, const Topology& topology,
+                                           const InstallationSequenceOptions& options) {
+  if (options.max_zone_panels < 1)
+    throw InvalidInput("installation_sequence: max_zone_panels must be at least 1");
   const int face_count = static_cast<int>(mesh.F.rows());
   std::vector<std::vector<int>> faces_at_vertex(mesh.V.rows());
   for (int f = 0; f < face_count; ++f)
@@ -65,27 +97,57 @@ InstallationSequence installation_sequence(const Mesh& mesh, const Topology& top
   InstallationSequence result;
   result.zone.assign(face_count, -1);
   result.sequence.assign(face_count, 0);
+  result.is_closing.assign(face_count, 0);
   result.order.reserve(face_count);
-  std::vector<char> done(face_count, 0);
+  std::vector<char> placed(face_count, 0), in_zone(face_count, 0);
+  std::vector<int> placed_count(face_count, 0);  // placed neighbours of each face
+  const auto place = [&](int f, int zone) {
+    placed[f] = 1;
+    result.zone[f] = zone;
+    result.order.push_back(f);
+    result.sequence[f] = static_cast<int>(result.order.size());
+    result.is_closing[f] = placed_count[f] == 3;
+  };
+  int zone = 0;  // numbered from 1, like the sequence
   while (static_cast<int>(result.order.size()) < face_count) {
-    std::vector<int> layer = support_faces(mesh, topology, faces_at_vertex, done);
-    for (int f : layer) done[f] = 1;
-    for (int zone = 0; !layer.empty(); ++zone) {
-      std::vector<int> next;
-      for (int f : layer) {
-        result.zone[f] = zone;
-        result.order.push_back(f);
-        result.sequence[f] = static_cast<int>(result.order.size());
+    const int start = start_face(mesh, topology, faces_at_vertex, placed);
+    result.start_faces.push_back(start);
+    // Zones are compact patches: each grows breadth-first from its seed, and the next seed is the
+    // placed region's neighbour nearest the start edge, so the work moves away from the support.
+    const std::vector<int> distance = distances_from(topology, start, face_count);
+    using Entry = std::pair<int, int>;  // distance from the start face, face
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> frontier;
+    frontier.push({0, start});
+    while (!frontier.empty()) {
+      const int seed = frontier.top().second;
+      frontier.pop();
+      if (placed[seed]) continue;
+      ++zone;
+      // Within a zone, the candidate with most placed neighbours goes first (ties: first found), so
+      // notches are filled as the patch grows instead of being left as pockets for later zones.
+      using Candidate = std::tuple<int, long, int>;  // −placed neighbours, order found, face
+      std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue;
+      long found = 0;
+      queue.push({-placed_count[seed], found++, seed});
+      std::vector<int> queued{seed};
+      in_zone[seed] = 1;
+      int size = 0;
+      while (!queue.empty() && size < options.max_zone_panels) {
+        const auto [minus_count, order, f] = queue.top();
+        queue.pop();
+        if (placed[f] || -minus_count != placed_count[f]) continue;  // placed, or a stale entry
+        place(f, zone);
+        ++size;
         for (int k = 0; k < 3; ++k) {
           const int g = topology.face_neighbours(f, k);
-          if (g >= 0 && !done[g]) {
-            done[g] = 1;
-            next.push_back(g);
-          }
+          if (g < 0 || placed[g]) continue;
+          ++placed_count[g];
+          frontier.push({distance[g], g});
+          if (!in_zone[g]) in_zone[g] = 1, queued.push_back(g);
+          queue.push({-placed_count[g], found++, g});
         }
       }
-      std::sort(next.begin(), next.end());
-      layer = std::move(next);
+      for (const int f : queued) in_zone[f] = 0;
     }
   }
   return result;

@@ -40,7 +40,7 @@ struct RunFolder {
 };
 
 /// Writes surface.obj, panels.csv, types.csv and rationalization.json into `folder` (which must
-/// exist; callers stage it with StagedFolder), and surface_dev.csv (vertex,surface_dev) when the
+/// exist; callers stage it with StagedFolder), and surface_dev.csv (vertex, surface_dev_<unit>) when the
 /// per-vertex deviations are known. Numbers are written with round-trip precision.
 void write_run_folder(const std::string& folder, const RunFolder& run);
 

@@ -5,7 +5,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <map>
+#include <set>
+#include <vector>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -107,7 +111,9 @@ void write_header(DL_Dxf& dxf, DL_WriterA& dw, const std::array<double, 4>& exte
   dw.sectionEnd();
 }
 
-void write_tables(DL_Dxf& dxf, DL_WriterA& dw, bool r2000) {
+std::string dimension_block(size_t i);
+
+void write_tables(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing, bool r2000) {
   dw.sectionTables();
   dxf.writeVPort(dw);
 
@@ -138,49 +144,128 @@ void write_tables(DL_Dxf& dxf, DL_WriterA& dw, bool r2000) {
   dxf.writeDimStyle(dw, 2.5, 1.25, 0.625, 0.625, 2.5);
   if (r2000) {
     dxf.writeBlockRecord(dw);  // *Model_Space, *Paper_Space, *Paper_Space0
+    for (size_t i = 0; i < drawing.dimensions().size(); ++i) dxf.writeBlockRecord(dw, dimension_block(i));
     dw.tableEnd();
   }
   dw.sectionEnd();
 }
 
-void write_blocks(DL_Dxf& dxf, DL_WriterA& dw, bool r2000) {
+void write_dimension_blocks(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing);
+
+void write_blocks(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing, bool r2000) {
   dw.sectionBlocks();
   if (r2000)
     for (const char* name : {"*Model_Space", "*Paper_Space", "*Paper_Space0"}) {
       dxf.writeBlock(dw, DL_BlockData(name, 0, 0.0, 0.0, 0.0));
       dxf.writeEndBlock(dw, name);
     }
+  write_dimension_blocks(dxf, dw, drawing);
   dw.sectionEnd();
 }
 
-void write_entities(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing) {
+void write_path(DL_Dxf& dxf, DL_WriterA& dw, const DrawPath& path) {
+  const DL_Attributes attrib = attributes(path.layer);
+  if (path.points.size() == 2 && !path.closed) {
+    const auto& a = path.points[0];
+    const auto& b = path.points[1];
+    dxf.writeLine(dw, DL_LineData(a.x(), a.y(), 0.0, b.x(), b.y(), 0.0), attrib);
+    return;
+  }
+  dxf.writePolyline(dw, DL_PolylineData(static_cast<int>(path.points.size()), 0, 0, path.closed ? 1 : 0),
+                    attrib);
+  for (const auto& p : path.points) dxf.writeVertex(dw, DL_VertexData(p.x(), p.y(), 0.0, 0.0));
+  dxf.writePolylineEnd(dw);
+}
+
+void write_text(DL_Dxf& dxf, DL_WriterA& dw, const DrawText& text) {
+  const int h_justification = text.align == TextAlign::left ? 0 : text.align == TextAlign::centre ? 1 : 2;
+  const auto& p = text.position;
+  dxf.writeText(dw,
+                DL_TextData(p.x(), p.y(), 0.0, p.x(), p.y(), 0.0, text.height_mm, 1.0, 0, h_justification, 0,
+                            text.text, "Standard", text.angle_deg * std::numbers::pi / 180.0),
+                attributes(text.layer));
+}
+
+std::string dimension_block(size_t i) { return "*D" + std::to_string(i + 1); }
+
+// An aligned DIMENSION (70 = 1 aligned + 32: its block belongs to it alone) whose geometry block
+// *Dn holds the lines and text drawn for it, so every reader shows the same picture and CAD can
+// re-dimension from the points. Written group by group: dxflib's writeDimAligned leaves the
+// block name out (readers then drop the entity) and writes uninitialised values in 74/75.
+void write_dimension(DL_WriterA& dw, const DrawDimension& dim, size_t i, bool r2000) {
+  dw.entity("DIMENSION");
+  if (r2000) dw.dxfString(100, "AcDbEntity");
+  dw.dxfString(8, draw_layer_name(dim.layer));
+  if (r2000) dw.dxfString(100, "AcDbDimension");
+  dw.dxfString(2, dimension_block(i));
+  dw.coord(10, dim.line_point.x(), dim.line_point.y());
+  dw.coord(11, dim.text_point.x(), dim.text_point.y());
+  dw.dxfInt(70, 33);
+  dw.dxfString(1, dim.text);
+  dw.dxfString(3, "Standard");
+  if (r2000) dw.dxfString(100, "AcDbAlignedDimension");
+  dw.coord(13, dim.a.x(), dim.a.y());
+  dw.coord(14, dim.b.x(), dim.b.y());
+}
+
+void write_dimension_blocks(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing) {
+  for (size_t i = 0; i < drawing.dimensions().size(); ++i) {
+    const std::string name = dimension_block(i);
+    dxf.writeBlock(dw, DL_BlockData(name, 1, 0.0, 0.0, 0.0));
+    for (const DrawPath& path : drawing.paths())
+      if (path.dimension == static_cast<int>(i)) write_path(dxf, dw, path);
+    for (const DrawText& text : drawing.texts())
+      if (text.dimension == static_cast<int>(i)) write_text(dxf, dw, text);
+    dxf.writeEndBlock(dw, name);
+  }
+}
+
+void write_entities(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing, bool r2000) {
   dw.sectionEntities();
-  for (const DrawPath& path : drawing.paths()) {
-    const DL_Attributes attrib = attributes(path.layer);
-    if (path.points.size() == 2 && !path.closed) {
-      const auto& a = path.points[0];
-      const auto& b = path.points[1];
-      dxf.writeLine(dw, DL_LineData(a.x(), a.y(), 0.0, b.x(), b.y(), 0.0), attrib);
-      continue;
-    }
-    dxf.writePolyline(
-        dw, DL_PolylineData(static_cast<int>(path.points.size()), 0, 0, path.closed ? 1 : 0),
-        attrib);
-    for (const auto& p : path.points) dxf.writeVertex(dw, DL_VertexData(p.x(), p.y(), 0.0, 0.0));
-    dxf.writePolylineEnd(dw);
-  }
-  for (const DrawText& text : drawing.texts()) {
-    const int h_justification = text.align == TextAlign::left     ? 0
-                                : text.align == TextAlign::centre ? 1
-                                                                  : 2;
-    const auto& p = text.position;
-    dxf.writeText(
-        dw,
-        DL_TextData(p.x(), p.y(), 0.0, p.x(), p.y(), 0.0, text.height_mm, 1.0, 0, h_justification,
-                    0, text.text, "Standard", text.angle_deg * std::numbers::pi / 180.0),
-        attributes(text.layer));
-  }
+  for (const DrawPath& path : drawing.paths())
+    if (path.dimension < 0) write_path(dxf, dw, path);
+  for (size_t i = 0; i < drawing.dimensions().size(); ++i) write_dimension(dw, drawing.dimensions()[i], i, r2000);
+  for (const DrawText& text : drawing.texts())
+    if (text.dimension < 0) write_text(dxf, dw, text);
   dw.sectionEnd();
+}
+
+// dxflib's writeObjects writes its fixed OBJECTS section without owner handles (group 330), which
+// readers repair (ezdxf: 13 "invalid owner handle" fixes per file). Every object but the root
+// dictionary is owned by the dictionary that lists it (a 350 entry), so the owners are added
+// from those entries, each right after the object's own handle.
+std::string with_object_owners(const std::string& section) {
+  std::vector<std::pair<std::string, std::string>> pairs;  // group code line, value line
+  for (size_t at = 0; at < section.size();) {
+    const size_t code_end = section.find('\n', at);
+    if (code_end == std::string::npos) break;
+    const size_t value_end = section.find('\n', code_end + 1);
+    if (value_end == std::string::npos) break;
+    pairs.emplace_back(section.substr(at, code_end - at), section.substr(code_end + 1, value_end - code_end - 1));
+    at = value_end + 1;
+  }
+  const auto code = [](const std::string& line) { return std::atoi(line.c_str()); };
+  std::map<std::string, std::string> owner;
+  std::set<std::string> owned;  // objects that already name an owner (a 330 before their first 100;
+                                // a LAYOUT's later 330 is its block record, not its owner)
+  std::string current;
+  bool in_subclass = false;
+  for (const auto& [c, value] : pairs) {
+    if (code(c) == 0) current.clear(), in_subclass = false;
+    if (code(c) == 5) current = value;
+    if (code(c) == 100) in_subclass = true;
+    if (code(c) == 350 && !current.empty()) owner.emplace(value, current);
+    if (code(c) == 330 && !current.empty() && !in_subclass) owned.insert(current);
+  }
+  std::string out;
+  out.reserve(section.size() + 16 * owner.size());
+  for (const auto& [c, value] : pairs) {
+    out += c + "\n" + value + "\n";
+    if (code(c) != 5) continue;
+    const auto it = owner.find(value);
+    if (it != owner.end() && !owned.count(value)) out += "330\n" + it->second + "\n";
+  }
+  return out;
 }
 
 }  // namespace
@@ -196,12 +281,14 @@ void write_dxf_drawing(const Drawing& drawing, const std::filesystem::path& path
   version_only.reset();
   StringWriter dw(code);
   write_header(dxf, dw, drawing.extent(), r2000);
-  write_tables(dxf, dw, r2000);
-  write_blocks(dxf, dw, r2000);
-  write_entities(dxf, dw, drawing);
+  write_tables(dxf, dw, drawing, r2000);
+  write_blocks(dxf, dw, drawing, r2000);
+  write_entities(dxf, dw, drawing, r2000);
   if (r2000) {
+    const size_t objects = dw.text.size();
     dxf.writeObjects(dw);
     dxf.writeObjectsEnd(dw);
+    dw.text = dw.text.substr(0, objects) + with_object_owners(dw.text.substr(objects));
   }
   dw.dxfEOF();
   write_file_atomically(path, dw.text);

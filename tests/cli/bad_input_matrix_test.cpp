@@ -248,10 +248,12 @@ std::vector<Case> folder_cases(const std::string& f) {
   const auto panels = [spoil](std::function<void(std::vector<std::vector<std::string>>&)> edit) {
     return spoil([edit](const fs::path& folder) { edit_csv(folder / "panels.csv", edit); });
   };
-  // Column index by header name.
+  // Column index by header name, with or without the unit suffix of the CSV unit policy.
   const auto column = [](const std::vector<std::vector<std::string>>& rows, const std::string& name) {
     const auto& header = rows.at(0);
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+    for (std::size_t c = 0; c < header.size(); ++c)
+      if (header[c] == name || header[c].rfind(name + "_", 0) == 0) return c;
+    return header.size();
   };
   const std::string p = "@" + f + "/panels.csv";
   std::vector<Case> cases = {
@@ -296,7 +298,7 @@ std::vector<Case> folder_cases(const std::string& f) {
        {p, "'1.5abc'"}},
       {"nan_corner", f, panels([column](auto& rows) { rows[1][column(rows, "z1")] = "nan"; }), {p, "'nan'"}},
       {"huge_number", f, panels([column](auto& rows) { rows[1][column(rows, "x0")] = std::string(1'000'000, '9'); }),
-       {p, "column x0 is not a finite number ('99999999", "(1000000 characters)"}},
+       {p, "column x0_m is not a finite number ('99999999", "(1000000 characters)"}},
       {"empty_panels_csv", f, spoil([](const fs::path& folder) { write_file(folder / "panels.csv", ""); }),
        {p, "empty"}},
       {"utf16_panels_csv", f,

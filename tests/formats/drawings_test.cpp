@@ -58,20 +58,15 @@ std::vector<nlohmann::json> on_layer(const nlohmann::json& dxf, const std::strin
 std::string all_texts(const nlohmann::json& dxf, const std::string& layer) {
   std::string s;
   for (const auto& e : on_layer(dxf, layer))
-    if (e["type"] == "TEXT") s += e["text"].get<std::string>() + "\n";
+    if (e["type"] == "TEXT" || e["type"] == "DIMENSION") s += e["text"].get<std::string>() + "\n";
   return s;
 }
 
-void expect_fixes_only_owner_handles(const nlohmann::json& dxf, bool r12) {
-  EXPECT_TRUE(dxf["recover_errors"].empty()) << dxf["recover_errors"].dump();
-  EXPECT_TRUE(dxf["audit_errors"].empty()) << dxf["audit_errors"].dump();
-  for (const char* list : {"recover_fixes", "audit_fixes"}) {
-    if (r12) {
-      EXPECT_TRUE(dxf[list].empty()) << list << ": " << dxf[list].dump();
-    }
-    for (const auto& fix : dxf[list])  // dxflib's fixed OBJECTS section lacks owner handles (202)
-      EXPECT_EQ(fix["code"], 202) << list << ": " << fix.dump();
-  }
+// ezdxf recovers and audits the file without an error or a fix, R2000 and R12 alike (the owners of
+// dxflib's OBJECTS section are written in, draw_dxf.h).
+void expect_clean_audit(const nlohmann::json& dxf) {
+  for (const char* list : {"recover_errors", "audit_errors", "recover_fixes", "audit_fixes"})
+    EXPECT_TRUE(dxf[list].empty()) << list << ": " << dxf[list].dump();
 }
 
 void check_type_dxf(const Package& package, const PanelType& type,
@@ -80,7 +75,7 @@ void check_type_dxf(const Package& package, const PanelType& type,
   const nlohmann::json dxf = testing::read_dxf_back(path);
   ASSERT_FALSE(dxf.is_null());
   EXPECT_EQ(dxf["version"], r12 ? "AC1009" : "AC1015");
-  expect_fixes_only_owner_handles(dxf, r12);
+  expect_clean_audit(dxf);
   EXPECT_EQ(dxf["insunits"], 4);
   if (!r12) {
     EXPECT_EQ(dxf["measurement"], 1);
@@ -115,8 +110,20 @@ void check_type_dxf(const Package& package, const PanelType& type,
     EXPECT_NE(e["type"], "TEXT");
     for (const auto& p : entity_points(e)) EXPECT_TRUE(inside(expected_cut, p)) << p.transpose();
   }
-  for (const auto& e : on_layer(dxf, "DIM"))
-    EXPECT_TRUE(e["type"] == "LINE" || e["type"] == "TEXT") << e.dump();
+  int dimensions = 0;
+  for (const auto& e : on_layer(dxf, "DIM")) {
+    EXPECT_TRUE(e["type"] == "DIMENSION" || e["type"] == "TEXT") << e.dump();
+    if (e["type"] != "DIMENSION") continue;
+    ++dimensions;  // an aligned dimension measuring one nominal edge
+    const auto ends = entity_points(e);
+    ASSERT_EQ(ends.size(), 2u);
+    bool on_edge = false;
+    for (int k = 0; k < 3; ++k)
+      on_edge = on_edge || ((ends[0] - nominal[k]).norm() < corner_tol_mm &&
+                            (ends[1] - nominal[(k + 1) % 3]).norm() < corner_tol_mm);
+    EXPECT_TRUE(on_edge) << e.dump();
+  }
+  EXPECT_EQ(dimensions, 3) << "one DIMENSION entity per edge";
 
   const std::string labels = all_texts(dxf, "LABEL"), dims = all_texts(dxf, "DIM");
   for (const char* corner : {"c0\n", "c1\n", "c2\n"})
@@ -127,6 +134,8 @@ void check_type_dxf(const Package& package, const PanelType& type,
             std::string::npos);
   EXPECT_NE(labels.find("Project: " + package.job.project_name), std::string::npos);
   EXPECT_NE(labels.find("Scale: 1:1"), std::string::npos);
+  EXPECT_NE(labels.find("Mirror policy:"), std::string::npos);
+  EXPECT_NE(labels.find("--no-mirror"), std::string::npos);
   EXPECT_NE(labels.find("tessella " + package.job.tool_version), std::string::npos);
   // Back panels are listed after the "Back panels" heading, front ones before it.
   const size_t back_heading = labels.find("Back panels (" + std::to_string(type.back_count) + ")");

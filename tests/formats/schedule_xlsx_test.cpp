@@ -55,6 +55,7 @@ class ScheduleXlsx : public ::testing::Test {
  protected:
   void SetUp() override {
     package_ = std::make_unique<Package>(vault_package());
+    package_->job.issue_date = "2026-03-14";
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
     dir_ = testing::fresh_temp_dir("schedule_xlsx_" + name);
     write_schedule_xlsx((dir_ / "schedule.xlsx").string(), *package_);
@@ -70,7 +71,7 @@ TEST_F(ScheduleXlsx, openpyxl_finds_every_sheet_with_frozen_header_and_id_column
   std::vector<std::string> names;
   for (const json& s : (*book_)["sheets"]) names.push_back(s["name"]);
   EXPECT_EQ(names, (std::vector<std::string>{"Summary", "Types", "Panels", "Joints", "Nodes", "Members",
-                                             "Cutting"}));
+                                             "Cutting", "Legend"}));
   const Package& p = *package_;
   const std::map<std::string, size_t> rows = {{"Types", p.types.size()},   {"Panels", p.panels.size()},
                                               {"Joints", p.joints.size()}, {"Nodes", p.nodes.size()},
@@ -90,6 +91,56 @@ TEST_F(ScheduleXlsx, openpyxl_finds_every_sheet_with_frozen_header_and_id_column
                              "Centroid X [mm]", "Normal Z [-]", "Quaternion W [-]", "Area [m²]", "Weight [kg]",
                              "Neighbours", "Worst joint", "Status"})
     column(panels, header);
+}
+
+TEST_F(ScheduleXlsx, every_sheet_prints_landscape_one_page_wide_with_its_header_row_repeated) {
+  ASSERT_FALSE(book_->is_null());
+  for (const json& s : (*book_)["sheets"]) {
+    SCOPED_TRACE(s["name"].get<std::string>());
+    EXPECT_EQ(s["orientation"], "landscape");
+    EXPECT_EQ(s["paper_size"], 9);  // A4
+    EXPECT_TRUE(s["fit_to_page"].get<bool>());
+    // libxlsxwriter leaves out fitToWidth="1", the OOXML default; openpyxl then reads null.
+    EXPECT_TRUE(s["fit_to_width"].is_null() || s["fit_to_width"] == 1) << s["fit_to_width"];
+    EXPECT_EQ(s["fit_to_height"], 0);  // as many pages down as it takes
+    EXPECT_EQ(s["print_title_rows"], "$1:$1");
+    EXPECT_EQ(s["header_left"], package_->job.project_name);
+  }
+}
+
+TEST_F(ScheduleXlsx, the_document_date_is_the_issue_date) {
+  ASSERT_FALSE(book_->is_null());
+  EXPECT_EQ((*book_)["created"], "2026-03-14");
+  EXPECT_EQ(summary_value(*book_, "Issue date"), "2026-03-14");
+}
+
+TEST_F(ScheduleXlsx, the_legend_explains_every_column_code_and_the_mirror_policy) {
+  ASSERT_FALSE(book_->is_null());
+  const json* legend = sheet(*book_, "Legend");
+  ASSERT_NE(legend, nullptr);
+  std::string text;
+  for (const json& row : (*legend)["rows"])
+    for (const json& cell : row) text += cell.is_string() ? cell.get<std::string>() + "\n" : "";
+  for (const char* code : {"Zone", "Sequence", "Face", "Hand", "Status", "Units", "Mirror policy", "--no-mirror"})
+    EXPECT_NE(text.find(code), std::string::npos) << code;
+  for (const json& s : (*book_)["sheets"])
+    for (const json& row : s["rows"])
+      for (const json& cell : row)
+        if (cell.is_string()) EXPECT_EQ(cell.get<std::string>().find("fabricate/"), std::string::npos) << cell;
+}
+
+// LibreOffice, headless, recomputes and saves the first sheet as CSV: the Summary opens without
+// repair and states the issue date and the counts.
+TEST_F(ScheduleXlsx, libreoffice_opens_it_and_reads_the_summary) {
+  const auto out = dir_ / "libreoffice";
+  const auto r = testing::run_command("soffice --headless --norestore -env:UserInstallation=file://" +
+                                      (dir_ / "lo-profile").string() + " --convert-to csv --outdir " +
+                                      testing::quoted(out) + " " + testing::quoted(dir_ / "schedule.xlsx"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = testing::read_file(out / "schedule.csv");
+  EXPECT_NE(csv.find("Issue date," + package_->job.issue_date), std::string::npos) << csv;
+  EXPECT_NE(csv.find("Panels," + std::to_string(package_->panels.size())), std::string::npos) << csv;
+  EXPECT_NE(csv.find("--no-mirror"), std::string::npos);
 }
 
 TEST_F(ScheduleXlsx, numbers_are_numbers_and_every_fractional_column_names_its_unit) {
