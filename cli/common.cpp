@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
@@ -27,7 +29,7 @@ void add_common_options(CLI::App& command, CommonOptions& options) {
   command.add_option("--max-faces", options.max_faces, "refuse inputs with more faces")
       ->capture_default_str()
       ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
-  command.add_option("--threads", options.threads, "worker threads (0: all cores)")
+  command.add_option("--threads", options.threads, "worker threads (0: all cores; at most the core count)")
       ->capture_default_str()
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   command.add_flag("--quiet", options.quiet, "no progress on stderr");
@@ -59,9 +61,11 @@ LoadedInput load_input(const std::string& path, const CommonOptions& options) {
 }
 
 ThreadLimit::ThreadLimit(int threads) {
+  // More workers than cores only costs memory (TBB keeps a stack per worker): capped.
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   if (threads > 0)
     control_ = new tbb::global_control(tbb::global_control::max_allowed_parallelism,
-                                       static_cast<size_t>(threads));
+                                       static_cast<size_t>(std::min(threads, cores)));
 }
 
 ThreadLimit::~ThreadLimit() { delete static_cast<tbb::global_control*>(control_); }

@@ -73,8 +73,13 @@ FairSkewResult run_fair(const FairCommandOptions& o) {
     throw InvalidInput(o.output + ": output must be an .obj or .ply file");
   const FairOutputPaths paths = fair_output_paths(o.output);
   for (const std::string& path :
-       {paths.mesh, paths.errors_csv, paths.errors_before_ply, paths.errors_after_ply})
+       {paths.mesh, paths.errors_csv, paths.errors_before_ply, paths.errors_after_ply}) {
     check_output_file(path);
+    // No command writes over its own input.
+    std::error_code ignored;
+    if (std::filesystem::equivalent(path, o.input, ignored))
+      throw InvalidInput(path + ": is the input; give another output file with -o");
+  }
   ThreadLimit threads(o.common.threads);
   const LoadedInput input = load_input(o.input, o.common);
 

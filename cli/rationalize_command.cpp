@@ -34,7 +34,7 @@ RationalizeOptions to_options(const RationalizeCommandOptions& o, const Toleranc
   r.minimize_types = o.min_types;
   r.merge_types = !o.no_merge;
   r.merge_budget = o.merge_budget;
-  r.accelerate = !o.no_accel;
+  r.accelerate = o.accel;
   return r;
 }
 
@@ -76,7 +76,7 @@ std::string options_json(const RationalizeCommandOptions& o) {
                               {"allow_mirror", !o.no_mirror}, {"custom_share", o.custom_share},
                               {"fairness", o.fairness},    {"alpha", o.alpha},           {"beta", o.beta},
                               {"max_iterations", o.max_iterations}, {"stall_iterations", o.stall_iterations}, {"weights", o.weights}, {"fair", o.fair},
-                              {"surface_tolerance", o.surface_tolerance}, {"accelerate", !o.no_accel},
+                              {"surface_tolerance", o.surface_tolerance}, {"accelerate", o.accel},
                               {"units", o.common.units}};
   return j.dump();
 }
@@ -120,7 +120,8 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
   command.add_option("--surface-tolerance,--max-surface-dev", o.surface_tolerance,
                      "every vertex and panel corner within this of the input surface (50mm, 0.1%), or none")
       ->capture_default_str();
-  command.add_flag("--no-accel", o.no_accel, "the plain loop, without Anderson acceleration (for comparison)");
+  command.add_flag("--accel,!--no-accel", o.accel,
+                   "Anderson acceleration of the loop (default off: the plain loop measured fewer classes)");
   add_common_options(command, o.common);
 }
 

@@ -34,9 +34,11 @@ void check_options(const Mesh& input, const RationalizeOptions& o) {
   if (o.mode == RationalizeMode::incremental && o.max_types < o.types)
     throw InvalidInput("--max-types " + std::to_string(o.max_types) + " is below --types " + std::to_string(o.types));
   if (!(o.tolerance.value > 0)) throw InvalidInput("the tolerance must be positive");
-  if (o.fairness < 0 || o.fairness > 1) throw InvalidInput("--fairness must be between 0 and 1");
-  if (o.custom_share < 0 || o.custom_share >= 1) throw InvalidInput("--custom-share must be in [0, 1)");
-  if (o.alpha < 0 || o.beta < 0) throw InvalidInput("alpha and beta must not be negative");
+  // Written so that NaN fails every test.
+  if (!(o.fairness >= 0 && o.fairness <= 1)) throw InvalidInput("--fairness must be between 0 and 1");
+  if (!(o.custom_share >= 0 && o.custom_share < 1)) throw InvalidInput("--custom-share must be in [0, 1)");
+  if (!(o.alpha >= 0) || !(o.beta >= 0) || !std::isfinite(o.alpha) || !std::isfinite(o.beta))
+    throw InvalidInput("--alpha and --beta must be finite numbers >= 0");
   if (!(o.merge_budget >= 0) || !std::isfinite(o.merge_budget))
     throw InvalidInput("--merge-budget must be a finite number >= 0");
   if (!(o.surface_tolerance.value >= 0) || !std::isfinite(o.surface_tolerance.value))

@@ -74,8 +74,9 @@ struct RationalizeOptions {
   /// the surface moves as the proximity weights let it (the seed's behaviour).
   Tolerance surface_tolerance = {0.0, false};
   /// Anderson acceleration of the loop's fixed-point iteration (Peng et al. 2018), safeguarded by
-  /// the loop's energy; false keeps the plain alternation (for comparison).
-  bool accelerate = true;
+  /// the loop's energy. Off by default: measured on the roofs and shells it ended with more classes
+  /// and more time than the plain alternation (README, Real tolerances; docs/design.md §3.4).
+  bool accelerate = false;
   int anderson_depth = 5;                 ///< residuals kept by the acceleration
   std::function<void(const IterationStats&)> on_iteration = {};  ///< progress; called once per iteration
 };

@@ -69,10 +69,10 @@ TEST(RationalizeSurface, the_accelerated_loop_meets_epsilon_wherever_the_plain_l
   for (const char* name : {"dome", "hypar", "saddle"}) {
     const Mesh mesh = make_example(name);
     const Topology topology = build_topology(mesh);
-    RationalizeOptions plain = held_options();
-    plain.accelerate = false;
-    const RationalizeResult slow = rationalize(mesh, topology, plain);
-    const RationalizeResult fast = rationalize(mesh, topology, held_options());
+    const RationalizeResult slow = rationalize(mesh, topology, held_options());
+    RationalizeOptions accelerated = held_options();
+    accelerated.accelerate = true;
+    const RationalizeResult fast = rationalize(mesh, topology, accelerated);
     if (slow.met_tolerance) EXPECT_TRUE(fast.met_tolerance) << name;
     if (fast.met_tolerance) EXPECT_LE(fast.max_joint_dev, fast.tolerance_absolute) << name;
     // …and when neither meets ε, the accelerated loop does not end worse.
