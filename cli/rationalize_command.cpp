@@ -62,9 +62,10 @@ std::vector<Tolerance> parse_surface_tolerances(const std::string& text, LengthU
 std::string sweep_line(const SweepRecord& r, LengthUnit units) {
   const double mm = metres_per_unit(units) * 1000.0;
   char line[256];
-  const std::string bound = r.surface_tolerance > 0 ? std::to_string(r.surface_tolerance * mm) + " mm" : "none";
+  char bound[48] = "none";
+  if (r.surface_tolerance > 0) std::snprintf(bound, sizeof bound, "%.4g mm", r.surface_tolerance * mm);
   std::snprintf(line, sizeof line, "sweep: surface tolerance %-14s %4d types  max joint %.3g mm  surface dev max %.4g mm  %s  %d iterations  %.1f s%s",
-                bound.c_str(), r.types, r.max_joint_dev * mm, r.surface_dev_max * mm, r.met_tolerance ? "met" : "NOT met",
+                bound, r.types, r.max_joint_dev * mm, r.surface_dev_max * mm, r.met_tolerance ? "met" : "NOT met",
                 r.iterations, r.seconds, r.kept ? "  (kept)" : "");
   return line;
 }

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "optimize/internal/boundary_corners.h"
 #include "optimize/internal/skew_edge.h"
 #include "optimize/internal/skew_edge_corners.h"
 #include "optimize/internal/skew_lm.h"
@@ -347,24 +348,6 @@ class HistoryRecorder final : public ceres::IterationCallback {
   int solve_ = 0;
 };
 
-std::vector<int> boundary_corners(const Mesh& mesh, const Topology& topology, double angle_deg) {
-  std::vector<int> corners;
-  const double cos_limit = std::cos(angle_deg * M_PI / 180.0);
-  for (const std::vector<int>& loop : topology.boundary_loops) {
-    const int n = static_cast<int>(loop.size());
-    if (n < 3) continue;
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector3d a = mesh.V.row(loop[(i + n - 1) % n]), v = mesh.V.row(loop[i]),
-                            b = mesh.V.row(loop[(i + 1) % n]);
-      const Eigen::Vector3d incoming = v - a, outgoing = b - v;
-      const double denominator = incoming.norm() * outgoing.norm();
-      if (denominator > 0.0 && incoming.dot(outgoing) / denominator < cos_limit)
-        corners.push_back(loop[i]);
-    }
-  }
-  return corners;
-}
-
 void check_options(const Mesh& mesh, const Topology& topology, const FairSkewOptions& options) {
   if (topology.face_edges.rows() != mesh.F.rows() || topology.valence.size() != mesh.V.rows())
     throw InvalidInput("fair_skew: topology does not match the mesh");
@@ -427,13 +410,13 @@ FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
   std::vector<char> is_pinned(vertex_count, 0);
   for (int v : options.pinned_vertices) is_pinned[v] = 1;
   if (options.pin_corners)
-    for (int v : boundary_corners(mesh, topology, options.corner_angle_deg)) is_pinned[v] = 1;
+    for (int v : internal::boundary_corners(mesh, topology, options.corner_angle_deg)) is_pinned[v] = 1;
   for (int v = 0; v < vertex_count; ++v)
     if (is_pinned[v]) result.pinned_vertices.push_back(v);
 
   const InputSurface surface(input_V, mesh.F, topology,
                              options.hold_boundary_corners
-                                 ? boundary_corners(mesh, topology, options.corner_angle_deg)
+                                 ? internal::boundary_corners(mesh, topology, options.corner_angle_deg)
                                  : std::vector<int>{});
   std::vector<Footpoint> feet(vertex_count);
   std::vector<BoundaryLine> lines(vertex_count);

@@ -6,29 +6,9 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "optimize/internal/boundary_corners.h"
+
 namespace tessella::internal {
-namespace {
-
-// Boundary vertices whose boundary turns by more than `angle_deg` there: the corners of a roof's
-// outline, which the band pins.
-std::vector<int> boundary_corners(const Mesh& mesh, const Topology& topology, double angle_deg) {
-  std::vector<int> corners;
-  const double limit = std::cos(angle_deg * M_PI / 180.0);
-  for (const std::vector<int>& loop : topology.boundary_loops) {
-    const int n = static_cast<int>(loop.size());
-    if (n < 3) continue;
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector3d before = mesh.V.row(loop[(i + n - 1) % n]), here = mesh.V.row(loop[i]),
-                            after = mesh.V.row(loop[(i + 1) % n]);
-      const Eigen::Vector3d a = (here - before).normalized(), b = (after - here).normalized();
-      if (a.dot(b) < limit) corners.push_back(loop[i]);
-    }
-  }
-  std::sort(corners.begin(), corners.end());
-  return corners;
-}
-
-}  // namespace
 
 SurfaceBand::SurfaceBand(const Mesh& reference, const Topology& topology, const SurfaceOracle& oracle,
                          const SurfaceBandOptions& options)
@@ -36,7 +16,10 @@ SurfaceBand::SurfaceBand(const Mesh& reference, const Topology& topology, const 
   const int n = static_cast<int>(reference.V.rows());
   for (int v = 0; v < n; ++v)
     if (topology.is_boundary_vertex(v)) boundary_vertices_.push_back(v);
-  if (enabled()) corners_ = boundary_corners(reference, topology, options.corner_angle_deg);
+  if (enabled()) {
+    corners_ = boundary_corners(reference, topology, options.corner_angle_deg);
+    std::sort(corners_.begin(), corners_.end());
+  }
   foot_face_.assign(n, 0);
   is_used_.assign(n, 0);
   for (int f = static_cast<int>(reference.F.rows()) - 1; f >= 0; --f)
