@@ -122,6 +122,14 @@ void apply_title_block(const FabricateOptions& options, JobInfo& job) {
   job.drawing_prefix = pick(options.drawing_prefix, file.drawing_prefix, "TS");
   job.glass_makeup = pick(options.glass_makeup, file.glass_makeup, "");
   job.issue_date = resolve_date(options.date, file.date);
+  // Title-block text goes into DXF group values, SVG, PDF and the schedule: one line each.
+  for (const auto& [what, text] : {std::pair<const char*, const std::string&>{"--project", job.project_name},
+                                   {"--client", job.client}, {"--revision", job.revision},
+                                   {"--drawn-by", job.drawn_by}, {"--checked-by", job.checked_by},
+                                   {"--drawing-prefix", job.drawing_prefix}, {"--glass-makeup", job.glass_makeup}})
+    for (const char c : text)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        throw InvalidInput(std::string(what) + " must be one line of text without control characters");
 }
 
 }  // namespace

@@ -39,7 +39,7 @@ void add_run_command(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("run", "rationalize and fabricate: the whole job (no INPUT: built-in example)");
-  command->add_option("INPUT", o->rationalize.input, "input mesh (default: the built-in membrane)");
+  CLI::Option* input = command->add_option("INPUT", o->rationalize.input, "input mesh (default: the built-in membrane)");
   command->add_option("-o,--output", o->fabricate.output, "package folder to write")->required();
   command->add_option("--example", o->example, "built-in shape to run when no INPUT is given")->capture_default_str();
   command->add_flag("--fair", o->rationalize.fair, "skew-fair the input first (DESIGN.md §4)");
@@ -60,7 +60,9 @@ void add_run_command(CLI::App& app) {
       ->capture_default_str();
   add_drawing_set_flags(*command, o->fabricate);
   command->add_option("--member-tolerance", o->fabricate.member_tolerance, "member length grouping")->capture_default_str();
-  command->callback([o] {
+  command->callback([o, input] {
+    // An empty path given is a mistake (a script's unset variable), not a request for the example.
+    if (input->count() > 0 && o->rationalize.input.empty()) throw InvalidInput("run: the INPUT path is empty");
     RationalizeCommandOptions r = o->rationalize;
     FabricateOptions f = o->fabricate;
     check_fabricate_options(f);  // before the rationalization, which may take long

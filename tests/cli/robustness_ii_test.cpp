@@ -51,3 +51,28 @@ TEST(RobustnessII, an_absurd_thread_count_is_capped_at_the_cores_and_the_run_fin
 
 }  // namespace
 }  // namespace tessella
+
+namespace tessella {
+namespace {
+
+TEST(RobustnessII, run_with_an_empty_input_path_refuses_instead_of_running_the_example) {
+  const auto dir = testing::fresh_temp_dir("robustness_empty_input");
+  const auto r = testing::run_tessella("run '' --quiet -o '" + (dir / "pkg").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("INPUT path is empty"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "pkg"));
+}
+
+TEST(RobustnessII, a_control_character_in_title_block_text_is_refused_before_any_work) {
+  const auto dir = testing::fresh_temp_dir("robustness_project_newline");
+  const auto input = dir / "hypar.obj";
+  ASSERT_EQ(testing::run_tessella("example hypar -o '" + input.string() + "'").exit_code, 0);
+  const auto r = testing::run_tessella("run '" + input.string() + "' --project \"$(printf 'Roof\\nX')\" --quiet -o '" +
+                                       (dir / "pkg").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--project"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "pkg"));
+}
+
+}  // namespace
+}  // namespace tessella
