@@ -119,7 +119,7 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
       ->capture_default_str()
       ->check(CLI::IsMember({"uniform", "cotangent"}));
   command.add_option("--surface-tolerance,--max-surface-dev", o.surface_tolerance,
-                     "every vertex and panel corner within this of the input surface (50mm, 0.1%), or none")
+                     "every vertex and panel corner within this of the input surface (50mm, 0.1%), none, or a sweep 20mm,50mm,none (the first is kept)")
       ->capture_default_str();
   command.add_flag("--accel,!--no-accel", o.accel,
                    "Anderson acceleration of the loop (default off: the plain loop measured fewer classes)");
