@@ -35,6 +35,17 @@ Panelization place_panels(const Mesh& surface, const CongruenceClasses& classes)
       p.is_back[f] = fit.is_turned_over ? 1 : 0;
     }
   });
+  // A class that k-means left without members is no panel type: drop it, keep the order.
+  std::vector<int> members(p.types.size(), 0);
+  for (int type : p.type_of_face) ++members[type];
+  std::vector<int> renumbered(p.types.size(), -1);
+  std::vector<CanonicalTriangle> used;
+  for (size_t t = 0; t < p.types.size(); ++t)
+    if (members[t] > 0) renumbered[t] = static_cast<int>(used.size()), used.push_back(p.types[t]);
+  if (used.size() != p.types.size()) {
+    p.types = std::move(used);
+    for (int& type : p.type_of_face) type = renumbered[type];
+  }
   return p;
 }
 

@@ -10,7 +10,8 @@ namespace tessella {
 
 /// Places every face's class canonical onto it by its optimal rigid motion (DESIGN.md §3.4, Ĉ_i
 /// without the fairness rotation). Custom faces (type −1 in `classes`) become types of their own,
-/// appended after the classes, each placed exactly on its face.
+/// appended after the classes, each placed exactly on its face. Classes without members are left
+/// out (types renumbered in order): every type holds at least one panel.
 Panelization place_panels(const Mesh& surface, const CongruenceClasses& classes);
 
 /// Joint deviations of a panelization (DESIGN.md §2): for each interior edge (u,v) shared by

@@ -39,6 +39,9 @@ TEST_P(SurfaceToleranceOnExample, is_honoured_or_the_result_says_it_is_not) {
   }
   EXPECT_TRUE(r.met_surface_tolerance) << GetParam() << ": surface dev " << r.surface_dev_max << " for " << bound;
   EXPECT_EQ(r.met_tolerance, r.met_joint_tolerance && r.met_surface_tolerance);
+  std::vector<int> members(r.panels.types.size(), 0);
+  for (int type : r.panels.type_of_face) ++members[type];
+  for (size_t t = 0; t < members.size(); ++t) EXPECT_GT(members[t], 0) << "type " << t << " holds no panel";
   ASSERT_EQ(r.vertex_surface_dev.size(), static_cast<size_t>(mesh.V.rows()));
   EXPECT_LE(*std::max_element(r.vertex_surface_dev.begin(), r.vertex_surface_dev.end()), r.surface_dev_max);
 }
