@@ -12,7 +12,7 @@ class App;
 
 namespace tessella {
 
-/// Options every subcommand takes (DESIGN.md §7).
+/// Options every subcommand takes (docs/design.md (first design §7, now summarised there)).
 struct CommonOptions {
   std::string units = "m";
   bool triangulate = false;

@@ -42,7 +42,7 @@ void add_run_command(CLI::App& app) {
   CLI::Option* input = command->add_option("INPUT", o->rationalize.input, "input mesh (default: the built-in membrane)");
   command->add_option("-o,--output", o->fabricate.output, "package folder to write")->required();
   command->add_option("--example", o->example, "built-in shape to run when no INPUT is given")->capture_default_str();
-  command->add_flag("--fair", o->rationalize.fair, "skew-fair the input first (DESIGN.md §4)");
+  command->add_flag("--fair", o->rationalize.fair, "skew-fair the input first (seed Chapter IV)");
   add_rationalize_options(*command, o->rationalize);
   command->add_option("--joint", o->fabricate.joint, "joint width")->capture_default_str();
   command->add_option("--joint-min", o->fabricate.joint_min, "least glass-to-glass joint width allowed (default: half --joint)");
