@@ -6,7 +6,7 @@
 
 namespace tessella {
 
-/// `tessella audit PKG [--tolerance T]` (docs/design.md (first design §7, now summarised there)).
+/// `tessella audit PKG [--tolerance T]` (docs/design.md (first design §7)).
 struct AuditCommandOptions {
   std::string package_folder;
   std::string tolerance = {};  ///< empty: the absolute ε stored in the package's audit.json

@@ -12,7 +12,7 @@ class App;
 
 namespace tessella {
 
-/// Options every subcommand takes (docs/design.md (first design §7, now summarised there)).
+/// Options every subcommand takes (docs/design.md (first design §7)).
 struct CommonOptions {
   std::string units = "m";
   bool triangulate = false;

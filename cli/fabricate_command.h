@@ -11,7 +11,7 @@ class App;
 
 namespace tessella {
 
-/// `tessella fabricate RUN … -o PKG` (docs/design.md (first design §7, now summarised there)). Lengths as text with a unit ("12mm").
+/// `tessella fabricate RUN … -o PKG` (docs/design.md (first design §7)). Lengths as text with a unit ("12mm").
 /// Options shared with `tessella run` are added to a command by add_fabrication_flags.
 struct FabricateOptions {
   std::string run_folder;
@@ -46,7 +46,7 @@ struct FabricateResult {
 };
 
 /// Reads and validates the run folder, builds the package (build_package) and writes the package
-/// folder of docs/design.md (first design §6, now summarised there), staged and swapped in whole: the run files (types renumbered T01 … as
+/// folder of docs/design.md (first design §6), staged and swapped in whole: the run files (types renumbered T01 … as
 /// in §5), the tables (write_package_tables) and the exports (write_package_exports). The package
 /// is written and marked FAIL in audit.json when the audit fails. Options are checked and the run
 /// read before anything is created. Throws InvalidInput / IoError (exit 2, nothing written).

@@ -6,7 +6,7 @@
 
 namespace tessella {
 
-/// `tessella rationalize INPUT --tolerance T … -o RUN` (docs/design.md (first design §7, now summarised there)).
+/// `tessella rationalize INPUT --tolerance T … -o RUN` (docs/design.md (first design §7)).
 struct RationalizeCommandOptions {
   std::string input;
   std::string output;

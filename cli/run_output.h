@@ -7,7 +7,7 @@
 
 namespace tessella {
 
-/// Writes a run folder (docs/design.md (first design §6, now summarised there)) for `panels` at `output`, staged and swapped in whole.
+/// Writes a run folder (docs/design.md (first design §6)) for `panels` at `output`, staged and swapped in whole.
 void write_run_output(const std::string& output, const Panelization& panels, const RunInfo& info);
 
 /// RunInfo fields common to every command that makes a run folder.

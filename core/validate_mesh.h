@@ -17,7 +17,7 @@ struct ValidatedMesh {
   int component_count = 0;
 };
 
-/// Checks a mesh against docs/design.md (first design §8, now summarised there) and builds its topology. Throws InvalidInput (one line, no
+/// Checks a mesh against docs/design.md (first design §8) and builds its topology. Throws InvalidInput (one line, no
 /// file name: the caller adds it) for: no faces, too many faces, vertex indices out of range,
 /// NaN/Inf coordinates, degenerate (zero-area) faces, duplicate faces, non-manifold edges and
 /// inconsistent orientation. Isolated vertices and several connected components become warnings.

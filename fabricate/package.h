@@ -11,7 +11,7 @@
 
 namespace tessella {
 
-/// One panel type (docs/design.md (first design §5, now summarised there)): types are ordered by count (descending), then area, and named
+/// One panel type (docs/design.md (first design §5)): types are ordered by count (descending), then area, and named
 /// T01, T02, … in that order. Lengths in model units unless a name says otherwise.
 struct PanelType {
   std::string id;                    ///< "T01"
@@ -48,7 +48,7 @@ struct Panel {
   std::vector<int> neighbours;    ///< indices into Package::panels across its edges
 };
 
-/// One interior edge shared by two panels (docs/design.md (first design §2, now summarised there)). Separation d = B_x − A_x at each end is
+/// One interior edge shared by two panels (docs/design.md (first design §2)). Separation d = B_x − A_x at each end is
 /// split into gap (across the joint, in the tangent plane: + opening, − overlap), slip (along the
 /// joint) and step (along the surface normal); the joint's figures are the larger-magnitude end.
 struct Joint {
@@ -85,7 +85,7 @@ struct JointRef {
   double dev = 0.0;
 };
 
-/// The audit figures of audit.json (docs/design.md (first design §6, now summarised there)), lengths in model units.
+/// The audit figures of audit.json (docs/design.md (first design §6)), lengths in model units.
 struct AuditSummary {
   double tolerance_absolute = 0.0;
   double tolerance_relative = 0.0;

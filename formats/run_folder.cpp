@@ -28,7 +28,7 @@
 #include "formats/read_mesh.h"
 #include "formats/write_mesh.h"
 
-// Decisions beyond docs/design.md (first design §6, now summarised there), so that a run folder and the package made from it agree:
+// Decisions beyond docs/design.md (first design §6), so that a run folder and the package made from it agree:
 // - type_id is the §5 name (T01 = most panels, then largest, see order_types) while the rows of
 //   types.csv keep the Panelization's type order, so write → read gives the same Panelization;
 // - panel_id is the §5 ID (Tnn-mmmm along the installation sequence), rows in face order;

@@ -8,7 +8,7 @@
 
 namespace tessella {
 
-/// What a run folder (docs/design.md (first design §6, now summarised there)) holds besides the panels: rationalization.json.
+/// What a run folder (docs/design.md (first design §6)) holds besides the panels: rationalization.json.
 struct RunInfo {
   std::string options_json = "{}";  ///< the command's options as a JSON object, written verbatim
   std::string input_path;

@@ -15,7 +15,7 @@ struct ReportOptions {
 
 /// Writes report.html, the tolerance audit report an engineer signs off: one self-contained,
 /// well-formed XHTML5 file (inline CSS and SVG, no scripts, no network) with the job header,
-/// PASS/FAIL banner, definitions (docs/design.md (first design §2, now summarised there)), summary figures, histograms of joint deviation
+/// PASS/FAIL banner, definitions (docs/design.md (first design §2)), summary figures, histograms of joint deviation
 /// and gap against ε, a plan-view heat map of joint deviation, the per-type table, the worst
 /// joints, the rationalize convergence plot, links to the drawings and a sign-off block. Every
 /// figure carries its number as text and as data-key/data-value attributes (lengths in mm).

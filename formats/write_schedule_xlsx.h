@@ -11,7 +11,7 @@ struct ScheduleOptions {
   const CuttingPlan* cutting_plan = nullptr;  ///< the package's plan; null: cutting_plan(package)
 };
 
-/// Writes schedule.xlsx (docs/design.md (first design §6, now summarised there)) with libxlsxwriter: sheets Summary, Types, Panels (the
+/// Writes schedule.xlsx (docs/design.md (first design §6)) with libxlsxwriter: sheets Summary, Types, Panels (the
 /// placement schedule in installation order), Joints, Nodes, Members and Cutting (sheets per type
 /// from the cutting plan). A table over Excel's 1,048,576 rows continues on "Joints (2)",
 /// "Joints (3)", … with the header repeated, and the Summary's formulas cover all of its sheets.

@@ -262,7 +262,7 @@ class SurfaceCost final : public ceres::SizedCostFunction<1, 3> {
 };
 
 // √β (I − d dᵀ)(x − y1): the offset of a boundary vertex from the line of its closest input
-// boundary edge (seed §IV.G, docs/design.md (first design §3.4, now summarised there)).
+// boundary edge (seed §IV.G, docs/design.md (first design §3.4)).
 class BoundaryCost final : public ceres::SizedCostFunction<3, 3> {
  public:
   BoundaryCost(const BoundaryLine* line, const double* sqrt_weight)

@@ -16,7 +16,7 @@ enum class RationalizeMode {
   fixed,        ///< cluster into `types` classes once and never add
 };
 
-/// How the edges of each triangle weigh in the gradient-matching term (docs/design.md (first design §3.4, now summarised there)).
+/// How the edges of each triangle weigh in the gradient-matching term (docs/design.md (first design §3.4)).
 enum class GradientWeights {
   cotangent,  ///< ½ cot of the opposite angle of the target triangle: A|∇P − ∇Ĉ|², the seed's form
   uniform,    ///< ⅓ per edge: the term then equals the summed squared corner deviation Σ D
@@ -106,7 +106,7 @@ struct RationalizeResult {
   std::vector<std::string> warnings;
 };
 
-/// The rationalize loop of docs/design.md (first design §3.5, now summarised there) (seed §III.C–D): recluster → refit canonicals → place →
+/// The rationalize loop of docs/design.md (first design §3.5) (seed §III.C–D): recluster → refit canonicals → place →
 /// fairness rotation → global Poisson solve, until every joint deviation ≤ ε or the caps are hit;
 /// returns the best iterate either way. Works in a frame scaled to unit bounding-box diagonal;
 /// reports in model units. The surface keeps the input's vertex and face order. Deterministic.

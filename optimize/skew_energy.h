@@ -31,7 +31,7 @@ struct SkewEnergyResult {
 
 /// Skew energy E_s of seed eq. 4.4: for each interior edge shared by P and Q,
 /// Err²(P,Q) + Err²(Q,P) = |I − R(A)ᵀA|²_F both ways, A the affine map between the two triangles
-/// laid into one plane (eq. 4.7/4.8, docs/design.md (first design §4.1, now summarised there)), under the chosen mapping. Dimension-free:
+/// laid into one plane (eq. 4.7/4.8, docs/design.md (first design §4.1)), under the chosen mapping. Dimension-free:
 /// invariant under rigid motion, reflection and uniform scale; 0 exactly when each pair is
 /// congruent under its mapping. Throws InvalidInput when a face adjacent to an interior edge has
 /// zero area or topology does not belong to mesh.

@@ -1,4 +1,4 @@
-// The bad-input matrix of docs/design.md (first design §8, now summarised there) through the real binary (issue 8): one row per case and per
+// The bad-input matrix of docs/design.md (first design §8) through the real binary (issue 8): one row per case and per
 // command it applies to. Each row runs `tessella` and asserts exit code 2, nothing on stdout, one
 // stderr line that names the offending file (or option) and the problem, and that nothing in the
 // row's folder — inputs, outputs, hidden staging files — was created, removed or changed.
