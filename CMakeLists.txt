@@ -78,7 +78,7 @@ target_compile_definitions(tessella_formats PRIVATE
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
 target_link_libraries(tessella_formats PUBLIC tessella_fabricate
   PRIVATE OpenMeshCore TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
-          PkgConfig::XLSXWRITER PkgConfig::DXFLIB PkgConfig::CAIRO OpenSSL::Crypto)
+          PkgConfig::XLSXWRITER PkgConfig::DXFLIB PkgConfig::CAIRO OpenSSL::Crypto TBB::tbb)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
 list(FILTER cli_sources EXCLUDE REGEX ".*/main\\.cpp$")

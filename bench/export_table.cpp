@@ -20,7 +20,7 @@
 #include <functional>
 #include <string>
 
-#include "cli/fabricate_command.h"
+#include "formats/write_package.h"
 #include "examples/membrane.h"
 #include "fabricate/build_package.h"
 #include "fabricate/cutting_plan.h"
@@ -132,7 +132,7 @@ int time_exports(const std::string& run_path, const fs::path& out) {
   step("assembly.ifc", [&] { write_assembly_ifc((steps / "assembly.ifc").string(), package, plan, {}); });
   step("schedule.xlsx", [&] { write_schedule_xlsx((steps / "schedule.xlsx").string(), package, {.cutting_plan = &plan}); });
   step("report.html", [&] { write_report_html((steps / "report.html").string(), package); });
-  step("**write_package_exports**", [&] { write_package_exports(out / "whole", package, {}); });
+  step("**write_package_exports**", [&] { write_package_exports(out / "whole", package, {.cutting_plan = plan, .key_plan = key_plan(package, {.area_width_mm = drawing_area_mm(SheetSize::a1)[0], .area_height_mm = drawing_area_mm(SheetSize::a1)[1]})}, {}); });
   std::printf("\n%zu panels, %zu joints, %zu types, joint %.1f mm\n", package.panels.size(), package.joints.size(),
               package.types.size(), package.job.joint_width_mm);
   return 0;

@@ -53,7 +53,7 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
-#include "cli/fabricate_command.h"
+#include "formats/write_package.h"
 #include "fabricate/cutting_plan.h"
 #include "core/topology.h"
 #include "core/validate_mesh.h"
@@ -474,7 +474,11 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
     json tables = measure("write tables", [&](json&) { write_package_tables(folder.string(), package); });
     json exports = measure("write exports", [&](json& extra) {
       try {
-        write_package_exports(folder, package, {});
+        const auto area = drawing_area_mm(SheetSize::a1);
+        write_package_exports(folder, package,
+                              {.cutting_plan = cutting_plan(package),
+                               .key_plan = key_plan(package, {.area_width_mm = area[0], .area_height_mm = area[1]})},
+                              {});
       } catch (const std::exception& e) {
         error = e.what();
         extra["error"] = error;

@@ -10,7 +10,6 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
-#include <tbb/parallel_invoke.h>
 
 #include "cli/commands.h"
 #include "cli/audit_lines.h"
@@ -19,17 +18,10 @@
 #include "fabricate/build_package.h"
 #include "fabricate/cutting_plan.h"
 #include "fabricate/key_plan.h"
-#include "formats/atomic_output.h"
 #include "formats/run_folder.h"
-#include "formats/write_assembly_glb.h"
-#include "formats/write_assembly_ifc.h"
-#include "formats/write_cutting_plans.h"
 #include "formats/read_project_file.h"
 #include "formats/write_drawing_set_pdf.h"
-#include "formats/write_drawings.h"
-#include "formats/write_package_tables.h"
-#include "formats/write_report_html.h"
-#include "formats/write_schedule_xlsx.h"
+#include "formats/write_package.h"
 
 namespace tessella {
 namespace {
@@ -132,41 +124,6 @@ void apply_title_block(const FabricateOptions& options, JobInfo& job) {
         throw InvalidInput(std::string(what) + " must be one line of text without control characters");
 }
 
-}  // namespace
-
-void write_package_exports(const std::filesystem::path& folder, const Package& package,
-                           const ExportSettings& settings) {
-  const DxfVersion dxf = settings.dxf_version == "r12" ? DxfVersion::r12 : DxfVersion::r2000;
-  const CuttingPlan plan = cutting_plan(package, {.edge_margin_mm = settings.sheet_trim_mm});
-  const SheetSize sheet_size = parse_sheet_size(settings.sheet_size);
-  const auto area = drawing_area_mm(sheet_size);
-  const KeyPlan key = key_plan(package, {.area_width_mm = area[0], .area_height_mm = area[1]});
-  // Each writer reads the package and writes only its own files, so the schedule (the longest)
-  // runs beside the others; the bytes do not depend on the order (--threads 1 runs them in turn).
-  tbb::parallel_invoke(
-      [&] { write_schedule_xlsx((folder / "schedule.xlsx").string(), package, {.cutting_plan = &plan}); },
-      [&] {
-        DrawingOptions drawing;
-        drawing.dxf_version = dxf;
-        write_drawings(package, folder / "drawings", drawing);
-        write_drawing_set_pdf(folder / "drawings" / "set.pdf", package, plan, key, {.sheet = sheet_size});
-        CuttingPlanFilesOptions sheets;
-        sheets.dxf_version = dxf;
-        write_cutting_plans(package, plan, folder / "cutting", sheets);
-        write_assembly_glb((folder / "assembly.glb").string(), package, {.gpu_instancing = settings.gpu_instancing});
-        write_report_html((folder / "report.html").string(), package, {.links_ifc = settings.ifc});
-      },
-      [&] {
-        if (!settings.ifc) return;
-        write_assembly_ifc((folder / "assembly.ifc").string(), package, plan,
-                           {.member_width_mm = settings.member_width_mm,
-                            .member_depth_mm = settings.member_depth_mm,
-                            .timestamp_unix = settings.timestamp_unix});
-      });
-}
-
-namespace {
-
 // Reproducible builds' convention (reproducible-builds.org): SOURCE_DATE_EPOCH, when set, is the
 // time stamp to write; otherwise a fixed epoch, never the clock, so reruns give the same bytes.
 std::int64_t source_date_epoch() {
@@ -250,25 +207,20 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
   package.result_iteration = info.result_iteration;
   result.pass = package.audit.pass;
 
-  StagedFolder staged(options.output);
-  tbb::parallel_invoke(
-      [&] {
-        write_run_folder(staged.staging().string(), {.panelization = package.panelization, .info = info});
-        write_package_tables(staged.staging().string(), package);
-      },
-      [&] {
-        const auto [member_width_mm, member_depth_mm] = parse_member_section_mm(options.member_section);
-        write_package_exports(staged.staging(), package,
-                              {.dxf_version = options.dxf_version,
-                               .gpu_instancing = options.gpu_instancing,
-                               .ifc = options.ifc,
-                               .member_width_mm = member_width_mm,
-                               .member_depth_mm = member_depth_mm,
-                               .timestamp_unix = source_date_epoch(),
-                               .sheet_size = options.sheet_size,
-                               .sheet_trim_mm = parse_positive_mm(options.sheet_trim, "--sheet-trim", true)});
-      });
-  staged.commit();
+  const auto [member_width_mm, member_depth_mm] = parse_member_section_mm(options.member_section);
+  const SheetSize sheet_size = parse_sheet_size(options.sheet_size);
+  const auto area = drawing_area_mm(sheet_size);
+  const PackageLayouts layouts{
+      .cutting_plan = cutting_plan(package, {.edge_margin_mm = parse_positive_mm(options.sheet_trim, "--sheet-trim", true)}),
+      .key_plan = key_plan(package, {.area_width_mm = area[0], .area_height_mm = area[1]})};
+  write_package(options.output, package, info, layouts,
+                {.dxf_version = options.dxf_version == "r12" ? DxfVersion::r12 : DxfVersion::r2000,
+                 .gpu_instancing = options.gpu_instancing,
+                 .ifc = options.ifc,
+                 .member_width_mm = member_width_mm,
+                 .member_depth_mm = member_depth_mm,
+                 .timestamp_unix = source_date_epoch(),
+                 .sheet_size = sheet_size});
   return result;
 }
 
@@ -317,7 +269,6 @@ void add_fabricate_command(CLI::App& app) {
   command->callback([options, json] {
     const FabricateResult result = run_fabricate(*options);
     const AuditSummary& a = result.package.audit;
-    const double mm = metres_per_unit(result.package.job.units) * 1000.0;
     if (!options->quiet) {
       std::cerr << "wrote " << options->output << ": " << a.panels << " panels, " << a.types << " types, "
                 << a.joints << " joints: " << (a.pass ? "PASS" : "FAIL") << '\n';

@@ -1,6 +1,4 @@
 #pragma once
-#include <cstdint>
-#include <filesystem>
 #include <string>
 
 #include "fabricate/package.h"
@@ -47,7 +45,7 @@ struct FabricateResult {
 
 /// Reads and validates the run folder, builds the package (build_package) and writes the package
 /// folder of docs/design.md (first design §6), staged and swapped in whole: the run files (types renumbered T01 … as
-/// in §5), the tables (write_package_tables) and the exports (write_package_exports). The package
+/// in §5), the tables and the exports (formats/write_package). The package
 /// is written and marked FAIL in audit.json when the audit fails. Options are checked and the run
 /// read before anything is created. Throws InvalidInput / IoError (exit 2, nothing written).
 FabricateResult run_fabricate(const FabricateOptions& options);
@@ -60,23 +58,5 @@ void check_fabricate_options(const FabricateOptions& options);
 /// The drawing-set and title-block flags (--sheet-size, --project-file, --client, --revision,
 /// --drawn-by, --checked-by, --drawing-prefix, --date, --glass-makeup, --sheet-trim, --zone-size).
 void add_drawing_set_flags(CLI::App& command, FabricateOptions& options);
-
-/// Settings of the exporters that are not part of the package data.
-struct ExportSettings {
-  std::string dxf_version = "r2000";
-  bool gpu_instancing = false;
-  bool ifc = true;
-  double member_width_mm = 60.0, member_depth_mm = 120.0;
-  std::int64_t timestamp_unix = 0;  ///< assembly.ifc's FILE_NAME time stamp (SOURCE_DATE_EPOCH)
-  std::string sheet_size = "A1";
-  double sheet_trim_mm = 0.0;
-};
-
-/// Writes the package's drawings/ (set.pdf and per type SVG + DXF), cutting/, assembly.glb,
-/// assembly.ifc (unless settings.ifc is false), schedule.xlsx and report.html into
-/// `folder` (the staging folder), schedule.xlsx beside the others on TBB's threads (each writer
-/// owns its files, so the bytes do not depend on the thread count). Throws what the writers throw.
-void write_package_exports(const std::filesystem::path& folder, const Package& package,
-                           const ExportSettings& settings);
 
 }  // namespace tessella
