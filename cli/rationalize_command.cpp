@@ -35,6 +35,7 @@ RationalizeOptions to_options(const RationalizeCommandOptions& o, const Toleranc
   r.merge_types = !o.no_merge;
   r.merge_budget = o.merge_budget;
   r.accelerate = o.accel;
+  r.crease_angle_deg = o.crease_angle;
   return r;
 }
 
@@ -77,7 +78,7 @@ std::string options_json(const RationalizeCommandOptions& o) {
                               {"allow_mirror", !o.no_mirror}, {"custom_share", o.custom_share},
                               {"fairness", o.fairness},    {"alpha", o.alpha},           {"beta", o.beta},
                               {"max_iterations", o.max_iterations}, {"stall_iterations", o.stall_iterations}, {"weights", o.weights}, {"fair", o.fair},
-                              {"surface_tolerance", o.surface_tolerance}, {"accelerate", o.accel},
+                              {"surface_tolerance", o.surface_tolerance}, {"crease_angle_deg", o.crease_angle}, {"accelerate", o.accel},
                               {"units", o.common.units}};
   return j.dump();
 }
@@ -121,6 +122,10 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
   command.add_option("--surface-tolerance,--max-surface-dev", o.surface_tolerance,
                      "every vertex and panel corner within this of the input surface (50mm, 0.1%), none, or a sweep 20mm,50mm,none (the first is kept)")
       ->capture_default_str();
+  command.add_option("--crease-angle", o.crease_angle,
+                     "with a surface tolerance, edges where the surface folds by more than this many degrees are creases: held like the boundary (180: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 180.0));
   command.add_flag("--accel,!--no-accel", o.accel,
                    "Anderson acceleration of the loop (default off: the plain loop measured fewer classes)");
   add_common_options(command, o.common);

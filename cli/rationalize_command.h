@@ -26,6 +26,7 @@ struct RationalizeCommandOptions {
   int stall_iterations = 6;
   std::string weights = "uniform";
   std::string surface_tolerance = "50mm";  ///< "50mm", "0.1%", "none" (the surface moves freely) or a sweep "20mm,50mm,none"
+  double crease_angle = 30.0;  ///< with a surface tolerance: edges folding more are creases, held like the boundary
   bool accel = false;  ///< Anderson acceleration of the loop (off: the plain loop measured better)
   bool fair = false;  ///< skew-fair the input first (tessella run --fair)
   std::string input_label;  ///< recorded instead of the input path when set (built-in examples)

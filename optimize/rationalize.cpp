@@ -14,6 +14,7 @@
 #include "optimize/cluster_triangles.h"
 #include "optimize/internal/anderson.h"
 #include "optimize/internal/poisson_system.h"
+#include "optimize/internal/feature_curves.h"
 #include "optimize/internal/surface_band.h"
 #include "optimize/internal/surface_oracle.h"
 
@@ -45,6 +46,7 @@ void check_options(const Mesh& input, const RationalizeOptions& o) {
     throw InvalidInput("the surface tolerance must be a finite length >= 0");
   if (o.anderson_depth < 0 || o.anderson_depth > 50) throw InvalidInput("the Anderson depth must be between 0 and 50");
   if (!(o.growth_share >= 0 && o.growth_share <= 1)) throw InvalidInput("the growth share must be between 0 and 1");
+  if (!(o.crease_angle_deg > 0)) throw InvalidInput("the crease angle must be positive");
 }
 
 // The band's half-width: the surface tolerance less a margin for the panel corners, which stand
@@ -70,9 +72,12 @@ class Loop {
     reference_.V = (input.V.rowwise() - center_.transpose()) / diagonal_;
     epsilon_ = options.tolerance.absolute(diagonal_) / diagonal_;
     surface_tolerance_ = options.surface_tolerance.value > 0 ? options.surface_tolerance.absolute(diagonal_) / diagonal_ : 0.0;
-    oracle_ = std::make_unique<internal::SurfaceOracle>(reference_, topology);
+    // Creases are held only with a surface tolerance: without one the surface moves freely, as in the seed.
+    curves_ = internal::feature_curves(
+        reference_, topology, {.crease_angle_deg = surface_tolerance_ > 0 ? options.crease_angle_deg : 180.0});
+    oracle_ = std::make_unique<internal::SurfaceOracle>(reference_, topology, &curves_.edges);
     system_ = std::make_unique<internal::PoissonSystem>(reference_.F, static_cast<int>(reference_.V.rows()));
-    band_ = std::make_unique<internal::SurfaceBand>(reference_, topology, *oracle_,
+    band_ = std::make_unique<internal::SurfaceBand>(reference_, curves_, *oracle_,
                                                     internal::SurfaceBandOptions{.half_width = band_half_width(surface_tolerance_, epsilon_)});
     boundary_vertices_ = band_->boundary_vertices();
     // Closest-point hints: each face's last answer; at first the face itself and its centroid.
@@ -482,6 +487,19 @@ class Loop {
     return weights;
   }
 
+  // Faces whose orientation is opposite to their input's: held within the band, a face can only
+  // turn over by folding onto its neighbours.
+  int folded_faces(const Mesh& surface) const {
+    int folded = 0;
+    for (int f = 0; f < surface.F.rows(); ++f) {
+      const Eigen::Matrix3d now = face_corners(surface, f), was = face_corners(reference_, f);
+      const Eigen::Vector3d n = (now.row(1) - now.row(0)).cross(now.row(2) - now.row(0));
+      const Eigen::Vector3d n0 = (was.row(1) - was.row(0)).cross(was.row(2) - was.row(0));
+      if (n.dot(n0) <= 0) ++folded;
+    }
+    return folded;
+  }
+
   void finish_result(RationalizeResult& result) {
     Panelization& p = result.panels;
     const JointDeviations joints = joint_deviations(p, topology_);
@@ -518,7 +536,9 @@ class Loop {
     result.diagonal = diagonal_;
     result.surface_tolerance_absolute = surface_tolerance_ * diagonal_;
     result.met_joint_tolerance = joints.max <= epsilon_;
-    result.met_surface_tolerance = surface_tolerance_ <= 0 || std::max(max, boundary_max) <= surface_tolerance_;
+    result.folded_faces = surface_tolerance_ > 0 ? folded_faces(p.surface) : 0;
+    result.met_surface_tolerance =
+        surface_tolerance_ <= 0 || (std::max(max, boundary_max) <= surface_tolerance_ && result.folded_faces == 0);
     result.met_tolerance = result.met_joint_tolerance && result.met_surface_tolerance;
     // Back to model units: surface and panels scaled and moved; canonicals scaled.
     p.surface.V = (p.surface.V * diagonal_).rowwise() + center_.transpose();
@@ -535,6 +555,7 @@ class Loop {
   double diagonal_ = 1.0;
   Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
   double epsilon_ = 0.0;
+  internal::FeatureCurves curves_;     // the boundary and, with a surface tolerance, the creases
   std::unique_ptr<internal::SurfaceOracle> oracle_;
   std::unique_ptr<internal::PoissonSystem> system_;
   std::unique_ptr<internal::SurfaceBand> band_;
@@ -556,6 +577,9 @@ RationalizeResult rationalize(const Mesh& input, const Topology& topology, const
   check_options(input, requested);
   RationalizeOptions options = requested;
   RationalizeResult result = Loop(input, topology, options).run();
+  if (result.folded_faces > 0)
+    result.warnings.push_back(std::to_string(result.folded_faces) +
+                              " faces turned over against the input (their panels would overlap): surface tolerance not met");
   if (!result.met_surface_tolerance)
     result.warnings.push_back("surface tolerance not met: the surface deviates up to " +
                               std::to_string(result.surface_dev_max) + " from the input (tolerance " +

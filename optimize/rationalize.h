@@ -73,6 +73,10 @@ struct RationalizeOptions {
   /// held by an active set, docs/design.md §3.3), and part of `met_tolerance`'s test. value 0: none,
   /// the surface moves as the proximity weights let it (the seed's behaviour).
   Tolerance surface_tolerance = {0.0, false};
+  /// With a surface tolerance: interior edges whose faces meet at more than this angle are creases,
+  /// held like the boundary (vertices stay on them, their ends and turns stay put), so that no
+  /// vertex slides over a fold of the design. ≥ 180: none.
+  double crease_angle_deg = 30.0;
   /// Anderson acceleration of the loop's fixed-point iteration (Peng et al. 2018), safeguarded by
   /// the loop's energy. Off by default: measured on the roofs and shells it ended with more classes
   /// and more time than the plain alternation (README, Real tolerances; docs/design.md §3.4).
@@ -97,6 +101,9 @@ struct RationalizeResult {
   double surface_dev_max = 0.0, surface_dev_mean = 0.0;  ///< result vertices and panel corners to the input
   double boundary_dev_max = 0.0;       ///< result boundary vertices to the input boundary curve
   std::vector<double> vertex_surface_dev;  ///< #V: each result vertex's distance to the input, model units
+  /// With a surface tolerance: faces turned over against their input orientation (their panels
+  /// would overlap their neighbours); any makes met_surface_tolerance false.
+  int folded_faces = 0;
   int custom_panels = 0;
   /// The iteration whose panels are returned: with merge_types, later iterations may be attempts
   /// with fewer classes that did not meet ε, and the history lists them too.

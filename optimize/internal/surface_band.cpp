@@ -2,30 +2,34 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "optimize/internal/boundary_corners.h"
 
 namespace tessella::internal {
 
-SurfaceBand::SurfaceBand(const Mesh& reference, const Topology& topology, const SurfaceOracle& oracle,
+SurfaceBand::SurfaceBand(const Mesh& reference, const FeatureCurves& curves, const SurfaceOracle& oracle,
                          const SurfaceBandOptions& options)
     : reference_(reference), oracle_(oracle), options_(options) {
   const int n = static_cast<int>(reference.V.rows());
-  for (int v = 0; v < n; ++v)
-    if (topology.is_boundary_vertex(v)) boundary_vertices_.push_back(v);
-  if (enabled()) {
-    corners_ = boundary_corners(reference, topology, options.corner_angle_deg);
-    std::sort(corners_.begin(), corners_.end());
-  }
+  boundary_vertices_ = curves.vertices;
+  if (enabled()) corners_ = curves.corners;
   foot_face_.assign(n, 0);
   is_used_.assign(n, 0);
   for (int f = static_cast<int>(reference.F.rows()) - 1; f >= 0; --f)
     for (int k = 0; k < 3; ++k) foot_face_[reference.F(f, k)] = f, is_used_[reference.F(f, k)] = 1;  // the lowest face
   foot_point_ = reference.V;
   foot_normal_ = Eigen::MatrixX3d::Zero(n, 3);
+  if (enabled()) {
+    input_area_normal_.resize(reference.F.rows(), 3);
+    for (int f = 0; f < reference.F.rows(); ++f) {
+      const Eigen::Vector3d p0 = reference.V.row(reference.F(f, 0)), p1 = reference.V.row(reference.F(f, 1)),
+                            p2 = reference.V.row(reference.F(f, 2));
+      input_area_normal_.row(f) = (p1 - p0).cross(p2 - p0).transpose();
+    }
+  }
   offset_.assign(n, 0.0);
   distance_.assign(n, 0.0);
   const int b = static_cast<int>(boundary_vertices_.size());
@@ -76,8 +80,9 @@ void SurfaceBand::measure(const Eigen::MatrixX3d& V) {
 
 void SurfaceBand::project(Eigen::MatrixX3d& V) {
   if (!enabled()) return;
-  measure(V);
   const Eigen::MatrixX3d before = V;
+  limit_slides(V);
+  measure(V);
   const double edge = options_.half_width;
   // A boundary vertex within the band across the boundary curve is within it of the surface too
   // (the curve lies on the surface), so it is projected across the curve only.
@@ -101,6 +106,45 @@ void SurfaceBand::project(Eigen::MatrixX3d& V) {
     if (at != boundary_vertices_.end() && *at == v) measure_boundary_vertex(V, static_cast<int>(at - boundary_vertices_.begin()));
   }
   measured_ = V;
+}
+
+bool SurfaceBand::is_folding(const Eigen::MatrixX3d& V) const {
+  for (int f = 0; f < reference_.F.rows(); ++f) {
+    const Eigen::Vector3d p0 = V.row(reference_.F(f, 0)), p1 = V.row(reference_.F(f, 1)), p2 = V.row(reference_.F(f, 2));
+    const Eigen::Vector3d n0 = input_area_normal_.row(f).transpose();
+    if ((p1 - p0).cross(p2 - p0).dot(n0) < options_.fold_share * n0.squaredNorm()) return true;
+  }
+  return false;
+}
+
+void SurfaceBand::limit_slides(Eigen::MatrixX3d& V) {
+  if (options_.slide_share <= 0) return;
+  // Sliding is free until a face, seen along its input normal, has shrunk below the fold share:
+  // from then on every vertex stays within the slide share of its mean input edge of where it
+  // was, so that neighbours cannot pass each other and turn panels over.
+  if (slide_limit_.empty()) {
+    if (!is_folding(V)) return;
+    const int n = static_cast<int>(reference_.V.rows());
+    // Half the mean length of its input edges: a vertex of a sliver keeps the freedom of its
+    // neighbourhood, not of its shortest edge.
+    std::vector<double> length_sum(n, 0.0);
+    std::vector<int> edge_count(n, 0);
+    for (int f = 0; f < reference_.F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int a = reference_.F(f, k), b = reference_.F(f, (k + 1) % 3);
+        const double length = (reference_.V.row(a) - reference_.V.row(b)).norm();
+        length_sum[a] += length, length_sum[b] += length;
+        ++edge_count[a], ++edge_count[b];
+      }
+    slide_limit_.assign(n, std::numeric_limits<double>::infinity());
+    for (int v = 0; v < n; ++v)
+      if (edge_count[v] > 0) slide_limit_[v] = options_.slide_share * length_sum[v] / edge_count[v];
+  }
+  for (int v = 0; v < static_cast<int>(slide_limit_.size()); ++v) {
+    const Eigen::RowVector3d moved = V.row(v) - reference_.V.row(v);
+    const double distance = moved.norm();
+    if (distance > slide_limit_[v]) V.row(v) = reference_.V.row(v) + moved * (slide_limit_[v] / distance);
+  }
 }
 
 double SurfaceBand::max_vertex_distance() const {

@@ -5,6 +5,7 @@
 
 #include "core/mesh.h"
 #include "core/topology.h"
+#include "optimize/internal/feature_curves.h"
 #include "optimize/internal/poisson_system.h"
 #include "optimize/internal/surface_oracle.h"
 
@@ -12,25 +13,34 @@ namespace tessella::internal {
 
 /// The surface tolerance as a constraint of the global solve (an active set, as in projected
 /// local/global solvers): every vertex must stay within `half_width` of the input surface, every
-/// boundary vertex within it of the input boundary curve, and the boundary's corners where they
-/// are. Sliding along the surface or along the boundary is free: only the distance to the closest
-/// point (for the boundary, the offset across the curve) is bounded. A vertex whose distance reaches
+/// vertex of a feature curve (the boundary and the creases, feature_curves.h) within it of the
+/// input curves, and the curves' corners where they are. Sliding along the surface or along a
+/// curve is free: only the distance to the closest point (for a curve, the offset across it) is
+/// bounded. A vertex whose distance reaches
 /// `hold_share` × half_width is held at that distance by a stiff spring along the direction to its
 /// closest point (the surface normal there, except at creases and edges) for the next solve;
 /// once the solve pulls it back inside it is free again. The margin between the held offset and
 /// the tolerance absorbs what one step can overshoot. With half_width = 0 (no surface tolerance)
-/// nothing is held and boundary vertices keep the common β of today's loop.
+/// nothing is held and curve vertices keep the common β of today's loop.
 struct SurfaceBandOptions {
   double half_width = 0.0;        ///< unit-diagonal frame; 0: no band
   double hold_share = 0.9;        ///< offsets are held at this share of the half-width
   double hold_weight = 100.0;     ///< γ of a held vertex (the Laplacian's diagonal is ~4)
-  double pin_weight = 1e4;        ///< κ of a boundary corner
-  double corner_angle_deg = 30.0; ///< a boundary vertex turning more than this is a corner
+  double pin_weight = 1e4;        ///< κ of a curve corner
+  /// Sliding along the surface is free until some face, seen along its input normal, keeps less
+  /// than `fold_share` of its input area (it is folding over); from then on every vertex stays
+  /// within `slide_share` × the mean length of its input edges of its input position (0: never
+  /// limited). Measured: the groined vault of Xochimilco folded 26 panels without the limit and
+  /// meets ε with it; shells that never fold are unchanged.
+  double fold_share = 0.1;
+  double slide_share = 0.5;
 };
 
 class SurfaceBand {
  public:
-  SurfaceBand(const Mesh& reference, const Topology& topology, const SurfaceOracle& oracle,
+  /// `curves` are those the oracle answers boundary queries for (its curve_edges); their vertices
+  /// are held across them and, with a band, their corners pinned.
+  SurfaceBand(const Mesh& reference, const FeatureCurves& curves, const SurfaceOracle& oracle,
               const SurfaceBandOptions& options);
 
   bool enabled() const { return options_.half_width > 0; }
@@ -60,6 +70,8 @@ class SurfaceBand {
   const std::vector<int>& corners() const { return corners_; }
 
  private:
+  void limit_slides(Eigen::MatrixX3d& V);
+  bool is_folding(const Eigen::MatrixX3d& V) const;
   void measure_vertex(const Eigen::MatrixX3d& V, int v);
   void measure_boundary_vertex(const Eigen::MatrixX3d& V, int i);
 
@@ -70,6 +82,8 @@ class SurfaceBand {
   std::vector<int> foot_face_;
   std::vector<char> is_used_;     // referenced by a face (isolated vertices are never measured)
   Eigen::MatrixX3d foot_point_, foot_normal_;  // x, and the unit direction from x to p (the hold's)
+  std::vector<double> slide_limit_;  // per vertex: how far it may move from its input position; empty: free
+  Eigen::MatrixX3d input_area_normal_;  // per face: (p1 − p0) × (p2 − p0) of the input
   std::vector<double> offset_;    // distance |p − x| to the closest point x
   std::vector<double> distance_;  // as vertex_distance()
   Eigen::MatrixX3d boundary_point_, boundary_direction_, boundary_offset_;  // per boundary vertex

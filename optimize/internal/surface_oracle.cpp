@@ -40,7 +40,8 @@ struct SurfaceOracle::Trees {
   SegmentTree segment_tree;
 };
 
-SurfaceOracle::SurfaceOracle(const Mesh& reference, const Topology& topology) : trees_(std::make_unique<Trees>()) {
+SurfaceOracle::SurfaceOracle(const Mesh& reference, const Topology& topology, const std::vector<int>* curve_edges)
+    : trees_(std::make_unique<Trees>()) {
   Trees& t = *trees_;
   t.F = reference.F;
   t.vertex_normals.setZero(reference.V.rows(), 3);
@@ -61,8 +62,13 @@ SurfaceOracle::SurfaceOracle(const Mesh& reference, const Topology& topology) : 
   t.triangle_tree.do_not_accelerate_distance_queries();
   t.triangle_tree.insert(t.triangles.begin(), t.triangles.end());
   t.triangle_tree.build();
-  for (int e = 0; e < topology.edge_count(); ++e) {
-    if (!topology.is_boundary_edge(e)) continue;
+  std::vector<int> boundary_edges;
+  if (curve_edges == nullptr) {
+    for (int e = 0; e < topology.edge_count(); ++e)
+      if (topology.is_boundary_edge(e)) boundary_edges.push_back(e);
+    curve_edges = &boundary_edges;
+  }
+  for (const int e : *curve_edges) {
     const Eigen::Vector3d a = reference.V.row(topology.edges(e, 0)), b = reference.V.row(topology.edges(e, 1));
     t.segments.emplace_back(to_point(a), to_point(b));
     t.segment_directions.push_back((b - a).normalized());

@@ -10,13 +10,15 @@
 namespace tessella::internal {
 
 /// Closest-point queries on a fixed reference surface (the input), built once: a CGAL AABB tree
-/// over its triangles and one over its boundary edges. Queries are thread-safe. A hint (a face
+/// over its triangles and one over its boundary edges (or the curve edges given: the boundary and
+/// the creases, optimize/internal/feature_curves.h). Queries are thread-safe. A hint (a face
 /// near the answer, e.g. the previous answer for a point that moved a little) starts
 /// the search with a small sphere; the answer does not depend on the hint except between
 /// equidistant primitives, so callers that keep hints per query stay deterministic.
 class SurfaceOracle {
  public:
-  SurfaceOracle(const Mesh& reference, const Topology& topology);
+  /// `curve_edges` (optional): the edges the boundary queries answer for; default the boundary's.
+  SurfaceOracle(const Mesh& reference, const Topology& topology, const std::vector<int>* curve_edges = nullptr);
   ~SurfaceOracle();
 
   struct SurfacePoint {
@@ -29,7 +31,7 @@ class SurfaceOracle {
   SurfacePoint closest_point(const Eigen::Vector3d& query, int hint_face, const Eigen::Vector3d* hint_point = nullptr) const;
 
   struct BoundaryPoint {
-    Eigen::Vector3d point;      ///< closest point on the closest boundary edge
+    Eigen::Vector3d point;      ///< closest point on the closest boundary (or curve) edge
     Eigen::Vector3d direction;  ///< that edge's unit direction
   };
   bool has_boundary() const;

@@ -2,6 +2,8 @@
 // Anderson acceleration, on the built-in shapes: the bound is met or the result says so, boundary
 // vertices stay within it of the input boundary, the boundary's corners stay put.
 #include <algorithm>
+#include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -9,6 +11,7 @@
 #include "examples/examples.h"
 #include "optimize/internal/surface_oracle.h"
 #include "optimize/rationalize.h"
+#include "tests/support/random_geometry.h"
 
 namespace tessella {
 namespace {
@@ -91,6 +94,40 @@ TEST(RationalizeSurface, a_held_run_is_deterministic) {
   EXPECT_EQ(a.panels.surface.V, b.panels.surface.V);
   EXPECT_EQ(a.panels.panel_corners, b.panels.panel_corners);
   EXPECT_EQ(a.iterations, b.iterations);
+}
+
+}  // namespace
+}  // namespace tessella
+
+namespace tessella {
+namespace {
+
+// A folded plate (a ridge along x = 4, normals 90° apart) whose vertices are jittered within the
+// planes: the ridge is a line of the design, held like the boundary.
+TEST(RationalizeSurface, a_crease_stays_on_its_line_and_no_face_turns_over) {
+  Mesh plate = testing::square_grid(8, 8, 1.0);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  for (int v = 0; v < plate.V.rows(); ++v) {
+    const bool on_ridge = plate.V(v, 0) == 4.0, on_boundary = plate.V(v, 0) == 0 || plate.V(v, 0) == 8 ||
+                                                               plate.V(v, 1) == 0 || plate.V(v, 1) == 8;
+    if (!on_ridge && !on_boundary) plate.V(v, 0) += jitter(random);
+    if (!on_boundary) plate.V(v, 1) += jitter(random);
+    plate.V(v, 2) = -std::abs(plate.V(v, 0) - 4.0);
+  }
+  const Topology topology = build_topology(plate);
+  RationalizeOptions options{.tolerance = {0.002, true}, .max_types = 100};
+  options.surface_tolerance = {0.005, true};
+  const RationalizeResult r = rationalize(plate, topology, options);
+  EXPECT_TRUE(r.met_tolerance) << r.max_joint_dev << " " << r.surface_dev_max;
+  EXPECT_EQ(r.folded_faces, 0);
+  const double bound = r.surface_tolerance_absolute;
+  for (int v = 0; v < plate.V.rows(); ++v) {
+    if (plate.V(v, 0) != 4.0) continue;
+    const Eigen::RowVector3d p = r.panels.surface.V.row(v);
+    // Distance to the ridge line x = 4, z = 0.
+    EXPECT_LE(std::hypot(p.x() - 4.0, p.z()), bound) << v;
+  }
 }
 
 }  // namespace
