@@ -78,7 +78,8 @@ class Loop {
     oracle_ = std::make_unique<internal::SurfaceOracle>(reference_, topology, &curves_.edges);
     system_ = std::make_unique<internal::PoissonSystem>(reference_.F, static_cast<int>(reference_.V.rows()));
     band_ = std::make_unique<internal::SurfaceBand>(reference_, curves_, *oracle_,
-                                                    internal::SurfaceBandOptions{.half_width = band_half_width(surface_tolerance_, epsilon_)});
+                                                    internal::SurfaceBandOptions{.half_width = band_half_width(surface_tolerance_, epsilon_),
+                                                                                 .fold_depth = epsilon_});
     boundary_vertices_ = band_->boundary_vertices();
     // Closest-point hints: each face's last answer; at first the face itself and its centroid.
     foot_face_.resize(reference_.F.rows());
@@ -487,19 +488,6 @@ class Loop {
     return weights;
   }
 
-  // Faces whose orientation is opposite to their input's: held within the band, a face can only
-  // turn over by folding onto its neighbours.
-  int folded_faces(const Mesh& surface) const {
-    int folded = 0;
-    for (int f = 0; f < surface.F.rows(); ++f) {
-      const Eigen::Matrix3d now = face_corners(surface, f), was = face_corners(reference_, f);
-      const Eigen::Vector3d n = (now.row(1) - now.row(0)).cross(now.row(2) - now.row(0));
-      const Eigen::Vector3d n0 = (was.row(1) - was.row(0)).cross(was.row(2) - was.row(0));
-      if (n.dot(n0) <= 0) ++folded;
-    }
-    return folded;
-  }
-
   void finish_result(RationalizeResult& result) {
     Panelization& p = result.panels;
     const JointDeviations joints = joint_deviations(p, topology_);
@@ -536,7 +524,7 @@ class Loop {
     result.diagonal = diagonal_;
     result.surface_tolerance_absolute = surface_tolerance_ * diagonal_;
     result.met_joint_tolerance = joints.max <= epsilon_;
-    result.folded_faces = surface_tolerance_ > 0 ? folded_faces(p.surface) : 0;
+    result.folded_faces = band_->enabled() ? band_->folded_faces(p.surface.V) : 0;
     result.met_surface_tolerance =
         surface_tolerance_ <= 0 || (std::max(max, boundary_max) <= surface_tolerance_ && result.folded_faces == 0);
     result.met_tolerance = result.met_joint_tolerance && result.met_surface_tolerance;

@@ -101,8 +101,9 @@ struct RationalizeResult {
   double surface_dev_max = 0.0, surface_dev_mean = 0.0;  ///< result vertices and panel corners to the input
   double boundary_dev_max = 0.0;       ///< result boundary vertices to the input boundary curve
   std::vector<double> vertex_surface_dev;  ///< #V: each result vertex's distance to the input, model units
-  /// With a surface tolerance: faces turned over against their input orientation (their panels
-  /// would overlap their neighbours); any makes met_surface_tolerance false.
+  /// With a surface tolerance: faces turned over against their input orientation by more than ε
+  /// (a corner past its opposite edge by more: the panels overlap their neighbours beyond the joint
+  /// tolerance); any makes met_surface_tolerance false.
   int folded_faces = 0;
   int custom_panels = 0;
   /// The iteration whose panels are returned: with merge_types, later iterations may be attempts

@@ -29,6 +29,15 @@ SurfaceBand::SurfaceBand(const Mesh& reference, const FeatureCurves& curves, con
                             p2 = reference.V.row(reference.F(f, 2));
       input_area_normal_.row(f) = (p1 - p0).cross(p2 - p0).transpose();
     }
+    // Faces no taller than ten fold depths (slivers, and panels not much larger than ε) turn over
+    // at moves within the tolerance: they do not trigger the limit.
+    is_small_.resize(reference.F.rows());
+    for (int f = 0; f < reference.F.rows(); ++f) {
+      const double longest = std::max({(reference.V.row(reference.F(f, 1)) - reference.V.row(reference.F(f, 0))).norm(),
+                                       (reference.V.row(reference.F(f, 2)) - reference.V.row(reference.F(f, 1))).norm(),
+                                       (reference.V.row(reference.F(f, 0)) - reference.V.row(reference.F(f, 2))).norm()});
+      is_small_[f] = longest <= 0 || input_area_normal_.row(f).norm() / longest <= 10.0 * options.fold_depth;
+    }
   }
   offset_.assign(n, 0.0);
   distance_.assign(n, 0.0);
@@ -108,8 +117,18 @@ void SurfaceBand::project(Eigen::MatrixX3d& V) {
   measured_ = V;
 }
 
+// How far the corner facing the shortest edge of face f has crossed that edge, seen along the
+// input normal (negative: it has not; twice the signed area over the shortest edge).
+double SurfaceBand::crossing(const Eigen::MatrixX3d& V, int f) const {
+  const Eigen::Vector3d p0 = V.row(reference_.F(f, 0)), p1 = V.row(reference_.F(f, 1)), p2 = V.row(reference_.F(f, 2));
+  const double signed_area = (p1 - p0).cross(p2 - p0).dot(input_area_normal_.row(f).normalized().transpose());
+  const double shortest = std::min({(p1 - p0).norm(), (p2 - p1).norm(), (p0 - p2).norm()});
+  return shortest > 0 ? -signed_area / shortest : 0.0;
+}
+
 bool SurfaceBand::is_folding(const Eigen::MatrixX3d& V) const {
   for (int f = 0; f < reference_.F.rows(); ++f) {
+    if (is_small_[f]) continue;
     const Eigen::Vector3d p0 = V.row(reference_.F(f, 0)), p1 = V.row(reference_.F(f, 1)), p2 = V.row(reference_.F(f, 2));
     const Eigen::Vector3d n0 = input_area_normal_.row(f).transpose();
     if ((p1 - p0).cross(p2 - p0).dot(n0) < options_.fold_share * n0.squaredNorm()) return true;
@@ -145,6 +164,14 @@ void SurfaceBand::limit_slides(Eigen::MatrixX3d& V) {
     const double distance = moved.norm();
     if (distance > slide_limit_[v]) V.row(v) = reference_.V.row(v) + moved * (slide_limit_[v] / distance);
   }
+}
+
+int SurfaceBand::folded_faces(const Eigen::MatrixX3d& V) const {
+  if (!enabled()) return 0;
+  int folded = 0;
+  for (int f = 0; f < reference_.F.rows(); ++f)
+    if (crossing(V, f) > options_.fold_depth) ++folded;
+  return folded;
 }
 
 double SurfaceBand::max_vertex_distance() const {

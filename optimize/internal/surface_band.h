@@ -34,6 +34,11 @@ struct SurfaceBandOptions {
   /// meets ε with it; shells that never fold are unchanged.
   double fold_share = 0.1;
   double slide_share = 0.5;
+  /// A face counts as turned over when a corner has crossed its opposite edge by more than this
+  /// (unit frame; the loop passes ε: less overlaps within the joint tolerance). Faces no taller
+  /// than ten of it (slivers, panels hardly larger than ε) do not trigger the limit: they turn
+  /// over at moves within the tolerance.
+  double fold_depth = 0.0;
 };
 
 class SurfaceBand {
@@ -57,6 +62,9 @@ class SurfaceBand {
   /// larger of that and the distance to the input boundary curve.
   const std::vector<double>& vertex_distance() const { return distance_; }
   double max_vertex_distance() const;
+  /// Faces of V turned over against their input orientation by more than the fold depth (a corner
+  /// past its opposite edge by more); 0 without a band.
+  int folded_faces(const Eigen::MatrixX3d& V) const;
   /// Σ γ (offset beyond the held share)² over vertices and boundary vertices: the band's share of
   /// the loop's energy.
   double excess_energy() const;
@@ -72,6 +80,7 @@ class SurfaceBand {
  private:
   void limit_slides(Eigen::MatrixX3d& V);
   bool is_folding(const Eigen::MatrixX3d& V) const;
+  double crossing(const Eigen::MatrixX3d& V, int f) const;
   void measure_vertex(const Eigen::MatrixX3d& V, int v);
   void measure_boundary_vertex(const Eigen::MatrixX3d& V, int i);
 
@@ -84,6 +93,7 @@ class SurfaceBand {
   Eigen::MatrixX3d foot_point_, foot_normal_;  // x, and the unit direction from x to p (the hold's)
   std::vector<double> slide_limit_;  // per vertex: how far it may move from its input position; empty: free
   Eigen::MatrixX3d input_area_normal_;  // per face: (p1 − p0) × (p2 − p0) of the input
+  std::vector<char> is_small_;           // per face: input altitude within ten fold depths
   std::vector<double> offset_;    // distance |p − x| to the closest point x
   std::vector<double> distance_;  // as vertex_distance()
   Eigen::MatrixX3d boundary_point_, boundary_direction_, boundary_offset_;  // per boundary vertex
