@@ -1,8 +1,15 @@
 #include "cli/audit_command.h"
 #include "cli/audit_lines.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <optional>
+#include <set>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -11,7 +18,12 @@
 #include "core/errors.h"
 #include "core/topology.h"
 #include "fabricate/audit_joints.h"
+#include "cli/make_package.h"
+#include "formats/compare_folder_files.h"
+#include "formats/fabrication_record.h"
+#include "formats/package_manifest.h"
 #include "formats/read_package.h"
+#include "formats/staging_registry.h"
 #include "formats/write_package_tables.h"
 
 namespace tessella {
@@ -86,7 +98,7 @@ void print_summary(const std::string& folder, const AuditCommandResult& result) 
   const AuditSummary& a = result.summary;
   const double mm = metres_per_unit(result.units) * 1000.0;
   char line[256];
-  std::cout << "audit " << folder << ": " << (a.pass ? "PASS" : "FAIL") << '\n';
+  std::cout << "audit " << folder << ": " << (a.pass && result.differences.empty() ? "PASS" : "FAIL") << '\n';
   for (const std::string& check : audit_check_lines(a, result.units)) std::cout << "  " << check << '\n';
   std::snprintf(line, sizeof line, "  tolerance        %.4g mm (%.4g %% of the %.4g %s diagonal)\n",
                 a.tolerance_absolute * mm, a.tolerance_relative * 100.0, a.diagonal, unit_name(result.units).c_str());
@@ -111,9 +123,14 @@ void print_summary(const std::string& folder, const AuditCommandResult& result) 
                   a.worst[i].panel_a.c_str(), a.worst[i].panel_b.c_str(), a.worst[i].dev * mm);
     std::cout << line;
   }
-  if (!result.differences.empty())
-    std::cout << "  stored audit     differs from the files in " << result.differences.size()
-              << " places (first: " << result.differences.front() << ")\n";
+  if (result.differences.empty()) {
+    std::cout << "  files            " << result.files_compared
+              << " files rebuilt from surface.obj, panels.csv, types.csv and fabrication.json: all agree\n";
+    return;
+  }
+  std::cout << "  files            " << result.differences.size() << " differences from the rebuild:\n";
+  for (size_t i = 0; i < result.differences.size() && i < 40; ++i) std::cout << "    " << result.differences[i] << '\n';
+  if (result.differences.size() > 40) std::cout << "    … and " << result.differences.size() - 40 << " more\n";
 }
 
 void print_json(const std::string& folder, const AuditCommandResult& result) {
@@ -121,14 +138,14 @@ void print_json(const std::string& folder, const AuditCommandResult& result) {
   json["package"] = folder;
   json.update(nlohmann::ordered_json::parse(audit_summary_json(result.summary, result.units)));
   json["matches_stored"] = result.differences.empty();
+  json["files_compared"] = result.files_compared;
   json["differences"] = result.differences;
   std::cout << json.dump() << '\n';
 }
 
-}  // namespace
-
-AuditCommandResult run_audit(const AuditCommandOptions& options) {
-  if (options.package_folder.empty()) throw InvalidInput("audit: give a package folder");
+// A package written before fabrication.json: only joints.csv and audit.json can be rechecked
+// (from panels.csv), and the audit fails, since the other files cannot be verified.
+AuditCommandResult audit_pre_record_package(const AuditCommandOptions& options) {
   const PackageFolder folder = read_package(options.package_folder);
   const Package& package = folder.package;
   const Mesh& surface = package.panelization.surface;
@@ -150,15 +167,126 @@ AuditCommandResult run_audit(const AuditCommandOptions& options) {
   result.units = folder.run.units;
   result.summary = std::move(audit.summary);
   result.joints = std::move(audit.joints);
+  result.differences.push_back(std::string(kFabricationRecordName) +
+                               ": missing (a package from before tessella recorded its options): its drawings, "
+                               "exports and tables cannot be rebuilt and verified; run fabricate again");
   compare_joints(result.differences, package.joints, result.joints);
   if (options.tolerance.empty()) compare_summaries(result.differences, package.audit, result.summary);
+  return result;
+}
+
+// The record's figures that come from the run must be the run's.
+void check_record_against_run(std::vector<std::string>& d, const FabricationRecord& record, const RunInfo& run) {
+  const auto check = [&](const char* field, double recorded, double from_run) {
+    if (std::abs(recorded - from_run) > 1e-9 * std::max({1.0, std::abs(recorded), std::abs(from_run)})) {
+      char line[256];
+      std::snprintf(line, sizeof line, "%s build.%s: stored %.17g, rationalization.json gives %.17g",
+                    kFabricationRecordName, field, recorded, from_run);
+      d.emplace_back(line);
+    }
+  };
+  check("diagonal", record.build.diagonal, run.input_diagonal);
+  check("surface_dev_max", record.build.surface_dev_max, std::max(run.surface_dev_max, run.boundary_dev_max));
+  check("surface_dev_mean", record.build.surface_dev_mean, run.surface_dev_mean);
+  check("surface_tolerance", record.build.surface_tolerance,
+        run.surface_tolerance.value > 0 ? run.surface_tolerance.absolute(run.input_diagonal) : 0.0);
+  if (record.build.job.units != run.units) d.emplace_back(std::string(kFabricationRecordName) + " job.units differs from rationalization.json");
+  if (record.build.job.input_sha256 != run.input_sha256)
+    d.emplace_back(std::string(kFabricationRecordName) + " job.input_sha256 differs from rationalization.json");
+}
+
+// The manifest must list exactly the files of the rebuild, with the checksums of the files there.
+void check_manifest(std::vector<std::string>& d, const std::filesystem::path& dir, const FolderManifest& rebuilt) {
+  const std::string at = std::string(kManifestFileName) + ": ";
+  std::optional<FolderManifest> stored;
+  try {
+    stored = read_folder_manifest(dir);
+  } catch (const InvalidInput& error) {
+    d.emplace_back(error.what());
+    return;
+  }
+  if (!stored) {
+    d.push_back(at + "missing (written before the manifest, or not by tessella)");
+    return;
+  }
+  if (stored->kind != FolderKind::package) d.push_back(at + "says this is a run folder, not a package");
+  std::set<std::string> listed, expected;
+  for (const ManifestEntry& entry : stored->files) listed.insert(entry.path);
+  for (const ManifestEntry& entry : rebuilt.files) expected.insert(entry.path);
+  for (const std::string& path : expected)
+    if (!listed.count(path)) d.push_back(at + "does not list " + path);
+  for (const std::string& path : listed)
+    if (!expected.count(path)) d.push_back(at + "lists " + path + ", which the rebuilt package does not have");
+  for (std::string& line : verify_folder_manifest(dir, *stored)) d.push_back(std::move(line));
+}
+
+// A scratch folder in the system's temporary folder, removed however the audit ends.
+struct ScratchFolder {
+  std::filesystem::path path;
+  StagingRegistration registration;
+  ScratchFolder()
+      : path(std::filesystem::temp_directory_path() / ("tessella-audit-" + std::to_string(::getpid()))),
+        registration(path) {
+    std::error_code error;
+    std::filesystem::remove_all(path, error);
+    if (!std::filesystem::create_directory(path, error) || error)
+      throw IoError(path.string() + ": cannot create the audit's scratch folder (" + error.message() + ")");
+  }
+  ~ScratchFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+
+}  // namespace
+
+AuditCommandResult run_audit(const AuditCommandOptions& options) {
+  if (options.package_folder.empty()) throw InvalidInput("audit: give a package folder");
+  const std::filesystem::path dir(options.package_folder);
+  std::error_code error;
+  if (!std::filesystem::exists(dir / kFabricationRecordName, error)) return audit_pre_record_package(options);
+  const RunFolder run = read_run_folder(options.package_folder);
+  const FabricationRecord record = read_fabrication_record(dir / kFabricationRecordName);
+  AuditCommandResult result;
+  result.units = run.info.units;
+  check_record_against_run(result.differences, record, run.info);
+
+  // The package again from its run files and options, written as fabricate writes it.
+  MadePackage made = make_package(run, record);
+  const ScratchFolder scratch;
+  write_package_contents(scratch.path, made.package, run.info, made.layouts, record.exports);
+  const FolderManifest rebuilt = make_folder_manifest(scratch.path, FolderKind::package);
+  std::vector<std::string> files;
+  for (const ManifestEntry& entry : rebuilt.files) files.push_back(entry.path);
+  result.files_compared = static_cast<int>(files.size());
+  for (std::string& line : compare_folder_files(dir, scratch.path, files)) result.differences.push_back(std::move(line));
+  check_manifest(result.differences, dir, rebuilt);
+
+  const Package& package = made.package;
+  if (options.tolerance.empty()) {
+    result.summary = package.audit;
+    result.joints = package.joints;
+    return result;
+  }
+  const Mesh& surface = package.panelization.surface;
+  JointAudit audit = audit_joints(surface, build_topology(surface), package.panels,
+                                  {.tolerance = parse_tolerance(options.tolerance, run.info.units),
+                                   .diagonal = record.build.diagonal > 0 ? record.build.diagonal : bounding_box_diagonal(surface),
+                                   .surface_dev_max = record.build.surface_dev_max,
+                                   .surface_dev_mean = record.build.surface_dev_mean,
+                                   .joint_width = package.audit.joint_width,
+                                   .joint_min = package.audit.joint_min,
+                                   .joint_max = package.audit.joint_max,
+                                   .surface_tolerance = package.audit.surface_tolerance});
+  result.summary = std::move(audit.summary);
+  result.joints = std::move(audit.joints);
   return result;
 }
 
 void add_audit_command(CLI::App& app) {
   auto options = std::make_shared<AuditCommandOptions>();
   auto json = std::make_shared<bool>(false);
-  CLI::App* command = app.add_subcommand("audit", "recheck a package's joints from its files; exit 1 on a violation");
+  CLI::App* command = app.add_subcommand("audit", "rebuild a package from its run files and recorded options and compare every file; exit 1 on a violation or any difference");
   command->add_option("PKG", options->package_folder, "package folder written by fabricate")->required();
   command->add_option("--tolerance", options->tolerance, "ε to check against (default: the package's)");
   command->add_flag("--json", *json, "print the summary as one JSON object on stdout");
@@ -168,7 +296,7 @@ void add_audit_command(CLI::App& app) {
       print_json(options->package_folder, result);
     else
       print_summary(options->package_folder, result);
-    command_exit_code() = result.summary.pass ? 0 : 1;
+    command_exit_code() = result.summary.pass && result.differences.empty() ? 0 : 1;
   });
 }
 

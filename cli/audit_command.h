@@ -16,14 +16,20 @@ struct AuditCommandResult {
   AuditSummary summary;               ///< recomputed from the files
   std::vector<Joint> joints;          ///< recomputed, in joints.csv order
   LengthUnit units = LengthUnit::m;
-  std::vector<std::string> differences;  ///< where joints.csv / audit.json disagree with the recomputation
+  std::vector<std::string> differences;  ///< one line per file, row and field that disagree with the rebuild
+  int files_compared = 0;                ///< files of the rebuilt package compared with the stored ones
 };
 
-/// Recomputes the joint audit from the package files alone: read_package, then audit_joints on the
-/// corners, IDs and sequence of panels.csv over the topology of surface.obj, with the run's
-/// diagonal and surface deviation. The stored joints.csv and audit.json are compared with the
-/// result (exactly: the same inputs give the same numbers) and each disagreement listed. Throws
-/// InvalidInput / IoError for a missing or malformed package (exit 2).
+/// Rebuilds the package from its base files alone (docs/design.md §4): the run files surface.obj,
+/// panels.csv (face, type, corners), types.csv and rationalization.json, and the options recorded
+/// in fabrication.json, through make_package and write_package_contents into a scratch folder. Then
+/// compares every rebuilt file with the stored one (compare_folder_files: CSV by field, JSON by
+/// key, the rest by bytes), checks fabrication.json's run figures against rationalization.json, and
+/// checks tessella-manifest.json (it lists exactly the rebuilt files, with the stored files'
+/// SHA-256). `summary` is the rebuilt audit, or with `tolerance` the joint audit at that ε. A
+/// package without fabrication.json (written before it existed) gets the recheck of joints.csv and
+/// audit.json from panels.csv only, and one difference saying the rest cannot be verified. Throws
+/// InvalidInput / IoError for a missing or malformed base file (exit 2).
 AuditCommandResult run_audit(const AuditCommandOptions& options);
 
 }  // namespace tessella

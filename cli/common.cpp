@@ -17,6 +17,7 @@
 #include "core/errors.h"
 #include "core/validate_mesh.h"
 #include "formats/file_sha256.h"
+#include "formats/owned_output_folder.h"
 #include "formats/read_mesh.h"
 
 namespace tessella {
@@ -90,15 +91,15 @@ void check_parent(const std::filesystem::path& path) {
 void check_output_folder(const std::string& path) {
   std::filesystem::path p(path);
   if (!p.has_filename() && p.has_parent_path()) p = p.parent_path();  // "out/" is the folder "out"
-  if (std::filesystem::exists(p) && !std::filesystem::is_directory(p))
-    throw InvalidInput(path + ": output path is a file, not a folder");
-  // The folder is replaced whole: never a folder of other files (the input's own, a home folder).
-  std::error_code error;
-  if (std::filesystem::is_directory(p, error) && !std::filesystem::is_empty(p, error) &&
-      !std::filesystem::exists(p / "rationalization.json", error))
-    throw InvalidInput(path + ": output folder exists and is not a tessella run or package folder "
-                              "(no rationalization.json); give a new or empty folder");
+  // Replaced only when it is tessella's own (its manifest); never a folder of other files.
+  check_replaceable_folder(path);
   check_parent(p);
+}
+
+void check_output_keeps_input(const std::string& output, const std::string& input) {
+  if (folder_owns_file(output, input))
+    throw InvalidInput(input + ": is a file of the output folder " + output +
+                       ", which this command replaces; copy it elsewhere or give another -o");
 }
 
 void check_output_file(const std::string& path) {

@@ -53,8 +53,12 @@ class ThreadLimit {
 /// Progress and warnings go to stderr unless quiet.
 void report(const CommonOptions& options, const std::string& line);
 
-/// Throws InvalidInput when `path` exists and is not a folder, or its parent folder is missing.
+/// Throws InvalidInput when `path` exists and is not a folder, or is a folder tessella may not
+/// replace (check_replaceable_folder: not its own), or its parent folder is missing or not writable.
 void check_output_folder(const std::string& path);
+/// Throws InvalidInput when `input` is one of the files of the tessella folder `output` (its
+/// manifest lists it), which writing `output` would replace: no command writes over its input.
+void check_output_keeps_input(const std::string& output, const std::string& input);
 /// Throws InvalidInput when `path` is an existing folder or its parent folder is missing.
 void check_output_file(const std::string& path);
 

@@ -14,6 +14,7 @@
 #include "cli/commands.h"
 #include "cli/audit_lines.h"
 #include "cli/common.h"
+#include "cli/make_package.h"
 #include "core/errors.h"
 #include "fabricate/build_package.h"
 #include "fabricate/cutting_plan.h"
@@ -183,44 +184,38 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
 
   const bool allow_mirror = run_allows_mirror(info.options_json);
   job.allow_mirror = allow_mirror;
-  FabricateResult result;
   const double joint_min_mm = options.joint_min.empty() ? -1.0 : parse_positive_mm(options.joint_min, "--joint-min", true);
   const double joint_max_mm = options.joint_max.empty() ? -1.0 : parse_positive_mm(options.joint_max, "--joint-max", false);
-  result.package = build_package(run.panelization,
-                                 {.tolerance = tolerance,
-                                  .diagonal = info.input_diagonal,
-                                  .member_tolerance_mm = member_tolerance_mm,
-                                  .allow_mirror = allow_mirror,
-                                  .surface_dev_max = std::max(info.surface_dev_max, info.boundary_dev_max),
-                                  .surface_dev_mean = info.surface_dev_mean,
-                                  .surface_tolerance = info.surface_tolerance.value > 0
-                                                           ? info.surface_tolerance.absolute(info.input_diagonal)
-                                                           : 0.0,
-                                  .joint_min_mm = joint_min_mm,
-                                  .joint_max_mm = joint_max_mm,
-                                  .max_zone_panels = options.zone_size,
-                                  .job = job});
-  Package& package = result.package;
-  package.vertex_surface_dev = info.vertex_surface_dev;
-  package.sweep = info.sweep;
-  package.history = info.history;
-  package.result_iteration = info.result_iteration;
-  result.pass = package.audit.pass;
-
   const auto [member_width_mm, member_depth_mm] = parse_member_section_mm(options.member_section);
   const SheetSize sheet_size = parse_sheet_size(options.sheet_size);
   const auto area = drawing_area_mm(sheet_size);
-  const PackageLayouts layouts{
-      .cutting_plan = cutting_plan(package, {.edge_margin_mm = parse_positive_mm(options.sheet_trim, "--sheet-trim", true)}),
-      .key_plan = key_plan(package, {.area_width_mm = area[0], .area_height_mm = area[1]})};
-  write_package(options.output, package, info, layouts,
-                {.dxf_version = options.dxf_version == "r12" ? DxfVersion::r12 : DxfVersion::r2000,
-                 .gpu_instancing = options.gpu_instancing,
-                 .ifc = options.ifc,
-                 .member_width_mm = member_width_mm,
-                 .member_depth_mm = member_depth_mm,
-                 .timestamp_unix = source_date_epoch(),
-                 .sheet_size = sheet_size});
+  const FabricationRecord record{
+      .build = {.tolerance = tolerance,
+                .diagonal = info.input_diagonal,
+                .member_tolerance_mm = member_tolerance_mm,
+                .allow_mirror = allow_mirror,
+                .surface_dev_max = std::max(info.surface_dev_max, info.boundary_dev_max),
+                .surface_dev_mean = info.surface_dev_mean,
+                .surface_tolerance =
+                    info.surface_tolerance.value > 0 ? info.surface_tolerance.absolute(info.input_diagonal) : 0.0,
+                .joint_min_mm = joint_min_mm,
+                .joint_max_mm = joint_max_mm,
+                .max_zone_panels = options.zone_size,
+                .job = job},
+      .cutting = {.edge_margin_mm = parse_positive_mm(options.sheet_trim, "--sheet-trim", true)},
+      .key_plan = {.area_width_mm = area[0], .area_height_mm = area[1]},
+      .exports = {.dxf_version = options.dxf_version == "r12" ? DxfVersion::r12 : DxfVersion::r2000,
+                  .gpu_instancing = options.gpu_instancing,
+                  .ifc = options.ifc,
+                  .member_width_mm = member_width_mm,
+                  .member_depth_mm = member_depth_mm,
+                  .timestamp_unix = source_date_epoch(),
+                  .sheet_size = sheet_size}};
+  MadePackage made = make_package(run, record);
+  write_package(options.output, made.package, info, made.layouts, record.exports);
+  FabricateResult result;
+  result.package = std::move(made.package);
+  result.pass = result.package.audit.pass;
   return result;
 }
 

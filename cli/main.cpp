@@ -5,9 +5,11 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "cli/signal_cleanup.h"
 #include "core/errors.h"
 
 int main(int argc, char** argv) {
+  tessella::start_signal_cleanup();  // first: every later thread inherits the blocked signals
   CLI::App app{"tessella — few congruent triangular panels for freeform roofs and facades"};
   app.set_version_flag("--version", std::string("tessella ") + TESSELLA_VERSION);
   app.require_subcommand(1);

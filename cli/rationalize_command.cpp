@@ -128,6 +128,7 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
 
 RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   check_output_folder(o.output);
+  check_output_keeps_input(o.output, o.input);
   const LengthUnit units = parse_length_unit(o.common.units);
   const Tolerance tolerance = parse_tolerance(o.tolerance, units);
   const std::vector<Tolerance> surface_bounds = parse_surface_tolerances(o.surface_tolerance, units);

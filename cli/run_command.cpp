@@ -13,6 +13,8 @@
 #include "cli/rationalize_command.h"
 #include "core/errors.h"
 #include "examples/examples.h"
+#include "formats/atomic_output.h"
+#include "formats/staging_registry.h"
 #include "formats/write_mesh.h"
 
 namespace tessella {
@@ -20,12 +22,15 @@ namespace {
 
 constexpr const char* kBuiltInExample = "membrane";
 
-// Removes a temporary path when the run ends, however it ends.
+// Removes a temporary path when the run ends, however it ends (on SIGINT/SIGTERM through the
+// staging registry).
 struct TemporaryPath {
   std::filesystem::path path;
+  StagingRegistration registration;
+  explicit TemporaryPath(const std::filesystem::path& p) : path(p), registration(p) {}
   ~TemporaryPath() {
     std::error_code ignored;
-    if (!path.empty()) std::filesystem::remove_all(path, ignored);
+    std::filesystem::remove_all(path, ignored);
   }
 };
 
@@ -66,16 +71,19 @@ void add_run_command(CLI::App& app) {
     RationalizeCommandOptions r = o->rationalize;
     FabricateOptions f = o->fabricate;
     check_fabricate_options(f);  // before the rationalization, which may take long
+    if (!r.input.empty()) check_output_keeps_input(f.output, r.input);
     std::filesystem::path out(f.output);
     if (!out.has_filename()) out = out.parent_path();  // "pkg/"
     const std::filesystem::path parent = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
 
     // The example and the run folder go to one scratch folder named like the package's staging
     // folder (.OUT.tmp-PID-run): when a run is killed, the next one's StagedFolder removes it.
-    TemporaryPath scratch;
-    scratch.path = parent / ("." + out.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-run");
-    std::filesystem::remove_all(scratch.path);
-    std::filesystem::create_directory(scratch.path);
+    remove_stale_staging(out);
+    TemporaryPath scratch(parent / ("." + out.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-run"));
+    std::error_code error;
+    std::filesystem::remove_all(scratch.path, error);
+    if (!std::filesystem::create_directory(scratch.path, error) || error)
+      throw IoError(f.output + ": cannot create a folder in " + parent.string() + " (" + error.message() + ")");
     if (r.input.empty()) {
       const Mesh mesh = make_example(o->example);
       const std::filesystem::path example_file = scratch.path / (o->example + ".obj");

@@ -1,13 +1,13 @@
 #include "cli/run_output.h"
 
-#include "formats/atomic_output.h"
+#include "formats/owned_output_folder.h"
 
 namespace tessella {
 
 void write_run_output(const std::string& output, const Panelization& panels, const RunInfo& info) {
-  StagedFolder folder(output);
-  write_run_folder(folder.staging().string(), {panels, info});
-  folder.commit();
+  write_owned_folder(output, FolderKind::run, [&](const std::filesystem::path& staging) {
+    write_run_folder(staging.string(), {panels, info});
+  });
 }
 
 RunInfo make_run_info(const LoadedInput& input, const std::string& options_json, const Tolerance& tolerance) {

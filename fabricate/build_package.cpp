@@ -59,6 +59,8 @@ Package build_package(const Panelization& input, const PackageOptions& options) 
 
   Package package;
   package.job = options.job;
+  package.options = options;
+  package.options.job = {};
   Panelization& p = package.panelization;
   p = input;
   for (int rank = 0; rank < type_count; ++rank) p.types[rank] = input.types[numbering.type_order[rank]];

@@ -131,6 +131,22 @@ struct JobInfo {
   double sheet_width_mm = 3210.0, sheet_height_mm = 6000.0;
 };
 
+/// The options of build_package, kept in Package::options so that a package can be rebuilt and
+/// audited from its run files (fabrication.json).
+struct PackageOptions {
+  Tolerance tolerance = {};         ///< ε of the joint audit
+  double diagonal = 0.0;            ///< the input's bounding-box diagonal (model units); 0: the surface's
+  double member_tolerance_mm = 1.0; ///< member lengths within this share a member type
+  bool allow_mirror = true;         ///< false: a turned-over (back) panel is an error
+  double surface_dev_max = 0.0;     ///< optimized surface to the input, from the run (model units)
+  double surface_dev_mean = 0.0;
+  double surface_tolerance = 0.0;   ///< model units; 0: none stated
+  /// Allowed glass-to-glass joint width, mm; negative: half and one and a half times the joint width.
+  double joint_min_mm = -1.0, joint_max_mm = -1.0;
+  int max_zone_panels = 100;        ///< installation zone size (installation_sequence)
+  JobInfo job = {};                 ///< copied into the package; job.units converts member_tolerance_mm
+};
+
 /// One row of the rationalize history (rationalization.json), for the convergence plot.
 struct IterationRecord {
   int iteration = 0;
@@ -155,6 +171,7 @@ struct SweepRecord {
 /// Everything the package folder holds, as plain data; formats/ writes it.
 struct Package {
   JobInfo job;
+  PackageOptions options;      ///< what build_package was given; options.job is left empty (see job)
   Panelization panelization;
   std::vector<PanelType> types;
   std::vector<Panel> panels;   ///< in face order: panels[f] is face f

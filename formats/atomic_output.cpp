@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "core/errors.h"
+#include "formats/staging_registry.h"
 
 namespace tessella {
 
@@ -66,6 +67,15 @@ void remove_stale(const fs::path& path, const std::string& marker) {
   }
 }
 
+}  // namespace
+
+void remove_stale_staging(const fs::path& path) {
+  remove_stale(path, ".tmp-");
+  remove_stale(path, ".old-");
+}
+
+namespace {
+
 std::string temporary_name(const fs::path& path) {
   static std::atomic<unsigned> counter{0};
   return "." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
@@ -81,6 +91,7 @@ void write_file_atomically_by_name(const fs::path& path, const std::function<voi
   if (fs::is_directory(path, error)) fail(path, "is a folder");
   remove_stale(path, ".tmp-");
   const fs::path temporary = parent_of(path) / temporary_name(path);
+  const StagingRegistration registration(temporary);
   struct RemoveOnExit {
     const fs::path& file;
     bool armed = true;
@@ -129,13 +140,14 @@ StagedFolder::StagedFolder(const fs::path& path) : path_(path) {
   if (fs::exists(status) && !fs::is_directory(fs::status(path_, error)))
     fail(path_, "exists and is a file, not a folder");
   check_parent(path_);
-  remove_stale(path_, ".tmp-");
-  remove_stale(path_, ".old-");
+  remove_stale_staging(path_);
   staging_ =
       parent_of(path_) / ("." + path_.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  registration_ = std::make_unique<StagingRegistration>(staging_);
   fs::remove_all(staging_, error);
+  // The user's path is named, not the hidden staging one, which the user never asked for.
   if (!fs::create_directory(staging_, error) || error)
-    fail(path_, "cannot create staging folder " + staging_.string() + " (" + error.message() + ")");
+    fail(path_, "cannot create a folder in " + parent_of(path_).string() + " (" + error.message() + ")");
 }
 
 StagedFolder::~StagedFolder() {
@@ -147,6 +159,10 @@ StagedFolder::~StagedFolder() {
 void StagedFolder::commit() {
   if (committed_) return;
   std::error_code error;
+  const fs::path old =
+      parent_of(path_) / ("." + path_.filename().string() + ".old-" + std::to_string(::getpid()));
+  const StagingRegistration old_registration(old);
+  std::unique_lock<std::mutex> lock = staging_commit_lock();
   const bool replacing = fs::exists(fs::symlink_status(path_, error));
   if (replacing) {
     if (!fs::is_directory(fs::status(path_, error)))
@@ -156,14 +172,13 @@ void StagedFolder::commit() {
     // it for remove_stale). Filesystems without RENAME_EXCHANGE get the two-rename path below.
     if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, path_.c_str(), RENAME_EXCHANGE) == 0) {
       committed_ = true;
-      fs::remove_all(staging_, error);
+      lock.unlock();
+      fs::remove_all(staging_, error);  // the old folder, still registered under the staging name
       return;
     }
     if (errno != EINVAL && errno != ENOSYS && errno != EOPNOTSUPP)
       fail(path_, std::string("cannot swap the new folder in (") + std::strerror(errno) + ")");
   }
-  const fs::path old =
-      parent_of(path_) / ("." + path_.filename().string() + ".old-" + std::to_string(::getpid()));
   if (replacing) {
     fs::remove_all(old, error);
     if (std::rename(path_.c_str(), old.c_str()) != 0)
@@ -175,6 +190,7 @@ void StagedFolder::commit() {
     fail(path_, std::string("cannot move the new folder in (") + std::strerror(saved) + ")");
   }
   committed_ = true;
+  lock.unlock();
   if (replacing) fs::remove_all(old, error);
 }
 
@@ -189,14 +205,19 @@ fs::path StagedFiles::stage(const fs::path& path) {
   check_parent(path);
   std::error_code error;
   if (fs::is_directory(path, error)) fail(path, "is a folder");
-  remove_stale(path, ".tmp-");
-  remove_stale(path, ".old-");
+  remove_stale_staging(path);
   const std::string tag = "-set" + std::to_string(entries_.size());
   Entry entry;
   entry.path = path;
   entry.staged = parent_of(path) / (temporary_name(path) + tag + path.extension().string());
   entry.backup = parent_of(path) / ("." + path.filename().string() + ".old-" + std::to_string(::getpid()) + tag);
   entries_.push_back(entry);
+  registrations_.push_back(std::make_unique<StagingRegistration>(entry.staged));
+  registrations_.push_back(std::make_unique<StagingRegistration>(entry.backup));
+  // Made here, so that a folder we cannot write in is reported with the user's path, not with the
+  // hidden name a writer would fail on.
+  std::ofstream probe(entry.staged, std::ios::out | std::ios::trunc);
+  if (!probe) fail(path, "cannot write in " + parent_of(path).string() + " (" + std::strerror(errno) + ")");
   return entry.staged;
 }
 
@@ -206,6 +227,7 @@ void StagedFiles::commit() {
   for (const Entry& entry : entries_)
     if (!fs::is_regular_file(entry.staged, error)) fail(entry.path, "was staged but not written");
   // Keep a hard link to each file about to be replaced, so that a failed rename can put it back.
+  std::unique_lock<std::mutex> lock = staging_commit_lock();
   std::vector<char> has_backup(entries_.size(), 0);
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     fs::remove(entries_[i].backup, error);
@@ -225,6 +247,7 @@ void StagedFiles::commit() {
     fail(entries_[i].path, std::string("cannot replace (") + std::strerror(saved) + ")");
   }
   committed_ = true;
+  lock.unlock();
   for (std::size_t i = 0; i < entries_.size(); ++i)
     if (has_backup[i]) fs::remove(entries_[i].backup, error);
 }

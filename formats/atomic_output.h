@@ -1,9 +1,12 @@
 #pragma once
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include "formats/staging_registry.h"
 
 namespace tessella {
 
@@ -21,6 +24,10 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 /// or removed when it throws.
 void write_file_atomically_by_name(const std::filesystem::path& path,
                                    const std::function<void(const std::filesystem::path& temporary)>& write);
+
+/// Removes the hidden siblings of `path` (`.NAME.tmp-PID…`, `.NAME.old-PID…`) left by processes that
+/// no longer run (killed, or the machine went down); those of live processes are left alone.
+void remove_stale_staging(const std::filesystem::path& path);
 
 /// Assembles an output folder under a temporary sibling name (`.NAME.tmp-PID`) and swaps it in on
 /// commit(); an existing folder is replaced whole only then, in one atomic exchange (Linux
@@ -43,6 +50,7 @@ class StagedFolder {
   std::filesystem::path path_;
   std::filesystem::path staging_;
   bool committed_ = false;
+  std::unique_ptr<StagingRegistration> registration_;  ///< staging_, removed on a signal
 };
 
 /// A set of files that appear together or not at all (`tessella fair`'s mesh and error files):
@@ -66,6 +74,7 @@ class StagedFiles {
     std::filesystem::path path, staged, backup;
   };
   std::vector<Entry> entries_;
+  std::vector<std::unique_ptr<StagingRegistration>> registrations_;  ///< staged and backup names
   bool committed_ = false;
 };
 

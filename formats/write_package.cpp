@@ -2,7 +2,8 @@
 
 #include <tbb/parallel_invoke.h>
 
-#include "formats/atomic_output.h"
+#include "formats/fabrication_record.h"
+#include "formats/owned_output_folder.h"
 #include "formats/write_assembly_glb.h"
 #include "formats/write_assembly_ifc.h"
 #include "formats/write_cutting_plans.h"
@@ -40,21 +41,31 @@ void write_package_exports(const std::filesystem::path& folder, const Package& p
       });
 }
 
+PackageLayouts package_layouts(const Package& package, const CuttingPlanOptions& cutting, const KeyPlanOptions& key) {
+  return {.cutting_plan = cutting_plan(package, cutting),
+          .key_plan = key_plan(package, key),
+          .cutting_options = cutting,
+          .key_options = key};
+}
+
 void write_package_contents(const std::filesystem::path& folder, const Package& package, const RunInfo& run,
                             const PackageLayouts& layouts, const ExportSettings& settings) {
   tbb::parallel_invoke(
       [&] {
         write_run_folder(folder.string(), {.panelization = package.panelization, .info = run});
         write_package_tables(folder.string(), package);
+        FabricationRecord record{package.options, layouts.cutting_options, layouts.key_options, settings};
+        record.build.job = package.job;
+        write_fabrication_record(folder / kFabricationRecordName, record);
       },
       [&] { write_package_exports(folder, package, layouts, settings); });
 }
 
 void write_package(const std::filesystem::path& output, const Package& package, const RunInfo& run,
                    const PackageLayouts& layouts, const ExportSettings& settings) {
-  StagedFolder staged(output);
-  write_package_contents(staged.staging(), package, run, layouts, settings);
-  staged.commit();
+  write_owned_folder(output, FolderKind::package, [&](const std::filesystem::path& staging) {
+    write_package_contents(staging, package, run, layouts, settings);
+  });
 }
 
 }  // namespace tessella

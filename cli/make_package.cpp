@@ -1,0 +1,19 @@
+#include "cli/make_package.h"
+
+#include "fabricate/build_package.h"
+
+namespace tessella {
+
+MadePackage make_package(const RunFolder& run, const FabricationRecord& record) {
+  MadePackage made;
+  made.package = build_package(run.panelization, record.build);
+  Package& package = made.package;
+  package.vertex_surface_dev = run.info.vertex_surface_dev;
+  package.sweep = run.info.sweep;
+  package.history = run.info.history;
+  package.result_iteration = run.info.result_iteration;
+  made.layouts = package_layouts(package, record.cutting, record.key_plan);
+  return made;
+}
+
+}  // namespace tessella

@@ -1,0 +1,20 @@
+#pragma once
+#include "fabricate/package.h"
+#include "formats/fabrication_record.h"
+#include "formats/run_folder.h"
+#include "formats/write_package.h"
+
+namespace tessella {
+
+/// A package and its sheet layouts, ready for write_package.
+struct MadePackage {
+  Package package;
+  PackageLayouts layouts;
+};
+
+/// The package of `run` made with `record`, exactly as `tessella fabricate` makes it: build_package
+/// with record.build, the run's history, sweep and per-vertex surface deviations, and the sheet
+/// layouts with record.cutting and record.key_plan. `tessella audit` rebuilds a package with it.
+MadePackage make_package(const RunFolder& run, const FabricationRecord& record);
+
+}  // namespace tessella

@@ -1,0 +1,50 @@
+#include "cli/signal_cleanup.h"
+
+#include <pthread.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <thread>
+
+#include "formats/staging_registry.h"
+
+namespace tessella {
+namespace {
+
+sigset_t cleanup_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);
+  return set;
+}
+
+[[noreturn]] void wait_and_clean_up(sigset_t set) {
+  int signal_number = 0;
+  while (sigwait(&set, &signal_number) != 0) {
+  }
+  remove_staging_for_exit();
+  const char* name = signal_number == SIGINT ? "SIGINT" : signal_number == SIGTERM ? "SIGTERM" : "SIGHUP";
+  const std::string line = std::string("tessella: ") + name + ": stopped; unfinished output removed\n";
+  [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, line.data(), line.size());
+  // End by the signal itself, so that a parent sees how the process ended (WIFSIGNALED).
+  ::signal(signal_number, SIG_DFL);
+  sigset_t only;
+  sigemptyset(&only);
+  sigaddset(&only, signal_number);
+  pthread_sigmask(SIG_UNBLOCK, &only, nullptr);
+  ::raise(signal_number);
+  ::_exit(128 + signal_number);  // not reached: the default action ends the process
+}
+
+}  // namespace
+
+void start_signal_cleanup() {
+  const sigset_t set = cleanup_signals();
+  if (pthread_sigmask(SIG_BLOCK, &set, nullptr) != 0) return;  // the signals keep their default
+  std::thread(wait_and_clean_up, set).detach();
+}
+
+}  // namespace tessella
