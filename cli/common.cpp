@@ -1,5 +1,6 @@
 #include "cli/common.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -85,6 +86,13 @@ void check_parent(const std::filesystem::path& path) {
   if (::access(parent.c_str(), W_OK | X_OK) != 0)
     throw InvalidInput(path.string() + ": output folder " + parent.string() + " is not writable (" +
                        std::strerror(errno) + ")");
+  // access() says yes to root everywhere, also in /proc and on read-only mounts: try it.
+  const std::filesystem::path probe =
+      parent / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-probe");
+  if (::mkdir(probe.c_str(), 0700) != 0)
+    throw InvalidInput(path.string() + ": cannot create anything in " + parent.string() + " (" +
+                       std::strerror(errno) + ")");
+  ::rmdir(probe.c_str());
 }
 }  // namespace
 

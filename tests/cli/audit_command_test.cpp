@@ -93,17 +93,25 @@ TEST(AuditCommand, recomputes_from_the_panel_corners_not_from_the_stored_figures
   EXPECT_FALSE(result.differences.empty());
   const testing::CommandResult binary = run_tessella("audit " + testing::quoted(pkg));
   EXPECT_EQ(binary.exit_code, 1);
-  EXPECT_NE(binary.out.find("differs from the files"), std::string::npos) << binary.out;
+  // The rebuild from the moved corners disagrees with the stored joints.csv, row and field named.
+  EXPECT_NE(binary.out.find("differences from the rebuild"), std::string::npos) << binary.out;
+  EXPECT_NE(binary.out.find("joints.csv line"), std::string::npos) << binary.out;
 }
 
-TEST(AuditCommand, a_missing_or_broken_package_exits_2) {
+TEST(AuditCommand, a_missing_base_file_exits_2_and_a_missing_derived_file_fails_the_audit) {
   const fs::path dir = testing::fresh_temp_dir("audit_broken");
   EXPECT_EQ(run_tessella("audit " + testing::quoted(dir / "none")).exit_code, 2);
   const fs::path pkg = fabricated_package(dir, 0.0002);
+  // joints.csv is derived: the rebuild has it, the package does not.
   fs::remove(pkg / "joints.csv");
-  const testing::CommandResult result = run_tessella("audit " + testing::quoted(pkg));
-  EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.err.find("joints.csv"), std::string::npos) << result.err;
+  const testing::CommandResult derived = run_tessella("audit " + testing::quoted(pkg));
+  EXPECT_EQ(derived.exit_code, 1);
+  EXPECT_NE(derived.out.find("joints.csv: missing"), std::string::npos) << derived.out;
+  // panels.csv is what the package is rebuilt from: without it there is nothing to audit.
+  fs::remove(pkg / "panels.csv");
+  const testing::CommandResult base = run_tessella("audit " + testing::quoted(pkg));
+  EXPECT_EQ(base.exit_code, 2);
+  EXPECT_NE(base.err.find("panels.csv"), std::string::npos) << base.err;
 }
 
 }  // namespace

@@ -425,7 +425,33 @@ std::vector<Row> rows() {
                                                    fs::perms::others_read | fs::perms::others_exec);
                },
                {"@locked/out", "not writable"}, true);
+    // Issue 20: a folder is tessella's by its manifest, not by holding a rationalization.json.
+    output_row(command, "output_holds_rationalization_json_and_a_thesis", "mine",
+               [](const fs::path& d) {
+                 fs::create_directories(d / "mine" / "important");
+                 write_file(d / "mine" / "rationalization.json", "{}\n");
+                 write_file(d / "mine" / "thesis.tex", "\\documentclass{article}\n");
+                 write_file(d / "mine" / "important" / "data.txt", "keep\n");
+               },
+               {"@mine", "not a tessella run or package folder"});
+    output_row(command, "output_manifest_not_tessella_s", "mine",
+               [](const fs::path& d) {
+                 fs::create_directory(d / "mine");
+                 write_file(d / "mine" / "tessella-manifest.json", "{\"format\": \"other\"}\n");
+                 write_file(d / "mine" / "notes.txt", "mine\n");
+               },
+               {"@mine/tessella-manifest.json", "not a tessella manifest"});
+    output_row(command, "output_from_before_the_manifest_with_a_user_file", "mine",
+               [](const fs::path& d) {
+                 fs::create_directory(d / "mine");
+                 write_file(d / "mine" / "rationalization.json", "{}\n");
+                 write_file(d / "mine" / "panels.csv", "face\n");
+                 write_file(d / "mine" / "NOTES.txt", "mine\n");
+               },
+               {"@mine", "NOTES.txt"});
+    output_row(command, "output_in_proc", "/proc/pkg", nothing, {"tessella: error: /proc/pkg: "});
   }
+  output_row("fair", "output_in_proc", "/proc/pkg.obj", nothing, {"tessella: error: /proc/pkg.obj: "});
   output_row("fair", "output_parent_missing", "absent/out.obj", nothing, {"@absent/out.obj", "does not exist"});
   output_row("fair", "output_is_a_folder", "taken.obj", [](const fs::path& d) { fs::create_directory(d / "taken.obj"); },
              {"@taken.obj", "folder"});

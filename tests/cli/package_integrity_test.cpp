@@ -407,6 +407,7 @@ TEST(SignalCleanup, sigterm_and_sigint_remove_the_staging_folders_and_keep_the_p
   const auto previous = snapshot(dir / "pkg");
   ASSERT_TRUE(previous.count(kManifestFileName));
   // Each signal while the run folder is staged (rationalize) and while the package is staged.
+  int ended_by_the_signal = 0;
   for (const int signal_number : {SIGTERM, SIGINT}) {
     for (const std::string stage : {"-run", ""}) {
       SCOPED_TRACE(std::string(signal_number == SIGTERM ? "SIGTERM" : "SIGINT") + " at .pkg.tmp-PID" + stage);
@@ -430,7 +431,8 @@ TEST(SignalCleanup, sigterm_and_sigint_remove_the_staging_folders_and_keep_the_p
       ::kill(pid, signal_number);
       ASSERT_EQ(::waitpid(pid, &status, 0), pid);
       if (WIFSIGNALED(status)) {
-        EXPECT_EQ(WTERMSIG(status), signal_number);
+        ++ended_by_the_signal;
+        EXPECT_EQ(WTERMSIG(status), signal_number);  // the shell shows 128 + it: 143, 130
         EXPECT_EQ(hidden_entries(dir), std::vector<std::string>{});
         EXPECT_EQ(snapshot(dir / "pkg"), previous);
       } else {
@@ -438,6 +440,7 @@ TEST(SignalCleanup, sigterm_and_sigint_remove_the_staging_folders_and_keep_the_p
       }
     }
   }
+  EXPECT_GE(ended_by_the_signal, 3);  // the package stage is short; the run stage is always hit
   EXPECT_EQ(testing::names_in(dir), std::vector<std::string>{"pkg"});
 }
 
