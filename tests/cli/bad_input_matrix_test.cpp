@@ -324,27 +324,9 @@ std::vector<Case> folder_cases(const std::string& f) {
        spoil([](const fs::path& folder) { write_file(folder / "surface.obj", "v 0 0 zero\n"); }),
        {"@" + f + "/surface.obj"}},
   };
-  if (f == "pkg") {
-    cases.push_back({"missing_joints_csv", f, remove("joints.csv"), {"@pkg/joints.csv", "missing"}});
-    cases.push_back({"missing_audit_json", f, remove("audit.json"), {"@pkg/audit.json", "missing"}});
-    cases.push_back({"huge_audit_json_number", f,
-                     spoil([](const fs::path& folder) {
-                       std::string json = read_file(folder / "audit.json");
-                       json.insert(json.find(':') + 1, " 1." + std::string(1'000'000, '5') + "e");
-                       write_file(folder / "audit.json", json);
-                     }),
-                     {"@pkg/audit.json", "not valid JSON"}});
-    cases.push_back({"utf16_audit_json", f,
-                     spoil([](const fs::path& folder) { write_file(folder / "audit.json", utf16_le(read_file(folder / "audit.json"))); }),
-                     {"@pkg/audit.json", "is UTF-16 text; save it as UTF-8"}});
-    cases.push_back({"joints_missing_column", f,
-                     spoil([](const fs::path& folder) {
-                       edit_csv(folder / "joints.csv", [](auto& rows) {
-                         for (auto& row : rows) row.erase(row.begin() + 8);  // dev
-                       });
-                     }),
-                     {"@pkg/joints.csv", "dev"}});
-  }
+  // A package's derived files (joints.csv, audit.json, …) are not read by the audit but rebuilt and
+  // compared: a missing or spoilt one fails the audit (exit 1, the file named), the tampering
+  // table of tests/cli/package_integrity_test.cpp.
   return cases;
 }
 

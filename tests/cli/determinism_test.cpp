@@ -56,7 +56,20 @@ std::set<std::string> files_under(const fs::path& folder) {
   return files;
 }
 
-// Every file of `b` equals the one of `a` (rationalization.json up to path and timings).
+// The manifest lists rationalization.json's SHA-256, which follows its path and timings; the
+// rest of the manifest (every other file's checksum, the format and version) is compared exactly.
+nlohmann::json comparable_manifest(const fs::path& path) {
+  nlohmann::json j = nlohmann::json::parse(read_file(path));
+  nlohmann::json files = nlohmann::json::array();
+  for (const auto& entry : j["files"])
+    if (fs::path(entry["path"].get<std::string>()).filename() != "rationalization.json") files.push_back(entry);
+  EXPECT_GT(files.size(), 0u) << path;
+  j["files"] = files;
+  return j;
+}
+
+// Every file of `b` equals the one of `a` (rationalization.json up to path and timings, and the
+// manifest up to rationalization.json's checksum).
 void expect_same_outputs(const fs::path& a, const fs::path& b) {
   const std::set<std::string> files = files_under(a);
   ASSERT_EQ(files, files_under(b));
@@ -65,6 +78,8 @@ void expect_same_outputs(const fs::path& a, const fs::path& b) {
     if (name.back() == '/') continue;
     if (fs::path(name).filename() == "rationalization.json")
       EXPECT_EQ(comparable_run_json(a / name), comparable_run_json(b / name)) << name;
+    else if (fs::path(name).filename() == "tessella-manifest.json")
+      EXPECT_EQ(comparable_manifest(a / name), comparable_manifest(b / name)) << name;
     else
       EXPECT_TRUE(read_file(a / name) == read_file(b / name)) << name << " differs between " << a << " and " << b;
     ++compared;

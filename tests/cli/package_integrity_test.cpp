@@ -295,6 +295,29 @@ std::vector<Tampering> tamperings() {
          });
        },
        "surface.obj"},
+      {"delete_joints_csv", [](const fs::path& p) { fs::remove(p / "joints.csv"); }, "joints.csv: missing"},
+      {"delete_audit_json", [](const fs::path& p) { fs::remove(p / "audit.json"); }, "audit.json: missing"},
+      {"huge_number_in_audit_json",
+       [](const fs::path& p) {
+         std::string json = testing::read_file(p / "audit.json");
+         json.insert(json.find(':') + 1, " 1." + std::string(1'000'000, '5') + "e");
+         write_text(p / "audit.json", json);
+       },
+       "audit.json: not valid JSON"},
+      {"utf16_audit_json",
+       [](const fs::path& p) {
+         std::string wide;
+         for (const char c : testing::read_file(p / "audit.json")) wide += std::string{c, '\0'};
+         write_text(p / "audit.json", "\xff\xfe" + wide);
+       },
+       "audit.json: not valid JSON"},
+      {"drop_a_joints_column",
+       [](const fs::path& p) {
+         edit_lines(p / "joints.csv", [](auto& lines) {
+           for (std::string& l : lines) l = l.substr(0, l.rfind(','));
+         });
+       },
+       "joints.csv: the header differs"},
       {"delete_assembly_glb", [](const fs::path& p) { fs::remove(p / "assembly.glb"); }, "assembly.glb"},
       {"edit_a_drawing", [](const fs::path& p) { edit_lines(p / "drawings" / "T01.svg", [](auto& l) { l.push_back("<!-- -->"); }); },
        "drawings/T01.svg"},
@@ -314,25 +337,27 @@ std::vector<Tampering> tamperings() {
   };
 }
 
+// ctest runs each test in a process of its own, side by side: each makes its own package.
 class AuditTampering : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { original_ = new fs::path(fabricated(testing::fresh_temp_dir("audit_tampering_original"))); }
-  static void TearDownTestSuite() { delete original_; }
-  static fs::path* original_;
+  void SetUp() override {
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    original_ = fabricated(testing::fresh_temp_dir("audit_tampering_original_" + name));
+  }
+  fs::path original_;
 };
-fs::path* AuditTampering::original_ = nullptr;
 
 TEST_F(AuditTampering, the_untampered_package_passes_and_every_tampering_fails_naming_the_file) {
-  const auto clean = run_tessella("audit " + quoted(*original_));
+  const auto clean = run_tessella("audit " + quoted(original_));
   ASSERT_EQ(clean.exit_code, 0) << clean.out << clean.err;
   EXPECT_NE(clean.out.find("all agree"), std::string::npos) << clean.out;
   const fs::path dir = testing::fresh_temp_dir("audit_tampering");
   for (const Tampering& t : tamperings()) {
     SCOPED_TRACE(t.name);
     const fs::path pkg = dir / t.name;
-    fs::copy(*original_, pkg, fs::copy_options::recursive);
+    fs::copy(original_, pkg, fs::copy_options::recursive);
     t.apply(pkg);
-    ASSERT_NE(snapshot(pkg), snapshot(*original_));
+    ASSERT_NE(snapshot(pkg), snapshot(original_));
     const auto r = run_tessella("audit " + quoted(pkg));
     EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
     EXPECT_NE(r.out.find("FAIL"), std::string::npos) << r.out;
@@ -345,12 +370,12 @@ TEST_F(AuditTampering, the_untampered_package_passes_and_every_tampering_fails_n
 
 TEST_F(AuditTampering, a_difference_names_the_row_and_the_field) {
   const fs::path pkg = testing::fresh_temp_dir("audit_row_field") / "pkg";
-  fs::copy(*original_, pkg, fs::copy_options::recursive);
+  fs::copy(original_, pkg, fs::copy_options::recursive);
   add_to_field(pkg / "joints.csv", 3, "dev_m", 0.0005);
   const auto r = run_tessella("audit " + quoted(pkg));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.out.find("joints.csv line 4 (J00003) dev_m: stored"), std::string::npos) << r.out;
-  fs::copy_file(*original_ / "joints.csv", pkg / "joints.csv", fs::copy_options::overwrite_existing);
+  fs::copy_file(original_ / "joints.csv", pkg / "joints.csv", fs::copy_options::overwrite_existing);
   edit_lines(pkg / "joints.csv", [](auto& l) { l.insert(l.begin() + 5, l[5]); });
   const auto twice = run_tessella("audit " + quoted(pkg));
   EXPECT_NE(twice.out.find("joints.csv line 7 (J00005): the row appears twice"), std::string::npos) << twice.out;
@@ -358,7 +383,7 @@ TEST_F(AuditTampering, a_difference_names_the_row_and_the_field) {
 
 TEST_F(AuditTampering, a_package_from_before_fabrication_json_fails_saying_it_cannot_be_verified) {
   const fs::path pkg = testing::fresh_temp_dir("audit_pre_record") / "pkg";
-  fs::copy(*original_, pkg, fs::copy_options::recursive);
+  fs::copy(original_, pkg, fs::copy_options::recursive);
   fs::remove(pkg / "fabrication.json");
   fs::remove(pkg / kManifestFileName);
   const auto r = run_tessella("audit " + quoted(pkg));
