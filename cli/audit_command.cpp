@@ -19,6 +19,7 @@
 #include "core/topology.h"
 #include "fabricate/audit_joints.h"
 #include "cli/make_package.h"
+#include "formats/atomic_output.h"
 #include "formats/compare_folder_files.h"
 #include "formats/fabrication_record.h"
 #include "formats/package_manifest.h"
@@ -220,13 +221,15 @@ void check_manifest(std::vector<std::string>& d, const std::filesystem::path& di
   for (std::string& line : verify_folder_manifest(dir, *stored)) d.push_back(std::move(line));
 }
 
-// A scratch folder in the system's temporary folder, removed however the audit ends.
+// A scratch folder in the system's temporary folder (.tessella-audit.tmp-PID), removed however
+// the audit ends; those of audits that died by SIGKILL are swept by the next one.
 struct ScratchFolder {
   std::filesystem::path path;
   StagingRegistration registration;
   ScratchFolder()
-      : path(std::filesystem::temp_directory_path() / ("tessella-audit-" + std::to_string(::getpid()))),
+      : path(std::filesystem::temp_directory_path() / (".tessella-audit.tmp-" + std::to_string(::getpid()))),
         registration(path) {
+    remove_stale_staging(std::filesystem::temp_directory_path() / "tessella-audit");
     std::error_code error;
     std::filesystem::remove_all(path, error);
     if (!std::filesystem::create_directory(path, error) || error)
