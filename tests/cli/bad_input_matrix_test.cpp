@@ -324,27 +324,9 @@ std::vector<Case> folder_cases(const std::string& f) {
        spoil([](const fs::path& folder) { write_file(folder / "surface.obj", "v 0 0 zero\n"); }),
        {"@" + f + "/surface.obj"}},
   };
-  if (f == "pkg") {
-    cases.push_back({"missing_joints_csv", f, remove("joints.csv"), {"@pkg/joints.csv", "missing"}});
-    cases.push_back({"missing_audit_json", f, remove("audit.json"), {"@pkg/audit.json", "missing"}});
-    cases.push_back({"huge_audit_json_number", f,
-                     spoil([](const fs::path& folder) {
-                       std::string json = read_file(folder / "audit.json");
-                       json.insert(json.find(':') + 1, " 1." + std::string(1'000'000, '5') + "e");
-                       write_file(folder / "audit.json", json);
-                     }),
-                     {"@pkg/audit.json", "not valid JSON"}});
-    cases.push_back({"utf16_audit_json", f,
-                     spoil([](const fs::path& folder) { write_file(folder / "audit.json", utf16_le(read_file(folder / "audit.json"))); }),
-                     {"@pkg/audit.json", "is UTF-16 text; save it as UTF-8"}});
-    cases.push_back({"joints_missing_column", f,
-                     spoil([](const fs::path& folder) {
-                       edit_csv(folder / "joints.csv", [](auto& rows) {
-                         for (auto& row : rows) row.erase(row.begin() + 8);  // dev
-                       });
-                     }),
-                     {"@pkg/joints.csv", "dev"}});
-  }
+  // A package's derived files (joints.csv, audit.json, …) are not read by the audit but rebuilt and
+  // compared: a missing or spoilt one fails the audit (exit 1, the file named), the tampering
+  // table of tests/cli/package_integrity_test.cpp.
   return cases;
 }
 
@@ -425,7 +407,33 @@ std::vector<Row> rows() {
                                                    fs::perms::others_read | fs::perms::others_exec);
                },
                {"@locked/out", "not writable"}, true);
+    // Issue 20: a folder is tessella's by its manifest, not by holding a rationalization.json.
+    output_row(command, "output_holds_rationalization_json_and_a_thesis", "mine",
+               [](const fs::path& d) {
+                 fs::create_directories(d / "mine" / "important");
+                 write_file(d / "mine" / "rationalization.json", "{}\n");
+                 write_file(d / "mine" / "thesis.tex", "\\documentclass{article}\n");
+                 write_file(d / "mine" / "important" / "data.txt", "keep\n");
+               },
+               {"@mine", "not a tessella run or package folder"});
+    output_row(command, "output_manifest_not_tessella_s", "mine",
+               [](const fs::path& d) {
+                 fs::create_directory(d / "mine");
+                 write_file(d / "mine" / "tessella-manifest.json", "{\"format\": \"other\"}\n");
+                 write_file(d / "mine" / "notes.txt", "mine\n");
+               },
+               {"@mine/tessella-manifest.json", "not a tessella manifest"});
+    output_row(command, "output_from_before_the_manifest_with_a_user_file", "mine",
+               [](const fs::path& d) {
+                 fs::create_directory(d / "mine");
+                 write_file(d / "mine" / "rationalization.json", "{}\n");
+                 write_file(d / "mine" / "panels.csv", "face\n");
+                 write_file(d / "mine" / "NOTES.txt", "mine\n");
+               },
+               {"@mine", "NOTES.txt"});
+    output_row(command, "output_in_proc", "/proc/pkg", nothing, {"tessella: error: /proc/pkg: "});
   }
+  output_row("fair", "output_in_proc", "/proc/pkg.obj", nothing, {"tessella: error: /proc/pkg.obj: "});
   output_row("fair", "output_parent_missing", "absent/out.obj", nothing, {"@absent/out.obj", "does not exist"});
   output_row("fair", "output_is_a_folder", "taken.obj", [](const fs::path& d) { fs::create_directory(d / "taken.obj"); },
              {"@taken.obj", "folder"});
