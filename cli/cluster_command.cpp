@@ -19,7 +19,7 @@ ClusterSummary run_cluster(const ClusterCommandOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   check_output_folder(o.output);
   const LengthUnit units = parse_length_unit(o.common.units);
-  const Tolerance tolerance = parse_tolerance(o.tolerance, units);
+  const Tolerance tolerance = parse_tolerance_option("--tolerance", o.tolerance, units);
   ThreadLimit threads(o.common.threads);
   const LoadedInput input = load_input(o.input, o.common);
   if (o.types < 1 || o.types > input.mesh.F.rows())
@@ -60,9 +60,9 @@ void add_cluster_command(CLI::App& app) {
   auto o = std::make_shared<ClusterCommandOptions>();
   CLI::App* command = app.add_subcommand("cluster", "congruence classes of the faces, surface unchanged");
   command->add_option("INPUT", o->input, "input mesh")->required();
-  command->add_option("--types", o->types, "number of classes")->required()->check(CLI::Range(1, std::numeric_limits<int>::max()));
+  add_count_option(*command, "--types", o->types, "number of classes", 1, std::numeric_limits<int>::max())->required();
   command->add_flag("--no-mirror", o->no_mirror, "panels keep their front face outward (no turning over)");
-  command->add_option("--tolerance", o->tolerance, "ε recorded for the audit (0.05% or 3mm)")->capture_default_str();
+  command->add_option("--tolerance", o->tolerance, "ε recorded for the audit (3mm or 0.05%; a unit is required)")->capture_default_str();
   command->add_option("-o,--output", o->output, "run folder to write")->required();
   add_common_options(*command, o->common);
   command->callback([o] {

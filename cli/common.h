@@ -8,6 +8,7 @@
 
 namespace CLI {
 class App;
+class Option;
 }
 
 namespace tessella {
@@ -16,6 +17,12 @@ namespace tessella {
 struct CommonOptions {
   std::string units = "m";
   bool triangulate = false;
+  /// Coincident vertices are merged within this (a length or a share of the diagonal), or "off";
+  /// 1e-6 of the diagonal: docs/design.md §6.
+  std::string weld = "0.0001%";
+  /// Boundary edges this close to another boundary edge form an open seam (warned, recorded):
+  /// three joint widths, millimetres (`tessella run` takes it from --joint).
+  double seam_gap_mm = 36.0;
   long long max_faces = 5'000'000;
   int threads = 0;  ///< 0: all cores
   bool quiet = false;
@@ -27,16 +34,41 @@ void add_common_options(CLI::App& command, CommonOptions& options);
 /// A validated input mesh with its topology; warnings already reported on stderr.
 struct LoadedInput {
   std::string path;
-  Mesh mesh;
+  Mesh mesh;                            ///< welded, unreferenced vertices dropped
   Topology topology;
   LengthUnit units = LengthUnit::m;
   std::string sha256;
+  std::vector<int> vertex_of_file_vertex;  ///< the file's vertex i is mesh vertex [i] (-1: dropped)
+  int welded_vertices = 0;              ///< file vertices merged into another
+  int unreferenced_vertices = 0;        ///< file vertices no face uses (dropped)
+  int open_seam_edges = 0;              ///< boundary edges along another boundary edge (a crack)
+  double open_seam_gap = 0.0;           ///< the widest of their gaps, model units
+  std::vector<std::string> warnings;    ///< as reported, without the path; recorded in the run
 };
 
-/// Reads and validates an input mesh (at most options.max_faces faces, checked while reading); a
-/// glTF/GLB input with --units other than m is refused (glTF is metres). InvalidInput/IoError
-/// messages start with the path.
+/// Reads an input mesh (at most options.max_faces faces, checked while reading), checks its
+/// coordinates (naming the file's vertex), welds it (options.weld), drops unreferenced vertices,
+/// validates it and looks for open seams (warned, not refused). A glTF/GLB input with --units
+/// other than m is refused (glTF is metres). InvalidInput/IoError messages start with the path.
 LoadedInput load_input(const std::string& path, const CommonOptions& options);
+
+/// Every numeric option is registered through one of these, so that each refuses NaN, ±inf, a
+/// malformed number and a value outside its range with one line naming the flag (exit 2).
+struct NumberRange {
+  double min = -1e308, max = 1e308;
+  bool min_open = false, max_open = false;  ///< the bound itself is excluded
+};
+CLI::Option* add_number_option(CLI::App& command, const std::string& names, double& value,
+                               const std::string& help, NumberRange range);
+CLI::Option* add_count_option(CLI::App& command, const std::string& names, int& value,
+                              const std::string& help, long long min, long long max);
+CLI::Option* add_count_option(CLI::App& command, const std::string& names, long long& value,
+                              const std::string& help, long long min, long long max);
+
+/// Length and tolerance options given as text with a unit ("12mm", "0.05%"): the core parsers,
+/// with the flag named in the message. A bare number is refused (it needs a unit).
+double parse_length_option(const std::string& flag, const std::string& text, bool allow_zero);
+Tolerance parse_tolerance_option(const std::string& flag, const std::string& text, LengthUnit units);
 
 /// Limits the worker threads of TBB for the lifetime of the returned handle (0 = all cores).
 class ThreadLimit {

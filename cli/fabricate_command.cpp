@@ -6,6 +6,7 @@
 #include <optional>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <tuple>
 
 #include <CLI/CLI.hpp>
@@ -35,21 +36,19 @@ std::pair<double, double> parse_sheet_mm(const std::string& text) {
   size_t unit = height.size();
   while (unit > 0 && std::isalpha(static_cast<unsigned char>(height[unit - 1]))) --unit;
   if (!width.empty() && std::isdigit(static_cast<unsigned char>(width.back()))) width += height.substr(unit);
-  const double w = parse_length_mm(width), h = parse_length_mm(height);
+  double w = 0, h = 0;
+  try {
+    w = parse_length_mm(width, "width");
+    h = parse_length_mm(height, "height");
+  } catch (const InvalidInput& error) {
+    throw InvalidInput("--sheet '" + text + "': " + error.what() + " (e.g. 3210x6000mm)");
+  }
   if (!(w > 0) || !(h > 0)) throw InvalidInput("--sheet '" + text + "' must have positive sides");
   return {w, h};
 }
 
 double parse_positive_mm(const std::string& text, const char* flag, bool allow_zero) {
-  double mm = 0;
-  try {
-    mm = parse_length_mm(text);
-  } catch (const InvalidInput& error) {
-    throw InvalidInput(std::string(flag) + ": " + error.what());
-  }
-  if (!(mm > 0) && !(allow_zero && mm == 0))
-    throw InvalidInput(std::string(flag) + " '" + text + "' must be " + (allow_zero ? "non-negative" : "positive"));
-  return mm;
+  return parse_length_option(flag, text, allow_zero);
 }
 
 // "60x120mm" → {60, 120}: a member's width (across the surface) and depth (along its normal).
@@ -173,7 +172,8 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
 
   RunFolder run = read_run_folder(options.run_folder);
   const RunInfo& info = run.info;
-  const Tolerance tolerance = options.tolerance.empty() ? info.tolerance : parse_tolerance(options.tolerance, info.units);
+  const Tolerance tolerance =
+      options.tolerance.empty() ? info.tolerance : parse_tolerance_option("--tolerance", options.tolerance, info.units);
   // Drawings, schedule and report name the input by its file name (its SHA-256 identifies it), so
   // that they are byte-identical whatever path or working directory it was given from;
   // rationalization.json keeps the path as given.
@@ -236,7 +236,9 @@ void add_drawing_set_flags(CLI::App& command, FabricateOptions& options) {
   command.add_option("--date", options.date, "issue date YYYY-MM-DD (default: project file, SOURCE_DATE_EPOCH, today)");
   command.add_option("--glass-makeup", options.glass_makeup, "glass make-up stated on drawings and schedule");
   command.add_option("--sheet-trim", options.sheet_trim, "edge trim kept clear on stock sheets")->capture_default_str();
-  command.add_option("--zone-size", options.zone_size, "panels per installation zone")->capture_default_str();
+  add_count_option(command, "--zone-size", options.zone_size, "panels per installation zone", 1,
+                   std::numeric_limits<int>::max())
+      ->capture_default_str();
 }
 
 void add_fabricate_command(CLI::App& app) {
@@ -260,9 +262,9 @@ void add_fabricate_command(CLI::App& app) {
   command->add_option("--tolerance", options->tolerance, "ε for the joint audit (default: the run's)");
   command->add_option("--joint-min", options->joint_min, "least glass-to-glass joint width allowed (default: half --joint)");
   command->add_option("--joint-max", options->joint_max, "largest glass-to-glass joint width allowed (default: 1.5 × --joint)");
-  command->add_option("--threads", options->threads, "worker threads (0: all cores)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  add_count_option(*command, "--threads", options->threads, "worker threads (0: all cores)", 0,
+                   std::numeric_limits<int>::max())
+      ->capture_default_str();
   add_drawing_set_flags(*command, *options);
   command->add_flag("--quiet", options->quiet, "no progress on stderr");
   command->add_flag("--json", *json, "print the audit summary as one JSON object on stdout");

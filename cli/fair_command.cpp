@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
@@ -34,6 +35,21 @@ std::string errors_csv(const FairSkewResult& result) {
     csv += line;
   }
   return csv;
+}
+
+// The pin file numbers the file's vertices; welding renumbered them (and merged some).
+std::vector<int> pinned_after_welding(const std::string& pin_file, const LoadedInput& input) {
+  const int file_vertices = static_cast<int>(input.vertex_of_file_vertex.size());
+  std::vector<int> pinned;
+  for (const int v : read_pin_file(pin_file, file_vertices)) {
+    const int welded = input.vertex_of_file_vertex[v];
+    if (welded < 0)
+      throw InvalidInput(pin_file + ": pins vertex " + std::to_string(v) + ", which no face of " + input.path + " uses");
+    pinned.push_back(welded);
+  }
+  std::sort(pinned.begin(), pinned.end());
+  pinned.erase(std::unique(pinned.begin(), pinned.end()), pinned.end());
+  return pinned;
 }
 
 }  // namespace
@@ -87,7 +103,7 @@ FairSkewResult run_fair(const FairCommandOptions& o) {
   if (o.pin == "corners")
     options.pin_corners = true;
   else if (!o.pin.empty())
-    options.pinned_vertices = read_pin_file(o.pin, static_cast<int>(input.mesh.V.rows()));
+    options.pinned_vertices = pinned_after_welding(o.pin, input);
   options.corner_angle_deg = o.pin_angle_deg;
   options.on_surface = o.on_surface;
   options.max_iterations = o.iterations;
@@ -174,25 +190,22 @@ void add_fair_command(CLI::App& app) {
       ->add_option("--mapping", o->mapping, "min (default), reflection, rotation or parallelogram")
       ->capture_default_str()
       ->check(CLI::IsMember({"min", "reflection", "rotation", "parallelogram"}));
-  command
-      ->add_option("--alpha", o->alpha, "surface proximity weight (offsets in mean edge lengths)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  command->add_option("--beta", o->beta, "boundary proximity weight (offsets in mean edge lengths)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  add_number_option(*command, "--alpha", o->alpha, "surface proximity weight (offsets in mean edge lengths)",
+                    {.min = 0.0})
+      ->capture_default_str();
+  add_number_option(*command, "--beta", o->beta, "boundary proximity weight (offsets in mean edge lengths)",
+                    {.min = 0.0})
+      ->capture_default_str();
   command->add_option("--pin", o->pin,
                       "'corners' (boundary corners) or a file of 0-based vertex indices");
-  command
-      ->add_option("--pin-angle", o->pin_angle_deg,
-                   "boundary turning angle (degrees) that makes a corner")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 180.0));
+  add_number_option(*command, "--pin-angle", o->pin_angle_deg, "boundary turning angle (degrees) that makes a corner",
+                    {.min = 0.0, .max = 180.0, .min_open = true, .max_open = true})
+      ->capture_default_str();
   command->add_flag("--on-surface", o->on_surface,
                     "keep every vertex exactly on the input surface");
-  command->add_option("--iterations", o->iterations, "Levenberg–Marquardt iterations in total")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  add_count_option(*command, "--iterations", o->iterations, "Levenberg–Marquardt iterations in total", 1,
+                   std::numeric_limits<int>::max())
+      ->capture_default_str();
   add_common_options(*command, o->common);
   command->callback([o] {
     const FairSkewResult result = run_fair(*o);

@@ -49,9 +49,9 @@ std::vector<Tolerance> parse_surface_tolerances(const std::string& text, LengthU
       bounds.push_back({0.0, false});
     } else {
       try {
-        bounds.push_back(parse_tolerance(item, units));
+        bounds.push_back(parse_tolerance_option("--surface-tolerance", item, units));
       } catch (const InvalidInput& error) {
-        throw InvalidInput("--surface-tolerance '" + text + "': " + error.what() + " (or give none)");
+        throw InvalidInput(std::string(error.what()) + " (or give none)");
       }
     }
     begin = comma + 1;
@@ -85,36 +85,38 @@ std::string options_json(const RationalizeCommandOptions& o) {
 }  // namespace
 
 void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
-  command.add_option("--tolerance", o.tolerance, "ε on every joint: 0.05% (of the diagonal) or 3mm")->capture_default_str();
+  command.add_option("--tolerance", o.tolerance, "ε on every joint: 3mm, 0.003m or 0.05% (of the diagonal); a unit is required")
+      ->capture_default_str();
   command.add_option("--mode", o.mode, "incremental (add classes as needed) or fixed")
       ->capture_default_str()
       ->check(CLI::IsMember({"incremental", "fixed"}));
-  command.add_option("--types", o.types, "fixed: the class count; incremental: the starting count")
-      ->capture_default_str()
-      ->check(CLI::Range(1, std::numeric_limits<int>::max()));
-  command.add_option("--max-types", o.max_types, "never more classes than this (default: a quarter of the panels, at least 64)")
-      ->check(CLI::Range(1, std::numeric_limits<int>::max()));
+  add_count_option(command, "--types", o.types, "fixed: the class count; incremental: the starting count", 1,
+                   std::numeric_limits<int>::max())
+      ->capture_default_str();
+  add_count_option(command, "--max-types", o.max_types,
+                   "never more classes than this (default: a quarter of the panels, at least 64)", 1,
+                   std::numeric_limits<int>::max());
   command.add_flag("--min-types", o.min_types, "search for the least class count that meets ε");
   command.add_flag("--no-merge", o.no_merge,
                    "incremental: keep every class added, without trying to merge classes once ε is met");
-  command.add_option("--merge-budget", o.merge_budget,
-                     "merging may take this many times the iterations growth took (more: fewer classes, slower)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  add_number_option(command, "--merge-budget", o.merge_budget,
+                    "merging may take this many times the iterations growth took (more: fewer classes, slower)",
+                    {.min = 0.0})
+      ->capture_default_str();
   command.add_flag("--no-mirror", o.no_mirror, "panels keep their front face outward");
-  command.add_option("--custom-share", o.custom_share, "share of panels that may stay unique (0–1)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.999));
-  command.add_option("--fairness", o.fairness, "share of the normal-alignment rotation (0 off)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
-  command.add_option("--alpha", o.alpha, "surface proximity weight")->capture_default_str()->check(CLI::NonNegativeNumber);
-  command.add_option("--beta", o.beta, "boundary proximity weight")->capture_default_str()->check(CLI::NonNegativeNumber);
-  command.add_option("--max-iterations", o.max_iterations, "iteration cap")->capture_default_str()->check(CLI::Range(1, std::numeric_limits<int>::max()));
-  command.add_option("--stall-iterations", o.stall_iterations,
-                     "iterations without 1 % progress before a class is added")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 100000));
+  add_number_option(command, "--custom-share", o.custom_share, "share of panels that may stay unique (0–1)",
+                    {.min = 0.0, .max = 1.0, .max_open = true})
+      ->capture_default_str();
+  add_number_option(command, "--fairness", o.fairness, "share of the normal-alignment rotation (0 off)",
+                    {.min = 0.0, .max = 1.0})
+      ->capture_default_str();
+  add_number_option(command, "--alpha", o.alpha, "surface proximity weight", {.min = 0.0})->capture_default_str();
+  add_number_option(command, "--beta", o.beta, "boundary proximity weight", {.min = 0.0})->capture_default_str();
+  add_count_option(command, "--max-iterations", o.max_iterations, "iteration cap", 1, std::numeric_limits<int>::max())
+      ->capture_default_str();
+  add_count_option(command, "--stall-iterations", o.stall_iterations,
+                   "iterations without 1 % progress before a class is added", 1, 100000)
+      ->capture_default_str();
   command.add_option("--weights", o.weights, "gradient term weights: uniform (Σ corner deviations) or cotangent")
       ->capture_default_str()
       ->check(CLI::IsMember({"uniform", "cotangent"}));
@@ -129,7 +131,7 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
 RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   check_output_folder(o.output);
   const LengthUnit units = parse_length_unit(o.common.units);
-  const Tolerance tolerance = parse_tolerance(o.tolerance, units);
+  const Tolerance tolerance = parse_tolerance_option("--tolerance", o.tolerance, units);
   const std::vector<Tolerance> surface_bounds = parse_surface_tolerances(o.surface_tolerance, units);
   ThreadLimit threads(o.common.threads);
   LoadedInput input = load_input(o.input, o.common);

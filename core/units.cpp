@@ -14,15 +14,24 @@ struct NumberAndSuffix {
   std::string suffix;
 };
 
-NumberAndSuffix split_number(const std::string& text, const char* what) {
+NumberAndSuffix split_number(const std::string& text, const std::string& what) {
   const char* begin = text.c_str();
   char* end = nullptr;
   const double number = std::strtod(begin, &end);
-  if (end == begin || !std::isfinite(number))
-    throw InvalidInput(std::string(what) + " '" + text + "' is not a number with a unit");
+  // strtod also reads hexadecimal ("0x1p3"), which no one means by a length.
+  const bool is_hex = std::string(begin, static_cast<const char*>(end)).find_first_of("xX") != std::string::npos;
+  if (end == begin || !std::isfinite(number) || is_hex)
+    throw InvalidInput(what + " '" + text + "' is not a number with a unit");
   std::string suffix(end);
   while (!suffix.empty() && std::isspace(static_cast<unsigned char>(suffix.front()))) suffix.erase(0, 1);
   return {number, suffix};
+}
+
+// A bare number is refused: read as model units it was 1000× off whenever the user thought in
+// millimetres and the model was in metres (issue 20). The message shows the fix.
+[[noreturn]] void throw_needs_unit(const std::string& what, const std::string& text, bool allow_percent) {
+  throw InvalidInput(what + " '" + text + "' needs a unit: " + text + "mm, " + text + "m" +
+                     (allow_percent ? ", or a share of the bounding-box diagonal such as 0.05%" : " or " + text + "in"));
 }
 
 }  // namespace
@@ -58,19 +67,22 @@ std::string unit_name(LengthUnit unit) {
   return "m";
 }
 
-Tolerance parse_tolerance(const std::string& text, LengthUnit model_unit) {
-  const auto [number, suffix] = split_number(text, "tolerance");
-  if (!(number > 0)) throw InvalidInput("tolerance '" + text + "' must be positive");
+Tolerance parse_tolerance(const std::string& text, LengthUnit model_unit, const std::string& name) {
+  const auto [number, suffix] = split_number(text, name);
+  if (!(number > 0)) throw InvalidInput(name + " '" + text + "' must be positive");
   if (suffix == "%") return {number / 100.0, true};
-  if (suffix.empty()) return {number, false};
+  if (suffix.empty()) throw_needs_unit(name, text, true);
   const LengthUnit unit = parse_length_unit(suffix);
   return {number * metres_per_unit(unit) / metres_per_unit(model_unit), false};
 }
 
-double parse_length_mm(const std::string& text) {
-  const auto [number, suffix] = split_number(text, "length");
-  if (number < 0) throw InvalidInput("length '" + text + "' must not be negative");
-  if (suffix.empty()) return number;
+double parse_length_mm(const std::string& text, const std::string& name) {
+  const auto [number, suffix] = split_number(text, name);
+  if (number < 0) throw InvalidInput(name + " '" + text + "' must not be negative");
+  if (suffix.empty()) {
+    if (number == 0) return 0.0;  // zero is zero in every unit
+    throw_needs_unit(name, text, false);
+  }
   return number * metres_per_unit(parse_length_unit(suffix)) * 1000.0;
 }
 

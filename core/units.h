@@ -27,12 +27,15 @@ struct Tolerance {
   double relative(double diagonal) const { return is_relative ? value : value / diagonal; }
 };
 
-/// Parses "0.05%" (relative), "3mm", "0.003m", "0.25in" (absolute, converted to model units `unit`),
-/// or a bare number (absolute, model units). Throws InvalidInput when unparsable or not positive.
-Tolerance parse_tolerance(const std::string& text, LengthUnit model_unit);
+/// Parses "0.05%" (relative), "3mm", "0.003m", "0.25in" (absolute, converted to model units `unit`).
+/// A bare number ("3") is refused, with a message showing "3mm, 3m or 3%": it is ambiguous, and
+/// read as model units it is 1000× off for a user thinking in millimetres. Throws InvalidInput
+/// when unparsable, not positive or without a unit.
+/// `name` ("--tolerance") starts every message.
+Tolerance parse_tolerance(const std::string& text, LengthUnit model_unit, const std::string& name = "tolerance");
 
-/// Parses a length such as "12mm" or "0.5in" into millimetres; a bare number is millimetres.
-/// Throws InvalidInput when unparsable or negative.
-double parse_length_mm(const std::string& text);
+/// Parses a length such as "12mm" or "0.5in" into millimetres. A bare number is refused except 0
+/// (zero in every unit). Throws InvalidInput when unparsable, negative or without a unit.
+double parse_length_mm(const std::string& text, const std::string& name = "length");
 
 }  // namespace tessella

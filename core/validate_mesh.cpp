@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include <Eigen/Dense>
 
 #include "core/errors.h"
+#include "core/weld_vertices.h"
 
 namespace tessella {
 namespace {
@@ -25,15 +27,19 @@ void check_counts_and_indices(const Mesh& mesh, const ValidationOptions& options
       if (mesh.F(f, k) < 0 || mesh.F(f, k) >= vertex_count)
         throw InvalidInput(face_name(f) + " refers to vertex " + std::to_string(mesh.F(f, k)) +
                            " but there are " + std::to_string(vertex_count) + " vertices");
-  for (int v = 0; v < vertex_count; ++v)
-    if (!mesh.V.row(v).allFinite())
-      throw InvalidInput("vertex " + std::to_string(v) + " has a NaN or infinite coordinate");
+  check_coordinates(mesh);
+}
+
+std::string shown_number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", x);
+  return text;
 }
 
 void check_degenerate_faces(const Mesh& mesh) {
-  // Zero area relative to the model's scale: a face whose doubled area is below (1e-12 · diagonal)²
+  // Zero area relative to the model's scale: a face whose doubled area is below 1e-12 · diagonal²
   // cannot be given a normal or a panel.
-  const double diagonal = bounding_box_diagonal(mesh);
+  const double diagonal = used_bounding_box_diagonal(mesh);
   const double min_double_area = 1e-12 * diagonal * diagonal;
   for (int f = 0; f < mesh.F.rows(); ++f) {
     const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)),
@@ -83,6 +89,34 @@ int count_components(const Mesh& mesh, const Topology& topology) {
 }
 
 }  // namespace
+
+void check_coordinates(const Mesh& mesh) {
+  double largest = 0.0;
+  for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
+    if (!mesh.V.row(v).allFinite())
+      throw InvalidInput("vertex " + std::to_string(v) + " has a NaN or infinite coordinate");
+    for (int k = 0; k < 3; ++k) {
+      const double x = std::abs(mesh.V(v, k));
+      if (x > kMaxCoordinate)
+        throw InvalidInput("vertex " + std::to_string(v) + " has coordinate " + shown_number(mesh.V(v, k)) +
+                           ", beyond the supported ±" + shown_number(kMaxCoordinate) +
+                           " model units (check the file's scale and --units)");
+      largest = std::max(largest, x);
+    }
+  }
+  if (mesh.F.rows() == 0) return;
+  // Squares of lengths (areas, least squares) must neither underflow nor lose the model in the
+  // rounding of its distance from the origin.
+  const double diagonal = used_bounding_box_diagonal(mesh);
+  if (diagonal < kMinDiagonal)
+    throw InvalidInput("the model's bounding-box diagonal is " + shown_number(diagonal) +
+                       " model units, below the supported " + shown_number(kMinDiagonal) +
+                       " (check the file's scale and --units)");
+  if (diagonal < kMinDiagonalShare * largest)
+    throw InvalidInput("the model (diagonal " + shown_number(diagonal) + ") lies " + shown_number(largest) +
+                       " model units from the origin: too far for double precision to resolve it; "
+                       "move it nearer the origin");
+}
 
 ValidatedMesh validate_mesh(const Mesh& mesh, const ValidationOptions& options) {
   check_counts_and_indices(mesh, options);

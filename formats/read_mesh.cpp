@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "core/errors.h"
+#include "core/triangulate_polygon.h"
 #include "formats/internal/mesh_file_text.h"
 #include "formats/internal/polygon_soup.h"
 #include "formats/internal/read_gltf_mesh.h"
@@ -116,6 +117,10 @@ void check_no_nul(const std::string& path, std::string_view text) {
     throw_bad_file(path, "contains NUL bytes: binary data, not a text mesh file");
 }
 
+std::string where_of(const internal::PolygonSoup& soup, int f) {
+  return "face " + std::to_string(f) + (soup.face_line.empty() ? "" : " (line " + std::to_string(soup.face_line[f]) + ")");
+}
+
 Mesh triangulated(const std::string& path, const internal::PolygonSoup& soup,
                   const ReadMeshOptions& options) {
   const int face_count = soup.face_count();
@@ -124,9 +129,7 @@ Mesh triangulated(const std::string& path, const internal::PolygonSoup& soup,
   long long triangle_count = 0;
   for (int f = 0; f < face_count; ++f) {
     const int corners = soup.corner_count(f);
-    const std::string where =
-        "face " + std::to_string(f) +
-        (soup.face_line.empty() ? "" : " (line " + std::to_string(soup.face_line[f]) + ")");
+    const std::string where = where_of(soup, f);
     if (corners < 3)
       throw_bad_file(
           path, where + " has " + std::to_string(corners) + " corner" + (corners == 1 ? "" : "s"));
@@ -150,10 +153,31 @@ Mesh triangulated(const std::string& path, const internal::PolygonSoup& soup,
     mesh.V.row(v) << soup.xyz[3 * v], soup.xyz[3 * v + 1], soup.xyz[3 * v + 2];
   mesh.F.resize(static_cast<Eigen::Index>(triangle_count), 3);
   Eigen::Index t = 0;
+  std::vector<Eigen::Vector3d> polygon;
   for (int f = 0; f < face_count; ++f) {
-    // A polygon becomes a fan of consecutive triangles in its place: (c0, ck, ck+1).
     const int* c = soup.corners.data() + soup.face_start[f];
-    for (int k = 1; k + 1 < soup.corner_count(f); ++k) mesh.F.row(t++) << c[0], c[k], c[k + 1];
+    const int corners = soup.corner_count(f);
+    if (corners == 3) {
+      mesh.F.row(t++) << c[0], c[1], c[2];
+      continue;
+    }
+    // A polygon becomes the triangles of its ear clipping, in its place: a fan flips triangles
+    // of a concave polygon over each other (issue 20).
+    polygon.clear();
+    bool finite = true;
+    for (int k = 0; k < corners; ++k) {
+      polygon.push_back(mesh.V.row(c[k]));
+      finite = finite && polygon.back().allFinite();
+    }
+    if (!finite) {  // no plane to clip in: a fan, and check_coordinates names the vertex
+      for (int k = 1; k + 1 < corners; ++k) mesh.F.row(t++) << c[0], c[k], c[k + 1];
+      continue;
+    }
+    const PolygonTriangulation triangulation = triangulate_polygon(polygon);
+    if (!triangulation.problem.empty())
+      throw_bad_file(path, where_of(soup, f) + " " + triangulation.problem + "; it cannot be triangulated (split it in the model)");
+    for (const std::array<int, 3>& triangle : triangulation.triangles)
+      mesh.F.row(t++) << c[triangle[0]], c[triangle[1]], c[triangle[2]];
   }
   return mesh;
 }

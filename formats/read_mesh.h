@@ -8,7 +8,7 @@ namespace tessella {
 
 struct ReadMeshOptions {
   bool triangulate =
-      false;  ///< accept polygons and fan-triangulate them; otherwise they are an error
+      false;  ///< accept polygons and triangulate them (triangulate_polygon); otherwise they are an error
   /// Refuse files with more faces (triangles after triangulation), checked from header counts
   /// (PLY, OFF, binary STL, glTF accessors) before anything is allocated, or by stopping once the
   /// count passes it (OBJ, ascii STL): a 10⁹-face header fails at once, in little memory.
@@ -20,10 +20,12 @@ struct ReadMeshOptions {
 /// merged by position), and glTF/GLB through tinygltf (every triangle primitive of the default
 /// scene, node transforms applied, vertices welded per primitive, Y-up turned Z-up), chosen by the
 /// file's extension. Vertices and faces keep the file's order; with `triangulate` a polygon becomes
-/// a fan of consecutive triangles in its place. Throws IoError (missing, a folder, unreadable) or
+/// the triangles of its ear clipping in its best-fit plane, in its place (a polygon that has none,
+/// such as a bow tie, is refused naming the face). Throws IoError (missing, a folder, unreadable) or
 /// InvalidInput (empty, unknown extension, UTF-16, unparsable, truncated, counts that disagree with
 /// the data, indices out of range, degenerate STL facets, polygons without `triangulate`), with a
-/// one-line message that starts with the path. Never prints (OpenMesh's output is muted).
+/// one-line message that starts with the path. Never prints (OpenMesh's output is muted). Vertices
+/// are not welded here: the commands weld every format after reading (core/weld_vertices.h).
 Mesh read_mesh(const std::string& path, const ReadMeshOptions& options = {});
 
 }  // namespace tessella
