@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/run_output.h"
 #include "core/errors.h"
+#include "core/weld_vertices.h"
 #include "optimize/place_panels.h"
 
 namespace tessella {
@@ -40,7 +41,7 @@ ClusterSummary run_cluster(const ClusterCommandOptions& o) {
   summary.corner_rms = corners.rms;
   summary.corner_max = corners.max;
   summary.max_joint_dev = joints.max;
-  summary.diagonal = bounding_box_diagonal(input.mesh);
+  summary.diagonal = used_bounding_box_diagonal(input.mesh);
 
   nlohmann::ordered_json options_json = {{"command", "cluster"}, {"types", o.types}, {"allow_mirror", !o.no_mirror},
                                          {"tolerance", o.tolerance}, {"units", o.common.units}};

@@ -1,6 +1,7 @@
 #include "cli/fabricate_command.h"
 
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <optional>
@@ -157,7 +158,39 @@ JobInfo parse_job(const FabricateOptions& options, double& member_tolerance_mm) 
   return job;
 }
 
+// What to change when the geometry and the fabrication settings do not agree: a model in the wrong
+// unit is 1000× too large or small, and the sheet and joint are the other two lengths involved.
+std::string fit_hint(LengthUnit units) {
+  return "check --units (the model is read in " + unit_name(units) + "), --sheet and --joint";
+}
+
 }  // namespace
+
+std::string open_seam_warning(int edges) {
+  return "warning: the input has " + std::to_string(edges) +
+         " boundary edges on open seams (rationalization.json input.open_seam_edges): the joints across them are "
+         "not in this audit";
+}
+
+void check_input_fits_sheet(const FabricateOptions& options, const Mesh& mesh, LengthUnit units,
+                            const std::string& input_path) {
+  double member_tolerance_mm = 0;
+  JobInfo job = parse_job(options, member_tolerance_mm);
+  job.units = units;
+  const double margin_mm = parse_positive_mm(options.sheet_trim, "--sheet-trim", true);
+  const double mm = metres_per_unit(units) * 1000.0;
+  int misfits = 0, first = -1;
+  for (int f = 0; f < mesh.F.rows(); ++f)
+    if (!cut_triangle_fits_sheet(face_corners(mesh, f), job, margin_mm) && misfits++ == 0) first = f;
+  if (misfits == 0) return;
+  const Eigen::Matrix3d c = face_corners(mesh, first) * mm;
+  char edges[96];
+  std::snprintf(edges, sizeof edges, "%.0f x %.0f x %.0f mm", (c.row(1) - c.row(0)).norm(),
+                (c.row(2) - c.row(1)).norm(), (c.row(0) - c.row(2)).norm());
+  throw InvalidInput(input_path + ": " + std::to_string(misfits) + " faces (the first: face " + std::to_string(first) +
+                     ", edges " + edges + ") cannot be cut with a " + options.joint + " joint from a " + options.sheet +
+                     " sheet; " + fit_hint(units));
+}
 
 void check_fabricate_options(const FabricateOptions& options) {
   double member_tolerance_mm = 0;
@@ -186,7 +219,10 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
   FabricateResult result;
   const double joint_min_mm = options.joint_min.empty() ? -1.0 : parse_positive_mm(options.joint_min, "--joint-min", true);
   const double joint_max_mm = options.joint_max.empty() ? -1.0 : parse_positive_mm(options.joint_max, "--joint-max", false);
-  result.package = build_package(run.panelization,
+  // The fabrication stage fails when geometry and settings disagree (a panel larger than the sheet,
+  // a joint wider than a panel): say which run and input, and what to change.
+  try {
+    result.package = build_package(run.panelization,
                                  {.tolerance = tolerance,
                                   .diagonal = info.input_diagonal,
                                   .member_tolerance_mm = member_tolerance_mm,
@@ -200,6 +236,11 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
                                   .joint_max_mm = joint_max_mm,
                                   .max_zone_panels = options.zone_size,
                                   .job = job});
+  } catch (const InvalidInput& error) {
+    throw InvalidInput(options.run_folder + " (input " + job.input_path + "): " + error.what() + "; " +
+                       fit_hint(job.units));
+  }
+  result.open_seam_edges = info.open_seam_edges;
   Package& package = result.package;
   package.vertex_surface_dev = info.vertex_surface_dev;
   package.sweep = info.sweep;
@@ -210,9 +251,15 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
   const auto [member_width_mm, member_depth_mm] = parse_member_section_mm(options.member_section);
   const SheetSize sheet_size = parse_sheet_size(options.sheet_size);
   const auto area = drawing_area_mm(sheet_size);
-  const PackageLayouts layouts{
-      .cutting_plan = cutting_plan(package, {.edge_margin_mm = parse_positive_mm(options.sheet_trim, "--sheet-trim", true)}),
-      .key_plan = key_plan(package, {.area_width_mm = area[0], .area_height_mm = area[1]})};
+  const double sheet_trim_mm = parse_positive_mm(options.sheet_trim, "--sheet-trim", true);
+  PackageLayouts layouts;
+  try {
+    layouts.cutting_plan = cutting_plan(package, {.edge_margin_mm = sheet_trim_mm});
+  } catch (const InvalidInput& error) {
+    throw InvalidInput(options.run_folder + " (input " + job.input_path + "): " + error.what() + "; " +
+                       fit_hint(job.units));
+  }
+  layouts.key_plan = key_plan(package, {.area_width_mm = area[0], .area_height_mm = area[1]});
   write_package(options.output, package, info, layouts,
                 {.dxf_version = options.dxf_version == "r12" ? DxfVersion::r12 : DxfVersion::r2000,
                  .gpu_instancing = options.gpu_instancing,
@@ -275,6 +322,7 @@ void add_fabricate_command(CLI::App& app) {
       std::cerr << "wrote " << options->output << ": " << a.panels << " panels, " << a.types << " types, "
                 << a.joints << " joints: " << (a.pass ? "PASS" : "FAIL") << '\n';
       for (const std::string& line : audit_check_lines(a, result.package.job.units)) std::cerr << "  " << line << '\n';
+      if (result.open_seam_edges > 0) std::cerr << open_seam_warning(result.open_seam_edges) << '\n';
     }
     if (*json) {
       nlohmann::ordered_json out;

@@ -1,6 +1,7 @@
 #pragma once
 #include <string>
 
+#include "core/mesh.h"
 #include "fabricate/package.h"
 
 namespace CLI {
@@ -41,6 +42,7 @@ struct FabricateOptions {
 struct FabricateResult {
   Package package;
   bool pass = true;  ///< the joint audit passed; the CLI exits 1 otherwise
+  int open_seam_edges = 0;  ///< the run's input had open seams: joints no audit sees (warned)
 };
 
 /// Reads and validates the run folder, builds the package (build_package) and writes the package
@@ -54,6 +56,16 @@ FabricateResult run_fabricate(const FabricateOptions& options);
 /// path), so that `tessella run` rejects bad fabrication options before rationalizing. Throws
 /// InvalidInput.
 void check_fabricate_options(const FabricateOptions& options);
+
+/// Refuses (InvalidInput naming `input_path`, the face and the likely fix: --units, --sheet,
+/// --joint) an input with a face that, cut with the joint inset, fits the stock sheet in no
+/// edge-aligned placement: `tessella run` checks this right after reading the mesh, before the
+/// long work, instead of failing in the cutting plan at the end.
+void check_input_fits_sheet(const FabricateOptions& options, const Mesh& mesh, LengthUnit units,
+                            const std::string& input_path);
+
+/// The line `fabricate` and `run` print when the run's input had open seams.
+std::string open_seam_warning(int edges);
 
 /// The drawing-set and title-block flags (--sheet-size, --project-file, --client, --revision,
 /// --drawn-by, --checked-by, --drawing-prefix, --date, --glass-makeup, --sheet-trim, --zone-size).

@@ -135,6 +135,7 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   const std::vector<Tolerance> surface_bounds = parse_surface_tolerances(o.surface_tolerance, units);
   ThreadLimit threads(o.common.threads);
   LoadedInput input = load_input(o.input, o.common);
+  if (o.check_input) o.check_input(input);
   const int faces = static_cast<int>(input.mesh.F.rows());
   if (o.types > faces)
     throw InvalidInput(o.input + ": --types " + std::to_string(o.types) + " must not exceed the face count " +

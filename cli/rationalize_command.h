@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <string>
 
 #include "cli/common.h"
@@ -29,6 +30,9 @@ struct RationalizeCommandOptions {
   bool accel = false;  ///< Anderson acceleration of the loop (off: the plain loop measured better)
   bool fair = false;  ///< skew-fair the input first (tessella run --fair)
   std::string input_label;  ///< recorded instead of the input path when set (built-in examples)
+  /// Called right after the input is read and validated, before the long work (`tessella run`
+  /// checks that its faces fit the stock sheet); throws to refuse the input.
+  std::function<void(const LoadedInput&)> check_input;
   CommonOptions common;
 };
 

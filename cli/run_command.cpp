@@ -66,6 +66,11 @@ void add_run_command(CLI::App& app) {
     RationalizeCommandOptions r = o->rationalize;
     FabricateOptions f = o->fabricate;
     check_fabricate_options(f);  // before the rationalization, which may take long
+    // Seams are cracks when they are narrower than a few joints; faces must fit the sheet.
+    r.common.seam_gap_mm = 3.0 * parse_length_option("--joint", f.joint, true);
+    r.check_input = [f](const LoadedInput& input) {
+      check_input_fits_sheet(f, input.mesh, input.units, input.path);
+    };
     std::filesystem::path out(f.output);
     if (!out.has_filename()) out = out.parent_path();  // "pkg/"
     const std::filesystem::path parent = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
@@ -104,6 +109,7 @@ void add_run_command(CLI::App& app) {
                 << package.package.types.size() << " types, audit " << (package.pass ? "PASS" : "FAIL") << '\n';
       for (const std::string& line : audit_check_lines(package.package.audit, package.package.job.units))
         std::cerr << "  " << line << '\n';
+      if (package.open_seam_edges > 0) std::cerr << open_seam_warning(package.open_seam_edges) << '\n';
     }
     command_exit_code() = (result.met_tolerance && package.pass) ? 0 : 1;
   });

@@ -306,6 +306,40 @@ CutTriangle cut_triangle(const PanelType& type, const JobInfo& job) {
   return t;
 }
 
+bool cut_triangle_fits_sheet(const Eigen::Matrix3d& corners, const JobInfo& job, double edge_margin_mm) {
+  const Eigen::Vector3d c0 = corners.row(0), c1 = corners.row(1), c2 = corners.row(2);
+  const double x1 = (c1 - c0).norm();
+  if (!(x1 > 0)) return false;
+  const Eigen::Vector3d along = (c1 - c0) / x1;
+  const double x2 = (c2 - c0).dot(along), y2 = ((c2 - c0) - x2 * along).norm();
+  PanelType type;
+  type.id = "face";
+  type.shape = {.x1 = x1, .x2 = x2, .y2 = y2};
+  CutTriangle cut;
+  try {
+    cut = cut_triangle(type, job);
+  } catch (const InvalidInput&) {
+    return false;  // degenerate, or the joint is wider than the triangle
+  }
+  const double w = job.sheet_width_mm - 2 * edge_margin_mm, h = job.sheet_height_mm - 2 * edge_margin_mm;
+  for (int e = 0; e < 3; ++e) {
+    // The cut outline in the frame of edge e: its extent along the edge and across it.
+    const Eigen::Vector2d a = cut.cut_mm[e], b = cut.cut_mm[(e + 1) % 3];
+    const Eigen::Vector2d u = (b - a).normalized(), v(-u.y(), u.x());
+    double low = 0, high = 0, across = 0;
+    for (const Eigen::Vector2d& q : cut.cut_mm) {
+      low = std::min(low, (q - a).dot(u));
+      high = std::max(high, (q - a).dot(u));
+      across = std::max(across, std::abs((q - a).dot(v)));
+    }
+    const double along_extent = high - low;
+    if ((along_extent <= w + fit_slack_mm && across <= h + fit_slack_mm) ||
+        (along_extent <= h + fit_slack_mm && across <= w + fit_slack_mm))
+      return true;
+  }
+  return false;
+}
+
 CuttingPlan cutting_plan(const Package& package, const CuttingPlanOptions& options) {
   const JobInfo& job = package.job;
   check_job(job, options);

@@ -28,6 +28,13 @@ struct CutTriangle {
 /// when the shape is degenerate or not finite.
 CutTriangle cut_triangle(const PanelType& type, const JobInfo& job);
 
+/// Whether the triangle `corners` (rows, model units), cut as cut_triangle cuts it, fits the sheet
+/// of `job` less `edge_margin_mm` on every side with one of its edges along a sheet side: the
+/// least a cutting plan needs. For checking an input before the long work (a face that does not
+/// fit now will not fit as a panel, which differs from it by about the joint tolerance). False
+/// also when the joint leaves nothing to cut.
+bool cut_triangle_fits_sheet(const Eigen::Matrix3d& corners, const JobInfo& job, double edge_margin_mm);
+
 struct CuttingPlanOptions {
   double edge_margin_mm = 0.0;  ///< clear border along the sheet edges (trim); 0: parts may touch
   int guillotine_depth = 3;     ///< how often left-over bands are filled again (0: plain strips)

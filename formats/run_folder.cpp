@@ -215,7 +215,12 @@ void write_run_folder(const std::string& folder, const RunFolder& run) {
                    {"sha256", info.input_sha256},
                    {"faces", info.input_faces},
                    {"diagonal", info.input_diagonal},
-                   {"units", unit_name(info.units)}};
+                   {"units", unit_name(info.units)},
+                   {"welded_vertices", info.welded_vertices},
+                   {"unreferenced_vertices", info.unreferenced_vertices},
+                   {"open_seam_edges", info.open_seam_edges},
+                   {"open_seam_gap", info.open_seam_gap},
+                   {"warnings", info.input_warnings}};
   json["tolerance"] = tolerance_json(info.tolerance, info.input_diagonal, info.units);
   json["types"] = Json::array();
   for (int t = 0; t < type_count; ++t)
@@ -432,6 +437,19 @@ RunFolder read_run_folder(const std::string& folder) {
       info.units = parse_length_unit(units);
     } catch (const InvalidInput&) {
       reader.fail("'input.units' is " + shown(units) + ", expected m, mm, cm, in or ft");
+    }
+  }
+  // Written since issue 20; absent from older folders.
+  if (input.contains("welded_vertices")) info.welded_vertices = reader.int_value(input, "welded_vertices", "input.");
+  if (input.contains("unreferenced_vertices"))
+    info.unreferenced_vertices = reader.int_value(input, "unreferenced_vertices", "input.");
+  if (input.contains("open_seam_edges")) info.open_seam_edges = reader.int_value(input, "open_seam_edges", "input.");
+  if (input.contains("open_seam_gap")) info.open_seam_gap = reader.real(input, "open_seam_gap", "input.");
+  if (input.contains("warnings")) {
+    if (!input["warnings"].is_array()) reader.fail("'input.warnings' is not an array");
+    for (const Json& warning : input["warnings"]) {
+      if (!warning.is_string()) reader.fail("'input.warnings' holds a value that is not text");
+      info.input_warnings.push_back(warning.get<std::string>());
     }
   }
   if (info.input_faces != face_count)

@@ -32,6 +32,12 @@ struct RunInfo {
   bool met_surface_tolerance = true;
   std::vector<double> vertex_surface_dev;  ///< #V or empty; written to surface_dev.csv
   std::vector<SweepRecord> sweep;          ///< the surface-tolerance sweep, if one was run
+  // What reading the input found (input.* in rationalization.json; 0 / empty in older folders).
+  int welded_vertices = 0;                 ///< file vertices merged into another (--weld)
+  int unreferenced_vertices = 0;           ///< file vertices no face used: dropped
+  int open_seam_edges = 0;                 ///< boundary edges along another: joints nothing checks
+  double open_seam_gap = 0.0;              ///< the widest of those gaps, model units
+  std::vector<std::string> input_warnings; ///< the warnings printed when the input was read
 };
 
 struct RunFolder {
