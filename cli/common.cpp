@@ -53,10 +53,8 @@ std::string shown(double x) {
   return text;
 }
 
-void warn(LoadedInput& input, const CommonOptions& options, const std::string& warning) {
-  input.warnings.push_back(warning);
-  report(options, "warning: " + input.path + ": " + warning);
-}
+// Recorded now, printed once the input is accepted: a refused input gets one line, the error.
+void warn(LoadedInput& input, const std::string& warning) { input.warnings.push_back("warning: " + warning); }
 
 // Merges coincident vertices of any format (an OBJ triangle soup gave 0 joints and a PASS) and
 // drops vertices no face uses, so that stray points do not set the diagonal (issue 20).
@@ -69,14 +67,11 @@ void weld_input(LoadedInput& input, const Mesh& read, const CommonOptions& optio
   input.vertex_of_file_vertex = std::move(welded.new_index);
   input.welded_vertices = welded.merged_vertices;
   input.unreferenced_vertices = welded.unreferenced_vertices;
-  if (welded.merged_vertices > 0) {
-    const std::string line = "welded " + std::to_string(welded.merged_vertices) + " coincident vertices (within " +
-                             shown(tolerance) + " " + options.units + ", --weld " + options.weld + ")";
-    input.warnings.push_back(line);
-    report(options, input.path + ": " + line);
-  }
+  if (welded.merged_vertices > 0)
+    input.warnings.push_back("welded " + std::to_string(welded.merged_vertices) + " coincident vertices (within " +
+                             shown(tolerance) + " " + options.units + ", --weld " + options.weld + ")");
   if (welded.unreferenced_vertices > 0)
-    warn(input, options,
+    warn(input,
          std::to_string(welded.unreferenced_vertices) + " vertices used by no face are dropped; the bounding box " +
              "and relative tolerances are of the " + std::to_string(input.mesh.V.rows()) + " used ones");
 }
@@ -108,7 +103,7 @@ LoadedInput load_input(const std::string& path, const CommonOptions& options) {
   try {
     ValidatedMesh validated = validate_mesh(input.mesh, {.max_faces = options.max_faces});
     input.topology = std::move(validated.topology);
-    for (const std::string& warning : validated.warnings) warn(input, options, warning);
+    for (const std::string& warning : validated.warnings) warn(input, warning);
   } catch (const InvalidInput& error) {
     throw InvalidInput(path + ": " + error.what() + after_weld);
   }
@@ -117,10 +112,14 @@ LoadedInput load_input(const std::string& path, const CommonOptions& options) {
   input.open_seam_edges = seams.edge_count();
   input.open_seam_gap = seams.widest_gap;
   if (seams.edge_count() > 0)
-    warn(input, options,
+    warn(input,
          std::to_string(seams.edge_count()) + " boundary edges lie along another boundary edge within " +
              shown(options.seam_gap_mm) + " mm (widest gap " + shown(seams.widest_gap * 1000.0 * metres_per_unit(input.units)) +
              " mm): an open seam, whose joints are not checked; close it in the model or weld it (--weld 1mm)");
+  for (const std::string& line : input.warnings) {
+    const bool is_warning = line.rfind("warning: ", 0) == 0;
+    report(options, (is_warning ? "warning: " : "") + path + ": " + line.substr(is_warning ? 9 : 0));
+  }
   input.sha256 = file_sha256(path);
   return input;
 }

@@ -43,7 +43,7 @@ struct LoadedInput {
   int unreferenced_vertices = 0;        ///< file vertices no face uses (dropped)
   int open_seam_edges = 0;              ///< boundary edges along another boundary edge (a crack)
   double open_seam_gap = 0.0;           ///< the widest of their gaps, model units
-  std::vector<std::string> warnings;    ///< as reported, without the path; recorded in the run
+  std::vector<std::string> warnings;    ///< as reported ("warning: …" or a note), without the path; recorded in the run
 };
 
 /// Reads an input mesh (at most options.max_faces faces, checked while reading), checks its

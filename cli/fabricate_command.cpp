@@ -153,6 +153,8 @@ JobInfo parse_job(const FabricateOptions& options, double& member_tolerance_mm) 
   parse_sheet_size(options.sheet_size);
   parse_positive_mm(options.sheet_trim, "--sheet-trim", true);
   if (options.zone_size < 1) throw InvalidInput("--zone-size must be at least 1");
+  if (!options.joint_min.empty()) parse_positive_mm(options.joint_min, "--joint-min", true);
+  if (!options.joint_max.empty()) parse_positive_mm(options.joint_max, "--joint-max", false);
   apply_title_block(options, job);
   check_output_folder(options.output);
   return job;

@@ -78,7 +78,16 @@ PolygonTriangulation triangulate_polygon(const std::vector<Eigen::Vector3d>& cor
   }
   for (int i = 0; i < n; ++i) scale = std::max(scale, (corners[i] - centroid).norm());
   if (!(normal.norm() > 1e-12 * scale * scale)) {
-    result.problem = "has zero area";
+    // No vector area: a line, or a polygon whose parts cancel (a symmetric bow tie). The plane of
+    // least squares tells the two apart.
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (const Eigen::Vector3d& c : corners) covariance += (c - centroid) * (c - centroid).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+    if (!(solver.eigenvalues()(1) > 1e-24 * scale * scale)) {
+      result.problem = "has zero area (its corners lie on a line)";
+      return result;
+    }
+    result.problem = "crosses itself (its parts have opposite windings)";
     return result;
   }
   normal.normalize();

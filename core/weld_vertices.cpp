@@ -112,7 +112,7 @@ double used_bounding_box_diagonal(const Mesh& mesh) {
       low = low.cwiseMin(mesh.V.row(v));
       high = high.cwiseMax(mesh.V.row(v));
     }
-  return (high - low).norm();
+  return (high - low).stableNorm();  // no underflow for a model at 1e-200
 }
 
 }  // namespace tessella

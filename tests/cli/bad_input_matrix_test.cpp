@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -91,6 +92,19 @@ void make_package(const fs::path& dir) {
 }
 
 std::string digits(std::size_t n) { return std::string(n, '9'); }
+
+// The grid with every coordinate multiplied by `scale` and x moved by `offset`, printed exactly.
+std::string scaled_grid_obj(double scale, double offset = 0.0) {
+  std::string out;
+  char line[128];
+  for (const auto& p : grid_vertices()) {
+    std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", p[0] * scale + offset, p[1] * scale, p[2] * scale);
+    out += line;
+  }
+  for (const auto& f : grid_faces()) out += "f " + std::to_string(f[0] + 1) + " " + std::to_string(f[1] + 1) + " " +
+                                           std::to_string(f[2] + 1) + "\n";
+  return out;
+}
 
 struct Case {
   std::string name;
@@ -230,6 +244,31 @@ std::vector<Case> mesh_cases() {
        },
        {"@range.glb", "out of range"}},
       {"glb_bad_magic", "magic.glb", file("magic.glb", replaced(grid_glb(), "glTF", "gltf")), {"@magic.glb"}},
+      // Issue 20: coordinates out of range are named as such, not as degenerate faces.
+      {"coordinate_overflow", "huge_coordinate.obj",
+       file("huge_coordinate.obj", replaced(obj, "v 1 1 0", "v 1 1e308 0")),
+       {"@huge_coordinate.obj", "vertex 4 has coordinate 1e+308", "beyond the supported"}},
+      {"coordinates_scaled_up", "scaled_up.obj", file("scaled_up.obj", scaled_grid_obj(1e200)),
+       {"@scaled_up.obj", "vertex 1 has coordinate 1e+200", "beyond the supported"}},
+      {"coordinates_scaled_down", "scaled_down.obj", file("scaled_down.obj", scaled_grid_obj(1e-200)),
+       {"@scaled_down.obj", "bounding-box diagonal is 2.82843e-200", "below the supported"}},
+      {"far_from_origin", "far.obj", file("far.obj", scaled_grid_obj(1.0, 1e11)), {"@far.obj", "too far"}},
+      // --triangulate: a polygon without a valid triangulation is refused, naming the face.
+      {"triangulate_bow_tie", "bow_tie.obj", file("bow_tie.obj", v + "f 1 3 7 9\n"),
+       {"@bow_tie.obj", "face 0 (line 10) crosses itself", "cannot be triangulated"}, "--triangulate"},
+      {"triangulate_repeated_corner", "repeated.obj", file("repeated.obj", v + "f 1 2 5 2\n"),
+       {"@repeated.obj", "face 0", "at one point"}, "--triangulate"},
+      // glTF buffer URIs stay inside the glTF's folder.
+      {"gltf_uri_parent", "escape.gltf", file("escape.gltf", grid_gltf_with_uri("../../../../etc/passwd")),
+       {"@escape.gltf", "buffers[0] URI '../../../../etc/passwd' leaves the glTF's folder"}},
+      {"gltf_uri_absolute", "absolute.gltf", file("absolute.gltf", grid_gltf_with_uri("/etc/passwd")),
+       {"@absolute.gltf", "'/etc/passwd' is an absolute path"}},
+      {"gltf_uri_scheme", "scheme.gltf", file("scheme.gltf", grid_gltf_with_uri("file:///etc/passwd")),
+       {"@scheme.gltf", "scheme"}},
+      {"gltf_uri_encoded_parent", "encoded.gltf", file("encoded.gltf", grid_gltf_with_uri("sub/%2e%2e/%2E%2E/x.bin")),
+       {"@encoded.gltf", "leaves the glTF's folder"}},
+      {"gltf_uri_missing_file", "missing_bin.gltf", file("missing_bin.gltf", grid_gltf_with_uri("absent.bin")),
+       {"@missing_bin.gltf", "absent.bin"}},
   };
   return cases;
 }
@@ -379,15 +418,64 @@ std::vector<Row> rows() {
     option_row(command, "tolerance_unparsable", "--tolerance abc", {"tolerance 'abc'", "not a number"});
     option_row(command, "tolerance_unknown_unit", "--tolerance 3parsec", {"'parsec'"});
   }
+  // Issue 20: a length or tolerance without a unit is refused, showing the fix.
+  for (const std::string command : {"run", "rationalize", "cluster", "fabricate", "audit"})
+    option_row(command, "tolerance_bare_number", "--tolerance 3", {"tolerance '3' needs a unit", "3mm"});
+  for (const std::string command : {"run", "rationalize"}) {
+    option_row(command, "surface_tolerance_bare_number", "--surface-tolerance 50",
+               {"--surface-tolerance '50' needs a unit", "50mm"});
+    option_row(command, "surface_tolerance_sweep_bare_number", "--surface-tolerance 20mm,50",
+               {"--surface-tolerance '50' needs a unit"});
+  }
+  for (const std::string command : {"run", "fabricate"}) {
+    option_row(command, "joint_bare_number", "--joint 12", {"--joint '12' needs a unit", "12mm"});
+    option_row(command, "kerf_bare_number", "--kerf 3", {"--kerf '3' needs a unit"});
+    option_row(command, "sheet_bare_numbers", "--sheet 3210x6000", {"--sheet '3210x6000'", "needs a unit"});
+    option_row(command, "glass_thickness_bare_number", "--glass-thickness 10", {"--glass-thickness '10' needs a unit"});
+    option_row(command, "member_tolerance_bare_number", "--member-tolerance 1", {"--member-tolerance '1' needs a unit"});
+    option_row(command, "sheet_trim_bare_number", "--sheet-trim 5", {"--sheet-trim '5' needs a unit"});
+    option_row(command, "joint_min_bare_number", "--joint-min 6", {"--joint-min '6' needs a unit"});
+    option_row(command, "joint_hex", "--joint 0x10mm", {"--joint '0x10mm' is not a number"});
+    // The grid's 1 m panels cannot be cut from a 0.5 m sheet: run says so before rationalizing.
+    option_row(command, "panels_larger_than_the_sheet", "--sheet 500x500mm",
+               command == "run" ? std::vector<std::string>{"@grid.obj", "8 faces", "cannot be cut", "--units", "--sheet"}
+                                : std::vector<std::string>{"@run", "does not fit", "--units", "--sheet", "--joint"});
+    option_row(command, "zone_size_zero", "--zone-size 0", {"--zone-size", "'0' must be at least 1"});
+  }
+  option_row("fabricate", "threads_nan", "--threads nan", {"--threads", "'nan' is not a whole number"});
+  // Issue 20: every numeric option refuses NaN, infinity and values out of range, naming the flag.
+  for (const std::string command : {"run", "rationalize"}) {
+    option_row(command, "alpha_nan", "--alpha nan", {"--alpha", "'nan' must be a finite number"});
+    option_row(command, "beta_inf", "--beta inf", {"--beta", "'inf' must be a finite number"});
+    option_row(command, "fairness_nan", "--fairness nan", {"--fairness", "'nan'"});
+    option_row(command, "fairness_above_one", "--fairness 1.5", {"--fairness", "'1.5' must be at least 0 and at most 1"});
+    option_row(command, "custom_share_nan", "--custom-share nan", {"--custom-share", "'nan'"});
+    option_row(command, "merge_budget_nan", "--merge-budget nan", {"--merge-budget", "'nan'"});
+    option_row(command, "merge_budget_negative", "--merge-budget -1", {"--merge-budget", "'-1' must be at least 0"});
+    option_row(command, "stall_iterations_zero", "--stall-iterations 0", {"--stall-iterations", "'0' must be between 1"});
+    option_row(command, "max_iterations_fraction", "--max-iterations 1.5", {"--max-iterations", "'1.5' is not a whole number"});
+  }
+  option_row("fair", "alpha_nan", "--alpha nan", {"--alpha", "'nan' must be a finite number"});
+  option_row("fair", "beta_negative", "--beta -1", {"--beta", "'-1' must be at least 0"});
+  option_row("fair", "pin_angle_nan", "--pin-angle nan", {"--pin-angle", "'nan'"});
+  option_row("fair", "pin_angle_180", "--pin-angle 180", {"--pin-angle", "'180' must be above 0 and below 180"});
+  option_row("fair", "iterations_zero", "--iterations 0", {"--iterations", "'0' must be at least 1"});
+  for (const std::string command : {"run", "rationalize", "cluster", "fair"}) {
+    option_row(command, "max_faces_nan", "--max-faces nan", {"--max-faces", "'nan' is not a whole number"});
+    option_row(command, "threads_negative", "--threads -1", {"--threads", "'-1' must be at least 0"});
+    option_row(command, "weld_bare_number", "--weld 1", {"--weld '1' needs a unit", "1mm"});
+    option_row(command, "weld_nan", "--weld nan", {"--weld 'nan' is not a number"});
+  }
+
   // Type counts: below 1 or above the face count (8).
   for (const std::string command : {"run", "rationalize", "cluster"}) {
-    option_row(command, "types_zero", "--types 0", {"--types", "0", "not in range 1"});
+    option_row(command, "types_zero", "--types 0", {"--types", "'0' must be at least 1"});
     option_row(command, "types_negative", "--types -2", {"--types", "-2"});
     option_row(command, "types_unparsable", "--types many", {"--types", "many"});
     option_row(command, "types_above_face_count", "--types 9", {"@grid.obj", "--types 9", "face count 8"});
   }
   for (const std::string command : {"run", "rationalize"}) {
-    option_row(command, "max_types_zero", "--max-types 0", {"--max-types", "not in range 1"});
+    option_row(command, "max_types_zero", "--max-types 0", {"--max-types", "'0' must be at least 1"});
     option_row(command, "max_types_below_types", "--types 4 --max-types 2", {"--max-types 2", "below --types 4"});
   }
 
@@ -510,11 +598,26 @@ std::vector<Accepted> accepted_rows() {
       {"polygons_triangulated", "quads.obj", v + "f 1 2 5 4\nf 2 3 6 5\nf 4 5 8 7\nf 5 6 9 8\n", "--triangulate",
        {}},
       {"isolated_vertex", "isolated.obj", replaced(obj, "f 1 2 5", "v 1 1 1\nf 1 2 5"), "",
-       {"warning: @isolated.obj", "1 isolated vertices"}},
+       {"warning: @isolated.obj", "1 vertices used by no face are dropped"}},
+      // Issue 20: a triangle soup is welded (any format), a concave polygon clipped, not fanned.
+      {"obj_soup_welded", "soup.obj", grid_obj_soup(), "", {"@soup.obj: welded 15 coincident vertices"}},
+      {"concave_polygon_triangulated", "concave.obj", v + "f 6 5 8 7 1 3\n", "--triangulate",
+       {"warning: @concave.obj", "3 vertices used by no face are dropped"}},
+      {"gltf_data_uri", "data.gltf", grid_gltf(), "", {}},
       {"two_components", "parts.obj", obj + "v 5 0 0\nv 6 0 0\nv 6 1 0\nf 10 11 12\n", "",
        {"warning: @parts.obj", "2 connected components"}},
   };
   std::vector<Accepted> rows;
+  // glTF buffers in the glTF's folder, named by a relative URI (also one that climbs and returns).
+  for (const std::string& uri : {std::string("buffers/grid.bin"), std::string("./buffers/../buffers/grid.bin")})
+    for (const std::string& command : kMeshCommands) {
+      const Make make = [uri](const fs::path& d) {
+        fs::create_directory(d / "buffers");
+        write_file(d / "buffers" / "grid.bin", grid_gltf_bin());
+        write_file(d / "grid.gltf", grid_gltf_with_uri(uri));
+      };
+      rows.push_back({command + "_gltf_relative_uri" + (uri[0] == '.' ? "_dotted" : ""), command, "grid.gltf", make, "", {}});
+    }
   for (const Input& input : inputs)
     for (const std::string& command : kMeshCommands)
       rows.push_back({command + "_" + input.name, command, input.file, file(input.file, input.bytes), input.extra,

@@ -196,6 +196,25 @@ std::string grid_gltf_with(const std::vector<std::uint16_t>& indices, int compon
 
 std::string grid_gltf() { return grid_gltf_with(grid_indices()); }
 
+std::string grid_gltf_bin() { return grid_glb_bin(grid_indices()); }
+
+std::string grid_gltf_with_uri(const std::string& uri) {
+  return gltf_document(24, 5123, static_cast<int>(grid_gltf_bin().size()), uri);
+}
+
+std::string grid_obj_soup() {
+  const auto v = grid_vertices();
+  std::string out;
+  int n = 0;
+  std::string faces;
+  for (const auto& f : grid_faces()) {
+    for (const int k : f) out += "v " + number(v[k][0]) + " " + number(v[k][1]) + " " + number(v[k][2]) + "\n";
+    faces += "f " + std::to_string(n + 1) + " " + std::to_string(n + 2) + " " + std::to_string(n + 3) + "\n";
+    n += 3;
+  }
+  return out + faces;
+}
+
 std::string grid_glb_json(int index_count) {
   const int bin = 108 + ((2 * index_count + 3) / 4) * 4;
   return gltf_document(index_count, 5123, bin, "");

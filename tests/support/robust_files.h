@@ -52,6 +52,12 @@ std::string glb(std::string json, const std::string& bin, long long json_length_
 std::string grid_glb_bin(const std::vector<std::uint16_t>& indices);
 /// The grid's GLB JSON (buffer without uri) for grid_glb_bin of `index_count` indices.
 std::string grid_glb_json(int index_count);
+/// The grid's buffer for an external .bin file (positions, then the indices), and a glTF whose
+/// one buffer has `uri` (as written, unescaped) instead of embedded data.
+std::string grid_gltf_bin();
+std::string grid_gltf_with_uri(const std::string& uri);
+/// The grid as an OBJ triangle soup: three vertices of its own per face (24 vertices).
+std::string grid_obj_soup();
 /// The 24 grid indices (8 faces), flattened.
 std::vector<std::uint16_t> grid_indices();
 
