@@ -105,7 +105,9 @@ PolygonTriangulation triangulate_polygon(const std::vector<Eigen::Vector3d>& cor
     const int m = static_cast<int>(ring.size());
     int best = -1;
     double best_angle = -1.0;
-    for (int k = 0; k < m; ++k) {
+    // From corner 1 on, so that a square (all ears alike) is cut as a fan from corner 0 would be.
+    for (int j = 0; j < m; ++j) {
+      const int k = (j + 1) % m;
       const int a = ring[(k + m - 1) % m], b = ring[k], c = ring[(k + 1) % m];
       if (cross(p[a], p[b], p[c]) <= eps) continue;  // reflex or straight: not an ear
       bool is_ear = true;

@@ -107,7 +107,7 @@ TEST(ReadMesh, extension_is_case_insensitive) {
   EXPECT_EQ(read_mesh((dir / "grid.Obj").string()).F.rows(), mesh.F.rows());
 }
 
-TEST(ReadMesh, polygons_are_rejected_or_fan_triangulated_in_place) {
+TEST(ReadMesh, polygons_are_rejected_or_triangulated_in_place) {
   const auto dir = fresh_temp_dir("ReadMesh.polygons");
   const std::string obj =
       "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n"
@@ -128,10 +128,19 @@ TEST(ReadMesh, polygons_are_rejected_or_fan_triangulated_in_place) {
   const std::string off = "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 2 0\n5 0 1 4 2 3\n3 0 1 2\n";
   testing::write_bytes(dir / "pentagon.off", off);
   EXPECT_THROW(read_mesh((dir / "pentagon.off").string()), InvalidInput);
+  // The pentagon (0,0) (1,0) (2,2) (1,1) (0,1) is concave at (1,1): ear clipping, not a fan, gives
+  // three triangles all facing +z whose areas add up to the pentagon's 1.5; then the triangle.
   const Mesh pentagon = read_mesh((dir / "pentagon.off").string(), {.triangulate = true});
-  Eigen::MatrixX3i fan(4, 3);
-  fan << 0, 1, 4, 0, 4, 2, 0, 2, 3, 0, 1, 2;
-  EXPECT_TRUE(pentagon.F == fan) << pentagon.F;
+  ASSERT_EQ(pentagon.F.rows(), 4);
+  double area = 0.0;
+  for (int f = 0; f < 3; ++f) {
+    const Eigen::Vector3d a = pentagon.V.row(pentagon.F(f, 0)), b = pentagon.V.row(pentagon.F(f, 1)),
+                          c = pentagon.V.row(pentagon.F(f, 2));
+    EXPECT_GT((b - a).cross(c - a).z(), 0.0) << "triangle " << f << " is flipped";
+    area += (b - a).cross(c - a).norm() / 2;
+  }
+  EXPECT_NEAR(area, 1.5, 1e-12);
+  EXPECT_EQ(pentagon.F.row(3), Eigen::RowVector3i(0, 1, 2));
 }
 
 TEST(ReadMesh, obj_relative_indices_comments_and_other_statements) {
