@@ -99,13 +99,18 @@ LoadedInput load_input(const std::string& path, const CommonOptions& options) {
   weld_input(input, read, options);
   std::string after_weld;
   if (input.welded_vertices > 0)
-    after_weld = " (after welding " + std::to_string(input.welded_vertices) + " vertices; --weld off keeps them apart)";
+    after_weld = " (after welding " + std::to_string(input.welded_vertices) +
+                 " vertices, which renumbers them; --weld off keeps them apart)";
   try {
     ValidatedMesh validated = validate_mesh(input.mesh, {.max_faces = options.max_faces});
     input.topology = std::move(validated.topology);
     for (const std::string& warning : validated.warnings) warn(input, warning);
   } catch (const InvalidInput& error) {
-    throw InvalidInput(path + ": " + error.what() + after_weld);
+    const std::string message = error.what();
+    // Edges are named by vertex numbers, which welding and dropping unused vertices changed.
+    if (after_weld.empty() && input.unreferenced_vertices > 0 && message.find("edge (") != std::string::npos)
+      after_weld = " (vertex numbers count only the vertices faces use)";
+    throw InvalidInput(path + ": " + message + after_weld);
   }
   const double gap = options.seam_gap_mm / (1000.0 * metres_per_unit(input.units));
   const OpenSeams seams = find_open_seams(input.mesh, input.topology, gap);

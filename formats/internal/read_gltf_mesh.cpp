@@ -16,6 +16,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "formats/internal/mesh_file_text.h"
 
 namespace tessella::internal {
@@ -40,15 +42,27 @@ std::uint32_t little_endian_u32(const char* p) {
 }
 
 // Filesystem access for external buffers and images: regular files only (never a FIFO, a device
-// or a folder named by a URI), bounded in size, no path expansion, and no writing.
-bool file_exists(const std::string& path, void*) {
+// or a folder named by a URI), bounded in size, no path expansion, and no writing. `folder` (the
+// glTF's own, absolute and normal) is the only place looked in: tinygltf would also try the
+// working directory.
+bool is_inside(const std::string& path, const std::string& folder) {
   std::error_code error;
-  return std::filesystem::is_regular_file(path, error);
+  const std::string normal = std::filesystem::absolute(path, error).lexically_normal().string();
+  return !error && normal.size() > folder.size() && normal.compare(0, folder.size(), folder) == 0 &&
+         (folder.back() == '/' || normal[folder.size()] == '/');
+}
+bool file_exists(const std::string& path, void* folder) {
+  std::error_code error;
+  return is_inside(path, *static_cast<const std::string*>(folder)) && std::filesystem::is_regular_file(path, error);
 }
 std::string expand_file_path(const std::string& path, void*) { return path; }
 bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
-                     void*) {
+                     void* folder) {
   std::error_code error;
+  if (!is_inside(path, *static_cast<const std::string*>(folder))) {
+    if (err) *err = "outside the glTF's folder: " + path;
+    return false;
+  }
   if (!std::filesystem::is_regular_file(path, error)) {
     if (err) *err = "not a regular file: " + path;
     return false;
@@ -72,6 +86,46 @@ bool write_whole_file(std::string* err, const std::string&, const std::vector<un
   if (err) *err = "writing is disabled";
   return false;
 }
+int hex_digit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+// Why an external URI (glTF 2.0 §3.3: RFC 3986, relative to the glTF file) may not be read, or
+// empty: a path must stay inside the glTF's folder. Absolute paths, other schemes (file:, http:)
+// and `..` that climbs out are refused, also when percent-encoded, since a reader that decodes
+// them would follow them.
+std::string uri_problem(const std::string& uri) {
+  std::string path;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && hex_digit(uri[i + 1]) >= 0 && hex_digit(uri[i + 2]) >= 0) {
+      path += static_cast<char>(16 * hex_digit(uri[i + 1]) + hex_digit(uri[i + 2]));
+      i += 2;
+    } else {
+      path += uri[i] == '\\' ? '/' : uri[i];
+    }
+  }
+  if (!path.empty() && path[0] == '/') return "is an absolute path";
+  const std::size_t colon = path.find(':'), slash = path.find('/');
+  if (colon != std::string::npos && (slash == std::string::npos || colon < slash))
+    return "names a scheme or drive ('" + path.substr(0, colon + 1) + "'); only relative paths and data: URIs are read";
+  int depth = 0;
+  std::size_t begin = 0;
+  while (begin <= path.size()) {
+    const std::size_t end = std::min(path.find('/', begin), path.size());
+    const std::string part = path.substr(begin, end - begin);
+    if (part == "..") {
+      if (--depth < 0) return "leaves the glTF's folder";
+    } else if (!part.empty() && part != ".") {
+      ++depth;
+    }
+    begin = end + 1;
+  }
+  return "";
+}
+
 // Images are not geometry: accept them undecoded.
 bool ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
                   const unsigned char*, int, void*) {
@@ -87,6 +141,7 @@ class GltfReader {
     std::string_view json = bytes_;
     if (is_binary_) json = check_glb_layout();
     check_json_depth(json);
+    check_uris(json);
     load();
     return extract();
   }
@@ -157,13 +212,32 @@ class GltfReader {
     }
   }
 
+  // Buffer and image URIs are checked before tinygltf follows any (one line naming the URI);
+  // the file callbacks enforce the same folder again.
+  void check_uris(std::string_view json) const {
+    const nlohmann::json document = nlohmann::json::parse(json.begin(), json.end(), nullptr, false);
+    if (!document.is_object()) return;  // tinygltf reports the parse error
+    for (const char* list : {"buffers", "images"}) {
+      if (!document.contains(list) || !document[list].is_array()) continue;
+      for (std::size_t i = 0; i < document[list].size(); ++i) {
+        const nlohmann::json& entry = document[list][i];
+        if (!entry.is_object() || !entry.contains("uri") || !entry["uri"].is_string()) continue;
+        const std::string uri = entry["uri"].get<std::string>();
+        if (uri.rfind("data:", 0) == 0) continue;
+        if (const std::string problem = uri_problem(uri); !problem.empty())
+          fail(std::string(list) + "[" + std::to_string(i) + "] URI " + shown(uri) + " " + problem +
+               "; external files must lie in the glTF's folder");
+      }
+    }
+  }
+
   void load() {
     tinygltf::TinyGLTF loader;
-    loader.SetFsCallbacks(
-        {&file_exists, &expand_file_path, &read_whole_file, &write_whole_file, nullptr});
-    loader.SetImageLoader(&ignore_image, nullptr);
     std::error_code error;
-    const std::string base_dir = std::filesystem::absolute(path_, error).parent_path().string();
+    const std::string base_dir = std::filesystem::absolute(path_, error).parent_path().lexically_normal().string();
+    loader.SetFsCallbacks({&file_exists, &expand_file_path, &read_whole_file, &write_whole_file,
+                           const_cast<std::string*>(&base_dir)});
+    loader.SetImageLoader(&ignore_image, nullptr);
     std::string err, warn;
     bool ok = false;
     try {

@@ -384,7 +384,7 @@ std::vector<BadInput> bad_inputs() {
       {"missing_buffer_file.gltf", E::invalid_input, "glTF:",
        bytes(replaced(gltf(), "\"uri\":\"data:", "\"uri\":\"missing.bin\",\"x\":\"data:"))},
       {"device_buffer.gltf", E::invalid_input,
-       "glTF:", bytes(replaced(gltf(), "\"uri\":\"data:", "\"uri\":\"/dev/zero\",\"x\":\"data:"))},
+       "URI '/dev/zero' is an absolute path", bytes(replaced(gltf(), "\"uri\":\"data:", "\"uri\":\"/dev/zero\",\"x\":\"data:"))},
   };
   return rows;
 }
