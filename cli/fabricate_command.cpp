@@ -246,6 +246,8 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
   Package& package = result.package;
   package.vertex_surface_dev = info.vertex_surface_dev;
   package.sweep = info.sweep;
+  package.open_seam_edges = info.open_seam_edges;
+  package.input_warnings = info.input_warnings;
   package.history = info.history;
   package.result_iteration = info.result_iteration;
   result.pass = package.audit.pass;

@@ -168,6 +168,10 @@ struct Package {
   int result_iteration = 0;
   std::vector<double> vertex_surface_dev;  ///< #V (or empty: unknown): each node's distance to the input, model units
   std::vector<SweepRecord> sweep;          ///< the surface-tolerance sweep of the run (empty: none)
+  /// What reading the input found (rationalization.json input.*): boundary edges on open seams,
+  /// whose joints no check sees, and the warnings printed then. The report states both.
+  int open_seam_edges = 0;
+  std::vector<std::string> input_warnings;
 };
 
 }  // namespace tessella

@@ -171,6 +171,7 @@ class ReportWriter {
       << "</title>\n<style>\n" << css() << "</style>\n</head>\n<body>\n";
     header(s);
     banner(s);
+    input_warnings(s);
     checks(s);
     definitions(s);
     summary(s);
@@ -301,6 +302,22 @@ section.new-page { break-before: page; page-break-before: always; }
            "glass; for coated, laminated or insulating glass re-run rationalize with --no-mirror.";
   }
 
+  // What reading the input found: an open seam's joints are in no check, so the signer must see it.
+  void input_warnings(std::ostream& s) const {
+    if (p_.open_seam_edges == 0 && p_.input_warnings.empty()) return;
+    s << "<section id=\"input-warnings\">\n<h2>Input warnings</h2>\n";
+    if (p_.open_seam_edges > 0)
+      s << "<p class=\"warning\" data-key=\"open_seam_edges\" data-value=\"" << p_.open_seam_edges << "\">"
+        << p_.open_seam_edges << " boundary edges of the input lie along another boundary edge (an open seam): "
+        << "the joints across them are not joints of the mesh, and no check of this report covers them.</p>\n";
+    if (!p_.input_warnings.empty()) {
+      s << "<ul class=\"input-warnings\">\n";
+      for (const std::string& warning : p_.input_warnings) s << "<li>" << escape(warning) << "</li>\n";
+      s << "</ul>\n";
+    }
+    s << "</section>\n";
+  }
+
   void banner(std::ostream& s) const {
     const std::string eps = fixed(eps_mm_, 3) + " mm";
     s << "<div class=\"banner " << (a_.pass ? "pass" : "fail") << "\" data-key=\"pass\" data-value=\""
@@ -313,7 +330,9 @@ section.new-page { break-before: page; page-break-before: always; }
     else
       s << "every joint within ε = " << eps << ", but " << failed_checks();
     s << " · worst joint deviation " << fixed(a_.dev_max * mm_, 3) << " mm ("
-      << fixed(a_.dev_max / a_.tolerance_absolute, 2) << " ε)</div>\n";
+      << fixed(a_.dev_max / a_.tolerance_absolute, 2) << " ε)";
+    if (p_.open_seam_edges > 0) s << " · " << p_.open_seam_edges << " open-seam edges not checked (see Input warnings)";
+    s << "</div>\n";
   }
 
   void definitions(std::ostream& s) const {

@@ -45,6 +45,11 @@ TEST(RobustnessIIInput, an_obj_triangle_soup_is_welded_and_its_joints_are_audite
   EXPECT_EQ(json_of(dir / "run" / "rationalization.json")["input"]["open_seam_edges"], 16);
   const auto fabricated = run_tessella("fabricate " + quoted(dir / "run") + " -o " + quoted(dir / "pkg-apart"));
   EXPECT_NE(fabricated.err.find("16 boundary edges on open seams"), std::string::npos) << fabricated.err;
+  // …and the report an engineer signs says it, beside the verdict.
+  const std::string report = testing::read_file(dir / "pkg-apart" / "report.html");
+  EXPECT_NE(report.find("data-key=\"open_seam_edges\" data-value=\"16\""), std::string::npos);
+  EXPECT_NE(report.find("16 open-seam edges not checked"), std::string::npos);
+  EXPECT_EQ(testing::read_file(dir / "pkg" / "report.html").find("open_seam_edges"), std::string::npos);
 }
 
 TEST(RobustnessIIInput, stray_unreferenced_vertices_do_not_set_the_diagonal_of_a_relative_tolerance) {
