@@ -1,11 +1,13 @@
 #include "cli/fabricate_command.h"
 
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <optional>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <tuple>
 
 #include <CLI/CLI.hpp>
@@ -36,21 +38,19 @@ std::pair<double, double> parse_sheet_mm(const std::string& text) {
   size_t unit = height.size();
   while (unit > 0 && std::isalpha(static_cast<unsigned char>(height[unit - 1]))) --unit;
   if (!width.empty() && std::isdigit(static_cast<unsigned char>(width.back()))) width += height.substr(unit);
-  const double w = parse_length_mm(width), h = parse_length_mm(height);
+  double w = 0, h = 0;
+  try {
+    w = parse_length_mm(width, "width");
+    h = parse_length_mm(height, "height");
+  } catch (const InvalidInput& error) {
+    throw InvalidInput("--sheet '" + text + "': " + error.what() + " (e.g. 3210x6000mm)");
+  }
   if (!(w > 0) || !(h > 0)) throw InvalidInput("--sheet '" + text + "' must have positive sides");
   return {w, h};
 }
 
 double parse_positive_mm(const std::string& text, const char* flag, bool allow_zero) {
-  double mm = 0;
-  try {
-    mm = parse_length_mm(text);
-  } catch (const InvalidInput& error) {
-    throw InvalidInput(std::string(flag) + ": " + error.what());
-  }
-  if (!(mm > 0) && !(allow_zero && mm == 0))
-    throw InvalidInput(std::string(flag) + " '" + text + "' must be " + (allow_zero ? "non-negative" : "positive"));
-  return mm;
+  return parse_length_option(flag, text, allow_zero);
 }
 
 // "60x120mm" → {60, 120}: a member's width (across the surface) and depth (along its normal).
@@ -154,12 +154,46 @@ JobInfo parse_job(const FabricateOptions& options, double& member_tolerance_mm) 
   parse_sheet_size(options.sheet_size);
   parse_positive_mm(options.sheet_trim, "--sheet-trim", true);
   if (options.zone_size < 1) throw InvalidInput("--zone-size must be at least 1");
+  if (!options.joint_min.empty()) parse_positive_mm(options.joint_min, "--joint-min", true);
+  if (!options.joint_max.empty()) parse_positive_mm(options.joint_max, "--joint-max", false);
   apply_title_block(options, job);
   check_output_folder(options.output);
   return job;
 }
 
+// What to change when the geometry and the fabrication settings do not agree: a model in the wrong
+// unit is 1000× too large or small, and the sheet and joint are the other two lengths involved.
+std::string fit_hint(LengthUnit units) {
+  return "check --units (the model is read in " + unit_name(units) + "), --sheet and --joint";
+}
+
 }  // namespace
+
+std::string open_seam_warning(int edges) {
+  return "warning: the input has " + std::to_string(edges) +
+         " boundary edges on open seams (rationalization.json input.open_seam_edges): the joints across them are "
+         "not in this audit";
+}
+
+void check_input_fits_sheet(const FabricateOptions& options, const Mesh& mesh, LengthUnit units,
+                            const std::string& input_path) {
+  double member_tolerance_mm = 0;
+  JobInfo job = parse_job(options, member_tolerance_mm);
+  job.units = units;
+  const double margin_mm = parse_positive_mm(options.sheet_trim, "--sheet-trim", true);
+  const double mm = metres_per_unit(units) * 1000.0;
+  int misfits = 0, first = -1;
+  for (int f = 0; f < mesh.F.rows(); ++f)
+    if (!cut_triangle_fits_sheet(face_corners(mesh, f), job, margin_mm) && misfits++ == 0) first = f;
+  if (misfits == 0) return;
+  const Eigen::Matrix3d c = face_corners(mesh, first) * mm;
+  char edges[96];
+  std::snprintf(edges, sizeof edges, "%.0f x %.0f x %.0f mm", (c.row(1) - c.row(0)).norm(),
+                (c.row(2) - c.row(1)).norm(), (c.row(0) - c.row(2)).norm());
+  throw InvalidInput(input_path + ": " + std::to_string(misfits) + " faces (the first: face " + std::to_string(first) +
+                     ", edges " + edges + ") cannot be cut with a " + options.joint + " joint from a " + options.sheet +
+                     " sheet; " + fit_hint(units));
+}
 
 void check_fabricate_options(const FabricateOptions& options) {
   double member_tolerance_mm = 0;
@@ -174,7 +208,8 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
 
   RunFolder run = read_run_folder(options.run_folder);
   const RunInfo& info = run.info;
-  const Tolerance tolerance = options.tolerance.empty() ? info.tolerance : parse_tolerance(options.tolerance, info.units);
+  const Tolerance tolerance =
+      options.tolerance.empty() ? info.tolerance : parse_tolerance_option("--tolerance", options.tolerance, info.units);
   // Drawings, schedule and report name the input by its file name (its SHA-256 identifies it), so
   // that they are byte-identical whatever path or working directory it was given from;
   // rationalization.json keeps the path as given.
@@ -211,10 +246,19 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
                   .member_depth_mm = member_depth_mm,
                   .timestamp_unix = source_date_epoch(),
                   .sheet_size = sheet_size}};
-  MadePackage made = make_package(run, record);
+  // The fabrication stage fails when geometry and settings disagree (a panel larger than the sheet,
+  // a joint wider than a panel): say which run and input, and what to change.
+  MadePackage made;
+  try {
+    made = make_package(run, record);
+  } catch (const InvalidInput& error) {
+    throw InvalidInput(options.run_folder + " (input " + job.input_path + "): " + error.what() + "; " +
+                       fit_hint(job.units));
+  }
   write_package(options.output, made.package, info, made.layouts, record.exports);
   FabricateResult result;
   result.package = std::move(made.package);
+  result.open_seam_edges = info.open_seam_edges;
   result.pass = result.package.audit.pass;
   return result;
 }
@@ -231,7 +275,9 @@ void add_drawing_set_flags(CLI::App& command, FabricateOptions& options) {
   command.add_option("--date", options.date, "issue date YYYY-MM-DD (default: project file, SOURCE_DATE_EPOCH, today)");
   command.add_option("--glass-makeup", options.glass_makeup, "glass make-up stated on drawings and schedule");
   command.add_option("--sheet-trim", options.sheet_trim, "edge trim kept clear on stock sheets")->capture_default_str();
-  command.add_option("--zone-size", options.zone_size, "panels per installation zone")->capture_default_str();
+  add_count_option(command, "--zone-size", options.zone_size, "panels per installation zone", 1,
+                   std::numeric_limits<int>::max())
+      ->capture_default_str();
 }
 
 void add_fabricate_command(CLI::App& app) {
@@ -255,9 +301,9 @@ void add_fabricate_command(CLI::App& app) {
   command->add_option("--tolerance", options->tolerance, "ε for the joint audit (default: the run's)");
   command->add_option("--joint-min", options->joint_min, "least glass-to-glass joint width allowed (default: half --joint)");
   command->add_option("--joint-max", options->joint_max, "largest glass-to-glass joint width allowed (default: 1.5 × --joint)");
-  command->add_option("--threads", options->threads, "worker threads (0: all cores)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  add_count_option(*command, "--threads", options->threads, "worker threads (0: all cores)", 0,
+                   std::numeric_limits<int>::max())
+      ->capture_default_str();
   add_drawing_set_flags(*command, *options);
   command->add_flag("--quiet", options->quiet, "no progress on stderr");
   command->add_flag("--json", *json, "print the audit summary as one JSON object on stdout");
@@ -268,6 +314,7 @@ void add_fabricate_command(CLI::App& app) {
       std::cerr << "wrote " << options->output << ": " << a.panels << " panels, " << a.types << " types, "
                 << a.joints << " joints: " << (a.pass ? "PASS" : "FAIL") << '\n';
       for (const std::string& line : audit_check_lines(a, result.package.job.units)) std::cerr << "  " << line << '\n';
+      if (result.open_seam_edges > 0) std::cerr << open_seam_warning(result.open_seam_edges) << '\n';
     }
     if (*json) {
       nlohmann::ordered_json out;

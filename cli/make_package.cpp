@@ -10,6 +10,8 @@ MadePackage make_package(const RunFolder& run, const FabricationRecord& record) 
   Package& package = made.package;
   package.vertex_surface_dev = run.info.vertex_surface_dev;
   package.sweep = run.info.sweep;
+  package.open_seam_edges = run.info.open_seam_edges;
+  package.input_warnings = run.info.input_warnings;
   package.history = run.info.history;
   package.result_iteration = run.info.result_iteration;
   made.layouts = package_layouts(package, record.cutting, record.key_plan);
