@@ -48,6 +48,7 @@
 #include <valgrind/callgrind.h>
 
 #include <Eigen/CholmodSupport>
+#include <Eigen/Geometry>  // cross() is defined here, not in Core
 #include <Eigen/Sparse>
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <functional>
@@ -27,6 +28,7 @@
 #include "examples/examples.h"
 #include "formats/read_mesh.h"
 #include "optimize/fair_skew.h"
+#include "optimize/internal/fair_reference.h"
 
 using namespace tessella;
 
@@ -171,8 +173,8 @@ void apply_overrides(FairSkewOptions& options) {
       options.face_turn_weight = value;
     else if (key == "max_cg_iterations")
       options.max_cg_iterations = static_cast<int>(value);
-    else if (key == "ceres")
-      options.linear_solver = FairLinearSolver::ceres_sparse_cholesky;
+    else if (key == "surface_tolerance")
+      options.surface_tolerance = -value;  // negative: share of the diagonal, resolved per mesh
     else if (key == "cholesky_vertex_limit")
       options.cholesky_vertex_limit = static_cast<int>(value);
     else
@@ -203,6 +205,7 @@ struct Row {
   FairSkewOptions options;
   std::string pins = "—";
   std::string floor;  ///< the seed's figure, as a share of the initial energy
+  bool reference = false;  ///< solved by Ceres (internal::fair_skew_reference)
 };
 
 std::vector<Row> table_rows() {
@@ -219,11 +222,7 @@ std::vector<Row> table_rows() {
     rows.push_back({"bump", [] { return make_example("bump"); }, {.mapping = mapping}, "—", "—"});
   rows.push_back(
       {"bump", [] { return make_example("bump"); }, {.on_surface = true}, "on surface", "—"});
-  rows.push_back({"bump",
-                  [] { return make_example("bump"); },
-                  {.linear_solver = FairLinearSolver::ceres_sparse_cholesky},
-                  "—",
-                  "< 1 %"});
+  rows.push_back({"bump", [] { return make_example("bump"); }, {}, "—", "< 1 %", true});
   rows.push_back({"torus", [] { return make_example("torus"); }, {}, "—", "≤ 18 %"});
   rows.push_back({"torus",
                   [] { return make_example("torus"); },
@@ -273,8 +272,6 @@ const char* solver_name(FairLinearSolver solver) {
       return "Cholesky";
     case FairLinearSolver::conjugate_gradients:
       return "CG";
-    case FairLinearSolver::ceres_sparse_cholesky:
-      return "Ceres Cholesky";
     case FairLinearSolver::automatic:
       break;
   }
@@ -334,6 +331,95 @@ int print_spread() {
                 0.5 * (ratios[4] + ratios[5]), 100.0 * example_ratio);
     std::fflush(stdout);
   }
+  return 0;
+}
+
+// `--draws N`: the issue-19 target measure. N draws per field (generator seeds 1..N) of the seed's
+// sampling over bump, saddle and wavy with the default options: per field the median and worst
+// ratio, the largest vertex deviation from the input over the draws (% of the diagonal) and the
+// mean time per draw.
+int print_draws(int draws) {
+  const std::vector<std::pair<std::string, double (*)(double, double)>> shapes = {
+      {"bump", bump}, {"saddle", saddle}, {"wavy", wavy}};
+  std::printf(
+      "| field | draws | median ratio (%%) | worst ratio (%%) | best ratio (%%) | worst draw (seed) | "
+      "max surface dev (%% diag) | mean surface dev (%% diag) | tolerance met | mean iterations | "
+      "mean seconds |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& [name, height] : shapes) {
+    std::vector<double> ratios;
+    double max_dev = 0.0, mean_dev = 0.0, seconds = 0.0, iterations = 0.0, worst = -1.0;
+    int worst_seed = 0, met = 0;
+    for (int seed = 1; seed <= draws; ++seed) {
+      const Mesh mesh = seed_patch(height, static_cast<unsigned>(seed));
+      FairSkewOptions options;
+      apply_overrides(options);
+      if (options.surface_tolerance < 0) options.surface_tolerance *= -bounding_box_diagonal(mesh);
+      const FairSkewResult r = fair_skew(mesh, build_topology(mesh), options);
+      ratios.push_back(100.0 * r.ratio);
+      if (100.0 * r.ratio > worst) worst = 100.0 * r.ratio, worst_seed = seed;
+      max_dev = std::max(max_dev, 100.0 * r.max_surface_deviation / r.diagonal);
+      mean_dev += 100.0 * r.mean_surface_deviation / r.diagonal / draws;
+      seconds += r.seconds / draws;
+      iterations += static_cast<double>(r.iterations) / draws;
+      met += r.met_surface_tolerance ? 1 : 0;
+      if (std::getenv("SKEW_BENCH_VERBOSE"))
+        std::fprintf(stderr, "%s seed %d: ratio %.3f %% before %.4g after %.4g dev %.3f %% it %d\n",
+                     name.c_str(), seed, 100.0 * r.ratio, r.energy_before, r.energy_after,
+                     100.0 * r.max_surface_deviation / r.diagonal, r.iterations);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    const size_t n = ratios.size();
+    const double median = n % 2 ? ratios[n / 2] : 0.5 * (ratios[n / 2 - 1] + ratios[n / 2]);
+    std::printf("| %s | %d | %.3f | %.3f | %.3f | %d | %.3f | %.4f | %d/%d | %.1f | %.3f |\n",
+                name.c_str(), draws, median, ratios.back(), ratios.front(), worst_seed, max_dev,
+                mean_dev, met, draws, iterations, seconds);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+int investigate(unsigned seed) {
+  const char* field = std::getenv("FIELD");
+  double (*height)(double, double) = field && std::string(field) == "saddle" ? saddle : field && std::string(field) == "wavy" ? wavy : bump;
+  const Mesh mesh = seed_patch(height, seed);
+  const Topology topology = build_topology(mesh);
+  FairSkewOptions options;
+  apply_overrides(options);
+  const FairSkewResult r = fair_skew(mesh, topology, options);
+  const SkewEnergyResult e0 = skew_energy(mesh, topology);
+  const SkewEnergyResult e = skew_energy(r.surface, topology);
+  std::vector<int> order(topology.edge_count());
+  for (int k = 0; k < topology.edge_count(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return e.edge_error(a) > e.edge_error(b); });
+  std::printf("total before %.4g after %.4g\n", e0.total, e.total);
+  for (int i = 0; i < 25; ++i) {
+    const int k = order[i];
+    const int a = topology.edges(k, 0), b = topology.edges(k, 1);
+    std::printf("edge %d (%d,%d) err %.3f before %.3f val %d %d bnd %d %d\n", k, a, b, e.edge_error(k), e0.edge_error(k),
+                topology.valence(a), topology.valence(b), (int)topology.is_boundary_vertex(a), (int)topology.is_boundary_vertex(b));
+  }
+  std::vector<int> vo(mesh.V.rows());
+  for (int v = 0; v < mesh.V.rows(); ++v) vo[v] = v;
+  Eigen::VectorXd moved = (r.surface.V - mesh.V).rowwise().norm();
+  std::sort(vo.begin(), vo.end(), [&](int a, int b) { return moved(a) > moved(b); });
+  for (int i = 0; i < 10; ++i)
+    std::printf("vertex %d moved %.3f val %d bnd %d z %.3f -> %.3f\n", vo[i], moved(vo[i]), topology.valence(vo[i]),
+                (int)topology.is_boundary_vertex(vo[i]), mesh.V(vo[i], 2), r.surface.V(vo[i], 2));
+  double sums[3] = {0, 0, 0};
+  for (int k = 0; k < topology.edge_count(); ++k) {
+    const int a = topology.edges(k, 0), b = topology.edges(k, 1);
+    const int kind = topology.is_boundary_vertex(a) || topology.is_boundary_vertex(b) ? 0
+                     : topology.valence(a) != 6 || topology.valence(b) != 6 ? 1 : 2;
+    sums[kind] += e.edge_error(k);
+  }
+  for (int v = 0; v < mesh.V.rows(); ++v) {
+    const double x = r.surface.V(v, 0), y = r.surface.V(v, 1);
+    const double out = std::max(std::abs(x), std::abs(y)) - 5.0;
+    const double dz = r.surface.V(v, 2) - height(std::clamp(x, -5.0, 5.0) / 5, std::clamp(y, -5.0, 5.0) / 5);
+    if (out > 0.05 || std::abs(dz) > 0.2)
+      std::printf("v %d bnd %d val %d at (%.3f, %.3f) out %.3f dz %.3f from (%.3f,%.3f)\n", v, (int)topology.is_boundary_vertex(v), topology.valence(v), x, y, out, dz, mesh.V(v,0), mesh.V(v,1));
+  }
+  std::printf("boundary-touching %.1f, interior irregular %.1f, regular %.1f\n", sums[0], sums[1], sums[2]);
   return 0;
 }
 
@@ -402,7 +488,8 @@ int print_table() {
     FairSkewOptions options = row.options;
     apply_overrides(options);
     const std::clock_t cpu_start = std::clock();
-    const FairSkewResult r = fair_skew(mesh, topology, options);
+    const FairSkewResult r = row.reference ? internal::fair_skew_reference(mesh, topology, options)
+                                           : fair_skew(mesh, topology, options);
     const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     std::printf(
         "| %s | %d | %d | %s | %s | %.4g | %.4g | %.2f | %s | %.3f | %.4f | %d | %s | %.2f | %.2f "
@@ -410,7 +497,8 @@ int print_table() {
         row.shape.c_str(), static_cast<int>(mesh.V.rows()), static_cast<int>(mesh.F.rows()),
         mapping_name(row.options.mapping), row.pins.c_str(), r.energy_before, r.energy_after,
         100.0 * r.ratio, row.floor.c_str(), 100.0 * r.max_surface_deviation / r.diagonal,
-        100.0 * r.mean_surface_deviation / r.diagonal, r.iterations, solver_name(r.linear_solver),
+        100.0 * r.mean_surface_deviation / r.diagonal, r.iterations,
+        row.reference ? "Ceres Cholesky" : solver_name(r.linear_solver),
         r.seconds, cpu_seconds);
     std::fflush(stdout);
   }
@@ -470,6 +558,7 @@ BENCHMARK(bunny_28k)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 int main(int argc, char** argv) {
   bool table = false, spread = false;
+  int draws = 0, investigate_seed = 0;
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -479,6 +568,10 @@ int main(int argc, char** argv) {
       return print_sweep();
     else if (arg == "--spread")
       spread = true;
+    else if (arg == "--draws" && i + 1 < argc)
+      draws = std::stoi(argv[++i]);
+    else if (arg == "--investigate" && i + 1 < argc)
+      investigate_seed = std::stoi(argv[++i]);
     else if (arg == "--where")
       return print_where();
     else if (arg == "--bunny" && i + 1 < argc)
@@ -496,6 +589,8 @@ int main(int argc, char** argv) {
     } else
       rest.push_back(argv[i]);
   }
+  if (draws > 0) return print_draws(draws);
+  if (investigate_seed > 0) return investigate(investigate_seed);
   if (spread) return print_spread();
   if (table) return print_table();
   int count = static_cast<int>(rest.size());

@@ -9,16 +9,15 @@
 
 namespace tessella {
 
-/// How each Levenberg–Marquardt step is solved. All but ceres_sparse_cholesky run
-/// internal::block_levenberg_marquardt (JᵀJ assembled in 3×3 vertex blocks, Ceres' LM step rule);
-/// the Ceres path is the reference implementation the others are checked against.
+/// How each Levenberg–Marquardt step is solved (internal::block_levenberg_marquardt: JᵀJ assembled
+/// in 3×3 vertex blocks, Ceres' LM step rule). Ceres itself solves the same terms only as the tests'
+/// reference (optimize/internal/fair_reference.h).
 enum class FairLinearSolver {
   automatic,            ///< sparse_cholesky up to cholesky_vertex_limit free vertices, else
                         ///< conjugate_gradients
   sparse_cholesky,      ///< exact step: sparse LDLᵀ of the damped JᵀJ (Eigen; symbolic analysis
                         ///< once per call)
   conjugate_gradients,  ///< inexact step: block-Jacobi preconditioned CG on the damped JᵀJ
-  ceres_sparse_cholesky,  ///< exact step in Ceres (SPARSE_NORMAL_CHOLESKY, SuiteSparse)
 };
 
 struct FairSkewOptions {
@@ -45,6 +44,11 @@ struct FairSkewOptions {
   /// reach the same ratios as exact steps on the 240-vertex patches in a third of the time.
   int cholesky_vertex_limit = 0;
   int max_cg_iterations = 10;  ///< conjugate_gradients: CG iterations per LM step
+  /// Surface tolerance (model units; 0: none): every free vertex ends within this distance of the
+  /// input surface. During the solves a stiff band term holds offsets beyond 0.8 of it; at the end
+  /// a vertex still outside is moved onto the band's edge (unless that would turn a face over).
+  double surface_tolerance = 0.0;
+  double band_weight = 1e4;  ///< weight of the band term, per squared mean edge length
 };
 
 /// One Levenberg–Marquardt iteration as Ceres reports it (iteration 0 of a solve is its start).
@@ -74,6 +78,8 @@ struct FairSkewResult {
   std::vector<int> pinned_vertices;  ///< sorted, without duplicates: the vertices that did not move
   std::vector<FairSkewStep> history;
   std::vector<std::string> warnings;
+  /// Every vertex within options.surface_tolerance of the input (true when there is none).
+  bool met_surface_tolerance = true;
 };
 
 /// Skew fairing, seed eq. 4.10: minimises E_s + α Σ_v (n_v·(x_v − p_v))² + β Σ_boundary |(I − d dᵀ)

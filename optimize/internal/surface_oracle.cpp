@@ -1,6 +1,7 @@
 #include "optimize/internal/surface_oracle.h"
 
 #include <algorithm>
+#include <array>
 
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -34,6 +35,7 @@ struct SurfaceOracle::Trees {
   std::vector<Triangle> triangles;
   std::vector<Segment> segments;
   std::vector<Eigen::Vector3d> segment_directions;
+  std::vector<std::array<int, 2>> segment_vertices;
   Eigen::MatrixX3i F;
   Eigen::MatrixX3d vertex_normals;
   TriangleTree triangle_tree;
@@ -66,6 +68,7 @@ SurfaceOracle::SurfaceOracle(const Mesh& reference, const Topology& topology) : 
     const Eigen::Vector3d a = reference.V.row(topology.edges(e, 0)), b = reference.V.row(topology.edges(e, 1));
     t.segments.emplace_back(to_point(a), to_point(b));
     t.segment_directions.push_back((b - a).normalized());
+    t.segment_vertices.push_back({topology.edges(e, 0), topology.edges(e, 1)});
   }
   if (!t.segments.empty()) {
     t.segment_tree.insert(t.segments.begin(), t.segments.end());
@@ -113,7 +116,12 @@ SurfaceOracle::BoundaryPoint SurfaceOracle::closest_boundary_point(const Eigen::
   // direction enters β's term) follows the KD-tree's first guess; the tree is small.
   const auto [point, primitive] = t.segment_tree.closest_point_and_primitive(to_point(query));
   const int s = static_cast<int>(primitive - t.segments.begin());
-  return {to_eigen(point), t.segment_directions[s]};
+  const Eigen::Vector3d p = to_eigen(point), a = to_eigen(t.segments[s].source()),
+                        b = to_eigen(t.segments[s].target());
+  const double length2 = (b - a).squaredNorm();
+  const double lambda = length2 > 0 ? (p - a).dot(b - a) / length2 : 0.0;
+  const int vertex = lambda < 1e-9 ? t.segment_vertices[s][0] : lambda > 1.0 - 1e-9 ? t.segment_vertices[s][1] : -1;
+  return {p, t.segment_directions[s], vertex};
 }
 
 double SurfaceOracle::boundary_distance(const Eigen::Vector3d& query) const {

@@ -31,6 +31,8 @@ class SurfaceOracle {
   struct BoundaryPoint {
     Eigen::Vector3d point;      ///< closest point on the closest boundary edge
     Eigen::Vector3d direction;  ///< that edge's unit direction
+    /// The reference vertex the point is (an end of that edge, to rounding), or −1 inside it.
+    int vertex = -1;
   };
   bool has_boundary() const;
   BoundaryPoint closest_boundary_point(const Eigen::Vector3d& query) const;

@@ -1,4 +1,5 @@
 #include "optimize/fair_skew.h"
+#include "optimize/internal/fair_reference.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -191,10 +192,9 @@ TEST(FairSkew, every_linear_solver_descends_and_automatic_follows_the_vertex_lim
   const FairSkewResult cg = fair(mesh, {.linear_solver = FairLinearSolver::conjugate_gradients});
   EXPECT_TRUE((automatic.surface.V.array() == cg.surface.V.array()).all());
   const FairSkewResult cholesky = fair(mesh, {.linear_solver = FairLinearSolver::sparse_cholesky});
-  const FairSkewResult ceres =
-      fair(mesh, {.linear_solver = FairLinearSolver::ceres_sparse_cholesky});
+  const FairSkewResult ceres = internal::fair_skew_reference(mesh, build_topology(mesh));
   EXPECT_EQ(cholesky.linear_solver, FairLinearSolver::sparse_cholesky);
-  EXPECT_EQ(ceres.linear_solver, FairLinearSolver::ceres_sparse_cholesky);
+  EXPECT_EQ(ceres.linear_solver, FairLinearSolver::sparse_cholesky);
   // Exact and inexact steps reach neighbouring minima, not the same one.
   for (const FairSkewResult* r : {&cg, &cholesky, &ceres}) EXPECT_LT(r->ratio, 0.3);
   // Our exact path and Ceres' take the same steps up to rounding of different factorisations.
@@ -248,14 +248,13 @@ TEST(FairSkew, block_solver_path_keeps_every_guarantee) {
 
 // The Ceres reference path keeps the same guarantees (it is no longer the default).
 TEST(FairSkew, ceres_reference_path_keeps_pins_and_the_surface) {
-  constexpr FairLinearSolver ceres = FairLinearSolver::ceres_sparse_cholesky;
   const Mesh mesh = bump_patch(6);
+  const Topology topology = build_topology(mesh);
   const FairSkewResult pinned =
-      fair(mesh, {.pinned_vertices = {0, 17, 33, 50}, .linear_solver = ceres});
-  EXPECT_EQ(pinned.linear_solver, ceres);
+      internal::fair_skew_reference(mesh, topology, {.pinned_vertices = {0, 17, 33, 50}});
   for (int v : {0, 17, 33, 50}) EXPECT_EQ(pinned.surface.V.row(v), mesh.V.row(v)) << v;
   EXPECT_LT(pinned.ratio, 0.3);
-  const FairSkewResult on_surface = fair(mesh, {.on_surface = true, .linear_solver = ceres});
+  const FairSkewResult on_surface = internal::fair_skew_reference(mesh, topology, {.on_surface = true});
   EXPECT_LT(on_surface.max_surface_deviation, 1e-12 * on_surface.diagonal);
   EXPECT_LT(on_surface.ratio, 0.5);
   double last = 0.0;

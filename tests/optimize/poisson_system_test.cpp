@@ -3,6 +3,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>  // cross() is defined here, not in Core
 #include <Eigen/Sparse>
 #include <tbb/global_control.h>
 
