@@ -5,9 +5,6 @@
 // The table reproduces the seed's Chapter IV figures: final skew energy as a share of the initial
 // on the algebraic patches (built-in examples, and the seed's own sampling: uniform random points
 // with no clearance), the paraboloid with its four corners pinned, and closed models.
-#include <CGAL/Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -39,55 +36,8 @@ namespace {
 constexpr const char* default_bunny = "tests/data/io/bunny_7k.off";
 constexpr const char* default_kitten = "tests/data/models/kitten_genus1.ply";
 
-// The seed's §H sampling as examples/algebraic_patches.cpp draws it: 40 boundary points evenly
-// spaced on the square [−5, 5]² (corners included), 200 interior points uniformly at random with no
-// clearance, Delaunay, z = height(u, v) with u, v ∈ [−1, 1]. With the examples' generator seed the
-// mesh is the built-in example (checked by `--spread`); other seeds show how much the ratio owes to
-// the draw.
+// The seed's §H sampling (examples: algebraic_patch_draw); the built-in examples are this draw.
 constexpr unsigned example_seed = 20110901;
-Mesh seed_patch(const std::function<double(double, double)>& height, unsigned seed) {
-  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
-  using DataStructure = CGAL::Triangulation_data_structure_2<VertexBase>;
-  using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, DataStructure>;
-  constexpr double half_side = 5.0;
-  std::vector<Eigen::Vector2d> points;
-  const std::array<Eigen::Vector2d, 4> corners = {Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, -1),
-                                                  Eigen::Vector2d(1, 1), Eigen::Vector2d(-1, 1)};
-  for (int side = 0; side < 4; ++side)
-    for (int t = 0; t < 10; ++t) {
-      const double s = t / 10.0;
-      points.push_back(half_side * ((1.0 - s) * corners[side] + s * corners[(side + 1) % 4]));
-    }
-  std::mt19937_64 random(seed);
-  const auto unit = [&random] { return static_cast<double>(random() >> 11) * 0x1.0p-53; };
-  while (points.size() < 240) {
-    const double x = 0.999 * half_side * (2.0 * unit() - 1.0);
-    const double y = 0.999 * half_side * (2.0 * unit() - 1.0);
-    points.emplace_back(x, y);
-  }
-  Delaunay triangulation;
-  for (int i = 0; i < static_cast<int>(points.size()); ++i)
-    triangulation.insert(Kernel::Point_2(points[i].x(), points[i].y()))->info() = i;
-  std::vector<std::array<int, 3>> faces;
-  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end();
-       ++face) {
-    std::array<int, 3> f = {face->vertex(0)->info(), face->vertex(1)->info(),
-                            face->vertex(2)->info()};
-    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
-    faces.push_back(f);
-  }
-  std::sort(faces.begin(), faces.end());
-  Mesh mesh;
-  mesh.V.resize(static_cast<int>(points.size()), 3);
-  for (int i = 0; i < static_cast<int>(points.size()); ++i)
-    mesh.V.row(i) << points[i].x(), points[i].y(),
-        height(points[i].x() / half_side, points[i].y() / half_side);
-  mesh.F.resize(static_cast<int>(faces.size()), 3);
-  for (int f = 0; f < static_cast<int>(faces.size()); ++f)
-    mesh.F.row(f) << faces[f][0], faces[f][1], faces[f][2];
-  return mesh;
-}
 
 // A closed torus (radii 5 and 2) of 2 · nu · nv triangles, its grid jittered by up to 0.3 of a cell
 // in parameter space, so that neighbouring triangles differ as in a scanned model.
@@ -303,12 +253,12 @@ int print_spread() {
     std::vector<double> ratios;
     std::string cells;
     for (unsigned seed = 1; seed <= 10; ++seed) {
-      const Mesh mesh = seed_patch(height, seed);
+      const Mesh mesh = algebraic_patch_draw(name, seed);
       if (seed == 1) {
         const Mesh example = make_example(name);
-        const Mesh same = seed_patch(height, example_seed);
+        const Mesh same = algebraic_patch_draw(name, example_seed);
         if (!(example.F == same.F && example.V == same.V)) {
-          std::fprintf(stderr, "skew_bench: seed_patch does not reproduce example %s\n",
+          std::fprintf(stderr, "skew_bench: algebraic_patch_draw does not reproduce example %s\n",
                        name.c_str());
           return 3;
         }
@@ -350,8 +300,8 @@ int print_draws(int draws) {
     double max_dev = 0.0, mean_dev = 0.0, seconds = 0.0, iterations = 0.0, worst = -1.0;
     int worst_seed = 0, met = 0;
     for (int seed = 1; seed <= draws; ++seed) {
-      const Mesh mesh = seed_patch(height, static_cast<unsigned>(seed));
-      FairSkewOptions options;
+      const Mesh mesh = algebraic_patch_draw(name, static_cast<unsigned>(seed));
+      FairSkewOptions options{.surface_tolerance = -0.02};  // `tessella fair`'s default, 2 %
       apply_overrides(options);
       if (options.surface_tolerance < 0) options.surface_tolerance *= -bounding_box_diagonal(mesh);
       const FairSkewResult r = fair_skew(mesh, build_topology(mesh), options);
@@ -375,51 +325,6 @@ int print_draws(int draws) {
                 mean_dev, met, draws, iterations, seconds);
     std::fflush(stdout);
   }
-  return 0;
-}
-
-int investigate(unsigned seed) {
-  const char* field = std::getenv("FIELD");
-  double (*height)(double, double) = field && std::string(field) == "saddle" ? saddle : field && std::string(field) == "wavy" ? wavy : bump;
-  const Mesh mesh = seed_patch(height, seed);
-  const Topology topology = build_topology(mesh);
-  FairSkewOptions options;
-  apply_overrides(options);
-  const FairSkewResult r = fair_skew(mesh, topology, options);
-  const SkewEnergyResult e0 = skew_energy(mesh, topology);
-  const SkewEnergyResult e = skew_energy(r.surface, topology);
-  std::vector<int> order(topology.edge_count());
-  for (int k = 0; k < topology.edge_count(); ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return e.edge_error(a) > e.edge_error(b); });
-  std::printf("total before %.4g after %.4g\n", e0.total, e.total);
-  for (int i = 0; i < 25; ++i) {
-    const int k = order[i];
-    const int a = topology.edges(k, 0), b = topology.edges(k, 1);
-    std::printf("edge %d (%d,%d) err %.3f before %.3f val %d %d bnd %d %d\n", k, a, b, e.edge_error(k), e0.edge_error(k),
-                topology.valence(a), topology.valence(b), (int)topology.is_boundary_vertex(a), (int)topology.is_boundary_vertex(b));
-  }
-  std::vector<int> vo(mesh.V.rows());
-  for (int v = 0; v < mesh.V.rows(); ++v) vo[v] = v;
-  Eigen::VectorXd moved = (r.surface.V - mesh.V).rowwise().norm();
-  std::sort(vo.begin(), vo.end(), [&](int a, int b) { return moved(a) > moved(b); });
-  for (int i = 0; i < 10; ++i)
-    std::printf("vertex %d moved %.3f val %d bnd %d z %.3f -> %.3f\n", vo[i], moved(vo[i]), topology.valence(vo[i]),
-                (int)topology.is_boundary_vertex(vo[i]), mesh.V(vo[i], 2), r.surface.V(vo[i], 2));
-  double sums[3] = {0, 0, 0};
-  for (int k = 0; k < topology.edge_count(); ++k) {
-    const int a = topology.edges(k, 0), b = topology.edges(k, 1);
-    const int kind = topology.is_boundary_vertex(a) || topology.is_boundary_vertex(b) ? 0
-                     : topology.valence(a) != 6 || topology.valence(b) != 6 ? 1 : 2;
-    sums[kind] += e.edge_error(k);
-  }
-  for (int v = 0; v < mesh.V.rows(); ++v) {
-    const double x = r.surface.V(v, 0), y = r.surface.V(v, 1);
-    const double out = std::max(std::abs(x), std::abs(y)) - 5.0;
-    const double dz = r.surface.V(v, 2) - height(std::clamp(x, -5.0, 5.0) / 5, std::clamp(y, -5.0, 5.0) / 5);
-    if (out > 0.05 || std::abs(dz) > 0.2)
-      std::printf("v %d bnd %d val %d at (%.3f, %.3f) out %.3f dz %.3f from (%.3f,%.3f)\n", v, (int)topology.is_boundary_vertex(v), topology.valence(v), x, y, out, dz, mesh.V(v,0), mesh.V(v,1));
-  }
-  std::printf("boundary-touching %.1f, interior irregular %.1f, regular %.1f\n", sums[0], sums[1], sums[2]);
   return 0;
 }
 
@@ -487,6 +392,7 @@ int print_table() {
     const Topology topology = build_topology(mesh);
     FairSkewOptions options = row.options;
     apply_overrides(options);
+    if (options.surface_tolerance < 0) options.surface_tolerance *= -bounding_box_diagonal(mesh);
     const std::clock_t cpu_start = std::clock();
     const FairSkewResult r = row.reference ? internal::fair_skew_reference(mesh, topology, options)
                                            : fair_skew(mesh, topology, options);
@@ -558,7 +464,7 @@ BENCHMARK(bunny_28k)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 int main(int argc, char** argv) {
   bool table = false, spread = false;
-  int draws = 0, investigate_seed = 0;
+  int draws = 0;
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -570,8 +476,6 @@ int main(int argc, char** argv) {
       spread = true;
     else if (arg == "--draws" && i + 1 < argc)
       draws = std::stoi(argv[++i]);
-    else if (arg == "--investigate" && i + 1 < argc)
-      investigate_seed = std::stoi(argv[++i]);
     else if (arg == "--where")
       return print_where();
     else if (arg == "--bunny" && i + 1 < argc)
@@ -590,7 +494,6 @@ int main(int argc, char** argv) {
       rest.push_back(argv[i]);
   }
   if (draws > 0) return print_draws(draws);
-  if (investigate_seed > 0) return investigate(investigate_seed);
   if (spread) return print_spread();
   if (table) return print_table();
   int count = static_cast<int>(rest.size());

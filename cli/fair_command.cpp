@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/surface_tolerance.h"
 #include "core/errors.h"
 #include "formats/atomic_output.h"
 #include "formats/read_pin_file.h"
@@ -34,6 +35,14 @@ std::string errors_csv(const FairSkewResult& result) {
     csv += line;
   }
   return csv;
+}
+
+std::string tolerance_verdict(const FairSkewResult& r) {
+  if (!(r.surface_tolerance > 0.0)) return "no surface tolerance";
+  char text[96];
+  std::snprintf(text, sizeof text, "surface tolerance %.4g %s", r.surface_tolerance,
+                r.met_surface_tolerance ? "met" : "NOT met");
+  return text;
 }
 
 }  // namespace
@@ -80,6 +89,7 @@ FairSkewResult run_fair(const FairCommandOptions& o) {
     if (std::filesystem::equivalent(path, o.input, ignored))
       throw InvalidInput(path + ": is the input; give another output file with -o");
   }
+  const Tolerance surface_tolerance = parse_surface_tolerance(o.surface_tolerance, parse_length_unit(o.common.units));
   ThreadLimit threads(o.common.threads);
   const LoadedInput input = load_input(o.input, o.common);
 
@@ -91,6 +101,7 @@ FairSkewResult run_fair(const FairCommandOptions& o) {
   options.corner_angle_deg = o.pin_angle_deg;
   options.on_surface = o.on_surface;
   options.max_iterations = o.iterations;
+  options.surface_tolerance = surface_tolerance.absolute(bounding_box_diagonal(input.mesh));
 
   report(o.common, "fair: " + std::to_string(input.mesh.V.rows()) + " vertices, " +
                        std::to_string(input.mesh.F.rows()) + " faces, mapping " + o.mapping);
@@ -119,10 +130,11 @@ std::string fair_summary_line(const FairSkewResult& r, const FairCommandOptions&
   std::snprintf(line, sizeof line,
                 "fair: skew energy %.6g -> %.6g (%.3f%% of the input), surface dev max %.4g "
                 "(%.4f%% of diagonal) "
-                "mean %.4g (%.4f%%), %zu pinned, %d iterations in %d solves, %.2f s -> %s",
+                "mean %.4g (%.4f%%), %s, %zu pinned, %d iterations in %d solves, %.2f s -> %s",
                 r.energy_before, r.energy_after, 100.0 * r.ratio, r.max_surface_deviation,
                 r.max_surface_deviation * pct, r.mean_surface_deviation,
-                r.mean_surface_deviation * pct, r.pinned_vertices.size(), r.iterations, r.solves,
+                r.mean_surface_deviation * pct, tolerance_verdict(r).c_str(), r.pinned_vertices.size(),
+                r.iterations, r.solves,
                 r.seconds, o.output.c_str());
   return line;
 }
@@ -154,6 +166,9 @@ std::string fair_summary_json(const FairSkewResult& r, const FairCommandOptions&
                                 {"max_relative", r.max_surface_deviation * relative},
                                 {"mean_relative", r.mean_surface_deviation * relative},
                                 {"units", o.common.units}}},
+                              {"surface_tolerance", o.surface_tolerance},
+                              {"surface_tolerance_absolute", r.surface_tolerance},
+                              {"met_surface_tolerance", r.met_surface_tolerance},
                               {"iterations", r.iterations},
                               {"solves", r.solves},
                               {"seconds", r.seconds},
@@ -193,12 +208,16 @@ void add_fair_command(CLI::App& app) {
   command->add_option("--iterations", o->iterations, "Levenberg–Marquardt iterations in total")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--surface-tolerance", o->surface_tolerance,
+                   "every vertex within this of the input surface (2%, 50mm) or none; exit 1 when not met")
+      ->capture_default_str();
   add_common_options(*command, o->common);
   command->callback([o] {
     const FairSkewResult result = run_fair(*o);
     if (o->common.json) std::cout << fair_summary_json(result, *o) << '\n';
     if (!o->common.quiet) std::cerr << fair_summary_line(result, *o) << '\n';
-    command_exit_code() = 0;
+    command_exit_code() = result.met_surface_tolerance ? 0 : 1;
   });
 }
 

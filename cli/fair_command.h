@@ -8,7 +8,7 @@
 namespace tessella {
 
 /// `tessella fair INPUT [--mapping …] [--alpha A] [--beta B] [--pin corners|FILE] [--pin-angle D]
-/// [--on-surface] [--iterations N] -o OUT.obj` (docs/design.md (first design §7)).
+/// [--on-surface] [--iterations N] [--surface-tolerance T] -o OUT.obj` (docs/design.md (first design §7)).
 struct FairCommandOptions {
   std::string input;
   std::string output;           ///< OUT.obj or OUT.ply; the error files are written beside it
@@ -19,6 +19,8 @@ struct FairCommandOptions {
   double pin_angle_deg = 30.0;  ///< turning angle above which a boundary vertex is a corner
   bool on_surface = false;
   int iterations = 50;  ///< Levenberg–Marquardt iterations in total
+  /// Every vertex ends within this of the input surface: "2%" (of the diagonal), "50mm", or "none".
+  std::string surface_tolerance = "2%";
   CommonOptions common;
 };
 

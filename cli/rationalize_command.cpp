@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/run_output.h"
+#include "cli/surface_tolerance.h"
 #include "core/errors.h"
 #include "optimize/fair_skew.h"
 
@@ -45,15 +46,7 @@ std::vector<Tolerance> parse_surface_tolerances(const std::string& text, LengthU
   while (begin <= text.size()) {
     const size_t comma = std::min(text.find(',', begin), text.size());
     const std::string item = text.substr(begin, comma - begin);
-    if (item == "none") {
-      bounds.push_back({0.0, false});
-    } else {
-      try {
-        bounds.push_back(parse_tolerance(item, units));
-      } catch (const InvalidInput& error) {
-        throw InvalidInput("--surface-tolerance '" + text + "': " + error.what() + " (or give none)");
-      }
-    }
+    bounds.push_back(parse_surface_tolerance(item, units));  // names the item when it is wrong
     begin = comma + 1;
   }
   return bounds;

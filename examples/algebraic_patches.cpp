@@ -3,12 +3,15 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include "core/errors.h"
+#include "examples/examples.h"
 #include "examples/internal/shape_builders.h"
 
 namespace tessella::examples_internal {
@@ -28,7 +31,7 @@ constexpr int boundary_points = 40;
 // (no clearance: the Delaunay triangulation keeps the needles and slivers such sampling makes, which
 // is what the seed's skew fairing starts from). Interior points stay inside 99.9 % of the half side
 // so that none lands on a side.
-std::vector<Eigen::Vector2d> plan_points() {
+std::vector<Eigen::Vector2d> plan_points(unsigned seed) {
   std::vector<Eigen::Vector2d> points;
   const int per_side = boundary_points / 4;
   const std::array<Eigen::Vector2d, 4> corners = {Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, -1),
@@ -39,7 +42,7 @@ std::vector<Eigen::Vector2d> plan_points() {
       points.push_back(half_side_m * ((1.0 - s) * corners[side] + s * corners[(side + 1) % 4]));
     }
   const double reach_m = 0.999 * half_side_m;
-  std::mt19937_64 generator(20110901);
+  std::mt19937_64 generator(seed);
   while (static_cast<int>(points.size()) < boundary_points + interior_points) {
     const double x = reach_m * (2.0 * uniform01(generator) - 1.0);
     const double y = reach_m * (2.0 * uniform01(generator) - 1.0);
@@ -51,9 +54,11 @@ std::vector<Eigen::Vector2d> plan_points() {
 // Delaunay triangulation of the plan points lifted to z = height(u, v), u = x/a, v = y/a ∈ [−1, 1];
 // the heights are offset so that every patch stands on z = 0.
 // CGAL's finite faces are counter-clockwise in the plan, so the lifted faces point up.
+constexpr unsigned example_seed = 20110901;  // the built-in examples' draw
+
 template <typename Height>
-Mesh lifted_delaunay(Height height) {
-  const std::vector<Eigen::Vector2d> points = plan_points();
+Mesh lifted_delaunay(Height height, unsigned seed = example_seed) {
+  const std::vector<Eigen::Vector2d> points = plan_points(seed);
   Delaunay triangulation;
   for (int i = 0; i < static_cast<int>(points.size()); ++i)
     triangulation.insert(Kernel::Point_2(points[i].x(), points[i].y()))->info() = i;
@@ -77,22 +82,33 @@ Mesh lifted_delaunay(Height height) {
   return mesh;
 }
 
+
+double bump_height(double u, double v) { return 3.0 * std::exp(-4.0 * (u * u + v * v)); }
+double saddle_height(double u, double v) { return 2.0 + 2.0 * (u * u - v * v); }
+double wavy_height(double u, double v) { return 1.0 + std::sin(std::numbers::pi * u) * std::cos(std::numbers::pi * v); }
+double paraboloid_height(double u, double v) { return 2.5 * (u * u + v * v); }
+
 }  // namespace
 
-Mesh make_bump() {
-  return lifted_delaunay([](double u, double v) { return 3.0 * std::exp(-4.0 * (u * u + v * v)); });
-}
+Mesh make_bump() { return lifted_delaunay(bump_height); }
+Mesh make_saddle() { return lifted_delaunay(saddle_height); }
+Mesh make_wavy() { return lifted_delaunay(wavy_height); }
+Mesh make_paraboloid() { return lifted_delaunay(paraboloid_height); }
 
-Mesh make_saddle() {
-  return lifted_delaunay([](double u, double v) { return 2.0 + 2.0 * (u * u - v * v); });
-}
-
-Mesh make_wavy() {
-  return lifted_delaunay([](double u, double v) { return 1.0 + std::sin(std::numbers::pi * u) * std::cos(std::numbers::pi * v); });
-}
-
-Mesh make_paraboloid() {
-  return lifted_delaunay([](double u, double v) { return 2.5 * (u * u + v * v); });
+Mesh algebraic_patch_draw(const std::string& name, unsigned seed) {
+  if (name == "bump") return lifted_delaunay(bump_height, seed);
+  if (name == "saddle") return lifted_delaunay(saddle_height, seed);
+  if (name == "wavy") return lifted_delaunay(wavy_height, seed);
+  if (name == "paraboloid") return lifted_delaunay(paraboloid_height, seed);
+  throw InvalidInput("algebraic_patch_draw: no patch called '" + name + "' (bump, saddle, wavy, paraboloid)");
 }
 
 }  // namespace tessella::examples_internal
+
+namespace tessella {
+
+Mesh algebraic_patch_draw(const std::string& name, unsigned seed) {
+  return examples_internal::algebraic_patch_draw(name, seed);
+}
+
+}  // namespace tessella

@@ -73,6 +73,10 @@ struct FairState {
   VertexMatrix X;
   std::vector<char> is_pinned, is_held_corner;
   std::vector<int> foot_face;                // per vertex: the last closest input face (a hint)
+  // Per input boundary vertex: the boundary curve's unit tangent there (the mean of its two edges'
+  // directions), the line a vertex whose closest boundary point is that vertex slides along: either
+  // edge's own line would be an arbitrary choice between equidistant edges.
+  std::vector<Eigen::Vector3d> boundary_tangent;
   std::vector<Eigen::Vector3d> face_normals;  // input, area-weighted: tells a face turned over
   FairTerms terms;
   std::vector<Eigen::Matrix3d> projector;     // per vertex: admissible moves in the next solve
@@ -96,6 +100,15 @@ void set_up_frame(FairState& s, FairSkewResult& result) {
   s.foot_face.assign(s.vertex_count(), 0);
   for (int f = s.mesh.F.rows() - 1; f >= 0; --f)
     for (int k = 0; k < 3; ++k) s.foot_face[s.mesh.F(f, k)] = f;  // a face through each vertex
+  s.boundary_tangent.assign(s.vertex_count(), Eigen::Vector3d::Zero());
+  for (int e = 0; e < s.topology.edge_count(); ++e) {
+    if (!s.topology.is_boundary_edge(e)) continue;
+    const int a = s.topology.edges(e, 0), b = s.topology.edges(e, 1);
+    const Eigen::Vector3d d = (s.input.V.row(b) - s.input.V.row(a)).transpose().normalized();
+    for (int v : {a, b}) s.boundary_tangent[v] += s.boundary_tangent[v].dot(d) < 0.0 ? -d : d;
+  }
+  for (Eigen::Vector3d& t : s.boundary_tangent)
+    if (t.norm() > 1e-12) t.normalize();
   s.face_normals.resize(s.mesh.F.rows());
   for (int f = 0; f < s.mesh.F.rows(); ++f)
     s.face_normals[f] = (s.X.row(s.mesh.F(f, 1)) - s.X.row(s.mesh.F(f, 0)))
@@ -172,7 +185,9 @@ void refresh_anchors(FairState& s) {
         anchor.offset_projector = I - edge.direction * edge.direction.transpose();
       const bool at_corner = edge.vertex >= 0 && s.is_held_corner[edge.vertex];
       anchor.boundary_origin = at_corner ? Eigen::Vector3d(s.input.V.row(edge.vertex).transpose()) : edge.point;
-      anchor.boundary_direction = at_corner ? Eigen::Vector3d::Zero() : edge.direction;
+      anchor.boundary_direction = at_corner             ? Eigen::Vector3d::Zero()
+                                  : edge.vertex >= 0 ? s.boundary_tangent[edge.vertex]
+                                                     : edge.direction;
     }
     const Eigen::Vector3d& d = anchor.boundary_direction;
     s.projector[v] = !s.options.on_surface      ? I
@@ -293,6 +308,7 @@ void finish(FairState& s, const SkewEnergyOptions& energy_options, FairSkewResul
   });
   result.max_surface_deviation = deviation.maxCoeff();
   result.mean_surface_deviation = deviation.mean();
+  result.surface_tolerance = o.surface_tolerance;
   result.met_surface_tolerance = o.surface_tolerance <= 0.0 || result.max_surface_deviation <= o.surface_tolerance;
   if (!result.met_surface_tolerance)
     result.warnings.push_back("fair_skew: " + std::to_string(outside) +

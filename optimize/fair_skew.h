@@ -78,7 +78,8 @@ struct FairSkewResult {
   std::vector<int> pinned_vertices;  ///< sorted, without duplicates: the vertices that did not move
   std::vector<FairSkewStep> history;
   std::vector<std::string> warnings;
-  /// Every vertex within options.surface_tolerance of the input (true when there is none).
+  double surface_tolerance = 0.0;      ///< options.surface_tolerance (model units; 0: none)
+  /// Every vertex within surface_tolerance of the input (true when there is none).
   bool met_surface_tolerance = true;
 };
 

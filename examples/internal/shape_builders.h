@@ -1,6 +1,7 @@
 #pragma once
 #include <functional>
 #include <random>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -16,6 +17,7 @@ Mesh make_bump();
 Mesh make_saddle();
 Mesh make_wavy();
 Mesh make_paraboloid();
+Mesh algebraic_patch_draw(const std::string& name, unsigned seed);  // examples.h
 Mesh make_torus();
 Mesh make_genus3();
 
