@@ -83,16 +83,19 @@ struct FairSkewResult {
   bool met_surface_tolerance = true;
 };
 
-/// Skew fairing, seed eq. 4.10: minimises E_s + α Σ_v (n_v·(x_v − p_v))² + β Σ_boundary |(I − d dᵀ)
-/// (x_l − y_1)|² over vertex positions by Levenberg–Marquardt (analytic Jacobians; Ceres' step
-/// rule, JᵀJ in 3×3 vertex blocks, or Ceres itself with ceres_sparse_cholesky), with footpoints p_v
-/// and normals n_v on the input (AABB tree) and the closest input boundary edge y_1 + λd refreshed,
-/// and `min` mappings re-chosen, between solves. Offsets are measured in a frame centred on the
-/// bounding box and scaled to unit mean edge length, so α and β depend neither on the units nor on
-/// the resolution. A barrier 0.1 (1/cos θ − 1) per face (θ: turn from its input normal; weight
-/// options.face_turn_weight) and a refusal of steps that turn a face over keep the unsigned-area
-/// energy from folding the mesh. Topology is unchanged. Throws InvalidInput for a pinned index out
-/// of range, negative weights, max_iterations < 1, or a topology that does not match the mesh.
+/// Skew fairing, seed eq. 4.10: minimises E_s + α Σ_v |P_v (x_v − p_v)|² + β Σ_boundary
+/// |(I − d dᵀ)(x_l − y_1)|² over vertex positions by Levenberg–Marquardt (analytic Jacobians, Ceres'
+/// step rule, JᵀJ in 3×3 vertex blocks; the terms: optimize/internal/fair_terms.h). p_v is the
+/// closest input point and P_v = n nᵀ (the seed's normal offset), or I − t tᵀ when p_v lies on the
+/// input boundary (t: its direction), so that a vertex cannot leave across the boundary for free;
+/// footpoints, the closest input boundary edge y_1 + λd and the `min` mappings are refreshed between
+/// solves. Offsets are measured in a frame centred on the bounding box and scaled to unit mean edge
+/// length, so α and β depend neither on the units nor on the resolution. A barrier 0.1 (1/cos θ − 1)
+/// per face (θ: turn from its input normal; options.face_turn_weight) and a refusal of steps that
+/// turn a face over keep the unsigned-area energy from folding the mesh. With a surface tolerance,
+/// a band term and a final move keep every vertex within it (met_surface_tolerance says whether
+/// they did). Topology is unchanged. Throws InvalidInput for a pinned index out of range, negative
+/// weights or tolerance, max_iterations < 1, or a topology that does not match the mesh.
 FairSkewResult fair_skew(const Mesh& mesh, const Topology& topology,
                          const FairSkewOptions& options = {});
 
