@@ -26,16 +26,15 @@ ClusterSummary run_cluster(const ClusterCommandOptions& o) {
     throw InvalidInput(o.input + ": --types " + std::to_string(o.types) + " must be between 1 and the face count " +
                        std::to_string(input.mesh.F.rows()));
 
-  CongruenceClasses classes(!o.no_mirror);
-  classes.set_surface(input.mesh);
-  classes.grow_to(o.types, 50);
-  const Panelization panels = place_panels(input.mesh, classes);
+  const ClusterResult clusters =
+      cluster_triangles(input.mesh, {.types = o.types, .allow_mirror = !o.no_mirror, .max_kmeans_iterations = 50});
+  const Panelization panels = place_panels(input.mesh, clusters);
   const JointDeviations joints = joint_deviations(panels, input.topology);
   const CornerDeviations corners = corner_deviations(panels);
 
   ClusterSummary summary;
-  summary.types = classes.type_count();
-  summary.summed_distance = classes.total_distance();
+  summary.types = static_cast<int>(clusters.types.size());
+  summary.summed_distance = clusters.total_distance;
   summary.corner_mean = corners.mean;
   summary.corner_rms = corners.rms;
   summary.corner_max = corners.max;

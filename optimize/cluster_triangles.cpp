@@ -325,7 +325,7 @@ TriangleFit CongruenceClasses::fit_of_face(int f) const {
 ClusterResult cluster_triangles(const Mesh& mesh, const ClusterOptions& options) {
   const int face_count = static_cast<int>(mesh.F.rows());
   if (options.types < 1 || options.types > face_count)
-    throw InvalidInput("--types " + std::to_string(options.types) + " must be between 1 and the face count " +
+    throw InvalidInput("cluster_triangles: " + std::to_string(options.types) + " types must be between 1 and the face count " +
                        std::to_string(face_count));
   CongruenceClasses classes(options.allow_mirror);
   classes.set_surface(mesh);

@@ -1,4 +1,5 @@
 #include "optimize/fit_canonical.h"
+#include "optimize/internal/fit_canonical_reference.h"
 
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <unsupported/Eigen/NumericalDiff>
@@ -92,10 +93,14 @@ CanonicalFit fit_canonical(const std::vector<Eigen::Matrix3d>& triangles, const 
   return fit;
 }
 
+namespace internal {
+
 CanonicalFit fit_canonical_levenberg_marquardt(const std::vector<Eigen::Matrix3d>& triangles,
                                                const CanonicalTriangle& initial,
                                                const FitCanonicalOptions& options) {
   return levenberg_marquardt(planar_all(triangles), initial, options);
 }
+
+}  // namespace internal
 
 }  // namespace tessella

@@ -26,10 +26,4 @@ struct FitCanonicalOptions {
 CanonicalFit fit_canonical(const std::vector<Eigen::Matrix3d>& triangles, const CanonicalTriangle& initial,
                            const FitCanonicalOptions& options = {});
 
-/// The same minimisation by Levenberg–Marquardt (Eigen's LM, numeric Jacobian) on the residuals
-/// √D(P_i, C); the comparison the shipped Procrustes fit is tested against.
-CanonicalFit fit_canonical_levenberg_marquardt(const std::vector<Eigen::Matrix3d>& triangles,
-                                               const CanonicalTriangle& initial,
-                                               const FitCanonicalOptions& options = {});
-
 }  // namespace tessella

@@ -1,18 +1,24 @@
 #include "optimize/place_panels.h"
 
 #include <cmath>
+#include <functional>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 namespace tessella {
 
-Panelization place_panels(const Mesh& surface, const CongruenceClasses& classes) {
+namespace {
+
+// The placement of place_panels, for classes however they were found: `type_of_face` (−1: custom)
+// and each classed face's fit of its canonical.
+Panelization place(const Mesh& surface, const std::vector<CanonicalTriangle>& types,
+                   const std::vector<int>& type_of_face, const std::function<TriangleFit(int)>& fit_of_face) {
   const int face_count = static_cast<int>(surface.F.rows());
   Panelization p;
   p.surface = surface;
-  p.types = classes.types();
-  p.type_of_face = classes.type_of_face();
+  p.types = types;
+  p.type_of_face = type_of_face;
   p.panel_corners.resize(face_count, 9);
   p.is_back.assign(face_count, 0);
   for (int f = 0; f < face_count; ++f) {
@@ -22,11 +28,11 @@ Panelization place_panels(const Mesh& surface, const CongruenceClasses& classes)
   }
   tbb::parallel_for(tbb::blocked_range<int>(0, face_count, 1024), [&](const tbb::blocked_range<int>& r) {
     for (int f = r.begin(); f < r.end(); ++f) {
-      if (classes.type_of_face()[f] < 0) {
+      if (type_of_face[f] < 0) {
         for (int k = 0; k < 3; ++k) p.panel_corners.block<1, 3>(f, 3 * k) = surface.V.row(surface.F(f, k));
         continue;
       }
-      const TriangleFit fit = classes.fit_of_face(f);
+      const TriangleFit fit = fit_of_face(f);
       const Eigen::Matrix3d c = canonical_corners(p.types[p.type_of_face[f]]);
       for (int k = 0; k < 3; ++k) {
         const Eigen::Vector3d placed = fit.rotation * c.row(fit.correspondence[k]).transpose() + fit.translation;
@@ -47,6 +53,16 @@ Panelization place_panels(const Mesh& surface, const CongruenceClasses& classes)
     for (int& type : p.type_of_face) type = renumbered[type];
   }
   return p;
+}
+
+}  // namespace
+
+Panelization place_panels(const Mesh& surface, const CongruenceClasses& classes) {
+  return place(surface, classes.types(), classes.type_of_face(), [&](int f) { return classes.fit_of_face(f); });
+}
+
+Panelization place_panels(const Mesh& surface, const ClusterResult& clusters) {
+  return place(surface, clusters.types, clusters.type_of_face, [&](int f) { return clusters.fits[f]; });
 }
 
 JointDeviations joint_deviations(const Panelization& panels, const Topology& topology) {

@@ -13,6 +13,8 @@ namespace tessella {
 /// appended after the classes, each placed exactly on its face. Classes without members are left
 /// out (types renumbered in order): every type holds at least one panel.
 Panelization place_panels(const Mesh& surface, const CongruenceClasses& classes);
+/// The same for the result of cluster_triangles().
+Panelization place_panels(const Mesh& surface, const ClusterResult& clusters);
 
 /// Joint deviations of a panelization (docs/design.md (first design §2)): for each interior edge (u,v) shared by
 /// panels A and B, max(|A_u − B_u|, |A_v − B_v|), model units. Boundary edges get 0.

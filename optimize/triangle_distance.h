@@ -20,14 +20,7 @@ struct TriangleFit {
 /// `allow_mirror` (a panel may be turned over), only the 3 cyclic ones keeping the front face on
 /// q's side otherwise. Both triangles are planar, so this uses the 2D closed form (atan2 per
 /// correspondence and side). Symmetric in p and q; invariant under rigid motions of either.
-/// Precondition: both non-degenerate.
+/// Precondition: both non-degenerate. (The tests check it against internal::triangle_distance_kabsch.)
 TriangleFit triangle_distance(const Eigen::Matrix3d& p, const Eigen::Matrix3d& q, bool allow_mirror = true);
-
-/// The same distance by the 3D Kabsch/Arun construction (centroids, SVD of the 3 × 3 covariance,
-/// det fixed to +1) over the 6 correspondences; the reference the 2D form is tested against.
-/// With allow_mirror = false it keeps the 3 cyclic correspondences and the rotations that keep
-/// the normals on the same side.
-TriangleFit triangle_distance_kabsch(const Eigen::Matrix3d& p, const Eigen::Matrix3d& q,
-                                     bool allow_mirror = true);
 
 }  // namespace tessella

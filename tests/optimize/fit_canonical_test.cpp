@@ -1,4 +1,5 @@
 #include "optimize/fit_canonical.h"
+#include "optimize/internal/fit_canonical_reference.h"
 
 #include <gtest/gtest.h>
 
@@ -67,7 +68,7 @@ TEST(FitCanonical, procrustes_reaches_a_sum_no_higher_than_levenberg_marquardt) 
       const auto triangles = noisy_class(base_triangle(), 50, 0.0025 * seed, seed);
       const CanonicalTriangle start = canonicalize(triangles[seed % triangles.size()]);
       const CanonicalFit procrustes = fit_canonical(triangles, start, {.allow_mirror = mirror, .max_iterations = 5000});
-      const CanonicalFit lm = fit_canonical_levenberg_marquardt(triangles, start, {.allow_mirror = mirror});
+      const CanonicalFit lm = internal::fit_canonical_levenberg_marquardt(triangles, start, {.allow_mirror = mirror});
       EXPECT_LE(procrustes.total_distance, lm.total_distance * (1 + 1e-9) + 1e-15) << "seed " << seed;
     }
   }

@@ -1,4 +1,5 @@
 #include "optimize/triangle_distance.h"
+#include "optimize/internal/triangle_distance_kabsch.h"
 
 #include <gtest/gtest.h>
 
@@ -25,7 +26,7 @@ TEST(TriangleDistance, congruent_triangles_are_at_zero_distance_under_any_motion
     for (const auto& order : kAllOrders) {
       const Eigen::Matrix3d q = rigidly_moved(p, random_rotation(trial + 100), {3.0, -1.0, 2.0}, order);
       EXPECT_NEAR(triangle_distance(p, q).squared_distance, 0.0, 1e-18);
-      EXPECT_NEAR(triangle_distance_kabsch(p, q).squared_distance, 0.0, 1e-18);
+      EXPECT_NEAR(internal::triangle_distance_kabsch(p, q).squared_distance, 0.0, 1e-18);
     }
   }
 }
@@ -50,10 +51,10 @@ TEST(TriangleDistance, planar_closed_form_equals_kabsch_svd_on_random_triangles)
   for (int trial = 0; trial < 500; ++trial) {
     const Eigen::Matrix3d p = random_triangle(rng), q = random_triangle(rng);
     const double planar = triangle_distance(p, q).squared_distance;
-    const double kabsch = triangle_distance_kabsch(p, q).squared_distance;
+    const double kabsch = internal::triangle_distance_kabsch(p, q).squared_distance;
     EXPECT_NEAR(planar, kabsch, kRelative * (1 + kabsch));
     const TriangleFit planar_front = triangle_distance(p, q, false);
-    const TriangleFit kabsch_front = triangle_distance_kabsch(p, q, false);
+    const TriangleFit kabsch_front = internal::triangle_distance_kabsch(p, q, false);
     EXPECT_FALSE(planar_front.is_turned_over);
     EXPECT_NEAR(planar_front.squared_distance, kabsch_front.squared_distance, kRelative * (1 + planar_front.squared_distance));
   }
