@@ -14,9 +14,12 @@
 #include "core/units.h"
 #include "formats/atomic_output.h"
 #include "formats/internal/export_colours.h"
+#include "formats/internal/number_text.h"
 
 namespace tessella {
 namespace {
+
+using internal::fixed;
 
 std::string escape(const std::string& text) {
   std::string out;
@@ -34,14 +37,6 @@ std::string escape(const std::string& text) {
   return out;
 }
 
-// Fixed decimals for people; "-0.000" becomes "0.000".
-std::string fixed(double value, int decimals) {
-  if (!std::isfinite(value)) return "n/a";
-  char text[400];  // std::to_chars is printf's "%.*f", without its locale and format parsing
-  std::string s(text, std::to_chars(text, text + sizeof text, value, std::chars_format::fixed, decimals).ptr);
-  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-  return s;
-}
 
 // Round-trip-enough digits for data-value attributes that tests and tools read back.
 std::string exact(double value) {

@@ -120,11 +120,5 @@ std::array<double, 4> Drawing::extent() const {
   return box;
 }
 
-std::string fixed(double value, int decimals) {
-  char text[400];  // std::to_chars is printf's "%.*f", without its locale and format parsing
-  std::string s(text, std::to_chars(text, text + sizeof text, value, std::chars_format::fixed, decimals).ptr);
-  if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);
-  return s;
-}
 
 }  // namespace tessella::internal

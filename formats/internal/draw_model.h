@@ -1,4 +1,5 @@
 #pragma once
+#include "formats/internal/number_text.h"  // fixed(): the drawings' numbers
 #include <Eigen/Core>
 #include <array>
 #include <set>
@@ -78,8 +79,5 @@ class Drawing {
 
 /// Width of `text` at cap height `height_mm`, as the drawings estimate it (sans-serif).
 double estimated_text_width_mm(const std::string& text, double height_mm);
-
-/// "12.5" style numbers: fixed decimals, trailing zeros kept, "-0.0" printed as "0.0".
-std::string fixed(double value, int decimals);
 
 }  // namespace tessella::internal
