@@ -1,6 +1,8 @@
 #include "formats/write_schedule_xlsx.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <memory>
 #include <array>
 #include <map>
 #include <cmath>
@@ -22,21 +24,17 @@ namespace {
 // libxlsxwriter 1.1 stamps every zip entry 1980-01-01 whatever the date, so this is all it takes.
 constexpr time_t kDocumentDate = 946684800;
 
+// Cell and sheet names as formulas spell them, by libxlsxwriter's own helpers.
 std::string column_name(int col) {
-  std::string name;
-  for (int c = col + 1; c > 0; c = (c - 1) / 26) name.insert(name.begin(), char('A' + (c - 1) % 26));
+  char name[LXW_MAX_COL_NAME_LENGTH];
+  lxw_col_to_name(name, static_cast<lxw_col_t>(col), 0);
   return name;
 }
 
-// A sheet name as a formula refers to it: quoted unless plain letters, digits and underscores.
+// Quoted unless plain letters, digits, underscores and dots; quotes inside doubled.
 std::string sheet_reference(const std::string& name) {
-  const bool plain = std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-  });
-  if (plain) return name;
-  std::string quoted = "'";
-  for (char c : name) quoted += c == '\'' ? std::string("''") : std::string(1, c);
-  return quoted + "'";
+  const std::unique_ptr<char, decltype(&std::free)> quoted(lxw_quote_sheetname(name.c_str()), &std::free);
+  return quoted ? std::string(quoted.get()) : name;
 }
 
 // "=FUNCTION(range,range,…)" over every sheet of a table.
@@ -46,7 +44,11 @@ std::string over_all(const char* function, const std::vector<std::string>& range
   return formula + ")";
 }
 
-std::string cell(int row, int col) { return column_name(col) + std::to_string(row + 1); }
+std::string cell(int row, int col) {
+  char name[LXW_MAX_CELL_NAME_LENGTH];
+  lxw_rowcol_to_cell(name, static_cast<lxw_row_t>(row), static_cast<lxw_col_t>(col));
+  return name;
+}
 
 struct Formats {
   lxw_format* header = nullptr;
