@@ -10,6 +10,7 @@
 #include "core/errors.h"
 #include "fabricate/decompose_joint.h"
 #include "fabricate/numbered_id.h"
+#include "optimize/place_panels.h"
 
 namespace tessella {
 namespace {
@@ -145,18 +146,15 @@ JointAudit audit_joints(const Mesh& surface, const Topology& topology, const std
     s.dev_p95 = sorted[std::clamp<long>(rank, 1, joint_count) - 1];
   }
 
-  double corner_sum = 0.0, corner_sq_sum = 0.0;
+  std::vector<double> corner_distances;
+  corner_distances.reserve(3 * face_count);
   for (int f = 0; f < face_count; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const double d = (panels[f].corners.row(k) - surface.V.row(surface.F(f, k))).norm();
-      s.corner_dev_max = std::max(s.corner_dev_max, d);
-      corner_sum += d;
-      corner_sq_sum += d * d;
-    }
-  if (face_count > 0) {
-    s.corner_dev_mean = corner_sum / (3.0 * face_count);
-    s.corner_dev_rms = std::sqrt(corner_sq_sum / (3.0 * face_count));
-  }
+    for (int k = 0; k < 3; ++k)
+      corner_distances.push_back((panels[f].corners.row(k) - surface.V.row(surface.F(f, k))).norm());
+  const CornerDeviations corners = corner_deviation_statistics(corner_distances);
+  s.corner_dev_max = corners.max;
+  s.corner_dev_mean = corners.mean;
+  s.corner_dev_rms = corners.rms;
   s.surface_dev_max = options.surface_dev_max;
   s.surface_dev_mean = options.surface_dev_mean;
   s.joint_width = options.joint_width;

@@ -1,5 +1,6 @@
 #include "optimize/place_panels.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -100,24 +101,29 @@ JointDeviations joint_deviations(const Panelization& panels, const Topology& top
   return result;
 }
 
-CornerDeviations corner_deviations(const Panelization& panels) {
-  const Mesh& mesh = panels.surface;
+CornerDeviations corner_deviation_statistics(const std::vector<double>& distances) {
   CornerDeviations result;
   double sum = 0.0, sum2 = 0.0;
-  const int face_count = static_cast<int>(mesh.F.rows());
-  for (int f = 0; f < face_count; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const double d = (panels.panel_corners.block<1, 3>(f, 3 * k) - mesh.V.row(mesh.F(f, k))).norm();
-      result.max = std::max(result.max, d);
-      sum += d;
-      sum2 += d * d;
-    }
-  const double n = 3.0 * face_count;
-  if (n > 0) {
-    result.mean = sum / n;
-    result.rms = std::sqrt(sum2 / n);
+  for (double d : distances) {
+    result.max = std::max(result.max, d);
+    sum += d;
+    sum2 += d * d;
+  }
+  if (!distances.empty()) {
+    result.mean = sum / static_cast<double>(distances.size());
+    result.rms = std::sqrt(sum2 / static_cast<double>(distances.size()));
   }
   return result;
+}
+
+CornerDeviations corner_deviations(const Panelization& panels) {
+  const Mesh& mesh = panels.surface;
+  std::vector<double> distances;
+  distances.reserve(3 * mesh.F.rows());
+  for (int f = 0; f < mesh.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      distances.push_back((panels.panel_corners.block<1, 3>(f, 3 * k) - mesh.V.row(mesh.F(f, k))).norm());
+  return corner_deviation_statistics(distances);
 }
 
 }  // namespace tessella

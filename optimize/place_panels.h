@@ -31,5 +31,8 @@ struct CornerDeviations {
   double max = 0.0, mean = 0.0, rms = 0.0;  ///< model units
 };
 CornerDeviations corner_deviations(const Panelization& panels);
+/// The same statistics of any list of corner distances (zeros for an empty list), so that every
+/// stage that reports corner deviations computes them alike.
+CornerDeviations corner_deviation_statistics(const std::vector<double>& distances);
 
 }  // namespace tessella
