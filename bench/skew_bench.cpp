@@ -5,9 +5,6 @@
 // The table reproduces the seed's Chapter IV figures: final skew energy as a share of the initial
 // on the algebraic patches (built-in examples, and the seed's own sampling: uniform random points
 // with no clearance), the paraboloid with its four corners pinned, and closed models.
-#include <CGAL/Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -15,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <functional>
@@ -27,6 +25,7 @@
 #include "examples/examples.h"
 #include "formats/read_mesh.h"
 #include "optimize/fair_skew.h"
+#include "optimize/internal/fair_reference.h"
 
 using namespace tessella;
 
@@ -37,55 +36,8 @@ namespace {
 constexpr const char* default_bunny = "tests/data/io/bunny_7k.off";
 constexpr const char* default_kitten = "tests/data/models/kitten_genus1.ply";
 
-// The seed's §H sampling as examples/algebraic_patches.cpp draws it: 40 boundary points evenly
-// spaced on the square [−5, 5]² (corners included), 200 interior points uniformly at random with no
-// clearance, Delaunay, z = height(u, v) with u, v ∈ [−1, 1]. With the examples' generator seed the
-// mesh is the built-in example (checked by `--spread`); other seeds show how much the ratio owes to
-// the draw.
+// The seed's §H sampling (examples: algebraic_patch_draw); the built-in examples are this draw.
 constexpr unsigned example_seed = 20110901;
-Mesh seed_patch(const std::function<double(double, double)>& height, unsigned seed) {
-  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
-  using DataStructure = CGAL::Triangulation_data_structure_2<VertexBase>;
-  using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, DataStructure>;
-  constexpr double half_side = 5.0;
-  std::vector<Eigen::Vector2d> points;
-  const std::array<Eigen::Vector2d, 4> corners = {Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, -1),
-                                                  Eigen::Vector2d(1, 1), Eigen::Vector2d(-1, 1)};
-  for (int side = 0; side < 4; ++side)
-    for (int t = 0; t < 10; ++t) {
-      const double s = t / 10.0;
-      points.push_back(half_side * ((1.0 - s) * corners[side] + s * corners[(side + 1) % 4]));
-    }
-  std::mt19937_64 random(seed);
-  const auto unit = [&random] { return static_cast<double>(random() >> 11) * 0x1.0p-53; };
-  while (points.size() < 240) {
-    const double x = 0.999 * half_side * (2.0 * unit() - 1.0);
-    const double y = 0.999 * half_side * (2.0 * unit() - 1.0);
-    points.emplace_back(x, y);
-  }
-  Delaunay triangulation;
-  for (int i = 0; i < static_cast<int>(points.size()); ++i)
-    triangulation.insert(Kernel::Point_2(points[i].x(), points[i].y()))->info() = i;
-  std::vector<std::array<int, 3>> faces;
-  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end();
-       ++face) {
-    std::array<int, 3> f = {face->vertex(0)->info(), face->vertex(1)->info(),
-                            face->vertex(2)->info()};
-    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
-    faces.push_back(f);
-  }
-  std::sort(faces.begin(), faces.end());
-  Mesh mesh;
-  mesh.V.resize(static_cast<int>(points.size()), 3);
-  for (int i = 0; i < static_cast<int>(points.size()); ++i)
-    mesh.V.row(i) << points[i].x(), points[i].y(),
-        height(points[i].x() / half_side, points[i].y() / half_side);
-  mesh.F.resize(static_cast<int>(faces.size()), 3);
-  for (int f = 0; f < static_cast<int>(faces.size()); ++f)
-    mesh.F.row(f) << faces[f][0], faces[f][1], faces[f][2];
-  return mesh;
-}
 
 // A closed torus (radii 5 and 2) of 2 · nu · nv triangles, its grid jittered by up to 0.3 of a cell
 // in parameter space, so that neighbouring triangles differ as in a scanned model.
@@ -171,8 +123,8 @@ void apply_overrides(FairSkewOptions& options) {
       options.face_turn_weight = value;
     else if (key == "max_cg_iterations")
       options.max_cg_iterations = static_cast<int>(value);
-    else if (key == "ceres")
-      options.linear_solver = FairLinearSolver::ceres_sparse_cholesky;
+    else if (key == "surface_tolerance")
+      options.surface_tolerance = -value;  // negative: share of the diagonal, resolved per mesh
     else if (key == "cholesky_vertex_limit")
       options.cholesky_vertex_limit = static_cast<int>(value);
     else
@@ -203,6 +155,7 @@ struct Row {
   FairSkewOptions options;
   std::string pins = "—";
   std::string floor;  ///< the seed's figure, as a share of the initial energy
+  bool reference = false;  ///< solved by Ceres (internal::fair_skew_reference)
 };
 
 std::vector<Row> table_rows() {
@@ -219,11 +172,7 @@ std::vector<Row> table_rows() {
     rows.push_back({"bump", [] { return make_example("bump"); }, {.mapping = mapping}, "—", "—"});
   rows.push_back(
       {"bump", [] { return make_example("bump"); }, {.on_surface = true}, "on surface", "—"});
-  rows.push_back({"bump",
-                  [] { return make_example("bump"); },
-                  {.linear_solver = FairLinearSolver::ceres_sparse_cholesky},
-                  "—",
-                  "< 1 %"});
+  rows.push_back({"bump", [] { return make_example("bump"); }, {}, "—", "< 1 %", true});
   rows.push_back({"torus", [] { return make_example("torus"); }, {}, "—", "≤ 18 %"});
   rows.push_back({"torus",
                   [] { return make_example("torus"); },
@@ -273,8 +222,6 @@ const char* solver_name(FairLinearSolver solver) {
       return "Cholesky";
     case FairLinearSolver::conjugate_gradients:
       return "CG";
-    case FairLinearSolver::ceres_sparse_cholesky:
-      return "Ceres Cholesky";
     case FairLinearSolver::automatic:
       break;
   }
@@ -306,12 +253,12 @@ int print_spread() {
     std::vector<double> ratios;
     std::string cells;
     for (unsigned seed = 1; seed <= 10; ++seed) {
-      const Mesh mesh = seed_patch(height, seed);
+      const Mesh mesh = algebraic_patch_draw(name, seed);
       if (seed == 1) {
         const Mesh example = make_example(name);
-        const Mesh same = seed_patch(height, example_seed);
+        const Mesh same = algebraic_patch_draw(name, example_seed);
         if (!(example.F == same.F && example.V == same.V)) {
-          std::fprintf(stderr, "skew_bench: seed_patch does not reproduce example %s\n",
+          std::fprintf(stderr, "skew_bench: algebraic_patch_draw does not reproduce example %s\n",
                        name.c_str());
           return 3;
         }
@@ -332,6 +279,50 @@ int print_spread() {
     std::printf("| %s | %s | %s | %.2f | %.2f |\n", name.c_str(),
                 name == "paraboloid" ? "4 corners" : "—", cells.c_str(),
                 0.5 * (ratios[4] + ratios[5]), 100.0 * example_ratio);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+// `--draws N`: the issue-19 target measure. N draws per field (generator seeds 1..N) of the seed's
+// sampling over bump, saddle and wavy with the default options: per field the median and worst
+// ratio, the largest vertex deviation from the input over the draws (% of the diagonal) and the
+// mean time per draw.
+int print_draws(int draws) {
+  const std::vector<std::pair<std::string, double (*)(double, double)>> shapes = {
+      {"bump", bump}, {"saddle", saddle}, {"wavy", wavy}};
+  std::printf(
+      "| field | draws | median ratio (%%) | worst ratio (%%) | best ratio (%%) | worst draw (seed) | "
+      "max surface dev (%% diag) | mean surface dev (%% diag) | tolerance met | mean iterations | "
+      "mean seconds |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& [name, height] : shapes) {
+    std::vector<double> ratios;
+    double max_dev = 0.0, mean_dev = 0.0, seconds = 0.0, iterations = 0.0, worst = -1.0;
+    int worst_seed = 0, met = 0;
+    for (int seed = 1; seed <= draws; ++seed) {
+      const Mesh mesh = algebraic_patch_draw(name, static_cast<unsigned>(seed));
+      FairSkewOptions options{.surface_tolerance = -0.02};  // `tessella fair`'s default, 2 %
+      apply_overrides(options);
+      if (options.surface_tolerance < 0) options.surface_tolerance *= -bounding_box_diagonal(mesh);
+      const FairSkewResult r = fair_skew(mesh, build_topology(mesh), options);
+      ratios.push_back(100.0 * r.ratio);
+      if (100.0 * r.ratio > worst) worst = 100.0 * r.ratio, worst_seed = seed;
+      max_dev = std::max(max_dev, 100.0 * r.max_surface_deviation / r.diagonal);
+      mean_dev += 100.0 * r.mean_surface_deviation / r.diagonal / draws;
+      seconds += r.seconds / draws;
+      iterations += static_cast<double>(r.iterations) / draws;
+      met += r.met_surface_tolerance ? 1 : 0;
+      if (std::getenv("SKEW_BENCH_VERBOSE"))
+        std::fprintf(stderr, "%s seed %d: ratio %.3f %% before %.4g after %.4g dev %.3f %% it %d\n",
+                     name.c_str(), seed, 100.0 * r.ratio, r.energy_before, r.energy_after,
+                     100.0 * r.max_surface_deviation / r.diagonal, r.iterations);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    const size_t n = ratios.size();
+    const double median = n % 2 ? ratios[n / 2] : 0.5 * (ratios[n / 2 - 1] + ratios[n / 2]);
+    std::printf("| %s | %d | %.3f | %.3f | %.3f | %d | %.3f | %.4f | %d/%d | %.1f | %.3f |\n",
+                name.c_str(), draws, median, ratios.back(), ratios.front(), worst_seed, max_dev,
+                mean_dev, met, draws, iterations, seconds);
     std::fflush(stdout);
   }
   return 0;
@@ -401,8 +392,10 @@ int print_table() {
     const Topology topology = build_topology(mesh);
     FairSkewOptions options = row.options;
     apply_overrides(options);
+    if (options.surface_tolerance < 0) options.surface_tolerance *= -bounding_box_diagonal(mesh);
     const std::clock_t cpu_start = std::clock();
-    const FairSkewResult r = fair_skew(mesh, topology, options);
+    const FairSkewResult r = row.reference ? internal::fair_skew_reference(mesh, topology, options)
+                                           : fair_skew(mesh, topology, options);
     const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     std::printf(
         "| %s | %d | %d | %s | %s | %.4g | %.4g | %.2f | %s | %.3f | %.4f | %d | %s | %.2f | %.2f "
@@ -410,7 +403,8 @@ int print_table() {
         row.shape.c_str(), static_cast<int>(mesh.V.rows()), static_cast<int>(mesh.F.rows()),
         mapping_name(row.options.mapping), row.pins.c_str(), r.energy_before, r.energy_after,
         100.0 * r.ratio, row.floor.c_str(), 100.0 * r.max_surface_deviation / r.diagonal,
-        100.0 * r.mean_surface_deviation / r.diagonal, r.iterations, solver_name(r.linear_solver),
+        100.0 * r.mean_surface_deviation / r.diagonal, r.iterations,
+        row.reference ? "Ceres Cholesky" : solver_name(r.linear_solver),
         r.seconds, cpu_seconds);
     std::fflush(stdout);
   }
@@ -470,6 +464,7 @@ BENCHMARK(bunny_28k)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 int main(int argc, char** argv) {
   bool table = false, spread = false;
+  int draws = 0;
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -479,6 +474,8 @@ int main(int argc, char** argv) {
       return print_sweep();
     else if (arg == "--spread")
       spread = true;
+    else if (arg == "--draws" && i + 1 < argc)
+      draws = std::stoi(argv[++i]);
     else if (arg == "--where")
       return print_where();
     else if (arg == "--bunny" && i + 1 < argc)
@@ -496,6 +493,7 @@ int main(int argc, char** argv) {
     } else
       rest.push_back(argv[i]);
   }
+  if (draws > 0) return print_draws(draws);
   if (spread) return print_spread();
   if (table) return print_table();
   int count = static_cast<int>(rest.size());

@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/run_output.h"
+#include "cli/surface_tolerance.h"
 #include "core/errors.h"
 #include "optimize/fair_skew.h"
 

@@ -1,18 +1,25 @@
 #include "optimize/place_panels.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 namespace tessella {
 
-Panelization place_panels(const Mesh& surface, const CongruenceClasses& classes) {
+namespace {
+
+// The placement of place_panels, for classes however they were found: `type_of_face` (−1: custom)
+// and each classed face's fit of its canonical.
+Panelization place(const Mesh& surface, const std::vector<CanonicalTriangle>& types,
+                   const std::vector<int>& type_of_face, const std::function<TriangleFit(int)>& fit_of_face) {
   const int face_count = static_cast<int>(surface.F.rows());
   Panelization p;
   p.surface = surface;
-  p.types = classes.types();
-  p.type_of_face = classes.type_of_face();
+  p.types = types;
+  p.type_of_face = type_of_face;
   p.panel_corners.resize(face_count, 9);
   p.is_back.assign(face_count, 0);
   for (int f = 0; f < face_count; ++f) {
@@ -22,11 +29,11 @@ Panelization place_panels(const Mesh& surface, const CongruenceClasses& classes)
   }
   tbb::parallel_for(tbb::blocked_range<int>(0, face_count, 1024), [&](const tbb::blocked_range<int>& r) {
     for (int f = r.begin(); f < r.end(); ++f) {
-      if (classes.type_of_face()[f] < 0) {
+      if (type_of_face[f] < 0) {
         for (int k = 0; k < 3; ++k) p.panel_corners.block<1, 3>(f, 3 * k) = surface.V.row(surface.F(f, k));
         continue;
       }
-      const TriangleFit fit = classes.fit_of_face(f);
+      const TriangleFit fit = fit_of_face(f);
       const Eigen::Matrix3d c = canonical_corners(p.types[p.type_of_face[f]]);
       for (int k = 0; k < 3; ++k) {
         const Eigen::Vector3d placed = fit.rotation * c.row(fit.correspondence[k]).transpose() + fit.translation;
@@ -47,6 +54,16 @@ Panelization place_panels(const Mesh& surface, const CongruenceClasses& classes)
     for (int& type : p.type_of_face) type = renumbered[type];
   }
   return p;
+}
+
+}  // namespace
+
+Panelization place_panels(const Mesh& surface, const CongruenceClasses& classes) {
+  return place(surface, classes.types(), classes.type_of_face(), [&](int f) { return classes.fit_of_face(f); });
+}
+
+Panelization place_panels(const Mesh& surface, const ClusterResult& clusters) {
+  return place(surface, clusters.types, clusters.type_of_face, [&](int f) { return clusters.fits[f]; });
 }
 
 JointDeviations joint_deviations(const Panelization& panels, const Topology& topology) {
@@ -84,24 +101,29 @@ JointDeviations joint_deviations(const Panelization& panels, const Topology& top
   return result;
 }
 
-CornerDeviations corner_deviations(const Panelization& panels) {
-  const Mesh& mesh = panels.surface;
+CornerDeviations corner_deviation_statistics(const std::vector<double>& distances) {
   CornerDeviations result;
   double sum = 0.0, sum2 = 0.0;
-  const int face_count = static_cast<int>(mesh.F.rows());
-  for (int f = 0; f < face_count; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const double d = (panels.panel_corners.block<1, 3>(f, 3 * k) - mesh.V.row(mesh.F(f, k))).norm();
-      result.max = std::max(result.max, d);
-      sum += d;
-      sum2 += d * d;
-    }
-  const double n = 3.0 * face_count;
-  if (n > 0) {
-    result.mean = sum / n;
-    result.rms = std::sqrt(sum2 / n);
+  for (double d : distances) {
+    result.max = std::max(result.max, d);
+    sum += d;
+    sum2 += d * d;
+  }
+  if (!distances.empty()) {
+    result.mean = sum / static_cast<double>(distances.size());
+    result.rms = std::sqrt(sum2 / static_cast<double>(distances.size()));
   }
   return result;
+}
+
+CornerDeviations corner_deviations(const Panelization& panels) {
+  const Mesh& mesh = panels.surface;
+  std::vector<double> distances;
+  distances.reserve(3 * mesh.F.rows());
+  for (int f = 0; f < mesh.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      distances.push_back((panels.panel_corners.block<1, 3>(f, 3 * k) - mesh.V.row(mesh.F(f, k))).norm());
+  return corner_deviation_statistics(distances);
 }
 
 }  // namespace tessella
