@@ -30,7 +30,7 @@ struct SurfaceBandOptions {
   /// Sliding along the surface is free until some face, seen along its input normal, keeps less
   /// than `fold_share` of its input area (it is folding over); from then on every vertex stays
   /// within `slide_share` × the mean length of its input edges of its input position (0: never
-  /// limited). Measured: the groined vault of Xochimilco folded 26 panels without the limit and
+  /// limited). Measured: the groined vault of Xochimilco folded 9 panels without the limit and
   /// meets ε with it; shells that never fold are unchanged.
   double fold_share = 0.1;
   double slide_share = 0.5;
