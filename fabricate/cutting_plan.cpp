@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <Eigen/Geometry>
 
 #include "core/errors.h"
 

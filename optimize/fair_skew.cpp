@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <Eigen/Geometry>
 
 #include "core/errors.h"
 #include "optimize/internal/boundary_corners.h"

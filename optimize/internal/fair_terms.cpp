@@ -1,6 +1,7 @@
 #include "optimize/internal/fair_terms.h"
 
 #include <cmath>
+#include <Eigen/Geometry>
 
 namespace tessella::internal {
 

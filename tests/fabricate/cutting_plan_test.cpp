@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <Eigen/Geometry>
 
 #include "core/errors.h"
 #include "tests/support/draw_shapes.h"

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <tuple>
+#include <Eigen/Geometry>
 
 #include "core/errors.h"
 #include "formats/write_mesh.h"

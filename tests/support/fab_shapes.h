@@ -1,4 +1,5 @@
 #pragma once
+#include <Eigen/Geometry>
 #include <vector>
 
 #include <Eigen/Core>
