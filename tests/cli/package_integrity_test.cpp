@@ -17,6 +17,8 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+
+#include "tests/support/spawn_tessella.h"
 #include <nlohmann/json.hpp>
 
 #include "formats/package_manifest.h"
@@ -393,24 +395,6 @@ TEST_F(AuditTampering, a_package_from_before_fabrication_json_fails_saying_it_ca
 
 // ---- signals: the unfinished output goes, the previous package stays ----
 
-pid_t spawn_tessella(const fs::path& cwd, const std::vector<std::string>& arguments) {
-  const std::string binary = (testing::build_dir() / "tessella").string();
-  std::vector<std::string> all = {binary};
-  all.insert(all.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
-  pid_t pid = -1;
-  const int error = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  EXPECT_EQ(error, 0);
-  return error == 0 ? pid : -1;
-}
 
 std::vector<std::string> hidden_entries(const fs::path& dir) {
   std::vector<std::string> hidden;
@@ -424,7 +408,7 @@ TEST(SignalCleanup, sigterm_and_sigint_remove_the_staging_folders_and_keep_the_p
   const std::vector<std::string> run = {"run", "--example", "saddle", "--tolerance", "1mm", "--quiet", "-o", "pkg"};
   // The previous package.
   {
-    const pid_t pid = spawn_tessella(dir, run);
+    const pid_t pid = testing::spawn_tessella(run, dir);
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
     ASSERT_TRUE(WIFEXITED(status));
@@ -436,7 +420,7 @@ TEST(SignalCleanup, sigterm_and_sigint_remove_the_staging_folders_and_keep_the_p
   for (const int signal_number : {SIGTERM, SIGINT}) {
     for (const std::string stage : {"-run", ""}) {
       SCOPED_TRACE(std::string(signal_number == SIGTERM ? "SIGTERM" : "SIGINT") + " at .pkg.tmp-PID" + stage);
-      const pid_t pid = spawn_tessella(dir, run);
+      const pid_t pid = testing::spawn_tessella(run, dir);
       const fs::path staging = dir / (".pkg.tmp-" + std::to_string(pid) + stage);
       const auto start = std::chrono::steady_clock::now();
       bool seen = false;

@@ -18,6 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/spawn_tessella.h"
+
 #include "tests/support/paths.h"
 #include "tests/support/robust_files.h"
 
@@ -30,24 +32,6 @@ namespace fs = std::filesystem;
 using namespace testing::robust;
 using Clock = std::chrono::steady_clock;
 
-// Starts tessella with `arguments`, stdout and stderr to /dev/null.
-pid_t spawn_tessella(const std::vector<std::string>& arguments) {
-  const std::string binary = (testing::build_dir() / "tessella").string();
-  std::vector<std::string> all = {binary};
-  all.insert(all.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  const int error = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  EXPECT_EQ(error, 0) << "cannot start " << binary;
-  return error == 0 ? pid : -1;
-}
 
 struct Watched {
   bool started_writing = false;  ///< `writing(pid)` became true while the process ran
@@ -61,7 +45,7 @@ struct Watched {
 Watched run_and_kill(const std::vector<std::string>& arguments, const std::function<bool(pid_t)>& writing,
                      std::chrono::milliseconds delay) {
   Watched watched;
-  const pid_t pid = spawn_tessella(arguments);
+  const pid_t pid = testing::spawn_tessella(arguments);
   if (pid < 0) return watched;
   int status = 0;
   Clock::time_point began{};
