@@ -30,7 +30,7 @@ bench: build
 	BUILD=$(BUILD) JOBS=$(JOBS) bash bench/run $(BENCH_ARGS)
 
 test-asan:
-	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp $(MAKE) test BUILD=build-asan CMAKE_FLAGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DTESSELLA_SANITIZE=ON"
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 $(MAKE) test BUILD=build-asan CMAKE_FLAGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DTESSELLA_SANITIZE=ON"
 
 .PHONY: fuzz
 fuzz:

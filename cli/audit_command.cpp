@@ -250,6 +250,9 @@ AuditCommandResult run_audit(const AuditCommandOptions& options) {
   if (!std::filesystem::exists(dir / kFabricationRecordName, error)) return audit_pre_record_package(options);
   const RunFolder run = read_run_folder(options.package_folder);
   const FabricationRecord record = read_fabrication_record(dir / kFabricationRecordName);
+  // A bad --tolerance is refused before the seconds the rebuild takes.
+  const std::optional<Tolerance> explicit_tolerance =
+      options.tolerance.empty() ? std::nullopt : std::optional(parse_tolerance(options.tolerance, run.info.units));
   AuditCommandResult result;
   result.units = run.info.units;
   check_record_against_run(result.differences, record, run.info);
@@ -266,14 +269,14 @@ AuditCommandResult run_audit(const AuditCommandOptions& options) {
   check_manifest(result.differences, dir, rebuilt);
 
   const Package& package = made.package;
-  if (options.tolerance.empty()) {
+  if (!explicit_tolerance) {
     result.summary = package.audit;
     result.joints = package.joints;
     return result;
   }
   const Mesh& surface = package.panelization.surface;
   JointAudit audit = audit_joints(surface, build_topology(surface), package.panels,
-                                  {.tolerance = parse_tolerance(options.tolerance, run.info.units),
+                                  {.tolerance = *explicit_tolerance,
                                    .diagonal = record.build.diagonal > 0 ? record.build.diagonal : bounding_box_diagonal(surface),
                                    .surface_dev_max = record.build.surface_dev_max,
                                    .surface_dev_mean = record.build.surface_dev_mean,
