@@ -166,6 +166,12 @@ struct PoissonSystem::Impl {
     });
     return values;
   }
+  // Numeric factorisation of M, M_t or M_n into `slot`.
+  void factorise(int slot, Kind kind, double alpha, double mu, const std::vector<double>& boundary_beta) {
+    std::vector<double> values = matrix(kind, alpha, mu, boundary_beta);
+    cholmod_sparse s = view(values);
+    factor[slot].factorise(&s);
+  }
   int last_cg_iterations = 0;
   int solves_since_factor = 0;
   static constexpr int kStaleSolves = 8;
@@ -239,31 +245,48 @@ PoissonSystem::~PoissonSystem() = default;
 
 int PoissonSystem::solver_iterations() const { return impl_->last_cg_iterations; }
 
-Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
-  Impl& m = *impl_;
-  const auto start = std::chrono::steady_clock::now();
-  const int n = m.vertex_count;
-  const int face_count = static_cast<int>(m.F.rows());
-  const Eigen::MatrixXd& targets = *t.targets;
-  const bool has_boundary =
-      (t.beta > 0 || t.boundary_weights) && t.boundary_vertices && !t.boundary_vertices->empty();
+namespace {
 
-  // The scalar matrices, and b, vertex by vertex from the faces around it (parallel, fixed order).
-  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> b(n, 3);
-  std::fill(m.laplacian.begin(), m.laplacian.end(), 0.0);
+using Field = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;  // x y z interleaved
+
+// The right-hand side, the Laplacian's values (into `laplacian`), each vertex's boundary β and the
+// holds' weights: the parts of A and b that the terms set, vertex by vertex (parallel, fixed order).
+struct Assembly {
+  Field b;
+  std::vector<double> boundary_beta;
+  bool has_boundary = false;
+  bool has_holds = false;
+};
+
+double boundary_beta_of(const PoissonSystem::Terms& t, size_t i) {
+  return t.boundary_weights ? (*t.boundary_weights)[i] : t.beta;  // its own where given, else the common one
+}
+
+}  // namespace
+
+// Fills m.laplacian, m.hold_normal and m.hold_full; returns b and the boundary weights.
+static Assembly assemble(PoissonSystem::Terms const& t, const Eigen::MatrixX3i& F, int n,
+                         const std::vector<int>& face_outer, const std::vector<int>& face_list,
+                         const std::vector<std::array<int, 9>>& face_entry, std::vector<double>& laplacian,
+                         std::vector<double>& hold_normal, std::vector<double>& hold_full) {
+  Assembly a;
+  const Eigen::MatrixXd& targets = *t.targets;
+  a.has_boundary = (t.beta > 0 || t.boundary_weights) && t.boundary_vertices && !t.boundary_vertices->empty();
+  a.b.resize(n, 3);
+  std::fill(laplacian.begin(), laplacian.end(), 0.0);
   for_each_index(n, [&](int v) {
     Eigen::Vector3d bv = t.mu * t.anchor->row(v).transpose();
-    for (int i = m.face_outer[v]; i < m.face_outer[v + 1]; ++i) {
-      const int f = m.face_list[i];
-      const auto& entry = m.face_entry[f];
-      const int kv = m.F(f, 0) == v ? 0 : m.F(f, 1) == v ? 1 : 2;
+    for (int i = face_outer[v]; i < face_outer[v + 1]; ++i) {
+      const int f = face_list[i];
+      const auto& entry = face_entry[f];
+      const int kv = F(f, 0) == v ? 0 : F(f, 1) == v ? 1 : 2;
       // Column v gathers the edges of f at v: edge kv → kv+1 and edge kv+2 → kv.
       for (int e : {kv, (kv + 2) % 3}) {
         const int e1 = (e + 1) % 3;
         const double w = t.edge_weights ? (*t.edge_weights)(f, e) : 1.0 / 3.0;
         const int other = e == kv ? e1 : e;
-        m.laplacian[entry[3 * kv + kv]] += w;
-        m.laplacian[entry[3 * other + kv]] -= w;
+        laplacian[entry[3 * kv + kv]] += w;
+        laplacian[entry[3 * other + kv]] -= w;
         const Eigen::Vector3d target =
             targets.block<1, 3>(f, 3 * e).transpose() - targets.block<1, 3>(f, 3 * e1).transpose();
         bv += (e == kv ? w : -w) * target;
@@ -273,140 +296,113 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
         bv += (t.alpha / 3.0) * normal.dot(t.face_feet->row(f).transpose()) * normal;
       }
     }
-    b.row(v) = bv.transpose();
+    a.b.row(v) = bv.transpose();
   });
-  std::vector<double> boundary_beta(n, 0.0);
-  // Each boundary vertex's β: its own where given, else the common one.
-  auto beta_of = [&](size_t i) { return t.boundary_weights ? (*t.boundary_weights)[i] : t.beta; };
-  if (has_boundary) {
+  a.boundary_beta.assign(n, 0.0);
+  if (a.has_boundary) {
     for (size_t i = 0; i < t.boundary_vertices->size(); ++i) {
       const int v = (*t.boundary_vertices)[i];
       const Eigen::Vector3d d = t.boundary_directions->row(i).transpose();
       const Eigen::Vector3d y = t.boundary_points->row(i).transpose();
-      b.row(v) += (beta_of(i) * (y - d * d.dot(y))).transpose();
-      boundary_beta[v] += beta_of(i);
+      a.b.row(v) += (boundary_beta_of(t, i) * (y - d * d.dot(y))).transpose();
+      a.boundary_beta[v] += boundary_beta_of(t, i);
     }
   }
-  m.hold_normal.assign(n, 0.0);
-  m.hold_full.assign(n, 0.0);
-  const bool has_holds = t.holds && !t.holds->empty();
-  if (has_holds)
-    for (const Terms::Hold& h : *t.holds) {
-      b.row(h.vertex) += (h.normal_weight * h.normal.dot(h.point) * h.normal + h.full_weight * h.point).transpose();
-      m.hold_normal[h.vertex] = h.normal_weight;
-      m.hold_full[h.vertex] = h.full_weight;
+  hold_normal.assign(n, 0.0);
+  hold_full.assign(n, 0.0);
+  a.has_holds = t.holds && !t.holds->empty();
+  if (a.has_holds)
+    for (const PoissonSystem::Terms::Hold& h : *t.holds) {
+      a.b.row(h.vertex) += (h.normal_weight * h.normal.dot(h.point) * h.normal + h.full_weight * h.point).transpose();
+      hold_normal[h.vertex] = h.normal_weight;
+      hold_full[h.vertex] = h.full_weight;
     }
-  // Vertex normals of the current surface (area-weighted), for the preconditioner's split.
-  const Eigen::MatrixX3d& P0 = *t.anchor;
-  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> nu(n, 3);
+  return a;
+}
+
+// Vertex normals of the current surface (area-weighted), for the preconditioner's split.
+static Field vertex_normals(const Eigen::MatrixX3d& P0, const Eigen::MatrixX3i& F, int n,
+                            const std::vector<int>& face_outer, const std::vector<int>& face_list) {
+  Field nu(n, 3);
   for_each_index(n, [&](int v) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (int i = m.face_outer[v]; i < m.face_outer[v + 1]; ++i) {
-      const int f = m.face_list[i];
-      const Eigen::Vector3d a = P0.row(m.F(f, 0)), bb = P0.row(m.F(f, 1)), c = P0.row(m.F(f, 2));
+    for (int i = face_outer[v]; i < face_outer[v + 1]; ++i) {
+      const int f = face_list[i];
+      const Eigen::Vector3d a = P0.row(F(f, 0)), bb = P0.row(F(f, 1)), c = P0.row(F(f, 2));
       sum += (bb - a).cross(c - a);
     }
     const double length = sum.norm();
     nu.row(v) = length > 0 ? (sum / length).transpose() : Eigen::RowVector3d(0, 0, 1);
   });
-  assembly_seconds_ = seconds_since(start);
+  return nu;
+}
 
-  const auto factor_start = std::chrono::steady_clock::now();
-  using Kind = Impl::Kind;
-  const double alpha = t.alpha > 0 ? t.alpha : 0.0;
-  if (!m.factor[0].analysed()) {
-    std::vector<double> values = m.matrix(Kind::isotropic, alpha, t.mu, boundary_beta);
-    cholmod_sparse s = m.view(values);
-    m.factor[0].analyse(&s);
-    m.factor[1].copy_analysis(m.factor[0]);
-  }
-  auto factorise = [&](int slot, Kind kind) {
-    std::vector<double> values = m.matrix(kind, alpha, t.mu, boundary_beta);
-    cholmod_sparse s = m.view(values);
-    m.factor[slot].factorise(&s);
-  };
-  // The factors only precondition: PCG solves the current operator exactly whatever they were
-  // factored from. When only the holds and boundary weights moved (the surface band's active set,
-  // which changes a little every iteration) the old factors stay for up to kStaleSolves solves.
-  const bool same_structure = m.factored_alpha == alpha && m.factored_mu == t.mu && m.factored_laplacian == m.laplacian;
-  const bool same_holds = m.factored_boundary_beta == boundary_beta && m.factored_hold_normal == m.hold_normal &&
-                          m.factored_hold_full == m.hold_full;
-  const bool current = same_structure && (same_holds || m.solves_since_factor < Impl::kStaleSolves);
-  ++m.solves_since_factor;
-  if (!current) {
-    m.factor[1].release();
-    factorise(0, Kind::isotropic);
-    m.factored_laplacian = m.laplacian;
-    m.factored_boundary_beta = boundary_beta;
-    m.factored_hold_normal = m.hold_normal;
-    m.factored_hold_full = m.hold_full;
-    m.solves_since_factor = 0;
-    m.factored_alpha = alpha;
-    m.factored_mu = t.mu;
-  }
-  factor_seconds_ = seconds_since(factor_start);
+// The operator A of the current terms, matrix-free, and the two preconditioners on m's factors.
+class PoissonSystem::Operator {
+ public:
+  Operator(Impl& m, const Terms& t, const Assembly& a, const Field& nu)
+      : m_(m), t_(t), a_(a), nu_(nu), n_(m.vertex_count), face_count_(static_cast<int>(m.F.rows())),
+        face_sum_(t.alpha > 0 ? face_count_ : 0), tangential_rhs_(n_, 3), normal_rhs_(n_) {}
 
-  const auto solve_start = std::chrono::steady_clock::now();
-  using Field = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;  // x y z interleaved
-  const double alpha9 = t.alpha / 9.0;
-  std::vector<double> face_sum(t.alpha > 0 ? face_count : 0);
-  // y = A x, matrix-free; each output row from its own inputs in a fixed order.
-  auto apply = [&](const Field& x, Field& y) {
-    if (t.alpha > 0)
-      for_each_index(face_count, [&](int f) {
-        const Eigen::RowVector3d s = x.row(m.F(f, 0)) + x.row(m.F(f, 1)) + x.row(m.F(f, 2));
-        face_sum[f] = alpha9 * t.face_normals->row(f).dot(s);
+  // y = A x; each output row from its own inputs in a fixed order.
+  void apply(const Field& x, Field& y) {
+    const double alpha9 = t_.alpha / 9.0;
+    if (t_.alpha > 0)
+      for_each_index(face_count_, [&](int f) {
+        const Eigen::RowVector3d s = x.row(m_.F(f, 0)) + x.row(m_.F(f, 1)) + x.row(m_.F(f, 2));
+        face_sum_[f] = alpha9 * t_.face_normals->row(f).dot(s);
       });
-    for_each_index(n, [&](int v) {
-      Eigen::RowVector3d sum = t.mu * x.row(v);
-      for (int i = m.outer[v]; i < m.outer[v + 1]; ++i) sum += m.laplacian[i] * x.row(m.inner[i]);
-      if (t.alpha > 0)
-        for (int i = m.face_outer[v]; i < m.face_outer[v + 1]; ++i)
-          sum += face_sum[m.face_list[i]] * t.face_normals->row(m.face_list[i]);
+    for_each_index(n_, [&](int v) {
+      Eigen::RowVector3d sum = t_.mu * x.row(v);
+      for (int i = m_.outer[v]; i < m_.outer[v + 1]; ++i) sum += m_.laplacian[i] * x.row(m_.inner[i]);
+      if (t_.alpha > 0)
+        for (int i = m_.face_outer[v]; i < m_.face_outer[v + 1]; ++i)
+          sum += face_sum_[m_.face_list[i]] * t_.face_normals->row(m_.face_list[i]);
       y.row(v) = sum;
     });
-    if (has_boundary)
-      for (size_t i = 0; i < t.boundary_vertices->size(); ++i) {
-        const int v = (*t.boundary_vertices)[i];
-        const Eigen::RowVector3d d = t.boundary_directions->row(i);
-        y.row(v) += beta_of(i) * (x.row(v) - d.dot(x.row(v)) * d);
+    if (a_.has_boundary)
+      for (size_t i = 0; i < t_.boundary_vertices->size(); ++i) {
+        const int v = (*t_.boundary_vertices)[i];
+        const Eigen::RowVector3d d = t_.boundary_directions->row(i);
+        y.row(v) += boundary_beta_of(t_, i) * (x.row(v) - d.dot(x.row(v)) * d);
       }
-    if (has_holds)
-      for (const Terms::Hold& h : *t.holds) {
+    if (a_.has_holds)
+      for (const Terms::Hold& h : *t_.holds) {
         const Eigen::RowVector3d normal = h.normal.transpose();
         y.row(h.vertex) += h.normal_weight * normal.dot(x.row(h.vertex)) * normal + h.full_weight * x.row(h.vertex);
       }
-  };
-  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::ColMajor> tangential_rhs(n, 3);
-  Eigen::VectorXd normal_rhs(n);
-  auto precondition_isotropic = [&](const Field& r, Field& z) {
-    tangential_rhs = r;
-    m.factor[0].solve(tangential_rhs.data(), n, 3);
-    z = tangential_rhs;
-  };
-  auto precondition_split = [&](const Field& r, Field& z) {
-    for_each_index(n, [&](int v) {
-      const double s = nu.row(v).dot(r.row(v));
-      normal_rhs(v) = s;
-      tangential_rhs.row(v) = r.row(v) - s * nu.row(v);
+  }
+
+  void precondition(bool split, const Field& r, Field& z) {
+    if (!split) {
+      tangential_rhs_ = r;
+      m_.factor[0].solve(tangential_rhs_.data(), n_, 3);
+      z = tangential_rhs_;
+      return;
+    }
+    for_each_index(n_, [&](int v) {
+      const double s = nu_.row(v).dot(r.row(v));
+      normal_rhs_(v) = s;
+      tangential_rhs_.row(v) = r.row(v) - s * nu_.row(v);
     });
-    tbb::parallel_invoke([&] { m.factor[1].solve(tangential_rhs.data(), n, 3); },
-                         [&] { m.factor[0].solve(normal_rhs.data(), n, 1); });
-    for_each_index(n, [&](int v) {
-      const Eigen::RowVector3d tangent = tangential_rhs.row(v);
-      z.row(v) = tangent - nu.row(v).dot(tangent) * nu.row(v) + normal_rhs(v) * nu.row(v);
+    tbb::parallel_invoke([&] { m_.factor[1].solve(tangential_rhs_.data(), n_, 3); },
+                         [&] { m_.factor[0].solve(normal_rhs_.data(), n_, 1); });
+    for_each_index(n_, [&](int v) {
+      const Eigen::RowVector3d tangent = tangential_rhs_.row(v);
+      z.row(v) = tangent - nu_.row(v).dot(tangent) * nu_.row(v) + normal_rhs_(v) * nu_.row(v);
     });
-  };
-  auto dot = [](const Field& a, const Field& c) {
-    return Eigen::Map<const Eigen::VectorXd>(a.data(), a.size()).dot(Eigen::Map<const Eigen::VectorXd>(c.data(), c.size()));
-  };
-  const double b_norm = std::max(b.norm(), 1e-300);
-  Field r(n, 3), z(n, 3), p(n, 3), q(n, 3);
-  // Preconditioned conjugate gradients from the current positions; returns the step count.
-  auto conjugate_gradients = [&](auto&& precondition, Field& x) {
+  }
+
+  // Preconditioned conjugate gradients from x (moved to the solution); returns the step count.
+  int conjugate_gradients(bool split, Field& x) {
+    auto dot = [](const Field& a, const Field& c) {
+      return Eigen::Map<const Eigen::VectorXd>(a.data(), a.size()).dot(Eigen::Map<const Eigen::VectorXd>(c.data(), c.size()));
+    };
+    const double b_norm = std::max(a_.b.norm(), 1e-300);
+    Field r(n_, 3), z(n_, 3), p(n_, 3), q(n_, 3);
     apply(x, q);
-    r = b - q;
-    precondition(r, z);
+    r = a_.b - q;
+    precondition(split, r, z);
     p = z;
     double rz = dot(r, z);
     int steps = 0;
@@ -415,31 +411,92 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
       const double step = rz / dot(p, q);
       x += step * p;
       r -= step * q;
-      precondition(r, z);
+      precondition(split, r, z);
       const double rz_next = dot(r, z);
       p = z + (rz_next / rz) * p;
       rz = rz_next;
     }
     return steps;
-  };
+  }
+
+ private:
+  Impl& m_;
+  const Terms& t_;
+  const Assembly& a_;
+  const Field& nu_;
+  int n_, face_count_;
+  std::vector<double> face_sum_;
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::ColMajor> tangential_rhs_;
+  Eigen::VectorXd normal_rhs_;
+};
+
+// The factors only precondition: PCG solves the current operator exactly whatever they were
+// factored from. When only the holds and boundary weights moved (the surface band's active set,
+// which changes a little every iteration) the old factors stay for up to kStaleSolves solves.
+// Returns whether the factors were kept (false: the isotropic one was refactored).
+bool PoissonSystem::refactor_if_changed(double alpha, double mu, const std::vector<double>& boundary_beta) {
+  Impl& m = *impl_;
+  using Kind = Impl::Kind;
+  if (!m.factor[0].analysed()) {
+    std::vector<double> values = m.matrix(Kind::isotropic, alpha, mu, boundary_beta);
+    cholmod_sparse s = m.view(values);
+    m.factor[0].analyse(&s);
+    m.factor[1].copy_analysis(m.factor[0]);
+  }
+  const bool same_structure = m.factored_alpha == alpha && m.factored_mu == mu && m.factored_laplacian == m.laplacian;
+  const bool same_holds = m.factored_boundary_beta == boundary_beta && m.factored_hold_normal == m.hold_normal &&
+                          m.factored_hold_full == m.hold_full;
+  const bool current = same_structure && (same_holds || m.solves_since_factor < Impl::kStaleSolves);
+  ++m.solves_since_factor;
+  if (current) return true;
+  m.factor[1].release();
+  m.factorise(0, Kind::isotropic, alpha, mu, boundary_beta);
+  m.factored_laplacian = m.laplacian;
+  m.factored_boundary_beta = boundary_beta;
+  m.factored_hold_normal = m.hold_normal;
+  m.factored_hold_full = m.hold_full;
+  m.solves_since_factor = 0;
+  m.factored_alpha = alpha;
+  m.factored_mu = mu;
+  return false;
+}
+
+Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
+  Impl& m = *impl_;
+  const auto start = std::chrono::steady_clock::now();
+  const int n = m.vertex_count;
+  const Assembly assembly =
+      assemble(t, m.F, n, m.face_outer, m.face_list, m.face_entry, m.laplacian, m.hold_normal, m.hold_full);
+  const Eigen::MatrixX3d& P0 = *t.anchor;
+  const Field nu = vertex_normals(P0, m.F, n, m.face_outer, m.face_list);
+  assembly_seconds_ = seconds_since(start);
+
+  const auto factor_start = std::chrono::steady_clock::now();
+  const double alpha = t.alpha > 0 ? t.alpha : 0.0;
+  const bool current = refactor_if_changed(alpha, t.mu, assembly.boundary_beta);
+  factor_seconds_ = seconds_since(factor_start);
+
+  const auto solve_start = std::chrono::steady_clock::now();
+  Operator op(m, t, assembly, nu);
   Field x = P0;
   double trial_factor_seconds = 0.0;
   if (current) {
-    m.last_cg_iterations = m.use_split ? conjugate_gradients(precondition_split, x)
-                                       : conjugate_gradients(precondition_isotropic, x);
+    m.last_cg_iterations = op.conjugate_gradients(m.use_split, x);
   } else {
-    const int isotropic_steps = conjugate_gradients(precondition_isotropic, x);
+    // New factors: the isotropic preconditioner first and, unless it converged at once, the split
+    // one too; the cheaper one (3 triangular solves per isotropic step, 4 per split step) stays.
+    const int isotropic_steps = op.conjugate_gradients(false, x);
     m.use_split = false;
     m.last_cg_iterations = isotropic_steps;
     if (isotropic_steps > 4) {  // the split preconditioner could win only with fewer than 3 steps
       const auto trial_start = std::chrono::steady_clock::now();
       // One after the other: each factorisation briefly holds its supernodal and its simplicial
       // form (~20 bytes per entry of L), and two at once would set the run's memory peak.
-      factorise(0, Kind::normal);
-      factorise(1, Kind::tangential);
+      m.factorise(0, Impl::Kind::normal, alpha, t.mu, assembly.boundary_beta);
+      m.factorise(1, Impl::Kind::tangential, alpha, t.mu, assembly.boundary_beta);
       trial_factor_seconds += seconds_since(trial_start);
       Field x_split = P0;
-      const int split_steps = conjugate_gradients(precondition_split, x_split);
+      const int split_steps = op.conjugate_gradients(true, x_split);
       if (4 * split_steps < 3 * isotropic_steps) {
         m.use_split = true;
         m.last_cg_iterations = split_steps;
@@ -447,7 +504,7 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
       } else {  // back to the isotropic factor for the next solves
         const auto back_start = std::chrono::steady_clock::now();
         m.factor[1].release();
-        factorise(0, Kind::isotropic);
+        m.factorise(0, Impl::Kind::isotropic, alpha, t.mu, assembly.boundary_beta);
         trial_factor_seconds += seconds_since(back_start);
       }
     }

@@ -63,6 +63,8 @@ class PoissonSystem {
 
  private:
   struct Impl;
+  class Operator;
+  bool refactor_if_changed(double alpha, double mu, const std::vector<double>& boundary_beta);
   std::unique_ptr<Impl> impl_;
   double assembly_seconds_ = 0.0, factor_seconds_ = 0.0, solve_seconds_ = 0.0;
 };
