@@ -95,124 +95,34 @@ class Loop {
     Mesh current = reference_;
     classes_.set_surface(current);
     classes_.grow_to(options_.types, 50);
-    std::vector<char> is_custom(face_count, 0);
-    const int custom_budget = static_cast<int>(std::floor(options_.custom_share * face_count));
-    int custom_count = 0;
-
-    double alpha = options_.alpha, beta = options_.beta;
-    Rank best_rank;
-    double best_since_change = std::numeric_limits<double>::infinity();
-    int since_progress = 0;
-    Panelization best;
-    int best_iteration = 0;
+    is_custom_.assign(face_count, 0);
+    custom_budget_ = static_cast<int>(std::floor(options_.custom_share * face_count));
+    alpha_ = options_.alpha;
+    beta_ = options_.beta;
     RationalizeResult result;
-    // After a change of classes the loop's map changes: the acceleration starts afresh.
-    auto restart = [&] {
-      best_rank = Rank{};
-      best_since_change = std::numeric_limits<double>::infinity();
-      since_progress = 0;
-      anderson_.reset();
-      last_merit_ = std::numeric_limits<double>::infinity();
-    };
 
     for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
       const auto iteration_start = Clock::now();
       IterationStats stats;
       stats.iteration = iteration;
       stats.merging = attempt_open();
-      Evaluation now = evaluate(current, stats.timings);
-      if (was_accelerated_ && now.merit > last_merit_) {
-        // Safeguard: the accelerated iterate raised the energy; take the plain step instead.
-        current.V = plain_step_;
-        now = evaluate(current, stats.timings);
-        was_accelerated_ = false;
-      }
-      stats.accelerated = was_accelerated_;
-      last_merit_ = now.merit;
-      const JointDeviations& joints = now.joints;
-      stats.types = static_cast<int>(now.panels.types.size());
-      stats.max_joint_dev = joints.max * diagonal_;
-      stats.mean_joint_dev = joints.mean * diagonal_;
-      stats.surface_dev_max = band_->max_vertex_distance() * diagonal_;
-      const bool met = joints.max <= epsilon_ && now.within_surface;
-      const Rank rank{now.within_surface, joints.max};
-      const bool improved = rank.better_than(best_rank) || best.types.empty();
+      Evaluation now = evaluate_safeguarded(current, stats);
+      const bool met = now.joints.max <= epsilon_ && now.within_surface;
       Panelization panels = std::move(now.panels);
-      if (improved) {
-        best_rank = rank;
-        best = std::move(panels);  // no copy of #F × 9 corners per iteration
-        best_iteration = iteration;
-      }
-      const Panelization& placed = improved ? best : panels;
+      const Panelization& placed = keep_if_best(panels, Rank{now.within_surface, now.joints.max}, iteration);
 
-      if (met) {
-        stats.energy = classes_.total_distance();
+      const double distance_here = classes_.total_distance();  // before a merge attempt changes the classes
+      const Next next = met ? after_met(current, iteration) : after_not_met(now, current, iteration);
+      if (next == Next::stop || next == Next::restart) {
+        stats.energy = distance_here;
         finish_iteration(stats, iteration_start, result);
-        if (merge_) merge_->attempt_open = false;
-        // Merging: ε holds at this class count; try one fewer, from here. The classes grew one at
-        // a time where joints stalled, and the surface has moved since: some are no longer needed.
-        if (!may_merge(custom_budget)) break;
-        if (growth_iterations_ == 0) growth_iterations_ = iteration;
-        save_merge_point(current, best, best_iteration);
-        if (!try_next_merge(current, iteration)) {
-          best = std::move(merge_->met);
-          break;
-        }
+        if (next == Next::stop) break;
         restart();
-        continue;
+        continue;  // the classes or the vertices were reset: evaluate again before stepping
       }
-
-      // Progress bookkeeping: stalls trigger a custom panel or a new class where the worst joint is.
-      const double progress = now.within_surface ? joints.max : joints.max + 1.0;  // the band comes first
-      if (progress < best_since_change * 0.99) {
-        best_since_change = progress;
-        since_progress = 0;
-      } else if (++since_progress >= options_.stall_iterations && attempt_open()) {
-        // The attempt with one class fewer stalled short of ε: back to the last count that met
-        // it, and try removing the next class in line, until the candidates or the budget run out.
-        stats.energy = classes_.total_distance();
-        finish_iteration(stats, iteration_start, result);
-        if (!try_next_merge(current, iteration)) {
-          best = std::move(merge_->met);
-          best_iteration = merge_->met_iteration;
-          merge_->attempt_open = false;
-          break;
-        }
-        restart();
-        continue;
-      } else if (since_progress >= options_.stall_iterations) {
-        const int e = joints.worst_edge;
-        const int a = topology_.edge_faces(e, 0), b = topology_.edge_faces(e, 1);
-        const auto& distance = classes_.distance_of_face();
-        const int worst = (b >= 0 && distance[b] > distance[a]) ? b : a;
-        const bool may_add_class =
-            options_.mode == RationalizeMode::incremental && classes_.type_count() < options_.max_types;
-        bool acted = true;
-        if (custom_count < custom_budget) {
-          // Custom panels first: each one spares the classes its misfit and costs only itself.
-          custom_count += mark_custom_faces(worst, std::max(1, custom_budget / 10), custom_budget - custom_count, is_custom);
-          classes_.set_custom_faces(is_custom);
-        } else if (may_add_class) {
-          add_classes(worst, joints);
-          classes_.run_kmeans(3);
-          alpha = std::max(alpha * options_.weight_decay, options_.alpha * options_.min_weight_share);
-          beta = std::max(beta * options_.weight_decay, options_.beta * options_.min_weight_share);
-        } else if (since_progress >= 3 * options_.stall_iterations) {
-          stats.energy = classes_.total_distance();
-          finish_iteration(stats, iteration_start, result);
-          break;  // at the caps and no longer improving: the best iterate stands
-        } else {
-          acted = false;  // at the caps: keep iterating a while before giving up
-        }
-        if (acted) {
-          const double kept = best_rank.joint_max;
-          const bool kept_within = best_rank.within_surface;
-          restart();
-          best_rank = Rank{kept_within, kept};  // the best iterate so far stays the one to beat
-        }
-      }
+      if (next == Next::step_after_change) restart_keeping_best();
       const Eigen::MatrixX3d before = current.V;
-      stats.energy = global_step(current, placed, alpha, beta, stats.timings);
+      stats.energy = global_step(current, placed, alpha_, beta_, stats.timings);
       stats.solver_iterations = system_->solver_iterations();
       accelerate(before, current);
       band_->project(current.V);
@@ -220,12 +130,12 @@ class Loop {
     }
 
     // The iteration budget ran out during a merge attempt: the last count that met ε stands.
-    if (attempt_open()) best = std::move(merge_->met), best_iteration = merge_->met_iteration;
-    result.panels = std::move(best);
-    result.result_iteration = best_iteration;
+    if (attempt_open()) best_ = std::move(merge_->met), best_iteration_ = merge_->met_iteration;
+    result.panels = std::move(best_);
+    result.result_iteration = best_iteration_;
     result.seconds_total = seconds_since(start);
-    result.custom_panels = custom_count;
-    result.class_types = static_cast<int>(result.panels.types.size()) - custom_count;
+    result.custom_panels = custom_count_;
+    result.class_types = static_cast<int>(result.panels.types.size()) - custom_count_;
     finish_result(result);
     return result;
   }
@@ -248,6 +158,109 @@ class Loop {
     double merit = 0.0;           // Σ D + the band's excess: the energy the acceleration must not raise
     bool within_surface = true;   // every vertex and panel corner within the surface tolerance
   };
+
+  // What follows an evaluated iterate: a global step; a global step after the classes changed (the
+  // acceleration and the stall count start afresh, the best iterate stays the one to beat); a new
+  // start from a saved state without a step (a merge attempt); or the end of the run.
+  enum class Next { step, step_after_change, restart, stop };
+
+  // The local step, with the acceleration's safeguard: an accelerated iterate that raised the
+  // energy is replaced by the plain step's. Fills the iteration's figures.
+  Evaluation evaluate_safeguarded(Mesh& current, IterationStats& stats) {
+    Evaluation now = evaluate(current, stats.timings);
+    if (was_accelerated_ && now.merit > last_merit_) {
+      current.V = plain_step_;
+      now = evaluate(current, stats.timings);
+      was_accelerated_ = false;
+    }
+    stats.accelerated = was_accelerated_;
+    last_merit_ = now.merit;
+    stats.types = static_cast<int>(now.panels.types.size());
+    stats.max_joint_dev = now.joints.max * diagonal_;
+    stats.mean_joint_dev = now.joints.mean * diagonal_;
+    stats.surface_dev_max = band_->max_vertex_distance() * diagonal_;
+    return now;
+  }
+
+  // Keeps `panels` as the best iterate when they rank better (moved, not copied: #F × 9 corners per
+  // iteration); returns the panels the global step should target.
+  const Panelization& keep_if_best(Panelization& panels, const Rank& rank, int iteration) {
+    if (!rank.better_than(best_rank_) && !best_.types.empty()) return panels;
+    best_rank_ = rank;
+    best_ = std::move(panels);
+    best_iteration_ = iteration;
+    return best_;
+  }
+
+  // ε holds. Merging: try one class fewer, from here. The classes grew one at a time where joints
+  // stalled, and the surface has moved since: some are no longer needed.
+  Next after_met(Mesh& current, int iteration) {
+    if (merge_) merge_->attempt_open = false;
+    if (!may_merge()) return Next::stop;
+    if (growth_iterations_ == 0) growth_iterations_ = iteration;
+    save_merge_point(current, best_, best_iteration_);
+    if (!try_next_merge(current, iteration)) {
+      best_ = std::move(merge_->met);
+      return Next::stop;
+    }
+    return Next::restart;
+  }
+
+  // ε does not hold: step on while the iterates progress by 1 %; on a stall, a merge attempt gives
+  // way to the next candidate and growth adds a custom panel or a class where the worst joint is.
+  Next after_not_met(const Evaluation& now, Mesh& current, int iteration) {
+    const double progress = now.within_surface ? now.joints.max : now.joints.max + 1.0;  // the band comes first
+    if (progress < best_since_change_ * 0.99) {
+      best_since_change_ = progress;
+      since_progress_ = 0;
+      return Next::step;
+    }
+    if (++since_progress_ < options_.stall_iterations) return Next::step;
+    if (!attempt_open()) return grow_after_stall(now.joints);
+    // The attempt with one class fewer stalled short of ε: back to the last count that met it, and
+    // try removing the next class in line, until the candidates or the budget run out.
+    if (try_next_merge(current, iteration)) return Next::restart;
+    best_ = std::move(merge_->met);
+    best_iteration_ = merge_->met_iteration;
+    merge_->attempt_open = false;
+    return Next::stop;
+  }
+
+  // Growth stalled: custom panels first (each spares the classes its misfit and costs only
+  // itself), then a class; at the caps, a while longer before the best iterate stands.
+  Next grow_after_stall(const JointDeviations& joints) {
+    const int e = joints.worst_edge;
+    const int a = topology_.edge_faces(e, 0), b = topology_.edge_faces(e, 1);
+    const auto& distance = classes_.distance_of_face();
+    const int worst = (b >= 0 && distance[b] > distance[a]) ? b : a;
+    if (custom_count_ < custom_budget_) {
+      custom_count_ += mark_custom_faces(worst, std::max(1, custom_budget_ / 10), custom_budget_ - custom_count_, is_custom_);
+      classes_.set_custom_faces(is_custom_);
+      return Next::step_after_change;
+    }
+    if (options_.mode == RationalizeMode::incremental && classes_.type_count() < options_.max_types) {
+      add_classes(worst, joints);
+      classes_.run_kmeans(3);
+      alpha_ = std::max(alpha_ * options_.weight_decay, options_.alpha * options_.min_weight_share);
+      beta_ = std::max(beta_ * options_.weight_decay, options_.beta * options_.min_weight_share);
+      return Next::step_after_change;
+    }
+    return since_progress_ >= 3 * options_.stall_iterations ? Next::stop : Next::step;
+  }
+
+  // After a change of classes the loop's map changes: the acceleration starts afresh.
+  void restart() {
+    best_rank_ = Rank{};
+    best_since_change_ = std::numeric_limits<double>::infinity();
+    since_progress_ = 0;
+    anderson_.reset();
+    last_merit_ = std::numeric_limits<double>::infinity();
+  }
+  void restart_keeping_best() {
+    const Rank kept = best_rank_;
+    restart();
+    best_rank_ = kept;
+  }
 
   Evaluation evaluate(const Mesh& current, IterationTimings& timings) {
     auto t = Clock::now();
@@ -318,8 +331,8 @@ class Loop {
   // classes come early by cost.
   static constexpr int kMinMergeIterations = 50;
 
-  bool may_merge(int custom_budget) const {
-    return options_.merge_types && options_.mode == RationalizeMode::incremental && custom_budget == 0 &&
+  bool may_merge() const {
+    return options_.merge_types && options_.mode == RationalizeMode::incremental && custom_budget_ == 0 &&
            classes_.type_count() >= 2;
   }
 
@@ -554,6 +567,16 @@ class Loop {
   double last_merit_ = std::numeric_limits<double>::infinity();
   std::unique_ptr<MergePoint> merge_;  // set once ε has been met and classes are being merged
   int growth_iterations_ = 0;          // the iteration that first met ε
+  // The run's progress: the best iterate and how it ranks, the stall count, the weights as they decay
+  // with growth, and the custom panels.
+  Panelization best_;
+  int best_iteration_ = 0;
+  Rank best_rank_;
+  double best_since_change_ = std::numeric_limits<double>::infinity();
+  int since_progress_ = 0;
+  double alpha_ = 0.0, beta_ = 0.0;
+  std::vector<char> is_custom_;
+  int custom_budget_ = 0, custom_count_ = 0;
   std::vector<int> boundary_vertices_;
   std::vector<int> foot_face_;         // per face: the reference face of its last closest point
   Eigen::MatrixX3d foot_point_;        // …and that point (at first the face's own centroid)
