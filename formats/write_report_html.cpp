@@ -15,27 +15,14 @@
 #include "formats/atomic_output.h"
 #include "formats/internal/export_colours.h"
 #include "formats/internal/number_text.h"
+#include "formats/internal/xml_text.h"
 
 namespace tessella {
 namespace {
 
 using internal::fixed;
 
-std::string escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escape(const std::string& text) { return internal::xml_escape(text); }
 
 
 // Round-trip-enough digits for data-value attributes that tests and tools read back.

@@ -25,23 +25,24 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// Messages name the options' fields: the CLI checks its flags (and names them) before calling.
 void check_options(const Mesh& input, const RationalizeOptions& o) {
   const int faces = static_cast<int>(input.F.rows());
   if (o.types < 1 || o.types > faces)
-    throw InvalidInput("--types " + std::to_string(o.types) + " must be between 1 and the face count " + std::to_string(faces));
+    throw InvalidInput("RationalizeOptions::types " + std::to_string(o.types) + " must be between 1 and the face count " + std::to_string(faces));
   if (o.max_types < 1 || o.max_types > faces)
-    throw InvalidInput("--max-types " + std::to_string(o.max_types) + " must be between 1 and the face count " +
+    throw InvalidInput("RationalizeOptions::max_types " + std::to_string(o.max_types) + " must be between 1 and the face count " +
                        std::to_string(faces));
   if (o.mode == RationalizeMode::incremental && o.max_types < o.types)
-    throw InvalidInput("--max-types " + std::to_string(o.max_types) + " is below --types " + std::to_string(o.types));
+    throw InvalidInput("RationalizeOptions::max_types " + std::to_string(o.max_types) + " is below types " + std::to_string(o.types));
   if (!(o.tolerance.value > 0)) throw InvalidInput("the tolerance must be positive");
   // Written so that NaN fails every test.
-  if (!(o.fairness >= 0 && o.fairness <= 1)) throw InvalidInput("--fairness must be between 0 and 1");
-  if (!(o.custom_share >= 0 && o.custom_share < 1)) throw InvalidInput("--custom-share must be in [0, 1)");
+  if (!(o.fairness >= 0 && o.fairness <= 1)) throw InvalidInput("RationalizeOptions::fairness must be between 0 and 1");
+  if (!(o.custom_share >= 0 && o.custom_share < 1)) throw InvalidInput("RationalizeOptions::custom_share must be in [0, 1)");
   if (!(o.alpha >= 0) || !(o.beta >= 0) || !std::isfinite(o.alpha) || !std::isfinite(o.beta))
-    throw InvalidInput("--alpha and --beta must be finite numbers >= 0");
+    throw InvalidInput("RationalizeOptions::alpha and beta must be finite numbers >= 0");
   if (!(o.merge_budget >= 0) || !std::isfinite(o.merge_budget))
-    throw InvalidInput("--merge-budget must be a finite number >= 0");
+    throw InvalidInput("RationalizeOptions::merge_budget must be a finite number >= 0");
   if (!(o.surface_tolerance.value >= 0) || !std::isfinite(o.surface_tolerance.value))
     throw InvalidInput("the surface tolerance must be a finite length >= 0");
   if (o.anderson_depth < 0 || o.anderson_depth > 50) throw InvalidInput("the Anderson depth must be between 0 and 50");

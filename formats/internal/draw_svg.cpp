@@ -3,6 +3,8 @@
 #include <charconv>
 #include <string_view>
 
+#include "formats/internal/xml_text.h"
+
 namespace tessella::internal {
 
 namespace {
@@ -21,28 +23,18 @@ void append_num(std::string& out, double value) {
     out.append(digits);
 }
 
+// The draw model's "%%d" (DXF's degree code) as the degree sign, then XML-escaped.
 std::string escaped(const std::string& text) {
   std::string out;
   for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
     if (text.compare(i, 3, "%%d") == 0) {
       out += "\xC2\xB0";  // the degree sign, UTF-8
       i += 2;
-    } else if (c == '&') {
-      out += "&amp;";
-    } else if (c == '<') {
-      out += "&lt;";
-    } else if (c == '>') {
-      out += "&gt;";
-    } else if (c == '"') {
-      out += "&quot;";
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += ' ';  // control characters are not allowed in XML 1.0
     } else {
-      out += c;
+      out += text[i];
     }
   }
-  return out;
+  return xml_escape(out);
 }
 
 const std::string& colour_of(DrawLayer layer, const SvgColours& colours) {
