@@ -34,6 +34,7 @@ RationalizeOptions to_options(const RationalizeCommandOptions& o, const Toleranc
   r.custom_share = o.custom_share;
   r.minimize_types = o.min_types;
   r.merge_types = !o.no_merge;
+  r.start_from_design_classes = !o.no_design_classes;
   r.merge_budget = o.merge_budget;
   r.accelerate = o.accel;
   r.crease_angle_deg = o.crease_angle;
@@ -76,6 +77,7 @@ std::string options_json(const RationalizeCommandOptions& o) {
   nlohmann::ordered_json j = {{"command", "rationalize"}, {"tolerance", o.tolerance},   {"mode", o.mode},
                               {"types", o.types},          {"max_types", o.max_types},   {"min_types", o.min_types},
                               {"merge_types", !o.no_merge}, {"merge_budget", o.merge_budget},
+                              {"design_classes", !o.no_design_classes},
                               {"allow_mirror", !o.no_mirror}, {"custom_share", o.custom_share},
                               {"fairness", o.fairness},    {"alpha", o.alpha},           {"beta", o.beta},
                               {"max_iterations", o.max_iterations}, {"stall_iterations", o.stall_iterations}, {"weights", o.weights}, {"fair", o.fair},
@@ -101,6 +103,9 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
   command.add_flag("--min-types", o.min_types, "search for the least class count that meets ε");
   command.add_flag("--no-merge", o.no_merge,
                    "incremental: keep every class added, without trying to merge classes once ε is met");
+  command.add_flag("--no-design-classes", o.no_design_classes,
+                   "incremental: grow from one class even when the input's own triangles repeat (by default such a "
+                   "design starts from the classes its unmoved triangles need)");
   add_number_option(command, "--merge-budget", o.merge_budget,
                     "merging may take this many times the iterations growth took (more: fewer classes, slower)",
                     {.min = 0.0})
@@ -203,6 +208,7 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   info.iterations = result.iterations;
   info.seconds_total = result.seconds_total;
   info.result_iteration = result.result_iteration;
+  info.design_classes = result.design_classes;
   info.max_joint_dev = result.max_joint_dev;
   info.mean_joint_dev = result.mean_joint_dev;
   // With --fair the deviation is measured to the faired start, projected onto the input (on_surface).
@@ -231,6 +237,9 @@ std::string rationalize_summary_line(const RationalizeResult& r, const std::stri
                 verdict.c_str(), r.class_types, r.custom_panels, r.max_joint_dev, r.max_joint_dev * pct,
                 r.tolerance_absolute, r.tolerance_absolute * pct, r.corner_dev.mean * pct, r.corner_dev.rms * pct,
                 r.surface_dev_max, r.surface_dev_max * pct, surface, r.iterations, r.seconds_total, output.c_str());
+  if (r.design_classes > 0)
+    return std::string(line) + " (merged from the " + std::to_string(r.design_classes) +
+           " classes in which the input's own triangles already met ε)";
   return line;
 }
 
@@ -253,7 +262,8 @@ std::string rationalize_summary_json(const RationalizeResult& r, const std::stri
                               {"alpha", r.alpha_used},
                               {"beta", r.beta_used},
                               {"iterations", r.iterations},
-                              {"seconds", r.seconds_total}};
+                              {"seconds", r.seconds_total},
+                              {"design_classes", r.design_classes}};
   return j.dump();
 }
 

@@ -17,6 +17,7 @@ struct RationalizeCommandOptions {
   int max_types = 0;  ///< 0: a quarter of the panels, at least 64
   bool min_types = false;
   bool no_merge = false;  ///< keep every class the incremental growth added
+  bool no_design_classes = false;  ///< grow from one class even when the input's triangles repeat
   double merge_budget = 1.0;  ///< merging's iterations as a multiple of growth's
   bool no_mirror = false;
   double custom_share = 0.0;

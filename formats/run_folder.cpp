@@ -242,6 +242,7 @@ void write_run_folder(const std::string& folder, const RunFolder& run) {
                     {"mean_joint_dev", info.mean_joint_dev}};
   json["status"]["met_joint_tolerance"] = info.met_joint_tolerance;
   json["status"]["met_surface_tolerance"] = info.met_surface_tolerance;
+  if (info.design_classes > 0) json["status"]["design_classes"] = info.design_classes;
   json["surface_dev"] = {{"max", info.surface_dev_max}, {"mean", info.surface_dev_mean},
                          {"boundary_max", info.boundary_dev_max}};
   json["surface_tolerance"] = info.surface_tolerance.value > 0
@@ -498,6 +499,10 @@ RunFolder read_run_folder(const std::string& folder) {
                   " is not an entry of the history (" + std::to_string(info.history.size()) + " entries)");
     info.max_joint_dev = reader.real(status, "max_joint_dev", "status.");
     info.mean_joint_dev = reader.real(status, "mean_joint_dev", "status.");
+  }
+  if (status.is_object() && status.contains("design_classes")) {
+    info.design_classes = reader.int_value(status, "design_classes", "status.");
+    if (info.design_classes < 0) reader.fail("status.design_classes must not be negative");
   }
   if (json.contains("surface_dev")) {
     info.surface_dev_max = reader.real(json["surface_dev"], "max", "surface_dev.");

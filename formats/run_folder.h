@@ -22,6 +22,7 @@ struct RunInfo {
   int iterations = 0;
   double seconds_total = 0.0;
   int result_iteration = 0;         ///< the history entry whose panels the folder holds (0: unknown)
+  int design_classes = 0;           ///< the unmoved input met ε with this many classes and the run merged from them (0: grew from one)
   double max_joint_dev = 0.0;       ///< of the panels in the folder, model units
   double mean_joint_dev = 0.0;
   double surface_dev_max = 0.0;     ///< optimized surface to the input, model units

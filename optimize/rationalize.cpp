@@ -13,6 +13,7 @@
 #include "core/errors.h"
 #include "optimize/cluster_triangles.h"
 #include "optimize/internal/anderson.h"
+#include "optimize/internal/design_classes.h"
 #include "optimize/internal/poisson_system.h"
 #include "optimize/internal/feature_curves.h"
 #include "optimize/internal/surface_band.h"
@@ -90,12 +91,28 @@ class Loop {
       foot_point_.row(f) = face_corners(reference_, f).colwise().mean();
   }
 
+  // Distinct triangle shapes of the input on a grid of ε/4: how much the design repeats itself.
+  int distinct_shapes() const { return internal::distinct_shape_count(reference_, 0.25 * epsilon_); }
+
+  // Starts run() from the unmoved input's own classes when they meet ε with at most `max_classes`;
+  // merging then removes what moving the surface allows. Returns that count, or 0 (no change).
+  int start_from_design(int max_classes) {
+    CongruenceClasses probe(options_.allow_mirror);
+    const int count = internal::cluster_unmoved_to_tolerance(probe, reference_, topology_, epsilon_, max_classes);
+    if (count == 0) return 0;
+    classes_ = std::move(probe);
+    started_from_design_ = true;
+    // Merging's budget: the iterations growth would have spent reaching this count.
+    merge_budget_base_ = count * (options_.stall_iterations + 1);
+    return count;
+  }
+
   RationalizeResult run() {
     const auto start = Clock::now();
     const int face_count = static_cast<int>(reference_.F.rows());
     Mesh current = reference_;
     classes_.set_surface(current);
-    classes_.grow_to(options_.types, 50);
+    if (!started_from_design_) classes_.grow_to(options_.types, 50);
     is_custom_.assign(face_count, 0);
     custom_budget_ = static_cast<int>(std::floor(options_.custom_share * face_count));
     alpha_ = options_.alpha;
@@ -199,6 +216,7 @@ class Loop {
     if (merge_) merge_->attempt_open = false;
     if (!may_merge()) return Next::stop;
     if (growth_iterations_ == 0) growth_iterations_ = iteration;
+    if (merge_budget_base_ == 0) merge_budget_base_ = iteration;
     save_merge_point(current, best_, best_iteration_);
     if (!try_next_merge(current, iteration)) {
       best_ = std::move(merge_->met);
@@ -353,7 +371,7 @@ class Loop {
   bool try_next_merge(Mesh& current, int iteration) {
     MergePoint& m = *merge_;
     if (m.tried >= static_cast<int>(m.candidates.size())) return false;
-    const double budget = std::max<double>(kMinMergeIterations, options_.merge_budget * growth_iterations_);
+    const double budget = std::max<double>(kMinMergeIterations, options_.merge_budget * merge_budget_base_);
     if (iteration - growth_iterations_ >= budget) return false;
     const int k = m.candidates[m.tried++];
     classes_ = m.classes.copy();
@@ -568,6 +586,8 @@ class Loop {
   double last_merit_ = std::numeric_limits<double>::infinity();
   std::unique_ptr<MergePoint> merge_;  // set once ε has been met and classes are being merged
   int growth_iterations_ = 0;          // the iteration that first met ε
+  int merge_budget_base_ = 0;          // merging may take merge_budget × this many iterations
+  bool started_from_design_ = false;   // classes_ came from the unmoved input (start_from_design)
   // The run's progress: the best iterate and how it ranks, the stall count, the weights as they decay
   // with growth, and the custom panels.
   Panelization best_;
@@ -585,10 +605,42 @@ class Loop {
 
 }  // namespace
 
+namespace {
+
+// The loop from one class, or, when the design repeats its own triangles, the better of merging
+// from the unmoved input's classes and growth capped below that count: a symmetric roof whose
+// triangles already repeat within ε should not come back with more classes than it went in with.
+RationalizeResult run_from_best_start(const Mesh& input, const Topology& topology, const RationalizeOptions& options) {
+  const int faces = static_cast<int>(input.F.rows());
+  const bool may_start_from_design =
+      options.start_from_design_classes && options.mode == RationalizeMode::incremental && options.types == 1;
+  if (!may_start_from_design || faces < 12) return Loop(input, topology, options).run();
+  // Only a design whose shapes repeat six times over on average is worth the search (on the shared
+  // shells, Neumünster repeats 4×, Aquadom 3×, the domes, tori and hypar shells 7–100×): below that
+  // the unmoved classes lose to growth and cost time to find.
+  Loop from_design(input, topology, options);
+  const int distinct = from_design.distinct_shapes();
+  if (distinct > faces / 6) return Loop(input, topology, options).run();
+  const int design_classes = from_design.start_from_design(std::min(options.max_types, 2 * distinct));
+  if (design_classes == 0) return Loop(input, topology, options).run();
+  RationalizeResult merged = from_design.run();
+  merged.design_classes = design_classes;
+  if (!merged.met_tolerance) return Loop(input, topology, options).run();
+  if (merged.class_types <= 1) return merged;
+  RationalizeOptions capped = options;
+  capped.max_types = merged.class_types - 1;
+  RationalizeResult grown = Loop(input, topology, capped).run();
+  RationalizeResult& kept = grown.met_tolerance ? grown : merged;
+  kept.seconds_total = merged.seconds_total + grown.seconds_total;
+  return std::move(kept);
+}
+
+}  // namespace
+
 RationalizeResult rationalize(const Mesh& input, const Topology& topology, const RationalizeOptions& requested) {
   check_options(input, requested);
   RationalizeOptions options = requested;
-  RationalizeResult result = Loop(input, topology, options).run();
+  RationalizeResult result = run_from_best_start(input, topology, options);
   if (result.folded_faces > 0)
     result.warnings.push_back(std::to_string(result.folded_faces) +
                               " faces turned over against the input (their panels would overlap): surface tolerance not met");

@@ -81,6 +81,11 @@ struct RationalizeOptions {
   /// the loop's energy. Off by default: measured on the roofs and shells it ended with more classes
   /// and more time than the plain alternation (README, Real tolerances; docs/design.md §3.4).
   bool accelerate = false;
+  /// Incremental runs from one class: when the input's own triangles repeat (a design drawn with
+  /// symmetry or repeated bays), first cluster the unmoved input; if that meets ε with few classes,
+  /// merge from there, and keep the plain loop's result only when it needs fewer classes
+  /// (docs/design.md §3.5).
+  bool start_from_design_classes = true;
   int anderson_depth = 5;                 ///< residuals kept by the acceleration
   std::function<void(const IterationStats&)> on_iteration = {};  ///< progress; called once per iteration
 };
@@ -111,6 +116,9 @@ struct RationalizeResult {
   int result_iteration = 0;
   double alpha_used = 0.0, beta_used = 0.0;  ///< the proximity weights of the returned run
   int class_types = 0;                 ///< types that are congruence classes (the rest are custom)
+  /// The class count at which the unmoved input already met ε, when the returned run started from
+  /// those classes; 0 when it grew from one class.
+  int design_classes = 0;
   std::vector<std::string> warnings;
 };
 

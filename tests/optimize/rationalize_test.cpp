@@ -65,8 +65,12 @@ TEST(Rationalize, merging_classes_after_growth_meets_epsilon_with_no_more_classe
 TEST(Rationalize, a_larger_merge_budget_never_ends_with_more_classes) {
   const Mesh mesh = make_example("dome");
   const Topology topology = build_topology(mesh);
-  const RationalizeResult one = rationalize(mesh, topology, {.tolerance = {0.002, true}, .merge_budget = 1.0});
-  const RationalizeResult three = rationalize(mesh, topology, {.tolerance = {0.002, true}, .merge_budget = 3.0});
+  // Growth from one class (the dome's own classes would start the runs elsewhere, DesignClasses).
+  RationalizeOptions options{.tolerance = {0.002, true}, .merge_budget = 1.0};
+  options.start_from_design_classes = false;
+  const RationalizeResult one = rationalize(mesh, topology, options);
+  options.merge_budget = 3.0;
+  const RationalizeResult three = rationalize(mesh, topology, options);
   ASSERT_TRUE(one.met_tolerance);
   ASSERT_TRUE(three.met_tolerance);
   EXPECT_LE(three.class_types, one.class_types);
