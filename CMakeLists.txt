@@ -25,6 +25,27 @@ if(TESSELLA_SANITIZE)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
+# The Python module (python/, issue 18) links the same static libraries into a shared object,
+# which needs position-independent code in all of them. Off with the sanitizers: an ASan-built
+# module cannot be loaded by an interpreter that is not.
+if(TESSELLA_SANITIZE)
+  set(tessella_python_default OFF)
+else()
+  set(tessella_python_default ON)
+endif()
+option(TESSELLA_PYTHON "Build the Python module tessella (pybind11)" ${tessella_python_default})
+if(TESSELLA_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  # Debian's python3-numpy, -pytest and pybind11 are installed for /usr/bin/python3 only; another
+  # python3 first on PATH would build a module none of them can import.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(Ceres REQUIRED)
@@ -90,6 +111,9 @@ target_link_libraries(tessella PRIVATE tessella_cli CLI11::CLI11)
 set_target_properties(tessella PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 enable_testing()
+if(TESSELLA_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(tests)
 add_subdirectory(bench)
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -1,12 +1,6 @@
 #include "cli/fabricate_command.h"
 
-#include <cctype>
-#include <cstdlib>
-#include <ctime>
-#include <optional>
-#include <filesystem>
 #include <iostream>
-#include <tuple>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -15,212 +9,33 @@
 #include "cli/audit_lines.h"
 #include "cli/common.h"
 #include "core/errors.h"
-#include "fabricate/build_package.h"
-#include "fabricate/cutting_plan.h"
-#include "fabricate/key_plan.h"
 #include "formats/run_folder.h"
-#include "formats/read_project_file.h"
-#include "formats/write_drawing_set_pdf.h"
 #include "formats/write_package.h"
 
 namespace tessella {
 namespace {
 
-// "3210x6000mm" → {3210, 6000} mm; a unit on the second number applies to both.
-std::pair<double, double> parse_sheet_mm(const std::string& text) {
-  const size_t x = text.find_first_of("xX");
-  if (x == std::string::npos || x == 0 || x + 1 >= text.size())
-    throw InvalidInput("--sheet '" + text + "' must be WIDTHxHEIGHT, e.g. 3210x6000mm");
-  std::string width = text.substr(0, x), height = text.substr(x + 1);
-  size_t unit = height.size();
-  while (unit > 0 && std::isalpha(static_cast<unsigned char>(height[unit - 1]))) --unit;
-  if (!width.empty() && std::isdigit(static_cast<unsigned char>(width.back()))) width += height.substr(unit);
-  const double w = parse_length_mm(width), h = parse_length_mm(height);
-  if (!(w > 0) || !(h > 0)) throw InvalidInput("--sheet '" + text + "' must have positive sides");
-  return {w, h};
-}
-
-double parse_positive_mm(const std::string& text, const char* flag, bool allow_zero) {
-  double mm = 0;
-  try {
-    mm = parse_length_mm(text);
-  } catch (const InvalidInput& error) {
-    throw InvalidInput(std::string(flag) + ": " + error.what());
-  }
-  if (!(mm > 0) && !(allow_zero && mm == 0))
-    throw InvalidInput(std::string(flag) + " '" + text + "' must be " + (allow_zero ? "non-negative" : "positive"));
-  return mm;
-}
-
-// "60x120mm" → {60, 120}: a member's width (across the surface) and depth (along its normal).
-std::pair<double, double> parse_member_section_mm(const std::string& text) {
-  try {
-    return parse_sheet_mm(text);
-  } catch (const InvalidInput&) {
-    throw InvalidInput("--member-section '" + text + "' must be WIDTHxDEPTH with positive sides, e.g. 60x120mm");
-  }
-}
-
-// The run's options say whether panels may be turned over (`--no-mirror` of rationalize).
-bool run_allows_mirror(const std::string& options_json) {
-  const nlohmann::json options = nlohmann::json::parse(options_json, nullptr, false);
-  if (!options.is_object()) return true;
-  if (options.contains("no_mirror") && options["no_mirror"].is_boolean()) return !options["no_mirror"].get<bool>();
-  if (options.contains("allow_mirror") && options["allow_mirror"].is_boolean())
-    return options["allow_mirror"].get<bool>();
-  return true;
-}
-
-
-SheetSize parse_sheet_size(const std::string& text) {
-  std::string upper;
-  for (const char c : text) upper += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  if (upper == "A0") return SheetSize::a0;
-  if (upper == "A1") return SheetSize::a1;
-  if (upper == "A2") return SheetSize::a2;
-  if (upper == "A3") return SheetSize::a3;
-  throw InvalidInput("--sheet-size '" + text + "' must be A0, A1, A2 or A3");
-}
-
-// The issue date: the option, else the project file's, else SOURCE_DATE_EPOCH's (reproducible
-// builds), else today's in UTC — so reruns on one day, or with either set, give the same bytes.
-std::string resolve_date(const std::string& option, const std::optional<std::string>& from_file) {
-  if (!option.empty()) {
-    if (!is_iso_date(option)) throw InvalidInput("--date '" + option + "' must be YYYY-MM-DD");
-    return option;
-  }
-  if (from_file) return *from_file;
-  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch && *epoch) {
-    char* end = nullptr;
-    const long long seconds = std::strtoll(epoch, &end, 10);
-    if (*end != '\0') throw InvalidInput(std::string("SOURCE_DATE_EPOCH '") + epoch + "' must be an integer");
-    return iso_date_of_epoch(seconds);
-  }
-  return iso_date_of_epoch(static_cast<long long>(std::time(nullptr)));
-}
-
-void apply_title_block(const FabricateOptions& options, JobInfo& job) {
-  ProjectFile file;
-  if (!options.project_file.empty()) file = read_project_file(options.project_file);
-  const auto pick = [](const std::string& option, const std::optional<std::string>& from_file,
-                       const std::string& fallback) {
-    return !option.empty() ? option : from_file ? *from_file : fallback;
-  };
-  job.project_name = options.project != "tessella" ? options.project : file.project.value_or(options.project);
-  job.client = pick(options.client, file.client, "");
-  job.revision = pick(options.revision, file.revision, "A");
-  job.drawn_by = pick(options.drawn_by, file.drawn_by, "");
-  job.checked_by = pick(options.checked_by, file.checked_by, "");
-  job.drawing_prefix = pick(options.drawing_prefix, file.drawing_prefix, "TS");
-  job.glass_makeup = pick(options.glass_makeup, file.glass_makeup, "");
-  job.issue_date = resolve_date(options.date, file.date);
-  // Title-block text goes into DXF group values, SVG, PDF and the schedule: one line each.
-  for (const auto& [what, text] : {std::pair<const char*, const std::string&>{"--project", job.project_name},
-                                   {"--client", job.client}, {"--revision", job.revision},
-                                   {"--drawn-by", job.drawn_by}, {"--checked-by", job.checked_by},
-                                   {"--drawing-prefix", job.drawing_prefix}, {"--glass-makeup", job.glass_makeup}})
-    for (const char c : text)
-      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-        throw InvalidInput(std::string(what) + " must be one line of text without control characters");
-}
-
-// Reproducible builds' convention (reproducible-builds.org): SOURCE_DATE_EPOCH, when set, is the
-// time stamp to write; otherwise a fixed epoch, never the clock, so reruns give the same bytes.
-std::int64_t source_date_epoch() {
-  const char* text = std::getenv("SOURCE_DATE_EPOCH");
-  if (text == nullptr || *text == '\0') return 0;
-  char* end = nullptr;
-  const long long seconds = std::strtoll(text, &end, 10);
-  if (*end != '\0' || seconds < 0)
-    throw InvalidInput(std::string("SOURCE_DATE_EPOCH '") + text + "' must be a non-negative whole number of seconds");
-  return seconds;
-}
-
-JobInfo parse_job(const FabricateOptions& options, double& member_tolerance_mm) {
+FabricationPlan parse_job(const FabricateOptions& options) {
   if (options.output.empty()) throw InvalidInput("fabricate: give an output folder with -o");
-  if (options.dxf_version != "r2000" && options.dxf_version != "r12")
-    throw InvalidInput("--dxf-version '" + options.dxf_version + "' must be r2000 or r12");
-  JobInfo job;
-  job.joint_width_mm = parse_positive_mm(options.joint, "--joint", true);
-  job.kerf_mm = parse_positive_mm(options.kerf, "--kerf", true);
-  job.glass_thickness_mm = parse_positive_mm(options.glass_thickness, "--glass-thickness", false);
-  std::tie(job.sheet_width_mm, job.sheet_height_mm) = parse_sheet_mm(options.sheet);
-  member_tolerance_mm = parse_positive_mm(options.member_tolerance, "--member-tolerance", true);
-  parse_member_section_mm(options.member_section);
-  source_date_epoch();
-  job.project_name = options.project;
-  job.tool_version = TESSELLA_VERSION;
-  parse_sheet_size(options.sheet_size);
-  parse_positive_mm(options.sheet_trim, "--sheet-trim", true);
-  if (options.zone_size < 1) throw InvalidInput("--zone-size must be at least 1");
-  apply_title_block(options, job);
+  FabricationPlan plan = plan_fabrication(options);
   check_output_folder(options.output);
-  return job;
+  return plan;
 }
 
 }  // namespace
 
-void check_fabricate_options(const FabricateOptions& options) {
-  double member_tolerance_mm = 0;
-  parse_job(options, member_tolerance_mm);
-}
+void check_fabricate_options(const FabricateOptions& options) { parse_job(options); }
 
 FabricateResult run_fabricate(const FabricateOptions& options) {
   if (options.run_folder.empty()) throw InvalidInput("fabricate: give a RUN folder");
-  double member_tolerance_mm = 0;
-  JobInfo job = parse_job(options, member_tolerance_mm);
+  const FabricationPlan plan = parse_job(options);
   ThreadLimit threads(options.threads);
 
-  RunFolder run = read_run_folder(options.run_folder);
-  const RunInfo& info = run.info;
-  const Tolerance tolerance = options.tolerance.empty() ? info.tolerance : parse_tolerance(options.tolerance, info.units);
-  // Drawings, schedule and report name the input by its file name (its SHA-256 identifies it), so
-  // that they are byte-identical whatever path or working directory it was given from;
-  // rationalization.json keeps the path as given.
-  job.input_path = std::filesystem::path(info.input_path).filename().string();
-  job.input_sha256 = info.input_sha256;
-  job.units = info.units;
-
-  const bool allow_mirror = run_allows_mirror(info.options_json);
-  job.allow_mirror = allow_mirror;
+  const RunFolder run = read_run_folder(options.run_folder);
   FabricateResult result;
-  const double joint_min_mm = options.joint_min.empty() ? -1.0 : parse_positive_mm(options.joint_min, "--joint-min", true);
-  const double joint_max_mm = options.joint_max.empty() ? -1.0 : parse_positive_mm(options.joint_max, "--joint-max", false);
-  result.package = build_package(run.panelization,
-                                 {.tolerance = tolerance,
-                                  .diagonal = info.input_diagonal,
-                                  .member_tolerance_mm = member_tolerance_mm,
-                                  .allow_mirror = allow_mirror,
-                                  .surface_dev_max = std::max(info.surface_dev_max, info.boundary_dev_max),
-                                  .surface_dev_mean = info.surface_dev_mean,
-                                  .surface_tolerance = info.surface_tolerance.value > 0
-                                                           ? info.surface_tolerance.absolute(info.input_diagonal)
-                                                           : 0.0,
-                                  .joint_min_mm = joint_min_mm,
-                                  .joint_max_mm = joint_max_mm,
-                                  .max_zone_panels = options.zone_size,
-                                  .job = job});
-  Package& package = result.package;
-  package.vertex_surface_dev = info.vertex_surface_dev;
-  package.sweep = info.sweep;
-  package.history = info.history;
-  package.result_iteration = info.result_iteration;
-  result.pass = package.audit.pass;
-
-  const auto [member_width_mm, member_depth_mm] = parse_member_section_mm(options.member_section);
-  const SheetSize sheet_size = parse_sheet_size(options.sheet_size);
-  const auto area = drawing_area_mm(sheet_size);
-  const PackageLayouts layouts{
-      .cutting_plan = cutting_plan(package, {.edge_margin_mm = parse_positive_mm(options.sheet_trim, "--sheet-trim", true)}),
-      .key_plan = key_plan(package, {.area_width_mm = area[0], .area_height_mm = area[1]})};
-  write_package(options.output, package, info, layouts,
-                {.dxf_version = options.dxf_version == "r12" ? DxfVersion::r12 : DxfVersion::r2000,
-                 .gpu_instancing = options.gpu_instancing,
-                 .ifc = options.ifc,
-                 .member_width_mm = member_width_mm,
-                 .member_depth_mm = member_depth_mm,
-                 .timestamp_unix = source_date_epoch(),
-                 .sheet_size = sheet_size});
+  result.package = package_of_run(run, options, plan);
+  result.pass = result.package.audit.pass;
+  write_package(options.output, result.package, run.info, package_layouts(result.package, plan), plan.exports);
   return result;
 }
 

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "fabricate/package.h"
+#include "formats/fabrication_settings.h"
 
 namespace CLI {
 class App;
@@ -11,29 +12,11 @@ namespace tessella {
 
 /// `tessella fabricate RUN … -o PKG` (docs/design.md (first design §7)). Lengths as text with a unit ("12mm").
 /// Options shared with `tessella run` are added to a command by add_fabrication_flags.
-struct FabricateOptions {
+/// The settings live in the library (formats/fabrication_settings.h) so that the Python binding
+/// builds and writes a package exactly as this command does.
+struct FabricateOptions : FabricationSettings {
   std::string run_folder;
   std::string output;
-  std::string joint = "12mm";
-  std::string kerf = "3mm";
-  std::string sheet = "3210x6000mm";
-  std::string project = "tessella";
-  std::string glass_thickness = "10mm";
-  std::string dxf_version = "r2000";   ///< r2000 or r12
-  bool gpu_instancing = false;
-  bool ifc = true;                      ///< write assembly.ifc (`--no-ifc` skips it)
-  std::string member_section = "60x120mm";  ///< WIDTHxDEPTH of the members in assembly.ifc
-  std::string member_tolerance = "1mm";
-  std::string tolerance;                ///< empty: the run's own (rationalization.json)
-  std::string joint_min;                ///< glass-to-glass joint width allowed; empty: half the joint
-  std::string joint_max;                ///< …and at most; empty: one and a half times the joint
-  // Drawing set and title blocks; empty text: from the project file, or blank.
-  std::string sheet_size = "A1";        ///< A0, A1, A2 or A3 (landscape) for drawings/set.pdf
-  std::string project_file;             ///< JSON with title-block facts (read_project_file)
-  std::string client, revision, drawn_by, checked_by, drawing_prefix, glass_makeup;
-  std::string date;                     ///< YYYY-MM-DD; else the file's, SOURCE_DATE_EPOCH's or today's (UTC)
-  std::string sheet_trim = "0mm";       ///< clear border along stock-sheet edges
-  int zone_size = 100;                  ///< panels per installation zone
   int threads = 0;                      ///< TBB worker threads, 0: all cores; outputs do not depend on it
   bool quiet = false;
 };

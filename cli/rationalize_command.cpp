@@ -17,48 +17,6 @@
 namespace tessella {
 namespace {
 
-RationalizeOptions to_options(const RationalizeCommandOptions& o, const Tolerance& tolerance) {
-  RationalizeOptions r;
-  r.tolerance = tolerance;
-  r.mode = o.mode == "fixed" ? RationalizeMode::fixed : RationalizeMode::incremental;
-  r.types = o.types;
-  r.max_types = o.mode == "fixed" ? std::max(o.types, o.max_types) : o.max_types;
-  r.allow_mirror = !o.no_mirror;
-  r.fairness = o.fairness;
-  r.alpha = o.alpha;
-  r.beta = o.beta;
-  r.gradient_weights = o.weights == "cotangent" ? GradientWeights::cotangent : GradientWeights::uniform;
-  r.max_iterations = o.max_iterations;
-  r.stall_iterations = o.stall_iterations;
-  r.custom_share = o.custom_share;
-  r.minimize_types = o.min_types;
-  r.merge_types = !o.no_merge;
-  r.merge_budget = o.merge_budget;
-  r.accelerate = o.accel;
-  return r;
-}
-
-// "50mm", "none" or a sweep "20mm,50mm,100mm,none"; a value of 0 stands for none.
-std::vector<Tolerance> parse_surface_tolerances(const std::string& text, LengthUnit units) {
-  std::vector<Tolerance> bounds;
-  size_t begin = 0;
-  while (begin <= text.size()) {
-    const size_t comma = std::min(text.find(',', begin), text.size());
-    const std::string item = text.substr(begin, comma - begin);
-    if (item == "none") {
-      bounds.push_back({0.0, false});
-    } else {
-      try {
-        bounds.push_back(parse_tolerance(item, units));
-      } catch (const InvalidInput& error) {
-        throw InvalidInput("--surface-tolerance '" + text + "': " + error.what() + " (or give none)");
-      }
-    }
-    begin = comma + 1;
-  }
-  return bounds;
-}
-
 std::string sweep_line(const SweepRecord& r, LengthUnit units) {
   const double mm = metres_per_unit(units) * 1000.0;
   char line[256];
@@ -68,18 +26,6 @@ std::string sweep_line(const SweepRecord& r, LengthUnit units) {
                 bound, r.types, r.max_joint_dev * mm, r.surface_dev_max * mm, r.met_tolerance ? "met" : "NOT met",
                 r.iterations, r.seconds, r.kept ? "  (kept)" : "");
   return line;
-}
-
-std::string options_json(const RationalizeCommandOptions& o) {
-  nlohmann::ordered_json j = {{"command", "rationalize"}, {"tolerance", o.tolerance},   {"mode", o.mode},
-                              {"types", o.types},          {"max_types", o.max_types},   {"min_types", o.min_types},
-                              {"merge_types", !o.no_merge}, {"merge_budget", o.merge_budget},
-                              {"allow_mirror", !o.no_mirror}, {"custom_share", o.custom_share},
-                              {"fairness", o.fairness},    {"alpha", o.alpha},           {"beta", o.beta},
-                              {"max_iterations", o.max_iterations}, {"stall_iterations", o.stall_iterations}, {"weights", o.weights}, {"fair", o.fair},
-                              {"surface_tolerance", o.surface_tolerance}, {"accelerate", o.accel},
-                              {"units", o.common.units}};
-  return j.dump();
 }
 
 }  // namespace
@@ -134,21 +80,13 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   ThreadLimit threads(o.common.threads);
   LoadedInput input = load_input(o.input, o.common);
   const int faces = static_cast<int>(input.mesh.F.rows());
-  if (o.types > faces)
-    throw InvalidInput(o.input + ": --types " + std::to_string(o.types) + " must not exceed the face count " +
-                       std::to_string(faces));
-  if (o.mode == "incremental" && o.max_types > 0 && o.max_types < o.types)
-    throw InvalidInput("--max-types " + std::to_string(o.max_types) + " is below --types " + std::to_string(o.types));
+  RationalizeOptions options = rationalize_options(o, tolerance, faces, o.input);
 
   Mesh start = input.mesh;
   if (o.fair) {
     start = fair_skew(input.mesh, input.topology, {.on_surface = true}).surface;
     report(o.common, "fair: skew-faired the input before rationalizing");
   }
-  RationalizeOptions options = to_options(o, tolerance);
-  // A cap above the face count caps nothing; the default is above it for small meshes.
-  if (o.max_types == 0) options.max_types = std::max({64, faces / 4, o.types});
-  options.max_types = std::min(options.max_types, faces);
   const CommonOptions common = o.common;
   const auto begin = std::chrono::steady_clock::now();
   options.on_iteration = [common, begin](const IterationStats& s) {
@@ -182,25 +120,9 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   }
   for (const std::string& warning : result.warnings) report(o.common, "warning: " + o.input + ": " + warning);
 
-  RunInfo info = make_run_info(input, options_json(o), tolerance);
+  RunInfo info = rationalize_run_info(make_run_info(input, rationalize_options_json(o, o.common.units), tolerance),
+                                      result, surface_bounds.front(), std::move(sweep));
   if (!o.input_label.empty()) info.input_path = o.input_label;
-  for (const IterationStats& s : result.history)
-    info.history.push_back({s.iteration, s.types, s.max_joint_dev, s.mean_joint_dev, s.energy, s.seconds});
-  info.met_tolerance = result.met_tolerance;
-  info.met_joint_tolerance = result.met_joint_tolerance;
-  info.met_surface_tolerance = result.met_surface_tolerance;
-  info.surface_tolerance = surface_bounds.front();
-  info.iterations = result.iterations;
-  info.seconds_total = result.seconds_total;
-  info.result_iteration = result.result_iteration;
-  info.max_joint_dev = result.max_joint_dev;
-  info.mean_joint_dev = result.mean_joint_dev;
-  // With --fair the deviation is measured to the faired start, projected onto the input (on_surface).
-  info.surface_dev_max = result.surface_dev_max;
-  info.surface_dev_mean = result.surface_dev_mean;
-  info.boundary_dev_max = result.boundary_dev_max;
-  info.vertex_surface_dev = result.vertex_surface_dev;
-  info.sweep = std::move(sweep);
   write_run_output(o.output, result.panels, info);
   return result;
 }

@@ -2,32 +2,17 @@
 #include <string>
 
 #include "cli/common.h"
+#include "formats/rationalize_settings.h"
 #include "optimize/rationalize.h"
 
 namespace tessella {
 
 /// `tessella rationalize INPUT --tolerance T … -o RUN` (docs/design.md (first design §7)).
-struct RationalizeCommandOptions {
+/// The settings live in the library (formats/rationalize_settings.h) so that the Python binding
+/// composes a run exactly as this command does.
+struct RationalizeCommandOptions : RationalizeSettings {
   std::string input;
   std::string output;
-  std::string tolerance = "3mm";  ///< a glazing contractor's joint tolerance
-  std::string mode = "incremental";
-  int types = 1;
-  int max_types = 0;  ///< 0: a quarter of the panels, at least 64
-  bool min_types = false;
-  bool no_merge = false;  ///< keep every class the incremental growth added
-  double merge_budget = 1.0;  ///< merging's iterations as a multiple of growth's
-  bool no_mirror = false;
-  double custom_share = 0.0;
-  double fairness = 0.1;
-  double alpha = 0.001;
-  double beta = 0.01;
-  int max_iterations = 10000;
-  int stall_iterations = 6;
-  std::string weights = "uniform";
-  std::string surface_tolerance = "50mm";  ///< "50mm", "0.1%", "none" (the surface moves freely) or a sweep "20mm,50mm,none"
-  bool accel = false;  ///< Anderson acceleration of the loop (off: the plain loop measured better)
-  bool fair = false;  ///< skew-fair the input first (tessella run --fair)
   std::string input_label;  ///< recorded instead of the input path when set (built-in examples)
   CommonOptions common;
 };

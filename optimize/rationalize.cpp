@@ -110,6 +110,10 @@ class Loop {
     };
 
     for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
+      if (iteration > 1 && options_.stop_requested && options_.stop_requested()) {
+        result.stopped = true;
+        break;
+      }
       const auto iteration_start = Clock::now();
       IterationStats stats;
       stats.iteration = iteration;
@@ -562,7 +566,10 @@ RationalizeResult rationalize(const Mesh& input, const Topology& topology, const
                               std::to_string(result.surface_tolerance_absolute) + ")");
   result.alpha_used = options.alpha;
   result.beta_used = options.beta;
-  if (!options.minimize_types || !result.met_tolerance || result.class_types <= 1) return result;
+  if (result.stopped)
+    result.warnings.push_back("stopped on request after " + std::to_string(result.iterations) +
+                              " iterations: the best iterate so far is returned");
+  if (!options.minimize_types || !result.met_tolerance || result.class_types <= 1 || result.stopped) return result;
 
   // Least class count: bisect over fixed-mode runs below the incremental result, keeping the
   // smallest count that meets ε (assumes success is monotone in the count, which it is in practice).
@@ -574,6 +581,10 @@ RationalizeResult rationalize(const Mesh& input, const Topology& topology, const
     trial.types = middle;
     trial.minimize_types = false;
     RationalizeResult attempt = Loop(input, topology, trial).run();
+    if (attempt.stopped) {  // the least count found so far stands
+      result.stopped = true;
+      break;
+    }
     if (attempt.met_tolerance) {
       attempt.result_iteration += static_cast<int>(result.history.size());
       attempt.history.insert(attempt.history.begin(), result.history.begin(), result.history.end());

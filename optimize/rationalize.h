@@ -79,6 +79,9 @@ struct RationalizeOptions {
   bool accelerate = false;
   int anderson_depth = 5;                 ///< residuals kept by the acceleration
   std::function<void(const IterationStats&)> on_iteration = {};  ///< progress; called once per iteration
+  /// Asked once per iteration, after the first: true ends the run there with the best iterate so far
+  /// (RationalizeResult::stopped), e.g. when a user interrupts it from a progress callback.
+  std::function<bool()> stop_requested = {};
 };
 
 struct RationalizeResult {
@@ -103,6 +106,7 @@ struct RationalizeResult {
   int result_iteration = 0;
   double alpha_used = 0.0, beta_used = 0.0;  ///< the proximity weights of the returned run
   int class_types = 0;                 ///< types that are congruence classes (the rest are custom)
+  bool stopped = false;                ///< stop_requested ended the run early (the verdicts hold for the iterate returned)
   std::vector<std::string> warnings;
 };
 

@@ -1,0 +1,139 @@
+#include <climits>
+#include <cstdio>
+
+#include <tbb/global_control.h>
+
+#include <thread>
+
+#include "binding.h"
+
+namespace tessella::python {
+namespace {
+
+std::string shape_text(const py::array& a) {
+  std::string text = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) text += (i ? ", " : "") + std::to_string(a.shape(i));
+  return text + (a.ndim() == 1 ? ",)" : ")");
+}
+
+py::array as_array(const py::handle& object, const char* name) {
+  py::array a = py::array::ensure(object);
+  if (!a) throw py::value_error(std::string(name) + " must be a NumPy array or a nested sequence of numbers");
+  if (a.ndim() != 2 || a.shape(1) != 3)
+    throw py::value_error(std::string(name) + " must have shape (" + (name[0] == 'V' ? "n" : "m") +
+                          ", 3); got shape " + shape_text(a));
+  return a;
+}
+
+}  // namespace
+
+std::string input_label(const InputMesh& input) { return input.path.empty() ? "mesh" : input.path; }
+
+Eigen::MatrixX3d vertices_from_array(const py::handle& object) {
+  const py::array a = as_array(object, "V");
+  const char kind = a.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u')
+    throw py::value_error("V must hold real numbers (float64 coordinates); got dtype " +
+                          py::str(a.dtype()).cast<std::string>());
+  const auto d = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+  return Eigen::Map<const RowMajor>(d.data(), a.shape(0), 3);
+}
+
+Eigen::MatrixX3i faces_from_array(const py::handle& object, long long vertex_count) {
+  const py::array a = as_array(object, "F");
+  const char kind = a.dtype().kind();
+  // A float array would be truncated silently; integers only.
+  if (kind != 'i' && kind != 'u')
+    throw py::value_error("F must hold integer vertex indices; got dtype " + py::str(a.dtype()).cast<std::string>());
+  const auto d = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(a);
+  const long long* index = d.data();
+  Eigen::MatrixX3i F(a.shape(0), 3);
+  for (py::ssize_t f = 0; f < a.shape(0); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const long long v = index[3 * f + k];
+      if (v < 0 || v >= vertex_count)
+        throw py::value_error("F[" + std::to_string(f) + ", " + std::to_string(k) + "] = " + std::to_string(v) +
+                              " is out of range: V has " + std::to_string(vertex_count) + " vertices");
+      F(f, k) = static_cast<int>(v);
+    }
+  return F;
+}
+
+py::array corners_view(const Eigen::MatrixXd& corners, py::handle owner) {
+  const auto s = static_cast<py::ssize_t>(sizeof(double));
+  const py::ssize_t rows = corners.rows();
+  return view<double>(corners.data(), {rows, 3, 3}, {s, 3 * s * rows, s * rows}, owner);
+}
+
+LengthUnit unit_from(const std::string& name) { return parse_length_unit(name); }
+
+ThreadLimit::ThreadLimit(int threads) {
+  if (threads < 0) throw py::value_error("threads must be 0 (all cores) or more");
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  if (threads > 0)
+    control_ = new tbb::global_control(tbb::global_control::max_allowed_parallelism,
+                                       static_cast<size_t>(std::min(threads, cores)));
+}
+
+ThreadLimit::~ThreadLimit() { delete static_cast<tbb::global_control*>(control_); }
+
+py::dict stats_dict(const IterationStats& s) {
+  py::dict d;
+  d["iteration"] = s.iteration;
+  d["types"] = s.types;
+  d["max_joint_dev"] = s.max_joint_dev;
+  d["mean_joint_dev"] = s.mean_joint_dev;
+  d["energy"] = s.energy;
+  d["seconds"] = s.seconds;
+  d["solver_iterations"] = s.solver_iterations;
+  d["merging"] = s.merging;
+  d["surface_dev_max"] = s.surface_dev_max;
+  d["accelerated"] = s.accelerated;
+  return d;
+}
+
+py::dict audit_dict(const AuditSummary& a) {
+  py::dict d;
+  d["pass"] = a.pass;
+  d["tolerance_absolute"] = a.tolerance_absolute;
+  d["tolerance_relative"] = a.tolerance_relative;
+  d["diagonal"] = a.diagonal;
+  d["panels"] = a.panels;
+  d["types"] = a.types;
+  d["joints"] = a.joints;
+  d["dev_max"] = a.dev_max;
+  d["dev_mean"] = a.dev_mean;
+  d["dev_rms"] = a.dev_rms;
+  d["dev_p95"] = a.dev_p95;
+  d["max_opening"] = a.max_opening;
+  d["max_overlap"] = a.max_overlap;
+  d["max_slip"] = a.max_slip;
+  d["max_step"] = a.max_step;
+  d["corner_dev_max"] = a.corner_dev_max;
+  d["corner_dev_mean"] = a.corner_dev_mean;
+  d["corner_dev_rms"] = a.corner_dev_rms;
+  d["surface_dev_max"] = a.surface_dev_max;
+  d["surface_dev_mean"] = a.surface_dev_mean;
+  d["violations"] = a.violations;
+  d["joint_width"] = a.joint_width;
+  d["joint_min"] = a.joint_min;
+  d["joint_max"] = a.joint_max;
+  d["clashes"] = a.clashes;
+  d["out_of_range"] = a.out_of_range;
+  d["surface_tolerance"] = a.surface_tolerance;
+  d["surface_pass"] = a.surface_pass;
+  py::list worst;
+  for (const JointRef& j : a.worst) {
+    py::dict w;
+    w["joint"] = j.joint_id;
+    w["panel_a"] = j.panel_a;
+    w["panel_b"] = j.panel_b;
+    w["dev"] = j.dev;
+    worst.append(w);
+  }
+  d["worst"] = worst;
+  return d;
+}
+
+}  // namespace tessella::python

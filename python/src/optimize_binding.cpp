@@ -1,0 +1,555 @@
+// tessella.rationalize, cluster and fair, and the objects they return.
+#include <chrono>
+
+#include <nlohmann/json.hpp>
+
+#include "binding.h"
+#include "core/errors.h"
+#include "core/validate_mesh.h"
+#include "formats/rationalize_settings.h"
+#include "optimize/cluster_triangles.h"
+#include "optimize/fair_skew.h"
+#include "optimize/place_panels.h"
+
+namespace tessella::python {
+namespace {
+
+// A Mesh, or V and F arrays; `units` (None: the Mesh's, or m) overrides the Mesh's.
+InputMesh input_of(const py::handle& mesh, const py::object& F, const std::optional<std::string>& units) {
+  InputMesh input;
+  if (py::isinstance<InputMesh>(mesh)) {
+    if (!F.is_none()) throw py::value_error("give a Mesh, or V and F arrays, not a Mesh and F");
+    input = mesh.cast<const InputMesh&>();
+  } else {
+    if (F.is_none()) throw py::value_error("give a Mesh, or V and F arrays (F is missing)");
+    input.mesh.V = vertices_from_array(mesh);
+    input.mesh.F = faces_from_array(F, input.mesh.V.rows());
+  }
+  if (units) input.units = unit_from(*units);
+  return input;
+}
+
+Topology topology_of(const InputMesh& input) {
+  try {
+    return validate_mesh(input.mesh).topology;
+  } catch (const InvalidInput& error) {
+    throw InvalidInput(input_label(input) + ": " + error.what());
+  }
+}
+
+RunInfo input_run_info(const InputMesh& input, const std::string& options_json, const Tolerance& tolerance) {
+  // The fields the CLI's make_run_info (cli/run_output.cpp) fills from a loaded input.
+  RunInfo info;
+  info.options_json = options_json;
+  info.input_path = input_label(input);
+  info.input_sha256 = input.sha256;
+  info.input_faces = static_cast<int>(input.mesh.F.rows());
+  info.input_diagonal = bounding_box_diagonal(input.mesh);
+  info.units = input.units;
+  info.tolerance = tolerance;
+  return info;
+}
+
+// The progress callback's bridge: called on the rationalizing thread with the GIL released, it
+// takes the GIL, runs the Python callback and checks for Ctrl-C. KeyboardInterrupt (raised by the
+// callback or by a signal) stops the run with its best iterate; any other exception stops it and
+// is raised again once the run has ended.
+struct ProgressBridge {
+  py::object callback;
+  bool stop = false;
+  std::optional<py::error_already_set> error;
+
+  void operator()(const IterationStats& stats) {
+    py::gil_scoped_acquire gil;
+    if (stop) return;
+    try {
+      if (!callback.is_none()) callback(stats);
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    } catch (py::error_already_set& e) {
+      stop = true;
+      if (!e.matches(PyExc_KeyboardInterrupt)) error = std::move(e);
+    }
+  }
+};
+
+std::unique_ptr<RationalizeRun> rationalize_binding(
+    const py::handle& mesh, const py::object& F, const std::string& tolerance_text,
+    const std::optional<std::string>& surface_tolerance, int types, const std::optional<int>& max_types,
+    const std::string& mode, bool min_types, bool merge_types, double merge_budget, bool allow_mirror,
+    double custom_share, double fairness, double alpha, double beta, int max_iterations, int stall_iterations,
+    const std::string& weights, bool accelerate, bool fair, const std::optional<std::string>& units, int threads,
+    const py::object& on_iteration) {
+  if (mode != "incremental" && mode != "fixed")
+    throw py::value_error("mode '" + mode + "' must be incremental or fixed");
+  if (weights != "uniform" && weights != "cotangent")
+    throw py::value_error("weights '" + weights + "' must be uniform or cotangent");
+  if (types < 1) throw py::value_error("types must be at least 1");
+  if (max_types && *max_types < 1) throw py::value_error("max_types must be at least 1 (or None: the default)");
+  if (!(custom_share >= 0.0 && custom_share <= 0.999)) throw py::value_error("custom_share must lie in [0, 0.999]");
+  if (!(fairness >= 0.0 && fairness <= 1.0)) throw py::value_error("fairness must lie in [0, 1]");
+  if (!(alpha >= 0.0) || !(beta >= 0.0) || !(merge_budget >= 0.0))
+    throw py::value_error("alpha, beta and merge_budget must be non-negative");
+  if (max_iterations < 1 || stall_iterations < 1)
+    throw py::value_error("max_iterations and stall_iterations must be at least 1");
+  if (!on_iteration.is_none() && !PyCallable_Check(on_iteration.ptr()))
+    throw py::type_error("on_iteration must be callable (it receives an IterationStats)");
+  const std::string surface_text = surface_tolerance.value_or("none");
+  if (surface_text.find(',') != std::string::npos)
+    throw py::value_error("surface_tolerance '" + surface_text +
+                          "': one bound per call (call rationalize once per bound to sweep)");
+
+  const InputMesh input = input_of(mesh, F, units);
+  RationalizeSettings settings;
+  settings.tolerance = tolerance_text;
+  settings.mode = mode;
+  settings.types = types;
+  settings.max_types = max_types.value_or(0);
+  settings.min_types = min_types;
+  settings.no_merge = !merge_types;
+  settings.merge_budget = merge_budget;
+  settings.no_mirror = !allow_mirror;
+  settings.custom_share = custom_share;
+  settings.fairness = fairness;
+  settings.alpha = alpha;
+  settings.beta = beta;
+  settings.max_iterations = max_iterations;
+  settings.stall_iterations = stall_iterations;
+  settings.weights = weights;
+  settings.surface_tolerance = surface_text;
+  settings.accel = accelerate;
+  settings.fair = fair;
+  const Tolerance tolerance = parse_tolerance(settings.tolerance, input.units);
+  const Tolerance surface_bound = parse_surface_tolerances(settings.surface_tolerance, input.units).front();
+  const Topology topology = topology_of(input);
+  RationalizeOptions options =
+      rationalize_options(settings, tolerance, static_cast<int>(input.mesh.F.rows()), input_label(input));
+  options.surface_tolerance = surface_bound;
+
+  ProgressBridge bridge;
+  bridge.callback = on_iteration;
+  options.on_iteration = [&bridge](const IterationStats& stats) { bridge(stats); };
+  options.stop_requested = [&bridge] { return bridge.stop; };
+  auto run = std::make_unique<RationalizeRun>();
+  {
+    py::gil_scoped_release release;
+    ThreadLimit limit(threads);
+    // As `tessella rationalize --fair` (cli/rationalize_command.cpp): fair on the surface, then
+    // rationalize the faired start against the input's own topology.
+    const Mesh start = fair ? fair_skew(input.mesh, topology, {.on_surface = true}).surface : input.mesh;
+    run->result = rationalize(start, topology, options);
+  }
+  if (bridge.error) throw *bridge.error;
+  run->run = std::make_shared<RunFolder>();
+  run->run->info = rationalize_run_info(
+      input_run_info(input, rationalize_options_json(settings, unit_name(input.units)), tolerance), run->result,
+      surface_bound);
+  run->joints = joint_deviations(run->result.panels, topology);
+  run->edges = topology.edges;
+  run->run->panelization = std::move(run->result.panels);
+  return run;
+}
+
+struct ClusterRun {
+  std::shared_ptr<RunFolder> run;
+  double summed_distance = 0.0;
+  CornerDeviations corners;
+  JointDeviations joints;
+  Eigen::MatrixX2i edges;
+  double seconds = 0.0;
+};
+
+std::unique_ptr<ClusterRun> cluster_binding(const py::handle& mesh, const py::object& F, int types,
+                                            bool allow_mirror, const std::string& tolerance_text,
+                                            const std::optional<std::string>& units, int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  const InputMesh input = input_of(mesh, F, units);
+  const Tolerance tolerance = parse_tolerance(tolerance_text, input.units);
+  const Topology topology = topology_of(input);
+  if (types < 1 || types > input.mesh.F.rows())
+    throw InvalidInput(input_label(input) + ": --types " + std::to_string(types) +
+                       " must be between 1 and the face count " + std::to_string(input.mesh.F.rows()));
+  auto result = std::make_unique<ClusterRun>();
+  result->run = std::make_shared<RunFolder>();
+  Panelization& panels = result->run->panelization;
+  {
+    // The composition of `tessella cluster` (cli/cluster_command.cpp run_cluster).
+    py::gil_scoped_release release;
+    ThreadLimit limit(threads);
+    CongruenceClasses classes(allow_mirror);
+    classes.set_surface(input.mesh);
+    classes.grow_to(types, 50);
+    panels = place_panels(input.mesh, classes);
+    result->summed_distance = classes.total_distance();
+  }
+  result->joints = joint_deviations(panels, topology);
+  result->corners = corner_deviations(panels);
+  result->edges = topology.edges;
+  const nlohmann::ordered_json options_json = {{"command", "cluster"}, {"types", types}, {"allow_mirror", allow_mirror},
+                                              {"tolerance", tolerance_text}, {"units", unit_name(input.units)}};
+  RunInfo& info = result->run->info;
+  info = input_run_info(input, options_json.dump(), tolerance);
+  const double diagonal = bounding_box_diagonal(input.mesh);
+  info.met_tolerance = result->joints.max <= tolerance.absolute(diagonal);
+  info.met_joint_tolerance = info.met_tolerance;
+  info.history.push_back({0, static_cast<int>(panels.types.size()), result->joints.max, result->joints.mean,
+                          result->summed_distance, 0.0});
+  result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  info.seconds_total = result->seconds;
+  info.max_joint_dev = result->joints.max;
+  info.mean_joint_dev = result->joints.mean;
+  return result;
+}
+
+SkewMapping mapping_from(const std::string& text) {
+  if (text == "min") return SkewMapping::min;
+  if (text == "reflection") return SkewMapping::reflection;
+  if (text == "rotation") return SkewMapping::rotation;
+  if (text == "parallelogram") return SkewMapping::parallelogram;
+  throw py::value_error("mapping '" + text + "' must be min, reflection, rotation or parallelogram");
+}
+
+struct FairRun {
+  FairSkewResult result;
+  LengthUnit units = LengthUnit::m;
+};
+
+std::unique_ptr<FairRun> fair_binding(const py::handle& mesh, const py::object& F, const std::string& mapping,
+                                      double alpha, double beta, const py::object& pin, double pin_angle_deg,
+                                      bool on_surface, int iterations, const std::optional<std::string>& units,
+                                      int threads) {
+  if (!(pin_angle_deg > 0.0 && pin_angle_deg < 180.0))
+    throw py::value_error("pin_angle_deg must lie strictly between 0 and 180 degrees");
+  const InputMesh input = input_of(mesh, F, units);
+  const Topology topology = topology_of(input);
+  FairSkewOptions options{.mapping = mapping_from(mapping), .alpha = alpha, .beta = beta};
+  if (py::isinstance<py::str>(pin)) {
+    if (pin.cast<std::string>() != "corners") throw py::value_error("pin must be None, 'corners' or vertex indices");
+    options.pin_corners = true;
+  } else if (!pin.is_none()) {
+    const py::array_t<long long, py::array::c_style | py::array::forcecast> indices =
+        py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(pin);
+    if (!indices || indices.ndim() != 1) throw py::value_error("pin must be None, 'corners' or a 1-d sequence of vertex indices");
+    for (py::ssize_t i = 0; i < indices.size(); ++i) {
+      const long long v = indices.data()[i];
+      if (v < 0 || v >= input.mesh.V.rows())
+        throw py::value_error("pin[" + std::to_string(i) + "] = " + std::to_string(v) + " is out of range: V has " +
+                              std::to_string(input.mesh.V.rows()) + " vertices");
+      options.pinned_vertices.push_back(static_cast<int>(v));
+    }
+  }
+  options.corner_angle_deg = pin_angle_deg;
+  options.on_surface = on_surface;
+  options.max_iterations = iterations;
+  auto run = std::make_unique<FairRun>();
+  run->units = input.units;
+  py::gil_scoped_release release;
+  ThreadLimit limit(threads);
+  run->result = fair_skew(input.mesh, topology, options);
+  return run;
+}
+
+py::array types_array(const std::vector<CanonicalTriangle>& types) {
+  py::array_t<double> a({static_cast<py::ssize_t>(types.size()), py::ssize_t{3}});
+  auto w = a.mutable_unchecked<2>();
+  for (size_t k = 0; k < types.size(); ++k) {
+    w(k, 0) = types[k].x1;
+    w(k, 1) = types[k].x2;
+    w(k, 2) = types[k].y2;
+  }
+  return a;
+}
+
+py::list history_dicts(const std::vector<IterationRecord>& history) {
+  py::list list;
+  for (const IterationRecord& r : history) {
+    py::dict d;
+    d["iteration"] = r.iteration;
+    d["types"] = r.types;
+    d["max_joint_dev"] = r.max_joint_dev;
+    d["mean_joint_dev"] = r.mean_joint_dev;
+    d["energy"] = r.energy;
+    d["seconds"] = r.seconds;
+    list.append(d);
+  }
+  return list;
+}
+
+py::object tolist(const py::array& a) { return a.attr("tolist")(); }
+
+// The panelization's arrays, as properties of any class whose holder reaches a RunFolder.
+template <class Class, class Get>
+void panel_properties(Class& c, Get folder) {
+  c.def_property_readonly(
+       "V", [folder](py::object self) { return matrix_view(folder(self).panelization.surface.V, self); },
+       "(n, 3) float64 optimized vertex positions, model units (same vertex order as the input)")
+      .def_property_readonly(
+          "F", [folder](py::object self) { return matrix_view(folder(self).panelization.surface.F, self); },
+          "(m, 3) int32 faces, as the input's")
+      .def_property_readonly(
+          "type_of_face", [folder](py::object self) { return vector_view(folder(self).panelization.type_of_face, self); },
+          "(m,) int32: the panel type of each face, an index into types")
+      .def_property_readonly(
+          "types", [folder](py::object self) { return types_array(folder(self).panelization.types); },
+          "(k, 3) float64: each type's canonical triangle (x1, x2, y2), corners (0,0), (x1,0), (x2,y2), model units")
+      .def_property_readonly(
+          "panel_corners",
+          [folder](py::object self) { return corners_view(folder(self).panelization.panel_corners, self); },
+          "(m, 3, 3) float64 [face, corner, xyz]: each placed panel's corners, model units; corner k stands for "
+          "vertex F[face, k]")
+      .def_property_readonly(
+          "is_back",
+          [folder](py::object self) {
+            const std::vector<char>& b = folder(self).panelization.is_back;
+            return view<bool>(reinterpret_cast<const bool*>(b.data()), {static_cast<py::ssize_t>(b.size())}, {1}, self);
+          },
+          "(m,) bool: the panel is its type turned over (front face inward)");
+}
+
+py::dict run_info_dict(const RunInfo& info) {
+  py::dict d;
+  d["input_path"] = info.input_path;
+  d["input_sha256"] = info.input_sha256;
+  d["input_faces"] = info.input_faces;
+  d["diagonal"] = info.input_diagonal;
+  d["units"] = unit_name(info.units);
+  d["tolerance_absolute"] = info.tolerance.absolute(info.input_diagonal);
+  d["surface_tolerance_absolute"] =
+      info.surface_tolerance.value > 0 ? info.surface_tolerance.absolute(info.input_diagonal) : 0.0;
+  d["met_tolerance"] = info.met_tolerance;
+  d["met_joint_tolerance"] = info.met_joint_tolerance;
+  d["met_surface_tolerance"] = info.met_surface_tolerance;
+  d["iterations"] = info.iterations;
+  d["seconds"] = info.seconds_total;
+  d["result_iteration"] = info.result_iteration;
+  d["max_joint_dev"] = info.max_joint_dev;
+  d["mean_joint_dev"] = info.mean_joint_dev;
+  d["surface_dev_max"] = info.surface_dev_max;
+  d["surface_dev_mean"] = info.surface_dev_mean;
+  d["boundary_dev_max"] = info.boundary_dev_max;
+  d["options"] = py::module_::import("json").attr("loads")(info.options_json);
+  d["history"] = history_dicts(info.history);
+  return d;
+}
+
+}  // namespace
+
+py::dict panelization_dict(const Panelization& p);
+
+void bind_optimize(py::module_& m) {
+  py::class_<IterationStats>(m, "IterationStats", "One iteration of the rationalize loop, as on_iteration receives it.")
+      .def_readonly("iteration", &IterationStats::iteration, "1-based")
+      .def_readonly("types", &IterationStats::types, "panel types at this iteration")
+      .def_readonly("max_joint_dev", &IterationStats::max_joint_dev, "largest joint deviation, model units")
+      .def_readonly("mean_joint_dev", &IterationStats::mean_joint_dev, "mean joint deviation, model units")
+      .def_readonly("energy", &IterationStats::energy, "the loop's energy, unit-diagonal frame")
+      .def_readonly("seconds", &IterationStats::seconds, "this iteration's wall time, s")
+      .def_readonly("solver_iterations", &IterationStats::solver_iterations, "CG steps of the global solve")
+      .def_readonly("merging", &IterationStats::merging, "an attempt with one class fewer")
+      .def_readonly("surface_dev_max", &IterationStats::surface_dev_max,
+                    "largest vertex distance to the input, model units")
+      .def_readonly("accelerated", &IterationStats::accelerated, "the iterate came from Anderson acceleration")
+      .def("to_dict", &stats_dict)
+      .def("__repr__", [](const IterationStats& s) {
+        return "<IterationStats " + std::to_string(s.iteration) + ": " + std::to_string(s.types) +
+               " types, max joint dev " + py::repr(py::float_(s.max_joint_dev)).cast<std::string>() + ">";
+      });
+
+  py::class_<RunFolder, std::shared_ptr<RunFolder>> run(
+      m, "Run",
+      "A run folder in memory (docs/design.md §6): the panelization and rationalization.json's facts. "
+      "fabricate() and write_run_folder() take it; read_run_folder() returns one.");
+  panel_properties(run, [](py::object self) -> RunFolder& { return self.cast<RunFolder&>(); });
+  run.def_property_readonly("info", [](const RunFolder& r) { return run_info_dict(r.info); },
+                            "rationalization.json's facts as a dict (lengths in model units)")
+      .def_property_readonly("units", [](const RunFolder& r) { return unit_name(r.info.units); })
+      .def_property_readonly("met_tolerance", [](const RunFolder& r) { return r.info.met_tolerance; })
+      .def_property_readonly("max_joint_dev", [](const RunFolder& r) { return r.info.max_joint_dev; },
+                             "model units")
+      .def_property_readonly(
+          "vertex_surface_dev", [](py::object self) { return vector_view(self.cast<RunFolder&>().info.vertex_surface_dev, self); },
+          "(n,) float64: each vertex's distance to the input surface, model units (empty: unknown)")
+      .def("to_dict", [](const RunFolder& r) {
+        py::dict d = run_info_dict(r.info);
+        d["panelization"] = panelization_dict(r.panelization);
+        return d;
+      }, "Plain Python values (lists, not arrays): json.dump()-able.")
+      .def("__repr__", [](const RunFolder& r) {
+        return "<tessella.Run " + std::to_string(r.panelization.type_of_face.size()) + " panels, " +
+               std::to_string(r.panelization.types.size()) + " types, " +
+               (r.info.met_tolerance ? "tolerance met" : "tolerance NOT met") + ">";
+      });
+
+  py::class_<RationalizeRun> result(
+      m, "RationalizeResult",
+      "The best iterate of a rationalize run and its figures; lengths in model units. met_tolerance False "
+      "is a result, not an error: the CLI would exit 1.");
+  panel_properties(result, [](py::object self) -> RunFolder& { return *self.cast<RationalizeRun&>().run; });
+  const auto field = [&result](const char* name, auto get, const char* doc) {
+    result.def_property_readonly(name, [get](const RationalizeRun& r) { return get(r.result); }, doc);
+  };
+  field("met_tolerance", [](const RationalizeResult& r) { return r.met_tolerance; },
+        "every joint within ε and, with a surface tolerance, the surface within it");
+  field("met_joint_tolerance", [](const RationalizeResult& r) { return r.met_joint_tolerance; }, "every joint within ε");
+  field("met_surface_tolerance", [](const RationalizeResult& r) { return r.met_surface_tolerance; },
+        "the surface within its tolerance (True when there is none)");
+  field("tolerance_absolute", [](const RationalizeResult& r) { return r.tolerance_absolute; }, "ε, model units");
+  field("surface_tolerance_absolute", [](const RationalizeResult& r) { return r.surface_tolerance_absolute; },
+        "model units; 0: none");
+  field("diagonal", [](const RationalizeResult& r) { return r.diagonal; }, "input bounding-box diagonal, model units");
+  field("max_joint_dev", [](const RationalizeResult& r) { return r.max_joint_dev; }, "model units");
+  field("mean_joint_dev", [](const RationalizeResult& r) { return r.mean_joint_dev; }, "model units, interior edges");
+  field("corner_dev_max", [](const RationalizeResult& r) { return r.corner_dev.max; },
+        "placed corner to its vertex, model units");
+  field("corner_dev_mean", [](const RationalizeResult& r) { return r.corner_dev.mean; }, "model units");
+  field("corner_dev_rms", [](const RationalizeResult& r) { return r.corner_dev.rms; }, "model units");
+  field("surface_dev_max", [](const RationalizeResult& r) { return r.surface_dev_max; },
+        "vertices and panel corners to the input surface, model units");
+  field("surface_dev_mean", [](const RationalizeResult& r) { return r.surface_dev_mean; }, "model units");
+  field("boundary_dev_max", [](const RationalizeResult& r) { return r.boundary_dev_max; },
+        "boundary vertices to the input boundary curve, model units");
+  field("class_types", [](const RationalizeResult& r) { return r.class_types; }, "types that are congruence classes");
+  field("custom_panels", [](const RationalizeResult& r) { return r.custom_panels; }, "panels that stay unique");
+  field("iterations", [](const RationalizeResult& r) { return r.iterations; }, "iterations run");
+  field("result_iteration", [](const RationalizeResult& r) { return r.result_iteration; },
+        "the history entry whose panels these are");
+  field("seconds", [](const RationalizeResult& r) { return r.seconds_total; }, "wall time, s");
+  field("stopped", [](const RationalizeResult& r) { return r.stopped; },
+        "the run was interrupted (KeyboardInterrupt from on_iteration or Ctrl-C): the best iterate so far");
+  field("warnings", [](const RationalizeResult& r) { return r.warnings; }, "soft problems, one line each");
+  field("history", [](const RationalizeResult& r) { return r.history; }, "list of IterationStats, one per iteration");
+  result
+      .def_property_readonly("joint_dev", [](py::object self) { return vector_view(self.cast<RationalizeRun&>().joints.of_edge, self); },
+                             "(e,) float64: each edge's joint deviation, model units (0 on the boundary)")
+      .def_property_readonly("edges", [](py::object self) { return matrix_view(self.cast<RationalizeRun&>().edges, self); },
+                             "(e, 2) int32: the edges' vertices, u < v")
+      .def_property_readonly("vertex_surface_dev",
+                             [](py::object self) { return vector_view(self.cast<RationalizeRun&>().result.vertex_surface_dev, self); },
+                             "(n,) float64: each vertex's distance to the input surface, model units")
+      .def_property_readonly("run", [](const RationalizeRun& r) { return r.run; },
+                             "the Run (run folder in memory) for fabricate() and write_run_folder()")
+      .def("to_dict", [](py::object self) {
+        const RationalizeRun& r = self.cast<const RationalizeRun&>();
+        py::dict d = run_info_dict(r.run->info);
+        d["types"] = r.result.class_types + r.result.custom_panels;
+        d["class_types"] = r.result.class_types;
+        d["custom_panels"] = r.result.custom_panels;
+        d["corner_dev"] = py::dict(py::arg("max") = r.result.corner_dev.max, py::arg("mean") = r.result.corner_dev.mean,
+                                   py::arg("rms") = r.result.corner_dev.rms);
+        d["stopped"] = r.result.stopped;
+        d["warnings"] = r.result.warnings;
+        py::list history;
+        for (const IterationStats& s : r.result.history) history.append(stats_dict(s));
+        d["history"] = history;
+        d["panelization"] = panelization_dict(r.run->panelization);
+        d["joint_dev"] = tolist(vector_view(r.joints.of_edge, self));
+        d["vertex_surface_dev"] = tolist(vector_view(r.result.vertex_surface_dev, self));
+        return d;
+      }, "Plain Python values (lists, not arrays): json.dump()-able.")
+      .def("__repr__", [](const RationalizeRun& r) {
+        return "<tessella.RationalizeResult " + std::to_string(r.result.class_types) + " types + " +
+               std::to_string(r.result.custom_panels) + " custom, max joint dev " +
+               py::repr(py::float_(r.result.max_joint_dev)).cast<std::string>() + ", " +
+               (r.result.met_tolerance ? "tolerance met" : "tolerance NOT met") + (r.result.stopped ? ", stopped" : "") + ">";
+      });
+
+  m.def("rationalize", &rationalize_binding, py::arg("mesh"), py::arg("F") = py::none(), py::kw_only(),
+        py::arg("tolerance") = "3mm", py::arg("surface_tolerance") = "50mm", py::arg("types") = 1,
+        py::arg("max_types") = py::none(), py::arg("mode") = "incremental", py::arg("min_types") = false,
+        py::arg("merge_types") = true, py::arg("merge_budget") = 1.0, py::arg("allow_mirror") = true,
+        py::arg("custom_share") = 0.0, py::arg("fairness") = 0.1, py::arg("alpha") = 0.001, py::arg("beta") = 0.01,
+        py::arg("max_iterations") = 10000, py::arg("stall_iterations") = 6, py::arg("weights") = "uniform",
+        py::arg("accelerate") = false, py::arg("fair") = false, py::arg("units") = py::none(), py::arg("threads") = 0,
+        py::arg("on_iteration") = py::none(),
+        "Few congruent panel types within ε on every joint (`tessella rationalize`, same defaults). mesh: a Mesh, "
+        "or V (n, 3) with F (m, 3). tolerance: ε on every joint, \"3mm\" (absolute, converted to the model units) "
+        "or \"0.05%\" (of the bounding-box diagonal). surface_tolerance: every vertex and panel corner within this "
+        "of the input (\"50mm\", \"0.1%\"), or None. max_types None: a quarter of the panels, at least 64. "
+        "units: the model units (None: the Mesh's, or m). on_iteration(stats) is called once per iteration with "
+        "the GIL held; raising KeyboardInterrupt in it (or pressing Ctrl-C) stops the run with the best iterate "
+        "(result.stopped), any other exception stops it and propagates. The GIL is released while computing. "
+        "Raises ValueError for bad input or options.");
+
+  py::class_<ClusterRun> cluster(m, "ClusterResult",
+                                 "Congruence classes of the faces, surface unchanged (`tessella cluster`); model units.");
+  panel_properties(cluster, [](py::object self) -> RunFolder& { return *self.cast<ClusterRun&>().run; });
+  cluster.def_readonly("summed_distance", &ClusterRun::summed_distance, "Σ_f D(face, canonical), model units²")
+      .def_property_readonly("max_joint_dev", [](const ClusterRun& c) { return c.joints.max; }, "model units")
+      .def_property_readonly("mean_joint_dev", [](const ClusterRun& c) { return c.joints.mean; }, "model units")
+      .def_property_readonly("corner_dev_max", [](const ClusterRun& c) { return c.corners.max; }, "model units")
+      .def_property_readonly("corner_dev_mean", [](const ClusterRun& c) { return c.corners.mean; }, "model units")
+      .def_property_readonly("corner_dev_rms", [](const ClusterRun& c) { return c.corners.rms; }, "model units")
+      .def_property_readonly("met_tolerance", [](const ClusterRun& c) { return c.run->info.met_tolerance; },
+                             "every joint within the stated ε")
+      .def_property_readonly("joint_dev", [](py::object self) { return vector_view(self.cast<ClusterRun&>().joints.of_edge, self); },
+                             "(e,) float64 per edge, model units")
+      .def_property_readonly("edges", [](py::object self) { return matrix_view(self.cast<ClusterRun&>().edges, self); },
+                             "(e, 2) int32")
+      .def_readonly("seconds", &ClusterRun::seconds)
+      .def_property_readonly("run", [](const ClusterRun& c) { return c.run; }, "the Run for fabricate()")
+      .def("to_dict", [](const ClusterRun& c) {
+        py::dict d = run_info_dict(c.run->info);
+        d["summed_distance"] = c.summed_distance;
+        d["corner_dev"] = py::dict(py::arg("max") = c.corners.max, py::arg("mean") = c.corners.mean,
+                                   py::arg("rms") = c.corners.rms);
+        d["panelization"] = panelization_dict(c.run->panelization);
+        return d;
+      });
+  m.def("cluster", &cluster_binding, py::arg("mesh"), py::arg("F") = py::none(), py::kw_only(), py::arg("types") = 8,
+        py::arg("allow_mirror") = true, py::arg("tolerance") = "0.05%", py::arg("units") = py::none(),
+        py::arg("threads") = 0,
+        "Clusters the faces into `types` congruence classes without moving them (`tessella cluster`). tolerance "
+        "is only recorded for the audit (\"0.05%\" or \"3mm\"). Raises ValueError when types is not in [1, #F].");
+
+  py::class_<FairRun> fair(m, "FairResult", "Skew fairing's result (`tessella fair`); lengths in model units.");
+  fair.def_property_readonly("V", [](py::object self) { return matrix_view(self.cast<FairRun&>().result.surface.V, self); },
+                             "(n, 3) float64 faired vertices")
+      .def_property_readonly("F", [](py::object self) { return matrix_view(self.cast<FairRun&>().result.surface.F, self); })
+      .def_property_readonly("mesh", [](const FairRun& r) {
+        InputMesh mesh;
+        mesh.mesh = r.result.surface;
+        mesh.units = r.units;
+        return mesh;
+      }, "the faired surface as a Mesh (a copy), to pass on to rationalize")
+      .def_property_readonly("energy_before", [](const FairRun& r) { return r.result.energy_before; }, "skew energy of the input")
+      .def_property_readonly("energy_after", [](const FairRun& r) { return r.result.energy_after; })
+      .def_property_readonly("ratio", [](const FairRun& r) { return r.result.ratio; }, "energy_after / energy_before")
+      .def_property_readonly("max_surface_deviation", [](const FairRun& r) { return r.result.max_surface_deviation; },
+                             "largest vertex distance to the input, model units")
+      .def_property_readonly("mean_surface_deviation", [](const FairRun& r) { return r.result.mean_surface_deviation; },
+                             "model units")
+      .def_property_readonly("diagonal", [](const FairRun& r) { return r.result.diagonal; }, "model units")
+      .def_property_readonly("iterations", [](const FairRun& r) { return r.result.iterations; })
+      .def_property_readonly("solves", [](const FairRun& r) { return r.result.solves; })
+      .def_property_readonly("seconds", [](const FairRun& r) { return r.result.seconds; })
+      .def_property_readonly("face_error_before", [](py::object self) { return matrix_view(self.cast<FairRun&>().result.face_error_before, self); },
+                             "(m,) float64 per-face skew error of the input")
+      .def_property_readonly("face_error_after", [](py::object self) { return matrix_view(self.cast<FairRun&>().result.face_error_after, self); })
+      .def_property_readonly("pinned_vertices", [](py::object self) { return vector_view(self.cast<FairRun&>().result.pinned_vertices, self); })
+      .def_property_readonly("warnings", [](const FairRun& r) { return r.result.warnings; })
+      .def("to_dict", [](const FairRun& r) {
+        py::dict d;
+        d["energy_before"] = r.result.energy_before;
+        d["energy_after"] = r.result.energy_after;
+        d["ratio"] = r.result.ratio;
+        d["max_surface_deviation"] = r.result.max_surface_deviation;
+        d["mean_surface_deviation"] = r.result.mean_surface_deviation;
+        d["diagonal"] = r.result.diagonal;
+        d["units"] = unit_name(r.units);
+        d["iterations"] = r.result.iterations;
+        d["solves"] = r.result.solves;
+        d["seconds"] = r.result.seconds;
+        d["pinned_vertices"] = r.result.pinned_vertices;
+        d["warnings"] = r.result.warnings;
+        return d;
+      });
+  m.def("fair", &fair_binding, py::arg("mesh"), py::arg("F") = py::none(), py::kw_only(), py::arg("mapping") = "min",
+        py::arg("alpha") = 50.0, py::arg("beta") = 50.0, py::arg("pin") = py::none(), py::arg("pin_angle_deg") = 30.0,
+        py::arg("on_surface") = false, py::arg("iterations") = 50, py::arg("units") = py::none(),
+        py::arg("threads") = 0,
+        "Skew fairing, seed eq. 4.10 (`tessella fair`): makes neighbouring triangles alike. alpha, beta: surface "
+        "and boundary proximity weights (offsets in mean edge lengths). pin: None, 'corners' (boundary vertices "
+        "turning by more than pin_angle_deg) or vertex indices. on_surface: keep vertices on the input. "
+        "iterations: Levenberg–Marquardt iterations in total.");
+}
+
+}  // namespace tessella::python
