@@ -67,14 +67,17 @@ py::array view(const T* data, std::vector<py::ssize_t> shape, std::vector<py::ss
   a.attr("setflags")(py::arg("write") = false);
   return a;
 }
-/// Views of a column-major Eigen matrix and of a std::vector, owned by `owner`.
+/// Views of a column-major Eigen matrix (an Eigen vector: 1-d) and of a std::vector, owned by `owner`.
 template <class Derived>
 py::array matrix_view(const Eigen::PlainObjectBase<Derived>& m, py::handle owner) {
   using T = typename Derived::Scalar;
   const auto s = static_cast<py::ssize_t>(sizeof(T));
-  return view<T>(m.data(), {m.rows(), m.cols()}, {s * m.innerStride() * (Derived::IsRowMajor ? m.cols() : 1),
-                                                 s * (Derived::IsRowMajor ? 1 : m.rows())},
-                 owner);
+  if constexpr (Derived::ColsAtCompileTime == 1) {
+    return view<T>(m.data(), {m.rows()}, {s}, owner);  // a vector: 1-d
+  } else {
+    const py::ssize_t row = Derived::IsRowMajor ? s * m.cols() : s, column = Derived::IsRowMajor ? s : s * m.rows();
+    return view<T>(m.data(), {m.rows(), m.cols()}, {row, column}, owner);
+  }
 }
 template <class T>
 py::array vector_view(const std::vector<T>& v, py::handle owner) {

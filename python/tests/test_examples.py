@@ -1,5 +1,6 @@
 """examples/python runs as documented, on a small roof."""
 import os
+import pathlib
 import subprocess
 import sys
 
@@ -7,11 +8,12 @@ import tessella
 from conftest import SOURCE_DIR
 
 EXAMPLES = SOURCE_DIR / "examples" / "python"
+IMPORT_PATH = str(pathlib.Path(tessella.__file__).resolve().parents[1])  # the tessella this test imports
 
 
 def run(script, *args, cwd):
     return subprocess.run([sys.executable, str(EXAMPLES / script), *map(str, args)], capture_output=True, text=True,
-                          cwd=cwd, env=dict(os.environ, SOURCE_DATE_EPOCH="1767225600"))
+                          cwd=cwd, env=dict(os.environ, SOURCE_DATE_EPOCH="1767225600", PYTHONPATH=IMPORT_PATH))
 
 
 def test_rationalize_roof_prints_the_class_table_and_writes_the_package(roof_obj, tmp_path):

@@ -48,7 +48,8 @@ def test_panels_are_congruent_to_their_types_and_joint_figures_recompute_from_th
     assert result.met_tolerance == (result.met_joint_tolerance and result.met_surface_tolerance)
     assert result.met_tolerance  # 3 mm is reachable on a gently curved 6 m patch
     assert result.surface_dev_max <= result.surface_tolerance_absolute == pytest.approx(0.05)
-    np.testing.assert_allclose(result.vertex_surface_dev.max(), result.surface_dev_max, atol=1e-15)
+    # surface_dev_max also covers the panel corners, the per-vertex figures only the vertices.
+    assert 0 < result.vertex_surface_dev.max() <= result.surface_dev_max
 
 
 def test_an_unmet_tolerance_is_a_result_not_an_exception(roof):
@@ -127,7 +128,7 @@ def test_other_exceptions_from_the_callback_stop_the_run_and_propagate(roof):
 
 @pytest.mark.parametrize("call", ["rationalize", "cluster", "fair"])
 def test_the_gil_is_released_while_computing(call):
-    V, F = grid_roof(n=14)
+    V, F = grid_roof(n=30)  # 1,800 triangles: each call takes 0.1–0.4 s
     ticks = []
     done = threading.Event()
 
@@ -147,7 +148,7 @@ def test_the_gil_is_released_while_computing(call):
         if call == "rationalize":
             tessella.rationalize(V, F, tolerance="0.1mm", max_iterations=15)
         elif call == "cluster":
-            tessella.cluster(V, F, types=60)
+            tessella.cluster(V, F, types=40)
         else:
             tessella.fair(V, F, iterations=30)
         end = time.perf_counter()
@@ -156,7 +157,7 @@ def test_the_gil_is_released_while_computing(call):
         counter.join()
         sys.setswitchinterval(interval)
     during = [t for t in ticks if start < t < end]
-    assert end - start > 0.02, "too quick to tell"
+    assert end - start > 0.05, "too quick to tell"
     # The counter kept ticking (at most ~2 kHz) through the call.
     assert len(during) >= 0.1 * (end - start) / 0.0005, (len(during), end - start)
 
@@ -211,7 +212,7 @@ def test_fair_lowers_the_skew_energy_and_pins_what_it_is_told(roof):
 @pytest.mark.parametrize(
     "options, message",
     [
-        ({"tolerance": "3 parsecs"}, "3 parsecs"),
+        ({"tolerance": "3parsecs"}, "unknown length unit 'parsecs'"),
         ({"tolerance": "-3mm"}, "-3mm"),
         ({"mode": "greedy"}, "mode 'greedy' must be incremental or fixed"),
         ({"types": 100}, "--types 100 must not exceed the face count 72"),
