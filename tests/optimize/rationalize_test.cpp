@@ -125,6 +125,27 @@ TEST(Rationalize, is_deterministic) {
   EXPECT_EQ(a.iterations, b.iterations);
 }
 
+// A stop request (the Python binding's KeyboardInterrupt) ends the run after the iteration it
+// follows, with the same best iterate as a run capped there: stopping changes nothing before it.
+TEST(Rationalize, a_stop_request_ends_the_run_with_the_best_iterate_so_far) {
+  const Mesh mesh = make_example("dome");
+  const Topology topology = build_topology(mesh);
+  int seen = 0;
+  RationalizeOptions options{.tolerance = {1e-6, true}};
+  options.on_iteration = [&seen](const IterationStats&) { ++seen; };
+  options.stop_requested = [&seen] { return seen >= 5; };
+  const RationalizeResult stopped = rationalize(mesh, topology, options);
+  const RationalizeResult capped = rationalize(mesh, topology, {.tolerance = {1e-6, true}, .max_iterations = 5});
+  EXPECT_TRUE(stopped.stopped);
+  EXPECT_FALSE(capped.stopped);
+  EXPECT_EQ(stopped.iterations, 5);
+  EXPECT_EQ(stopped.panels.panel_corners, capped.panels.panel_corners);
+  EXPECT_EQ(stopped.result_iteration, capped.result_iteration);
+  EXPECT_EQ(stopped.max_joint_dev, capped.max_joint_dev);
+  ASSERT_FALSE(stopped.warnings.empty());
+  EXPECT_NE(stopped.warnings.back().find("stopped on request after 5 iterations"), std::string::npos);
+}
+
 TEST(Rationalize, fixed_mode_never_adds_classes) {
   const Mesh mesh = make_example("dome");
   const Topology topology = build_topology(mesh);
