@@ -132,7 +132,6 @@ bool run_allows_mirror(const std::string& options_json) {
   return true;
 }
 
-
 FabricationPlan plan_fabrication(const FabricationSettings& options) {
   if (options.dxf_version != "r2000" && options.dxf_version != "r12")
     throw InvalidInput("--dxf-version '" + options.dxf_version + "' must be r2000 or r12");

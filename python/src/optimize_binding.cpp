@@ -493,6 +493,10 @@ void bind_optimize(py::module_& m) {
                                    py::arg("rms") = c.corners.rms);
         d["panelization"] = panelization_dict(c.run->panelization);
         return d;
+      })
+      .def("__repr__", [](const ClusterRun& c) {
+        return "<tessella.ClusterResult " + std::to_string(c.run->panelization.types.size()) +
+               " types, max joint dev " + py::repr(py::float_(c.joints.max)).cast<std::string>() + ">";
       });
   m.def("cluster", &cluster_binding, py::arg("mesh"), py::arg("F") = py::none(), py::kw_only(), py::arg("types") = 8,
         py::arg("allow_mirror") = true, py::arg("tolerance") = "0.05%", py::arg("units") = py::none(),
@@ -541,6 +545,10 @@ void bind_optimize(py::module_& m) {
         d["pinned_vertices"] = r.result.pinned_vertices;
         d["warnings"] = r.result.warnings;
         return d;
+      })
+      .def("__repr__", [](const FairRun& r) {
+        return "<tessella.FairResult skew energy " + py::repr(py::float_(r.result.energy_before)).cast<std::string>() +
+               " -> " + py::repr(py::float_(r.result.energy_after)).cast<std::string>() + ">";
       });
   m.def("fair", &fair_binding, py::arg("mesh"), py::arg("F") = py::none(), py::kw_only(), py::arg("mapping") = "min",
         py::arg("alpha") = 50.0, py::arg("beta") = 50.0, py::arg("pin") = py::none(), py::arg("pin_angle_deg") = 30.0,

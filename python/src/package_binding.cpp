@@ -424,6 +424,11 @@ void bind_package(py::module_& m) {
         d["matches_stored"] = a.matches_stored;
         d["differences"] = a.differences;
         return d;
+      })
+      .def("__repr__", [](const AuditResult& a) {
+        return std::string("<tessella.AuditResult ") + (a.summary.pass ? "PASS" : "FAIL") + ", " +
+               std::to_string(a.summary.violations) + " violations" +
+               (a.matches_stored ? "" : ", differs from the stored audit") + ">";
       });
 
   m.def(

@@ -126,6 +126,13 @@ def test_rationalize_result_arrays_have_the_documented_shapes_dtypes_and_are_rea
     assert np.array_equal(result.F, F)
 
 
+def test_objects_say_what_they_are(roof):
+    V, F = roof
+    assert repr(tessella.Mesh(V, F)) == "<tessella.Mesh 49 vertices, 72 faces, m>"
+    assert "tolerance met" in repr(tessella.rationalize(V, F))
+    assert repr(tessella.cluster(V, F, types=3)).startswith("<tessella.ClusterResult 3 types, max joint dev ")
+
+
 def test_views_keep_their_result_alive(roof):
     V, F = roof
     corners = tessella.rationalize(V, F).panel_corners  # the result object is dropped here
