@@ -335,7 +335,7 @@ py::dict run_info_dict(const RunInfo& info) {
 
 py::dict panelization_dict(const Panelization& p);
 
-void bind_optimize(py::module_& m) {
+static void bind_stats_and_run(py::module_& m) {
   py::class_<IterationStats>(m, "IterationStats", "One iteration of the rationalize loop, as on_iteration receives it.")
       .def_readonly("iteration", &IterationStats::iteration, "1-based")
       .def_readonly("types", &IterationStats::types, "panel types at this iteration")
@@ -379,6 +379,9 @@ void bind_optimize(py::module_& m) {
                (r.info.met_tolerance ? "tolerance met" : "tolerance NOT met") + ">";
       });
 
+}
+
+static void bind_rationalize(py::module_& m) {
   py::class_<RationalizeRun> result(
       m, "RationalizeResult",
       "The best iterate of a rationalize run and its figures; lengths in model units. met_tolerance False "
@@ -469,6 +472,9 @@ void bind_optimize(py::module_& m) {
         "(result.stopped), any other exception stops it and propagates. The GIL is released while computing. "
         "Raises ValueError for bad input or options.");
 
+}
+
+static void bind_cluster(py::module_& m) {
   py::class_<ClusterRun> cluster(m, "ClusterResult",
                                  "Congruence classes of the faces, surface unchanged (`tessella cluster`); model units.");
   panel_properties(cluster, [](py::object self) -> RunFolder& { return *self.cast<ClusterRun&>().run; });
@@ -504,6 +510,9 @@ void bind_optimize(py::module_& m) {
         "Clusters the faces into `types` congruence classes without moving them (`tessella cluster`). tolerance "
         "is only recorded for the audit (\"0.05%\" or \"3mm\"). Raises ValueError when types is not in [1, #F].");
 
+}
+
+static void bind_fair(py::module_& m) {
   py::class_<FairRun> fair(m, "FairResult", "Skew fairing's result (`tessella fair`); lengths in model units.");
   fair.def_property_readonly("V", [](py::object self) { return matrix_view(self.cast<FairRun&>().result.surface.V, self); },
                              "(n, 3) float64 faired vertices")
@@ -558,6 +567,13 @@ void bind_optimize(py::module_& m) {
         "and boundary proximity weights (offsets in mean edge lengths). pin: None, 'corners' (boundary vertices "
         "turning by more than pin_angle_deg) or vertex indices. on_surface: keep vertices on the input. "
         "iterations: Levenberg–Marquardt iterations in total.");
+}
+
+void bind_optimize(py::module_& m) {
+  bind_stats_and_run(m);
+  bind_rationalize(m);
+  bind_cluster(m);
+  bind_fair(m);
 }
 
 }  // namespace tessella::python

@@ -293,7 +293,7 @@ py::dict package_dict(const PackageHolder& h) {
 
 }  // namespace
 
-void bind_package(py::module_& m) {
+static void bind_audit_and_types(py::module_& m) {
   py::class_<AuditSummary>(m, "AuditSummary", "The joint audit (audit.json); lengths in model units.")
       .def_readonly("passed", &AuditSummary::pass, "every check: ε, clashes, joint range, surface tolerance")
       .def_readonly("tolerance_absolute", &AuditSummary::tolerance_absolute, "ε, model units")
@@ -345,6 +345,9 @@ void bind_package(py::module_& m) {
       .def("to_dict", &type_dict)
       .def("__repr__", [](const PanelType& t) { return "<PanelType " + t.id + " ×" + std::to_string(t.count) + ">"; });
 
+}
+
+static void bind_package_class(py::module_& m) {
   py::class_<PackageHolder>(m, "Package",
                             "A fabrication package in memory (docs/design.md §5): types T01 … by count, panels "
                             "numbered in installation order, joints, nodes, members and the audit. Arrays are "
@@ -413,6 +416,9 @@ void bind_package(py::module_& m) {
                std::to_string(h.package.types.size()) + " types, audit " + (h.package.audit.pass ? "PASS" : "FAIL") + ">";
       });
 
+}
+
+static void bind_audit_result(py::module_& m) {
   py::class_<AuditResult>(m, "AuditResult", "A joint audit recomputed from a package (`tessella audit`).")
       .def_readonly("summary", &AuditResult::summary)
       .def_property_readonly("passed", [](const AuditResult& a) { return a.summary.pass; })
@@ -431,6 +437,9 @@ void bind_package(py::module_& m) {
                (a.matches_stored ? "" : ", differs from the stored audit") + ">";
       });
 
+}
+
+static void bind_fabricate(py::module_& m) {
   m.def(
       "fabricate",
       [](const py::handle& run, const std::string& joint, const std::string& kerf, const std::string& sheet,
@@ -484,6 +493,9 @@ void bind_package(py::module_& m) {
       "and 1.5 × the joint), sheet_trim. tolerance: the audit's ε (None: the run's). date: YYYY-MM-DD (None: the "
       "project file's, SOURCE_DATE_EPOCH's or today's, UTC). An audit that fails is a result "
       "(Package.passed), not an error. Nothing is written: see write_package.");
+}
+
+static void bind_folders(py::module_& m) {
   m.def("write_package", &write_package_binding, py::arg("package"), py::arg("path"),
         "Writes the package folder (drawings/, cutting/, assembly.glb/.ifc, schedule.xlsx, report.html, tables "
         "and run files) as `tessella fabricate` does, byte for byte: staged beside `path` and swapped in whole "
@@ -506,6 +518,14 @@ void bind_package(py::module_& m) {
   m.def("audit", &audit_binding, py::arg("package"), py::arg("tolerance") = py::none(),
         "Recomputes the joint audit of a Package or a package folder path from its panels alone, as "
         "`tessella audit` does; tolerance None: the package's ε. A failed audit is a result (passed False).");
+}
+
+void bind_package(py::module_& m) {
+  bind_audit_and_types(m);
+  bind_package_class(m);
+  bind_audit_result(m);
+  bind_fabricate(m);
+  bind_folders(m);
 }
 
 }  // namespace tessella::python
