@@ -19,12 +19,7 @@
 #include <tbb/global_control.h>
 
 #include "core/errors.h"
-#include "core/find_open_seams.h"
-#include "core/validate_mesh.h"
-#include "core/weld_vertices.h"
-#include "formats/file_sha256.h"
 #include "formats/owned_output_folder.h"
-#include "formats/read_mesh.h"
 
 namespace tessella {
 
@@ -47,6 +42,19 @@ void add_common_options(CLI::App& command, CommonOptions& options) {
   command.add_flag("--json", options.json, "print one JSON summary object on stdout");
 }
 
+LoadedInput load_input(const std::string& path, const CommonOptions& options) {
+  LoadedInput input = load_input(path, LoadInputOptions{.units = options.units,
+                                                        .triangulate = options.triangulate,
+                                                        .weld = options.weld,
+                                                        .seam_gap_mm = options.seam_gap_mm,
+                                                        .max_faces = options.max_faces});
+  for (const std::string& line : input.warnings) {
+    const bool is_warning = line.rfind("warning: ", 0) == 0;
+    report(options, (is_warning ? "warning: " : "") + path + ": " + line.substr(is_warning ? 9 : 0));
+  }
+  return input;
+}
+
 namespace {
 
 std::string shown(double x) {
@@ -54,84 +62,6 @@ std::string shown(double x) {
   std::snprintf(text, sizeof text, "%.3g", x);
   return text;
 }
-
-// Recorded now, printed once the input is accepted: a refused input gets one line, the error.
-void warn(LoadedInput& input, const std::string& warning) { input.warnings.push_back("warning: " + warning); }
-
-// Merges coincident vertices of any format (an OBJ triangle soup gave 0 joints and a PASS) and
-// drops vertices no face uses, so that stray points do not set the diagonal (issue 20).
-void weld_input(LoadedInput& input, const Mesh& read, const CommonOptions& options) {
-  double tolerance = -1.0;  // off
-  if (options.weld != "off")
-    tolerance = parse_tolerance_option("--weld", options.weld, input.units).absolute(used_bounding_box_diagonal(read));
-  WeldResult welded = weld_vertices(read, {.tolerance = tolerance});
-  input.mesh = std::move(welded.mesh);
-  input.vertex_of_file_vertex = std::move(welded.new_index);
-  input.welded_vertices = welded.merged_vertices;
-  input.unreferenced_vertices = welded.unreferenced_vertices;
-  if (welded.merged_vertices > 0)
-    input.warnings.push_back("welded " + std::to_string(welded.merged_vertices) + " coincident vertices (within " +
-                             shown(tolerance) + " " + options.units + ", --weld " + options.weld + ")");
-  if (welded.unreferenced_vertices > 0)
-    warn(input,
-         std::to_string(welded.unreferenced_vertices) + " vertices used by no face are dropped; the bounding box " +
-             "and relative tolerances are of the " + std::to_string(input.mesh.V.rows()) + " used ones");
-}
-
-}  // namespace
-
-LoadedInput load_input(const std::string& path, const CommonOptions& options) {
-  LoadedInput input;
-  input.path = path;
-  input.units = parse_length_unit(options.units);
-  // glTF is metres by definition (glTF 2.0 §3.1). An explicit other unit contradicts the file:
-  // honouring it would make the package disagree with every glTF viewer, ignoring it would drop
-  // an option the user gave, so it is refused.
-  std::string extension = std::filesystem::path(path).extension().string();
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if ((extension == ".gltf" || extension == ".glb") && input.units != LengthUnit::m)
-    throw InvalidInput(path + ": glTF is in metres by definition; --units " + options.units +
-                       " does not apply (omit --units, or convert the file)");
-  const Mesh read = read_mesh(path, {.triangulate = options.triangulate, .max_faces = options.max_faces});
-  try {
-    check_coordinates(read);  // before welding: the message names the file's own vertex
-  } catch (const InvalidInput& error) {
-    throw InvalidInput(path + ": " + error.what());
-  }
-  weld_input(input, read, options);
-  std::string after_weld;
-  if (input.welded_vertices > 0)
-    after_weld = " (after welding " + std::to_string(input.welded_vertices) +
-                 " vertices, which renumbers them; --weld off keeps them apart)";
-  try {
-    ValidatedMesh validated = validate_mesh(input.mesh, {.max_faces = options.max_faces});
-    input.topology = std::move(validated.topology);
-    for (const std::string& warning : validated.warnings) warn(input, warning);
-  } catch (const InvalidInput& error) {
-    const std::string message = error.what();
-    // Edges are named by vertex numbers, which welding and dropping unused vertices changed.
-    if (after_weld.empty() && input.unreferenced_vertices > 0 && message.find("edge (") != std::string::npos)
-      after_weld = " (vertex numbers count only the vertices faces use)";
-    throw InvalidInput(path + ": " + message + after_weld);
-  }
-  const double gap = options.seam_gap_mm / (1000.0 * metres_per_unit(input.units));
-  const OpenSeams seams = find_open_seams(input.mesh, input.topology, gap);
-  input.open_seam_edges = seams.edge_count();
-  input.open_seam_gap = seams.widest_gap;
-  if (seams.edge_count() > 0)
-    warn(input,
-         std::to_string(seams.edge_count()) + " boundary edges lie along another boundary edge within " +
-             shown(options.seam_gap_mm) + " mm (widest gap " + shown(seams.widest_gap * 1000.0 * metres_per_unit(input.units)) +
-             " mm): an open seam, whose joints are not checked; close it in the model or weld it (--weld 1mm)");
-  for (const std::string& line : input.warnings) {
-    const bool is_warning = line.rfind("warning: ", 0) == 0;
-    report(options, (is_warning ? "warning: " : "") + path + ": " + line.substr(is_warning ? 9 : 0));
-  }
-  input.sha256 = file_sha256(path);
-  return input;
-}
-
-namespace {
 
 std::string range_text(const NumberRange& r) {
   const auto bound = [](double x) { return std::abs(x) >= 1e308 ? std::string("") : shown(x); };
@@ -197,17 +127,6 @@ CLI::Option* add_count_option(CLI::App& command, const std::string& names, int& 
 CLI::Option* add_count_option(CLI::App& command, const std::string& names, long long& value, const std::string& help,
                               long long min, long long max) {
   return add_integer_option(command, names, value, help, min, max);
-}
-
-double parse_length_option(const std::string& flag, const std::string& text, bool allow_zero) {
-  const double mm = parse_length_mm(text, flag);
-  if (!(mm > 0) && !(allow_zero && mm == 0))
-    throw InvalidInput(flag + " '" + text + "' must be " + (allow_zero ? "non-negative" : "positive"));
-  return mm;
-}
-
-Tolerance parse_tolerance_option(const std::string& flag, const std::string& text, LengthUnit units) {
-  return parse_tolerance(text, units, flag);
 }
 
 ThreadLimit::ThreadLimit(int threads) {

@@ -5,6 +5,7 @@
 #include "core/mesh.h"
 #include "core/topology.h"
 #include "core/units.h"
+#include "formats/load_input.h"
 
 namespace CLI {
 class App;
@@ -31,25 +32,8 @@ struct CommonOptions {
 
 void add_common_options(CLI::App& command, CommonOptions& options);
 
-/// A validated input mesh with its topology; warnings already reported on stderr.
-struct LoadedInput {
-  std::string path;
-  Mesh mesh;                            ///< welded, unreferenced vertices dropped
-  Topology topology;
-  LengthUnit units = LengthUnit::m;
-  std::string sha256;
-  std::vector<int> vertex_of_file_vertex;  ///< the file's vertex i is mesh vertex [i] (-1: dropped)
-  int welded_vertices = 0;              ///< file vertices merged into another
-  int unreferenced_vertices = 0;        ///< file vertices no face uses (dropped)
-  int open_seam_edges = 0;              ///< boundary edges along another boundary edge (a crack)
-  double open_seam_gap = 0.0;           ///< the widest of their gaps, model units
-  std::vector<std::string> warnings;    ///< as reported ("warning: …" or a note), without the path; recorded in the run
-};
-
-/// Reads an input mesh (at most options.max_faces faces, checked while reading), checks its
-/// coordinates (naming the file's vertex), welds it (options.weld), drops unreferenced vertices,
-/// validates it and looks for open seams (warned, not refused). A glTF/GLB input with --units
-/// other than m is refused (glTF is metres). InvalidInput/IoError messages start with the path.
+/// formats/load_input with the common options, its warnings reported on stderr (report) once the
+/// input is accepted, each starting with the path.
 LoadedInput load_input(const std::string& path, const CommonOptions& options);
 
 /// Every numeric option is registered through one of these, so that each refuses NaN, ±inf, a
@@ -64,11 +48,6 @@ CLI::Option* add_count_option(CLI::App& command, const std::string& names, int& 
                               const std::string& help, long long min, long long max);
 CLI::Option* add_count_option(CLI::App& command, const std::string& names, long long& value,
                               const std::string& help, long long min, long long max);
-
-/// Length and tolerance options given as text with a unit ("12mm", "0.05%"): the core parsers,
-/// with the flag named in the message. A bare number is refused (it needs a unit).
-double parse_length_option(const std::string& flag, const std::string& text, bool allow_zero);
-Tolerance parse_tolerance_option(const std::string& flag, const std::string& text, LengthUnit units);
 
 /// Limits the worker threads of TBB for the lifetime of the returned handle (0 = all cores).
 class ThreadLimit {

@@ -1,4 +1,4 @@
-#include "cli/audit_command.h"
+#include "formats/audit_package.h"
 
 #include <filesystem>
 #include <fstream>
@@ -87,7 +87,7 @@ TEST(AuditCommand, recomputes_from_the_panel_corners_not_from_the_stored_figures
     out << line << '\n';
   }
   std::ofstream(pkg / "panels.csv", std::ios::binary) << out.str();
-  const AuditCommandResult result = run_audit({.package_folder = pkg.string()});
+  const PackageAudit result = audit_package({.package_folder = pkg.string()});
   EXPECT_GT(result.summary.violations, 0);
   EXPECT_GT(result.summary.dev_max, 0.009);
   EXPECT_FALSE(result.differences.empty());
