@@ -365,7 +365,7 @@ static void bind_stats_and_run(py::module_& m) {
 
   py::class_<RunFolder, std::shared_ptr<RunFolder>> run(
       m, "Run",
-      "A run folder in memory (docs/design.md §6): the panelization and rationalization.json's facts. "
+      "A run folder in memory (docs/design.md §4): the panelization and rationalization.json's facts. "
       "fabricate() and write_run_folder() take it; read_run_folder() returns one.");
   panel_properties(run, [](py::object self) -> RunFolder& { return self.cast<RunFolder&>(); });
   run.def_property_readonly("info", [](const RunFolder& r) { return run_info_dict(r.info); },

@@ -340,7 +340,7 @@ static void bind_audit_and_types(py::module_& m) {
 
 static void bind_package_class(py::module_& m) {
   py::class_<PackageHolder>(m, "Package",
-                            "A fabrication package in memory (docs/design.md §5): types T01 … by count, panels "
+                            "A fabrication package in memory (docs/design.md §4): types T01 … by count, panels "
                             "numbered in installation order, joints, nodes, members and the audit. Arrays are "
                             "copies, in face order for panels; lengths in model units.")
       .def_property_readonly("passed", [](const PackageHolder& h) { return h.package.audit.pass; },
