@@ -35,7 +35,8 @@ Mesh cracked_grid(double gap) {
   Mesh mesh = grid();
   const int n = static_cast<int>(mesh.V.rows());
   mesh.V.conservativeResize(n + 3, 3);
-  for (int r = 0; r < 3; ++r) mesh.V.row(n + r) = mesh.V.row(5 * r + 2) + Eigen::RowVector3d(gap, 0, 0);
+  for (int r = 0; r < 3; ++r)
+    mesh.V.row(n + r) = mesh.V.row(5 * r + 2) + Eigen::RowVector3d(gap, 0, 0);
   for (int f = 0; f < mesh.F.rows(); ++f) {
     double x = 0;
     for (int k = 0; k < 3; ++k) x += mesh.V(mesh.F(f, k), 0) / 3.0;
@@ -53,7 +54,9 @@ TEST(LoadInput, an_open_seam_below_the_seam_gap_is_found_recorded_and_warned_not
   EXPECT_EQ(input.open_seam_edges, 4);
   EXPECT_NEAR(input.open_seam_gap, gap, 1e-12);
   ASSERT_FALSE(input.warnings.empty());
-  EXPECT_EQ(input.warnings.back().rfind("warning: 4 boundary edges lie along another boundary edge", 0), 0u)
+  EXPECT_EQ(
+      input.warnings.back().rfind("warning: 4 boundary edges lie along another boundary edge", 0),
+      0u)
       << input.warnings.back();
   // A seam gap below the crack: no seam.
   EXPECT_EQ(prepare_input(cracked_grid(gap), "cracked", {.seam_gap_mm = 0.5}).open_seam_edges, 0);

@@ -47,12 +47,15 @@ TEST(RationalizeSettings, options_carry_every_setting_and_cap_the_class_count_at
 TEST(RationalizeSettings, the_options_json_records_the_crease_angle_in_its_fixed_key_order) {
   RationalizeSettings s;
   s.crease_angle = 12.5;
-  const nlohmann::ordered_json json = nlohmann::ordered_json::parse(rationalize_options_json(s, "mm"));
+  const nlohmann::ordered_json json =
+      nlohmann::ordered_json::parse(rationalize_options_json(s, "mm"));
   EXPECT_EQ(json["crease_angle_deg"], 12.5);
   EXPECT_EQ(json["units"], "mm");
   std::vector<std::string> keys;
   for (const auto& item : json.items()) keys.push_back(item.key());
-  const auto at = [&](const std::string& key) { return std::find(keys.begin(), keys.end(), key) - keys.begin(); };
+  const auto at = [&](const std::string& key) {
+    return std::find(keys.begin(), keys.end(), key) - keys.begin();
+  };
   EXPECT_EQ(at("crease_angle_deg"), at("surface_tolerance") + 1);  // rationalization.json's order
   EXPECT_EQ(keys.back(), "units");
 }
