@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/surface_tolerance.h"
+#include "formats/rationalize_settings.h"
 #include "core/errors.h"
 #include "formats/atomic_output.h"
 #include "formats/read_pin_file.h"

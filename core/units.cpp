@@ -86,4 +86,15 @@ double parse_length_mm(const std::string& text, const std::string& name) {
   return number * metres_per_unit(parse_length_unit(suffix)) * 1000.0;
 }
 
+double parse_length_option(const std::string& flag, const std::string& text, bool allow_zero) {
+  const double mm = parse_length_mm(text, flag);
+  if (!(mm > 0) && !(allow_zero && mm == 0))
+    throw InvalidInput(flag + " '" + text + "' must be " + (allow_zero ? "non-negative" : "positive"));
+  return mm;
+}
+
+Tolerance parse_tolerance_option(const std::string& flag, const std::string& text, LengthUnit units) {
+  return parse_tolerance(text, units, flag);
+}
+
 }  // namespace tessella

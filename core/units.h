@@ -38,4 +38,10 @@ Tolerance parse_tolerance(const std::string& text, LengthUnit model_unit, const 
 /// (zero in every unit). Throws InvalidInput when unparsable, negative or without a unit.
 double parse_length_mm(const std::string& text, const std::string& name = "length");
 
+/// Length and tolerance settings given as text with a unit ("12mm", "0.05%"), as the CLI's flags
+/// and the Python binding's keywords take them: the parsers above with the flag named in the
+/// message. parse_length_option also refuses 0 unless allow_zero ("FLAG 'TEXT' must be positive").
+double parse_length_option(const std::string& flag, const std::string& text, bool allow_zero);
+Tolerance parse_tolerance_option(const std::string& flag, const std::string& text, LengthUnit units);
+
 }  // namespace tessella

@@ -120,6 +120,10 @@ class Loop {
     RationalizeResult result;
 
     for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
+      if (iteration > 1 && options_.stop_requested && options_.stop_requested()) {
+        result.stopped = true;
+        break;
+      }
       const auto iteration_start = Clock::now();
       IterationStats stats;
       stats.iteration = iteration;
@@ -625,6 +629,7 @@ RationalizeResult run_from_best_start(const Mesh& input, const Topology& topolog
   if (design_classes == 0) return Loop(input, topology, options).run();
   RationalizeResult merged = from_design.run();
   merged.design_classes = design_classes;
+  if (merged.stopped) return merged;  // the user asked to stop: the best iterate so far stands
   if (!merged.met_tolerance) return Loop(input, topology, options).run();
   if (merged.class_types <= 1) return merged;
   RationalizeOptions capped = options;
@@ -650,7 +655,10 @@ RationalizeResult rationalize(const Mesh& input, const Topology& topology, const
                               std::to_string(result.surface_tolerance_absolute) + ")");
   result.alpha_used = options.alpha;
   result.beta_used = options.beta;
-  if (!options.minimize_types || !result.met_tolerance || result.class_types <= 1) return result;
+  if (result.stopped)
+    result.warnings.push_back("stopped on request after " + std::to_string(result.iterations) +
+                              " iterations: the best iterate so far is returned");
+  if (!options.minimize_types || !result.met_tolerance || result.class_types <= 1 || result.stopped) return result;
 
   // Least class count: bisect over fixed-mode runs below the incremental result, keeping the
   // smallest count that meets ε (assumes success is monotone in the count, which it is in practice).
@@ -662,6 +670,10 @@ RationalizeResult rationalize(const Mesh& input, const Topology& topology, const
     trial.types = middle;
     trial.minimize_types = false;
     RationalizeResult attempt = Loop(input, topology, trial).run();
+    if (attempt.stopped) {  // the least count found so far stands
+      result.stopped = true;
+      break;
+    }
     if (attempt.met_tolerance) {
       attempt.result_iteration += static_cast<int>(result.history.size());
       attempt.history.insert(attempt.history.begin(), result.history.begin(), result.history.end());

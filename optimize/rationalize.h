@@ -88,6 +88,9 @@ struct RationalizeOptions {
   bool start_from_design_classes = true;
   int anderson_depth = 5;                 ///< residuals kept by the acceleration
   std::function<void(const IterationStats&)> on_iteration = {};  ///< progress; called once per iteration
+  /// Asked once per iteration, after the first: true ends the run there with the best iterate so far
+  /// (RationalizeResult::stopped), e.g. when a user interrupts it from a progress callback.
+  std::function<bool()> stop_requested = {};
 };
 
 struct RationalizeResult {
@@ -119,6 +122,7 @@ struct RationalizeResult {
   /// The class count at which the unmoved input already met ε, when the returned run started from
   /// those classes; 0 when it grew from one class.
   int design_classes = 0;
+  bool stopped = false;                ///< stop_requested ended the run early (the verdicts hold for the iterate returned)
   std::vector<std::string> warnings;
 };
 

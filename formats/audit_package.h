@@ -6,13 +6,14 @@
 
 namespace tessella {
 
-/// `tessella audit PKG [--tolerance T]` (docs/design.md (first design §7)).
-struct AuditCommandOptions {
+/// What `tessella audit PKG [--tolerance T]` (docs/design.md (first design §7)) and the Python
+/// binding's audit() check.
+struct AuditPackageOptions {
   std::string package_folder;
   std::string tolerance = {};  ///< empty: the absolute ε stored in the package's audit.json
 };
 
-struct AuditCommandResult {
+struct PackageAudit {
   AuditSummary summary;               ///< recomputed from the files
   std::vector<Joint> joints;          ///< recomputed, in joints.csv order
   LengthUnit units = LengthUnit::m;
@@ -22,7 +23,8 @@ struct AuditCommandResult {
 
 /// Rebuilds the package from its base files alone (docs/design.md §4): the run files surface.obj,
 /// panels.csv (face, type, corners), types.csv and rationalization.json, and the options recorded
-/// in fabrication.json, through make_package and write_package_contents into a scratch folder. Then
+/// in fabrication.json, through make_package and write_package_contents into a scratch folder in
+/// the system's temporary folder (removed however the audit ends). Then
 /// compares every rebuilt file with the stored one (compare_folder_files: CSV by field, JSON by
 /// key, the rest by bytes), checks fabrication.json's run figures against rationalization.json, and
 /// checks tessella-manifest.json (it lists exactly the rebuilt files, with the stored files'
@@ -30,6 +32,6 @@ struct AuditCommandResult {
 /// package without fabrication.json (written before it existed) gets the recheck of joints.csv and
 /// audit.json from panels.csv only, and one difference saying the rest cannot be verified. Throws
 /// InvalidInput / IoError for a missing or malformed base file (exit 2).
-AuditCommandResult run_audit(const AuditCommandOptions& options);
+PackageAudit audit_package(const AuditPackageOptions& options);
 
 }  // namespace tessella

@@ -1,4 +1,4 @@
-#include "cli/make_package.h"
+#include "formats/make_package.h"
 
 #include "fabricate/build_package.h"
 
