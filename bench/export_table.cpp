@@ -117,7 +117,7 @@ int time_exports(const std::string& run_path, const fs::path& out) {
     package.job.joint_width_mm = std::min(12.0, 0.5 * incircle_mm);
   });
   const fs::path steps = out / "steps";
-  step("write run folder", [&] { write_run_folder(steps.string(), {package.panelization, run.info}); });
+  step("write run folder", [&] { write_run_folder(steps.string(), {package.panelization, run.info}, panel_table(package.panelization)); });
   step("write tables", [&] { write_package_tables(steps.string(), package); });
   step("cutting plan", [&] { plan = cutting_plan(package); });
   step("drawings", [&] { write_drawings(package, steps / "drawings", {}); });
@@ -130,7 +130,7 @@ int time_exports(const std::string& run_path, const fs::path& out) {
   step("cutting dxf/svg", [&] { write_cutting_plans(package, plan, steps / "cutting", {}); });
   step("assembly.glb", [&] { write_assembly_glb((steps / "assembly.glb").string(), package, {}); });
   step("assembly.ifc", [&] { write_assembly_ifc((steps / "assembly.ifc").string(), package, plan, {}); });
-  step("schedule.xlsx", [&] { write_schedule_xlsx((steps / "schedule.xlsx").string(), package, {.cutting_plan = &plan}); });
+  step("schedule.xlsx", [&] { write_schedule_xlsx((steps / "schedule.xlsx").string(), package, plan); });
   step("report.html", [&] { write_report_html((steps / "report.html").string(), package); });
   step("**write_package_exports**", [&] { write_package_exports(out / "whole", package, {.cutting_plan = plan, .key_plan = key_plan(package, {.area_width_mm = drawing_area_mm(SheetSize::a1)[0], .area_height_mm = drawing_area_mm(SheetSize::a1)[1]})}, {}); });
   std::printf("\n%zu panels, %zu joints, %zu types, joint %.1f mm\n", package.panels.size(), package.joints.size(),

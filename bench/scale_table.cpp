@@ -531,7 +531,7 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
         write_assembly_ifc((split / "assembly.ifc").string(), package, plan, {});
       }));
       parts.push_back(writer("  schedule.xlsx", [&] {
-        write_schedule_xlsx((split / "schedule.xlsx").string(), package, {.cutting_plan = &plan});
+        write_schedule_xlsx((split / "schedule.xlsx").string(), package, plan);
       }));
       parts.push_back(writer("  report.html", [&] { write_report_html((split / "report.html").string(), package); }));
       out["export_split"] = parts;

@@ -8,6 +8,7 @@
 #include "core/units.h"
 #include "optimize/canonical_triangle.h"
 #include "optimize/panelization.h"
+#include "optimize/run_history.h"
 
 namespace tessella {
 
@@ -147,26 +148,6 @@ struct PackageOptions {
   JobInfo job = {};                 ///< copied into the package; job.units converts member_tolerance_mm
 };
 
-/// One row of the rationalize history (rationalization.json), for the convergence plot.
-struct IterationRecord {
-  int iteration = 0;
-  int types = 0;
-  double max_joint_dev = 0.0;
-  double mean_joint_dev = 0.0;
-  double energy = 0.0;
-  double seconds = 0.0;
-};
-
-/// One run of a surface-tolerance sweep (rationalize at several bounds for the same ε).
-struct SweepRecord {
-  double surface_tolerance = 0.0;  ///< model units; 0: none
-  int types = 0;
-  bool met_tolerance = false;      ///< ε and the surface tolerance
-  double max_joint_dev = 0.0, surface_dev_max = 0.0;  ///< model units
-  int iterations = 0;
-  double seconds = 0.0;
-  bool kept = false;               ///< the run whose panels the folder holds
-};
 
 /// Everything the package folder holds, as plain data; formats/ writes it.
 struct Package {

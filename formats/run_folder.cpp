@@ -135,7 +135,7 @@ struct JsonReader {
 
 }  // namespace
 
-void write_run_folder(const std::string& folder, const RunFolder& run) {
+void write_run_folder(const std::string& folder, const RunFolder& run, const PanelTable& table) {
   const Panelization& p = run.panelization;
   const fs::path dir(folder);
   const long face_count = p.surface.F.rows();
@@ -155,8 +155,11 @@ void write_run_folder(const std::string& folder, const RunFolder& run) {
   }
   if (!options.is_object()) throw InvalidInput(folder + "/rationalization.json: options are not a JSON object");
 
-  const Topology topology = build_topology(p.surface);
-  const PanelNumbering numbering = number_panels(p, topology);
+  if (table.numbering.panel_id.size() != static_cast<size_t>(face_count) ||
+      table.placements.size() != static_cast<size_t>(face_count) ||
+      table.numbering.type_id.size() != static_cast<size_t>(type_count))
+    throw InvalidInput(folder + ": the panel table does not match the panelization");
+  const PanelNumbering& numbering = table.numbering;
 
   write_obj((dir / "surface.obj").string(), p.surface);
 
@@ -174,7 +177,7 @@ void write_run_folder(const std::string& folder, const RunFolder& run) {
     for (long f = 0; f < face_count; ++f) {
       const int t = p.type_of_face[f];
       const Eigen::Matrix3d corners = panel_corner_rows(p, static_cast<int>(f));
-      const PanelPlacement placement = place_panel(corners, p.types[t], p.is_back[f] != 0);
+      const PanelPlacement& placement = table.placements[f];
       out << numbering.panel_id[f] << ',' << numbering.type_id[t] << ',' << f;
       for (int k = 0; k < 3; ++k)
         for (int i = 0; i < 3; ++i) out << ',' << number(corners(k, i));

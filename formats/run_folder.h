@@ -4,6 +4,7 @@
 
 #include "core/units.h"
 #include "fabricate/package.h"
+#include "fabricate/panel_table.h"
 #include "optimize/panelization.h"
 
 namespace tessella {
@@ -48,8 +49,9 @@ struct RunFolder {
 
 /// Writes surface.obj, panels.csv, types.csv and rationalization.json into `folder` (which must
 /// exist; callers stage it with StagedFolder), and surface_dev.csv (vertex, surface_dev_<unit>) when the
-/// per-vertex deviations are known. Numbers are written with round-trip precision.
-void write_run_folder(const std::string& folder, const RunFolder& run);
+/// per-vertex deviations are known. `table` is panel_table(run.panelization): the IDs and
+/// placements panels.csv lists. Numbers are written with round-trip precision.
+void write_run_folder(const std::string& folder, const RunFolder& run, const PanelTable& table);
 
 /// Reads and validates a run folder: missing files, wrong columns, face counts that do not match
 /// surface.obj, type ids out of range and panels not congruent to their type (edge lengths within

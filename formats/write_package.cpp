@@ -19,7 +19,7 @@ void write_package_exports(const std::filesystem::path& folder, const Package& p
   // Each writer reads the package and writes only its own files, so the schedule (the longest)
   // runs beside the others; the bytes do not depend on the order (--threads 1 runs them in turn).
   tbb::parallel_invoke(
-      [&] { write_schedule_xlsx((folder / "schedule.xlsx").string(), package, {.cutting_plan = &plan}); },
+      [&] { write_schedule_xlsx((folder / "schedule.xlsx").string(), package, plan); },
       [&] {
         DrawingOptions drawing;
         drawing.dxf_version = settings.dxf_version;
@@ -52,7 +52,7 @@ void write_package_contents(const std::filesystem::path& folder, const Package& 
                             const PackageLayouts& layouts, const ExportSettings& settings) {
   tbb::parallel_invoke(
       [&] {
-        write_run_folder(folder.string(), {.panelization = package.panelization, .info = run});
+        write_run_folder(folder.string(), {.panelization = package.panelization, .info = run}, panel_table(package.panelization));
         write_package_tables(folder.string(), package);
         FabricationRecord record{package.options, layouts.cutting_options, layouts.key_options, settings};
         record.build.job = package.job;

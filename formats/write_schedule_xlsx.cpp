@@ -629,14 +629,11 @@ class ScheduleWriter {
 
 namespace internal {
 
-void write_schedule_xlsx_with_sheet_rows(const std::string& path, const Package& package,
+void write_schedule_xlsx_with_sheet_rows(const std::string& path, const Package& package, const CuttingPlan& plan,
                                          const ScheduleOptions& options, long max_rows_per_sheet, int zip64) {
   if (max_rows_per_sheet < 2 || max_rows_per_sheet > kExcelMaxRows)
     throw InvalidInput("schedule: rows per sheet must be 2.." + std::to_string(kExcelMaxRows));
   check_package(package);
-  CuttingPlan computed;
-  if (options.cutting_plan == nullptr) computed = cutting_plan(package);
-  const CuttingPlan& plan = options.cutting_plan != nullptr ? *options.cutting_plan : computed;
 
   // libxlsxwriter writes to a file name: it gets the temporary one.
   write_file_atomically_by_name(path, [&](const std::filesystem::path& temporary) {
@@ -674,8 +671,9 @@ void write_schedule_xlsx_with_sheet_rows(const std::string& path, const Package&
 
 }  // namespace internal
 
-void write_schedule_xlsx(const std::string& path, const Package& package, const ScheduleOptions& options) {
-  internal::write_schedule_xlsx_with_sheet_rows(path, package, options, internal::kExcelMaxRows);
+void write_schedule_xlsx(const std::string& path, const Package& package, const CuttingPlan& plan,
+                         const ScheduleOptions& options) {
+  internal::write_schedule_xlsx_with_sheet_rows(path, package, plan, options, internal::kExcelMaxRows);
 }
 
 }  // namespace tessella

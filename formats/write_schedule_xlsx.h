@@ -7,20 +7,19 @@
 namespace tessella {
 
 struct ScheduleOptions {
-  double glass_density_kg_m3 = 2500.0;       ///< float glass; weights use job.glass_thickness_mm
-  const CuttingPlan* cutting_plan = nullptr;  ///< the package's plan; null: cutting_plan(package)
+  double glass_density_kg_m3 = 2500.0;  ///< float glass; weights use job.glass_thickness_mm
 };
 
 /// Writes schedule.xlsx (docs/design.md (first design §6)) with libxlsxwriter: sheets Summary, Types, Panels (the
 /// placement schedule in installation order), Joints, Nodes, Members and Cutting (sheets per type
-/// from the cutting plan). A table over Excel's 1,048,576 rows continues on "Joints (2)",
+/// from `plan`, the package's cutting plan as the drawings show it). A table over Excel's 1,048,576 rows continues on "Joints (2)",
 /// "Joints (3)", … with the header repeated, and the Summary's formulas cover all of its sheets.
 /// Lengths in mm, areas in m², weights in kg, the unit in every header; numbers are numbers;
 /// header row and ID column frozen; one autofilter per sheet. Totals are formulas stored with
 /// their computed values; the document date is fixed, so the same package gives the same bytes.
 /// Written atomically. Throws InvalidInput when the package is inconsistent, IoError when
 /// libxlsxwriter or the file system fails.
-void write_schedule_xlsx(const std::string& path, const Package& package,
+void write_schedule_xlsx(const std::string& path, const Package& package, const CuttingPlan& plan,
                          const ScheduleOptions& options = {});
 
 }  // namespace tessella

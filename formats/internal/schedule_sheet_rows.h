@@ -15,7 +15,7 @@ inline constexpr long kZip64FromPanels = 1000000;
 /// write_schedule_xlsx with `max_rows_per_sheet` (≥ 2, header included) in place of Excel's limit,
 /// so tests reach the continuation sheets ("Joints (2)", …) with small packages, and with ZIP64
 /// forced on or off (default: from kZip64FromPanels), so tests reach the ZIP64 records too.
-void write_schedule_xlsx_with_sheet_rows(const std::string& path, const Package& package,
+void write_schedule_xlsx_with_sheet_rows(const std::string& path, const Package& package, const CuttingPlan& plan,
                                          const ScheduleOptions& options, long max_rows_per_sheet,
                                          int zip64 = -1);
 

@@ -30,7 +30,7 @@ fs::path fabricated_package(const fs::path& dir, double jiggle_m) {
   run.info.surface_dev_max = 0.0007;
   run.info.surface_dev_mean = 0.0002;
   fs::create_directories(dir / "run");
-  write_run_folder((dir / "run").string(), run);
+  write_run_folder((dir / "run").string(), run, panel_table(run.panelization));
   const testing::CommandResult made = run_tessella("fabricate " + testing::quoted(dir / "run") + " -o " + testing::quoted(dir / "pkg"));
   EXPECT_TRUE(made.exit_code == 0 || made.exit_code == 1) << made.err;
   return dir / "pkg";

@@ -30,7 +30,7 @@ fs::path write_grid_run(const fs::path& dir, double jiggle_m, const std::string&
   run.info.tolerance = parse_tolerance(tolerance, LengthUnit::m);
   run.info.options_json = R"({"tolerance":")" + tolerance + R"("})";
   fs::create_directories(dir);
-  write_run_folder(dir.string(), run);
+  write_run_folder(dir.string(), run, panel_table(run.panelization));
   return dir;
 }
 

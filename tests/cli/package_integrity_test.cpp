@@ -49,7 +49,7 @@ fs::path hand_built_run(const fs::path& dir) {
   run.info.input_sha256 = std::string(64, '1');
   run.info.tolerance = {.value = 0.003, .is_relative = false};
   fs::create_directories(dir / "run");
-  write_run_folder((dir / "run").string(), run);
+  write_run_folder((dir / "run").string(), run, panel_table(run.panelization));
   return dir / "run";
 }
 

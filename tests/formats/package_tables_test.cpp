@@ -39,7 +39,7 @@ fs::path written_package(const std::string& name, const Package& package) {
   info.input_diagonal = 5.0;
   info.surface_dev_max = 0.001;
   info.surface_dev_mean = 0.0004;
-  write_run_folder(dir.string(), {.panelization = package.panelization, .info = info});
+  write_run_folder(dir.string(), {.panelization = package.panelization, .info = info}, panel_table(package.panelization));
   write_package_tables(dir.string(), package);
   return dir;
 }

@@ -25,7 +25,7 @@ fs::path written_run(const std::string& name) {
   run.info.input_faces = static_cast<int>(run.panelization.surface.F.rows());
   run.info.input_sha256 = std::string(64, 'b');
   const fs::path dir = testing::fresh_temp_dir(name);
-  write_run_folder(dir.string(), run);
+  write_run_folder(dir.string(), run, panel_table(run.panelization));
   return dir;
 }
 

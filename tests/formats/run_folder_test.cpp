@@ -47,7 +47,10 @@ RunFolder sample_run() {
 
 fs::path written_run(const std::string& name) {
   const fs::path dir = testing::fresh_temp_dir(name);
-  write_run_folder(dir.string(), sample_run());
+  {
+    const RunFolder run = sample_run();
+    write_run_folder(dir.string(), run, panel_table(run.panelization));
+  }
   return dir;
 }
 
@@ -328,7 +331,7 @@ TEST(RunFolder, recovers_the_hand_from_geometry_without_a_hand_column) {
   p.is_back = {1};
   run.info.input_faces = 1;
   const fs::path dir = testing::fresh_temp_dir("run_folder_no_hand");
-  write_run_folder(dir.string(), run);
+  write_run_folder(dir.string(), run, panel_table(run.panelization));
   edit_lines(dir / "panels.csv", [](std::vector<std::string>& lines) {
     for (std::string& line : lines) {
       std::vector<std::string> fields = fields_of(line);

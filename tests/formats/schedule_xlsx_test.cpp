@@ -58,7 +58,7 @@ class ScheduleXlsx : public ::testing::Test {
     package_->job.issue_date = "2026-03-14";
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
     dir_ = testing::fresh_temp_dir("schedule_xlsx_" + name);
-    write_schedule_xlsx((dir_ / "schedule.xlsx").string(), *package_);
+    write_schedule_xlsx((dir_ / "schedule.xlsx").string(), *package_, cutting_plan(*package_));
     book_ = std::make_unique<json>(testing::read_xlsx(dir_ / "schedule.xlsx"));
   }
   std::unique_ptr<Package> package_;
@@ -248,9 +248,9 @@ TEST_F(ScheduleXlsx, cutting_sheet_lists_every_type_with_its_sheet_count) {
 TEST(ScheduleXlsxFile, rerun_gives_identical_bytes) {
   const Package package = vault_package();
   const auto dir = testing::fresh_temp_dir("schedule_xlsx_rerun");
-  write_schedule_xlsx((dir / "a.xlsx").string(), package);
+  write_schedule_xlsx((dir / "a.xlsx").string(), package, cutting_plan(package));
   std::this_thread::sleep_for(std::chrono::milliseconds(2100));  // past the zip's 2 s time resolution
-  write_schedule_xlsx((dir / "b.xlsx").string(), package);
+  write_schedule_xlsx((dir / "b.xlsx").string(), package, cutting_plan(package));
   const std::string a = testing::file_bytes(dir / "a.xlsx");
   EXPECT_GT(a.size(), 5000u);
   EXPECT_EQ(a, testing::file_bytes(dir / "b.xlsx"));
@@ -261,8 +261,8 @@ TEST(ScheduleXlsxFile, millimetre_model_gives_the_same_schedule_in_mm) {
   const Package millimetres = vault_package(
       {.cell_length = 1200.0, .noise = 2.0, .tolerance_absolute = 4.0, .units = LengthUnit::mm});
   const auto dir = testing::fresh_temp_dir("schedule_xlsx_units");
-  write_schedule_xlsx((dir / "m.xlsx").string(), metres);
-  write_schedule_xlsx((dir / "mm.xlsx").string(), millimetres);
+  write_schedule_xlsx((dir / "m.xlsx").string(), metres, cutting_plan(metres));
+  write_schedule_xlsx((dir / "mm.xlsx").string(), millimetres, cutting_plan(millimetres));
   const json a = testing::read_xlsx(dir / "m.xlsx");
   const json b = testing::read_xlsx(dir / "mm.xlsx");
   ASSERT_FALSE(a.is_null());
@@ -284,10 +284,12 @@ TEST(ScheduleXlsxFile, millimetre_model_gives_the_same_schedule_in_mm) {
 
 TEST(ScheduleXlsxFile, missing_folder_throws_io_error_and_leaves_no_temporary_file) {
   const auto dir = testing::fresh_temp_dir("schedule_xlsx_errors");
-  EXPECT_THROW(write_schedule_xlsx((dir / "missing" / "s.xlsx").string(), vault_package()), IoError);
-  Package bad = vault_package();
+  const Package vault = vault_package();
+  const CuttingPlan plan = cutting_plan(vault);
+  EXPECT_THROW(write_schedule_xlsx((dir / "missing" / "s.xlsx").string(), vault, plan), IoError);
+  Package bad = vault;
   bad.joints[0].panel_b = 10000;
-  EXPECT_THROW(write_schedule_xlsx((dir / "s.xlsx").string(), bad), InvalidInput);
+  EXPECT_THROW(write_schedule_xlsx((dir / "s.xlsx").string(), bad, plan), InvalidInput);
   EXPECT_TRUE(std::filesystem::is_empty(dir));
 }
 
@@ -310,8 +312,8 @@ TEST(ScheduleXlsxFile, tables_longer_than_a_sheet_continue_on_numbered_sheets_wi
   const auto dir = testing::fresh_temp_dir("schedule_xlsx_continued");
   const long data_rows = std::max<long>(1, static_cast<long>(package.panels.size() - 1) / 2);
   ASSERT_GT(static_cast<long>(package.joints.size()), 2 * data_rows);  // Joints needs three sheets or more
-  internal::write_schedule_xlsx_with_sheet_rows((dir / "paged.xlsx").string(), package, {}, data_rows + 1);
-  write_schedule_xlsx((dir / "single.xlsx").string(), package);
+  internal::write_schedule_xlsx_with_sheet_rows((dir / "paged.xlsx").string(), package, cutting_plan(package), {}, data_rows + 1);
+  write_schedule_xlsx((dir / "single.xlsx").string(), package, cutting_plan(package));
   const json paged = testing::read_xlsx(dir / "paged.xlsx");
   const json single = testing::read_xlsx(dir / "single.xlsx");
   ASSERT_FALSE(paged.is_null());
@@ -371,8 +373,8 @@ TEST(ScheduleXlsxFile, tables_longer_than_a_sheet_continue_on_numbered_sheets_wi
 TEST(ScheduleXlsxFile, zip64_offsets_read_back_as_the_same_workbook) {
   const Package package = vault_package();
   const auto dir = testing::fresh_temp_dir("schedule_xlsx_zip64");
-  write_schedule_xlsx((dir / "plain.xlsx").string(), package);
-  internal::write_schedule_xlsx_with_sheet_rows((dir / "zip64.xlsx").string(), package, {}, internal::kExcelMaxRows,
+  write_schedule_xlsx((dir / "plain.xlsx").string(), package, cutting_plan(package));
+  internal::write_schedule_xlsx_with_sheet_rows((dir / "zip64.xlsx").string(), package, cutting_plan(package), {}, internal::kExcelMaxRows,
                                                 1);
   const std::string plain = testing::file_bytes(dir / "plain.xlsx");
   const std::string zip64 = testing::file_bytes(dir / "zip64.xlsx");
@@ -393,12 +395,12 @@ TEST(ScheduleXlsxFile, default_row_limit_is_excels) {
   EXPECT_EQ(internal::kExcelMaxRows, 1048576);
   const Package package = vault_package();
   const auto dir = testing::fresh_temp_dir("schedule_xlsx_default_rows");
-  write_schedule_xlsx((dir / "a.xlsx").string(), package);
-  internal::write_schedule_xlsx_with_sheet_rows((dir / "b.xlsx").string(), package, {}, 1048576);
+  write_schedule_xlsx((dir / "a.xlsx").string(), package, cutting_plan(package));
+  internal::write_schedule_xlsx_with_sheet_rows((dir / "b.xlsx").string(), package, cutting_plan(package), {}, 1048576);
   EXPECT_EQ(testing::file_bytes(dir / "a.xlsx"), testing::file_bytes(dir / "b.xlsx"));
-  EXPECT_THROW(internal::write_schedule_xlsx_with_sheet_rows((dir / "c.xlsx").string(), package, {}, 1),
+  EXPECT_THROW(internal::write_schedule_xlsx_with_sheet_rows((dir / "c.xlsx").string(), package, cutting_plan(package), {}, 1),
                InvalidInput);
-  EXPECT_THROW(internal::write_schedule_xlsx_with_sheet_rows((dir / "c.xlsx").string(), package, {}, 1048577),
+  EXPECT_THROW(internal::write_schedule_xlsx_with_sheet_rows((dir / "c.xlsx").string(), package, cutting_plan(package), {}, 1048577),
                InvalidInput);
 }
 
