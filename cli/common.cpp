@@ -13,10 +13,8 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
-#include <thread>
 
 #include <CLI/CLI.hpp>
-#include <tbb/global_control.h>
 
 #include "core/errors.h"
 #include "formats/owned_output_folder.h"
@@ -129,15 +127,6 @@ CLI::Option* add_count_option(CLI::App& command, const std::string& names, long 
   return add_integer_option(command, names, value, help, min, max);
 }
 
-ThreadLimit::ThreadLimit(int threads) {
-  // More workers than cores only costs memory (TBB keeps a stack per worker): capped.
-  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  if (threads > 0)
-    control_ = new tbb::global_control(tbb::global_control::max_allowed_parallelism,
-                                       static_cast<size_t>(std::min(threads, cores)));
-}
-
-ThreadLimit::~ThreadLimit() { delete static_cast<tbb::global_control*>(control_); }
 
 void report(const CommonOptions& options, const std::string& line) {
   if (!options.quiet) std::cerr << line << '\n';

@@ -6,6 +6,7 @@
 #include "core/topology.h"
 #include "core/units.h"
 #include "formats/load_input.h"
+#include "optimize/thread_limit.h"
 
 namespace CLI {
 class App;
@@ -49,17 +50,6 @@ CLI::Option* add_count_option(CLI::App& command, const std::string& names, int& 
 CLI::Option* add_count_option(CLI::App& command, const std::string& names, long long& value,
                               const std::string& help, long long min, long long max);
 
-/// Limits the worker threads of TBB for the lifetime of the returned handle (0 = all cores).
-class ThreadLimit {
- public:
-  explicit ThreadLimit(int threads);
-  ~ThreadLimit();
-  ThreadLimit(const ThreadLimit&) = delete;
-  ThreadLimit& operator=(const ThreadLimit&) = delete;
-
- private:
-  void* control_ = nullptr;
-};
 
 /// Progress and warnings go to stderr unless quiet.
 void report(const CommonOptions& options, const std::string& line);

@@ -1,9 +1,7 @@
 #include <climits>
 #include <cstdio>
 
-#include <tbb/global_control.h>
 
-#include <thread>
 
 #include "binding.h"
 
@@ -68,15 +66,6 @@ py::array corners_view(const Eigen::MatrixXd& corners, py::handle owner) {
 
 LengthUnit unit_from(const std::string& name) { return parse_length_unit(name); }
 
-ThreadLimit::ThreadLimit(int threads) {
-  if (threads < 0) throw py::value_error("threads must be 0 (all cores) or more");
-  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  if (threads > 0)
-    control_ = new tbb::global_control(tbb::global_control::max_allowed_parallelism,
-                                       static_cast<size_t>(std::min(threads, cores)));
-}
-
-ThreadLimit::~ThreadLimit() { delete static_cast<tbb::global_control*>(control_); }
 
 py::dict stats_dict(const IterationStats& s) {
   py::dict d;

@@ -18,9 +18,10 @@
 #include "fabricate/package.h"
 #include "formats/fabrication_settings.h"
 #include "formats/load_input.h"
-#include "formats/write_package.h"
 #include "formats/run_folder.h"
+#include "formats/write_package.h"
 #include "optimize/rationalize.h"
+#include "optimize/thread_limit.h"
 
 namespace py = pybind11;
 
@@ -87,17 +88,6 @@ py::array corners_view(const Eigen::MatrixXd& corners, py::handle owner);
 /// Parses a length unit name ("m", "mm", …), ValueError otherwise.
 LengthUnit unit_from(const std::string& name);
 
-/// Limits TBB's worker threads while alive (0: all cores), as the CLI's --threads does.
-class ThreadLimit {
- public:
-  explicit ThreadLimit(int threads);
-  ~ThreadLimit();
-  ThreadLimit(const ThreadLimit&) = delete;
-  ThreadLimit& operator=(const ThreadLimit&) = delete;
-
- private:
-  void* control_ = nullptr;
-};
 
 py::dict stats_dict(const IterationStats& s);
 py::dict audit_dict(const AuditSummary& a);
