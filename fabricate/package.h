@@ -164,6 +164,9 @@ struct Package {
   /// The history entry whose panels these are (0: the last). With class merging, later entries are
   /// attempts with fewer classes that did not meet ε.
   int result_iteration = 0;
+  /// The class count at which the design's own, unmoved triangles already met ε, when the run
+  /// merged from those classes (0: it grew from one class); the report says so.
+  int design_classes = 0;
   std::vector<double> vertex_surface_dev;  ///< #V (or empty: unknown): each node's distance to the input, model units
   std::vector<SweepRecord> sweep;          ///< the surface-tolerance sweep of the run (empty: none)
   /// What reading the input found (rationalization.json input.*): boundary edges on open seams,

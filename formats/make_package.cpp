@@ -14,6 +14,7 @@ MadePackage make_package(const RunFolder& run, const FabricationRecord& record) 
   package.input_warnings = run.info.input_warnings;
   package.history = run.info.history;
   package.result_iteration = run.info.result_iteration;
+  package.design_classes = run.info.design_classes;
   made.layouts = package_layouts(package, record.cutting, record.key_plan);
   return made;
 }

@@ -121,6 +121,7 @@ PackageFolder read_package(const std::string& folder) {
   package.panelization = std::move(run.panelization);
   package.history = result.run.history;
   package.result_iteration = result.run.result_iteration;
+  package.design_classes = result.run.design_classes;
   package.job.input_path = result.run.input_path;
   package.job.input_sha256 = result.run.input_sha256;
   package.job.units = result.run.units;

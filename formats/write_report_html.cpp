@@ -792,10 +792,14 @@ section.new-page { break-before: page; page-break-before: always; }
       << "transform=\"translate(16 " << px(top + plot_h / 2) << ") rotate(-90)\" text-anchor=\"middle\">joint "
       << "deviation [mm]</text>\n</svg>\n<p class=\"caption\">" << p_.history.size() << " iterations; "
       << p_.history.front().types << " → " << end.types << " types";
+    if (p_.design_classes > 0)
+      s << "; the run started from the " << p_.design_classes
+        << " classes in which the design's own, unmoved triangles already met ε, and merged from there";
     if (kept_before_end) {
       int most = 0;
       for (const IterationRecord& r : p_.history) most = std::max(most, r.types);
-      s << " (up to " << most << " while growing, then merged); the panels are those of iteration " << end.iteration
+      if (p_.design_classes == 0) s << " (up to " << most << " while growing, then merged)";
+      s << "; the panels are those of iteration " << end.iteration
         << " (marked), the last to meet ε — the iterations after it tried fewer types";
     }
     s << ".</p>\n</section>\n";

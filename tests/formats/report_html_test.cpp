@@ -203,6 +203,13 @@ TEST(ReportHtml, marks_the_kept_iteration_when_merge_attempts_follow_it) {
   std::snprintf(label, sizeof label, "max %.3f", kept.max_joint_dev * 1000.0);
   EXPECT_NE(html.find(label), std::string::npos) << label;
   EXPECT_NE(html.find("the panels are those of iteration " + std::to_string(kept.iteration)), std::string::npos);
+  EXPECT_EQ(html.find("unmoved triangles"), std::string::npos);  // it grew from one class
+  // A run that merged from the design's own classes says so.
+  package.design_classes = kept.types + 4;
+  const std::string merged = (written_report(dir / "merged.html", package), testing::read_file(dir / "merged.html"));
+  EXPECT_NE(merged.find("started from the " + std::to_string(kept.types + 4) + " classes in which the design"),
+            std::string::npos);
+  package.design_classes = 0;
   // Without attempts after it, nothing is marked.
   package.history.resize(package.history.size() - 3);
   EXPECT_FALSE(written_report(dir / "plain.html", package)["keys"].contains("kept_iteration"));
