@@ -11,6 +11,7 @@
 #include "formats/audit_package.h"
 #include "formats/fabrication_record.h"
 #include "formats/make_package.h"
+#include "formats/owned_output_folder.h"
 #include "formats/read_package.h"
 #include "formats/write_package.h"
 #include "formats/write_run_output.h"
@@ -82,11 +83,19 @@ std::unique_ptr<PackageHolder> fabricate_binding(const py::handle& run_object, c
   return holder;
 }
 
+// As the CLI refuses `-o` onto the folder its input lies in: writing would replace the input.
+void refuse_output_over_input(const std::string& output, const std::string& input) {
+  if (!input.empty() && folder_owns_file(output, input))
+    throw InvalidInput(input + ": is a file of the output folder " + output +
+                       ", which this call replaces; copy it elsewhere or write to another folder");
+}
+
 void write_package_binding(const PackageHolder& holder, const py::handle& path) {
   if (!holder.record)
     throw py::value_error("this Package was read from a folder without fabrication.json: the options it was made "
                           "with are unknown; fabricate its run again to write it");
   const std::string output = path_of(path);
+  refuse_output_over_input(output, holder.run.input_path);
   py::gil_scoped_release release;
   write_package(output, holder.package, holder.run, holder.layouts, holder.record->exports);
 }
@@ -94,6 +103,7 @@ void write_package_binding(const PackageHolder& holder, const py::handle& path) 
 void write_run_folder_binding(const py::handle& run_object, const py::handle& path) {
   const std::shared_ptr<RunFolder> run = run_of(run_object);
   const std::string output = path_of(path);
+  refuse_output_over_input(output, run->info.input_path);
   py::gil_scoped_release release;
   write_run_output(output, run->panelization, run->info);
 }

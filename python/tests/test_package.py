@@ -133,6 +133,21 @@ def test_writers_never_replace_a_folder_of_other_files(roof, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["mine", "run"]  # no staging folders left
 
 
+def test_writers_refuse_to_replace_the_folder_their_input_lies_in(roof, tmp_path):
+    """As `tessella run pkg/surface.obj -o pkg` is refused: the input would be replaced."""
+    V, F = roof
+    tessella.write_run_folder(tessella.rationalize(V, F, max_iterations=2), str(tmp_path / "run"))
+    surface = tmp_path / "run" / "surface.obj"
+    before = surface.read_bytes()
+    result = tessella.rationalize(tessella.read_mesh(str(surface)), max_iterations=2)
+    with pytest.raises(ValueError, match="is a file of the output folder"):
+        tessella.write_run_folder(result, str(tmp_path / "run"))
+    with pytest.raises(ValueError, match="is a file of the output folder"):
+        tessella.write_package(tessella.fabricate(result), str(tmp_path / "run"))
+    assert surface.read_bytes() == before
+    tessella.write_run_folder(result, str(tmp_path / "elsewhere"))  # any other folder is fine
+
+
 def test_run_round_trip_keeps_the_panels_to_the_bit(roof, tmp_path):
     V, F = roof
     result = tessella.rationalize(V, F)
