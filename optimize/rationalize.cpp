@@ -91,9 +91,6 @@ class Loop {
       foot_point_.row(f) = face_corners(reference_, f).colwise().mean();
   }
 
-  // Distinct triangle shapes of the input on a grid of ε/4: how much the design repeats itself.
-  int distinct_shapes() const { return internal::distinct_shape_count(reference_, 0.25 * epsilon_); }
-
   // Starts run() from the unmoved input's own classes when they meet ε with at most `max_classes`;
   // merging then removes what moving the surface allows. Returns that count, or 0 (no change).
   int start_from_design(int max_classes) {
@@ -622,9 +619,11 @@ RationalizeResult run_from_best_start(const Mesh& input, const Topology& topolog
   // Only a design whose shapes repeat six times over on average is worth the search (on the shared
   // shells, Neumünster repeats 4×, Aquadom 3×, the domes, tori and hypar shells 7–100×): below that
   // the unmoved classes lose to growth and cost time to find.
-  Loop from_design(input, topology, options);
-  const int distinct = from_design.distinct_shapes();
+  // Distinct triangle shapes on a grid of ε/4: how much the design repeats itself.
+  const double epsilon = options.tolerance.absolute(bounding_box_diagonal(input));
+  const int distinct = internal::distinct_shape_count(input, 0.25 * epsilon);
   if (distinct > faces / 6) return Loop(input, topology, options).run();
+  Loop from_design(input, topology, options);
   const int design_classes = from_design.start_from_design(std::min(options.max_types, 2 * distinct));
   if (design_classes == 0) return Loop(input, topology, options).run();
   RationalizeResult merged = from_design.run();
