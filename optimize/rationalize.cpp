@@ -629,7 +629,11 @@ RationalizeResult run_from_best_start(const Mesh& input, const Topology& topolog
   RationalizeResult merged = from_design.run();
   merged.design_classes = design_classes;
   if (merged.stopped) return merged;  // the user asked to stop: the best iterate so far stands
-  if (!merged.met_tolerance) return Loop(input, topology, options).run();
+  if (!merged.met_tolerance) {
+    RationalizeResult grown = Loop(input, topology, options).run();
+    grown.seconds_total += merged.seconds_total;  // the time of both runs is the run's time
+    return grown;
+  }
   if (merged.class_types <= 1) return merged;
   RationalizeOptions capped = options;
   capped.max_types = merged.class_types - 1;

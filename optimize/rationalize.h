@@ -84,7 +84,7 @@ struct RationalizeOptions {
   /// Incremental runs from one class: when the input's own triangles repeat (a design drawn with
   /// symmetry or repeated bays), first cluster the unmoved input; if that meets ε with few classes,
   /// merge from there, and keep the plain loop's result only when it needs fewer classes
-  /// (docs/design.md §3.5).
+  /// (docs/design.md §3.2).
   bool start_from_design_classes = true;
   int anderson_depth = 5;                 ///< residuals kept by the acceleration
   std::function<void(const IterationStats&)> on_iteration = {};  ///< progress; called once per iteration

@@ -94,12 +94,12 @@ TEST(DesignClasses, rationalize_returns_no_more_classes_than_the_unmoved_design_
 
 // A design with no repetition takes the loop from one class, byte for byte as without the option.
 TEST(DesignClasses, a_design_without_repetition_runs_the_loop_from_one_class_unchanged) {
-  const Mesh membrane = make_example("bump");
-  const Topology topology = build_topology(membrane);
+  const Mesh bump = make_example("bump");
+  const Topology topology = build_topology(bump);
   RationalizeOptions options{.tolerance = {0.0005, true}, .max_types = 100};
-  const RationalizeResult with = rationalize(membrane, topology, options);
+  const RationalizeResult with = rationalize(bump, topology, options);
   options.start_from_design_classes = false;
-  const RationalizeResult without = rationalize(membrane, topology, options);
+  const RationalizeResult without = rationalize(bump, topology, options);
   EXPECT_EQ(with.design_classes, 0);
   EXPECT_EQ(with.iterations, without.iterations);
   EXPECT_EQ(with.panels.surface.V, without.panels.surface.V);
