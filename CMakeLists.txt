@@ -116,6 +116,4 @@ if(TESSELLA_PYTHON)
 endif()
 add_subdirectory(tests)
 add_subdirectory(bench)
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_subdirectory(fuzz)  # libFuzzer harnesses for read_mesh, driven by scripts/fuzz
-endif()
+add_subdirectory(fuzz)  # libFuzzer harnesses (clang, scripts/fuzz) and their replay in ctest

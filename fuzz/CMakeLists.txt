@@ -1,7 +1,15 @@
+# The replay of the harnesses (issue 20), in every build: replay_main.cpp stands in for libFuzzer,
+# running each harness on its seeds and on a fixed, seeded set of mutants. In the sanitized build
+# (make test-asan, CI) this puts the readers under ASan and UBSan on every run; the harnesses
+# link the ordinary libraries, so they are instrumented as the build is.
+include(replay.cmake)
+
 # libFuzzer harnesses (issue 8): read_mesh, one per format (fuzz_read_obj, fuzz_read_ply,
 # fuzz_read_off, fuzz_read_stl, fuzz_read_gltf for .gltf and .glb), and read_run_folder
-# (fuzz_read_run_folder). Only clang has libFuzzer; the top-level CMakeLists adds this folder
-# for clang builds, and scripts/fuzz drives it.
+# (fuzz_read_run_folder). Only clang has libFuzzer, and scripts/fuzz drives them.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  return()
+endif()
 #
 # The readers are compiled again here with coverage and sanitizers, without the rest of
 # tessella_formats (and so without CGAL, Ceres and the writers). OpenMesh and tinygltf are
@@ -19,7 +27,8 @@ add_library(tessella_fuzz_readers STATIC
   ${CMAKE_SOURCE_DIR}/formats/internal/read_obj_soup.cpp
   ${CMAKE_SOURCE_DIR}/formats/internal/scan_off.cpp
   ${CMAKE_SOURCE_DIR}/formats/internal/scan_ply.cpp
-  ${CMAKE_SOURCE_DIR}/formats/internal/scan_stl.cpp)
+  ${CMAKE_SOURCE_DIR}/formats/internal/scan_stl.cpp
+  ${CMAKE_SOURCE_DIR}/core/triangulate_polygon.cpp)
 target_include_directories(tessella_fuzz_readers PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(tessella_fuzz_readers PRIVATE
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
@@ -41,10 +50,12 @@ add_library(tessella_fuzz_run_folder STATIC
   ${CMAKE_SOURCE_DIR}/formats/run_folder.cpp
   ${CMAKE_SOURCE_DIR}/formats/internal/csv_table.cpp
   ${CMAKE_SOURCE_DIR}/formats/atomic_output.cpp
+  ${CMAKE_SOURCE_DIR}/formats/staging_registry.cpp
   ${CMAKE_SOURCE_DIR}/formats/write_mesh.cpp
   ${CMAKE_SOURCE_DIR}/core/topology.cpp
   ${CMAKE_SOURCE_DIR}/core/units.cpp
   ${CMAKE_SOURCE_DIR}/core/validate_mesh.cpp
+  ${CMAKE_SOURCE_DIR}/core/weld_vertices.cpp
   ${CMAKE_SOURCE_DIR}/fabricate/installation_sequence.cpp
   ${CMAKE_SOURCE_DIR}/fabricate/number_panels.cpp
   ${CMAKE_SOURCE_DIR}/fabricate/numbered_id.cpp

@@ -1,8 +1,9 @@
 // libFuzzer harness for read_mesh, built once per format (TESSELLA_FUZZ_FORMAT = obj, ply, off,
-// stl or gltf). OpenMesh reads by file name, so each input is written to a file with the
-// format's extension first. InvalidInput and IoError are read_mesh's documented answers to bad
-// input; any other exception, a crash, a sanitizer report, a hang, a mesh with indices out of
-// range or more faces than max_faces is a finding.
+// stl or gltf), and once for the replay driver, which names the format at run time. OpenMesh
+// reads by file name, so each input is written to a file with the format's extension first.
+// InvalidInput and IoError are read_mesh's documented answers to bad input; any other exception,
+// a crash, a sanitizer report, a hang, a mesh with indices out of range or more faces than
+// max_faces is a finding.
 #include <unistd.h>
 
 #include <cstdint>
@@ -15,11 +16,19 @@
 #include "core/errors.h"
 #include "formats/read_mesh.h"
 
-#ifndef TESSELLA_FUZZ_FORMAT
-#error "define TESSELLA_FUZZ_FORMAT"
-#endif
-
 namespace {
+
+// libFuzzer builds fix the format at compile time; the replay driver (replay_main.cpp) serves
+// every format from one program and names it in the environment.
+std::string fuzz_format() {
+#ifdef TESSELLA_FUZZ_FORMAT
+  return TESSELLA_FUZZ_FORMAT;
+#else
+  const char* format = std::getenv("TESSELLA_FUZZ_FORMAT");
+  if (format == nullptr) std::abort();
+  return format;
+#endif
+}
 
 std::string input_path(const char* extension) {
   const char* tmp = std::getenv("TMPDIR");
@@ -32,7 +41,7 @@ std::string input_path(const char* extension) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string format = TESSELLA_FUZZ_FORMAT;
+  static const std::string format = fuzz_format();
   // One harness for both glTF forms: binary when the input starts like a GLB.
   const bool is_glb = format == "gltf" && size >= 4 && data[0] == 'g' && data[1] == 'l' &&
                       data[2] == 'T' && data[3] == 'F';
