@@ -132,7 +132,14 @@ int time_exports(const std::string& run_path, const fs::path& out) {
   step("assembly.ifc", [&] { write_assembly_ifc((steps / "assembly.ifc").string(), package, plan, {}); });
   step("schedule.xlsx", [&] { write_schedule_xlsx((steps / "schedule.xlsx").string(), package, plan); });
   step("report.html", [&] { write_report_html((steps / "report.html").string(), package); });
-  step("**write_package_exports**", [&] { write_package_exports(out / "whole", package, {.cutting_plan = plan, .key_plan = key_plan(package, {.area_width_mm = drawing_area_mm(SheetSize::a1)[0], .area_height_mm = drawing_area_mm(SheetSize::a1)[1]})}, {}); });
+  step("**write_package_exports**", [&] {
+    const KeyPlanOptions key_options{.area_width_mm = drawing_area_mm(SheetSize::a1)[0],
+                                     .area_height_mm = drawing_area_mm(SheetSize::a1)[1]};
+    write_package_exports(out / "whole", package,
+                          {.cutting_plan = plan, .key_plan = key_plan(package, key_options), .cutting_options = {},
+                           .key_options = key_options},
+                          {});
+  });
   std::printf("\n%zu panels, %zu joints, %zu types, joint %.1f mm\n", package.panels.size(), package.joints.size(),
               package.types.size(), package.job.joint_width_mm);
   return 0;

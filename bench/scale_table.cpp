@@ -476,10 +476,8 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
     json exports = measure("write exports", [&](json& extra) {
       try {
         const auto area = drawing_area_mm(SheetSize::a1);
-        write_package_exports(folder, package,
-                              {.cutting_plan = cutting_plan(package),
-                               .key_plan = key_plan(package, {.area_width_mm = area[0], .area_height_mm = area[1]})},
-                              {});
+        write_package_exports(
+            folder, package, package_layouts(package, {}, {.area_width_mm = area[0], .area_height_mm = area[1]}), {});
       } catch (const std::exception& e) {
         error = e.what();
         extra["error"] = error;

@@ -32,7 +32,7 @@ std::string iso_date_of_epoch(long long seconds) {
   const long long mp = (5 * doy + 2) / 153;
   const long long d = doy - (153 * mp + 2) / 5 + 1, m = mp < 10 ? mp + 3 : mp - 9;
   const long long y = yoe + era * 400 + (m <= 2 ? 1 : 0);
-  char text[32];
+  char text[64];  // room for any long long, though m ≤ 12 and d ≤ 31 (GCC cannot see that)
   std::snprintf(text, sizeof text, "%04lld-%02lld-%02lld", y, m, d);
   return text;
 }

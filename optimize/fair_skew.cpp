@@ -67,20 +67,20 @@ struct FairState {
   const Mesh& mesh;
   const Topology& topology;
   const FairSkewOptions& options;
-  Eigen::RowVector3d centre;
+  Eigen::RowVector3d centre = Eigen::RowVector3d::Zero();
   double scale = 1.0;
-  Mesh input;  // the input in the working frame: the oracle's reference surface
-  std::unique_ptr<SurfaceOracle> oracle;
-  VertexMatrix X;
-  std::vector<char> is_pinned, is_held_corner;
-  std::vector<int> foot_face;                // per vertex: the last closest input face (a hint)
+  Mesh input{};  // the input in the working frame: the oracle's reference surface
+  std::unique_ptr<SurfaceOracle> oracle{};
+  VertexMatrix X{};
+  std::vector<char> is_pinned{}, is_held_corner{};
+  std::vector<int> foot_face{};              // per vertex: the last closest input face (a hint)
   // Per input boundary vertex: the boundary curve's unit tangent there (the mean of its two edges'
   // directions), the line a vertex whose closest boundary point is that vertex slides along: either
   // edge's own line would be an arbitrary choice between equidistant edges.
-  std::vector<Eigen::Vector3d> boundary_tangent;
-  std::vector<Eigen::Vector3d> face_normals;  // input, area-weighted: tells a face turned over
-  FairTerms terms;
-  std::vector<Eigen::Matrix3d> projector;     // per vertex: admissible moves in the next solve
+  std::vector<Eigen::Vector3d> boundary_tangent{};
+  std::vector<Eigen::Vector3d> face_normals{};  // input, area-weighted: tells a face turned over
+  FairTerms terms{};
+  std::vector<Eigen::Matrix3d> projector{};   // per vertex: admissible moves in the next solve
   bool has_boundary_term = false;
 
   int vertex_count() const { return static_cast<int>(mesh.V.rows()); }

@@ -82,8 +82,8 @@ TEST(RealTolerance, no_run_ends_above_its_surface_tolerance_with_exit_0) {
     const double tolerance = folder.info.surface_tolerance.absolute(folder.info.input_diagonal);
     const bool within = folder.info.surface_dev_max <= tolerance && folder.info.boundary_dev_max <= tolerance;
     EXPECT_EQ(folder.info.met_surface_tolerance, within) << bound;
-    if (r.exit_code == 0) EXPECT_TRUE(within && folder.info.met_joint_tolerance) << bound;
-    if (!within) EXPECT_EQ(r.exit_code, 1) << bound;
+    if (r.exit_code == 0) { EXPECT_TRUE(within && folder.info.met_joint_tolerance) << bound; }
+    if (!within) { EXPECT_EQ(r.exit_code, 1) << bound; }
   }
 }
 

@@ -38,12 +38,12 @@ void expect_site_sequence(const Mesh& mesh, const InstallationSequence& s, int m
     }
     if (starts.count(f)) {
       EXPECT_EQ(earlier, 0) << "a component's first panel is placed alone";
-      if (i > 0) EXPECT_GT(s.zone[f], s.zone[s.order[i - 1]]) << "a new component starts a new zone";
+      if (i > 0) { EXPECT_GT(s.zone[f], s.zone[s.order[i - 1]]) << "a new component starts a new zone"; }
     } else {
       EXPECT_GT(earlier, 0) << "face " << f << " (sequence " << i + 1 << ") has no placed neighbour";
     }
     EXPECT_EQ(s.is_closing[f] != 0, neighbours == 3 && earlier == 3) << "face " << f;
-    if (i > 0) EXPECT_GE(s.zone[f], s.zone[s.order[i - 1]]);
+    if (i > 0) { EXPECT_GE(s.zone[f], s.zone[s.order[i - 1]]); }
     ASSERT_GE(s.zone[f], 1);
     ASSERT_LE(s.zone[f], face_count);
     ++zone_size[s.zone[f]];

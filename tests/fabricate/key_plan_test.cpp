@@ -69,7 +69,7 @@ TEST(KeyPlan, steep_panels_go_to_the_elevation_they_face) {
     const Eigen::Vector3d n = package.panels[p].normal;
     const std::map<KeyView, double> facing{{KeyView::south, -n.y()}, {KeyView::east, n.x()}, {KeyView::north, n.y()},
                                            {KeyView::west, -n.x()},  {KeyView::below, -n.z()}};
-    if (nz < 0.5) EXPECT_GT(facing.at(key.view_of_panel[p]), 0.5) << p;
+    if (nz < 0.5) { EXPECT_GT(facing.at(key.view_of_panel[p]), 0.5) << p; }
   }
   expect_each_panel_labelled_once(package, key);
 }

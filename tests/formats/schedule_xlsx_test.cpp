@@ -126,7 +126,7 @@ TEST_F(ScheduleXlsx, the_legend_explains_every_column_code_and_the_mirror_policy
   for (const json& s : (*book_)["sheets"])
     for (const json& row : s["rows"])
       for (const json& cell : row)
-        if (cell.is_string()) EXPECT_EQ(cell.get<std::string>().find("fabricate/"), std::string::npos) << cell;
+        if (cell.is_string()) { EXPECT_EQ(cell.get<std::string>().find("fabricate/"), std::string::npos) << cell; }
 }
 
 // LibreOffice, headless, recomputes and saves the first sheet as CSV: the Summary opens without

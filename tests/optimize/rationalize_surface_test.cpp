@@ -79,13 +79,13 @@ TEST(RationalizeSurface, the_accelerated_loop_meets_epsilon_wherever_the_plain_l
     RationalizeOptions accelerated = held_options();
     accelerated.accelerate = true;
     const RationalizeResult fast = rationalize(mesh, topology, accelerated);
-    if (slow.met_joint_tolerance) EXPECT_TRUE(fast.met_joint_tolerance) << name;
-    if (fast.met_joint_tolerance) EXPECT_LE(fast.max_joint_dev, fast.tolerance_absolute) << name;
+    if (slow.met_joint_tolerance) { EXPECT_TRUE(fast.met_joint_tolerance) << name; }
+    if (fast.met_joint_tolerance) { EXPECT_LE(fast.max_joint_dev, fast.tolerance_absolute) << name; }
     // …and when neither meets ε, the accelerated loop does not end worse.
-    if (!slow.met_joint_tolerance && !fast.met_joint_tolerance) EXPECT_LE(fast.max_joint_dev, slow.max_joint_dev) << name;
+    if (!slow.met_joint_tolerance && !fast.met_joint_tolerance) { EXPECT_LE(fast.max_joint_dev, slow.max_joint_dev) << name; }
     // The surface is the result's own verdict either way (an extrapolated step may fold a face).
     EXPECT_EQ(fast.met_tolerance, fast.met_joint_tolerance && fast.met_surface_tolerance) << name;
-    if (fast.folded_faces > 0) EXPECT_FALSE(fast.met_surface_tolerance) << name;
+    if (fast.folded_faces > 0) { EXPECT_FALSE(fast.met_surface_tolerance) << name; }
   }
 }
 

@@ -47,7 +47,7 @@ TEST(SurfaceBand, projection_puts_vertices_beyond_the_band_on_its_edge_and_leave
   EXPECT_NEAR(V(interior, 2), half_width, kRounding);  // back on the band's edge, straight down
   EXPECT_NEAR(V(interior, 0), slid.x(), kRounding);    // the slide kept
   for (int v = 0; v < V.rows(); ++v)
-    if (v != interior) EXPECT_LE((V.row(v) - grid.V.row(v)).norm(), kRounding) << v;
+    if (v != interior) { EXPECT_LE((V.row(v) - grid.V.row(v)).norm(), kRounding) << v; }
   band.measure(V);
   EXPECT_LE(band.max_vertex_distance(), half_width + kRounding);
 }
