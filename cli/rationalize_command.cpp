@@ -159,6 +159,24 @@ std::string rationalize_summary_line(const RationalizeResult& r, const std::stri
   return line;
 }
 
+std::string rationalize_advice(const RationalizeResult& r) {
+  if (r.met_joint_tolerance || r.stopped) return "";
+  std::string why;
+  if (r.max_iterations > 0 && r.iterations >= r.max_iterations)
+    why = "the run used all " + std::to_string(r.max_iterations) + " iterations of --max-iterations, at " +
+          std::to_string(r.class_types) + " classes; raise --max-iterations, or";
+  else if (r.max_types > 0 && r.class_types >= r.max_types)
+    why = "the run reached the class cap (--max-types " + std::to_string(r.max_types) +
+          "; by default a quarter of the panels), so the geometry needs more freedom than these tolerances "
+          "give it; allow more types (--max-types), let outliers be custom panels (--custom-share), or";
+  else
+    why = "the loop stalled at its fixed " + std::to_string(r.class_types) +
+          " classes; give it more (--types), or";
+  return "rationalize: ε not met: " + why +
+         " loosen the joint tolerance (--tolerance) or the surface tolerance (--surface-tolerance); "
+         "docs/design.md §3.6 says why some inputs need more";
+}
+
 std::string rationalize_summary_json(const RationalizeResult& r, const std::string& output) {
   nlohmann::ordered_json j = {{"command", "rationalize"},
                               {"output", output},
@@ -192,7 +210,10 @@ void add_rationalize_command(CLI::App& app) {
   command->callback([o] {
     const RationalizeResult result = run_rationalize(*o);
     if (o->common.json) std::cout << rationalize_summary_json(result, o->output) << '\n';
-    if (!o->common.quiet) std::cerr << rationalize_summary_line(result, o->output) << '\n';
+    if (!o->common.quiet) {
+      std::cerr << rationalize_summary_line(result, o->output) << '\n';
+      if (const std::string advice = rationalize_advice(result); !advice.empty()) std::cerr << advice << '\n';
+    }
     command_exit_code() = result.met_tolerance ? 0 : 1;
   });
 }

@@ -31,6 +31,9 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& optio
 
 /// The one-line summary and the --json object.
 std::string rationalize_summary_line(const RationalizeResult& result, const std::string& output);
+/// When ε was not met (and the run was not stopped): one line saying which cap ended the run and
+/// which options give it more room; empty otherwise. Printed under the summary line (not with --quiet).
+std::string rationalize_advice(const RationalizeResult& result);
 std::string rationalize_summary_json(const RationalizeResult& result, const std::string& output);
 
 }  // namespace tessella

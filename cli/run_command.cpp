@@ -100,7 +100,10 @@ void add_run_command(CLI::App& app) {
     const std::filesystem::path run_folder = scratch.path / "run";
     r.output = run_folder.string();
     const RationalizeResult result = run_rationalize(r);
-    if (!r.common.quiet) std::cerr << rationalize_summary_line(result, f.output) << '\n';
+    if (!r.common.quiet) {
+      std::cerr << rationalize_summary_line(result, f.output) << '\n';
+      if (const std::string advice = rationalize_advice(result); !advice.empty()) std::cerr << advice << '\n';
+    }
 
     f.run_folder = run_folder.string();
     f.quiet = r.common.quiet;

@@ -658,6 +658,8 @@ RationalizeResult rationalize(const Mesh& input, const Topology& topology, const
                               std::to_string(result.surface_tolerance_absolute) + ")");
   result.alpha_used = options.alpha;
   result.beta_used = options.beta;
+  result.max_types = options.max_types;
+  result.max_iterations = options.max_iterations;
   if (result.stopped)
     result.warnings.push_back("stopped on request after " + std::to_string(result.iterations) +
                               " iterations: the best iterate so far is returned");
@@ -684,6 +686,8 @@ RationalizeResult rationalize(const Mesh& input, const Topology& topology, const
       attempt.iterations = static_cast<int>(attempt.history.size());
       attempt.alpha_used = options.alpha;
       attempt.beta_used = options.beta;
+      attempt.max_types = options.max_types;
+      attempt.max_iterations = options.max_iterations;
       result = std::move(attempt);
       high = middle - 1;
     } else {

@@ -123,6 +123,9 @@ struct RationalizeResult {
   /// those classes; 0 when it grew from one class.
   int design_classes = 0;
   bool stopped = false;                ///< stop_requested ended the run early (the verdicts hold for the iterate returned)
+  /// The caps the run had (its options' max_types and max_iterations), so that a caller can say
+  /// which one ended a run that did not meet ε.
+  int max_types = 0, max_iterations = 0;
   std::vector<std::string> warnings;
 };
 

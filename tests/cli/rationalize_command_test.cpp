@@ -94,6 +94,29 @@ TEST(RationalizeCommand, tolerance_not_met_writes_the_best_iterate_and_exits_1) 
   EXPECT_LE(run.panelization.types.size(), 2u);
 }
 
+// A run that does not meet ε says which cap ended it and which options give it room, under the
+// summary line; a run that meets ε says nothing of the kind.
+TEST(RationalizeCommand, a_run_that_misses_epsilon_names_the_cap_that_ended_it) {
+  const auto dir = fresh_temp_dir("rationalize_advice");
+  const auto input = example_file(dir, "membrane");  // its triangles do not repeat: growth from one class
+  const std::string tight = "rationalize '" + input.string() + "' --tolerance 0.0001% ";
+  const auto at_class_cap = run_tessella(tight + "--max-types 2 -o '" + (dir / "a").string() + "'");
+  EXPECT_EQ(at_class_cap.exit_code, 1) << at_class_cap.err;
+  EXPECT_NE(at_class_cap.err.find("ε not met: the run reached the class cap (--max-types 2;"), std::string::npos)
+      << at_class_cap.err;
+  const auto at_iteration_cap = run_tessella(tight + "--max-iterations 5 -o '" + (dir / "b").string() + "'");
+  EXPECT_EQ(at_iteration_cap.exit_code, 1) << at_iteration_cap.err;
+  EXPECT_NE(at_iteration_cap.err.find("ε not met: the run used all 5 iterations of --max-iterations"), std::string::npos)
+      << at_iteration_cap.err;
+  const auto fixed = run_tessella(tight + "--mode fixed --types 3 -o '" + (dir / "c").string() + "'");
+  EXPECT_EQ(fixed.exit_code, 1) << fixed.err;
+  EXPECT_NE(fixed.err.find("ε not met: the loop stalled at its fixed 3 classes; give it more (--types)"), std::string::npos)
+      << fixed.err;
+  const auto met = run_tessella("rationalize '" + input.string() + "' --tolerance 1% -o '" + (dir / "d").string() + "'");
+  EXPECT_EQ(met.exit_code, 0) << met.err;
+  EXPECT_EQ(met.err.find("ε not met"), std::string::npos) << met.err;
+}
+
 TEST(RationalizeCommand, bad_options_exit_2_and_write_nothing) {
   const auto dir = fresh_temp_dir("rationalize_bad_options");
   const auto input = example_file(dir, "dome");
