@@ -432,6 +432,10 @@ static void bind_rationalize(py::module_& m) {
   field("design_classes", [](const RationalizeResult& r) { return r.design_classes; },
         "the class count at which the unmoved input already met ε, when the result merged from those classes (0: "
         "grown from one class)");
+  field("max_types", [](const RationalizeResult& r) { return r.max_types; },
+        "the class cap the run had: when ε is not met and class_types reached it, more types would give room");
+  field("max_iterations", [](const RationalizeResult& r) { return r.max_iterations; },
+        "the iteration cap the run had: when ε is not met and iterations reached it, the cap ended the run");
   field("stopped", [](const RationalizeResult& r) { return r.stopped; },
         "the run was interrupted (KeyboardInterrupt from on_iteration or Ctrl-C): the best iterate so far");
   field("warnings", [](const RationalizeResult& r) { return r.warnings; }, "soft problems, one line each");
@@ -460,6 +464,8 @@ static void bind_rationalize(py::module_& m) {
                                    py::arg("rms") = r.result.corner_dev.rms);
         d["stopped"] = r.result.stopped;
         d["design_classes"] = r.result.design_classes;
+        d["max_types"] = r.result.max_types;
+        d["max_iterations"] = r.result.max_iterations;
         d["folded_faces"] = r.result.folded_faces;
         d["warnings"] = r.result.warnings;
         py::list history;

@@ -139,6 +139,10 @@ class RationalizeResult(_Panelization):
     seconds: float
     design_classes: int
     """The class count at which the unmoved input already met ε, when the result merged from those classes (0: grown from one)."""
+    max_types: int
+    """The class cap the run had (ε not met with class_types at it: more types would give room)."""
+    max_iterations: int
+    """The iteration cap the run had (ε not met with iterations at it: the cap ended the run)."""
     stopped: bool
     warnings: list[str]
     history: list[IterationStats]

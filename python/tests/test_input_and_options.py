@@ -123,3 +123,19 @@ def test_a_repeating_design_starts_from_its_own_classes_as_the_cli_does(tmp_path
     grown = tessella.rationalize(mesh, design_classes=False)
     assert grown.design_classes == 0
     assert not grown.met_tolerance or grown.class_types >= r.class_types
+
+
+def test_a_run_that_misses_epsilon_carries_the_caps_that_ended_it(tmp_path):
+    """max_types and max_iterations are the caps the run had, so a script can say which one ended a
+    run that missed ε, as the CLI's advice line does."""
+    membrane = tmp_path / "membrane.obj"
+    run_cli("example", "membrane", "-o", membrane)
+    mesh = tessella.read_mesh(str(membrane))
+    at_class_cap = tessella.rationalize(mesh, tolerance="0.5mm", max_types=8)
+    assert not at_class_cap.met_joint_tolerance
+    assert at_class_cap.max_types == 8 and at_class_cap.class_types == 8
+    assert at_class_cap.to_dict()["max_types"] == 8
+    at_iteration_cap = tessella.rationalize(mesh, tolerance="0.5mm", max_iterations=5)
+    assert not at_iteration_cap.met_joint_tolerance
+    assert at_iteration_cap.iterations == at_iteration_cap.max_iterations == 5
+    assert at_iteration_cap.class_types < at_iteration_cap.max_types == 320  # a quarter of 1,280 panels
