@@ -167,6 +167,9 @@ struct Package {
   /// The class count at which the design's own, unmoved triangles already met ε, when the run
   /// merged from those classes (0: it grew from one class); the report says so.
   int design_classes = 0;
+  /// The rationalization's class and iteration caps (0: not recorded): when ε is not met, the
+  /// report says which one ended the run.
+  int max_types = 0, max_iterations = 0;
   std::vector<double> vertex_surface_dev;  ///< #V (or empty: unknown): each node's distance to the input, model units
   std::vector<SweepRecord> sweep;          ///< the surface-tolerance sweep of the run (empty: none)
   /// What reading the input found (rationalization.json input.*): boundary edges on open seams,

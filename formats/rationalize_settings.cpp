@@ -94,6 +94,8 @@ RunInfo rationalize_run_info(RunInfo info, const RationalizeResult& result, cons
   info.seconds_total = result.seconds_total;
   info.result_iteration = result.result_iteration;
   info.design_classes = result.design_classes;
+  info.max_types = result.max_types;
+  info.max_iterations = result.max_iterations;
   info.max_joint_dev = result.max_joint_dev;
   info.mean_joint_dev = result.mean_joint_dev;
   // With a skew-faired start the deviation is measured to it, projected onto the input (on_surface).

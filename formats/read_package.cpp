@@ -122,6 +122,8 @@ PackageFolder read_package(const std::string& folder) {
   package.history = result.run.history;
   package.result_iteration = result.run.result_iteration;
   package.design_classes = result.run.design_classes;
+  package.max_types = result.run.max_types;
+  package.max_iterations = result.run.max_iterations;
   package.job.input_path = result.run.input_path;
   package.job.input_sha256 = result.run.input_sha256;
   package.job.units = result.run.units;

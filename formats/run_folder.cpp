@@ -246,6 +246,8 @@ void write_run_folder(const std::string& folder, const RunFolder& run, const Pan
   json["status"]["met_joint_tolerance"] = info.met_joint_tolerance;
   json["status"]["met_surface_tolerance"] = info.met_surface_tolerance;
   if (info.design_classes > 0) json["status"]["design_classes"] = info.design_classes;
+  if (info.max_types > 0) json["status"]["max_types"] = info.max_types;
+  if (info.max_iterations > 0) json["status"]["max_iterations"] = info.max_iterations;
   json["surface_dev"] = {{"max", info.surface_dev_max}, {"mean", info.surface_dev_mean},
                          {"boundary_max", info.boundary_dev_max}};
   json["surface_tolerance"] = info.surface_tolerance.value > 0
@@ -507,6 +509,11 @@ RunFolder read_run_folder(const std::string& folder) {
     info.design_classes = reader.int_value(status, "design_classes", "status.");
     if (info.design_classes < 0) reader.fail("status.design_classes must not be negative");
   }
+  for (auto [key, cap] : {std::pair{"max_types", &info.max_types}, std::pair{"max_iterations", &info.max_iterations}})
+    if (status.is_object() && status.contains(key)) {
+      *cap = reader.int_value(status, key, "status.");
+      if (*cap < 1) reader.fail(std::string("status.") + key + " must be at least 1");
+    }
   if (json.contains("surface_dev")) {
     info.surface_dev_max = reader.real(json["surface_dev"], "max", "surface_dev.");
     info.surface_dev_mean = reader.real(json["surface_dev"], "mean", "surface_dev.");

@@ -802,7 +802,20 @@ section.new-page { break-before: page; page-break-before: always; }
       s << "; the panels are those of iteration " << end.iteration
         << " (marked), the last to meet ε — the iterations after it tried fewer types";
     }
-    s << ".</p>\n</section>\n";
+    s << ending_of_unmet_run(end) << ".</p>\n</section>\n";
+  }
+
+  // When the joints miss ε: which of the rationalization's caps ended it (none recorded: nothing).
+  std::string ending_of_unmet_run(const IterationRecord& end) const {
+    if (a_.violations == 0) return "";
+    if (p_.max_iterations > 0 && static_cast<int>(p_.history.size()) >= p_.max_iterations)
+      return "; ε was not met: the run used all " + std::to_string(p_.max_iterations) +
+             " iterations of its cap, at " + std::to_string(end.types) + " types";
+    if (p_.max_types > 0 && end.types >= p_.max_types)
+      return "; ε was not met: the run reached its class cap of " + std::to_string(p_.max_types) +
+             " types, so this geometry needs more freedom than the tolerances give it (more types, custom panels, "
+             "or looser joint or surface tolerances)";
+    return "";
   }
 
   void drawings(std::ostream& s) const {

@@ -215,6 +215,32 @@ TEST(ReportHtml, marks_the_kept_iteration_when_merge_attempts_follow_it) {
   EXPECT_FALSE(written_report(dir / "plain.html", package)["keys"].contains("kept_iteration"));
 }
 
+// A package whose joints miss ε says in the convergence caption which cap ended the run; one that
+// meets ε, or records no caps, says nothing of the kind.
+TEST(ReportHtml, an_unmet_run_s_caption_names_the_cap_that_ended_it) {
+  Package package = vault_package({});
+  const auto dir = testing::fresh_temp_dir("report_html_caps");
+  const auto caption_of = [&](const std::string& name) {
+    written_report(dir / name, package);
+    return testing::read_file(dir / name);
+  };
+  const int types = package.history.back().types;
+  package.max_types = types;
+  package.max_iterations = 10000;
+  ASSERT_EQ(package.audit.violations, 0);
+  EXPECT_EQ(caption_of("met.html").find("ε was not met"), std::string::npos);
+  package.audit.violations = 3;
+  package.audit.pass = false;
+  EXPECT_NE(caption_of("class_cap.html").find("ε was not met: the run reached its class cap of " + std::to_string(types) + " types"),
+            std::string::npos);
+  package.max_iterations = static_cast<int>(package.history.size());
+  EXPECT_NE(caption_of("iteration_cap.html").find("ε was not met: the run used all " +
+                                                  std::to_string(package.history.size()) + " iterations of its cap"),
+            std::string::npos);
+  package.max_types = package.max_iterations = 0;  // a run folder from before the caps were recorded
+  EXPECT_EQ(caption_of("unknown.html").find("ε was not met"), std::string::npos);
+}
+
 TEST(ReportHtml, two_panels_without_history_still_give_a_well_formed_report) {
   Package package = vault_package({.columns = 1, .rows = 1});
   package.history.clear();

@@ -38,6 +38,8 @@ RunFolder sample_run() {
   info.iterations = 2;
   info.seconds_total = 0.75;
   info.result_iteration = 1;  // the panels of the first entry: the second was a merge attempt
+  info.max_types = 8;
+  info.max_iterations = 10000;
   info.max_joint_dev = 0.1;
   info.mean_joint_dev = 0.05;
   info.surface_dev_max = 0.0021;
@@ -153,6 +155,8 @@ TEST(RunFolder, write_then_read_gives_the_same_panelization_and_info) {
   EXPECT_EQ(x.iterations, y.iterations);
   EXPECT_EQ(x.seconds_total, y.seconds_total);
   EXPECT_EQ(x.result_iteration, y.result_iteration);
+  EXPECT_EQ(x.max_types, y.max_types);
+  EXPECT_EQ(x.max_iterations, y.max_iterations);
   EXPECT_EQ(x.max_joint_dev, y.max_joint_dev);
   EXPECT_EQ(x.mean_joint_dev, y.mean_joint_dev);
   EXPECT_EQ(x.surface_dev_max, y.surface_dev_max);
@@ -298,18 +302,28 @@ TEST(RunFolder, rejects_unknown_types_bad_numbers_and_mismatched_counts) {
       if (line.find("\"result_iteration\"") != std::string::npos) line = "    \"result_iteration\": 3,";
   });
   expect_rejected(kept, "rationalization.json", "status.result_iteration 3 is not an entry of the history");
+
+  const fs::path cap = written_run("run_folder_zero_cap");
+  edit_lines(cap / "rationalization.json", [](std::vector<std::string>& lines) {
+    for (std::string& line : lines)
+      if (line.find("\"max_types\": 8") != std::string::npos) line = "    \"max_types\": 0,";
+  });
+  expect_rejected(cap, "rationalization.json", "status.max_types must be at least 1");
 }
 
 // Folders written before status held result_iteration and the joint deviations still read.
 TEST(RunFolder, a_status_without_the_result_fields_reads_as_unknown) {
   const fs::path dir = written_run("run_folder_old_status");
   nlohmann::json json = nlohmann::json::parse(testing::read_file(dir / "rationalization.json"));
-  for (const char* key : {"result_iteration", "max_joint_dev", "mean_joint_dev"}) json["status"].erase(key);
+  for (const char* key : {"result_iteration", "max_joint_dev", "mean_joint_dev", "max_types", "max_iterations"})
+    json["status"].erase(key);
   std::ofstream(dir / "rationalization.json", std::ios::binary) << json.dump(2) << "\n";
   const std::string text = testing::read_file(dir / "rationalization.json");
   ASSERT_EQ(text.find("result_iteration"), std::string::npos) << text;
   const RunInfo info = read_run_folder(dir.string()).info;
   EXPECT_EQ(info.result_iteration, 0);
+  EXPECT_EQ(info.max_types, 0);
+  EXPECT_EQ(info.max_iterations, 0);
   EXPECT_EQ(info.max_joint_dev, 0.0);
   EXPECT_EQ(info.iterations, 2);
 }
