@@ -409,6 +409,39 @@ class IfcWriter {
     return f_.begin(entity, 5).string(name).unset().unset().real(value).unset().end();
   }
 
+  // `profile` swept along `direction` by `depth` metres, in the world frame.
+  StepRef extruded_solid(StepRef profile, StepRef direction, double depth) {
+    return f_.begin("IFCEXTRUDEDAREASOLID", 4).ref(profile).ref(s_.world).ref(direction).real(depth).end();
+  }
+
+  // The body representation of one item: a "SweptSolid" or a "MappedRepresentation".
+  StepRef body(std::string_view kind, StepRef item) {
+    return f_.begin("IFCSHAPEREPRESENTATION", 4).ref(s_.body).string("Body").string(kind).refs({item}).end();
+  }
+
+  StepRef product_shape(StepRef representation) {
+    return f_.begin("IFCPRODUCTDEFINITIONSHAPE", 3).unset().unset().refs({representation}).end();
+  }
+
+  // A product shape that uses `map` with the map's origin at `origin` (in the product's placement).
+  StepRef mapped_shape(StepRef map, StepRef origin) {
+    const StepRef target =
+        f_.begin("IFCCARTESIANTRANSFORMATIONOPERATOR3D", 5).unset().unset().ref(origin).unset().unset().end();
+    const StepRef item = f_.begin("IFCMAPPEDITEM", 2).ref(map).ref(target).end();
+    return product_shape(body("MappedRepresentation", item));
+  }
+
+  void define_by_type(std::string_view key, const std::vector<StepRef>& objects, StepRef type) {
+    f_.begin("IFCRELDEFINESBYTYPE", 6)
+        .string(gid("IfcRelDefinesByType", key))
+        .unset()
+        .unset()
+        .unset()
+        .refs(objects)
+        .ref(type)
+        .end();
+  }
+
   void plate_type(int t, std::vector<StepRef>& plate_types);
   std::array<StepRef, 2> hand_shapes(StepRef map);
   void plate_occurrence_sets(int t, StepRef type, const std::vector<StepRef>& plates);
@@ -468,20 +501,10 @@ void IfcWriter::plate_type(int t, std::vector<StepRef>& plate_types) {
                               .string(type.id)
                               .ref(outline)
                               .end();
-  const StepRef solid = f_.begin("IFCEXTRUDEDAREASOLID", 4)
-                            .ref(profile)
-                            .ref(s_.world)
-                            .ref(s_.z_axis)
-                            .real(thickness_m_)
-                            .end();
+  const StepRef solid = extruded_solid(profile, s_.z_axis, thickness_m_);
   style(solid, surface_style(type.id + " glass", internal::type_colour(t), 0.4, "GLASS"));
-  const StepRef body = f_.begin("IFCSHAPEREPRESENTATION", 4)
-                           .ref(s_.body)
-                           .string("Body")
-                           .string("SweptSolid")
-                           .refs({solid})
-                           .end();
-  const StepRef map = f_.begin("IFCREPRESENTATIONMAP", 2).ref(s_.world).ref(body).end();
+  const StepRef representation = body("SweptSolid", solid);  // written before the map that holds it
+  const StepRef map = f_.begin("IFCREPRESENTATIONMAP", 2).ref(s_.world).ref(representation).end();
 
   const double mm2_to_m2 = 1e-6, area_m2 = type.area * m_ * m_;
   std::vector<StepRef> type_properties = {
@@ -526,25 +549,8 @@ void IfcWriter::plate_type(int t, std::vector<StepRef>& plate_types) {
 // −thickness along the local z.
 std::array<StepRef, 2> IfcWriter::hand_shapes(StepRef map) {
   std::array<StepRef, 2> shapes;
-  for (int hand = 0; hand < 2; ++hand) {
-    const StepRef origin = hand == 0 ? s_.origin : point({0, 0, -thickness_m_});
-    const StepRef target = f_.begin("IFCCARTESIANTRANSFORMATIONOPERATOR3D", 5)
-                               .unset()
-                               .unset()
-                               .ref(origin)
-                               .unset()
-                               .unset()
-                               .end();
-    const StepRef item = f_.begin("IFCMAPPEDITEM", 2).ref(map).ref(target).end();
-    const StepRef representation = f_.begin("IFCSHAPEREPRESENTATION", 4)
-                                       .ref(s_.body)
-                                       .string("Body")
-                                       .string("MappedRepresentation")
-                                       .refs({item})
-                                       .end();
-    shapes[hand] =
-        f_.begin("IFCPRODUCTDEFINITIONSHAPE", 3).unset().unset().refs({representation}).end();
-  }
+  for (int hand = 0; hand < 2; ++hand)
+    shapes[hand] = mapped_shape(map, hand == 0 ? s_.origin : point({0, 0, -thickness_m_}));
   return shapes;
 }
 
@@ -553,14 +559,7 @@ std::array<StepRef, 2> IfcWriter::hand_shapes(StepRef map) {
 void IfcWriter::plate_occurrence_sets(int t, StepRef type, const std::vector<StepRef>& plates) {
   const PanelType& panel_type = package_.types[t];
   const CutTriangle& cut = plan_.types[t].cut;
-  f_.begin("IFCRELDEFINESBYTYPE", 6)
-      .string(gid("IfcRelDefinesByType", panel_type.id))
-      .unset()
-      .unset()
-      .unset()
-      .refs(plates)
-      .ref(type)
-      .end();
+  define_by_type(panel_type.id, plates, type);
   const StepRef common =
       property_set("IfcPlate", panel_type.id, "Pset_PlateCommon",
                    {text_property("Reference", "IFCIDENTIFIER", panel_type.id),
@@ -690,21 +689,9 @@ void IfcWriter::members() {
       if (std::find(at_u.begin(), at_u.end(), p) != at_u.end()) edge_panels.push_back(p);
     const StepRef placement =
         local_placement(a, axis, perpendicular(axis, mean_normal(edge_panels)));
-    const StepRef solid = f_.begin("IFCEXTRUDEDAREASOLID", 4)
-                              .ref(profile)
-                              .ref(s_.world)
-                              .ref(s_.z_axis)
-                              .real(length_m)
-                              .end();
+    const StepRef solid = extruded_solid(profile, s_.z_axis, length_m);
     style(solid, s_.steel_style);
-    const StepRef body = f_.begin("IFCSHAPEREPRESENTATION", 4)
-                             .ref(s_.body)
-                             .string("Body")
-                             .string("SweptSolid")
-                             .refs({solid})
-                             .end();
-    const StepRef shape =
-        f_.begin("IFCPRODUCTDEFINITIONSHAPE", 3).unset().unset().refs({body}).end();
+    const StepRef shape = product_shape(body("SweptSolid", solid));
     const StepRef member_ref = f_.begin("IFCMEMBER", 9)
                                    .string(gid("IfcMember", member.id))
                                    .unset()
@@ -731,14 +718,7 @@ void IfcWriter::members() {
   }
   for (const auto& [name, related] : members_of_type) {
     const StepRef type = member_type(name);
-    f_.begin("IFCRELDEFINESBYTYPE", 6)
-        .string(gid("IfcRelDefinesByType", "member type " + name))
-        .unset()
-        .unset()
-        .unset()
-        .refs(related)
-        .ref(type)
-        .end();
+    define_by_type("member type " + name, related, type);
   }
 }
 
@@ -755,36 +735,11 @@ void IfcWriter::nodes() {
                            .ref(s_.world_2d)
                            .real(radius_m)
                            .end();
-  const StepRef solid = f_.begin("IFCEXTRUDEDAREASOLID", 4)
-                            .ref(disc)
-                            .ref(s_.world)
-                            .ref(s_.down_axis)
-                            .real(depth_m)
-                            .end();
+  const StepRef solid = extruded_solid(disc, s_.down_axis, depth_m);
   style(solid, s_.steel_style);
-  const StepRef body = f_.begin("IFCSHAPEREPRESENTATION", 4)
-                           .ref(s_.body)
-                           .string("Body")
-                           .string("SweptSolid")
-                           .refs({solid})
-                           .end();
-  const StepRef map = f_.begin("IFCREPRESENTATIONMAP", 2).ref(s_.world).ref(body).end();
-  const StepRef target = f_.begin("IFCCARTESIANTRANSFORMATIONOPERATOR3D", 5)
-                             .unset()
-                             .unset()
-                             .ref(s_.origin)
-                             .unset()
-                             .unset()
-                             .end();
-  const StepRef item = f_.begin("IFCMAPPEDITEM", 2).ref(map).ref(target).end();
-  const StepRef representation = f_.begin("IFCSHAPEREPRESENTATION", 4)
-                                     .ref(s_.body)
-                                     .string("Body")
-                                     .string("MappedRepresentation")
-                                     .refs({item})
-                                     .end();
-  const StepRef shape =
-      f_.begin("IFCPRODUCTDEFINITIONSHAPE", 3).unset().unset().refs({representation}).end();
+  const StepRef representation = body("SweptSolid", solid);  // written before the map that holds it
+  const StepRef map = f_.begin("IFCREPRESENTATIONMAP", 2).ref(s_.world).ref(representation).end();
+  const StepRef shape = mapped_shape(map, s_.origin);
   std::map<int, std::vector<StepRef>> nodes_of_valence;
   for (const Node& node : package_.nodes) {
     const std::string name = "N" + std::to_string(node.index);
@@ -833,14 +788,7 @@ void IfcWriter::node_types(const std::map<int, std::vector<StepRef>>& nodes_of_v
                              .string("Node")
                              .enumeration("USERDEFINED")
                              .end();
-    f_.begin("IFCRELDEFINESBYTYPE", 6)
-        .string(gid("IfcRelDefinesByType", "node type " + name))
-        .unset()
-        .unset()
-        .unset()
-        .refs(related)
-        .ref(type)
-        .end();
+    define_by_type("node type " + name, related, type);
     types.push_back(type);
   }
   f_.begin("IFCRELASSOCIATESMATERIAL", 6)
