@@ -393,16 +393,15 @@ class IfcWriter {
         .end();
   }
 
-  void define_by_properties(std::string_view key, const std::vector<StepRef>& objects,
-                            StepRef definition) {
-    f_.begin("IFCRELDEFINESBYPROPERTIES", 6)
-        .string(gid("IfcRelDefinesByProperties", key))
-        .unset()
-        .unset()
-        .unset()
-        .refs(objects)
-        .ref(definition)
-        .end();
+  // An IfcRelationship from `objects` to one `target` (GlobalId from its kind and key; no owner
+  // history, name or description): IfcRelDefinesByProperties, …ByType, IfcRelAssociatesMaterial.
+  void relate(std::string_view entity, std::string_view kind, std::string_view key, const std::vector<StepRef>& objects,
+              StepRef target) {
+    f_.begin(entity, 6).string(gid(kind, key)).unset().unset().unset().refs(objects).ref(target).end();
+  }
+
+  void define_by_properties(std::string_view key, const std::vector<StepRef>& objects, StepRef definition) {
+    relate("IFCRELDEFINESBYPROPERTIES", "IfcRelDefinesByProperties", key, objects, definition);
   }
 
   StepRef quantity(std::string_view entity, std::string_view name, double value) {
@@ -432,14 +431,11 @@ class IfcWriter {
   }
 
   void define_by_type(std::string_view key, const std::vector<StepRef>& objects, StepRef type) {
-    f_.begin("IFCRELDEFINESBYTYPE", 6)
-        .string(gid("IfcRelDefinesByType", key))
-        .unset()
-        .unset()
-        .unset()
-        .refs(objects)
-        .ref(type)
-        .end();
+    relate("IFCRELDEFINESBYTYPE", "IfcRelDefinesByType", key, objects, type);
+  }
+
+  void associate_material(std::string_view key, const std::vector<StepRef>& types, StepRef material) {
+    relate("IFCRELASSOCIATESMATERIAL", "IfcRelAssociatesMaterial", key, types, material);
   }
 
   void plate_type(int t, std::vector<StepRef>& plate_types);
@@ -584,14 +580,7 @@ void IfcWriter::plate_occurrence_sets(int t, StepRef type, const std::vector<Ste
                           .refs(quantities)
                           .end();
   define_by_properties("Qto_PlateBaseQuantities " + panel_type.id, plates, qto);
-  f_.begin("IFCRELASSOCIATESMATERIAL", 6)
-      .string(gid("IfcRelAssociatesMaterial", panel_type.id))
-      .unset()
-      .unset()
-      .unset()
-      .refs({type})
-      .ref(s_.glass)
-      .end();
+  associate_material(panel_type.id, {type}, s_.glass);
 }
 
 StepRef IfcWriter::plate(const Panel& panel) {
@@ -648,14 +637,7 @@ StepRef IfcWriter::member_type(const std::string& name) {
                            .string("Glazing bar")
                            .enumeration("MEMBER")
                            .end();
-  f_.begin("IFCRELASSOCIATESMATERIAL", 6)
-      .string(gid("IfcRelAssociatesMaterial", "member type " + name))
-      .unset()
-      .unset()
-      .unset()
-      .refs({type})
-      .ref(s_.steel)
-      .end();
+  associate_material("member type " + name, {type}, s_.steel);
   return type;
 }
 
@@ -791,14 +773,7 @@ void IfcWriter::node_types(const std::map<int, std::vector<StepRef>>& nodes_of_v
     define_by_type("node type " + name, related, type);
     types.push_back(type);
   }
-  f_.begin("IFCRELASSOCIATESMATERIAL", 6)
-      .string(gid("IfcRelAssociatesMaterial", "node types"))
-      .unset()
-      .unset()
-      .unset()
-      .refs(types)
-      .ref(s_.steel)
-      .end();
+  associate_material("node types", types, s_.steel);
 }
 
 void IfcWriter::zones(const std::map<int, std::vector<StepRef>>& plates_of_zone) {

@@ -21,11 +21,13 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
@@ -70,9 +72,11 @@ void report_finding() {
   static bool reported = false;  // a sanitizer report can be followed by its own abort
   if (reported || current.input == nullptr) return;
   reported = true;
-  const std::string line = "fuzz_replay: finding on " + current.label + "; input written to " +
-                           current.artifact.string() + "\n";
-  [[maybe_unused]] const ssize_t n = ::write(2, line.data(), line.size());
+  // Called from a signal handler too: plain write()s of strings made before the run, no allocation.
+  for (const std::string_view part : {std::string_view("fuzz_replay: finding on "), std::string_view(current.label),
+                                      std::string_view("; input written to "), std::string_view(current.artifact.native()),
+                                      std::string_view("\n")})
+    [[maybe_unused]] const ssize_t n = ::write(2, part.data(), part.size());
   const int fd = ::open(current.artifact.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) return;
   [[maybe_unused]] const ssize_t m = ::write(fd, current.input->data(), current.input->size());
