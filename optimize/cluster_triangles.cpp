@@ -70,6 +70,26 @@ struct CongruenceClasses::State {
     return members;
   }
 
+  // Per face: its nearest class other than its own (lower index on ties; −1 for custom faces).
+  std::vector<int> nearest_other_class() const {
+    const auto [canonicals, lengths] = planar_canonicals();
+    const int type_count = static_cast<int>(types.size());
+    std::vector<int> nearest(face_count(), -1);
+    tbb::parallel_for(tbb::blocked_range<int>(0, face_count(), 512), [&](const tbb::blocked_range<int>& r) {
+      for (int f = r.begin(); f < r.end(); ++f) {
+        const int own = type_of_face[f];
+        if (own < 0) continue;
+        double best = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < type_count; ++k) {
+          if (k == own || distance_lower_bound(lengths[k], face_lengths[f]) > best) continue;
+          const double d = internal::match_planar(canonicals[k].c, faces[f].q, allow_mirror).squared_distance;
+          if (d < best) best = d, nearest[f] = k;
+        }
+      }
+    });
+    return nearest;
+  }
+
   void update_distances() {
     const std::vector<PlanarCanonical> canonicals = planar_canonicals().first;
     tbb::parallel_for(tbb::blocked_range<int>(0, face_count(), 1024), [&](const tbb::blocked_range<int>& r) {
@@ -156,29 +176,35 @@ void CongruenceClasses::remove_class(int k) {
   assign();
 }
 
-std::vector<double> CongruenceClasses::removal_costs() const {
+std::vector<double> CongruenceClasses::removal_misfits(int procrustes_steps) const {
   const State& s = *state_;
   const int type_count = static_cast<int>(s.types.size());
-  if (type_count < 2) throw InvalidInput("removal_costs: needs at least two classes");
-  const auto [canonicals, lengths] = s.planar_canonicals();
-  // Per face: the rise of its distance when its class is gone, i.e. the nearest other class's.
-  std::vector<double> rise(s.face_count(), 0.0);
-  tbb::parallel_for(tbb::blocked_range<int>(0, s.face_count(), 512), [&](const tbb::blocked_range<int>& r) {
-    for (int f = r.begin(); f < r.end(); ++f) {
-      const int own = s.type_of_face[f];
-      if (own < 0) continue;
-      double best = std::numeric_limits<double>::infinity();
-      for (int k = 0; k < type_count; ++k) {
-        if (k == own || distance_lower_bound(lengths[k], s.face_lengths[f]) > best) continue;
-        best = std::min(best, internal::match_planar(canonicals[k].c, s.faces[f].q, s.allow_mirror).squared_distance);
-      }
-      rise[f] = best - s.distance[f];
+  if (type_count < 2) throw InvalidInput("removal_misfits: needs at least two classes");
+  const std::vector<int> heir = s.nearest_other_class();
+  const auto members = s.members_by_type();
+  std::vector<std::vector<int>> member_faces(type_count);
+  for (int f = 0; f < s.face_count(); ++f)
+    if (s.type_of_face[f] >= 0) member_faces[s.type_of_face[f]].push_back(f);
+  std::vector<double> misfit(type_count, 0.0);
+  tbb::parallel_for(0, type_count, [&](int k) {  // each k writes its own slot: thread-independent
+    std::vector<int> heirs;
+    for (int f : member_faces[k]) heirs.push_back(heir[f]);
+    std::sort(heirs.begin(), heirs.end());
+    heirs.erase(std::unique(heirs.begin(), heirs.end()), heirs.end());
+    for (int j : heirs) {
+      std::vector<const PlanarTriangle*> merged = members[j];
+      for (int f : member_faces[k])
+        if (heir[f] == j) merged.push_back(&s.faces[f]);
+      double sum = 0.0;
+      int iterations = 0;
+      const CanonicalTriangle refitted =
+          internal::refine_canonical(merged, s.types[j], s.allow_mirror, procrustes_steps, 1e-12, sum, iterations);
+      const PlanarCanonical planar = internal::make_planar(refitted);
+      for (const PlanarTriangle* face : merged)
+        misfit[k] = std::max(misfit[k], internal::match_planar(planar.c, face->q, s.allow_mirror).squared_distance);
     }
   });
-  std::vector<double> cost(type_count, 0.0);
-  for (int f = 0; f < s.face_count(); ++f)  // in face order: the same sums whatever the threads
-    if (s.type_of_face[f] >= 0) cost[s.type_of_face[f]] += rise[f];
-  return cost;
+  return misfit;
 }
 
 CongruenceClasses CongruenceClasses::copy() const {

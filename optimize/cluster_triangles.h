@@ -32,9 +32,12 @@ class CongruenceClasses {
   /// Removes class k: its members go to their nearest remaining class and later classes shift down
   /// by one. Needs at least two classes.
   void remove_class(int k);
-  /// Per class: how much the summed distance would rise if the class were removed and each of its
-  /// members moved to its nearest other class (no refit). Needs at least two classes.
-  std::vector<double> removal_costs() const;
+  /// Per class k: the worst fit its removal would leave. Each member of k goes to its nearest other
+  /// class, the classes that take members are refitted by `procrustes_steps` steps, and the largest
+  /// distance of a face in them is k's misfit (0 for an empty class). The loop's ε bounds the worst
+  /// joint, not the sum, so this ranks merge candidates better than the summed rise of distance
+  /// (docs/design.md §3.2). Needs at least two classes.
+  std::vector<double> removal_misfits(int procrustes_steps) const;
   /// An independent copy of the whole state (to try a change and go back).
   CongruenceClasses copy() const;
   /// Faces excluded from the classes (custom panels): assigned nothing, ignored by refits.

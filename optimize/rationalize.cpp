@@ -341,27 +341,31 @@ class Loop {
     // begun (a stalled attempt returns here instead), so they no longer decay.
     CongruenceClasses classes;
     Eigen::MatrixX3d vertices;
-    std::vector<int> candidates;  // classes to try removing, cheapest first
+    std::vector<int> candidates;  // classes to try removing, least misfit first
     int tried = 0;                // how many of them have been tried from this point
     bool attempt_open = false;    // a class was removed since, and ε is not met again yet
   };
 
   // Merging may take options_.merge_budget × the iterations growth took, and at least
   // kMinMergeIterations: each failed attempt costs a stall's worth of iterations, and most removable
-  // classes come early by cost.
+  // classes come early in that order.
   static constexpr int kMinMergeIterations = 50;
+  // Procrustes steps of the refit that ranks merge candidates (as many as the loop's own refit).
+  static constexpr int kMergeRefitSteps = 4;
 
   bool may_merge() const {
     return options_.merge_types && options_.mode == RationalizeMode::incremental && custom_budget_ == 0 &&
            classes_.type_count() >= 2;
   }
 
-  // ε holds: this state becomes the fallback, with its classes ordered by removal cost.
+  // ε holds: this state becomes the fallback, with its classes ordered by the worst fit their
+  // removal would leave (ε bounds the worst joint; ranking by the summed rise of distance instead
+  // left Neumünster at 57 classes against 56, Xochimilco at 86 against 83).
   void save_merge_point(const Mesh& current, Panelization& met, int met_iteration) {
-    const std::vector<double> cost = classes_.removal_costs();
-    std::vector<int> order(cost.size());
+    const std::vector<double> misfit = classes_.removal_misfits(kMergeRefitSteps);
+    std::vector<int> order(misfit.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost[a] < cost[b]; });
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return misfit[a] < misfit[b]; });
     merge_ = std::make_unique<MergePoint>(
         MergePoint{std::move(met), met_iteration, classes_.copy(), current.V, std::move(order), 0, false});
     met = Panelization{};

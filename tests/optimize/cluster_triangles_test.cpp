@@ -85,28 +85,32 @@ TEST(ClusterTriangles, assignment_is_to_the_nearest_canonical) {
   }
 }
 
-// Removing a class moves each member to its nearest other class: from a fresh assignment, the
-// summed distance rises by exactly that class's removal cost, and the other canonicals stay.
-TEST(ClusterTriangles, removing_a_class_raises_the_sum_by_its_removal_cost) {
+// Removing a class moves each member to its nearest other class. Its removal misfit is the largest
+// distance of a face in the classes that take those members, once they are refitted by the given
+// Procrustes steps: from a fresh assignment, exactly what removing the class and refitting shows
+// on those classes, while the classes that take nothing keep their canonicals.
+TEST(ClusterTriangles, removal_misfit_is_the_worst_fit_left_in_the_classes_that_take_the_members) {
   CongruenceClasses classes;
   classes.set_surface(wavy_jittered_grid(10, 7));
   classes.grow_to(6, 50);
   classes.assign();  // every face at its nearest canonical
-  const std::vector<double> cost = classes.removal_costs();
-  ASSERT_EQ(cost.size(), 6u);
+  const std::vector<double> misfit = classes.removal_misfits(4);
+  ASSERT_EQ(misfit.size(), 6u);
   const double before = classes.total_distance();
   for (int k = 0; k < 6; ++k) {
-    EXPECT_GE(cost[k], 0.0);
     CongruenceClasses trial = classes.copy();
     trial.remove_class(k);
-    EXPECT_EQ(trial.type_count(), 5);
-    EXPECT_NEAR(trial.total_distance() - before, cost[k], 1e-9 * before) << "class " << k;
-    for (int j = 0, kept = 0; j < 6; ++j) {
-      if (j == k) continue;
-      EXPECT_EQ(trial.types()[kept].x1, classes.types()[j].x1);
-      EXPECT_EQ(trial.types()[kept].y2, classes.types()[j].y2);
-      ++kept;
-    }
+    ASSERT_EQ(trial.type_count(), 5);
+    // The classes that took members (indices after the removal), and the faces they hold.
+    std::vector<char> takes(5, 0);
+    for (size_t f = 0; f < trial.type_of_face().size(); ++f)
+      if (classes.type_of_face()[f] == k) takes[trial.type_of_face()[f]] = 1;
+    trial.refit(4);
+    double worst = 0.0;
+    for (size_t f = 0; f < trial.type_of_face().size(); ++f)
+      if (takes[trial.type_of_face()[f]]) worst = std::max(worst, trial.distance_of_face()[f]);
+    EXPECT_NEAR(misfit[k], worst, 1e-9 * worst) << "class " << k;
+    EXPECT_GE(misfit[k], 0.0);
     for (int t : trial.type_of_face()) EXPECT_TRUE(t >= 0 && t < 5);
   }
   EXPECT_EQ(classes.type_count(), 6);  // the copies were independent
@@ -115,7 +119,31 @@ TEST(ClusterTriangles, removing_a_class_raises_the_sum_by_its_removal_cost) {
   one.set_surface(wavy_jittered_grid(4, 1));
   one.grow_to(1, 10);
   EXPECT_THROW(one.remove_class(0), InvalidInput);
-  EXPECT_THROW(one.removal_costs(), InvalidInput);
+  EXPECT_THROW(one.removal_misfits(4), InvalidInput);
+}
+
+// A grid of exactly two shapes (right triangles 1 × 1 and 2 × 1) with a third class repeating the
+// first shape: either twin can go at no misfit, the other shape only by merging the two shapes.
+TEST(ClusterTriangles, a_class_that_repeats_a_shape_is_removed_first) {
+  Mesh mesh = testing::square_grid(6, 5, 1.0);
+  for (int v = 0; v < mesh.V.rows(); ++v) {
+    const double i = mesh.V(v, 0);
+    mesh.V(v, 0) = std::floor(i / 2) * 3.0 + (static_cast<int>(i) % 2 == 1 ? 1.0 : 0.0);
+  }
+  CongruenceClasses classes;
+  classes.set_surface(mesh);
+  classes.grow_to(2, 50);
+  ASSERT_NEAR(classes.total_distance(), 0.0, 1e-20);
+  int twin_face = 0;
+  while (classes.type_of_face()[twin_face] != 0) ++twin_face;
+  classes.add_class_from_face(twin_face);
+  classes.assign();
+  const std::vector<double> misfit = classes.removal_misfits(4);
+  ASSERT_EQ(misfit.size(), 3u);
+  EXPECT_NEAR(misfit[0], 0.0, 1e-20);
+  EXPECT_NEAR(misfit[2], 0.0, 1e-20);
+  // Merging the shapes: the best common triangle misses a corner by a good share of a unit.
+  EXPECT_GT(misfit[1], 1e-2);
 }
 
 TEST(ClusterTriangles, is_reproducible_bit_for_bit) {
