@@ -1,6 +1,7 @@
 #include "optimize/rationalize.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -656,10 +657,16 @@ RationalizeResult rationalize(const Mesh& input, const Topology& topology, const
   if (result.folded_faces > 0)
     result.warnings.push_back(std::to_string(result.folded_faces) +
                               " faces turned over against the input (their panels would overlap): surface tolerance not met");
-  if (!result.met_surface_tolerance)
-    result.warnings.push_back("surface tolerance not met: the surface deviates up to " +
-                              std::to_string(result.surface_dev_max) + " from the input (tolerance " +
-                              std::to_string(result.surface_tolerance_absolute) + ")");
+  if (!result.met_surface_tolerance) {
+    // In model units, as the summary line beside it, and as shares of the diagonal.
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "surface tolerance not met: the surface deviates up to %.4g (%.4g %% of the diagonal) from the "
+                  "input; tolerance %.4g (%.4g %%), model units",
+                  result.surface_dev_max, 100.0 * result.surface_dev_max / result.diagonal,
+                  result.surface_tolerance_absolute, 100.0 * result.surface_tolerance_absolute / result.diagonal);
+    result.warnings.push_back(text);
+  }
   result.alpha_used = options.alpha;
   result.beta_used = options.beta;
   result.max_types = options.max_types;

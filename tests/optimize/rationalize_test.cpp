@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "core/errors.h"
 #include "examples/examples.h"
 #include "optimize/internal/surface_oracle.h"
@@ -217,6 +220,27 @@ TEST(Rationalize, a_surface_tolerance_holds_every_vertex_and_corner_within_it_an
   EXPECT_LE(held.surface_dev_max, bound);   // vertices and panel corners, measured exactly
   EXPECT_LE(held.boundary_dev_max, bound);  // boundary vertices to the input boundary curve
   EXPECT_LE(held.max_joint_dev, held.tolerance_absolute);
+}
+
+// A surface tolerance no panel corner can keep (0.1 mm against ε of a millimetre or more): the
+// result says so, with the measured deviation and the tolerance in one unit, as the summary gives.
+TEST(Rationalize, a_missed_surface_tolerance_is_a_warning_with_both_figures) {
+  const Mesh mesh = make_example("membrane");
+  RationalizeOptions options{.tolerance = {0.001, true}, .max_types = 8, .max_iterations = 20};
+  options.surface_tolerance = {0.0001, false};
+  const RationalizeResult r = rationalize(mesh, build_topology(mesh), options);
+  ASSERT_FALSE(r.met_surface_tolerance);
+  EXPECT_FALSE(r.met_tolerance);
+  EXPECT_GT(r.surface_dev_max, 0.0001);
+  char deviation[32];
+  std::snprintf(deviation, sizeof deviation, "up to %.4g (", r.surface_dev_max);
+  const auto warning = std::find_if(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+    return w.rfind("surface tolerance not met", 0) == 0;
+  });
+  ASSERT_NE(warning, r.warnings.end());
+  EXPECT_NE(warning->find(deviation), std::string::npos) << *warning;
+  EXPECT_NE(warning->find("tolerance 0.0001 ("), std::string::npos) << *warning;
+  EXPECT_NE(warning->find("model units"), std::string::npos) << *warning;
 }
 
 }  // namespace
