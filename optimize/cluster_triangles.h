@@ -34,9 +34,9 @@ class CongruenceClasses {
   void remove_class(int k);
   /// Per class k: the worst fit its removal would leave. Each member of k goes to its nearest other
   /// class, the classes that take members are refitted by `procrustes_steps` steps, and the largest
-  /// distance of a face in them is k's misfit (0 for an empty class). The loop's ε bounds the worst
-  /// joint, not the sum, so this ranks merge candidates better than the summed rise of distance
-  /// (docs/design.md §3.2). Needs at least two classes.
+  /// distance of a face in them is k's misfit (0 for an empty class). The loop ranks merge
+  /// candidates by it: ε bounds the worst joint, not the summed distance (docs/design.md §3.2).
+  /// Needs at least two classes.
   std::vector<double> removal_misfits(int procrustes_steps) const;
   /// An independent copy of the whole state (to try a change and go back).
   CongruenceClasses copy() const;

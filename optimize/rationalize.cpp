@@ -1,9 +1,9 @@
 #include "optimize/rationalize.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 
@@ -360,8 +360,8 @@ class Loop {
   }
 
   // ε holds: this state becomes the fallback, with its classes ordered by the worst fit their
-  // removal would leave (ε bounds the worst joint; ranking by the summed rise of distance instead
-  // left Neumünster at 57 classes against 56, Xochimilco at 86 against 83).
+  // removal would leave: ε bounds the worst joint, not the summed distance (docs/design.md §3.2
+  // gives what the order changed).
   void save_merge_point(const Mesh& current, Panelization& met, int met_iteration) {
     const std::vector<double> misfit = classes_.removal_misfits(kMergeRefitSteps);
     std::vector<int> order(misfit.size());
