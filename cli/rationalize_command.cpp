@@ -47,7 +47,8 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
                    "incremental: keep every class added, without trying to merge classes once ε is met");
   command.add_flag("--no-design-classes", o.no_design_classes,
                    "incremental: grow from one class even when the input's own triangles repeat (by default such a "
-                   "design starts from the classes its unmoved triangles need)");
+                   "design starts from the classes its unmoved triangles need, and also grows from three k-means "
+                   "starts below that count, keeping the fewest classes)");
   add_number_option(command, "--merge-budget", o.merge_budget,
                     "merging may take this many times the iterations growth took (more: fewer classes, slower)",
                     {.min = 0.0})
@@ -156,6 +157,9 @@ std::string rationalize_summary_line(const RationalizeResult& r, const std::stri
   if (r.design_classes > 0)
     return std::string(line) + " (merged from the " + std::to_string(r.design_classes) +
            " classes in which the input's own triangles already met ε)";
+  if (r.start_classes > 0)
+    return std::string(line) + " (grown from " + std::to_string(r.start_classes) +
+           " classes of the input's own, unmoved triangles: the best of the starts below the count at which they met ε)";
   return line;
 }
 
@@ -197,7 +201,8 @@ std::string rationalize_summary_json(const RationalizeResult& r, const std::stri
                               {"beta", r.beta_used},
                               {"iterations", r.iterations},
                               {"seconds", r.seconds_total},
-                              {"design_classes", r.design_classes}};
+                              {"design_classes", r.design_classes},
+                              {"start_classes", r.start_classes}};
   return j.dump();
 }
 

@@ -167,6 +167,9 @@ struct Package {
   /// The class count at which the design's own, unmoved triangles already met ε, when the run
   /// merged from those classes (0: it grew from one class); the report says so.
   int design_classes = 0;
+  /// The k-means start (classes of the unmoved design) the kept run grew from, when a start below
+  /// the design's own count won (0: none); the report says so.
+  int start_classes = 0;
   /// The rationalization's class and iteration caps (0: not recorded): when ε is not met, the
   /// report says which one ended the run.
   int max_types = 0, max_iterations = 0;

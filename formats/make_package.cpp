@@ -15,6 +15,7 @@ MadePackage make_package(const RunFolder& run, const FabricationRecord& record) 
   package.history = run.info.history;
   package.result_iteration = run.info.result_iteration;
   package.design_classes = run.info.design_classes;
+  package.start_classes = run.info.start_classes;
   package.max_types = run.info.max_types;
   package.max_iterations = run.info.max_iterations;
   made.layouts = package_layouts(package, record.cutting, record.key_plan);

@@ -94,6 +94,7 @@ RunInfo rationalize_run_info(RunInfo info, const RationalizeResult& result, cons
   info.seconds_total = result.seconds_total;
   info.result_iteration = result.result_iteration;
   info.design_classes = result.design_classes;
+  info.start_classes = result.start_classes;
   info.max_types = result.max_types;
   info.max_iterations = result.max_iterations;
   info.max_joint_dev = result.max_joint_dev;

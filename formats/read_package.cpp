@@ -122,6 +122,7 @@ PackageFolder read_package(const std::string& folder) {
   package.history = result.run.history;
   package.result_iteration = result.run.result_iteration;
   package.design_classes = result.run.design_classes;
+  package.start_classes = result.run.start_classes;
   package.max_types = result.run.max_types;
   package.max_iterations = result.run.max_iterations;
   package.job.input_path = result.run.input_path;

@@ -246,6 +246,7 @@ void write_run_folder(const std::string& folder, const RunFolder& run, const Pan
   json["status"]["met_joint_tolerance"] = info.met_joint_tolerance;
   json["status"]["met_surface_tolerance"] = info.met_surface_tolerance;
   if (info.design_classes > 0) json["status"]["design_classes"] = info.design_classes;
+  if (info.start_classes > 0) json["status"]["start_classes"] = info.start_classes;
   if (info.max_types > 0) json["status"]["max_types"] = info.max_types;
   if (info.max_iterations > 0) json["status"]["max_iterations"] = info.max_iterations;
   json["surface_dev"] = {{"max", info.surface_dev_max}, {"mean", info.surface_dev_mean},
@@ -508,6 +509,10 @@ RunFolder read_run_folder(const std::string& folder) {
   if (status.is_object() && status.contains("design_classes")) {
     info.design_classes = reader.int_value(status, "design_classes", "status.");
     if (info.design_classes < 0) reader.fail("status.design_classes must not be negative");
+  }
+  if (status.is_object() && status.contains("start_classes")) {
+    info.start_classes = reader.int_value(status, "start_classes", "status.");
+    if (info.start_classes < 0) reader.fail("status.start_classes must not be negative");
   }
   for (auto [key, cap] : {std::pair{"max_types", &info.max_types}, std::pair{"max_iterations", &info.max_iterations}})
     if (status.is_object() && status.contains(key)) {

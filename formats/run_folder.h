@@ -24,6 +24,7 @@ struct RunInfo {
   double seconds_total = 0.0;
   int result_iteration = 0;         ///< the history entry whose panels the folder holds (0: unknown)
   int design_classes = 0;           ///< the unmoved input met ε with this many classes and the run merged from them (0: grew from one)
+  int start_classes = 0;            ///< the kept run grew from this many k-means classes of the unmoved input (0: none)
   int max_types = 0, max_iterations = 0;  ///< the caps the run had (status.max_types/max_iterations; 0: not recorded)
   double max_joint_dev = 0.0;       ///< of the panels in the folder, model units
   double mean_joint_dev = 0.0;

@@ -795,6 +795,10 @@ section.new-page { break-before: page; page-break-before: always; }
     if (p_.design_classes > 0)
       s << "; the run started from the " << p_.design_classes
         << " classes in which the design's own, unmoved triangles already met ε, and merged from there";
+    if (p_.start_classes > 0)
+      s << "; the run grew from " << p_.start_classes
+        << " classes of the design's own, unmoved triangles (the best of the starts below the count at which they"
+        << " met ε)";
     if (kept_before_end) {
       int most = 0;
       for (const IterationRecord& r : p_.history) most = std::max(most, r.types);

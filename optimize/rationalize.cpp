@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <numeric>
 
@@ -50,6 +51,7 @@ void check_options(const Mesh& input, const RationalizeOptions& o) {
   if (o.anderson_depth < 0 || o.anderson_depth > 50) throw InvalidInput("the Anderson depth must be between 0 and 50");
   if (!(o.growth_share >= 0 && o.growth_share <= 1)) throw InvalidInput("the growth share must be between 0 and 1");
   if (!(o.crease_angle_deg > 0)) throw InvalidInput("the crease angle must be positive");
+  if (o.design_restarts < 0 || o.design_restarts > 3) throw InvalidInput("the design restarts must be between 0 and 3");
 }
 
 // The band's half-width: the surface tolerance less a margin for the panel corners, which stand
@@ -613,6 +615,35 @@ class Loop {
 
 namespace {
 
+// Growth from k-means starts of the unmoved input below the design's own count, each capped one
+// class below the best so far; a run that meets both tolerances with fewer classes is kept. On the
+// repetitive inputs the count is chaotic in the start (Xochimilco from 38, 48, 58 classes: 64, 80,
+// 77; the design path: 83) and the design path's merging is saturated, so the best of a few starts
+// is the better answer; each start costs about one plain run.
+RationalizeResult restart_below_design(const Mesh& input, const Topology& topology, const RationalizeOptions& options,
+                                       int design_classes, RationalizeResult best) {
+  static constexpr double kStartShares[] = {0.4, 0.5, 0.6};
+  const int restarts = std::min<int>(options.design_restarts, static_cast<int>(std::size(kStartShares)));
+  for (int i = 0; i < restarts && !best.stopped; ++i) {
+    const int start = std::max(2, static_cast<int>(std::lround(kStartShares[i] * design_classes)));
+    if (start >= best.class_types) continue;  // it could not end with fewer classes
+    RationalizeOptions restart = options;
+    restart.types = start;
+    restart.max_types = best.class_types - 1;
+    RationalizeResult run = Loop(input, topology, restart).run();
+    const double seconds = best.seconds_total + run.seconds_total;
+    if (run.met_tolerance && run.class_types < best.class_types) {
+      best = std::move(run);
+      best.start_classes = start;
+      best.design_classes = 0;  // it did not merge from the design's classes
+    } else if (run.stopped) {
+      best.stopped = true;  // the user asked to stop: the best run so far stands
+    }
+    best.seconds_total = seconds;
+  }
+  return best;
+}
+
 // The loop from one class, or, when the design repeats its own triangles, the better of merging
 // from the unmoved input's classes and growth capped below that count: a symmetric roof whose
 // triangles already repeat within ε should not come back with more classes than it went in with.
@@ -643,9 +674,10 @@ RationalizeResult run_from_best_start(const Mesh& input, const Topology& topolog
   RationalizeOptions capped = options;
   capped.max_types = merged.class_types - 1;
   RationalizeResult grown = Loop(input, topology, capped).run();
-  RationalizeResult& kept = grown.met_tolerance ? grown : merged;
-  kept.seconds_total = merged.seconds_total + grown.seconds_total;
-  return std::move(kept);
+  const double seconds = merged.seconds_total + grown.seconds_total;
+  RationalizeResult kept = std::move(grown.met_tolerance ? grown : merged);
+  kept.seconds_total = seconds;
+  return restart_below_design(input, topology, options, design_classes, std::move(kept));
 }
 
 }  // namespace

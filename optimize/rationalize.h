@@ -86,6 +86,11 @@ struct RationalizeOptions {
   /// merge from there, and keep the plain loop's result only when it needs fewer classes
   /// (docs/design.md §3.2).
   bool start_from_design_classes = true;
+  /// …and, on such a design, also grow from this many k-means starts of the unmoved input below
+  /// its count (0.4, 0.5, 0.6 of it), keeping whichever run meets both tolerances with the fewest
+  /// classes: the loop's class count is chaotic in its start, and the design path's merging
+  /// saturates (docs/design.md §3.2). 0 turns the restarts off.
+  int design_restarts = 3;
   int anderson_depth = 5;                 ///< residuals kept by the acceleration
   std::function<void(const IterationStats&)> on_iteration = {};  ///< progress; called once per iteration
   /// Asked once per iteration, after the first: true ends the run there with the best iterate so far
@@ -122,6 +127,9 @@ struct RationalizeResult {
   /// The class count at which the unmoved input already met ε, when the returned run started from
   /// those classes; 0 when it grew from one class.
   int design_classes = 0;
+  /// The k-means start (classes of the unmoved input) the returned run grew from, when a restart
+  /// below the design's count won (design_restarts); 0 otherwise.
+  int start_classes = 0;
   bool stopped = false;                ///< stop_requested ended the run early (the verdicts hold for the iterate returned)
   /// The caps the run had (its options' max_types and max_iterations), so that a caller can say
   /// which one ended a run that did not meet ε.

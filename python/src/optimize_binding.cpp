@@ -432,6 +432,9 @@ static void bind_rationalize(py::module_& m) {
   field("design_classes", [](const RationalizeResult& r) { return r.design_classes; },
         "the class count at which the unmoved input already met ε, when the result merged from those classes (0: "
         "grown from one class)");
+  field("start_classes", [](const RationalizeResult& r) { return r.start_classes; },
+        "the k-means start (classes of the unmoved input) the result grew from, when a start below the design's own "
+        "count won (0: none)");
   field("max_types", [](const RationalizeResult& r) { return r.max_types; },
         "the class cap the run had: when ε is not met and class_types reached it, more types would give room");
   field("max_iterations", [](const RationalizeResult& r) { return r.max_iterations; },
@@ -464,6 +467,7 @@ static void bind_rationalize(py::module_& m) {
                                    py::arg("rms") = r.result.corner_dev.rms);
         d["stopped"] = r.result.stopped;
         d["design_classes"] = r.result.design_classes;
+        d["start_classes"] = r.result.start_classes;
         d["max_types"] = r.result.max_types;
         d["max_iterations"] = r.result.max_iterations;
         d["folded_faces"] = r.result.folded_faces;

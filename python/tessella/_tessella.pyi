@@ -139,6 +139,8 @@ class RationalizeResult(_Panelization):
     seconds: float
     design_classes: int
     """The class count at which the unmoved input already met ε, when the result merged from those classes (0: grown from one)."""
+    start_classes: int
+    """The k-means start (classes of the unmoved input) the result grew from, when a start below the design's own count won (0: none)."""
     max_types: int
     """The class cap the run had (ε not met with class_types at it: more types would give room)."""
     max_iterations: int

@@ -210,6 +210,11 @@ TEST(ReportHtml, marks_the_kept_iteration_when_merge_attempts_follow_it) {
   EXPECT_NE(merged.find("started from the " + std::to_string(kept.types + 4) + " classes in which the design"),
             std::string::npos);
   package.design_classes = 0;
+  // A run that grew from a k-means start below the design's count says so.
+  package.start_classes = kept.types - 2;
+  const std::string restarted = (written_report(dir / "restarted.html", package), testing::read_file(dir / "restarted.html"));
+  EXPECT_NE(restarted.find("grew from " + std::to_string(kept.types - 2) + " classes of the design"), std::string::npos);
+  package.start_classes = 0;
   // Without attempts after it, nothing is marked.
   package.history.resize(package.history.size() - 3);
   EXPECT_FALSE(written_report(dir / "plain.html", package)["keys"].contains("kept_iteration"));

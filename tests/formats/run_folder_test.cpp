@@ -40,6 +40,7 @@ RunFolder sample_run() {
   info.result_iteration = 1;  // the panels of the first entry: the second was a merge attempt
   info.max_types = 8;
   info.max_iterations = 10000;
+  info.start_classes = 5;
   info.max_joint_dev = 0.1;
   info.mean_joint_dev = 0.05;
   info.surface_dev_max = 0.0021;
@@ -157,6 +158,7 @@ TEST(RunFolder, write_then_read_gives_the_same_panelization_and_info) {
   EXPECT_EQ(x.result_iteration, y.result_iteration);
   EXPECT_EQ(x.max_types, y.max_types);
   EXPECT_EQ(x.max_iterations, y.max_iterations);
+  EXPECT_EQ(x.start_classes, y.start_classes);
   EXPECT_EQ(x.max_joint_dev, y.max_joint_dev);
   EXPECT_EQ(x.mean_joint_dev, y.mean_joint_dev);
   EXPECT_EQ(x.surface_dev_max, y.surface_dev_max);

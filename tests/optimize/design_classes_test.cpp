@@ -73,18 +73,34 @@ TEST(DesignClasses, the_unmoved_classes_meet_epsilon_on_every_joint_with_at_most
 }
 
 // The built-in dome repeats each ring's triangles all the way round: the loop grown from one class
-// moved it and did not meet 3 mm within its class cap (142 classes); from its own classes it does.
+// moved it and did not meet 3 mm within its class cap (142 classes); from its own classes it does,
+// and growth from k-means starts below that count (design_restarts) may do with fewer.
 TEST(DesignClasses, rationalize_returns_no_more_classes_than_the_unmoved_design_needed) {
   const Mesh dome = make_example("dome");
   const Topology topology = build_topology(dome);
   RationalizeOptions options{.tolerance = {0.003, false}, .max_types = 144};
   options.surface_tolerance = {0.05, false};
+  RationalizeOptions design_path = options;
+  design_path.design_restarts = 0;
+  const RationalizeResult merged = rationalize(dome, topology, design_path);
+  ASSERT_TRUE(merged.met_tolerance);
+  ASSERT_GT(merged.design_classes, 0);
+  EXPECT_LE(merged.class_types, merged.design_classes);
+  EXPECT_EQ(merged.start_classes, 0);
+  // The restarts below the design's count keep a run only when it meets both tolerances with
+  // fewer classes: never more than the design path alone, and the winner's start is recorded.
   const RationalizeResult r = rationalize(dome, topology, options);
   ASSERT_TRUE(r.met_tolerance);
-  ASSERT_GT(r.design_classes, 0);
-  EXPECT_LE(r.class_types, r.design_classes);
+  EXPECT_LE(r.class_types, merged.class_types);
   EXPECT_LE(r.max_joint_dev, 0.003);
   EXPECT_LE(r.surface_dev_max, 0.05);
+  if (r.class_types < merged.class_types) {
+    EXPECT_GT(r.start_classes, 1);
+    EXPECT_LT(r.start_classes, merged.design_classes);
+    EXPECT_EQ(r.design_classes, 0);
+  } else {
+    EXPECT_EQ(r.start_classes, 0);
+  }
   RationalizeOptions grown = options;
   grown.start_from_design_classes = false;
   const RationalizeResult g = rationalize(dome, topology, grown);
