@@ -802,7 +802,8 @@ section.new-page { break-before: page; page-break-before: always; }
     if (kept_before_end) {
       int most = 0;
       for (const IterationRecord& r : p_.history) most = std::max(most, r.types);
-      if (p_.design_classes == 0) s << " (up to " << most << " while growing, then merged)";
+      if (p_.start_classes > 0) s << ", up to " << most << " while growing, then merged";
+      else if (p_.design_classes == 0) s << " (up to " << most << " while growing, then merged)";
       s << "; the panels are those of iteration " << end.iteration
         << " (marked), the last to meet ε — the iterations after it tried fewer types";
     }
