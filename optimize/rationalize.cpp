@@ -644,9 +644,10 @@ RationalizeResult restart_below_design(const Mesh& input, const Topology& topolo
   return best;
 }
 
-// The loop from one class, or, when the design repeats its own triangles, the better of merging
-// from the unmoved input's classes and growth capped below that count: a symmetric roof whose
-// triangles already repeat within ε should not come back with more classes than it went in with.
+// The loop from one class, or, when the design repeats its own triangles, the best of merging
+// from the unmoved input's classes, growth capped below that count, and growth from k-means starts
+// below it (restart_below_design): a symmetric roof whose triangles already repeat within ε should
+// not come back with more classes than it went in with.
 RationalizeResult run_from_best_start(const Mesh& input, const Topology& topology, const RationalizeOptions& options) {
   const int faces = static_cast<int>(input.F.rows());
   const bool may_start_from_design =
