@@ -181,7 +181,6 @@ std::vector<double> CongruenceClasses::removal_misfits(int procrustes_steps) con
   const int type_count = static_cast<int>(s.types.size());
   if (type_count < 2) throw InvalidInput("removal_misfits: needs at least two classes");
   const std::vector<int> heir = s.nearest_other_class();
-  const auto members = s.members_by_type();
   std::vector<std::vector<int>> member_faces(type_count);
   for (int f = 0; f < s.face_count(); ++f)
     if (s.type_of_face[f] >= 0) member_faces[s.type_of_face[f]].push_back(f);
@@ -192,7 +191,8 @@ std::vector<double> CongruenceClasses::removal_misfits(int procrustes_steps) con
     std::sort(heirs.begin(), heirs.end());
     heirs.erase(std::unique(heirs.begin(), heirs.end()), heirs.end());
     for (int j : heirs) {
-      std::vector<const PlanarTriangle*> merged = members[j];
+      std::vector<const PlanarTriangle*> merged;
+      for (int f : member_faces[j]) merged.push_back(&s.faces[f]);
       for (int f : member_faces[k])
         if (heir[f] == j) merged.push_back(&s.faces[f]);
       double sum = 0.0;

@@ -88,7 +88,7 @@ TEST(ClusterTriangles, assignment_is_to_the_nearest_canonical) {
 // Removing a class moves each member to its nearest other class. Its removal misfit is the largest
 // distance of a face in the classes that take those members, once they are refitted by the given
 // Procrustes steps: from a fresh assignment, exactly what removing the class and refitting shows
-// on those classes, while the classes that take nothing keep their canonicals.
+// on those classes; removing itself refits nothing.
 TEST(ClusterTriangles, removal_misfit_is_the_worst_fit_left_in_the_classes_that_take_the_members) {
   CongruenceClasses classes;
   classes.set_surface(wavy_jittered_grid(10, 7));
@@ -101,6 +101,12 @@ TEST(ClusterTriangles, removal_misfit_is_the_worst_fit_left_in_the_classes_that_
     CongruenceClasses trial = classes.copy();
     trial.remove_class(k);
     ASSERT_EQ(trial.type_count(), 5);
+    for (int j = 0, kept = 0; j < 6; ++j) {  // removing refits nothing
+      if (j == k) continue;
+      EXPECT_EQ(trial.types()[kept].x1, classes.types()[j].x1);
+      EXPECT_EQ(trial.types()[kept].y2, classes.types()[j].y2);
+      ++kept;
+    }
     // The classes that took members (indices after the removal), and the faces they hold.
     std::vector<char> takes(5, 0);
     for (size_t f = 0; f < trial.type_of_face().size(); ++f)
@@ -110,7 +116,6 @@ TEST(ClusterTriangles, removal_misfit_is_the_worst_fit_left_in_the_classes_that_
     for (size_t f = 0; f < trial.type_of_face().size(); ++f)
       if (takes[trial.type_of_face()[f]]) worst = std::max(worst, trial.distance_of_face()[f]);
     EXPECT_NEAR(misfit[k], worst, 1e-9 * worst) << "class " << k;
-    EXPECT_GE(misfit[k], 0.0);
     for (int t : trial.type_of_face()) EXPECT_TRUE(t >= 0 && t < 5);
   }
   EXPECT_EQ(classes.type_count(), 6);  // the copies were independent
