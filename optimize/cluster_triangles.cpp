@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <limits>
+#include <numeric>
 #include <string>
 #include <utility>
 
@@ -32,6 +34,41 @@ std::array<double, 3> sorted_edge_lengths(const std::array<Eigen::Vector2d, 3>& 
 double distance_lower_bound(const std::array<double, 3>& a, const std::array<double, 3>& b) {
   const double d0 = a[0] - b[0], d1 = a[1] - b[1], d2 = a[2] - b[2];
   return (d0 * d0 + d1 * d1 + d2 * d2) / 3.0;
+}
+
+// The classes in the order of their longest edge, for scans that stop early: a class whose longest
+// edge differs from a face's by δ lies at least δ²/3 from it (the bound above, one of its terms).
+struct ClassesByLongestEdge {
+  std::vector<int> order;       // class indices, longest edge ascending (ties by index)
+  std::vector<double> longest;  // their longest edges, in that order
+};
+
+ClassesByLongestEdge by_longest_edge(const std::vector<std::array<double, 3>>& lengths) {
+  ClassesByLongestEdge c;
+  c.order.resize(lengths.size());
+  std::iota(c.order.begin(), c.order.end(), 0);
+  std::stable_sort(c.order.begin(), c.order.end(), [&](int a, int b) { return lengths[a][2] < lengths[b][2]; });
+  for (int k : c.order) c.longest.push_back(lengths[k][2]);
+  return c;
+}
+
+// Calls visit(k) for every class whose longest edge is within √(3 best) of `face_longest`, walking
+// outward from it on both sides. `best` may shrink while visit runs; the walk then stops sooner.
+// A class left out has its bound above best, so whatever a full scan would pick is visited.
+template <class Visit>
+void for_each_class_near(const ClassesByLongestEdge& c, double face_longest, const double& best, Visit&& visit) {
+  const auto size = static_cast<std::ptrdiff_t>(c.longest.size());
+  const std::ptrdiff_t start = std::lower_bound(c.longest.begin(), c.longest.end(), face_longest) - c.longest.begin();
+  for (std::ptrdiff_t i = start; i < size; ++i) {
+    const double d = c.longest[i] - face_longest;
+    if (d * d / 3.0 > best) break;
+    visit(c.order[i]);
+  }
+  for (std::ptrdiff_t i = start - 1; i >= 0; --i) {
+    const double d = c.longest[i] - face_longest;
+    if (d * d / 3.0 > best) break;
+    visit(c.order[i]);
+  }
 }
 
 }  // namespace
@@ -73,18 +110,18 @@ struct CongruenceClasses::State {
   // Per face: its nearest class other than its own (lower index on ties; −1 for custom faces).
   std::vector<int> nearest_other_class() const {
     const auto [canonicals, lengths] = planar_canonicals();
-    const int type_count = static_cast<int>(types.size());
+    const ClassesByLongestEdge sorted = by_longest_edge(lengths);
     std::vector<int> nearest(face_count(), -1);
     tbb::parallel_for(tbb::blocked_range<int>(0, face_count(), 512), [&](const tbb::blocked_range<int>& r) {
       for (int f = r.begin(); f < r.end(); ++f) {
         const int own = type_of_face[f];
         if (own < 0) continue;
         double best = std::numeric_limits<double>::infinity();
-        for (int k = 0; k < type_count; ++k) {
-          if (k == own || distance_lower_bound(lengths[k], face_lengths[f]) > best) continue;
+        for_each_class_near(sorted, face_lengths[f][2], best, [&](int k) {
+          if (k == own || distance_lower_bound(lengths[k], face_lengths[f]) > best) return;
           const double d = internal::match_planar(canonicals[k].c, faces[f].q, allow_mirror).squared_distance;
-          if (d < best) best = d, nearest[f] = k;
-        }
+          if (d < best || (d == best && k < nearest[f])) best = d, nearest[f] = k;
+        });
       }
     });
     return nearest;
@@ -225,8 +262,8 @@ void CongruenceClasses::set_custom_faces(const std::vector<char>& is_custom) {
 
 int CongruenceClasses::assign() {
   State& s = *state_;
-  const int type_count = static_cast<int>(s.types.size());
   const auto [canonicals, lengths] = s.planar_canonicals();
+  const ClassesByLongestEdge sorted = by_longest_edge(lengths);
   std::vector<int> changed(s.face_count(), 0);
   std::vector<int> previous = s.type_of_face;
   tbb::parallel_for(tbb::blocked_range<int>(0, s.face_count(), 512), [&](const tbb::blocked_range<int>& r) {
@@ -236,17 +273,17 @@ int CongruenceClasses::assign() {
       // Start from the current class so that pruning bites at once; ties still go to the lower index.
       int best = s.type_of_face[f] >= 0 ? s.type_of_face[f] : 0;
       internal::PlanarMatch best_match = internal::match_planar(canonicals[best].c, face.q, s.allow_mirror);
-      for (int k = 0; k < type_count; ++k) {
-        if (k == best) continue;
+      for_each_class_near(sorted, s.face_lengths[f][2], best_match.squared_distance, [&](int k) {
+        if (k == best) return;
         const double bound = distance_lower_bound(lengths[k], s.face_lengths[f]);
-        if (bound > best_match.squared_distance) continue;
+        if (bound > best_match.squared_distance) return;
         const internal::PlanarMatch m = internal::match_planar(canonicals[k].c, face.q, s.allow_mirror);
         if (m.squared_distance < best_match.squared_distance ||
             (m.squared_distance == best_match.squared_distance && k < best)) {
           best = k;
           best_match = m;
         }
-      }
+      });
       changed[f] = best != s.type_of_face[f];
       s.type_of_face[f] = best;
       s.distance[f] = best_match.squared_distance;

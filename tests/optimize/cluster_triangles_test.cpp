@@ -1,5 +1,7 @@
 #include "optimize/cluster_triangles.h"
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
@@ -82,6 +84,43 @@ TEST(ClusterTriangles, assignment_is_to_the_nearest_canonical) {
                            .squared_distance;
     for (const auto& type : result.types)
       EXPECT_LE(own, triangle_distance(canonical_corners(type), face_corners(mesh, f)).squared_distance * (1 + 1e-9) + 1e-18);
+  }
+}
+
+// Assignment scans only the classes whose longest edge is near the face's; it must still pick what a
+// scan of every class picks: the least distance, exact ties to the lower index. Many classes, ten
+// of them added twice from the same face (exact twins, which their seed faces tie at distance 0).
+TEST(ClusterTriangles, assignment_with_many_classes_and_exact_ties_is_the_full_scan_argmin) {
+  const Mesh mesh = wavy_jittered_grid(16, 11);
+  CongruenceClasses classes;
+  classes.set_surface(mesh);
+  classes.grow_to(40, 5);
+  std::vector<int> seeds;
+  for (int i = 0; i < 10; ++i) {
+    const int f = 37 * i + 5;
+    seeds.push_back(f);
+    classes.add_class_from_face(f);
+    classes.add_class_from_face(f);
+  }
+  classes.assign();
+  const std::vector<CanonicalTriangle>& types = classes.types();
+  auto same_shape = [&](size_t a, size_t b) {
+    return types[a].x1 == types[b].x1 && types[a].x2 == types[b].x2 && types[a].y2 == types[b].y2;
+  };
+  for (int f = 0; f < mesh.F.rows(); ++f) {
+    double least = std::numeric_limits<double>::infinity();
+    for (const CanonicalTriangle& type : types)
+      least = std::min(least, triangle_distance(canonical_corners(type), face_corners(mesh, f)).squared_distance);
+    const int own = classes.type_of_face()[f];
+    const double d = triangle_distance(canonical_corners(types[own]), face_corners(mesh, f)).squared_distance;
+    EXPECT_LE(d, least * (1 + 1e-9) + 1e-18) << "face " << f;
+    EXPECT_NEAR(classes.distance_of_face()[f], d, 1e-9 * d + 1e-18) << "face " << f;
+    for (int k = 0; k < own; ++k) EXPECT_FALSE(same_shape(k, own)) << "face " << f << ": a twin with a lower index";
+  }
+  for (int i = 0; i < 10; ++i) {
+    const int twin = 40 + 2 * i;  // each seed face sits at distance 0 from both twins: the first
+    ASSERT_TRUE(same_shape(twin, twin + 1));
+    EXPECT_EQ(classes.type_of_face()[seeds[i]], twin) << "seed " << i;
   }
 }
 
