@@ -16,6 +16,7 @@
 #include "optimize/cluster_triangles.h"
 #include "optimize/internal/anderson.h"
 #include "optimize/internal/design_classes.h"
+#include "optimize/internal/lawson_weights.h"
 #include "optimize/internal/poisson_system.h"
 #include "optimize/internal/feature_curves.h"
 #include "optimize/internal/surface_band.h"
@@ -129,6 +130,7 @@ class Loop {
       stats.iteration = iteration;
       stats.merging = attempt_open();
       Evaluation now = evaluate_safeguarded(current, stats);
+      if (!polish_weight_.empty()) update_polish_weights(now.joints);
       const bool met = now.joints.max <= epsilon_ && now.within_surface;
       Panelization panels = std::move(now.panels);
       const Panelization& placed = keep_if_best(panels, Rank{now.within_surface, now.joints.max}, iteration);
@@ -144,6 +146,7 @@ class Loop {
       }
       if (next == Next::step_after_change) restart_keeping_best();
       const Eigen::MatrixX3d before = current.V;
+      stats.polishing = !polish_weight_.empty();
       stats.energy = global_step(current, placed, alpha_, beta_, stats.timings);
       stats.solver_iterations = system_->solver_iterations();
       accelerate(before, current);
@@ -187,10 +190,11 @@ class Loop {
   enum class Next { step, step_after_change, restart, stop };
 
   // The local step, with the acceleration's safeguard: an accelerated iterate that raised the
-  // energy is replaced by the plain step's. Fills the iteration's figures.
+  // energy, or left the surface tolerance (an extrapolated step may turn a face over), is replaced
+  // by the plain step's. Fills the iteration's figures.
   Evaluation evaluate_safeguarded(Mesh& current, IterationStats& stats) {
     Evaluation now = evaluate(current, stats.timings);
-    if (was_accelerated_ && now.merit > last_merit_) {
+    if (was_accelerated_ && (now.merit > last_merit_ || !now.within_surface)) {
       current.V = plain_step_;
       now = evaluate(current, stats.timings);
       was_accelerated_ = false;
@@ -239,6 +243,8 @@ class Loop {
       return Next::step;
     }
     if (++since_progress_ < options_.stall_iterations) return Next::step;
+    if (start_polish(now)) return Next::step;
+    polish_weight_.clear();
     if (!attempt_open()) return grow_after_stall(now.joints);
     // The attempt with one class fewer stalled short of ε: back to the last count that met it, and
     // try removing the next class in line, until the candidates or the budget run out.
@@ -247,6 +253,28 @@ class Loop {
     best_iteration_ = merge_->met_iteration;
     merge_->attempt_open = false;
     return Next::stop;
+  }
+
+  // A merge attempt stalled close to ε (within kPolishBand ε, inside the surface tolerance): once
+  // per attempt, the loop goes on with Lawson's weights on the faces, which move the least-squares
+  // fit towards the one whose worst joint is least — the one ε bounds (docs/design.md §3.2).
+  bool start_polish(const Evaluation& now) {
+    if (!options_.polish_stalled_attempts || !attempt_open() || polish_started_ || !now.within_surface) return false;
+    if (best_since_change_ > kPolishBand * epsilon_) return false;
+    polish_started_ = true;
+    polish_weight_.assign(reference_.F.rows(), 1.0);
+    update_polish_weights(now.joints);
+    since_progress_ = 0;
+    return true;
+  }
+
+  // Lawson's update with each face's residual: the largest deviation of its joints, relative to ε.
+  void update_polish_weights(const JointDeviations& joints) {
+    std::vector<double> residual(polish_weight_.size(), 0.0);
+    for (size_t f = 0; f < residual.size(); ++f)
+      for (int k = 0; k < 3; ++k)
+        residual[f] = std::max(residual[f], joints.of_edge[topology_.face_edges(static_cast<int>(f), k)]);
+    internal::update_lawson_weights(residual, epsilon_, polish_weight_);
   }
 
   // Growth stalled: custom panels first (each spares the classes its misfit and costs only
@@ -273,6 +301,8 @@ class Loop {
 
   // After a change of classes the loop's map changes: the acceleration starts afresh.
   void restart() {
+    polish_weight_.clear();
+    polish_started_ = false;
     best_rank_ = Rank{};
     best_since_change_ = std::numeric_limits<double>::infinity();
     since_progress_ = 0;
@@ -303,6 +333,8 @@ class Loop {
     timings.placement = seconds_since(t);
     e.merit = classes_.total_distance() + band_->excess_energy();
     e.within_surface = surface_bound(current, e.panels) <= surface_tolerance_ || surface_tolerance_ <= 0;
+    // A face turned over fails the surface tolerance at the end (finish_result): so it does here.
+    if (e.within_surface && band_->enabled()) e.within_surface = band_->folded_faces(current.V) == 0;
     return e;
   }
 
@@ -355,6 +387,9 @@ class Loop {
   static constexpr int kMinMergeIterations = 50;
   // Procrustes steps of the refit that ranks merge candidates (as many as the loop's own refit).
   static constexpr int kMergeRefitSteps = 4;
+  // A stalled attempt is polished when its best largest joint deviation is within this many ε: they
+  // stall at 1.0–1.1 ε (the membrane), and one far off would only spend the merge budget.
+  static constexpr double kPolishBand = 1.5;
 
   bool may_merge() const {
     return options_.merge_types && options_.mode == RationalizeMode::incremental && custom_budget_ == 0 &&
@@ -512,7 +547,18 @@ class Loop {
     }
   }
 
+  // The gradient term's weight of each face's edges: uniform (⅓, none returned) or cotangent, and
+  // while a stalled attempt is polished, times the face's Lawson weight.
   Eigen::MatrixX3d edge_weights(const Panelization& panels) const {
+    const int face_count = static_cast<int>(panels.panel_corners.rows());
+    Eigen::MatrixX3d weights = base_edge_weights(panels);
+    if (polish_weight_.empty()) return weights;
+    if (weights.rows() == 0) weights.setConstant(face_count, 3, 1.0 / 3.0);
+    for (int f = 0; f < face_count; ++f) weights.row(f) *= polish_weight_[f];
+    return weights;
+  }
+
+  Eigen::MatrixX3d base_edge_weights(const Panelization& panels) const {
     const int face_count = static_cast<int>(panels.panel_corners.rows());
     if (options_.gradient_weights == GradientWeights::uniform) return {};  // the solve's default, ⅓
     Eigen::MatrixX3d weights(face_count, 3);
@@ -603,6 +649,8 @@ class Loop {
   Rank best_rank_;
   double best_since_change_ = std::numeric_limits<double>::infinity();
   int since_progress_ = 0;
+  std::vector<double> polish_weight_;  // per face, while a stalled attempt is polished; else empty
+  bool polish_started_ = false;        // the current attempt has been polished
   double alpha_ = 0.0, beta_ = 0.0;
   std::vector<char> is_custom_;
   int custom_budget_ = 0, custom_count_ = 0;

@@ -39,6 +39,7 @@ struct IterationStats {
   bool merging = false;         ///< an attempt with one class fewer than the last count that met ε
   double surface_dev_max = 0.0; ///< vertices' largest distance to the input (model units), measured each iteration
   bool accelerated = false;     ///< the iterate came from Anderson acceleration (and was kept)
+  bool polishing = false;       ///< a stalled merge attempt: this iteration's step had Lawson's weights
   IterationTimings timings;
 };
 
@@ -67,6 +68,10 @@ struct RationalizeOptions {
   /// Merging may take this many times the iterations growth took (and at least 50): more finds
   /// fewer classes, slowly (the same attempts in the same order, continued).
   double merge_budget = 1.0;
+  /// A merge attempt that stalls within 1.5 ε goes on, once, with Lawson's minimax weights on the
+  /// faces before the next candidate is tried: least squares does not minimise the worst joint, and
+  /// the attempts stall just above ε (docs/design.md §3.2). false: the next candidate at once.
+  bool polish_stalled_attempts = true;
   /// The surface tolerance: every vertex and panel corner within this distance of the input
   /// surface, every boundary vertex within it of the input boundary curve, the boundary's corners
   /// where they are; sliding along the surface is free. A constraint of the global solve (a band

@@ -63,6 +63,35 @@ TEST(Rationalize, merging_classes_after_growth_meets_epsilon_with_no_more_classe
   EXPECT_EQ(grown.result_iteration, grown.iterations);
 }
 
+// A merge attempt that stalls within 1.5 ε goes on, once, with Lawson's weights (docs §3.2): only
+// ever inside a merge attempt, and until the first such step the run is the unpolished one.
+TEST(Rationalize, only_stalled_merge_attempts_are_polished_and_nothing_before_them_changes) {
+  const Mesh mesh = make_example("membrane");
+  const Topology topology = build_topology(mesh);
+  RationalizeOptions options{.tolerance = {0.001, true}};
+  const RationalizeResult polished = rationalize(mesh, topology, options);
+  options.polish_stalled_attempts = false;
+  const RationalizeResult plain = rationalize(mesh, topology, options);
+  ASSERT_TRUE(polished.met_tolerance);
+  EXPECT_LE(polished.max_joint_dev, polished.tolerance_absolute);
+  int first = -1, steps = 0;
+  for (size_t i = 0; i < polished.history.size(); ++i) {
+    if (!polished.history[i].polishing) continue;
+    EXPECT_TRUE(polished.history[i].merging) << "iteration " << i + 1;
+    if (first < 0) first = static_cast<int>(i);
+    ++steps;
+  }
+  ASSERT_GT(steps, 0);
+  for (const IterationStats& s : plain.history) EXPECT_FALSE(s.polishing);
+  // The polished step changes the vertices after iteration `first`; every iterate up to it agrees.
+  ASSERT_GT(static_cast<int>(plain.history.size()), first);
+  for (int i = 0; i <= first; ++i) {
+    EXPECT_EQ(polished.history[i].types, plain.history[i].types) << "iteration " << i + 1;
+    EXPECT_EQ(polished.history[i].max_joint_dev, plain.history[i].max_joint_dev) << "iteration " << i + 1;
+  }
+  EXPECT_NE(polished.history[first + 1].max_joint_dev, plain.history[first + 1].max_joint_dev);
+}
+
 // A larger merge budget continues the same attempts in the same order: never more classes, and
 // the iterations up to the smaller budget's end are the same ones.
 TEST(Rationalize, a_larger_merge_budget_never_ends_with_more_classes) {
