@@ -503,6 +503,7 @@ class Loop {
     internal::PoissonSystem::Terms terms;
     terms.targets = &targets;
     terms.edge_weights = weights.rows() > 0 ? &weights : nullptr;  // none: uniform ⅓
+    terms.edge_weights_vary = !polish_weight_.empty();
     terms.face_normals = &normals;
     terms.face_feet = &feet;
     terms.alpha = alpha;

@@ -140,6 +140,7 @@ struct PoissonSystem::Impl {
   Factor factor[2];
   std::vector<double> factored_laplacian, factored_boundary_beta, factored_hold_normal, factored_hold_full;
   double factored_alpha = -1.0, factored_mu = -1.0;
+  bool factored_weights_varied = false;  // the factors came from a solve whose edge weights vary
   bool use_split = false;
 
   enum class Kind { isotropic, tangential, normal };
@@ -175,6 +176,10 @@ struct PoissonSystem::Impl {
   int last_cg_iterations = 0;
   int solves_since_factor = 0;
   static constexpr int kStaleSolves = 8;
+  // While the edge weights vary, the factors of earlier weights stay while a solve takes at most
+  // this many CG steps (the membrane's polish: ~7 steps on lagging factors against a factorisation
+  // every solve; the hyperbolic shell's: 130 steps, so it refactors).
+  static constexpr int kLaggingSteps = 10;
 
   cholmod_sparse view(std::vector<double>& values) {
     cholmod_sparse s{};
@@ -432,9 +437,12 @@ class PoissonSystem::Operator {
 
 // The factors only precondition: PCG solves the current operator exactly whatever they were
 // factored from. When only the holds and boundary weights moved (the surface band's active set,
-// which changes a little every iteration) the old factors stay for up to kStaleSolves solves.
-// Returns whether the factors were kept (false: the isotropic one was refactored).
-bool PoissonSystem::refactor_if_changed(double alpha, double mu, const std::vector<double>& boundary_beta) {
+// which changes a little every iteration) the old factors stay for up to kStaleSolves solves; so
+// they do while the edge weights vary from solve to solve (`weights_vary`), but the first solve
+// with steady weights again refactors. Returns whether the factors were kept (false: the
+// isotropic one was refactored).
+bool PoissonSystem::refactor_if_changed(double alpha, double mu, const std::vector<double>& boundary_beta,
+                                        bool weights_vary) {
   Impl& m = *impl_;
   using Kind = Impl::Kind;
   if (!m.factor[0].analysed()) {
@@ -443,9 +451,12 @@ bool PoissonSystem::refactor_if_changed(double alpha, double mu, const std::vect
     m.factor[0].analyse(&s);
     m.factor[1].copy_analysis(m.factor[0]);
   }
-  const bool same_structure = m.factored_alpha == alpha && m.factored_mu == mu && m.factored_laplacian == m.laplacian;
+  const bool same_laplacian = m.factored_laplacian == m.laplacian;
+  // Varying weights keep factors of earlier ones only while those still precondition well.
+  const bool lagging_weights = weights_vary && m.factored_weights_varied && m.last_cg_iterations <= Impl::kLaggingSteps;
+  const bool same_structure = m.factored_alpha == alpha && m.factored_mu == mu && (same_laplacian || lagging_weights);
   const bool same_holds = m.factored_boundary_beta == boundary_beta && m.factored_hold_normal == m.hold_normal &&
-                          m.factored_hold_full == m.hold_full;
+                          m.factored_hold_full == m.hold_full && same_laplacian;
   const bool current = same_structure && (same_holds || m.solves_since_factor < Impl::kStaleSolves);
   ++m.solves_since_factor;
   if (current) return true;
@@ -458,6 +469,7 @@ bool PoissonSystem::refactor_if_changed(double alpha, double mu, const std::vect
   m.solves_since_factor = 0;
   m.factored_alpha = alpha;
   m.factored_mu = mu;
+  m.factored_weights_varied = weights_vary;
   return false;
 }
 
@@ -473,7 +485,7 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
 
   const auto factor_start = std::chrono::steady_clock::now();
   const double alpha = t.alpha > 0 ? t.alpha : 0.0;
-  const bool current = refactor_if_changed(alpha, t.mu, assembly.boundary_beta);
+  const bool current = refactor_if_changed(alpha, t.mu, assembly.boundary_beta, t.edge_weights_vary);
   factor_seconds_ = seconds_since(factor_start);
 
   const auto solve_start = std::chrono::steady_clock::now();
@@ -488,7 +500,7 @@ Eigen::MatrixX3d PoissonSystem::solve(const Terms& t) {
     const int isotropic_steps = op.conjugate_gradients(false, x);
     m.use_split = false;
     m.last_cg_iterations = isotropic_steps;
-    if (isotropic_steps > 4) {  // the split preconditioner could win only with fewer than 3 steps
+    if (isotropic_steps > 4 && !t.edge_weights_vary) {  // the split preconditioner could win only with fewer than 3 steps
       const auto trial_start = std::chrono::steady_clock::now();
       // One after the other: each factorisation briefly holds its supernodal and its simplicial
       // form (~20 bytes per entry of L), and two at once would set the run's memory peak.

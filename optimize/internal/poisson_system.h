@@ -26,6 +26,9 @@ class PoissonSystem {
   struct Terms {
     const Eigen::MatrixXd* targets = nullptr;        ///< #F × 9 target corners ĉ (corner k ↔ F(f,k))
     const Eigen::MatrixX3d* edge_weights = nullptr;  ///< #F × 3, weight of edge k→k+1 of face f; none: ⅓
+    /// The edge weights change every solve (Lawson's polish): factors of earlier weights may
+    /// precondition for up to a few solves, as when only the band's holds moved.
+    bool edge_weights_vary = false;
     const Eigen::MatrixX3d* face_normals = nullptr;  ///< #F × 3, n_f (unit)
     const Eigen::MatrixX3d* face_feet = nullptr;     ///< #F × 3, x_f
     double alpha = 0.0;
@@ -64,7 +67,7 @@ class PoissonSystem {
  private:
   struct Impl;
   class Operator;
-  bool refactor_if_changed(double alpha, double mu, const std::vector<double>& boundary_beta);
+  bool refactor_if_changed(double alpha, double mu, const std::vector<double>& boundary_beta, bool weights_vary);
   std::unique_ptr<Impl> impl_;
   double assembly_seconds_ = 0.0, factor_seconds_ = 0.0, solve_seconds_ = 0.0;
 };

@@ -79,6 +79,7 @@ py::dict stats_dict(const IterationStats& s) {
   d["merging"] = s.merging;
   d["surface_dev_max"] = s.surface_dev_max;
   d["accelerated"] = s.accelerated;
+  d["polishing"] = s.polishing;
   return d;
 }
 

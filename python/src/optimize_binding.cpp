@@ -358,6 +358,8 @@ static void bind_stats_and_run(py::module_& m) {
       .def_readonly("surface_dev_max", &IterationStats::surface_dev_max,
                     "largest vertex distance to the input, model units")
       .def_readonly("accelerated", &IterationStats::accelerated, "the iterate came from Anderson acceleration")
+      .def_readonly("polishing", &IterationStats::polishing,
+                    "a stalled merge attempt: this iteration's step had Lawson's minimax weights")
       .def("to_dict", &stats_dict)
       .def("__repr__", [](const IterationStats& s) {
         return "<IterationStats " + std::to_string(s.iteration) + ": " + std::to_string(s.types) +

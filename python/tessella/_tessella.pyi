@@ -82,6 +82,8 @@ class IterationStats:
     surface_dev_max: float
     """Model units."""
     accelerated: bool
+    polishing: bool
+    """A stalled merge attempt: the step had Lawson's minimax weights."""
     def to_dict(self) -> dict[str, Any]: ...
 
 class _Panelization:

@@ -80,6 +80,9 @@ def test_history_and_to_dict(roof):
     d = json.loads(json.dumps(result.to_dict()))  # plain values only
     assert d["max_joint_dev"] == result.max_joint_dev and d["units"] == "m"
     assert len(d["history"]) == result.iterations
+    # Polishing (Lawson's weights) happens only inside merge attempts, and the dict says which.
+    assert [h["polishing"] for h in d["history"]] == [s.polishing for s in result.history]
+    assert all(s.merging for s in result.history if s.polishing)
     assert np.array_equal(np.array(d["panelization"]["panel_corners"]), result.panel_corners)
     assert d["options"]["tolerance"] == "3mm" and d["options"]["command"] == "rationalize"
 

@@ -156,5 +156,25 @@ TEST(PoissonSystem, reuses_factors_and_is_identical_across_thread_counts) {
   EXPECT_TRUE(results[1] == results[3]);
 }
 
+// Lawson's polish changes the edge weights every solve (edge_weights_vary): factors of earlier
+// weights may precondition the next solves, which must still solve their own systems.
+TEST(PoissonSystem, solves_with_weights_that_vary_every_time_solve_their_own_systems) {
+  Problem p = make_problem("membrane", 13);
+  internal::PoissonSystem system(p.mesh.F, static_cast<int>(p.mesh.V.rows()));
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> factor(0.5, 2.0);
+  for (int solve = 0; solve < 6; ++solve) {
+    for (int f = 0; f < p.weights.rows(); ++f) p.weights.row(f) *= factor(random);  // Lawson-like drift
+    internal::PoissonSystem::Terms terms = p.terms();
+    terms.edge_weights_vary = true;
+    const Eigen::MatrixX3d x = system.solve(terms);
+    EXPECT_LT((x - p.direct_solution()).cwiseAbs().maxCoeff(), 1e-7) << "solve " << solve;
+    p.mesh.V = x;
+  }
+  // Steady weights again: a solve of its own system too.
+  const Eigen::MatrixX3d steady = system.solve(p.terms());
+  EXPECT_LT((steady - p.direct_solution()).cwiseAbs().maxCoeff(), 1e-7);
+}
+
 }  // namespace
 }  // namespace tessella
