@@ -437,10 +437,11 @@ class PoissonSystem::Operator {
 
 // The factors only precondition: PCG solves the current operator exactly whatever they were
 // factored from. When only the holds and boundary weights moved (the surface band's active set,
-// which changes a little every iteration) the old factors stay for up to kStaleSolves solves; so
-// they do while the edge weights vary from solve to solve (`weights_vary`), but the first solve
-// with steady weights again refactors. Returns whether the factors were kept (false: the
-// isotropic one was refactored).
+// which changes a little every iteration) the old factors stay for up to kStaleSolves solves. So
+// they do while the edge weights vary from solve to solve (`weights_vary`, Lawson's polish), as
+// long as the last solve took at most kLaggingSteps CG steps on them; the first solve with steady
+// weights again refactors. Returns whether the factors were kept (false: the isotropic one was
+// refactored).
 bool PoissonSystem::refactor_if_changed(double alpha, double mu, const std::vector<double>& boundary_beta,
                                         bool weights_vary) {
   Impl& m = *impl_;
