@@ -108,8 +108,17 @@ TEST(SafeWrites, a_package_killed_mid_write_leaves_the_previous_one_intact_and_t
       last_complete = snapshot_folder(pkg);
       continue;
     }
+    const FolderSnapshot after_kill = snapshot_folder(pkg);
+    if (snapshot_difference(last_complete, after_kill) != "") {
+      // On a loaded machine the kill can land after the new package was swapped in, while the old
+      // one is still being removed: then the folder must be the new package, whole — what a run
+      // to the end writes there (outputs are deterministic).
+      ASSERT_EQ(run_and_kill(refabricate, package_staging, std::chrono::milliseconds(-1)).exit_code, 0);
+      EXPECT_EQ(snapshot_difference(snapshot_folder(pkg), after_kill), "") << "a killed write left a mixed package";
+      last_complete = after_kill;
+      continue;
+    }
     ++killed_mid_write;
-    EXPECT_EQ(snapshot_difference(last_complete, snapshot_folder(pkg)), "");
     EXPECT_FALSE(leftover_temporaries(dir).empty()) << "the kill left no staging folder: did it land mid-write?";
   }
   EXPECT_GE(killed_mid_write, 3);
