@@ -334,7 +334,7 @@ class Loop {
     e.merit = classes_.total_distance() + band_->excess_energy();
     e.within_surface = surface_bound(current, e.panels) <= surface_tolerance_ || surface_tolerance_ <= 0;
     // A face turned over fails the surface tolerance at the end (finish_result): so it does here.
-    if (e.within_surface && band_->enabled()) e.within_surface = band_->folded_faces(current.V) == 0;
+    if (e.within_surface) e.within_surface = band_->folded_faces(current.V) == 0;  // 0 without a band
     return e;
   }
 

@@ -84,7 +84,8 @@ TEST(Rationalize, only_stalled_merge_attempts_are_polished_and_nothing_before_th
   ASSERT_GT(steps, 0);
   for (const IterationStats& s : plain.history) EXPECT_FALSE(s.polishing);
   // The polished step changes the vertices after iteration `first`; every iterate up to it agrees.
-  ASSERT_GT(static_cast<int>(plain.history.size()), first);
+  ASSERT_GT(static_cast<int>(plain.history.size()), first + 1);
+  ASSERT_GT(static_cast<int>(polished.history.size()), first + 1);
   for (int i = 0; i <= first; ++i) {
     EXPECT_EQ(polished.history[i].types, plain.history[i].types) << "iteration " << i + 1;
     EXPECT_EQ(polished.history[i].max_joint_dev, plain.history[i].max_joint_dev) << "iteration " << i + 1;
