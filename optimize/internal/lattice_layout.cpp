@@ -1,0 +1,189 @@
+#include "optimize/internal/lattice_layout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <set>
+#include <utility>
+
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <Eigen/Dense>
+
+#include "core/errors.h"
+
+namespace tessella::internal {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+using FaceInfo = CGAL::Triangulation_face_base_with_info_2<int, K>;
+using FaceBase = CGAL::Constrained_triangulation_face_base_2<K, FaceInfo>;
+using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_requiring_constructions_tag>;
+
+using SegmentKernel = CGAL::Simple_cartesian<double>;
+using Segment = SegmentKernel::Segment_3;
+using SegmentTree =
+    CGAL::AABB_tree<CGAL::AABB_traits<SegmentKernel, CGAL::AABB_segment_primitive<SegmentKernel, std::vector<Segment>::const_iterator>>>;
+
+struct Node {
+  Eigen::Vector2d uv;
+  Eigen::Vector3d xyz;
+  int input_vertex = -1;
+};
+
+// The design point over flat point p: barycentric coordinates in the flat face that holds it.
+bool lift(const Mesh& design, const Mesh& flat, const SurfaceOracle& flat_oracle, const Eigen::Vector2d& p,
+          double inside_tolerance, Eigen::Vector3d& xyz) {
+  const SurfaceOracle::SurfacePoint foot = flat_oracle.closest_point(Eigen::Vector3d(p.x(), p.y(), 0.0));
+  if ((foot.point.head<2>() - p).norm() > inside_tolerance) return false;
+  const int f = foot.face;
+  const Eigen::Vector2d a = flat.V.row(flat.F(f, 0)).head<2>(), b = flat.V.row(flat.F(f, 1)).head<2>(),
+                        c = flat.V.row(flat.F(f, 2)).head<2>();
+  Eigen::Matrix2d m;
+  m.col(0) = b - a, m.col(1) = c - a;
+  const Eigen::Vector2d st = m.colPivHouseholderQr().solve(foot.point.head<2>() - a);
+  xyz = (1.0 - st.x() - st.y()) * design.V.row(design.F(f, 0)).transpose() +
+        st.x() * design.V.row(design.F(f, 1)).transpose() + st.y() * design.V.row(design.F(f, 2)).transpose();
+  return true;
+}
+
+void add_lattice_nodes(const Mesh& design, const Mesh& flat, const SurfaceOracle& flat_oracle,
+                       const FeatureSamples& samples, const LatticeFrame& frame, double clearance, std::vector<Node>& nodes) {
+  std::vector<Segment> segments;
+  for (const auto& s : samples.segments) {
+    const Eigen::Vector2d p = samples.uv[s[0]], q = samples.uv[s[1]];
+    segments.emplace_back(SegmentKernel::Point_3(p.x(), p.y(), 0.0), SegmentKernel::Point_3(q.x(), q.y(), 0.0));
+  }
+  SegmentTree tree(segments.begin(), segments.end());
+  tree.accelerate_distance_queries();
+  const double h = frame.spacing, min_distance2 = clearance * clearance * h * h;
+  const Eigen::Vector2d a = h * Eigen::Vector2d(std::cos(frame.direction_rad), std::sin(frame.direction_rad));
+  const Eigen::Vector2d b = h * Eigen::Vector2d(std::cos(frame.direction_rad + M_PI / 3), std::sin(frame.direction_rad + M_PI / 3));
+  Eigen::Matrix2d basis;
+  basis.col(0) = a, basis.col(1) = b;
+  const Eigen::Matrix2d to_lattice = basis.inverse();
+  const Eigen::Vector2d low = flat.V.leftCols<2>().colwise().minCoeff(), high = flat.V.leftCols<2>().colwise().maxCoeff();
+  Eigen::Vector2d ij_low = Eigen::Vector2d::Constant(1e300), ij_high = Eigen::Vector2d::Constant(-1e300);
+  for (const Eigen::Vector2d corner : {low, high, Eigen::Vector2d(low.x(), high.y()), Eigen::Vector2d(high.x(), low.y())}) {
+    const Eigen::Vector2d ij = to_lattice * (corner - frame.origin);
+    ij_low = ij_low.cwiseMin(ij), ij_high = ij_high.cwiseMax(ij);
+  }
+  for (long j = std::lround(std::floor(ij_low.y())) - 1; j <= std::lround(std::ceil(ij_high.y())) + 1; ++j)
+    for (long i = std::lround(std::floor(ij_low.x())) - 1; i <= std::lround(std::ceil(ij_high.x())) + 1; ++i) {
+      const Eigen::Vector2d p = frame.origin + (i + frame.offset.x()) * a + (j + frame.offset.y()) * b;
+      if ((p.array() < low.array()).any() || (p.array() > high.array()).any()) continue;
+      if (!segments.empty() && tree.squared_distance(SegmentKernel::Point_3(p.x(), p.y(), 0.0)) < min_distance2) continue;
+      Node node{p, {}, -1};
+      if (lift(design, flat, flat_oracle, p, 1e-9 * h, node.xyz)) nodes.push_back(node);
+    }
+}
+
+// Faces inside the boundary: crossing a boundary segment toggles inside and outside, a crease does
+// not (0-1 breadth-first search from the infinite face over the nesting depth).
+void mark_inside(Cdt& cdt, const std::set<std::pair<int, int>>& crease_segments) {
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
+  std::deque<Cdt::Face_handle> queue{cdt.infinite_face()};
+  cdt.infinite_face()->info() = 0;
+  std::vector<std::pair<Cdt::Face_handle, int>> settled;
+  while (!queue.empty()) {
+    const Cdt::Face_handle f = queue.front();
+    queue.pop_front();
+    for (int i = 0; i < 3; ++i) {
+      const Cdt::Face_handle n = f->neighbor(i);
+      int step = 0;
+      if (f->is_constrained(i)) {
+        const int u = f->vertex(Cdt::cw(i))->info(), w = f->vertex(Cdt::ccw(i))->info();
+        step = crease_segments.count({std::min(u, w), std::max(u, w)}) ? 0 : 1;
+      }
+      const int level = f->info() + step;
+      if (n->info() != -1 && n->info() <= level) continue;
+      n->info() = level;
+      if (step == 0) queue.push_front(n);
+      else queue.push_back(n);
+    }
+  }
+}
+
+}  // namespace
+
+LatticeLayout lay_out_lattice(const Mesh& design, const Mesh& flat, const SurfaceOracle& flat_oracle,
+                              const FeatureSamples& samples, const LatticeFrame& frame, double clearance) {
+  std::vector<Node> nodes;
+  for (size_t s = 0; s < samples.xyz.size(); ++s) nodes.push_back({samples.uv[s], samples.xyz[s], samples.input_vertex[s]});
+  const int sample_count = static_cast<int>(nodes.size());
+  add_lattice_nodes(design, flat, flat_oracle, samples, frame, clearance, nodes);
+
+  Cdt cdt;
+  std::vector<Cdt::Vertex_handle> handle(nodes.size());
+  Cdt::Face_handle hint;
+  for (size_t n = 0; n < nodes.size(); ++n) {
+    const size_t before = cdt.number_of_vertices();
+    handle[n] = cdt.insert(K::Point_2(nodes[n].uv.x(), nodes[n].uv.y()), hint);
+    if (cdt.number_of_vertices() > before) handle[n]->info() = static_cast<int>(n);  // a repeated point keeps the first node
+    hint = handle[n]->face();
+  }
+  std::set<std::pair<int, int>> crease_segments;
+  try {
+    for (size_t s = 0; s < samples.segments.size(); ++s) {
+      const auto [u, w] = samples.segments[s];
+      if (handle[u] == handle[w]) continue;
+      cdt.insert_constraint(handle[u], handle[w]);
+      const int a = handle[u]->info(), b = handle[w]->info();
+      if (!samples.segment_is_boundary[s]) crease_segments.insert({std::min(a, b), std::max(a, b)});
+    }
+  } catch (const std::exception&) {
+    throw InvalidInput("the design's boundary or creases cross themselves in the flattening: no layout can follow them");
+  }
+  mark_inside(cdt, crease_segments);
+
+  std::vector<std::array<int, 3>> faces;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if (f->info() % 2 == 1) {
+      std::array<int, 3> face{f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+      std::rotate(face.begin(), std::min_element(face.begin(), face.end()), face.end());  // same turn, lowest first
+      faces.push_back(face);
+    }
+  std::vector<int> index(nodes.size(), -1);
+  for (const auto& f : faces)
+    for (const int n : f) index[n] = 0;
+  LatticeLayout layout;
+  int count = 0;
+  for (size_t n = 0; n < nodes.size(); ++n)
+    if (index[n] == 0) index[n] = count++;
+  layout.mesh.V.resize(count, 3);
+  layout.uv.resize(count, 2);
+  layout.is_curve_vertex.assign(count, 0);
+  layout.input_vertex.assign(count, -1);
+  for (size_t n = 0; n < nodes.size(); ++n) {
+    if (index[n] < 0) continue;
+    layout.mesh.V.row(index[n]) = nodes[n].xyz.transpose();
+    layout.uv.row(index[n]) = nodes[n].uv.transpose();
+    layout.is_curve_vertex[index[n]] = static_cast<int>(n) < sample_count;
+    layout.input_vertex[index[n]] = nodes[n].input_vertex;
+  }
+  std::sort(faces.begin(), faces.end());  // the triangulation's face order is not part of the contract
+  layout.mesh.F.resize(static_cast<long>(faces.size()), 3);
+  const double lattice_area = std::sqrt(3.0) / 4.0 * frame.spacing * frame.spacing;
+  for (size_t f = 0; f < faces.size(); ++f) {
+    bool is_lattice = true;
+    for (int k = 0; k < 3; ++k) {
+      layout.mesh.F(f, k) = index[faces[f][k]];
+      is_lattice = is_lattice && faces[f][k] >= sample_count;
+    }
+    const Eigen::Vector2d a = nodes[faces[f][0]].uv, b = nodes[faces[f][1]].uv, c = nodes[faces[f][2]].uv;
+    const double area = 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    layout.is_lattice_face.push_back(is_lattice && std::abs(area - lattice_area) < 1e-6 * lattice_area);
+  }
+  return layout;
+}
+
+}  // namespace tessella::internal
