@@ -13,6 +13,7 @@ void add_run_command(CLI::App& app);
 void add_cluster_command(CLI::App& app);
 void add_rationalize_command(CLI::App& app);
 void add_fair_command(CLI::App& app);
+void add_remesh_command(CLI::App& app);
 void add_fabricate_command(CLI::App& app);
 void add_audit_command(CLI::App& app);
 

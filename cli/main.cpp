@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   tessella::add_cluster_command(app);
   tessella::add_rationalize_command(app);
   tessella::add_fair_command(app);
+  tessella::add_remesh_command(app);
   tessella::add_example_command(app);
   tessella::add_fabricate_command(app);
   tessella::add_audit_command(app);

@@ -32,29 +32,16 @@ void put(std::ostream& out, T value) {
   out.write(raw, sizeof(T));
 }
 
-}  // namespace
-
-void write_obj(const std::string& path, const Mesh& mesh) {
-  check_indices(path, mesh);
-  write_file_atomically(path, [&](std::ostream& out) {
-    out << "# tessella " << mesh.V.rows() << " vertices, " << mesh.F.rows() << " faces\n";
-    // %.17g prints every double so that reading it back gives the same bits.
-    char line[128];
-    for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
-      std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", mesh.V(v, 0), mesh.V(v, 1),
-                    mesh.V(v, 2));
-      out << line;
-    }
-    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-      std::snprintf(line, sizeof line, "f %d %d %d\n", mesh.F(f, 0) + 1, mesh.F(f, 1) + 1,
-                    mesh.F(f, 2) + 1);
-      out << line;
-    }
-  });
+// A comment is one line of the file whatever the text holds.
+std::string one_line(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  return text;
 }
 
-void write_ply(const std::string& path, const Mesh& mesh,
-               const Eigen::Matrix<unsigned char, Eigen::Dynamic, 3>& face_colours) {
+void write_ply_with_comments(const std::string& path, const Mesh& mesh,
+                             const Eigen::Matrix<unsigned char, Eigen::Dynamic, 3>& face_colours,
+                             const std::vector<std::string>& comment_lines) {
   check_indices(path, mesh);
   const bool has_colours = face_colours.rows() > 0;
   if (has_colours && face_colours.rows() != mesh.F.rows())
@@ -63,7 +50,9 @@ void write_ply(const std::string& path, const Mesh& mesh,
   write_file_atomically(
       path,
       [&](std::ostream& out) {
-        out << "ply\nformat binary_little_endian 1.0\ncomment tessella\n"
+        out << "ply\nformat binary_little_endian 1.0\n";
+        for (const std::string& line : comment_lines) out << "comment " << one_line(line) << "\n";
+        out << "comment tessella\n"
             << "element vertex " << mesh.V.rows() << "\n"
             << "property double x\nproperty double y\nproperty double z\n"
             << "element face " << mesh.F.rows() << "\n"
@@ -82,14 +71,45 @@ void write_ply(const std::string& path, const Mesh& mesh,
       true);
 }
 
-void write_mesh(const std::string& path, const Mesh& mesh) {
+}  // namespace
+
+void write_obj(const std::string& path, const Mesh& mesh) { write_obj(path, mesh, {}); }
+
+void write_obj(const std::string& path, const Mesh& mesh, const std::vector<std::string>& comment_lines) {
+  check_indices(path, mesh);
+  write_file_atomically(path, [&](std::ostream& out) {
+    for (const std::string& line : comment_lines) out << "# " << one_line(line) << "\n";
+    out << "# tessella " << mesh.V.rows() << " vertices, " << mesh.F.rows() << " faces\n";
+    // %.17g prints every double so that reading it back gives the same bits.
+    char line[128];
+    for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
+      std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", mesh.V(v, 0), mesh.V(v, 1),
+                    mesh.V(v, 2));
+      out << line;
+    }
+    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+      std::snprintf(line, sizeof line, "f %d %d %d\n", mesh.F(f, 0) + 1, mesh.F(f, 1) + 1,
+                    mesh.F(f, 2) + 1);
+      out << line;
+    }
+  });
+}
+
+void write_ply(const std::string& path, const Mesh& mesh,
+               const Eigen::Matrix<unsigned char, Eigen::Dynamic, 3>& face_colours) {
+  write_ply_with_comments(path, mesh, face_colours, {});
+}
+
+void write_mesh(const std::string& path, const Mesh& mesh) { write_mesh(path, mesh, {}); }
+
+void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<std::string>& comment_lines) {
   const std::size_t dot = path.find_last_of('.');
   const std::size_t slash = path.find_last_of('/');
   std::string extension;
   if (dot != std::string::npos && (slash == std::string::npos || dot > slash))
     for (const char c : path.substr(dot)) extension += static_cast<char>(std::tolower(c));
-  if (extension == ".obj") return write_obj(path, mesh);
-  if (extension == ".ply") return write_ply(path, mesh);
+  if (extension == ".obj") return write_obj(path, mesh, comment_lines);
+  if (extension == ".ply") return write_ply_with_comments(path, mesh, {}, comment_lines);
   throw InvalidInput(path + ": cannot write " +
                      (extension.empty() ? "a file without extension" : "'" + extension + "'") +
                      "; use .obj or .ply");

@@ -69,4 +69,17 @@ LayoutQuality layout_quality(const Mesh& layout, const Topology& layout_topology
   return q;
 }
 
+double mean_edge_length(const Mesh& mesh, const Topology& topology) {
+  if (topology.edge_count() == 0) return 0.0;
+  double sum = 0.0;
+  for (int e = 0; e < topology.edge_count(); ++e) sum += (mesh.V.row(topology.edges(e, 0)) - mesh.V.row(topology.edges(e, 1))).norm();
+  return sum / topology.edge_count();
+}
+
+double max_distance_to_surface(const Eigen::MatrixX3d& points, const Mesh& design, const Topology& design_topology) {
+  if (points.rows() == 0) return 0.0;
+  const std::vector<double> d = internal::SurfaceOracle(design, design_topology).distances(points);
+  return *std::max_element(d.begin(), d.end());
+}
+
 }  // namespace tessella

@@ -23,4 +23,10 @@ struct LayoutQuality {
 LayoutQuality layout_quality(const Mesh& layout, const Topology& layout_topology, const Mesh& design,
                              const Topology& design_topology, const std::vector<char>* is_strip_face = nullptr);
 
+/// The mean length of the mesh's edges, model units (0 without edges).
+double mean_edge_length(const Mesh& mesh, const Topology& topology);
+
+/// The largest distance from `points` (#P × 3) to the design surface, model units (0 for none).
+double max_distance_to_surface(const Eigen::MatrixX3d& points, const Mesh& design, const Topology& design_topology);
+
 }  // namespace tessella

@@ -78,7 +78,7 @@ struct Flattened {
   internal::SurfaceParameterization parameterization;
   Mesh flat;
   std::unique_ptr<internal::SurfaceOracle> oracle;
-  internal::FeatureSamples samples;
+  std::vector<internal::FeaturePolyline> lines;
 };
 
 std::vector<LayoutCandidate> candidate_frames(const RemeshOptions& options) {
@@ -108,7 +108,7 @@ RemeshResult remesh_surface(const Mesh& design, const Topology& topology, const 
   flat.flat.V.setZero(design.V.rows(), 3);
   flat.flat.V.leftCols<2>() = flat.parameterization.uv;
   flat.oracle = std::make_unique<internal::SurfaceOracle>(flat.flat, topology);
-  flat.samples = internal::sample_feature_curves(design, topology, curves, flat.parameterization.uv, h);
+  flat.lines = internal::feature_polylines(design, topology, curves);
 
   const Eigen::Vector2d origin =
       0.5 * (flat.flat.V.leftCols<2>().colwise().minCoeff() + flat.flat.V.leftCols<2>().colwise().maxCoeff()).transpose();
@@ -120,7 +120,7 @@ RemeshResult remesh_surface(const Mesh& design, const Topology& topology, const 
   std::vector<LayoutCandidate> candidates = candidate_frames(options);
   double spacing = h;
   const internal::LatticeLayout trial =
-      internal::lay_out_lattice(design, flat.flat, *flat.oracle, flat.samples, frame_of(candidates[0], h), options.clearance);
+      internal::lay_out_lattice(design, flat.flat, *flat.oracle, flat.lines, frame_of(candidates[0], h), options.snap);
   if (const double measured = mean_lattice_edge(trial); measured > 0.0) spacing = h * h / measured;
   else throw InvalidInput("the edge length " + std::to_string(h) + " is larger than the shape: no lattice triangle fits inside its boundary");
 
@@ -128,8 +128,8 @@ RemeshResult remesh_surface(const Mesh& design, const Topology& topology, const 
                                                         : default_estimate_share * bounding_box_diagonal(design);
   std::vector<internal::LatticeLayout> layouts(candidates.size());
   tbb::parallel_for(size_t(0), candidates.size(), [&](size_t c) {
-    layouts[c] = internal::lay_out_lattice(design, flat.flat, *flat.oracle, flat.samples, frame_of(candidates[c], spacing),
-                                           options.clearance);
+    layouts[c] = internal::lay_out_lattice(design, flat.flat, *flat.oracle, flat.lines, frame_of(candidates[c], spacing),
+                                           options.snap);
     candidates[c].faces = static_cast<int>(layouts[c].mesh.F.rows());
     candidates[c].estimated_classes = internal::distinct_shape_count(layouts[c].mesh, cell);
   });

@@ -21,10 +21,9 @@ struct RemeshOptions {
   double estimate_tolerance = 0.0;
   double crease_angle_deg = 30.0;        ///< creases (edges folding more) are kept as edge lines; ≥ 180: none
   double corner_angle_deg = 30.0;        ///< boundary and crease vertices turning more are kept as nodes
-  /// Lattice nodes nearer than this share of the edge to a boundary or crease are left out; the
-  /// strip between is triangulated. 0.6 keeps every lattice triangle whose circumcircle holds no
-  /// curve node (its radius is 0.577 of the edge).
-  double clearance = 0.6;
+  /// Lattice nodes nearer than this share of the edge to a boundary or crease move onto it (the
+  /// lattice's rows along a curve become its samples); the strip between is triangulated.
+  double snap = 0.5;
   long max_faces = 5'000'000;            ///< refuse layouts that would have more faces
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 namespace tessella::internal {
 namespace {
@@ -68,49 +69,88 @@ struct Sampler {
     return static_cast<int>(out.xyz.size()) - 1;
   }
 
-  void sample(const std::vector<int>& line, bool is_boundary, double edge_length) {
+  // The point at flat arc length s along the line (`at`: flat arc length at each vertex).
+  int sample_at(const std::vector<int>& line, const std::vector<double>& at, double s) {
+    size_t k = 1;
+    while (k + 1 < line.size() && at[k] < s) ++k;
+    const double span = at[k] - at[k - 1];
+    const double t = span > 0.0 ? std::clamp((s - at[k - 1]) / span, 0.0, 1.0) : 0.0;
+    return edge_sample(line[k - 1], line[k], t);
+  }
+
+  void sample(const FeaturePolyline& polyline, std::vector<double> wanted_at, double edge_length, double max_gap) {
+    const std::vector<int>& line = polyline.vertices;
     const bool closed = line.front() == line.back();
     std::vector<double> at{0.0};
-    for (size_t k = 1; k < line.size(); ++k) at.push_back(at.back() + (mesh.V.row(line[k]) - mesh.V.row(line[k - 1])).norm());
+    for (size_t k = 1; k < line.size(); ++k) at.push_back(at.back() + (uv.row(line[k]) - uv.row(line[k - 1])).norm());
     const double length = at.back();
-    const int pieces = std::max(closed ? 3 : 1, static_cast<int>(std::lround(length / edge_length)));
-    std::vector<int> ids{vertex_sample(line.front())};
-    size_t k = 1;
-    for (int i = 1; i < pieces; ++i) {
-      const double s = length * i / pieces;
-      while (k + 1 < line.size() && at[k] < s) ++k;
-      const double span = at[k] - at[k - 1];
-      const double t = span > 0.0 ? std::clamp((s - at[k - 1]) / span, 0.0, 1.0) : 0.0;
-      ids.push_back(edge_sample(line[k - 1], line[k], t));
+    std::vector<double> stops{0.0};
+    std::sort(wanted_at.begin(), wanted_at.end());
+    for (const double w : wanted_at) stops.push_back(w);
+    stops.push_back(length);
+    std::vector<double> positions;
+    for (size_t i = 1; i < stops.size(); ++i) {
+      const double gap = stops[i] - stops[i - 1];
+      int pieces = 1;
+      if (wanted_at.empty()) pieces = std::max(closed ? 3 : 1, static_cast<int>(std::lround(gap / edge_length)));
+      else if (gap > max_gap) pieces = std::max(2, static_cast<int>(std::lround(gap / edge_length)));
+      for (int p = 1; p < pieces; ++p) positions.push_back(stops[i - 1] + gap * p / pieces);
+      if (i + 1 < stops.size()) positions.push_back(stops[i]);
     }
+    std::vector<int> ids{vertex_sample(line.front())};
+    for (const double s : positions) ids.push_back(sample_at(line, at, s));
     ids.push_back(vertex_sample(line.back()));
     for (size_t i = 1; i < ids.size(); ++i) {
       out.segments.push_back({ids[i - 1], ids[i]});
-      out.segment_is_boundary.push_back(is_boundary);
+      out.segment_is_boundary.push_back(polyline.is_boundary);
     }
   }
 };
 
+// Per line, the wanted positions kept: nearest curves first, none within min_gap of an end or of
+// a position kept before.
+std::vector<std::vector<double>> kept_positions(const Eigen::MatrixX2d& uv, const std::vector<FeaturePolyline>& lines,
+                                                std::vector<WantedSample> wanted, double min_gap) {
+  std::vector<std::vector<double>> kept(lines.size());
+  std::vector<double> length(lines.size(), 0.0);
+  for (size_t l = 0; l < lines.size(); ++l)
+    for (size_t k = 1; k < lines[l].vertices.size(); ++k)
+      length[l] += (uv.row(lines[l].vertices[k]) - uv.row(lines[l].vertices[k - 1])).norm();
+  std::sort(wanted.begin(), wanted.end(), [](const WantedSample& a, const WantedSample& b) {
+    return std::tie(a.distance, a.line, a.at) < std::tie(b.distance, b.line, b.at);
+  });
+  for (const WantedSample& w : wanted) {
+    if (w.at < min_gap || w.at > length[w.line] - min_gap) continue;
+    const bool clear = std::all_of(kept[w.line].begin(), kept[w.line].end(), [&](double k) { return std::abs(k - w.at) >= min_gap; });
+    if (clear) kept[w.line].push_back(w.at);
+  }
+  return kept;
+}
+
 }  // namespace
 
-FeatureSamples sample_feature_curves(const Mesh& mesh, const Topology& topology, const FeatureCurves& curves,
-                                     const Eigen::MatrixX2d& uv, double edge_length) {
+std::vector<FeaturePolyline> feature_polylines(const Mesh& mesh, const Topology& topology, const FeatureCurves& curves) {
   const CurveGraph g = curve_graph(mesh, topology, curves);
   std::vector<char> used(topology.edge_count(), 0);
-  std::vector<std::vector<int>> lines;
+  std::vector<FeaturePolyline> lines;
+  const auto add = [&](int start, const std::pair<int, int>& step) {
+    lines.push_back({walk(g, start, step, used), static_cast<bool>(g.is_boundary_edge[step.second])});
+  };
   for (const int c : curves.corners)
     for (const auto& step : g.around[c])
-      if (!used[step.second]) lines.push_back(walk(g, c, step, used));
+      if (!used[step.second]) add(c, step);
   for (const int v : curves.vertices)  // closed loops without a corner: start at their lowest vertex
     for (const auto& step : g.around[v])
-      if (!used[step.second]) lines.push_back(walk(g, v, step, used));
+      if (!used[step.second]) add(v, step);
+  return lines;
+}
+
+FeatureSamples sample_polylines(const Mesh& mesh, const Eigen::MatrixX2d& uv, const std::vector<FeaturePolyline>& lines,
+                                const std::vector<WantedSample>& wanted, double edge_length, double min_gap, double max_gap) {
+  const std::vector<std::vector<double>> kept = kept_positions(uv, lines, wanted, min_gap);
   FeatureSamples samples;
   Sampler sampler{mesh, uv, samples, {}};
-  for (const auto& line : lines) {
-    const int first_edge = std::find_if(g.around[line[0]].begin(), g.around[line[0]].end(),
-                                        [&](const auto& n) { return n.first == line[1]; })->second;
-    sampler.sample(line, g.is_boundary_edge[first_edge], edge_length);
-  }
+  for (size_t l = 0; l < lines.size(); ++l) sampler.sample(lines[l], kept[l], edge_length, max_gap);
   return samples;
 }
 

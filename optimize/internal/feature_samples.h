@@ -22,10 +22,28 @@ struct FeatureSamples {
   std::vector<char> segment_is_boundary;      ///< 1: on the boundary; 0: on a crease
 };
 
-/// Polylines of `curves` between corners (ends are corners, or a closed loop without one starts at
-/// its lowest vertex), each sampled into max(1, round(length / edge_length)) pieces of equal arc
-/// length (at least 3 for a closed loop). `uv` (#V × 2) is the flattening. Deterministic.
-FeatureSamples sample_feature_curves(const Mesh& mesh, const Topology& topology, const FeatureCurves& curves,
-                                     const Eigen::MatrixX2d& uv, double edge_length);
+/// A feature curve between two corners (or a closed loop without one, from its lowest vertex):
+/// input vertices in order; `vertices.front() == vertices.back()` for a closed loop.
+struct FeaturePolyline {
+  std::vector<int> vertices;
+  bool is_boundary = true;  ///< false: a crease
+};
+
+/// The polylines of `curves`, cut at its corners. Deterministic.
+std::vector<FeaturePolyline> feature_polylines(const Mesh& mesh, const Topology& topology, const FeatureCurves& curves);
+
+/// A point a layout wants on polyline `line`: at arc length `at` (measured in the flattening
+/// `uv`), wanted the more the smaller `distance` is (a lattice node that far from the curve).
+struct WantedSample {
+  int line = 0;
+  double at = 0.0, distance = 0.0;
+};
+
+/// Samples every polyline: its ends, then the wanted points in order of distance, each kept when
+/// it is at least `min_gap` (flat length) from the ends and from every point kept before it, and
+/// any gap longer than `max_gap` split into pieces near `edge_length`. Without wanted points a
+/// polyline is split into max(1, round(length / edge_length)) equal pieces (at least 3 if closed).
+FeatureSamples sample_polylines(const Mesh& mesh, const Eigen::MatrixX2d& uv, const std::vector<FeaturePolyline>& lines,
+                                const std::vector<WantedSample>& wanted, double edge_length, double min_gap, double max_gap);
 
 }  // namespace tessella::internal

@@ -56,22 +56,42 @@ bool lift(const Mesh& design, const Mesh& flat, const SurfaceOracle& flat_oracle
   return true;
 }
 
-void add_lattice_nodes(const Mesh& design, const Mesh& flat, const SurfaceOracle& flat_oracle,
-                       const FeatureSamples& samples, const LatticeFrame& frame, double clearance, std::vector<Node>& nodes) {
+// The curves' input edges in the flattening, each with its line and the flat arc length at its start.
+struct CurveEdges {
   std::vector<Segment> segments;
-  for (const auto& s : samples.segments) {
-    const Eigen::Vector2d p = samples.uv[s[0]], q = samples.uv[s[1]];
-    segments.emplace_back(SegmentKernel::Point_3(p.x(), p.y(), 0.0), SegmentKernel::Point_3(q.x(), q.y(), 0.0));
+  std::vector<int> line;
+  std::vector<double> start_at;
+};
+
+CurveEdges curve_edges(const Eigen::MatrixX2d& uv, const std::vector<FeaturePolyline>& lines) {
+  CurveEdges edges;
+  for (size_t l = 0; l < lines.size(); ++l) {
+    double at = 0.0;
+    for (size_t k = 1; k < lines[l].vertices.size(); ++k) {
+      const Eigen::Vector2d p = uv.row(lines[l].vertices[k - 1]), q = uv.row(lines[l].vertices[k]);
+      edges.segments.emplace_back(SegmentKernel::Point_3(p.x(), p.y(), 0.0), SegmentKernel::Point_3(q.x(), q.y(), 0.0));
+      edges.line.push_back(static_cast<int>(l));
+      edges.start_at.push_back(at);
+      at += (q - p).norm();
+    }
   }
-  SegmentTree tree(segments.begin(), segments.end());
+  return edges;
+}
+
+// Lattice nodes farther than `snap` × spacing from every curve and inside the design are kept;
+// nodes nearer (inside or out) ask for a curve sample at their closest point instead.
+void place_lattice_nodes(const Mesh& design, const Mesh& flat, const SurfaceOracle& flat_oracle, const CurveEdges& edges,
+                         const LatticeFrame& frame, double snap, std::vector<Node>& nodes, std::vector<WantedSample>& wanted) {
+  SegmentTree tree(edges.segments.begin(), edges.segments.end());
   tree.accelerate_distance_queries();
-  const double h = frame.spacing, min_distance2 = clearance * clearance * h * h;
+  const double h = frame.spacing;
   const Eigen::Vector2d a = h * Eigen::Vector2d(std::cos(frame.direction_rad), std::sin(frame.direction_rad));
   const Eigen::Vector2d b = h * Eigen::Vector2d(std::cos(frame.direction_rad + M_PI / 3), std::sin(frame.direction_rad + M_PI / 3));
   Eigen::Matrix2d basis;
   basis.col(0) = a, basis.col(1) = b;
   const Eigen::Matrix2d to_lattice = basis.inverse();
-  const Eigen::Vector2d low = flat.V.leftCols<2>().colwise().minCoeff(), high = flat.V.leftCols<2>().colwise().maxCoeff();
+  const Eigen::Vector2d low = flat.V.leftCols<2>().colwise().minCoeff().transpose().array() - h;
+  const Eigen::Vector2d high = flat.V.leftCols<2>().colwise().maxCoeff().transpose().array() + h;
   Eigen::Vector2d ij_low = Eigen::Vector2d::Constant(1e300), ij_high = Eigen::Vector2d::Constant(-1e300);
   for (const Eigen::Vector2d corner : {low, high, Eigen::Vector2d(low.x(), high.y()), Eigen::Vector2d(high.x(), low.y())}) {
     const Eigen::Vector2d ij = to_lattice * (corner - frame.origin);
@@ -81,7 +101,17 @@ void add_lattice_nodes(const Mesh& design, const Mesh& flat, const SurfaceOracle
     for (long i = std::lround(std::floor(ij_low.x())) - 1; i <= std::lround(std::ceil(ij_high.x())) + 1; ++i) {
       const Eigen::Vector2d p = frame.origin + (i + frame.offset.x()) * a + (j + frame.offset.y()) * b;
       if ((p.array() < low.array()).any() || (p.array() > high.array()).any()) continue;
-      if (!segments.empty() && tree.squared_distance(SegmentKernel::Point_3(p.x(), p.y(), 0.0)) < min_distance2) continue;
+      if (!edges.segments.empty()) {
+        const auto [closest, segment] = tree.closest_point_and_primitive(SegmentKernel::Point_3(p.x(), p.y(), 0.0));
+        const Eigen::Vector2d foot(closest.x(), closest.y());
+        const double distance = (foot - p).norm();
+        if (distance < snap * h) {
+          const size_t e = static_cast<size_t>(segment - edges.segments.begin());
+          const Eigen::Vector2d start(edges.segments[e].source().x(), edges.segments[e].source().y());
+          wanted.push_back({edges.line[e], edges.start_at[e] + (foot - start).norm(), distance});
+          continue;
+        }
+      }
       Node node{p, {}, -1};
       if (lift(design, flat, flat_oracle, p, 1e-9 * h, node.xyz)) nodes.push_back(node);
     }
@@ -116,11 +146,18 @@ void mark_inside(Cdt& cdt, const std::set<std::pair<int, int>>& crease_segments)
 }  // namespace
 
 LatticeLayout lay_out_lattice(const Mesh& design, const Mesh& flat, const SurfaceOracle& flat_oracle,
-                              const FeatureSamples& samples, const LatticeFrame& frame, double clearance) {
+                              const std::vector<FeaturePolyline>& lines, const LatticeFrame& frame, double snap) {
+  const Eigen::MatrixX2d uv = flat.V.leftCols<2>();
+  std::vector<Node> lattice;
+  std::vector<WantedSample> wanted;
+  place_lattice_nodes(design, flat, flat_oracle, curve_edges(uv, lines), frame, snap, lattice, wanted);
+  // Curve samples where the lattice's nearest nodes were: half an edge apart at least, gaps over
+  // one and a half edges split (flat lengths).
+  const FeatureSamples samples = sample_polylines(design, uv, lines, wanted, frame.spacing, 0.5 * frame.spacing, 1.5 * frame.spacing);
   std::vector<Node> nodes;
   for (size_t s = 0; s < samples.xyz.size(); ++s) nodes.push_back({samples.uv[s], samples.xyz[s], samples.input_vertex[s]});
   const int sample_count = static_cast<int>(nodes.size());
-  add_lattice_nodes(design, flat, flat_oracle, samples, frame, clearance, nodes);
+  nodes.insert(nodes.end(), lattice.begin(), lattice.end());
 
   Cdt cdt;
   std::vector<Cdt::Vertex_handle> handle(nodes.size());

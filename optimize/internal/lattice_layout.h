@@ -26,15 +26,17 @@ struct LatticeLayout {
   Eigen::MatrixX2d uv;               ///< #V × 2: the nodes in the flattening
 };
 
-/// Lays the lattice over the flattened design and triangulates it with the feature samples:
-/// lattice nodes inside the design and at least `clearance` × spacing from every curve segment
-/// are kept, and a constrained Delaunay triangulation (CGAL) of them and the samples, with the
-/// samples' segments as constraints, keeps the lattice's triangles whole away from the curves and
-/// fills the strip along them. Faces inside the boundary (crossing creases) are kept; nodes are
-/// lifted onto the design by their barycentric coordinates in the flat face that holds them, so
-/// they lie exactly on it. `flat` answers closest-point queries on the flattened design (a Mesh
-/// with z = 0). Throws InvalidInput when curve segments cross in the flattening.
+/// Lays the lattice over the flattened design and triangulates it with the feature curves
+/// (docs/design.md §3.8): lattice nodes inside the design and at least `snap` × spacing from every
+/// curve are kept; a node nearer to a curve (inside or out) moves onto it, at its closest point,
+/// as a curve sample (samples half an edge apart at least, longer gaps split, corners kept). A
+/// constrained Delaunay triangulation (CGAL) of the nodes, the samples' segments as constraints,
+/// keeps the lattice's triangles whole away from the curves and the snapped rows in the lattice's
+/// pattern along them. Faces inside the boundary (crossing creases) are kept; nodes are lifted onto
+/// the design by their barycentric coordinates in the flat face that holds them, so they lie
+/// exactly on it. `flat` is the flattened design (z = 0) and `flat_oracle` its closest points.
+/// Throws InvalidInput when curve segments cross in the flattening.
 LatticeLayout lay_out_lattice(const Mesh& design, const Mesh& flat, const SurfaceOracle& flat_oracle,
-                              const FeatureSamples& samples, const LatticeFrame& frame, double clearance);
+                              const std::vector<FeaturePolyline>& lines, const LatticeFrame& frame, double snap);
 
 }  // namespace tessella::internal
