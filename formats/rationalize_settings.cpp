@@ -79,6 +79,10 @@ std::string rationalize_options_json(const RationalizeSettings& o, const std::st
                               {"max_iterations", o.max_iterations}, {"stall_iterations", o.stall_iterations}, {"weights", o.weights}, {"fair", o.fair},
                               {"surface_tolerance", o.surface_tolerance}, {"crease_angle_deg", o.crease_angle}, {"accelerate", o.accel},
                               {"units", units}};
+  if (!o.remesh.empty()) {  // only then: the architect's runs keep their bytes
+    j["remesh"] = o.remesh;
+    j["remesh_direction_deg"] = o.remesh_direction ? nlohmann::ordered_json(*o.remesh_direction) : nlohmann::ordered_json(nullptr);
+  }
   return j.dump();
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,12 @@ struct RationalizeSettings {
   double crease_angle = 30.0;  ///< degrees; with a surface tolerance: edges folding more are creases, held like the boundary
   bool accel = false;  ///< Anderson acceleration of the loop (off: the plain loop measured better)
   bool fair = false;  ///< skew-fair the input first (tessella run --fair)
+  /// Rationalize a new layout of the input's surface instead of its own triangles (docs/design.md
+  /// §3.8): the target edge ("1.5m", "2%", "mean"); empty: the architect's layout.
+  std::string remesh;
+  std::optional<double> remesh_direction;  ///< the layout's lattice direction (degrees); none: searched
+  /// With remesh: also rationalize the architect's layout at the same tolerances, for the side by side.
+  bool compare_layouts = true;
 };
 
 /// One surface-tolerance value, as `fair` and `rationalize` take it: "50mm", "0.1%" (of the

@@ -213,6 +213,8 @@ void write_run_folder(const std::string& folder, const RunFolder& run, const Pan
 
   const RunInfo& info = run.info;
   Json json;
+  // A remeshed run says so first: its panels are not the architect's triangles.
+  if (!info.layout_json.empty()) json["layout"] = Json::parse(info.layout_json);
   json["options"] = options;
   json["input"] = {{"path", info.input_path},
                    {"sha256", info.input_sha256},
@@ -433,6 +435,10 @@ RunFolder read_run_folder(const std::string& folder) {
   const Json& options = reader.at(json, "options", "");
   if (!options.is_object()) reader.fail("'options' is not an object");
   info.options_json = options.dump();
+  if (json.contains("layout")) {
+    if (!json["layout"].is_object()) reader.fail("'layout' is not an object");
+    info.layout_json = json["layout"].dump();
+  }
   const Json& input = reader.at(json, "input", "");
   info.input_path = reader.text(input, "path", "input.");
   info.input_sha256 = reader.text(input, "sha256", "input.");
@@ -459,9 +465,11 @@ RunFolder read_run_folder(const std::string& folder) {
       info.input_warnings.push_back(warning.get<std::string>());
     }
   }
-  if (info.input_faces != face_count)
-    reader.fail("input has " + std::to_string(info.input_faces) + " faces but surface.obj has " +
-                std::to_string(face_count));
+  // A remeshed run's panels are its layout's, whose face count the layout record gives.
+  const int layout_faces = info.layout_json.empty() ? info.input_faces : reader.int_value(json["layout"]["remeshed"], "faces", "layout.remeshed.");
+  if (layout_faces != face_count)
+    reader.fail((info.layout_json.empty() ? "input has " : "layout.remeshed has ") + std::to_string(layout_faces) +
+                " faces but surface.obj has " + std::to_string(face_count));
   if (json.contains("tolerance")) {
     const Json& tolerance = json["tolerance"];
     info.tolerance.value = reader.real(tolerance, "value", "tolerance.");

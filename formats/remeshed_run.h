@@ -1,0 +1,48 @@
+#pragma once
+#include <string>
+
+#include "core/mesh.h"
+#include "core/topology.h"
+#include "core/units.h"
+#include "formats/load_input.h"
+#include "formats/rationalize_settings.h"
+#include "formats/remesh_settings.h"
+#include "optimize/rationalize.h"
+#include "optimize/remesh_surface.h"
+
+namespace tessella {
+
+/// A run on a new layout of the input's surface (`tessella run --remesh`, docs/design.md §3.8):
+/// the layout, and what the run folder and the report say about it.
+struct RemeshedStart {
+  Mesh layout;
+  Topology topology;
+  RemeshResult remesh;
+  LayoutQuality input_quality;  ///< the architect's layout, measured the same way
+  double edge_length = 0.0;     ///< model units
+  std::string note;             ///< "layout: remeshed at 1.5 m from INPUT"
+};
+
+/// Remeshes `input` at settings.remesh (the edge) with settings.remesh_direction; ε scores the
+/// lattices. Throws InvalidInput prefixed with the input's path when the surface or the edge is refused.
+RemeshedStart remesh_for_run(const LoadedInput& input, const RationalizeSettings& settings, LengthUnit units,
+                             const Tolerance& tolerance, long max_faces);
+
+/// What one layout gave at the run's tolerances, for the side by side.
+struct LayoutOutcome {
+  LayoutQuality quality;
+  int types = 0, types_repeated = 0, unique_panels = 0;
+  double repeat_share = 0.0;
+  bool met_tolerance = false;
+  double max_joint_dev = 0.0, surface_dev_max = 0.0;  ///< model units; surface against the design
+  int iterations = 0;
+  double seconds = 0.0;  ///< the loop's (and, for the remeshed layout, the remesh's)
+};
+LayoutOutcome layout_outcome(const LayoutQuality& quality, const RationalizeResult& run, double surface_dev_to_design,
+                             double extra_seconds);
+
+/// rationalization.json's "layout" object: the note first, then the edge, the lattice, the
+/// remeshed layout's outcome and, when compared, the architect's.
+std::string layout_record_json(const RemeshedStart& start, const LayoutOutcome& remeshed, const LayoutOutcome* architect);
+
+}  // namespace tessella
