@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/repeat_share_text.h"
 #include "formats/audit_package.h"
 #include "formats/write_package_tables.h"
 
@@ -23,6 +24,7 @@ void print_summary(const std::string& folder, const PackageAudit& result) {
                 a.tolerance_absolute * mm, a.tolerance_relative * 100.0, a.diagonal, unit_name(result.units).c_str());
   std::cout << line;
   std::cout << "  counts           " << a.panels << " panels, " << a.types << " types, " << a.joints << " joints\n";
+  std::cout << "  repetition       " << repeat_share_text(a.repeat) << '\n';
   std::snprintf(line, sizeof line, "  joint deviation  max %.4g mm, mean %.4g, RMS %.4g, p95 %.4g\n", a.dev_max * mm,
                 a.dev_mean * mm, a.dev_rms * mm, a.dev_p95 * mm);
   std::cout << line;

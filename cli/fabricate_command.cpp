@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "cli/audit_lines.h"
 #include "cli/common.h"
+#include "cli/repeat_share_text.h"
 #include "formats/make_package.h"
 #include "core/errors.h"
 #include "fabricate/cutting_plan.h"
@@ -138,8 +139,9 @@ void add_fabricate_command(CLI::App& app) {
     const FabricateResult result = run_fabricate(*options);
     const AuditSummary& a = result.package.audit;
     if (!options->quiet) {
-      std::cerr << "wrote " << options->output << ": " << a.panels << " panels, " << a.types << " types, "
-                << a.joints << " joints: " << (a.pass ? "PASS" : "FAIL") << '\n';
+      std::cerr << "wrote " << options->output << ": " << a.panels << " panels, " << a.types << " types ("
+                << repeat_share_text(a.repeat) << "), " << a.joints << " joints: " << (a.pass ? "PASS" : "FAIL")
+                << '\n';
       for (const std::string& line : audit_check_lines(a, result.package.job.units)) std::cerr << "  " << line << '\n';
       if (result.open_seam_edges > 0) std::cerr << open_seam_warning(result.open_seam_edges) << '\n';
     }
@@ -149,6 +151,9 @@ void add_fabricate_command(CLI::App& app) {
       out["pass"] = a.pass;
       out["panels"] = a.panels;
       out["types"] = a.types;
+      out["types_repeated"] = a.repeat.types_repeated;
+      out["unique_panels"] = a.repeat.unique_panels;
+      out["repeat_share"] = a.repeat.repeat_share;
       out["joints"] = a.joints;
       out["violations"] = a.violations;
       out["joint_dev_max"] = a.dev_max;

@@ -5,13 +5,18 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "formats/remeshed_run.h"
+#include "optimize/layout_quality.h"
+#include "cli/repeat_share_text.h"
 #include "formats/write_run_output.h"
 #include "core/errors.h"
+#include "fabricate/repeat_share.h"
 #include "optimize/fair_skew.h"
 
 namespace tessella {
@@ -26,6 +31,11 @@ std::string sweep_line(const SweepRecord& r, LengthUnit units) {
                 bound, r.types, r.max_joint_dev * mm, r.surface_dev_max * mm, r.met_tolerance ? "met" : "NOT met",
                 r.iterations, r.seconds, r.kept ? "  (kept)" : "");
   return line;
+}
+
+// Custom panels are types of one panel in the result's panelization, so they count as unique.
+RepeatShare result_repeat_share(const RationalizeResult& r) {
+  return repeat_share(r.panels.type_of_face, static_cast<int>(r.panels.types.size()));
 }
 
 }  // namespace
@@ -73,6 +83,14 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
   command.add_option("--surface-tolerance,--max-surface-dev", o.surface_tolerance,
                      "every vertex and panel corner within this of the input surface (50mm, 0.1%), none, or a sweep 20mm,50mm,none (the first is kept)")
       ->capture_default_str();
+  command.add_option("--remesh", o.remesh,
+                     "rationalize a new layout of the surface built for repetition, at this edge (1.5m, 2%, mean: the input's mean edge)");
+  static double parsed_direction = 0.0;  // the value is taken from the text by each(), after the range check
+  add_number_option(command, "--remesh-direction", parsed_direction, "with --remesh: the lattice direction in degrees (default: searched)",
+                    {.min = -360.0, .max = 360.0})
+      ->each([&o](const std::string& text) { o.remesh_direction = std::strtod(text.c_str(), nullptr); });
+  command.add_flag("!--no-compare", o.compare_layouts,
+                   "with --remesh: skip rationalizing the architect's layout for the side by side");
   command.add_option("--crease-angle", o.crease_angle,
                      "with a surface tolerance, edges where the surface folds by more than this many degrees are creases: held like the boundary (180: none)")
       ->capture_default_str()
@@ -80,6 +98,36 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
   command.add_flag("--accel,!--no-accel", o.accel,
                    "Anderson acceleration of the loop (default off: the plain loop measured fewer classes)");
   add_common_options(command, o.common);
+}
+
+// Every vertex and placed panel corner of a run: what the surface tolerance bounds.
+Eigen::MatrixX3d bounded_points(const Panelization& p) {
+  Eigen::MatrixX3d points(p.surface.V.rows() + 3 * p.panel_corners.rows(), 3);
+  points.topRows(p.surface.V.rows()) = p.surface.V;
+  for (int f = 0; f < p.panel_corners.rows(); ++f)
+    for (int k = 0; k < 3; ++k) points.row(p.surface.V.rows() + 3 * f + k) = p.panel_corners.block<1, 3>(f, 3 * k);
+  return points;
+}
+
+// A remeshed run's surface figures are measured against the design, not the layout; with
+// compare_layouts the architect's layout is rationalized at the same tolerances for the side by side.
+std::string compare_with_architect(const RationalizeCommandOptions& o, const LoadedInput& input, const RemeshedStart& remeshed,
+                                   const Tolerance& surface_bound, RationalizeResult& result) {
+  result.surface_dev_max = max_distance_to_surface(bounded_points(result.panels), input.mesh, input.topology);
+  result.layout_note = remeshed.note;
+  const double bound = surface_bound.absolute(bounding_box_diagonal(input.mesh));
+  if (bound > 0.0 && result.surface_dev_max > bound) result.met_surface_tolerance = result.met_tolerance = false;
+  result.surface_tolerance_absolute = bound;  // the user's bound, against the design (the loop may have had it less the layout's sag)
+  const LayoutOutcome outcome = layout_outcome(remeshed.remesh.quality, result, result.surface_dev_max, remeshed.remesh.seconds);
+  if (!o.compare_layouts) return layout_record_json(remeshed, outcome, nullptr);
+  report(o.common, "rationalizing the architect's layout at the same tolerances, for the side by side (--no-compare skips it)");
+  RationalizeOptions architect_options = rationalize_options(o, parse_tolerance_option("--tolerance", o.tolerance, input.units),
+                                                             static_cast<int>(input.mesh.F.rows()), o.input);
+  architect_options.surface_tolerance = surface_bound;
+  const RationalizeResult architect = rationalize(input.mesh, input.topology, architect_options);
+  const LayoutOutcome architect_outcome = layout_outcome(remeshed.input_quality, architect, architect.surface_dev_max, 0.0);
+  report(o.common, "architect's layout: " + rationalize_summary_line(architect, "(compared, not written)"));
+  return layout_record_json(remeshed, outcome, &architect_outcome);
 }
 
 RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
@@ -91,9 +139,18 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   ThreadLimit threads(o.common.threads);
   LoadedInput input = load_input(o.input, o.common);
   if (o.check_input) o.check_input(input);
-  RationalizeOptions options = rationalize_options(o, tolerance, static_cast<int>(input.mesh.F.rows()), o.input);
+  if (!o.remesh.empty() && o.fair) throw InvalidInput("--remesh and --fair: a remeshed layout is regular already; give one of them");
+  std::optional<RemeshedStart> remeshed;
+  if (!o.remesh.empty()) {
+    remeshed = remesh_for_run(input, o, units, tolerance, o.common.max_faces);
+    report(o.common, remeshed->note + " (" + std::to_string(remeshed->layout.F.rows()) + " panels; the architect's " +
+                         std::to_string(input.mesh.F.rows()) + ")");
+  }
+  const Mesh& layout = remeshed ? remeshed->layout : input.mesh;
+  const Topology& layout_topology = remeshed ? remeshed->topology : input.topology;
+  RationalizeOptions options = rationalize_options(o, tolerance, static_cast<int>(layout.F.rows()), o.input);
 
-  Mesh start = input.mesh;
+  Mesh start = layout;
   if (o.fair) {
     start = fair_skew(input.mesh, input.topology, {.on_surface = true}).surface;
     report(o.common, "fair: skew-faired the input before rationalizing");
@@ -115,7 +172,7 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   RationalizeResult result;
   for (size_t i = 0; i < surface_bounds.size(); ++i) {
     options.surface_tolerance = surface_bounds[i];
-    RationalizeResult run = rationalize(start, input.topology, options);
+    RationalizeResult run = rationalize(start, layout_topology, options);
     if (surface_bounds.size() > 1) {
       sweep.push_back({.surface_tolerance = run.surface_tolerance_absolute,
                        .types = static_cast<int>(run.panels.types.size()),
@@ -130,9 +187,25 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
     if (i == 0) result = std::move(run);
   }
   for (const std::string& warning : result.warnings) report(o.common, "warning: " + o.input + ": " + warning);
+  std::string layout_json;
+  if (remeshed) {
+    const double bound = surface_bounds.front().absolute(bounding_box_diagonal(input.mesh));
+    const double sag = remeshed->remesh.quality.surface_dev_max;
+    // The loop holds the surface within the bound of the layout; the design is up to the layout's
+    // sag further. A result that strays past the bound of the design is run again with the bound
+    // less the sag, which keeps it within the bound of the design whenever the loop meets it.
+    if (bound > 0.0 && sag < bound &&
+        max_distance_to_surface(bounded_points(result.panels), input.mesh, input.topology) > bound) {
+      report(o.common, "the result left the surface tolerance of the design; rationalizing again within it less the layout's sag");
+      options.surface_tolerance = Tolerance{bound - sag, false};
+      result = rationalize(start, layout_topology, options);
+    }
+    layout_json = compare_with_architect(o, input, *remeshed, surface_bounds.front(), result);
+  }
 
   RunInfo info = rationalize_run_info(make_run_info(input, rationalize_options_json(o, o.common.units), tolerance),
                                       result, surface_bounds.front(), std::move(sweep));
+  info.layout_json = layout_json;
   if (!o.input_label.empty()) info.input_path = o.input_label;
   write_run_output(o.output, result.panels, info);
   return result;
@@ -149,18 +222,22 @@ std::string rationalize_summary_line(const RationalizeResult& r, const std::stri
                   r.surface_tolerance_absolute * pct);
   char line[800];
   std::snprintf(line, sizeof line,
-                "rationalize: %s — %d classes + %d custom, max joint dev %.4g (%.4f%% of diagonal; ε %.4g = %.4f%%), "
-                "corner dev mean %.4f%% RMS %.4f%%, surface dev max %.4g (%.4f%%; %s), %d iterations, %.2f s -> %s",
-                verdict.c_str(), r.class_types, r.custom_panels, r.max_joint_dev, r.max_joint_dev * pct,
-                r.tolerance_absolute, r.tolerance_absolute * pct, r.corner_dev.mean * pct, r.corner_dev.rms * pct,
-                r.surface_dev_max, r.surface_dev_max * pct, surface, r.iterations, r.seconds_total, output.c_str());
+                "%s — %d classes + %d custom (%s), max joint dev %.4g (%.4f%% of diagonal; ε %.4g = %.4f%%), "
+                "corner dev mean %.4f%% RMS %.4f%%, surface dev max %.4g (%.4f%%; %s), %d iterations, %.2f s",
+                verdict.c_str(), r.class_types, r.custom_panels, repeat_share_text(result_repeat_share(r)).c_str(),
+                r.max_joint_dev, r.max_joint_dev * pct, r.tolerance_absolute, r.tolerance_absolute * pct,
+                r.corner_dev.mean * pct, r.corner_dev.rms * pct, r.surface_dev_max, r.surface_dev_max * pct, surface,
+                r.iterations, r.seconds_total);
+  // The path is appended, not formatted: a long one must not truncate the line.
+  const std::string summary =
+      "rationalize: " + (r.layout_note.empty() ? std::string() : r.layout_note + "; ") + line + " -> " + output;
   if (r.design_classes > 0)
-    return std::string(line) + " (merged from the " + std::to_string(r.design_classes) +
+    return summary + " (merged from the " + std::to_string(r.design_classes) +
            " classes in which the input's own triangles already met ε)";
   if (r.start_classes > 0)
-    return std::string(line) + " (grown from " + std::to_string(r.start_classes) +
+    return summary + " (grown from " + std::to_string(r.start_classes) +
            " classes of the input's own, unmoved triangles: the best of the starts below the count at which they met ε)";
-  return line;
+  return summary;
 }
 
 std::string rationalize_advice(const RationalizeResult& r) {
@@ -182,6 +259,7 @@ std::string rationalize_advice(const RationalizeResult& r) {
 }
 
 std::string rationalize_summary_json(const RationalizeResult& r, const std::string& output) {
+  const RepeatShare repeat = result_repeat_share(r);
   nlohmann::ordered_json j = {{"command", "rationalize"},
                               {"output", output},
                               {"met_tolerance", r.met_tolerance},
@@ -190,6 +268,9 @@ std::string rationalize_summary_json(const RationalizeResult& r, const std::stri
                               {"surface_tolerance_absolute", r.surface_tolerance_absolute},
                               {"types", r.class_types},
                               {"custom_panels", r.custom_panels},
+                              {"types_repeated", repeat.types_repeated},
+                              {"unique_panels", repeat.unique_panels},
+                              {"repeat_share", repeat.repeat_share},
                               {"tolerance_absolute", r.tolerance_absolute},
                               {"diagonal", r.diagonal},
                               {"max_joint_dev", r.max_joint_dev},

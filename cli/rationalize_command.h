@@ -29,7 +29,8 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& options);
 /// Registers the rationalize options on `command` (shared with `tessella run`).
 void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& options);
 
-/// The one-line summary and the --json object.
+/// The one-line summary and the --json object; both give the class count with its repeat figures
+/// (fabricate/repeat_share.h: types_repeated, unique_panels, repeat_share; custom panels are unique).
 std::string rationalize_summary_line(const RationalizeResult& result, const std::string& output);
 /// When ε was not met (and the run was not stopped): one line saying which cap ended the run and
 /// which options give it more room; empty otherwise. Printed under the summary line (not with --quiet).

@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/fabricate_command.h"
 #include "cli/rationalize_command.h"
+#include "cli/repeat_share_text.h"
 #include "core/errors.h"
 #include "examples/examples.h"
 #include "formats/atomic_output.h"
@@ -117,7 +118,8 @@ void add_run_command(CLI::App& app) {
     }
     if (!r.common.quiet) {
       std::cerr << "run: package " << f.output << " — " << package.package.panels.size() << " panels, "
-                << package.package.types.size() << " types, audit " << (package.pass ? "PASS" : "FAIL") << '\n';
+                << package.package.types.size() << " types (" << repeat_share_text(package.package.audit.repeat)
+                << "), audit " << (package.pass ? "PASS" : "FAIL") << '\n';
       for (const std::string& line : audit_check_lines(package.package.audit, package.package.job.units))
         std::cerr << "  " << line << '\n';
       if (package.open_seam_edges > 0) std::cerr << open_seam_warning(package.open_seam_edges) << '\n';

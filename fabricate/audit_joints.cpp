@@ -10,6 +10,7 @@
 #include "core/errors.h"
 #include "fabricate/decompose_joint.h"
 #include "fabricate/numbered_id.h"
+#include "fabricate/repeat_share.h"
 #include "optimize/place_panels.h"
 
 namespace tessella {
@@ -25,6 +26,18 @@ Eigen::Vector3d panel_normal(const Panel& panel) {
   const Eigen::Vector3d e1 = (panel.corners.row(1) - panel.corners.row(0)).transpose();
   const Eigen::Vector3d e2 = (panel.corners.row(2) - panel.corners.row(0)).transpose();
   return e1.cross(e2).normalized();
+}
+
+// Panel::type indexes Package::types, which the audit is not given: the largest index bounds them.
+RepeatShare repeat_of_panels(const std::vector<Panel>& panels) {
+  std::vector<int> type_of_panel;
+  type_of_panel.reserve(panels.size());
+  int type_count = 0;
+  for (const Panel& panel : panels) {
+    type_of_panel.push_back(panel.type);
+    type_count = std::max(type_count, panel.type + 1);
+  }
+  return repeat_share(type_of_panel, type_count);
 }
 
 struct EdgeJoint {
@@ -135,6 +148,7 @@ JointAudit audit_joints(const Mesh& surface, const Topology& topology, const std
   std::set<int> types;
   for (const Panel& panel : panels) types.insert(panel.type);
   s.types = static_cast<int>(types.size());
+  s.repeat = repeat_of_panels(panels);
   s.joints = joint_count;
   if (joint_count > 0) {
     std::vector<double> sorted = devs;

@@ -29,7 +29,8 @@ struct JointAudit {
 /// the end with the larger |d| (u on ties). Summary: dev max, mean, RMS and p95 (nearest rank:
 /// the ⌈0.95 N⌉-th smallest); max opening, max overlap (a positive magnitude), max |slip| and
 /// max |step| over both ends of every joint; corner deviation (placed corner to its surface
-/// vertex) over all corners; the 20 worst joints (dev descending, ties by joint ID).
+/// vertex) over all corners; the 20 worst joints (dev descending, ties by joint ID); the repeat
+/// figures of the panels' types (repeat_share).
 /// Physical checks (AuditSummary): clashes where joint_width + gap < 0 at an end, joints whose
 /// joint_width + gap leaves [joint_min, joint_max], the surface deviation against its tolerance;
 /// `pass` needs every one.

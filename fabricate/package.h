@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "core/units.h"
+#include "fabricate/repeat_share.h"
 #include "optimize/canonical_triangle.h"
 #include "optimize/panelization.h"
 #include "optimize/run_history.h"
@@ -92,6 +93,7 @@ struct AuditSummary {
   double tolerance_relative = 0.0;
   double diagonal = 0.0;
   int panels = 0, types = 0, joints = 0;
+  RepeatShare repeat;           ///< how many of the panels share their type (counts.types_repeated …)
   double dev_max = 0.0, dev_mean = 0.0, dev_rms = 0.0, dev_p95 = 0.0;
   double max_opening = 0.0, max_overlap = 0.0, max_slip = 0.0, max_step = 0.0;
   double corner_dev_max = 0.0, corner_dev_mean = 0.0, corner_dev_rms = 0.0;

@@ -39,6 +39,9 @@ void compare_summaries(std::vector<std::string>& d, const AuditSummary& s, const
   compare(d, "audit.json counts.panels", s.panels, r.panels);
   compare(d, "audit.json counts.types", s.types, r.types);
   compare(d, "audit.json counts.joints", s.joints, r.joints);
+  compare(d, "audit.json counts.types_repeated", s.repeat.types_repeated, r.repeat.types_repeated);
+  compare(d, "audit.json counts.unique_panels", s.repeat.unique_panels, r.repeat.unique_panels);
+  compare(d, "audit.json counts.repeat_share", s.repeat.repeat_share, r.repeat.repeat_share);
   compare(d, "audit.json joint_dev.max", s.dev_max, r.dev_max);
   compare(d, "audit.json joint_dev.mean", s.dev_mean, r.dev_mean);
   compare(d, "audit.json joint_dev.rms", s.dev_rms, r.dev_rms);

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "fabricate/repeat_share.h"
 
 namespace tessella {
 namespace {
@@ -48,7 +49,7 @@ double json_real(const std::string& path, const Json& json, const std::string& g
   return (*value)[key].get<double>();
 }
 
-AuditSummary read_audit(const fs::path& path) {
+AuditSummary read_audit(const fs::path& path, const Panelization& panels) {
   if (!fs::is_regular_file(path)) throw InvalidInput(path.string() + ": missing");
   const std::string name = path.string();
   Json json;
@@ -71,6 +72,14 @@ AuditSummary read_audit(const fs::path& path) {
   a.panels = static_cast<int>(json_real(name, json, "counts", "panels"));
   a.types = static_cast<int>(json_real(name, json, "counts", "types"));
   a.joints = static_cast<int>(json_real(name, json, "counts", "joints"));
+  // Packages written before the repeat figures (issue 27) lack them: panels.csv gives them.
+  if (json["counts"].contains("types_repeated")) {
+    a.repeat.types_repeated = static_cast<int>(json_real(name, json, "counts", "types_repeated"));
+    a.repeat.unique_panels = static_cast<int>(json_real(name, json, "counts", "unique_panels"));
+    a.repeat.repeat_share = json_real(name, json, "counts", "repeat_share");
+  } else {
+    a.repeat = repeat_share(panels.type_of_face, static_cast<int>(panels.types.size()));
+  }
   a.dev_max = json_real(name, json, "joint_dev", "max");
   a.dev_mean = json_real(name, json, "joint_dev", "mean");
   a.dev_rms = json_real(name, json, "joint_dev", "rms");
@@ -260,7 +269,7 @@ PackageFolder read_package(const std::string& folder) {
     package.nodes.push_back(std::move(n));
   }
 
-  package.audit = read_audit(dir / "audit.json");
+  package.audit = read_audit(dir / "audit.json", p);
   return result;
 }
 

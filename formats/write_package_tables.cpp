@@ -168,7 +168,12 @@ void write_package_tables(const std::string& folder, const Package& package) {
 std::string audit_summary_json(const AuditSummary& a, LengthUnit units, int indent) {
   nlohmann::ordered_json json;
   json["tolerance"] = {{"absolute", a.tolerance_absolute}, {"relative", a.tolerance_relative}, {"units", unit_name(units)}};
-  json["counts"] = {{"panels", a.panels}, {"types", a.types}, {"joints", a.joints}};
+  json["counts"] = {{"panels", a.panels},
+                    {"types", a.types},
+                    {"joints", a.joints},
+                    {"types_repeated", a.repeat.types_repeated},
+                    {"unique_panels", a.repeat.unique_panels},
+                    {"repeat_share", a.repeat.repeat_share}};
   json["joint_dev"] = {{"max", a.dev_max}, {"mean", a.dev_mean}, {"rms", a.dev_rms}, {"p95", a.dev_p95}};
   json["gap"] = {{"max_opening", a.max_opening}, {"max_overlap", a.max_overlap}};
   json["slip"] = {{"max", a.max_slip}};

@@ -13,7 +13,8 @@ namespace tessella {
 /// - types.csv: the 14 columns of the run folder, then template_dev; joints.csv
 ///   (status pass/fail); nodes.csv (node,x,y,z,valence,boundary,panels,members); members.csv
 ///   (member_id,node_u,node_v,length,dihedral_deg,boundary,member_type); boundary is 1 or 0;
-/// - audit.json with exactly the keys of §6. Throws IoError.
+/// - audit.json with exactly the keys of §6 and of docs/design.md §4 (among them counts.types_repeated,
+///   unique_panels and repeat_share: AuditSummary::repeat). Throws IoError.
 /// These panels.csv and types.csv replace the run folder's copies (a superset of their columns).
 void write_package_tables(const std::string& folder, const Package& package);
 

@@ -269,8 +269,21 @@ section.new-page { break-before: page; page-break-before: always; }
       << a_.panels << "</span> panels · <span data-key=\"types\" data-value=\"" << a_.types << "\">" << a_.types
       << "</span> types · <span data-key=\"joints\" data-value=\"" << a_.joints << "\">" << a_.joints
       << "</span> joints</td></tr>\n"
+      << repeat_row()
       << "<tr><th>Mirror policy</th><td data-key=\"mirror_policy\">" << escape(mirror_policy()) << "</td></tr>\n"
       << "</table>\n</header>\n";
+  }
+
+  // Beside the type count: how much of it repeats, which is what makes the panels cheap (issue 27).
+  std::string repeat_row() const {
+    const RepeatShare& r = a_.repeat;
+    const double percent = r.repeat_share * 100.0;
+    return "<tr><th>Repetition</th><td><span data-key=\"types_repeated\" data-value=\"" +
+           std::to_string(r.types_repeated) + "\">" + std::to_string(r.types_repeated) + "</span> " +
+           (r.types_repeated == 1 ? "type" : "types") + " with two or more panels · <span data-key=\"unique_panels\" " +
+           "data-value=\"" + std::to_string(r.unique_panels) + "\">" + std::to_string(r.unique_panels) + "</span> " +
+           (r.unique_panels == 1 ? "unique panel" : "unique panels") + " · <span data-key=\"repeat_share_pct\" " +
+           "data-value=\"" + exact(percent) + "\">" + fixed(percent, 1) + " %</span> of panels repeat</td></tr>\n";
   }
 
   // The same policy the drawings and the schedule state.

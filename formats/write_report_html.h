@@ -14,7 +14,8 @@ struct ReportOptions {
 };
 
 /// Writes report.html, the tolerance audit report an engineer signs off: one self-contained,
-/// well-formed XHTML5 file (inline CSS and SVG, no scripts, no network) with the job header,
+/// well-formed XHTML5 file (inline CSS and SVG, no scripts, no network) with the job header (the
+/// counts, and beside the type count the repeat figures of AuditSummary::repeat),
 /// PASS/FAIL banner, definitions (docs/design.md (first design §2)), summary figures, histograms of joint deviation
 /// and gap against ε, a plan-view heat map of joint deviation, the per-type table, the worst
 /// joints, the rationalize convergence plot, links to the drawings and a sign-off block. Every

@@ -44,6 +44,14 @@ std::string over_all(const char* function, const std::vector<std::string>& range
   return formula + ")";
 }
 
+// "=COUNTIF(range,criterion)+COUNTIF(…)": COUNTIF takes one range, so one term per sheet of a table.
+std::string count_if_over_all(const std::vector<std::string>& ranges, const std::string& criterion) {
+  std::string formula;
+  for (const std::string& range : ranges)
+    formula += (formula.empty() ? "=" : "+") + ("COUNTIF(" + range + "," + criterion + ")");
+  return formula;
+}
+
 std::string cell(int row, int col) {
   char name[LXW_MAX_CELL_NAME_LENGTH];
   lxw_rowcol_to_cell(name, static_cast<lxw_row_t>(row), static_cast<lxw_col_t>(col));
@@ -58,6 +66,7 @@ struct Formats {
   lxw_format* weight = nullptr;    // kg
   lxw_format* angle = nullptr;     // degrees
   lxw_format* percent = nullptr;   // numbers already in %
+  lxw_format* share = nullptr;     // shares already in %, one decimal
   lxw_format* integer = nullptr;
   lxw_format* fail = nullptr;
   std::string print_header;  // page header of every sheet: project, sheet name, issue date
@@ -275,6 +284,7 @@ class ScheduleWriter {
     f_.weight = numeric("0.00");
     f_.angle = numeric("0.000");
     f_.percent = numeric("0.0000");
+    f_.share = numeric("0.0");
     f_.integer = numeric("0");
     f_.fail = workbook_add_format(workbook_);
     format_set_bold(f_.fail);
@@ -582,12 +592,18 @@ class ScheduleWriter {
     formula_row("Repetition ratio (panels / types) [-]",
                 "=" + cell(panels_row, 1) + "/" + cell(types_row, 1),
                 types > 0 ? static_cast<double>(panel_sum) / types : 0.0, f_.weight);
+    // The package's repeat figures (AuditSummary::repeat), as formulas over the Types counts that give them.
+    const RepeatShare& repeat = audit.repeat;
+    formula_row("Types repeated (2 or more panels)", count_if_over_all(type_counts_, "\">=2\""),
+                repeat.types_repeated, f_.integer);
+    const int unique_row = formula_row("Unique panels (alone in their type)", count_if_over_all(type_counts_, "1"),
+                                       repeat.unique_panels, f_.integer);
+    const std::string panels_cell = cell(panels_row, 1);
+    formula_row("Panels that repeat [%]", "=(" + panels_cell + "-" + cell(unique_row, 1) + ")/" + panels_cell + "*100",
+                repeat.repeat_share * 100.0, f_.share);
     formula_row("Joints", over_all("COUNTA", joint_ids_), static_cast<double>(package_.joints.size()), f_.integer);
-    // COUNTIF takes one range: one term per sheet.
-    std::string violations;
-    for (const std::string& range : joint_statuses_)
-      violations += (violations.empty() ? "=" : "+") + ("COUNTIF(" + range + ",\"FAIL\")");
-    formula_row("Joint violations", violations, static_cast<double>(violations_), f_.integer);
+    formula_row("Joint violations", count_if_over_all(joint_statuses_, "\"FAIL\""), static_cast<double>(violations_),
+                f_.integer);
     formula_row("Max joint deviation [mm]", over_all("MAX", joint_devs_), max_dev_mm_, f_.mm);
     formula_row("Total area [m²]", over_all("SUM", panel_areas_), total_area_m2_, f_.area);
     formula_row("Total weight [kg]", over_all("SUM", panel_weights_), total_weight_kg_, f_.weight);

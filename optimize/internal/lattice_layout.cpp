@@ -1,6 +1,7 @@
 #include "optimize/internal/lattice_layout.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <set>
@@ -93,7 +94,7 @@ void place_lattice_nodes(const Mesh& design, const Mesh& flat, const SurfaceOrac
   const Eigen::Vector2d low = flat.V.leftCols<2>().colwise().minCoeff().transpose().array() - h;
   const Eigen::Vector2d high = flat.V.leftCols<2>().colwise().maxCoeff().transpose().array() + h;
   Eigen::Vector2d ij_low = Eigen::Vector2d::Constant(1e300), ij_high = Eigen::Vector2d::Constant(-1e300);
-  for (const Eigen::Vector2d corner : {low, high, Eigen::Vector2d(low.x(), high.y()), Eigen::Vector2d(high.x(), low.y())}) {
+  for (const Eigen::Vector2d& corner : std::array<Eigen::Vector2d, 4>{low, high, Eigen::Vector2d(low.x(), high.y()), Eigen::Vector2d(high.x(), low.y())}) {
     const Eigen::Vector2d ij = to_lattice * (corner - frame.origin);
     ij_low = ij_low.cwiseMin(ij), ij_high = ij_high.cwiseMax(ij);
   }

@@ -7,6 +7,8 @@
 #include "core/errors.h"
 #include "core/validate_mesh.h"
 #include "formats/rationalize_settings.h"
+#include "formats/remesh_settings.h"
+#include "optimize/remesh_surface.h"
 #include "optimize/cluster_triangles.h"
 #include "optimize/fair_skew.h"
 #include "optimize/place_panels.h"
@@ -614,11 +616,91 @@ static void bind_fair(py::module_& m) {
         "(met_surface_tolerance False; the CLI exits 1), not an error.");
 }
 
+struct RemeshRun {
+  RemeshResult result;
+  LayoutQuality input_quality;
+  double edge_length = 0.0;
+  LengthUnit units = LengthUnit::m;
+  std::string note;
+};
+
+std::unique_ptr<RemeshRun> remesh_binding(const py::handle& mesh, const py::object& F, const std::string& edge,
+                                          const std::optional<double>& direction_deg, int directions, int offsets,
+                                          const std::string& tolerance, double crease_angle,
+                                          const std::optional<std::string>& units, int threads) {
+  const InputMesh input = input_of(mesh, F, units);
+  const Topology topology = topology_of(input);
+  const Tolerance epsilon = parse_tolerance_option("--tolerance", tolerance, input.units);
+  const RemeshSettings settings{.edge = edge, .direction_deg = direction_deg, .directions = directions, .offsets = offsets,
+                                .crease_angle = crease_angle};
+  auto run = std::make_unique<RemeshRun>();
+  const RemeshOptions options = remesh_options(settings, input.mesh, topology, input.units,
+                                               epsilon.absolute(bounding_box_diagonal(input.mesh)), 5'000'000);
+  {
+    py::gil_scoped_release release;
+    ThreadLimit limit(threads);
+    run->result = remesh_surface(input.mesh, topology, options);
+  }
+  run->input_quality = layout_quality(input.mesh, topology, input.mesh, topology);
+  run->edge_length = options.edge_length;
+  run->units = input.units;
+  run->note = remeshed_layout_note(options.edge_length, input.units, input_label(input));
+  return run;
+}
+
+py::dict quality_dict(const LayoutQuality& q) {
+  py::dict d;
+  d["faces"] = q.faces, d["vertices"] = q.vertices, d["strip_faces"] = q.strip_faces;
+  d["min_angle_inside_deg"] = q.min_angle_inside_deg, d["min_angle_strip_deg"] = q.min_angle_strip_deg;
+  d["max_angle_deg"] = q.max_angle_deg;
+  d["edge_min"] = q.edge_min, d["edge_mean"] = q.edge_mean, d["edge_max"] = q.edge_max;
+  d["area_min"] = q.area_min, d["area_max"] = q.area_max;
+  d["surface_dev_max"] = q.surface_dev_max, d["boundary_dev_max"] = q.boundary_dev_max;
+  return d;
+}
+
+static void bind_remesh(py::module_& m) {
+  py::class_<RemeshRun> remesh(m, "RemeshResult", "A new layout of the design surface (`tessella remesh`); lengths in model units.");
+  remesh.def_property_readonly("V", [](py::object self) { return matrix_view(self.cast<RemeshRun&>().result.mesh.V, self); },
+                               "(n, 3) float64 nodes, on the design surface")
+      .def_property_readonly("F", [](py::object self) { return matrix_view(self.cast<RemeshRun&>().result.mesh.F, self); })
+      .def_property_readonly("mesh", [](const RemeshRun& r) {
+        InputMesh mesh = prepare_input(r.result.mesh, "remeshed layout", {.units = unit_name(r.units), .weld = "off"});
+        mesh.path.clear();
+        return mesh;
+      }, "the layout as a Mesh (a copy), to pass on to rationalize")
+      .def_property_readonly("note", [](const RemeshRun& r) { return r.note; }, "\"layout: remeshed at 1.5 m from INPUT\"")
+      .def_property_readonly("edge_length", [](const RemeshRun& r) { return r.edge_length; }, "the target edge, model units")
+      .def_property_readonly("direction_deg", [](const RemeshRun& r) { return r.result.direction_deg; })
+      .def_property_readonly("offset", [](const RemeshRun& r) { return r.result.offset; })
+      .def_property_readonly("estimated_classes", [](const RemeshRun& r) { return r.result.estimated_classes; },
+                             "distinct shapes at the tolerance: the estimate the lattice was chosen by")
+      .def_property_readonly("is_strip_face", [](py::object self) { return vector_view(self.cast<RemeshRun&>().result.is_strip_face, self); },
+                             "(m,) int8: 1 for faces of the strip along the boundary and creases")
+      .def_property_readonly("quality", [](const RemeshRun& r) { return quality_dict(r.result.quality); })
+      .def_property_readonly("input_quality", [](const RemeshRun& r) { return quality_dict(r.input_quality); },
+                             "the architect's layout, measured the same way")
+      .def_property_readonly("seconds", [](const RemeshRun& r) { return r.result.seconds; })
+      .def_property_readonly("warnings", [](const RemeshRun& r) { return r.result.warnings; })
+      .def("__repr__", [](const RemeshRun& r) {
+        return "<tessella.RemeshResult " + std::to_string(r.result.mesh.F.rows()) + " panels, " + r.note + ">";
+      });
+  m.def("remesh", &remesh_binding, py::arg("mesh"), py::arg("F") = py::none(), py::kw_only(), py::arg("edge") = "mean",
+        py::arg("direction_deg") = py::none(), py::arg("directions") = 6, py::arg("offsets") = 3,
+        py::arg("tolerance") = "3mm", py::arg("crease_angle") = 30.0, py::arg("units") = py::none(), py::arg("threads") = 0,
+        "A new triangulation of the design surface built for repetition (`tessella remesh`): a regular lattice in "
+        "its least-distorted flattening, nodes on the surface, boundary and creases kept. edge: \"1.5m\", \"2%\" "
+        "or \"mean\" (the input's mean edge). direction_deg: the lattice direction (None: searched over "
+        "`directions` × `offsets` lattices scored at `tolerance`). Raises ValueError for a surface that does not "
+        "flatten or an edge the shape refuses.");
+}
+
 void bind_optimize(py::module_& m) {
   bind_stats_and_run(m);
   bind_rationalize(m);
   bind_cluster(m);
   bind_fair(m);
+  bind_remesh(m);
 }
 
 }  // namespace tessella::python

@@ -270,6 +270,42 @@ def fair(
     threads: int = 0,
 ) -> FairResult: ...
 
+class RemeshResult:
+    """A new layout of the design surface (`tessella remesh`); lengths in model units."""
+    @property
+    def V(self) -> FloatArray: ...
+    @property
+    def F(self) -> IntArray: ...
+    @property
+    def mesh(self) -> Mesh: ...
+    note: str
+    edge_length: float
+    direction_deg: float
+    offset: float
+    estimated_classes: int
+    @property
+    def is_strip_face(self) -> IntArray: ...
+    quality: dict[str, Any]
+    input_quality: dict[str, Any]
+    seconds: float
+    warnings: list[str]
+
+def remesh(
+    mesh: Union[Mesh, ArrayLike],
+    F: Optional[ArrayLike] = None,
+    *,
+    edge: str = "mean",
+    direction_deg: Optional[float] = None,
+    directions: int = 6,
+    offsets: int = 3,
+    tolerance: str = "3mm",
+    crease_angle: float = 30.0,
+    units: Optional[str] = None,
+    threads: int = 0,
+) -> RemeshResult:
+    """A new triangulation of the design surface built for repetition (`tessella remesh`)."""
+    ...
+
 class AuditSummary:
     passed: bool
     tolerance_absolute: float

@@ -17,12 +17,10 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_tessella;
 
-// A package made by the binary from a hand-built run: an equilateral grid whose panels were moved
-// by up to `jiggle_m`, audited against 3 mm.
-fs::path fabricated_package(const fs::path& dir, double jiggle_m) {
+// A run folder dir/run holding `panelization`, with an ε of 3 mm.
+void write_hand_built_run(const fs::path& dir, const Panelization& panelization) {
   RunFolder run;
-  run.panelization = testing::flat_equilateral_grid(5, 6, 1.0);
-  testing::jiggle_panels(run.panelization, jiggle_m, jiggle_m, 29);  // radians ≈ metres on 1 m panels
+  run.panelization = panelization;
   run.info.input_faces = static_cast<int>(run.panelization.surface.F.rows());
   run.info.input_diagonal = bounding_box_diagonal(run.panelization.surface);
   run.info.input_sha256 = std::string(64, '1');
@@ -31,6 +29,14 @@ fs::path fabricated_package(const fs::path& dir, double jiggle_m) {
   run.info.surface_dev_mean = 0.0002;
   fs::create_directories(dir / "run");
   write_run_folder((dir / "run").string(), run, panel_table(run.panelization));
+}
+
+// A package made by the binary from a hand-built run: an equilateral grid whose panels were moved
+// by up to `jiggle_m`, audited against 3 mm.
+fs::path fabricated_package(const fs::path& dir, double jiggle_m) {
+  Panelization panelization = testing::flat_equilateral_grid(5, 6, 1.0);
+  testing::jiggle_panels(panelization, jiggle_m, jiggle_m, 29);  // radians ≈ metres on 1 m panels
+  write_hand_built_run(dir, panelization);
   const testing::CommandResult made = run_tessella("fabricate " + testing::quoted(dir / "run") + " -o " + testing::quoted(dir / "pkg"));
   EXPECT_TRUE(made.exit_code == 0 || made.exit_code == 1) << made.err;
   return dir / "pkg";
@@ -48,6 +54,36 @@ TEST(AuditCommand, recomputed_audit_equals_the_package_s_audit_json) {
   EXPECT_GT(stored["violations"].get<int>(), 0);  // the jiggle makes some joints fail at 3 mm
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_EQ(stored["surface_dev"]["max"], 0.0007);
+}
+
+// Two custom panels among 18 (types of 5, 9, 2, 1 and 1): fabricate states the repeat figures, they
+// survive the rebuild, and audit states them again.
+TEST(AuditCommand, the_repeat_figures_survive_the_rebuild_and_fabricate_and_audit_state_them) {
+  const fs::path dir = testing::fresh_temp_dir("audit_repeat_share");
+  Panelization panelization = testing::flat_staircase({3, 5, 1}, {1.0, 0.5, 0.8});
+  testing::make_custom_panel(panelization, 0);
+  testing::make_custom_panel(panelization, 9);
+  write_hand_built_run(dir, panelization);
+  const fs::path pkg = dir / "pkg";
+  const testing::CommandResult made =
+      run_tessella("fabricate " + testing::quoted(dir / "run") + " --json -o " + testing::quoted(pkg));
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const std::string stated = "3 types repeated, 2 unique panels, 88.9 % of panels repeat";
+  EXPECT_NE(made.err.find("18 panels, 5 types (" + stated + "), "), std::string::npos) << made.err;
+  const nlohmann::json summary = nlohmann::json::parse(made.out);
+  EXPECT_EQ(summary["types_repeated"], 3);
+  EXPECT_EQ(summary["unique_panels"], 2);
+  EXPECT_DOUBLE_EQ(summary["repeat_share"].get<double>(), 16.0 / 18.0);
+
+  const nlohmann::json stored = nlohmann::json::parse(testing::read_file(pkg / "audit.json"));
+  EXPECT_EQ(stored["counts"]["types_repeated"], 3);
+  EXPECT_EQ(stored["counts"]["unique_panels"], 2);
+  EXPECT_EQ(stored["counts"]["repeat_share"], summary["repeat_share"]);
+  const testing::CommandResult audit = run_tessella("audit " + testing::quoted(pkg));
+  EXPECT_EQ(audit.exit_code, 0) << audit.out << audit.err;  // every rebuilt file agrees, audit.json too
+  EXPECT_NE(audit.out.find("repetition       " + stated + "\n"), std::string::npos) << audit.out;
+  const testing::CommandResult json = run_tessella("audit " + testing::quoted(pkg) + " --json");
+  EXPECT_EQ(nlohmann::json::parse(json.out)["counts"], stored["counts"]) << json.out;
 }
 
 TEST(AuditCommand, exits_1_on_a_violation_and_0_under_a_looser_tolerance) {

@@ -1,7 +1,9 @@
 // End-to-end checks of `tessella cluster`, `tessella rationalize` and `tessella run` through the
 // real binary: outputs read back, recomputed, and compared byte for byte across reruns.
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -117,6 +119,43 @@ TEST(RationalizeCommand, a_run_that_misses_epsilon_names_the_cap_that_ended_it) 
   EXPECT_EQ(met.err.find("ε not met"), std::string::npos) << met.err;
 }
 
+// The panels' types tallied from the run folder: {types repeated, unique panels}.
+std::pair<int, int> tally_repeats(const std::vector<int>& type_of_face) {
+  std::map<int, int> panels_of_type;
+  for (int t : type_of_face) ++panels_of_type[t];
+  std::pair<int, int> tally{0, 0};
+  for (const auto& [type, count] : panels_of_type) tally.first += count >= 2, tally.second += count == 1;
+  return tally;
+}
+
+// Options under which the membrane keeps custom panels (25 of its 1,280 at 2 %) and some classes
+// of one panel: both count as unique.
+const std::string kWithCustomPanels = " --tolerance 0.05% --custom-share 0.02";
+
+// Beside the class count, the summary line and --json say how many types and panels repeat: the
+// figures panels.csv gives again.
+TEST(RationalizeCommand, the_summary_states_how_many_types_and_panels_repeat) {
+  const auto dir = fresh_temp_dir("rationalize_repeat_share");
+  const auto input = example_file(dir, "membrane");
+  const auto r = run_tessella("rationalize '" + input.string() + "'" + kWithCustomPanels + " --json -o '" +
+                              (dir / "run").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const RunFolder run = read_run_folder((dir / "run").string());
+  const auto [repeated, unique] = tally_repeats(run.panelization.type_of_face);
+  const int panels = static_cast<int>(run.panelization.type_of_face.size());
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["types_repeated"], repeated);
+  EXPECT_EQ(j["unique_panels"], unique);
+  EXPECT_DOUBLE_EQ(j["repeat_share"].get<double>(), static_cast<double>(panels - unique) / panels);
+  EXPECT_GT(j["custom_panels"].get<int>(), 0);
+  EXPECT_GE(unique, j["custom_panels"].get<int>());
+  char stated[160];
+  std::snprintf(stated, sizeof stated, "%d custom (%d type%s repeated, %d unique panel%s, %.1f %% of panels repeat), ",
+                j["custom_panels"].get<int>(), repeated, repeated == 1 ? "" : "s", unique, unique == 1 ? "" : "s",
+                100.0 * (panels - unique) / panels);
+  EXPECT_NE(r.err.find(stated), std::string::npos) << stated << "\n" << r.err;
+}
+
 TEST(RationalizeCommand, bad_options_exit_2_and_write_nothing) {
   const auto dir = fresh_temp_dir("rationalize_bad_options");
   const auto input = example_file(dir, "dome");
@@ -161,6 +200,32 @@ TEST(RunCommand, with_no_input_runs_the_built_in_example_into_a_package) {
     EXPECT_EQ(entry.path().filename().string().rfind(".pkg", 0), std::string::npos) << entry.path();
   const auto audit = run_tessella("audit '" + (dir / "pkg").string() + "'");
   EXPECT_EQ(audit.exit_code, 0) << audit.err;
+}
+
+// `run` states the repeat figures twice, for the rationalized classes and for the package, and its
+// --json carries them: the package's audit.json figures.
+TEST(RunCommand, the_summary_and_json_state_the_repeat_figures_of_audit_json) {
+  const auto dir = fresh_temp_dir("run_command_repeat_share");
+  const auto input = example_file(dir, "membrane");
+  // Joints wide enough for the deviations a 0.05 % ε allows on this 32 m membrane.
+  const auto r = run_tessella("run '" + input.string() + "'" + kWithCustomPanels +
+                              " --joint 80mm --joint-max 120mm --no-ifc --json -o '" + (dir / "pkg").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json counts =
+      nlohmann::json::parse(testing::read_file(dir / "pkg" / "audit.json"))["counts"];
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"types_repeated", "unique_panels", "repeat_share"}) EXPECT_EQ(j[key], counts[key]) << key;
+  EXPECT_GT(counts["unique_panels"].get<int>(), 0);
+  char stated[160];
+  std::snprintf(stated, sizeof stated, "(%d type%s repeated, %d unique panel%s, %.1f %% of panels repeat)",
+                counts["types_repeated"].get<int>(), counts["types_repeated"] == 1 ? "" : "s",
+                counts["unique_panels"].get<int>(), counts["unique_panels"] == 1 ? "" : "s",
+                counts["repeat_share"].get<double>() * 100.0);
+  // The package's types are the rationalized classes and custom panels, renamed: the same figures.
+  EXPECT_NE(r.err.find(" custom " + std::string(stated) + ", max joint dev"), std::string::npos) << stated << "\n" << r.err;
+  EXPECT_NE(r.err.find(std::to_string(counts["types"].get<int>()) + " types " + stated + ", audit PASS"),
+            std::string::npos)
+      << stated << "\n" << r.err;
 }
 
 TEST(RunCommand, writes_an_assembly_ifc_web_ifc_reads_whole_unless_told_no_ifc) {

@@ -1,6 +1,8 @@
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -138,6 +140,9 @@ TEST(PackageTables, read_package_gives_back_what_was_written) {
   EXPECT_EQ(a.corner_dev_rms, b.corner_dev_rms);
   EXPECT_EQ(a.surface_dev_max, b.surface_dev_max);
   EXPECT_EQ(a.violations, b.violations);
+  EXPECT_EQ(a.repeat.types_repeated, b.repeat.types_repeated);
+  EXPECT_EQ(a.repeat.unique_panels, b.repeat.unique_panels);
+  EXPECT_EQ(a.repeat.repeat_share, b.repeat.repeat_share);
   EXPECT_EQ(a.pass, b.pass);
   ASSERT_EQ(a.worst.size(), b.worst.size());
   for (size_t i = 0; i < a.worst.size(); ++i) {
@@ -164,7 +169,8 @@ TEST(PackageTables, audit_json_has_exactly_the_keys_of_the_design) {
             (Names{"nominal", "min", "max", "narrowest", "widest", "clashes", "out_of_range"}));
   EXPECT_EQ(keys(json["checks"]), (Names{"joint_tolerance", "surface_tolerance", "joint_clash", "joint_range"}));
   EXPECT_EQ(keys(json["tolerance"]), (Names{"absolute", "relative", "units"}));
-  EXPECT_EQ(keys(json["counts"]), (Names{"panels", "types", "joints"}));
+  EXPECT_EQ(keys(json["counts"]),
+            (Names{"panels", "types", "joints", "types_repeated", "unique_panels", "repeat_share"}));
   EXPECT_EQ(keys(json["joint_dev"]), (Names{"max", "mean", "rms", "p95"}));
   EXPECT_EQ(keys(json["gap"]), (Names{"max_opening", "max_overlap"}));
   EXPECT_EQ(keys(json["slip"]), (Names{"max"}));
@@ -175,6 +181,68 @@ TEST(PackageTables, audit_json_has_exactly_the_keys_of_the_design) {
   EXPECT_EQ(keys(json["worst"][0]), (Names{"joint_id", "panel_a", "panel_b", "dev"}));
   EXPECT_EQ(json["tolerance"]["units"], "m");
   EXPECT_EQ(json["counts"]["panels"], 30);
+}
+
+// Strips of 3, 5 and 1 quads (6, 10 and 2 congruent right triangles), two of the 18 faces then made
+// custom panels: types of 5, 9 and 2 panels repeat, the two custom ones are unique, 16 of 18 repeat.
+Package package_with_custom_panels() {
+  Panelization p = testing::flat_staircase({3, 5, 1}, {1.0, 0.5, 0.8});
+  testing::make_custom_panel(p, 0);
+  testing::make_custom_panel(p, 9);
+  return build_package(p, {.tolerance = {.value = 0.004, .is_relative = false}, .diagonal = 5.0});
+}
+
+// The fields of each data row of a CSV without quoted fields (tessella's IDs and numbers need none).
+std::vector<std::vector<std::string>> csv_rows(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::istringstream fields_in(line);
+    for (std::string field; std::getline(fields_in, field, ',');) fields.push_back(field);
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+TEST(PackageTables, audit_json_repeat_figures_agree_with_panels_csv_and_types_csv) {
+  const fs::path dir = written_package("package_repeat_share", package_with_custom_panels());
+  std::ifstream in(dir / "audit.json");
+  const nlohmann::json counts = nlohmann::json::parse(in)["counts"];
+  EXPECT_EQ(counts["panels"], 18);
+  EXPECT_EQ(counts["types"], 5);
+  EXPECT_EQ(counts["types_repeated"], 3);
+  EXPECT_EQ(counts["unique_panels"], 2);
+  EXPECT_DOUBLE_EQ(counts["repeat_share"].get<double>(), 16.0 / 18.0);
+
+  // types.csv's counts (type_id,count,…) and a tally of panels.csv's type_id column give the same.
+  std::map<std::string, int> listed, tallied;
+  for (const auto& row : csv_rows(dir / "types.csv")) listed[row.at(0)] = std::stoi(row.at(1));
+  for (const auto& row : csv_rows(dir / "panels.csv")) ++tallied[row.at(1)];
+  EXPECT_EQ(listed, tallied);
+  int repeated = 0, unique = 0, panels = 0;
+  for (const auto& [type, count] : tallied) repeated += count >= 2, unique += count == 1, panels += count;
+  EXPECT_EQ(counts["types_repeated"], repeated);
+  EXPECT_EQ(counts["unique_panels"], unique);
+  EXPECT_DOUBLE_EQ(counts["repeat_share"].get<double>(), static_cast<double>(panels - unique) / panels);
+}
+
+// An audit.json from before the repeat figures reads, with the figures derived from panels.csv.
+TEST(PackageTables, read_package_derives_the_repeat_figures_an_older_audit_json_lacks) {
+  const fs::path dir = written_package("package_repeat_share_older", package_with_custom_panels());
+  nlohmann::ordered_json audit;
+  {
+    std::ifstream in(dir / "audit.json");
+    audit = nlohmann::ordered_json::parse(in);
+  }
+  for (const char* key : {"types_repeated", "unique_panels", "repeat_share"}) audit["counts"].erase(key);
+  std::ofstream(dir / "audit.json") << audit.dump(2) << "\n";
+  const RepeatShare r = read_package(dir.string()).package.audit.repeat;
+  EXPECT_EQ(r.types_repeated, 3);
+  EXPECT_EQ(r.unique_panels, 2);
+  EXPECT_DOUBLE_EQ(r.repeat_share, 16.0 / 18.0);
 }
 
 TEST(PackageTables, joints_csv_has_the_contract_header_and_one_row_per_interior_edge) {

@@ -7,9 +7,11 @@
 #include <string>
 
 #include "core/errors.h"
+#include "fabricate/build_package.h"
 #include "formats/write_package_tables.h"
 #include "tests/support/export_readers.h"
 #include "tests/support/export_shapes.h"
+#include "tests/support/fab_shapes.h"
 #include "tests/support/paths.h"
 
 namespace tessella {
@@ -157,12 +159,40 @@ TEST(ReportHtml, figures_equal_the_package_audit_json) {
   EXPECT_EQ(value(report, "violations"), audit["violations"].get<int>());
   EXPECT_EQ(value(report, "panels"), audit["counts"]["panels"].get<int>());
   EXPECT_EQ(value(report, "joints"), audit["counts"]["joints"].get<int>());
+  EXPECT_EQ(value(report, "types_repeated"), audit["counts"]["types_repeated"].get<int>());
+  EXPECT_EQ(value(report, "unique_panels"), audit["counts"]["unique_panels"].get<int>());
+  EXPECT_NEAR(value(report, "repeat_share_pct"), audit["counts"]["repeat_share"].get<double>() * 100.0, 1e-9);
   EXPECT_EQ(report["keys"]["pass"], audit["pass"].get<bool>() ? "true" : "false");
   ASSERT_EQ(report["worst"].size(), audit["worst"].size());
   for (size_t i = 0; i < audit["worst"].size(); ++i) {
     EXPECT_EQ(report["worst"][i]["joint"], audit["worst"][i]["joint_id"]);
     EXPECT_NEAR(report["worst"][i]["dev"].get<double>(), audit["worst"][i]["dev"].get<double>() * 1000.0, 1e-9);
   }
+}
+
+// Beside the type count the header says how much of it repeats: two custom panels among 18, the
+// other 16 in types of 5, 9 and 2.
+TEST(ReportHtml, states_how_many_types_and_panels_repeat_beside_the_type_count) {
+  Panelization p = testing::flat_staircase({3, 5, 1}, {1.0, 0.5, 0.8});
+  testing::make_custom_panel(p, 0);
+  testing::make_custom_panel(p, 9);
+  const Package package = build_package(p, {.tolerance = {.value = 0.004, .is_relative = false}});
+  const auto dir = testing::fresh_temp_dir("report_html_repeat_share");
+  const json report = written_report(dir / "report.html", package);
+  ASSERT_FALSE(report.is_null());
+  EXPECT_EQ(value(report, "types"), 5);
+  EXPECT_EQ(value(report, "types_repeated"), 3);
+  EXPECT_EQ(value(report, "unique_panels"), 2);
+  EXPECT_NEAR(value(report, "repeat_share_pct"), 100.0 * 16.0 / 18.0, 1e-9);
+  const std::string text = testing::file_bytes(dir / "report.html");
+  const size_t types_at = text.find("data-key=\"types\"");
+  const size_t row_at = text.find("<tr><th>Repetition</th>");
+  ASSERT_NE(row_at, std::string::npos);
+  EXPECT_LT(types_at, row_at);  // the row right under the counts
+  EXPECT_LT(row_at - types_at, 400u);
+  EXPECT_NE(text.find(">3</span> types with two or more panels"), std::string::npos);
+  EXPECT_NE(text.find(">2</span> unique panels"), std::string::npos);
+  EXPECT_NE(text.find(">88.9 %</span> of panels repeat"), std::string::npos);
 }
 
 TEST(ReportHtml, failing_package_shows_a_fail_banner_with_the_violation_count) {

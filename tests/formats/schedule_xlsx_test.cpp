@@ -10,11 +10,13 @@
 #include <thread>
 
 #include "core/errors.h"
+#include "fabricate/build_package.h"
 #include "formats/write_assembly_glb.h"
 #include "formats/internal/schedule_sheet_rows.h"
 #include "formats/write_package_tables.h"
 #include "tests/support/export_readers.h"
 #include "tests/support/export_shapes.h"
+#include "tests/support/fab_shapes.h"
 #include "tests/support/paths.h"
 
 namespace tessella {
@@ -190,6 +192,37 @@ TEST_F(ScheduleXlsx, formula_cells_cache_the_values_their_formulas_compute) {
               p.audit.tolerance_relative * 100.0, 1e-12);
   EXPECT_EQ(summary_value(*book_, "Input SHA-256"), p.job.input_sha256);
   EXPECT_EQ(summary_value(*book_, "Audit"), p.audit.pass ? "PASS" : "FAIL");
+  // The vault's strips are types of 10 panels each: every type and every panel repeats.
+  EXPECT_EQ(summary_value(*book_, "Types repeated (2 or more panels)").get<double>(), double(p.types.size()));
+  EXPECT_EQ(summary_value(*book_, "Unique panels (alone in their type)").get<double>(), 0.0);
+  EXPECT_EQ(summary_value(*book_, "Panels that repeat [%]").get<double>(), 100.0);
+}
+
+// Two custom panels among 18 (types of 5, 9, 2, 1 and 1 panels): the Summary's rows state the
+// package's figures, and their formulas over the Types counts compute the same.
+TEST(ScheduleXlsxFile, summary_states_the_repeat_figures_of_the_package) {
+  Panelization p = testing::flat_staircase({3, 5, 1}, {1.0, 0.5, 0.8});
+  testing::make_custom_panel(p, 0);
+  testing::make_custom_panel(p, 9);
+  const Package package = build_package(p, {.tolerance = {.value = 0.004, .is_relative = false}});
+  ASSERT_EQ(package.audit.repeat.unique_panels, 2);
+  const auto dir = testing::fresh_temp_dir("schedule_xlsx_repeat_share");
+  write_schedule_xlsx((dir / "schedule.xlsx").string(), package, cutting_plan(package));
+  const json book = testing::read_xlsx(dir / "schedule.xlsx");
+  ASSERT_FALSE(book.is_null());
+  EXPECT_EQ(summary_value(book, "Types").get<double>(), 5.0);
+  EXPECT_EQ(summary_value(book, "Types repeated (2 or more panels)").get<double>(), 3.0);
+  EXPECT_EQ(summary_value(book, "Unique panels (alone in their type)").get<double>(), 2.0);
+  EXPECT_NEAR(summary_value(book, "Panels that repeat [%]").get<double>(), 100.0 * 16.0 / 18.0, 1e-12);
+  int repeat_formulas = 0;
+  for (const json& f : book["formulas"]) {
+    if (f["sheet"] != "Summary") continue;
+    ASSERT_FALSE(f["evaluated"].is_null()) << f["formula"];
+    EXPECT_NEAR(f["cached"].get<double>(), f["evaluated"].get<double>(), 1e-9) << f["cell"] << " " << f["formula"];
+    const std::string formula = f["formula"];
+    repeat_formulas += formula.find("COUNTIF(Types!") != std::string::npos;
+  }
+  EXPECT_EQ(repeat_formulas, 2);  // types repeated and unique panels
 }
 
 TEST_F(ScheduleXlsx, placement_schedule_is_in_installation_order_with_corners_in_mm) {

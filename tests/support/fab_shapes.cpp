@@ -125,6 +125,13 @@ Panelization one_type_per_face(const Mesh& mesh) {
   return p;
 }
 
+void make_custom_panel(Panelization& p, int face) {
+  p.type_of_face[face] = static_cast<int>(p.types.size());
+  p.types.push_back(canonicalize(face_corners(p.surface, face)));
+  for (int k = 0; k < 3; ++k) p.panel_corners.block<1, 3>(face, 3 * k) = p.surface.V.row(p.surface.F(face, k));
+  p.is_back[face] = 0;
+}
+
 void shift_panel(Panelization& p, int face, const Eigen::Vector3d& shift) {
   for (int k = 0; k < 3; ++k) p.panel_corners.block<1, 3>(face, 3 * k) += shift.transpose();
 }

@@ -36,6 +36,10 @@ Panelization octahedron_panelization();
 /// Every face its own type (the face's canonical triangle), panels exactly on their faces.
 Panelization one_type_per_face(const Mesh& mesh);
 
+/// Makes face f a custom panel as rationalize leaves one (place_panels): a type of its own with the
+/// face's own shape, appended to the types, the panel exactly on its face and front out.
+void make_custom_panel(Panelization& p, int face);
+
 /// Moves panel f rigidly by `shift` (it stays congruent to its type).
 void shift_panel(Panelization& p, int face, const Eigen::Vector3d& shift);
 

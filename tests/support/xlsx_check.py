@@ -4,8 +4,9 @@
     rows: the data rows below the header as cached values (data_only=True)
   formulas: [{sheet, cell, formula, cached, evaluated}] for every formula cell; `evaluated` is
     this script's own evaluation of the formula over the cached cell values (SUM, COUNTA, COUNTIF,
-    MAX, MIN over one or more ranges, also on quoted sheet names such as 'Joints (2)'; + - * / of
-    cell references), null when it cannot evaluate it.
+    MAX, MIN over one or more ranges, also on quoted sheet names such as 'Joints (2)'; COUNTIF's
+    criterion a number or text, optionally after = <> < <= > >=; + - * / of cell references), null
+    when it cannot evaluate it.
 Usage: /usr/bin/python3 tests/support/xlsx_check.py FILE.xlsx
 """
 import json
@@ -29,6 +30,20 @@ def range_values(sheet_name, ref):
     sheet = values_book[sheet_name]
     return [sheet.cell(row=r, column=c).value
             for r in range(min_row, max_row + 1) for c in range(min_col, max_col + 1)]
+
+
+def criterion_matches(value, criterion):
+    """COUNTIF's criterion as Excel reads it: an optional comparison, then a number or text."""
+    op, operand = re.fullmatch(r"(<=|>=|<>|<|>|=)?(.*)", criterion).groups()
+    try:
+        number = float(operand)
+    except ValueError:
+        number = None
+    if number is None or not isinstance(value, (int, float)) or isinstance(value, bool):
+        equal = str(value) == operand
+        return {None: equal, "=": equal, "<>": not equal}.get(op, False)
+    return {None: value == number, "=": value == number, "<>": value != number, "<": value < number,
+            "<=": value <= number, ">": value > number, ">=": value >= number}[op]
 
 
 FUNCTION = re.compile(r"(SUM|COUNTA|COUNTIF|MAX|MIN)\(((?:'[^']*'|[^()'])*)\)")
@@ -64,7 +79,7 @@ def evaluate(formula, home_sheet):
         if name == "COUNTIF":
             ref, criterion = arguments(args)
             criterion = criterion.strip('"')
-            return repr(sum(1 for v in reference_range(ref) if str(v) == criterion))
+            return repr(sum(1 for v in reference_range(ref) if criterion_matches(v, criterion)))
         values = [v for ref in arguments(args) for v in reference_range(ref)]
         if name == "COUNTA":
             return repr(sum(1 for v in values if v is not None and v != ""))
