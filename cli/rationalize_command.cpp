@@ -111,7 +111,7 @@ Eigen::MatrixX3d bounded_points(const Panelization& p) {
 
 // A remeshed run's surface figures are measured against the design, not the layout; with
 // compare_layouts the architect's layout is rationalized at the same tolerances for the side by side.
-std::string compare_with_architect(const RationalizeCommandOptions& o, const LoadedInput& input, const RemeshedStart& remeshed,
+LayoutRecord compare_with_architect(const RationalizeCommandOptions& o, const LoadedInput& input, const RemeshedStart& remeshed,
                                    const Tolerance& surface_bound, RationalizeResult& result) {
   result.surface_dev_max = max_distance_to_surface(bounded_points(result.panels), input.mesh, input.topology);
   result.layout_note = remeshed.note;
@@ -119,7 +119,7 @@ std::string compare_with_architect(const RationalizeCommandOptions& o, const Loa
   if (bound > 0.0 && result.surface_dev_max > bound) result.met_surface_tolerance = result.met_tolerance = false;
   result.surface_tolerance_absolute = bound;  // the user's bound, against the design (the loop may have had it less the layout's sag)
   const LayoutOutcome outcome = layout_outcome(remeshed.remesh.quality, result, result.surface_dev_max, remeshed.remesh.seconds);
-  if (!o.compare_layouts) return layout_record_json(remeshed, outcome, nullptr);
+  if (!o.compare_layouts) return layout_record(remeshed, outcome, nullptr);
   report(o.common, "rationalizing the architect's layout at the same tolerances, for the side by side (--no-compare skips it)");
   RationalizeOptions architect_options = rationalize_options(o, parse_tolerance_option("--tolerance", o.tolerance, input.units),
                                                              static_cast<int>(input.mesh.F.rows()), o.input);
@@ -127,7 +127,7 @@ std::string compare_with_architect(const RationalizeCommandOptions& o, const Loa
   const RationalizeResult architect = rationalize(input.mesh, input.topology, architect_options);
   const LayoutOutcome architect_outcome = layout_outcome(remeshed.input_quality, architect, architect.surface_dev_max, 0.0);
   report(o.common, "architect's layout: " + rationalize_summary_line(architect, "(compared, not written)"));
-  return layout_record_json(remeshed, outcome, &architect_outcome);
+  return layout_record(remeshed, outcome, &architect_outcome);
 }
 
 RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
@@ -143,6 +143,9 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   std::optional<RemeshedStart> remeshed;
   if (!o.remesh.empty()) {
     remeshed = remesh_for_run(input, o, units, tolerance, o.common.max_faces);
+    // The built-in example is read from a scratch file whose name holds the process id: the note
+    // names it as the run folder does, so that reruns say the same.
+    if (!o.input_label.empty()) remeshed->note = remeshed_layout_note(remeshed->edge_length, units, o.input_label);
     report(o.common, remeshed->note + " (" + std::to_string(remeshed->layout.F.rows()) + " panels; the architect's " +
                          std::to_string(input.mesh.F.rows()) + ")");
   }
@@ -187,7 +190,7 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
     if (i == 0) result = std::move(run);
   }
   for (const std::string& warning : result.warnings) report(o.common, "warning: " + o.input + ": " + warning);
-  std::string layout_json;
+  std::optional<LayoutRecord> layout_kept;
   if (remeshed) {
     const double bound = surface_bounds.front().absolute(bounding_box_diagonal(input.mesh));
     const double sag = remeshed->remesh.quality.surface_dev_max;
@@ -200,12 +203,12 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
       options.surface_tolerance = Tolerance{bound - sag, false};
       result = rationalize(start, layout_topology, options);
     }
-    layout_json = compare_with_architect(o, input, *remeshed, surface_bounds.front(), result);
+    layout_kept = compare_with_architect(o, input, *remeshed, surface_bounds.front(), result);
   }
 
   RunInfo info = rationalize_run_info(make_run_info(input, rationalize_options_json(o, o.common.units), tolerance),
                                       result, surface_bounds.front(), std::move(sweep));
-  info.layout_json = layout_json;
+  info.layout = std::move(layout_kept);
   if (!o.input_label.empty()) info.input_path = o.input_label;
   write_run_output(o.output, result.panels, info);
   return result;

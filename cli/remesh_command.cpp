@@ -68,18 +68,19 @@ std::string remesh_summary_line(const RemeshCommandResult& r, const RemeshComman
   std::snprintf(line, sizeof line,
                 "remesh: %s; %d panels (%d in the boundary strip) against the input's %d; edges %.4g–%.4g %s (mean %.4g); "
                 "smallest angle %.1f° inside, %.1f° in the strip; surface dev %.4g %s, boundary nodes %.2g %s; "
-                "lattice at %.1f°, offset %.2f, %d shapes at ε (estimate); %.2f s -> %s",
+                "lattice at %.1f° in the %s, offset %.2f, %d shapes at 4 ε (estimate); %.2f s -> %s",
                 remeshed_layout_note(r.edge_length, r.units, o.input).c_str(), q.faces, q.strip_faces,
                 r.input_quality.faces, q.edge_min, q.edge_max, unit.c_str(), q.edge_mean, q.min_angle_inside_deg,
                 q.min_angle_strip_deg, q.surface_dev_max, unit.c_str(), q.boundary_dev_max, unit.c_str(),
-                r.remesh.direction_deg, r.remesh.offset, r.remesh.estimated_classes, r.remesh.seconds, o.output.c_str());
+                r.remesh.direction_deg, r.remesh.flattening.c_str(), r.remesh.offset, r.remesh.estimated_classes, r.remesh.seconds, o.output.c_str());
   return line;
 }
 
 std::string remesh_summary_json(const RemeshCommandResult& r, const RemeshCommandOptions& o) {
   nlohmann::ordered_json candidates = nlohmann::ordered_json::array();
   for (const LayoutCandidate& c : r.remesh.candidates)
-    candidates.push_back({{"direction_deg", c.direction_deg},
+    candidates.push_back({{"flattening", c.flattening},
+                          {"direction_deg", c.direction_deg},
                           {"offset", c.offset},
                           {"faces", c.faces},
                           {"estimated_classes", c.estimated_classes}});
@@ -94,7 +95,7 @@ std::string remesh_summary_json(const RemeshCommandResult& r, const RemeshComman
                                     {"estimated_classes", r.remesh.estimated_classes},
                                     {"remeshed", quality_json(r.remesh.quality)},
                                     {"input_layout", quality_json(r.input_quality)},
-                                    {"flattening", {{"area_ratio_p05", r.remesh.area_ratio_p05}, {"area_ratio_p95", r.remesh.area_ratio_p95}}},
+                                    {"flattening", {{"method", r.remesh.flattening}, {"area_ratio_p05", r.remesh.area_ratio_p05}, {"area_ratio_p95", r.remesh.area_ratio_p95}}},
                                     {"candidates", candidates},
                                     {"seconds", r.remesh.seconds},
                                     {"warnings", r.remesh.warnings}};

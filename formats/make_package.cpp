@@ -18,6 +18,7 @@ MadePackage make_package(const RunFolder& run, const FabricationRecord& record) 
   package.start_classes = run.info.start_classes;
   package.max_types = run.info.max_types;
   package.max_iterations = run.info.max_iterations;
+  package.layout = run.info.layout;
   made.layouts = package_layouts(package, record.cutting, record.key_plan);
   return made;
 }

@@ -13,7 +13,7 @@ struct MadePackage {
 };
 
 /// The package of `run` made with `record`, exactly as `tessella fabricate` makes it: build_package
-/// with record.build, the run's history, sweep and per-vertex surface deviations, and the sheet
+/// with record.build, the run's history, sweep, per-vertex surface deviations and layout record, and the sheet
 /// layouts with record.cutting and record.key_plan. `tessella audit` (audit_package) rebuilds a
 /// package with it, and the Python binding's fabricate makes one. Throws what build_package throws.
 MadePackage make_package(const RunFolder& run, const FabricationRecord& record);

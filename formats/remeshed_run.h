@@ -4,6 +4,7 @@
 #include "core/mesh.h"
 #include "core/topology.h"
 #include "core/units.h"
+#include "fabricate/package.h"
 #include "formats/load_input.h"
 #include "formats/rationalize_settings.h"
 #include "formats/remesh_settings.h"
@@ -28,21 +29,14 @@ struct RemeshedStart {
 RemeshedStart remesh_for_run(const LoadedInput& input, const RationalizeSettings& settings, LengthUnit units,
                              const Tolerance& tolerance, long max_faces);
 
-/// What one layout gave at the run's tolerances, for the side by side.
-struct LayoutOutcome {
-  LayoutQuality quality;
-  int types = 0, types_repeated = 0, unique_panels = 0;
-  double repeat_share = 0.0;
-  bool met_tolerance = false;
-  double max_joint_dev = 0.0, surface_dev_max = 0.0;  ///< model units; surface against the design
-  int iterations = 0;
-  double seconds = 0.0;  ///< the loop's (and, for the remeshed layout, the remesh's)
-};
+/// One layout's outcome for the side by side (LayoutOutcome, fabricate/package.h): `quality`, the
+/// run's types, repeat figures, joints and iterations, the surface deviation measured against the
+/// design, and the loop's seconds plus `extra_seconds` (the remesh's, for the remeshed layout).
 LayoutOutcome layout_outcome(const LayoutQuality& quality, const RationalizeResult& run, double surface_dev_to_design,
                              double extra_seconds);
 
-/// rationalization.json's "layout" object: the note first, then the edge, the lattice, the
-/// remeshed layout's outcome and, when compared, the architect's.
-std::string layout_record_json(const RemeshedStart& start, const LayoutOutcome& remeshed, const LayoutOutcome* architect);
+/// The run's layout record (rationalization.json's "layout", written by write_run_folder): the
+/// note, the edge, the lattice, the remeshed layout's outcome and, when compared, the architect's.
+LayoutRecord layout_record(const RemeshedStart& start, const LayoutOutcome& remeshed, const LayoutOutcome* architect);
 
 }  // namespace tessella

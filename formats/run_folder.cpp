@@ -133,6 +133,99 @@ struct JsonReader {
   }
 };
 
+// rationalization.json's "layout" (docs/design.md §3.8): one field list, written and read.
+constexpr const char* kRemeshedKind = "remeshed";
+
+template <class Outcome, class Visit>  // Outcome: LayoutOutcome or const LayoutOutcome
+void visit_outcome_fields(Outcome& o, Visit&& visit) {
+  visit("faces", o.quality.faces);
+  visit("vertices", o.quality.vertices);
+  visit("strip_faces", o.quality.strip_faces);
+  visit("min_angle_inside_deg", o.quality.min_angle_inside_deg);
+  visit("min_angle_strip_deg", o.quality.min_angle_strip_deg);
+  visit("max_angle_deg", o.quality.max_angle_deg);
+  visit("edge_min", o.quality.edge_min);
+  visit("edge_mean", o.quality.edge_mean);
+  visit("edge_max", o.quality.edge_max);
+  visit("area_min", o.quality.area_min);
+  visit("area_max", o.quality.area_max);
+  visit("layout_surface_dev_max", o.quality.surface_dev_max);
+  visit("boundary_dev_max", o.quality.boundary_dev_max);
+  visit("types", o.types);
+  visit("types_repeated", o.types_repeated);
+  visit("unique_panels", o.unique_panels);
+  visit("repeat_share", o.repeat_share);
+  visit("met_tolerance", o.met_tolerance);
+  visit("max_joint_dev", o.max_joint_dev);
+  visit("surface_dev_max", o.surface_dev_max);
+  visit("iterations", o.iterations);
+  visit("seconds", o.seconds);
+}
+
+// The record's scalars after the note and kind, before the outcomes.
+template <class Record, class Visit>  // Record: LayoutRecord or const LayoutRecord
+void visit_record_fields(Record& r, Visit&& visit) {
+  visit("edge_length", r.edge_length);
+  visit("direction_deg", r.direction_deg);
+  visit("offset", r.offset);
+  visit("estimated_classes", r.estimated_classes);
+  visit("flattening_area_ratio", r.flattening_area_ratio);
+  visit("remesh_seconds", r.remesh_seconds);
+}
+
+Json outcome_json(const LayoutOutcome& o) {
+  Json j = Json::object();
+  visit_outcome_fields(o, [&](const char* key, const auto& value) { j[key] = value; });
+  return j;
+}
+
+Json layout_json(const LayoutRecord& r) {
+  Json j = {{"note", r.note}, {"kind", kRemeshedKind}};
+  visit_record_fields(r, [&](const char* key, const auto& value) { j[key] = value; });
+  j["remeshed"] = outcome_json(r.remeshed);
+  j["architect"] = r.architect ? outcome_json(*r.architect) : Json(nullptr);
+  return j;
+}
+
+// Reads one field of the layout record into `value` by its type.
+struct LayoutFieldReader {
+  const JsonReader& reader;
+  const Json& object;
+  std::string where;
+  void operator()(const char* key, int& value) const { value = reader.int_value(object, key, where); }
+  void operator()(const char* key, double& value) const { value = reader.real(object, key, where); }
+  void operator()(const char* key, bool& value) const { value = reader.flag(object, key, where); }
+  void operator()(const char* key, std::array<double, 2>& value) const {
+    const Json& pair = reader.at(object, key, where);
+    if (!pair.is_array() || pair.size() != 2) reader.fail("'" + where + key + "' is not a pair of numbers");
+    for (size_t i = 0; i < 2; ++i) {
+      if (!pair[i].is_number() || !std::isfinite(pair[i].get<double>()))
+        reader.fail("'" + where + key + "[" + std::to_string(i) + "]' is not a finite number");
+      value[i] = pair[i].get<double>();
+    }
+  }
+};
+
+LayoutOutcome read_layout_outcome(const JsonReader& reader, const Json& object, const std::string& where) {
+  if (!object.is_object()) reader.fail("'" + where.substr(0, where.size() - 1) + "' is not an object");
+  LayoutOutcome o;
+  visit_outcome_fields(o, LayoutFieldReader{reader, object, where});
+  return o;
+}
+
+LayoutRecord read_layout(const JsonReader& reader, const Json& json) {
+  if (!json.is_object()) reader.fail("'layout' is not an object");
+  const std::string kind = reader.text(json, "kind", "layout.");
+  if (kind != kRemeshedKind) reader.fail("'layout.kind' is " + shown(kind) + ", expected \"remeshed\"");
+  LayoutRecord r;
+  r.note = reader.text(json, "note", "layout.");
+  visit_record_fields(r, LayoutFieldReader{reader, json, "layout."});
+  r.remeshed = read_layout_outcome(reader, reader.at(json, "remeshed", "layout."), "layout.remeshed.");
+  const Json& architect = reader.at(json, "architect", "layout.");
+  if (!architect.is_null()) r.architect = read_layout_outcome(reader, architect, "layout.architect.");
+  return r;
+}
+
 }  // namespace
 
 void write_run_folder(const std::string& folder, const RunFolder& run, const PanelTable& table) {
@@ -214,7 +307,7 @@ void write_run_folder(const std::string& folder, const RunFolder& run, const Pan
   const RunInfo& info = run.info;
   Json json;
   // A remeshed run says so first: its panels are not the architect's triangles.
-  if (!info.layout_json.empty()) json["layout"] = Json::parse(info.layout_json);
+  if (info.layout) json["layout"] = layout_json(*info.layout);
   json["options"] = options;
   json["input"] = {{"path", info.input_path},
                    {"sha256", info.input_sha256},
@@ -435,10 +528,7 @@ RunFolder read_run_folder(const std::string& folder) {
   const Json& options = reader.at(json, "options", "");
   if (!options.is_object()) reader.fail("'options' is not an object");
   info.options_json = options.dump();
-  if (json.contains("layout")) {
-    if (!json["layout"].is_object()) reader.fail("'layout' is not an object");
-    info.layout_json = json["layout"].dump();
-  }
+  if (json.contains("layout")) info.layout = read_layout(reader, json["layout"]);
   const Json& input = reader.at(json, "input", "");
   info.input_path = reader.text(input, "path", "input.");
   info.input_sha256 = reader.text(input, "sha256", "input.");
@@ -466,9 +556,9 @@ RunFolder read_run_folder(const std::string& folder) {
     }
   }
   // A remeshed run's panels are its layout's, whose face count the layout record gives.
-  const int layout_faces = info.layout_json.empty() ? info.input_faces : reader.int_value(json["layout"]["remeshed"], "faces", "layout.remeshed.");
+  const int layout_faces = info.layout ? info.layout->remeshed.quality.faces : info.input_faces;
   if (layout_faces != face_count)
-    reader.fail((info.layout_json.empty() ? "input has " : "layout.remeshed has ") + std::to_string(layout_faces) +
+    reader.fail((info.layout ? "layout.remeshed has " : "input has ") + std::to_string(layout_faces) +
                 " faces but surface.obj has " + std::to_string(face_count));
   if (json.contains("tolerance")) {
     const Json& tolerance = json["tolerance"];

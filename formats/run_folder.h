@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,9 +13,9 @@ namespace tessella {
 /// What a run folder (docs/design.md (first design §6)) holds besides the panels: rationalization.json.
 struct RunInfo {
   std::string options_json = "{}";  ///< the command's options as a JSON object, written verbatim
-  /// A remeshed run's layout (docs/design.md §3.8 and §4: "layout" in rationalization.json, its
-  /// note first), a JSON object written verbatim; empty for the architect's layout.
-  std::string layout_json;
+  /// A remeshed run's layout (docs/design.md §3.8 and §4: "layout", rationalization.json's first
+  /// key, its note first); none for the architect's layout.
+  std::optional<LayoutRecord> layout;
   std::string input_path;
   std::string input_sha256;
   int input_faces = 0;

@@ -148,25 +148,8 @@ void write_members(const fs::path& path, const Package& package) {
   });
 }
 
-void write_audit(const fs::path& path, const Package& package) {
-  write_file_atomically(path, audit_summary_json(package.audit, package.job.units, 2) + "\n");
-}
-
-}  // namespace
-
-void write_package_tables(const std::string& folder, const Package& package) {
-  const fs::path dir(folder);
-  write_panels(dir / "panels.csv", package);
-  write_types(dir / "types.csv", package);
-  write_joints(dir / "joints.csv", package);
-  write_nodes(dir / "nodes.csv", package);
-  write_members(dir / "members.csv", package);
-  write_audit(dir / "audit.json", package);
-}
-
-
-std::string audit_summary_json(const AuditSummary& a, LengthUnit units, int indent) {
-  nlohmann::ordered_json json;
+// The audit figures appended to `json` (empty, or holding what comes first).
+Json audit_object(const AuditSummary& a, LengthUnit units, Json json) {
   json["tolerance"] = {{"absolute", a.tolerance_absolute}, {"relative", a.tolerance_relative}, {"units", unit_name(units)}};
   json["counts"] = {{"panels", a.panels},
                     {"types", a.types},
@@ -196,7 +179,31 @@ std::string audit_summary_json(const AuditSummary& a, LengthUnit units, int inde
   json["worst"] = nlohmann::ordered_json::array();
   for (const JointRef& w : a.worst)
     json["worst"].push_back({{"joint_id", w.joint_id}, {"panel_a", w.panel_a}, {"panel_b", w.panel_b}, {"dev", w.dev}});
-  return json.dump(indent);
+  return json;
+}
+
+// A remeshed run's audit.json says so first ("layout": the note); the others keep their bytes.
+void write_audit(const fs::path& path, const Package& package) {
+  Json json = Json::object();
+  if (package.layout) json["layout"] = package.layout->note;
+  write_file_atomically(path, audit_object(package.audit, package.job.units, std::move(json)).dump(2) + "\n");
+}
+
+}  // namespace
+
+void write_package_tables(const std::string& folder, const Package& package) {
+  const fs::path dir(folder);
+  write_panels(dir / "panels.csv", package);
+  write_types(dir / "types.csv", package);
+  write_joints(dir / "joints.csv", package);
+  write_nodes(dir / "nodes.csv", package);
+  write_members(dir / "members.csv", package);
+  write_audit(dir / "audit.json", package);
+}
+
+
+std::string audit_summary_json(const AuditSummary& a, LengthUnit units, int indent) {
+  return audit_object(a, units, Json::object()).dump(indent);
 }
 
 }  // namespace tessella

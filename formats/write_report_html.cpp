@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -155,6 +156,7 @@ class ReportWriter {
     banner(s);
     input_warnings(s);
     checks(s);
+    layouts(s);
     definitions(s);
     summary(s);
     histograms(s);
@@ -233,6 +235,17 @@ section.new-page { break-before: page; page-break-before: always; }
   h2 { break-after: avoid; page-break-after: avoid; }
   tr { break-inside: avoid; page-break-inside: avoid; }
 }
+)" + (p_.layout ? layout_css() : std::string());
+  }
+
+  // Only a remeshed run's report has the layout note and the side by side (the others keep their bytes).
+  static std::string layout_css() {
+    return R"(p.layout-note { margin: 6px 0 10px 0; padding: 8px 12px; border-left: 4px solid #2f5fa8; background: #eef3fa; }
+p.layout-note strong { font-size: 15px; }
+.muted { color: var(--muted); }
+table.layouts td.num, table.layouts th.num { width: 27%; }
+table.layouts tr.group th { background: none; border-bottom: 1px solid var(--ink); padding-top: 10px; }
+table.layouts td.not-compared { text-align: center; vertical-align: middle; color: var(--muted); }
 )";
   }
 
@@ -244,7 +257,7 @@ section.new-page { break-before: page; page-break-before: always; }
 
   void header(std::ostream& s) const {
     const JobInfo& job = p_.job;
-    s << "<header>\n<h1>Tolerance audit report</h1>\n<p class=\"lead\">" << escape(job.project_name)
+    s << "<header>\n<h1>Tolerance audit report</h1>\n" << layout_note() << "<p class=\"lead\">" << escape(job.project_name)
       << " — panel joints checked against the tolerance ε</p>\n<table class=\"meta\">\n"
       << "<tr><th>Input</th><td class=\"mono\" data-key=\"input\">" << escape(job.input_path) << "</td></tr>\n"
       << "<tr><th>Input SHA-256</th><td class=\"mono\" data-key=\"input_sha256\">" << escape(job.input_sha256)
@@ -272,6 +285,15 @@ section.new-page { break-before: page; page-break-before: always; }
       << repeat_row()
       << "<tr><th>Mirror policy</th><td data-key=\"mirror_policy\">" << escape(mirror_policy()) << "</td></tr>\n"
       << "</table>\n</header>\n";
+  }
+
+  // A remeshed run says so on the first line under the title: its panels are not the architect's.
+  std::string layout_note() const {
+    if (!p_.layout) return "";
+    return "<p class=\"layout-note\"><strong data-key=\"layout_note\">" + escape(p_.layout->note) +
+           "</strong><br/>The panels are a new triangulation of the design surface, not the architect's triangles; "
+           "every surface deviation in this report is measured against the design surface. Both layouts are "
+           "compared in <a href=\"#layouts\">Layouts side by side</a>.</p>\n";
   }
 
   // Beside the type count: how much of it repeats, which is what makes the panels cheap (issue 27).
@@ -521,6 +543,124 @@ section.new-page { break-before: page; page-break-before: always; }
     if (a_.surface_tolerance <= 0)
       s << "<tr data-key=\"check_surface_tolerance\" data-value=\"none\"><td>Surface deviation from the design</td>"
            "<td>none stated</td><td>" << fixed(a_.surface_dev_max * mm_, 1) << " mm max</td><td>not checked</td></tr>\n";
+    s << "</table>\n</section>\n";
+  }
+
+  // A remeshed run: the architect's layout and the remeshed one, rationalized at the same
+  // tolerances, row by row (rationalization.json's layout record). The architect's column says
+  // "not compared" when the run skipped it.
+  void layouts(std::ostream& s) const {
+    if (!p_.layout) return;
+    const LayoutRecord& record = *p_.layout;
+    struct Row {
+      std::string label;
+      std::function<std::string(const LayoutOutcome&, const std::string&)> cell;  // (outcome, key prefix)
+    };
+    const auto count = [](const char* key, int LayoutOutcome::*field) {
+      return [key, field](const LayoutOutcome& o, const std::string& prefix) {
+        return "<td class=\"num\" data-key=\"" + prefix + key + "\" data-value=\"" + std::to_string(o.*field) + "\">" +
+               std::to_string(o.*field) + "</td>";
+      };
+    };
+    // A figure with its unit, shown with `decimals`; data-value in the same unit.
+    const auto figure = [](const std::string& key, double value, const char* unit, int decimals) {
+      return "<span data-key=\"" + key + "\" data-value=\"" + exact(value) + "\" data-unit=\"" + unit + "\">" +
+             fixed(value, decimals) + "</span>";
+    };
+    const double mm = mm_, m2 = m2_;
+    const std::vector<Row> outcome_rows = {
+        {"Distinct types", count("types", &LayoutOutcome::types)},
+        {"Types with two or more panels", count("types_repeated", &LayoutOutcome::types_repeated)},
+        {"Unique panels (alone in their type)", count("unique_panels", &LayoutOutcome::unique_panels)},
+        {"Panels that repeat [%]",
+         [&](const LayoutOutcome& o, const std::string& prefix) {
+           return "<td class=\"num\">" + figure(prefix + "repeat_share_pct", o.repeat_share * 100.0, "%", 1) + "</td>";
+         }},
+        {"Panels",
+         [](const LayoutOutcome& o, const std::string& prefix) {
+           return "<td class=\"num\" data-key=\"" + prefix + "panels\" data-value=\"" + std::to_string(o.quality.faces) +
+                  "\">" + std::to_string(o.quality.faces) + "</td>";
+         }},
+        {"Joint deviation, max [mm]",
+         [&](const LayoutOutcome& o, const std::string& prefix) {
+           return "<td class=\"num\">" + figure(prefix + "max_joint_dev_mm", o.max_joint_dev * mm, "mm", 3) + "</td>";
+         }},
+        {"Surface deviation from the design, max [mm]",
+         [&](const LayoutOutcome& o, const std::string& prefix) {
+           return "<td class=\"num\">" + figure(prefix + "surface_dev_max_mm", o.surface_dev_max * mm, "mm", 1) + "</td>";
+         }},
+        {"Joint and surface tolerances met",
+         [](const LayoutOutcome& o, const std::string& prefix) {
+           return "<td class=\"num " + std::string(o.met_tolerance ? "status-pass" : "status-fail") + "\" data-key=\"" +
+                  prefix + "met_tolerance\" data-value=\"" + (o.met_tolerance ? "true\">yes" : "false\">no") + "</td>";
+         }},
+        {"Iterations", count("iterations", &LayoutOutcome::iterations)},
+        {"Seconds",
+         [&](const LayoutOutcome& o, const std::string& prefix) {
+           return "<td class=\"num\">" + figure(prefix + "seconds", o.seconds, "s", 1) + "</td>";
+         }},
+    };
+    const std::vector<Row> layout_rows = {
+        {"Smallest angle inside [°]",
+         [&](const LayoutOutcome& o, const std::string& prefix) {
+           return "<td class=\"num\">" + figure(prefix + "min_angle_inside_deg", o.quality.min_angle_inside_deg, "deg", 1) +
+                  "</td>";
+         }},
+        {"Smallest angle in the boundary strip [°]",
+         [&](const LayoutOutcome& o, const std::string& prefix) {
+           if (o.quality.strip_faces == 0) return std::string("<td class=\"num\">no strip</td>");
+           return "<td class=\"num\">" + figure(prefix + "min_angle_strip_deg", o.quality.min_angle_strip_deg, "deg", 1) +
+                  " <span class=\"muted\">(" + std::to_string(o.quality.strip_faces) + " panels)</span></td>";
+         }},
+        {"Largest angle [°]",
+         [&](const LayoutOutcome& o, const std::string& prefix) {
+           return "<td class=\"num\">" + figure(prefix + "max_angle_deg", o.quality.max_angle_deg, "deg", 1) + "</td>";
+         }},
+        {"Panel edge, shortest – longest (mean) [mm]",
+         [&](const LayoutOutcome& o, const std::string& prefix) {
+           return "<td class=\"num\">" + figure(prefix + "edge_min_mm", o.quality.edge_min * mm, "mm", 0) + " – " +
+                  figure(prefix + "edge_max_mm", o.quality.edge_max * mm, "mm", 0) + " <span class=\"muted\">(" +
+                  figure(prefix + "edge_mean_mm", o.quality.edge_mean * mm, "mm", 0) + ")</span></td>";
+         }},
+        {"Panel area, smallest – largest [m²]",
+         [&](const LayoutOutcome& o, const std::string& prefix) {
+           return "<td class=\"num\">" + figure(prefix + "area_min_m2", o.quality.area_min * m2, "m2", 3) + " – " +
+                  figure(prefix + "area_max_m2", o.quality.area_max * m2, "m2", 3) + "</td>";
+         }},
+        {"Layout's own deviation from the design, max [mm]",
+         [&](const LayoutOutcome& o, const std::string& prefix) {
+           return "<td class=\"num\">" + figure(prefix + "layout_surface_dev_max_mm", o.quality.surface_dev_max * mm, "mm", 1) +
+                  "</td>";
+         }},
+        {"Boundary node deviation from the design boundary, max [mm]",
+         [&](const LayoutOutcome& o, const std::string& prefix) {
+           return "<td class=\"num\">" + figure(prefix + "boundary_dev_max_mm", o.quality.boundary_dev_max * mm, "mm", 1) +
+                  "</td>";
+         }},
+    };
+    s << "<section id=\"layouts\">\n<h2>Layouts side by side</h2>\n<p class=\"caption\">The architect's own triangles "
+         "and the remeshed layout (edge " << fixed(record.edge_length * mm, 0) << " mm, lattice at "
+      << fixed(record.direction_deg, 1) << "°), each rationalized at ε = " << fixed(eps_mm_, 3) << " mm with the surface "
+      << (a_.surface_tolerance > 0 ? "within " + fixed(a_.surface_tolerance * mm, 1) + " mm of the design"
+                                   : std::string("free to move"))
+      << ". This package holds the remeshed layout. Its seconds include the remesh ("
+      << fixed(record.remesh_seconds, 1) << " s).</p>\n<table class=\"layouts\">\n<tr><th>Figure</th>"
+         "<th class=\"num\">Architect's layout</th><th class=\"num\">Remeshed layout (this package)</th></tr>\n";
+    const auto group = [&](const char* title, const std::vector<Row>& rows) {
+      s << "<tr class=\"group\"><th colspan=\"3\">" << title << "</th></tr>\n";
+      for (size_t i = 0; i < rows.size(); ++i) {
+        s << "<tr><td>" << escape(rows[i].label) << "</td>";
+        if (record.architect)
+          s << rows[i].cell(*record.architect, "architect_");
+        else if (i == 0)
+          s << "<td class=\"num not-compared\" rowspan=\"" << rows.size()
+            << "\" data-key=\"architect\" data-value=\"not compared\">not compared<br/><span class=\"muted\">"
+               "(the run was made with --no-compare)</span></td>";
+        s << rows[i].cell(record.remeshed, "remeshed_") << "</tr>\n";
+      }
+    };
+    group("Rationalized at the same tolerances", outcome_rows);
+    group("The layout before rationalizing", layout_rows);
     s << "</table>\n</section>\n";
   }
 

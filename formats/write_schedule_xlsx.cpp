@@ -567,6 +567,8 @@ class ScheduleWriter {
       s.next_row();
       return row;
     };
+    // A remeshed run says so first: its panels are not the architect's triangles.
+    if (package_.layout) text_row("Layout", package_.layout->note);
     text_row("Project", job.project_name);
     text_row("Client", job.client);
     text_row("Revision", job.revision);

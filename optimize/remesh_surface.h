@@ -17,7 +17,7 @@ struct RemeshOptions {
   int directions = 6;
   int offsets = 3;                       ///< lattice offsets tried per direction (along its diagonal)
   /// ε the candidates are scored at (model units): distinct sorted-edge-length triples on a grid
-  /// of it, a cheap stand-in for the classes the loop will need. 0: 0.05 % of the diagonal.
+  /// of 4 ε, a cheap stand-in for the classes the loop will need. 0: 0.05 % of the diagonal.
   double estimate_tolerance = 0.0;
   double crease_angle_deg = 30.0;        ///< creases (edges folding more) are kept as edge lines; ≥ 180: none
   double corner_angle_deg = 30.0;        ///< boundary and crease vertices turning more are kept as nodes
@@ -28,6 +28,7 @@ struct RemeshOptions {
 };
 
 struct LayoutCandidate {
+  std::string flattening;     ///< which flattening the lattice was laid in
   double direction_deg = 0.0;
   double offset = 0.0;        ///< lattice steps along both lattice axes
   int faces = 0;
@@ -37,6 +38,7 @@ struct LayoutCandidate {
 struct RemeshResult {
   Mesh mesh;                           ///< the new layout: nodes on the design surface, oriented as it
   std::vector<char> is_strip_face;     ///< #F: 1 for faces of the strip along the boundary and creases
+  std::string flattening;              ///< the flattening the chosen lattice was laid in
   double direction_deg = 0.0, offset = 0.0;
   int estimated_classes = 0;
   std::vector<LayoutCandidate> candidates;  ///< every lattice tried, in order; the chosen is the first with the least estimate

@@ -42,7 +42,7 @@ std::vector<std::string> general_notes(const SetContext& set) {
   for (const Panel& panel : set.package.panels) zones.insert(panel.zone), closing += panel.is_closing ? 1 : 0;
   const AuditSummary& a = set.package.audit;
   const double mm = metres_per_unit(job.units) * 1000.0;
-  return {
+  std::vector<std::string> notes = {
       "All dimensions in millimetres. Do not scale from the drawings; work to figured dimensions.",
       "Glass make-up: " + glass_makeup(job) + ".",
       "Joint width " + fixed(job.joint_width_mm, 1) + " mm: every panel is cut to its nominal outline inset by " +
@@ -61,6 +61,12 @@ std::vector<std::string> general_notes(const SetContext& set) {
       "Panel IDs Tnn-mmmm: type and number within the type in installation order; full schedule in "
       "schedule.xlsx.",
   };
+  // A remeshed run's first note: what the layout is, and what its figures are measured against.
+  if (set.package.layout)
+    notes.insert(notes.begin(), "The panels follow a remeshed layout of the design surface (" + set.package.layout->note +
+                                    "), not the architect's triangles; surface deviations are measured against the "
+                                    "design surface. report.html sets both layouts side by side.");
+  return notes;
 }
 
 }  // namespace
@@ -77,6 +83,11 @@ void draw_cover(Canvas& canvas, const SetContext& set) {
               "Glass panel drawing set" + std::string(job.client.empty() ? "" : " for " + job.client) + ", revision " +
                   job.revision + ", issued " + job.issue_date,
               Anchor::left);
+  // A remeshed run says so under the project line: its panels are not the architect's triangles.
+  if (set.package.layout) {
+    y += large ? 7 : 4.5;
+    canvas.text({x, y}, large ? 4 : 2.8, set.package.layout->note, Anchor::left, true, blue);
+  }
   y += large ? 10 : 6;
   const double top = y;
 

@@ -24,6 +24,13 @@ using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using VertexIndex = SurfaceMesh::Vertex_index;
 namespace SMP = CGAL::Surface_mesh_parameterization;
 
+// A plan whose faces' areas shrink by more than this ratio between its 5th and 95th percentile
+// stretches the lattice too unevenly to be worth laying out (steep shells).
+constexpr double max_plan_stretch = 2.0;
+// Below this isometric distortion a flattening is an isometry to rounding (a plane, a developed
+// cylinder): its lattice lifts to one shape, which no other flattening can improve on.
+constexpr double isometric_distortion_floor = 1e-9;
+
 // Genus 0 with b ≥ 1 boundary loops: V − E + F = 2 − b. One component is checked by the caller
 // through the count of faces CGAL reaches from the border.
 void require_flattenable(const Mesh& mesh, const Topology& topology) {
@@ -148,6 +155,33 @@ SurfaceParameterization parameterize_surface(const Mesh& mesh, const Topology& t
   rigid.method = "as-rigid-as-possible (ARAP)";
   const bool rigid_is_better = rigid.flipped_faces <= conformal.flipped_faces && rigid.distortion < conformal.distortion;
   return rigid_is_better ? rigid : conformal;
+}
+
+SurfaceParameterization plan_projection(const Mesh& mesh) {
+  // The plane of least squares through the vertices: for a roof, its plan.
+  const Eigen::RowVector3d centre = mesh.V.colwise().mean();
+  const Eigen::MatrixX3d centred = mesh.V.rowwise() - centre;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(centred.transpose() * centred);
+  const Eigen::Vector3d e1 = solver.eigenvectors().col(2), e2 = solver.eigenvectors().col(1);
+  SurfaceParameterization p;
+  p.uv.resize(mesh.V.rows(), 2);
+  p.uv.col(0) = centred * e1;
+  p.uv.col(1) = centred * e2;
+  normalise(mesh, p);
+  p.distortion = isometric_distortion(mesh, p.uv);
+  p.method = "plan (projection on the best-fit plane)";
+  return p;
+}
+
+std::vector<SurfaceParameterization> surface_flattenings(const Mesh& mesh, const Topology& topology, int iterations) {
+  std::vector<SurfaceParameterization> flattenings{parameterize_surface(mesh, topology, iterations)};
+  if (flattenings.front().distortion < isometric_distortion_floor) return flattenings;  // exact: nothing can beat it
+  // A plan keeps only two of the metric's three degrees of freedom varying (the slope), so its
+  // lattice's shapes form a smaller family than a map that spreads distortion everywhere; it is
+  // worth a try wherever it is a flattening at all (no face turned over, the stretch bounded).
+  SurfaceParameterization plan = plan_projection(mesh);
+  if (plan.flipped_faces == 0 && plan.area_ratio_p95 < max_plan_stretch * plan.area_ratio_p05) flattenings.push_back(std::move(plan));
+  return flattenings;
 }
 
 }  // namespace tessella::internal

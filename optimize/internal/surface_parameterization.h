@@ -1,5 +1,6 @@
 #pragma once
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -31,5 +32,10 @@ struct SurfaceParameterization {
 /// connected genus-0 surface with at least one boundary loop (a disk, or a disk with holes);
 /// throws InvalidInput naming the condition otherwise, or when the parameterizer fails.
 SurfaceParameterization parameterize_surface(const Mesh& mesh, const Topology& topology, int iterations = 50);
+
+/// The flattenings a layout is tried on: parameterize_surface's, and the projection on the
+/// best-fit plane (the roof's plan) when no face turns over in it and its stretch is bounded.
+/// Throws as parameterize_surface.
+std::vector<SurfaceParameterization> surface_flattenings(const Mesh& mesh, const Topology& topology, int iterations = 50);
 
 }  // namespace tessella::internal

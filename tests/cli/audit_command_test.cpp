@@ -2,12 +2,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "formats/run_folder.h"
+#include "tests/support/export_shapes.h"
 #include "tests/support/fab_shapes.h"
 #include "tests/support/paths.h"
 
@@ -17,8 +19,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_tessella;
 
-// A run folder dir/run holding `panelization`, with an ε of 3 mm.
-void write_hand_built_run(const fs::path& dir, const Panelization& panelization) {
+// A run folder dir/run holding `panelization`, with an ε of 3 mm (and `layout`: a remeshed run's).
+void write_hand_built_run(const fs::path& dir, const Panelization& panelization,
+                          const std::optional<LayoutRecord>& layout = std::nullopt) {
   RunFolder run;
   run.panelization = panelization;
   run.info.input_faces = static_cast<int>(run.panelization.surface.F.rows());
@@ -27,6 +30,7 @@ void write_hand_built_run(const fs::path& dir, const Panelization& panelization)
   run.info.tolerance = {.value = 0.003, .is_relative = false};
   run.info.surface_dev_max = 0.0007;
   run.info.surface_dev_mean = 0.0002;
+  run.info.layout = layout;
   fs::create_directories(dir / "run");
   write_run_folder((dir / "run").string(), run, panel_table(run.panelization));
 }
@@ -101,6 +105,41 @@ TEST(AuditCommand, a_clean_package_passes) {
   const fs::path pkg = fabricated_package(testing::fresh_temp_dir("audit_clean"), 0.0002);
   const testing::CommandResult result = run_tessella("audit " + testing::quoted(pkg));
   EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
+}
+
+// A remeshed run's package (issue 27): fabricate states the layout note first in audit.json, the
+// report and the schedule, and the audit rebuilds every file of it and finds them all equal; an
+// edited note is a difference like any other.
+TEST(AuditCommand, a_remeshed_package_states_its_layout_and_its_audit_rebuilds_it_exactly) {
+  const fs::path dir = testing::fresh_temp_dir("audit_remeshed");
+  Panelization panelization = testing::flat_equilateral_grid(5, 6, 1.0);
+  testing::jiggle_panels(panelization, 0.0002, 0.0002, 29);
+  const LayoutRecord layout = testing::remeshed_layout_record(static_cast<int>(panelization.surface.F.rows()));
+  write_hand_built_run(dir, panelization, layout);
+  const fs::path pkg = dir / "pkg";
+  const testing::CommandResult made =
+      run_tessella("fabricate " + testing::quoted(dir / "run") + " -o " + testing::quoted(pkg));
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const nlohmann::ordered_json stored = nlohmann::ordered_json::parse(testing::read_file(pkg / "audit.json"));
+  EXPECT_EQ(stored.begin().key(), "layout");
+  EXPECT_EQ(stored["layout"], layout.note);
+  EXPECT_NE(testing::read_file(pkg / "report.html").find(layout.note), std::string::npos);
+  const nlohmann::ordered_json run = nlohmann::ordered_json::parse(testing::read_file(pkg / "rationalization.json"));
+  EXPECT_EQ(run.begin().key(), "layout");
+
+  const testing::CommandResult audit = run_tessella("audit " + testing::quoted(pkg));
+  EXPECT_EQ(audit.exit_code, 0) << audit.out << audit.err;
+  EXPECT_NE(audit.out.find(": all agree"), std::string::npos) << audit.out;
+  const PackageAudit result = audit_package({.package_folder = pkg.string()});
+  EXPECT_TRUE(result.differences.empty()) << result.differences.front();
+  EXPECT_GT(result.files_compared, 20);
+
+  nlohmann::ordered_json edited = stored;
+  edited["layout"] = "layout: remeshed at 9 m from elsewhere.obj";
+  std::ofstream(pkg / "audit.json", std::ios::binary) << edited.dump(2) << "\n";
+  const testing::CommandResult tampered = run_tessella("audit " + testing::quoted(pkg));
+  EXPECT_EQ(tampered.exit_code, 1);
+  EXPECT_NE(tampered.out.find("audit.json"), std::string::npos) << tampered.out;
 }
 
 TEST(AuditCommand, recomputes_from_the_panel_corners_not_from_the_stored_figures) {

@@ -38,7 +38,8 @@ TEST(RemeshCommand, writes_a_layout_whose_first_line_says_it_is_remeshed) {
   EXPECT_NEAR(j["remeshed"]["edge"]["mean"].get<double>(), 1.2, 0.06);
   EXPECT_EQ(j["input_layout"]["faces"], 1280);
   EXPECT_LT(j["remeshed"]["boundary_dev_max"].get<double>(), 1e-9);
-  EXPECT_EQ(j["candidates"].size(), 18u);  // 6 directions × 3 offsets
+  EXPECT_EQ(j["candidates"].size() % 18, 0u);  // 6 directions × 3 offsets per flattening tried
+  EXPECT_FALSE(j["flattening"]["method"].get<std::string>().empty());
 }
 
 TEST(RemeshCommand, an_edge_larger_than_the_shape_or_beyond_max_faces_is_refused_with_nothing_written) {
@@ -80,6 +81,29 @@ TEST(RemeshCommand, a_remeshed_run_records_both_layouts_and_keeps_the_design_sur
     EXPECT_GE(share, 0.0);
     EXPECT_LE(share, 1.0);
   }
+}
+
+// `tessella run --remesh` of the built-in example (issue 27): the note names the example as the
+// run folder does (not the scratch file it was read from, whose name holds the process id), the
+// package's audit.json says it first, and the audit rebuilds the package and finds every file equal.
+TEST(RemeshCommand, a_remeshed_package_of_the_built_in_example_states_its_layout_and_audits_as_it_was_written) {
+  const fs::path dir = testing::fresh_temp_dir("remesh_command_package");
+  const testing::CommandResult r =
+      testing::run_tessella("run --remesh 1.5m --no-compare --quiet -o " + testing::quoted(dir / "pkg"));
+  ASSERT_LE(r.exit_code, 1) << r.err;
+  const std::string note = "layout: remeshed at 1.5 m from built-in example 'membrane'";
+  const nlohmann::ordered_json audit_json = nlohmann::ordered_json::parse(testing::read_file(dir / "pkg" / "audit.json"));
+  EXPECT_EQ(audit_json.begin().key(), "layout");
+  EXPECT_EQ(audit_json["layout"], note);
+  const nlohmann::ordered_json run = nlohmann::ordered_json::parse(testing::read_file(dir / "pkg" / "rationalization.json"));
+  EXPECT_EQ(run["layout"]["note"], note);
+  EXPECT_TRUE(run["layout"]["architect"].is_null());  // --no-compare
+  EXPECT_NE(testing::read_file(dir / "pkg" / "report.html").find("not compared"), std::string::npos);
+  const testing::CommandResult audit = testing::run_tessella("audit --json " + testing::quoted(dir / "pkg"));
+  ASSERT_LE(audit.exit_code, 1) << audit.err;
+  const nlohmann::json j = nlohmann::json::parse(audit.out);
+  EXPECT_EQ(j["matches_stored"], true) << audit.out;
+  EXPECT_EQ(audit.exit_code, r.exit_code);  // a miss of the run's tolerance is the audit's too, nothing else
 }
 
 }  // namespace

@@ -163,6 +163,34 @@ TEST(DrawingSetPdf, renders_ink_in_the_drawing_area_of_key_type_and_cutting_shee
     EXPECT_GT(ink_in_drawing_area(w.pdf, page), 0.01) << "page " << page;
 }
 
+// A remeshed run (issue 27): the cover says so under the project line, and its first general note
+// says what the figures are measured against; an ordinary package's cover says nothing of it.
+TEST(DrawingSetPdf, a_remeshed_package_s_cover_states_its_layout_under_the_project_line) {
+  for (const SheetSize size : {SheetSize::a1, SheetSize::a3}) {
+    SCOPED_TRACE(size == SheetSize::a1 ? "A1" : "A3");
+    Package package = testing::vault_package();
+    package.job.project_name = "Test vault roof";
+    package.job.issue_date = "2026-03-14";
+    package.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()));
+    const CuttingPlan plan = cutting_plan(package);
+    const auto area = drawing_area_mm(size);
+    const KeyPlan key = key_plan(package, {.area_width_mm = area[0], .area_height_mm = area[1]});
+    const auto pdf = fresh_temp_dir(std::string("DrawingSetPdf.layout_") + (size == SheetSize::a1 ? "a1" : "a3")) / "set.pdf";
+    write_drawing_set_pdf(pdf, package, plan, key, {.sheet = size});
+    const std::string cover = pdf_text(pdf, 1, 1);
+    const size_t project = cover.find("Glass panel drawing set"), note = cover.find(package.layout->note);
+    ASSERT_NE(note, std::string::npos) << cover;
+    EXPECT_LT(project, note);
+    EXPECT_LT(note, cover.find("Drawing list"));
+    const size_t first_note = cover.find("1. The panels follow a remeshed layout");
+    EXPECT_NE(first_note, std::string::npos) << cover;
+    EXPECT_LT(first_note, cover.find("All dimensions in millimetres"));
+    EXPECT_EQ(pdf_text(pdf, 2, 2).find("remeshed"), std::string::npos);  // the cover says it; the sheets keep their text
+  }
+  const WrittenSet plain = written_set("DrawingSetPdf.no_layout", SheetSize::a3);
+  EXPECT_EQ(pdf_text(plain.pdf, 1, 1).find("remeshed"), std::string::npos);
+}
+
 TEST(DrawingSetPdf, a3_sheets_and_byte_identical_reruns) {
   const WrittenSet a = written_set("DrawingSetPdf.a3", SheetSize::a3);
   double width = 0, height = 0;

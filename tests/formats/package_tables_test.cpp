@@ -12,6 +12,7 @@
 #include "formats/read_package.h"
 #include "formats/run_folder.h"
 #include "formats/write_package_tables.h"
+#include "tests/support/export_shapes.h"
 #include "tests/support/fab_shapes.h"
 #include "tests/support/paths.h"
 
@@ -41,6 +42,7 @@ fs::path written_package(const std::string& name, const Package& package) {
   info.input_diagonal = 5.0;
   info.surface_dev_max = 0.001;
   info.surface_dev_mean = 0.0004;
+  info.layout = package.layout;
   write_run_folder(dir.string(), {.panelization = package.panelization, .info = info}, panel_table(package.panelization));
   write_package_tables(dir.string(), package);
   return dir;
@@ -181,6 +183,27 @@ TEST(PackageTables, audit_json_has_exactly_the_keys_of_the_design) {
   EXPECT_EQ(keys(json["worst"][0]), (Names{"joint_id", "panel_a", "panel_b", "dev"}));
   EXPECT_EQ(json["tolerance"]["units"], "m");
   EXPECT_EQ(json["counts"]["panels"], 30);
+}
+
+// A remeshed run (issue 27): audit.json says so first, "layout" holding the note, and is otherwise
+// the ordinary package's, key for key and in order; read_package reads it.
+TEST(PackageTables, a_remeshed_package_s_audit_json_states_its_layout_first) {
+  Package package = sample_package();
+  const fs::path plain = written_package("package_audit_plain", package);
+  package.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()));
+  const fs::path remeshed = written_package("package_audit_layout", package);
+  const auto parsed = [](const fs::path& dir) {
+    std::ifstream in(dir / "audit.json");
+    return nlohmann::ordered_json::parse(in);
+  };
+  nlohmann::ordered_json json = parsed(remeshed);
+  EXPECT_FALSE(parsed(plain).contains("layout"));
+  ASSERT_TRUE(json.is_object());
+  EXPECT_EQ(json.begin().key(), "layout");
+  EXPECT_EQ(json["layout"], package.layout->note);
+  json.erase("layout");
+  EXPECT_EQ(json, parsed(plain));
+  EXPECT_EQ(read_package(remeshed.string()).package.audit.panels, 30);
 }
 
 // Strips of 3, 5 and 1 quads (6, 10 and 2 congruent right triangles), two of the 18 faces then made

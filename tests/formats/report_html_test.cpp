@@ -322,5 +322,77 @@ TEST(ReportHtml, rerun_gives_identical_bytes_and_a3_is_an_option) {
   EXPECT_FALSE(std::filesystem::exists(dir / "letter.html"));
 }
 
+// A remeshed run (issue 27): the layout note is the first line under the title, and "Layouts side by
+// side" gives each layout's figures as the record holds them (lengths in mm, areas in m², angles
+// in degrees), row for row.
+TEST(ReportHtml, a_remeshed_package_states_its_layout_first_and_sets_both_layouts_side_by_side) {
+  Package package = vault_package();
+  package.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()));
+  const LayoutRecord& record = *package.layout;
+  const auto dir = testing::fresh_temp_dir("report_html_layouts");
+  const json report = written_report(dir / "report.html", package);
+  ASSERT_FALSE(report.is_null());
+  EXPECT_EQ(report["keys"]["layout_note"], record.note);
+  const std::string text = testing::file_bytes(dir / "report.html");
+  const size_t title = text.find("</h1>"), note = text.find(record.note);
+  ASSERT_NE(note, std::string::npos);
+  EXPECT_EQ(text.find("<p", title), text.find("<p class=\"layout-note\">"));  // the first paragraph under the title
+  EXPECT_LT(note, text.find("<p class=\"lead\">"));
+  EXPECT_LT(text.find("<h2>Checks</h2>"), text.find("<h2>Layouts side by side</h2>"));
+
+  const std::pair<std::string, LayoutOutcome> columns[] = {{"architect_", *record.architect},
+                                                           {"remeshed_", record.remeshed}};
+  constexpr double kDigits = 1e-11;  // data-value attributes carry 12 significant digits
+  for (const auto& [prefix, o] : columns) {
+    SCOPED_TRACE(prefix);
+    EXPECT_EQ(value(report, prefix + "types"), o.types);
+    EXPECT_EQ(value(report, prefix + "types_repeated"), o.types_repeated);
+    EXPECT_EQ(value(report, prefix + "unique_panels"), o.unique_panels);
+    EXPECT_EQ(value(report, prefix + "panels"), o.quality.faces);
+    EXPECT_EQ(value(report, prefix + "iterations"), o.iterations);
+    EXPECT_NEAR(value(report, prefix + "repeat_share_pct"), 100.0 * o.repeat_share, kDigits * 100.0);
+    EXPECT_NEAR(value(report, prefix + "seconds"), o.seconds, kDigits * o.seconds);
+    EXPECT_EQ(report["keys"][prefix + "met_tolerance"], o.met_tolerance ? "true" : "false");
+    expect_mm(report, prefix + "max_joint_dev_mm", o.max_joint_dev);
+    expect_mm(report, prefix + "surface_dev_max_mm", o.surface_dev_max);
+    expect_mm(report, prefix + "edge_min_mm", o.quality.edge_min);
+    expect_mm(report, prefix + "edge_mean_mm", o.quality.edge_mean);
+    expect_mm(report, prefix + "edge_max_mm", o.quality.edge_max);
+    expect_mm(report, prefix + "layout_surface_dev_max_mm", o.quality.surface_dev_max);
+    expect_mm(report, prefix + "boundary_dev_max_mm", o.quality.boundary_dev_max);
+    EXPECT_NEAR(value(report, prefix + "area_min_m2"), o.quality.area_min, kDigits);  // a model in metres
+    EXPECT_NEAR(value(report, prefix + "area_max_m2"), o.quality.area_max, kDigits);
+    EXPECT_NEAR(value(report, prefix + "min_angle_inside_deg"), o.quality.min_angle_inside_deg, kDigits * 100.0);
+    EXPECT_NEAR(value(report, prefix + "min_angle_strip_deg"), o.quality.min_angle_strip_deg, kDigits * 100.0);
+    EXPECT_NEAR(value(report, prefix + "max_angle_deg"), o.quality.max_angle_deg, kDigits * 1000.0);
+  }
+  EXPECT_FALSE(report["keys"].contains("architect"));  // compared: no "not compared" cell
+}
+
+TEST(ReportHtml, a_remeshed_package_without_the_comparison_says_the_architect_s_layout_was_not_compared) {
+  Package package = vault_package();
+  package.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()), false);
+  const auto dir = testing::fresh_temp_dir("report_html_layouts_not_compared");
+  const json report = written_report(dir / "report.html", package);
+  ASSERT_FALSE(report.is_null());
+  EXPECT_EQ(report["keys"]["layout_note"], package.layout->note);
+  EXPECT_EQ(report["keys"]["architect"], "not compared");
+  EXPECT_EQ(value(report, "remeshed_types"), package.layout->remeshed.types);
+  EXPECT_FALSE(report["keys"].contains("architect_types"));
+}
+
+TEST(ReportHtml, an_ordinary_package_has_no_layout_note_nor_side_by_side) {
+  const Package package = vault_package();
+  const auto dir = testing::fresh_temp_dir("report_html_no_layout");
+  const json report = written_report(dir / "report.html", package);
+  ASSERT_FALSE(report.is_null());
+  EXPECT_FALSE(report["keys"].contains("layout_note"));
+  EXPECT_FALSE(report["keys"].contains("remeshed_types"));
+  const std::string text = testing::file_bytes(dir / "report.html");
+  EXPECT_EQ(text.find("remeshed"), std::string::npos);
+  EXPECT_EQ(text.find("layout-note"), std::string::npos);  // its style too: the bytes are those of before
+  EXPECT_EQ(text.find("Layouts side by side"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace tessella

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "tests/support/export_shapes.h"
 #include "tests/support/fab_shapes.h"
 #include "tests/support/paths.h"
 
@@ -328,6 +329,101 @@ TEST(RunFolder, a_status_without_the_result_fields_reads_as_unknown) {
   EXPECT_EQ(info.max_iterations, 0);
   EXPECT_EQ(info.max_joint_dev, 0.0);
   EXPECT_EQ(info.iterations, 2);
+}
+
+void expect_same_outcome(const LayoutOutcome& a, const LayoutOutcome& b) {
+  EXPECT_EQ(a.quality.faces, b.quality.faces);
+  EXPECT_EQ(a.quality.vertices, b.quality.vertices);
+  EXPECT_EQ(a.quality.strip_faces, b.quality.strip_faces);
+  EXPECT_EQ(a.quality.min_angle_inside_deg, b.quality.min_angle_inside_deg);
+  EXPECT_EQ(a.quality.min_angle_strip_deg, b.quality.min_angle_strip_deg);
+  EXPECT_EQ(a.quality.max_angle_deg, b.quality.max_angle_deg);
+  EXPECT_EQ(a.quality.edge_min, b.quality.edge_min);
+  EXPECT_EQ(a.quality.edge_mean, b.quality.edge_mean);
+  EXPECT_EQ(a.quality.edge_max, b.quality.edge_max);
+  EXPECT_EQ(a.quality.area_min, b.quality.area_min);
+  EXPECT_EQ(a.quality.area_max, b.quality.area_max);
+  EXPECT_EQ(a.quality.surface_dev_max, b.quality.surface_dev_max);
+  EXPECT_EQ(a.quality.boundary_dev_max, b.quality.boundary_dev_max);
+  EXPECT_EQ(a.types, b.types);
+  EXPECT_EQ(a.types_repeated, b.types_repeated);
+  EXPECT_EQ(a.unique_panels, b.unique_panels);
+  EXPECT_EQ(a.repeat_share, b.repeat_share);
+  EXPECT_EQ(a.met_tolerance, b.met_tolerance);
+  EXPECT_EQ(a.max_joint_dev, b.max_joint_dev);
+  EXPECT_EQ(a.surface_dev_max, b.surface_dev_max);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.seconds, b.seconds);
+}
+
+// A remeshed run (docs/design.md §3.8, §4): "layout" is rationalization.json's first key, in the
+// contract's key order, and reads back into the same typed record, field for field.
+TEST(RunFolder, a_remeshed_run_s_layout_record_is_said_first_and_reads_back_field_for_field) {
+  const fs::path dir = testing::fresh_temp_dir("run_folder_layout");
+  RunFolder run = sample_run();
+  const int faces = static_cast<int>(run.panelization.surface.F.rows());
+  run.info.input_faces = faces + 6;  // the architect's layout has other faces than the panels
+  run.info.layout = testing::remeshed_layout_record(faces);
+  write_run_folder(dir.string(), run, panel_table(run.panelization));
+  const nlohmann::ordered_json json = nlohmann::ordered_json::parse(testing::read_file(dir / "rationalization.json"));
+  EXPECT_EQ(json.begin().key(), "layout");
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : json["layout"].items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"note", "kind", "edge_length", "direction_deg", "offset", "estimated_classes",
+                                            "flattening_area_ratio", "remesh_seconds", "remeshed", "architect"}));
+  EXPECT_EQ(json["layout"]["kind"], "remeshed");
+  EXPECT_EQ(json["layout"]["remeshed"]["layout_surface_dev_max"], run.info.layout->remeshed.quality.surface_dev_max);
+
+  const RunInfo info = read_run_folder(dir.string()).info;
+  ASSERT_TRUE(info.layout.has_value());
+  const LayoutRecord& a = *info.layout;
+  const LayoutRecord& b = *run.info.layout;
+  EXPECT_EQ(a.note, b.note);
+  EXPECT_EQ(a.edge_length, b.edge_length);
+  EXPECT_EQ(a.direction_deg, b.direction_deg);
+  EXPECT_EQ(a.offset, b.offset);
+  EXPECT_EQ(a.estimated_classes, b.estimated_classes);
+  EXPECT_EQ(a.flattening_area_ratio, b.flattening_area_ratio);
+  EXPECT_EQ(a.remesh_seconds, b.remesh_seconds);
+  expect_same_outcome(a.remeshed, b.remeshed);
+  ASSERT_TRUE(a.architect.has_value());
+  expect_same_outcome(*a.architect, *b.architect);
+  EXPECT_EQ(info.input_faces, faces + 6);
+
+  // Without the comparison the architect's outcome is null, and reads back as none.
+  run.info.layout = testing::remeshed_layout_record(faces, false);
+  const fs::path alone = testing::fresh_temp_dir("run_folder_layout_alone");
+  write_run_folder(alone.string(), run, panel_table(run.panelization));
+  EXPECT_TRUE(nlohmann::json::parse(testing::read_file(alone / "rationalization.json"))["layout"]["architect"].is_null());
+  EXPECT_FALSE(read_run_folder(alone.string()).info.layout->architect.has_value());
+}
+
+TEST(RunFolder, an_ordinary_run_has_no_layout_and_reads_as_the_architect_s) {
+  const fs::path dir = written_run("run_folder_no_layout");
+  EXPECT_FALSE(nlohmann::json::parse(testing::read_file(dir / "rationalization.json")).contains("layout"));
+  EXPECT_FALSE(read_run_folder(dir.string()).info.layout.has_value());
+}
+
+TEST(RunFolder, rejects_a_layout_record_of_another_kind_a_missing_figure_or_another_face_count) {
+  const fs::path dir = testing::fresh_temp_dir("run_folder_bad_layout");
+  RunFolder run = sample_run();
+  const int faces = static_cast<int>(run.panelization.surface.F.rows());
+  run.info.layout = testing::remeshed_layout_record(faces);
+  write_run_folder(dir.string(), run, panel_table(run.panelization));
+  const nlohmann::ordered_json good = nlohmann::ordered_json::parse(testing::read_file(dir / "rationalization.json"));
+  const auto expect_edit_rejected = [&](const std::function<void(nlohmann::ordered_json&)>& edit, const std::string& problem) {
+    nlohmann::ordered_json json = good;
+    edit(json);
+    std::ofstream(dir / "rationalization.json", std::ios::binary) << json.dump(2) << "\n";
+    expect_rejected(dir, "rationalization.json", problem);
+  };
+  expect_edit_rejected([](auto& j) { j["layout"]["kind"] = "hexagonal"; }, "'layout.kind' is \"hexagonal\"");
+  expect_edit_rejected([](auto& j) { j["layout"]["remeshed"].erase("edge_max"); }, "missing 'layout.remeshed.edge_max'");
+  expect_edit_rejected([](auto& j) { j["layout"]["architect"]["types"] = "many"; }, "'layout.architect.types' is not an integer");
+  expect_edit_rejected([](auto& j) { j["layout"]["flattening_area_ratio"] = nlohmann::ordered_json::array({1.0}); }, "'layout.flattening_area_ratio' is not a pair");
+  expect_edit_rejected([faces](auto& j) { j["layout"]["remeshed"]["faces"] = faces + 1; },
+                       "layout.remeshed has " + std::to_string(faces + 1) + " faces but surface.obj has " + std::to_string(faces));
+  expect_edit_rejected([](auto& j) { j["layout"] = "remeshed"; }, "'layout' is not an object");
 }
 
 TEST(RunFolder, recovers_the_hand_from_geometry_without_a_hand_column) {

@@ -225,6 +225,33 @@ TEST(ScheduleXlsxFile, summary_states_the_repeat_figures_of_the_package) {
   EXPECT_EQ(repeat_formulas, 2);  // types repeated and unique panels
 }
 
+// A remeshed run (issue 27): the layout note is the Summary's first row, the rows of an ordinary
+// package follow it in their order, and the formulas that count the other sheets still compute
+// what they cache (their references moved down with the rows).
+TEST(ScheduleXlsxFile, a_remeshed_package_s_summary_states_its_layout_on_the_first_row) {
+  Package package = vault_package();
+  const auto dir = testing::fresh_temp_dir("schedule_xlsx_layout");
+  write_schedule_xlsx((dir / "plain.xlsx").string(), package, cutting_plan(package));
+  package.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()));
+  write_schedule_xlsx((dir / "remeshed.xlsx").string(), package, cutting_plan(package));
+  const json plain = testing::read_xlsx(dir / "plain.xlsx"), remeshed = testing::read_xlsx(dir / "remeshed.xlsx");
+  ASSERT_FALSE(plain.is_null());
+  ASSERT_FALSE(remeshed.is_null());
+  const json& plain_rows = (*sheet(plain, "Summary"))["rows"];
+  const json& rows = (*sheet(remeshed, "Summary"))["rows"];
+  EXPECT_EQ(plain_rows[0][0], "Project");  // an ordinary package: no layout row
+  for (const json& row : plain_rows) EXPECT_NE(row[0], "Layout");
+  ASSERT_EQ(rows.size(), plain_rows.size() + 1);
+  EXPECT_EQ(rows[0][0], "Layout");
+  EXPECT_EQ(rows[0][1], package.layout->note);
+  for (size_t r = 0; r < plain_rows.size(); ++r) EXPECT_EQ(rows[r + 1], plain_rows[r]) << r;
+  for (const json& f : remeshed["formulas"]) {
+    if (f["sheet"] != "Summary") continue;
+    ASSERT_FALSE(f["evaluated"].is_null()) << f["formula"];
+    EXPECT_NEAR(f["cached"].get<double>(), f["evaluated"].get<double>(), 1e-9) << f["cell"] << " " << f["formula"];
+  }
+}
+
 TEST_F(ScheduleXlsx, placement_schedule_is_in_installation_order_with_corners_in_mm) {
   ASSERT_FALSE(book_->is_null());
   const json& panels = *sheet(*book_, "Panels");

@@ -146,4 +146,61 @@ Package vault_package(const VaultPackageOptions& o) {
   return package;
 }
 
+LayoutRecord remeshed_layout_record(int panels, bool compared) {
+  LayoutRecord record{.note = "layout: remeshed at 1.2 m from tests/data/vault.obj",
+                      .edge_length = 1.2,
+                      .direction_deg = 50.0,
+                      .offset = 0.25,
+                      .estimated_classes = 11,
+                      .flattening_area_ratio = {0.981, 1.017},
+                      .remesh_seconds = 0.29};
+  record.remeshed = {.quality = {.faces = panels,
+                                 .vertices = panels / 2 + 4,
+                                 .strip_faces = 10,
+                                 .min_angle_inside_deg = 59.1,
+                                 .min_angle_strip_deg = 23.7,
+                                 .max_angle_deg = 117.9,
+                                 .edge_min = 0.41,
+                                 .edge_mean = 0.749,
+                                 .edge_max = 1.18,
+                                 .area_min = 0.105,
+                                 .area_max = 0.404,
+                                 .surface_dev_max = 0.0195,
+                                 .boundary_dev_max = 2e-15},
+                     .types = 4,
+                     .types_repeated = 3,
+                     .unique_panels = 1,
+                     .repeat_share = 1.0 - 1.0 / panels,
+                     .met_tolerance = true,
+                     .max_joint_dev = 0.00299,
+                     .surface_dev_max = 0.0485,
+                     .iterations = 1441,
+                     .seconds = 3.88};
+  if (compared)
+    record.architect = LayoutOutcome{.quality = {.faces = panels + 6,
+                                                 .vertices = panels / 2 + 7,
+                                                 .strip_faces = 14,
+                                                 .min_angle_inside_deg = 39.87,
+                                                 .min_angle_strip_deg = 32.37,
+                                                 .max_angle_deg = 101.82,
+                                                 .edge_min = 0.388,
+                                                 .edge_mean = 0.7397,
+                                                 .edge_max = 1.4386,
+                                                 .area_min = 0.0722,
+                                                 .area_max = 0.4084,
+                                                 .surface_dev_max = 2e-15,
+                                                 .boundary_dev_max = 0.0},
+                                     .types = 9,
+                                     .types_repeated = 6,
+                                     .unique_panels = 3,
+                                     .repeat_share = 1.0 - 3.0 / (panels + 6),
+                                     .met_tolerance = false,
+                                     .max_joint_dev = 0.00315,
+                                     .surface_dev_max = 0.0426,
+                                     .iterations = 2455,
+                                     .seconds = 20.01};
+  return record;
+}
+
 }  // namespace tessella::testing
+

@@ -24,4 +24,9 @@ struct VaultPackageOptions {
 /// deviations are real corner mismatches of about `noise`. Lengths scale with `cell_length`.
 Package vault_package(const VaultPackageOptions& options = {});
 
+/// A remeshed run's layout record as `tessella run --remesh` writes it, for a package of `panels`
+/// panels: the two layouts differ in every figure (so a test can tell which column a writer
+/// printed); the architect's is recorded unless `compared` is false.
+LayoutRecord remeshed_layout_record(int panels, bool compared = true);
+
 }  // namespace tessella::testing
