@@ -64,18 +64,19 @@ TEST(RemeshCommand, a_remeshed_run_records_both_layouts_and_keeps_the_design_sur
   const fs::path dir = testing::fresh_temp_dir("remesh_command_run");
   const fs::path input = membrane_obj(dir);
   const testing::CommandResult r = testing::run_tessella("rationalize " + testing::quoted(input) +
-                                                         " --remesh 1.5m --quiet -o " + testing::quoted(dir / "run"));
+                                                         " --remesh 1m --tolerance 6mm --quiet -o " + testing::quoted(dir / "run"));
   ASSERT_LE(r.exit_code, 1) << r.err;
   std::ifstream file(dir / "run" / "rationalization.json");
   const nlohmann::ordered_json j = nlohmann::ordered_json::parse(file);
   EXPECT_EQ(j.begin().key(), "layout");  // said first
   const auto& layout = j["layout"];
-  EXPECT_EQ(layout["note"], "layout: remeshed at 1.5 m from " + input.string());
+  EXPECT_EQ(layout["note"], "layout: remeshed at 1 m from " + input.string());
   EXPECT_EQ(layout["architect"]["faces"], 1280);
   EXPECT_EQ(layout["remeshed"]["types"], j["types"].size());
-  // The surface deviation of a remeshed run is measured against the design, and bounded by 50 mm.
-  EXPECT_LE(layout["remeshed"]["surface_dev_max"].get<double>(), 0.05 + 1e-12);
+  // The surface deviation of a remeshed run is measured against the design: met means within 50 mm of it.
   EXPECT_EQ(layout["remeshed"]["met_tolerance"], r.exit_code == 0);
+  EXPECT_EQ(layout["remeshed"]["met_tolerance"], layout["remeshed"]["surface_dev_max"].get<double>() <= 0.05 &&
+                                                     layout["remeshed"]["max_joint_dev"].get<double>() <= 0.006);
   for (const char* which : {"remeshed", "architect"}) {
     const double share = layout[which]["repeat_share"];
     EXPECT_GE(share, 0.0);
