@@ -125,7 +125,7 @@ RemeshResult remesh_surface(const Mesh& design, const Topology& topology, const 
     // A flattening keeps area on the whole, not every edge: one trial layout measures how long its
     // lattice edges come out in 3D and corrects the flat spacing once.
     const internal::LatticeLayout trial =
-        internal::lay_out_lattice(design, flat.flat, *flat.oracle, lines, flat.frame(LayoutCandidate{}, h), options.snap);
+        internal::lay_out_lattice(design, flat.flat, *flat.oracle, lines, {}, flat.frame(LayoutCandidate{}, h), h, options.snap);
     const double measured = mean_lattice_edge(trial);
     if (!(measured > 0.0))
       throw InvalidInput("the edge length " + std::to_string(h) + " is larger than the shape: no lattice triangle fits inside its boundary");
@@ -145,7 +145,7 @@ RemeshResult remesh_surface(const Mesh& design, const Topology& topology, const 
   std::vector<internal::LatticeLayout> layouts(candidates.size());
   tbb::parallel_for(size_t(0), candidates.size(), [&](size_t c) {
     const Flattened& flat = flattenings[flattening_of[c]];
-    layouts[c] = internal::lay_out_lattice(design, flat.flat, *flat.oracle, lines, flat.frame(candidates[c], flat.spacing), options.snap);
+    layouts[c] = internal::lay_out_lattice(design, flat.flat, *flat.oracle, lines, {}, flat.frame(candidates[c], flat.spacing), h, options.snap);
     candidates[c].faces = static_cast<int>(layouts[c].mesh.F.rows());
     candidates[c].estimated_classes = internal::distinct_shape_count(layouts[c].mesh, cell);
   });

@@ -69,7 +69,7 @@ struct Sampler {
     return static_cast<int>(out.xyz.size()) - 1;
   }
 
-  // The point at flat arc length s along the line (`at`: flat arc length at each vertex).
+  // The point at arc length s along the line (`at`: arc length at each vertex).
   int sample_at(const std::vector<int>& line, const std::vector<double>& at, double s) {
     size_t k = 1;
     while (k + 1 < line.size() && at[k] < s) ++k;
@@ -82,7 +82,7 @@ struct Sampler {
     const std::vector<int>& line = polyline.vertices;
     const bool closed = line.front() == line.back();
     std::vector<double> at{0.0};
-    for (size_t k = 1; k < line.size(); ++k) at.push_back(at.back() + (uv.row(line[k]) - uv.row(line[k - 1])).norm());
+    for (size_t k = 1; k < line.size(); ++k) at.push_back(at.back() + (mesh.V.row(line[k]) - mesh.V.row(line[k - 1])).norm());
     const double length = at.back();
     std::vector<double> stops{0.0};
     std::sort(wanted_at.begin(), wanted_at.end());
@@ -107,23 +107,42 @@ struct Sampler {
   }
 };
 
+double line_length(const Mesh& mesh, const FeaturePolyline& line) {
+  double length = 0.0;
+  for (size_t k = 1; k < line.vertices.size(); ++k) length += (mesh.V.row(line.vertices[k]) - mesh.V.row(line.vertices[k - 1])).norm();
+  return length;
+}
+
 // Per line, the wanted positions kept: nearest curves first, none within min_gap of an end or of
-// a position kept before.
-std::vector<std::vector<double>> kept_positions(const Eigen::MatrixX2d& uv, const std::vector<FeaturePolyline>& lines,
-                                                std::vector<WantedSample> wanted, double min_gap) {
-  std::vector<std::vector<double>> kept(lines.size());
-  std::vector<double> length(lines.size(), 0.0);
-  for (size_t l = 0; l < lines.size(); ++l)
-    for (size_t k = 1; k < lines[l].vertices.size(); ++k)
-      length[l] += (uv.row(lines[l].vertices[k]) - uv.row(lines[l].vertices[k - 1])).norm();
+// a position kept before. A linked line takes its partner's positions (and gives it its wanted
+// ones), so that the two are sampled alike.
+std::vector<std::vector<double>> kept_positions(const Mesh& mesh, const std::vector<FeaturePolyline>& lines,
+                                                std::vector<WantedSample> wanted, const std::vector<LinkedLines>& links,
+                                                double min_gap) {
+  std::vector<double> length(lines.size());
+  for (size_t l = 0; l < lines.size(); ++l) length[l] = line_length(mesh, lines[l]);
+  std::vector<int> partner(lines.size(), -1);
+  std::vector<char> reversed(lines.size(), 0);
+  for (const LinkedLines& link : links) partner[link.follower] = link.leader, reversed[link.follower] = link.reversed;
+  for (WantedSample& w : wanted)
+    if (partner[w.line] >= 0) {
+      w.at = reversed[w.line] ? length[w.line] - w.at : w.at;
+      w.line = partner[w.line];
+    }
   std::sort(wanted.begin(), wanted.end(), [](const WantedSample& a, const WantedSample& b) {
     return std::tie(a.distance, a.line, a.at) < std::tie(b.distance, b.line, b.at);
   });
+  std::vector<std::vector<double>> kept(lines.size());
   for (const WantedSample& w : wanted) {
     if (w.at < min_gap || w.at > length[w.line] - min_gap) continue;
     const bool clear = std::all_of(kept[w.line].begin(), kept[w.line].end(), [&](double k) { return std::abs(k - w.at) >= min_gap; });
     if (clear) kept[w.line].push_back(w.at);
   }
+  for (size_t l = 0; l < lines.size(); ++l)
+    if (partner[l] >= 0) {
+      const double scale = length[partner[l]] > 0.0 ? length[l] / length[partner[l]] : 1.0;
+      for (const double at : kept[partner[l]]) kept[l].push_back(reversed[l] ? length[l] - at * scale : at * scale);
+    }
   return kept;
 }
 
@@ -146,8 +165,9 @@ std::vector<FeaturePolyline> feature_polylines(const Mesh& mesh, const Topology&
 }
 
 FeatureSamples sample_polylines(const Mesh& mesh, const Eigen::MatrixX2d& uv, const std::vector<FeaturePolyline>& lines,
-                                const std::vector<WantedSample>& wanted, double edge_length, double min_gap, double max_gap) {
-  const std::vector<std::vector<double>> kept = kept_positions(uv, lines, wanted, min_gap);
+                                const std::vector<WantedSample>& wanted, const std::vector<LinkedLines>& links,
+                                double edge_length, double min_gap, double max_gap) {
+  const std::vector<std::vector<double>> kept = kept_positions(mesh, lines, wanted, links, min_gap);
   FeatureSamples samples;
   Sampler sampler{mesh, uv, samples, {}};
   for (size_t l = 0; l < lines.size(); ++l) sampler.sample(lines[l], kept[l], edge_length, max_gap);

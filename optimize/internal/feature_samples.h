@@ -32,18 +32,28 @@ struct FeaturePolyline {
 /// The polylines of `curves`, cut at its corners. Deterministic.
 std::vector<FeaturePolyline> feature_polylines(const Mesh& mesh, const Topology& topology, const FeatureCurves& curves);
 
-/// A point a layout wants on polyline `line`: at arc length `at` (measured in the flattening
-/// `uv`), wanted the more the smaller `distance` is (a lattice node that far from the curve).
+/// A point a layout wants on polyline `line`: at arc length `at` (model units, from its first
+/// vertex), wanted the more the smaller `distance` is (a lattice node that far from the curve).
 struct WantedSample {
   int line = 0;
   double at = 0.0, distance = 0.0;
 };
 
+/// Two polylines to be sampled alike (the two cuts of a symmetric wedge, one the other's image):
+/// the follower takes the leader's positions, at the same arc length from the start, or from the
+/// end when `reversed`.
+struct LinkedLines {
+  int leader = 0, follower = 0;
+  bool reversed = false;
+};
+
 /// Samples every polyline: its ends, then the wanted points in order of distance, each kept when
-/// it is at least `min_gap` (flat length) from the ends and from every point kept before it, and
+/// it is at least `min_gap` (arc length) from the ends and from every point kept before it, and
 /// any gap longer than `max_gap` split into pieces near `edge_length`. Without wanted points a
 /// polyline is split into max(1, round(length / edge_length)) equal pieces (at least 3 if closed).
+/// `uv` (#V × 2) gives each sample's place in the flattening.
 FeatureSamples sample_polylines(const Mesh& mesh, const Eigen::MatrixX2d& uv, const std::vector<FeaturePolyline>& lines,
-                                const std::vector<WantedSample>& wanted, double edge_length, double min_gap, double max_gap);
+                                const std::vector<WantedSample>& wanted, const std::vector<LinkedLines>& links,
+                                double edge_length, double min_gap, double max_gap);
 
 }  // namespace tessella::internal

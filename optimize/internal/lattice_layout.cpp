@@ -57,23 +57,26 @@ bool lift(const Mesh& design, const Mesh& flat, const SurfaceOracle& flat_oracle
   return true;
 }
 
-// The curves' input edges in the flattening, each with its line and the flat arc length at its start.
+// The curves' input edges in the flattening, each with its line, the arc length (3D) at its start
+// and its 3D length.
 struct CurveEdges {
   std::vector<Segment> segments;
   std::vector<int> line;
-  std::vector<double> start_at;
+  std::vector<double> start_at, length;
 };
 
-CurveEdges curve_edges(const Eigen::MatrixX2d& uv, const std::vector<FeaturePolyline>& lines) {
+CurveEdges curve_edges(const Mesh& design, const Eigen::MatrixX2d& uv, const std::vector<FeaturePolyline>& lines) {
   CurveEdges edges;
   for (size_t l = 0; l < lines.size(); ++l) {
     double at = 0.0;
     for (size_t k = 1; k < lines[l].vertices.size(); ++k) {
-      const Eigen::Vector2d p = uv.row(lines[l].vertices[k - 1]), q = uv.row(lines[l].vertices[k]);
+      const int a = lines[l].vertices[k - 1], b = lines[l].vertices[k];
+      const Eigen::Vector2d p = uv.row(a), q = uv.row(b);
       edges.segments.emplace_back(SegmentKernel::Point_3(p.x(), p.y(), 0.0), SegmentKernel::Point_3(q.x(), q.y(), 0.0));
       edges.line.push_back(static_cast<int>(l));
       edges.start_at.push_back(at);
-      at += (q - p).norm();
+      edges.length.push_back((design.V.row(b) - design.V.row(a)).norm());
+      at += edges.length.back();
     }
   }
   return edges;
@@ -109,7 +112,9 @@ void place_lattice_nodes(const Mesh& design, const Mesh& flat, const SurfaceOrac
         if (distance < snap * h) {
           const size_t e = static_cast<size_t>(segment - edges.segments.begin());
           const Eigen::Vector2d start(edges.segments[e].source().x(), edges.segments[e].source().y());
-          wanted.push_back({edges.line[e], edges.start_at[e] + (foot - start).norm(), distance});
+          const double flat_length = std::sqrt(edges.segments[e].squared_length());
+          const double t = flat_length > 0.0 ? std::clamp((foot - start).norm() / flat_length, 0.0, 1.0) : 0.0;
+          wanted.push_back({edges.line[e], edges.start_at[e] + t * edges.length[e], distance});
           continue;
         }
       }
@@ -147,14 +152,16 @@ void mark_inside(Cdt& cdt, const std::set<std::pair<int, int>>& crease_segments)
 }  // namespace
 
 LatticeLayout lay_out_lattice(const Mesh& design, const Mesh& flat, const SurfaceOracle& flat_oracle,
-                              const std::vector<FeaturePolyline>& lines, const LatticeFrame& frame, double snap) {
+                              const std::vector<FeaturePolyline>& lines, const std::vector<LinkedLines>& links,
+                              const LatticeFrame& frame, double edge_length, double snap) {
   const Eigen::MatrixX2d uv = flat.V.leftCols<2>();
   std::vector<Node> lattice;
   std::vector<WantedSample> wanted;
-  place_lattice_nodes(design, flat, flat_oracle, curve_edges(uv, lines), frame, snap, lattice, wanted);
+  place_lattice_nodes(design, flat, flat_oracle, curve_edges(design, uv, lines), frame, snap, lattice, wanted);
   // Curve samples where the lattice's nearest nodes were: half an edge apart at least, gaps over
-  // one and a half edges split (flat lengths).
-  const FeatureSamples samples = sample_polylines(design, uv, lines, wanted, frame.spacing, 0.5 * frame.spacing, 1.5 * frame.spacing);
+  // one and a half edges split (3D lengths).
+  const FeatureSamples samples =
+      sample_polylines(design, uv, lines, wanted, links, edge_length, 0.5 * edge_length, 1.5 * edge_length);
   std::vector<Node> nodes;
   for (size_t s = 0; s < samples.xyz.size(); ++s) nodes.push_back({samples.uv[s], samples.xyz[s], samples.input_vertex[s]});
   const int sample_count = static_cast<int>(nodes.size());

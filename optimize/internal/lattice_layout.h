@@ -34,9 +34,11 @@ struct LatticeLayout {
 /// keeps the lattice's triangles whole away from the curves and the snapped rows in the lattice's
 /// pattern along them. Faces inside the boundary (crossing creases) are kept; nodes are lifted onto
 /// the design by their barycentric coordinates in the flat face that holds them, so they lie
-/// exactly on it. `flat` is the flattened design (z = 0) and `flat_oracle` its closest points.
-/// Throws InvalidInput when curve segments cross in the flattening.
+/// exactly on it. `flat` is the flattened design (z = 0) and `flat_oracle` its closest points;
+/// `edge_length` the 3D target edge the curves are sampled at; `links` pairs of curves sampled
+/// alike. Throws InvalidInput when curve segments cross in the flattening.
 LatticeLayout lay_out_lattice(const Mesh& design, const Mesh& flat, const SurfaceOracle& flat_oracle,
-                              const std::vector<FeaturePolyline>& lines, const LatticeFrame& frame, double snap);
+                              const std::vector<FeaturePolyline>& lines, const std::vector<LinkedLines>& links,
+                              const LatticeFrame& frame, double edge_length, double snap);
 
 }  // namespace tessella::internal
