@@ -26,6 +26,10 @@ nlohmann::ordered_json quality_json(const LayoutQuality& q) {
           {"boundary_dev_max", q.boundary_dev_max}};
 }
 
+std::string symmetry_text(int order) {
+  return order > 1 ? "one wedge of the design's " + std::to_string(order) + "-fold symmetry turned round;" : "laid out whole;";
+}
+
 }  // namespace
 
 RemeshCommandResult run_remesh(const RemeshCommandOptions& o) {
@@ -68,11 +72,11 @@ std::string remesh_summary_line(const RemeshCommandResult& r, const RemeshComman
   std::snprintf(line, sizeof line,
                 "remesh: %s; %d panels (%d in the boundary strip) against the input's %d; edges %.4g–%.4g %s (mean %.4g); "
                 "smallest angle %.1f° inside, %.1f° in the strip; surface dev %.4g %s, boundary nodes %.2g %s; "
-                "lattice at %.1f° in the %s, offset %.2f, %d shapes at 4 ε (estimate); %.2f s -> %s",
+                "%s lattice at %.1f° in the %s, offset %.2f, %d shapes at 4 ε (estimate); %.2f s -> %s",
                 remeshed_layout_note(r.edge_length, r.units, o.input).c_str(), q.faces, q.strip_faces,
                 r.input_quality.faces, q.edge_min, q.edge_max, unit.c_str(), q.edge_mean, q.min_angle_inside_deg,
                 q.min_angle_strip_deg, q.surface_dev_max, unit.c_str(), q.boundary_dev_max, unit.c_str(),
-                r.remesh.direction_deg, r.remesh.flattening.c_str(), r.remesh.offset, r.remesh.estimated_classes, r.remesh.seconds, o.output.c_str());
+                symmetry_text(r.remesh.symmetry_order).c_str(), r.remesh.direction_deg, r.remesh.flattening.c_str(), r.remesh.offset, r.remesh.estimated_classes, r.remesh.seconds, o.output.c_str());
   return line;
 }
 
@@ -90,6 +94,7 @@ std::string remesh_summary_json(const RemeshCommandResult& r, const RemeshComman
                                     {"output", o.output},
                                     {"units", unit_name(r.units)},
                                     {"edge_length", r.edge_length},
+                                    {"symmetry_order", r.remesh.symmetry_order},
                                     {"direction_deg", r.remesh.direction_deg},
                                     {"offset", r.remesh.offset},
                                     {"estimated_classes", r.remesh.estimated_classes},

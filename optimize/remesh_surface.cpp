@@ -16,12 +16,22 @@
 #include "optimize/internal/lattice_layout.h"
 #include "optimize/internal/surface_oracle.h"
 #include "optimize/internal/surface_parameterization.h"
+#include "optimize/internal/rotational_symmetry.h"
+#include "core/weld_vertices.h"
+#include <functional>
+#include <Eigen/Geometry>
 
 namespace tessella {
 namespace {
 
 // The relative ε the loop defaults to (RationalizeOptions' tolerance).
 constexpr double default_estimate_share = 0.0005;
+// A turn maps the design onto itself when every vertex lands within this share of the diagonal
+// of it (the architect's own rounding), and the wedge's cut slivers shorter than cut_weld_share go.
+constexpr double symmetry_tolerance_share = 1e-5;
+constexpr double cut_weld_share = 1e-9;
+constexpr int max_symmetry_order = 16;  // a dome turns by any angle: 16 wedges of 22.5°
+
 // The estimate's grid, in ε: the loop moves vertices within the surface band, so shapes a few ε
 // apart end in one class. Over the membrane's lattice directions the count on a grid of 4 ε
 // ranked them as the loop's classes did (0° and 15°: 89 and 86 classes; 30° and 45°: 116 and
@@ -101,39 +111,34 @@ std::vector<LayoutCandidate> candidate_frames(const RemeshOptions& options) {
   return candidates;
 }
 
-}  // namespace
+using LinkCurves = std::function<std::vector<internal::LinkedLines>(const Mesh&, const std::vector<internal::FeaturePolyline>&)>;
 
-RemeshResult remesh_surface(const Mesh& design, const Topology& topology, const RemeshOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  if (design.F.rows() == 0) throw InvalidInput("the surface has no faces");
-  require_edge_length(design, options);
-  require_one_component(design, topology);
+// The lattice of least estimate over the flattenings, directions and offsets, laid on `part`.
+RemeshResult best_lattice(const Mesh& part, const Topology& topology, const RemeshOptions& options, double cell,
+                          const LinkCurves& link_curves) {
   const double h = options.edge_length;
   const internal::FeatureCurves curves = internal::feature_curves(
-      design, topology, {.crease_angle_deg = options.crease_angle_deg, .corner_angle_deg = options.corner_angle_deg});
-
-  const std::vector<internal::FeaturePolyline> lines = internal::feature_polylines(design, topology, curves);
+      part, topology, {.crease_angle_deg = options.crease_angle_deg, .corner_angle_deg = options.corner_angle_deg});
+  const std::vector<internal::FeaturePolyline> lines = internal::feature_polylines(part, topology, curves);
+  const std::vector<internal::LinkedLines> links = link_curves ? link_curves(part, lines) : std::vector<internal::LinkedLines>{};
   std::vector<Flattened> flattenings;
-  for (internal::SurfaceParameterization& p : internal::surface_flattenings(design, topology)) {
+  for (internal::SurfaceParameterization& p : internal::surface_flattenings(part, topology)) {
     Flattened& flat = flattenings.emplace_back();
     flat.parameterization = std::move(p);
-    flat.flat.F = design.F;
-    flat.flat.V.setZero(design.V.rows(), 3);
+    flat.flat.F = part.F;
+    flat.flat.V.setZero(part.V.rows(), 3);
     flat.flat.V.leftCols<2>() = flat.parameterization.uv;
     flat.oracle = std::make_unique<internal::SurfaceOracle>(flat.flat, topology);
     flat.origin = 0.5 * (flat.flat.V.leftCols<2>().colwise().minCoeff() + flat.flat.V.leftCols<2>().colwise().maxCoeff()).transpose();
     // A flattening keeps area on the whole, not every edge: one trial layout measures how long its
     // lattice edges come out in 3D and corrects the flat spacing once.
     const internal::LatticeLayout trial =
-        internal::lay_out_lattice(design, flat.flat, *flat.oracle, lines, {}, flat.frame(LayoutCandidate{}, h), h, options.snap);
+        internal::lay_out_lattice(part, flat.flat, *flat.oracle, lines, links, flat.frame(LayoutCandidate{}, h), h, options.snap);
     const double measured = mean_lattice_edge(trial);
     if (!(measured > 0.0))
       throw InvalidInput("the edge length " + std::to_string(h) + " is larger than the shape: no lattice triangle fits inside its boundary");
     flat.spacing = h * h / measured;
   }
-
-  const double cell = estimate_cell_share *
-                      (options.estimate_tolerance > 0.0 ? options.estimate_tolerance : default_estimate_share * bounding_box_diagonal(design));
   std::vector<LayoutCandidate> candidates;
   std::vector<int> flattening_of;
   for (size_t k = 0; k < flattenings.size(); ++k)
@@ -145,7 +150,8 @@ RemeshResult remesh_surface(const Mesh& design, const Topology& topology, const 
   std::vector<internal::LatticeLayout> layouts(candidates.size());
   tbb::parallel_for(size_t(0), candidates.size(), [&](size_t c) {
     const Flattened& flat = flattenings[flattening_of[c]];
-    layouts[c] = internal::lay_out_lattice(design, flat.flat, *flat.oracle, lines, {}, flat.frame(candidates[c], flat.spacing), h, options.snap);
+    layouts[c] = internal::lay_out_lattice(part, flat.flat, *flat.oracle, lines, links, flat.frame(candidates[c], flat.spacing), h,
+                                           options.snap);
     candidates[c].faces = static_cast<int>(layouts[c].mesh.F.rows());
     candidates[c].estimated_classes = internal::distinct_shape_count(layouts[c].mesh, cell);
   });
@@ -169,6 +175,132 @@ RemeshResult remesh_surface(const Mesh& design, const Topology& topology, const 
   if (flat.parameterization.flipped_faces > 0)
     result.warnings.push_back(std::to_string(flat.parameterization.flipped_faces) +
                               " faces of the design turned over in the flattening: the layout may fold there");
+  return result;
+}
+
+// A cut polyline lies on the half-plane through the axis at `direction` (all its vertices within
+// `tolerance` of the plane, on the side of `direction`).
+bool on_half_plane(const Mesh& part, const internal::FeaturePolyline& line, const internal::RotationalSymmetry& symmetry,
+                   const Eigen::Vector3d& direction, double tolerance) {
+  const Eigen::Vector3d normal = symmetry.axis.cross(direction).normalized();
+  for (const int v : line.vertices) {
+    const Eigen::Vector3d r = part.V.row(v).transpose() - symmetry.centre;
+    if (std::abs(r.dot(normal)) > tolerance || r.dot(direction) < -tolerance) return false;
+  }
+  return true;
+}
+
+double axis_distance(const Mesh& part, int v, const internal::RotationalSymmetry& symmetry) {
+  const Eigen::Vector3d r = part.V.row(v).transpose() - symmetry.centre;
+  return (r - r.dot(symmetry.axis) * symmetry.axis).norm();
+}
+
+// The wedge's two cuts are one curve and its turned image: sampled alike (from the axis out), so
+// that the turned copies of the wedge's layout meet node for node.
+std::vector<internal::LinkedLines> link_cuts(const Mesh& part, const std::vector<internal::FeaturePolyline>& lines,
+                                             const internal::RotationalSymmetry& symmetry, const Eigen::Vector3d& start,
+                                             const Eigen::Vector3d& end, double tolerance) {
+  std::vector<int> on_start, on_end;
+  for (size_t l = 0; l < lines.size(); ++l) {
+    if (!lines[l].is_boundary) continue;
+    if (on_half_plane(part, lines[l], symmetry, start, tolerance)) on_start.push_back(static_cast<int>(l));
+    else if (on_half_plane(part, lines[l], symmetry, end, tolerance)) on_end.push_back(static_cast<int>(l));
+  }
+  if (on_start.size() != 1 || on_end.size() != 1)
+    throw InvalidInput("the wedge's cuts are not one curve each (" + std::to_string(on_start.size()) + " and " +
+                       std::to_string(on_end.size()) + " polylines)");
+  const auto outward = [&](int l) {
+    return axis_distance(part, lines[l].vertices.front(), symmetry) < axis_distance(part, lines[l].vertices.back(), symmetry);
+  };
+  return {{.leader = on_start[0], .follower = on_end[0], .reversed = outward(on_start[0]) != outward(on_end[0])}};
+}
+
+// The design's boundary vertex nearest the axis (a notch, where a groin meets the boundary): the
+// wedge is cut through it, so that the cut follows a line the design already has.
+Eigen::Vector3d cut_reference(const Mesh& design, const Topology& topology, const internal::RotationalSymmetry& symmetry) {
+  int nearest = -1;
+  for (int v = 0; v < design.V.rows(); ++v)
+    if (topology.is_boundary_vertex(v) &&
+        (nearest < 0 || axis_distance(design, v, symmetry) < axis_distance(design, nearest, symmetry) - 1e-12))
+      nearest = v;
+  Eigen::Vector3d r = design.V.row(nearest).transpose() - symmetry.centre;
+  r -= r.dot(symmetry.axis) * symmetry.axis;
+  if (r.norm() == 0.0) r = symmetry.axis.unitOrthogonal();
+  return r.normalized();
+}
+
+// Lays the lattice on one wedge of a rotationally symmetric design and turns it round: every
+// panel of the wedge repeats `order` times (docs/design.md §3.8).
+RemeshResult remesh_by_symmetry(const Mesh& design, const Topology& topology, const internal::RotationalSymmetry& symmetry,
+                                const RemeshOptions& options, double cell) {
+  const double diagonal = bounding_box_diagonal(design);
+  const Eigen::Vector3d start = cut_reference(design, topology, symmetry);
+  const Eigen::Vector3d end = internal::turn_about(symmetry.axis, 2.0 * M_PI / symmetry.order) * start;
+  // A design stored in single precision turns onto itself only to its rounding: the cut passes that
+  // near the vertices along it, and the slivers it leaves there are welded away.
+  const double cut_weld = std::max(cut_weld_share * diagonal, 2.0 * symmetry.deviation);
+  const Mesh wedge = internal::wedge_of_surface(design, symmetry, start, 0.0, cut_weld);
+  if (wedge.F.rows() == 0) throw InvalidInput("the wedge is empty");
+  const Topology wedge_topology = build_topology(wedge);
+  const double plane_tolerance = 10.0 * cut_weld;
+  RemeshResult part = best_lattice(wedge, wedge_topology, options, cell, [&](const Mesh& m, const auto& lines) {
+    return link_cuts(m, lines, symmetry, start, end, plane_tolerance);
+  });
+  const long nv = part.mesh.V.rows(), nf = part.mesh.F.rows();
+  Mesh whole;
+  whole.V.resize(nv * symmetry.order, 3);
+  whole.F.resize(nf * symmetry.order, 3);
+  for (int k = 0; k < symmetry.order; ++k) {
+    const Eigen::Matrix3d turn = internal::turn_about(symmetry.axis, 2.0 * M_PI * k / symmetry.order);
+    for (long v = 0; v < nv; ++v)
+      whole.V.row(k * nv + v) = (symmetry.centre + turn * (part.mesh.V.row(v).transpose() - symmetry.centre)).transpose();
+    whole.F.block(k * nf, 0, nf, 3) = part.mesh.F.array() + static_cast<int>(k * nv);
+  }
+  // The cuts' samples of neighbouring copies meet to rounding and the design's own asymmetry.
+  const double weld = std::max(cut_weld_share * diagonal, 4.0 * symmetry.deviation);
+  RemeshResult result = std::move(part);
+  result.mesh = weld_vertices(whole, {.tolerance = weld}).mesh;
+  std::vector<char> strip = result.is_strip_face;
+  result.is_strip_face.clear();
+  for (int k = 0; k < symmetry.order; ++k) result.is_strip_face.insert(result.is_strip_face.end(), strip.begin(), strip.end());
+  if (symmetry.deviation > 0.0) {  // turned nodes onto the design itself
+    const internal::SurfaceOracle oracle(design, topology);
+    for (long v = 0; v < result.mesh.V.rows(); ++v)
+      result.mesh.V.row(v) = oracle.closest_point(result.mesh.V.row(v).transpose()).point.transpose();
+  }
+  result.symmetry_order = symmetry.order;
+  return result;
+}
+
+}  // namespace
+
+RemeshResult remesh_surface(const Mesh& design, const Topology& topology, const RemeshOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (design.F.rows() == 0) throw InvalidInput("the surface has no faces");
+  require_edge_length(design, options);
+  require_one_component(design, topology);
+  const double cell = estimate_cell_share *
+                      (options.estimate_tolerance > 0.0 ? options.estimate_tolerance : default_estimate_share * bounding_box_diagonal(design));
+  RemeshResult result;
+  bool symmetric = false;
+  if (options.use_symmetry) {
+    const internal::RotationalSymmetry symmetry = internal::find_rotational_symmetry(
+        design, topology, symmetry_tolerance_share * bounding_box_diagonal(design), max_symmetry_order);
+    if (symmetry.order >= 2) {
+      try {
+        result = remesh_by_symmetry(design, topology, symmetry, options, cell);
+        symmetric = true;
+      } catch (const InvalidInput& why) {
+        result.warnings.push_back(std::string("the design's ") + std::to_string(symmetry.order) +
+                                  "-fold symmetry could not be used (" + why.what() + "): laid out whole");
+      }
+    }
+  }
+  if (!symmetric) {
+    std::vector<std::string> warnings = std::move(result.warnings);
+    result = best_lattice(design, topology, options, cell, {});
+    result.warnings.insert(result.warnings.begin(), warnings.begin(), warnings.end());
+  }
   const Topology layout_topology = build_topology(result.mesh);
   result.quality = layout_quality(result.mesh, layout_topology, design, topology, &result.is_strip_face);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

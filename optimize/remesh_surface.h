@@ -25,6 +25,10 @@ struct RemeshOptions {
   /// lattice's rows along a curve become its samples); the strip between is triangulated.
   double snap = 0.5;
   long max_faces = 5'000'000;            ///< refuse layouts that would have more faces
+  /// Where the design turns onto itself (a dome, a shell of n lobes: find_rotational_symmetry to
+  /// 1e-5 of the diagonal), lay the lattice on one wedge and turn it round, so every panel repeats
+  /// n times.
+  bool use_symmetry = true;
 };
 
 struct LayoutCandidate {
@@ -39,6 +43,7 @@ struct RemeshResult {
   Mesh mesh;                           ///< the new layout: nodes on the design surface, oriented as it
   std::vector<char> is_strip_face;     ///< #F: 1 for faces of the strip along the boundary and creases
   std::string flattening;              ///< the flattening the chosen lattice was laid in
+  int symmetry_order = 1;              ///< the wedges the layout was turned round from (1: laid out whole)
   double direction_deg = 0.0, offset = 0.0;
   int estimated_classes = 0;
   std::vector<LayoutCandidate> candidates;  ///< every lattice tried, in order; the chosen is the first with the least estimate

@@ -672,6 +672,9 @@ static void bind_remesh(py::module_& m) {
       .def_property_readonly("note", [](const RemeshRun& r) { return r.note; }, "\"layout: remeshed at 1.5 m from INPUT\"")
       .def_property_readonly("edge_length", [](const RemeshRun& r) { return r.edge_length; }, "the target edge, model units")
       .def_property_readonly("direction_deg", [](const RemeshRun& r) { return r.result.direction_deg; })
+      .def_property_readonly("symmetry_order", [](const RemeshRun& r) { return r.result.symmetry_order; },
+                             "the wedges the layout was turned round from (1: laid out whole)")
+      .def_property_readonly("flattening", [](const RemeshRun& r) { return r.result.flattening; })
       .def_property_readonly("offset", [](const RemeshRun& r) { return r.result.offset; })
       .def_property_readonly("estimated_classes", [](const RemeshRun& r) { return r.result.estimated_classes; },
                              "distinct shapes at the tolerance: the estimate the lattice was chosen by")

@@ -281,6 +281,8 @@ class RemeshResult:
     note: str
     edge_length: float
     direction_deg: float
+    symmetry_order: int
+    flattening: str
     offset: float
     estimated_classes: int
     @property

@@ -208,3 +208,41 @@ TEST(RemeshSurface, a_closed_surface_or_one_with_handles_is_refused) {
 
 }  // namespace
 }  // namespace tessella
+
+namespace tessella {
+namespace {
+
+// The built-in dome is a ring disk of `sides` sectors: it turns onto itself by 360°/sides.
+TEST(RemeshSurface, a_symmetric_design_is_laid_out_on_one_wedge_and_turned_round_so_every_panel_repeats) {
+  const Mesh dome = make_example("dome");
+  const Topology topology = build_topology(dome);
+  const RemeshResult r = remesh_surface(dome, topology, {.edge_length = 1.6});
+  ASSERT_GE(r.symmetry_order, 2);
+  const double diagonal = bounding_box_diagonal(dome);
+  // The turn maps the layout onto itself: every turned node is a node, so every turned panel is a
+  // panel and each shape occurs a multiple of `order` times.
+  const Eigen::Vector3d centre = dome.V.colwise().mean().transpose();
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(2.0 * M_PI / r.symmetry_order, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  int unmatched = 0;
+  for (int v = 0; v < r.mesh.V.rows(); ++v) {
+    const Eigen::Vector3d p = centre + turn * (r.mesh.V.row(v).transpose() - centre);
+    double nearest = 1e300;
+    for (int w = 0; w < r.mesh.V.rows(); ++w) nearest = std::min(nearest, (r.mesh.V.row(w).transpose() - p).norm());
+    unmatched += nearest > 1e-6 * diagonal;
+  }
+  EXPECT_EQ(unmatched, 0);
+  EXPECT_EQ(r.mesh.F.rows() % r.symmetry_order, 0);
+  const internal::SurfaceOracle oracle(dome, topology);
+  const std::vector<double> d = oracle.distances(r.mesh.V);
+  EXPECT_LT(*std::max_element(d.begin(), d.end()), 1e-9 * diagonal);  // still on the design
+  EXPECT_EQ(build_topology(r.mesh).boundary_loops.size(), 1u);          // the wedges meet: one piece, one boundary
+}
+
+TEST(RemeshSurface, symmetry_can_be_turned_off) {
+  const Mesh dome = make_example("dome");
+  const RemeshResult r = remesh_surface(dome, build_topology(dome), {.edge_length = 1.6, .use_symmetry = false});
+  EXPECT_EQ(r.symmetry_order, 1);
+}
+
+}  // namespace
+}  // namespace tessella
