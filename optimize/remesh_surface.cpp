@@ -231,44 +231,69 @@ Eigen::Vector3d cut_reference(const Mesh& design, const Topology& topology, cons
 
 // Lays the lattice on one wedge of a rotationally symmetric design and turns it round: every
 // panel of the wedge repeats `order` times (docs/design.md §3.8).
+// The copies of a wedge's layout that cover the design: turned round, and with mirrors each also
+// reflected in the wedge's far cut (a mirror image's faces reversed to face the same way).
+Mesh turned_copies(const Mesh& part, const internal::RotationalSymmetry& symmetry, const Eigen::Matrix3d* reflection) {
+  const int copies = symmetry.order * (reflection ? 2 : 1);
+  const long nv = part.V.rows(), nf = part.F.rows();
+  Mesh whole;
+  whole.V.resize(nv * copies, 3);
+  whole.F.resize(nf * copies, 3);
+  for (int c = 0; c < copies; ++c) {
+    const int k = reflection ? c / 2 : c;
+    const bool is_mirror_image = reflection && c % 2 == 1;
+    Eigen::Matrix3d map = internal::turn_about(symmetry.axis, 2.0 * M_PI * k / symmetry.order);
+    if (is_mirror_image) map = map * *reflection;
+    for (long v = 0; v < nv; ++v)
+      whole.V.row(c * nv + v) = (symmetry.centre + map * (part.V.row(v).transpose() - symmetry.centre)).transpose();
+    for (long f = 0; f < nf; ++f)
+      for (int j = 0; j < 3; ++j) whole.F(c * nf + f, j) = part.F(f, is_mirror_image ? (3 - j) % 3 : j) + static_cast<int>(c * nv);
+  }
+  return whole;
+}
+
+// Lays the lattice on one wedge of a rotationally symmetric design and turns it round: every
+// panel of the wedge repeats `order` times (docs/design.md §3.8). When the cut is also a mirror
+// plane, the wedge is halved at the next one and its layout reflected: twice the repeats.
 RemeshResult remesh_by_symmetry(const Mesh& design, const Topology& topology, const internal::RotationalSymmetry& symmetry,
                                 const RemeshOptions& options, double cell) {
   const double diagonal = bounding_box_diagonal(design);
   const Eigen::Vector3d start = cut_reference(design, topology, symmetry);
-  const Eigen::Vector3d end = internal::turn_about(symmetry.axis, 2.0 * M_PI / symmetry.order) * start;
+  const double tolerance = symmetry_tolerance_share * diagonal;
+  const Eigen::Vector3d half = internal::turn_about(symmetry.axis, M_PI / symmetry.order) * start;
+  const Eigen::Vector3d far_normal = symmetry.axis.cross(half).normalized();
+  const bool mirrored = options.use_symmetry && internal::is_mirror_plane(design, topology, symmetry.centre,
+                                                                          symmetry.axis.cross(start), tolerance) &&
+                        internal::is_mirror_plane(design, topology, symmetry.centre, far_normal, tolerance);
+  internal::RotationalSymmetry piece = symmetry;
+  if (mirrored) piece.order *= 2;  // the half-wedge between two mirror planes
+  const Eigen::Vector3d end = internal::turn_about(symmetry.axis, 2.0 * M_PI / piece.order) * start;
   // A design stored in single precision turns onto itself only to its rounding: the cut passes that
   // near the vertices along it, and the slivers it leaves there are welded away.
   const double cut_weld = std::max(cut_weld_share * diagonal, 2.0 * symmetry.deviation);
-  const Mesh wedge = internal::wedge_of_surface(design, symmetry, start, 0.0, cut_weld);
+  const Mesh wedge = internal::wedge_of_surface(design, piece, start, 0.0, cut_weld);
   if (wedge.F.rows() == 0) throw InvalidInput("the wedge is empty");
   const Topology wedge_topology = build_topology(wedge);
   const double plane_tolerance = 10.0 * cut_weld;
-  RemeshResult part = best_lattice(wedge, wedge_topology, options, cell, [&](const Mesh& m, const auto& lines) {
+  // A mirror cut is its own image: its samples meet their reflections without a link.
+  const LinkCurves links = mirrored ? LinkCurves{} : LinkCurves([&](const Mesh& m, const auto& lines) {
     return link_cuts(m, lines, symmetry, start, end, plane_tolerance);
   });
-  const long nv = part.mesh.V.rows(), nf = part.mesh.F.rows();
-  Mesh whole;
-  whole.V.resize(nv * symmetry.order, 3);
-  whole.F.resize(nf * symmetry.order, 3);
-  for (int k = 0; k < symmetry.order; ++k) {
-    const Eigen::Matrix3d turn = internal::turn_about(symmetry.axis, 2.0 * M_PI * k / symmetry.order);
-    for (long v = 0; v < nv; ++v)
-      whole.V.row(k * nv + v) = (symmetry.centre + turn * (part.mesh.V.row(v).transpose() - symmetry.centre)).transpose();
-    whole.F.block(k * nf, 0, nf, 3) = part.mesh.F.array() + static_cast<int>(k * nv);
-  }
+  RemeshResult part = best_lattice(wedge, wedge_topology, options, cell, links);
+  const Eigen::Matrix3d reflection = Eigen::Matrix3d::Identity() - 2.0 * far_normal * far_normal.transpose();
+  const Mesh whole = turned_copies(part.mesh, symmetry, mirrored ? &reflection : nullptr);
   // The cuts' samples of neighbouring copies meet to rounding and the design's own asymmetry.
   const double weld = std::max(cut_weld_share * diagonal, 4.0 * symmetry.deviation);
   RemeshResult result = std::move(part);
   result.mesh = weld_vertices(whole, {.tolerance = weld}).mesh;
-  std::vector<char> strip = result.is_strip_face;
+  const std::vector<char> strip = result.is_strip_face;
   result.is_strip_face.clear();
-  for (int k = 0; k < symmetry.order; ++k) result.is_strip_face.insert(result.is_strip_face.end(), strip.begin(), strip.end());
-  if (symmetry.deviation > 0.0) {  // turned nodes onto the design itself
-    const internal::SurfaceOracle oracle(design, topology);
-    for (long v = 0; v < result.mesh.V.rows(); ++v)
-      result.mesh.V.row(v) = oracle.closest_point(result.mesh.V.row(v).transpose()).point.transpose();
-  }
+  for (int k = 0; k < piece.order; ++k) result.is_strip_face.insert(result.is_strip_face.end(), strip.begin(), strip.end());
+  const internal::SurfaceOracle oracle(design, topology);  // turned nodes onto the design itself
+  for (long v = 0; v < result.mesh.V.rows(); ++v)
+    result.mesh.V.row(v) = oracle.closest_point(result.mesh.V.row(v).transpose()).point.transpose();
   result.symmetry_order = symmetry.order;
+  result.mirror_symmetric = mirrored;
   return result;
 }
 

@@ -29,7 +29,8 @@ Eigen::Vector3d area_centroid(const Mesh& mesh, Eigen::Matrix3d& covariance) {
   return centre;
 }
 
-// The largest distance of the turned vertices to the design, stopping early once past `limit`.
+// The largest distance of the moved vertices (an orthogonal map about `centre`) to the design,
+// stopping early once past `limit`.
 double turn_deviation(const Mesh& mesh, const Topology& topology, const SurfaceOracle& oracle, const Eigen::Vector3d& centre,
                       const Eigen::Matrix3d& turn, double limit) {
   double worst = 0.0;
@@ -44,6 +45,14 @@ double turn_deviation(const Mesh& mesh, const Topology& topology, const SurfaceO
 }
 
 }  // namespace
+
+bool is_mirror_plane(const Mesh& mesh, const Topology& topology, const Eigen::Vector3d& centre, const Eigen::Vector3d& normal,
+                     double tolerance) {
+  const Eigen::Vector3d n = normal.normalized();
+  const Eigen::Matrix3d reflection = Eigen::Matrix3d::Identity() - 2.0 * n * n.transpose();
+  const SurfaceOracle oracle(mesh, topology);
+  return turn_deviation(mesh, topology, oracle, centre, reflection, tolerance) <= tolerance;
+}
 
 Eigen::Matrix3d turn_about(const Eigen::Vector3d& axis, double angle_rad) {
   return Eigen::AngleAxisd(angle_rad, axis.normalized()).toRotationMatrix();

@@ -19,6 +19,11 @@ struct RotationalSymmetry {
 /// and every boundary vertex within it of the design's boundary; order 1 when there is none.
 RotationalSymmetry find_rotational_symmetry(const Mesh& mesh, const Topology& topology, double tolerance, int max_order);
 
+/// Whether the plane through `centre` with unit `normal` mirrors the design onto itself: every
+/// vertex reflected in it within `tolerance` of the design (boundary vertices of its boundary).
+bool is_mirror_plane(const Mesh& mesh, const Topology& topology, const Eigen::Vector3d& centre, const Eigen::Vector3d& normal,
+                     double tolerance);
+
 /// The turn by `angle_rad` about `axis` (unit), as a matrix.
 Eigen::Matrix3d turn_about(const Eigen::Vector3d& axis, double angle_rad);
 

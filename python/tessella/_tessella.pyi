@@ -282,6 +282,7 @@ class RemeshResult:
     edge_length: float
     direction_deg: float
     symmetry_order: int
+    mirror_symmetric: bool
     flattening: str
     offset: float
     estimated_classes: int

@@ -236,6 +236,9 @@ TEST(RemeshSurface, a_symmetric_design_is_laid_out_on_one_wedge_and_turned_round
   const std::vector<double> d = oracle.distances(r.mesh.V);
   EXPECT_LT(*std::max_element(d.begin(), d.end()), 1e-9 * diagonal);  // still on the design
   EXPECT_EQ(build_topology(r.mesh).boundary_loops.size(), 1u);          // the wedges meet: one piece, one boundary
+  // The dome is mirror symmetric too: the layout is laid on half a wedge and reflected.
+  EXPECT_TRUE(r.mirror_symmetric);
+  EXPECT_EQ(r.mesh.F.rows() % (2 * r.symmetry_order), 0);
 }
 
 TEST(RemeshSurface, symmetry_can_be_turned_off) {
