@@ -148,6 +148,16 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
     if (!o.input_label.empty()) remeshed->note = remeshed_layout_note(remeshed->edge_length, units, o.input_label);
     report(o.common, remeshed->note + " (" + std::to_string(remeshed->layout.F.rows()) + " panels; the architect's " +
                          std::to_string(input.mesh.F.rows()) + ")");
+    const double bound = surface_bounds.front().absolute(bounding_box_diagonal(input.mesh));
+    const double sag = remeshed->remesh.quality.surface_dev_max;
+    if (bound > 0.0 && sag > bound) {
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    ": the remeshed panels alone lie up to %.4g from the design, beyond the surface tolerance %.4g: "
+                    "the run cannot meet it; give a smaller --remesh edge",
+                    sag, bound);
+      report(o.common, "warning: " + o.input + line);
+    }
   }
   const Mesh& layout = remeshed ? remeshed->layout : input.mesh;
   const Topology& layout_topology = remeshed ? remeshed->topology : input.topology;

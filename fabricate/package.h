@@ -1,5 +1,6 @@
 #pragma once
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,7 @@
 #include "core/units.h"
 #include "fabricate/repeat_share.h"
 #include "optimize/canonical_triangle.h"
+#include "optimize/layout_quality.h"
 #include "optimize/panelization.h"
 #include "optimize/run_history.h"
 
@@ -151,6 +153,35 @@ struct PackageOptions {
 };
 
 
+/// What one layout gave when rationalized at the run's tolerances (rationalization.json's
+/// layout.remeshed and layout.architect, docs/design.md §3.8): the layout as it was before the
+/// loop, and the loop's outcome. Lengths in model units.
+struct LayoutOutcome {
+  LayoutQuality quality;            ///< the layout before rationalizing (angles, edges, areas, its own deviations)
+  int types = 0, types_repeated = 0, unique_panels = 0;
+  double repeat_share = 0.0;        ///< share of panels in a type of two or more, 0..1
+  bool met_tolerance = false;       ///< every joint within ε and the surface within its tolerance of the design
+  double max_joint_dev = 0.0;
+  double surface_dev_max = 0.0;     ///< the rationalized nodes and panel corners to the design surface
+  int iterations = 0;
+  double seconds = 0.0;             ///< the loop's (and, for the remeshed layout, the remesh's)
+};
+
+/// A remeshed run's layout (rationalization.json's "layout", docs/design.md §3.8 and §4): the note
+/// every output of the package states first, the lattice, and both layouts' outcomes for the side
+/// by side. Read once from the run folder (read_run_folder); the writers only write it.
+struct LayoutRecord {
+  std::string note;                 ///< "layout: remeshed at 0.7439 m from roof.obj"
+  double edge_length = 0.0;         ///< the target edge, model units
+  double direction_deg = 0.0;       ///< the lattice's direction in the flattening
+  double offset = 0.0;              ///< the lattice's offset, in lattice steps
+  int estimated_classes = 0;        ///< distinct shapes at ε of the lattice the search kept
+  std::array<double, 2> flattening_area_ratio{1.0, 1.0};  ///< the flattening's area distortion, 5th and 95th percentile
+  double remesh_seconds = 0.0;
+  LayoutOutcome remeshed;
+  std::optional<LayoutOutcome> architect;  ///< the architect's own layout at the same tolerances; none: not compared
+};
+
 /// Everything the package folder holds, as plain data; formats/ writes it.
 struct Package {
   JobInfo job;
@@ -181,6 +212,9 @@ struct Package {
   /// whose joints no check sees, and the warnings printed then. The report states both.
   int open_seam_edges = 0;
   std::vector<std::string> input_warnings;
+  /// The run rationalized a remeshed layout of the design, not the architect's triangles (none:
+  /// the architect's). The report, the schedule, audit.json and the drawing set say so first.
+  std::optional<LayoutRecord> layout;
 };
 
 }  // namespace tessella

@@ -216,7 +216,7 @@ LayoutOutcome read_layout_outcome(const JsonReader& reader, const Json& object, 
 LayoutRecord read_layout(const JsonReader& reader, const Json& json) {
   if (!json.is_object()) reader.fail("'layout' is not an object");
   const std::string kind = reader.text(json, "kind", "layout.");
-  if (kind != kRemeshedKind) reader.fail("'layout.kind' is " + shown(kind) + ", expected \"remeshed\"");
+  if (kind != kRemeshedKind) reader.fail("'layout.kind' is " + shown(kind) + ", expected 'remeshed'");
   LayoutRecord r;
   r.note = reader.text(json, "note", "layout.");
   visit_record_fields(r, LayoutFieldReader{reader, json, "layout."});

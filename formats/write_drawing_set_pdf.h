@@ -29,7 +29,8 @@ struct DrawingSetOptions {
 /// Writes the drawing set `path` (drawings/set.pdf) with cairo: one landscape ISO sheet per page,
 /// each in a frame with a title block (project, client, title, drawing number PREFIX-NNN,
 /// revision, date, drawn, checked, scale, sheet n of N, size; from package.job). Pages in order: the
-/// cover (drawing list, general notes, mirror policy, type summary); the key plans of `key` — per
+/// cover (drawing list, general notes, mirror policy, type summary; a remeshed run's layout note
+/// under the project line and as the first general note); the key plans of `key` — per
 /// view an overview with zones and the sheet grid when it takes more than one sheet, then one sheet
 /// per window with every panel's ID, type colour, face mark and sequence number, zone edges, zone
 /// starts and closing panels; one sheet per type (nominal and cut outlines both dimensioned,

@@ -292,8 +292,11 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
     if (!p_.layout) return "";
     return "<p class=\"layout-note\"><strong data-key=\"layout_note\">" + escape(p_.layout->note) +
            "</strong><br/>The panels are a new triangulation of the design surface, not the architect's triangles; "
-           "every surface deviation in this report is measured against the design surface. Both layouts are "
-           "compared in <a href=\"#layouts\">Layouts side by side</a>.</p>\n";
+           "every surface deviation in this report is measured against the design surface. " +
+           (p_.layout->architect ? "Both layouts are compared in "
+                                 : "The architect's layout was not rationalized for comparison; the remeshed one's "
+                                   "figures are in ") +
+           "<a href=\"#layouts\">Layouts side by side</a>.</p>\n";
   }
 
   // Beside the type count: how much of it repeats, which is what makes the panels cheap (issue 27).
@@ -638,12 +641,14 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
                   "</td>";
          }},
     };
-    s << "<section id=\"layouts\">\n<h2>Layouts side by side</h2>\n<p class=\"caption\">The architect's own triangles "
-         "and the remeshed layout (edge " << fixed(record.edge_length * mm, 0) << " mm, lattice at "
-      << fixed(record.direction_deg, 1) << "°), each rationalized at ε = " << fixed(eps_mm_, 3) << " mm with the surface "
+    s << "<section id=\"layouts\">\n<h2>Layouts side by side</h2>\n<p class=\"caption\">"
+      << (record.architect ? "The architect's own triangles and the remeshed layout" : "The remeshed layout") << " (edge "
+      << fixed(record.edge_length * mm, 0) << " mm, lattice at " << fixed(record.direction_deg, 1) << "°), "
+      << (record.architect ? "each " : "") << "rationalized at ε = " << fixed(eps_mm_, 3) << " mm with the surface "
       << (a_.surface_tolerance > 0 ? "within " + fixed(a_.surface_tolerance * mm, 1) + " mm of the design"
                                    : std::string("free to move"))
-      << ". This package holds the remeshed layout. Its seconds include the remesh ("
+      << (record.architect ? "" : "; the architect's own triangles were not rationalized for comparison")
+      << ". This package holds the remeshed layout; its seconds include the remesh ("
       << fixed(record.remesh_seconds, 1) << " s).</p>\n<table class=\"layouts\">\n<tr><th>Figure</th>"
          "<th class=\"num\">Architect's layout</th><th class=\"num\">Remeshed layout (this package)</th></tr>\n";
     const auto group = [&](const char* title, const std::vector<Row>& rows) {
@@ -659,7 +664,7 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
         s << rows[i].cell(record.remeshed, "remeshed_") << "</tr>\n";
       }
     };
-    group("Rationalized at the same tolerances", outcome_rows);
+    group("Rationalized at the run's tolerances", outcome_rows);
     group("The layout before rationalizing", layout_rows);
     s << "</table>\n</section>\n";
   }

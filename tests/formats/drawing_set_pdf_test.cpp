@@ -182,7 +182,7 @@ TEST(DrawingSetPdf, a_remeshed_package_s_cover_states_its_layout_under_the_proje
     ASSERT_NE(note, std::string::npos) << cover;
     EXPECT_LT(project, note);
     EXPECT_LT(note, cover.find("Drawing list"));
-    const size_t first_note = cover.find("1. The panels follow a remeshed layout");
+    const size_t first_note = cover.find("The panels follow a remeshed layout");  // general note 1
     EXPECT_NE(first_note, std::string::npos) << cover;
     EXPECT_LT(first_note, cover.find("All dimensions in millimetres"));
     EXPECT_EQ(pdf_text(pdf, 2, 2).find("remeshed"), std::string::npos);  // the cover says it; the sheets keep their text

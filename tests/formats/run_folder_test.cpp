@@ -417,7 +417,7 @@ TEST(RunFolder, rejects_a_layout_record_of_another_kind_a_missing_figure_or_anot
     std::ofstream(dir / "rationalization.json", std::ios::binary) << json.dump(2) << "\n";
     expect_rejected(dir, "rationalization.json", problem);
   };
-  expect_edit_rejected([](auto& j) { j["layout"]["kind"] = "hexagonal"; }, "'layout.kind' is \"hexagonal\"");
+  expect_edit_rejected([](auto& j) { j["layout"]["kind"] = "hexagonal"; }, "'layout.kind' is 'hexagonal', expected 'remeshed'");
   expect_edit_rejected([](auto& j) { j["layout"]["remeshed"].erase("edge_max"); }, "missing 'layout.remeshed.edge_max'");
   expect_edit_rejected([](auto& j) { j["layout"]["architect"]["types"] = "many"; }, "'layout.architect.types' is not an integer");
   expect_edit_rejected([](auto& j) { j["layout"]["flattening_area_ratio"] = nlohmann::ordered_json::array({1.0}); }, "'layout.flattening_area_ratio' is not a pair");
