@@ -45,6 +45,9 @@ LayoutOutcome layout_outcome(const LayoutQuality& quality, const RationalizeResu
 LayoutRecord layout_record(const RemeshedStart& start, const LayoutOutcome& remeshed, const LayoutOutcome* architect) {
   return {.note = start.note,
           .edge_length = start.edge_length,
+          .flattening = start.remesh.flattening,
+          .symmetry_order = start.remesh.symmetry_order,
+          .mirror_symmetric = start.remesh.mirror_symmetric,
           .direction_deg = start.remesh.direction_deg,
           .offset = start.remesh.offset,
           .estimated_classes = start.remesh.estimated_classes,

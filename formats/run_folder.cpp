@@ -166,6 +166,9 @@ void visit_outcome_fields(Outcome& o, Visit&& visit) {
 template <class Record, class Visit>  // Record: LayoutRecord or const LayoutRecord
 void visit_record_fields(Record& r, Visit&& visit) {
   visit("edge_length", r.edge_length);
+  visit("flattening", r.flattening);
+  visit("symmetry_order", r.symmetry_order);
+  visit("mirror_symmetric", r.mirror_symmetric);
   visit("direction_deg", r.direction_deg);
   visit("offset", r.offset);
   visit("estimated_classes", r.estimated_classes);
@@ -195,6 +198,7 @@ struct LayoutFieldReader {
   void operator()(const char* key, int& value) const { value = reader.int_value(object, key, where); }
   void operator()(const char* key, double& value) const { value = reader.real(object, key, where); }
   void operator()(const char* key, bool& value) const { value = reader.flag(object, key, where); }
+  void operator()(const char* key, std::string& value) const { value = reader.text(object, key, where); }
   void operator()(const char* key, std::array<double, 2>& value) const {
     const Json& pair = reader.at(object, key, where);
     if (!pair.is_array() || pair.size() != 2) reader.fail("'" + where + key + "' is not a pair of numbers");

@@ -369,8 +369,9 @@ TEST(RunFolder, a_remeshed_run_s_layout_record_is_said_first_and_reads_back_fiel
   EXPECT_EQ(json.begin().key(), "layout");
   std::vector<std::string> keys;
   for (const auto& [key, value] : json["layout"].items()) keys.push_back(key);
-  EXPECT_EQ(keys, (std::vector<std::string>{"note", "kind", "edge_length", "direction_deg", "offset", "estimated_classes",
-                                            "flattening_area_ratio", "remesh_seconds", "remeshed", "architect"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"note", "kind", "edge_length", "flattening", "symmetry_order", "mirror_symmetric",
+                                            "direction_deg", "offset", "estimated_classes", "flattening_area_ratio",
+                                            "remesh_seconds", "remeshed", "architect"}));
   EXPECT_EQ(json["layout"]["kind"], "remeshed");
   EXPECT_EQ(json["layout"]["remeshed"]["layout_surface_dev_max"], run.info.layout->remeshed.quality.surface_dev_max);
 
@@ -380,6 +381,9 @@ TEST(RunFolder, a_remeshed_run_s_layout_record_is_said_first_and_reads_back_fiel
   const LayoutRecord& b = *run.info.layout;
   EXPECT_EQ(a.note, b.note);
   EXPECT_EQ(a.edge_length, b.edge_length);
+  EXPECT_EQ(a.flattening, b.flattening);
+  EXPECT_EQ(a.symmetry_order, b.symmetry_order);
+  EXPECT_EQ(a.mirror_symmetric, b.mirror_symmetric);
   EXPECT_EQ(a.direction_deg, b.direction_deg);
   EXPECT_EQ(a.offset, b.offset);
   EXPECT_EQ(a.estimated_classes, b.estimated_classes);

@@ -149,6 +149,9 @@ Package vault_package(const VaultPackageOptions& o) {
 LayoutRecord remeshed_layout_record(int panels, bool compared) {
   LayoutRecord record{.note = "layout: remeshed at 1.2 m from tests/data/vault.obj",
                       .edge_length = 1.2,
+                      .flattening = "as-rigid-as-possible (ARAP)",
+                      .symmetry_order = 8,
+                      .mirror_symmetric = true,
                       .direction_deg = 50.0,
                       .offset = 0.25,
                       .estimated_classes = 11,
