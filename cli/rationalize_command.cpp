@@ -151,10 +151,10 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
     const double bound = surface_bounds.front().absolute(bounding_box_diagonal(input.mesh));
     const double sag = remeshed->remesh.quality.surface_dev_max;
     if (bound > 0.0 && sag > bound) {
-      char line[256];
+      char line[320];
       std::snprintf(line, sizeof line,
-                    ": the remeshed panels alone lie up to %.4g from the design, beyond the surface tolerance %.4g: "
-                    "the run cannot meet it; give a smaller --remesh edge",
+                    ": the remeshed panels' faces lie up to %.4g from the design between their corners, more than the "
+                    "surface tolerance %.4g (which bounds nodes and panel corners); a smaller --remesh edge follows the design closer",
                     sag, bound);
       report(o.common, "warning: " + o.input + line);
     }

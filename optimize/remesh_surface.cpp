@@ -31,6 +31,11 @@ constexpr double default_estimate_share = 0.0005;
 constexpr double symmetry_tolerance_share = 1e-5;
 constexpr double cut_weld_share = 1e-9;
 constexpr int max_symmetry_order = 16;  // a dome turns by any angle: 16 wedges of 22.5°
+// Estimates of turned and whole layouts against the loop's classes at 3 mm / 50 mm: Xochimilco 48
+// against 521 (45 classes against ε missed), the dome 48 against 52 (32 against 35), Neumünster's
+// half-turn 93 against 96 (53 against 37): the cuts' strips cost more than the estimate sees, so
+// the turned layout must be estimated 5 % lower to be kept. Three points: a rule of thumb.
+constexpr double turned_layout_margin = 0.95;
 
 // The estimate's grid, in ε: the loop moves vertices within the surface band, so shapes a few ε
 // apart end in one class. Over the membrane's lattice directions the count on a grid of 4 ε
@@ -306,25 +311,26 @@ RemeshResult remesh_surface(const Mesh& design, const Topology& topology, const 
   require_one_component(design, topology);
   const double cell = estimate_cell_share *
                       (options.estimate_tolerance > 0.0 ? options.estimate_tolerance : default_estimate_share * bounding_box_diagonal(design));
-  RemeshResult result;
-  bool symmetric = false;
+  RemeshResult result = best_lattice(design, topology, options, cell, {});
   if (options.use_symmetry) {
     const internal::RotationalSymmetry symmetry = internal::find_rotational_symmetry(
         design, topology, symmetry_tolerance_share * bounding_box_diagonal(design), max_symmetry_order);
     if (symmetry.order >= 2) {
+      // A wedge's cuts add strips of their own: the turned layout is kept only when its estimate
+      // (over the whole design, where the copies count once) is clearly lower than the whole
+      // layout's (turned_layout_margin).
       try {
-        result = remesh_by_symmetry(design, topology, symmetry, options, cell);
-        symmetric = true;
+        RemeshResult turned = remesh_by_symmetry(design, topology, symmetry, options, cell);
+        turned.estimated_classes = internal::distinct_shape_count(turned.mesh, cell);
+        if (turned.estimated_classes < turned_layout_margin * result.estimated_classes) {
+          turned.candidates.insert(turned.candidates.end(), result.candidates.begin(), result.candidates.end());
+          result = std::move(turned);
+        }
       } catch (const InvalidInput& why) {
         result.warnings.push_back(std::string("the design's ") + std::to_string(symmetry.order) +
                                   "-fold symmetry could not be used (" + why.what() + "): laid out whole");
       }
     }
-  }
-  if (!symmetric) {
-    std::vector<std::string> warnings = std::move(result.warnings);
-    result = best_lattice(design, topology, options, cell, {});
-    result.warnings.insert(result.warnings.begin(), warnings.begin(), warnings.end());
   }
   const Topology layout_topology = build_topology(result.mesh);
   result.quality = layout_quality(result.mesh, layout_topology, design, topology, &result.is_strip_face);

@@ -187,7 +187,7 @@ TEST(RemeshSurface, the_layout_is_the_same_bytes_on_every_rerun_and_thread_count
 
 TEST(RemeshSurface, a_given_direction_is_the_only_one_tried) {
   const Mesh plane = testing::square_grid(10, 6, 1.0);
-  const RemeshResult r = remesh_surface(plane, build_topology(plane), {.edge_length = 0.8, .direction_deg = 25.0, .offsets = 2});
+  const RemeshResult r = remesh_surface(plane, build_topology(plane), {.edge_length = 0.8, .direction_deg = 25.0, .offsets = 2, .use_symmetry = false});
   ASSERT_EQ(r.candidates.size(), 2u);  // a plane's flattening is exact: no other is tried
   for (const LayoutCandidate& c : r.candidates) EXPECT_EQ(c.direction_deg, 25.0);
   EXPECT_EQ(r.direction_deg, 25.0);
