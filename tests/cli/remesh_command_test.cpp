@@ -42,6 +42,18 @@ TEST(RemeshCommand, writes_a_layout_whose_first_line_says_it_is_remeshed) {
   EXPECT_FALSE(j["flattening"]["method"].get<std::string>().empty());
 }
 
+TEST(RemeshCommand, the_layout_is_the_same_bytes_on_a_rerun_and_on_one_thread) {
+  const fs::path dir = testing::fresh_temp_dir("remesh_command_determinism");
+  const fs::path input = membrane_obj(dir);
+  for (const char* run : {"a", "b"}) {
+    const std::string threads = std::string(run) == "a" ? "" : " --threads 1";
+    const testing::CommandResult r = testing::run_tessella("remesh " + testing::quoted(input) + threads + " --quiet -o " +
+                                                           testing::quoted(dir / (std::string(run) + ".obj")));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  EXPECT_EQ(testing::read_file(dir / "a.obj"), testing::read_file(dir / "b.obj"));
+}
+
 TEST(RemeshCommand, an_edge_larger_than_the_shape_or_beyond_max_faces_is_refused_with_nothing_written) {
   const fs::path dir = testing::fresh_temp_dir("remesh_command_refusals");
   const fs::path input = membrane_obj(dir);
