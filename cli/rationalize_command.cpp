@@ -100,36 +100,6 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
   add_common_options(command, o.common);
 }
 
-// Every vertex and placed panel corner of a run: what the surface tolerance bounds.
-Eigen::MatrixX3d bounded_points(const Panelization& p) {
-  Eigen::MatrixX3d points(p.surface.V.rows() + 3 * p.panel_corners.rows(), 3);
-  points.topRows(p.surface.V.rows()) = p.surface.V;
-  for (int f = 0; f < p.panel_corners.rows(); ++f)
-    for (int k = 0; k < 3; ++k) points.row(p.surface.V.rows() + 3 * f + k) = p.panel_corners.block<1, 3>(f, 3 * k);
-  return points;
-}
-
-// A remeshed run's surface figures are measured against the design, not the layout; with
-// compare_layouts the architect's layout is rationalized at the same tolerances for the side by side.
-LayoutRecord compare_with_architect(const RationalizeCommandOptions& o, const LoadedInput& input, const RemeshedStart& remeshed,
-                                   const Tolerance& surface_bound, RationalizeResult& result) {
-  result.surface_dev_max = max_distance_to_surface(bounded_points(result.panels), input.mesh, input.topology);
-  result.layout_note = remeshed.note;
-  const double bound = surface_bound.absolute(bounding_box_diagonal(input.mesh));
-  if (bound > 0.0 && result.surface_dev_max > bound) result.met_surface_tolerance = result.met_tolerance = false;
-  result.surface_tolerance_absolute = bound;  // the user's bound, against the design (the loop may have had it less the layout's sag)
-  const LayoutOutcome outcome = layout_outcome(remeshed.remesh.quality, result, result.surface_dev_max, remeshed.remesh.seconds);
-  if (!o.compare_layouts) return layout_record(remeshed, outcome, nullptr);
-  report(o.common, "rationalizing the architect's layout at the same tolerances, for the side by side (--no-compare skips it)");
-  RationalizeOptions architect_options = rationalize_options(o, parse_tolerance_option("--tolerance", o.tolerance, input.units),
-                                                             static_cast<int>(input.mesh.F.rows()), o.input);
-  architect_options.surface_tolerance = surface_bound;
-  const RationalizeResult architect = rationalize(input.mesh, input.topology, architect_options);
-  const LayoutOutcome architect_outcome = layout_outcome(remeshed.input_quality, architect, architect.surface_dev_max, 0.0);
-  report(o.common, "architect's layout: " + rationalize_summary_line(architect, "(compared, not written)"));
-  return layout_record(remeshed, outcome, &architect_outcome);
-}
-
 RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   check_output_folder(o.output);
   check_output_keeps_input(o.output, o.input);
@@ -202,18 +172,13 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   for (const std::string& warning : result.warnings) report(o.common, "warning: " + o.input + ": " + warning);
   std::optional<LayoutRecord> layout_kept;
   if (remeshed) {
-    const double bound = surface_bounds.front().absolute(bounding_box_diagonal(input.mesh));
-    const double sag = remeshed->remesh.quality.surface_dev_max;
-    // The loop holds the surface within the bound of the layout; the design is up to the layout's
-    // sag further. A result that strays past the bound of the design is run again with the bound
-    // less the sag, which keeps it within the bound of the design whenever the loop meets it.
-    if (bound > 0.0 && sag < bound &&
-        max_distance_to_surface(bounded_points(result.panels), input.mesh, input.topology) > bound) {
-      report(o.common, "the result left the surface tolerance of the design; rationalizing again within it less the layout's sag");
-      options.surface_tolerance = Tolerance{bound - sag, false};
-      result = rationalize(start, layout_topology, options);
-    }
-    layout_kept = compare_with_architect(o, input, *remeshed, surface_bounds.front(), result);
+    RationalizeOptions layout_options = options;
+    layout_options.surface_tolerance = surface_bounds.front();
+    const RationalizeOptions architect_options =
+        rationalize_options(o, tolerance, static_cast<int>(input.mesh.F.rows()), o.input);
+    const CommonOptions& common = o.common;
+    layout_kept = finish_remeshed_run(input, *remeshed, layout_options, architect_options, surface_bounds.front(),
+                                      o.compare_layouts, result, [&common](const std::string& line) { report(common, line); });
   }
 
   RunInfo info = rationalize_run_info(make_run_info(input, rationalize_options_json(o, o.common.units), tolerance),

@@ -8,6 +8,7 @@
 #include "core/validate_mesh.h"
 #include "formats/rationalize_settings.h"
 #include "formats/remesh_settings.h"
+#include "formats/remeshed_run.h"
 #include "optimize/remesh_surface.h"
 #include "optimize/cluster_triangles.h"
 #include "optimize/fair_skew.h"
@@ -78,8 +79,10 @@ std::unique_ptr<RationalizeRun> rationalize_binding(
     const std::optional<std::string>& surface_tolerance, int types, const std::optional<int>& max_types,
     const std::string& mode, bool min_types, bool merge_types, bool design_classes, double merge_budget, bool allow_mirror,
     double custom_share, double fairness, double alpha, double beta, int max_iterations, int stall_iterations,
-    const std::string& weights, double crease_angle, bool accelerate, bool fair, const std::optional<std::string>& units,
+    const std::string& weights, double crease_angle, bool accelerate, bool fair, const std::optional<std::string>& remesh,
+    const std::optional<double>& remesh_direction_deg, bool compare_layouts, const std::optional<std::string>& units,
     int threads, const py::object& on_iteration) {
+  if (remesh && fair) throw py::value_error("remesh and fair: a remeshed layout is regular already; give one of them");
   if (mode != "incremental" && mode != "fixed")
     throw py::value_error("mode '" + mode + "' must be incremental or fixed");
   if (weights != "uniform" && weights != "cotangent")
@@ -123,11 +126,21 @@ std::unique_ptr<RationalizeRun> rationalize_binding(
   settings.crease_angle = crease_angle;
   settings.accel = accelerate;
   settings.fair = fair;
+  settings.remesh = remesh.value_or("");
+  settings.remesh_direction = remesh_direction_deg;
+  settings.compare_layouts = compare_layouts;
   const Tolerance tolerance = parse_tolerance_option("--tolerance", settings.tolerance, input.units);
   const Tolerance surface_bound = parse_surface_tolerances(settings.surface_tolerance, input.units).front();
   const Topology topology = topology_of(input);
-  RationalizeOptions options =
-      rationalize_options(settings, tolerance, static_cast<int>(input.mesh.F.rows()), input_label(input));
+  // As `tessella rationalize --remesh` (cli/rationalize_command.cpp): the loop runs on a new layout.
+  std::optional<RemeshedStart> remeshed;
+  if (remesh) {
+    remeshed = remesh_for_run(input, settings, input.units, tolerance, 5'000'000);
+    remeshed->note = remeshed_layout_note(remeshed->edge_length, input.units, input_label(input));
+  }
+  const Mesh& layout = remeshed ? remeshed->layout : input.mesh;
+  const Topology& layout_topology = remeshed ? remeshed->topology : topology;
+  RationalizeOptions options = rationalize_options(settings, tolerance, static_cast<int>(layout.F.rows()), input_label(input));
   options.surface_tolerance = surface_bound;
 
   ProgressBridge bridge;
@@ -140,16 +153,26 @@ std::unique_ptr<RationalizeRun> rationalize_binding(
     ThreadLimit limit(threads);
     // As `tessella rationalize --fair` (cli/rationalize_command.cpp): fair on the surface, then
     // rationalize the faired start against the input's own topology.
-    const Mesh start = fair ? fair_skew(input.mesh, topology, {.on_surface = true}).surface : input.mesh;
-    run->result = rationalize(start, topology, options);
+    const Mesh start = fair ? fair_skew(input.mesh, topology, {.on_surface = true}).surface : layout;
+    run->result = rationalize(start, layout_topology, options);
   }
   if (bridge.error) throw *bridge.error;
+  std::optional<LayoutRecord> layout_record;
+  if (remeshed) {
+    const RationalizeOptions architect_options =
+        rationalize_options(settings, tolerance, static_cast<int>(input.mesh.F.rows()), input_label(input));
+    py::gil_scoped_release release;
+    ThreadLimit limit(threads);
+    layout_record = finish_remeshed_run(input, *remeshed, options, architect_options, surface_bound, compare_layouts,
+                                        run->result, {});
+  }
   run->run = std::make_shared<RunFolder>();
   run->run->info = rationalize_run_info(
       input_run_info(input, rationalize_options_json(settings, unit_name(input.units)), tolerance), run->result,
       surface_bound);
-  run->joints = joint_deviations(run->result.panels, topology);
-  run->edges = topology.edges;
+  run->run->info.layout = std::move(layout_record);
+  run->joints = joint_deviations(run->result.panels, layout_topology);
+  run->edges = layout_topology.edges;
   run->run->panelization = std::move(run->result.panels);
   return run;
 }
@@ -497,7 +520,8 @@ static void bind_rationalize(py::module_& m) {
         py::arg("merge_types") = true, py::arg("design_classes") = true, py::arg("merge_budget") = 1.0, py::arg("allow_mirror") = true,
         py::arg("custom_share") = 0.0, py::arg("fairness") = 0.1, py::arg("alpha") = 0.001, py::arg("beta") = 0.01,
         py::arg("max_iterations") = 10000, py::arg("stall_iterations") = 6, py::arg("weights") = "uniform",
-        py::arg("crease_angle") = 30.0, py::arg("accelerate") = false, py::arg("fair") = false, py::arg("units") = py::none(), py::arg("threads") = 0,
+        py::arg("crease_angle") = 30.0, py::arg("accelerate") = false, py::arg("fair") = false, py::arg("remesh") = py::none(),
+        py::arg("remesh_direction_deg") = py::none(), py::arg("compare_layouts") = true, py::arg("units") = py::none(), py::arg("threads") = 0,
         py::arg("on_iteration") = py::none(),
         "Few congruent panel types within ε on every joint (`tessella rationalize`, same defaults). mesh: a Mesh, "
         "or V (n, 3) with F (m, 3). tolerance: ε on every joint, \"3mm\" (absolute, converted to the model units) "
@@ -506,6 +530,9 @@ static void bind_rationalize(py::module_& m) {
         "edges where the surface folds by more are creases, held like the boundary (180: none). design_classes: "
         "when the input's own triangles repeat (symmetry, repeated bays), start from the classes the unmoved input "
         "needs and merge from there (False: always grow from one class). max_types None: a quarter of the panels, at least 64. "
+        "remesh: rationalize a new layout of the surface built for repetition, at this edge (\"1.5m\", \"2%\", \"mean\"; "
+        "`tessella rationalize --remesh`), its surface deviation measured against the design, and with compare_layouts "
+        "the architect's layout rationalized too for the side by side (result.run's layout record). "
         "units: the model units (None: the Mesh's, or m). on_iteration(stats) is called once per iteration with "
         "the GIL held; raising KeyboardInterrupt in it (or pressing Ctrl-C) stops the run with the best iterate "
         "(result.stopped), any other exception stops it and propagates. The GIL is released while computing. "

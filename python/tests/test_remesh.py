@@ -33,3 +33,19 @@ def test_remesh_is_deterministic_and_takes_a_direction(membrane):
 def test_remesh_refuses_an_edge_larger_than_the_shape(membrane):
     with pytest.raises(ValueError, match="larger than the shape"):
         tessella.remesh(membrane, edge="40m")
+
+
+def test_rationalize_with_remesh_runs_on_the_layout_and_records_both(membrane, tmp_path):
+    r = tessella.rationalize(membrane, remesh="1m", tolerance="6mm")
+    layout = tessella.remesh(membrane, edge="1m", tolerance="6mm")
+    assert len(r.F) == len(layout.F)  # the panels are the layout's, not the architect's 1,280
+    assert len(membrane.F) == 1280
+    tessella.write_run_folder(r, str(tmp_path / "run"))
+    import json
+    record = json.loads((tmp_path / "run" / "rationalization.json").read_text())
+    assert next(iter(record)) == "layout"
+    assert record["layout"]["note"].startswith("layout: remeshed at 1 m from ")
+    assert record["layout"]["architect"]["faces"] == 1280
+    assert record["layout"]["remeshed"]["types"] == len(record["types"])
+    if r.met_tolerance:
+        assert record["layout"]["remeshed"]["surface_dev_max"] <= 0.05
