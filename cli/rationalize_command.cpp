@@ -85,10 +85,12 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
       ->capture_default_str();
   command.add_option("--remesh", o.remesh,
                      "rationalize a new layout of the surface built for repetition, at this edge (1.5m, 2%, mean: the input's mean edge)");
-  static double parsed_direction = 0.0;  // the value is taken from the text by each(), after the range check
-  add_number_option(command, "--remesh-direction", parsed_direction, "with --remesh: the lattice direction in degrees (default: searched)",
+  // The optional is set from the option's text once it passed the range check; the double CLI11
+  // binds to lives as long as the callback that owns it.
+  auto direction = std::make_shared<double>(0.0);
+  add_number_option(command, "--remesh-direction", *direction, "with --remesh: the lattice direction in degrees (default: searched)",
                     {.min = -360.0, .max = 360.0})
-      ->each([&o](const std::string& text) { o.remesh_direction = std::strtod(text.c_str(), nullptr); });
+      ->each([&o, direction](const std::string& text) { o.remesh_direction = std::strtod(text.c_str(), nullptr); });
   command.add_flag("!--no-compare", o.compare_layouts,
                    "with --remesh: skip rationalizing the architect's layout for the side by side");
   command.add_option("--crease-angle", o.crease_angle,

@@ -83,12 +83,14 @@ LayoutRecord finish_remeshed_run(const LoadedInput& input, const RemeshedStart& 
   // The loop holds the surface within the bound of the layout; the design is up to the layout's
   // sag further. A result that strays past the bound of the design is run again with the bound
   // less the sag, which keeps it within the bound of the design whenever the loop meets it.
-  if (bound > 0.0 && sag < bound && max_distance_to_surface(bounded_points(result.panels), input.mesh, input.topology) > bound) {
+  double to_design = max_distance_to_surface(bounded_points(result.panels), input.mesh, input.topology);
+  if (bound > 0.0 && sag < bound && to_design > bound) {
     say("the result left the surface tolerance of the design; rationalizing again within it less the layout's sag");
     layout_options.surface_tolerance = Tolerance{bound - sag, false};
     result = rationalize(start.layout, start.topology, layout_options);
+    to_design = max_distance_to_surface(bounded_points(result.panels), input.mesh, input.topology);
   }
-  result.surface_dev_max = max_distance_to_surface(bounded_points(result.panels), input.mesh, input.topology);
+  result.surface_dev_max = to_design;
   result.layout_note = start.note;
   if (bound > 0.0 && result.surface_dev_max > bound) result.met_surface_tolerance = result.met_tolerance = false;
   result.surface_tolerance_absolute = bound;  // the user's bound, against the design (the loop may have had it less the sag)

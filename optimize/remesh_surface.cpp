@@ -267,8 +267,7 @@ RemeshResult remesh_by_symmetry(const Mesh& design, const Topology& topology, co
   const double tolerance = symmetry_tolerance_share * diagonal;
   const Eigen::Vector3d half = internal::turn_about(symmetry.axis, M_PI / symmetry.order) * start;
   const Eigen::Vector3d far_normal = symmetry.axis.cross(half).normalized();
-  const bool mirrored = options.use_symmetry && internal::is_mirror_plane(design, topology, symmetry.centre,
-                                                                          symmetry.axis.cross(start), tolerance) &&
+  const bool mirrored = internal::is_mirror_plane(design, topology, symmetry.centre, symmetry.axis.cross(start), tolerance) &&
                         internal::is_mirror_plane(design, topology, symmetry.centre, far_normal, tolerance);
   internal::RotationalSymmetry piece = symmetry;
   if (mirrored) piece.order *= 2;  // the half-wedge between two mirror planes

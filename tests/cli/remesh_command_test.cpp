@@ -54,6 +54,19 @@ TEST(RemeshCommand, the_layout_is_the_same_bytes_on_a_rerun_and_on_one_thread) {
   EXPECT_EQ(testing::read_file(dir / "a.obj"), testing::read_file(dir / "b.obj"));
 }
 
+TEST(RemeshCommand, a_remeshed_run_lays_its_lattice_in_the_direction_given) {
+  const fs::path dir = testing::fresh_temp_dir("remesh_command_direction");
+  const fs::path input = membrane_obj(dir);
+  const testing::CommandResult r =
+      testing::run_tessella("rationalize " + testing::quoted(input) + " --remesh 1.2m --remesh-direction 10 --no-compare" +
+                            " --tolerance 6mm --quiet -o " + testing::quoted(dir / "run"));
+  ASSERT_LE(r.exit_code, 1) << r.err;
+  std::ifstream file(dir / "run" / "rationalization.json");
+  const nlohmann::json j = nlohmann::json::parse(file);
+  EXPECT_EQ(j["layout"]["direction_deg"], 10.0);
+  EXPECT_TRUE(j["layout"]["architect"].is_null());
+}
+
 TEST(RemeshCommand, an_edge_larger_than_the_shape_or_beyond_max_faces_is_refused_with_nothing_written) {
   const fs::path dir = testing::fresh_temp_dir("remesh_command_refusals");
   const fs::path input = membrane_obj(dir);
