@@ -64,7 +64,8 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATHS /usr/include/suitesparse REQUIRED)
 
 set(TESSELLA_VERSION ${PROJECT_VERSION})
 
-# One library per folder; arrows only downstream: core <- optimize <- fabricate <- formats <- cli.
+# One library per folder; arrows only downstream:
+# core <- optimize <- fabricate <- formats <- package <- cli, python; io (below formats) <- core.
 # A folder whose sources are still being written gets an empty translation unit so the tree configures.
 file(WRITE ${CMAKE_BINARY_DIR}/empty.cpp "")
 function(tessella_library name)
@@ -93,18 +94,31 @@ file(GLOB fabricate_sources CONFIGURE_DEPENDS fabricate/*.cpp fabricate/internal
 tessella_library(tessella_fabricate ${fabricate_sources})
 target_link_libraries(tessella_fabricate PUBLIC tessella_optimize PRIVATE TBB::tbb)
 
+# io/: file I/O below every codec (atomic output and staging, checksums, CSV and number text, dates).
+file(GLOB io_sources CONFIGURE_DEPENDS io/*.cpp)
+tessella_library(tessella_io ${io_sources})
+target_link_libraries(tessella_io PUBLIC tessella_core PRIVATE OpenSSL::Crypto)
+
+# formats/: codecs of external file formats only (meshes, glb, IFC, xlsx, PDF, DXF/SVG, HTML).
 file(GLOB formats_sources CONFIGURE_DEPENDS formats/*.cpp formats/internal/*.cpp)
 tessella_library(tessella_formats ${formats_sources})
 target_compile_definitions(tessella_formats PRIVATE
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
-target_link_libraries(tessella_formats PUBLIC tessella_fabricate
+target_link_libraries(tessella_formats PUBLIC tessella_fabricate tessella_io
   PRIVATE OpenMeshCore TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
-          PkgConfig::XLSXWRITER PkgConfig::DXFLIB PkgConfig::CAIRO OpenSSL::Crypto TBB::tbb)
+          PkgConfig::XLSXWRITER PkgConfig::DXFLIB PkgConfig::CAIRO TBB::tbb)
+
+# package/: tessella's own folders (run folder, package, manifest, records) and the compositions
+# the front ends call (load input, settings, run, make, write and audit a package).
+file(GLOB package_sources CONFIGURE_DEPENDS package/*.cpp package/internal/*.cpp)
+tessella_library(tessella_package ${package_sources})
+target_link_libraries(tessella_package PUBLIC tessella_formats
+  PRIVATE nlohmann_json::nlohmann_json TBB::tbb)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
 list(FILTER cli_sources EXCLUDE REGEX ".*/main\\.cpp$")
 tessella_library(tessella_cli ${cli_sources})
-target_link_libraries(tessella_cli PUBLIC tessella_formats tessella_examples
+target_link_libraries(tessella_cli PUBLIC tessella_package tessella_examples
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 add_executable(tessella cli/main.cpp)
 target_link_libraries(tessella PRIVATE tessella_cli CLI11::CLI11)

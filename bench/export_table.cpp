@@ -20,18 +20,18 @@
 #include <functional>
 #include <string>
 
-#include "formats/write_package.h"
+#include "package/write_package.h"
 #include "examples/membrane.h"
 #include "fabricate/build_package.h"
 #include "fabricate/cutting_plan.h"
-#include "formats/run_folder.h"
+#include "package/run_folder.h"
 #include "formats/write_assembly_glb.h"
 #include "formats/write_assembly_ifc.h"
 #include "formats/write_cutting_plans.h"
 #include "fabricate/key_plan.h"
 #include "formats/write_drawing_set_pdf.h"
 #include "formats/write_drawings.h"
-#include "formats/write_package_tables.h"
+#include "package/write_package_tables.h"
 #include "formats/write_report_html.h"
 #include "formats/write_schedule_xlsx.h"
 

@@ -54,7 +54,7 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
-#include "formats/write_package.h"
+#include "package/write_package.h"
 #include "fabricate/cutting_plan.h"
 #include "core/topology.h"
 #include "core/validate_mesh.h"
@@ -66,7 +66,7 @@
 #include "formats/write_cutting_plans.h"
 #include "formats/write_drawings.h"
 #include "formats/write_mesh.h"
-#include "formats/write_package_tables.h"
+#include "package/write_package_tables.h"
 #include "formats/write_report_html.h"
 #include "formats/write_schedule_xlsx.h"
 #include "optimize/cluster_triangles.h"

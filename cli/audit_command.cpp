@@ -8,8 +8,8 @@
 
 #include "cli/commands.h"
 #include "cli/repeat_share_text.h"
-#include "formats/audit_package.h"
-#include "formats/write_package_tables.h"
+#include "package/audit_package.h"
+#include "package/write_package_tables.h"
 
 namespace tessella {
 namespace {

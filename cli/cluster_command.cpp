@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "formats/write_run_output.h"
+#include "package/write_run_output.h"
 #include "core/errors.h"
 #include "core/weld_vertices.h"
 #include "optimize/place_panels.h"

@@ -17,7 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/errors.h"
-#include "formats/owned_output_folder.h"
+#include "package/owned_output_folder.h"
 
 namespace tessella {
 

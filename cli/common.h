@@ -5,7 +5,7 @@
 #include "core/mesh.h"
 #include "core/topology.h"
 #include "core/units.h"
-#include "formats/load_input.h"
+#include "package/load_input.h"
 #include "optimize/thread_limit.h"
 
 namespace CLI {

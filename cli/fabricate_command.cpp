@@ -11,11 +11,11 @@
 #include "cli/audit_lines.h"
 #include "cli/common.h"
 #include "cli/repeat_share_text.h"
-#include "formats/make_package.h"
+#include "package/make_package.h"
 #include "core/errors.h"
 #include "fabricate/cutting_plan.h"
-#include "formats/run_folder.h"
-#include "formats/write_package.h"
+#include "package/run_folder.h"
+#include "package/write_package.h"
 
 namespace tessella {
 namespace {

@@ -3,7 +3,7 @@
 
 #include "core/mesh.h"
 #include "fabricate/package.h"
-#include "formats/fabrication_settings.h"
+#include "package/fabrication_settings.h"
 
 namespace CLI {
 class App;
@@ -13,7 +13,7 @@ namespace tessella {
 
 /// `tessella fabricate RUN … -o PKG` (docs/design.md (first design §7)). Lengths as text with a unit ("12mm").
 /// Options shared with `tessella run` are added to a command by add_fabrication_flags.
-/// The settings live in the library (formats/fabrication_settings.h) so that the Python binding
+/// The settings live in the library (package/fabrication_settings.h) so that the Python binding
 /// builds and writes a package exactly as this command does.
 struct FabricateOptions : FabricationSettings {
   std::string run_folder;

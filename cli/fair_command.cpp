@@ -10,10 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "formats/rationalize_settings.h"
+#include "package/rationalize_settings.h"
 #include "core/errors.h"
-#include "formats/atomic_output.h"
-#include "formats/read_pin_file.h"
+#include "io/atomic_output.h"
+#include "package/read_pin_file.h"
 #include "formats/write_mesh.h"
 
 namespace tessella {

@@ -11,10 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "formats/remeshed_run.h"
+#include "package/remeshed_run.h"
 #include "optimize/layout_quality.h"
 #include "cli/repeat_share_text.h"
-#include "formats/write_run_output.h"
+#include "package/write_run_output.h"
 #include "core/errors.h"
 #include "fabricate/repeat_share.h"
 #include "optimize/fair_skew.h"

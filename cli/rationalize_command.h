@@ -3,13 +3,13 @@
 #include <string>
 
 #include "cli/common.h"
-#include "formats/rationalize_settings.h"
+#include "package/rationalize_settings.h"
 #include "optimize/rationalize.h"
 
 namespace tessella {
 
 /// `tessella rationalize INPUT --tolerance T … -o RUN` (docs/design.md (first design §7)).
-/// The settings live in the library (formats/rationalize_settings.h) so that the Python binding
+/// The settings live in the library (package/rationalize_settings.h) so that the Python binding
 /// composes a run exactly as this command does.
 struct RationalizeCommandOptions : RationalizeSettings {
   std::string input;

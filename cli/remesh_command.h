@@ -2,7 +2,7 @@
 #include <string>
 
 #include "cli/common.h"
-#include "formats/remesh_settings.h"
+#include "package/remesh_settings.h"
 #include "optimize/remesh_surface.h"
 
 namespace tessella {

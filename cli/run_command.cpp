@@ -14,8 +14,8 @@
 #include "cli/repeat_share_text.h"
 #include "core/errors.h"
 #include "examples/examples.h"
-#include "formats/atomic_output.h"
-#include "formats/staging_registry.h"
+#include "io/atomic_output.h"
+#include "io/staging_registry.h"
 #include "formats/write_mesh.h"
 
 namespace tessella {

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <thread>
 
-#include "formats/staging_registry.h"
+#include "io/staging_registry.h"
 
 namespace tessella {
 namespace {

@@ -14,7 +14,7 @@
 
 #include "core/errors.h"
 #include "core/triangulate_polygon.h"
-#include "formats/internal/mesh_file_text.h"
+#include "io/mesh_file_text.h"
 #include "formats/internal/polygon_soup.h"
 #include "formats/internal/read_gltf_mesh.h"
 

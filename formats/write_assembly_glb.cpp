@@ -17,7 +17,7 @@
 
 #include "core/errors.h"
 #include "core/units.h"
-#include "formats/atomic_output.h"
+#include "io/atomic_output.h"
 #include "formats/internal/export_colours.h"
 
 namespace tessella {

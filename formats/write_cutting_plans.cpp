@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "core/errors.h"
-#include "formats/atomic_output.h"
+#include "io/atomic_output.h"
 #include "formats/internal/draw_dxf.h"
 #include "formats/internal/draw_model.h"
 #include "formats/internal/draw_svg.h"

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "core/errors.h"
-#include "formats/atomic_output.h"
+#include "io/atomic_output.h"
 #include "formats/internal/draw_model.h"
 #include "formats/internal/pdf_pages.h"
 

@@ -6,7 +6,7 @@
 
 #include "core/errors.h"
 #include "fabricate/cutting_plan.h"
-#include "formats/atomic_output.h"
+#include "io/atomic_output.h"
 #include "formats/internal/draw_dxf.h"
 #include "formats/internal/draw_model.h"
 #include "formats/internal/draw_svg.h"

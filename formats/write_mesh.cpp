@@ -8,7 +8,7 @@
 #include <string>
 
 #include "core/errors.h"
-#include "formats/atomic_output.h"
+#include "io/atomic_output.h"
 
 namespace tessella {
 

@@ -13,7 +13,7 @@
 
 #include "core/errors.h"
 #include "core/units.h"
-#include "formats/atomic_output.h"
+#include "io/atomic_output.h"
 #include "formats/internal/export_colours.h"
 #include "formats/internal/number_text.h"
 #include "formats/internal/xml_text.h"

@@ -13,8 +13,8 @@
 
 #include "core/errors.h"
 #include "core/units.h"
-#include "formats/atomic_output.h"
-#include "formats/read_project_file.h"
+#include "io/atomic_output.h"
+#include "io/iso_date.h"
 #include "formats/internal/schedule_sheet_rows.h"
 
 namespace tessella {

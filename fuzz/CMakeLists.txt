@@ -21,7 +21,7 @@ set(fuzz_link_flags -fsanitize=fuzzer,address,undefined)
 
 add_library(tessella_fuzz_readers STATIC
   ${CMAKE_SOURCE_DIR}/formats/read_mesh.cpp
-  ${CMAKE_SOURCE_DIR}/formats/internal/mesh_file_text.cpp
+  ${CMAKE_SOURCE_DIR}/io/mesh_file_text.cpp
   ${CMAKE_SOURCE_DIR}/formats/internal/openmesh_soup.cpp
   ${CMAKE_SOURCE_DIR}/formats/internal/read_gltf_mesh.cpp
   ${CMAKE_SOURCE_DIR}/formats/internal/read_obj_soup.cpp
@@ -47,10 +47,10 @@ endforeach()
 # above (surface.obj). The write side of run_folder.cpp pulls in panel numbering and placement,
 # compiled here too so that the harness needs nothing from the main libraries.
 add_library(tessella_fuzz_run_folder STATIC
-  ${CMAKE_SOURCE_DIR}/formats/run_folder.cpp
-  ${CMAKE_SOURCE_DIR}/formats/internal/csv_table.cpp
-  ${CMAKE_SOURCE_DIR}/formats/atomic_output.cpp
-  ${CMAKE_SOURCE_DIR}/formats/staging_registry.cpp
+  ${CMAKE_SOURCE_DIR}/package/run_folder.cpp
+  ${CMAKE_SOURCE_DIR}/io/csv_table.cpp
+  ${CMAKE_SOURCE_DIR}/io/atomic_output.cpp
+  ${CMAKE_SOURCE_DIR}/io/staging_registry.cpp
   ${CMAKE_SOURCE_DIR}/formats/write_mesh.cpp
   ${CMAKE_SOURCE_DIR}/core/topology.cpp
   ${CMAKE_SOURCE_DIR}/core/units.cpp

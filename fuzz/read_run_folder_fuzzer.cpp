@@ -15,7 +15,7 @@
 #include <string_view>
 
 #include "core/errors.h"
-#include "formats/run_folder.h"
+#include "package/run_folder.h"
 
 namespace {
 

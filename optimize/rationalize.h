@@ -140,7 +140,7 @@ struct RationalizeResult {
   /// which one ended a run that did not meet ε.
   int max_types = 0, max_iterations = 0;
   std::vector<std::string> warnings;
-  /// Set by the front ends when the input was a new layout of the design (formats/remeshed_run.h):
+  /// Set by the front ends when the input was a new layout of the design (package/remeshed_run.h):
   /// "layout: remeshed at 1.5 m from INPUT", what their summaries say first. Empty otherwise.
   std::string layout_note;
 };

@@ -5,7 +5,7 @@ file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cp
 # NO_EXTRAS: no LTO (the libraries it links are plain objects; LTO only lengthened the link).
 pybind11_add_module(_tessella NO_EXTRAS ${binding_sources})
 target_include_directories(_tessella PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(_tessella PRIVATE tessella_formats tessella_examples TBB::tbb nlohmann_json::nlohmann_json)
+target_link_libraries(_tessella PRIVATE tessella_package tessella_examples TBB::tbb nlohmann_json::nlohmann_json)
 set(python_package_dir ${CMAKE_BINARY_DIR}/python/tessella)
 set_target_properties(_tessella PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${python_package_dir})
 

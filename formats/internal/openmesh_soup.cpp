@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "formats/internal/mesh_file_text.h"
+#include "io/mesh_file_text.h"
 #include "formats/internal/mesh_prescan.h"
 #include "formats/internal/polygon_soup.h"
 

@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "formats/internal/mesh_file_text.h"
+#include "io/mesh_file_text.h"
 
 namespace tessella::internal {
 

@@ -7,7 +7,7 @@
 #include <limits>
 #include <string>
 
-#include "formats/internal/mesh_file_text.h"
+#include "io/mesh_file_text.h"
 #include "formats/internal/polygon_soup.h"
 
 namespace tessella::internal {

@@ -4,7 +4,7 @@
 #include <limits>
 #include <string>
 
-#include "formats/internal/mesh_file_text.h"
+#include "io/mesh_file_text.h"
 #include "formats/internal/mesh_prescan.h"
 
 namespace tessella::internal {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "formats/internal/mesh_file_text.h"
+#include "io/mesh_file_text.h"
 #include "formats/internal/mesh_prescan.h"
 
 namespace tessella::internal {

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <string>
 
-#include "formats/internal/mesh_file_text.h"
+#include "io/mesh_file_text.h"
 #include "formats/internal/mesh_prescan.h"
 
 namespace tessella::internal {

@@ -16,10 +16,10 @@
 #include "core/topology.h"
 #include "core/units.h"
 #include "fabricate/package.h"
-#include "formats/fabrication_settings.h"
-#include "formats/load_input.h"
-#include "formats/run_folder.h"
-#include "formats/write_package.h"
+#include "package/fabrication_settings.h"
+#include "package/load_input.h"
+#include "package/run_folder.h"
+#include "package/write_package.h"
 #include "optimize/rationalize.h"
 #include "optimize/thread_limit.h"
 
@@ -27,7 +27,7 @@ namespace py = pybind11;
 
 namespace tessella::python {
 
-/// An input mesh as Python holds it: the CLI's loaded input (formats/load_input.h), with its
+/// An input mesh as Python holds it: the CLI's loaded input (package/load_input.h), with its
 /// topology and what reading found (welded vertices, open seams, warnings); path empty for arrays.
 using InputMesh = LoadedInput;
 

@@ -5,13 +5,13 @@
 #include "core/errors.h"
 #include "examples/examples.h"
 #include "core/weld_vertices.h"
-#include "formats/load_input.h"
+#include "package/load_input.h"
 #include "formats/write_mesh.h"
 
 namespace tessella::python {
 namespace {
 
-// The CLI's load_input (formats/load_input.h): the same reading, welding, validation and open-seam
+// The CLI's load_input (package/load_input.h): the same reading, welding, validation and open-seam
 // search, so that a run from Python records what `tessella rationalize` records.
 InputMesh read_input(const std::string& path, const std::string& units, bool triangulate, const std::string& weld,
                      double seam_gap_mm, long long max_faces) {

@@ -6,15 +6,15 @@
 #include "binding.h"
 #include "core/errors.h"
 #include "core/validate_mesh.h"
-#include "formats/rationalize_settings.h"
-#include "formats/remesh_settings.h"
-#include "formats/remeshed_run.h"
+#include "package/rationalize_settings.h"
+#include "package/remesh_settings.h"
+#include "package/remeshed_run.h"
 #include "optimize/remesh_surface.h"
 #include "optimize/cluster_triangles.h"
 #include "optimize/fair_skew.h"
 #include "optimize/place_panels.h"
 #include "core/weld_vertices.h"
-#include "formats/load_input.h"
+#include "package/load_input.h"
 
 namespace tessella::python {
 namespace {

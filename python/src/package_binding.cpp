@@ -8,13 +8,13 @@
 
 #include "binding.h"
 #include "core/errors.h"
-#include "formats/audit_package.h"
-#include "formats/fabrication_record.h"
-#include "formats/make_package.h"
-#include "formats/owned_output_folder.h"
-#include "formats/read_package.h"
-#include "formats/write_package.h"
-#include "formats/write_run_output.h"
+#include "package/audit_package.h"
+#include "package/fabrication_record.h"
+#include "package/make_package.h"
+#include "package/owned_output_folder.h"
+#include "package/read_package.h"
+#include "package/write_package.h"
+#include "package/write_run_output.h"
 
 namespace tessella::python {
 
@@ -147,7 +147,7 @@ struct TemporaryFolder {
   }
 };
 
-// `tessella audit` (formats/audit_package.h): the package rebuilt from a folder's run files and
+// `tessella audit` (package/audit_package.h): the package rebuilt from a folder's run files and
 // fabrication.json and every file compared. A Package in memory is written first, into a
 // temporary folder, exactly as write_package writes it.
 std::unique_ptr<PackageAudit> audit_binding(const py::handle& package_or_path,

@@ -1,4 +1,4 @@
-#include "formats/audit_package.h"
+#include "package/audit_package.h"
 
 #include <filesystem>
 #include <fstream>
@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "formats/run_folder.h"
+#include "package/run_folder.h"
 #include "tests/support/export_shapes.h"
 #include "tests/support/fab_shapes.h"
 #include "tests/support/paths.h"

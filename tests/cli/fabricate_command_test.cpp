@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
-#include "formats/run_folder.h"
+#include "package/run_folder.h"
 #include "tests/support/fab_shapes.h"
 #include "tests/support/paths.h"
 

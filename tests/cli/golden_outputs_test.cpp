@@ -18,7 +18,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "formats/file_sha256.h"
+#include "io/file_sha256.h"
 #include "tests/support/paths.h"
 
 namespace tessella {

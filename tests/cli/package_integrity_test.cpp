@@ -21,8 +21,8 @@
 #include "tests/support/spawn_tessella.h"
 #include <nlohmann/json.hpp>
 
-#include "formats/package_manifest.h"
-#include "formats/run_folder.h"
+#include "package/package_manifest.h"
+#include "package/run_folder.h"
 #include "tests/support/fab_shapes.h"
 #include "tests/support/folder_listing.h"
 #include "tests/support/paths.h"

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/topology.h"
-#include "formats/run_folder.h"
+#include "package/run_folder.h"
 #include "optimize/place_panels.h"
 #include "tests/support/export_readers.h"
 #include "tests/support/paths.h"

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "formats/run_folder.h"
+#include "package/run_folder.h"
 #include "tests/support/paths.h"
 
 namespace tessella {

@@ -1,0 +1,255 @@
+#include "io/atomic_output.h"
+
+#include <fcntl.h>  // AT_FDCWD
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <charconv>
+#include <cstdio>  // renameat2, RENAME_EXCHANGE (glibc 2.28, _GNU_SOURCE)
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <system_error>
+
+#include "core/errors.h"
+#include "io/staging_registry.h"
+
+namespace tessella {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void fail(const fs::path& path, const std::string& problem) {
+  throw IoError(path.string() + ": " + problem);
+}
+
+fs::path parent_of(const fs::path& path) {
+  const fs::path parent = path.parent_path();
+  return parent.empty() ? fs::path(".") : parent;
+}
+
+// The folder that will hold `path` must exist, be a folder and be writable by us.
+void check_parent(const fs::path& path) {
+  const fs::path parent = parent_of(path);
+  std::error_code error;
+  const fs::file_status status = fs::status(parent, error);
+  if (!fs::exists(status)) fail(path, "folder " + parent.string() + " does not exist");
+  if (!fs::is_directory(status)) fail(path, parent.string() + " is not a folder");
+  if (::access(parent.c_str(), W_OK | X_OK) != 0)
+    fail(path, "folder " + parent.string() + " is not writable (" + std::strerror(errno) + ")");
+}
+
+bool process_is_alive(long pid) {
+  if (pid <= 0) return false;
+  if (pid == ::getpid()) return true;
+  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
+// Removes `.NAME<marker>PID…` siblings of `path` left by processes that no longer run.
+void remove_stale(const fs::path& path, const std::string& marker) {
+  const std::string prefix = "." + path.filename().string() + marker;
+  std::error_code error;
+  for (fs::directory_iterator it(parent_of(path), error), end; !error && it != end;
+       it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    long pid = 0;
+    const auto [ptr, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), pid);
+    if (ec != std::errc() || ptr == rest.data()) continue;
+    if (*ptr != '\0' && *ptr != '-') continue;
+    if (process_is_alive(pid)) continue;
+    std::error_code ignored;
+    fs::remove_all(it->path(), ignored);
+  }
+}
+
+}  // namespace
+
+void remove_stale_staging(const fs::path& path) {
+  remove_stale(path, ".tmp-");
+  remove_stale(path, ".old-");
+}
+
+namespace {
+
+std::string temporary_name(const fs::path& path) {
+  static std::atomic<unsigned> counter{0};
+  return "." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+         std::to_string(counter++);
+}
+
+}  // namespace
+
+void write_file_atomically_by_name(const fs::path& path, const std::function<void(const fs::path&)>& write) {
+  if (path.filename().empty()) fail(path, "is not a file name");
+  check_parent(path);
+  std::error_code error;
+  if (fs::is_directory(path, error)) fail(path, "is a folder");
+  remove_stale(path, ".tmp-");
+  const fs::path temporary = parent_of(path) / temporary_name(path);
+  const StagingRegistration registration(temporary);
+  struct RemoveOnExit {
+    const fs::path& file;
+    bool armed = true;
+    ~RemoveOnExit() {
+      std::error_code ignored;
+      if (armed) fs::remove(file, ignored);
+    }
+  } cleanup{temporary};
+  write(temporary);
+  if (!fs::is_regular_file(temporary, error)) fail(path, "writing failed (no file was written)");
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    fail(path, std::string("cannot replace (") + std::strerror(errno) + ")");
+  cleanup.armed = false;
+}
+
+void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write,
+                           bool binary) {
+  write_file_atomically_by_name(path, [&](const fs::path& temporary) {
+    std::ofstream out(temporary, binary ? std::ios::out | std::ios::binary | std::ios::trunc
+                                        : std::ios::out | std::ios::trunc);
+    if (!out) fail(path, std::string("cannot write (") + std::strerror(errno) + ")");
+    write(out);
+    out.flush();
+    if (!out) fail(path, "writing failed (disk full?)");
+    out.close();
+    if (out.fail()) fail(path, "writing failed (disk full?)");
+  });
+}
+
+void write_file_atomically(const fs::path& path, const std::string& content) {
+  write_file_atomically(
+      path,
+      [&](std::ostream& out) {
+        out.write(content.data(), static_cast<std::streamsize>(content.size()));
+      },
+      true);
+}
+
+StagedFolder::StagedFolder(const fs::path& path) : path_(path) {
+  while (path_.has_filename() == false && path_.has_parent_path() && path_ != path_.root_path())
+    path_ = path_.parent_path();  // "out/" names the folder "out"
+  if (path_.filename().empty() || path_.filename() == "." || path_.filename() == "..")
+    fail(path, "is not a folder name that can be replaced");
+  std::error_code error;
+  const fs::file_status status = fs::symlink_status(path_, error);
+  if (fs::exists(status) && !fs::is_directory(fs::status(path_, error)))
+    fail(path_, "exists and is a file, not a folder");
+  check_parent(path_);
+  remove_stale_staging(path_);
+  staging_ =
+      parent_of(path_) / ("." + path_.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  registration_ = std::make_unique<StagingRegistration>(staging_);
+  fs::remove_all(staging_, error);
+  // The user's path is named, not the hidden staging one, which the user never asked for.
+  if (!fs::create_directory(staging_, error) || error)
+    fail(path_, "cannot create a folder in " + parent_of(path_).string() + " (" + error.message() + ")");
+}
+
+StagedFolder::~StagedFolder() {
+  if (committed_) return;
+  std::error_code ignored;
+  fs::remove_all(staging_, ignored);
+}
+
+void StagedFolder::commit() {
+  if (committed_) return;
+  std::error_code error;
+  const fs::path old =
+      parent_of(path_) / ("." + path_.filename().string() + ".old-" + std::to_string(::getpid()));
+  const StagingRegistration old_registration(old);
+  std::unique_lock<std::mutex> lock = staging_commit_lock();
+  const bool replacing = fs::exists(fs::symlink_status(path_, error));
+  if (replacing) {
+    if (!fs::is_directory(fs::status(path_, error)))
+      fail(path_, "exists and is a file, not a folder");
+    // One atomic exchange: the package path names the old folder, then the new one, and is never
+    // missing in between. The old folder ends up under the staging name (a killed process leaves
+    // it for remove_stale). Filesystems without RENAME_EXCHANGE get the two-rename path below.
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, path_.c_str(), RENAME_EXCHANGE) == 0) {
+      committed_ = true;
+      lock.unlock();
+      fs::remove_all(staging_, error);  // the old folder, still registered under the staging name
+      return;
+    }
+    if (errno != EINVAL && errno != ENOSYS && errno != EOPNOTSUPP)
+      fail(path_, std::string("cannot swap the new folder in (") + std::strerror(errno) + ")");
+  }
+  if (replacing) {
+    fs::remove_all(old, error);
+    if (std::rename(path_.c_str(), old.c_str()) != 0)
+      fail(path_, std::string("cannot move the old folder aside (") + std::strerror(errno) + ")");
+  }
+  if (std::rename(staging_.c_str(), path_.c_str()) != 0) {
+    const int saved = errno;
+    if (replacing) std::rename(old.c_str(), path_.c_str());  // put the old folder back
+    fail(path_, std::string("cannot move the new folder in (") + std::strerror(saved) + ")");
+  }
+  committed_ = true;
+  lock.unlock();
+  if (replacing) fs::remove_all(old, error);
+}
+
+StagedFiles::~StagedFiles() {
+  if (committed_) return;
+  std::error_code ignored;
+  for (const Entry& entry : entries_) fs::remove(entry.staged, ignored);
+}
+
+fs::path StagedFiles::stage(const fs::path& path) {
+  if (path.filename().empty()) fail(path, "is not a file name");
+  check_parent(path);
+  std::error_code error;
+  if (fs::is_directory(path, error)) fail(path, "is a folder");
+  remove_stale_staging(path);
+  const std::string tag = "-set" + std::to_string(entries_.size());
+  Entry entry;
+  entry.path = path;
+  entry.staged = parent_of(path) / (temporary_name(path) + tag + path.extension().string());
+  entry.backup = parent_of(path) / ("." + path.filename().string() + ".old-" + std::to_string(::getpid()) + tag);
+  entries_.push_back(entry);
+  registrations_.push_back(std::make_unique<StagingRegistration>(entry.staged));
+  registrations_.push_back(std::make_unique<StagingRegistration>(entry.backup));
+  // Made here, so that a folder we cannot write in is reported with the user's path, not with the
+  // hidden name a writer would fail on.
+  std::ofstream probe(entry.staged, std::ios::out | std::ios::trunc);
+  if (!probe) fail(path, "cannot write in " + parent_of(path).string() + " (" + std::strerror(errno) + ")");
+  return entry.staged;
+}
+
+void StagedFiles::commit() {
+  if (committed_) return;
+  std::error_code error;
+  for (const Entry& entry : entries_)
+    if (!fs::is_regular_file(entry.staged, error)) fail(entry.path, "was staged but not written");
+  // Keep a hard link to each file about to be replaced, so that a failed rename can put it back.
+  std::unique_lock<std::mutex> lock = staging_commit_lock();
+  std::vector<char> has_backup(entries_.size(), 0);
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    fs::remove(entries_[i].backup, error);
+    has_backup[i] = ::link(entries_[i].path.c_str(), entries_[i].backup.c_str()) == 0;
+  }
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    if (std::rename(entries_[i].staged.c_str(), entries_[i].path.c_str()) == 0) continue;
+    const int saved = errno;
+    for (std::size_t j = 0; j < i; ++j) {  // undo: the set stays as it was
+      if (has_backup[j])
+        std::rename(entries_[j].backup.c_str(), entries_[j].path.c_str());
+      else
+        fs::remove(entries_[j].path, error);
+    }
+    for (std::size_t j = 0; j < entries_.size(); ++j)
+      if (has_backup[j]) fs::remove(entries_[j].backup, error);
+    fail(entries_[i].path, std::string("cannot replace (") + std::strerror(saved) + ")");
+  }
+  committed_ = true;
+  lock.unlock();
+  for (std::size_t i = 0; i < entries_.size(); ++i)
+    if (has_backup[i]) fs::remove(entries_[i].backup, error);
+}
+
+}  // namespace tessella

@@ -1,0 +1,115 @@
+#include "package/rationalize_settings.h"
+
+#include <algorithm>
+
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+
+namespace tessella {
+
+Tolerance parse_surface_tolerance(const std::string& text, LengthUnit units) {
+  if (text == "none") return {0.0, false};
+  try {
+    return parse_tolerance(text, units);
+  } catch (const InvalidInput& error) {
+    throw InvalidInput("--surface-tolerance '" + text + "': " + error.what() + " (or give none)");
+  }
+}
+
+std::vector<Tolerance> parse_surface_tolerances(const std::string& text, LengthUnit units) {
+  std::vector<Tolerance> bounds;
+  size_t begin = 0;
+  while (begin <= text.size()) {
+    const size_t comma = std::min(text.find(',', begin), text.size());
+    const std::string item = text.substr(begin, comma - begin);
+    if (item == "none") {
+      bounds.push_back({0.0, false});
+    } else {
+      try {
+        bounds.push_back(parse_tolerance_option("--surface-tolerance", item, units));
+      } catch (const InvalidInput& error) {
+        throw InvalidInput(std::string(error.what()) + " (or give none)");
+      }
+    }
+    begin = comma + 1;
+  }
+  return bounds;
+}
+
+RationalizeOptions rationalize_options(const RationalizeSettings& s, const Tolerance& tolerance, int face_count,
+                                       const std::string& input) {
+  if (s.types > face_count)
+    throw InvalidInput(input + ": --types " + std::to_string(s.types) + " must not exceed the face count " +
+                       std::to_string(face_count));
+  if (s.mode == "incremental" && s.max_types > 0 && s.max_types < s.types)
+    throw InvalidInput("--max-types " + std::to_string(s.max_types) + " is below --types " + std::to_string(s.types));
+  RationalizeOptions r;
+  r.tolerance = tolerance;
+  r.mode = s.mode == "fixed" ? RationalizeMode::fixed : RationalizeMode::incremental;
+  r.types = s.types;
+  r.max_types = s.mode == "fixed" ? std::max(s.types, s.max_types) : s.max_types;
+  r.allow_mirror = !s.no_mirror;
+  r.fairness = s.fairness;
+  r.alpha = s.alpha;
+  r.beta = s.beta;
+  r.gradient_weights = s.weights == "cotangent" ? GradientWeights::cotangent : GradientWeights::uniform;
+  r.max_iterations = s.max_iterations;
+  r.stall_iterations = s.stall_iterations;
+  r.custom_share = s.custom_share;
+  r.minimize_types = s.min_types;
+  r.merge_types = !s.no_merge;
+  r.start_from_design_classes = !s.no_design_classes;
+  r.merge_budget = s.merge_budget;
+  r.accelerate = s.accel;
+  r.crease_angle_deg = s.crease_angle;
+  // A cap above the face count caps nothing; the default is above it for small meshes.
+  if (s.max_types == 0) r.max_types = std::max({64, face_count / 4, s.types});
+  r.max_types = std::min(r.max_types, face_count);
+  return r;
+}
+
+std::string rationalize_options_json(const RationalizeSettings& o, const std::string& units) {
+  nlohmann::ordered_json j = {{"command", "rationalize"}, {"tolerance", o.tolerance},   {"mode", o.mode},
+                              {"types", o.types},          {"max_types", o.max_types},   {"min_types", o.min_types},
+                              {"merge_types", !o.no_merge}, {"merge_budget", o.merge_budget},
+                              {"design_classes", !o.no_design_classes},
+                              {"allow_mirror", !o.no_mirror}, {"custom_share", o.custom_share},
+                              {"fairness", o.fairness},    {"alpha", o.alpha},           {"beta", o.beta},
+                              {"max_iterations", o.max_iterations}, {"stall_iterations", o.stall_iterations}, {"weights", o.weights}, {"fair", o.fair},
+                              {"surface_tolerance", o.surface_tolerance}, {"crease_angle_deg", o.crease_angle}, {"accelerate", o.accel},
+                              {"units", units}};
+  if (!o.remesh.empty()) {  // only then: the architect's runs keep their bytes
+    j["remesh"] = o.remesh;
+    j["remesh_direction_deg"] = o.remesh_direction ? nlohmann::ordered_json(*o.remesh_direction) : nlohmann::ordered_json(nullptr);
+  }
+  return j.dump();
+}
+
+RunInfo rationalize_run_info(RunInfo info, const RationalizeResult& result, const Tolerance& surface_tolerance,
+                             std::vector<SweepRecord> sweep) {
+  for (const IterationStats& s : result.history)
+    info.history.push_back({s.iteration, s.types, s.max_joint_dev, s.mean_joint_dev, s.energy, s.seconds});
+  info.met_tolerance = result.met_tolerance;
+  info.met_joint_tolerance = result.met_joint_tolerance;
+  info.met_surface_tolerance = result.met_surface_tolerance;
+  info.surface_tolerance = surface_tolerance;
+  info.iterations = result.iterations;
+  info.seconds_total = result.seconds_total;
+  info.result_iteration = result.result_iteration;
+  info.design_classes = result.design_classes;
+  info.start_classes = result.start_classes;
+  info.max_types = result.max_types;
+  info.max_iterations = result.max_iterations;
+  info.max_joint_dev = result.max_joint_dev;
+  info.mean_joint_dev = result.mean_joint_dev;
+  // With a skew-faired start the deviation is measured to it, projected onto the input (on_surface).
+  info.surface_dev_max = result.surface_dev_max;
+  info.surface_dev_mean = result.surface_dev_mean;
+  info.boundary_dev_max = result.boundary_dev_max;
+  info.vertex_surface_dev = result.vertex_surface_dev;
+  info.sweep = std::move(sweep);
+  return info;
+}
+
+}  // namespace tessella

@@ -1,0 +1,276 @@
+#include "io/csv_table.h"
+#include "io/mesh_file_text.h"
+#include "package/read_package.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+#include "fabricate/repeat_share.h"
+
+namespace tessella {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+using internal::CsvTable;
+
+CsvTable read_table(const fs::path& path) { return internal::read_csv_table(path); }
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ';'))
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+double json_real(const std::string& path, const Json& json, const std::string& group, const std::string& key) {
+  const Json* value = &json;
+  if (!group.empty()) {
+    if (!json.contains(group) || !json[group].is_object())
+      throw InvalidInput(path + ": missing '" + group + "'");
+    value = &json[group];
+  }
+  if (!value->contains(key) || !(*value)[key].is_number())
+    throw InvalidInput(path + ": missing or non-numeric '" + (group.empty() ? "" : group + ".") + key + "'");
+  return (*value)[key].get<double>();
+}
+
+AuditSummary read_audit(const fs::path& path, const Panelization& panels) {
+  if (!fs::is_regular_file(path)) throw InvalidInput(path.string() + ": missing");
+  const std::string name = path.string();
+  Json json;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(name + ": cannot open for reading");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw IoError(name + ": read error");
+  internal::check_utf8_text(name, bytes);
+  try {
+    json = Json::parse(bytes);
+  } catch (const Json::exception& error) {
+    // nlohmann quotes the token it stopped at, which may be a million digits long.
+    throw InvalidInput(name + ": not valid JSON: " + internal::one_line_excerpt(error.what()));
+  }
+  if (!json.is_object()) throw InvalidInput(name + ": not a JSON object");
+  AuditSummary a;
+  a.tolerance_absolute = json_real(name, json, "tolerance", "absolute");
+  a.tolerance_relative = json_real(name, json, "tolerance", "relative");
+  a.diagonal = a.tolerance_relative > 0 ? a.tolerance_absolute / a.tolerance_relative : 0.0;
+  a.panels = static_cast<int>(json_real(name, json, "counts", "panels"));
+  a.types = static_cast<int>(json_real(name, json, "counts", "types"));
+  a.joints = static_cast<int>(json_real(name, json, "counts", "joints"));
+  // Packages written before the repeat figures (issue 27) lack them: panels.csv gives them.
+  if (json["counts"].contains("types_repeated")) {
+    a.repeat.types_repeated = static_cast<int>(json_real(name, json, "counts", "types_repeated"));
+    a.repeat.unique_panels = static_cast<int>(json_real(name, json, "counts", "unique_panels"));
+    a.repeat.repeat_share = json_real(name, json, "counts", "repeat_share");
+  } else {
+    a.repeat = repeat_share(panels.type_of_face, static_cast<int>(panels.types.size()));
+  }
+  a.dev_max = json_real(name, json, "joint_dev", "max");
+  a.dev_mean = json_real(name, json, "joint_dev", "mean");
+  a.dev_rms = json_real(name, json, "joint_dev", "rms");
+  a.dev_p95 = json_real(name, json, "joint_dev", "p95");
+  a.max_opening = json_real(name, json, "gap", "max_opening");
+  a.max_overlap = json_real(name, json, "gap", "max_overlap");
+  a.max_slip = json_real(name, json, "slip", "max");
+  a.max_step = json_real(name, json, "step", "max");
+  a.corner_dev_max = json_real(name, json, "corner_dev", "max");
+  a.corner_dev_mean = json_real(name, json, "corner_dev", "mean");
+  a.corner_dev_rms = json_real(name, json, "corner_dev", "rms");
+  a.surface_dev_max = json_real(name, json, "surface_dev", "max");
+  a.surface_dev_mean = json_real(name, json, "surface_dev", "mean");
+  a.violations = static_cast<int>(json_real(name, json, "", "violations"));
+  // Packages written before the physical checks lack them: none stated.
+  if (json.contains("surface_tolerance") && json["surface_tolerance"].is_object()) {
+    const Json& t = json["surface_tolerance"];
+    if (t.contains("absolute") && t["absolute"].is_number()) a.surface_tolerance = t["absolute"].get<double>();
+    if (t.contains("pass") && t["pass"].is_boolean()) a.surface_pass = t["pass"].get<bool>();
+  }
+  if (json.contains("joint_width") && json["joint_width"].is_object()) {
+    a.joint_width = json_real(name, json, "joint_width", "nominal");
+    a.joint_min = json_real(name, json, "joint_width", "min");
+    a.joint_max = json_real(name, json, "joint_width", "max");
+    a.clashes = static_cast<int>(json_real(name, json, "joint_width", "clashes"));
+    a.out_of_range = static_cast<int>(json_real(name, json, "joint_width", "out_of_range"));
+  }
+  if (!json.contains("pass") || !json["pass"].is_boolean()) throw InvalidInput(name + ": missing 'pass'");
+  a.pass = json["pass"].get<bool>();
+  if (!json.contains("worst") || !json["worst"].is_array()) throw InvalidInput(name + ": missing 'worst'");
+  for (const Json& w : json["worst"]) {
+    if (!w.is_object() || !w.contains("joint_id") || !w.contains("panel_a") || !w.contains("panel_b") ||
+        !w["joint_id"].is_string() || !w["panel_a"].is_string() || !w["panel_b"].is_string())
+      throw InvalidInput(name + ": a 'worst' entry lacks joint_id, panel_a or panel_b");
+    a.worst.push_back({w["joint_id"].get<std::string>(), w["panel_a"].get<std::string>(),
+                       w["panel_b"].get<std::string>(), json_real(name, w, "", "dev")});
+  }
+  return a;
+}
+
+}  // namespace
+
+PackageFolder read_package(const std::string& folder) {
+  PackageFolder result;
+  RunFolder run = read_run_folder(folder);
+  result.run = std::move(run.info);
+  Package& package = result.package;
+  package.panelization = std::move(run.panelization);
+  package.history = result.run.history;
+  package.result_iteration = result.run.result_iteration;
+  package.design_classes = result.run.design_classes;
+  package.start_classes = result.run.start_classes;
+  package.max_types = result.run.max_types;
+  package.max_iterations = result.run.max_iterations;
+  package.job.input_path = result.run.input_path;
+  package.job.input_sha256 = result.run.input_sha256;
+  package.job.units = result.run.units;
+  const Panelization& p = package.panelization;
+  const Mesh& surface = p.surface;
+  const long face_count = surface.F.rows(), vertex_count = surface.V.rows();
+  const fs::path dir(folder);
+
+  const CsvTable types = read_table(dir / "types.csv");
+  package.types.resize(p.types.size());
+  for (size_t t = 0; t < types.rows.size(); ++t) {
+    PanelType& type = package.types[t];
+    type.id = types.text(t, "type_id");
+    type.shape = p.types[t];
+    type.count = static_cast<int>(types.integer(t, "count", 0, face_count));
+    type.front_count = static_cast<int>(types.integer(t, "front_count", 0, face_count));
+    type.back_count = static_cast<int>(types.integer(t, "back_count", 0, face_count));
+    type.area = types.real(t, "area");
+    for (int k = 0; k < 3; ++k) {
+      type.edge_lengths[k] = types.real(t, "l" + std::to_string(k));
+      type.angles_deg[k] = types.real(t, "a" + std::to_string(k));
+    }
+    type.template_deviation = types.real(t, "template_dev");
+  }
+
+  // panels.csv: read_run_folder checked faces, types and corners; here the package columns.
+  const CsvTable panels = read_table(dir / "panels.csv");
+  package.panels.resize(face_count);
+  std::map<std::string, int> panel_of_id;
+  std::vector<size_t> row_of_face(face_count);
+  for (size_t r = 0; r < panels.rows.size(); ++r) {
+    const int f = static_cast<int>(panels.integer(r, "face", 0, face_count - 1));
+    row_of_face[f] = r;
+    Panel& panel = package.panels[f];
+    panel.id = panels.text(r, "panel_id");
+    if (!panel_of_id.emplace(panel.id, f).second) panels.fail_at(r, "duplicate panel_id " + panel.id);
+    panel.face = f;
+    panel.type = p.type_of_face[f];
+    panel.is_back = p.is_back[f] != 0;
+    panel.corners = panel_corner_rows(p, f);
+    panel.zone = static_cast<int>(panels.integer(r, "zone", 0, face_count));
+    panel.sequence = static_cast<int>(panels.integer(r, "sequence", 1, face_count));
+    for (int i = 0; i < 3; ++i) {
+      panel.centroid[i] = panels.real(r, std::string("c") + "xyz"[i]);
+      panel.normal[i] = panels.real(r, std::string("n") + "xyz"[i]);
+      panel.translation[i] = panels.real(r, std::string("t") + "xyz"[i]);
+    }
+    for (int i = 0; i < 4; ++i) panel.quaternion_wxyz[i] = panels.real(r, std::string("q") + "wxyz"[i]);
+    if (std::abs(panel.quaternion_wxyz.norm() - 1.0) > 1e-9) panels.fail_at(r, "quaternion is not of unit length");
+    const Eigen::Vector4d& q = panel.quaternion_wxyz;
+    panel.rotation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+    panel.area = panels.real(r, "area");
+    panel.max_joint_dev = panels.real(r, "max_joint_dev");
+    for (int k = 0; k < 3; ++k) {
+      panel.nodes[k] = static_cast<int>(panels.integer(r, "node" + std::to_string(k), 0, vertex_count - 1));
+      if (panel.nodes[k] != surface.F(f, k))
+        panels.fail_at(r, "node" + std::to_string(k) + " is not vertex " + std::to_string(k) + " of face " +
+                              std::to_string(f) + " in surface.obj");
+      panel.drawing_corner[k] = static_cast<int>(panels.integer(r, "dc" + std::to_string(k), 0, 2));
+    }
+  }
+  std::vector<char> sequence_seen(face_count + 1, 0);
+  for (int f = 0; f < face_count; ++f) {
+    const int s = package.panels[f].sequence;
+    if (sequence_seen[s]) panels.fail_at(row_of_face[f], "sequence " + std::to_string(s) + " appears twice");
+    sequence_seen[s] = 1;
+  }
+  const auto panel_index = [&](const CsvTable& table, size_t row, const std::string& id) {
+    const auto it = panel_of_id.find(id);
+    if (it == panel_of_id.end()) table.fail_at(row, "unknown panel ID '" + id + "'");
+    return it->second;
+  };
+  for (int f = 0; f < face_count; ++f)
+    for (const std::string& id : split_list(panels.text(row_of_face[f], "neighbours")))
+      package.panels[f].neighbours.push_back(panel_index(panels, row_of_face[f], id));
+  std::vector<std::pair<int, int>> by_sequence;
+  for (int f = 0; f < face_count; ++f) by_sequence.emplace_back(package.panels[f].sequence, f);
+  std::sort(by_sequence.begin(), by_sequence.end());
+  for (const auto& [sequence, f] : by_sequence) package.types[package.panels[f].type].panels.push_back(f);
+
+  const CsvTable joints = read_table(dir / "joints.csv");
+  for (size_t r = 0; r < joints.rows.size(); ++r) {
+    Joint j;
+    j.id = joints.text(r, "joint_id");
+    j.panel_a = panel_index(joints, r, joints.text(r, "panel_a"));
+    j.panel_b = panel_index(joints, r, joints.text(r, "panel_b"));
+    j.node_u = static_cast<int>(joints.integer(r, "node_u", 0, vertex_count - 1));
+    j.node_v = static_cast<int>(joints.integer(r, "node_v", 0, vertex_count - 1));
+    j.length = joints.real(r, "length");
+    j.dev_u = joints.real(r, "dev_u");
+    j.dev_v = joints.real(r, "dev_v");
+    j.dev = joints.real(r, "dev");
+    j.gap = joints.real(r, "gap");
+    j.slip = joints.real(r, "slip");
+    j.step = joints.real(r, "step");
+    const std::string& status = joints.text(r, "status");
+    if (status != "pass" && status != "fail") joints.fail_at(r, "status is '" + status + "', expected pass or fail");
+    j.pass = status == "pass";
+    package.joints.push_back(std::move(j));
+  }
+
+  const CsvTable members = read_table(dir / "members.csv");
+  std::map<std::string, int> member_of_id;
+  for (size_t r = 0; r < members.rows.size(); ++r) {
+    Member m;
+    m.id = members.text(r, "member_id");
+    if (!member_of_id.emplace(m.id, static_cast<int>(r)).second) members.fail_at(r, "duplicate member_id " + m.id);
+    m.node_u = static_cast<int>(members.integer(r, "node_u", 0, vertex_count - 1));
+    m.node_v = static_cast<int>(members.integer(r, "node_v", 0, vertex_count - 1));
+    m.length = members.real(r, "length");
+    m.dihedral_deg = members.real(r, "dihedral_deg");
+    m.is_boundary = members.flag(r, "boundary");
+    m.member_type = members.text(r, "member_type");
+    package.members.push_back(std::move(m));
+  }
+
+  const CsvTable nodes = read_table(dir / "nodes.csv");
+  if (static_cast<long>(nodes.rows.size()) != vertex_count)
+    nodes.fail(std::to_string(nodes.rows.size()) + " nodes, but surface.obj has " + std::to_string(vertex_count) +
+               " vertices");
+  for (size_t r = 0; r < nodes.rows.size(); ++r) {
+    Node n;
+    n.index = static_cast<int>(nodes.integer(r, "node", 0, vertex_count - 1));
+    n.position = Eigen::Vector3d(nodes.real(r, "x"), nodes.real(r, "y"), nodes.real(r, "z"));
+    n.valence = static_cast<int>(nodes.integer(r, "valence", 0, vertex_count));
+    n.is_boundary = nodes.flag(r, "boundary");
+    for (const std::string& id : split_list(nodes.text(r, "panels"))) n.panels.push_back(panel_index(nodes, r, id));
+    for (const std::string& id : split_list(nodes.text(r, "members"))) {
+      const auto it = member_of_id.find(id);
+      if (it == member_of_id.end()) nodes.fail_at(r, "unknown member ID '" + id + "'");
+      n.members.push_back(it->second);
+    }
+    package.nodes.push_back(std::move(n));
+  }
+
+  package.audit = read_audit(dir / "audit.json", p);
+  return result;
+}
+
+}  // namespace tessella
