@@ -44,7 +44,7 @@ ClusterSummary run_cluster(const ClusterCommandOptions& o) {
 
   nlohmann::ordered_json options_json = {{"command", "cluster"}, {"types", o.types}, {"allow_mirror", !o.no_mirror},
                                          {"tolerance", o.tolerance}, {"units", o.common.units}};
-  RunInfo info = make_run_info(input, options_json.dump(), tolerance);
+  RunRecord info = make_run_info(input, options_json.dump(), tolerance);
   info.met_tolerance = joints.max <= tolerance.absolute(summary.diagonal);
   info.iterations = 0;
   info.history.push_back({0, summary.types, joints.max, joints.mean, summary.summed_distance, 0.0});

@@ -71,7 +71,7 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
   ThreadLimit threads(options.threads);
 
   RunFolder run = read_run_folder(options.run_folder);
-  const RunInfo& info = run.info;
+  const RunRecord& info = run.info;
   const FabricationRecord record = fabrication_record(run, options, plan);
   const JobInfo& job = record.build.job;
   // The fabrication stage fails when geometry and settings disagree (a panel larger than the sheet,

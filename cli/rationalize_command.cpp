@@ -11,27 +11,15 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "package/remeshed_run.h"
+#include "package/rationalize_run.h"
 #include "optimize/layout_quality.h"
 #include "cli/repeat_share_text.h"
 #include "package/write_run_output.h"
 #include "core/errors.h"
 #include "fabricate/repeat_share.h"
-#include "optimize/fair_skew.h"
 
 namespace tessella {
 namespace {
-
-std::string sweep_line(const SweepRecord& r, LengthUnit units) {
-  const double mm = metres_per_unit(units) * 1000.0;
-  char line[256];
-  char bound[48] = "none";
-  if (r.surface_tolerance > 0) std::snprintf(bound, sizeof bound, "%.4g mm", r.surface_tolerance * mm);
-  std::snprintf(line, sizeof line, "sweep: surface tolerance %-14s %4d types  max joint %.3g mm  surface dev max %.4g mm  %s  %d iterations  %.1f s%s",
-                bound, r.types, r.max_joint_dev * mm, r.surface_dev_max * mm, r.met_tolerance ? "met" : "NOT met",
-                r.iterations, r.seconds, r.kept ? "  (kept)" : "");
-  return line;
-}
 
 // Custom panels are types of one panel in the result's panelization, so they count as unique.
 RepeatShare result_repeat_share(const RationalizeResult& r) {
@@ -102,48 +90,11 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
   add_common_options(command, o.common);
 }
 
-RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
-  check_output_folder(o.output);
-  check_output_keeps_input(o.output, o.input);
-  const LengthUnit units = parse_length_unit(o.common.units);
-  const Tolerance tolerance = parse_tolerance_option("--tolerance", o.tolerance, units);
-  const std::vector<Tolerance> surface_bounds = parse_surface_tolerances(o.surface_tolerance, units);
-  ThreadLimit threads(o.common.threads);
-  LoadedInput input = load_input(o.input, o.common);
-  if (o.check_input) o.check_input(input);
-  if (!o.remesh.empty() && o.fair) throw InvalidInput("--remesh and --fair: a remeshed layout is regular already; give one of them");
-  std::optional<RemeshedStart> remeshed;
-  if (!o.remesh.empty()) {
-    remeshed = remesh_for_run(input, o, units, tolerance, o.common.max_faces);
-    // The built-in example is read from a scratch file whose name holds the process id: the note
-    // names it as the run folder does, so that reruns say the same.
-    if (!o.input_label.empty()) remeshed->note = remeshed_layout_note(remeshed->edge_length, units, o.input_label);
-    report(o.common, remeshed->note + " (" + std::to_string(remeshed->layout.F.rows()) + " panels; the architect's " +
-                         std::to_string(input.mesh.F.rows()) + ")");
-    const double bound = surface_bounds.front().absolute(bounding_box_diagonal(input.mesh));
-    const double sag = remeshed->remesh.quality.surface_dev_max;
-    if (bound > 0.0 && sag > bound) {
-      char line[320];
-      std::snprintf(line, sizeof line,
-                    ": the remeshed panels' faces lie up to %.4g from the design between their corners, more than the "
-                    "surface tolerance %.4g (which bounds nodes and panel corners); a smaller --remesh edge follows the design closer",
-                    sag, bound);
-      report(o.common, "warning: " + o.input + line);
-    }
-  }
-  const Mesh& layout = remeshed ? remeshed->layout : input.mesh;
-  const Topology& layout_topology = remeshed ? remeshed->topology : input.topology;
-  RationalizeOptions options = rationalize_options(o, tolerance, static_cast<int>(layout.F.rows()), o.input);
-
-  Mesh start = layout;
-  if (o.fair) {
-    start = fair_skew(input.mesh, input.topology, {.on_surface = true}).surface;
-    report(o.common, "fair: skew-faired the input before rationalizing");
-  }
-  const CommonOptions common = o.common;
+// The loop's progress line every tenth iteration, timed from the start of the run.
+std::function<void(const IterationStats&)> progress_lines(const CommonOptions& common) {
+  if (common.quiet) return {};
   const auto begin = std::chrono::steady_clock::now();
-  options.on_iteration = [common, begin](const IterationStats& s) {
-    if (common.quiet) return;
+  return [begin](const IterationStats& s) {
     if (s.iteration % 10 != 1) return;
     char line[256];
     std::snprintf(line, sizeof line, "iteration %5d  classes %3d  max joint dev %.6g  mean %.6g  surface dev %.4g  %.1f s%s",
@@ -152,43 +103,24 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
                   s.merging ? "  (merging: trying one class fewer)" : "");
     std::cerr << line << '\n';
   };
-  // One run per surface tolerance of the list; the first is the one the folder keeps.
-  std::vector<SweepRecord> sweep;
-  RationalizeResult result;
-  for (size_t i = 0; i < surface_bounds.size(); ++i) {
-    options.surface_tolerance = surface_bounds[i];
-    RationalizeResult run = rationalize(start, layout_topology, options);
-    if (surface_bounds.size() > 1) {
-      sweep.push_back({.surface_tolerance = run.surface_tolerance_absolute,
-                       .types = static_cast<int>(run.panels.types.size()),
-                       .met_tolerance = run.met_tolerance,
-                       .max_joint_dev = run.max_joint_dev,
-                       .surface_dev_max = run.surface_dev_max,
-                       .iterations = run.iterations,
-                       .seconds = run.seconds_total,
-                       .kept = i == 0});
-      report(o.common, sweep_line(sweep.back(), input.units));
-    }
-    if (i == 0) result = std::move(run);
-  }
-  for (const std::string& warning : result.warnings) report(o.common, "warning: " + o.input + ": " + warning);
-  std::optional<LayoutRecord> layout_kept;
-  if (remeshed) {
-    RationalizeOptions layout_options = options;
-    layout_options.surface_tolerance = surface_bounds.front();
-    const RationalizeOptions architect_options =
-        rationalize_options(o, tolerance, static_cast<int>(input.mesh.F.rows()), o.input);
-    const CommonOptions& common = o.common;
-    layout_kept = finish_remeshed_run(input, *remeshed, layout_options, architect_options, surface_bounds.front(),
-                                      o.compare_layouts, result, [&common](const std::string& line) { report(common, line); });
-  }
+}
 
-  RunInfo info = rationalize_run_info(make_run_info(input, rationalize_options_json(o, o.common.units), tolerance),
-                                      result, surface_bounds.front(), std::move(sweep));
-  info.layout = std::move(layout_kept);
-  if (!o.input_label.empty()) info.input_path = o.input_label;
-  write_run_output(o.output, result.panels, info);
-  return result;
+RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
+  check_output_folder(o.output);
+  check_output_keeps_input(o.output, o.input);
+  // The options are checked before the input is read (a bad --tolerance costs no loading).
+  const LengthUnit units = parse_length_unit(o.common.units);
+  parse_tolerance_option("--tolerance", o.tolerance, units);
+  parse_surface_tolerances(o.surface_tolerance, units);
+  ThreadLimit threads(o.common.threads);
+  LoadedInput input = load_input(o.input, o.common);
+  if (o.check_input) o.check_input(input);
+  const CommonOptions& common = o.common;
+  RationalizedRun run = rationalize_input(input, o, o.input_label, o.common.max_faces,
+                                          {.report = [&common](const std::string& line) { report(common, line); },
+                                           .on_iteration = progress_lines(o.common)});
+  write_run_output(o.output, run.result.panels, run.record);
+  return std::move(run.result);
 }
 
 std::string rationalize_summary_line(const RationalizeResult& r, const std::string& output) {

@@ -12,6 +12,7 @@
 #include "optimize/layout_quality.h"
 #include "optimize/panelization.h"
 #include "optimize/run_history.h"
+#include "fabricate/run_record.h"
 
 namespace tessella {
 
@@ -152,38 +153,6 @@ struct PackageOptions {
   JobInfo job = {};                 ///< copied into the package; job.units converts member_tolerance_mm
 };
 
-
-/// What one layout gave when rationalized at the run's tolerances (rationalization.json's
-/// layout.remeshed and layout.architect, docs/design.md §3.8): the layout as it was before the
-/// loop, and the loop's outcome. Lengths in model units.
-struct LayoutOutcome {
-  LayoutQuality quality;            ///< the layout before rationalizing (angles, edges, areas, its own deviations)
-  int types = 0, types_repeated = 0, unique_panels = 0;
-  double repeat_share = 0.0;        ///< share of panels in a type of two or more, 0..1
-  bool met_tolerance = false;       ///< every joint within ε and the surface within its tolerance of the design
-  double max_joint_dev = 0.0;
-  double surface_dev_max = 0.0;     ///< the rationalized nodes and panel corners to the design surface
-  int iterations = 0;
-  double seconds = 0.0;             ///< the loop's (and, for the remeshed layout, the remesh's)
-};
-
-/// A remeshed run's layout (rationalization.json's "layout", docs/design.md §3.8 and §4): the note
-/// every output of the package states first, the lattice, and both layouts' outcomes for the side
-/// by side. Read once from the run folder (read_run_folder); the writers only write it.
-struct LayoutRecord {
-  std::string note;                 ///< "layout: remeshed at 0.7439 m from roof.obj"
-  double edge_length = 0.0;         ///< the target edge, model units
-  std::string flattening;           ///< the flattening the lattice was laid in (conformal, ARAP, plan)
-  int symmetry_order = 1;           ///< the wedges the layout was turned round from (1: laid out whole)
-  bool mirror_symmetric = false;    ///< each wedge also halved at a mirror plane and reflected
-  double direction_deg = 0.0;       ///< the lattice's direction in the flattening
-  double offset = 0.0;              ///< the lattice's offset, in lattice steps
-  int estimated_classes = 0;        ///< distinct shapes at ε of the lattice the search kept
-  std::array<double, 2> flattening_area_ratio{1.0, 1.0};  ///< the flattening's area distortion, 5th and 95th percentile
-  double remesh_seconds = 0.0;
-  LayoutOutcome remeshed;
-  std::optional<LayoutOutcome> architect;  ///< the architect's own layout at the same tolerances; none: not compared
-};
 
 /// Everything the package folder holds, as plain data; formats/ writes it.
 struct Package {

@@ -127,7 +127,7 @@ PackageAudit audit_pre_record_package(const AuditPackageOptions& options) {
 }
 
 // The record's figures that come from the run must be the run's.
-void check_record_against_run(std::vector<std::string>& d, const FabricationRecord& record, const RunInfo& run) {
+void check_record_against_run(std::vector<std::string>& d, const FabricationRecord& record, const RunRecord& run) {
   const auto check = [&](const char* field, double recorded, double from_run) {
     if (std::abs(recorded - from_run) > 1e-9 * std::max({1.0, std::abs(recorded), std::abs(from_run)})) {
       char line[256];

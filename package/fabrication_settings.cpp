@@ -156,7 +156,7 @@ FabricationPlan plan_fabrication(const FabricationSettings& options) {
 
 FabricationRecord fabrication_record(const RunFolder& run, const FabricationSettings& settings,
                                      const FabricationPlan& plan) {
-  const RunInfo& info = run.info;
+  const RunRecord& info = run.info;
   const Tolerance tolerance = settings.tolerance.empty()
                                   ? info.tolerance
                                   : parse_tolerance_option("--tolerance", settings.tolerance, info.units);

@@ -98,8 +98,8 @@ LoadedInput load_input(const std::string& path, const LoadInputOptions& options)
   return input;
 }
 
-RunInfo make_run_info(const LoadedInput& input, const std::string& options_json, const Tolerance& tolerance) {
-  RunInfo info;
+RunRecord make_run_info(const LoadedInput& input, const std::string& options_json, const Tolerance& tolerance) {
+  RunRecord info;
   info.options_json = options_json;
   info.input_path = input.path;
   info.input_sha256 = input.sha256;

@@ -50,7 +50,7 @@ LoadedInput prepare_input(const Mesh& read, const std::string& path, const LoadI
 /// (glTF is metres). InvalidInput/IoError messages start with the path.
 LoadedInput load_input(const std::string& path, const LoadInputOptions& options);
 
-/// RunInfo fields common to every command that makes a run folder from `input`.
-RunInfo make_run_info(const LoadedInput& input, const std::string& options_json, const Tolerance& tolerance);
+/// RunRecord fields common to every command that makes a run folder from `input`.
+RunRecord make_run_info(const LoadedInput& input, const std::string& options_json, const Tolerance& tolerance);
 
 }  // namespace tessella

@@ -86,7 +86,7 @@ std::string rationalize_options_json(const RationalizeSettings& o, const std::st
   return j.dump();
 }
 
-RunInfo rationalize_run_info(RunInfo info, const RationalizeResult& result, const Tolerance& surface_tolerance,
+RunRecord rationalize_run_info(RunRecord info, const RationalizeResult& result, const Tolerance& surface_tolerance,
                              std::vector<SweepRecord> sweep) {
   for (const IterationStats& s : result.history)
     info.history.push_back({s.iteration, s.types, s.max_joint_dev, s.mean_joint_dev, s.energy, s.seconds});

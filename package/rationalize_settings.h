@@ -66,7 +66,7 @@ std::string rationalize_options_json(const RationalizeSettings& settings, const 
 /// `base` (the input's facts, options and ε: make_run_info) completed with what the run `result` gives: history,
 /// verdicts, deviations and per-vertex surface deviations; `surface_tolerance` is the run's bound
 /// (value 0: none) and `sweep` the surface-tolerance sweep it belongs to (empty: none).
-RunInfo rationalize_run_info(RunInfo base, const RationalizeResult& result, const Tolerance& surface_tolerance,
+RunRecord rationalize_run_info(RunRecord base, const RationalizeResult& result, const Tolerance& surface_tolerance,
                              std::vector<SweepRecord> sweep = {});
 
 }  // namespace tessella

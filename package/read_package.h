@@ -8,7 +8,7 @@ namespace tessella {
 
 /// A package folder read back: the run it was made from and the package tables.
 struct PackageFolder {
-  RunInfo run;      ///< rationalization.json
+  RunRecord run;      ///< rationalization.json
   Package package;  ///< panelization, types, panels, joints, nodes, members and audit as written
 };
 

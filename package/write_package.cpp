@@ -48,7 +48,7 @@ PackageLayouts package_layouts(const Package& package, const CuttingPlanOptions&
           .key_options = key};
 }
 
-void write_package_contents(const std::filesystem::path& folder, const Package& package, const RunInfo& run,
+void write_package_contents(const std::filesystem::path& folder, const Package& package, const RunRecord& run,
                             const PackageLayouts& layouts, const ExportSettings& settings) {
   tbb::parallel_invoke(
       [&] {
@@ -61,7 +61,7 @@ void write_package_contents(const std::filesystem::path& folder, const Package& 
       [&] { write_package_exports(folder, package, layouts, settings); });
 }
 
-void write_package(const std::filesystem::path& output, const Package& package, const RunInfo& run,
+void write_package(const std::filesystem::path& output, const Package& package, const RunRecord& run,
                    const PackageLayouts& layouts, const ExportSettings& settings) {
   write_owned_folder(output, FolderKind::package, [&](const std::filesystem::path& staging) {
     write_package_contents(staging, package, run, layouts, settings);

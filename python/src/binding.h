@@ -34,7 +34,7 @@ using InputMesh = LoadedInput;
 /// The name an input goes by in messages and in rationalization.json.
 std::string input_label(const InputMesh& input);
 
-/// A rationalize run: the result, and the run folder it makes (panels and RunInfo) shared with
+/// A rationalize run: the result, and the run folder it makes (panels and RunRecord) shared with
 /// the Run object that fabricate and write_run_folder take.
 struct RationalizeRun {
   RationalizeResult result;  ///< result.panels moved into run->panelization
@@ -48,7 +48,7 @@ struct RationalizeRun {
 /// sheet layouts write_package needs.
 struct PackageHolder {
   Package package;
-  RunInfo run;
+  RunRecord run;
   std::optional<FabricationRecord> record;
   PackageLayouts layouts;
 };

@@ -8,7 +8,7 @@
 #include "core/validate_mesh.h"
 #include "package/rationalize_settings.h"
 #include "package/remesh_settings.h"
-#include "package/remeshed_run.h"
+#include "package/rationalize_run.h"
 #include "optimize/remesh_surface.h"
 #include "optimize/cluster_triangles.h"
 #include "optimize/fair_skew.h"
@@ -46,8 +46,8 @@ Topology topology_of(const InputMesh& input) {
 }
 
 // The fields the CLI's make_run_info fills from a loaded input; arrays go by "mesh".
-RunInfo input_run_info(const InputMesh& input, const std::string& options_json, const Tolerance& tolerance) {
-  RunInfo info = make_run_info(input, options_json, tolerance);
+RunRecord input_run_info(const InputMesh& input, const std::string& options_json, const Tolerance& tolerance) {
+  RunRecord info = make_run_info(input, options_json, tolerance);
   info.input_path = input_label(input);
   return info;
 }
@@ -129,50 +129,27 @@ std::unique_ptr<RationalizeRun> rationalize_binding(
   settings.remesh = remesh.value_or("");
   settings.remesh_direction = remesh_direction_deg;
   settings.compare_layouts = compare_layouts;
-  const Tolerance tolerance = parse_tolerance_option("--tolerance", settings.tolerance, input.units);
-  const Tolerance surface_bound = parse_surface_tolerances(settings.surface_tolerance, input.units).front();
-  const Topology topology = topology_of(input);
-  // As `tessella rationalize --remesh` (cli/rationalize_command.cpp): the loop runs on a new layout.
-  std::optional<RemeshedStart> remeshed;
-  if (remesh) {
-    remeshed = remesh_for_run(input, settings, input.units, tolerance, 5'000'000);
-    remeshed->note = remeshed_layout_note(remeshed->edge_length, input.units, input_label(input));
-  }
-  const Mesh& layout = remeshed ? remeshed->layout : input.mesh;
-  const Topology& layout_topology = remeshed ? remeshed->topology : topology;
-  RationalizeOptions options = rationalize_options(settings, tolerance, static_cast<int>(layout.F.rows()), input_label(input));
-  options.surface_tolerance = surface_bound;
-
+  // Checked here, with the GIL held, so that a bad option costs no work.
+  parse_tolerance_option("--tolerance", settings.tolerance, input.units);
+  parse_surface_tolerances(settings.surface_tolerance, input.units);
   ProgressBridge bridge;
   bridge.callback = on_iteration;
-  options.on_iteration = [&bridge](const IterationStats& stats) { bridge(stats); };
-  options.stop_requested = [&bridge] { return bridge.stop; };
   auto run = std::make_unique<RationalizeRun>();
+  RationalizedRun composed;
   {
     py::gil_scoped_release release;
     ThreadLimit limit(threads);
-    // As `tessella rationalize --fair` (cli/rationalize_command.cpp): fair on the surface, then
-    // rationalize the faired start against the input's own topology.
-    const Mesh start = fair ? fair_skew(input.mesh, topology, {.on_surface = true}).surface : layout;
-    run->result = rationalize(start, layout_topology, options);
+    // The composition of `tessella rationalize` (package/rationalize_run.h), remesh and fair included.
+    composed = rationalize_input(input, settings, input_label(input), 5'000'000,
+                                 {.on_iteration = [&bridge](const IterationStats& stats) { bridge(stats); },
+                                  .stop_requested = [&bridge] { return bridge.stop; }});
   }
   if (bridge.error) throw *bridge.error;
-  std::optional<LayoutRecord> layout_record;
-  if (remeshed) {
-    const RationalizeOptions architect_options =
-        rationalize_options(settings, tolerance, static_cast<int>(input.mesh.F.rows()), input_label(input));
-    py::gil_scoped_release release;
-    ThreadLimit limit(threads);
-    layout_record = finish_remeshed_run(input, *remeshed, options, architect_options, surface_bound, compare_layouts,
-                                        run->result, {});
-  }
+  run->result = std::move(composed.result);
   run->run = std::make_shared<RunFolder>();
-  run->run->info = rationalize_run_info(
-      input_run_info(input, rationalize_options_json(settings, unit_name(input.units)), tolerance), run->result,
-      surface_bound);
-  run->run->info.layout = std::move(layout_record);
-  run->joints = joint_deviations(run->result.panels, layout_topology);
-  run->edges = layout_topology.edges;
+  run->run->info = std::move(composed.record);
+  run->joints = joint_deviations(run->result.panels, composed.topology);
+  run->edges = composed.topology.edges;
   run->run->panelization = std::move(run->result.panels);
   return run;
 }
@@ -213,7 +190,7 @@ std::unique_ptr<ClusterRun> cluster_binding(const py::handle& mesh, const py::ob
   result->edges = topology.edges;
   const nlohmann::ordered_json options_json = {{"command", "cluster"}, {"types", types}, {"allow_mirror", allow_mirror},
                                               {"tolerance", tolerance_text}, {"units", unit_name(input.units)}};
-  RunInfo& info = result->run->info;
+  RunRecord& info = result->run->info;
   info = input_run_info(input, options_json.dump(), tolerance);
   const double diagonal = used_bounding_box_diagonal(input.mesh);
   info.met_tolerance = result->joints.max <= tolerance.absolute(diagonal);
@@ -335,7 +312,7 @@ void panel_properties(Class& c, Get folder) {
           "(m,) bool: the panel is its type turned over (front face inward)");
 }
 
-py::dict run_info_dict(const RunInfo& info) {
+py::dict run_info_dict(const RunRecord& info) {
   py::dict d;
   d["input_path"] = info.input_path;
   d["input_sha256"] = info.input_sha256;

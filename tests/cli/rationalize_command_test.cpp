@@ -56,7 +56,7 @@ TEST(RationalizeCommand, no_merge_keeps_every_grown_class_and_the_run_folder_say
                                 (merge ? "" : " --no-merge") + " -o '" + out.string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     runs[merge] = read_run_folder(out.string());
-    const RunInfo& info = runs[merge].info;
+    const RunRecord& info = runs[merge].info;
     EXPECT_NE(info.options_json.find(merge ? "\"merge_types\":true" : "\"merge_types\":false"), std::string::npos)
         << info.options_json;
     ASSERT_GE(info.result_iteration, 1);

@@ -97,7 +97,7 @@ TEST(LoadInput, a_file_reads_as_its_arrays_do_and_records_its_checksum_and_facts
   EXPECT_EQ(from_file.mesh.F, from_arrays.mesh.F);
   EXPECT_EQ(from_file.open_seam_edges, 4);
   EXPECT_EQ(from_file.sha256.size(), 64u);
-  const RunInfo info = make_run_info(from_file, "{}", {0.003, false});
+  const RunRecord info = make_run_info(from_file, "{}", {0.003, false});
   EXPECT_EQ(info.input_path, path);
   EXPECT_EQ(info.input_sha256, from_file.sha256);
   EXPECT_EQ(info.input_faces, 16);

@@ -35,7 +35,7 @@ Package sample_package() {
 
 fs::path written_package(const std::string& name, const Package& package) {
   const fs::path dir = testing::fresh_temp_dir(name);
-  RunInfo info;
+  RunRecord info;
   info.input_path = "in.obj";
   info.input_sha256 = std::string(64, '0');
   info.input_faces = static_cast<int>(package.panelization.surface.F.rows());

@@ -26,7 +26,7 @@ RunFolder sample_run() {
   run.panelization = testing::flat_staircase({3, 5, 5, 2}, {1.0, 0.5, 0.8, 0.5});
   testing::jiggle_panels(run.panelization, 0.003, 0.01, 5);
   for (size_t f = 0; f < run.panelization.is_back.size(); f += 3) run.panelization.is_back[f] = 1;
-  RunInfo& info = run.info;
+  RunRecord& info = run.info;
   info.options_json = R"({"tolerance":"3mm","max_types":8,"mode":"incremental"})";
   info.input_path = "/tmp/input mesh.obj";
   info.input_sha256 = std::string(64, 'a');
@@ -134,8 +134,8 @@ TEST(RunFolder, write_then_read_gives_the_same_panelization_and_info) {
   EXPECT_EQ(a.panel_corners, b.panel_corners);
   EXPECT_EQ(a.is_back, b.is_back);
 
-  const RunInfo& x = original.info;
-  const RunInfo& y = read.info;
+  const RunRecord& x = original.info;
+  const RunRecord& y = read.info;
   EXPECT_EQ(y.options_json, R"({"tolerance":"3mm","max_types":8,"mode":"incremental"})");
   EXPECT_EQ(x.input_path, y.input_path);
   EXPECT_EQ(x.input_sha256, y.input_sha256);
@@ -323,7 +323,7 @@ TEST(RunFolder, a_status_without_the_result_fields_reads_as_unknown) {
   std::ofstream(dir / "rationalization.json", std::ios::binary) << json.dump(2) << "\n";
   const std::string text = testing::read_file(dir / "rationalization.json");
   ASSERT_EQ(text.find("result_iteration"), std::string::npos) << text;
-  const RunInfo info = read_run_folder(dir.string()).info;
+  const RunRecord info = read_run_folder(dir.string()).info;
   EXPECT_EQ(info.result_iteration, 0);
   EXPECT_EQ(info.max_types, 0);
   EXPECT_EQ(info.max_iterations, 0);
@@ -375,7 +375,7 @@ TEST(RunFolder, a_remeshed_run_s_layout_record_is_said_first_and_reads_back_fiel
   EXPECT_EQ(json["layout"]["kind"], "remeshed");
   EXPECT_EQ(json["layout"]["remeshed"]["layout_surface_dev_max"], run.info.layout->remeshed.quality.surface_dev_max);
 
-  const RunInfo info = read_run_folder(dir.string()).info;
+  const RunRecord info = read_run_folder(dir.string()).info;
   ASSERT_TRUE(info.layout.has_value());
   const LayoutRecord& a = *info.layout;
   const LayoutRecord& b = *run.info.layout;
