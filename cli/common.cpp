@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <climits>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -55,22 +56,6 @@ LoadedInput load_input(const std::string& path, const CommonOptions& options) {
 
 namespace {
 
-std::string shown(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", x);
-  return text;
-}
-
-std::string range_text(const NumberRange& r) {
-  const auto bound = [](double x) { return std::abs(x) >= 1e308 ? std::string("") : shown(x); };
-  if (r.min > -1e308 && r.max < 1e308)
-    return std::string(r.min_open ? "above " : "at least ") + bound(r.min) + " and " +
-           (r.max_open ? "below " : "at most ") + bound(r.max);
-  if (r.min > -1e308) return std::string(r.min_open ? "above " : "at least ") + bound(r.min);
-  if (r.max < 1e308) return std::string(r.max_open ? "below " : "at most ") + bound(r.max);
-  return "finite";
-}
-
 // The whole text must be the number: "3mm" or "1,5" is not silently cut short.
 bool parse_whole(const std::string& text, double& value) {
   if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return false;
@@ -90,11 +75,8 @@ CLI::Option* add_integer_option(CLI::App& command, const std::string& names, Int
         const long long number = std::strtoll(text.c_str(), &end, 10);
         if (text.empty() || *end != '\0' || errno == ERANGE)
           return "'" + text.substr(0, 40) + "' is not a whole number";
-        if (number < min || number > max)
-          return "'" + text + "' must be " +
-                 (max == std::numeric_limits<long long>::max() || max == std::numeric_limits<int>::max()
-                      ? "at least " + std::to_string(min)
-                      : "between " + std::to_string(min) + " and " + std::to_string(max));
+        const CountRange range{min, max == std::numeric_limits<long long>::max() ? INT_MAX : max};
+        if (number < min || number > max) return "'" + text + "' must be " + range_text(range);
         return "";
       },
       "", "range"));
@@ -109,9 +91,7 @@ CLI::Option* add_number_option(CLI::App& command, const std::string& names, doub
         double number = 0;
         if (!parse_whole(text, number)) return "'" + text.substr(0, 40) + "' is not a number";
         if (!std::isfinite(number)) return "'" + text + "' must be a finite number";
-        const bool low = range.min_open ? !(number > range.min) : !(number >= range.min);
-        const bool high = range.max_open ? !(number < range.max) : !(number <= range.max);
-        if (low || high) return "'" + text + "' must be " + range_text(range);
+        if (!within(range, number)) return "'" + text + "' must be " + range_text(range);
         return "";
       },
       "", "range"));

@@ -6,6 +6,7 @@
 #include "core/topology.h"
 #include "core/units.h"
 #include "package/load_input.h"
+#include "package/setting_ranges.h"
 #include "optimize/thread_limit.h"
 
 namespace CLI {
@@ -39,10 +40,6 @@ LoadedInput load_input(const std::string& path, const CommonOptions& options);
 
 /// Every numeric option is registered through one of these, so that each refuses NaN, ±inf, a
 /// malformed number and a value outside its range with one line naming the flag (exit 2).
-struct NumberRange {
-  double min = -1e308, max = 1e308;
-  bool min_open = false, max_open = false;  ///< the bound itself is excluded
-};
 CLI::Option* add_number_option(CLI::App& command, const std::string& names, double& value,
                                const std::string& help, NumberRange range);
 CLI::Option* add_count_option(CLI::App& command, const std::string& names, int& value,

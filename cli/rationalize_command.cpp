@@ -34,12 +34,12 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
   command.add_option("--mode", o.mode, "incremental (add classes as needed) or fixed")
       ->capture_default_str()
       ->check(CLI::IsMember({"incremental", "fixed"}));
-  add_count_option(command, "--types", o.types, "fixed: the class count; incremental: the starting count", 1,
-                   std::numeric_limits<int>::max())
+  add_count_option(command, "--types", o.types, "fixed: the class count; incremental: the starting count",
+                   rationalize_range::types.min, rationalize_range::types.max)
       ->capture_default_str();
   add_count_option(command, "--max-types", o.max_types,
-                   "never more classes than this (default: a quarter of the panels, at least 64)", 1,
-                   std::numeric_limits<int>::max());
+                   "never more classes than this (default: a quarter of the panels, at least 64)",
+                   rationalize_range::max_types.min, rationalize_range::max_types.max);
   command.add_flag("--min-types", o.min_types, "search for the least class count that meets ε");
   command.add_flag("--no-merge", o.no_merge,
                    "incremental: keep every class added, without trying to merge classes once ε is met");
@@ -49,21 +49,23 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
                    "starts below that count, keeping the fewest classes)");
   add_number_option(command, "--merge-budget", o.merge_budget,
                     "merging may take this many times the iterations growth took (more: fewer classes, slower)",
-                    {.min = 0.0})
+                    rationalize_range::merge_budget)
       ->capture_default_str();
   command.add_flag("--no-mirror", o.no_mirror, "panels keep their front face outward");
   add_number_option(command, "--custom-share", o.custom_share, "share of panels that may stay unique (0–1)",
-                    {.min = 0.0, .max = 1.0, .max_open = true})
+                    rationalize_range::custom_share)
       ->capture_default_str();
   add_number_option(command, "--fairness", o.fairness, "share of the normal-alignment rotation (0 off)",
-                    {.min = 0.0, .max = 1.0})
+                    rationalize_range::fairness)
       ->capture_default_str();
-  add_number_option(command, "--alpha", o.alpha, "surface proximity weight", {.min = 0.0})->capture_default_str();
-  add_number_option(command, "--beta", o.beta, "boundary proximity weight", {.min = 0.0})->capture_default_str();
-  add_count_option(command, "--max-iterations", o.max_iterations, "iteration cap", 1, std::numeric_limits<int>::max())
+  add_number_option(command, "--alpha", o.alpha, "surface proximity weight", rationalize_range::proximity_weight)->capture_default_str();
+  add_number_option(command, "--beta", o.beta, "boundary proximity weight", rationalize_range::proximity_weight)->capture_default_str();
+  add_count_option(command, "--max-iterations", o.max_iterations, "iteration cap", rationalize_range::max_iterations.min,
+                   rationalize_range::max_iterations.max)
       ->capture_default_str();
   add_count_option(command, "--stall-iterations", o.stall_iterations,
-                   "iterations without 1 % progress before a class is added", 1, 100000)
+                   "iterations without 1 % progress before a class is added",
+                   rationalize_range::stall_iterations.min, rationalize_range::stall_iterations.max)
       ->capture_default_str();
   command.add_option("--weights", o.weights, "gradient term weights: uniform (Σ corner deviations) or cotangent")
       ->capture_default_str()
@@ -77,14 +79,14 @@ void add_rationalize_options(CLI::App& command, RationalizeCommandOptions& o) {
   // binds to lives as long as the callback that owns it.
   auto direction = std::make_shared<double>(0.0);
   add_number_option(command, "--remesh-direction", *direction, "with --remesh: the lattice direction in degrees (default: searched)",
-                    {.min = -360.0, .max = 360.0})
+                    rationalize_range::remesh_direction)
       ->each([&o, direction](const std::string& text) { o.remesh_direction = std::strtod(text.c_str(), nullptr); });
   command.add_flag("!--no-compare", o.compare_layouts,
                    "with --remesh: skip rationalizing the architect's layout for the side by side");
-  command.add_option("--crease-angle", o.crease_angle,
-                     "with a surface tolerance, edges where the surface folds by more than this many degrees are creases: held like the boundary (180: none)")
-      ->capture_default_str()
-      ->check(CLI::Range(1.0, 180.0));
+  add_number_option(command, "--crease-angle", o.crease_angle,
+                    "with a surface tolerance, edges where the surface folds by more than this many degrees are creases: held like the boundary (180: none)",
+                    rationalize_range::crease_angle)
+      ->capture_default_str();
   command.add_flag("--accel,!--no-accel", o.accel,
                    "Anderson acceleration of the loop (default off: the plain loop measured fewer classes)");
   add_common_options(command, o.common);

@@ -81,6 +81,7 @@ RationalizeResult rationalize_each_bound(const Mesh& start, const Topology& topo
 
 RationalizedRun rationalize_input(const LoadedInput& input, const RationalizeSettings& settings,
                                   const std::string& label_given, long max_faces, const RunProgress& progress) {
+  check_rationalize_settings(settings);
   const std::string label = label_given.empty() ? input.path : label_given;
   const Tolerance tolerance = parse_tolerance_option("--tolerance", settings.tolerance, input.units);
   const std::vector<Tolerance> bounds = parse_surface_tolerances(settings.surface_tolerance, input.units);

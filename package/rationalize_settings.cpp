@@ -1,12 +1,51 @@
 #include "package/rationalize_settings.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "package/setting_ranges.h"
 
 namespace tessella {
+
+namespace {
+
+std::string value_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+void check_range(const char* flag, double value, const NumberRange& range) {
+  if (!within(range, value)) throw InvalidInput(std::string(flag) + " " + value_text(value) + " must be " + range_text(range));
+}
+
+void check_count(const char* flag, long long value, const CountRange& range) {
+  if (!within(range, value)) throw InvalidInput(std::string(flag) + " " + std::to_string(value) + " must be " + range_text(range));
+}
+
+}  // namespace
+
+void check_rationalize_settings(const RationalizeSettings& s) {
+  namespace range = rationalize_range;
+  if (s.mode != "incremental" && s.mode != "fixed")
+    throw InvalidInput("--mode '" + s.mode + "' must be incremental or fixed");
+  if (s.weights != "uniform" && s.weights != "cotangent")
+    throw InvalidInput("--weights '" + s.weights + "' must be uniform or cotangent");
+  check_count("--types", s.types, range::types);
+  if (s.max_types != 0) check_count("--max-types", s.max_types, range::max_types);
+  check_count("--max-iterations", s.max_iterations, range::max_iterations);
+  check_count("--stall-iterations", s.stall_iterations, range::stall_iterations);
+  check_range("--merge-budget", s.merge_budget, range::merge_budget);
+  check_range("--custom-share", s.custom_share, range::custom_share);
+  check_range("--fairness", s.fairness, range::fairness);
+  check_range("--alpha", s.alpha, range::proximity_weight);
+  check_range("--beta", s.beta, range::proximity_weight);
+  check_range("--crease-angle", s.crease_angle, range::crease_angle);
+  if (s.remesh_direction) check_range("--remesh-direction", *s.remesh_direction, range::remesh_direction);
+}
 
 Tolerance parse_surface_tolerance(const std::string& text, LengthUnit units) {
   if (text == "none") return {0.0, false};

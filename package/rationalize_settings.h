@@ -43,6 +43,11 @@ struct RationalizeSettings {
   bool compare_layouts = true;
 };
 
+/// Checks every setting against its range (package/setting_ranges.h) and the names mode and
+/// weights take, as the CLI's flags do; throws InvalidInput "--fairness 1.5 must be at least 0
+/// and at most 1" in the flag's words. Python checks its keywords with it.
+void check_rationalize_settings(const RationalizeSettings& settings);
+
 /// One surface-tolerance value, as `fair` and `rationalize` take it: "50mm", "0.1%" (of the
 /// input's diagonal) or "none" (returned as {0, false}: no bound). Throws InvalidInput naming
 /// --surface-tolerance and the text.

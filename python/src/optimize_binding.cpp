@@ -83,20 +83,7 @@ std::unique_ptr<RationalizeRun> rationalize_binding(
     const std::optional<double>& remesh_direction_deg, bool compare_layouts, const std::optional<std::string>& units,
     int threads, const py::object& on_iteration) {
   if (remesh && fair) throw py::value_error("remesh and fair: a remeshed layout is regular already; give one of them");
-  if (mode != "incremental" && mode != "fixed")
-    throw py::value_error("mode '" + mode + "' must be incremental or fixed");
-  if (weights != "uniform" && weights != "cotangent")
-    throw py::value_error("weights '" + weights + "' must be uniform or cotangent");
-  if (types < 1) throw py::value_error("types must be at least 1");
   if (max_types && *max_types < 1) throw py::value_error("max_types must be at least 1 (or None: the default)");
-  if (!(custom_share >= 0.0 && custom_share <= 0.999)) throw py::value_error("custom_share must lie in [0, 0.999]");
-  if (!(fairness >= 0.0 && fairness <= 1.0)) throw py::value_error("fairness must lie in [0, 1]");
-  if (!(alpha >= 0.0) || !(beta >= 0.0) || !(merge_budget >= 0.0))
-    throw py::value_error("alpha, beta and merge_budget must be non-negative");
-  if (!(crease_angle >= 1.0 && crease_angle <= 180.0))
-    throw py::value_error("crease_angle must lie in [1, 180] degrees (180: no creases)");
-  if (max_iterations < 1 || stall_iterations < 1)
-    throw py::value_error("max_iterations and stall_iterations must be at least 1");
   if (!on_iteration.is_none() && !PyCallable_Check(on_iteration.ptr()))
     throw py::type_error("on_iteration must be callable (it receives an IterationStats)");
   const std::string surface_text = surface_tolerance.value_or("none");
@@ -129,6 +116,7 @@ std::unique_ptr<RationalizeRun> rationalize_binding(
   settings.remesh = remesh.value_or("");
   settings.remesh_direction = remesh_direction_deg;
   settings.compare_layouts = compare_layouts;
+  check_rationalize_settings(settings);
   // Checked here, with the GIL held, so that a bad option costs no work.
   parse_tolerance_option("--tolerance", settings.tolerance, input.units);
   parse_surface_tolerances(settings.surface_tolerance, input.units);
@@ -491,14 +479,20 @@ static void bind_rationalize(py::module_& m) {
                (r.result.met_tolerance ? "tolerance met" : "tolerance NOT met") + (r.result.stopped ? ", stopped" : "") + ">";
       });
 
+  // The defaults are the CLI's: one RationalizeSettings (package/rationalize_settings.h); the stubs
+  // are checked against this signature (python/tests/test_stubs.py).
+  const RationalizeSettings d;
   m.def("rationalize", &rationalize_binding, py::arg("mesh"), py::arg("F") = py::none(), py::kw_only(),
-        py::arg("tolerance") = "3mm", py::arg("surface_tolerance") = "50mm", py::arg("types") = 1,
-        py::arg("max_types") = py::none(), py::arg("mode") = "incremental", py::arg("min_types") = false,
-        py::arg("merge_types") = true, py::arg("design_classes") = true, py::arg("merge_budget") = 1.0, py::arg("allow_mirror") = true,
-        py::arg("custom_share") = 0.0, py::arg("fairness") = 0.1, py::arg("alpha") = 0.001, py::arg("beta") = 0.01,
-        py::arg("max_iterations") = 10000, py::arg("stall_iterations") = 6, py::arg("weights") = "uniform",
-        py::arg("crease_angle") = 30.0, py::arg("accelerate") = false, py::arg("fair") = false, py::arg("remesh") = py::none(),
-        py::arg("remesh_direction_deg") = py::none(), py::arg("compare_layouts") = true, py::arg("units") = py::none(), py::arg("threads") = 0,
+        py::arg("tolerance") = d.tolerance, py::arg("surface_tolerance") = d.surface_tolerance, py::arg("types") = d.types,
+        py::arg("max_types") = py::none(), py::arg("mode") = d.mode, py::arg("min_types") = d.min_types,
+        py::arg("merge_types") = !d.no_merge, py::arg("design_classes") = !d.no_design_classes,
+        py::arg("merge_budget") = d.merge_budget, py::arg("allow_mirror") = !d.no_mirror,
+        py::arg("custom_share") = d.custom_share, py::arg("fairness") = d.fairness, py::arg("alpha") = d.alpha,
+        py::arg("beta") = d.beta, py::arg("max_iterations") = d.max_iterations,
+        py::arg("stall_iterations") = d.stall_iterations, py::arg("weights") = d.weights,
+        py::arg("crease_angle") = d.crease_angle, py::arg("accelerate") = d.accel, py::arg("fair") = d.fair,
+        py::arg("remesh") = py::none(), py::arg("remesh_direction_deg") = py::none(),
+        py::arg("compare_layouts") = d.compare_layouts, py::arg("units") = py::none(), py::arg("threads") = 0,
         py::arg("on_iteration") = py::none(),
         "Few congruent panel types within ε on every joint (`tessella rationalize`, same defaults). mesh: a Mesh, "
         "or V (n, 3) with F (m, 3). tolerance: ε on every joint, \"3mm\" (absolute, converted to the model units) "

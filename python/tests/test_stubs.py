@@ -33,6 +33,33 @@ def runtime_parameters(function):
     return names
 
 
+def runtime_defaults(function):
+    """{parameter: default} from pybind11's signature line, each default read as a Python literal."""
+    line = function.__doc__.splitlines()[0]
+    inside = line[line.index("(") + 1 : line.rindex(") ->")]
+    defaults, depth, current = {}, 0, ""
+    for c in inside + ",":
+        if c in "([{":
+            depth += 1
+        elif c in ")]}":
+            depth -= 1
+        if c == "," and depth == 0:
+            if "=" in current:
+                name, value = current.split("=", 1)
+                defaults[re.split(r":", name.strip())[0].strip()] = ast.literal_eval(value.strip())
+            current = ""
+        else:
+            current += c
+    return defaults
+
+
+def stub_defaults(node):
+    positional = node.args.posonlyargs + node.args.args
+    defaults = {a.arg: ast.literal_eval(d) for a, d in zip(positional[len(positional) - len(node.args.defaults):], node.args.defaults)}
+    defaults.update({a.arg: ast.literal_eval(d) for a, d in zip(node.args.kwonlyargs, node.args.kw_defaults) if d is not None})
+    return defaults
+
+
 def stub_parameters(node):
     names = [a.arg for a in node.args.posonlyargs + node.args.args]
     if node.args.kwonlyargs:
@@ -51,6 +78,19 @@ def test_every_function_is_stubbed_with_its_parameters():
     for name in runtime:
         assert runtime_parameters(getattr(native, name)) == stub_parameters(functions[name]), name
         assert len(getattr(native, name).__doc__.splitlines()) > 2, f"{name} has no docstring"
+
+
+def test_every_default_in_the_stubs_is_the_runtime_default():
+    # The binding takes its defaults from the library's settings (RationalizeSettings, the CLI's
+    # defaults); a stub that says otherwise would mislead every editor that shows it.
+    functions = {n.name: n for n in stub_tree().body if isinstance(n, ast.FunctionDef)}
+    compared = 0
+    for name, node in functions.items():
+        runtime = runtime_defaults(getattr(native, name))
+        assert runtime == stub_defaults(node), name
+        compared += len(runtime)
+    assert compared > 20
+    assert runtime_defaults(native.rationalize)["max_iterations"] == 10000
 
 
 def test_every_class_attribute_is_stubbed():
