@@ -160,7 +160,7 @@ double median(std::vector<double> values) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The reference: the coupled 3V × 3V system of the global solve (docs/design.md (first design §3.4)) built here,
+// The reference: the coupled 3V × 3V system of the global solve (docs/design.md §3.2) built here,
 // independently of optimize/internal/poisson_system — uniform gradient weights (⅓ per face edge,
 // the rationalize default) ⊗ I₃, plus (α/9) n nᵀ over the corner pairs of every face, β (I − d dᵀ)
 // at boundary vertices and μ I — in the unit-diagonal frame, lower triangle only, factorised by

@@ -6,7 +6,7 @@
 
 namespace tessella {
 
-/// `tessella cluster INPUT --types N [--no-mirror] -o RUN` (docs/design.md (first design §7)): congruence classes
+/// `tessella cluster INPUT --types N [--no-mirror] -o RUN` (docs/architecture.md §2): congruence classes
 /// without deforming the surface, as panel-clustering plug-ins do.
 struct ClusterCommandOptions {
   std::string input;

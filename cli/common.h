@@ -15,7 +15,7 @@ class Option;
 
 namespace tessella {
 
-/// Options every subcommand takes (docs/design.md (first design §7)).
+/// Options every subcommand takes (docs/design.md §5).
 struct CommonOptions {
   std::string units = "m";
   bool triangulate = false;

@@ -11,7 +11,7 @@ class App;
 
 namespace tessella {
 
-/// `tessella fabricate RUN … -o PKG` (docs/design.md (first design §7)). Lengths as text with a unit ("12mm").
+/// `tessella fabricate RUN … -o PKG` (docs/architecture.md §2). Lengths as text with a unit ("12mm").
 /// Options shared with `tessella run` are added to a command by add_fabrication_flags.
 /// The settings live in the library (formats/fabrication_settings.h) so that the Python binding
 /// builds and writes a package exactly as this command does.
@@ -29,8 +29,8 @@ struct FabricateResult {
 };
 
 /// Reads and validates the run folder, builds the package (build_package) and writes the package
-/// folder of docs/design.md (first design §6), staged and swapped in whole: the run files (types renumbered T01 … as
-/// in §5), the tables and the exports (formats/write_package). The package
+/// folder of docs/architecture.md §5, staged and swapped in whole: the run files (types renumbered T01 … as
+/// in docs/design.md §8.1), the tables and the exports (formats/write_package). The package
 /// is written and marked FAIL in audit.json when the audit fails. Options are checked and the run
 /// read before anything is created. Throws InvalidInput / IoError (exit 2, nothing written).
 FabricateResult run_fabricate(const FabricateOptions& options);

@@ -8,7 +8,7 @@
 namespace tessella {
 
 /// `tessella fair INPUT [--mapping …] [--alpha A] [--beta B] [--pin corners|FILE] [--pin-angle D]
-/// [--on-surface] [--iterations N] [--surface-tolerance T] -o OUT.obj` (docs/design.md (first design §7)).
+/// [--on-surface] [--iterations N] [--surface-tolerance T] -o OUT.obj` (docs/architecture.md §2).
 struct FairCommandOptions {
   std::string input;
   std::string output;           ///< OUT.obj or OUT.ply; the error files are written beside it

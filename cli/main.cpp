@@ -1,5 +1,5 @@
 // The `tessella` command: parses arguments, runs one subcommand, and maps exceptions to the exit
-// codes of docs/design.md (first design §7) (0 ok, 1 tolerance not met or audit failed, 2 bad usage or input, 3 internal).
+// codes of docs/design.md §5 (0 ok, 1 tolerance not met or audit failed, 2 bad usage or input, 3 internal).
 #include <iostream>
 
 #include <CLI/CLI.hpp>

@@ -8,7 +8,7 @@
 
 namespace tessella {
 
-/// `tessella rationalize INPUT --tolerance T … -o RUN` (docs/design.md (first design §7)).
+/// `tessella rationalize INPUT --tolerance T … -o RUN` (docs/architecture.md §2).
 /// The settings live in the library (formats/rationalize_settings.h) so that the Python binding
 /// composes a run exactly as this command does.
 struct RationalizeCommandOptions : RationalizeSettings {

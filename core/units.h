@@ -16,7 +16,7 @@ LengthUnit parse_length_unit(const std::string& text);
 std::string unit_name(LengthUnit unit);
 
 /// A tolerance: absolute in model units, or relative to the input's bounding-box diagonal
-/// (docs/design.md (first design §2)). Every report states both forms.
+/// (docs/design.md §2). Every report states both forms.
 struct Tolerance {
   double value = 0.0005;     ///< model units when absolute; a fraction (0.0005 = 0.05 %) when relative
   bool is_relative = true;

@@ -29,7 +29,7 @@ constexpr double kMinDiagonalShare = 1e-9;
 /// a NaN, infinite or out-of-range coordinate, or a model too small for its scale or position.
 void check_coordinates(const Mesh& mesh);
 
-/// Checks a mesh against docs/design.md (first design §8) and builds its topology. Throws InvalidInput (one line, no
+/// Checks a mesh against docs/design.md §6 and builds its topology. Throws InvalidInput (one line, no
 /// file name: the caller adds it) for: no faces, too many faces, vertex indices out of range,
 /// coordinates (check_coordinates), degenerate (zero-area) faces, duplicate faces, non-manifold edges and
 /// inconsistent orientation. Isolated vertices and several connected components become warnings.

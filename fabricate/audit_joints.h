@@ -24,7 +24,7 @@ struct JointAudit {
   std::vector<double> panel_max_joint_dev; ///< #panels: worst dev over each panel's joints (0 if none)
 };
 
-/// The ε test of docs/design.md (first design §2) on every interior edge of `surface`: dev at both ends, the joint's
+/// The ε test of docs/design.md §2 on every interior edge of `surface`: dev at both ends, the joint's
 /// dev = their max, pass iff dev ≤ ε; gap, slip and step by decompose_joint, the joint reporting
 /// the end with the larger |d| (u on ties). Summary: dev max, mean, RMS and p95 (nearest rank:
 /// the ⌈0.95 N⌉-th smallest); max opening, max overlap (a positive magnitude), max |slip| and

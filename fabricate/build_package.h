@@ -5,7 +5,7 @@
 
 namespace tessella {
 
-/// The fabrication package of docs/design.md (first design §5) as plain data: types reordered and named (order_types),
+/// The fabrication package of docs/design.md §8 as plain data: types reordered and named (order_types),
 /// panels numbered along the installation sequence (number_panels) and placed (place_panel), the
 /// joint audit (audit_joints), nodes and members (build_nodes_and_members). Package::panelization
 /// is the input with its types permuted into T01 … order (type_of_face renumbered to match); panels

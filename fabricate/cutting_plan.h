@@ -76,7 +76,7 @@ struct CuttingPlan {
   std::vector<TypeCuttingPlan> types;  ///< in Package::types order
 };
 
-/// Lays every type's panels on stock sheets (docs/design.md (first design §5)): congruent cut triangles in strips,
+/// Lays every type's panels on stock sheets (docs/design.md §8.5): congruent cut triangles in strips,
 /// alternating up and down so neighbours pair into parallelograms, each part's cut outline at
 /// least job.kerf_mm from every other part's and inside the sheet (job.sheet_width_mm ×
 /// job.sheet_height_mm, less the edge margin). Every edge of the triangle is tried as the strip

@@ -13,7 +13,7 @@ struct JointEnds {
   Eigen::Vector3d centroid_a, centroid_b;
 };
 
-/// The joint frame and the split of each end's separation d = B_x − A_x (docs/design.md (first design §2)).
+/// The joint frame and the split of each end's separation d = B_x − A_x (docs/design.md §2, §8.4).
 struct JointDecomposition {
   Eigen::Vector3d across;  ///< in the tangent plane, ⟂ the joint, pointing from A's side to B's
   Eigen::Vector3d along;   ///< the joint direction, u → v

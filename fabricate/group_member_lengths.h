@@ -3,7 +3,7 @@
 
 namespace tessella {
 
-/// Member types (docs/design.md (first design §5)) by single linkage on the sorted lengths: two lengths that differ by
+/// Member types (docs/design.md §8.4) by single linkage on the sorted lengths: two lengths that differ by
 /// at most `tolerance` always share a type, and lengths in different types differ by more than
 /// `tolerance` (a type boundary is a gap wider than the tolerance). Honest limit: a type spans at
 /// most (its size − 1) × tolerance, more than `tolerance` only when lengths form a chain of steps

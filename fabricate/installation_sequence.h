@@ -10,7 +10,7 @@ struct InstallationSequenceOptions {
   int max_zone_panels = 100;  ///< a zone is closed after this many panels and the next one begins
 };
 
-/// Installation order of the panels (docs/design.md (first design §5)).
+/// Installation order of the panels (docs/design.md §8.2).
 struct InstallationSequence {
   std::vector<int> zone;        ///< #F, installation zone from 1 (runs of consecutive panels of the order)
   std::vector<int> sequence;    ///< #F, 1-based installation order over all faces

@@ -51,7 +51,7 @@ struct KeyPlan {
   std::vector<Eigen::Vector2d> label_mm;                     ///< #panels: projected incenter
 };
 
-/// Splits the panels into views and each view into sheet windows (docs/design.md (first design §6)): the tile scale is
+/// Splits the panels into views and each view into sheet windows (docs/design.md §8.5): the tile scale is
 /// the smallest standard scale (1:10 … 1:5000) at which the panel at the 10th percentile of
 /// projected inradius keeps label_room_mm on paper, so labels stay legible; the windows tile the
 /// view's extent in a grid of area_width_mm × area_height_mm paper windows, centred on it. The

@@ -8,7 +8,7 @@
 
 namespace tessella {
 
-/// Type names and panel IDs of docs/design.md (first design §5.)
+/// Type names and panel IDs of docs/design.md §8.1.
 struct PanelNumbering {
   std::vector<int> type_order;            ///< type_order[rank] = index into panelization.types
   std::vector<int> type_rank;             ///< inverse: rank of each type (0 → "T01")

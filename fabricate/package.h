@@ -15,7 +15,7 @@
 
 namespace tessella {
 
-/// One panel type (docs/design.md (first design §5)): types are ordered by count (descending), then area, and named
+/// One panel type (docs/design.md §8.1): types are ordered by count (descending), then area, and named
 /// T01, T02, … in that order. Lengths in model units unless a name says otherwise.
 struct PanelType {
   std::string id;                    ///< "T01"
@@ -52,7 +52,7 @@ struct Panel {
   std::vector<int> neighbours;    ///< indices into Package::panels across its edges
 };
 
-/// One interior edge shared by two panels (docs/design.md (first design §2)). Separation d = B_x − A_x at each end is
+/// One interior edge shared by two panels (docs/design.md §2). Separation d = B_x − A_x at each end is
 /// split into gap (across the joint, in the tangent plane: + opening, − overlap), slip (along the
 /// joint) and step (along the surface normal); the joint's figures are the larger-magnitude end.
 struct Joint {
@@ -89,7 +89,7 @@ struct JointRef {
   double dev = 0.0;
 };
 
-/// The audit figures of audit.json (docs/design.md (first design §6)), lengths in model units.
+/// The audit figures of audit.json (docs/architecture.md §5.7), lengths in model units.
 struct AuditSummary {
   double tolerance_absolute = 0.0;
   double tolerance_relative = 0.0;
@@ -167,7 +167,7 @@ struct LayoutOutcome {
   double seconds = 0.0;             ///< the loop's (and, for the remeshed layout, the remesh's)
 };
 
-/// A remeshed run's layout (rationalization.json's "layout", docs/design.md §3.8 and §4): the note
+/// A remeshed run's layout (rationalization.json's "layout", docs/design.md §3.8, docs/architecture.md §4.5): the note
 /// every output of the package states first, the lattice, and both layouts' outcomes for the side
 /// by side. Read once from the run folder (read_run_folder); the writers only write it.
 struct LayoutRecord {

@@ -6,7 +6,7 @@
 
 namespace tessella {
 
-/// What `tessella audit PKG [--tolerance T]` (docs/design.md (first design §7)) and the Python
+/// What `tessella audit PKG [--tolerance T]` (docs/design.md §4) and the Python
 /// binding's audit() check.
 struct AuditPackageOptions {
   std::string package_folder;

@@ -7,8 +7,8 @@
 
 namespace tessella {
 
-/// A fabrication as its user states it: the flags of `tessella fabricate` (docs/design.md (first
-/// design §7)) as data, lengths as text with a unit ("12mm"). The CLI and the Python binding both
+/// A fabrication as its user states it: the flags of `tessella fabricate` (docs/design.md
+/// §5) as data, lengths as text with a unit ("12mm"). The CLI and the Python binding both
 /// fill it and turn it into a FabricationRecord with the functions below, so that the same run and
 /// settings give byte-identical package folders whichever wrote them.
 struct FabricationSettings {

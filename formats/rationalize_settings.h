@@ -11,7 +11,7 @@
 namespace tessella {
 
 /// A rationalize run as its user states it: the flags of `tessella rationalize` (docs/design.md
-/// (first design §7)) as data, lengths as text with a unit. The CLI and the Python binding both
+/// §5) as data, lengths as text with a unit. The CLI and the Python binding both
 /// fill it and turn it into RationalizeOptions and rationalization.json's options with the
 /// functions below, so that the same settings give the same run and the same run folder.
 struct RationalizeSettings {

@@ -12,7 +12,7 @@ struct PackageFolder {
   Package package;  ///< panelization, types, panels, joints, nodes, members and audit as written
 };
 
-/// Reads a package folder (docs/design.md (first design §6)) written by write_run_folder + write_package_tables: the
+/// Reads a package folder (docs/architecture.md §5) written by write_run_folder + write_package_tables: the
 /// run files through read_run_folder (with all its checks), then the package columns of
 /// panels.csv, types.csv's template_dev, joints.csv, nodes.csv, members.csv and audit.json (an
 /// audit.json from before its repeat figures gets them from panels.csv's types, repeat_share).

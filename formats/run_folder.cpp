@@ -28,13 +28,13 @@
 #include "formats/read_mesh.h"
 #include "formats/write_mesh.h"
 
-// Decisions beyond docs/design.md (first design §6), so that a run folder and the package made from it agree:
-// - type_id is the §5 name (T01 = most panels, then largest, see order_types) while the rows of
+// Decisions of the run folder (docs/architecture.md §4), so that a run folder and the package made from it agree:
+// - type_id is the docs/design.md §8.1 name (T01 = most panels, then largest, see order_types) while the rows of
 //   types.csv keep the Panelization's type order, so write → read gives the same Panelization;
-// - panel_id is the §5 ID (Tnn-mmmm along the installation sequence), rows in face order;
+// - panel_id is the §8.1 ID (Tnn-mmmm along the installation sequence), rows in face order;
 // - panels.csv carries hand,cx,cy,cz,nx,ny,nz,qw,qx,qy,qz,tx,ty,tz,area after the 12 fixed
 //   columns; of these only `hand` is read back (without it the hand is recovered from geometry);
-// - rationalization.json adds "tolerance" and "surface_dev" to the §6 keys.
+// - rationalization.json adds "tolerance" and "surface_dev" to the first keys (all: docs/architecture.md §4.5).
 
 namespace tessella {
 namespace {

@@ -10,10 +10,10 @@
 
 namespace tessella {
 
-/// What a run folder (docs/design.md (first design §6)) holds besides the panels: rationalization.json.
+/// What a run folder (docs/architecture.md §4) holds besides the panels: rationalization.json.
 struct RunInfo {
   std::string options_json = "{}";  ///< the command's options as a JSON object, written verbatim
-  /// A remeshed run's layout (docs/design.md §3.8 and §4: "layout", rationalization.json's first
+  /// A remeshed run's layout (docs/design.md §3.8, docs/architecture.md §4.5: "layout", rationalization.json's first
   /// key, its note first); none for the architect's layout.
   std::optional<LayoutRecord> layout;
   std::string input_path;

@@ -10,7 +10,7 @@ struct AssemblyOptions {
   double far_from_origin_m = 1000.0;  ///< beyond this the model is moved to a project origin
 };
 
-/// Writes assembly.glb (docs/design.md (first design §6)): glTF 2.0 in metres, +Y up (root node `Facade` turns the Z-up
+/// Writes assembly.glb (docs/architecture.md §5.9): glTF 2.0 in metres, +Y up (root node `Facade` turns the Z-up
 /// model by −90° about x). One mesh and one translucent double-sided material per panel type in
 /// its drawing frame; one node per panel, named by its ID, placed by its rotation and translation
 /// (back panels by rotation, never negative scale), with extras panel_id, type_id, hand, zone,

@@ -22,7 +22,7 @@ struct IfcAssemblyOptions {
   std::int64_t timestamp_unix = 0;
 };
 
-/// Writes assembly.ifc (the package folder of docs/design.md (first design §6); its contract is this comment): IFC4
+/// Writes assembly.ifc (docs/architecture.md §5.10; its contract is this comment): IFC4
 /// (ISO 10303-21 text) in metres, whatever the package's units. IfcProject (job.project_name) /
 /// IfcSite / IfcBuilding / IfcBuildingStorey; per panel type an IfcPlateType (.CURTAIN_PANEL.,
 /// material Glass) whose representation map is the cut triangle of `plan` (the nominal one inset by

@@ -27,7 +27,7 @@ struct DrawingOptions {
   SvgColours colours;
 };
 
-/// Writes one shop drawing per panel type (docs/design.md (first design §6)): `folder/T01.svg` and `folder/T01.dxf`,
+/// Writes one shop drawing per panel type (docs/architecture.md §5.12): `folder/T01.svg` and `folder/T01.dxf`,
 /// 1:1 in mm in the type's drawing frame (c0 at the origin, c0→c1 along +x, counter-clockwise
 /// seen from the front face). Layers: CUT (the cut outline, nominal inset by half the joint
 /// width, as one closed 3-vertex polyline), OUTLINE (nominal), ETCH (single-stroke type ID and a

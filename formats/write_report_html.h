@@ -18,7 +18,7 @@ struct ReportOptions {
 /// (package.layout), its note as the first line under the title; the job header (the counts, and
 /// beside the type count the repeat figures of AuditSummary::repeat), PASS/FAIL banner, the checks,
 /// for a remeshed run "Layouts side by side" (the architect's and the remeshed layout's figures
-/// from the record, or "not compared"), definitions (docs/design.md (first design §2)), summary
+/// from the record, or "not compared"), definitions (docs/design.md §2), summary
 /// figures, histograms of joint deviation and gap against ε, a plan-view heat map of joint
 /// deviation, the per-type table, the worst joints, the rationalize convergence plot, links to the
 /// drawings and a sign-off block. Every figure carries its number as text and as

@@ -6,7 +6,7 @@
 
 namespace tessella {
 
-/// Writes the run folder (docs/design.md (first design §6)) of `panels` and `info` at `output`
+/// Writes the run folder (docs/architecture.md §4) of `panels` and `info` at `output`
 /// through write_owned_folder: staged, with its tessella-manifest.json, files a user added kept,
 /// swapped in whole. `tessella rationalize`, `cluster` and the Python binding's write_run_folder
 /// write run folders with it. Throws InvalidInput when `output` is not tessella's to replace.

@@ -10,7 +10,7 @@ struct ScheduleOptions {
   double glass_density_kg_m3 = 2500.0;  ///< float glass; weights use job.glass_thickness_mm
 };
 
-/// Writes schedule.xlsx (docs/design.md (first design §6)) with libxlsxwriter: sheets Summary, Types, Panels (the
+/// Writes schedule.xlsx (docs/architecture.md §5.13) with libxlsxwriter: sheets Summary, Types, Panels (the
 /// placement schedule in installation order), Joints, Nodes, Members and Cutting (sheets per type
 /// from `plan`, the package's cutting plan as the drawings show it). A table over Excel's 1,048,576 rows continues on "Joints (2)",
 /// "Joints (3)", … with the header repeated, and the Summary's formulas cover all of its sheets.

@@ -34,7 +34,7 @@ struct CsvTable {
   bool flag(size_t row, const std::string& name) const;
 };
 
-/// The unit policy of every CSV tessella writes (docs/design.md (first design §6)): a column holding a quantity names
+/// The unit policy of every CSV tessella writes (docs/architecture.md §4.1): a column holding a quantity names
 /// its unit as a suffix — lengths `_<unit>` in the model's length unit (`x0_m`, `length_mm`), areas
 /// `_<unit>2` (`area_m2`), angles `_deg`; IDs, counts, indices, flags and unit vectors (normals,
 /// quaternions) have none. Readers match a column by its bare name with or without the suffix

@@ -9,7 +9,7 @@
 
 namespace tessella::internal {
 
-/// The layers of every drawing and cutting plan (docs/design.md (first design §6), issue 9), in output order.
+/// The layers of every drawing and cutting plan (docs/architecture.md §5.12, issue 9), in output order.
 enum class DrawLayer { cut, outline, etch, label, dim };
 inline constexpr std::array<DrawLayer, 5> draw_layers{
     DrawLayer::cut, DrawLayer::outline, DrawLayer::etch, DrawLayer::label, DrawLayer::dim};

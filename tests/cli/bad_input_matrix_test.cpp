@@ -1,4 +1,4 @@
-// The bad-input matrix of docs/design.md (first design §8) through the real binary (issue 8): one row per case and per
+// The bad-input matrix of docs/design.md §6 through the real binary (issue 8): one row per case and per
 // command it applies to. Each row runs `tessella` and asserts exit code 2, nothing on stdout, one
 // stderr line that names the offending file (or option) and the problem, and that nothing in the
 // row's folder — inputs, outputs, hidden staging files — was created, removed or changed.
@@ -116,7 +116,7 @@ struct Case {
   std::string known_bug = "";
 };
 
-// Mesh inputs (run, rationalize, cluster, fair): the cases of §8, then malformed files of each format.
+// Mesh inputs (run, rationalize, cluster, fair): the cases of docs/design.md §6, then malformed files of each format.
 std::vector<Case> mesh_cases() {
   const std::string v = grid_obj_vertices();
   const std::string obj = grid_obj();

@@ -1,4 +1,4 @@
-// Every bad input read_mesh must refuse (docs/design.md (first design §8) and issue 8): one row per case, each
+// Every bad input read_mesh must refuse (docs/design.md §6 and issue 8): one row per case, each
 // asserting the exception type, that the message is one line starting with the path, that it
 // names the problem, and that nothing was printed (OpenMesh and tinygltf are kept quiet).
 #include <gtest/gtest.h>

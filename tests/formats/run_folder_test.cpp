@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Three types out of §5 order (first-appearance order is 1.0, 0.5, 0.8 by height), panels moved
+// Three types out of docs/design.md §8.1 order (first-appearance order is 1.0, 0.5, 0.8 by height), panels moved
 // rigidly off their faces, a few turned over: every field of the Panelization carries information.
 RunFolder sample_run() {
   RunFolder run;
@@ -356,7 +356,7 @@ void expect_same_outcome(const LayoutOutcome& a, const LayoutOutcome& b) {
   EXPECT_EQ(a.seconds, b.seconds);
 }
 
-// A remeshed run (docs/design.md §3.8, §4): "layout" is rationalization.json's first key, in the
+// A remeshed run (docs/design.md §3.8, docs/architecture.md §4.5): "layout" is rationalization.json's first key, in the
 // contract's key order, and reads back into the same typed record, field for field.
 TEST(RunFolder, a_remeshed_run_s_layout_record_is_said_first_and_reads_back_field_for_field) {
   const fs::path dir = testing::fresh_temp_dir("run_folder_layout");
