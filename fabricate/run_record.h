@@ -24,7 +24,7 @@ struct LayoutOutcome {
   double seconds = 0.0;             ///< the loop's (and, for the remeshed layout, the remesh's)
 };
 
-/// A remeshed run's layout (rationalization.json's "layout", docs/design.md §3.8 and §4): the note
+/// A remeshed run's layout (rationalization.json's "layout", docs/design.md §3.8, docs/architecture.md §4.5): the note
 /// every output of the package states first, the lattice, and both layouts' outcomes for the side
 /// by side. Read once from the run folder (read_run_folder); the writers only write it.
 struct LayoutRecord {
@@ -42,12 +42,12 @@ struct LayoutRecord {
   std::optional<LayoutOutcome> architect;  ///< the architect's own layout at the same tolerances; none: not compared
 };
 
-/// The record of one run: what rationalization.json holds (docs/design.md (first design §6)), defined once. The run
+/// The record of one run: what rationalization.json holds (docs/architecture.md §4.5), defined once. The run
 /// folder, the package (Package::run) and the Python result embed it; package/run_record_json.cpp
 /// is its one reader and writer, by one field table.
 struct RunRecord {
   std::string options_json = "{}";  ///< the command's options as a JSON object, written verbatim
-  /// A remeshed run's layout (docs/design.md §3.8 and §4: "layout", rationalization.json's first
+  /// A remeshed run's layout (docs/design.md §3.8, docs/architecture.md §4.5: "layout", rationalization.json's first
   /// key, its note first); none for the architect's layout.
   std::optional<LayoutRecord> layout;
   std::string input_path;
