@@ -107,7 +107,7 @@ int time_exports(const std::string& run_path, const fs::path& out) {
                                                .surface_dev_max = run.info.surface_dev_max,
                                                .surface_dev_mean = run.info.surface_dev_mean,
                                                .job = job});
-    package.history = run.info.history;
+    package.run.history = run.info.history;
     // As the scale series: the default 12 mm joint where it fits, else half the smallest type's
     // incircle diameter (a 1M-panel membrane has panels a few cm across).
     double incircle_mm = 1e300;

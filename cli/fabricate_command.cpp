@@ -71,7 +71,6 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
   ThreadLimit threads(options.threads);
 
   RunFolder run = read_run_folder(options.run_folder);
-  const RunRecord& info = run.info;
   const FabricationRecord record = fabrication_record(run, options, plan);
   const JobInfo& job = record.build.job;
   // The fabrication stage fails when geometry and settings disagree (a panel larger than the sheet,
@@ -83,10 +82,10 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
     throw InvalidInput(options.run_folder + " (input " + job.input_path + "): " + error.what() + "; " +
                        fit_hint(job.units));
   }
-  write_package(options.output, made.package, info, made.layouts, record.exports);
+  write_package(options.output, made.package, made.layouts, record.exports);
   FabricateResult result;
   result.package = std::move(made.package);
-  result.open_seam_edges = info.open_seam_edges;
+  result.open_seam_edges = result.package.run.open_seam_edges;
   result.pass = result.package.audit.pass;
   return result;
 }
@@ -108,31 +107,35 @@ void add_drawing_set_flags(CLI::App& command, FabricateOptions& options) {
       ->capture_default_str();
 }
 
+void add_package_flags(CLI::App& command, FabricateOptions& options) {
+  command.add_option("--joint", options.joint, "joint width (cut outline inset by half)")->capture_default_str();
+  command.add_option("--joint-min", options.joint_min, "least glass-to-glass joint width allowed (default: half --joint)");
+  command.add_option("--joint-max", options.joint_max, "largest glass-to-glass joint width allowed (default: 1.5 × --joint)");
+  command.add_option("--kerf", options.kerf, "saw kerf between parts on a sheet")->capture_default_str();
+  command.add_option("--sheet", options.sheet, "stock sheet WIDTHxHEIGHT")->capture_default_str();
+  command.add_option("--project", options.project, "project name for title blocks")->capture_default_str();
+  command.add_option("--glass-thickness", options.glass_thickness, "glass thickness, for panel weights")->capture_default_str();
+  command.add_option("--dxf-version", options.dxf_version, "DXF flavour: r2000 or r12")->capture_default_str();
+  command.add_flag("--gpu-instancing", options.gpu_instancing, "glTF with EXT_mesh_gpu_instancing");
+  command.add_flag("--ifc,!--no-ifc", options.ifc, "write assembly.ifc (IFC4; default on)");
+  command.add_option("--member-section", options.member_section, "member WIDTHxDEPTH in assembly.ifc")
+      ->capture_default_str();
+  command.add_option("--member-tolerance", options.member_tolerance, "member lengths within this share a type")
+      ->capture_default_str();
+  add_drawing_set_flags(command, options);
+}
+
 void add_fabricate_command(CLI::App& app) {
   auto options = std::make_shared<FabricateOptions>();
   auto json = std::make_shared<bool>(false);
   CLI::App* command = app.add_subcommand("fabricate", "write the fabrication package of a run folder");
   command->add_option("RUN", options->run_folder, "run folder written by rationalize or cluster")->required();
   command->add_option("-o,--output", options->output, "package folder to write")->required();
-  command->add_option("--joint", options->joint, "joint width (cut outline inset by half)")->capture_default_str();
-  command->add_option("--kerf", options->kerf, "saw kerf between parts on a sheet")->capture_default_str();
-  command->add_option("--sheet", options->sheet, "stock sheet WIDTHxHEIGHT")->capture_default_str();
-  command->add_option("--project", options->project, "project name for title blocks")->capture_default_str();
-  command->add_option("--glass-thickness", options->glass_thickness, "glass thickness")->capture_default_str();
-  command->add_option("--dxf-version", options->dxf_version, "DXF flavour: r2000 or r12")->capture_default_str();
-  command->add_flag("--gpu-instancing", options->gpu_instancing, "glTF with EXT_mesh_gpu_instancing");
-  command->add_flag("--ifc,!--no-ifc", options->ifc, "write assembly.ifc (IFC4; default on)");
-  command->add_option("--member-section", options->member_section, "member WIDTHxDEPTH in assembly.ifc")
-      ->capture_default_str();
-  command->add_option("--member-tolerance", options->member_tolerance, "member lengths within this share a type")
-      ->capture_default_str();
+  add_package_flags(*command, *options);
   command->add_option("--tolerance", options->tolerance, "ε for the joint audit (default: the run's)");
-  command->add_option("--joint-min", options->joint_min, "least glass-to-glass joint width allowed (default: half --joint)");
-  command->add_option("--joint-max", options->joint_max, "largest glass-to-glass joint width allowed (default: 1.5 × --joint)");
   add_count_option(*command, "--threads", options->threads, "worker threads (0: all cores)", 0,
                    std::numeric_limits<int>::max())
       ->capture_default_str();
-  add_drawing_set_flags(*command, *options);
   command->add_flag("--quiet", options->quiet, "no progress on stderr");
   command->add_flag("--json", *json, "print the audit summary as one JSON object on stdout");
   command->callback([options, json] {

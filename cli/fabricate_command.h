@@ -52,6 +52,9 @@ std::string open_seam_warning(int edges);
 
 /// The drawing-set and title-block flags (--sheet-size, --project-file, --client, --revision,
 /// --drawn-by, --checked-by, --drawing-prefix, --date, --glass-makeup, --sheet-trim, --zone-size).
+/// The package flags `fabricate` and `run` share: joint and its range, kerf, sheet, glass, DXF,
+/// glb, IFC, members and the drawing set's title block.
+void add_package_flags(CLI::App& command, FabricateOptions& options);
 void add_drawing_set_flags(CLI::App& command, FabricateOptions& options);
 
 }  // namespace tessella

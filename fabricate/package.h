@@ -165,28 +165,10 @@ struct Package {
   std::vector<Node> nodes;
   std::vector<Member> members;
   AuditSummary audit;
-  std::vector<IterationRecord> history;
-  /// The history entry whose panels these are (0: the last). With class merging, later entries are
-  /// attempts with fewer classes that did not meet ε.
-  int result_iteration = 0;
-  /// The class count at which the design's own, unmoved triangles already met ε, when the run
-  /// merged from those classes (0: it grew from one class); the report says so.
-  int design_classes = 0;
-  /// The k-means start (classes of the unmoved design) the kept run grew from, when a start below
-  /// the design's own count won (0: none); the report says so.
-  int start_classes = 0;
-  /// The rationalization's class and iteration caps (0: not recorded): when ε is not met, the
-  /// report says which one ended the run.
-  int max_types = 0, max_iterations = 0;
-  std::vector<double> vertex_surface_dev;  ///< #V (or empty: unknown): each node's distance to the input, model units
-  std::vector<SweepRecord> sweep;          ///< the surface-tolerance sweep of the run (empty: none)
-  /// What reading the input found (rationalization.json input.*): boundary edges on open seams,
-  /// whose joints no check sees, and the warnings printed then. The report states both.
-  int open_seam_edges = 0;
-  std::vector<std::string> input_warnings;
-  /// The run rationalized a remeshed layout of the design, not the architect's triangles (none:
-  /// the architect's). The report, the schedule, audit.json and the drawing set say so first.
-  std::optional<LayoutRecord> layout;
+  /// The run the package was made from (rationalization.json): its history, caps and starts, the
+  /// per-vertex surface deviations, the sweep, what reading the input found and, for a remeshed
+  /// run, the layout — which the report, the schedule, audit.json and the drawing set state.
+  RunRecord run;
 };
 
 }  // namespace tessella

@@ -235,7 +235,7 @@ section.new-page { break-before: page; page-break-before: always; }
   h2 { break-after: avoid; page-break-after: avoid; }
   tr { break-inside: avoid; page-break-inside: avoid; }
 }
-)" + (p_.layout ? layout_css() : std::string());
+)" + (p_.run.layout ? layout_css() : std::string());
   }
 
   // Only a remeshed run's report has the layout note and the side by side (the others keep their bytes).
@@ -289,11 +289,11 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
 
   // A remeshed run says so on the first line under the title: its panels are not the architect's.
   std::string layout_note() const {
-    if (!p_.layout) return "";
-    return "<p class=\"layout-note\"><strong data-key=\"layout_note\">" + escape(p_.layout->note) +
+    if (!p_.run.layout) return "";
+    return "<p class=\"layout-note\"><strong data-key=\"layout_note\">" + escape(p_.run.layout->note) +
            "</strong><br/>The panels are a new triangulation of the design surface, not the architect's triangles; "
            "every surface deviation in this report is measured against the design surface. " +
-           (p_.layout->architect ? "Both layouts are compared in "
+           (p_.run.layout->architect ? "Both layouts are compared in "
                                  : "The architect's layout was not rationalized for comparison; the remeshed one's "
                                    "figures are in ") +
            "<a href=\"#layouts\">Layouts side by side</a>.</p>\n";
@@ -324,15 +324,15 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
 
   // What reading the input found: an open seam's joints are in no check, so the signer must see it.
   void input_warnings(std::ostream& s) const {
-    if (p_.open_seam_edges == 0 && p_.input_warnings.empty()) return;
+    if (p_.run.open_seam_edges == 0 && p_.run.input_warnings.empty()) return;
     s << "<section id=\"input-warnings\">\n<h2>Input warnings</h2>\n";
-    if (p_.open_seam_edges > 0)
-      s << "<p class=\"warning\" data-key=\"open_seam_edges\" data-value=\"" << p_.open_seam_edges << "\">"
-        << p_.open_seam_edges << " boundary edges of the input lie along another boundary edge (an open seam): "
+    if (p_.run.open_seam_edges > 0)
+      s << "<p class=\"warning\" data-key=\"open_seam_edges\" data-value=\"" << p_.run.open_seam_edges << "\">"
+        << p_.run.open_seam_edges << " boundary edges of the input lie along another boundary edge (an open seam): "
         << "the joints across them are not joints of the mesh, and no check of this report covers them.</p>\n";
-    if (!p_.input_warnings.empty()) {
+    if (!p_.run.input_warnings.empty()) {
       s << "<ul class=\"input-warnings\">\n";
-      for (const std::string& warning : p_.input_warnings) s << "<li>" << escape(warning) << "</li>\n";
+      for (const std::string& warning : p_.run.input_warnings) s << "<li>" << escape(warning) << "</li>\n";
       s << "</ul>\n";
     }
     s << "</section>\n";
@@ -351,7 +351,7 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
       s << "every joint within ε = " << eps << ", but " << failed_checks();
     s << " · worst joint deviation " << fixed(a_.dev_max * mm_, 3) << " mm ("
       << fixed(a_.dev_max / a_.tolerance_absolute, 2) << " ε)";
-    if (p_.open_seam_edges > 0) s << " · " << p_.open_seam_edges << " open-seam edges not checked (see Input warnings)";
+    if (p_.run.open_seam_edges > 0) s << " · " << p_.run.open_seam_edges << " open-seam edges not checked (see Input warnings)";
     s << "</div>\n";
   }
 
@@ -553,8 +553,8 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
   // tolerances, row by row (rationalization.json's layout record). The architect's column says
   // "not compared" when the run skipped it.
   void layouts(std::ostream& s) const {
-    if (!p_.layout) return;
-    const LayoutRecord& record = *p_.layout;
+    if (!p_.run.layout) return;
+    const LayoutRecord& record = *p_.run.layout;
     struct Row {
       std::string label;
       std::function<std::string(const LayoutOutcome&, const std::string&)> cell;  // (outcome, key prefix)
@@ -672,7 +672,7 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
   // Faces coloured by their nodes' mean distance to the design surface, over the surface tolerance
   // (or over the largest deviation when none is stated).
   void surface_heat_map(std::ostream& s) const {
-    const std::vector<double>& dev = p_.vertex_surface_dev;
+    const std::vector<double>& dev = p_.run.vertex_surface_dev;
     const Mesh& surface = p_.panelization.surface;
     if (dev.size() != static_cast<size_t>(surface.V.rows()) || dev.empty()) return;
     const Projection P = projection();
@@ -711,7 +711,7 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
 
   // The surface-tolerance sweep: classes against the surface deviation reached at each bound.
   void sweep(std::ostream& s) const {
-    if (p_.sweep.empty()) return;
+    if (p_.run.sweep.empty()) return;
     s << "<section id=\"sweep\">\n<h2>Trade-off: panel types against surface tolerance</h2>\n<p class=\"caption\">The "
          "rationalization run at each surface tolerance for the same ε; the package holds the run marked kept.</p>\n"
          "<table class=\"sweep\">\n<tr><th>Surface tolerance [mm]</th><th class=\"num\">Types</th>"
@@ -719,8 +719,8 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
          "<th class=\"num\">Iterations</th><th class=\"num\">Seconds</th><th></th></tr>\n";
     int most = 1;
     double widest = 1e-300;
-    for (const SweepRecord& r : p_.sweep) most = std::max(most, r.types), widest = std::max(widest, r.surface_dev_max);
-    for (const SweepRecord& r : p_.sweep)
+    for (const SweepRecord& r : p_.run.sweep) most = std::max(most, r.types), widest = std::max(widest, r.surface_dev_max);
+    for (const SweepRecord& r : p_.run.sweep)
       s << "<tr data-key=\"sweep_row\"><td>" << (r.surface_tolerance > 0 ? fixed(r.surface_tolerance * mm_, 1) : "none")
         << "</td><td class=\"num\">" << r.types << "</td><td class=\"num\">" << fixed(r.max_joint_dev * mm_, 3)
         << "</td><td class=\"num\">" << fixed(r.surface_dev_max * mm_, 1) << "</td><td class=\""
@@ -734,7 +734,7 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
       << W << ' ' << H << "\" width=\"" << W << "\" height=\"" << H << "\" role=\"img\" data-key=\"sweep_plot\">\n<line class=\"axis\" x1=\"" << left << "\" y1=\""
       << H - bottom << "\" x2=\"" << W - right << "\" y2=\"" << H - bottom << "\"/><line class=\"axis\" x1=\"" << left
       << "\" y1=\"" << top << "\" x2=\"" << left << "\" y2=\"" << H - bottom << "\"/>\n";
-    for (const SweepRecord& r : p_.sweep) {
+    for (const SweepRecord& r : p_.run.sweep) {
       const std::string label = r.surface_tolerance > 0 ? fixed(r.surface_tolerance * mm_, 0) + " mm" : "none";
       s << "<circle cx=\"" << px(X(r.surface_dev_max)) << "\" cy=\"" << px(Y(r.types)) << "\" r=\"5\" fill=\""
         << (r.met_tolerance ? "#1c7c3a" : "#b3261e") << "\"/><text class=\"tick\" x=\"" << px(X(r.surface_dev_max) + 8)
@@ -864,17 +864,17 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
 
   void convergence(std::ostream& s) const {
     s << "<section id=\"convergence\">\n<h2>Convergence of the rationalization</h2>\n";
-    if (p_.history.empty()) {
+    if (p_.run.history.empty()) {
       s << "<p class=\"caption\" data-key=\"history\" data-value=\"0\">No rationalize history in the "
            "package.</p>\n</section>\n";
       return;
     }
     double lo = eps_mm_, hi = eps_mm_;
-    for (const IterationRecord& r : p_.history)
+    for (const IterationRecord& r : p_.run.history)
       for (double v : {r.max_joint_dev * mm_, r.mean_joint_dev * mm_})
         if (v > 0.0) lo = std::min(lo, v), hi = std::max(hi, v);
     const double log_lo = std::floor(std::log10(lo)), log_hi = std::max(std::ceil(std::log10(hi)), log_lo + 1);
-    const int first = p_.history.front().iteration, last = std::max(p_.history.back().iteration, first + 1);
+    const int first = p_.run.history.front().iteration, last = std::max(p_.run.history.back().iteration, first + 1);
     const double W = 760, H = 280, left = 64, right = 110, top = 16, bottom = 40;
     const double plot_w = W - left - right, plot_h = H - top - bottom;
     auto x_of = [&](int it) { return left + double(it - first) / (last - first) * plot_w; };
@@ -885,7 +885,7 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
     s << "<p class=\"caption\">Maximum (solid) and mean (dashed) joint deviation per iteration, logarithmic "
          "scale, with the tolerance ε.</p>\n<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"figure\" viewBox=\"0 0 "
       << W << ' ' << H << "\" width=\"" << W << "\" height=\"" << H << "\" role=\"img\" data-key=\"convergence\" "
-      << "data-iterations=\"" << p_.history.size() << "\">\n";
+      << "data-iterations=\"" << p_.run.history.size() << "\">\n";
     for (double d = log_lo; d <= log_hi + 1e-9; d += 1.0) {
       const double y = y_of(std::pow(10.0, d));
       s << "<line class=\"grid\" x1=\"" << px(left) << "\" x2=\"" << px(left + plot_w) << "\" y1=\"" << px(y)
@@ -906,14 +906,14 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
     for (const char* series : {"max", "mean"}) {
       const bool is_max = series[1] == 'a';
       s << "<polyline class=\"series-" << series << "\" points=\"";
-      for (size_t i = 0; i < p_.history.size(); ++i) {
-        const IterationRecord& r = p_.history[i];
+      for (size_t i = 0; i < p_.run.history.size(); ++i) {
+        const IterationRecord& r = p_.run.history[i];
         s << (i ? " " : "") << px(x_of(r.iteration)) << ','
           << px(y_of((is_max ? r.max_joint_dev : r.mean_joint_dev) * mm_));
       }
       s << "\"/>\n";
     }
-    for (const IterationRecord& r : p_.history)
+    for (const IterationRecord& r : p_.run.history)
       s << "<circle class=\"point-max\" cx=\"" << px(x_of(r.iteration)) << "\" cy=\"" << px(y_of(r.max_joint_dev * mm_))
         << "\" r=\"3\" data-iteration=\"" << r.iteration << "\" data-types=\"" << r.types << "\" data-max-mm=\""
         << exact(r.max_joint_dev * mm_) << "\" data-mean-mm=\"" << exact(r.mean_joint_dev * mm_) << "\"/>"
@@ -921,11 +921,11 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
         << px(y_of(r.mean_joint_dev * mm_)) << "\" r=\"2.5\"/>\n";
     // The iteration whose panels the package holds: with class merging, the iterations after it
     // tried fewer classes and did not meet ε. Marked, and the labels give its figures.
-    const IterationRecord* kept_record = &p_.history.back();
-    for (const IterationRecord& r : p_.history)
-      if (r.iteration == p_.result_iteration) kept_record = &r;
+    const IterationRecord* kept_record = &p_.run.history.back();
+    for (const IterationRecord& r : p_.run.history)
+      if (r.iteration == p_.run.result_iteration) kept_record = &r;
     const IterationRecord& end = *kept_record;
-    const bool kept_before_end = &end != &p_.history.back();
+    const bool kept_before_end = &end != &p_.run.history.back();
     if (kept_before_end)
       s << "<line class=\"kept\" x1=\"" << px(x_of(end.iteration)) << "\" x2=\"" << px(x_of(end.iteration))
         << "\" y1=\"" << px(top) << "\" y2=\"" << px(top + plot_h) << "\" data-key=\"kept_iteration\" data-value=\""
@@ -948,20 +948,20 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
     s << "<text class=\"axis-label\" x=\"" << px(left + plot_w / 2)
       << "\" y=\"" << px(H - 6) << "\" text-anchor=\"middle\">iteration</text>\n<text class=\"axis-label\" "
       << "transform=\"translate(16 " << px(top + plot_h / 2) << ") rotate(-90)\" text-anchor=\"middle\">joint "
-      << "deviation [mm]</text>\n</svg>\n<p class=\"caption\">" << p_.history.size() << " iterations; "
-      << p_.history.front().types << " → " << end.types << " types";
-    if (p_.design_classes > 0)
-      s << "; the run started from the " << p_.design_classes
+      << "deviation [mm]</text>\n</svg>\n<p class=\"caption\">" << p_.run.history.size() << " iterations; "
+      << p_.run.history.front().types << " → " << end.types << " types";
+    if (p_.run.design_classes > 0)
+      s << "; the run started from the " << p_.run.design_classes
         << " classes in which the design's own, unmoved triangles already met ε, and merged from there";
-    if (p_.start_classes > 0)
-      s << "; the run grew from " << p_.start_classes
+    if (p_.run.start_classes > 0)
+      s << "; the run grew from " << p_.run.start_classes
         << " classes of the design's own, unmoved triangles (the best of the starts below the count at which they"
         << " met ε)";
     if (kept_before_end) {
       int most = 0;
-      for (const IterationRecord& r : p_.history) most = std::max(most, r.types);
-      if (p_.start_classes > 0) s << ", up to " << most << " while growing, then merged";
-      else if (p_.design_classes == 0) s << " (up to " << most << " while growing, then merged)";
+      for (const IterationRecord& r : p_.run.history) most = std::max(most, r.types);
+      if (p_.run.start_classes > 0) s << ", up to " << most << " while growing, then merged";
+      else if (p_.run.design_classes == 0) s << " (up to " << most << " while growing, then merged)";
       s << "; the panels are those of iteration " << end.iteration
         << " (marked), the last to meet ε — the iterations after it tried fewer types";
     }
@@ -971,11 +971,11 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
   // When the joints miss ε: which of the rationalization's caps ended it (none recorded: nothing).
   std::string ending_of_unmet_run(const IterationRecord& end) const {
     if (a_.violations == 0) return "";
-    if (p_.max_iterations > 0 && static_cast<int>(p_.history.size()) >= p_.max_iterations)
-      return "; ε was not met: the run used all " + std::to_string(p_.max_iterations) +
+    if (p_.run.max_iterations > 0 && static_cast<int>(p_.run.history.size()) >= p_.run.max_iterations)
+      return "; ε was not met: the run used all " + std::to_string(p_.run.max_iterations) +
              " iterations of its cap, at " + std::to_string(end.types) + " types";
-    if (p_.max_types > 0 && end.types >= p_.max_types)
-      return "; ε was not met: the run reached its class cap of " + std::to_string(p_.max_types) +
+    if (p_.run.max_types > 0 && end.types >= p_.run.max_types)
+      return "; ε was not met: the run reached its class cap of " + std::to_string(p_.run.max_types) +
              " types, so this geometry needs more freedom than the tolerances give it (more types, custom panels, "
              "or looser joint or surface tolerances)";
     return "";

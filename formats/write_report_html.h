@@ -15,7 +15,7 @@ struct ReportOptions {
 
 /// Writes report.html, the tolerance audit report an engineer signs off: one self-contained,
 /// well-formed XHTML5 file (inline CSS and SVG, no scripts, no network) with, for a remeshed run
-/// (package.layout), its note as the first line under the title; the job header (the counts, and
+/// (package.run.layout), its note as the first line under the title; the job header (the counts, and
 /// beside the type count the repeat figures of AuditSummary::repeat), PASS/FAIL banner, the checks,
 /// for a remeshed run "Layouts side by side" (the architect's and the remeshed layout's figures
 /// from the record, or "not compared"), definitions (docs/design.md §2), summary

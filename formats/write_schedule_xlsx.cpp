@@ -568,7 +568,7 @@ class ScheduleWriter {
       return row;
     };
     // A remeshed run says so first: its panels are not the architect's triangles.
-    if (package_.layout) text_row("Layout", package_.layout->note);
+    if (package_.run.layout) text_row("Layout", package_.run.layout->note);
     text_row("Project", job.project_name);
     text_row("Client", job.client);
     text_row("Revision", job.revision);

@@ -16,7 +16,7 @@ struct ScheduleOptions {
 /// "Joints (3)", … with the header repeated, and the Summary's formulas cover all of its sheets.
 /// The Summary states the package's repeat figures (AuditSummary::repeat: types repeated, unique
 /// panels, the share of panels that repeat in %) as formulas over the Types counts; a remeshed
-/// run's Summary has "Layout" and package.layout's note as its first row.
+/// run's Summary has "Layout" and package.run.layout's note as its first row.
 /// Lengths in mm, areas in m², weights in kg, the unit in every header; numbers are numbers;
 /// header row and ID column frozen; one autofilter per sheet. Totals are formulas stored with
 /// their computed values; the document date is fixed, so the same package gives the same bytes.

@@ -97,25 +97,24 @@ void compare_joints(std::vector<std::string>& d, const std::vector<Joint>& store
 // A package written before fabrication.json: only joints.csv and audit.json can be rechecked
 // (from panels.csv), and the audit fails, since the other files cannot be verified.
 PackageAudit audit_pre_record_package(const AuditPackageOptions& options) {
-  const PackageFolder folder = read_package(options.package_folder);
-  const Package& package = folder.package;
+  const Package package = read_package(options.package_folder);
   const Mesh& surface = package.panelization.surface;
-  const double diagonal = folder.run.input_diagonal > 0 ? folder.run.input_diagonal : bounding_box_diagonal(surface);
+  const double diagonal = package.run.input_diagonal > 0 ? package.run.input_diagonal : bounding_box_diagonal(surface);
   const Tolerance tolerance = options.tolerance.empty()
                                   ? Tolerance{.value = package.audit.tolerance_absolute, .is_relative = false}
-                                  : parse_tolerance(options.tolerance, folder.run.units);
+                                  : parse_tolerance(options.tolerance, package.run.units);
   const Topology topology = build_topology(surface);
   JointAudit audit = audit_joints(surface, topology, package.panels,
                                   {.tolerance = tolerance,
                                    .diagonal = diagonal,
-                                   .surface_dev_max = std::max(folder.run.surface_dev_max, folder.run.boundary_dev_max),
-                                   .surface_dev_mean = folder.run.surface_dev_mean,
+                                   .surface_dev_max = std::max(package.run.surface_dev_max, package.run.boundary_dev_max),
+                                   .surface_dev_mean = package.run.surface_dev_mean,
                                    .joint_width = package.audit.joint_width,
                                    .joint_min = package.audit.joint_min,
                                    .joint_max = package.audit.joint_max,
                                    .surface_tolerance = package.audit.surface_tolerance});
   PackageAudit result;
-  result.units = folder.run.units;
+  result.units = package.run.units;
   result.summary = std::move(audit.summary);
   result.joints = std::move(audit.joints);
   result.differences.push_back(std::string(kFabricationRecordName) +
@@ -215,7 +214,7 @@ PackageAudit audit_package(const AuditPackageOptions& options) {
   // The package again from its run files and options, written as fabricate writes it.
   MadePackage made = make_package(run, record);
   const ScratchFolder scratch;
-  write_package_contents(scratch.path, made.package, run.info, made.layouts, record.exports);
+  write_package_contents(scratch.path, made.package, made.layouts, record.exports);
   const FolderManifest rebuilt = make_folder_manifest(scratch.path, FolderKind::package);
   std::vector<std::string> files;
   for (const ManifestEntry& entry : rebuilt.files) files.push_back(entry.path);

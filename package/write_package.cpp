@@ -48,11 +48,11 @@ PackageLayouts package_layouts(const Package& package, const CuttingPlanOptions&
           .key_options = key};
 }
 
-void write_package_contents(const std::filesystem::path& folder, const Package& package, const RunRecord& run,
+void write_package_contents(const std::filesystem::path& folder, const Package& package,
                             const PackageLayouts& layouts, const ExportSettings& settings) {
   tbb::parallel_invoke(
       [&] {
-        write_run_folder(folder.string(), {.panelization = package.panelization, .info = run}, panel_table(package.panelization));
+        write_run_folder(folder.string(), {.panelization = package.panelization, .info = package.run}, panel_table(package.panelization));
         write_package_tables(folder.string(), package);
         FabricationRecord record{package.options, layouts.cutting_options, layouts.key_options, settings};
         record.build.job = package.job;
@@ -61,10 +61,10 @@ void write_package_contents(const std::filesystem::path& folder, const Package& 
       [&] { write_package_exports(folder, package, layouts, settings); });
 }
 
-void write_package(const std::filesystem::path& output, const Package& package, const RunRecord& run,
+void write_package(const std::filesystem::path& output, const Package& package,
                    const PackageLayouts& layouts, const ExportSettings& settings) {
   write_owned_folder(output, FolderKind::package, [&](const std::filesystem::path& staging) {
-    write_package_contents(staging, package, run, layouts, settings);
+    write_package_contents(staging, package, layouts, settings);
   });
 }
 

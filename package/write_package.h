@@ -41,10 +41,10 @@ void write_package_exports(const std::filesystem::path& folder, const Package& p
                            const PackageLayouts& layouts, const ExportSettings& settings);
 
 /// Writes a whole package folder (docs/design.md §4) into `folder`, which must exist and be
-/// empty: the run files of `run` with the package's panelization (write_run_folder), the tables
+/// empty: the run files of package.run with its panelization (write_run_folder), the tables
 /// (write_package_tables), the exports (write_package_exports) and fabrication.json, the options
 /// that with the run files determine every other file (write_fabrication_record).
-void write_package_contents(const std::filesystem::path& folder, const Package& package, const RunRecord& run,
+void write_package_contents(const std::filesystem::path& folder, const Package& package,
                             const PackageLayouts& layouts, const ExportSettings& settings);
 
 /// write_package_contents staged beside `output`, with its tessella-manifest.json, and swapped in
@@ -52,7 +52,7 @@ void write_package_contents(const std::filesystem::path& folder, const Package& 
 /// and files a user added to it are carried over. Throws InvalidInput when `output` is a folder
 /// that is not tessella's, IoError naming `output` when it cannot be written, and what the writers
 /// throw (nothing is left then).
-void write_package(const std::filesystem::path& output, const Package& package, const RunRecord& run,
+void write_package(const std::filesystem::path& output, const Package& package,
                    const PackageLayouts& layouts, const ExportSettings& settings);
 
 }  // namespace tessella

@@ -185,7 +185,7 @@ Json audit_object(const AuditSummary& a, LengthUnit units, Json json) {
 // A remeshed run's audit.json says so first ("layout": the note); the others keep their bytes.
 void write_audit(const fs::path& path, const Package& package) {
   Json json = Json::object();
-  if (package.layout) json["layout"] = package.layout->note;
+  if (package.run.layout) json["layout"] = package.run.layout->note;
   write_file_atomically(path, audit_object(package.audit, package.job.units, std::move(json)).dump(2) + "\n");
 }
 

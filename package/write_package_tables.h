@@ -15,7 +15,7 @@ namespace tessella {
 ///   (member_id,node_u,node_v,length,dihedral_deg,boundary,member_type); boundary is 1 or 0;
 /// - audit.json with exactly the keys of docs/architecture.md §5.7 (among them counts.types_repeated,
 ///   unique_panels and repeat_share: AuditSummary::repeat), and first, for a remeshed run,
-///   "layout": package.layout's note. Throws IoError.
+///   "layout": package.run.layout's note. Throws IoError.
 /// These panels.csv and types.csv replace the run folder's copies (a superset of their columns).
 void write_package_tables(const std::string& folder, const Package& package);
 

@@ -62,8 +62,8 @@ std::vector<std::string> general_notes(const SetContext& set) {
       "schedule.xlsx.",
   };
   // A remeshed run's first note: what the layout is, and what its figures are measured against.
-  if (set.package.layout)
-    notes.insert(notes.begin(), "The panels follow a remeshed layout of the design surface (" + set.package.layout->note +
+  if (set.package.run.layout)
+    notes.insert(notes.begin(), "The panels follow a remeshed layout of the design surface (" + set.package.run.layout->note +
                                     "), not the architect's triangles; surface deviations are measured against the "
                                     "design surface. report.html sets both layouts side by side.");
   return notes;
@@ -84,9 +84,9 @@ void draw_cover(Canvas& canvas, const SetContext& set) {
                   job.revision + ", issued " + job.issue_date,
               Anchor::left);
   // A remeshed run says so under the project line: its panels are not the architect's triangles.
-  if (set.package.layout) {
+  if (set.package.run.layout) {
     y += large ? 7 : 4.5;
-    canvas.text({x, y}, large ? 4 : 2.8, set.package.layout->note, Anchor::left, true, blue);
+    canvas.text({x, y}, large ? 4 : 2.8, set.package.run.layout->note, Anchor::left, true, blue);
   }
   y += large ? 10 : 6;
   const double top = y;

@@ -47,8 +47,7 @@ struct RationalizeRun {
 /// when its options are known (fabricate, or a folder with fabrication.json), the record and the
 /// sheet layouts write_package needs.
 struct PackageHolder {
-  Package package;
-  RunRecord run;
+  Package package;  ///< package.run: the run it was made from
   std::optional<FabricationRecord> record;
   PackageLayouts layouts;
 };

@@ -383,12 +383,33 @@ static void bind_stats_and_run(py::module_& m) {
 
 }
 
-static void bind_rationalize(py::module_& m) {
-  py::class_<RationalizeRun> result(
-      m, "RationalizeResult",
-      "The best iterate of a rationalize run and its figures; lengths in model units. met_tolerance False "
-      "is a result, not an error: the CLI would exit 1.");
-  panel_properties(result, [](py::object self) -> RunFolder& { return *self.cast<RationalizeRun&>().run; });
+// RationalizeResult.to_dict(): the run's record and the loop's figures as plain Python values.
+static py::dict rationalize_result_dict(py::object self) {
+  const RationalizeRun& r = self.cast<const RationalizeRun&>();
+  py::dict d = run_info_dict(r.run->info);
+  d["types"] = r.result.class_types + r.result.custom_panels;
+  d["class_types"] = r.result.class_types;
+  d["custom_panels"] = r.result.custom_panels;
+  d["corner_dev"] = py::dict(py::arg("max") = r.result.corner_dev.max, py::arg("mean") = r.result.corner_dev.mean,
+                             py::arg("rms") = r.result.corner_dev.rms);
+  d["stopped"] = r.result.stopped;
+  d["design_classes"] = r.result.design_classes;
+  d["start_classes"] = r.result.start_classes;
+  d["max_types"] = r.result.max_types;
+  d["max_iterations"] = r.result.max_iterations;
+  d["folded_faces"] = r.result.folded_faces;
+  d["warnings"] = r.result.warnings;
+  py::list history;
+  for (const IterationStats& s : r.result.history) history.append(stats_dict(s));
+  d["history"] = history;
+  d["panelization"] = panelization_dict(r.run->panelization);
+  d["joint_dev"] = tolist(vector_view(r.joints.of_edge, self));
+  d["vertex_surface_dev"] = tolist(vector_view(r.result.vertex_surface_dev, self));
+  return d;
+}
+
+// The run's figures as read-only properties of RationalizeResult, one line each.
+static void bind_result_figures(py::class_<RationalizeRun>& result) {
   const auto field = [&result](const char* name, auto get, const char* doc) {
     result.def_property_readonly(name, [get](const RationalizeRun& r) { return get(r.result); }, doc);
   };
@@ -435,6 +456,15 @@ static void bind_rationalize(py::module_& m) {
         "the run was interrupted (KeyboardInterrupt from on_iteration or Ctrl-C): the best iterate so far");
   field("warnings", [](const RationalizeResult& r) { return r.warnings; }, "soft problems, one line each");
   field("history", [](const RationalizeResult& r) { return r.history; }, "list of IterationStats, one per iteration");
+}
+
+static void bind_rationalize(py::module_& m) {
+  py::class_<RationalizeRun> result(
+      m, "RationalizeResult",
+      "The best iterate of a rationalize run and its figures; lengths in model units. met_tolerance False "
+      "is a result, not an error: the CLI would exit 1.");
+  panel_properties(result, [](py::object self) -> RunFolder& { return *self.cast<RationalizeRun&>().run; });
+  bind_result_figures(result);
   result
       .def_property_readonly("joint_dev", [](py::object self) { return vector_view(self.cast<RationalizeRun&>().joints.of_edge, self); },
                              "(e,) float64: each edge's joint deviation, model units (0 on the boundary)")
@@ -449,29 +479,7 @@ static void bind_rationalize(py::module_& m) {
                              "the widest open-seam gap of the input, model units")
       .def_property_readonly("run", [](const RationalizeRun& r) { return r.run; },
                              "the Run (run folder in memory) for fabricate() and write_run_folder()")
-      .def("to_dict", [](py::object self) {
-        const RationalizeRun& r = self.cast<const RationalizeRun&>();
-        py::dict d = run_info_dict(r.run->info);
-        d["types"] = r.result.class_types + r.result.custom_panels;
-        d["class_types"] = r.result.class_types;
-        d["custom_panels"] = r.result.custom_panels;
-        d["corner_dev"] = py::dict(py::arg("max") = r.result.corner_dev.max, py::arg("mean") = r.result.corner_dev.mean,
-                                   py::arg("rms") = r.result.corner_dev.rms);
-        d["stopped"] = r.result.stopped;
-        d["design_classes"] = r.result.design_classes;
-        d["start_classes"] = r.result.start_classes;
-        d["max_types"] = r.result.max_types;
-        d["max_iterations"] = r.result.max_iterations;
-        d["folded_faces"] = r.result.folded_faces;
-        d["warnings"] = r.result.warnings;
-        py::list history;
-        for (const IterationStats& s : r.result.history) history.append(stats_dict(s));
-        d["history"] = history;
-        d["panelization"] = panelization_dict(r.run->panelization);
-        d["joint_dev"] = tolist(vector_view(r.joints.of_edge, self));
-        d["vertex_surface_dev"] = tolist(vector_view(r.result.vertex_surface_dev, self));
-        return d;
-      }, "Plain Python values (lists, not arrays): json.dump()-able.")
+      .def("to_dict", &rationalize_result_dict, "Plain Python values (lists, not arrays): json.dump()-able.")
       .def("__repr__", [](const RationalizeRun& r) {
         return "<tessella.RationalizeResult " + std::to_string(r.result.class_types) + " types + " +
                std::to_string(r.result.custom_panels) + " custom, max joint dev " +

@@ -79,7 +79,6 @@ std::unique_ptr<PackageHolder> fabricate_binding(const py::handle& run_object, c
   holder->package = std::move(made.package);
   holder->layouts = std::move(made.layouts);
   holder->record = record;
-  holder->run = run->info;
   return holder;
 }
 
@@ -95,9 +94,9 @@ void write_package_binding(const PackageHolder& holder, const py::handle& path) 
     throw py::value_error("this Package was read from a folder without fabrication.json: the options it was made "
                           "with are unknown; fabricate its run again to write it");
   const std::string output = path_of(path);
-  refuse_output_over_input(output, holder.run.input_path);
+  refuse_output_over_input(output, holder.package.run.input_path);
   py::gil_scoped_release release;
-  write_package(output, holder.package, holder.run, holder.layouts, holder.record->exports);
+  write_package(output, holder.package, holder.layouts, holder.record->exports);
 }
 
 void write_run_folder_binding(const py::handle& run_object, const py::handle& path) {
@@ -123,12 +122,9 @@ std::unique_ptr<PackageHolder> read_package_binding(const py::handle& path) {
     holder->package = std::move(made.package);
     holder->layouts = std::move(made.layouts);
     holder->record = std::move(record);
-    holder->run = run.info;
     return holder;
   }
-  PackageFolder read = read_package(folder);
-  holder->package = std::move(read.package);
-  holder->run = std::move(read.run);
+  holder->package = read_package(folder);
   return holder;
 }
 
@@ -360,12 +356,12 @@ static void bind_package_class(py::module_& m) {
       .def_property_readonly("job", [](const PackageHolder& h) { return job_dict(h.package.job); },
                              "title-block and fabrication facts (lengths in mm where the key says so)")
       .def_property_readonly("units", [](const PackageHolder& h) { return unit_name(h.package.job.units); })
-      .def_property_readonly("open_seam_edges", [](const PackageHolder& h) { return h.package.open_seam_edges; },
+      .def_property_readonly("open_seam_edges", [](const PackageHolder& h) { return h.package.run.open_seam_edges; },
                              "the run's input had this many boundary edges on open seams: joints no audit sees")
-      .def_property_readonly("input_warnings", [](const PackageHolder& h) { return h.package.input_warnings; },
+      .def_property_readonly("input_warnings", [](const PackageHolder& h) { return h.package.run.input_warnings; },
                              "what reading the run's input found, one line each")
       .def_property_readonly("run", [](const PackageHolder& h) {
-        return std::make_shared<RunFolder>(RunFolder{h.package.panelization, h.run});
+        return std::make_shared<RunFolder>(RunFolder{h.package.panelization, h.package.run});
       }, "the Run with the types renumbered T01 … (as the package folder's run files)")
       .def_property_readonly("V", [](const PackageHolder& h) { return h.package.panelization.surface.V; },
                              "(n, 3) float64 node positions")

@@ -171,14 +171,14 @@ TEST(DrawingSetPdf, a_remeshed_package_s_cover_states_its_layout_under_the_proje
     Package package = testing::vault_package();
     package.job.project_name = "Test vault roof";
     package.job.issue_date = "2026-03-14";
-    package.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()));
+    package.run.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()));
     const CuttingPlan plan = cutting_plan(package);
     const auto area = drawing_area_mm(size);
     const KeyPlan key = key_plan(package, {.area_width_mm = area[0], .area_height_mm = area[1]});
     const auto pdf = fresh_temp_dir(std::string("DrawingSetPdf.layout_") + (size == SheetSize::a1 ? "a1" : "a3")) / "set.pdf";
     write_drawing_set_pdf(pdf, package, plan, key, {.sheet = size});
     const std::string cover = pdf_text(pdf, 1, 1);
-    const size_t project = cover.find("Glass panel drawing set"), note = cover.find(package.layout->note);
+    const size_t project = cover.find("Glass panel drawing set"), note = cover.find(package.run.layout->note);
     ASSERT_NE(note, std::string::npos) << cover;
     EXPECT_LT(project, note);
     EXPECT_LT(note, cover.find("Drawing list"));

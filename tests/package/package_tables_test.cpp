@@ -42,7 +42,7 @@ fs::path written_package(const std::string& name, const Package& package) {
   info.input_diagonal = 5.0;
   info.surface_dev_max = 0.001;
   info.surface_dev_mean = 0.0004;
-  info.layout = package.layout;
+  info.layout = package.run.layout;
   write_run_folder(dir.string(), {.panelization = package.panelization, .info = info}, panel_table(package.panelization));
   write_package_tables(dir.string(), package);
   return dir;
@@ -51,8 +51,7 @@ fs::path written_package(const std::string& name, const Package& package) {
 TEST(PackageTables, read_package_gives_back_what_was_written) {
   const Package original = sample_package();
   const fs::path dir = written_package("package_round_trip", original);
-  const PackageFolder folder = read_package(dir.string());
-  const Package& read = folder.package;
+  const Package read = read_package(dir.string());
 
   ASSERT_EQ(read.types.size(), original.types.size());
   for (size_t t = 0; t < read.types.size(); ++t) {
@@ -190,7 +189,7 @@ TEST(PackageTables, audit_json_has_exactly_the_keys_of_the_design) {
 TEST(PackageTables, a_remeshed_package_s_audit_json_states_its_layout_first) {
   Package package = sample_package();
   const fs::path plain = written_package("package_audit_plain", package);
-  package.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()));
+  package.run.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()));
   const fs::path remeshed = written_package("package_audit_layout", package);
   const auto parsed = [](const fs::path& dir) {
     std::ifstream in(dir / "audit.json");
@@ -200,10 +199,10 @@ TEST(PackageTables, a_remeshed_package_s_audit_json_states_its_layout_first) {
   EXPECT_FALSE(parsed(plain).contains("layout"));
   ASSERT_TRUE(json.is_object());
   EXPECT_EQ(json.begin().key(), "layout");
-  EXPECT_EQ(json["layout"], package.layout->note);
+  EXPECT_EQ(json["layout"], package.run.layout->note);
   json.erase("layout");
   EXPECT_EQ(json, parsed(plain));
-  EXPECT_EQ(read_package(remeshed.string()).package.audit.panels, 30);
+  EXPECT_EQ(read_package(remeshed.string()).audit.panels, 30);
 }
 
 // Strips of 3, 5 and 1 quads (6, 10 and 2 congruent right triangles), two of the 18 faces then made
@@ -262,7 +261,7 @@ TEST(PackageTables, read_package_derives_the_repeat_figures_an_older_audit_json_
   }
   for (const char* key : {"types_repeated", "unique_panels", "repeat_share"}) audit["counts"].erase(key);
   std::ofstream(dir / "audit.json") << audit.dump(2) << "\n";
-  const RepeatShare r = read_package(dir.string()).package.audit.repeat;
+  const RepeatShare r = read_package(dir.string()).audit.repeat;
   EXPECT_EQ(r.types_repeated, 3);
   EXPECT_EQ(r.unique_panels, 2);
   EXPECT_DOUBLE_EQ(r.repeat_share, 16.0 / 18.0);

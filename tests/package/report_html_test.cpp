@@ -129,10 +129,10 @@ TEST(ReportHtml, figures_carry_the_audit_summary_numbers) {
     EXPECT_EQ(report["worst"][i]["joint"], a.worst[i].joint_id);
     EXPECT_NEAR(report["worst"][i]["dev"].get<double>(), a.worst[i].dev * 1000.0, 1e-9);
   }
-  ASSERT_EQ(report["convergence"].size(), package.history.size());
-  for (size_t i = 0; i < package.history.size(); ++i) {
-    EXPECT_EQ(report["convergence"][i]["iteration"].get<int>(), package.history[i].iteration);
-    EXPECT_NEAR(report["convergence"][i]["max_mm"].get<double>(), package.history[i].max_joint_dev * 1000.0, 1e-9);
+  ASSERT_EQ(report["convergence"].size(), package.run.history.size());
+  for (size_t i = 0; i < package.run.history.size(); ++i) {
+    EXPECT_EQ(report["convergence"][i]["iteration"].get<int>(), package.run.history[i].iteration);
+    EXPECT_NEAR(report["convergence"][i]["max_mm"].get<double>(), package.run.history[i].max_joint_dev * 1000.0, 1e-9);
   }
 }
 
@@ -214,20 +214,20 @@ TEST(ReportHtml, failing_package_shows_a_fail_banner_with_the_violation_count) {
 // (failed attempts with fewer types): the plot marks that iteration and its labels are its figures.
 TEST(ReportHtml, marks_the_kept_iteration_when_merge_attempts_follow_it) {
   Package package = vault_package({});
-  const IterationRecord kept = package.history.back();
+  const IterationRecord kept = package.run.history.back();
   for (int k = 1; k <= 3; ++k) {
     IterationRecord attempt = kept;
     attempt.iteration = kept.iteration + k;
     attempt.types = kept.types - 1;
     attempt.max_joint_dev = kept.max_joint_dev * 3.0;
-    package.history.push_back(attempt);
+    package.run.history.push_back(attempt);
   }
-  package.result_iteration = kept.iteration;
+  package.run.result_iteration = kept.iteration;
   const auto dir = testing::fresh_temp_dir("report_html_kept");
   const json report = written_report(dir / "report.html", package);
   ASSERT_FALSE(report.is_null());
   EXPECT_EQ(report["keys"]["kept_iteration"], std::to_string(kept.iteration));
-  EXPECT_EQ(report["convergence"].size(), package.history.size());  // every iteration is still drawn
+  EXPECT_EQ(report["convergence"].size(), package.run.history.size());  // every iteration is still drawn
   const std::string html = testing::read_file(dir / "report.html");
   char label[64];
   std::snprintf(label, sizeof label, "max %.3f", kept.max_joint_dev * 1000.0);
@@ -235,18 +235,18 @@ TEST(ReportHtml, marks_the_kept_iteration_when_merge_attempts_follow_it) {
   EXPECT_NE(html.find("the panels are those of iteration " + std::to_string(kept.iteration)), std::string::npos);
   EXPECT_EQ(html.find("unmoved triangles"), std::string::npos);  // it grew from one class
   // A run that merged from the design's own classes says so.
-  package.design_classes = kept.types + 4;
+  package.run.design_classes = kept.types + 4;
   const std::string merged = (written_report(dir / "merged.html", package), testing::read_file(dir / "merged.html"));
   EXPECT_NE(merged.find("started from the " + std::to_string(kept.types + 4) + " classes in which the design"),
             std::string::npos);
-  package.design_classes = 0;
+  package.run.design_classes = 0;
   // A run that grew from a k-means start below the design's count says so.
-  package.start_classes = kept.types - 2;
+  package.run.start_classes = kept.types - 2;
   const std::string restarted = (written_report(dir / "restarted.html", package), testing::read_file(dir / "restarted.html"));
   EXPECT_NE(restarted.find("grew from " + std::to_string(kept.types - 2) + " classes of the design"), std::string::npos);
-  package.start_classes = 0;
+  package.run.start_classes = 0;
   // Without attempts after it, nothing is marked.
-  package.history.resize(package.history.size() - 3);
+  package.run.history.resize(package.run.history.size() - 3);
   EXPECT_FALSE(written_report(dir / "plain.html", package)["keys"].contains("kept_iteration"));
 }
 
@@ -259,26 +259,26 @@ TEST(ReportHtml, an_unmet_run_s_caption_names_the_cap_that_ended_it) {
     written_report(dir / name, package);
     return testing::read_file(dir / name);
   };
-  const int types = package.history.back().types;
-  package.max_types = types;
-  package.max_iterations = 10000;
+  const int types = package.run.history.back().types;
+  package.run.max_types = types;
+  package.run.max_iterations = 10000;
   ASSERT_EQ(package.audit.violations, 0);
   EXPECT_EQ(caption_of("met.html").find("ε was not met"), std::string::npos);
   package.audit.violations = 3;
   package.audit.pass = false;
   EXPECT_NE(caption_of("class_cap.html").find("ε was not met: the run reached its class cap of " + std::to_string(types) + " types"),
             std::string::npos);
-  package.max_iterations = static_cast<int>(package.history.size());
+  package.run.max_iterations = static_cast<int>(package.run.history.size());
   EXPECT_NE(caption_of("iteration_cap.html").find("ε was not met: the run used all " +
-                                                  std::to_string(package.history.size()) + " iterations of its cap"),
+                                                  std::to_string(package.run.history.size()) + " iterations of its cap"),
             std::string::npos);
-  package.max_types = package.max_iterations = 0;  // a run folder from before the caps were recorded
+  package.run.max_types = package.run.max_iterations = 0;  // a run folder from before the caps were recorded
   EXPECT_EQ(caption_of("unknown.html").find("ε was not met"), std::string::npos);
 }
 
 TEST(ReportHtml, two_panels_without_history_still_give_a_well_formed_report) {
   Package package = vault_package({.columns = 1, .rows = 1});
-  package.history.clear();
+  package.run.history.clear();
   ASSERT_EQ(package.joints.size(), 1u);
   const auto dir = testing::fresh_temp_dir("report_html_tiny");
   const json report = written_report(dir / "report.html", package);
@@ -327,8 +327,8 @@ TEST(ReportHtml, rerun_gives_identical_bytes_and_a3_is_an_option) {
 // in degrees), row for row.
 TEST(ReportHtml, a_remeshed_package_states_its_layout_first_and_sets_both_layouts_side_by_side) {
   Package package = vault_package();
-  package.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()));
-  const LayoutRecord& record = *package.layout;
+  package.run.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()));
+  const LayoutRecord& record = *package.run.layout;
   const auto dir = testing::fresh_temp_dir("report_html_layouts");
   const json report = written_report(dir / "report.html", package);
   ASSERT_FALSE(report.is_null());
@@ -371,13 +371,13 @@ TEST(ReportHtml, a_remeshed_package_states_its_layout_first_and_sets_both_layout
 
 TEST(ReportHtml, a_remeshed_package_without_the_comparison_says_the_architect_s_layout_was_not_compared) {
   Package package = vault_package();
-  package.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()), false);
+  package.run.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()), false);
   const auto dir = testing::fresh_temp_dir("report_html_layouts_not_compared");
   const json report = written_report(dir / "report.html", package);
   ASSERT_FALSE(report.is_null());
-  EXPECT_EQ(report["keys"]["layout_note"], package.layout->note);
+  EXPECT_EQ(report["keys"]["layout_note"], package.run.layout->note);
   EXPECT_EQ(report["keys"]["architect"], "not compared");
-  EXPECT_EQ(value(report, "remeshed_types"), package.layout->remeshed.types);
+  EXPECT_EQ(value(report, "remeshed_types"), package.run.layout->remeshed.types);
   EXPECT_FALSE(report["keys"].contains("architect_types"));
 }
 

@@ -232,7 +232,7 @@ TEST(ScheduleXlsxFile, a_remeshed_package_s_summary_states_its_layout_on_the_fir
   Package package = vault_package();
   const auto dir = testing::fresh_temp_dir("schedule_xlsx_layout");
   write_schedule_xlsx((dir / "plain.xlsx").string(), package, cutting_plan(package));
-  package.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()));
+  package.run.layout = testing::remeshed_layout_record(static_cast<int>(package.panels.size()));
   write_schedule_xlsx((dir / "remeshed.xlsx").string(), package, cutting_plan(package));
   const json plain = testing::read_xlsx(dir / "plain.xlsx"), remeshed = testing::read_xlsx(dir / "remeshed.xlsx");
   ASSERT_FALSE(plain.is_null());
@@ -243,7 +243,7 @@ TEST(ScheduleXlsxFile, a_remeshed_package_s_summary_states_its_layout_on_the_fir
   for (const json& row : plain_rows) EXPECT_NE(row[0], "Layout");
   ASSERT_EQ(rows.size(), plain_rows.size() + 1);
   EXPECT_EQ(rows[0][0], "Layout");
-  EXPECT_EQ(rows[0][1], package.layout->note);
+  EXPECT_EQ(rows[0][1], package.run.layout->note);
   for (size_t r = 0; r < plain_rows.size(); ++r) EXPECT_EQ(rows[r + 1], plain_rows[r]) << r;
   for (const json& f : remeshed["formulas"]) {
     if (f["sheet"] != "Summary") continue;

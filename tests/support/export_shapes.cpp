@@ -136,7 +136,7 @@ Package vault_package(const VaultPackageOptions& o) {
   const AuditSummary& audit = package.audit;
   for (int it = 0; it <= 6; ++it) {
     const double factor = 1.0 + 30.0 * std::pow(0.35, it);
-    package.history.push_back({.iteration = it,
+    package.run.history.push_back({.iteration = it,
                                .types = it == 0 ? faces : std::max(distinct, faces >> it),
                                .max_joint_dev = audit.dev_max * factor,
                                .mean_joint_dev = audit.dev_mean * factor,
