@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 
 #include "core/errors.h"
+#include "core/shown_number.h"
 #include "core/weld_vertices.h"
 
 namespace tessella {
@@ -28,12 +29,6 @@ void check_counts_and_indices(const Mesh& mesh, const ValidationOptions& options
         throw InvalidInput(face_name(f) + " refers to vertex " + std::to_string(mesh.F(f, k)) +
                            " but there are " + std::to_string(vertex_count) + " vertices");
   check_coordinates(mesh);
-}
-
-std::string shown_number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", x);
-  return text;
 }
 
 void check_degenerate_faces(const Mesh& mesh) {

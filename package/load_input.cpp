@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/errors.h"
+#include "core/shown_number.h"
 #include "core/find_open_seams.h"
 #include "core/validate_mesh.h"
 #include "core/weld_vertices.h"
@@ -13,12 +14,6 @@
 
 namespace tessella {
 namespace {
-
-std::string shown(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", x);
-  return text;
-}
 
 // Recorded now, reported by the caller once the input is accepted: a refused input gets one line, the error.
 void warn(LoadedInput& input, const std::string& warning) { input.warnings.push_back("warning: " + warning); }
@@ -36,7 +31,7 @@ void weld_input(LoadedInput& input, const Mesh& read, const LoadInputOptions& op
   input.unreferenced_vertices = welded.unreferenced_vertices;
   if (welded.merged_vertices > 0)
     input.warnings.push_back("welded " + std::to_string(welded.merged_vertices) + " coincident vertices (within " +
-                             shown(tolerance) + " " + options.units + ", --weld " + options.weld + ")");
+                             shown_number(tolerance, 3) + " " + options.units + ", --weld " + options.weld + ")");
   if (welded.unreferenced_vertices > 0)
     warn(input,
          std::to_string(welded.unreferenced_vertices) + " vertices used by no face are dropped; the bounding box " +
@@ -77,7 +72,7 @@ LoadedInput prepare_input(const Mesh& read, const std::string& path, const LoadI
   if (seams.edge_count() > 0)
     warn(input,
          std::to_string(seams.edge_count()) + " boundary edges lie along another boundary edge within " +
-             shown(options.seam_gap_mm) + " mm (widest gap " + shown(seams.widest_gap * 1000.0 * metres_per_unit(input.units)) +
+             shown_number(options.seam_gap_mm, 3) + " mm (widest gap " + shown_number(seams.widest_gap * 1000.0 * metres_per_unit(input.units), 3) +
              " mm): an open seam, whose joints are not checked; close it in the model or weld it (--weld 1mm)");
   return input;
 }

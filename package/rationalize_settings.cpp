@@ -6,20 +6,15 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "core/shown_number.h"
 #include "package/setting_ranges.h"
 
 namespace tessella {
 
 namespace {
 
-std::string value_text(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
 void check_range(const char* flag, double value, const NumberRange& range) {
-  if (!within(range, value)) throw InvalidInput(std::string(flag) + " " + value_text(value) + " must be " + range_text(range));
+  if (!within(range, value)) throw InvalidInput(std::string(flag) + " " + shown_number(value) + " must be " + range_text(range));
 }
 
 void check_count(const char* flag, long long value, const CountRange& range) {

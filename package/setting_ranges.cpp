@@ -1,19 +1,10 @@
 #include "package/setting_ranges.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "core/shown_number.h"
 
 namespace tessella {
-namespace {
-
-std::string shown(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", x);
-  return text;
-}
-
-}  // namespace
-
 bool within(const NumberRange& r, double value) {
   if (!std::isfinite(value)) return false;
   const bool low = r.min_open ? !(value > r.min) : !(value >= r.min);
@@ -24,7 +15,7 @@ bool within(const NumberRange& r, double value) {
 bool within(const CountRange& r, long long value) { return value >= r.min && value <= r.max; }
 
 std::string range_text(const NumberRange& r) {
-  const auto bound = [](double x) { return std::abs(x) >= 1e308 ? std::string("") : shown(x); };
+  const auto bound = [](double x) { return std::abs(x) >= 1e308 ? std::string("") : shown_number(x, 3); };
   if (r.min > -1e308 && r.max < 1e308)
     return std::string(r.min_open ? "above " : "at least ") + bound(r.min) + " and " +
            (r.max_open ? "below " : "at most ") + bound(r.max);

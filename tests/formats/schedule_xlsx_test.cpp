@@ -13,7 +13,6 @@
 #include "fabricate/build_package.h"
 #include "formats/write_assembly_glb.h"
 #include "formats/internal/schedule_sheet_rows.h"
-#include "package/write_package_tables.h"
 #include "tests/support/export_readers.h"
 #include "tests/support/export_shapes.h"
 #include "tests/support/fab_shapes.h"
@@ -269,10 +268,9 @@ TEST_F(ScheduleXlsx, placement_schedule_is_in_installation_order_with_corners_in
   }
 }
 
-TEST_F(ScheduleXlsx, panel_ids_equal_the_assembly_model_and_panels_csv_ids) {
+TEST_F(ScheduleXlsx, panel_ids_equal_the_assembly_model_and_the_package_ids) {
   ASSERT_FALSE(book_->is_null());
   write_assembly_glb((dir_ / "assembly.glb").string(), *package_);
-  write_package_tables(dir_.string(), *package_);
   const json glb = testing::validate_gltf(dir_ / "assembly.glb");
   ASSERT_FALSE(glb.is_null());
   std::vector<std::string> glb_ids, xlsx_ids;
@@ -281,15 +279,11 @@ TEST_F(ScheduleXlsx, panel_ids_equal_the_assembly_model_and_panels_csv_ids) {
   for (const json& row : (*sheet(*book_, "Panels"))["rows"]) xlsx_ids.push_back(row[0]);
   EXPECT_EQ(glb_ids, xlsx_ids);  // both in installation order
   EXPECT_EQ(std::set<std::string>(xlsx_ids.begin(), xlsx_ids.end()).size(), xlsx_ids.size());
-  // panels.csv lists the panels in face order: the same IDs as a set.
-  std::istringstream csv(testing::file_bytes(dir_ / "panels.csv"));
-  std::string line;
-  std::getline(csv, line);
-  ASSERT_EQ(line.rfind("panel_id,", 0), 0u) << line;
-  std::set<std::string> csv_ids;
-  while (std::getline(csv, line))
-    if (!line.empty()) csv_ids.insert(line.substr(0, line.find(',')));
-  EXPECT_EQ(csv_ids, std::set<std::string>(xlsx_ids.begin(), xlsx_ids.end()));
+  // The package lists its panels in face order (panels.csv writes them so: PackageTables tests):
+  // the same IDs as a set.
+  std::set<std::string> package_ids;
+  for (const Panel& panel : package_->panels) package_ids.insert(panel.id);
+  EXPECT_EQ(package_ids, std::set<std::string>(xlsx_ids.begin(), xlsx_ids.end()));
 }
 
 TEST_F(ScheduleXlsx, cutting_sheet_lists_every_type_with_its_sheet_count) {
