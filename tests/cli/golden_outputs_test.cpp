@@ -28,23 +28,23 @@ namespace fs = std::filesystem;
 
 struct GoldenCase {
   const char* name;       ///< the output's folder or file stem, and the key in outputs.txt
-  const char* arguments;  ///< after `tessella`, with {in} for examples/obj and {out} for the output
+  const char* arguments;  ///< after `tessella`, run in examples/obj, with {out} for the output
 };
 
 const GoldenCase golden_cases[] = {
-    {"barrel-vault", "run {in}/barrel-vault.obj --quiet -o {out}"},
-    {"bump", "run {in}/bump.obj --quiet -o {out}"},
-    {"dome", "run {in}/dome.obj --quiet -o {out}"},
-    {"genus3", "run {in}/genus3.obj --quiet -o {out}"},
-    {"hypar", "run {in}/hypar.obj --quiet -o {out}"},
-    {"membrane", "run {in}/membrane.obj --quiet -o {out}"},
-    {"paraboloid", "run {in}/paraboloid.obj --quiet -o {out}"},
-    {"saddle", "run {in}/saddle.obj --quiet -o {out}"},
-    {"torus", "run {in}/torus.obj --quiet -o {out}"},
-    {"wavy", "run {in}/wavy.obj --quiet -o {out}"},
-    {"hypar-remeshed", "run {in}/hypar.obj --remesh mean --quiet -o {out}"},
-    {"saddle-faired", "fair {in}/saddle.obj --quiet -o {out}/faired.obj"},
-    {"saddle-cluster", "cluster {in}/saddle.obj --types 6 --quiet -o {out}"},
+    {"barrel-vault", "run barrel-vault.obj --quiet -o {out}"},
+    {"bump", "run bump.obj --quiet -o {out}"},
+    {"dome", "run dome.obj --quiet -o {out}"},
+    {"genus3", "run genus3.obj --quiet -o {out}"},
+    {"hypar", "run hypar.obj --quiet -o {out}"},
+    {"membrane", "run membrane.obj --quiet -o {out}"},
+    {"paraboloid", "run paraboloid.obj --quiet -o {out}"},
+    {"saddle", "run saddle.obj --quiet -o {out}"},
+    {"torus", "run torus.obj --quiet -o {out}"},
+    {"wavy", "run wavy.obj --quiet -o {out}"},
+    {"hypar-remeshed", "run hypar.obj --remesh mean --quiet -o {out}"},
+    {"saddle-faired", "fair saddle.obj --quiet -o {out}/faired.obj"},
+    {"saddle-cluster", "cluster saddle.obj --types 6 --quiet -o {out}"},
 };
 
 fs::path golden_file() { return testing::source_dir() / "tests" / "data" / "golden" / "outputs.txt"; }
@@ -136,10 +136,13 @@ TEST_P(GoldenOutputs, every_file_is_the_recorded_bytes) {
   const GoldenCase& c = GetParam();
   const fs::path dir = testing::fresh_temp_dir(std::string("golden_") + c.name);
   const fs::path output = dir / c.name;
-  std::string arguments = replaced(c.arguments, "{in}", testing::quoted(testing::source_dir() / "examples" / "obj"));
-  arguments = replaced(arguments, "{out}", testing::quoted(output));
+  // Run where the examples are, so that the input is named as "hypar.obj" wherever the clone is
+  // (a remeshed run's note names it in every output).
+  const std::string arguments = replaced(c.arguments, "{out}", testing::quoted(output));
   if (std::string(c.arguments).find("{out}/") != std::string::npos) fs::create_directories(output);
-  const testing::CommandResult r = testing::run_tessella(arguments);
+  const testing::CommandResult r = testing::run_command("cd " + testing::quoted(testing::source_dir() / "examples" / "obj") +
+                                                        " && " + testing::quoted(testing::build_dir() / "tessella") + " " +
+                                                        arguments);
   // 1: a tolerance not met; the files are written all the same and must be as they were.
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << arguments << ": " << r.err;
   const std::map<std::string, std::string> hashes = hashes_of(output, c.name, dir / "scratch");
