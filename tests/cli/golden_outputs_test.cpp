@@ -2,7 +2,7 @@
 // run through `tessella run` at its defaults (and a remeshed run, a fair and a cluster), and every
 // file it writes is compared by SHA-256 with tests/data/golden/outputs.txt, recorded from the
 // Release build before the package layer was split out of formats/. rationalization.json is
-// compared without input.path and its `seconds*` timings, the manifest without that file's
+// compared without input.path and its timings (every key naming seconds), the manifest without that file's
 // checksum (tests/cli/determinism_test.cpp says why); every other file byte for byte.
 //
 // A change that means to change outputs records them again: TESSELLA_UPDATE_GOLDEN=1 ctest -R
@@ -58,7 +58,7 @@ std::string replaced(std::string text, const std::string& key, const std::string
 void erase_timings(nlohmann::json& j) {
   if (j.is_object()) {
     for (auto it = j.begin(); it != j.end();) {
-      if (it.key().rfind("seconds", 0) == 0) {
+      if (it.key().find("seconds") != std::string::npos) {  // seconds_total, remesh_seconds …
         it = j.erase(it);
       } else {
         erase_timings(*it);
