@@ -9,7 +9,7 @@
 #include "cli/commands.h"
 #include "cli/repeat_share_text.h"
 #include "package/audit_package.h"
-#include "package/write_package_tables.h"
+#include "package/audit_json.h"
 
 namespace tessella {
 namespace {
@@ -57,7 +57,7 @@ void print_summary(const std::string& folder, const PackageAudit& result) {
 void print_json(const std::string& folder, const PackageAudit& result) {
   nlohmann::ordered_json json;
   json["package"] = folder;
-  json.update(nlohmann::ordered_json::parse(audit_summary_json(result.summary, result.units)));
+  json.update(nlohmann::ordered_json::parse(audit_json_text(result.summary, result.units, std::nullopt, -1)));
   json["matches_stored"] = result.differences.empty();
   json["files_compared"] = result.files_compared;
   json["differences"] = result.differences;

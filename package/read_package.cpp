@@ -17,6 +17,7 @@
 
 #include "core/errors.h"
 #include "fabricate/repeat_share.h"
+#include "package/audit_json.h"
 
 namespace tessella {
 namespace {
@@ -35,89 +36,6 @@ std::vector<std::string> split_list(const std::string& text) {
   while (std::getline(in, item, ';'))
     if (!item.empty()) items.push_back(item);
   return items;
-}
-
-double json_real(const std::string& path, const Json& json, const std::string& group, const std::string& key) {
-  const Json* value = &json;
-  if (!group.empty()) {
-    if (!json.contains(group) || !json[group].is_object())
-      throw InvalidInput(path + ": missing '" + group + "'");
-    value = &json[group];
-  }
-  if (!value->contains(key) || !(*value)[key].is_number())
-    throw InvalidInput(path + ": missing or non-numeric '" + (group.empty() ? "" : group + ".") + key + "'");
-  return (*value)[key].get<double>();
-}
-
-AuditSummary read_audit(const fs::path& path, const Panelization& panels) {
-  if (!fs::is_regular_file(path)) throw InvalidInput(path.string() + ": missing");
-  const std::string name = path.string();
-  Json json;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(name + ": cannot open for reading");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw IoError(name + ": read error");
-  internal::check_utf8_text(name, bytes);
-  try {
-    json = Json::parse(bytes);
-  } catch (const Json::exception& error) {
-    // nlohmann quotes the token it stopped at, which may be a million digits long.
-    throw InvalidInput(name + ": not valid JSON: " + internal::one_line_excerpt(error.what()));
-  }
-  if (!json.is_object()) throw InvalidInput(name + ": not a JSON object");
-  AuditSummary a;
-  a.tolerance_absolute = json_real(name, json, "tolerance", "absolute");
-  a.tolerance_relative = json_real(name, json, "tolerance", "relative");
-  a.diagonal = a.tolerance_relative > 0 ? a.tolerance_absolute / a.tolerance_relative : 0.0;
-  a.panels = static_cast<int>(json_real(name, json, "counts", "panels"));
-  a.types = static_cast<int>(json_real(name, json, "counts", "types"));
-  a.joints = static_cast<int>(json_real(name, json, "counts", "joints"));
-  // Packages written before the repeat figures (issue 27) lack them: panels.csv gives them.
-  if (json["counts"].contains("types_repeated")) {
-    a.repeat.types_repeated = static_cast<int>(json_real(name, json, "counts", "types_repeated"));
-    a.repeat.unique_panels = static_cast<int>(json_real(name, json, "counts", "unique_panels"));
-    a.repeat.repeat_share = json_real(name, json, "counts", "repeat_share");
-  } else {
-    a.repeat = repeat_share(panels.type_of_face, static_cast<int>(panels.types.size()));
-  }
-  a.dev_max = json_real(name, json, "joint_dev", "max");
-  a.dev_mean = json_real(name, json, "joint_dev", "mean");
-  a.dev_rms = json_real(name, json, "joint_dev", "rms");
-  a.dev_p95 = json_real(name, json, "joint_dev", "p95");
-  a.max_opening = json_real(name, json, "gap", "max_opening");
-  a.max_overlap = json_real(name, json, "gap", "max_overlap");
-  a.max_slip = json_real(name, json, "slip", "max");
-  a.max_step = json_real(name, json, "step", "max");
-  a.corner_dev_max = json_real(name, json, "corner_dev", "max");
-  a.corner_dev_mean = json_real(name, json, "corner_dev", "mean");
-  a.corner_dev_rms = json_real(name, json, "corner_dev", "rms");
-  a.surface_dev_max = json_real(name, json, "surface_dev", "max");
-  a.surface_dev_mean = json_real(name, json, "surface_dev", "mean");
-  a.violations = static_cast<int>(json_real(name, json, "", "violations"));
-  // Packages written before the physical checks lack them: none stated.
-  if (json.contains("surface_tolerance") && json["surface_tolerance"].is_object()) {
-    const Json& t = json["surface_tolerance"];
-    if (t.contains("absolute") && t["absolute"].is_number()) a.surface_tolerance = t["absolute"].get<double>();
-    if (t.contains("pass") && t["pass"].is_boolean()) a.surface_pass = t["pass"].get<bool>();
-  }
-  if (json.contains("joint_width") && json["joint_width"].is_object()) {
-    a.joint_width = json_real(name, json, "joint_width", "nominal");
-    a.joint_min = json_real(name, json, "joint_width", "min");
-    a.joint_max = json_real(name, json, "joint_width", "max");
-    a.clashes = static_cast<int>(json_real(name, json, "joint_width", "clashes"));
-    a.out_of_range = static_cast<int>(json_real(name, json, "joint_width", "out_of_range"));
-  }
-  if (!json.contains("pass") || !json["pass"].is_boolean()) throw InvalidInput(name + ": missing 'pass'");
-  a.pass = json["pass"].get<bool>();
-  if (!json.contains("worst") || !json["worst"].is_array()) throw InvalidInput(name + ": missing 'worst'");
-  for (const Json& w : json["worst"]) {
-    if (!w.is_object() || !w.contains("joint_id") || !w.contains("panel_a") || !w.contains("panel_b") ||
-        !w["joint_id"].is_string() || !w["panel_a"].is_string() || !w["panel_b"].is_string())
-      throw InvalidInput(name + ": a 'worst' entry lacks joint_id, panel_a or panel_b");
-    a.worst.push_back({w["joint_id"].get<std::string>(), w["panel_a"].get<std::string>(),
-                       w["panel_b"].get<std::string>(), json_real(name, w, "", "dev")});
-  }
-  return a;
 }
 
 void read_types_table(const fs::path& path, Package& package) {
@@ -296,7 +214,9 @@ Package read_package(const std::string& folder) {
   std::map<std::string, int> member_of_id;
   package.members = read_members_table(dir / "members.csv", vertex_count, member_of_id);
   package.nodes = read_nodes_table(dir / "nodes.csv", panel_index, vertex_count, member_of_id);
-  package.audit = read_audit(dir / "audit.json", package.panelization);
+  package.audit = read_audit_json((dir / "audit.json").string(),
+                                  repeat_share(package.panelization.type_of_face,
+                                               static_cast<int>(package.panelization.types.size())));
   return package;
 }
 

@@ -10,30 +10,23 @@
 #include "core/errors.h"
 #include "io/csv_table.h"
 #include "io/mesh_file_text.h"
-#include "package/internal/json_reader.h"
+#include "package/internal/json_fields.h"
 
 // rationalization.json by one field table: each section's fields are listed once (visit_*_fields),
-// and the writer and the reader both walk the list. A field says whether every folder has it
-// (required), folders before it was added lack it (optional: the reader keeps the default), or it
-// is written only when positive (a figure that is 0 when it does not apply).
+// and the writer and the reader both walk the list (package/internal/json_fields.h).
 
 namespace tessella {
 namespace {
 
 using Json = nlohmann::ordered_json;
+using internal::FieldReader;
+using internal::FieldWriter;
+using internal::fields_json;
 using internal::JsonReader;
+using internal::NanAsNull;
+using internal::Presence;
 using internal::shown;
-
-enum class Presence { required, optional, when_positive };
-
-/// A figure the loop may not have (NaN), written as null (history entries).
-struct NanAsNull {
-  double& value;
-};
-/// A bound that is 0 when there is none, written as null (sweep entries).
-struct ZeroAsNull {
-  double& value;
-};
+using internal::ZeroAsNull;
 
 template <class Record, class Visit>  // Record: RunRecord or const RunRecord
 void visit_input_fields(Record& r, Visit&& visit) {
@@ -139,30 +132,6 @@ void visit_layout_fields(Layout& r, Visit&& visit) {
   visit("remesh_seconds", r.remesh_seconds, Presence::required);
 }
 
-// --- writing --------------------------------------------------------------------------------
-
-struct FieldWriter {
-  Json& object;
-  template <class T>
-  void operator()(const char* key, const T& value, Presence presence) const {
-    if constexpr (std::is_arithmetic_v<T>)
-      if (presence == Presence::when_positive && !(value > 0)) return;
-    object[key] = value;
-  }
-  void operator()(const char* key, const LengthUnit& units, Presence) const { object[key] = unit_name(units); }
-  void operator()(const char* key, const NanAsNull& value, Presence) const { object[key] = value.value; }
-  void operator()(const char* key, const ZeroAsNull& value, Presence) const {
-    object[key] = value.value > 0 ? Json(value.value) : Json(nullptr);
-  }
-};
-
-template <class Fields>
-Json fields_json(Fields&& visit_fields) {
-  Json j = Json::object();
-  visit_fields(FieldWriter{j});
-  return j;
-}
-
 Json tolerance_json(const Tolerance& tolerance, double diagonal, LengthUnit units) {
   Json t;
   t["value"] = tolerance.value;
@@ -203,55 +172,7 @@ Json options_object(const RunRecord& r, const std::string& path) {
   return options;
 }
 
-// --- reading --------------------------------------------------------------------------------
-
-struct FieldReader {
-  const JsonReader& reader;
-  const Json& object;
-  std::string where;
-
-  template <class T>
-  void operator()(const char* key, T& value, Presence presence) const {
-    if (presence != Presence::required && !(object.is_object() && object.contains(key))) return;
-    read(key, value);
-  }
-  void operator()(const char* key, NanAsNull value, Presence) const {
-    value.value = reader.real_or_nan(object, key, where);
-  }
-  void operator()(const char* key, ZeroAsNull value, Presence) const {
-    value.value = reader.at(object, key, where).is_null() ? 0.0 : reader.real(object, key, where);
-  }
-
-  void read(const char* key, int& value) const { value = reader.int_value(object, key, where); }
-  void read(const char* key, double& value) const { value = reader.real(object, key, where); }
-  void read(const char* key, bool& value) const { value = reader.flag(object, key, where); }
-  void read(const char* key, std::string& value) const { value = reader.text(object, key, where); }
-  void read(const char* key, LengthUnit& value) const {
-    const std::string units = reader.text(object, key, where);
-    try {
-      value = parse_length_unit(units);
-    } catch (const InvalidInput&) {
-      reader.fail("'" + where + key + "' is " + shown(units) + ", expected m, mm, cm, in or ft");
-    }
-  }
-  void read(const char* key, std::vector<std::string>& value) const {
-    const Json& list = reader.at(object, key, where);
-    if (!list.is_array()) reader.fail("'" + where + key + "' is not an array");
-    for (const Json& item : list) {
-      if (!item.is_string()) reader.fail("'" + where + key + "' holds a value that is not text");
-      value.push_back(item.get<std::string>());
-    }
-  }
-  void read(const char* key, std::array<double, 2>& value) const {
-    const Json& pair = reader.at(object, key, where);
-    if (!pair.is_array() || pair.size() != 2) reader.fail("'" + where + key + "' is not a pair of numbers");
-    for (size_t i = 0; i < 2; ++i) {
-      if (!pair[i].is_number() || !std::isfinite(pair[i].get<double>()))
-        reader.fail("'" + where + key + "[" + std::to_string(i) + "]' is not a finite number");
-      value[i] = pair[i].get<double>();
-    }
-  }
-};
+// --- reading ---------------------------------------------------------------------------------
 
 LayoutOutcome read_layout_outcome(const JsonReader& reader, const Json& object, const std::string& where) {
   if (!object.is_object()) reader.fail("'" + where.substr(0, where.size() - 1) + "' is not an object");

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_output.h"
+#include "package/audit_json.h"
 #include "io/csv_table.h"
 
 namespace tessella {
@@ -148,45 +149,10 @@ void write_members(const fs::path& path, const Package& package) {
   });
 }
 
-// The audit figures appended to `json` (empty, or holding what comes first).
-Json audit_object(const AuditSummary& a, LengthUnit units, Json json) {
-  json["tolerance"] = {{"absolute", a.tolerance_absolute}, {"relative", a.tolerance_relative}, {"units", unit_name(units)}};
-  json["counts"] = {{"panels", a.panels},
-                    {"types", a.types},
-                    {"joints", a.joints},
-                    {"types_repeated", a.repeat.types_repeated},
-                    {"unique_panels", a.repeat.unique_panels},
-                    {"repeat_share", a.repeat.repeat_share}};
-  json["joint_dev"] = {{"max", a.dev_max}, {"mean", a.dev_mean}, {"rms", a.dev_rms}, {"p95", a.dev_p95}};
-  json["gap"] = {{"max_opening", a.max_opening}, {"max_overlap", a.max_overlap}};
-  json["slip"] = {{"max", a.max_slip}};
-  json["step"] = {{"max", a.max_step}};
-  json["corner_dev"] = {{"max", a.corner_dev_max}, {"mean", a.corner_dev_mean}, {"rms", a.corner_dev_rms}};
-  json["surface_dev"] = {{"max", a.surface_dev_max}, {"mean", a.surface_dev_mean}};
-  json["surface_tolerance"] = {{"absolute", a.surface_tolerance > 0 ? nlohmann::ordered_json(a.surface_tolerance)
-                                                                  : nlohmann::ordered_json(nullptr)},
-                               {"pass", a.surface_pass}};
-  json["joint_width"] = {{"nominal", a.joint_width}, {"min", a.joint_min}, {"max", a.joint_max},
-                         {"narrowest", a.joint_width - a.max_overlap}, {"widest", a.joint_width + a.max_opening},
-                         {"clashes", a.clashes}, {"out_of_range", a.out_of_range}};
-  json["violations"] = a.violations;
-  // One verdict per check, so that a reader sees which one failed.
-  json["checks"] = {{"joint_tolerance", a.violations == 0},
-                    {"surface_tolerance", a.surface_pass},
-                    {"joint_clash", a.clashes == 0},
-                    {"joint_range", a.out_of_range == 0}};
-  json["pass"] = a.pass;
-  json["worst"] = nlohmann::ordered_json::array();
-  for (const JointRef& w : a.worst)
-    json["worst"].push_back({{"joint_id", w.joint_id}, {"panel_a", w.panel_a}, {"panel_b", w.panel_b}, {"dev", w.dev}});
-  return json;
-}
-
 // A remeshed run's audit.json says so first ("layout": the note); the others keep their bytes.
 void write_audit(const fs::path& path, const Package& package) {
-  Json json = Json::object();
-  if (package.run.layout) json["layout"] = package.run.layout->note;
-  write_file_atomically(path, audit_object(package.audit, package.job.units, std::move(json)).dump(2) + "\n");
+  const std::optional<std::string> note = package.run.layout ? std::optional(package.run.layout->note) : std::nullopt;
+  write_file_atomically(path, audit_json_text(package.audit, package.job.units, note, 2));
 }
 
 }  // namespace
@@ -199,11 +165,6 @@ void write_package_tables(const std::string& folder, const Package& package) {
   write_nodes(dir / "nodes.csv", package);
   write_members(dir / "members.csv", package);
   write_audit(dir / "audit.json", package);
-}
-
-
-std::string audit_summary_json(const AuditSummary& a, LengthUnit units, int indent) {
-  return audit_object(a, units, Json::object()).dump(indent);
 }
 
 }  // namespace tessella

@@ -19,8 +19,4 @@ namespace tessella {
 /// These panels.csv and types.csv replace the run folder's copies (a superset of their columns).
 void write_package_tables(const std::string& folder, const Package& package);
 
-/// The audit.json object of docs/architecture.md §5.7 for `audit` (lengths in model units `units`), as JSON
-/// text; `indent` < 0 writes it on one line. Shared by the package writer and `tessella audit --json`.
-std::string audit_summary_json(const AuditSummary& audit, LengthUnit units, int indent = -1);
-
 }  // namespace tessella
