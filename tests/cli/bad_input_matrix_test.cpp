@@ -41,7 +41,6 @@ struct Row {
   std::string output;   ///< relative to the row's folder; empty: out (fair: out.obj)
   std::vector<std::string> expect;  ///< pieces of the message; "@x" stands for the path ROW_FOLDER/x
   bool needs_permissions = false;   ///< root ignores permission bits: run as nobody
-  std::string known_bug;            ///< a defect reported to its owner (the row skips on it)
 };
 
 void PrintTo(const Row& row, std::ostream* out) { *out << row.name; }
@@ -113,7 +112,6 @@ struct Case {
   std::vector<std::string> expect;
   std::string extra = "";
   bool needs_permissions = false;
-  std::string known_bug = "";
 };
 
 // Mesh inputs (run, rationalize, cluster, fair): the cases of §8, then malformed files of each format.
@@ -372,8 +370,7 @@ std::vector<Case> folder_cases(const std::string& f) {
 const std::vector<std::string> kMeshCommands = {"run", "rationalize", "cluster", "fair"};
 
 Row row_of(const std::string& command, const Case& c) {
-  Row row{command + "_" + c.name, command, c.input, c.make, c.extra, "", c.expect, c.needs_permissions,
-          c.known_bug};
+  Row row{command + "_" + c.name, command, c.input, c.make, c.extra, "", c.expect, c.needs_permissions};
   return row;
 }
 
@@ -390,7 +387,7 @@ std::vector<Row> rows() {
     const bool mesh = command != "fabricate" && command != "audit";
     const std::string input = mesh ? "grid.obj" : command == "fabricate" ? "run" : "pkg";
     const Make make = mesh ? grid : command == "fabricate" ? Make(make_run) : Make(make_package);
-    rows.push_back({command + "_" + name, command, input, make, extra, "", std::move(expect), false, ""});
+    rows.push_back({command + "_" + name, command, input, make, extra, "", std::move(expect), false});
   };
   // Tolerances: non-positive or unparsable.
   for (const std::string command : {"run", "rationalize", "cluster", "fabricate", "audit"}) {
@@ -474,7 +471,7 @@ std::vector<Row> rows() {
     const bool mesh = command != "fabricate";
     const Make input = mesh ? grid : Make(make_run);
     rows.push_back({command + "_" + name, command, mesh ? "grid.obj" : "run", both(input, make), "", output,
-                    std::move(expect), needs_permissions, ""});
+                    std::move(expect), needs_permissions});
   };
   const Make nothing = [](const fs::path&) {};
   for (const std::string command : {"run", "rationalize", "cluster", "fabricate"}) {
@@ -573,10 +570,8 @@ TEST_P(BadInputMatrix, exits_2_with_one_stderr_line_naming_the_file_and_the_prob
     EXPECT_NE(result.err.find(wanted), std::string::npos) << "no '" << wanted << "' in: " << result.err.substr(0, 2000);
   }
   EXPECT_EQ(snapshot_difference(before, snapshot_folder(dir)), "");
-  if (result.err.size() > kLongestMessage) {
-    if (!row.known_bug.empty()) GTEST_SKIP() << "known defect: " << row.known_bug;
+  if (result.err.size() > kLongestMessage)
     ADD_FAILURE() << "a " << result.err.size() << "-byte message: " << result.err.substr(0, 400) << "…";
-  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Robustness, BadInputMatrix, ::testing::ValuesIn(rows()),
@@ -639,7 +634,7 @@ TEST_P(AcceptedInput, exits_0_writes_the_output_and_warns_on_stderr) {
   const Accepted& row = GetParam();
   const fs::path dir = testing::fresh_temp_dir("accepted_input/" + row.name);
   row.make(dir);
-  Row as_row{row.name, row.command, row.input, nullptr, row.extra, "", {}, false, ""};
+  Row as_row{row.name, row.command, row.input, nullptr, row.extra, "", {}, false};
   const std::string line = command_line(as_row, dir);
   const testing::CommandResult result = testing::run_tessella(line);
   SCOPED_TRACE("tessella " + line);
