@@ -42,12 +42,11 @@ ObjContent read_obj_minimally(const std::filesystem::path& path) {
   return content;
 }
 
-TEST(ShippedObj, each_file_present_matches_its_generator) {
-  int checked = 0;
+// Every built-in shape is shipped: a shape added without its file fails here, as does a stale file.
+TEST(ShippedObj, every_shape_is_shipped_and_matches_its_generator) {
   for (const ExampleShape& shape : example_shapes()) {
     const std::filesystem::path path = testing::source_dir() / "examples" / "obj" / (shape.name + ".obj");
-    if (!std::filesystem::exists(path)) continue;
-    ++checked;
+    ASSERT_TRUE(std::filesystem::is_regular_file(path)) << path << " is missing: run scripts/export-examples";
     const Mesh mesh = shape.make();
     const ObjContent obj = read_obj_minimally(path);
     ASSERT_EQ(static_cast<long long>(obj.faces.size()), mesh.F.rows()) << path;
@@ -61,7 +60,6 @@ TEST(ShippedObj, each_file_present_matches_its_generator) {
     for (int v = 0; v < mesh.V.rows(); ++v)
       ASSERT_LE((obj.vertices[v] - mesh.V.row(v).transpose()).norm(), tolerance_m) << path << " vertex " << v;
   }
-  if (checked == 0) GTEST_SKIP() << "no examples/obj/*.obj shipped yet (run scripts/export-examples)";
 }
 
 }  // namespace
