@@ -37,9 +37,32 @@ InputMesh mesh_from_arrays(const py::handle& V, const py::handle& F, const std::
   return input;
 }
 
-}  // namespace
+// A Mesh, or V and F arrays, written by the extension of path.
+void write_mesh_or_arrays(const std::string& path, const py::handle& mesh_or_V, const py::object& F) {
+  Mesh mesh;
+  if (py::isinstance<InputMesh>(mesh_or_V)) {
+    mesh = mesh_or_V.cast<const InputMesh&>().mesh;
+  } else {
+    mesh.V = vertices_from_array(mesh_or_V);
+    mesh.F = faces_from_array(F, mesh.V.rows());
+  }
+  py::gil_scoped_release release;
+  write_mesh(path, mesh);
+}
 
-void bind_mesh(py::module_& m) {
+InputMesh example_mesh(const std::string& name) {
+  InputMesh input = prepare_input(make_example(name), name, {.weld = "off"});
+  input.path.clear();
+  return input;
+}
+
+py::dict example_descriptions() {
+  py::dict shapes;
+  for (const ExampleShape& shape : example_shapes()) shapes[py::str(shape.name)] = shape.description;
+  return shapes;
+}
+
+void bind_mesh_class(py::module_& m) {
   py::class_<InputMesh>(m, "Mesh",
                         "A triangle mesh: V (n, 3) float64 vertex positions in model units, F (m, 3) int32 "
                         "0-based vertex indices, counter-clockwise seen from outside. Validated on construction "
@@ -89,7 +112,9 @@ void bind_mesh(py::module_& m) {
                std::to_string(self.mesh.F.rows()) + " faces, " + unit_name(self.units) +
                (self.path.empty() ? "" : ", from " + self.path) + ">";
       });
+}
 
+void bind_mesh_files(py::module_& m) {
   m.def("read_mesh", &read_input, py::arg("path"), py::arg("units") = "m", py::arg("triangulate") = false,
         py::kw_only(), py::arg("weld") = "0.0001%", py::arg("seam_gap_mm") = 36.0,
         py::arg("max_faces") = 5'000'000LL,
@@ -101,37 +126,22 @@ void bind_mesh(py::module_& m) {
         "another boundary edge are an open seam (open_seam_edges, warned; `tessella run` uses three joint "
         "widths). Raises OSError for a missing or unreadable file and ValueError (the CLI's one-line message, "
         "starting with the path) for a malformed or invalid mesh.");
-  m.def(
-      "write_mesh",
-      [](const std::string& path, const py::handle& mesh_or_V, const py::object& F) {
-        Mesh mesh;
-        if (py::isinstance<InputMesh>(mesh_or_V)) {
-          mesh = mesh_or_V.cast<const InputMesh&>().mesh;
-        } else {
-          mesh.V = vertices_from_array(mesh_or_V);
-          mesh.F = faces_from_array(F, mesh.V.rows());
-        }
-        py::gil_scoped_release release;
-        write_mesh(path, mesh);
-      },
-      py::arg("path"), py::arg("mesh"), py::arg("F") = py::none(),
-      "Writes a Mesh (or V, F arrays) as OBJ (exact doubles) or PLY, by the extension of path.");
-  m.def(
-      "example",
-      [](const std::string& name) {
-        InputMesh input = prepare_input(make_example(name), name, {.weld = "off"});
-        input.path.clear();
-        return input;
-      },
-      py::arg("name"), "A built-in example shape (metres, Z up), as `tessella example NAME` writes it.");
-  m.def(
-      "examples",
-      [] {
-        py::dict shapes;
-        for (const ExampleShape& shape : example_shapes()) shapes[py::str(shape.name)] = shape.description;
-        return shapes;
-      },
-      "The built-in example shapes: name → one-line description.");
+  m.def("write_mesh", &write_mesh_or_arrays, py::arg("path"), py::arg("mesh"), py::arg("F") = py::none(),
+        "Writes a Mesh (or V, F arrays) as OBJ (exact doubles) or PLY, by the extension of path.");
+}
+
+void bind_example_shapes(py::module_& m) {
+  m.def("example", &example_mesh, py::arg("name"),
+        "A built-in example shape (metres, Z up), as `tessella example NAME` writes it.");
+  m.def("examples", &example_descriptions, "The built-in example shapes: name → one-line description.");
+}
+
+}  // namespace
+
+void bind_mesh(py::module_& m) {
+  bind_mesh_class(m);
+  bind_mesh_files(m);
+  bind_example_shapes(m);
 }
 
 }  // namespace tessella::python
