@@ -132,85 +132,106 @@ std::vector<std::string> id_lines(const std::vector<std::string>& ids) {
   return lines;
 }
 
-Drawing type_drawing(const Package& package, const PanelType& type, const CutTriangle& cut) {
-  const JobInfo& job = package.job;
+// Text height: readable at 1:1 on the table.
+double text_height_mm(const CutTriangle& cut) {
   const auto& p = cut.nominal_mm;
   double longest = 0.0;
   for (int k = 0; k < 3; ++k) longest = std::max(longest, (p[(k + 1) % 3] - p[k]).norm());
-  const double th =
-      std::clamp(longest / 70.0, 2.5, 40.0);  // text height: readable at 1:1 on the table
+  return std::clamp(longest / 70.0, 2.5, 40.0);
+}
 
-  Drawing d;
-  d.add_path(DrawLayer::cut, {cut.cut_mm.begin(), cut.cut_mm.end()}, true);
-  if (cut.inset_mm > 0.0) d.add_path(DrawLayer::outline, {p.begin(), p.end()}, true);
-  const auto etch_box = add_etching(d, cut, type.id);
-  add_dimensions(d, cut, th, etch_box);
+void add_corner_labels(Drawing& d, const CutTriangle& cut, double th) {
+  const auto& p = cut.nominal_mm;
   for (int k = 0; k < 3; ++k) {
     const Vec out = (p[k] - cut.incenter_mm).normalized();
     d.add_text({DrawLayer::label, p[k] + 1.6 * th * out - Vec(0, 0.5 * th), th,
                 "c" + std::to_string(k), 0.0, TextAlign::centre});
   }
+}
 
-  // Notes and title block below everything drawn so far, flush left.
-  const auto box = d.extent();
-  const double left = box[0];
-  double y = box[1] - 3.0 * th;
-  const auto line = [&](const std::string& text, double height) {
-    d.add_text({DrawLayer::label, Vec(left, y), height, text, 0.0, TextAlign::left});
+// Lines of text flush left at `left`, from `y` down, 1.8 text heights apart.
+struct TextColumn {
+  Drawing& d;
+  double left, y;
+  void line(const std::string& text, double height, DrawLayer layer = DrawLayer::label) {
+    d.add_text({layer, Vec(left, y), height, text, 0.0, TextAlign::left});
     y -= 1.8 * height;
-  };
+  }
+};
+
+std::string edges_and_angles(const std::array<Vec, 3>& p) {
+  std::string text = "Edges";
+  for (int k = 0; k < 3; ++k)
+    text += " l" + std::to_string(k) + " " + fixed((p[(k + 1) % 3] - p[k]).norm(), 1) +
+            (k < 2 ? "," : " mm; angles");
+  for (int k = 0; k < 3; ++k)
+    text += " a" + std::to_string(k) + " " + fixed(corner_angle_rad(p, k) * 180.0 / std::numbers::pi, 2) +
+            "%%d" + (k < 2 ? "," : "");
+  return text;
+}
+
+void add_notes(TextColumn& column, const Package& package, const PanelType& type, const CutTriangle& cut,
+               double th) {
+  const JobInfo& job = package.job;
   std::vector<std::string> front, back;
   for (const int i : type.panels)
     (package.panels.at(i).is_back ? back : front).push_back(package.panels[i].id);
-  line("Type " + type.id, 2.0 * th);
-  line("Quantity " + std::to_string(type.count) + ": front " + std::to_string(type.front_count) +
-           ", back " + std::to_string(type.back_count) + " (back panels are installed turned over)",
-       th);
-  line("Area nominal " + fixed(cut.nominal_area_mm2 / 1e6, 4) + " m2, cut " +
-           fixed(cut.cut_area_mm2 / 1e6, 4) + " m2",
-       th);
-  line("Cut outline (red) = nominal outline inset by " + fixed(cut.inset_mm, 1) +
-           " mm (half of the " + fixed(job.joint_width_mm, 1) + " mm joint)",
-       th);
-  {
-    std::string angles = "Edges";
-    for (int k = 0; k < 3; ++k)
-      angles += " l" + std::to_string(k) + " " + fixed((p[(k + 1) % 3] - p[k]).norm(), 1) +
-                (k < 2 ? "," : " mm; angles");
-    for (int k = 0; k < 3; ++k)
-      angles += " a" + std::to_string(k) + " " +
-                fixed(corner_angle_rad(p, k) * 180.0 / std::numbers::pi, 2) + "%%d" +
-                (k < 2 ? "," : "");
-    d.add_text({DrawLayer::dim, Vec(left, y), th, angles, 0.0, TextAlign::left});
-    y -= 1.8 * th;
-  }
-  line("Front face up: etched ID reads correctly, arrow points c0 -> c1", th);
-  line("Front panels (" + std::to_string(front.size()) + "):", th);
-  for (const auto& text : id_lines(front)) line("  " + text, th);
-  line("Back panels (" + std::to_string(back.size()) + "), turned over:", th);
-  for (const auto& text : id_lines(back)) line("  " + text, th);
-  line(job.allow_mirror ? "Mirror policy: turned-over panels only for uncoated monolithic glass; else rationalize with "
-                          "--no-mirror"
-                        : "Mirror policy: no turned-over panels (the run used --no-mirror)",
-       th);
+  column.line("Type " + type.id, 2.0 * th);
+  column.line("Quantity " + std::to_string(type.count) + ": front " + std::to_string(type.front_count) +
+                  ", back " + std::to_string(type.back_count) + " (back panels are installed turned over)",
+              th);
+  column.line("Area nominal " + fixed(cut.nominal_area_mm2 / 1e6, 4) + " m2, cut " +
+                  fixed(cut.cut_area_mm2 / 1e6, 4) + " m2",
+              th);
+  column.line("Cut outline (red) = nominal outline inset by " + fixed(cut.inset_mm, 1) + " mm (half of the " +
+                  fixed(job.joint_width_mm, 1) + " mm joint)",
+              th);
+  column.line(edges_and_angles(cut.nominal_mm), th, DrawLayer::dim);
+  column.line("Front face up: etched ID reads correctly, arrow points c0 -> c1", th);
+  column.line("Front panels (" + std::to_string(front.size()) + "):", th);
+  for (const auto& text : id_lines(front)) column.line("  " + text, th);
+  column.line("Back panels (" + std::to_string(back.size()) + "), turned over:", th);
+  for (const auto& text : id_lines(back)) column.line("  " + text, th);
+  column.line(job.allow_mirror ? "Mirror policy: turned-over panels only for uncoated monolithic glass; else "
+                                 "rationalize with --no-mirror"
+                               : "Mirror policy: no turned-over panels (the run used --no-mirror)",
+              th);
+}
 
-  y -= 0.5 * th;
-  const double top = y;
-  y -= 1.5 * th;
+// The title block's lines in a frame, below the notes.
+void add_title_block(TextColumn& column, const JobInfo& job, const PanelType& type, double th) {
+  column.y -= 0.5 * th;
+  const double top = column.y;
+  column.y -= 1.5 * th;
   const std::vector<std::string> title{"Project: " + job.project_name,
                                        "Drawing: type " + type.id + " shop drawing",
                                        "Units: drawing mm (model " + unit_name(job.units) + ")",
                                        "Scale: 1:1", "Tool: tessella " + job.tool_version};
   double width = 0.0;
   for (const auto& text : title) {
-    line(text, th);
+    column.line(text, th);
     width = std::max(width, internal::estimated_text_width_mm(text, th));
   }
-  const double bottom = y + 1.2 * th, right = left + width + 0.75 * th,
-               frame_left = left - 0.75 * th;
-  d.add_path(DrawLayer::label,
-             {Vec(frame_left, bottom), Vec(right, bottom), Vec(right, top), Vec(frame_left, top)},
-             true);
+  const double bottom = column.y + 1.2 * th, right = column.left + width + 0.75 * th,
+               frame_left = column.left - 0.75 * th;
+  column.d.add_path(DrawLayer::label,
+                    {Vec(frame_left, bottom), Vec(right, bottom), Vec(right, top), Vec(frame_left, top)}, true);
+}
+
+Drawing type_drawing(const Package& package, const PanelType& type, const CutTriangle& cut) {
+  const double th = text_height_mm(cut);
+  Drawing d;
+  d.add_path(DrawLayer::cut, {cut.cut_mm.begin(), cut.cut_mm.end()}, true);
+  if (cut.inset_mm > 0.0) d.add_path(DrawLayer::outline, {cut.nominal_mm.begin(), cut.nominal_mm.end()}, true);
+  const auto etch_box = add_etching(d, cut, type.id);
+  add_dimensions(d, cut, th, etch_box);
+  add_corner_labels(d, cut, th);
+
+  // Notes and title block below everything drawn so far, flush left.
+  const auto box = d.extent();
+  TextColumn column{d, box[0], box[1] - 3.0 * th};
+  add_notes(column, package, type, cut, th);
+  add_title_block(column, package.job, type, th);
   return d;
 }
 
