@@ -2,15 +2,12 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <ostream>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -19,6 +16,9 @@
 #include "core/units.h"
 #include "formats/atomic_output.h"
 #include "formats/internal/export_colours.h"
+#include "formats/internal/json_writer.h"
+#include "formats/internal/package_preconditions.h"
+#include "formats/internal/site_origin.h"
 
 namespace tessella {
 namespace {
@@ -38,33 +38,12 @@ void check_package(const Package& package) {
   if (static_cast<long>(package.panels.size()) != faces)
     throw InvalidInput("assembly: package has " + std::to_string(package.panels.size()) +
                        " panels for " + std::to_string(faces) + " surface faces");
-  if (!(package.audit.tolerance_absolute > 0.0))
-    throw InvalidInput("assembly: package tolerance is not positive");
-  for (const Panel& panel : package.panels) {
-    if (panel.type < 0 || panel.type >= static_cast<int>(package.types.size()))
-      throw InvalidInput("assembly: panel " + panel.id + " has type index " +
-                         std::to_string(panel.type) + " out of range");
+  internal::check_tolerance_positive(package, "assembly");
+  internal::check_panel_types(package, "assembly");
+  for (const Panel& panel : package.panels)
     if (!(panel.quaternion_wxyz.norm() > 0.5))
       throw InvalidInput("assembly: panel " + panel.id + " has no rotation quaternion");
-  }
-  const long vertices = package.panelization.surface.V.rows();
-  for (const Joint& joint : package.joints)
-    if (joint.node_u < 0 || joint.node_u >= vertices || joint.node_v < 0 || joint.node_v >= vertices)
-      throw InvalidInput("assembly: joint " + joint.id + " has a node out of range");
-}
-
-// Whole metres near the middle of the model when it lies far from the origin (site coordinates),
-// so float32 vertex data and viewers keep sub-millimetre precision.
-Eigen::Vector3d project_origin_m(const Package& package, double metres_per_unit,
-                                 double far_from_origin_m) {
-  const Eigen::MatrixX3d& V = package.panelization.surface.V;
-  if (V.rows() == 0) return Eigen::Vector3d::Zero();
-  const Eigen::Vector3d lo = V.colwise().minCoeff().transpose() * metres_per_unit;
-  const Eigen::Vector3d hi = V.colwise().maxCoeff().transpose() * metres_per_unit;
-  if (std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()) <= far_from_origin_m)
-    return Eigen::Vector3d::Zero();
-  const Eigen::Vector3d centre = 0.5 * (lo + hi);
-  return {std::round(centre.x()), std::round(centre.y()), std::round(centre.z())};
+  internal::check_joint_nodes(package, "assembly");
 }
 
 // Per-vertex deviation ratio for the audit surface: the worst joint end at the vertex (dev_u at
@@ -238,7 +217,7 @@ Assembly build_assembly(const Package& package, const AssemblyOptions& options) 
   Assembly a;
   a.metres_per_unit = tessella::metres_per_unit(package.job.units);
   a.mm_per_unit = 1000.0 * a.metres_per_unit;
-  a.origin_m = project_origin_m(package, a.metres_per_unit, options.far_from_origin_m);
+  a.origin_m = internal::site_origin_m(package, options.far_from_origin_m);
   a.by_sequence.resize(package.panels.size());
   for (std::size_t i = 0; i < a.by_sequence.size(); ++i) a.by_sequence[i] = static_cast<int>(i);
   std::stable_sort(a.by_sequence.begin(), a.by_sequence.end(), [&](int x, int y) {
@@ -272,87 +251,15 @@ Assembly build_assembly(const Package& package, const AssemblyOptions& options) 
   return a;
 }
 
-// JSON text into a sink: Counter only counts, Stream buffers and writes.
-struct Counter {
-  std::uint64_t bytes = 0;
-  void operator()(std::string_view text) { bytes += text.size(); }
-};
+using internal::JsonWriter;
 
-struct Stream {
-  std::ostream& out;
-  std::string buffer;
-  void operator()(std::string_view text) {
-    buffer.append(text);
-    if (buffer.size() >= (1u << 20)) flush();
-  }
-  void flush() {
-    out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    buffer.clear();
-  }
-};
+// The Facade and Audit nodes turn the source's Z up into glTF's Y up.
+std::array<double, 4> z_up_to_y_up() { return {-std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)}; }
 
 template <class Sink>
-class Json {
- public:
-  explicit Json(Sink& sink) : sink_(sink) {}
-  Json& raw(std::string_view text) {
-    sink_(text);
-    return *this;
-  }
-  Json& number(double value) {
-    if (!std::isfinite(value)) return raw("null");
-    char text[32];
-    const auto result = std::to_chars(text, text + sizeof text, value);  // shortest round trip
-    return raw(std::string_view(text, result.ptr - text));
-  }
-  Json& integer(long long value) {
-    char text[24];
-    const auto result = std::to_chars(text, text + sizeof text, value);
-    return raw(std::string_view(text, result.ptr - text));
-  }
-  Json& string(std::string_view value) {
-    std::size_t plain = 0;
-    raw("\"");
-    for (std::size_t i = 0; i < value.size(); ++i) {
-      const unsigned char c = static_cast<unsigned char>(value[i]);
-      if (c >= 0x20 && c != '"' && c != '\\') continue;
-      raw(value.substr(plain, i - plain));
-      char escape[8];
-      if (c == '"' || c == '\\') {
-        escape[0] = '\\';
-        escape[1] = static_cast<char>(c);
-        raw(std::string_view(escape, 2));
-      } else {
-        std::snprintf(escape, sizeof escape, "\\u%04x", c);
-        raw(escape);
-      }
-      plain = i + 1;
-    }
-    raw(value.substr(plain));
-    return raw("\"");
-  }
-  Json& key(std::string_view name) { return string(name).raw(":"); }
-  template <class Range>
-  Json& numbers(const Range& values) {
-    raw("[");
-    bool first = true;
-    for (double v : values) {
-      if (!first) raw(",");
-      first = false;
-      number(v);
-    }
-    return raw("]");
-  }
-
- private:
-  Sink& sink_;
-};
-
-template <class Sink>
-void write_json(Sink& sink, const Package& package, const Assembly& a, const AssemblyOptions& options) {
-  Json<Sink> j(sink);
+void write_asset(JsonWriter<Sink>& j, const Package& package, const Assembly& a) {
   const double mm = a.mm_per_unit;
-  j.raw("{").key("asset").raw("{").key("extras").raw("{");
+  j.key("asset").raw("{").key("extras").raw("{");
   j.key("corners_mm").string("panel corners in source (site) coordinates, Z up, millimetres").raw(",");
   j.key("input_sha256").string(package.job.input_sha256).raw(",");
   j.key("max_joint_dev").string("in source units; max_joint_dev_mm in millimetres").raw(",");
@@ -361,74 +268,103 @@ void write_json(Sink& sink, const Package& package, const Assembly& a, const Ass
   j.key("source_up_axis").string("Z").raw(",");
   j.key("tolerance_mm").number(package.audit.tolerance_absolute * mm).raw(",");
   j.key("units").string("m").raw(",").key("up_axis").string("Y").raw("},");
-  j.key("generator").string("tessella " + package.job.tool_version).raw(",").key("version").string("2.0").raw("},");
-  if (options.gpu_instancing) j.key("extensionsUsed").raw("[").string("EXT_mesh_gpu_instancing").raw("],");
+  j.key("generator").string("tessella " + package.job.tool_version).raw(",").key("version").string("2.0").raw("}");
+}
 
-  // Nodes: the panels (or one per type), then Facade, Audit surface, Audit.
-  j.key("nodes").raw("[");
-  int node_count = 0;
-  const std::array<double, 4> z_up_to_y_up{-std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)};
-  if (!options.gpu_instancing) {
-    for (int p : a.by_sequence) {
-      const Panel& panel = package.panels[p];
-      const PanelType& type = package.types[panel.type];
-      if (node_count++ > 0) j.raw(",");
-      j.raw("{").key("extras").raw("{").key("corners_mm").raw("[");
-      for (int k = 0; k < 3; ++k) {
-        if (k > 0) j.raw(",");
-        j.numbers(std::array<double, 3>{panel.corners(k, 0) * mm, panel.corners(k, 1) * mm, panel.corners(k, 2) * mm});
-      }
-      j.raw("],").key("face").integer(panel.face).raw(",");
-      j.key("hand").string(panel.is_back ? "back" : "front").raw(",");
-      j.key("max_joint_dev").number(panel.max_joint_dev).raw(",");
-      j.key("max_joint_dev_mm").number(panel.max_joint_dev * mm).raw(",");
-      j.key("panel_id").string(panel.id).raw(",");
-      j.key("sequence").integer(panel.sequence).raw(",");
-      j.key("type_id").string(type.id).raw(",");
-      j.key("zone").integer(panel.zone).raw("},");
-      j.key("mesh").integer(a.mesh_of_type[panel.type]).raw(",");
-      j.key("name").string(panel.id).raw(",");
-      j.key("rotation").numbers(rotation_xyzw(panel)).raw(",");
-      const Eigen::Vector3d t = panel.translation * a.metres_per_unit - a.origin_m;
-      j.key("translation").numbers(std::array<double, 3>{t.x(), t.y(), t.z()}).raw("}");
-    }
-  } else {
-    for (std::size_t t = 0; t < package.types.size(); ++t) {
-      if (a.mesh_of_type[t] < 0) continue;
-      if (node_count++ > 0) j.raw(",");
-      j.raw("{").key("extensions").raw("{").key("EXT_mesh_gpu_instancing").raw("{").key("attributes").raw("{");
-      j.key("ROTATION").integer(a.instancing[t][1]).raw(",").key("TRANSLATION").integer(a.instancing[t][0]);
-      j.raw("}}},").key("extras").raw("{");
-      int count = 0;
-      for (const Panel& panel : package.panels) count += panel.type == static_cast<int>(t) ? 1 : 0;
-      j.key("count").integer(count).raw(",").key("panel_ids").raw("[");
-      bool first = true;
-      for (int p : a.by_sequence) {
-        if (package.panels[p].type != static_cast<int>(t)) continue;
-        if (!first) j.raw(",");
-        first = false;
-        j.string(package.panels[p].id);
-      }
-      j.raw("],").key("type_id").string(package.types[t].id).raw("},");
-      j.key("mesh").integer(a.mesh_of_type[t]).raw(",").key("name").string(package.types[t].id).raw("}");
-    }
+// A panel's node: its mesh is its type's, placed by rotation and translation; extras for tools.
+template <class Sink>
+void write_panel_node(JsonWriter<Sink>& j, const Package& package, const Assembly& a, const Panel& panel) {
+  const PanelType& type = package.types[panel.type];
+  const double mm = a.mm_per_unit;
+  j.raw("{").key("extras").raw("{").key("corners_mm").raw("[");
+  for (int k = 0; k < 3; ++k) {
+    if (k > 0) j.raw(",");
+    j.numbers(std::array<double, 3>{panel.corners(k, 0) * mm, panel.corners(k, 1) * mm, panel.corners(k, 2) * mm});
   }
-  const int facade = node_count, surface = node_count + 1, audit = node_count + 2;
-  if (node_count > 0) j.raw(",");
+  j.raw("],").key("face").integer(panel.face).raw(",");
+  j.key("hand").string(panel.is_back ? "back" : "front").raw(",");
+  j.key("max_joint_dev").number(panel.max_joint_dev).raw(",");
+  j.key("max_joint_dev_mm").number(panel.max_joint_dev * mm).raw(",");
+  j.key("panel_id").string(panel.id).raw(",");
+  j.key("sequence").integer(panel.sequence).raw(",");
+  j.key("type_id").string(type.id).raw(",");
+  j.key("zone").integer(panel.zone).raw("},");
+  j.key("mesh").integer(a.mesh_of_type[panel.type]).raw(",");
+  j.key("name").string(panel.id).raw(",");
+  j.key("rotation").numbers(rotation_xyzw(panel)).raw(",");
+  const Eigen::Vector3d t = panel.translation * a.metres_per_unit - a.origin_m;
+  j.key("translation").numbers(std::array<double, 3>{t.x(), t.y(), t.z()}).raw("}");
+}
+
+// With GPU instancing, one node per type whose panels are its instances, listed in extras.
+template <class Sink>
+void write_instanced_type_node(JsonWriter<Sink>& j, const Package& package, const Assembly& a, std::size_t t) {
+  j.raw("{").key("extensions").raw("{").key("EXT_mesh_gpu_instancing").raw("{").key("attributes").raw("{");
+  j.key("ROTATION").integer(a.instancing[t][1]).raw(",").key("TRANSLATION").integer(a.instancing[t][0]);
+  j.raw("}}},").key("extras").raw("{");
+  int count = 0;
+  for (const Panel& panel : package.panels) count += panel.type == static_cast<int>(t) ? 1 : 0;
+  j.key("count").integer(count).raw(",").key("panel_ids").raw("[");
+  bool first = true;
+  for (int p : a.by_sequence) {
+    if (package.panels[p].type != static_cast<int>(t)) continue;
+    if (!first) j.raw(",");
+    first = false;
+    j.string(package.panels[p].id);
+  }
+  j.raw("],").key("type_id").string(package.types[t].id).raw("},");
+  j.key("mesh").integer(a.mesh_of_type[t]).raw(",").key("name").string(package.types[t].id).raw("}");
+}
+
+// Facade (the parent of the first `panel_nodes` nodes), Audit surface and Audit (its parent, hidden).
+template <class Sink>
+void write_group_nodes(JsonWriter<Sink>& j, const Package& package, const Assembly& a, int panel_nodes) {
+  const int surface = panel_nodes + 1;
   j.raw("{").key("children").raw("[");
-  for (int n = 0; n < node_count; ++n) {
+  for (int n = 0; n < panel_nodes; ++n) {
     if (n > 0) j.raw(",");
     j.integer(n);
   }
-  j.raw("],").key("name").string("Facade").raw(",").key("rotation").numbers(z_up_to_y_up).raw("},");
+  j.raw("],").key("name").string("Facade").raw(",").key("rotation").numbers(z_up_to_y_up()).raw("},");
   j.raw("{").key("mesh").integer(a.audit_mesh).raw(",").key("name").string("Audit surface").raw("},");
   j.raw("{").key("children").raw("[").integer(surface).raw("],").key("extras").raw("{");
   j.key("colour_scale")
       .string("vertex colour = worst joint-end deviation at the vertex / tolerance: blue 0, green 0.5, red 1 and above")
       .raw(",");
-  j.key("hidden").raw("true,").key("tolerance_mm").number(package.audit.tolerance_absolute * mm).raw("},");
-  j.key("name").string("Audit").raw(",").key("rotation").numbers(z_up_to_y_up).raw("}],");
+  j.key("hidden").raw("true,").key("tolerance_mm").number(package.audit.tolerance_absolute * a.mm_per_unit).raw("},");
+  j.key("name").string("Audit").raw(",").key("rotation").numbers(z_up_to_y_up()).raw("}");
+}
 
+struct SceneRoots {
+  int facade = 0, audit = 0;  // node indices
+};
+
+// Nodes: the panels (or one per type), then Facade, Audit surface, Audit.
+template <class Sink>
+SceneRoots write_nodes(JsonWriter<Sink>& j, const Package& package, const Assembly& a,
+                       const AssemblyOptions& options) {
+  j.key("nodes").raw("[");
+  int node_count = 0;
+  if (!options.gpu_instancing) {
+    for (int p : a.by_sequence) {
+      if (node_count++ > 0) j.raw(",");
+      write_panel_node(j, package, a, package.panels[p]);
+    }
+  } else {
+    for (std::size_t t = 0; t < package.types.size(); ++t) {
+      if (a.mesh_of_type[t] < 0) continue;
+      if (node_count++ > 0) j.raw(",");
+      write_instanced_type_node(j, package, a, t);
+    }
+  }
+  if (node_count > 0) j.raw(",");
+  write_group_nodes(j, package, a, node_count);
+  j.raw("]");
+  return {.facade = node_count, .audit = node_count + 2};
+}
+
+template <class Sink>
+void write_scenes(JsonWriter<Sink>& j, const Assembly& a, const SceneRoots& roots) {
   j.key("scene").integer(0).raw(",").key("scenes").raw("[");
   for (int s = 0; s < 2; ++s) {
     if (s > 0) j.raw(",");
@@ -439,13 +375,16 @@ void write_json(Sink& sink, const Package& package, const Assembly& a, const Ass
         .raw(",");
     j.key("project_origin_m").numbers(std::array<double, 3>{a.origin_m.x(), a.origin_m.y(), a.origin_m.z()});
     j.raw("},").key("name").string(s == 0 ? "Facade" : "Audit").raw(",");
-    j.key("nodes").raw("[").integer(s == 0 ? facade : audit).raw("]}");
+    j.key("nodes").raw("[").integer(s == 0 ? roots.facade : roots.audit).raw("]}");
   }
-  j.raw("],");
+  j.raw("]");
+}
 
+template <class Sink>
+void write_meshes(JsonWriter<Sink>& j, const std::vector<MeshRef>& meshes) {
   j.key("meshes").raw("[");
-  for (std::size_t m = 0; m < a.meshes.size(); ++m) {
-    const MeshRef& mesh = a.meshes[m];
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const MeshRef& mesh = meshes[m];
     if (m > 0) j.raw(",");
     j.raw("{").key("name").string(mesh.name).raw(",").key("primitives").raw("[{").key("attributes").raw("{");
     if (mesh.colour >= 0) j.key("COLOR_0").integer(mesh.colour).raw(",");
@@ -453,9 +392,14 @@ void write_json(Sink& sink, const Package& package, const Assembly& a, const Ass
     if (mesh.indices >= 0) j.key("indices").integer(mesh.indices).raw(",");
     j.key("material").integer(mesh.material).raw(",").key("mode").integer(4).raw("}]}");
   }
-  j.raw("],").key("materials").raw("[");
-  for (std::size_t m = 0; m < a.materials.size(); ++m) {
-    const Material& material = a.materials[m];
+  j.raw("]");
+}
+
+template <class Sink>
+void write_materials(JsonWriter<Sink>& j, const std::vector<Material>& materials) {
+  j.key("materials").raw("[");
+  for (std::size_t m = 0; m < materials.size(); ++m) {
+    const Material& material = materials[m];
     if (m > 0) j.raw(",");
     j.raw("{");
     if (material.blend) j.key("alphaMode").string("BLEND").raw(",");
@@ -464,9 +408,15 @@ void write_json(Sink& sink, const Package& package, const Assembly& a, const Ass
     if (material.has_base_colour) j.key("baseColorFactor").numbers(material.base_colour).raw(",");
     j.key("metallicFactor").number(0.0).raw(",").key("roughnessFactor").number(material.roughness).raw("}}");
   }
-  j.raw("],").key("accessors").raw("[");
-  for (std::size_t i = 0; i < a.bin.accessors.size(); ++i) {
-    const Accessor& accessor = a.bin.accessors[i];
+  j.raw("]");
+}
+
+// The binary chunk's accessors, buffer views and its one buffer.
+template <class Sink>
+void write_buffers(JsonWriter<Sink>& j, const BinaryChunk& bin) {
+  j.key("accessors").raw("[");
+  for (std::size_t i = 0; i < bin.accessors.size(); ++i) {
+    const Accessor& accessor = bin.accessors[i];
     if (i > 0) j.raw(",");
     j.raw("{").key("bufferView").integer(accessor.view).raw(",");
     j.key("componentType").integer(accessor.component_type).raw(",");
@@ -478,16 +428,36 @@ void write_json(Sink& sink, const Package& package, const Assembly& a, const Ass
     j.key("type").string(accessor.type).raw("}");
   }
   j.raw("],").key("bufferViews").raw("[");
-  for (std::size_t i = 0; i < a.bin.views.size(); ++i) {
-    const View& view = a.bin.views[i];
+  for (std::size_t i = 0; i < bin.views.size(); ++i) {
+    const View& view = bin.views[i];
     if (i > 0) j.raw(",");
     j.raw("{").key("buffer").integer(0).raw(",").key("byteLength").integer(static_cast<long long>(view.length));
     if (view.offset > 0) j.raw(",").key("byteOffset").integer(static_cast<long long>(view.offset));
     if (view.target != 0) j.raw(",").key("target").integer(view.target);
     j.raw("}");
   }
-  j.raw("],").key("buffers").raw("[{").key("byteLength").integer(static_cast<long long>(a.bin.bytes.size()));
-  j.raw("}]}");
+  j.raw("],").key("buffers").raw("[{").key("byteLength").integer(static_cast<long long>(bin.bytes.size()));
+  j.raw("}]");
+}
+
+// The JSON chunk (glTF 2.0 §5): the asset, nodes, scenes, meshes, materials and the binary chunk's layout.
+template <class Sink>
+void write_json(Sink& sink, const Package& package, const Assembly& a, const AssemblyOptions& options) {
+  JsonWriter<Sink> j(sink);
+  j.raw("{");
+  write_asset(j, package, a);
+  j.raw(",");
+  if (options.gpu_instancing) j.key("extensionsUsed").raw("[").string("EXT_mesh_gpu_instancing").raw("],");
+  const SceneRoots roots = write_nodes(j, package, a, options);
+  j.raw(",");
+  write_scenes(j, a, roots);
+  j.raw(",");
+  write_meshes(j, a.meshes);
+  j.raw(",");
+  write_materials(j, a.materials);
+  j.raw(",");
+  write_buffers(j, a.bin);
+  j.raw("}");
 }
 
 void put_u32(std::ostream& out, std::uint64_t value) {
@@ -502,7 +472,7 @@ void write_assembly_glb(const std::string& path, const Package& package,
                         const AssemblyOptions& options) {
   check_package(package);
   const Assembly assembly = build_assembly(package, options);
-  Counter counter;
+  internal::ByteCounter counter;
   write_json(counter, package, assembly, options);
   const std::uint64_t json_padded = (counter.bytes + 3) / 4 * 4;
   const std::uint64_t total = 12 + 8 + json_padded + 8 + assembly.bin.bytes.size();
@@ -516,7 +486,7 @@ void write_assembly_glb(const std::string& path, const Package& package,
         put_u32(out, total);
         put_u32(out, json_padded);
         out.write("JSON", 4);
-        Stream stream{out, {}};
+        internal::BufferedStream stream{out, {}};
         write_json(stream, package, assembly, options);
         stream.flush();
         out.write("   ", static_cast<std::streamsize>(json_padded - counter.bytes));  // spaces pad JSON

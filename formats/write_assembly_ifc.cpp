@@ -19,6 +19,8 @@
 #include "core/units.h"
 #include "formats/atomic_output.h"
 #include "formats/internal/export_colours.h"
+#include "formats/internal/package_preconditions.h"
+#include "formats/internal/site_origin.h"
 #include "formats/internal/step_file.h"
 
 namespace tessella {
@@ -37,10 +39,7 @@ void check_package(const Package& package, const CuttingPlan& plan,
     throw InvalidInput("assembly.ifc: glass_thickness_mm is not positive");
   if (!(options.member_width_mm > 0.0) || !(options.member_depth_mm > 0.0))
     throw InvalidInput("assembly.ifc: member_width_mm and member_depth_mm must be positive");
-  for (const Panel& panel : package.panels)
-    if (panel.type < 0 || panel.type >= static_cast<int>(package.types.size()))
-      throw InvalidInput("assembly.ifc: panel " + panel.id + " has type index " +
-                         std::to_string(panel.type) + " out of range");
+  internal::check_panel_types(package, "assembly.ifc");
   const int nodes = static_cast<int>(package.nodes.size());
   for (const Member& member : package.members)
     if (member.node_u < 0 || member.node_u >= nodes || member.node_v < 0 || member.node_v >= nodes)
@@ -78,20 +77,6 @@ Eigen::Vector3d perpendicular(const Eigen::Vector3d& axis, const Eigen::Vector3d
   return v.normalized();
 }
 
-// Whole metres near the middle of the model when it lies farther than `far_m` from the origin
-// (survey coordinates), else zero; the same rule as assembly.glb's project origin.
-Eigen::Vector3d site_origin_m(const Package& package, double far_m) {
-  const Eigen::MatrixX3d& V = package.panelization.surface.V;
-  if (V.rows() == 0) return Eigen::Vector3d::Zero();
-  const double m = metres_per_unit(package.job.units);
-  const Eigen::Vector3d lo = V.colwise().minCoeff().transpose() * m,
-                        hi = V.colwise().maxCoeff().transpose() * m;
-  if (std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()) <= far_m)
-    return Eigen::Vector3d::Zero();
-  const Eigen::Vector3d centre = 0.5 * (lo + hi);
-  return {std::round(centre.x()), std::round(centre.y()), std::round(centre.z())};
-}
-
 // The instances every part of the file refers to.
 struct Shared {
   StepRef origin, z_axis, x_axis, down_axis, world, body;
@@ -110,7 +95,7 @@ class IfcWriter {
         plan_(plan),
         options_(options),
         m_(metres_per_unit(package.job.units)),
-        site_origin_m_(site_origin_m(package, options.far_from_origin_m)),
+        site_origin_m_(internal::site_origin_m(package, options.far_from_origin_m)),
         thickness_m_(package.job.glass_thickness_mm / 1000.0) {
     global_ids_.reserve(
         4 * (package.panels.size() + package.members.size() + package.nodes.size()) + 64);
@@ -263,16 +248,7 @@ class IfcWriter {
     const StepRef site_axes =
         site_origin_m_.isZero() ? s_.world : axis_placement(point(site_origin_m_), {}, {});
     const StepRef site_placement = f_.begin("IFCLOCALPLACEMENT", 2).unset().ref(site_axes).end();
-    const StepRef site = f_.begin("IFCSITE", 14)
-                             .string(gid("IfcSite", "site"))
-                             .unset()
-                             .string(options_.site_name)
-                             .unset()
-                             .unset()
-                             .ref(site_placement)
-                             .unset()
-                             .unset()
-                             .enumeration("ELEMENT")
+    const StepRef site = begin_spatial_element("IFCSITE", 14, "IfcSite", "site", options_.site_name, site_placement)
                              .unset()
                              .unset()
                              .unset()
@@ -281,37 +257,37 @@ class IfcWriter {
                              .end();
     const StepRef building_placement =
         f_.begin("IFCLOCALPLACEMENT", 2).ref(site_placement).ref(s_.world).end();
-    const StepRef building = f_.begin("IFCBUILDING", 12)
-                                 .string(gid("IfcBuilding", "building"))
-                                 .unset()
-                                 .string(options_.building_name)
-                                 .unset()
-                                 .unset()
-                                 .ref(building_placement)
-                                 .unset()
-                                 .unset()
-                                 .enumeration("ELEMENT")
+    const StepRef building = begin_spatial_element("IFCBUILDING", 12, "IfcBuilding", "building",
+                                                   options_.building_name, building_placement)
                                  .unset()
                                  .unset()
                                  .unset()
                                  .end();
     s_.storey_placement =
         f_.begin("IFCLOCALPLACEMENT", 2).ref(building_placement).ref(s_.world).end();
-    s_.storey = f_.begin("IFCBUILDINGSTOREY", 10)
-                    .string(gid("IfcBuildingStorey", "storey"))
-                    .unset()
-                    .string(options_.storey_name)
-                    .unset()
-                    .unset()
-                    .ref(s_.storey_placement)
-                    .unset()
-                    .unset()
-                    .enumeration("ELEMENT")
+    s_.storey = begin_spatial_element("IFCBUILDINGSTOREY", 10, "IfcBuildingStorey", "storey", options_.storey_name,
+                                      s_.storey_placement)
                     .real(0.0)
                     .end();
     aggregate("project", project, site);
     aggregate("site", site, building);
     aggregate("building", building, s_.storey);
+  }
+
+  // The attributes IfcSite, IfcBuilding and IfcBuildingStorey share as IfcSpatialStructureElement,
+  // GlobalId to CompositionType (ELEMENT); the caller writes the entity's own ones and ends it.
+  StepFile& begin_spatial_element(std::string_view entity, int attribute_count, std::string_view kind,
+                                  std::string_view key, std::string_view name, StepRef placement) {
+    return f_.begin(entity, attribute_count)
+        .string(gid(kind, key))
+        .unset()
+        .string(name)
+        .unset()
+        .unset()
+        .ref(placement)
+        .unset()
+        .unset()
+        .enumeration("ELEMENT");
   }
 
   void aggregate(std::string_view key, StepRef whole, StepRef part) {

@@ -15,6 +15,7 @@
 #include "core/units.h"
 #include "formats/atomic_output.h"
 #include "formats/read_project_file.h"
+#include "formats/internal/package_preconditions.h"
 #include "formats/internal/schedule_sheet_rows.h"
 
 namespace tessella {
@@ -201,13 +202,10 @@ class SheetWriter {
 
 void check_package(const Package& package) {
   const int panels = static_cast<int>(package.panels.size());
-  const int types = static_cast<int>(package.types.size());
-  for (const Panel& panel : package.panels) {
-    if (panel.type < 0 || panel.type >= types)
-      throw InvalidInput("schedule: panel " + panel.id + " has a type index out of range");
+  internal::check_panel_types(package, "schedule");
+  for (const Panel& panel : package.panels)
     for (int n : panel.neighbours)
       if (n < 0 || n >= panels) throw InvalidInput("schedule: panel " + panel.id + " has a neighbour out of range");
-  }
   for (const Joint& joint : package.joints)
     if (joint.panel_a < 0 || joint.panel_a >= panels || joint.panel_b < 0 || joint.panel_b >= panels)
       throw InvalidInput("schedule: joint " + joint.id + " has a panel out of range");
@@ -215,7 +213,7 @@ void check_package(const Package& package) {
     for (int m : node.members)
       if (m < 0 || m >= static_cast<int>(package.members.size()))
         throw InvalidInput("schedule: node " + std::to_string(node.index) + " has a member out of range");
-  if (!(package.audit.tolerance_absolute > 0.0)) throw InvalidInput("schedule: package tolerance is not positive");
+  internal::check_tolerance_positive(package, "schedule");
 }
 
 std::string joined_ids(const std::vector<int>& indices, const std::vector<Panel>& panels) {
