@@ -1,10 +1,7 @@
 #include "formats/write_report_html.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <functional>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -16,41 +13,22 @@
 #include "formats/atomic_output.h"
 #include "formats/internal/export_colours.h"
 #include "formats/internal/number_text.h"
+#include "formats/internal/package_preconditions.h"
+#include "formats/internal/report_convergence.h"
+#include "formats/internal/report_layouts.h"
+#include "formats/internal/report_text.h"
 #include "formats/internal/xml_text.h"
 
 namespace tessella {
 namespace {
 
+using internal::exact;
 using internal::fixed;
+using internal::nice_ticks;
+using internal::px;
+using internal::tick_label;
 
 std::string escape(const std::string& text) { return internal::xml_escape(text); }
-
-
-// Round-trip-enough digits for data-value attributes that tests and tools read back.
-std::string exact(double value) {
-  if (!std::isfinite(value)) return "NaN";
-  char text[64];  // "%.12g"
-  return std::string(text, std::to_chars(text, text + sizeof text, value, std::chars_format::general, 12).ptr);
-}
-
-std::string px(double value) { return fixed(value, 2); }
-
-// 1-2-5 steps covering [lo, hi] with about `target` intervals.
-std::vector<double> nice_ticks(double lo, double hi, int target) {
-  if (!(hi > lo)) return {lo};
-  const double raw = (hi - lo) / target;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = magnitude;
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * magnitude >= raw) {
-      step = m * magnitude;
-      break;
-    }
-  std::vector<double> ticks;
-  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step)
-    ticks.push_back(std::fabs(t) < 1e-12 * step ? 0.0 : t);
-  return ticks;
-}
 
 // The largest 1, 2 or 5 × 10^k at or below `value` (> 0): a scale bar length.
 double nice_floor(double value) {
@@ -58,12 +36,6 @@ double nice_floor(double value) {
   for (double m : {5.0, 2.0, 1.0})
     if (m * magnitude <= value * (1.0 + 1e-12)) return m * magnitude;
   return magnitude;
-}
-
-std::string tick_label(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
 }
 
 struct Marker {
@@ -156,7 +128,7 @@ class ReportWriter {
     banner(s);
     input_warnings(s);
     checks(s);
-    layouts(s);
+    internal::write_layouts_section(s, p_, units());
     definitions(s);
     summary(s);
     histograms(s);
@@ -165,7 +137,7 @@ class ReportWriter {
     sweep(s);
     types(s);
     worst(s);
-    convergence(s);
+    internal::write_convergence_section(s, p_, units());
     drawings(s);
     sign_off(s);
     s << "<footer>tessella " << escape(p_.job.tool_version) << " · input SHA-256 "
@@ -173,6 +145,8 @@ class ReportWriter {
   }
 
  private:
+  internal::ReportUnits units() const { return {.mm = mm_, .m2 = m2_, .eps_mm = eps_mm_}; }
+
   std::string css() const {
     std::string page = o_.paper == "A3" ? "A3" : "A4";
     return "@page { size: " + page + R"( portrait; margin: 14mm 12mm 16mm 12mm; }
@@ -549,126 +523,6 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
     s << "</table>\n</section>\n";
   }
 
-  // A remeshed run: the architect's layout and the remeshed one, rationalized at the same
-  // tolerances, row by row (rationalization.json's layout record). The architect's column says
-  // "not compared" when the run skipped it.
-  void layouts(std::ostream& s) const {
-    if (!p_.layout) return;
-    const LayoutRecord& record = *p_.layout;
-    struct Row {
-      std::string label;
-      std::function<std::string(const LayoutOutcome&, const std::string&)> cell;  // (outcome, key prefix)
-    };
-    const auto count = [](const char* key, int LayoutOutcome::*field) {
-      return [key, field](const LayoutOutcome& o, const std::string& prefix) {
-        return "<td class=\"num\" data-key=\"" + prefix + key + "\" data-value=\"" + std::to_string(o.*field) + "\">" +
-               std::to_string(o.*field) + "</td>";
-      };
-    };
-    // A figure with its unit, shown with `decimals`; data-value in the same unit.
-    const auto figure = [](const std::string& key, double value, const char* unit, int decimals) {
-      return "<span data-key=\"" + key + "\" data-value=\"" + exact(value) + "\" data-unit=\"" + unit + "\">" +
-             fixed(value, decimals) + "</span>";
-    };
-    const double mm = mm_, m2 = m2_;
-    const std::vector<Row> outcome_rows = {
-        {"Distinct types", count("types", &LayoutOutcome::types)},
-        {"Types with two or more panels", count("types_repeated", &LayoutOutcome::types_repeated)},
-        {"Unique panels (alone in their type)", count("unique_panels", &LayoutOutcome::unique_panels)},
-        {"Panels that repeat [%]",
-         [&](const LayoutOutcome& o, const std::string& prefix) {
-           return "<td class=\"num\">" + figure(prefix + "repeat_share_pct", o.repeat_share * 100.0, "%", 1) + "</td>";
-         }},
-        {"Panels",
-         [](const LayoutOutcome& o, const std::string& prefix) {
-           return "<td class=\"num\" data-key=\"" + prefix + "panels\" data-value=\"" + std::to_string(o.quality.faces) +
-                  "\">" + std::to_string(o.quality.faces) + "</td>";
-         }},
-        {"Joint deviation, max [mm]",
-         [&](const LayoutOutcome& o, const std::string& prefix) {
-           return "<td class=\"num\">" + figure(prefix + "max_joint_dev_mm", o.max_joint_dev * mm, "mm", 3) + "</td>";
-         }},
-        {"Surface deviation from the design, max [mm]",
-         [&](const LayoutOutcome& o, const std::string& prefix) {
-           return "<td class=\"num\">" + figure(prefix + "surface_dev_max_mm", o.surface_dev_max * mm, "mm", 1) + "</td>";
-         }},
-        {"Joint and surface tolerances met",
-         [](const LayoutOutcome& o, const std::string& prefix) {
-           return "<td class=\"num " + std::string(o.met_tolerance ? "status-pass" : "status-fail") + "\" data-key=\"" +
-                  prefix + "met_tolerance\" data-value=\"" + (o.met_tolerance ? "true\">yes" : "false\">no") + "</td>";
-         }},
-        {"Iterations", count("iterations", &LayoutOutcome::iterations)},
-        {"Seconds",
-         [&](const LayoutOutcome& o, const std::string& prefix) {
-           return "<td class=\"num\">" + figure(prefix + "seconds", o.seconds, "s", 1) + "</td>";
-         }},
-    };
-    const std::vector<Row> layout_rows = {
-        {"Smallest angle inside [°]",
-         [&](const LayoutOutcome& o, const std::string& prefix) {
-           return "<td class=\"num\">" + figure(prefix + "min_angle_inside_deg", o.quality.min_angle_inside_deg, "deg", 1) +
-                  "</td>";
-         }},
-        {"Smallest angle in the boundary strip [°]",
-         [&](const LayoutOutcome& o, const std::string& prefix) {
-           if (o.quality.strip_faces == 0) return std::string("<td class=\"num\">no strip</td>");
-           return "<td class=\"num\">" + figure(prefix + "min_angle_strip_deg", o.quality.min_angle_strip_deg, "deg", 1) +
-                  " <span class=\"muted\">(" + std::to_string(o.quality.strip_faces) + " panels)</span></td>";
-         }},
-        {"Largest angle [°]",
-         [&](const LayoutOutcome& o, const std::string& prefix) {
-           return "<td class=\"num\">" + figure(prefix + "max_angle_deg", o.quality.max_angle_deg, "deg", 1) + "</td>";
-         }},
-        {"Panel edge, shortest – longest (mean) [mm]",
-         [&](const LayoutOutcome& o, const std::string& prefix) {
-           return "<td class=\"num\">" + figure(prefix + "edge_min_mm", o.quality.edge_min * mm, "mm", 0) + " – " +
-                  figure(prefix + "edge_max_mm", o.quality.edge_max * mm, "mm", 0) + " <span class=\"muted\">(" +
-                  figure(prefix + "edge_mean_mm", o.quality.edge_mean * mm, "mm", 0) + ")</span></td>";
-         }},
-        {"Panel area, smallest – largest [m²]",
-         [&](const LayoutOutcome& o, const std::string& prefix) {
-           return "<td class=\"num\">" + figure(prefix + "area_min_m2", o.quality.area_min * m2, "m2", 3) + " – " +
-                  figure(prefix + "area_max_m2", o.quality.area_max * m2, "m2", 3) + "</td>";
-         }},
-        {"Layout's own deviation from the design, max [mm]",
-         [&](const LayoutOutcome& o, const std::string& prefix) {
-           return "<td class=\"num\">" + figure(prefix + "layout_surface_dev_max_mm", o.quality.surface_dev_max * mm, "mm", 1) +
-                  "</td>";
-         }},
-        {"Boundary node deviation from the design boundary, max [mm]",
-         [&](const LayoutOutcome& o, const std::string& prefix) {
-           return "<td class=\"num\">" + figure(prefix + "boundary_dev_max_mm", o.quality.boundary_dev_max * mm, "mm", 1) +
-                  "</td>";
-         }},
-    };
-    s << "<section id=\"layouts\">\n<h2>Layouts side by side</h2>\n<p class=\"caption\">"
-      << (record.architect ? "The architect's own triangles and the remeshed layout" : "The remeshed layout") << " (edge "
-      << fixed(record.edge_length * mm, 0) << " mm, lattice at " << fixed(record.direction_deg, 1) << "°), "
-      << (record.architect ? "each " : "") << "rationalized at ε = " << fixed(eps_mm_, 3) << " mm with the surface "
-      << (a_.surface_tolerance > 0 ? "within " + fixed(a_.surface_tolerance * mm, 1) + " mm of the design"
-                                   : std::string("free to move"))
-      << (record.architect ? "" : "; the architect's own triangles were not rationalized for comparison")
-      << ". This package holds the remeshed layout; its seconds include the remesh ("
-      << fixed(record.remesh_seconds, 1) << " s).</p>\n<table class=\"layouts\">\n<tr><th>Figure</th>"
-         "<th class=\"num\">Architect's layout</th><th class=\"num\">Remeshed layout (this package)</th></tr>\n";
-    const auto group = [&](const char* title, const std::vector<Row>& rows) {
-      s << "<tr class=\"group\"><th colspan=\"3\">" << title << "</th></tr>\n";
-      for (size_t i = 0; i < rows.size(); ++i) {
-        s << "<tr><td>" << escape(rows[i].label) << "</td>";
-        if (record.architect)
-          s << rows[i].cell(*record.architect, "architect_");
-        else if (i == 0)
-          s << "<td class=\"num not-compared\" rowspan=\"" << rows.size()
-            << "\" data-key=\"architect\" data-value=\"not compared\">not compared<br/><span class=\"muted\">"
-               "(the run was made with --no-compare)</span></td>";
-        s << rows[i].cell(record.remeshed, "remeshed_") << "</tr>\n";
-      }
-    };
-    group("Rationalized at the run's tolerances", outcome_rows);
-    group("The layout before rationalizing", layout_rows);
-    s << "</table>\n</section>\n";
-  }
-
   // Faces coloured by their nodes' mean distance to the design surface, over the surface tolerance
   // (or over the largest deviation when none is stated).
   void surface_heat_map(std::ostream& s) const {
@@ -862,125 +716,6 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
     s << "</table>\n</section>\n";
   }
 
-  void convergence(std::ostream& s) const {
-    s << "<section id=\"convergence\">\n<h2>Convergence of the rationalization</h2>\n";
-    if (p_.history.empty()) {
-      s << "<p class=\"caption\" data-key=\"history\" data-value=\"0\">No rationalize history in the "
-           "package.</p>\n</section>\n";
-      return;
-    }
-    double lo = eps_mm_, hi = eps_mm_;
-    for (const IterationRecord& r : p_.history)
-      for (double v : {r.max_joint_dev * mm_, r.mean_joint_dev * mm_})
-        if (v > 0.0) lo = std::min(lo, v), hi = std::max(hi, v);
-    const double log_lo = std::floor(std::log10(lo)), log_hi = std::max(std::ceil(std::log10(hi)), log_lo + 1);
-    const int first = p_.history.front().iteration, last = std::max(p_.history.back().iteration, first + 1);
-    const double W = 760, H = 280, left = 64, right = 110, top = 16, bottom = 40;
-    const double plot_w = W - left - right, plot_h = H - top - bottom;
-    auto x_of = [&](int it) { return left + double(it - first) / (last - first) * plot_w; };
-    auto y_of = [&](double v) {
-      const double l = std::log10(std::max(v, std::pow(10.0, log_lo)));
-      return top + plot_h - (l - log_lo) / (log_hi - log_lo) * plot_h;
-    };
-    s << "<p class=\"caption\">Maximum (solid) and mean (dashed) joint deviation per iteration, logarithmic "
-         "scale, with the tolerance ε.</p>\n<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"figure\" viewBox=\"0 0 "
-      << W << ' ' << H << "\" width=\"" << W << "\" height=\"" << H << "\" role=\"img\" data-key=\"convergence\" "
-      << "data-iterations=\"" << p_.history.size() << "\">\n";
-    for (double d = log_lo; d <= log_hi + 1e-9; d += 1.0) {
-      const double y = y_of(std::pow(10.0, d));
-      s << "<line class=\"grid\" x1=\"" << px(left) << "\" x2=\"" << px(left + plot_w) << "\" y1=\"" << px(y)
-        << "\" y2=\"" << px(y) << "\"/><text class=\"tick\" x=\"" << px(left - 6) << "\" y=\"" << px(y + 4)
-        << "\" text-anchor=\"end\">" << tick_label(std::pow(10.0, d)) << "</text>\n";
-    }
-    for (double t : nice_ticks(first, last, 8)) {
-      if (t != std::floor(t)) continue;
-      s << "<text class=\"tick\" x=\"" << px(x_of(static_cast<int>(t))) << "\" y=\"" << px(top + plot_h + 16)
-        << "\" text-anchor=\"middle\">" << tick_label(t) << "</text>\n";
-    }
-    s << "<line class=\"axis\" x1=\"" << px(left) << "\" x2=\"" << px(left + plot_w) << "\" y1=\"" << px(top + plot_h)
-      << "\" y2=\"" << px(top + plot_h) << "\"/><line class=\"axis\" x1=\"" << px(left) << "\" x2=\"" << px(left)
-      << "\" y1=\"" << px(top) << "\" y2=\"" << px(top + plot_h) << "\"/>\n";
-    const double ey = y_of(eps_mm_);
-    s << "<line class=\"epsilon\" x1=\"" << px(left) << "\" x2=\"" << px(left + plot_w) << "\" y1=\"" << px(ey)
-      << "\" y2=\"" << px(ey) << "\"/>\n";
-    for (const char* series : {"max", "mean"}) {
-      const bool is_max = series[1] == 'a';
-      s << "<polyline class=\"series-" << series << "\" points=\"";
-      for (size_t i = 0; i < p_.history.size(); ++i) {
-        const IterationRecord& r = p_.history[i];
-        s << (i ? " " : "") << px(x_of(r.iteration)) << ','
-          << px(y_of((is_max ? r.max_joint_dev : r.mean_joint_dev) * mm_));
-      }
-      s << "\"/>\n";
-    }
-    for (const IterationRecord& r : p_.history)
-      s << "<circle class=\"point-max\" cx=\"" << px(x_of(r.iteration)) << "\" cy=\"" << px(y_of(r.max_joint_dev * mm_))
-        << "\" r=\"3\" data-iteration=\"" << r.iteration << "\" data-types=\"" << r.types << "\" data-max-mm=\""
-        << exact(r.max_joint_dev * mm_) << "\" data-mean-mm=\"" << exact(r.mean_joint_dev * mm_) << "\"/>"
-        << "<circle class=\"point-mean\" cx=\"" << px(x_of(r.iteration)) << "\" cy=\""
-        << px(y_of(r.mean_joint_dev * mm_)) << "\" r=\"2.5\"/>\n";
-    // The iteration whose panels the package holds: with class merging, the iterations after it
-    // tried fewer classes and did not meet ε. Marked, and the labels give its figures.
-    const IterationRecord* kept_record = &p_.history.back();
-    for (const IterationRecord& r : p_.history)
-      if (r.iteration == p_.result_iteration) kept_record = &r;
-    const IterationRecord& end = *kept_record;
-    const bool kept_before_end = &end != &p_.history.back();
-    if (kept_before_end)
-      s << "<line class=\"kept\" x1=\"" << px(x_of(end.iteration)) << "\" x2=\"" << px(x_of(end.iteration))
-        << "\" y1=\"" << px(top) << "\" y2=\"" << px(top + plot_h) << "\" data-key=\"kept_iteration\" data-value=\""
-        << end.iteration << "\"/>\n";
-    // End labels for the two series and ε, pushed apart vertically so they never overlap.
-    struct Label {
-      double y;
-      std::string css, text;
-    };
-    std::vector<Label> labels = {{y_of(end.max_joint_dev * mm_), "tick", "max " + fixed(end.max_joint_dev * mm_, 3)},
-                                 {y_of(end.mean_joint_dev * mm_), "tick", "mean " + fixed(end.mean_joint_dev * mm_, 3)},
-                                 {ey, "epsilon-label", "ε = " + fixed(eps_mm_, 3) + " mm"}};
-    std::stable_sort(labels.begin(), labels.end(), [](const Label& a, const Label& b) { return a.y < b.y; });
-    for (size_t i = 1; i < labels.size(); ++i) labels[i].y = std::max(labels[i].y, labels[i - 1].y + 13.0);
-    const double overflow = labels.back().y - (top + plot_h + 4);
-    for (Label& label : labels) label.y -= std::max(0.0, overflow);
-    for (const Label& label : labels)
-      s << "<text class=\"" << label.css << "\" x=\"" << px(left + plot_w + 6) << "\" y=\"" << px(label.y + 4)
-        << "\">" << label.text << "</text>\n";
-    s << "<text class=\"axis-label\" x=\"" << px(left + plot_w / 2)
-      << "\" y=\"" << px(H - 6) << "\" text-anchor=\"middle\">iteration</text>\n<text class=\"axis-label\" "
-      << "transform=\"translate(16 " << px(top + plot_h / 2) << ") rotate(-90)\" text-anchor=\"middle\">joint "
-      << "deviation [mm]</text>\n</svg>\n<p class=\"caption\">" << p_.history.size() << " iterations; "
-      << p_.history.front().types << " → " << end.types << " types";
-    if (p_.design_classes > 0)
-      s << "; the run started from the " << p_.design_classes
-        << " classes in which the design's own, unmoved triangles already met ε, and merged from there";
-    if (p_.start_classes > 0)
-      s << "; the run grew from " << p_.start_classes
-        << " classes of the design's own, unmoved triangles (the best of the starts below the count at which they"
-        << " met ε)";
-    if (kept_before_end) {
-      int most = 0;
-      for (const IterationRecord& r : p_.history) most = std::max(most, r.types);
-      if (p_.start_classes > 0) s << ", up to " << most << " while growing, then merged";
-      else if (p_.design_classes == 0) s << " (up to " << most << " while growing, then merged)";
-      s << "; the panels are those of iteration " << end.iteration
-        << " (marked), the last to meet ε — the iterations after it tried fewer types";
-    }
-    s << ending_of_unmet_run(end) << ".</p>\n</section>\n";
-  }
-
-  // When the joints miss ε: which of the rationalization's caps ended it (none recorded: nothing).
-  std::string ending_of_unmet_run(const IterationRecord& end) const {
-    if (a_.violations == 0) return "";
-    if (p_.max_iterations > 0 && static_cast<int>(p_.history.size()) >= p_.max_iterations)
-      return "; ε was not met: the run used all " + std::to_string(p_.max_iterations) +
-             " iterations of its cap, at " + std::to_string(end.types) + " types";
-    if (p_.max_types > 0 && end.types >= p_.max_types)
-      return "; ε was not met: the run reached its class cap of " + std::to_string(p_.max_types) +
-             " types, so this geometry needs more freedom than the tolerances give it (more types, custom panels, "
-             "or looser joint or surface tolerances)";
-    return "";
-  }
-
   void drawings(std::ostream& s) const {
     s << "<section id=\"drawings\">\n<h2>Drawings and package files</h2>\n<p class=\"caption\">Links are relative "
          "to this report's folder.</p>\n<ul class=\"links\">\n";
@@ -1018,11 +753,8 @@ void check_inputs(const Package& package, const ReportOptions& options) {
     throw InvalidInput("report: paper size '" + options.paper + "' is not A4 or A3");
   if (options.histogram_bins < 2 || options.histogram_bins > 400)
     throw InvalidInput("report: histogram bins must be 2 to 400");
-  if (!(package.audit.tolerance_absolute > 0.0)) throw InvalidInput("report: package tolerance is not positive");
-  const long vertices = package.panelization.surface.V.rows();
-  for (const Joint& joint : package.joints)
-    if (joint.node_u < 0 || joint.node_u >= vertices || joint.node_v < 0 || joint.node_v >= vertices)
-      throw InvalidInput("report: joint " + joint.id + " has a node out of range");
+  internal::check_tolerance_positive(package, "report");
+  internal::check_joint_nodes(package, "report");
 }
 
 }  // namespace
