@@ -42,6 +42,12 @@ char32_t next_code_point(std::string_view text, std::size_t& i) {
   return code;
 }
 
+std::string integer_text(long long value) {
+  char number[24];
+  const auto result = std::to_chars(number, number + sizeof number, value);
+  return std::string(number, result.ptr);
+}
+
 void append_hex(std::string& out, unsigned value, int digits) {
   static constexpr char kHex[] = "0123456789ABCDEF";
   for (int d = digits - 1; d >= 0; --d) out += kHex[(value >> (4 * d)) & 0xF];
@@ -167,10 +173,8 @@ StepFile& StepFile::ref(StepRef target) {
     throw std::logic_error("STEP: " + entity_ + ": an unset reference in a list");
   if (target.id == 0) return unset();
   separate();
-  char number[24];
-  const auto result = std::to_chars(number, number + sizeof number, target.id);
   put("#");
-  put(std::string_view(number, result.ptr - number));
+  put(integer_text(target.id));
   return *this;
 }
 
@@ -188,9 +192,7 @@ StepFile& StepFile::real(double value) {
 
 StepFile& StepFile::integer(long long value) {
   separate();
-  char number[24];
-  const auto result = std::to_chars(number, number + sizeof number, value);
-  put(std::string_view(number, result.ptr - number));
+  put(integer_text(value));
   return *this;
 }
 
@@ -208,41 +210,26 @@ StepFile& StepFile::boolean(bool value) {
   return *this;
 }
 
-StepFile& StepFile::typed_string(std::string_view type, std::string_view text) {
+StepFile& StepFile::typed(std::string_view type, std::string_view value) {
   separate();
   put(type);
   put("(");
-  put(step_string(text));
+  put(value);
   put(")");
   return *this;
 }
 
-StepFile& StepFile::typed_real(std::string_view type, double value) {
-  separate();
-  put(type);
-  put("(");
-  put(step_real(value));
-  put(")");
-  return *this;
+StepFile& StepFile::typed_string(std::string_view type, std::string_view text) {
+  return typed(type, step_string(text));
 }
+
+StepFile& StepFile::typed_real(std::string_view type, double value) { return typed(type, step_real(value)); }
 
 StepFile& StepFile::typed_integer(std::string_view type, long long value) {
-  separate();
-  put(type);
-  put("(");
-  char number[24];
-  const auto result = std::to_chars(number, number + sizeof number, value);
-  put(std::string_view(number, result.ptr - number));
-  put(")");
-  return *this;
+  return typed(type, integer_text(value));
 }
 
-StepFile& StepFile::typed_boolean(std::string_view type, bool value) {
-  separate();
-  put(type);
-  put(value ? "(.T.)" : "(.F.)");
-  return *this;
-}
+StepFile& StepFile::typed_boolean(std::string_view type, bool value) { return typed(type, value ? ".T." : ".F."); }
 
 StepFile& StepFile::begin_list() {
   separate();

@@ -72,6 +72,7 @@ class StepFile {
  private:
   void separate();
   void put(std::string_view text) { buffer_.append(text); }
+  StepFile& typed(std::string_view type, std::string_view value);  ///< TYPE(value)
 
   std::ostream& out_;
   std::string buffer_;
