@@ -382,42 +382,31 @@ void write_scenes(JsonWriter<Sink>& j, const Assembly& a, const SceneRoots& root
 
 template <class Sink>
 void write_meshes(JsonWriter<Sink>& j, const std::vector<MeshRef>& meshes) {
-  j.key("meshes").raw("[");
-  for (std::size_t m = 0; m < meshes.size(); ++m) {
-    const MeshRef& mesh = meshes[m];
-    if (m > 0) j.raw(",");
+  j.key("meshes").array(meshes, [&](const MeshRef& mesh) {
     j.raw("{").key("name").string(mesh.name).raw(",").key("primitives").raw("[{").key("attributes").raw("{");
     if (mesh.colour >= 0) j.key("COLOR_0").integer(mesh.colour).raw(",");
     j.key("NORMAL").integer(mesh.normal).raw(",").key("POSITION").integer(mesh.position).raw("},");
     if (mesh.indices >= 0) j.key("indices").integer(mesh.indices).raw(",");
     j.key("material").integer(mesh.material).raw(",").key("mode").integer(4).raw("}]}");
-  }
-  j.raw("]");
+  });
 }
 
 template <class Sink>
 void write_materials(JsonWriter<Sink>& j, const std::vector<Material>& materials) {
-  j.key("materials").raw("[");
-  for (std::size_t m = 0; m < materials.size(); ++m) {
-    const Material& material = materials[m];
-    if (m > 0) j.raw(",");
+  j.key("materials").array(materials, [&](const Material& material) {
     j.raw("{");
     if (material.blend) j.key("alphaMode").string("BLEND").raw(",");
     j.key("doubleSided").raw("true,").key("name").string(material.name).raw(",");
     j.key("pbrMetallicRoughness").raw("{");
     if (material.has_base_colour) j.key("baseColorFactor").numbers(material.base_colour).raw(",");
     j.key("metallicFactor").number(0.0).raw(",").key("roughnessFactor").number(material.roughness).raw("}}");
-  }
-  j.raw("]");
+  });
 }
 
 // The binary chunk's accessors, buffer views and its one buffer.
 template <class Sink>
 void write_buffers(JsonWriter<Sink>& j, const BinaryChunk& bin) {
-  j.key("accessors").raw("[");
-  for (std::size_t i = 0; i < bin.accessors.size(); ++i) {
-    const Accessor& accessor = bin.accessors[i];
-    if (i > 0) j.raw(",");
+  j.key("accessors").array(bin.accessors, [&](const Accessor& accessor) {
     j.raw("{").key("bufferView").integer(accessor.view).raw(",");
     j.key("componentType").integer(accessor.component_type).raw(",");
     j.key("count").integer(static_cast<long long>(accessor.count)).raw(",");
@@ -426,17 +415,14 @@ void write_buffers(JsonWriter<Sink>& j, const BinaryChunk& bin) {
       j.key("min").numbers(accessor.min).raw(",");
     }
     j.key("type").string(accessor.type).raw("}");
-  }
-  j.raw("],").key("bufferViews").raw("[");
-  for (std::size_t i = 0; i < bin.views.size(); ++i) {
-    const View& view = bin.views[i];
-    if (i > 0) j.raw(",");
+  });
+  j.raw(",").key("bufferViews").array(bin.views, [&](const View& view) {
     j.raw("{").key("buffer").integer(0).raw(",").key("byteLength").integer(static_cast<long long>(view.length));
     if (view.offset > 0) j.raw(",").key("byteOffset").integer(static_cast<long long>(view.offset));
     if (view.target != 0) j.raw(",").key("target").integer(view.target);
     j.raw("}");
-  }
-  j.raw("],").key("buffers").raw("[{").key("byteLength").integer(static_cast<long long>(bin.bytes.size()));
+  });
+  j.raw(",").key("buffers").raw("[{").key("byteLength").integer(static_cast<long long>(bin.bytes.size()));
   j.raw("}]");
 }
 

@@ -75,17 +75,22 @@ class JsonWriter {
     return raw("\"");
   }
   JsonWriter& key(std::string_view name) { return string(name).raw(":"); }
+  /// A JSON array: write_item(item) for each of `items`, comma-separated.
+  template <class Range, class WriteItem>
+  JsonWriter& array(const Range& items, WriteItem write_item) {
+    raw("[");
+    bool first = true;
+    for (const auto& item : items) {
+      if (!first) raw(",");
+      first = false;
+      write_item(item);
+    }
+    return raw("]");
+  }
   /// A JSON array of the doubles in `values`.
   template <class Range>
   JsonWriter& numbers(const Range& values) {
-    raw("[");
-    bool first = true;
-    for (double v : values) {
-      if (!first) raw(",");
-      first = false;
-      number(v);
-    }
-    return raw("]");
+    return array(values, [this](double v) { number(v); });
   }
 
  private:
