@@ -11,7 +11,8 @@ namespace tessella::internal {
 std::string exact(double value) {
   if (!std::isfinite(value)) return "NaN";
   char text[64];  // "%.12g"
-  return std::string(text, std::to_chars(text, text + sizeof text, value, std::chars_format::general, 12).ptr);
+  return std::string(
+      text, std::to_chars(text, text + sizeof text, value, std::chars_format::general, 12).ptr);
 }
 
 std::string px(double value) { return fixed(value, 2); }
