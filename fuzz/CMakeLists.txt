@@ -48,6 +48,7 @@ endforeach()
 # compiled here too so that the harness needs nothing from the main libraries.
 add_library(tessella_fuzz_run_folder STATIC
   ${CMAKE_SOURCE_DIR}/package/run_folder.cpp
+  ${CMAKE_SOURCE_DIR}/package/run_record_json.cpp
   ${CMAKE_SOURCE_DIR}/io/csv_table.cpp
   ${CMAKE_SOURCE_DIR}/io/atomic_output.cpp
   ${CMAKE_SOURCE_DIR}/io/staging_registry.cpp
@@ -55,6 +56,7 @@ add_library(tessella_fuzz_run_folder STATIC
   ${CMAKE_SOURCE_DIR}/core/topology.cpp
   ${CMAKE_SOURCE_DIR}/core/units.cpp
   ${CMAKE_SOURCE_DIR}/core/validate_mesh.cpp
+  ${CMAKE_SOURCE_DIR}/core/shown_number.cpp
   ${CMAKE_SOURCE_DIR}/core/weld_vertices.cpp
   ${CMAKE_SOURCE_DIR}/fabricate/installation_sequence.cpp
   ${CMAKE_SOURCE_DIR}/fabricate/number_panels.cpp

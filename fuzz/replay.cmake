@@ -16,7 +16,7 @@ add_library(fuzz_replay_main OBJECT replay_main.cpp)
 add_executable(fuzz_replay_read_mesh read_mesh_fuzzer.cpp $<TARGET_OBJECTS:fuzz_replay_main>)
 target_link_libraries(fuzz_replay_read_mesh PRIVATE tessella_formats)
 add_executable(fuzz_replay_read_run_folder read_run_folder_fuzzer.cpp $<TARGET_OBJECTS:fuzz_replay_main>)
-target_link_libraries(fuzz_replay_read_run_folder PRIVATE tessella_formats)
+target_link_libraries(fuzz_replay_read_run_folder PRIVATE tessella_package)
 
 # Seed files of the given extensions under examples/, tests/data/ and fuzz/corpus/FORMAT/, at
 # most 16 KiB each (as scripts/fuzz): mutants of larger files cost time and find the same.

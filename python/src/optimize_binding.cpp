@@ -37,6 +37,13 @@ InputMesh input_of(const py::handle& mesh, const py::object& F, const std::optio
   return input;
 }
 
+// A result's surface as a Mesh to pass on (a copy, prepared as an input named `name`, no path).
+InputMesh mesh_copy(const Mesh& surface, LengthUnit units, const char* name) {
+  InputMesh mesh = prepare_input(surface, name, {.units = unit_name(units), .weld = "off"});
+  mesh.path.clear();
+  return mesh;
+}
+
 Topology topology_of(const InputMesh& input) {
   try {
     return validate_mesh(input.mesh).topology;
@@ -562,11 +569,8 @@ static void bind_fair(py::module_& m) {
   fair.def_property_readonly("V", [](py::object self) { return matrix_view(self.cast<FairRun&>().result.surface.V, self); },
                              "(n, 3) float64 faired vertices")
       .def_property_readonly("F", [](py::object self) { return matrix_view(self.cast<FairRun&>().result.surface.F, self); })
-      .def_property_readonly("mesh", [](const FairRun& r) {
-        InputMesh mesh = prepare_input(r.result.surface, "faired mesh", {.units = unit_name(r.units), .weld = "off"});
-        mesh.path.clear();
-        return mesh;
-      }, "the faired surface as a Mesh (a copy), to pass on to rationalize")
+      .def_property_readonly("mesh", [](const FairRun& r) { return mesh_copy(r.result.surface, r.units, "faired mesh"); },
+                             "the faired surface as a Mesh (a copy), to pass on to rationalize")
       .def_property_readonly("surface_tolerance", [](const FairRun& r) { return r.result.surface_tolerance; },
                              "the bound every vertex was held within, model units (0: none)")
       .def_property_readonly("met_surface_tolerance", [](const FairRun& r) { return r.result.met_surface_tolerance; },
@@ -670,11 +674,8 @@ static void bind_remesh(py::module_& m) {
   remesh.def_property_readonly("V", [](py::object self) { return matrix_view(self.cast<RemeshRun&>().result.mesh.V, self); },
                                "(n, 3) float64 nodes, on the design surface")
       .def_property_readonly("F", [](py::object self) { return matrix_view(self.cast<RemeshRun&>().result.mesh.F, self); })
-      .def_property_readonly("mesh", [](const RemeshRun& r) {
-        InputMesh mesh = prepare_input(r.result.mesh, "remeshed layout", {.units = unit_name(r.units), .weld = "off"});
-        mesh.path.clear();
-        return mesh;
-      }, "the layout as a Mesh (a copy), to pass on to rationalize")
+      .def_property_readonly("mesh", [](const RemeshRun& r) { return mesh_copy(r.result.mesh, r.units, "remeshed layout"); },
+                             "the layout as a Mesh (a copy), to pass on to rationalize")
       .def_property_readonly("note", [](const RemeshRun& r) { return r.note; }, "\"layout: remeshed at 1.5 m from INPUT\"")
       .def_property_readonly("edge_length", [](const RemeshRun& r) { return r.edge_length; }, "the target edge, model units")
       .def_property_readonly("direction_deg", [](const RemeshRun& r) { return r.result.direction_deg; })

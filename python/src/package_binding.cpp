@@ -235,7 +235,7 @@ py::dict package_dict(const PackageHolder& h) {
   const Package& p = h.package;
   py::dict d;
   d["job"] = job_dict(p.job);
-  d["open_seam_edges"] = p.open_seam_edges;
+  d["open_seam_edges"] = p.run.open_seam_edges;
   d["audit"] = audit_dict(p.audit);
   py::list types, panels, joints, members;
   for (const PanelType& t : p.types) types.append(type_dict(t));

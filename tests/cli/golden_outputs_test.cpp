@@ -43,6 +43,7 @@ const GoldenCase golden_cases[] = {
     {"torus", "run torus.obj --quiet -o {out}"},
     {"wavy", "run wavy.obj --quiet -o {out}"},
     {"hypar-remeshed", "run hypar.obj --remesh mean --quiet -o {out}"},
+    {"hypar-sweep", "run hypar.obj --surface-tolerance 20mm,none --quiet -o {out}"},
     {"saddle-faired", "fair saddle.obj --quiet -o {out}/faired.obj"},
     {"saddle-cluster", "cluster saddle.obj --types 6 --quiet -o {out}"},
 };

@@ -351,7 +351,8 @@ TEST(ReportHtml, a_remeshed_package_states_its_layout_first_and_sets_both_layout
     EXPECT_EQ(value(report, prefix + "panels"), o.quality.faces);
     EXPECT_EQ(value(report, prefix + "iterations"), o.iterations);
     EXPECT_NEAR(value(report, prefix + "repeat_share_pct"), 100.0 * o.repeat_share, kDigits * 100.0);
-    EXPECT_NEAR(value(report, prefix + "seconds"), o.seconds, kDigits * o.seconds);
+    // No wall-clock time: the same run must give the same report.
+    EXPECT_FALSE(report["keys"].contains(prefix + "seconds"));
     EXPECT_EQ(report["keys"][prefix + "met_tolerance"], o.met_tolerance ? "true" : "false");
     expect_mm(report, prefix + "max_joint_dev_mm", o.max_joint_dev);
     expect_mm(report, prefix + "surface_dev_max_mm", o.surface_dev_max);
