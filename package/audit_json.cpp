@@ -132,20 +132,6 @@ Json audit_object(const AuditSummary& a, LengthUnit units, const std::optional<s
   return json;
 }
 
-Json parse_json_file(const JsonReader& reader) {
-  std::ifstream in(reader.path, std::ios::binary);
-  if (!in) throw IoError(reader.path + ": cannot open for reading");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw IoError(reader.path + ": read error");
-  internal::check_utf8_text(reader.path, bytes);
-  try {
-    return Json::parse(bytes);
-  } catch (const Json::exception& error) {
-    // nlohmann quotes the token it stopped at, which may be a million digits long.
-    reader.fail("not valid JSON: " + internal::one_line_excerpt(error.what()));
-  }
-}
-
 }  // namespace
 
 std::string audit_json_text(const AuditSummary& audit, LengthUnit units, const std::optional<std::string>& layout_note,
@@ -156,7 +142,7 @@ std::string audit_json_text(const AuditSummary& audit, LengthUnit units, const s
 
 AuditSummary read_audit_json(const std::string& path, const RepeatShare& repeat_fallback) {
   const JsonReader reader{path};
-  const Json json = parse_json_file(reader);
+  const Json json = reader.parse_file();
   if (!json.is_object()) reader.fail("not a JSON object");
   AuditSummary a;
   visit_audit(

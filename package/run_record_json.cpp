@@ -223,20 +223,6 @@ void check_status_ranges(const JsonReader& reader, const RunRecord& r) {
   if (r.start_classes < 0) reader.fail("status.start_classes must not be negative");
 }
 
-Json parse_json_file(const JsonReader& reader) {
-  std::ifstream in(reader.path, std::ios::binary);
-  if (!in) throw IoError(reader.path + ": cannot open for reading");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw IoError(reader.path + ": read error");
-  internal::check_utf8_text(reader.path, bytes);
-  try {
-    return Json::parse(bytes);
-  } catch (const Json::exception& error) {
-    // nlohmann quotes the token it stopped at, which may be a million digits long.
-    reader.fail("not valid JSON: " + internal::one_line_excerpt(error.what()));
-  }
-}
-
 std::vector<RecordedType> read_types(const JsonReader& reader, const Json& json) {
   const Json& types = reader.at(json, "types", "");
   if (!types.is_array()) reader.fail("'types' is not an array");
@@ -285,7 +271,7 @@ std::string rationalization_json_text(const RunRecord& r, const std::vector<Reco
 
 ReadRationalization read_rationalization_json(const std::string& path) {
   const JsonReader reader{path};
-  const Json json = parse_json_file(reader);
+  const Json json = reader.parse_file();
   if (!json.is_object()) reader.fail("not a JSON object");
   ReadRationalization read;
   RunRecord& r = read.record;

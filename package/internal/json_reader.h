@@ -2,11 +2,15 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "io/csv_table.h"
+#include "io/mesh_file_text.h"
 
 namespace tessella::internal {
 
@@ -17,6 +21,21 @@ struct JsonReader {
   std::string path;
 
   [[noreturn]] void fail(const std::string& problem) const { throw InvalidInput(path + ": " + problem); }
+  /// The file at `path`, parsed: IoError when it cannot be read, InvalidInput when it is not UTF-8
+  /// text or not JSON (the parser's message cut to one line).
+  Json parse_file() const {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw IoError(path + ": cannot open for reading");
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw IoError(path + ": read error");
+    check_utf8_text(path, bytes);
+    try {
+      return Json::parse(bytes);
+    } catch (const Json::exception& error) {
+      // nlohmann quotes the token it stopped at, which may be a million digits long.
+      fail("not valid JSON: " + one_line_excerpt(error.what()));
+    }
+  }
   const Json& at(const Json& object, const std::string& key, const std::string& where) const {
     if (!object.is_object() || !object.contains(key)) fail("missing '" + where + key + "'");
     return object.at(key);

@@ -75,7 +75,7 @@ def test_crease_angle_is_the_clis_and_recorded_in_degrees(roof_obj, tmp_path):
     assert json.loads((tmp_path / "run" / "rationalization.json").read_text())["options"]["crease_angle_deg"] == 5
     assert cli["max_joint_dev"] == result.max_joint_dev and cli["surface_dev"]["max"] == result.surface_dev_max
     for bad in (0.5, 181.0, float("nan")):
-        with pytest.raises(ValueError, match="--crease-angle 0.5 must be at least 1"):
+        with pytest.raises(ValueError, match=r"--crease-angle \S+ must be at least 1 and at most 180"):
             tessella.rationalize(tessella.read_mesh(str(roof_obj)), crease_angle=bad)
 
 
