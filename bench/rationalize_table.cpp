@@ -42,12 +42,14 @@ void run_row(const Row& row) {
   options.custom_share = row.custom_share;
   options.surface_tolerance = {row.surface_percent / 100.0, true};
   options.mode = row.mode == "fixed" ? RationalizeMode::fixed : RationalizeMode::incremental;
+  // bench/results/rationalize.md was recorded at the library's former iteration cap (genus3 held
+  // to 0.1 % ends there); the library's default is now the front ends' 10000.
+  options.max_iterations = 2000;
   if (const char* weights = std::getenv("TESSELLA_WEIGHTS"))
     options.gradient_weights = std::string(weights) == "cotangent" ? GradientWeights::cotangent : GradientWeights::uniform;
   if (const char* a = std::getenv("TESSELLA_ALPHA")) options.alpha = std::atof(a);
   if (const char* b = std::getenv("TESSELLA_BETA")) options.beta = std::atof(b);
   if (const char* s = std::getenv("TESSELLA_STALL")) options.stall_iterations = std::atoi(s);
-  if (const char* d = std::getenv("TESSELLA_DECAY")) options.weight_decay = std::atof(d);
   if (const char* f = std::getenv("TESSELLA_FAIRNESS")) options.fairness = std::atof(f);
   if (std::getenv("TESSELLA_TRACE"))
     options.on_iteration = [](const IterationStats& s) {

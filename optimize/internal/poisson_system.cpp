@@ -172,7 +172,9 @@ struct PoissonSystem::Impl {
     std::vector<double> values = matrix(kind, alpha, mu, boundary_beta);
     cholmod_sparse s = view(values);
     factor[slot].factorise(&s);
+    ++factorisations;
   }
+  int factorisations = 0;  // numeric factorisations since construction
   int last_cg_iterations = 0;
   int solves_since_factor = 0;
   static constexpr int kStaleSolves = 8;
@@ -249,6 +251,7 @@ PoissonSystem::PoissonSystem(const Eigen::MatrixX3i& F, int vertex_count) : impl
 PoissonSystem::~PoissonSystem() = default;
 
 int PoissonSystem::solver_iterations() const { return impl_->last_cg_iterations; }
+int PoissonSystem::factorisations() const { return impl_->factorisations; }
 
 namespace {
 

@@ -63,6 +63,9 @@ class PoissonSystem {
   double solve_seconds() const { return solve_seconds_; }
   /// Conjugate-gradient steps of the last solve.
   int solver_iterations() const;
+  /// Numeric factorisations of a preconditioner since construction (the split trial's count too):
+  /// unchanged by a solve that reused the factors.
+  int factorisations() const;
 
  private:
   struct Impl;

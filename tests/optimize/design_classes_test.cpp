@@ -10,6 +10,7 @@
 
 #include "core/topology.h"
 #include "examples/examples.h"
+#include "optimize/internal/class_count_search.h"
 #include "optimize/place_panels.h"
 #include "optimize/rationalize.h"
 
@@ -74,15 +75,14 @@ TEST(DesignClasses, the_unmoved_classes_meet_epsilon_on_every_joint_with_at_most
 
 // The built-in dome repeats each ring's triangles all the way round: the loop grown from one class
 // moved it and did not meet 3 mm within its class cap (142 classes); from its own classes it does,
-// and growth from k-means starts below that count (design_restarts) may do with fewer.
+// and growth from k-means starts below that count (SearchTuning::starts_below_design) may do with fewer.
 TEST(DesignClasses, rationalize_returns_no_more_classes_than_the_unmoved_design_needed) {
   const Mesh dome = make_example("dome");
   const Topology topology = build_topology(dome);
   RationalizeOptions options{.tolerance = {0.003, false}, .max_types = 144};
   options.surface_tolerance = {0.05, false};
-  RationalizeOptions design_path = options;
-  design_path.design_restarts = 0;
-  const RationalizeResult merged = rationalize(dome, topology, design_path);
+  const RationalizeResult merged =
+      internal::class_count_search(dome, topology, options, {.starts_below_design = false});
   ASSERT_TRUE(merged.met_tolerance);
   ASSERT_GT(merged.design_classes, 0);
   EXPECT_LE(merged.class_types, merged.design_classes);

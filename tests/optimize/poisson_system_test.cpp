@@ -145,12 +145,23 @@ TEST(PoissonSystem, reuses_factors_and_is_identical_across_thread_counts) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     internal::PoissonSystem system(p.mesh.F, static_cast<int>(p.mesh.V.rows()));
     results.push_back(system.solve(p.terms()));
-    // Same weights, α and β: the second solve reuses both factors and still solves its own system.
+    const int factored = system.factorisations();
+    ASSERT_GT(factored, 0) << "the first solve factors";
+    // Same weights, α and β: the second solve reuses the factors (no factorisation) and still
+    // solves its own system.
     Problem moved = p;
     moved.mesh.V = results.back();
     const Eigen::MatrixX3d second = system.solve(moved.terms());
+    EXPECT_EQ(system.factorisations(), factored) << threads << " threads: the factors were not reused";
     EXPECT_LT((second - moved.direct_solution()).cwiseAbs().maxCoeff(), 1e-7);
     results.push_back(second);
+    // Another α changes the preconditioner's matrix: that solve factors again, which the count sees.
+    Problem stiffer = moved;
+    stiffer.mesh.V = second;
+    stiffer.alpha *= 2.0;
+    const Eigen::MatrixX3d third = system.solve(stiffer.terms());
+    EXPECT_GT(system.factorisations(), factored) << threads << " threads: a new α must refactor";
+    EXPECT_LT((third - stiffer.direct_solution()).cwiseAbs().maxCoeff(), 1e-7);
   }
   EXPECT_TRUE(results[0] == results[2]) << "1 and 2 threads must give the same bits";
   EXPECT_TRUE(results[1] == results[3]);

@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "examples/examples.h"
+#include "optimize/internal/class_count_search.h"
 #include "optimize/internal/surface_oracle.h"
 #include "tests/support/random_geometry.h"
 
@@ -68,10 +69,10 @@ TEST(Rationalize, merging_classes_after_growth_meets_epsilon_with_no_more_classe
 TEST(Rationalize, only_stalled_merge_attempts_are_polished_and_nothing_before_them_changes) {
   const Mesh mesh = make_example("membrane");
   const Topology topology = build_topology(mesh);
-  RationalizeOptions options{.tolerance = {0.001, true}};
+  const RationalizeOptions options{.tolerance = {0.001, true}};
   const RationalizeResult polished = rationalize(mesh, topology, options);
-  options.polish_stalled_attempts = false;
-  const RationalizeResult plain = rationalize(mesh, topology, options);
+  const RationalizeResult plain =
+      internal::class_count_search(mesh, topology, options, {.loop = {.polish_stalled_attempts = false}});
   ASSERT_TRUE(polished.met_tolerance);
   EXPECT_LE(polished.max_joint_dev, polished.tolerance_absolute);
   int first = -1, steps = 0;
