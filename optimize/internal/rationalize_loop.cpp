@@ -4,18 +4,19 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
+#include <optional>
+#include <vector>
 
 #include <Eigen/Dense>
 
 #include "optimize/cluster_triangles.h"
 #include "optimize/internal/anderson.h"
 #include "optimize/internal/design_classes.h"
-#include "optimize/internal/feature_curves.h"
 #include "optimize/internal/lawson_weights.h"
 #include "optimize/internal/loop_geometry.h"
-#include "optimize/internal/surface_band.h"
-#include "optimize/internal/surface_oracle.h"
+#include "optimize/place_panels.h"
 
 namespace tessella::internal {
 namespace {
