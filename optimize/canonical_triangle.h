@@ -3,10 +3,10 @@
 
 namespace tessella {
 
-/// The shape of one congruence class (docs/design.md (first design §3.2)): three degrees of freedom, corners
+/// The shape of one congruence class (docs/design.md §3.1): three degrees of freedom, corners
 /// c0 = (0,0,0), c1 = (x1,0,0), c2 = (x2,y2,0) with x1 > 0 and y2 > 0, so the triangle is
 /// counter-clockwise seen from +z, its front face. Model units. This is also the type's drawing
-/// frame (docs/design.md (first design §5), issue 9).
+/// frame (docs/design.md §8.3, issue 9).
 struct CanonicalTriangle {
   double x1 = 1.0;
   double x2 = 0.5;

@@ -10,7 +10,7 @@
 
 namespace tessella {
 
-/// The working state of adaptive k-means over a mesh's triangles (docs/design.md (first design §3.3)): canonicals,
+/// The working state of adaptive k-means over a mesh's triangles (docs/design.md §3.1): canonicals,
 /// the class of each face and its distance. Kept between calls because the rationalize loop
 /// re-clusters the moving surface every iteration. Deterministic: ties go to the lower class
 /// index and the lower face index; parallel loops (TBB) write per-face slots only.

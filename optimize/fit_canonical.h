@@ -19,7 +19,7 @@ struct FitCanonicalOptions {
   double relative_tolerance = 1e-12;  ///< stop when the sum falls by less than this share
 };
 
-/// The canonical triangle of a class (docs/design.md (first design §3.2), seed eq. 3.2): the (x1, x2, y2) minimising the
+/// The canonical triangle of a class (docs/design.md §3.1, seed eq. 3.2): the (x1, x2, y2) minimising the
 /// summed rigid distance to the class's triangles (corner rows), by alternating Procrustes: align
 /// every triangle to the current canonical, average the aligned corners, re-canonicalise. Each step
 /// never raises the sum. Starts from `initial`. Precondition: triangles non-empty, non-degenerate.

@@ -9,7 +9,7 @@
 namespace tessella {
 
 /// A surface covered by panels drawn from a few congruence classes: what `cluster` and
-/// `rationalize` produce and the run folder (docs/design.md (first design §6)) stores.
+/// `rationalize` produce and the run folder (docs/architecture.md §4) stores.
 /// Panel f stands for face f of `surface`; its corner k stands for vertex F(f,k) and is the class
 /// canonical moved rigidly: corner k = R · canonical_corner(correspondence(f,k)) + T.
 struct Panelization {

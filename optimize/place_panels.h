@@ -8,7 +8,7 @@
 
 namespace tessella {
 
-/// Places every face's class canonical onto it by its optimal rigid motion (docs/design.md (first design §3.4), Ĉ_i
+/// Places every face's class canonical onto it by its optimal rigid motion (docs/design.md §3.2, Ĉ_i
 /// without the fairness rotation). Custom faces (type −1 in `classes`) become types of their own,
 /// appended after the classes, each placed exactly on its face. Classes without members are left
 /// out (types renumbered in order): every type holds at least one panel.
@@ -16,7 +16,7 @@ Panelization place_panels(const Mesh& surface, const CongruenceClasses& classes)
 /// The same for the result of cluster_triangles().
 Panelization place_panels(const Mesh& surface, const ClusterResult& clusters);
 
-/// Joint deviations of a panelization (docs/design.md (first design §2)): for each interior edge (u,v) shared by
+/// Joint deviations of a panelization (docs/design.md §2): for each interior edge (u,v) shared by
 /// panels A and B, max(|A_u − B_u|, |A_v − B_v|), model units. Boundary edges get 0.
 struct JointDeviations {
   std::vector<double> of_edge;  ///< #E

@@ -52,7 +52,7 @@ struct RationalizeResult {
   std::string layout_note;
 };
 
-/// The rationalize loop of docs/design.md (first design §3.5) (seed §III.C–D): recluster → refit canonicals → place →
+/// The rationalize loop of docs/design.md §3.2 (seed §III.C–D): recluster → refit canonicals → place →
 /// fairness rotation → global Poisson solve, until every joint deviation ≤ ε or the caps are hit;
 /// returns the best iterate either way. Works in a frame scaled to unit bounding-box diagonal;
 /// reports in model units. The surface keeps the input's vertex and face order. Deterministic.

@@ -10,7 +10,7 @@ enum class RationalizeMode {
   fixed,        ///< cluster into `types` classes once and never add
 };
 
-/// How the edges of each triangle weigh in the gradient-matching term (docs/design.md (first design §3.4)).
+/// How the edges of each triangle weigh in the gradient-matching term (docs/design.md §3.2).
 enum class GradientWeights {
   cotangent,  ///< ½ cot of the opposite angle of the target triangle: A|∇P − ∇Ĉ|², the seed's form
   uniform,    ///< ⅓ per edge: the term then equals the summed squared corner deviation Σ D
@@ -29,7 +29,7 @@ struct IterationStats {
   int types = 0;
   double max_joint_dev = 0.0;   ///< model units
   double mean_joint_dev = 0.0;  ///< model units
-  double energy = 0.0;          ///< E of §3.4 at the iterate, in the unit-diagonal frame
+  double energy = 0.0;          ///< E of docs/design.md §3.2 at the iterate, in the unit-diagonal frame
   double seconds = 0.0;         ///< this iteration's wall time
   int solver_iterations = 0;    ///< conjugate-gradient steps of the global solve (0 when none)
   bool merging = false;         ///< an attempt with one class fewer than the last count that met ε
@@ -47,7 +47,7 @@ struct RationalizeOptions {
   int types = 1;                          ///< fixed: the class count; incremental: the starting count
   int max_types = 64;                     ///< incremental never goes past this
   bool allow_mirror = true;               ///< false: panels keep their front face outward
-  double fairness = 0.1;                  ///< share of the normal-alignment rotation (§3.4); 0 turns it off
+  double fairness = 0.1;                  ///< share of the normal-alignment rotation (docs/design.md §3.2); 0 turns it off
   double alpha = 0.001;                   ///< surface proximity weight (unit-diagonal frame)
   double beta = 0.01;                     ///< boundary proximity weight
   GradientWeights gradient_weights = GradientWeights::uniform;

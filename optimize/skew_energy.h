@@ -7,7 +7,7 @@
 namespace tessella {
 
 /// How the two triangles on an interior edge are put in correspondence (seed §IV.E, docs/design.md
-/// §4.2).
+/// §3.7).
 enum class SkewMapping {
   min,            ///< per edge the smaller of reflection and rotation (keeps parameter lines)
   reflection,     ///< shared corners to themselves, apex to apex: zero for mirror-image pairs
@@ -31,7 +31,7 @@ struct SkewEnergyResult {
 
 /// Skew energy E_s of seed eq. 4.4: for each interior edge shared by P and Q,
 /// Err²(P,Q) + Err²(Q,P) = |I − R(A)ᵀA|²_F both ways, A the affine map between the two triangles
-/// laid into one plane (eq. 4.7/4.8, docs/design.md (first design §4.1)), under the chosen mapping. Dimension-free:
+/// laid into one plane (eq. 4.7/4.8, docs/design.md §3.7), under the chosen mapping. Dimension-free:
 /// invariant under rigid motion, reflection and uniform scale; 0 exactly when each pair is
 /// congruent under its mapping. Throws InvalidInput when a face adjacent to an interior edge has
 /// zero area or topology does not belong to mesh.

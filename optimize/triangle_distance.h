@@ -15,7 +15,7 @@ struct TriangleFit {
   bool is_turned_over = false;            ///< p's front face (its right-hand normal) ends up facing away from q's
 };
 
-/// Rigid distance between two triangles, seed eq. 3.1 (docs/design.md (first design §3.1)): the least sum of squared
+/// Rigid distance between two triangles, seed eq. 3.1 (docs/design.md §3.1): the least sum of squared
 /// corner distances over proper rotations, translations and corner correspondences — all 6 when
 /// `allow_mirror` (a panel may be turned over), only the 3 cyclic ones keeping the front face on
 /// q's side otherwise. Both triangles are planar, so this uses the 2D closed form (atan2 per

@@ -14,25 +14,27 @@ namespace tessella {
 /// §5) as data, lengths as text with a unit. The CLI and the Python binding both
 /// fill it and turn it into RationalizeOptions and rationalization.json's options with the
 /// functions below, so that the same settings give the same run and the same run folder.
+/// The defaults are the library's (RationalizeOptions{}) but for ε and the surface tolerance,
+/// which are a glazing contractor's, as text.
 struct RationalizeSettings {
   std::string tolerance = "3mm";  ///< a glazing contractor's joint tolerance
   std::string mode = "incremental";
-  int types = 1;
+  int types = RationalizeOptions{}.types;
   int max_types = 0;  ///< 0: a quarter of the panels, at least 64
   bool min_types = false;
   bool no_merge = false;  ///< keep every class the incremental growth added
   bool no_design_classes = false;  ///< grow from one class even when the input's triangles repeat
-  double merge_budget = 1.0;  ///< merging's iterations as a multiple of growth's
+  double merge_budget = RationalizeOptions{}.merge_budget;  ///< merging's iterations as a multiple of growth's
   bool no_mirror = false;
-  double custom_share = 0.0;
-  double fairness = 0.1;
-  double alpha = 0.001;
-  double beta = 0.01;
-  int max_iterations = 10000;
-  int stall_iterations = 6;
+  double custom_share = RationalizeOptions{}.custom_share;
+  double fairness = RationalizeOptions{}.fairness;
+  double alpha = RationalizeOptions{}.alpha;
+  double beta = RationalizeOptions{}.beta;
+  int max_iterations = RationalizeOptions{}.max_iterations;
+  int stall_iterations = RationalizeOptions{}.stall_iterations;
   std::string weights = "uniform";
   std::string surface_tolerance = "50mm";  ///< "50mm", "0.1%", "none" (the surface moves freely) or a sweep "20mm,50mm,none"
-  double crease_angle = 30.0;  ///< degrees; with a surface tolerance: edges folding more are creases, held like the boundary
+  double crease_angle = RationalizeOptions{}.crease_angle_deg;  ///< degrees; with a surface tolerance: edges folding more are creases, held like the boundary
   bool accel = false;  ///< Anderson acceleration of the loop (off: the plain loop measured better)
   bool fair = false;  ///< skew-fair the input first (tessella run --fair)
   /// Rationalize a new layout of the input's surface instead of its own triangles (docs/design.md

@@ -6,7 +6,7 @@
 
 namespace tessella::internal {
 
-/// The global solve of docs/design.md (first design §3.4) over vertex positions p (3V unknowns, x y z interleaved):
+/// The global solve of docs/design.md §3.2 over vertex positions p (3V unknowns, x y z interleaved):
 ///   Σ_f Σ_{edges ab of f} w_ab |(p_a − p_b) − (ĉ_a − ĉ_b)|²      (gradient matching)
 /// + α Σ_f (n_f · (c_f − x_f))²                                      (surface proximity)
 /// + β Σ_boundary |(I − d dᵀ)(p_l − y_l)|²                            (boundary proximity)

@@ -1,5 +1,5 @@
 #pragma once
-// The residuals of one interior edge for the skew energy (seed eq. 4.7/4.8, docs/design.md (first design §4.1)) and
+// The residuals of one interior edge for the skew energy (seed eq. 4.7/4.8, docs/design.md §3.7) and
 // their analytic Jacobian, shared by skew_energy() and the Levenberg–Marquardt cost of fair_skew().
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -59,7 +59,7 @@ TEST(FitCanonical, reported_sum_equals_the_recomputed_sum_and_never_exceeds_the_
 }
 
 TEST(FitCanonical, procrustes_reaches_a_sum_no_higher_than_levenberg_marquardt) {
-  // docs/design.md (first design §3.2): the shipped Procrustes fit (with its LM polish) reaches an equal or lower sum
+  // docs/design.md §3.1: the shipped Procrustes fit (with its LM polish) reaches an equal or lower sum
   // than plain LM from the same start on classes as tight as k-means makes them (corner noise up
   // to 3 % of the size). 1e-9 relative covers LM's own stopping tolerance. (Much looser classes
   // are multi-modal: there either method can end in the better basin.)

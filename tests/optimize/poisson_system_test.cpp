@@ -13,7 +13,7 @@
 namespace tessella {
 namespace {
 
-// The system of docs/design.md (first design §3.4) assembled the plain way — full 3 × 3 blocks per vertex pair, as the
+// The system of docs/design.md §3.2 assembled the plain way — full 3 × 3 blocks per vertex pair, as the
 // header states the energy — and solved directly, to check the matrix-free PCG solve against.
 struct Problem {
   Mesh mesh;
