@@ -1,6 +1,5 @@
 #include "cli/cluster_command.h"
 
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -9,51 +8,27 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "package/cluster_run.h"
 #include "package/write_run_output.h"
 #include "core/errors.h"
-#include "core/weld_vertices.h"
-#include "optimize/place_panels.h"
 
 namespace tessella {
 
 ClusterSummary run_cluster(const ClusterCommandOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
   check_output_folder(o.output);
-  const LengthUnit units = parse_length_unit(o.common.units);
-  const Tolerance tolerance = parse_tolerance_option("--tolerance", o.tolerance, units);
+  parse_tolerance_option("--tolerance", o.tolerance, parse_length_unit(o.common.units));  // before the input is read
   ThreadLimit threads(o.common.threads);
   const LoadedInput input = load_input(o.input, o.common);
-  if (o.types < 1 || o.types > input.mesh.F.rows())
-    throw InvalidInput(o.input + ": --types " + std::to_string(o.types) + " must be between 1 and the face count " +
-                       std::to_string(input.mesh.F.rows()));
-
-  const ClusterResult clusters =
-      cluster_triangles(input.mesh, {.types = o.types, .allow_mirror = !o.no_mirror, .max_kmeans_iterations = 50});
-  const Panelization panels = place_panels(input.mesh, clusters);
-  const JointDeviations joints = joint_deviations(panels, input.topology);
-  const CornerDeviations corners = corner_deviations(panels);
-
-  ClusterSummary summary;
-  summary.types = static_cast<int>(clusters.types.size());
-  summary.summed_distance = clusters.total_distance;
-  summary.corner_mean = corners.mean;
-  summary.corner_rms = corners.rms;
-  summary.corner_max = corners.max;
-  summary.max_joint_dev = joints.max;
-  summary.diagonal = used_bounding_box_diagonal(input.mesh);
-
-  nlohmann::ordered_json options_json = {{"command", "cluster"}, {"types", o.types}, {"allow_mirror", !o.no_mirror},
-                                         {"tolerance", o.tolerance}, {"units", o.common.units}};
-  RunRecord info = make_run_info(input, options_json.dump(), tolerance);
-  info.met_tolerance = joints.max <= tolerance.absolute(summary.diagonal);
-  info.iterations = 0;
-  info.history.push_back({0, summary.types, joints.max, joints.mean, summary.summed_distance, 0.0});
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  info.seconds_total = summary.seconds;
-  info.max_joint_dev = joints.max;  // history entry 0 (result_iteration 0) is the clustering itself
-  info.mean_joint_dev = joints.mean;
-  write_run_output(o.output, panels, info);
-  return summary;
+  const ClusteredRun run = cluster_input(input, o.types, !o.no_mirror, o.tolerance);
+  write_run_output(o.output, run.panels, run.record);
+  return {.types = static_cast<int>(run.panels.types.size()),
+          .summed_distance = run.summed_distance,
+          .corner_mean = run.corners.mean,
+          .corner_rms = run.corners.rms,
+          .corner_max = run.corners.max,
+          .max_joint_dev = run.joints.max,
+          .diagonal = run.diagonal,
+          .seconds = run.seconds};
 }
 
 void add_cluster_command(CLI::App& app) {

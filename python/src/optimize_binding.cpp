@@ -8,6 +8,7 @@
 #include "core/validate_mesh.h"
 #include "package/rationalize_settings.h"
 #include "package/remesh_settings.h"
+#include "package/cluster_run.h"
 #include "package/rationalize_run.h"
 #include "optimize/remesh_surface.h"
 #include "optimize/cluster_triangles.h"
@@ -50,13 +51,6 @@ Topology topology_of(const InputMesh& input) {
   } catch (const InvalidInput& error) {
     throw InvalidInput(input_label(input) + ": " + error.what());
   }
-}
-
-// The fields the CLI's make_run_info fills from a loaded input; arrays go by "mesh".
-RunRecord input_run_info(const InputMesh& input, const std::string& options_json, const Tolerance& tolerance) {
-  RunRecord info = make_run_info(input, options_json, tolerance);
-  info.input_path = input_label(input);
-  return info;
 }
 
 // The progress callback's bridge: called on the rationalizing thread with the GIL released, it
@@ -161,41 +155,22 @@ struct ClusterRun {
 std::unique_ptr<ClusterRun> cluster_binding(const py::handle& mesh, const py::object& F, int types,
                                             bool allow_mirror, const std::string& tolerance_text,
                                             const std::optional<std::string>& units, int threads) {
-  const auto start = std::chrono::steady_clock::now();
   const InputMesh input = input_of(mesh, F, units);
-  const Tolerance tolerance = parse_tolerance_option("--tolerance", tolerance_text, input.units);
-  const Topology topology = topology_of(input);
-  if (types < 1 || types > input.mesh.F.rows())
-    throw InvalidInput(input_label(input) + ": --types " + std::to_string(types) +
-                       " must be between 1 and the face count " + std::to_string(input.mesh.F.rows()));
+  parse_tolerance_option("--tolerance", tolerance_text, input.units);
   auto result = std::make_unique<ClusterRun>();
-  result->run = std::make_shared<RunFolder>();
-  Panelization& panels = result->run->panelization;
+  ClusteredRun run;
   {
-    // The composition of `tessella cluster` (cli/cluster_command.cpp run_cluster).
+    // The composition of `tessella cluster` (package/cluster_run.h).
     py::gil_scoped_release release;
     ThreadLimit limit(threads);
-    const ClusterResult clusters =
-        cluster_triangles(input.mesh, {.types = types, .allow_mirror = allow_mirror, .max_kmeans_iterations = 50});
-    panels = place_panels(input.mesh, clusters);
-    result->summed_distance = clusters.total_distance;
+    run = cluster_input(input, types, allow_mirror, tolerance_text, input_label(input));
   }
-  result->joints = joint_deviations(panels, topology);
-  result->corners = corner_deviations(panels);
-  result->edges = topology.edges;
-  const nlohmann::ordered_json options_json = {{"command", "cluster"}, {"types", types}, {"allow_mirror", allow_mirror},
-                                              {"tolerance", tolerance_text}, {"units", unit_name(input.units)}};
-  RunRecord& info = result->run->info;
-  info = input_run_info(input, options_json.dump(), tolerance);
-  const double diagonal = used_bounding_box_diagonal(input.mesh);
-  info.met_tolerance = result->joints.max <= tolerance.absolute(diagonal);
-  info.met_joint_tolerance = info.met_tolerance;
-  info.history.push_back({0, static_cast<int>(panels.types.size()), result->joints.max, result->joints.mean,
-                          result->summed_distance, 0.0});
-  result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  info.seconds_total = result->seconds;
-  info.max_joint_dev = result->joints.max;
-  info.mean_joint_dev = result->joints.mean;
+  result->run = std::make_shared<RunFolder>(RunFolder{std::move(run.panels), std::move(run.record)});
+  result->summed_distance = run.summed_distance;
+  result->joints = std::move(run.joints);
+  result->corners = run.corners;
+  result->edges = input.topology.edges;
+  result->seconds = run.seconds;
   return result;
 }
 
