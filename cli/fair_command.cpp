@@ -13,19 +13,12 @@
 #include "package/rationalize_settings.h"
 #include "core/errors.h"
 #include "io/atomic_output.h"
+#include "package/fair_settings.h"
 #include "package/read_pin_file.h"
 #include "formats/write_mesh.h"
 
 namespace tessella {
 namespace {
-
-SkewMapping parse_mapping(const std::string& text) {
-  if (text == "min") return SkewMapping::min;
-  if (text == "reflection") return SkewMapping::reflection;
-  if (text == "rotation") return SkewMapping::rotation;
-  if (text == "parallelogram") return SkewMapping::parallelogram;
-  throw InvalidInput("--mapping " + text + ": expected min, reflection, rotation or parallelogram");
-}
 
 std::string errors_csv(const FairSkewResult& result) {
   std::string csv = "face,error_before,error_after\n";
@@ -84,13 +77,12 @@ Eigen::Matrix<unsigned char, Eigen::Dynamic, 3> error_colours(const Eigen::Vecto
 
 FairSkewResult run_fair(const FairCommandOptions& o) {
   // Everything is checked before the first file is written.
-  const SkewMapping mapping = parse_mapping(o.mapping);
+  const SkewMapping mapping = parse_skew_mapping(o.mapping);
   if (!(o.alpha >= 0.0) || !std::isfinite(o.alpha))
     throw InvalidInput("--alpha must be a number >= 0");
   if (!(o.beta >= 0.0) || !std::isfinite(o.beta))
     throw InvalidInput("--beta must be a number >= 0");
-  if (!(o.pin_angle_deg > 0.0 && o.pin_angle_deg < 180.0))
-    throw InvalidInput("--pin-angle must lie strictly between 0 and 180 degrees");
+  check_pin_angle(o.pin_angle_deg);
   if (o.iterations < 1) throw InvalidInput("--iterations must be at least 1");
   if (o.output.empty()) throw InvalidInput("fair: give an output file with -o");
   const std::string extension = std::filesystem::path(o.output).extension().string();

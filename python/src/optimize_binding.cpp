@@ -9,6 +9,7 @@
 #include "package/rationalize_settings.h"
 #include "package/remesh_settings.h"
 #include "package/cluster_run.h"
+#include "package/fair_settings.h"
 #include "package/rationalize_run.h"
 #include "optimize/remesh_surface.h"
 #include "optimize/cluster_triangles.h"
@@ -174,14 +175,6 @@ std::unique_ptr<ClusterRun> cluster_binding(const py::handle& mesh, const py::ob
   return result;
 }
 
-SkewMapping mapping_from(const std::string& text) {
-  if (text == "min") return SkewMapping::min;
-  if (text == "reflection") return SkewMapping::reflection;
-  if (text == "rotation") return SkewMapping::rotation;
-  if (text == "parallelogram") return SkewMapping::parallelogram;
-  throw py::value_error("mapping '" + text + "' must be min, reflection, rotation or parallelogram");
-}
-
 struct FairRun {
   FairSkewResult result;
   LengthUnit units = LengthUnit::m;
@@ -191,12 +184,11 @@ std::unique_ptr<FairRun> fair_binding(const py::handle& mesh, const py::object& 
                                       double alpha, double beta, const py::object& pin, double pin_angle_deg,
                                       bool on_surface, int iterations, const std::string& surface_tolerance,
                                       const std::optional<std::string>& units, int threads) {
-  if (!(pin_angle_deg > 0.0 && pin_angle_deg < 180.0))
-    throw py::value_error("pin_angle_deg must lie strictly between 0 and 180 degrees");
+  check_pin_angle(pin_angle_deg);
   const InputMesh input = input_of(mesh, F, units);
   const Tolerance bound = parse_surface_tolerance(surface_tolerance, input.units);
   const Topology topology = topology_of(input);
-  FairSkewOptions options{.mapping = mapping_from(mapping), .alpha = alpha, .beta = beta};
+  FairSkewOptions options{.mapping = parse_skew_mapping(mapping), .alpha = alpha, .beta = beta};
   if (py::isinstance<py::str>(pin)) {
     if (pin.cast<std::string>() != "corners") throw py::value_error("pin must be None, 'corners' or vertex indices");
     options.pin_corners = true;
