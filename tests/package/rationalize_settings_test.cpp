@@ -1,5 +1,7 @@
 #include "package/rationalize_settings.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -58,6 +60,59 @@ TEST(RationalizeSettings, the_options_json_records_the_crease_angle_in_its_fixed
   };
   EXPECT_EQ(at("crease_angle_deg"), at("surface_tolerance") + 1);  // rationalization.json's order
   EXPECT_EQ(keys.back(), "units");
+}
+
+}  // namespace
+}  // namespace tessella
+
+namespace tessella {
+namespace {
+
+// One range per setting (package/setting_ranges.h): the defaults lie inside, and a value just past
+// a bound, NaN or an unknown name is refused naming the CLI flag — the words Python users get too.
+TEST(RationalizeSettings, every_setting_is_checked_against_its_range_naming_the_flag) {
+  EXPECT_NO_THROW(check_rationalize_settings(RationalizeSettings{}));
+  const auto refused = [](auto edit, const std::string& message) {
+    RationalizeSettings s;
+    edit(s);
+    try {
+      check_rationalize_settings(s);
+      ADD_FAILURE() << "accepted: " << message;
+    } catch (const InvalidInput& error) {
+      EXPECT_EQ(std::string(error.what()).rfind(message, 0), 0u) << error.what();
+    }
+  };
+  refused([](auto& s) { s.fairness = 1.5; }, "--fairness 1.5 must be at least 0 and at most 1");
+  refused([](auto& s) { s.custom_share = 1.0; }, "--custom-share 1 must be at least 0 and below 1");
+  refused([](auto& s) { s.alpha = std::nan(""); }, "--alpha nan must be at least 0");
+  refused([](auto& s) { s.beta = -0.001; }, "--beta -0.001 must be at least 0");
+  refused([](auto& s) { s.merge_budget = INFINITY; }, "--merge-budget inf must be at least 0");
+  refused([](auto& s) { s.crease_angle = 0.5; }, "--crease-angle 0.5 must be at least 1 and at most 180");
+  refused([](auto& s) { s.stall_iterations = 100001; }, "--stall-iterations 100001 must be between 1 and 100000");
+  refused([](auto& s) { s.max_iterations = 0; }, "--max-iterations 0 must be at least 1");
+  refused([](auto& s) { s.types = 0; }, "--types 0 must be at least 1");
+  refused([](auto& s) { s.max_types = -3; }, "--max-types -3 must be at least 1");
+  refused([](auto& s) { s.remesh_direction = 400.0; }, "--remesh-direction 400 must be at least -360 and at most 360");
+  refused([](auto& s) { s.mode = "greedy"; }, "--mode 'greedy' must be incremental or fixed");
+  refused([](auto& s) { s.weights = "random"; }, "--weights 'random' must be uniform or cotangent");
+}
+
+// The settings' defaults are the library's, but for ε and the surface tolerance (a contractor's).
+TEST(RationalizeSettings, defaults_are_the_library_s) {
+  const RationalizeSettings s;
+  const RationalizeOptions o;
+  EXPECT_EQ(s.max_iterations, o.max_iterations);
+  EXPECT_EQ(s.max_iterations, 10000);
+  EXPECT_EQ(s.stall_iterations, o.stall_iterations);
+  EXPECT_EQ(s.types, o.types);
+  EXPECT_EQ(s.fairness, o.fairness);
+  EXPECT_EQ(s.alpha, o.alpha);
+  EXPECT_EQ(s.beta, o.beta);
+  EXPECT_EQ(s.merge_budget, o.merge_budget);
+  EXPECT_EQ(s.custom_share, o.custom_share);
+  EXPECT_EQ(s.crease_angle, o.crease_angle_deg);
+  EXPECT_EQ(s.tolerance, "3mm");
+  EXPECT_EQ(s.surface_tolerance, "50mm");
 }
 
 }  // namespace
