@@ -51,7 +51,8 @@ foreach(module core examples optimize fabricate io formats package cli)
   endif()
 endforeach()
 
-# The architecture (issue 29, docs/architecture.md §1): the include graph has no arrow upward and
-# no room reaches into another's internals; no production function is longer than 80 lines.
+# The architecture (issue 29, docs/architecture.md §1): the include graph has no arrow upward,
+# no room reaches into another's internals, every citation of docs/ resolves; no production
+# function is longer than 80 lines.
 add_test(NAME architecture.include_graph COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check-architecture ${CMAKE_SOURCE_DIR})
 add_test(NAME architecture.function_length COMMAND ${CMAKE_SOURCE_DIR}/scripts/long-functions 80)
