@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/paths.h"
+#include "tests/support/run_timings.h"
 #include "tests/support/robust_files.h"
 
 namespace tessella {
@@ -26,26 +27,11 @@ std::string tessella_in(const fs::path& cwd, const std::string& arguments) {
   return r.err;
 }
 
-void erase_timings(nlohmann::json& j) {
-  if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end();) {
-      if (it.key().rfind("seconds", 0) == 0) {
-        it = j.erase(it);
-      } else {
-        erase_timings(*it);
-        ++it;
-      }
-    }
-  } else if (j.is_array()) {
-    for (auto& element : j) erase_timings(element);
-  }
-}
-
 nlohmann::json comparable_run_json(const fs::path& path) {
   nlohmann::json j = nlohmann::json::parse(read_file(path));
   EXPECT_TRUE(j.contains("input") && j["input"].contains("path")) << path;
   j["input"].erase("path");
-  erase_timings(j);
+  testing::erase_timings(j);
   return j;
 }
 

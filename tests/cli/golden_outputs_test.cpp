@@ -20,6 +20,7 @@
 
 #include "io/file_sha256.h"
 #include "tests/support/paths.h"
+#include "tests/support/run_timings.h"
 
 namespace tessella {
 namespace {
@@ -56,21 +57,6 @@ std::string replaced(std::string text, const std::string& key, const std::string
   return text;
 }
 
-void erase_timings(nlohmann::json& j) {
-  if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end();) {
-      if (it.key().find("seconds") != std::string::npos) {  // seconds_total, remesh_seconds …
-        it = j.erase(it);
-      } else {
-        erase_timings(*it);
-        ++it;
-      }
-    }
-  } else if (j.is_array()) {
-    for (auto& element : j) erase_timings(element);
-  }
-}
-
 // The bytes compared for `file`: the file itself, or its JSON without what changes between runs.
 std::string comparable_text(const fs::path& file) {
   const std::string name = file.filename().string();
@@ -78,7 +64,7 @@ std::string comparable_text(const fs::path& file) {
   nlohmann::json j = nlohmann::json::parse(testing::read_file(file));
   if (name == "rationalization.json") {
     if (j.contains("input")) j["input"].erase("path");
-    erase_timings(j);
+    testing::erase_timings(j);
   } else {
     nlohmann::json files = nlohmann::json::array();
     for (const auto& entry : j["files"])
