@@ -85,7 +85,6 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
   write_package(options.output, made.package, made.layouts, record.exports);
   FabricateResult result;
   result.package = std::move(made.package);
-  result.open_seam_edges = result.package.run.open_seam_edges;
   result.pass = result.package.audit.pass;
   return result;
 }
@@ -146,7 +145,7 @@ void add_fabricate_command(CLI::App& app) {
                 << repeat_share_text(a.repeat) << "), " << a.joints << " joints: " << (a.pass ? "PASS" : "FAIL")
                 << '\n';
       for (const std::string& line : audit_check_lines(a, result.package.job.units)) std::cerr << "  " << line << '\n';
-      if (result.open_seam_edges > 0) std::cerr << open_seam_warning(result.open_seam_edges) << '\n';
+      if (const int seams = result.package.run.open_seam_edges; seams > 0) std::cerr << open_seam_warning(seams) << '\n';
     }
     if (*json) {
       nlohmann::ordered_json out;

@@ -25,7 +25,6 @@ struct FabricateOptions : FabricationSettings {
 struct FabricateResult {
   Package package;
   bool pass = true;  ///< the joint audit passed; the CLI exits 1 otherwise
-  int open_seam_edges = 0;  ///< the run's input had open seams: joints no audit sees (warned)
 };
 
 /// Reads and validates the run folder, builds the package (build_package) and writes the package

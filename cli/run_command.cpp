@@ -84,7 +84,7 @@ void print_run(const RationalizeResult& result, const FabricateResult& package, 
             << "), audit " << (package.pass ? "PASS" : "FAIL") << '\n';
   for (const std::string& line : audit_check_lines(package.package.audit, package.package.job.units))
     std::cerr << "  " << line << '\n';
-  if (package.open_seam_edges > 0) std::cerr << open_seam_warning(package.open_seam_edges) << '\n';
+  if (const int seams = package.package.run.open_seam_edges; seams > 0) std::cerr << open_seam_warning(seams) << '\n';
 }
 
 // Rationalize into the scratch folder, then fabricate the package from it; exit 0 only when both

@@ -1,13 +1,8 @@
 #include "package/audit_json.h"
 
-#include <fstream>
-#include <iterator>
-
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
-#include "io/csv_table.h"
-#include "io/mesh_file_text.h"
 #include "package/internal/json_fields.h"
 
 // audit.json by one field table (package/internal/json_fields.h): the writer and the reader walk

@@ -1,15 +1,11 @@
 #include "package/run_record_json.h"
 
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
-#include "io/csv_table.h"
-#include "io/mesh_file_text.h"
 #include "package/internal/json_fields.h"
 
 // rationalization.json by one field table: each section's fields are listed once (visit_*_fields),

@@ -118,10 +118,6 @@ std::unique_ptr<RationalizeRun> rationalize_binding(
   settings.remesh = remesh.value_or("");
   settings.remesh_direction = remesh_direction_deg;
   settings.compare_layouts = compare_layouts;
-  check_rationalize_settings(settings);
-  // Checked here, with the GIL held, so that a bad option costs no work.
-  parse_tolerance_option("--tolerance", settings.tolerance, input.units);
-  parse_surface_tolerances(settings.surface_tolerance, input.units);
   ProgressBridge bridge;
   bridge.callback = on_iteration;
   auto run = std::make_unique<RationalizeRun>();
