@@ -233,6 +233,7 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
     const JobInfo& job = p_.job;
     s << "<header>\n<h1>Tolerance audit report</h1>\n" << layout_note() << "<p class=\"lead\">" << escape(job.project_name)
       << " — panel joints checked against the tolerance ε</p>\n<table class=\"meta\">\n"
+      << drawing_issue_rows()
       << "<tr><th>Input</th><td class=\"mono\" data-key=\"input\">" << escape(job.input_path) << "</td></tr>\n"
       << "<tr><th>Input SHA-256</th><td class=\"mono\" data-key=\"input_sha256\">" << escape(job.input_sha256)
       << "</td></tr>\n<tr><th>Tool version</th><td data-key=\"tool_version\">tessella "
@@ -259,6 +260,20 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
       << repeat_row()
       << "<tr><th>Mirror policy</th><td data-key=\"mirror_policy\">" << escape(mirror_policy()) << "</td></tr>\n"
       << "</table>\n</header>\n";
+  }
+
+  // A signed audit must be tied to the drawing issue it audits: the project, the set and its
+  // revision and issue date, as the title blocks of drawings/set.pdf state them.
+  std::string drawing_issue_rows() const {
+    const JobInfo& job = p_.job;
+    std::string rows = "<tr><th>Project</th><td data-key=\"project\">" + escape(job.project_name) + "</td></tr>\n";
+    if (!job.client.empty()) rows += "<tr><th>Client</th><td data-key=\"client\">" + escape(job.client) + "</td></tr>\n";
+    const std::string set = o_.drawings_folder + "/set.pdf";
+    rows += "<tr><th>Drawing set</th><td><a data-key=\"drawing_set\" href=\"" + escape(set) + "\">" + escape(set) +
+            "</a>, drawings " + escape(job.drawing_prefix) + "-001 onward, revision <span data-key=\"revision\">" +
+            escape(job.revision) + "</span>, issued <span data-key=\"issue_date\">" + escape(job.issue_date) +
+            "</span></td></tr>\n";
+    return rows;
   }
 
   // A remeshed run says so on the first line under the title: its panels are not the architect's.
@@ -725,7 +740,8 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
       s << "<li><a class=\"drawing\" href=\"" << escape(base) << ".svg\">" << escape(type.id) << ".svg</a> · <a href=\""
         << escape(base) << ".dxf\">dxf</a></li>\n";
     }
-    s << "</ul>\n<p><a href=\"schedule.xlsx\">schedule.xlsx</a> · <a href=\"assembly.glb\">assembly.glb</a> · ";
+    s << "</ul>\n<p><a href=\"" << escape(o_.drawings_folder) << "/set.pdf\">" << escape(o_.drawings_folder)
+      << "/set.pdf</a> (the drawing set) · <a href=\"schedule.xlsx\">schedule.xlsx</a> · <a href=\"assembly.glb\">assembly.glb</a> · ";
     if (o_.links_ifc) s << "<a href=\"assembly.ifc\">assembly.ifc</a> · ";
     s << "<a href=\"audit.json\">audit.json</a> · <a href=\"joints.csv\">joints.csv</a> · <a href=\"panels.csv\">"
          "panels.csv</a> · <a href=\"cutting/plan.csv\">cutting/plan.csv</a></p>\n</section>\n";

@@ -63,6 +63,26 @@ TEST(ReportHtml, is_well_formed_and_self_contained) {
   }
 }
 
+TEST(ReportHtml, names_the_project_and_the_drawing_set_revision_and_issue_date_it_audits) {
+  Package package = vault_package();
+  package.job.project_name = "Roof over the Abbey court";
+  package.job.client = "Stadt Neum\xc3\xbcnster";
+  package.job.revision = "C";
+  package.job.issue_date = "2027-01-15";
+  package.job.drawing_prefix = "NA";
+  const auto dir = testing::fresh_temp_dir("report_html_issue");
+  const json report = written_report(dir / "report.html", package);
+  ASSERT_FALSE(report.is_null());
+  const std::string text = testing::file_bytes(dir / "report.html");
+  EXPECT_NE(text.find("data-key=\"project\">Roof over the Abbey court<"), std::string::npos);
+  EXPECT_NE(text.find("data-key=\"client\">Stadt Neum\xc3\xbcnster<"), std::string::npos);
+  EXPECT_NE(text.find("data-key=\"revision\">C<"), std::string::npos);
+  EXPECT_NE(text.find("data-key=\"issue_date\">2027-01-15<"), std::string::npos);
+  EXPECT_NE(text.find("NA-001"), std::string::npos);
+  const auto& links = report["links"];
+  EXPECT_NE(std::find(links.begin(), links.end(), "drawings/set.pdf"), links.end());
+}
+
 TEST(ReportHtml, states_the_mirror_policy_and_the_option_that_avoids_turned_over_panels) {
   Package package = vault_package();  // half its panels are turned over
   const auto dir = testing::fresh_temp_dir("report_html_mirror");
