@@ -43,13 +43,14 @@ std::uint32_t little_endian_u32(const char* p) {
 
 // Filesystem access for external buffers and images: regular files only (never a FIFO, a device
 // or a folder named by a URI), bounded in size, no path expansion, and no writing. `folder` (the
-// glTF's own, absolute and normal) is the only place looked in: tinygltf would also try the
-// working directory.
+// glTF's own, with every symlink resolved) is the only place looked in: tinygltf would also try
+// the working directory. The path is resolved too, so a symlinked file or folder under the glTF's
+// folder that points elsewhere is refused like a `..` that climbs out.
 bool is_inside(const std::string& path, const std::string& folder) {
   std::error_code error;
-  const std::string normal = std::filesystem::absolute(path, error).lexically_normal().string();
-  return !error && normal.size() > folder.size() && normal.compare(0, folder.size(), folder) == 0 &&
-         (folder.back() == '/' || normal[folder.size()] == '/');
+  const std::string resolved = std::filesystem::canonical(path, error).string();
+  return !error && resolved.size() > folder.size() && resolved.compare(0, folder.size(), folder) == 0 &&
+         (folder.back() == '/' || resolved[folder.size()] == '/');
 }
 bool file_exists(const std::string& path, void* folder) {
   std::error_code error;
@@ -234,7 +235,8 @@ class GltfReader {
   void load() {
     tinygltf::TinyGLTF loader;
     std::error_code error;
-    const std::string base_dir = std::filesystem::absolute(path_, error).parent_path().lexically_normal().string();
+    const std::string base_dir =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(path_, error).parent_path(), error).string();
     loader.SetFsCallbacks({&file_exists, &expand_file_path, &read_whole_file, &write_whole_file,
                            const_cast<std::string*>(&base_dir)});
     loader.SetImageLoader(&ignore_image, nullptr);

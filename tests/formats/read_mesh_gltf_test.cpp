@@ -281,6 +281,45 @@ TEST(ReadMeshGltf, text_gltf_with_an_external_buffer_file) {
   EXPECT_THROW(read_mesh((dir / "external.gltf").string()), InvalidInput);
 }
 
+// Issue 31: a URI is resolved with its symlinks followed before the folder check, so a link in the
+// glTF's folder to a file or folder elsewhere is refused; a glTF reached through a linked folder
+// still reads the buffer beside it.
+TEST(ReadMeshGltf, buffers_reached_through_symlinks_that_leave_the_folder_are_refused) {
+  const auto dir = fresh_temp_dir("ReadMeshGltf.symlinks");
+  const auto inside = dir / "model", outside = dir / "elsewhere";
+  std::filesystem::create_directories(inside);
+  std::filesystem::create_directories(outside / "sub");
+  const Mesh mesh = float_mesh();
+  tinygltf::Model model = empty_model();
+  tinygltf::Node node;
+  node.mesh = add_mesh(model, mesh, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+  model.buffers[0].uri = "external.bin";
+  model.nodes = {node};
+  model.scenes[0].nodes = {0};
+  save(model, outside / "roof.gltf", false, false);
+  std::filesystem::copy_file(outside / "external.bin", outside / "sub" / "external.bin");
+  ASSERT_EQ(read_mesh((outside / "roof.gltf").string()).F.rows(), mesh.F.rows());
+
+  // The glTF in `inside`, its buffer a link to the one outside.
+  std::filesystem::copy_file(outside / "roof.gltf", inside / "roof.gltf");
+  std::filesystem::create_symlink(outside / "external.bin", inside / "external.bin");
+  EXPECT_THROW(read_mesh((inside / "roof.gltf").string()), InvalidInput);
+
+  // …or a linked folder: the URI "sub/external.bin" leads out through `sub`.
+  std::filesystem::remove(inside / "external.bin");
+  std::string text = testing::read_bytes(inside / "roof.gltf");
+  const std::size_t at = text.find("\"external.bin\"");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 14, "\"sub/external.bin\"");
+  testing::write_bytes(inside / "roof.gltf", text);
+  std::filesystem::create_directory_symlink(outside / "sub", inside / "sub");
+  EXPECT_THROW(read_mesh((inside / "roof.gltf").string()), InvalidInput);
+
+  // The glTF itself reached through a linked folder reads its own buffer.
+  std::filesystem::create_directory_symlink(outside, dir / "link");
+  EXPECT_EQ(read_mesh((dir / "link" / "roof.gltf").string()).F.rows(), mesh.F.rows());
+}
+
 TEST(ReadMeshGltf, only_the_default_scene_is_read) {
   const auto dir = fresh_temp_dir("ReadMeshGltf.default_scene");
   const Mesh mesh = float_mesh();
