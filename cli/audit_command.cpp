@@ -50,8 +50,8 @@ void print_summary(const std::string& folder, const PackageAudit& result) {
     return;
   }
   std::cout << "  files            " << result.differences.size() << " differences from the rebuild:\n";
-  for (size_t i = 0; i < result.differences.size() && i < 40; ++i) std::cout << "    " << result.differences[i] << '\n';
-  if (result.differences.size() > 40) std::cout << "    … and " << result.differences.size() - 40 << " more\n";
+  // Every line: compare_folder_files caps the lines of each file, so every differing file is named.
+  for (const std::string& difference : result.differences) std::cout << "    " << difference << '\n';
 }
 
 void print_json(const std::string& folder, const PackageAudit& result) {

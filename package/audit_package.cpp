@@ -17,6 +17,7 @@
 #include "package/compare_folder_files.h"
 #include "package/fabrication_record.h"
 #include "package/make_package.h"
+#include "package/owned_output_folder.h"
 #include "package/package_manifest.h"
 #include "package/read_package.h"
 #include "package/run_folder.h"
@@ -128,7 +129,7 @@ PackageAudit audit_pre_record_package(const AuditPackageOptions& options) {
 // The record's figures that come from the run must be the run's.
 void check_record_against_run(std::vector<std::string>& d, const FabricationRecord& record, const RunRecord& run) {
   const auto check = [&](const char* field, double recorded, double from_run) {
-    if (std::abs(recorded - from_run) > 1e-9 * std::max({1.0, std::abs(recorded), std::abs(from_run)})) {
+    if (recorded != from_run) {  // both are read from the same printed digits: equal or edited
       char line[256];
       std::snprintf(line, sizeof line, "%s build.%s: stored %.17g, rationalization.json gives %.17g",
                     kFabricationRecordName, field, recorded, from_run);
@@ -168,6 +169,32 @@ void check_manifest(std::vector<std::string>& d, const std::filesystem::path& di
   for (const std::string& path : listed)
     if (!expected.count(path)) d.push_back(at + "lists " + path + ", which the rebuilt package does not have");
   for (std::string& line : verify_folder_manifest(dir, *stored)) d.push_back(std::move(line));
+}
+
+// What the package holds beyond the rebuild: a file with the name of a tessella output that the
+// rebuild does not write (a copied cutting sheet) is a difference, and so is a symbolic link where
+// tessella writes a file or a folder (drawings/ linked to a folder elsewhere). Files a user added
+// under other names (NOTES.txt, photos/) are theirs and are not compared.
+void check_extra_entries(std::vector<std::string>& d, const std::filesystem::path& dir,
+                         const std::vector<std::string>& rebuilt_files) {
+  namespace fs = std::filesystem;
+  const std::set<std::string> rebuilt(rebuilt_files.begin(), rebuilt_files.end());
+  std::error_code error;
+  std::vector<std::string> lines;
+  for (fs::recursive_directory_iterator it(dir, error), end; !error && it != end; it.increment(error)) {
+    const std::string relative = it->path().lexically_relative(dir).generic_string();
+    const fs::file_status status = it->symlink_status(error);
+    if (fs::is_symlink(status)) {
+      if (rebuilt.count(relative) || has_tessella_output_name(relative))
+        lines.push_back(relative + ": a symbolic link where tessella writes a " +
+                        (rebuilt.count(relative) ? "file" : "file or folder"));
+    } else if (fs::is_regular_file(status) && !rebuilt.count(relative) && relative != kManifestFileName &&
+               has_tessella_output_name(relative)) {
+      lines.push_back(relative + ": has the name of a tessella output, but the rebuilt package does not have it");
+    }
+  }
+  std::sort(lines.begin(), lines.end());  // directory order is the filesystem's, not ours
+  d.insert(d.end(), lines.begin(), lines.end());
 }
 
 // A scratch folder in the system's temporary folder (.tessella-audit.tmp-PID-N), removed however
@@ -221,6 +248,7 @@ PackageAudit audit_package(const AuditPackageOptions& options) {
   result.files_compared = static_cast<int>(files.size());
   for (std::string& line : compare_folder_files(dir, scratch.path, files)) result.differences.push_back(std::move(line));
   check_manifest(result.differences, dir, rebuilt);
+  check_extra_entries(result.differences, dir, files);
 
   const Package& package = made.package;
   if (!explicit_tolerance) {

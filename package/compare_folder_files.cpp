@@ -5,8 +5,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -56,9 +58,15 @@ std::optional<double> number(const std::string& text) {
   return value;
 }
 
+// An absolute tolerance, never one relative to the value: a coordinate in a national grid
+// (northing 5.4e6 m) must still show a 0.1 mm move. The few units in the last place allow only for
+// how finely the larger value can be written at all.
 bool numbers_agree(double a, double b, double tolerance) {
   if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
-  return std::abs(a - b) <= tolerance * std::max({1.0, std::abs(a), std::abs(b)});
+  if (!std::isfinite(a) || !std::isfinite(b)) return a == b;
+  const double larger = std::max(std::abs(a), std::abs(b));
+  const double ulp = std::nextafter(larger, std::numeric_limits<double>::infinity()) - larger;
+  return std::abs(a - b) <= tolerance + 8.0 * ulp;
 }
 
 bool fields_agree(const std::string& a, const std::string& b, double tolerance) {
@@ -73,6 +81,27 @@ struct CsvText {
   std::vector<int> lines;  ///< 1-based line of each row
 };
 
+// One line's fields, RFC 4180 quoting undone: cutting/plan.csv quotes its layout text, which holds
+// commas ("…at 0.0,0.0").
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      fields.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
 CsvText split_csv(const std::string& bytes) {
   CsvText table;
   std::istringstream in(bytes);
@@ -80,11 +109,7 @@ CsvText split_csv(const std::string& bytes) {
   for (int number = 1; std::getline(in, line); ++number) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    std::vector<std::string> fields;
-    std::string field;
-    std::istringstream cells(line);
-    while (std::getline(cells, field, ',')) fields.push_back(field);
-    if (line.back() == ',') fields.emplace_back();
+    std::vector<std::string> fields = split_csv_line(line);
     if (table.header.empty()) {
       table.header = std::move(fields);
     } else {
@@ -98,7 +123,7 @@ CsvText split_csv(const std::string& bytes) {
 void compare_csv_row(Differences& d, const std::string& where, const std::vector<std::string>& header,
                      const std::vector<std::string>& stored, const std::vector<std::string>& recomputed,
                      double tolerance) {
-  if (stored.size() != recomputed.size()) {
+  if (stored.size() != recomputed.size() || stored.size() != header.size()) {
     d.add(where, std::to_string(stored.size()) + " fields, recomputed " + std::to_string(recomputed.size()));
     return;
   }
@@ -107,22 +132,43 @@ void compare_csv_row(Differences& d, const std::string& where, const std::vector
       d.add(where + " " + header[c], "stored " + shown(stored[c]) + ", recomputed " + shown(recomputed[c]));
 }
 
-// Rows are matched by their first column (an ID or an index), so that a deleted or duplicated row
-// is named as such instead of shifting every row after it.
+// A row's key: its first `width` fields, joined by '/' ("T01/2").
+std::string row_key(const std::vector<std::string>& row, size_t width) {
+  std::string key;
+  for (size_t c = 0; c < width && c < row.size(); ++c) key += (c ? "/" : "") + row[c];
+  return key;
+}
+
+// How many leading columns make a key of the rebuilt table: 1 for an ID or index column, 2 for
+// cutting/plan.csv (sheet and type); 0 when no leading columns are unique.
+size_t key_width(const CsvText& table) {
+  for (size_t width = 1; width <= table.header.size(); ++width) {
+    std::set<std::string> keys;
+    bool unique = true;
+    for (const auto& row : table.rows) unique = unique && row.size() >= width && keys.insert(row_key(row, width)).second;
+    if (unique) return width;
+  }
+  return 0;
+}
+
+// Rows are matched by their key (the leading columns that are unique in the rebuilt table), so
+// that a deleted or duplicated row is named as such instead of shifting every row after it.
 void compare_csv(Differences& d, const std::string& stored_bytes, const std::string& recomputed_bytes, double tolerance) {
   const CsvText s = split_csv(stored_bytes), r = split_csv(recomputed_bytes);
   if (s.header != r.header) {
     d.add("", "the header differs from the recomputed one");
     return;
   }
+  if (s.rows.size() != r.rows.size())
+    d.add("", std::to_string(s.rows.size()) + " rows, recomputed " + std::to_string(r.rows.size()));
+  const size_t width = std::max<size_t>(1, key_width(r));
   std::map<std::string, size_t> recomputed_row;
-  for (size_t i = 0; i < r.rows.size(); ++i)
-    if (!r.rows[i].empty()) recomputed_row.emplace(r.rows[i][0], i);
+  for (size_t i = 0; i < r.rows.size(); ++i) recomputed_row.emplace(row_key(r.rows[i], width), i);
   std::map<std::string, size_t> seen;
   size_t previous = 0;
   bool in_order = true;
   for (size_t i = 0; i < s.rows.size(); ++i) {
-    const std::string key = s.rows[i].empty() ? std::string() : s.rows[i][0];
+    const std::string key = row_key(s.rows[i], width);
     const std::string where = " line " + std::to_string(s.lines[i]) + " (" + shown(key) + ")";
     const auto match = recomputed_row.find(key);
     if (match == recomputed_row.end()) {
@@ -141,8 +187,8 @@ void compare_csv(Differences& d, const std::string& stored_bytes, const std::str
     compare_csv_row(d, where, s.header, s.rows[i], r.rows[match->second], tolerance);
   }
   for (size_t i = 0; i < r.rows.size(); ++i)
-    if (!r.rows[i].empty() && !seen.count(r.rows[i][0]))
-      d.add(" row " + shown(r.rows[i][0]), "missing (the recomputed file has it at line " + std::to_string(r.lines[i]) + ")");
+    if (const std::string key = row_key(r.rows[i], width); !seen.count(key))
+      d.add(" row " + shown(key), "missing (the recomputed file has it at line " + std::to_string(r.lines[i]) + ")");
 }
 
 std::string json_text(const Json& value) { return shown(value.dump()); }
@@ -204,13 +250,13 @@ std::vector<std::string> compare_folder_files(const fs::path& stored, const fs::
       d.add("", "missing");
     } else if (*s != *r) {
       if (ends_with(file, ".csv")) {
-        compare_csv(d, *s, *r, options.relative_tolerance);
+        compare_csv(d, *s, *r, options.absolute_tolerance);
       } else if (ends_with(file, ".json")) {
         const Json sj = Json::parse(*s, nullptr, false), rj = Json::parse(*r, nullptr, false);
         if (sj.is_discarded())
           d.add("", "not valid JSON");
         else
-          compare_json(d, "", sj, rj, options.relative_tolerance);
+          compare_json(d, "", sj, rj, options.absolute_tolerance);
       } else {
         compare_bytes(d, *s, *r);
       }

@@ -17,15 +17,18 @@ fs::path folder_path(const fs::path& path) {
   return !path.has_filename() && path.has_parent_path() ? path.parent_path() : path;
 }
 
-// The names tessella wrote before the manifest existed (the package of docs/design.md §4).
-bool is_pre_manifest_name(const std::string& relative) {
+}  // namespace
+
+bool has_tessella_output_name(const std::string& relative) {
   static const std::set<std::string> top = {
       "rationalization.json", "panels.csv", "types.csv",     "surface.obj",  "surface_dev.csv",
       "joints.csv",           "nodes.csv",  "members.csv",   "audit.json",   "assembly.glb",
       "assembly.ifc",         "schedule.xlsx", "report.html", "drawings",    "cutting"};
-  static const std::regex nested(R"((drawings/(T\d+\.(svg|dxf)|set\.pdf))|(cutting/(T\d+-sheet\d+\.(svg|dxf)|plan\.csv)))");
+  static const std::regex nested(R"((drawings/(T\d+\.(svg|dxf)|set\.pdf))|(cutting/((T\d+-sheet\d+|S\d+)\.(svg|dxf)|plan\.csv)))");
   return top.count(relative) > 0 || std::regex_match(relative, nested);
 }
+
+namespace {
 
 // Entries of `folder` that its manifest does not list, outermost first: a folder that holds no
 // listed file is one entry (carried over whole).
@@ -79,7 +82,7 @@ fs::path first_foreign_entry_of_pre_manifest_folder(const fs::path& folder) {
   std::error_code error;
   for (fs::recursive_directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
     const fs::path relative = it->path().lexically_relative(folder);
-    if (!is_pre_manifest_name(relative.generic_string())) return relative;
+    if (!has_tessella_output_name(relative.generic_string())) return relative;
     if (it->is_symlink(error)) return relative;  // tessella never wrote a link
   }
   if (error) throw IoError(folder.string() + ": cannot list the folder (" + error.message() + ")");

@@ -21,6 +21,12 @@ enum class OutputFolderState {
 /// tessella's; nothing is touched.
 OutputFolderState check_replaceable_folder(const std::filesystem::path& path);
 
+/// Whether `relative` ('/'-separated, inside a run or package folder) has the name of a file or
+/// folder tessella writes there: the run and package files, drawings/, cutting/, drawings/T001.svg,
+/// drawings/set.pdf, cutting/S01.dxf (and cutting/T001-sheet01.dxf, the per-type sheets of older
+/// packages), cutting/plan.csv.
+bool has_tessella_output_name(const std::string& relative);
+
 /// A folder from before the manifest is recognised by its names alone: it holds
 /// rationalization.json, and every entry is one tessella writes (surface.obj, panels.csv, …,
 /// drawings/T001.svg, drawings/set.pdf, cutting/T001-sheet01.dxf, cutting/plan.csv). Returns the

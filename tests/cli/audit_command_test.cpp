@@ -189,5 +189,51 @@ TEST(AuditCommand, a_missing_base_file_exits_2_and_a_missing_derived_file_fails_
   EXPECT_NE(base.err.find("panels.csv"), std::string::npos) << base.err;
 }
 
+// Issue 31: a copied cutting or drawing file under a tessella name and a folder replaced by a
+// symbolic link are differences; a file of the user's own (NOTES.txt) is not. Every differing file
+// is listed in the text output, however many.
+TEST(AuditCommand, extra_tessella_named_files_and_linked_folders_fail_the_audit_and_user_files_do_not) {
+  const fs::path dir = testing::fresh_temp_dir("audit_extra_entries");
+  const fs::path pkg = fabricated_package(dir, 0.0002);
+  std::ofstream(pkg / "NOTES.txt") << "site visit 12 May\n";
+  ASSERT_EQ(run_tessella("audit " + testing::quoted(pkg)).exit_code, 0);
+
+  fs::copy_file(pkg / "drawings" / "T01.svg", pkg / "drawings" / "T77.svg");
+  fs::copy_file(pkg / "cutting" / "plan.csv", pkg / "cutting" / "S99.dxf");
+  const testing::CommandResult copied = run_tessella("audit " + testing::quoted(pkg));
+  EXPECT_EQ(copied.exit_code, 1);
+  EXPECT_NE(copied.out.find("drawings/T77.svg: has the name of a tessella output"), std::string::npos) << copied.out;
+  EXPECT_NE(copied.out.find("cutting/S99.dxf: has the name of a tessella output"), std::string::npos) << copied.out;
+  fs::remove(pkg / "drawings" / "T77.svg");
+  fs::remove(pkg / "cutting" / "S99.dxf");
+
+  fs::rename(pkg / "drawings", dir / "drawings-elsewhere");
+  fs::create_directory_symlink(dir / "drawings-elsewhere", pkg / "drawings");
+  const testing::CommandResult linked = run_tessella("audit " + testing::quoted(pkg));
+  EXPECT_EQ(linked.exit_code, 1);
+  EXPECT_NE(linked.out.find("drawings: a symbolic link where tessella writes"), std::string::npos) << linked.out;
+}
+
+// Issue 31: the text audit names every file that differs; only the lines per file are capped.
+TEST(AuditCommand, the_text_audit_lists_every_differing_file) {
+  const fs::path pkg = fabricated_package(testing::fresh_temp_dir("audit_every_file"), 0.0002);
+  // More than ten differences in each of several files (far more lines than a screen), then
+  // one byte in two more.
+  for (const char* file : {"nodes.csv", "members.csv", "joints.csv", "audit.json", "cutting/plan.csv"}) {
+    std::string text = testing::read_file(pkg / file);
+    for (char& c : text)
+      if (c == '7') c = '8';
+    std::ofstream(pkg / file, std::ios::binary) << text;
+  }
+  for (const char* file : {"report.html", "assembly.glb"})
+    std::ofstream(pkg / file, std::ios::app | std::ios::binary) << " ";
+  const testing::CommandResult result = run_tessella("audit " + testing::quoted(pkg));
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_GT(std::count(result.out.begin(), result.out.end(), '\n'), 60);
+  for (const char* file : {"nodes.csv", "members.csv", "joints.csv", "audit.json", "cutting/plan.csv", "report.html",
+                           "assembly.glb"})
+    EXPECT_NE(result.out.find(std::string("\n    ") + file), std::string::npos) << file << "\n" << result.out;
+}
+
 }  // namespace
 }  // namespace tessella
