@@ -15,12 +15,12 @@
 namespace tessella {
 
 ClusterSummary run_cluster(const ClusterCommandOptions& o) {
-  check_output_folder(o.output);
+  check_output_folder(o.output, o.common.force);
   parse_tolerance_option("--tolerance", o.tolerance, parse_length_unit(o.common.units));  // before the input is read
   ThreadLimit threads(o.common.threads);
   const LoadedInput input = load_input(o.input, o.common);
   const ClusteredRun run = cluster_input(input, o.types, !o.no_mirror, o.tolerance);
-  write_run_output(o.output, run.panels, run.record);
+  write_run_output(o.output, run.panels, run.record, o.common.force);
   return {.types = static_cast<int>(run.panels.types.size()),
           .summed_distance = run.summed_distance,
           .corner_mean = run.corners.mean,

@@ -39,6 +39,8 @@ void add_common_options(CLI::App& command, CommonOptions& options) {
       ->capture_default_str();
   command.add_flag("--quiet", options.quiet, "no progress on stderr");
   command.add_flag("--json", options.json, "print one JSON summary object on stdout");
+  command.add_flag("--force", options.force,
+                   "replace files of an existing output that changed since tessella wrote them");
 }
 
 LoadedInput load_input(const std::string& path, const CommonOptions& options) {
@@ -132,11 +134,11 @@ void check_parent(const std::filesystem::path& path) {
 }
 }  // namespace
 
-void check_output_folder(const std::string& path) {
+void check_output_folder(const std::string& path, bool force) {
   std::filesystem::path p(path);
   if (!p.has_filename() && p.has_parent_path()) p = p.parent_path();  // "out/" is the folder "out"
   // Replaced only when it is tessella's own (its manifest); never a folder of other files.
-  check_replaceable_folder(path);
+  check_replaceable_folder(path, force);
   check_parent(p);
 }
 

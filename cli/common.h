@@ -30,6 +30,7 @@ struct CommonOptions {
   int threads = 0;  ///< 0: all cores
   bool quiet = false;
   bool json = false;
+  bool force = false;  ///< replace files of an existing output that changed since tessella wrote them
 };
 
 void add_common_options(CLI::App& command, CommonOptions& options);
@@ -53,7 +54,8 @@ void report(const CommonOptions& options, const std::string& line);
 
 /// Throws InvalidInput when `path` exists and is not a folder, or is a folder tessella may not
 /// replace (check_replaceable_folder: not its own), or its parent folder is missing or not writable.
-void check_output_folder(const std::string& path);
+/// `force`: files of the folder that changed since tessella wrote them may be replaced.
+void check_output_folder(const std::string& path, bool force = false);
 /// Throws InvalidInput when `input` is one of the files of the tessella folder `output` (its
 /// manifest lists it), which writing `output` would replace: no command writes over its input.
 void check_output_keeps_input(const std::string& output, const std::string& input);

@@ -25,7 +25,7 @@ namespace {
 FabricationPlan plan_command(const FabricateOptions& options) {
   if (options.output.empty()) throw InvalidInput("fabricate: give an output folder with -o");
   FabricationPlan plan = plan_fabrication(options);
-  check_output_folder(options.output);
+  check_output_folder(options.output, options.force);
   return plan;
 }
 
@@ -82,7 +82,7 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
     throw InvalidInput(options.run_folder + " (input " + job.input_path + "): " + error.what() + "; " +
                        fit_hint(job.units));
   }
-  write_package(options.output, made.package, made.layouts, record.exports);
+  write_package(options.output, made.package, made.layouts, record.exports, options.force);
   FabricateResult result;
   result.package = std::move(made.package);
   result.pass = result.package.audit.pass;
@@ -136,6 +136,7 @@ void add_fabricate_command(CLI::App& app) {
                    std::numeric_limits<int>::max())
       ->capture_default_str();
   command->add_flag("--quiet", options->quiet, "no progress on stderr");
+  command->add_flag("--force", options->force, "replace package files that changed since tessella wrote them");
   command->add_flag("--json", *json, "print the audit summary as one JSON object on stdout");
   command->callback([options, json] {
     const FabricateResult result = run_fabricate(*options);

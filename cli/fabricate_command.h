@@ -20,6 +20,7 @@ struct FabricateOptions : FabricationSettings {
   std::string output;
   int threads = 0;                      ///< TBB worker threads, 0: all cores; outputs do not depend on it
   bool quiet = false;
+  bool force = false;                   ///< replace package files that changed since tessella wrote them
 };
 
 struct FabricateResult {

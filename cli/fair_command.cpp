@@ -1,10 +1,12 @@
 #include "cli/fair_command.h"
 
+#include <fstream>
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -20,8 +22,11 @@
 namespace tessella {
 namespace {
 
+// The first bytes of the side files fair writes: a file there that does not start so is the user's.
+constexpr const char* kErrorsHeader = "face,error_before,error_after\n";
+
 std::string errors_csv(const FairSkewResult& result) {
-  std::string csv = "face,error_before,error_after\n";
+  std::string csv = kErrorsHeader;
   char line[96];
   for (int f = 0; f < result.face_error_before.size(); ++f) {
     std::snprintf(line, sizeof line, "%d,%.10g,%.10g\n", f, result.face_error_before(f),
@@ -52,6 +57,30 @@ std::string tolerance_verdict(const FairSkewResult& r) {
   std::snprintf(text, sizeof text, "surface tolerance %.4g %s", r.surface_tolerance,
                 r.met_surface_tolerance ? "met" : "NOT met");
   return text;
+}
+
+// Whether the existing file `path` is one fair wrote: the error table's header, or a PLY whose
+// header carries tessella's comment.
+bool is_fair_side_file(const std::string& path, bool is_csv) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  if (is_csv) return head.rfind(kErrorsHeader, 0) == 0;
+  const size_t end = head.find("end_header\n");
+  return head.rfind("ply\n", 0) == 0 && end != std::string::npos && head.substr(0, end).find("\ncomment tessella\n") != std::string::npos;
+}
+
+// Side files are named after -o, not by the user: one that is not fair's is never replaced unless --force.
+void check_side_files_are_ours(const FairOutputPaths& paths, bool force) {
+  if (force) return;
+  for (const auto& [path, is_csv] : {std::pair{paths.errors_csv, true}, std::pair{paths.errors_before_ply, false},
+                                     std::pair{paths.errors_after_ply, false}}) {
+    std::error_code error;
+    if (std::filesystem::exists(std::filesystem::symlink_status(path, error)) && !is_fair_side_file(path, is_csv))
+      throw InvalidInput(path + ": exists and was not written by tessella fair; move it away, or pass --force to "
+                         "replace it");
+  }
 }
 
 }  // namespace
@@ -97,6 +126,7 @@ FairSkewResult run_fair(const FairCommandOptions& o) {
     if (std::filesystem::equivalent(path, o.input, ignored))
       throw InvalidInput(path + ": is the input; give another output file with -o");
   }
+  check_side_files_are_ours(paths, o.common.force);
   const Tolerance surface_tolerance = parse_surface_tolerance(o.surface_tolerance, parse_length_unit(o.common.units));
   ThreadLimit threads(o.common.threads);
   const LoadedInput input = load_input(o.input, o.common);

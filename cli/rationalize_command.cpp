@@ -108,7 +108,7 @@ std::function<void(const IterationStats&)> progress_lines(const CommonOptions& c
 }
 
 RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
-  check_output_folder(o.output);
+  check_output_folder(o.output, o.common.force);
   check_output_keeps_input(o.output, o.input);
   // The options are checked before the input is read (a bad --tolerance costs no loading).
   const LengthUnit units = parse_length_unit(o.common.units);
@@ -121,7 +121,7 @@ RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   RationalizedRun run = rationalize_input(input, o, o.input_label, o.common.max_faces,
                                           {.report = [&common](const std::string& line) { report(common, line); },
                                            .on_iteration = progress_lines(o.common)});
-  write_run_output(o.output, run.result.panels, run.record);
+  write_run_output(o.output, run.result.panels, run.record, o.common.force);
   return std::move(run.result);
 }
 

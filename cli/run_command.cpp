@@ -92,6 +92,7 @@ void print_run(const RationalizeResult& result, const FabricateResult& package, 
 void run_whole_job(const RunOptions& o) {
   RationalizeCommandOptions r = o.rationalize;
   FabricateOptions f = o.fabricate;
+  f.force = r.common.force;  // --force is one of run's common options; it applies to the package
   check_fabricate_options(f);  // before the rationalization, which may take long
   if (!r.input.empty()) check_output_keeps_input(f.output, r.input);
   // Seams are cracks when they are narrower than a few joints; faces must fit the sheet.

@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "io/atomic_output.h"
+#include "io/file_sha256.h"
 
 namespace tessella {
 namespace {
@@ -89,7 +90,25 @@ fs::path first_foreign_entry_of_pre_manifest_folder(const fs::path& folder) {
   return {};
 }
 
-OutputFolderState check_replaceable_folder(const fs::path& given) {
+namespace {
+
+// The first file the manifest lists whose bytes are no longer those tessella wrote: a user's edit,
+// or a manifest written by hand over the user's own files. A listed file that is gone is not one.
+std::string first_changed_file(const fs::path& folder, const FolderManifest& manifest) {
+  for (const ManifestEntry& entry : manifest.files) {
+    const fs::path file = folder / entry.path;
+    std::error_code error;
+    if (!fs::exists(fs::symlink_status(file, error))) continue;
+    if (!fs::is_regular_file(fs::symlink_status(file, error)) || fs::file_size(file, error) != entry.bytes ||
+        file_sha256(file.string()) != entry.sha256)
+      return entry.path;
+  }
+  return "";
+}
+
+}  // namespace
+
+OutputFolderState check_replaceable_folder(const fs::path& given, bool replace_changed) {
   const fs::path path = folder_path(given);
   const std::string name = given.string();
   std::error_code error;
@@ -97,7 +116,13 @@ OutputFolderState check_replaceable_folder(const fs::path& given) {
   if (!fs::exists(status)) return OutputFolderState::absent;
   if (!fs::is_directory(status)) throw InvalidInput(name + ": output path is a file, not a folder");
   if (fs::is_empty(path, error)) return OutputFolderState::empty;
-  if (read_folder_manifest(path)) return OutputFolderState::ours;
+  if (const std::optional<FolderManifest> manifest = read_folder_manifest(path)) {
+    const std::string changed = replace_changed ? "" : first_changed_file(path, *manifest);
+    if (!changed.empty())
+      throw InvalidInput((path / changed).string() + ": changed since tessella wrote it (its SHA-256 differs from " +
+                         kManifestFileName + "); move it away, or pass --force to replace it");
+    return OutputFolderState::ours;
+  }
   const bool has_run_file = fs::is_regular_file(path / "rationalization.json", error);
   const fs::path foreign = first_foreign_entry_of_pre_manifest_folder(path);
   if (has_run_file && foreign.empty()) return OutputFolderState::ours_before_manifest;
@@ -123,9 +148,10 @@ bool folder_owns_file(const fs::path& given_folder, const fs::path& file) {
   return false;
 }
 
-void write_owned_folder(const fs::path& given, FolderKind kind, const std::function<void(const fs::path&)>& write) {
+void write_owned_folder(const fs::path& given, FolderKind kind, const std::function<void(const fs::path&)>& write,
+                        bool replace_changed) {
   const fs::path output = folder_path(given);
-  const OutputFolderState state = check_replaceable_folder(given);
+  const OutputFolderState state = check_replaceable_folder(given, replace_changed);
   StagedFolder staged(output);
   write(staged.staging());
   write_folder_manifest(staged.staging(), kind);

@@ -15,11 +15,13 @@ enum class OutputFolderState {
 };
 
 /// Whether tessella may replace `path` by a run or package folder (docs/design.md §4): it is absent,
-/// an empty folder, a folder with a valid tessella-manifest.json, or a folder written before the
-/// manifest existed. Anything else (a file, a folder of other files, a manifest that is not ours)
-/// throws InvalidInput, one line naming `path` and, for a folder, one of the files that are not
-/// tessella's; nothing is touched.
-OutputFolderState check_replaceable_folder(const std::filesystem::path& path);
+/// an empty folder, a folder with a valid tessella-manifest.json whose listed files are still the
+/// bytes it lists, or a folder written before the manifest existed. Anything else (a file, a folder
+/// of other files, a manifest that is not ours) throws InvalidInput, one line naming `path` and,
+/// for a folder, one of the files that are not tessella's; nothing is touched. A listed file that
+/// changed since (a user's edit, or a hand-written manifest over the user's own files) throws
+/// naming the file and --force, unless `replace_changed`.
+OutputFolderState check_replaceable_folder(const std::filesystem::path& path, bool replace_changed = false);
 
 /// Whether `relative` ('/'-separated, inside a run or package folder) has the name of a file or
 /// folder tessella writes there: the run and package files, drawings/, cutting/, drawings/T001.svg,
@@ -44,6 +46,7 @@ bool folder_owns_file(const std::filesystem::path& folder, const std::filesystem
 /// InvalidInput when `output` is not replaceable (check_replaceable_folder) or a user's entry has the
 /// name of a file the new folder writes (nothing is changed then), IoError when writing fails.
 void write_owned_folder(const std::filesystem::path& output, FolderKind kind,
-                        const std::function<void(const std::filesystem::path& staging)>& write);
+                        const std::function<void(const std::filesystem::path& staging)>& write,
+                        bool replace_changed = false);
 
 }  // namespace tessella

@@ -62,10 +62,11 @@ void write_package_contents(const std::filesystem::path& folder, const Package& 
 }
 
 void write_package(const std::filesystem::path& output, const Package& package,
-                   const PackageLayouts& layouts, const ExportSettings& settings) {
-  write_owned_folder(output, FolderKind::package, [&](const std::filesystem::path& staging) {
-    write_package_contents(staging, package, layouts, settings);
-  });
+                   const PackageLayouts& layouts, const ExportSettings& settings, bool replace_changed) {
+  write_owned_folder(
+      output, FolderKind::package,
+      [&](const std::filesystem::path& staging) { write_package_contents(staging, package, layouts, settings); },
+      replace_changed);
 }
 
 }  // namespace tessella

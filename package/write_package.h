@@ -52,7 +52,8 @@ void write_package_contents(const std::filesystem::path& folder, const Package& 
 /// and files a user added to it are carried over. Throws InvalidInput when `output` is a folder
 /// that is not tessella's, IoError naming `output` when it cannot be written, and what the writers
 /// throw (nothing is left then).
+/// `replace_changed` (--force): replace files of an existing package that changed since it was written.
 void write_package(const std::filesystem::path& output, const Package& package,
-                   const PackageLayouts& layouts, const ExportSettings& settings);
+                   const PackageLayouts& layouts, const ExportSettings& settings, bool replace_changed = false);
 
 }  // namespace tessella

@@ -10,6 +10,8 @@ namespace tessella {
 /// through write_owned_folder: staged, with its tessella-manifest.json, files a user added kept,
 /// swapped in whole. `tessella rationalize`, `cluster` and the Python binding's write_run_folder
 /// write run folders with it. Throws InvalidInput when `output` is not tessella's to replace.
-void write_run_output(const std::filesystem::path& output, const Panelization& panels, const RunRecord& info);
+/// `replace_changed` (--force): replace files of an existing run folder that changed since it was written.
+void write_run_output(const std::filesystem::path& output, const Panelization& panels, const RunRecord& info,
+                      bool replace_changed = false);
 
 }  // namespace tessella

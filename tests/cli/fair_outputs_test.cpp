@@ -31,8 +31,13 @@ TEST(FairOutputs, the_four_files_are_written_as_one_set_and_a_rerun_replaces_the
   EXPECT_EQ(entries, 2 + 4);  // the inputs and the four outputs: no temporaries, no backups
   for (const char* name : kOutputs) EXPECT_GT(fs::file_size(dir / name), 0u) << name;
 
+  const testing::CommandResult rerun = testing::run_tessella(command);  // its own files: replaced
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
+  // Files that are not fair's (issue 31) are replaced only with --force; -o names the mesh itself.
   for (const char* name : kOutputs) write_file(dir / name, "stale");
-  const testing::CommandResult second = testing::run_tessella(command);
+  EXPECT_EQ(testing::run_tessella(command).exit_code, 2);
+  EXPECT_EQ(testing::read_file(dir / "out-errors.csv"), "stale");
+  const testing::CommandResult second = testing::run_tessella(command + " --force");
   ASSERT_EQ(second.exit_code, 0) << second.err;
   for (const char* name : kOutputs) EXPECT_NE(testing::read_file(dir / name), "stale") << name;
 }
@@ -50,7 +55,7 @@ TEST(FairOutputs, a_bad_pin_file_is_refused_before_any_work_and_changes_nothing)
     const FolderSnapshot before = snapshot_folder(dir);
     const testing::CommandResult r =
         testing::run_tessella("fair " + testing::quoted(dir / "sheet.obj") + " --pin " +
-                              testing::quoted(dir / "pins.txt") + " -o " + testing::quoted(dir / "out.obj"));
+                              testing::quoted(dir / "pins.txt") + " --force -o " + testing::quoted(dir / "out.obj"));
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_EQ(r.err, "tessella: error: " + (dir / "pins.txt").string() + ": " + problem + "\n");
     EXPECT_EQ(snapshot_difference(before, snapshot_folder(dir)), "");

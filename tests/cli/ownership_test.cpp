@@ -1,0 +1,86 @@
+// Folders and files stay the user's (issue 31 item 2): tessella replaces an output only where its
+// records prove it wrote what is there. A file changed since tessella wrote it, a manifest written
+// by hand over the user's own files, and a side file of `fair` that is not fair's are refused with
+// one line naming the file and --force; nothing is touched then.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "package/run_folder.h"
+#include "tests/support/fab_shapes.h"
+#include "tests/support/paths.h"
+
+namespace tessella {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::quoted;
+using testing::run_tessella;
+
+// dir/run: a hand-built run folder of a flat equilateral grid, ε 3 mm.
+fs::path small_run(const fs::path& dir) {
+  RunFolder run;
+  run.panelization = testing::flat_equilateral_grid(3, 4, 1.0);
+  run.info.input_faces = static_cast<int>(run.panelization.surface.F.rows());
+  run.info.input_diagonal = bounding_box_diagonal(run.panelization.surface);
+  run.info.input_sha256 = std::string(64, '1');
+  run.info.tolerance = {.value = 0.003, .is_relative = false};
+  fs::create_directories(dir / "run");
+  write_run_folder((dir / "run").string(), run, panel_table(run.panelization));
+  return dir / "run";
+}
+
+void append(const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::app) << text; }
+
+TEST(Ownership, a_package_file_the_user_edited_is_not_replaced_without_force) {
+  const fs::path dir = testing::fresh_temp_dir("ownership_edited");
+  const fs::path run = small_run(dir), pkg = dir / "pkg";
+  const std::string fabricate = "fabricate " + quoted(run) + " -o " + quoted(pkg);
+  ASSERT_EQ(run_tessella(fabricate).exit_code, 0);
+  ASSERT_EQ(run_tessella(fabricate).exit_code, 0);  // its own, unchanged files: replaced
+  append(pkg / "report.html", "<!-- checked, J. Doe -->");
+  const std::string edited = testing::read_file(pkg / "report.html");
+  const testing::CommandResult refused = run_tessella(fabricate);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find((pkg / "report.html").string() + ": changed since tessella wrote it"), std::string::npos)
+      << refused.err;
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+  EXPECT_EQ(testing::read_file(pkg / "report.html"), edited);
+  EXPECT_EQ(run_tessella(fabricate + " --force").exit_code, 0);
+  EXPECT_NE(testing::read_file(pkg / "report.html"), edited);
+}
+
+TEST(Ownership, a_hand_written_manifest_over_the_user_s_files_does_not_make_them_tessella_s) {
+  const fs::path dir = testing::fresh_temp_dir("ownership_forged_manifest");
+  const fs::path run = small_run(dir), out = dir / "mine";
+  fs::create_directories(out);
+  std::ofstream(out / "thesis.txt") << "four years of work\n";
+  std::ofstream(out / "tessella-manifest.json")
+      << R"({"format": "tessella-folder", "format_version": 1, "kind": "package", "tool_version": "0.1.0", "files": [)"
+      << R"({"path": "thesis.txt", "bytes": 19, "sha256": ")" << std::string(64, 'a') << R"("}]})";
+  const testing::CommandResult refused = run_tessella("fabricate " + quoted(run) + " -o " + quoted(out));
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("thesis.txt"), std::string::npos) << refused.err;
+  EXPECT_EQ(testing::read_file(out / "thesis.txt"), "four years of work\n");
+}
+
+TEST(Ownership, fair_replaces_its_own_side_files_but_not_a_user_s_file_of_the_same_name) {
+  const fs::path dir = testing::fresh_temp_dir("ownership_fair_side_files");
+  ASSERT_EQ(run_tessella("example wavy -o " + quoted(dir / "wavy.obj")).exit_code, 0);
+  const std::string fair = "fair " + quoted(dir / "wavy.obj") + " --iterations 2 -o " + quoted(dir / "roof.obj");
+  ASSERT_EQ(run_tessella(fair).exit_code, 0);
+  ASSERT_EQ(run_tessella(fair).exit_code, 0);  // its own side files from the first run: replaced
+  std::ofstream(dir / "roof-errors.csv") << "my own notes on the roof\n";
+  const testing::CommandResult refused = run_tessella(fair);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("roof-errors.csv: exists and was not written by tessella fair"), std::string::npos)
+      << refused.err;
+  EXPECT_EQ(testing::read_file(dir / "roof-errors.csv"), "my own notes on the roof\n");
+  EXPECT_EQ(run_tessella(fair + " --force").exit_code, 0);
+  EXPECT_NE(testing::read_file(dir / "roof-errors.csv"), "my own notes on the roof\n");
+}
+
+}  // namespace
+}  // namespace tessella
