@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/errors.h"
+#include "io/atomic_output.h"
 #include "package/owned_output_folder.h"
 
 namespace tessella {
@@ -125,8 +126,7 @@ void check_parent(const std::filesystem::path& path) {
     throw InvalidInput(path.string() + ": output folder " + parent.string() + " is not writable (" +
                        std::strerror(errno) + ")");
   // access() says yes to root everywhere, also in /proc and on read-only mounts: try it.
-  const std::filesystem::path probe =
-      parent / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-probe");
+  const std::filesystem::path probe = staging_sibling(parent / path.filename(), "tmp", "-probe");
   if (::mkdir(probe.c_str(), 0700) != 0)
     throw InvalidInput(path.string() + ": cannot create anything in " + parent.string() + " (" +
                        std::strerror(errno) + ")");

@@ -42,19 +42,20 @@ struct RunOptions {
   std::string example = kBuiltInExample;
 };
 
-// The scratch folder beside the package, named like its staging folder (.OUT.tmp-PID-run), that
-// holds the example and the run folder: when a run is killed, the next one's StagedFolder removes it.
+// The scratch folder beside the package, named and marked like its staging folder
+// (.OUT.tmp-PID-TOKEN-run), that holds the example and the run folder: when a run is killed, the
+// next one's StagedFolder removes it.
 std::unique_ptr<TemporaryPath> make_scratch_folder(const std::string& output) {
   std::filesystem::path out(output);
   if (!out.has_filename()) out = out.parent_path();  // "pkg/"
   const std::filesystem::path parent = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
   remove_stale_staging(out);
-  auto scratch = std::make_unique<TemporaryPath>(parent / ("." + out.filename().string() + ".tmp-" +
-                                                           std::to_string(::getpid()) + "-run"));
+  auto scratch = std::make_unique<TemporaryPath>(staging_sibling(out, "tmp", "-run"));
   std::error_code error;
   std::filesystem::remove_all(scratch->path, error);
   if (!std::filesystem::create_directory(scratch->path, error) || error)
     throw IoError(output + ": cannot create a folder in " + parent.string() + " (" + error.message() + ")");
+  mark_staging_folder(scratch->path);
   return scratch;
 }
 

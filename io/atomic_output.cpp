@@ -4,13 +4,18 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cstdio>  // renameat2, RENAME_EXCHANGE (glibc 2.28, _GNU_SOURCE)
 #include <cstring>
 #include <fstream>
+#include <iterator>
+#include <random>
 #include <string>
+#include <string_view>
 #include <system_error>
 
 #include "core/errors.h"
@@ -48,7 +53,23 @@ bool process_is_alive(long pid) {
   return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
 }
 
-// Removes `.NAME<marker>PID…` siblings of `path` left by processes that no longer run.
+bool is_token(std::string_view text) {
+  return text.size() == kStagingTokenLength &&
+         std::all_of(text.begin(), text.end(), [](char c) { return std::isdigit(c) || (c >= 'a' && c <= 'f'); });
+}
+
+// Whether `folder` holds the marker of a staging folder tessella made under this very name.
+bool carries_its_marker(const fs::path& folder) {
+  std::error_code error;
+  if (!fs::is_directory(fs::symlink_status(folder, error))) return false;
+  std::ifstream in(folder / kStagingMarker, std::ios::binary);
+  const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return content == folder.filename().string() + "\n";
+}
+
+// Removes `.NAME<marker>PID-TOKEN…` folders beside `path` that a process no longer running made:
+// the name carries a pid and a token, and the folder the marker that names it. Nothing else is
+// touched — a user's `.pkg.old-2024` has no token, a stray file no marker.
 void remove_stale(const fs::path& path, const std::string& marker) {
   const std::string prefix = "." + path.filename().string() + marker;
   std::error_code error;
@@ -59,15 +80,36 @@ void remove_stale(const fs::path& path, const std::string& marker) {
     const std::string rest = name.substr(prefix.size());
     long pid = 0;
     const auto [ptr, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), pid);
-    if (ec != std::errc() || ptr == rest.data()) continue;
-    if (*ptr != '\0' && *ptr != '-') continue;
-    if (process_is_alive(pid)) continue;
+    if (ec != std::errc() || ptr == rest.data() || *ptr != '-') continue;
+    const std::string_view token = std::string_view(ptr + 1, rest.data() + rest.size() - (ptr + 1)).substr(0, kStagingTokenLength);
+    if (!is_token(token) || process_is_alive(pid) || !carries_its_marker(it->path())) continue;
     std::error_code ignored;
     fs::remove_all(it->path(), ignored);
   }
 }
 
 }  // namespace
+
+const std::string& staging_token() {
+  static const std::string token = [] {
+    std::random_device device;
+    char text[kStagingTokenLength + 1];
+    std::snprintf(text, sizeof text, "%08x%08x", device(), device());
+    return std::string(text);
+  }();
+  return token;
+}
+
+fs::path staging_sibling(const fs::path& path, const std::string& kind, const std::string& suffix) {
+  return parent_of(path) /
+         ("." + path.filename().string() + "." + kind + "-" + std::to_string(::getpid()) + "-" + staging_token() + suffix);
+}
+
+void mark_staging_folder(const fs::path& folder) {
+  std::ofstream out(folder / kStagingMarker, std::ios::binary | std::ios::trunc);
+  out << folder.filename().string() << "\n";
+  if (!out) fail(folder, "cannot write in the folder just made");
+}
 
 void remove_stale_staging(const fs::path& path) {
   remove_stale(path, ".tmp-");
@@ -78,8 +120,7 @@ namespace {
 
 std::string temporary_name(const fs::path& path) {
   static std::atomic<unsigned> counter{0};
-  return "." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-         std::to_string(counter++);
+  return staging_sibling(path, "tmp", "-" + std::to_string(counter++)).filename().string();
 }
 
 }  // namespace
@@ -141,13 +182,13 @@ StagedFolder::StagedFolder(const fs::path& path) : path_(path) {
     fail(path_, "exists and is a file, not a folder");
   check_parent(path_);
   remove_stale_staging(path_);
-  staging_ =
-      parent_of(path_) / ("." + path_.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  staging_ = staging_sibling(path_, "tmp");
   registration_ = std::make_unique<StagingRegistration>(staging_);
   fs::remove_all(staging_, error);
   // The user's path is named, not the hidden staging one, which the user never asked for.
   if (!fs::create_directory(staging_, error) || error)
     fail(path_, "cannot create a folder in " + parent_of(path_).string() + " (" + error.message() + ")");
+  mark_staging_folder(staging_);
 }
 
 StagedFolder::~StagedFolder() {
@@ -159,8 +200,10 @@ StagedFolder::~StagedFolder() {
 void StagedFolder::commit() {
   if (committed_) return;
   std::error_code error;
-  const fs::path old =
-      parent_of(path_) / ("." + path_.filename().string() + ".old-" + std::to_string(::getpid()));
+  // The marker goes before the folder becomes the output (a kill in between leaves a staging folder
+  // without one, which later runs then leave alone: never too much is removed).
+  fs::remove(staging_ / kStagingMarker, error);
+  const fs::path old = staging_sibling(path_, "old");
   const StagingRegistration old_registration(old);
   std::unique_lock<std::mutex> lock = staging_commit_lock();
   const bool replacing = fs::exists(fs::symlink_status(path_, error));
@@ -210,7 +253,7 @@ fs::path StagedFiles::stage(const fs::path& path) {
   Entry entry;
   entry.path = path;
   entry.staged = parent_of(path) / (temporary_name(path) + tag + path.extension().string());
-  entry.backup = parent_of(path) / ("." + path.filename().string() + ".old-" + std::to_string(::getpid()) + tag);
+  entry.backup = staging_sibling(path, "old", tag);
   entries_.push_back(entry);
   registrations_.push_back(std::make_unique<StagingRegistration>(entry.staged));
   registrations_.push_back(std::make_unique<StagingRegistration>(entry.backup));

@@ -25,11 +25,28 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 void write_file_atomically_by_name(const std::filesystem::path& path,
                                    const std::function<void(const std::filesystem::path& temporary)>& write);
 
-/// Removes the hidden siblings of `path` (`.NAME.tmp-PID…`, `.NAME.old-PID…`) left by processes that
-/// no longer run (killed, or the machine went down); those of live processes are left alone.
+/// Staging names carry the process's id and a token drawn at random once per process (16 hex
+/// digits), so that no name a user gives a backup (`.pkg.old-2024`, `.roof.obj.old-31337`) is ever
+/// taken for one of tessella's.
+inline constexpr std::size_t kStagingTokenLength = 16;
+const std::string& staging_token();
+
+/// `.NAME.KIND-PID-TOKENSUFFIX` beside `path` (KIND "tmp" or "old").
+std::filesystem::path staging_sibling(const std::filesystem::path& path, const std::string& kind,
+                                      const std::string& suffix = "");
+
+/// The record that proves a staging folder tessella's: a file of this name inside it holding the
+/// folder's own name. It is removed before the folder becomes an output, and manifests skip it.
+inline constexpr const char* kStagingMarker = ".tessella-staging";
+/// Writes the marker into `folder`, a staging folder just made. Throws IoError.
+void mark_staging_folder(const std::filesystem::path& folder);
+
+/// Removes the staging folders beside `path` (`.NAME.tmp-PID-TOKEN…`, `.NAME.old-PID-TOKEN…`) that
+/// processes no longer running left (killed, or the machine went down), and only those its marker
+/// proves tessella's; those of live processes, a user's look-alikes and loose files are left alone.
 void remove_stale_staging(const std::filesystem::path& path);
 
-/// Assembles an output folder under a temporary sibling name (`.NAME.tmp-PID`) and swaps it in on
+/// Assembles an output folder under a marked temporary sibling (`.NAME.tmp-PID-TOKEN`) and swaps it in on
 /// commit(); an existing folder is replaced whole only then, in one atomic exchange (Linux
 /// renameat2 RENAME_EXCHANGE; two renames where the filesystem lacks it), so the path never goes
 /// missing. Destroyed without commit(), it removes
@@ -54,11 +71,11 @@ class StagedFolder {
 };
 
 /// A set of files that appear together or not at all (`tessella fair`'s mesh and error files):
-/// stage(PATH) names a temporary sibling (`.NAME.tmp-PID-set…`, PATH's extension kept, so writers
+/// stage(PATH) names a temporary sibling (`.NAME.tmp-PID-TOKEN-N-set…`, PATH's extension kept, so writers
 /// that go by extension still work) to write to; commit() renames every one over its PATH, and
 /// should a rename fail, puts back the files already replaced. Destroyed without commit(), it
-/// removes what it staged. stage() throws IoError like write_file_atomically; stale staged files of
-/// dead processes are removed.
+/// removes what it staged (a killed process leaves its loose files: no record proves them ours).
+/// stage() throws IoError like write_file_atomically.
 class StagedFiles {
  public:
   StagedFiles() = default;

@@ -197,13 +197,13 @@ void check_extra_entries(std::vector<std::string>& d, const std::filesystem::pat
   d.insert(d.end(), lines.begin(), lines.end());
 }
 
-// A scratch folder in the system's temporary folder (.tessella-audit.tmp-PID-N), removed however
-// the audit ends; those of audits that died by SIGKILL are swept by the next one. N keeps audits
-// that run side by side in one process (Python threads) apart.
+// A scratch folder in the system's temporary folder (.tessella-audit.tmp-PID-TOKEN-N, marked as
+// tessella's), removed however the audit ends; those of audits that died by SIGKILL are swept by
+// the next one. N keeps audits that run side by side in one process (Python threads) apart.
 std::filesystem::path scratch_path() {
   static std::atomic<unsigned> counter{0};
-  return std::filesystem::temp_directory_path() /
-         (".tessella-audit.tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  return staging_sibling(std::filesystem::temp_directory_path() / "tessella-audit", "tmp",
+                         "-" + std::to_string(counter++));
 }
 
 struct ScratchFolder {
@@ -215,6 +215,7 @@ struct ScratchFolder {
     std::filesystem::remove_all(path, error);
     if (!std::filesystem::create_directory(path, error) || error)
       throw IoError(path.string() + ": cannot create the audit's scratch folder (" + error.message() + ")");
+    mark_staging_folder(path);
   }
   ~ScratchFolder() {
     std::error_code ignored;

@@ -73,7 +73,7 @@ FolderManifest make_folder_manifest(const fs::path& folder, FolderKind kind) {
   for (fs::recursive_directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
     if (!it->is_regular_file(error) || it->is_symlink(error)) continue;
     const std::string relative = it->path().lexically_relative(folder).generic_string();
-    if (relative == kManifestFileName) continue;
+    if (relative == kManifestFileName || relative == kStagingMarker) continue;  // the marker leaves at commit
     manifest.files.push_back({relative, file_sha256(it->path().string()), it->file_size(error)});
   }
   if (error) throw IoError(folder.string() + ": cannot list the folder (" + error.message() + ")");

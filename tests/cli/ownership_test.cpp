@@ -82,5 +82,27 @@ TEST(Ownership, fair_replaces_its_own_side_files_but_not_a_user_s_file_of_the_sa
   EXPECT_NE(testing::read_file(dir / "roof-errors.csv"), "my own notes on the roof\n");
 }
 
+// Issue 31: hidden folders and files whose names only look like tessella's staging (no token, no
+// marker) are the user's and survive fabricate, fair and audit, beside the output and in $TMPDIR.
+TEST(Ownership, backups_under_staging_like_names_survive_every_command) {
+  const fs::path dir = testing::fresh_temp_dir("ownership_lookalikes");
+  const fs::path run = small_run(dir), tmp = dir / "tmp";
+  fs::create_directories(dir / ".pkg.old-2024");
+  std::ofstream(dir / ".pkg.old-2024" / "drawings-as-issued.pdf") << "rev A";
+  std::ofstream(dir / ".roof.obj.old-31337") << "v 0 0 0\n";
+  fs::create_directories(tmp / ".tessella-audit.tmp-99999999-3");
+  std::ofstream(tmp / ".tessella-audit.tmp-99999999-3" / "notes.txt") << "mine";
+  ASSERT_EQ(run_tessella("example wavy -o " + quoted(dir / "wavy.obj")).exit_code, 0);
+  EXPECT_EQ(run_tessella("fabricate " + quoted(run) + " -o " + quoted(dir / "pkg")).exit_code, 0);
+  EXPECT_EQ(run_tessella("fair " + quoted(dir / "wavy.obj") + " --iterations 1 -o " + quoted(dir / "roof.obj")).exit_code, 0);
+  const testing::CommandResult audit =
+      testing::run_command("TMPDIR=" + quoted(tmp) + " '" + (testing::build_dir() / "tessella").string() + "' audit " +
+                           quoted(dir / "pkg"));
+  EXPECT_EQ(audit.exit_code, 0) << audit.out << audit.err;
+  EXPECT_EQ(testing::read_file(dir / ".pkg.old-2024" / "drawings-as-issued.pdf"), "rev A");
+  EXPECT_EQ(testing::read_file(dir / ".roof.obj.old-31337"), "v 0 0 0\n");
+  EXPECT_EQ(testing::read_file(tmp / ".tessella-audit.tmp-99999999-3" / "notes.txt"), "mine");
+}
+
 }  // namespace
 }  // namespace tessella

@@ -25,6 +25,7 @@
 #include "package/run_folder.h"
 #include "tests/support/fab_shapes.h"
 #include "tests/support/folder_listing.h"
+#include "tests/support/robust_files.h"
 #include "tests/support/paths.h"
 
 extern char** environ;
@@ -421,12 +422,12 @@ TEST(SignalCleanup, sigterm_and_sigint_remove_the_staging_folders_and_keep_the_p
     for (const std::string stage : {"-run", ""}) {
       SCOPED_TRACE(std::string(signal_number == SIGTERM ? "SIGTERM" : "SIGINT") + " at .pkg.tmp-PID" + stage);
       const pid_t pid = testing::spawn_tessella(run, dir);
-      const fs::path staging = dir / (".pkg.tmp-" + std::to_string(pid) + stage);
+
       const auto start = std::chrono::steady_clock::now();
       bool seen = false;
       int status = 0;
       while (std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
-        if (fs::exists(staging)) {
+        if (testing::robust::has_staging_entry(dir, "pkg", pid, stage)) {
           seen = true;
           break;
         }

@@ -81,8 +81,7 @@ TEST(SafeWrites, a_package_killed_mid_write_leaves_the_previous_one_intact_and_t
   ASSERT_EQ(testing::run_tessella("cluster '" + input.string() + "' --types 8 --quiet -o '" + run.string() + "'")
                 .exit_code,
             0);
-  const std::string staging = "." + pkg.filename().string() + ".tmp-";
-  const auto package_staging = [&](pid_t pid) { return fs::exists(dir / (staging + std::to_string(pid))); };
+  const auto package_staging = [&](pid_t pid) { return has_staging_entry(dir, pkg.filename().string(), pid); };
 
   // The first package, timed from the moment its staging folder appears.
   const std::vector<std::string> fabricate = {"fabricate", run.string(), "--quiet", "-o", pkg.string()};
@@ -127,9 +126,12 @@ TEST(SafeWrites, a_package_killed_mid_write_leaves_the_previous_one_intact_and_t
   const std::vector<std::string> whole_run = {"run",   input.string(), "--mode", "fixed", "--types", "8",
                                               "--max-iterations", "2",  "--tolerance", "5%", "--quiet",
                                               "-o",    pkg.string()};
+  // The run folder staged inside run's scratch folder (.pkg.tmp-PID-TOKEN-run/.run.tmp-PID-TOKEN).
   const auto run_folder_staging = [&](pid_t pid) {
-    const std::string id = std::to_string(pid);
-    return fs::exists(dir / (staging + id + "-run") / (".run.tmp-" + id));
+    std::error_code error;
+    for (fs::directory_iterator it(dir, error), end; !error && it != end; it.increment(error))
+      if (fs::is_directory(it->path()) && has_staging_entry(it->path(), "run", pid)) return true;
+    return false;
   };
   const Watched during_rationalize = run_and_kill(whole_run, run_folder_staging, std::chrono::milliseconds(0));
   EXPECT_TRUE(during_rationalize.killed);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -42,13 +43,15 @@ TEST(AtomicOutput, existing_file_is_untouched_when_the_writer_throws_midway) {
 TEST(AtomicOutput, complete_write_replaces_the_file_and_leaves_no_temporary) {
   const auto dir = fresh_temp_dir("AtomicOutput.replaces");
   write_bytes(dir / "out.txt", "old\n");
-  write_bytes(dir / (std::string(".out.txt.tmp-") + kDeadPid + "-3"), "stale");
+  // A loose file under a staging-like name proves nothing: it may be a user's, and is kept.
+  const std::string loose = std::string(".out.txt.tmp-") + kDeadPid + "-3";
+  write_bytes(dir / loose, "stale");
   write_file_atomically(dir / "out.txt", std::string("new\n"));
   EXPECT_EQ(read_bytes(dir / "out.txt"), "new\n");
   write_file_atomically(
       dir / "bin.dat", [](std::ostream& out) { out.write("\0\r\n", 3); }, true);
   EXPECT_EQ(read_bytes(dir / "bin.dat"), std::string("\0\r\n", 3));
-  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"bin.dat", "out.txt"}));
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{loose, "bin.dat", "out.txt"}));
 }
 
 TEST(AtomicOutput, missing_folder_and_folder_targets_are_io_errors) {
@@ -94,23 +97,46 @@ TEST(StagedFolder, without_commit_removes_what_it_staged_and_keeps_the_old_folde
   EXPECT_EQ(names_in(dir / "pkg"), std::vector<std::string>{"old.txt"});
 }
 
-TEST(StagedFolder, creates_a_new_folder_and_removes_stale_staging_of_dead_processes) {
+// Issue 31: only a staging folder tessella's records prove its own is removed: its name carries a
+// dead process's id and a token, and it holds the marker naming it. A user's backups under
+// look-alike names, a marker-less folder and a live process's folder are left alone.
+TEST(StagedFolder, creates_a_new_folder_and_removes_only_the_proven_staging_of_dead_processes) {
   const auto dir = fresh_temp_dir("StagedFolder.stale");
-  const std::string live_tmp = ".run.tmp-1";  // pid 1 (init) is alive: left alone
-  fs::create_directory(dir / (std::string(".run.tmp-") + kDeadPid));
-  write_bytes(dir / (std::string(".run.tmp-") + kDeadPid) / "x", "x");
-  fs::create_directory(dir / (std::string(".run.old-") + kDeadPid));
-  fs::create_directory(dir / live_tmp);
-  fs::create_directory(dir / (std::string(".other.tmp-") + kDeadPid));  // another target's
+  const std::string token = "0123456789abcdef";
+  const auto made = [&](const std::string& name, bool marked) {
+    fs::create_directory(dir / name);
+    write_bytes(dir / name / "x", "x");
+    if (marked) write_bytes(dir / name / kStagingMarker, name + "\n");
+  };
+  made(std::string(".run.tmp-") + kDeadPid + "-" + token, true);          // removed
+  made(std::string(".run.old-") + kDeadPid + "-" + token + "-set0", true);  // removed
+  const std::vector<std::string> kept = {
+      std::string(".other.tmp-") + kDeadPid + "-" + token,   // another target's
+      std::string(".run.old-") + kDeadPid + "-" + token + "x",  // the marker names another folder
+      ".run.old-2024",                                        // a user's backup: no token
+      std::string(".run.old-31337"),
+      ".run.tmp-1-" + token,                                  // pid 1 (init) is alive
+      std::string(".run.tmp-") + kDeadPid + "-fedcba9876543210",  // no marker
+  };
+  made(kept[0], true);
+  made(kept[1], false);
+  write_bytes(dir / kept[1] / kStagingMarker, std::string(".run.old-") + kDeadPid + "-" + token + "\n");
+  made(kept[2], true);
+  made(kept[3], false);
+  made(kept[4], true);
+  made(kept[5], false);
   {
     StagedFolder staged(dir / "run");
-    EXPECT_EQ(staged.staging().filename(), ".run.tmp-" + std::to_string(::getpid()));
+    EXPECT_EQ(staged.staging().filename(), ".run.tmp-" + std::to_string(::getpid()) + "-" + staging_token());
+    EXPECT_EQ(read_bytes(staged.staging() / kStagingMarker), staged.staging().filename().string() + "\n");
     write_file_atomically(staged.staging() / "surface.obj", std::string("v 0 0 0\n"));
     staged.commit();
   }
-  EXPECT_EQ(names_in(dir),
-            (std::vector<std::string>{std::string(".other.tmp-") + kDeadPid, live_tmp, "run"}));
-  EXPECT_EQ(names_in(dir / "run"), std::vector<std::string>{"surface.obj"});
+  std::vector<std::string> expected = kept;
+  expected.push_back("run");
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(names_in(dir), expected);
+  EXPECT_EQ(names_in(dir / "run"), std::vector<std::string>{"surface.obj"});  // the marker left at commit
 }
 
 TEST(StagedFolder, refuses_a_file_in_the_way_and_a_missing_parent) {

@@ -332,4 +332,18 @@ std::vector<std::string> leftover_temporaries(const fs::path& folder) {
   return found;
 }
 
+bool has_staging_entry(const fs::path& dir, const std::string& name, long pid, const std::string& suffix) {
+  const std::string prefix = "." + name + ".tmp-" + std::to_string(pid) + "-";
+  std::error_code error;
+  for (fs::directory_iterator it(dir, error), end; !error && it != end; it.increment(error)) {
+    const std::string entry = it->path().filename().string();
+    if (entry.size() != prefix.size() + 16 + suffix.size() || entry.rfind(prefix, 0) != 0 ||
+        entry.compare(entry.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    const std::string token = entry.substr(prefix.size(), 16);
+    if (token.find_first_not_of("0123456789abcdef") == std::string::npos) return true;
+  }
+  return false;
+}
+
 }  // namespace tessella::testing::robust

@@ -85,4 +85,9 @@ std::string snapshot_difference(const FolderSnapshot& before, const FolderSnapsh
 /// an interrupted writer: `.NAME.tmp-*`, `.NAME.old-*`, `.NAME.run-*` and `*.tmp`.
 std::vector<std::string> leftover_temporaries(const std::filesystem::path& folder);
 
+/// Whether `dir` holds the staging entry `.NAME.tmp-PID-TOKENSUFFIX` of process `pid` (TOKEN: the
+/// 16 hex digits of io/atomic_output's staging_token, which only that process knows).
+bool has_staging_entry(const std::filesystem::path& dir, const std::string& name, long pid,
+                       const std::string& suffix = "");
+
 }  // namespace tessella::testing::robust
