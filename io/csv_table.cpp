@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -54,22 +55,22 @@ int CsvTable::column(const std::string& name) const {
   return index;
 }
 
+// Numbers are read as strictly as tessella writes them: decimal, no sign but '-', no space, no
+// hex float — what strtod would also take (" 0x1.8p1") could hide an edit from the audit.
 double CsvTable::real(size_t row, int col) const {
   const std::string& field = rows[row][col];
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(field.c_str(), &end);
-  if (field.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (field.empty() || error != std::errc() || end != field.data() + field.size() || !std::isfinite(value))
     fail_at(row, "column " + header[col] + " is not a finite number (" + shown(field) + ")");
   return value;
 }
 
 long CsvTable::integer(size_t row, int col) const {
   const std::string& field = rows[row][col];
-  char* end = nullptr;
-  errno = 0;
-  const long value = std::strtol(field.c_str(), &end, 10);
-  if (field.empty() || *end != '\0' || errno == ERANGE)
+  long value = 0;
+  const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (field.empty() || error != std::errc() || end != field.data() + field.size())
     fail_at(row, "column " + header[col] + " is not an integer (" + shown(field) + ")");
   return value;
 }

@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "io/atomic_output.h"
+#include "package/internal/strict_json.h"
 
 namespace tessella {
 namespace {
@@ -130,8 +131,8 @@ FabricationRecord read_fabrication_record(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(r.path + ": cannot open for reading");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const Json json = Json::parse(bytes, nullptr, false);
-  if (json.is_discarded() || !json.is_object()) throw InvalidInput(r.path + ": not a JSON object");
+  const Json json = internal::parse_json_strictly(bytes, r.path);
+  if (!json.is_object()) throw InvalidInput(r.path + ": not a JSON object");
   if (r.integer(json, "format_version") != 1) throw InvalidInput(r.path + ": format_version is not 1");
   FabricationRecord record;
   const Json& b = r.at(json, "build");

@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "io/atomic_output.h"
+#include "package/internal/strict_json.h"
 #include "io/file_sha256.h"
 
 namespace tessella {
@@ -45,9 +46,7 @@ Json read_json_file(const fs::path& path) {
   if (!in) throw IoError(path.string() + ": cannot open for reading");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw IoError(path.string() + ": read error");
-  Json json = Json::parse(bytes, nullptr, false);
-  if (json.is_discarded()) throw InvalidInput(path.string() + ": not valid JSON, so not a tessella manifest");
-  return json;
+  return internal::parse_json_strictly(bytes, path.string());
 }
 
 ManifestEntry read_entry(const fs::path& path, const Json& item) {

@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "io/csv_table.h"
 #include "io/mesh_file_text.h"
+#include "package/internal/strict_json.h"
 
 namespace tessella::internal {
 
@@ -22,19 +23,14 @@ struct JsonReader {
 
   [[noreturn]] void fail(const std::string& problem) const { throw InvalidInput(path + ": " + problem); }
   /// The file at `path`, parsed: IoError when it cannot be read, InvalidInput when it is not UTF-8
-  /// text or not JSON (the parser's message cut to one line).
+  /// text, not JSON (the parser's message cut to one line) or repeats a key (parse_json_strictly).
   Json parse_file() const {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw IoError(path + ": cannot open for reading");
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (in.bad()) throw IoError(path + ": read error");
     check_utf8_text(path, bytes);
-    try {
-      return Json::parse(bytes);
-    } catch (const Json::exception& error) {
-      // nlohmann quotes the token it stopped at, which may be a million digits long.
-      fail("not valid JSON: " + one_line_excerpt(error.what()));
-    }
+    return parse_json_strictly(bytes, path);
   }
   const Json& at(const Json& object, const std::string& key, const std::string& where) const {
     if (!object.is_object() || !object.contains(key)) fail("missing '" + where + key + "'");

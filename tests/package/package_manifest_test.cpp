@@ -56,6 +56,18 @@ TEST(PackageManifest, a_manifest_listing_a_path_outside_the_folder_or_a_bad_chec
   }
   write_text(dir / kManifestFileName, "not json");
   EXPECT_THROW(read_folder_manifest(dir), InvalidInput);
+  // Issue 31: a key given twice is refused, not read as its last value.
+  const std::string twice = R"({"path": "a", "path": "b", "sha256": ")" + sha + R"(", "bytes": 1})";
+  write_text(dir / kManifestFileName, head + twice + "]}");
+  try {
+    read_folder_manifest(dir);
+    ADD_FAILURE() << "a repeated key was read";
+  } catch (const InvalidInput& error) {
+    EXPECT_NE(std::string(error.what()).find("the key 'path' appears twice in one object"), std::string::npos)
+        << error.what();
+  }
+  write_text(dir / kManifestFileName, head + R"({"path": "a", "sha256": ")" + sha + R"(", "bytes": 1}], "kind": "run"})");
+  EXPECT_THROW(read_folder_manifest(dir), InvalidInput);  // "kind" twice at the top
 }
 
 TEST(OwnedOutputFolder, carries_the_user_s_entries_over_and_refuses_one_in_the_way) {
