@@ -14,6 +14,7 @@
 #include "core/topology.h"
 #include "fabricate/audit_joints.h"
 #include "io/atomic_output.h"
+#include "package/audit_run_record.h"
 #include "package/compare_folder_files.h"
 #include "package/fabrication_record.h"
 #include "package/make_package.h"
@@ -250,6 +251,7 @@ PackageAudit audit_package(const AuditPackageOptions& options) {
   for (std::string& line : compare_folder_files(dir, scratch.path, files)) result.differences.push_back(std::move(line));
   check_manifest(result.differences, dir, rebuilt);
   check_extra_entries(result.differences, dir, files);
+  for (std::string& line : check_run_record(made.package)) result.differences.push_back(std::move(line));
 
   const Package& package = made.package;
   if (!explicit_tolerance) {

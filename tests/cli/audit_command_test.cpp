@@ -8,8 +8,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "io/file_sha256.h"
 #include "package/run_folder.h"
 #include "tests/support/export_shapes.h"
+#include "tests/support/consistent_run.h"
 #include "tests/support/fab_shapes.h"
 #include "tests/support/paths.h"
 
@@ -32,6 +34,7 @@ void write_hand_built_run(const fs::path& dir, const Panelization& panelization,
   run.info.surface_dev_mean = 0.0002;
   run.info.layout = layout;
   fs::create_directories(dir / "run");
+  testing::record_joint_figures(run);
   write_run_folder((dir / "run").string(), run, panel_table(run.panelization));
 }
 
@@ -233,6 +236,42 @@ TEST(AuditCommand, the_text_audit_lists_every_differing_file) {
   for (const char* file : {"nodes.csv", "members.csv", "joints.csv", "audit.json", "cutting/plan.csv", "report.html",
                            "assembly.glb"})
     EXPECT_NE(result.out.find(std::string("\n    ") + file), std::string::npos) << file << "\n" << result.out;
+}
+
+// Issue 31: the run record's figures that the package determines are recomputed and compared, so
+// an edit of any of them (the manifest fixed to match) fails the audit naming rationalization.json.
+TEST(AuditCommand, an_edited_run_record_figure_fails_the_audit_even_with_the_manifest_fixed) {
+  const fs::path dir = testing::fresh_temp_dir("audit_run_record");
+  const fs::path pkg = dir / "pkg";
+  ASSERT_EQ(run_tessella("run --example hypar --quiet -o " + testing::quoted(pkg)).exit_code, 0);
+  ASSERT_EQ(run_tessella("audit " + testing::quoted(pkg)).exit_code, 0);
+  const nlohmann::ordered_json stored = nlohmann::ordered_json::parse(testing::read_file(pkg / "rationalization.json"));
+  const nlohmann::ordered_json manifest = nlohmann::ordered_json::parse(testing::read_file(pkg / "tessella-manifest.json"));
+  const std::vector<std::pair<nlohmann::json::json_pointer, nlohmann::ordered_json>> edits = {
+      {nlohmann::json::json_pointer("/status/max_joint_dev"), stored["status"]["max_joint_dev"].get<double>() * 0.9},
+      {nlohmann::json::json_pointer("/status/met_joint_tolerance"), false},
+      {nlohmann::json::json_pointer("/status/iterations"), stored["status"]["iterations"].get<int>() + 1},
+      {nlohmann::json::json_pointer("/status/max_types"), stored["status"]["max_types"].get<int>() + 1},
+      {nlohmann::json::json_pointer("/options/tolerance"), "5mm"},
+      {nlohmann::json::json_pointer("/options/surface_tolerance"), "100mm"},
+      {nlohmann::json::json_pointer("/surface_dev/boundary_max"), 0.0},
+  };
+  for (const auto& [pointer, value] : edits) {
+    nlohmann::ordered_json edited = stored;
+    edited[pointer] = value;
+    const std::string bytes = edited.dump(1) + "\n";
+    std::ofstream(pkg / "rationalization.json", std::ios::binary) << bytes;
+    nlohmann::ordered_json fixed = manifest;
+    for (auto& entry : fixed["files"])
+      if (entry["path"] == "rationalization.json") {
+        entry["sha256"] = file_sha256((pkg / "rationalization.json").string());
+        entry["bytes"] = bytes.size();
+      }
+    std::ofstream(pkg / "tessella-manifest.json", std::ios::binary) << fixed.dump(1) << "\n";
+    const testing::CommandResult r = run_tessella("audit " + testing::quoted(pkg));
+    EXPECT_EQ(r.exit_code, 1) << pointer.to_string() << "\n" << r.out << r.err;
+    EXPECT_NE(r.out.find("rationalization.json"), std::string::npos) << pointer.to_string() << "\n" << r.out;
+  }
 }
 
 }  // namespace

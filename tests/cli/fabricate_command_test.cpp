@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "package/run_folder.h"
+#include "tests/support/consistent_run.h"
 #include "tests/support/fab_shapes.h"
 #include "tests/support/paths.h"
 
@@ -30,6 +31,7 @@ fs::path write_grid_run(const fs::path& dir, double jiggle_m, const std::string&
   run.info.tolerance = parse_tolerance(tolerance, LengthUnit::m);
   run.info.options_json = R"({"tolerance":")" + tolerance + R"("})";
   fs::create_directories(dir);
+  testing::record_joint_figures(run);
   write_run_folder(dir.string(), run, panel_table(run.panelization));
   return dir;
 }

@@ -23,6 +23,7 @@
 
 #include "package/package_manifest.h"
 #include "package/run_folder.h"
+#include "tests/support/consistent_run.h"
 #include "tests/support/fab_shapes.h"
 #include "tests/support/folder_listing.h"
 #include "tests/support/robust_files.h"
@@ -50,6 +51,7 @@ fs::path hand_built_run(const fs::path& dir) {
   run.info.input_sha256 = std::string(64, '1');
   run.info.tolerance = {.value = 0.003, .is_relative = false};
   fs::create_directories(dir / "run");
+  testing::record_joint_figures(run);
   write_run_folder((dir / "run").string(), run, panel_table(run.panelization));
   return dir / "run";
 }
