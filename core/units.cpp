@@ -34,6 +34,22 @@ NumberAndSuffix split_number(const std::string& text, const std::string& what) {
                      (allow_percent ? ", or a share of the bounding-box diagonal such as 0.05%" : " or " + text + "in"));
 }
 
+// The unit after a number, named with the option or field it was given for ("--joint '3MM':
+// unknown length unit 'MM' …"), so that a message never leaves the user guessing which one.
+LengthUnit unit_of(const std::string& what, const std::string& text, const std::string& suffix) {
+  try {
+    return parse_length_unit(suffix);
+  } catch (const InvalidInput& error) {
+    throw InvalidInput(what + " '" + text + "': " + error.what() + ", e.g. 3mm");
+  }
+}
+
+// A length past what a double holds in millimetres (1e308 m) is no length.
+double finite_or_refused(double value, const std::string& what, const std::string& text) {
+  if (!std::isfinite(value)) throw InvalidInput(what + " '" + text + "' is too large to be a length");
+  return value;
+}
+
 }  // namespace
 
 double metres_per_unit(LengthUnit unit) {
@@ -72,8 +88,8 @@ Tolerance parse_tolerance(const std::string& text, LengthUnit model_unit, const 
   if (!(number > 0)) throw InvalidInput(name + " '" + text + "' must be positive");
   if (suffix == "%") return {number / 100.0, true};
   if (suffix.empty()) throw_needs_unit(name, text, true);
-  const LengthUnit unit = parse_length_unit(suffix);
-  return {number * metres_per_unit(unit) / metres_per_unit(model_unit), false};
+  const LengthUnit unit = unit_of(name, text, suffix);
+  return {finite_or_refused(number * metres_per_unit(unit) / metres_per_unit(model_unit), name, text), false};
 }
 
 double parse_length_mm(const std::string& text, const std::string& name) {
@@ -83,7 +99,7 @@ double parse_length_mm(const std::string& text, const std::string& name) {
     if (number == 0) return 0.0;  // zero is zero in every unit
     throw_needs_unit(name, text, false);
   }
-  return number * metres_per_unit(parse_length_unit(suffix)) * 1000.0;
+  return finite_or_refused(number * metres_per_unit(unit_of(name, text, suffix)) * 1000.0, name, text);
 }
 
 double parse_length_option(const std::string& flag, const std::string& text, bool allow_zero) {

@@ -37,5 +37,27 @@ TEST(Units, refuses_text_that_is_no_tolerance) {
   EXPECT_THROW(parse_tolerance("abc", LengthUnit::m), InvalidInput);
 }
 
+// Issue 31: every message names the option and the form it accepts; a length too large for a
+// double in millimetres is refused, never carried on as inf.
+TEST(Units, messages_name_the_option_and_the_accepted_form) {
+  const auto message = [](auto&& parse) {
+    try {
+      parse();
+    } catch (const InvalidInput& error) {
+      return std::string(error.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(message([] { parse_length_option("--joint", "3MM", false); }),
+            "--joint '3MM': unknown length unit 'MM' (expected m, mm, cm, in or ft), e.g. 3mm");
+  EXPECT_EQ(message([] { parse_tolerance_option("--tolerance", "3mm3", LengthUnit::m); }),
+            "--tolerance '3mm3': unknown length unit 'mm3' (expected m, mm, cm, in or ft), e.g. 3mm");
+  EXPECT_EQ(message([] { parse_length_option("--kerf", "1e308m", false); }),
+            "--kerf '1e308m' is too large to be a length");
+  EXPECT_EQ(message([] { parse_tolerance_option("--tolerance", "1e308m", LengthUnit::mm); }),
+            "--tolerance '1e308m' is too large to be a length");
+  EXPECT_EQ(message([] { parse_length_option("--joint", "nan", false); }), "--joint 'nan' is not a number with a unit");
+}
+
 }  // namespace
 }  // namespace tessella
