@@ -245,9 +245,12 @@ class PlyScanner {
         property.count_type = Scalar::uint16;
       else if (count_type == "int")
         property.count_type = Scalar::int32;
+      else if (count_type == "ushort")  // the same two bytes as uint16, under a name OpenMesh does not read
+        fail(line, "list count type 'ushort' is not read by OpenMesh; it is uint16 under another name: change "
+                   "'list ushort' to 'list uint16' in the header (the data stay as they are)");
       else
         fail(line, "list count type " + shown(count_type) +
-                       " is not supported by OpenMesh (use uchar, uint8, uint16 or int)");
+                       " is not read by OpenMesh (it reads uchar, uint8, uint16 or int)");
       if (!scalar_from_name(value_type, property.value_type))
         fail(line, "unknown PLY type " + shown(value_type));
       property.is_list = true;

@@ -234,6 +234,9 @@ std::vector<BadInput> bad_inputs() {
        bytes("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n")},
       {"bad_format.ply", E::invalid_input, "unknown PLY format",
        bytes(replaced(kAsciiPly, "ascii", "xml"))},
+      // OpenMesh reads uint16 list counts but not their other name; the message gives the rename.
+      {"ushort_list_count.ply", E::invalid_input, "change 'list ushort' to 'list uint16' in the header",
+       bytes(replaced(kAsciiPly, "list uchar", "list ushort"))},
       {"more_faces_declared.ply", E::invalid_input, "ends in face 1 of 2",
        bytes(replaced(kAsciiPly, "element face 1", "element face 2"))},
       {"fewer_faces_declared.ply", E::invalid_input, "more data than the header declares",
