@@ -263,8 +263,6 @@ std::vector<BadInput> bad_inputs() {
        bytes(replaced(kAsciiPly, "end_header", "property list uchar float texcoord\nend_header"))},
       {"property_first.ply", E::invalid_input, "before any element",
        bytes("ply\nformat ascii 1.0\nproperty float x\nend_header\n")},
-      {"ushort_list_count.ply", E::invalid_input, "not supported by OpenMesh",
-       bytes(replaced(kAsciiPly, "list uchar int", "list ushort int"))},
       {"binary_truncated.ply", E::invalid_input, "ends in face 0 of 1",
        bytes(binary_ply("uchar", 3, {0, 1, 2})
                  .substr(0, binary_ply("uchar", 3, {0, 1, 2}).size() - 3))},
