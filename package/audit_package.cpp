@@ -231,7 +231,9 @@ PackageAudit audit_package(const AuditPackageOptions& options) {
   const std::filesystem::path dir(options.package_folder);
   std::error_code error;
   if (!std::filesystem::exists(dir / kFabricationRecordName, error)) return audit_pre_record_package(options);
-  const RunFolder run = read_run_folder(options.package_folder);
+  // types.csv's counts are derived: the rebuild writes them from the panels, so a tampered count
+  // is a difference from it (exit 1), not an unreadable package.
+  const RunFolder run = read_run_folder(options.package_folder, {.declared_counts = false});
   const FabricationRecord record = read_fabrication_record(dir / kFabricationRecordName);
   // A bad --tolerance is refused before the seconds the rebuild takes.
   const std::optional<Tolerance> explicit_tolerance =

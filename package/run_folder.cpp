@@ -335,7 +335,7 @@ void write_run_folder(const std::string& folder, const RunFolder& run, const Pan
     write_surface_dev_csv(dir / "surface_dev.csv", run.info.vertex_surface_dev, run.info.units);
 }
 
-RunFolder read_run_folder(const std::string& folder) {
+RunFolder read_run_folder(const std::string& folder, const RunFolderChecks& checks) {
   const fs::path dir(folder);
   if (!fs::exists(dir)) throw InvalidInput(folder + ": run folder does not exist");
   if (!fs::is_directory(dir)) throw InvalidInput(folder + ": not a folder (expected a run folder)");
@@ -349,7 +349,7 @@ RunFolder read_run_folder(const std::string& folder) {
   const ReadTypes types = read_types_csv(dir / "types.csv");
   p.types = types.shapes;
   read_panels_csv(dir / "panels.csv", types, p);
-  check_declared_counts(types, p);
+  if (checks.declared_counts) check_declared_counts(types, p);
   const std::string json_path = (dir / "rationalization.json").string();
   ReadRationalization read = read_rationalization_json(json_path);
   check_record_matches(json_path, read, types, p.surface.F.rows());

@@ -274,5 +274,18 @@ TEST(AuditCommand, an_edited_run_record_figure_fails_the_audit_even_with_the_man
   }
 }
 
+// Issue 31: a count in types.csv is derived from panels.csv; a tampered one is a difference of
+// the audit (exit 1, naming the file), not an unreadable package (exit 2).
+TEST(AuditCommand, a_tampered_type_count_is_a_difference_not_a_bad_input) {
+  const fs::path pkg = fabricated_package(testing::fresh_temp_dir("audit_type_count"), 0.0002);
+  std::string types = testing::read_file(pkg / "types.csv");
+  const size_t row = types.find('\n') + 1, count = types.find(',', row) + 1;
+  types.insert(count, "1");  // 18 panels become 118
+  std::ofstream(pkg / "types.csv", std::ios::binary) << types;
+  const testing::CommandResult r = run_tessella("audit " + testing::quoted(pkg));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.out.find("types.csv line 2"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace tessella
