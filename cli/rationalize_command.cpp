@@ -107,13 +107,18 @@ std::function<void(const IterationStats&)> progress_lines(const CommonOptions& c
   };
 }
 
+void check_rationalize_command_options(const RationalizeCommandOptions& o) {
+  const LengthUnit units = parse_length_unit(o.common.units);
+  parse_tolerance_option("--tolerance", o.tolerance, units);
+  parse_surface_tolerances(o.surface_tolerance, units);
+  check_rationalize_settings(o);
+}
+
 RationalizeResult run_rationalize(const RationalizeCommandOptions& o) {
   check_output_folder(o.output, o.common.force);
   check_output_keeps_input(o.output, o.input);
   // The options are checked before the input is read (a bad --tolerance costs no loading).
-  const LengthUnit units = parse_length_unit(o.common.units);
-  parse_tolerance_option("--tolerance", o.tolerance, units);
-  parse_surface_tolerances(o.surface_tolerance, units);
+  check_rationalize_command_options(o);
   ThreadLimit threads(o.common.threads);
   LoadedInput input = load_input(o.input, o.common);
   if (o.check_input) o.check_input(input);

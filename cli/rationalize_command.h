@@ -21,6 +21,10 @@ struct RationalizeCommandOptions : RationalizeSettings {
   CommonOptions common;
 };
 
+/// The options checked as run_rationalize checks them before it reads the input (units, ε, the
+/// surface tolerances, every range): `tessella run` calls it before it writes anything.
+void check_rationalize_command_options(const RationalizeCommandOptions& o);
+
 /// Checks the options, reads and validates the input, rationalizes and writes the run folder
 /// (staged, swapped in whole). Returns the result; met_tolerance false means exit code 1.
 /// Throws InvalidInput/IoError before anything is written.

@@ -95,6 +95,7 @@ void run_whole_job(const RunOptions& o) {
   FabricateOptions f = o.fabricate;
   f.force = r.common.force;  // --force is one of run's common options; it applies to the package
   check_fabricate_options(f);  // before the rationalization, which may take long
+  check_rationalize_command_options(r);  // and before the example is written
   if (!r.input.empty()) check_output_keeps_input(f.output, r.input);
   // Seams are cracks when they are narrower than a few joints; faces must fit the sheet.
   r.common.seam_gap_mm = 3.0 * parse_length_option("--joint", f.joint, true);
