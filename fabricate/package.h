@@ -116,6 +116,13 @@ struct AuditSummary {
   std::vector<JointRef> worst;  ///< up to 20, worst first
 };
 
+/// One issue of the drawings, as the project file lists it (`revisions`).
+struct Revision {
+  std::string revision;     ///< "A"
+  std::string date;         ///< ISO 8601 "YYYY-MM-DD"
+  std::string description;  ///< "For tender", "Joint width 12 mm" …
+};
+
 /// Facts about the job that every export states.
 struct JobInfo {
   std::string input_path;
@@ -128,6 +135,8 @@ struct JobInfo {
   std::string revision = "A";
   std::string issue_date;             ///< ISO 8601 "YYYY-MM-DD"; the CLI resolves it deterministically
   std::string drawn_by, checked_by;
+  std::string status = "PRELIMINARY";  ///< issue status of the drawings ("FOR CONSTRUCTION")
+  std::vector<Revision> revisions;     ///< the revision history, oldest first; empty: this issue only
   std::string glass_makeup;           ///< e.g. "10 mm monolithic toughened, uncoated"; empty: from the thickness
   bool allow_mirror = true;           ///< the run let panels be turned over (no `--no-mirror`)
   LengthUnit units = LengthUnit::m;

@@ -32,9 +32,17 @@ std::string drawing_number(const JobInfo& job, int index, int count) {
 
 std::string scale_text(int scale) { return "1:" + std::to_string(scale); }
 
-std::vector<SetSheet> sheet_list(const Package& package, const CuttingPlan& plan, const KeyPlan& key) {
+std::string type_range(const Package& package, const std::vector<int>& types) {
+  const std::string& first = package.types[types.front()].id;
+  if (types.size() == 1) return "Panel type " + first + ": shop drawing";
+  return "Panel types " + first + " to " + package.types[types.back()].id + ": shop drawings";
+}
+
+// Every sheet but the register's continuation sheets, in set order, numbers not yet given.
+std::vector<SetSheet> drawing_sheets(const Package& package, const CuttingPlan& plan, const KeyPlan& key,
+                                     const internal::TypeGrid& grid) {
   std::vector<SetSheet> sheets;
-  sheets.push_back({SetSheet::Kind::cover, 0, 0, "", "Cover sheet and drawing list", "NTS"});
+  sheets.push_back({SetSheet::Kind::cover, 0, 0, "", "Cover sheet and drawing register", "NTS"});
   for (size_t v = 0; v < key.views.size(); ++v) {
     const KeyPlanView& view = key.views[v];
     const std::string name = key_view_name(view.view);
@@ -53,18 +61,36 @@ std::vector<SetSheet> sheet_list(const Package& package, const CuttingPlan& plan
       sheets.push_back({SetSheet::Kind::key_tile, static_cast<int>(s), 0, "", title, scale_text(view.scale)});
     }
   }
-  for (size_t t = 0; t < package.types.size(); ++t)
-    sheets.push_back({SetSheet::Kind::type, static_cast<int>(t), 0, "",
-                      "Panel type " + package.types[t].id + ": shop drawing", ""});
+  for (size_t g = 0; g < grid.sheets.size(); ++g)
+    sheets.push_back({SetSheet::Kind::types, static_cast<int>(g), 0, "", type_range(package, grid.sheets[g]),
+                      grid.scales[g] > 0 ? scale_text(grid.scales[g]) : ""});
   for (size_t t = 0; t < plan.types.size(); ++t)
     for (size_t s = 0; s < plan.types[t].sheets.size(); ++s)
       sheets.push_back({SetSheet::Kind::cutting, static_cast<int>(t), static_cast<int>(s), "",
                         "Cutting plan " + plan.types[t].type_id + ", stock sheet " +
                             std::to_string(s + 1) + " of " + std::to_string(plan.types[t].sheets.size()),
                         ""});
-  const int count = static_cast<int>(sheets.size());
-  for (int i = 0; i < count; ++i) sheets[i].number = drawing_number(package.job, i + 1, count);
   return sheets;
+}
+
+// The register sheets the register needs after the cover: as many as its rows take, counting
+// their own rows (each sheet is a row of the drawing list).
+void add_register_sheets(SetContext& set) {
+  const internal::RegisterGeometry geometry = internal::register_geometry(set);
+  for (int continued = 0;; ++continued) {
+    set.register_pages = internal::register_pages(set, geometry);
+    if (static_cast<int>(set.register_pages.size()) - 1 <= continued) break;
+    const int page = continued + 1;
+    set.sheets.insert(set.sheets.begin() + page,
+                      {SetSheet::Kind::register_continued, page, 0, "",
+                       "Drawing register, continued (" + std::to_string(page + 1) + ")", "NTS"});
+  }
+  const int count = static_cast<int>(set.sheets.size());
+  for (int i = 0; i < count; ++i) set.sheets[i].number = drawing_number(set.package.job, i + 1, count);
+  set.sheet_of_type.assign(set.package.types.size(), 0);
+  for (int i = 0; i < count; ++i)
+    if (set.sheets[i].kind == SetSheet::Kind::types)
+      for (const int t : set.type_grid.sheets[set.sheets[i].a]) set.sheet_of_type[t] = i;
 }
 
 cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
@@ -85,7 +111,10 @@ void draw_page(Canvas& canvas, const SetContext& set, int i) {
     case SetSheet::Kind::key_tile:
       internal::draw_key_tile(canvas, set, sheet.a);
       break;
-    case SetSheet::Kind::type:
+    case SetSheet::Kind::register_continued:
+      internal::draw_register_sheet(canvas, set, sheet.a);
+      break;
+    case SetSheet::Kind::types:
       scale = internal::draw_type_sheet(canvas, set, sheet.a);
       break;
     case SetSheet::Kind::cutting:
@@ -119,15 +148,50 @@ std::array<double, 2> drawing_area_mm(SheetSize size) {
 
 namespace internal {
 
+// The revision history's box: the right end of the band left of the title block.
+double revision_box_w_mm(const SheetFormat& f) { return f.width_mm > 600 ? 150.0 : 100.0; }
+
 Strip notes_strip(const SetContext& set) {
-  const double right = set.format.width_mm - frame_mm - title_w_mm;
+  const double right = set.format.width_mm - frame_mm - title_w_mm - revision_box_w_mm(set.format);
   return {frame_left_mm, set.format.height_mm - frame_mm - title_h_mm, right - frame_left_mm, title_h_mm};
 }
 
-int fitting_scale(double width_mm, double height_mm, double width_room_mm, double height_room_mm) {
-  for (const int s : {1, 2, 5, 10, 20, 25, 50, 100, 200, 500, 1000, 2000, 5000})
-    if (width_mm / s <= width_room_mm && height_mm / s <= height_room_mm) return s;
-  return 5000;
+std::vector<Revision> revision_history(const JobInfo& job) {
+  if (!job.revisions.empty()) return job.revisions;
+  return {{job.revision, job.issue_date, job.status}};
+}
+
+// Revision, date and description of every issue, oldest first, in the box left of the title
+// block; when more are listed than fit, the latest that fit.
+void draw_revision_box(Canvas& canvas, const SetContext& set) {
+  const SheetFormat& f = set.format;
+  const double w = revision_box_w_mm(f), x = f.width_mm - frame_mm - title_w_mm - w;
+  const double y = f.height_mm - frame_mm - title_h_mm;
+  const bool large = f.width_mm > 600;
+  const double size = large ? 2.5 : 2.0, row = 1.6 * size;
+  canvas.rectangle(x, y, w, title_h_mm, 0.35, black);
+  const std::vector<Revision> history = revision_history(set.package.job);
+  const int room = static_cast<int>((title_h_mm - 2.3 * row) / row);
+  const size_t first = history.size() > static_cast<size_t>(room) ? history.size() - room : 0;
+  canvas.text({x + 1.5, y + 1.2 * row}, size, first > 0 ? "Revision history (latest " + std::to_string(room) + " of " +
+                                                               std::to_string(history.size()) + ")"
+                                                         : "Revision history",
+              Anchor::left, true);
+  const double c1 = x + 1.5, c2 = x + 0.13 * w, c3 = x + 0.36 * w;
+  double by = y + 2.2 * row;
+  canvas.text({c1, by}, size, "Rev", Anchor::left, false, grey);
+  canvas.text({c2, by}, size, "Date", Anchor::left, false, grey);
+  canvas.text({c3, by}, size, "Description", Anchor::left, false, grey);
+  canvas.line({x, by + 0.35 * row}, {x + w, by + 0.35 * row}, 0.2, black);
+  for (size_t i = first; i < history.size(); ++i) {
+    by += row;
+    const Revision& r = history[i];
+    canvas.text({c1, by}, size, r.revision, Anchor::left, true);
+    canvas.text({c2, by}, size, r.date);
+    double text = size;
+    while (text > 0.6 * size && canvas.text_width(r.description, text) > x + w - c3 - 1.5) text -= 0.1;
+    canvas.text({c3, by}, text, r.description);
+  }
 }
 
 void draw_sheet_frame(Canvas& canvas, const SetContext& set, int index, const std::string& scale) {
@@ -140,6 +204,7 @@ void draw_sheet_frame(Canvas& canvas, const SetContext& set, int index, const st
   canvas.rectangle(x, y, title_w_mm, title_h_mm, 0.5, black);
   const Strip strip = notes_strip(set);
   canvas.line({strip.x, strip.y}, {x, strip.y}, 0.35, black);
+  draw_revision_box(canvas, set);
   // Rows of cells: {label, value, width share}; the widths of a row add up to the block's.
   struct Cell {
     const char* label;
@@ -149,7 +214,7 @@ void draw_sheet_frame(Canvas& canvas, const SetContext& set, int index, const st
   const std::vector<std::vector<Cell>> rows{
       {{"Project", job.project_name, 110}, {"Client", job.client, 70}},
       {{"Title", sheet.title, 180}},
-      {{"Drawing No.", sheet.number, 70}, {"Revision", job.revision, 30}, {"Date", job.issue_date, 80}},
+      {{"Drawing No.", sheet.number, 48}, {"Rev", job.revision, 17}, {"Status", job.status, 75}, {"Date", job.issue_date, 40}},
       {{"Drawn", job.drawn_by, 55}, {"Checked", job.checked_by, 55}, {"Scale", !scale.empty() ? scale : sheet.scale.empty() ? "NTS" : sheet.scale, 70}},
       {{"Sheet", std::to_string(index + 1) + " of " + std::to_string(set.sheets.size()), 55},
        {"Size", std::string(f.name) + " landscape", 55},
@@ -210,8 +275,13 @@ void write_drawing_set_pdf(const std::filesystem::path& path, const Package& pac
                            const KeyPlan& key, const DrawingSetOptions& options) {
   const SheetFormat format = sheet_format(options.sheet);
   const auto area = drawing_area_mm(options.sheet);
+  std::vector<CutTriangle> cuts;
+  for (const auto& type : plan.types) cuts.push_back(type.cut);
+  internal::TypeGrid grid = internal::type_grid(cuts, area[0], area[1], options.type_sheets == TypeSheets::packed,
+                                                internal::type_cell_room(format));
   SetContext set{package, plan, key, format, frame_left_mm + clearance_mm, frame_mm + clearance_mm, area[0], area[1],
-                 sheet_list(package, plan, key)};
+                 drawing_sheets(package, plan, key, grid), std::move(grid), {}, {}};
+  add_register_sheets(set);
   std::string bytes;
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
       cairo_pdf_surface_create_for_stream(append, &bytes, format.width_mm * points_per_mm,

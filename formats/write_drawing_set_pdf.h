@@ -22,21 +22,30 @@ SheetFormat sheet_format(SheetSize size);
 /// 10 mm elsewhere) less 5 mm clearance, above the 180 mm × 50 mm title block. {width, height} mm.
 std::array<double, 2> drawing_area_mm(SheetSize size);
 
+/// How the type sheets hold the types (`--type-sheets`): several to a sheet at one scale, or
+/// one type per sheet.
+enum class TypeSheets { packed, one };
+
 struct DrawingSetOptions {
   SheetSize sheet = SheetSize::a1;
+  TypeSheets type_sheets = TypeSheets::packed;
 };
 
 /// Writes the drawing set `path` (drawings/set.pdf) with cairo: one landscape ISO sheet per page,
 /// each in a frame with a title block (project, client, title, drawing number PREFIX-NNN,
-/// revision, date, drawn, checked, scale, sheet n of N, size; from package.job). Pages in order: the
-/// cover (drawing list, general notes, mirror policy, type summary; a remeshed run's layout note
-/// under the project line and as the first general note); the key plans of `key` — per
-/// view an overview with zones and the sheet grid when it takes more than one sheet, then one sheet
-/// per window with every panel's ID, type colour, face mark and sequence number, zone edges, zone
-/// starts and closing panels; one sheet per type (nominal and cut outlines both dimensioned,
-/// angles, quantity, face and hand, glass make-up); the cutting sheets of `plan`. Text is real
-/// PDF text. The PDF's dates are job.issue_date, so the same package gives the same bytes.
-/// Written atomically. Throws IoError when cairo or the file system fails.
+/// revision, status, date, drawn, checked, scale, sheet n of N, size; from package.job) and the
+/// revision history beside it. Pages in order: the cover (the set's sheet count, general notes,
+/// mirror policy and the drawing register — every sheet of the set, then every type with its
+/// sizes and the sheet it is drawn on — flowed down columns and continued on register sheets
+/// when the cover is full; a remeshed run's layout note under the project line and as the first
+/// general note); the key plans of `key` — per view an overview with zones and the sheet grid
+/// when it takes more than one sheet, then one sheet per window with every panel's ID, type
+/// colour, face mark and sequence number (a panel across a match line on both sheets), zone
+/// edges, zone starts and closing panels; the type sheets (packed: a grid of types per sheet at
+/// one scale, each with its ID, quantities, face mark and the cut outline dimensioned CUT, the
+/// nominal as reference and the angles; one: one type per sheet); the cutting sheets of `plan`.
+/// Text is real PDF text. The PDF's dates are job.issue_date, so the same package gives the same
+/// bytes. Written atomically. Throws IoError when cairo or the file system fails.
 void write_drawing_set_pdf(const std::filesystem::path& path, const Package& package,
                            const CuttingPlan& plan, const KeyPlan& key,
                            const DrawingSetOptions& options = {});

@@ -8,33 +8,6 @@ namespace tessella::internal {
 
 namespace {
 
-// One row of the drawing list; the cutting sheets of a type share one row (their numbers a range).
-struct ListRow {
-  std::string number, title, scale;
-};
-
-std::vector<ListRow> drawing_list(const SetContext& set) {
-  std::vector<ListRow> rows;
-  for (size_t i = 0; i < set.sheets.size(); ++i) {
-    const SetSheet& s = set.sheets[i];
-    if (s.kind != SetSheet::Kind::cutting) {
-      rows.push_back({s.number, s.title, s.scale.empty() ? "as noted" : s.scale});
-      continue;
-    }
-    size_t j = i;
-    while (j + 1 < set.sheets.size() && set.sheets[j + 1].kind == SetSheet::Kind::cutting &&
-           set.sheets[j + 1].a == s.a)
-      ++j;
-    const TypeCuttingPlan& tp = set.plan.types[s.a];
-    rows.push_back({j > i ? s.number + " to " + set.sheets[j].number : s.number,
-                    "Cutting plans " + tp.type_id + ": " + std::to_string(tp.sheets.size()) + " stock sheet" +
-                        (tp.sheets.size() == 1 ? "" : "s"),
-                    "as noted"});
-    i = j;
-  }
-  return rows;
-}
-
 std::vector<std::string> general_notes(const SetContext& set) {
   const JobInfo& job = set.package.job;
   std::set<int> zones;
@@ -69,87 +42,195 @@ std::vector<std::string> general_notes(const SetContext& set) {
   return notes;
 }
 
+std::string edge_list(const std::array<Eigen::Vector2d, 3>& p) {
+  std::string text;
+  for (int k = 0; k < 3; ++k) text += (k ? " / " : "") + fixed((p[(k + 1) % 3] - p[k]).norm(), 1);
+  return text;
+}
+
+// Column stops of the register's tables, as shares of the column width.
+constexpr std::array<double, 3> sheet_stops{0.0, 0.16, 0.88};
+constexpr std::array<double, 7> type_stops{0.0, 0.09, 0.17, 0.24, 0.31, 0.59, 0.87};
+
+void draw_register_row(Canvas& canvas, const SetContext& set, const RegisterRow& row, double x, double y, double w,
+                       double size) {
+  const auto cell = [&](double stop, const std::string& text, bool bold = false, double room = 1.0) {
+    double fit = size;
+    while (fit > 0.7 * size && canvas.text_width(text, fit, bold) > room * w - 1.0) fit -= 0.1;
+    canvas.text({x + stop * w, y}, fit, text, Anchor::left, bold);
+  };
+  switch (row.kind) {
+    case RegisterRow::Kind::heading:
+      if (row.index < 0) return;  // the blank line before a list
+      canvas.text({x, y}, 1.25 * size,
+                  std::string(row.index == 0 ? "Drawing list" : "Types") + (row.continued ? " (continued)" : ""),
+                  Anchor::left, true);
+      return;
+    case RegisterRow::Kind::sheet: {
+      const SetSheet& sheet = set.sheets[row.index];
+      cell(sheet_stops[0], sheet.number);
+      cell(sheet_stops[1], sheet.title, false, sheet_stops[2] - sheet_stops[1]);
+      cell(sheet_stops[2], sheet.scale.empty() ? "as noted" : sheet.scale);
+      return;
+    }
+    case RegisterRow::Kind::type_header: {
+      const std::array<const char*, 7> head{"Type", "Qty", "F", "B", "Nominal l0 / l1 / l2", "Cut l0 / l1 / l2",
+                                            "Sheet"};
+      for (size_t c = 0; c < head.size(); ++c) cell(type_stops[c], head[c], true);
+      return;
+    }
+    case RegisterRow::Kind::type: {
+      const PanelType& type = set.package.types[row.index];
+      const CutTriangle& cut = set.plan.types[row.index].cut;
+      canvas.fill_polygon({{x - 4, y - 0.75 * size}, {x - 1, y - 0.75 * size}, {x - 1, y}, {x - 4, y}},
+                          type_colour(row.index));
+      const std::array<std::string, 7> cells{type.id,
+                                             std::to_string(type.count),
+                                             std::to_string(type.front_count),
+                                             std::to_string(type.back_count),
+                                             edge_list(cut.nominal_mm),
+                                             edge_list(cut.cut_mm),
+                                             set.sheets[set.sheet_of_type[row.index]].number};
+      for (size_t c = 0; c < cells.size(); ++c) cell(type_stops[c], cells[c]);
+      return;
+    }
+  }
+}
+
+void draw_register_columns(Canvas& canvas, const SetContext& set, const RegisterGeometry& g, int page,
+                           int first_column, double top) {
+  const auto& columns = set.register_pages[page];
+  for (size_t c = 0; c < columns.size(); ++c) {
+    const double x = set.area_x + (first_column + c) * (g.column_w_mm + g.gap_mm);
+    double y = top;
+    for (const RegisterRow& row : columns[c]) {
+      draw_register_row(canvas, set, row, x, y, g.column_w_mm, g.text_mm);
+      y += g.row_mm;
+    }
+  }
+}
+
+double cover_header_mm(const SetContext& set) {
+  const bool large = set.format.width_mm > 600;
+  return (large ? 36.0 : 24.0) + (set.package.run.layout ? (large ? 7.0 : 4.5) : 0.0);
+}
+
 }  // namespace
+
+RegisterGeometry register_geometry(const SetContext& set) {
+  RegisterGeometry g;
+  g.text_mm = set.format.width_mm > 600 ? 3.0 : 2.2;
+  g.row_mm = 1.5 * g.text_mm;
+  // A column holds a type row (ID, counts, two edge lists, sheet) at this text size.
+  const double least_w = 64.0 * g.text_mm;
+  g.columns = std::max(2, static_cast<int>((set.area_w + g.gap_mm) / (least_w + g.gap_mm)));
+  g.column_w_mm = (set.area_w - (g.columns - 1) * g.gap_mm) / g.columns;
+  g.cover_top_mm = set.area_y + cover_header_mm(set) + g.row_mm;
+  g.sheet_top_mm = set.area_y + 2.5 * g.row_mm;
+  const double bottom = set.area_y + set.area_h;
+  g.cover_rows = static_cast<int>((bottom - g.cover_top_mm) / g.row_mm) + 1;
+  g.sheet_rows = static_cast<int>((bottom - g.sheet_top_mm) / g.row_mm) + 1;
+  return g;
+}
+
+RegisterPages register_pages(const SetContext& set, const RegisterGeometry& g) {
+  using Kind = RegisterRow::Kind;
+  std::vector<RegisterRow> rows{{Kind::heading, 0}};
+  for (size_t i = 0; i < set.sheets.size(); ++i) rows.push_back({Kind::sheet, static_cast<int>(i)});
+  rows.push_back({Kind::heading, 1});
+  rows.push_back({Kind::type_header, 0});
+  for (size_t t = 0; t < set.package.types.size(); ++t) rows.push_back({Kind::type, static_cast<int>(t)});
+  RegisterPages pages(1);
+  int room = 0;  // rows left in the current column
+  const auto new_column = [&] {
+    const bool cover = pages.size() == 1;
+    if (static_cast<int>(pages.back().size()) == (cover ? g.columns - 1 : g.columns)) pages.emplace_back();
+    pages.back().emplace_back();
+    room = pages.size() == 1 ? g.cover_rows : g.sheet_rows;
+  };
+  new_column();
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const RegisterRow& row = rows[i];
+    // A heading keeps its table header and first row with it; a table row at a column's top gets
+    // its heading (and header) again.
+    const bool blank_before = row.kind == Kind::heading && !pages.back().back().empty();
+    const int needs = (row.kind == Kind::heading ? (row.index == 1 ? 3 : 2) : 1) + (blank_before ? 1 : 0);
+    if (room < needs) {
+      new_column();
+      if (row.kind == Kind::sheet) pages.back().back().push_back({Kind::heading, 0, true}), --room;
+      if (row.kind == Kind::type)
+        pages.back().back().push_back({Kind::heading, 1, true}), pages.back().back().push_back({Kind::type_header, 0, true}),
+            room -= 2;
+    }
+    if (row.kind == Kind::heading && !pages.back().back().empty()) {  // still so after a new column?
+      pages.back().back().push_back({Kind::heading, -1});  // a blank line before a new list
+      --room;
+    }
+    pages.back().back().push_back(row);
+    --room;
+  }
+  return pages;
+}
+
+void draw_register_sheet(Canvas& canvas, const SetContext& set, int page) {
+  const RegisterGeometry g = register_geometry(set);
+  canvas.text({set.area_x, set.area_y + 1.2 * g.row_mm}, 1.5 * g.text_mm,
+              "Drawing register, continued from " + set.sheets[0].number + " (sheet " + std::to_string(page + 1) +
+                  " of the register)",
+              Anchor::left, true);
+  draw_register_columns(canvas, set, g, page, 0, g.sheet_top_mm);
+}
 
 void draw_cover(Canvas& canvas, const SetContext& set) {
   const JobInfo& job = set.package.job;
   const bool large = set.format.width_mm > 600;
-  const double x = set.area_x, y0 = set.area_y, w = set.area_w;
-  const double size = large ? 3.0 : 2.2, row_h = 1.5 * size;
-  double y = y0 + (large ? 12 : 8);
+  const double x = set.area_x;
+  double y = set.area_y + (large ? 12 : 8);
   canvas.text({x, y}, large ? 12 : 7, job.project_name, Anchor::left, true);
   y += large ? 9 : 6;
   canvas.text({x, y}, large ? 5 : 3.5,
               "Glass panel drawing set" + std::string(job.client.empty() ? "" : " for " + job.client) + ", revision " +
-                  job.revision + ", issued " + job.issue_date,
+                  job.revision + ", " + job.status + ", issued " + job.issue_date,
               Anchor::left);
-  // A remeshed run says so under the project line: its panels are not the architect's triangles.
+  y += large ? 7 : 4.5;
+  const size_t count = set.sheets.size();
+  canvas.text({x, y}, large ? 4 : 2.8,
+              "This set: " + std::to_string(count) + " sheets, " + set.sheets.front().number + " to " +
+                  set.sheets.back().number + ", listed in the drawing register below",
+              Anchor::left, true);
+  // A remeshed run says so under the project lines: its panels are not the architect's triangles.
   if (set.package.run.layout) {
     y += large ? 7 : 4.5;
     canvas.text({x, y}, large ? 4 : 2.8, set.package.run.layout->note, Anchor::left, true, blue);
   }
-  y += large ? 10 : 6;
-  const double top = y;
 
-  // Column 1: the drawing list.
-  const double col_w = w * 0.52;
-  canvas.text({x, y}, 1.3 * size, "Drawing list", Anchor::left, true);
-  y += row_h * 1.3;
-  const double number_w = canvas.text_width("TS-0000 to TS-0000", size) + 4;
-  double scale_x = x + col_w - 18;
-  for (const ListRow& row : drawing_list(set)) {
-    if (y > set.area_y + set.area_h - row_h) {
-      canvas.text({x, y}, size, "(list continues in the PDF's page order)", Anchor::left, false, grey);
-      break;
-    }
-    canvas.text({x, y}, size, row.number);
-    canvas.text({x + number_w, y}, size, row.title);
-    canvas.text({scale_x, y}, size, row.scale);
-    y += row_h;
-  }
-
-  // Column 2: notes, legend and the type summary.
-  const double x2 = x + col_w + 8, w2 = w - col_w - 8;
-  y = top;
-  canvas.text({x2, y}, 1.3 * size, "General notes", Anchor::left, true);
-  y += row_h * 1.3;
+  // Column 1: general notes and the key plan legend; the register flows down the others.
+  const RegisterGeometry g = register_geometry(set);
+  const double size = g.text_mm, w1 = g.column_w_mm;
+  y = g.cover_top_mm - g.row_mm;
+  canvas.text({x, y}, 1.25 * size, "General notes", Anchor::left, true);
+  y += g.row_mm * 1.3;
   int n = 1;
   for (const std::string& note : general_notes(set)) {
-    canvas.text({x2, y}, size, std::to_string(n++) + ".");
-    y = draw_wrapped(canvas, {x2 + 2.2 * size, y}, w2 - 2.2 * size, size, note) + 0.4 * size;
+    canvas.text({x, y}, size, std::to_string(n++) + ".");
+    y = draw_wrapped(canvas, {x + 2.2 * size, y}, w1 - 2.2 * size, size, note) + 0.4 * size;
   }
-  y += row_h;
-  canvas.text({x2, y}, 1.3 * size, "Types", Anchor::left, true);
-  y += row_h * 1.3;
-  const std::array<const char*, 7> head{"Type", "Qty", "Front", "Back", "Nominal l0 / l1 / l2", "Cut l0 / l1 / l2", ""};
-  const std::array<double, 6> col{0, 0.09, 0.17, 0.26, 0.35, 0.67};
-  for (size_t c = 0; c < col.size(); ++c) canvas.text({x2 + col[c] * w2, y}, size, head[c], Anchor::left, true);
-  y += row_h;
-  for (size_t t = 0; t < set.package.types.size(); ++t) {
-    if (y > set.area_y + set.area_h - row_h) {
-      canvas.text({x2, y}, size, "(more types on their own sheets)", Anchor::left, false, grey);
-      break;
-    }
-    const PanelType& type = set.package.types[t];
-    const CutTriangle& cut = set.plan.types[t].cut;
-    canvas.fill_polygon({{x2 - 4, y - 0.75 * size}, {x2 - 1, y - 0.75 * size}, {x2 - 1, y}, {x2 - 4, y}}, type_colour(static_cast<int>(t)));
-    std::string nominal, cut_text;
-    for (int k = 0; k < 3; ++k) {
-      nominal += (k ? " / " : "") + fixed((cut.nominal_mm[(k + 1) % 3] - cut.nominal_mm[k]).norm(), 1);
-      cut_text += (k ? " / " : "") + fixed((cut.cut_mm[(k + 1) % 3] - cut.cut_mm[k]).norm(), 1);
-    }
-    const std::array<std::string, 6> cells{type.id, std::to_string(type.count), std::to_string(type.front_count),
-                                           std::to_string(type.back_count), nominal, cut_text};
-    for (size_t c = 0; c < cells.size(); ++c) canvas.text({x2 + col[c] * w2, y}, size, cells[c]);
-    y += row_h;
-  }
+  y += g.row_mm;
+  canvas.text({x, y}, 1.25 * size, "Key plan legend", Anchor::left, true);
+  y += g.row_mm * 1.3;
+  draw_wrapped(canvas, {x, y}, w1, size,
+               "Fill colour = panel type (see Types); first line the panel ID, second line the installation sequence "
+               "number and the face mark F (front face out) or B (back face out, turned over); * marks a closing "
+               "panel; heavy lines are zone boundaries; START marks each zone's first panel. A panel across a match "
+               "line is labelled on both sheets.");
+  draw_register_columns(canvas, set, g, 0, 1, g.cover_top_mm);
 
   const Strip strip = notes_strip(set);
   draw_wrapped(canvas, {strip.x + 3, strip.y + 6}, strip.w - 6, large ? 2.5 : 2.0,
-               "Key plan legend: fill colour = panel type (see Types); first line the panel ID, second line the "
-               "installation sequence number and the face mark F (front face out) or B (back face out, turned "
-               "over); * marks a closing panel; heavy lines are zone boundaries; START marks each zone's first "
-               "panel. " + mirror_policy(job));
+               "The drawing register lists every sheet of this set and every panel type with the sheet it is drawn "
+               "on" + std::string(set.register_pages.size() > 1 ? "; it continues on the register sheets that follow "
+                                                                  "this cover. "
+                                                                : ". ") + mirror_policy(job));
 }
 
 }  // namespace tessella::internal

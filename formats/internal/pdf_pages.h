@@ -6,18 +6,31 @@
 #include "fabricate/key_plan.h"
 #include "fabricate/package.h"
 #include "formats/internal/pdf_canvas.h"
+#include "formats/internal/pdf_type_grid.h"
 #include "formats/write_drawing_set_pdf.h"
 
 namespace tessella::internal {
 
 /// One sheet of the set, known before any is drawn so that each can say "n of N".
 struct SetSheet {
-  enum class Kind { cover, key_overview, key_tile, type, cutting } kind = Kind::cover;
-  int a = 0, b = 0;  ///< key_overview: view index; key_tile: sheet index; type: type; cutting: type, sheet
+  enum class Kind { cover, register_continued, key_overview, key_tile, types, cutting } kind = Kind::cover;
+  /// register_continued: its page of the register (1, 2 …); key_overview: view index; key_tile:
+  /// key sheet index; types: its sheet of the type grid; cutting: type, sheet
+  int a = 0, b = 0;
   std::string number;  ///< "TS-001"
   std::string title;
   std::string scale;   ///< "1:50", "NTS"
 };
+
+/// One line of the drawing register (the cover's lists, continued on register sheets).
+struct RegisterRow {
+  enum class Kind { heading, sheet, type_header, type } kind = Kind::heading;
+  int index = 0;  ///< heading: 0 drawing list, 1 types; sheet: into SetContext::sheets; type: type index
+  bool continued = false;  ///< a heading or table header repeated at the top of a column
+};
+/// The register flowed into columns: pages[0] the cover's register columns, then one page per
+/// register sheet; each page a list of columns, each column its rows.
+using RegisterPages = std::vector<std::vector<std::vector<RegisterRow>>>;
 
 /// What every page drawer reads: the package, its plans and the sheet geometry.
 struct SetContext {
@@ -27,20 +40,42 @@ struct SetContext {
   SheetFormat format;
   double area_x = 0, area_y = 0, area_w = 0, area_h = 0;  ///< drawing area, paper mm, y down
   std::vector<SetSheet> sheets;
+  TypeGrid type_grid;        ///< which types each type sheet holds, at which scale
+  RegisterPages register_pages;
+  std::vector<int> sheet_of_type;  ///< index into sheets of the sheet that draws each type
 };
 
 /// Frame, title block and the notes strip left of the title block.
 /// `scale` overrides the sheet's own when not empty (pages that pick their scale as they draw).
 void draw_sheet_frame(Canvas& canvas, const SetContext& set, int sheet, const std::string& scale = "");
 void draw_cover(Canvas& canvas, const SetContext& set);
+/// A register sheet: page `page` (1 …) of SetContext::register_pages.
+void draw_register_sheet(Canvas& canvas, const SetContext& set, int page);
 void draw_key_overview(Canvas& canvas, const SetContext& set, int view);
 void draw_key_tile(Canvas& canvas, const SetContext& set, int key_sheet);
-/// These two return the scale they drew at ("1:10").
-std::string draw_type_sheet(Canvas& canvas, const SetContext& set, int type);
+/// A type sheet: grid sheet `sheet` of SetContext::type_grid, its types in cells at the sheet's
+/// scale, or one type filling the sheet (a grid of one cell). Returns the scale drawn at ("1:10").
+std::string draw_type_sheet(Canvas& canvas, const SetContext& set, int sheet);
+/// Returns the scale it drew at.
 std::string draw_cutting_sheet(Canvas& canvas, const SetContext& set, int type, int sheet);
-/// The largest standard scale 1:n (n from 1 up) at which width × height model mm fit width_room ×
-/// height_room paper mm; 1:5000 when nothing fits.
-int fitting_scale(double width_mm, double height_mm, double width_room_mm, double height_room_mm);
+
+/// The text size and room of a type cell on sheets of `format`: 3.5 mm text on A0 and A1 (cap
+/// height 2.5 mm, ISO 3098's least for those sizes), 2.5 mm on A2 and A3.
+TypeCellRoom type_cell_room(const SheetFormat& format);
+/// The revision history a title block shows: job.revisions, or this issue alone when empty.
+std::vector<Revision> revision_history(const JobInfo& job);
+
+/// The cover's and the register sheets' columns: how many, how wide, how many rows each.
+struct RegisterGeometry {
+  double text_mm = 3.0, row_mm = 4.5, column_w_mm = 190.0, gap_mm = 8.0;
+  double cover_top_mm = 0.0, sheet_top_mm = 0.0;  ///< y of the first row's baseline
+  int columns = 4;        ///< on a register sheet; the cover's first column holds the notes
+  int cover_rows = 0, sheet_rows = 0;
+};
+RegisterGeometry register_geometry(const SetContext& set);
+/// The register's rows (every sheet, then every type) flowed into the cover's columns and then
+/// register sheets of `geometry` (register_continued sheets must already be in `set.sheets`).
+RegisterPages register_pages(const SetContext& set, const RegisterGeometry& geometry);
 
 /// The notes strip (left of the title block): top-left corner and size, paper mm.
 struct Strip {
