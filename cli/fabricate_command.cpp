@@ -91,10 +91,14 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
 
 void add_drawing_set_flags(CLI::App& command, FabricateOptions& options) {
   command.add_option("--sheet-size", options.sheet_size, "drawing set sheets: A0, A1, A2 or A3")->capture_default_str();
+  command.add_option("--type-sheets", options.type_sheets, "type sheets: packed (several types per sheet) or one")
+      ->capture_default_str();
   command.add_option("--project-file", options.project_file,
-                     "JSON: project, client, drawing_prefix, revision, date, drawn_by, checked_by, glass_makeup");
+                     "JSON: project, client, drawing_prefix, revision, date, status, drawn_by, checked_by, "
+                     "glass_makeup, revisions [{revision, date, description}]");
   command.add_option("--client", options.client, "client for title blocks");
   command.add_option("--revision", options.revision, "drawing revision (default A)");
+  command.add_option("--status", options.status, "issue status in title blocks (default PRELIMINARY)");
   command.add_option("--drawn-by", options.drawn_by, "title blocks: drawn by");
   command.add_option("--checked-by", options.checked_by, "title blocks: checked by");
   command.add_option("--drawing-prefix", options.drawing_prefix, "drawing numbers PREFIX-001 … (default TS)");

@@ -14,12 +14,20 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
+Json revisions_json(const std::vector<Revision>& revisions) {
+  Json list = Json::array();
+  for (const Revision& r : revisions)
+    list.push_back({{"revision", r.revision}, {"date", r.date}, {"description", r.description}});
+  return list;
+}
+
 Json job_json(const JobInfo& job) {
   return {{"input_path", job.input_path},         {"input_sha256", job.input_sha256},
           {"tool_version", job.tool_version},     {"project_name", job.project_name},
           {"client", job.client},                 {"drawing_prefix", job.drawing_prefix},
           {"revision", job.revision},             {"issue_date", job.issue_date},
           {"drawn_by", job.drawn_by},             {"checked_by", job.checked_by},
+          {"status", job.status},                 {"revisions", revisions_json(job.revisions)},
           {"glass_makeup", job.glass_makeup},     {"allow_mirror", job.allow_mirror},
           {"units", unit_name(job.units)},        {"joint_width_mm", job.joint_width_mm},
           {"kerf_mm", job.kerf_mm},               {"glass_thickness_mm", job.glass_thickness_mm},
@@ -69,6 +77,14 @@ JobInfo read_job(const Reader& r, const Json& j) {
   job.issue_date = r.text(j, "issue_date");
   job.drawn_by = r.text(j, "drawn_by");
   job.checked_by = r.text(j, "checked_by");
+  // Packages from before the issue status and the revision history: the defaults.
+  if (j.contains("status")) job.status = r.text(j, "status");
+  if (j.contains("revisions")) {
+    const Json& list = r.at(j, "revisions");
+    if (!list.is_array()) throw InvalidInput(r.path + ": 'revisions' is not a list");
+    for (const Json& entry : list)
+      job.revisions.push_back({r.text(entry, "revision"), r.text(entry, "date"), r.text(entry, "description")});
+  }
   job.glass_makeup = r.text(j, "glass_makeup");
   job.allow_mirror = r.flag(j, "allow_mirror");
   try {
@@ -88,6 +104,15 @@ SheetSize read_sheet_size(const Reader& r, const std::string& name) {
   for (SheetSize size : {SheetSize::a0, SheetSize::a1, SheetSize::a2, SheetSize::a3})
     if (name == sheet_size_name(size)) return size;
   throw InvalidInput(r.path + ": sheet_size '" + name + "' is not A0, A1, A2 or A3");
+}
+
+// A package from before `--type-sheets` drew one type per sheet.
+TypeSheets read_type_sheets(const Reader& r, const Json& exports) {
+  if (!exports.contains("type_sheets")) return TypeSheets::one;
+  const std::string name = r.text(exports, "type_sheets");
+  if (name == "packed") return TypeSheets::packed;
+  if (name == "one") return TypeSheets::one;
+  throw InvalidInput(r.path + ": type_sheets '" + name + "' is not packed or one");
 }
 
 }  // namespace
@@ -119,7 +144,8 @@ void write_fabrication_record(const fs::path& path, const FabricationRecord& rec
                      {"member_width_mm", e.member_width_mm},
                      {"member_depth_mm", e.member_depth_mm},
                      {"timestamp_unix", e.timestamp_unix},
-                     {"sheet_size", sheet_size_name(e.sheet_size)}};
+                     {"sheet_size", sheet_size_name(e.sheet_size)},
+                     {"type_sheets", e.type_sheets == TypeSheets::one ? "one" : "packed"}};
   write_file_atomically(path, json.dump(1) + "\n");
 }
 
@@ -163,7 +189,8 @@ FabricationRecord read_fabrication_record(const fs::path& path) {
                     .member_width_mm = r.real(e, "member_width_mm"),
                     .member_depth_mm = r.real(e, "member_depth_mm"),
                     .timestamp_unix = r.integer(e, "timestamp_unix"),
-                    .sheet_size = read_sheet_size(r, r.text(e, "sheet_size"))};
+                    .sheet_size = read_sheet_size(r, r.text(e, "sheet_size")),
+                    .type_sheets = read_type_sheets(r, e)};
   return record;
 }
 

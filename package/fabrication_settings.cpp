@@ -57,6 +57,12 @@ SheetSize parse_sheet_size(const std::string& text) {
   throw InvalidInput("--sheet-size '" + text + "' must be A0, A1, A2 or A3");
 }
 
+TypeSheets parse_type_sheets(const std::string& text) {
+  if (text == "packed") return TypeSheets::packed;
+  if (text == "one") return TypeSheets::one;
+  throw InvalidInput("--type-sheets '" + text + "' must be packed or one");
+}
+
 // The issue date: the option, else the project file's, else SOURCE_DATE_EPOCH's (reproducible
 // builds), else today's in UTC — so reruns on one day, or with either set, give the same bytes.
 std::string resolve_date(const std::string& option, const std::optional<std::string>& from_file) {
@@ -74,6 +80,12 @@ std::string resolve_date(const std::string& option, const std::optional<std::str
   return iso_date_of_epoch(static_cast<long long>(std::time(nullptr)));
 }
 
+bool is_one_line(const std::string& text) {
+  for (const char c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return false;
+  return true;
+}
+
 void apply_title_block(const FabricationSettings& options, JobInfo& job) {
   ProjectFile file;
   if (!options.project_file.empty()) file = read_project_file(options.project_file);
@@ -83,7 +95,9 @@ void apply_title_block(const FabricationSettings& options, JobInfo& job) {
   };
   job.project_name = options.project != "tessella" ? options.project : file.project.value_or(options.project);
   job.client = pick(options.client, file.client, "");
-  job.revision = pick(options.revision, file.revision, "A");
+  job.revision = pick(options.revision, file.revision, file.revisions.empty() ? "A" : file.revisions.back().revision);
+  job.status = pick(options.status, file.status, "PRELIMINARY");
+  job.revisions = file.revisions;
   job.drawn_by = pick(options.drawn_by, file.drawn_by, "");
   job.checked_by = pick(options.checked_by, file.checked_by, "");
   job.drawing_prefix = pick(options.drawing_prefix, file.drawing_prefix, "TS");
@@ -93,10 +107,12 @@ void apply_title_block(const FabricationSettings& options, JobInfo& job) {
   for (const auto& [what, text] : {std::pair<const char*, const std::string&>{"--project", job.project_name},
                                    {"--client", job.client}, {"--revision", job.revision},
                                    {"--drawn-by", job.drawn_by}, {"--checked-by", job.checked_by},
+                                   {"--status", job.status},
                                    {"--drawing-prefix", job.drawing_prefix}, {"--glass-makeup", job.glass_makeup}})
-    for (const char c : text)
-      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-        throw InvalidInput(std::string(what) + " must be one line of text without control characters");
+    if (!is_one_line(text)) throw InvalidInput(std::string(what) + " must be one line of text without control characters");
+  for (const Revision& r : job.revisions)
+    if (!is_one_line(r.revision) || !is_one_line(r.description))
+      throw InvalidInput(options.project_file + ": revisions must be one line of text each, without control characters");
 }
 
 // Reproducible builds' convention (reproducible-builds.org): SOURCE_DATE_EPOCH, when set, is the
@@ -139,6 +155,7 @@ FabricationPlan plan_fabrication(const FabricationSettings& options) {
   job.project_name = options.project;
   job.tool_version = TESSELLA_VERSION;
   const SheetSize sheet_size = parse_sheet_size(options.sheet_size);
+  const TypeSheets type_sheets = parse_type_sheets(options.type_sheets);
   plan.sheet_trim_mm = parse_length_option("--sheet-trim", options.sheet_trim, true);
   if (options.zone_size < 1) throw InvalidInput("--zone-size must be at least 1");
   if (!options.joint_min.empty()) plan.joint_min_mm = parse_length_option("--joint-min", options.joint_min, true);
@@ -150,7 +167,8 @@ FabricationPlan plan_fabrication(const FabricationSettings& options) {
                   .member_width_mm = member_width_mm,
                   .member_depth_mm = member_depth_mm,
                   .timestamp_unix = timestamp,
-                  .sheet_size = sheet_size};
+                  .sheet_size = sheet_size,
+                  .type_sheets = type_sheets};
   return plan;
 }
 

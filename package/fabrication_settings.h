@@ -27,8 +27,10 @@ struct FabricationSettings {
   std::string joint_max;                ///< …and at most; empty: one and a half times the joint
   // Drawing set and title blocks; empty text: from the project file, or blank.
   std::string sheet_size = "A1";        ///< A0, A1, A2 or A3 (landscape) for drawings/set.pdf
+  std::string type_sheets = "packed";   ///< packed (several types per sheet) or one (a sheet per type)
   std::string project_file;             ///< JSON with title-block facts (read_project_file)
   std::string client, revision, drawn_by, checked_by, drawing_prefix, glass_makeup;
+  std::string status;                   ///< issue status ("FOR CONSTRUCTION"); else the project file's, else PRELIMINARY
   std::string date;                     ///< YYYY-MM-DD; else the file's, SOURCE_DATE_EPOCH's or today's (UTC)
   std::string sheet_trim = "0mm";       ///< clear border along stock-sheet edges
   int zone_size = 100;                  ///< panels per installation zone
@@ -44,8 +46,9 @@ struct FabricationPlan {
 };
 
 /// Parses and checks every setting: lengths (non-negative; glass thickness and joint_max
-/// positive), sheet and member section WIDTHxHEIGHT, DXF version, sheet size, zone size,
-/// title-block text (one line each), the project file, the issue date (the setting, else the
+/// positive), sheet and member section WIDTHxHEIGHT, DXF version, sheet size, type sheets, zone
+/// size, title-block text (one line each; the revision and status fall back to the project file's,
+/// the revision then to the last of its revisions), the project file, the issue date (the setting, else the
 /// project file's, else SOURCE_DATE_EPOCH's, else today's in UTC) and SOURCE_DATE_EPOCH. Throws
 /// InvalidInput with the CLI's messages, which name its flags (`--joint '…': …`). The tolerance is
 /// parsed by fabrication_record, in the run's units.

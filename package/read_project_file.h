@@ -2,23 +2,28 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "fabricate/package.h"
 #include "io/iso_date.h"
 
 namespace tessella {
 
 /// The title-block facts of a project file (`--project-file project.json`): a JSON object whose
-/// keys are all optional strings — project, client, drawing_prefix, revision, date (ISO
-/// "YYYY-MM-DD"), drawn_by, checked_by, glass_makeup. Unknown keys are refused so that a typo does
-/// not silently leave a field blank.
+/// keys are all optional — the strings project, client, drawing_prefix, revision, date (ISO
+/// "YYYY-MM-DD"), status ("FOR CONSTRUCTION"), drawn_by, checked_by, glass_makeup, and
+/// `revisions`, the revision history oldest first: a list of objects {revision, date,
+/// description}, each key a string and required. Unknown keys are refused so that a typo does not
+/// silently leave a field blank.
 struct ProjectFile {
-  std::optional<std::string> project, client, drawing_prefix, revision, date, drawn_by, checked_by,
+  std::optional<std::string> project, client, drawing_prefix, revision, date, status, drawn_by, checked_by,
       glass_makeup;
+  std::vector<Revision> revisions;
 };
 
 /// Reads and checks a project file. Throws IoError when it cannot be read, InvalidInput naming
-/// the file and key when it is not a JSON object, a value is not a string, a key is unknown, or
-/// the date is not a valid YYYY-MM-DD.
+/// the file and key when it is not a JSON object, a value is not a string, a key is unknown, a
+/// revision is not an object of the three strings, or a date is not a valid YYYY-MM-DD.
 ProjectFile read_project_file(const std::filesystem::path& path);
 
 }  // namespace tessella

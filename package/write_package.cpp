@@ -25,7 +25,7 @@ void write_package_exports(const std::filesystem::path& folder, const Package& p
         drawing.dxf_version = settings.dxf_version;
         write_drawings(package, folder / "drawings", drawing);
         write_drawing_set_pdf(folder / "drawings" / "set.pdf", package, plan, layouts.key_plan,
-                              {.sheet = settings.sheet_size});
+                              {.sheet = settings.sheet_size, .type_sheets = settings.type_sheets});
         CuttingPlanFilesOptions sheets;
         sheets.dxf_version = settings.dxf_version;
         write_cutting_plans(package, plan, folder / "cutting", sheets);

@@ -19,6 +19,7 @@ struct ExportSettings {
   double member_width_mm = 60.0, member_depth_mm = 120.0;
   std::int64_t timestamp_unix = 0;  ///< assembly.ifc's FILE_NAME time stamp (SOURCE_DATE_EPOCH)
   SheetSize sheet_size = SheetSize::a1;
+  TypeSheets type_sheets = TypeSheets::packed;  ///< drawing set: several types per sheet, or one
 };
 
 /// The sheet layouts the drawings are written from, computed by fabricate before writing

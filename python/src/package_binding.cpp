@@ -203,6 +203,16 @@ py::dict job_dict(const JobInfo& j) {
   d["issue_date"] = j.issue_date;
   d["drawn_by"] = j.drawn_by;
   d["checked_by"] = j.checked_by;
+  d["status"] = j.status;
+  py::list revisions;
+  for (const Revision& r : j.revisions) {
+    py::dict entry;
+    entry["revision"] = r.revision;
+    entry["date"] = r.date;
+    entry["description"] = r.description;
+    revisions.append(entry);
+  }
+  d["revisions"] = revisions;
   d["glass_makeup"] = j.glass_makeup;
   d["allow_mirror"] = j.allow_mirror;
   d["units"] = unit_name(j.units);
@@ -458,7 +468,7 @@ static void bind_fabricate(py::module_& m) {
          const std::optional<std::string>& project_file, const std::string& client, const std::string& revision,
          const std::string& drawn_by, const std::string& checked_by, const std::string& drawing_prefix,
          const std::string& glass_makeup, const std::optional<std::string>& date, const std::string& sheet_trim,
-         int zone_size, int threads) {
+         int zone_size, const std::string& type_sheets, const std::string& status, int threads) {
         FabricationSettings s;
         s.joint = joint;
         s.kerf = kerf;
@@ -484,6 +494,8 @@ static void bind_fabricate(py::module_& m) {
         s.date = date.value_or("");
         s.sheet_trim = sheet_trim;
         s.zone_size = zone_size;
+        s.type_sheets = type_sheets;
+        s.status = status;
         return fabricate_binding(run, s, threads);
       },
       py::arg("run"), py::kw_only(), py::arg("joint") = "12mm", py::arg("kerf") = "3mm",
@@ -493,13 +505,15 @@ static void bind_fabricate(py::module_& m) {
       py::arg("joint_min") = py::none(), py::arg("joint_max") = py::none(), py::arg("sheet_size") = "A1",
       py::arg("project_file") = py::none(), py::arg("client") = "", py::arg("revision") = "", py::arg("drawn_by") = "",
       py::arg("checked_by") = "", py::arg("drawing_prefix") = "", py::arg("glass_makeup") = "",
-      py::arg("date") = py::none(), py::arg("sheet_trim") = "0mm", py::arg("zone_size") = 100, py::arg("threads") = 0,
+      py::arg("date") = py::none(), py::arg("sheet_trim") = "0mm", py::arg("zone_size") = 100,
+      py::arg("type_sheets") = "packed", py::arg("status") = "", py::arg("threads") = 0,
       "The fabrication package of a run (`tessella fabricate`, same defaults and messages): run is a Run, a "
       "RationalizeResult, a ClusterResult or a run folder path. Lengths are text with a unit, a bare number "
       "is mm: joint (joint width; the cut outline is inset by half), kerf, glass_thickness, member_tolerance, "
       "sheet \"WIDTHxHEIGHT\", member_section \"WIDTHxDEPTH\", joint_min/joint_max (glass-to-glass; None: half "
       "and 1.5 × the joint), sheet_trim. tolerance: the audit's ε (None: the run's). date: YYYY-MM-DD (None: the "
-      "project file's, SOURCE_DATE_EPOCH's or today's, UTC). An audit that fails is a result "
+      "project file's, SOURCE_DATE_EPOCH's or today's, UTC). type_sheets: \"packed\" (several types per drawing "
+      "sheet) or \"one\"; status: the title blocks' issue status (empty: the project file's, else PRELIMINARY). An audit that fails is a result "
       "(Package.passed), not an error. Nothing is written: see write_package.");
 }
 

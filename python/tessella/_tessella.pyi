@@ -429,6 +429,8 @@ def fabricate(
     date: Optional[str] = None,
     sheet_trim: str = "0mm",
     zone_size: int = 100,
+    type_sheets: str = "packed",
+    status: str = "",
     threads: int = 0,
 ) -> Package: ...
 def write_package(package: Package, path: StrPath) -> None: ...
