@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "core/errors.h"
+#include "fabricate/internal/key_plan_labels.h"
 
 namespace tessella {
 namespace {
@@ -78,9 +80,42 @@ int overview_scale(double width_mm, double height_mm, const KeyPlanOptions& opti
   return standard_scales.back();
 }
 
+// Paper room beyond a match line (mm): a panel of the 90th percentile of size, so that panels
+// across the line are drawn whole on both sheets (a few long edge panels would take the room of
+// many), and its label; at most a fifth of the drawing area's short side.
+constexpr double overlap_panel_share = 0.9, overlap_label_gap_mm = 6.0, max_overlap_share = 0.2;
+
+// The tile (inside the match lines) on paper, per axis: the whole area when the view fits it,
+// else the area less the overlap on both sides. {tile_w, tile_h} mm.
+std::array<double, 2> tile_paper_mm(const KeyPlan& plan, const KeyPlanView& v, const KeyPlanOptions& options) {
+  std::vector<double> sizes;
+  for (const int p : v.panels) {
+    const auto& t = plan.projected_mm[p];
+    double size = 0.0;
+    for (int axis = 0; axis < 2; ++axis)
+      size = std::max(size, std::max({t[0][axis], t[1][axis], t[2][axis]}) - std::min({t[0][axis], t[1][axis], t[2][axis]}));
+    sizes.push_back(size);
+  }
+  const size_t k = std::min(sizes.size() - 1, static_cast<size_t>(overlap_panel_share * sizes.size()));
+  std::nth_element(sizes.begin(), sizes.begin() + k, sizes.end());
+  const double largest = sizes[k];
+  const double overlap = std::min(max_overlap_share * std::min(options.area_width_mm, options.area_height_mm),
+                                  largest / v.scale + key_label_half_w_mm + overlap_label_gap_mm);
+  const double w = (v.extent_mm[2] - v.extent_mm[0]) / v.scale, h = (v.extent_mm[3] - v.extent_mm[1]) / v.scale;
+  return {w <= options.area_width_mm ? options.area_width_mm : options.area_width_mm - 2 * overlap,
+          h <= options.area_height_mm ? options.area_height_mm : options.area_height_mm - 2 * overlap};
+}
+
+bool boxes_meet(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  return a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
+}
+
 void add_sheets(const KeyPlan& plan, const KeyPlanView& v, const KeyPlanOptions& options,
-                std::vector<KeyPlanSheet>& sheets) {
-  const double tile_w = options.area_width_mm * v.scale, tile_h = options.area_height_mm * v.scale;
+                const std::array<double, 2>& tile_paper, const std::map<int, int>& zone_start,
+                const std::vector<int>& zone_of_panel, std::vector<KeyPlanSheet>& sheets) {
+  const double tile_w = tile_paper[0] * v.scale, tile_h = tile_paper[1] * v.scale;
+  const double reach_u = 0.5 * (options.area_width_mm - tile_paper[0]) * v.scale,
+               reach_v = 0.5 * (options.area_height_mm - tile_paper[1]) * v.scale;
   const double cu = 0.5 * (v.extent_mm[0] + v.extent_mm[2]), cv = 0.5 * (v.extent_mm[1] + v.extent_mm[3]);
   const double u0 = cu - 0.5 * v.tile_columns * tile_w, v_top = cv + 0.5 * v.tile_rows * tile_h;
   std::vector<KeyPlanSheet> grid(static_cast<size_t>(v.tile_columns) * v.tile_rows);
@@ -88,25 +123,18 @@ void add_sheets(const KeyPlan& plan, const KeyPlanView& v, const KeyPlanOptions&
     for (int col = 0; col < v.tile_columns; ++col) {
       KeyPlanSheet& s = grid[row * v.tile_columns + col];
       s.view = v.view, s.tile_column = col, s.tile_row = row;
-      s.window_mm = {u0 + col * tile_w, v_top - (row + 1) * tile_h, u0 + (col + 1) * tile_w,
-                     v_top - row * tile_h};
+      s.tile_mm = {u0 + col * tile_w, v_top - (row + 1) * tile_h, u0 + (col + 1) * tile_w, v_top - row * tile_h};
+      s.window_mm = {s.tile_mm[0] - reach_u, s.tile_mm[1] - reach_v, s.tile_mm[2] + reach_u, s.tile_mm[3] + reach_v};
     }
+  // Drawn on every window its box touches, for the context across match lines.
   for (const int p : v.panels) {
-    const Vec2 c = plan.label_mm[p];
-    const int col = std::clamp(static_cast<int>(std::floor((c.x() - u0) / tile_w)), 0, v.tile_columns - 1);
-    const int row = std::clamp(static_cast<int>(std::floor((v_top - c.y()) / tile_h)), 0, v.tile_rows - 1);
-    grid[row * v.tile_columns + col].panels.push_back(p);
-    // Drawn on every window its box touches, for the context across match lines.
     std::array<double, 4> box{1e300, 1e300, -1e300, -1e300};
     for (const Vec2& q : plan.projected_mm[p])
       box = {std::min(box[0], q.x()), std::min(box[1], q.y()), std::max(box[2], q.x()), std::max(box[3], q.y())};
-    const int c0 = std::clamp(static_cast<int>(std::floor((box[0] - u0) / tile_w)), 0, v.tile_columns - 1);
-    const int c1 = std::clamp(static_cast<int>(std::floor((box[2] - u0) / tile_w)), 0, v.tile_columns - 1);
-    const int r0 = std::clamp(static_cast<int>(std::floor((v_top - box[3]) / tile_h)), 0, v.tile_rows - 1);
-    const int r1 = std::clamp(static_cast<int>(std::floor((v_top - box[1]) / tile_h)), 0, v.tile_rows - 1);
-    for (int row = r0; row <= r1; ++row)
-      for (int col = c0; col <= c1; ++col) grid[row * v.tile_columns + col].drawn.push_back(p);
+    for (KeyPlanSheet& s : grid)
+      if (boxes_meet(box, s.window_mm)) s.drawn.push_back(p);
   }
+  for (KeyPlanSheet& s : grid) internal::label_sheet(s, plan, v.scale, zone_start, zone_of_panel);
   for (KeyPlanSheet& s : grid)
     if (!s.panels.empty()) sheets.push_back(std::move(s));
 }
@@ -169,11 +197,21 @@ KeyPlan key_plan(const Package& package, const KeyPlanOptions& options) {
     const double w = v.extent_mm[2] - v.extent_mm[0], h = v.extent_mm[3] - v.extent_mm[1];
     v.overview_scale = overview_scale(w, h, options);
     v.scale = std::min(tile_scale(radii, options.label_room_mm), v.overview_scale);
-    v.tile_columns = std::max(1, static_cast<int>(std::ceil(w / v.scale / options.area_width_mm - 1e-9)));
-    v.tile_rows = std::max(1, static_cast<int>(std::ceil(h / v.scale / options.area_height_mm - 1e-9)));
     plan.views.push_back(v);
   }
-  for (const KeyPlanView& v : plan.views) add_sheets(plan, v, options, plan.sheets);
+  std::vector<std::array<double, 2>> tiles;
+  for (KeyPlanView& v : plan.views) {
+    tiles.push_back(tile_paper_mm(plan, v, options));
+    const double w = v.extent_mm[2] - v.extent_mm[0], h = v.extent_mm[3] - v.extent_mm[1];
+    v.tile_columns = std::max(1, static_cast<int>(std::ceil(w / v.scale / tiles.back()[0] - 1e-9)));
+    v.tile_rows = std::max(1, static_cast<int>(std::ceil(h / v.scale / tiles.back()[1] - 1e-9)));
+  }
+  // Each zone's first panel in the sequence is where its START goes.
+  std::map<int, int> zone_start;
+  std::vector<int> zone_of_panel(n);
+  for (const int p : by_sequence) zone_start.emplace(package.panels[p].zone, p), zone_of_panel[p] = package.panels[p].zone;
+  for (size_t i = 0; i < plan.views.size(); ++i)
+    add_sheets(plan, plan.views[i], options, tiles[i], zone_start, zone_of_panel, plan.sheets);
   return plan;
 }
 

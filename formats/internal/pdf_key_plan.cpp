@@ -90,8 +90,7 @@ double paper_inradius(const std::vector<PaperPoint>& t) {
 
 // The label of a panel whose incircle is smaller than the scale was chosen for is drawn smaller,
 // down to a 2.75 mm font (cap height 2 mm), so it overlaps its neighbours less.
-void panel_label(Canvas& canvas, const Package& package, int p, const PaperPoint& c, bool is_start,
-                 double inradius_mm) {
+void panel_label(Canvas& canvas, const Package& package, int p, const PaperPoint& c, double inradius_mm) {
   const Panel& panel = package.panels[p];
   const double k = std::clamp(inradius_mm / 7.0, 2.75 / id_text_mm, 1.0);
   const double id_text = k * id_text_mm, info_text = std::max(2.75, k * info_text_mm);
@@ -105,9 +104,20 @@ void panel_label(Canvas& canvas, const Package& package, int p, const PaperPoint
   const double left = c.x() - 0.5 * (w1 + gap + w2), y = c.y() + 0.85 * id_text + 0.3;
   canvas.text({left, y}, info_text, sequence);
   canvas.text({left + w1 + gap, y}, info_text, mark, Anchor::left, true, panel.is_back ? blue : black);
-  if (is_start)
-    canvas.text({c.x(), c.y() - 0.85 * id_text - 0.4}, info_text, "START Z" + std::to_string(panel.zone),
-                Anchor::centre, true, red);
+}
+
+// START Zn where the key plan placed it, clear of every label, with a leader to the panel's label.
+void start_mark(Canvas& canvas, const KeyPlanStart& start, const ViewToPaper& map) {
+  const PaperPoint at = map(start.text_mm), to = map(start.panel_mm);
+  const double size = 3.0;
+  canvas.text(at + PaperPoint(0, 0.36 * size), size, "START Z" + std::to_string(start.zone), Anchor::centre, true, red);
+  const Eigen::Vector2d d = to - at;
+  // Leave the text box (key_start_half_*) and stop short of the label's box.
+  const double leave = std::min(key_start_half_w_mm / std::max(std::abs(d.x()), 1e-9),
+                                key_start_half_h_mm / std::max(std::abs(d.y()), 1e-9));
+  const double arrive = std::min(key_label_half_w_mm / std::max(std::abs(d.x()), 1e-9),
+                                 key_label_half_h_mm / std::max(std::abs(d.y()), 1e-9));
+  if (leave + arrive < 1.0) canvas.arrow(at + leave * d, to - arrive * d, 0.35, red);
 }
 
 void view_notes(Canvas& canvas, const SetContext& set, const std::string& first) {
@@ -129,7 +139,6 @@ void draw_key_tile(Canvas& canvas, const SetContext& set, int key_sheet) {
   for (const KeyPlanView& v : set.key.views)
     if (v.view == ks.view) view = &v;
   const ViewToPaper map{ks.window_mm[0], ks.window_mm[3], 1.0 / view->scale, set.area_x, set.area_y};
-  const std::map<int, int> starts = zone_starts(package);
   std::vector<char> labelled(package.panels.size(), 0);
   for (const int p : ks.panels) labelled[p] = 1;
 
@@ -145,28 +154,30 @@ void draw_key_tile(Canvas& canvas, const SetContext& set, int key_sheet) {
       const auto t = paper_triangle(map, set.key.projected_mm[p]);
       canvas.line(t[k], t[(k + 1) % 3], 0.6, black);
     }
-  for (const int p : ks.panels) {
+  for (size_t i = 0; i < ks.panels.size(); ++i) {
+    const int p = ks.panels[i];
     if (package.panels[p].is_closing)
       canvas.stroke_polyline(paper_triangle(map, set.key.projected_mm[p]), true, 0.35, red);
-    const auto it = starts.find(package.panels[p].zone);
-    panel_label(canvas, package, p, map(set.key.label_mm[p]), it != starts.end() && it->second == p,
-                paper_inradius(paper_triangle(map, set.key.projected_mm[p])));
+    panel_label(canvas, package, p, map(ks.label_mm[i]), paper_inradius(paper_triangle(map, set.key.projected_mm[p])));
   }
+  for (const KeyPlanStart& start : ks.starts) start_mark(canvas, start, map);
   canvas.reset_clip();
 
-  // Match lines to the neighbouring windows of the same view.
+  // Match lines at the tile's edges to the neighbouring sheets of the same view, named in the
+  // band beyond the line (which shows the neighbour's panels, greyed and unlabelled).
+  const PaperPoint t0 = map({ks.tile_mm[0], ks.tile_mm[3]}), t1 = map({ks.tile_mm[2], ks.tile_mm[1]});
+  const double x0 = set.area_x, y0 = set.area_y, x1 = x0 + set.area_w, y1 = y0 + set.area_h;
   const struct {
     int dr, dc;
   } sides[4] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
   for (const auto& side : sides) {
     const std::string other = key_sheet_number(set, ks.view, ks.tile_row + side.dr, ks.tile_column + side.dc);
     if (other.empty()) continue;
-    const double x0 = set.area_x, y0 = set.area_y, x1 = x0 + set.area_w, y1 = y0 + set.area_h;
     const std::string text = "MATCH LINE - continued on " + other;
-    if (side.dr == -1) canvas.line({x0, y0}, {x1, y0}, 0.5, red, 6.0), canvas.text({0.5 * (x0 + x1), y0 + 4}, 3.0, text, Anchor::centre, true, red);
-    if (side.dr == 1) canvas.line({x0, y1}, {x1, y1}, 0.5, red, 6.0), canvas.text({0.5 * (x0 + x1), y1 - 1.5}, 3.0, text, Anchor::centre, true, red);
-    if (side.dc == -1) canvas.line({x0, y0}, {x0, y1}, 0.5, red, 6.0), canvas.text({x0 + 4, 0.5 * (y0 + y1)}, 3.0, text, Anchor::centre, true, red, 90.0);
-    if (side.dc == 1) canvas.line({x1, y0}, {x1, y1}, 0.5, red, 6.0), canvas.text({x1 - 1.5, 0.5 * (y0 + y1)}, 3.0, text, Anchor::centre, true, red, 90.0);
+    if (side.dr == -1) canvas.line({x0, t0.y()}, {x1, t0.y()}, 0.5, red, 6.0), canvas.text({0.5 * (x0 + x1), y0 + 3.5}, 3.0, text, Anchor::centre, true, red);
+    if (side.dr == 1) canvas.line({x0, t1.y()}, {x1, t1.y()}, 0.5, red, 6.0), canvas.text({0.5 * (x0 + x1), y1 - 1.2}, 3.0, text, Anchor::centre, true, red);
+    if (side.dc == -1) canvas.line({t0.x(), y0}, {t0.x(), y1}, 0.5, red, 6.0), canvas.text({x0 + 3.5, 0.5 * (y0 + y1)}, 3.0, text, Anchor::centre, true, red, 90.0);
+    if (side.dc == 1) canvas.line({t1.x(), y0}, {t1.x(), y1}, 0.5, red, 6.0), canvas.text({x1 - 1.2, 0.5 * (y0 + y1)}, 3.0, text, Anchor::centre, true, red, 90.0);
   }
   if (ks.view == KeyView::plan) north_arrow(canvas, {set.area_x + set.area_w - 8, set.area_y + 6});
   const Strip strip = notes_strip(set);
@@ -209,7 +220,7 @@ void draw_key_overview(Canvas& canvas, const SetContext& set, int view_index) {
   // The sheet grid: each window with its drawing number.
   for (const SetSheet& sheet : set.sheets) {
     if (sheet.kind != SetSheet::Kind::key_tile || set.key.sheets[sheet.a].view != view.view) continue;
-    const auto& w = set.key.sheets[sheet.a].window_mm;
+    const auto& w = set.key.sheets[sheet.a].tile_mm;
     const PaperPoint a = map({w[0], w[3]}), b = map({w[2], w[1]});
     canvas.stroke_polyline({a, {b.x(), a.y()}, b, {a.x(), b.y()}}, true, 0.5, blue, 5.0);
     canvas.text(a + PaperPoint(2, 6), 4.0, sheet.number, Anchor::left, true, blue);
