@@ -18,6 +18,7 @@ namespace {
 
 using internal::Drawing;
 using internal::DrawLayer;
+using internal::DrawDimension;
 using internal::DrawText;
 using internal::fixed;
 using internal::TextAlign;
@@ -64,61 +65,84 @@ std::array<double, 4> add_etching(Drawing& d, const CutTriangle& cut, const std:
   return box;
 }
 
-/// Edge dimensions outside the nominal outline (extension lines, dimension line with 45° ticks,
-/// length text) and corner angles inside it.
-void add_dimensions(Drawing& d, const CutTriangle& cut, double th,
-                    const std::array<double, 4>& etch_box) {
-  const auto& p = cut.nominal_mm;
-  const double offset = 3.0 * th, gap = 0.6 * th;
-  for (int k = 0; k < 3; ++k) {
-    const Vec a = p[k], b = p[(k + 1) % 3];
-    const Vec e = (b - a).normalized();
-    const Vec n(e.y(), -e.x());  // outward: the outline is counter-clockwise
-    double angle = std::atan2(e.y(), e.x()) * 180.0 / std::numbers::pi;
-    if (angle > 90.0 + 1e-9) angle -= 180.0;
-    if (angle <= -90.0 + 1e-9) angle += 180.0;
-    const double a_rad = angle * std::numbers::pi / 180.0;
-    const Vec up(-std::sin(a_rad), std::cos(a_rad));
-    const double baseline = offset + 0.5 * th + (up.dot(n) > 0 ? 0.0 : th);
-    const std::string text = "l" + std::to_string(k) + " " + fixed((b - a).norm(), 1);
-    d.begin_dimension({DrawLayer::dim, a, b, b + offset * n, 0.5 * (a + b) + baseline * n + 0.5 * th * up, text, th,
-                       angle});
-    d.add_line(DrawLayer::dim, a + gap * n, a + (offset + gap) * n);
-    d.add_line(DrawLayer::dim, b + gap * n, b + (offset + gap) * n);
-    const Vec da = a + offset * n, db = b + offset * n;
-    d.add_line(DrawLayer::dim, da, db);
-    const Vec tick = 0.35 * th * (e + n).normalized();
-    d.add_line(DrawLayer::dim, da - tick, da + tick);
-    d.add_line(DrawLayer::dim, db - tick, db + tick);
-    d.add_text({DrawLayer::dim, 0.5 * (a + b) + baseline * n, th, text, angle, TextAlign::centre});
-    d.end_dimension();
+// One aligned dimension of a → b (counter-clockwise outline: outward is to the right), its line
+// `offset` outside the edge: extension lines, dimension line with 45° ticks, the text above it.
+void add_edge_dimension(Drawing& d, const Vec& a, const Vec& b, double offset, const std::string& text, double th) {
+  const double gap = 0.6 * th;
+  const Vec e = (b - a).normalized();
+  const Vec n(e.y(), -e.x());  // outward
+  double angle = std::atan2(e.y(), e.x()) * 180.0 / std::numbers::pi;
+  if (angle > 90.0 + 1e-9) angle -= 180.0;
+  if (angle <= -90.0 + 1e-9) angle += 180.0;
+  const double a_rad = angle * std::numbers::pi / 180.0;
+  const Vec up(-std::sin(a_rad), std::cos(a_rad));
+  const double baseline = offset + 0.5 * th + (up.dot(n) > 0 ? 0.0 : th);
+  d.begin_dimension({DrawLayer::dim, a, b, b + offset * n, 0.5 * (a + b) + baseline * n + 0.5 * th * up, text, th,
+                     angle});
+  d.add_line(DrawLayer::dim, a + gap * n, a + (offset + gap) * n);
+  d.add_line(DrawLayer::dim, b + gap * n, b + (offset + gap) * n);
+  const Vec da = a + offset * n, db = b + offset * n;
+  d.add_line(DrawLayer::dim, da, db);
+  const Vec tick = 0.35 * th * (e + n).normalized();
+  d.add_line(DrawLayer::dim, da - tick, da + tick);
+  d.add_line(DrawLayer::dim, db - tick, db + tick);
+  d.add_text({DrawLayer::dim, 0.5 * (a + b) + baseline * n, th, text, angle, TextAlign::centre});
+  d.end_dimension();
+}
+
+// The angle at cut corner k as a 3-point angular dimension: an arc inside the corner and its
+// text inside where it clears the outline and the etching, else just outside the corner.
+void add_angle_dimension(Drawing& d, const CutTriangle& cut, int k, double th, const std::array<double, 4>& etch_box) {
+  const auto& p = cut.cut_mm;
+  const Vec u = (p[(k + 1) % 3] - p[k]).normalized(), v = (p[(k + 2) % 3] - p[k]).normalized();
+  const double theta = corner_angle_rad(p, k);
+  const std::string text = "a" + std::to_string(k) + " " + fixed(theta * 180.0 / std::numbers::pi, 2) + "%%d";
+  const double half_w = internal::estimated_text_width_mm(text, th) / 2, half_h = 0.75 * th;
+  const Vec bisector = (u + v).normalized();
+  const double reach = 2.0 * th / std::sin(theta / 2) + half_w;
+  Vec centre = p[k] + reach * bisector;
+  bool fits = true;
+  for (const double sx : {-1.0, 1.0})
+    for (const double sy : {-1.0, 1.0}) {
+      const Vec q = centre + Vec(sx * half_w, sy * half_h);
+      for (int e = 0; e < 3; ++e)  // inside the cut outline, off its edges
+        fits = fits && cross2(p[(e + 1) % 3] - p[e], q - p[e]) / (p[(e + 1) % 3] - p[e]).norm() > 0.3 * th;
+    }
+  const double clear = 0.5 * th;  // keep off the etching's box
+  fits = fits && (centre.x() + half_w + clear < etch_box[0] || centre.x() - half_w - clear > etch_box[2] ||
+                  centre.y() + half_h + clear < etch_box[1] || centre.y() - half_h - clear > etch_box[3]);
+  if (!fits) centre = p[k] - (2.5 * th + half_w) * bisector;
+  const double radius = std::min(1.5 * th, 0.25 * std::min((p[(k + 1) % 3] - p[k]).norm(), (p[(k + 2) % 3] - p[k]).norm()));
+  const double start = std::atan2(u.y(), u.x());
+  std::vector<Vec> arc;
+  constexpr int arc_steps = 12;
+  for (int i = 0; i <= arc_steps; ++i) {
+    const double t = start + theta * i / arc_steps;  // counter-clockwise from u to v
+    arc.push_back(p[k] + radius * Vec(std::cos(t), std::sin(t)));
   }
-  // Corner angles inside their corners where the text fits between the outline and the etching;
-  // the notes list all three anyway.
+  DrawDimension dim{DrawLayer::dim, p[k] + radius * u, p[k] + radius * v, p[k] + radius * bisector, centre, text, th,
+                    0.0};
+  dim.is_angular = true;
+  dim.vertex = p[k];
+  d.begin_dimension(dim);
+  d.add_path(DrawLayer::dim, arc, false);
+  d.add_text({DrawLayer::dim, centre - Vec(0, 0.5 * th), th, text, 0.0, TextAlign::centre});
+  d.end_dimension();
+}
+
+/// The cut outline's edges dimensioned "CUT lk" just outside the nominal outline, the nominal
+/// edges "NOMINAL lk … REF" outside those, and the corner angles (the same on both outlines).
+void add_dimensions(Drawing& d, const CutTriangle& cut, double th, const std::array<double, 4>& etch_box) {
   for (int k = 0; k < 3; ++k) {
-    const Vec u = (p[(k + 1) % 3] - p[k]).normalized(), v = (p[(k + 2) % 3] - p[k]).normalized();
-    const double theta = corner_angle_rad(p, k);
-    const std::string text =
-        "a" + std::to_string(k) + " " + fixed(theta * 180.0 / std::numbers::pi, 2) + "%%d";
-    const double half_w = internal::estimated_text_width_mm(text, th) / 2, half_h = 0.75 * th;
-    const double reach = 2.0 * th / std::sin(theta / 2) + half_w;
-    const Vec centre = p[k] + reach * (u + v).normalized();
-    bool fits = true;
-    for (const double sx : {-1.0, 1.0})
-      for (const double sy : {-1.0, 1.0}) {
-        const Vec q = centre + Vec(sx * half_w, sy * half_h);
-        for (int e = 0; e < 3; ++e)  // inside the nominal outline, off the cut line
-          fits = fits && cross2(p[(e + 1) % 3] - p[e], q - p[e]) / (p[(e + 1) % 3] - p[e]).norm() >
-                             cut.inset_mm + 0.3 * th;
-      }
-    const double clear = 0.5 * th;  // keep off the etching's box
-    fits =
-        fits &&
-        (centre.x() + half_w + clear < etch_box[0] || centre.x() - half_w - clear > etch_box[2] ||
-         centre.y() + half_h + clear < etch_box[1] || centre.y() - half_h - clear > etch_box[3]);
-    if (fits)
-      d.add_text({DrawLayer::dim, centre - Vec(0, 0.5 * th), th, text, 0.0, TextAlign::centre});
+    const std::string edge = "l" + std::to_string(k) + " ";
+    const Vec& a = cut.cut_mm[k];
+    const Vec& b = cut.cut_mm[(k + 1) % 3];
+    add_edge_dimension(d, a, b, cut.inset_mm + 3.0 * th, "CUT " + edge + fixed((b - a).norm(), 1), th);
+    const Vec& na = cut.nominal_mm[k];
+    const Vec& nb = cut.nominal_mm[(k + 1) % 3];
+    add_edge_dimension(d, na, nb, 6.5 * th, "NOMINAL " + edge + fixed((nb - na).norm(), 1) + " REF", th);
   }
+  for (int k = 0; k < 3; ++k) add_angle_dimension(d, cut, k, th, etch_box);
 }
 
 std::vector<std::string> id_lines(const std::vector<std::string>& ids) {
@@ -186,7 +210,8 @@ void add_notes(TextColumn& column, const Package& package, const PanelType& type
   column.line("Cut outline (red) = nominal outline inset by " + fixed(cut.inset_mm, 1) + " mm (half of the " +
                   fixed(job.joint_width_mm, 1) + " mm joint)",
               th);
-  column.line(edges_and_angles(cut.nominal_mm), th, DrawLayer::dim);
+  column.line("Cut to: " + edges_and_angles(cut.cut_mm), th, DrawLayer::dim);
+  column.line("Nominal (joint centre lines, reference): " + edges_and_angles(cut.nominal_mm), th, DrawLayer::dim);
   column.line("Front face up: etched ID reads correctly, arrow points c0 -> c1", th);
   column.line("Front panels (" + std::to_string(front.size()) + "):", th);
   for (const auto& text : id_lines(front)) column.line("  " + text, th);

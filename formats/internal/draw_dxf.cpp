@@ -188,7 +188,7 @@ void write_text(DL_Dxf& dxf, DL_WriterA& dw, const DrawText& text) {
 
 std::string dimension_block(size_t i) { return "*D" + std::to_string(i + 1); }
 
-// An aligned DIMENSION (70 = 1 aligned + 32: its block belongs to it alone) whose geometry block
+// An aligned or 3-point angular DIMENSION (70 = 1 or 5, + 32: its block belongs to it alone) whose geometry block
 // *Dn holds the lines and text drawn for it, so every reader shows the same picture and CAD can
 // re-dimension from the points. Written group by group: dxflib's writeDimAligned leaves the
 // block name out (readers then drop the entity) and writes uninitialised values in 74/75.
@@ -200,12 +200,13 @@ void write_dimension(DL_WriterA& dw, const DrawDimension& dim, size_t i, bool r2
   dw.dxfString(2, dimension_block(i));
   dw.coord(10, dim.line_point.x(), dim.line_point.y());
   dw.coord(11, dim.text_point.x(), dim.text_point.y());
-  dw.dxfInt(70, 33);
+  dw.dxfInt(70, dim.is_angular ? 37 : 33);  // 5 angular 3-point or 1 aligned, + 32
   dw.dxfString(1, dim.text);
   dw.dxfString(3, "Standard");
-  if (r2000) dw.dxfString(100, "AcDbAlignedDimension");
+  if (r2000) dw.dxfString(100, dim.is_angular ? "AcDb3PointAngularDimension" : "AcDbAlignedDimension");
   dw.coord(13, dim.a.x(), dim.a.y());
   dw.coord(14, dim.b.x(), dim.b.y());
+  if (dim.is_angular) dw.coord(15, dim.vertex.x(), dim.vertex.y());
 }
 
 void write_dimension_blocks(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing) {

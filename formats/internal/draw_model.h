@@ -37,16 +37,20 @@ struct DrawText {
   int dimension = -1;  ///< index of the DrawDimension it labels; -1: plain text
 };
 
-/// An aligned dimension between a and b: DXF writes it as one DIMENSION entity, SVG draws the
-/// paths and texts added inside its scope (Drawing::begin_dimension … end_dimension).
+/// An aligned dimension between a and b, or the angle at `vertex` from a to b: DXF writes it as
+/// one DIMENSION entity (aligned, or 3-point angular), SVG draws the paths and texts added inside
+/// its scope (Drawing::begin_dimension … end_dimension).
 struct DrawDimension {
   DrawLayer layer = DrawLayer::dim;
   Eigen::Vector2d a = Eigen::Vector2d::Zero(), b = Eigen::Vector2d::Zero();  ///< measured points
-  Eigen::Vector2d line_point = Eigen::Vector2d::Zero();  ///< where the dimension line meets the extension line of b
+  /// Aligned: where the dimension line meets the extension line of b; angular: a point on the arc.
+  Eigen::Vector2d line_point = Eigen::Vector2d::Zero();
   Eigen::Vector2d text_point = Eigen::Vector2d::Zero();  ///< middle of the text
   std::string text;        ///< as shown ("l0 800.0")
   double height_mm = 3.5;
   double text_angle_deg = 0.0;
+  bool is_angular = false;  ///< the angle at `vertex` between the rays to a and to b
+  Eigen::Vector2d vertex = Eigen::Vector2d::Zero();
 };
 
 /// A format-neutral 2D drawing in mm (y up) that the DXF and SVG writers both render, so the two

@@ -48,6 +48,8 @@ def read_dxf(path):
             item["text"] = e.dxf.get("text", "")
             item["points"] = [[e.dxf.defpoint2.x, e.dxf.defpoint2.y], [e.dxf.defpoint3.x, e.dxf.defpoint3.y]]
             item["dimtype"] = e.dxf.dimtype
+            if e.dxf.dimtype & 7 == 5:  # 3-point angular: the vertex of the angle
+                item["vertex"] = [e.dxf.defpoint4.x, e.dxf.defpoint4.y]
         elif e.dxftype() == "TEXT":
             item["text"] = e.dxf.text
             item["points"] = [[e.dxf.insert.x, e.dxf.insert.y]]
