@@ -125,7 +125,8 @@ void add_angle_dimension(Drawing& d, const CutTriangle& cut, int k, double th, c
   dim.is_angular = true;
   dim.vertex = p[k];
   d.begin_dimension(dim);
-  d.add_path(DrawLayer::dim, arc, false);
+  // The arc as lines: R12 readers refuse a POLYLINE's SEQEND inside a dimension's block.
+  for (size_t i = 0; i + 1 < arc.size(); ++i) d.add_line(DrawLayer::dim, arc[i], arc[i + 1]);
   d.add_text({DrawLayer::dim, centre - Vec(0, 0.5 * th), th, text, 0.0, TextAlign::centre});
   d.end_dimension();
 }

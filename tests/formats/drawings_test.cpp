@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include "core/errors.h"
@@ -110,20 +111,46 @@ void check_type_dxf(const Package& package, const PanelType& type,
     EXPECT_NE(e["type"], "TEXT");
     for (const auto& p : entity_points(e)) EXPECT_TRUE(inside(expected_cut, p)) << p.transpose();
   }
-  int dimensions = 0;
+  // Every DIMENSION measures what its text says: "CUT lk" the cut edge k (to 0.1 mm, the issue's
+  // tolerance; the text has one decimal), "NOMINAL lk … REF" the nominal edge, "ak" the angle at
+  // cut corner k (two decimals).
+  int cut_dims = 0, nominal_dims = 0, angle_dims = 0;
   for (const auto& e : on_layer(dxf, "DIM")) {
     EXPECT_TRUE(e["type"] == "DIMENSION" || e["type"] == "TEXT") << e.dump();
     if (e["type"] != "DIMENSION") continue;
-    ++dimensions;  // an aligned dimension measuring one nominal edge
+    const std::string text = e["text"];
     const auto ends = entity_points(e);
     ASSERT_EQ(ends.size(), 2u);
-    bool on_edge = false;
-    for (int k = 0; k < 3; ++k)
-      on_edge = on_edge || ((ends[0] - nominal[k]).norm() < corner_tol_mm &&
-                            (ends[1] - nominal[(k + 1) % 3]).norm() < corner_tol_mm);
-    EXPECT_TRUE(on_edge) << e.dump();
+    int k = -1;
+    if ((e["dimtype"].get<int>() & 7) == 5) {
+      ++angle_dims;
+      const Eigen::Vector2d vertex(e["vertex"][0].get<double>(), e["vertex"][1].get<double>());
+      for (int c = 0; c < 3; ++c)
+        if ((vertex - expected_cut[c]).norm() < corner_tol_mm) k = c;
+      ASSERT_GE(k, 0) << e.dump();
+      EXPECT_EQ(text.rfind("a" + std::to_string(k) + " ", 0), 0u) << text;
+      EXPECT_NEAR(std::stod(text.substr(3)), type.angles_deg[k], 0.005 + 1e-9) << text;
+      const double measured = std::acos(std::clamp((ends[0] - vertex).normalized().dot((ends[1] - vertex).normalized()), -1.0, 1.0));
+      EXPECT_NEAR(measured * 180.0 / std::numbers::pi, type.angles_deg[k], 1e-6) << text;
+      continue;
+    }
+    const bool is_cut = text.rfind("CUT l", 0) == 0, is_nominal = text.rfind("NOMINAL l", 0) == 0;
+    ASSERT_TRUE(is_cut || is_nominal) << text;
+    const Tri& outline = is_cut ? expected_cut : nominal;
+    for (int c = 0; c < 3; ++c)
+      if ((ends[0] - outline[c]).norm() < corner_tol_mm && (ends[1] - outline[(c + 1) % 3]).norm() < corner_tol_mm) k = c;
+    ASSERT_GE(k, 0) << "measures an edge of its outline: " << e.dump();
+    const double edge = (outline[(k + 1) % 3] - outline[k]).norm();
+    EXPECT_NEAR((ends[1] - ends[0]).norm(), edge, 0.1);
+    const std::string number = text.substr(text.find(' ', is_cut ? 4 : 8) + 1);
+    EXPECT_NEAR(std::stod(number), edge, 0.1) << text;
+    EXPECT_EQ(text.find("l" + std::to_string(k) + " "), is_cut ? 4u : 8u) << text;
+    if (is_nominal) EXPECT_NE(text.find(" REF"), std::string::npos) << text;
+    (is_cut ? cut_dims : nominal_dims) += 1;
   }
-  EXPECT_EQ(dimensions, 3) << "one DIMENSION entity per edge";
+  EXPECT_EQ(cut_dims, 3) << "one CUT DIMENSION per edge";
+  EXPECT_EQ(nominal_dims, 3) << "one reference DIMENSION per nominal edge";
+  EXPECT_EQ(angle_dims, 3) << "one angular DIMENSION per corner";
 
   const std::string labels = all_texts(dxf, "LABEL"), dims = all_texts(dxf, "DIM");
   for (const char* corner : {"c0\n", "c1\n", "c2\n"})
@@ -147,7 +174,9 @@ void check_type_dxf(const Package& package, const PanelType& type,
   }
   for (int k = 0; k < 3; ++k) {
     char length[32];
-    std::snprintf(length, sizeof length, "l%d %.1f", k, (nominal[(k + 1) % 3] - nominal[k]).norm());
+    std::snprintf(length, sizeof length, "CUT l%d %.1f", k, (expected_cut[(k + 1) % 3] - expected_cut[k]).norm());
+    EXPECT_NE(dims.find(length), std::string::npos) << length;
+    std::snprintf(length, sizeof length, "NOMINAL l%d %.1f REF", k, (nominal[(k + 1) % 3] - nominal[k]).norm());
     EXPECT_NE(dims.find(length), std::string::npos) << length;
     char angle[32];
     std::snprintf(angle, sizeof angle, "a%d %.2f%%%%d", k, type.angles_deg[k]);
