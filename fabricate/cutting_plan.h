@@ -35,54 +35,73 @@ CutTriangle cut_triangle(const PanelType& type, const JobInfo& job);
 /// also when the joint leaves nothing to cut.
 bool cut_triangle_fits_sheet(const Eigen::Matrix3d& corners, const JobInfo& job, double edge_margin_mm);
 
+/// A stock size of the glass order, mm. The first of JobInfo's sizes is the one parts are nested
+/// on first (the jumbo); a smaller one is used where it holds what is left.
+struct StockSize {
+  double width_mm = 3210.0, height_mm = 6000.0;
+};
+
 struct CuttingPlanOptions {
-  double edge_margin_mm = 0.0;  ///< clear border along the sheet edges (trim); 0: parts may touch
-  int guillotine_depth = 3;     ///< how often left-over bands are filled again (0: plain strips)
+  double edge_margin_mm = 20.0;  ///< trim kept clear along every stock-sheet edge (float jumbo edges are cut off)
 };
 
 /// One part on a sheet: sheet point = R(rotation_deg) · drawing-frame point + translation_mm.
 struct PlacedPart {
   int panel = 0;  ///< index into Package::panels
   std::string panel_id;
+  int type = 0;  ///< index into Package::types
+  std::string type_id;
   bool is_back = false;  ///< installed turned over; cut like every other part (front face up)
   std::array<Eigen::Vector2d, 3> corners_mm;  ///< cut-outline corners c0, c1, c2 in sheet mm
   double rotation_deg = 0.0;                  ///< counter-clockwise, in [0, 360)
   Eigen::Vector2d translation_mm = Eigen::Vector2d::Zero();
 };
 
-struct SheetLayout {
-  int number = 1;                 ///< 1-based within its type
-  std::vector<PlacedPart> parts;  ///< front panels first, then back panels, each in sequence order
-  double used_area_mm2 = 0.0;     ///< sum of the parts' cut-outline areas
-  double yield_pct = 0.0;         ///< used_area_mm2 / sheet area · 100
+/// One straight score-and-break cut, sheet mm, in the order the cuts are made. The glass rule
+/// (docs/design.md §8.5): each cut runs from the sheet edge or an earlier cut to the sheet edge
+/// or an earlier cut, and crosses no part.
+struct Cut {
+  Eigen::Vector2d from_mm = Eigen::Vector2d::Zero(), to_mm = Eigen::Vector2d::Zero();
 };
 
-/// The stock-sheet layout of one type. Yield counts the cut-outline area of the parts.
-struct TypeCuttingPlan {
+/// One stock sheet of the order with the parts nested on it (parts of any type).
+struct SheetLayout {
+  int number = 1;      ///< 1-based over the whole plan, in cutting order
+  std::string id;      ///< "S01"
+  int stock = 0;       ///< index into the stock sizes the plan was made with
+  double width_mm = 0.0, height_mm = 0.0;
+  std::vector<PlacedPart> parts;
+  std::vector<Cut> cuts;           ///< every cut, trims first, in the order made
+  double used_area_mm2 = 0.0;      ///< sum of the parts' cut-outline areas
+  double yield_pct = 0.0;          ///< used_area_mm2 / sheet area · 100
+  std::string layout;              ///< how the sheet is filled, for people ("7 strips across 3210 mm …")
+};
+
+/// What the plan says about one type: its cut triangle and the sheets its parts are on.
+struct TypeCutting {
   int type = 0;  ///< index into Package::types
   std::string type_id;
   CutTriangle cut;
-  double sheet_width_mm = 0.0, sheet_height_mm = 0.0, kerf_mm = 0.0;
-  double edge_margin_mm = 0.0;  ///< trim kept clear along the sheet edges (CuttingPlanOptions)
-  int parts_per_sheet = 0;  ///< capacity of one full sheet
-  int sheet_count = 0;
-  double yield_pct = 0.0;             ///< all parts' cut area / (sheet_count · sheet area) · 100
-  double full_sheet_yield_pct = 0.0;  ///< parts_per_sheet parts on one sheet
-  std::string layout;  ///< how the sheet is filled, for people ("l0 strips along y: 3 × 9; …")
-  std::vector<SheetLayout> sheets;
+  std::vector<int> sheets;  ///< indices into CuttingPlan::sheets holding parts of the type, ascending
 };
 
 struct CuttingPlan {
-  std::vector<TypeCuttingPlan> types;  ///< in Package::types order
+  std::vector<StockSize> stock;       ///< the sizes the plan was made with
+  double kerf_mm = 0.0, edge_margin_mm = 0.0;
+  std::vector<TypeCutting> types;     ///< in Package::types order
+  std::vector<SheetLayout> sheets;    ///< the glass order, in cutting order
+  std::vector<int> sheets_per_stock;  ///< order quantity of each stock size
+  double glass_area_mm2 = 0.0;        ///< all parts' cut-outline area
+  double stock_area_mm2 = 0.0;        ///< all sheets' area
+  double yield_pct = 0.0;             ///< glass_area_mm2 / stock_area_mm2 · 100
+  int area_bound_sheets = 0;          ///< ⌈glass area / trimmed area of the first stock size⌉: no plan uses fewer
 };
 
-/// Lays every type's panels on stock sheets (docs/design.md §8.5): congruent cut triangles in strips,
-/// alternating up and down so neighbours pair into parallelograms, each part's cut outline at
-/// least job.kerf_mm from every other part's and inside the sheet (job.sheet_width_mm ×
-/// job.sheet_height_mm, less the edge margin). Every edge of the triangle is tried as the strip
-/// base in both sheet directions, and left-over bands are filled again (guillotine cuts); the
-/// layout with most parts per sheet wins. Parts are rotated only, never mirrored. Throws
-/// InvalidInput naming the type and sizes when a cut triangle does not fit the sheet at all.
+/// Nests the parts of every type together on the stock sheets of job.stock_sizes (docs/design.md
+/// §8.5): guillotine strips in which triangles alternate up and down, each part's cut outline at
+/// least job.kerf_mm from every other part's and inside its sheet less the edge margin, every cut
+/// obeying the glass rule of Cut. Parts are rotated only, never mirrored. Deterministic. Throws
+/// InvalidInput naming the type and sizes when a cut triangle fits no stock size at all.
 CuttingPlan cutting_plan(const Package& package, const CuttingPlanOptions& options = {});
 
 }  // namespace tessella
