@@ -518,9 +518,9 @@ json run_one_size(int approx_triangles, const ChildOptions& options) {
       };
       parts.push_back(measure("  cutting plan", [&](json& extra) {
         plan = cutting_plan(package);
-        int sheets = 0;
-        for (const TypeCuttingPlan& t : plan.types) sheets += t.sheet_count;
-        extra["sheets"] = sheets;
+        extra["sheets"] = plan.sheets.size();
+        extra["yield_pct"] = plan.yield_pct;
+        extra["area_bound_sheets"] = plan.area_bound_sheets;
       }));
       parts.push_back(writer("  drawings", [&] { write_drawings(package, split / "drawings", {}); }));
       parts.push_back(writer("  cutting dxf/svg", [&] { write_cutting_plans(package, plan, split / "cutting", {}); }));

@@ -59,8 +59,8 @@ void check_input_fits_sheet(const FabricateOptions& options, const Mesh& mesh, L
   std::snprintf(edges, sizeof edges, "%.0f x %.0f x %.0f mm", (c.row(1) - c.row(0)).norm(),
                 (c.row(2) - c.row(1)).norm(), (c.row(0) - c.row(2)).norm());
   throw InvalidInput(input_path + ": " + std::to_string(misfits) + " faces (the first: face " + std::to_string(first) +
-                     ", edges " + edges + ") cannot be cut with a " + options.joint + " joint from a " + options.sheet +
-                     " sheet; " + fit_hint(units));
+                     ", edges " + edges + ") cannot be cut with a " + options.joint + " joint from any of the --sheet sizes " + options.sheet +
+                     " less the --sheet-trim; " + fit_hint(units));
 }
 
 void check_fabricate_options(const FabricateOptions& options) { plan_command(options); }
@@ -111,7 +111,7 @@ void add_package_flags(CLI::App& command, FabricateOptions& options) {
   command.add_option("--joint-min", options.joint_min, "least glass-to-glass joint width allowed (default: half --joint)");
   command.add_option("--joint-max", options.joint_max, "largest glass-to-glass joint width allowed (default: 1.5 × --joint)");
   command.add_option("--kerf", options.kerf, "saw kerf between parts on a sheet")->capture_default_str();
-  command.add_option("--sheet", options.sheet, "stock sheet WIDTHxHEIGHT")->capture_default_str();
+  command.add_option("--sheet", options.sheet, "stock sheet sizes WIDTHxHEIGHT[,WIDTHxHEIGHT…], jumbo first")->capture_default_str();
   command.add_option("--project", options.project, "project name for title blocks")->capture_default_str();
   command.add_option("--glass-thickness", options.glass_thickness, "glass thickness, for panel weights")->capture_default_str();
   command.add_option("--dxf-version", options.dxf_version, "DXF flavour: r2000 or r12")->capture_default_str();

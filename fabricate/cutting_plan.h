@@ -35,12 +35,6 @@ CutTriangle cut_triangle(const PanelType& type, const JobInfo& job);
 /// also when the joint leaves nothing to cut.
 bool cut_triangle_fits_sheet(const Eigen::Matrix3d& corners, const JobInfo& job, double edge_margin_mm);
 
-/// A stock size of the glass order, mm. The first of JobInfo's sizes is the one parts are nested
-/// on first (the jumbo); a smaller one is used where it holds what is left.
-struct StockSize {
-  double width_mm = 3210.0, height_mm = 6000.0;
-};
-
 struct CuttingPlanOptions {
   double edge_margin_mm = 20.0;  ///< trim kept clear along every stock-sheet edge (float jumbo edges are cut off)
 };

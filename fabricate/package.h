@@ -116,6 +116,12 @@ struct AuditSummary {
   std::vector<JointRef> worst;  ///< up to 20, worst first
 };
 
+/// A stock size of the glass order, mm. The first of JobInfo::stock_sizes is the one parts are
+/// nested on first (the jumbo); a smaller one takes what is left where it holds it.
+struct StockSize {
+  double width_mm = 3210.0, height_mm = 6000.0;
+};
+
 /// Facts about the job that every export states.
 struct JobInfo {
   std::string input_path;
@@ -134,7 +140,7 @@ struct JobInfo {
   double joint_width_mm = 12.0;
   double kerf_mm = 3.0;
   double glass_thickness_mm = 10.0;
-  double sheet_width_mm = 3210.0, sheet_height_mm = 6000.0;
+  std::vector<StockSize> stock_sizes = {StockSize{}};  ///< the `--sheet` list, jumbo first
 };
 
 /// The options of build_package, kept in Package::options so that a package can be rebuilt and

@@ -56,12 +56,10 @@ std::vector<SetSheet> sheet_list(const Package& package, const CuttingPlan& plan
   for (size_t t = 0; t < package.types.size(); ++t)
     sheets.push_back({SetSheet::Kind::type, static_cast<int>(t), 0, "",
                       "Panel type " + package.types[t].id + ": shop drawing", ""});
-  for (size_t t = 0; t < plan.types.size(); ++t)
-    for (size_t s = 0; s < plan.types[t].sheets.size(); ++s)
-      sheets.push_back({SetSheet::Kind::cutting, static_cast<int>(t), static_cast<int>(s), "",
-                        "Cutting plan " + plan.types[t].type_id + ", stock sheet " +
-                            std::to_string(s + 1) + " of " + std::to_string(plan.types[t].sheets.size()),
-                        ""});
+  for (size_t s = 0; s < plan.sheets.size(); ++s)
+    sheets.push_back({SetSheet::Kind::cutting, static_cast<int>(s), 0, "",
+                      "Cutting plan, stock sheet " + plan.sheets[s].id + " of " + std::to_string(plan.sheets.size()),
+                      ""});
   const int count = static_cast<int>(sheets.size());
   for (int i = 0; i < count; ++i) sheets[i].number = drawing_number(package.job, i + 1, count);
   return sheets;
@@ -89,7 +87,7 @@ void draw_page(Canvas& canvas, const SetContext& set, int i) {
       scale = internal::draw_type_sheet(canvas, set, sheet.a);
       break;
     case SetSheet::Kind::cutting:
-      scale = internal::draw_cutting_sheet(canvas, set, sheet.a, sheet.b);
+      scale = internal::draw_cutting_sheet(canvas, set, sheet.a);
       break;
   }
   internal::draw_sheet_frame(canvas, set, i, scale);

@@ -7,6 +7,7 @@
 #include <map>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <system_error>
 
 #include <xlsxwriter.h>
@@ -452,39 +453,75 @@ class ScheduleWriter {
     s.finish();
   }
 
+  // One row per stock sheet and type. "Sheets" is 1 on a sheet's first row and 0 on its others, so
+  // the Summary counts the sheets of each stock size with SUMIF over the stock column.
   void write_cutting() {
     SheetWriter s(workbook_, "Cutting",
-                  {{"Type ID", nullptr}, {"Quantity", f_.integer}, {"Front", f_.integer},
-                   {"Back", f_.integer}, {"Panel area [m²]", f_.area}, {"Cut area [m²]", f_.area},
-                   {"Total cut area [m²]", f_.area}, {"Inset [mm]", f_.mm},
-                   {"Sheet width [mm]", f_.mm}, {"Sheet height [mm]", f_.mm}, {"Kerf [mm]", f_.mm},
-                   {"Parts per sheet", f_.integer}, {"Sheets", f_.integer}, {"Yield [%]", f_.percent},
-                   {"Full-sheet yield [%]", f_.percent}, {"Layout", nullptr, 60}},
+                  {{"Sheet", nullptr}, {"Stock [mm]", nullptr, 14}, {"Stock width [mm]", f_.mm},
+                   {"Stock height [mm]", f_.mm}, {"Type ID", nullptr}, {"Parts", f_.integer}, {"Front", f_.integer},
+                   {"Back", f_.integer}, {"Cut area per part [m²]", f_.area}, {"Cut area [m²]", f_.area},
+                   {"Sheets", f_.integer}, {"Stock area [m²]", f_.area}, {"Sheet yield [%]", f_.percent},
+                   {"Layout", nullptr, 60}},
                   f_, path_, max_rows_);
-    for (const TypeCuttingPlan& type_plan : plan_.types) {
-      const PanelType& type = package_.types.at(type_plan.type);
-      s.text(0, type.id);
-      s.integer(1, type.count);
-      s.integer(2, type.front_count);
-      s.integer(3, type.back_count);
-      s.number(4, type.area * m2_);
-      const double cut_m2 = type_plan.cut.cut_area_mm2 * 1e-6;
-      s.number(5, cut_m2);
-      s.formula(6, "=" + cell(s.row(), 1) + "*" + cell(s.row(), 5), type.count * cut_m2);
-      s.number(7, type_plan.cut.inset_mm);
-      s.number(8, type_plan.sheet_width_mm);
-      s.number(9, type_plan.sheet_height_mm);
-      s.number(10, type_plan.kerf_mm);
-      s.integer(11, type_plan.parts_per_sheet);
-      s.integer(12, type_plan.sheet_count);
-      s.number(13, type_plan.yield_pct);
-      s.number(14, type_plan.full_sheet_yield_pct);
-      s.text(15, type_plan.layout);
-      sheets_total_ += type_plan.sheet_count;
-      s.next_row();
+    for (const SheetLayout& sheet : plan_.sheets) {
+      std::map<int, std::array<int, 2>> by_type;  // type → front, back parts
+      for (const PlacedPart& part : sheet.parts) ++by_type[part.type][part.is_back ? 1 : 0];
+      bool first = true;
+      for (const auto& [type, hands] : by_type) {
+        const double part_m2 = plan_.types.at(type).cut.cut_area_mm2 * 1e-6;
+        const double stock_m2 = first ? sheet.width_mm * sheet.height_mm * 1e-6 : 0.0;
+        s.text(0, sheet.id);
+        s.text(1, stock_name(sheet.width_mm, sheet.height_mm));
+        s.number(2, sheet.width_mm);
+        s.number(3, sheet.height_mm);
+        s.text(4, package_.types.at(type).id);
+        s.integer(5, hands[0] + hands[1]);
+        s.integer(6, hands[0]);
+        s.integer(7, hands[1]);
+        s.number(8, part_m2);
+        s.formula(9, "=" + cell(s.row(), 5) + "*" + cell(s.row(), 8), (hands[0] + hands[1]) * part_m2);
+        s.integer(10, first ? 1 : 0);
+        s.number(11, stock_m2);
+        s.number(12, sheet.yield_pct);
+        if (first) s.text(13, sheet.layout);
+        first = false;
+        s.next_row();
+      }
     }
-    cutting_sheets_ = s.ranges(12);
+    cutting_stock_ = s.ranges(1);
+    cutting_areas_ = s.ranges(9);
+    cutting_sheets_ = s.ranges(10);
+    cutting_stock_areas_ = s.ranges(11);
     s.finish();
+  }
+
+  static std::string stock_name(double width_mm, double height_mm) {
+    return number_text(width_mm) + " x " + number_text(height_mm);
+  }
+
+  // The glass order: sheets of every stock size, glass and stock area and the yield, as formulas
+  // over the Cutting sheet.
+  void write_order_quantities(const std::function<int(const std::string&, const std::string&, double, lxw_format*)>& row) {
+    std::string total;
+    for (size_t k = 0; k < plan_.stock.size(); ++k) {
+      const StockSize& size = plan_.stock[k];
+      std::string formula;
+      for (size_t r = 0; r < cutting_stock_.size(); ++r)
+        formula += (formula.empty() ? "=" : "+") + ("SUMIF(" + cutting_stock_[r] + ",\"" +
+                                                    stock_name(size.width_mm, size.height_mm) + "\"," +
+                                                    cutting_sheets_[r] + ")");
+      const int at = row("Stock sheets " + number_text(size.width_mm) + " × " + number_text(size.height_mm) + " mm",
+                         formula, static_cast<double>(plan_.sheets_per_stock.at(k)), f_.integer);
+      total += (total.empty() ? "=" : "+") + cell(at, 1);
+    }
+    if (plan_.stock.size() > 1)
+      row("Stock sheets", total.empty() ? "=0" : total, static_cast<double>(plan_.sheets.size()), f_.integer);
+    const int glass = row("Glass area (cut outlines) [m²]", over_all("SUM", cutting_areas_), plan_.glass_area_mm2 * 1e-6,
+                          f_.area);
+    const int stock = row("Stock area [m²]", over_all("SUM", cutting_stock_areas_), plan_.stock_area_mm2 * 1e-6,
+                          f_.area);
+    if (!plan_.sheets.empty())
+      row("Glass yield [%]", "=" + cell(glass, 1) + "/" + cell(stock, 1) + "*100", plan_.yield_pct, f_.percent);
   }
 
   // Every column code a reader could not guess, once, with the unit policy.
@@ -520,8 +557,12 @@ class ScheduleWriter {
         {"Node U / V", "Joints, Members", "Surface vertex indices (0-based) of the edge's ends."},
         {"Dihedral", "Members", "Kink between the two panels' normals across the member; 0 on the boundary."},
         {"Member type", "Members", "L01, L02, …: member lengths grouped within the member tolerance."},
-        {"Inset", "Cutting", "Half the joint width: the cut outline is the nominal one moved inward by this."},
-        {"Yield", "Cutting", "Cut-outline area of the parts / stock-sheet area."},
+        {"Sheet", "Cutting", "Stock sheet S01, S02, … of the glass order (cutting/Snn.dxf): parts of every type "
+                             "share the sheets; one row per sheet and type."},
+        {"Sheets / Stock area", "Cutting", "1 and the sheet's area on a sheet's first row, 0 on its others: "
+                                           "their sums are the order quantities on the Summary."},
+        {"Yield", "Cutting, Summary", "Cut-outline area of the parts / stock-sheet area (the sheet's, or the "
+                                      "whole order's)."},
     };
     for (const auto& row : rows) {
       for (int c = 0; c < 3; ++c) s.text(c, row[c]);
@@ -607,12 +648,13 @@ class ScheduleWriter {
     formula_row("Max joint deviation [mm]", over_all("MAX", joint_devs_), max_dev_mm_, f_.mm);
     formula_row("Total area [m²]", over_all("SUM", panel_areas_), total_area_m2_, f_.area);
     formula_row("Total weight [kg]", over_all("SUM", panel_weights_), total_weight_kg_, f_.weight);
-    formula_row("Stock sheets", over_all("SUM", cutting_sheets_), static_cast<double>(sheets_total_), f_.integer);
+    write_order_quantities(formula_row);
+    // No plan uses fewer sheets: the glass area over the trimmed first stock size, rounded up.
+    value_row("Sheets at the area bound", plan_.area_bound_sheets, f_.integer);
     text_row("Audit", audit.pass ? "PASS" : "FAIL", status_format(audit.pass));
-    text_row("Cutting sheet", "cutting plan: sheets per type (drawings/set.pdf, cutting/), stock " +
-                                  number_text(job.sheet_width_mm) + " × " +
-                                  number_text(job.sheet_height_mm) + " mm, kerf " +
-                                  number_text(job.kerf_mm) + " mm");
+    text_row("Cutting sheet", "cutting plan: every type nested on shared stock sheets, one row per sheet and type "
+                              "(drawings/set.pdf, cutting/Snn), edge trim " + number_text(plan_.edge_margin_mm) +
+                                  " mm, kerf " + number_text(job.kerf_mm) + " mm");
     s.finish();
   }
 
@@ -635,10 +677,10 @@ class ScheduleWriter {
   long max_rows_;
   // The data ranges the Summary's formulas cover, one per sheet of the table.
   std::vector<std::string> type_ids_, type_counts_, panel_areas_, panel_weights_, joint_ids_, joint_devs_,
-      joint_statuses_, cutting_sheets_;
+      joint_statuses_, cutting_stock_, cutting_areas_, cutting_sheets_, cutting_stock_areas_;
   int panel_area_col_ = 0, panel_weight_col_ = 0;
   double total_area_m2_ = 0.0, total_weight_kg_ = 0.0, max_dev_mm_ = 0.0;
-  long violations_ = 0, sheets_total_ = 0;
+  long violations_ = 0;
 };
 
 }  // namespace

@@ -14,6 +14,12 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
+Json stock_json(const std::vector<StockSize>& sizes) {
+  Json list = Json::array();
+  for (const StockSize& s : sizes) list.push_back({{"width_mm", s.width_mm}, {"height_mm", s.height_mm}});
+  return list;
+}
+
 Json job_json(const JobInfo& job) {
   return {{"input_path", job.input_path},         {"input_sha256", job.input_sha256},
           {"tool_version", job.tool_version},     {"project_name", job.project_name},
@@ -23,7 +29,7 @@ Json job_json(const JobInfo& job) {
           {"glass_makeup", job.glass_makeup},     {"allow_mirror", job.allow_mirror},
           {"units", unit_name(job.units)},        {"joint_width_mm", job.joint_width_mm},
           {"kerf_mm", job.kerf_mm},               {"glass_thickness_mm", job.glass_thickness_mm},
-          {"sheet_width_mm", job.sheet_width_mm}, {"sheet_height_mm", job.sheet_height_mm}};
+          {"stock_sizes", stock_json(job.stock_sizes)}};
 }
 
 const char* sheet_size_name(SheetSize size) { return sheet_format(size).name; }
@@ -79,8 +85,15 @@ JobInfo read_job(const Reader& r, const Json& j) {
   job.joint_width_mm = r.real(j, "joint_width_mm");
   job.kerf_mm = r.real(j, "kerf_mm");
   job.glass_thickness_mm = r.real(j, "glass_thickness_mm");
-  job.sheet_width_mm = r.real(j, "sheet_width_mm");
-  job.sheet_height_mm = r.real(j, "sheet_height_mm");
+  // A package from before the sheet list names one size.
+  if (j.contains("stock_sizes")) {
+    const Json& list = r.at(j, "stock_sizes");
+    if (!list.is_array() || list.empty()) throw InvalidInput(r.path + ": 'stock_sizes' is not a list of sizes");
+    job.stock_sizes.clear();
+    for (const Json& size : list) job.stock_sizes.push_back({r.real(size, "width_mm"), r.real(size, "height_mm")});
+  } else {
+    job.stock_sizes = {{r.real(j, "sheet_width_mm"), r.real(j, "sheet_height_mm")}};
+  }
   return job;
 }
 
@@ -107,8 +120,7 @@ void write_fabrication_record(const fs::path& path, const FabricationRecord& rec
                    {"joint_max_mm", b.joint_max_mm},
                    {"max_zone_panels", b.max_zone_panels}};
   json["job"] = job_json(b.job);
-  json["cutting_plan"] = {{"edge_margin_mm", record.cutting.edge_margin_mm},
-                          {"guillotine_depth", record.cutting.guillotine_depth}};
+  json["cutting_plan"] = {{"edge_margin_mm", record.cutting.edge_margin_mm}};
   json["key_plan"] = {{"area_width_mm", record.key_plan.area_width_mm},
                       {"area_height_mm", record.key_plan.area_height_mm},
                       {"label_room_mm", record.key_plan.label_room_mm}};
@@ -148,8 +160,7 @@ FabricationRecord read_fabrication_record(const fs::path& path) {
   record.build.max_zone_panels = static_cast<int>(r.integer(b, "max_zone_panels"));
   record.build.job = read_job(r, r.at(json, "job"));
   const Json& cutting = r.at(json, "cutting_plan");
-  record.cutting = {.edge_margin_mm = r.real(cutting, "edge_margin_mm"),
-                    .guillotine_depth = static_cast<int>(r.integer(cutting, "guillotine_depth"))};
+  record.cutting = {.edge_margin_mm = r.real(cutting, "edge_margin_mm")};  // an old file's guillotine_depth is unused
   const Json& key = r.at(json, "key_plan");
   record.key_plan = {.area_width_mm = r.real(key, "area_width_mm"),
                      .area_height_mm = r.real(key, "area_height_mm"),

@@ -38,6 +38,25 @@ std::pair<double, double> parse_sheet_mm(const std::string& text) {
   return {w, h};
 }
 
+// "3210x6000mm,3210x2250mm" → the stock sizes, jumbo first.
+std::vector<StockSize> parse_stock_sizes(const std::string& text) {
+  std::vector<StockSize> sizes;
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    try {
+      const auto [w, h] = parse_sheet_mm(item);
+      sizes.push_back({w, h});
+    } catch (const InvalidInput& error) {
+      if (item == text) throw;
+      throw InvalidInput("--sheet '" + text + "': " + error.what());
+    }
+    if (comma == std::string::npos) return sizes;
+    start = comma + 1;
+  }
+}
+
 // "60x120mm" → {60, 120}: a member's width (across the surface) and depth (along its normal).
 std::pair<double, double> parse_member_section_mm(const std::string& text) {
   try {
@@ -132,7 +151,7 @@ FabricationPlan plan_fabrication(const FabricationSettings& options) {
   job.joint_width_mm = parse_length_option("--joint", options.joint, true);
   job.kerf_mm = parse_length_option("--kerf", options.kerf, true);
   job.glass_thickness_mm = parse_length_option("--glass-thickness", options.glass_thickness, false);
-  std::tie(job.sheet_width_mm, job.sheet_height_mm) = parse_sheet_mm(options.sheet);
+  job.stock_sizes = parse_stock_sizes(options.sheet);
   plan.member_tolerance_mm = parse_length_option("--member-tolerance", options.member_tolerance, true);
   const auto [member_width_mm, member_depth_mm] = parse_member_section_mm(options.member_section);
   const std::int64_t timestamp = source_date_epoch();

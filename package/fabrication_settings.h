@@ -14,7 +14,7 @@ namespace tessella {
 struct FabricationSettings {
   std::string joint = "12mm";
   std::string kerf = "3mm";
-  std::string sheet = "3210x6000mm";
+  std::string sheet = "3210x6000mm";  ///< stock sizes WIDTHxHEIGHT, comma-separated, jumbo first
   std::string project = "tessella";
   std::string glass_thickness = "10mm";
   std::string dxf_version = "r2000";   ///< r2000 or r12
@@ -30,7 +30,7 @@ struct FabricationSettings {
   std::string project_file;             ///< JSON with title-block facts (read_project_file)
   std::string client, revision, drawn_by, checked_by, drawing_prefix, glass_makeup;
   std::string date;                     ///< YYYY-MM-DD; else the file's, SOURCE_DATE_EPOCH's or today's (UTC)
-  std::string sheet_trim = "0mm";       ///< clear border along stock-sheet edges
+  std::string sheet_trim = "20mm";      ///< trim kept clear along stock-sheet edges (float edges are cut off)
   int zone_size = 100;                  ///< panels per installation zone
 };
 
@@ -44,7 +44,7 @@ struct FabricationPlan {
 };
 
 /// Parses and checks every setting: lengths (non-negative; glass thickness and joint_max
-/// positive), sheet and member section WIDTHxHEIGHT, DXF version, sheet size, zone size,
+/// positive), the sheet list (WIDTHxHEIGHT[,WIDTHxHEIGHT…]) and member section WIDTHxDEPTH, DXF version, sheet size, zone size,
 /// title-block text (one line each), the project file, the issue date (the setting, else the
 /// project file's, else SOURCE_DATE_EPOCH's, else today's in UTC) and SOURCE_DATE_EPOCH. Throws
 /// InvalidInput with the CLI's messages, which name its flags (`--joint '…': …`). The tolerance is

@@ -123,9 +123,10 @@ void write_tables(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing, bool r200
   dxf.writeLinetype(dw, DL_LinetypeData("CONTINUOUS", "Solid line", 0, 0, 0.0));
   dw.tableEnd();
 
-  dw.tableLayers(1 + static_cast<int>(draw_layers.size()));
+  const std::vector<DrawLayer> layers = file_layers(drawing);
+  dw.tableLayers(1 + static_cast<int>(layers.size()));
   dxf.writeLayer(dw, DL_LayerData("0", 0), DL_Attributes("", 7, -1, -1, "CONTINUOUS"));
-  for (const DrawLayer layer : draw_layers)
+  for (const DrawLayer layer : layers)
     dxf.writeLayer(dw, DL_LayerData(draw_layer_name(layer), 0),
                    DL_Attributes("", draw_layer_aci(layer), -1, -1, "CONTINUOUS"));
   dw.tableEnd();

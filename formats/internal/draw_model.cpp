@@ -31,6 +31,8 @@ const char* draw_layer_name(DrawLayer layer) {
       return "LABEL";
     case DrawLayer::dim:
       return "DIM";
+    case DrawLayer::score:
+      return "SCORE";
   }
   return "LABEL";
 }
@@ -47,8 +49,19 @@ int draw_layer_aci(DrawLayer layer) {
       return 3;
     case DrawLayer::dim:
       return 2;
+    case DrawLayer::score:
+      return 6;
   }
   return 7;
+}
+
+std::vector<DrawLayer> file_layers(const Drawing& drawing) {
+  std::vector<DrawLayer> layers(draw_layers.begin(), draw_layers.end());
+  const bool scored =
+      std::any_of(drawing.paths().begin(), drawing.paths().end(), [](const DrawPath& p) { return p.layer == DrawLayer::score; }) ||
+      std::any_of(drawing.texts().begin(), drawing.texts().end(), [](const DrawText& t) { return t.layer == DrawLayer::score; });
+  if (scored) layers.push_back(DrawLayer::score);
+  return layers;
 }
 
 void Drawing::add_path(DrawLayer layer, std::vector<Eigen::Vector2d> points, bool closed) {

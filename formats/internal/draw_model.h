@@ -9,12 +9,13 @@
 
 namespace tessella::internal {
 
-/// The layers of every drawing and cutting plan (docs/architecture.md §5.12, issue 9), in output order.
-enum class DrawLayer { cut, outline, etch, label, dim };
+/// The layers of every drawing and cutting plan (docs/architecture.md §5.12, issue 9), in output order,
+/// and SCORE: the numbered cut sequence of a stock sheet, in a file only when something is on it.
+enum class DrawLayer { cut, outline, etch, label, dim, score };
 inline constexpr std::array<DrawLayer, 5> draw_layers{
     DrawLayer::cut, DrawLayer::outline, DrawLayer::etch, DrawLayer::label, DrawLayer::dim};
-const char* draw_layer_name(DrawLayer layer);  ///< "CUT", "OUTLINE", "ETCH", "LABEL", "DIM"
-int draw_layer_aci(DrawLayer layer);           ///< AutoCAD colour index: 1, 7, 5, 3, 2
+const char* draw_layer_name(DrawLayer layer);  ///< "CUT", "OUTLINE", "ETCH", "LABEL", "DIM", "SCORE"
+int draw_layer_aci(DrawLayer layer);           ///< AutoCAD colour index: 1, 7, 5, 3, 2, 6
 
 enum class TextAlign { left, centre, right };
 
@@ -76,6 +77,9 @@ class Drawing {
   int scope_ = -1;
   std::set<Key> keys_;
 };
+
+/// The layers a drawing's file lists: draw_layers, and SCORE when a path or text is on it.
+std::vector<DrawLayer> file_layers(const Drawing& drawing);
 
 /// Width of `text` at cap height `height_mm`, as the drawings estimate it (sans-serif).
 double estimated_text_width_mm(const std::string& text, double height_mm);

@@ -49,6 +49,10 @@ const std::string& colour_of(DrawLayer layer, const SvgColours& colours) {
       return colours.label;
     case DrawLayer::dim:
       return colours.dim;
+    case DrawLayer::score: {
+      static const std::string magenta = "#c000c0";  // DXF colour 6, darkened to read on white
+      return magenta;
+    }
   }
   return colours.outline;
 }
@@ -73,7 +77,7 @@ std::string svg_document(const Drawing& drawing, const std::array<double, 4>& pa
   out += "<title>" + escaped(title) + "</title>\n";
   const auto x_of = [&](double x) { append_num(out, x - page[0]); };
   const auto y_of = [&](double y) { append_num(out, page[3] - y); };  // y up in the drawing, down in SVG
-  for (const DrawLayer layer : draw_layers) {
+  for (const DrawLayer layer : file_layers(drawing)) {
     const std::string& colour = colour_of(layer, colours);
     const double stroke = layer == DrawLayer::cut ? colours.cut_stroke_mm : colours.stroke_mm;
     out += std::string("<g id=\"") + draw_layer_name(layer) + "\" fill=\"none\" stroke=\"" + escaped(colour) +

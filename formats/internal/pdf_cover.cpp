@@ -22,14 +22,10 @@ std::vector<ListRow> drawing_list(const SetContext& set) {
       continue;
     }
     size_t j = i;
-    while (j + 1 < set.sheets.size() && set.sheets[j + 1].kind == SetSheet::Kind::cutting &&
-           set.sheets[j + 1].a == s.a)
-      ++j;
-    const TypeCuttingPlan& tp = set.plan.types[s.a];
+    while (j + 1 < set.sheets.size() && set.sheets[j + 1].kind == SetSheet::Kind::cutting) ++j;
+    const size_t count = j - i + 1;
     rows.push_back({j > i ? s.number + " to " + set.sheets[j].number : s.number,
-                    "Cutting plans " + tp.type_id + ": " + std::to_string(tp.sheets.size()) + " stock sheet" +
-                        (tp.sheets.size() == 1 ? "" : "s"),
-                    "as noted"});
+                    "Cutting plans: " + std::to_string(count) + " stock sheet" + (count == 1 ? "" : "s"), "as noted"});
     i = j;
   }
   return rows;
@@ -47,7 +43,7 @@ std::vector<std::string> general_notes(const SetContext& set) {
       "Glass make-up: " + glass_makeup(job) + ".",
       "Joint width " + fixed(job.joint_width_mm, 1) + " mm: every panel is cut to its nominal outline inset by " +
           fixed(job.joint_width_mm / 2, 1) + " mm on each edge (cut sizes on the type sheets).",
-      "Stock sheets " + fixed(job.sheet_width_mm, 0) + " x " + fixed(job.sheet_height_mm, 0) + " mm, saw kerf " +
+      "Stock sheets " + stock_sizes_text(job) + ", saw kerf " +
           fixed(job.kerf_mm, 1) + " mm.",
       std::to_string(a.panels) + " panels of " + std::to_string(a.types) + " types, " + std::to_string(a.joints) +
           " joints. Joint deviation max " + fixed(a.dev_max * mm, 2) + " mm against tolerance " +

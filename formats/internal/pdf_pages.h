@@ -13,7 +13,7 @@ namespace tessella::internal {
 /// One sheet of the set, known before any is drawn so that each can say "n of N".
 struct SetSheet {
   enum class Kind { cover, key_overview, key_tile, type, cutting } kind = Kind::cover;
-  int a = 0, b = 0;  ///< key_overview: view index; key_tile: sheet index; type: type; cutting: type, sheet
+  int a = 0, b = 0;  ///< key_overview: view index; key_tile: sheet index; type: type; cutting: stock sheet
   std::string number;  ///< "TS-001"
   std::string title;
   std::string scale;   ///< "1:50", "NTS"
@@ -37,7 +37,7 @@ void draw_key_overview(Canvas& canvas, const SetContext& set, int view);
 void draw_key_tile(Canvas& canvas, const SetContext& set, int key_sheet);
 /// These two return the scale they drew at ("1:10").
 std::string draw_type_sheet(Canvas& canvas, const SetContext& set, int type);
-std::string draw_cutting_sheet(Canvas& canvas, const SetContext& set, int type, int sheet);
+std::string draw_cutting_sheet(Canvas& canvas, const SetContext& set, int sheet);
 /// The largest standard scale 1:n (n from 1 up) at which width × height model mm fit width_room ×
 /// height_room paper mm; 1:5000 when nothing fits.
 int fitting_scale(double width_mm, double height_mm, double width_room_mm, double height_room_mm);
@@ -56,6 +56,8 @@ inline constexpr Rgb black{0, 0, 0}, grey{0.45, 0.45, 0.45}, red{0.85, 0.0, 0.0}
 
 /// The mirror policy in one sentence for every sheet and table.
 std::string mirror_policy(const JobInfo& job);
+/// The stock sizes as stated on drawings: "3210 x 6000 mm" or "3210 x 6000, 3210 x 2250 mm".
+std::string stock_sizes_text(const JobInfo& job);
 /// Glass make-up as stated on drawings: job.glass_makeup or "<t> mm monolithic glass".
 std::string glass_makeup(const JobInfo& job);
 

@@ -209,8 +209,14 @@ py::dict job_dict(const JobInfo& j) {
   d["joint_width_mm"] = j.joint_width_mm;
   d["kerf_mm"] = j.kerf_mm;
   d["glass_thickness_mm"] = j.glass_thickness_mm;
-  d["sheet_width_mm"] = j.sheet_width_mm;
-  d["sheet_height_mm"] = j.sheet_height_mm;
+  py::list stock;
+  for (const StockSize& size : j.stock_sizes) {
+    py::dict item;
+    item["width_mm"] = size.width_mm;
+    item["height_mm"] = size.height_mm;
+    stock.append(item);
+  }
+  d["stock_sizes"] = stock;
   return d;
 }
 
@@ -487,17 +493,17 @@ static void bind_fabricate(py::module_& m) {
         return fabricate_binding(run, s, threads);
       },
       py::arg("run"), py::kw_only(), py::arg("joint") = "12mm", py::arg("kerf") = "3mm",
-      py::arg("sheet") = "3210x6000mm", py::arg("project") = "tessella", py::arg("glass_thickness") = "10mm",
+      py::arg("sheet") = FabricationSettings{}.sheet, py::arg("project") = "tessella", py::arg("glass_thickness") = "10mm",
       py::arg("dxf_version") = "r2000", py::arg("gpu_instancing") = false, py::arg("ifc") = true,
       py::arg("member_section") = "60x120mm", py::arg("member_tolerance") = "1mm", py::arg("tolerance") = py::none(),
       py::arg("joint_min") = py::none(), py::arg("joint_max") = py::none(), py::arg("sheet_size") = "A1",
       py::arg("project_file") = py::none(), py::arg("client") = "", py::arg("revision") = "", py::arg("drawn_by") = "",
       py::arg("checked_by") = "", py::arg("drawing_prefix") = "", py::arg("glass_makeup") = "",
-      py::arg("date") = py::none(), py::arg("sheet_trim") = "0mm", py::arg("zone_size") = 100, py::arg("threads") = 0,
+      py::arg("date") = py::none(), py::arg("sheet_trim") = FabricationSettings{}.sheet_trim, py::arg("zone_size") = 100, py::arg("threads") = 0,
       "The fabrication package of a run (`tessella fabricate`, same defaults and messages): run is a Run, a "
       "RationalizeResult, a ClusterResult or a run folder path. Lengths are text with a unit, a bare number "
       "is mm: joint (joint width; the cut outline is inset by half), kerf, glass_thickness, member_tolerance, "
-      "sheet \"WIDTHxHEIGHT\", member_section \"WIDTHxDEPTH\", joint_min/joint_max (glass-to-glass; None: half "
+      "sheet \"WIDTHxHEIGHT[,WIDTHxHEIGHT…]\" (stock sizes, jumbo first), member_section \"WIDTHxDEPTH\", joint_min/joint_max (glass-to-glass; None: half "
       "and 1.5 × the joint), sheet_trim. tolerance: the audit's ε (None: the run's). date: YYYY-MM-DD (None: the "
       "project file's, SOURCE_DATE_EPOCH's or today's, UTC). An audit that fails is a result "
       "(Package.passed), not an error. Nothing is written: see write_package.");

@@ -427,7 +427,7 @@ def fabricate(
     drawing_prefix: str = "",
     glass_makeup: str = "",
     date: Optional[str] = None,
-    sheet_trim: str = "0mm",
+    sheet_trim: str = "20mm",
     zone_size: int = 100,
     threads: int = 0,
 ) -> Package: ...

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <set>
 #include <Eigen/Geometry>
 
 #include "core/errors.h"
+#include "fabricate/check_cut_rule.h"
 #include "tests/support/draw_shapes.h"
 
 namespace tessella {
@@ -111,158 +113,209 @@ TEST(CutTriangle, a_joint_as_wide_as_the_incircle_is_rejected_naming_the_type) {
   }
 }
 
-void expect_valid_plan(const Package& package, const CuttingPlan& plan) {
+// The glass rule's tolerance (docs/design.md §8.5): a cutting table works to about 0.1 mm.
+constexpr double rule_tol_mm = 0.01;
+
+// Similar roof-like triangles, 0.8–1.3 m: `types` types of `per_type` panels (a few back ones).
+Package roof_like_package(int types, int per_type) {
+  std::vector<testing::DrawTypeSpec> specs;
+  for (int k = 0; k < types; ++k) {
+    const double x1 = 0.9 + 0.013 * k, x2 = 0.42 + 0.011 * ((k * 7) % types), y2 = 0.78 + 0.009 * ((k * 5) % types);
+    specs.push_back({{x1, x2, y2}, per_type - k % 3, k % 3});
+  }
+  return draw_package(specs);
+}
+
+double sheet_area(const SheetLayout& sheet) { return sheet.width_mm * sheet.height_mm; }
+
+void expect_valid_plan(const Package& package, const CuttingPlan& plan, double margin) {
   const JobInfo& job = package.job;
-  ASSERT_EQ(plan.types.size(), package.types.size());
-  std::map<int, int> seen;  // panel index → times placed
-  for (const TypeCuttingPlan& tp : plan.types) {
-    const PanelType& type = package.types[tp.type];
-    SCOPED_TRACE(type.id + " (" + tp.layout + ")");
-    ASSERT_GT(tp.parts_per_sheet, 0);
-    EXPECT_EQ(tp.sheet_count, (type.count + tp.parts_per_sheet - 1) / tp.parts_per_sheet);
-    ASSERT_EQ(static_cast<int>(tp.sheets.size()), tp.sheet_count);
-    const double sheet_area = job.sheet_width_mm * job.sheet_height_mm;
-    EXPECT_NEAR(tp.yield_pct,
-                100.0 * type.count * tp.cut.cut_area_mm2 / (tp.sheet_count * sheet_area), 1e-9);
-    for (const SheetLayout& sheet : tp.sheets) {
-      EXPECT_LE(static_cast<int>(sheet.parts.size()), tp.parts_per_sheet);
-      EXPECT_NEAR(sheet.yield_pct, 100.0 * sheet.parts.size() * tp.cut.cut_area_mm2 / sheet_area,
-                  1e-9);
-      bool back_seen = false;
-      for (size_t i = 0; i < sheet.parts.size(); ++i) {
-        const PlacedPart& part = sheet.parts[i];
-        ++seen[part.panel];
-        EXPECT_EQ(package.panels[part.panel].type, tp.type);
-        EXPECT_EQ(part.panel_id, package.panels[part.panel].id);
-        EXPECT_EQ(part.is_back, package.panels[part.panel].is_back);
-        EXPECT_FALSE(back_seen && !part.is_back) << "front panels come before back panels";
-        back_seen = back_seen || part.is_back;
-        // A rotation (never a mirror) of the cut triangle, as the stated motion says.
-        const double a = part.rotation_deg * std::numbers::pi / 180.0;
-        Eigen::Matrix2d r;
-        r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
-        for (int k = 0; k < 3; ++k) {
-          EXPECT_LT((r * tp.cut.cut_mm[k] + part.translation_mm - part.corners_mm[k]).norm(),
-                    geometry_tol_mm);
-          EXPECT_GE(part.corners_mm[k].x(), -geometry_tol_mm);
-          EXPECT_GE(part.corners_mm[k].y(), -geometry_tol_mm);
-          EXPECT_LE(part.corners_mm[k].x(), job.sheet_width_mm + geometry_tol_mm);
-          EXPECT_LE(part.corners_mm[k].y(), job.sheet_height_mm + geometry_tol_mm);
-        }
-        for (size_t j = 0; j < i; ++j) {
-          const double d = triangle_distance(part.corners_mm, sheet.parts[j].corners_mm);
-          EXPECT_GE(d, job.kerf_mm - geometry_tol_mm)
-              << part.panel_id << " vs " << sheet.parts[j].panel_id;
-        }
+  std::map<int, int> placed;
+  double glass = 0.0, stock = 0.0;
+  std::vector<int> per_stock(job.stock_sizes.size(), 0);
+  for (size_t s = 0; s < plan.sheets.size(); ++s) {
+    const SheetLayout& sheet = plan.sheets[s];
+    EXPECT_EQ(sheet.number, static_cast<int>(s) + 1);
+    ASSERT_GE(sheet.stock, 0);
+    ASSERT_LT(sheet.stock, static_cast<int>(job.stock_sizes.size()));
+    EXPECT_EQ(sheet.width_mm, job.stock_sizes[sheet.stock].width_mm);
+    EXPECT_EQ(sheet.height_mm, job.stock_sizes[sheet.stock].height_mm);
+    ++per_stock[sheet.stock];
+    double used = 0.0;
+    for (size_t i = 0; i < sheet.parts.size(); ++i) {
+      const PlacedPart& part = sheet.parts[i];
+      ++placed[part.panel];
+      const Panel& panel = package.panels.at(part.panel);
+      EXPECT_EQ(part.panel_id, panel.id);
+      EXPECT_EQ(part.type, panel.type);
+      EXPECT_EQ(part.is_back, panel.is_back);
+      // A rotation, never a mirror: the corners are R(θ) · cut + t, counter-clockwise like the cut.
+      const CutTriangle& cut = plan.types.at(part.type).cut;
+      const double a = part.rotation_deg * std::numbers::pi / 180.0;
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector2d expected = Eigen::Rotation2Dd(a) * cut.cut_mm[k] + part.translation_mm;
+        EXPECT_LT((part.corners_mm[k] - expected).norm(), geometry_tol_mm) << part.panel_id;
+        EXPECT_GE(part.corners_mm[k].x(), margin - geometry_tol_mm) << part.panel_id;
+        EXPECT_GE(part.corners_mm[k].y(), margin - geometry_tol_mm) << part.panel_id;
+        EXPECT_LE(part.corners_mm[k].x(), sheet.width_mm - margin + geometry_tol_mm) << part.panel_id;
+        EXPECT_LE(part.corners_mm[k].y(), sheet.height_mm - margin + geometry_tol_mm) << part.panel_id;
       }
+      EXPECT_GT(cross(part.corners_mm[1] - part.corners_mm[0], part.corners_mm[2] - part.corners_mm[0]), 0.0);
+      used += cut.cut_area_mm2;
+      for (size_t j = 0; j < i; ++j)
+        EXPECT_GE(triangle_distance(part.corners_mm, sheet.parts[j].corners_mm), job.kerf_mm - rule_tol_mm)
+            << sheet.id << ": " << part.panel_id << " and " << sheet.parts[j].panel_id;
     }
+    EXPECT_NEAR(sheet.used_area_mm2, used, 1e-6 * used);
+    EXPECT_NEAR(sheet.yield_pct, 100.0 * used / sheet_area(sheet), 1e-9);
+    const std::vector<std::string> problems = check_cut_rule(sheet, rule_tol_mm);
+    EXPECT_TRUE(problems.empty()) << sheet.id << ": " << (problems.empty() ? "" : problems.front()) << " (and "
+                                  << problems.size() << " problems in all)";
+    glass += used;
+    stock += sheet_area(sheet);
   }
-  for (size_t i = 0; i < package.panels.size(); ++i)
-    EXPECT_EQ(seen[static_cast<int>(i)], 1) << package.panels[i].id;
-}
-
-TEST(CuttingPlan, every_panel_is_placed_once_inside_the_sheet_and_kerf_apart) {
-  const Package package = draw_sample_package();
-  expect_valid_plan(package, cutting_plan(package));
-}
-
-TEST(CuttingPlan, plain_strips_are_also_valid_and_never_beat_the_guillotine_fill) {
-  const Package package = draw_sample_package();
-  const CuttingPlan strips = cutting_plan(package, {.guillotine_depth = 0});
-  const CuttingPlan best = cutting_plan(package);
-  expect_valid_plan(package, strips);
-  for (size_t t = 0; t < package.types.size(); ++t)
-    EXPECT_GE(best.types[t].parts_per_sheet, strips.types[t].parts_per_sheet)
-        << package.types[t].id;
-}
-
-TEST(CuttingPlan, equilateral_strips_match_the_hand_count) {
-  // 1.2 m sides, joint 12 mm: cut side s = 1200 · (r − 6)/r with r = 1200/(2√3), height s·√3/2.
-  // Along the 6000 mm side: rows = ⌊(3210 + 3)/(h + 3)⌋ = 3; neighbours step by
-  // p/2 = (s + 2·3/sin 60°)/2, and U_k ends at k·p + s, D_k at k·p + p/2 + s: 9 parts per strip.
-  const Package package = draw_package({{draw_equilateral(), 27, 0}});
-  const CuttingPlan plan = cutting_plan(package, {.guillotine_depth = 0});
-  const double r = 1200.0 / (2 * std::sqrt(3.0)), s = 1200.0 * (r - 6) / r,
-               h = s * std::sqrt(3.0) / 2;
-  const double p = s + 2 * 3.0 / std::sin(std::numbers::pi / 3);
-  const int rows = static_cast<int>(std::floor((3210 + 3) / (h + 3)));
-  int per_strip = 0;
-  for (int k = 0;; ++k) {
-    if (k * p + s > 6000) break;
-    ++per_strip;
-    if (k * p + p / 2 + s > 6000) break;
-    ++per_strip;
+  EXPECT_EQ(placed.size(), package.panels.size());
+  for (const auto& [panel, times] : placed) EXPECT_EQ(times, 1) << package.panels[panel].id;
+  EXPECT_EQ(plan.sheets_per_stock, per_stock);
+  EXPECT_NEAR(plan.glass_area_mm2, glass, 1e-9 * glass);
+  EXPECT_NEAR(plan.stock_area_mm2, stock, 1e-9 * stock);
+  EXPECT_NEAR(plan.yield_pct, 100.0 * glass / stock, 1e-9);
+  const StockSize& jumbo = job.stock_sizes.front();
+  EXPECT_EQ(plan.area_bound_sheets,
+            static_cast<int>(std::ceil(glass / ((jumbo.width_mm - 2 * margin) * (jumbo.height_mm - 2 * margin)))));
+  EXPECT_GE(static_cast<int>(plan.sheets.size()), plan.area_bound_sheets);
+  // Every type lists the sheets its parts are on.
+  for (const TypeCutting& type : plan.types) {
+    std::set<int> on;
+    for (size_t s = 0; s < plan.sheets.size(); ++s)
+      for (const PlacedPart& part : plan.sheets[s].parts)
+        if (part.type == type.type) on.insert(static_cast<int>(s));
+    EXPECT_EQ(std::vector<int>(on.begin(), on.end()), type.sheets) << type.type_id;
   }
-  EXPECT_EQ(plan.types[0].parts_per_sheet, rows * per_strip);
-  EXPECT_EQ(plan.types[0].sheet_count, 1);
 }
 
-TEST(CuttingPlan, zero_kerf_and_an_edge_margin_keep_parts_apart_and_off_the_border) {
+TEST(CuttingPlan, every_panel_is_placed_once_inside_its_trimmed_sheet_kerf_apart_and_cuttable) {
+  const Package package = draw_sample_package();
+  expect_valid_plan(package, cutting_plan(package), CuttingPlanOptions{}.edge_margin_mm);
+}
+
+TEST(CuttingPlan, zero_kerf_and_no_trim_are_valid_too) {
   Package package = draw_sample_package();
   package.job.kerf_mm = 0.0;
-  const CuttingPlan plan = cutting_plan(package, {.edge_margin_mm = 20.0});
-  expect_valid_plan(package, plan);
-  for (const auto& tp : plan.types)
-    for (const auto& sheet : tp.sheets)
-      for (const auto& part : sheet.parts)
-        for (const auto& c : part.corners_mm) {
-          EXPECT_GE(std::min(c.x(), c.y()), 20.0 - geometry_tol_mm);
-          EXPECT_LE(c.x(), package.job.sheet_width_mm - 20.0 + geometry_tol_mm);
-          EXPECT_LE(c.y(), package.job.sheet_height_mm - 20.0 + geometry_tol_mm);
-        }
+  expect_valid_plan(package, cutting_plan(package, {.edge_margin_mm = 0.0}), 0.0);
+}
+
+TEST(CuttingPlan, a_few_hundred_similar_panels_share_sheets_at_80_percent_yield) {
+  const Package package = roof_like_package(30, 12);
+  const CuttingPlan plan = cutting_plan(package);
+  expect_valid_plan(package, plan, CuttingPlanOptions{}.edge_margin_mm);
+  EXPECT_GE(plan.yield_pct, 80.0) << plan.sheets.size() << " sheets, bound " << plan.area_bound_sheets;
+  // Within 10 % of the area bound (the target of issue 28), and types really share sheets.
+  EXPECT_LE(plan.sheets.size(), std::ceil(1.1 * plan.area_bound_sheets));
+  std::set<int> first_sheet_types;
+  for (const PlacedPart& part : plan.sheets.front().parts) first_sheet_types.insert(part.type);
+  EXPECT_GT(first_sheet_types.size(), 1u);
+}
+
+TEST(CuttingPlan, the_last_parts_go_on_the_smallest_stock_size_that_holds_them) {
+  Package package = roof_like_package(6, 10);
+  package.job.stock_sizes = {{3210.0, 6000.0}, {3210.0, 2250.0}};
+  const CuttingPlan plan = cutting_plan(package);
+  expect_valid_plan(package, plan, CuttingPlanOptions{}.edge_margin_mm);
+  // 60 parts of ≈ 0.4 m² fill about one and a half jumbo sheets: the rest fits a split sheet.
+  ASSERT_GE(plan.sheets.size(), 2u);
+  EXPECT_EQ(plan.sheets.front().stock, 0);
+  EXPECT_EQ(plan.sheets.back().stock, 1);
+  const Package one_size = roof_like_package(6, 10);
+  EXPECT_LT(plan.stock_area_mm2, cutting_plan(one_size).stock_area_mm2);
 }
 
 TEST(CuttingPlan, is_deterministic) {
-  const Package package = draw_sample_package();
+  const Package package = roof_like_package(12, 6);
   const CuttingPlan a = cutting_plan(package), b = cutting_plan(package);
-  for (size_t t = 0; t < a.types.size(); ++t) {
-    ASSERT_EQ(a.types[t].sheets.size(), b.types[t].sheets.size());
-    EXPECT_EQ(a.types[t].layout, b.types[t].layout);
-    for (size_t s = 0; s < a.types[t].sheets.size(); ++s)
-      for (size_t i = 0; i < a.types[t].sheets[s].parts.size(); ++i)
-        for (int k = 0; k < 3; ++k)
-          EXPECT_EQ(a.types[t].sheets[s].parts[i].corners_mm[k],
-                    b.types[t].sheets[s].parts[i].corners_mm[k]);
+  ASSERT_EQ(a.sheets.size(), b.sheets.size());
+  for (size_t s = 0; s < a.sheets.size(); ++s) {
+    ASSERT_EQ(a.sheets[s].parts.size(), b.sheets[s].parts.size());
+    ASSERT_EQ(a.sheets[s].cuts.size(), b.sheets[s].cuts.size());
+    for (size_t i = 0; i < a.sheets[s].parts.size(); ++i) {
+      EXPECT_EQ(a.sheets[s].parts[i].panel, b.sheets[s].parts[i].panel);
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(a.sheets[s].parts[i].corners_mm[k], b.sheets[s].parts[i].corners_mm[k]);
+    }
+    for (size_t i = 0; i < a.sheets[s].cuts.size(); ++i) {
+      EXPECT_EQ(a.sheets[s].cuts[i].from_mm, b.sheets[s].cuts[i].from_mm);
+      EXPECT_EQ(a.sheets[s].cuts[i].to_mm, b.sheets[s].cuts[i].to_mm);
+    }
+    EXPECT_EQ(a.sheets[s].layout, b.sheets[s].layout);
   }
 }
 
-TEST(CuttingPlan, a_triangle_larger_than_the_sheet_is_rejected_naming_type_and_sizes) {
-  Package package = draw_package({{{7.0, 3.0, 4.0}, 1, 0}});
+// A sheet built by hand: one part, the four cuts that free it (two trims and its two slanted edges).
+SheetLayout hand_sheet() {
+  SheetLayout sheet;
+  sheet.id = "S01";
+  sheet.width_mm = 1000, sheet.height_mm = 1000;
+  PlacedPart part;
+  part.panel_id = "T01-0001";
+  part.corners_mm = {Eigen::Vector2d(100, 100), Eigen::Vector2d(500, 100), Eigen::Vector2d(300, 400)};
+  sheet.parts = {part};
+  sheet.cuts = {{Eigen::Vector2d(0, 100), Eigen::Vector2d(1000, 100)},
+                {Eigen::Vector2d(100, 100), Eigen::Vector2d(300 + 200.0 / 300.0 * 600.0, 1000)},
+                {Eigen::Vector2d(500, 100), Eigen::Vector2d(300, 400)}};
+  return sheet;
+}
+
+TEST(CheckCutRule, accepts_a_hand_made_sheet_and_rejects_each_way_of_breaking_the_rule) {
+  EXPECT_TRUE(check_cut_rule(hand_sheet()).empty()) << check_cut_rule(hand_sheet()).front();
+  SheetLayout open_end = hand_sheet();  // the last cut stops short, in the open
+  open_end.cuts[2].to_mm = Eigen::Vector2d(300, 400) + 0.05 * Eigen::Vector2d(-200, 300).normalized();
+  ASSERT_FALSE(check_cut_rule(open_end).empty());
+  EXPECT_NE(check_cut_rule(open_end).front().find("cut 3 ends at"), std::string::npos);
+  SheetLayout through = hand_sheet();  // a cut across the part
+  through.cuts.push_back({Eigen::Vector2d(0, 200), Eigen::Vector2d(1000, 200)});
+  ASSERT_EQ(check_cut_rule(through).size(), 1u);
+  EXPECT_NE(check_cut_rule(through).front().find("enters part T01-0001"), std::string::npos);
+  SheetLayout missing = hand_sheet();  // an edge never cut
+  missing.cuts.pop_back();
+  ASSERT_FALSE(check_cut_rule(missing).empty());
+  EXPECT_NE(check_cut_rule(missing).front().find("lies on no cut"), std::string::npos);
+  SheetLayout order = hand_sheet();  // a cut ending on a later one
+  std::swap(order.cuts[0], order.cuts[1]);
+  EXPECT_FALSE(check_cut_rule(order).empty());
+}
+
+TEST(CuttingPlan, a_triangle_larger_than_every_sheet_is_rejected_naming_type_and_sizes) {
+  Package package = draw_package({{{8.0, 4.0, 7.0}, 1, 0}});
+  package.job.stock_sizes = {{3210.0, 6000.0}, {3210.0, 2250.0}};
   try {
     cutting_plan(package);
     FAIL() << "expected InvalidInput";
   } catch (const InvalidInput& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("T01"), std::string::npos) << message;
-    EXPECT_NE(message.find("3210.0 x 6000.0 mm"), std::string::npos) << message;
+    const std::string what = e.what();
+    EXPECT_NE(what.find("T01"), std::string::npos) << what;
+    EXPECT_NE(what.find("3210.0 x 2250.0"), std::string::npos) << what;
   }
 }
 
-TEST(CuttingPlan, bad_sheet_or_kerf_is_rejected) {
+TEST(CuttingPlan, bad_sheet_kerf_or_trim_is_rejected) {
   Package package = draw_sample_package();
   package.job.kerf_mm = -1.0;
   EXPECT_THROW(cutting_plan(package), InvalidInput);
-  package.job.kerf_mm = 3.0;
-  package.job.sheet_width_mm = 0.0;
+  package = draw_sample_package();
+  package.job.stock_sizes = {{0.0, 6000.0}};
   EXPECT_THROW(cutting_plan(package), InvalidInput);
+  package.job.stock_sizes = {};
+  EXPECT_THROW(cutting_plan(package), InvalidInput);
+  EXPECT_THROW(cutting_plan(draw_sample_package(), {.edge_margin_mm = 1700.0}), InvalidInput);
 }
 
-TEST(CuttingPlan, yields_on_representative_types) {
-  // Not a threshold test: records the yields for the report (see the test log).
-  for (const auto& [name, shape] : std::vector<std::pair<std::string, CanonicalTriangle>>{
-           {"equilateral 1.2 m", draw_equilateral()},
-           {"long thin 2.4 x 0.35 m", testing::draw_long_thin()},
-           {"right 1.5 x 0.9 m", testing::draw_right()},
-           {"obtuse", testing::draw_obtuse()}}) {
-    const Package package = draw_package({{shape, 1, 0}});
-    const auto strips = cutting_plan(package, {.guillotine_depth = 0}).types[0];
-    const auto best = cutting_plan(package).types[0];
-    std::printf("[yield] %-24s strips %3d parts %.1f %% | guillotine %3d parts %.1f %% (%s)\n",
-                name.c_str(), strips.parts_per_sheet, strips.full_sheet_yield_pct,
-                best.parts_per_sheet, best.full_sheet_yield_pct, best.layout.c_str());
-    EXPECT_GT(best.full_sheet_yield_pct, 0.0);
-    EXPECT_LT(best.full_sheet_yield_pct, 100.0);
-  }
+TEST(CutTriangleFitsSheet, a_face_fits_when_it_fits_some_stock_size) {
+  JobInfo job;
+  job.stock_sizes = {{1000.0, 1000.0}};
+  Eigen::Matrix3d corners;
+  corners << 0, 0, 0, 1.8, 0, 0, 0.9, 0.6, 0;  // 1.8 m base: too long for 1 m
+  EXPECT_FALSE(cut_triangle_fits_sheet(corners, job, 20.0));
+  job.stock_sizes.push_back({3210.0, 2250.0});
+  EXPECT_TRUE(cut_triangle_fits_sheet(corners, job, 20.0));
 }
 
 }  // namespace

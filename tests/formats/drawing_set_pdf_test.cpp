@@ -68,14 +68,11 @@ int expected_pages(const WrittenSet& w) {
     for (const KeyPlanSheet& s : w.key.sheets) tiles += s.view == v.view;
     pages += tiles > 1 ? 1 : 0;
   }
-  for (const TypeCuttingPlan& tp : w.plan.types) pages += tp.sheet_count;
-  return pages;
+  return pages + static_cast<int>(w.plan.sheets.size());
 }
 
 int key_pages(const WrittenSet& w) { return expected_pages(w) - 1 - static_cast<int>(w.package.types.size()) - [&] {
-  int n = 0;
-  for (const TypeCuttingPlan& tp : w.plan.types) n += tp.sheet_count;
-  return n;
+  return static_cast<int>(w.plan.sheets.size());
 }(); }
 
 TEST(DrawingSetPdf, has_every_sheet_on_iso_a1_with_a_full_title_block) {

@@ -76,7 +76,7 @@ TEST_F(ScheduleXlsx, openpyxl_finds_every_sheet_with_frozen_header_and_id_column
   const Package& p = *package_;
   const std::map<std::string, size_t> rows = {{"Types", p.types.size()},   {"Panels", p.panels.size()},
                                               {"Joints", p.joints.size()}, {"Nodes", p.nodes.size()},
-                                              {"Members", p.members.size()}, {"Cutting", p.types.size()}};
+                                              {"Members", p.members.size()}};
   for (const json& s : (*book_)["sheets"]) {
     const std::string name = s["name"];
     EXPECT_EQ(s["freeze_panes"], "B2") << name;
@@ -286,17 +286,28 @@ TEST_F(ScheduleXlsx, panel_ids_equal_the_assembly_model_and_the_package_ids) {
   EXPECT_EQ(package_ids, std::set<std::string>(xlsx_ids.begin(), xlsx_ids.end()));
 }
 
-TEST_F(ScheduleXlsx, cutting_sheet_lists_every_type_with_its_sheet_count) {
+TEST_F(ScheduleXlsx, cutting_sheet_lists_every_sheet_and_type_and_the_summary_the_order) {
   ASSERT_FALSE(book_->is_null());
   const json& cutting = *sheet(*book_, "Cutting");
   const CuttingPlan plan = cutting_plan(*package_);
-  ASSERT_EQ(cutting["rows"].size(), plan.types.size());
-  for (size_t t = 0; t < plan.types.size(); ++t) {
-    const json& row = cutting["rows"][t];
-    EXPECT_EQ(row[0], package_->types[t].id);
-    EXPECT_EQ(row[column(cutting, "Quantity")].get<int>(), package_->types[t].count);
-    EXPECT_EQ(row[column(cutting, "Sheets")].get<int>(), plan.types[t].sheet_count);
+  size_t rows = 0;
+  std::map<std::string, int> parts_of_type;
+  for (const SheetLayout& s : plan.sheets) {
+    std::set<int> types;
+    for (const PlacedPart& part : s.parts) types.insert(part.type);
+    bool first = true;
+    for (const int t : types) {
+      ASSERT_LT(rows, cutting["rows"].size());
+      const json& row = cutting["rows"][rows++];
+      EXPECT_EQ(row[0], s.id);
+      EXPECT_EQ(row[column(cutting, "Type ID")], package_->types[t].id);
+      EXPECT_EQ(row[column(cutting, "Sheets")].get<int>(), first ? 1 : 0);
+      parts_of_type[package_->types[t].id] += row[column(cutting, "Parts")].get<int>();
+      first = false;
+    }
   }
+  EXPECT_EQ(rows, cutting["rows"].size());
+  for (const PanelType& type : package_->types) EXPECT_EQ(parts_of_type[type.id], type.count) << type.id;
 }
 
 TEST(ScheduleXlsxFile, rerun_gives_identical_bytes) {

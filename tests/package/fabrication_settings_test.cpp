@@ -52,9 +52,9 @@ TEST(FabricationSettings, lengths_are_parsed_to_millimetres_with_their_units) {
   }));
   ::unsetenv("SOURCE_DATE_EPOCH");
   EXPECT_DOUBLE_EQ(plan.job.joint_width_mm, 12.7);
-  EXPECT_DOUBLE_EQ(plan.job.sheet_width_mm, 3210.0);
-  EXPECT_DOUBLE_EQ(plan.job.sheet_height_mm,
-                   6000.0);  // the unit of the second side applies to both
+  ASSERT_EQ(plan.job.stock_sizes.size(), 1u);
+  EXPECT_DOUBLE_EQ(plan.job.stock_sizes[0].width_mm, 3210.0);
+  EXPECT_DOUBLE_EQ(plan.job.stock_sizes[0].height_mm, 6000.0);  // the unit of the second side applies to both
   EXPECT_DOUBLE_EQ(plan.exports.member_width_mm, 60.0);
   EXPECT_DOUBLE_EQ(plan.exports.member_depth_mm, 120.0);
   EXPECT_DOUBLE_EQ(plan.joint_min_mm, 4.0);

@@ -3,7 +3,7 @@
             fit_to_page, fit_to_width, fit_to_height, print_title_rows, header_left, headers, rows}]
     rows: the data rows below the header as cached values (data_only=True)
   formulas: [{sheet, cell, formula, cached, evaluated}] for every formula cell; `evaluated` is
-    this script's own evaluation of the formula over the cached cell values (SUM, COUNTA, COUNTIF,
+    this script's own evaluation of the formula over the cached cell values (SUM, SUMIF, COUNTA, COUNTIF,
     MAX, MIN over one or more ranges, also on quoted sheet names such as 'Joints (2)'; COUNTIF's
     criterion a number or text, optionally after = <> < <= > >=; + - * / of cell references), null
     when it cannot evaluate it.
@@ -46,7 +46,7 @@ def criterion_matches(value, criterion):
             "<=": value <= number, ">": value > number, ">=": value >= number}[op]
 
 
-FUNCTION = re.compile(r"(SUM|COUNTA|COUNTIF|MAX|MIN)\(((?:'[^']*'|[^()'])*)\)")
+FUNCTION = re.compile(r"(SUMIF|SUM|COUNTA|COUNTIF|MAX|MIN)\(((?:'[^']*'|[^()'])*)\)")
 REFERENCE = re.compile(r"(?:(\w+)!)?\$?([A-Z]{1,3})\$?([0-9]+)")
 
 
@@ -80,6 +80,14 @@ def evaluate(formula, home_sheet):
             ref, criterion = arguments(args)
             criterion = criterion.strip('"')
             return repr(sum(1 for v in reference_range(ref) if criterion_matches(v, criterion)))
+        if name == "SUMIF":
+            ref, criterion, sum_ref = arguments(args)
+            criterion = criterion.strip('"')
+            total = 0.0
+            for v, w in zip(reference_range(ref), reference_range(sum_ref)):
+                if criterion_matches(v, criterion) and isinstance(w, (int, float)) and not isinstance(w, bool):
+                    total += w
+            return repr(total)
         values = [v for ref in arguments(args) for v in reference_range(ref)]
         if name == "COUNTA":
             return repr(sum(1 for v in values if v is not None and v != ""))
