@@ -123,6 +123,12 @@ struct Revision {
   std::string description;  ///< "For tender", "Joint width 12 mm" …
 };
 
+/// A stock size of the glass order, mm. The first of JobInfo::stock_sizes is the one parts are
+/// nested on first (the jumbo); a smaller one takes what is left where it holds it.
+struct StockSize {
+  double width_mm = 3210.0, height_mm = 6000.0;
+};
+
 /// Facts about the job that every export states.
 struct JobInfo {
   std::string input_path;
@@ -143,7 +149,7 @@ struct JobInfo {
   double joint_width_mm = 12.0;
   double kerf_mm = 3.0;
   double glass_thickness_mm = 10.0;
-  double sheet_width_mm = 3210.0, sheet_height_mm = 6000.0;
+  std::vector<StockSize> stock_sizes = {StockSize{}};  ///< the `--sheet` list, jumbo first
 };
 
 /// The options of build_package, kept in Package::options so that a package can be rebuilt and

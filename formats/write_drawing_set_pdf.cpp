@@ -3,6 +3,7 @@
 #include <cairo-pdf.h>
 #include <cairo.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -40,7 +41,7 @@ std::string type_range(const Package& package, const std::vector<int>& types) {
 
 // Every sheet but the register's continuation sheets, in set order, numbers not yet given.
 std::vector<SetSheet> drawing_sheets(const Package& package, const CuttingPlan& plan, const KeyPlan& key,
-                                     const internal::TypeGrid& grid) {
+                                     const internal::TypeGrid& grid, const internal::CuttingGrid& cutting) {
   std::vector<SetSheet> sheets;
   sheets.push_back({SetSheet::Kind::cover, 0, 0, "", "Cover sheet and drawing register", "NTS"});
   for (size_t v = 0; v < key.views.size(); ++v) {
@@ -64,12 +65,16 @@ std::vector<SetSheet> drawing_sheets(const Package& package, const CuttingPlan& 
   for (size_t g = 0; g < grid.sheets.size(); ++g)
     sheets.push_back({SetSheet::Kind::types, static_cast<int>(g), 0, "", type_range(package, grid.sheets[g]),
                       grid.scales[g] > 0 ? scale_text(grid.scales[g]) : ""});
-  for (size_t t = 0; t < plan.types.size(); ++t)
-    for (size_t s = 0; s < plan.types[t].sheets.size(); ++s)
-      sheets.push_back({SetSheet::Kind::cutting, static_cast<int>(t), static_cast<int>(s), "",
-                        "Cutting plan " + plan.types[t].type_id + ", stock sheet " +
-                            std::to_string(s + 1) + " of " + std::to_string(plan.types[t].sheets.size()),
-                        ""});
+  const int per_page = std::max(1, cutting.columns * cutting.rows);
+  const int stock = static_cast<int>(plan.sheets.size());
+  for (int first = 0; first < stock; first += per_page) {
+    const int count = std::min(per_page, stock - first);
+    sheets.push_back({SetSheet::Kind::cutting, first, count, "",
+                      count == 1 ? "Cutting plan, stock sheet " + plan.sheets[first].id + " of " + std::to_string(stock)
+                                 : "Cutting plans, stock sheets " + plan.sheets[first].id + " to " +
+                                       plan.sheets[first + count - 1].id + " of " + std::to_string(stock),
+                      scale_text(cutting.scale)});
+  }
   return sheets;
 }
 
@@ -279,8 +284,9 @@ void write_drawing_set_pdf(const std::filesystem::path& path, const Package& pac
   for (const auto& type : plan.types) cuts.push_back(type.cut);
   internal::TypeGrid grid = internal::type_grid(cuts, area[0], area[1], options.type_sheets == TypeSheets::packed,
                                                 internal::type_cell_room(format));
+  const internal::CuttingGrid cutting = internal::cutting_grid(plan, format, area[0], area[1]);
   SetContext set{package, plan, key, format, frame_left_mm + clearance_mm, frame_mm + clearance_mm, area[0], area[1],
-                 drawing_sheets(package, plan, key, grid), std::move(grid), {}, {}};
+                 drawing_sheets(package, plan, key, grid, cutting), std::move(grid), cutting, {}, {}};
   add_register_sheets(set);
   std::string bytes;
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(

@@ -20,7 +20,7 @@ std::vector<std::string> general_notes(const SetContext& set) {
       "Glass make-up: " + glass_makeup(job) + ".",
       "Joint width " + fixed(job.joint_width_mm, 1) + " mm: every panel is cut to its nominal outline inset by " +
           fixed(job.joint_width_mm / 2, 1) + " mm on each edge (cut sizes on the type sheets).",
-      "Stock sheets " + fixed(job.sheet_width_mm, 0) + " x " + fixed(job.sheet_height_mm, 0) + " mm, saw kerf " +
+      "Stock sheets " + stock_sizes_text(job) + ", saw kerf " +
           fixed(job.kerf_mm, 1) + " mm.",
       std::to_string(a.panels) + " panels of " + std::to_string(a.types) + " types, " + std::to_string(a.joints) +
           " joints. Joint deviation max " + fixed(a.dev_max * mm, 2) + " mm against tolerance " +
@@ -133,6 +133,45 @@ RegisterGeometry register_geometry(const SetContext& set) {
   return g;
 }
 
+namespace {
+
+// The rows flowed down columns of `cover_rows` on the cover (its first column is the notes'),
+// then of g.sheet_rows on register sheets.
+RegisterPages flow(const std::vector<RegisterRow>& rows, const RegisterGeometry& g, int cover_rows) {
+  using Kind = RegisterRow::Kind;
+  RegisterPages pages(1);
+  int room = 0;  // rows left in the current column
+  const auto new_column = [&] {
+    const bool cover = pages.size() == 1;
+    if (static_cast<int>(pages.back().size()) == (cover ? g.columns - 1 : g.columns)) pages.emplace_back();
+    pages.back().emplace_back();
+    room = pages.size() == 1 ? cover_rows : g.sheet_rows;
+  };
+  new_column();
+  for (const RegisterRow& row : rows) {
+    // A heading keeps its table header and first row with it, after a blank line unless it opens
+    // the column; a table row at a column's top gets its heading (and header) again.
+    const bool blank_before = row.kind == Kind::heading && !pages.back().back().empty();
+    const int needs = (row.kind == Kind::heading ? (row.index == 1 ? 3 : 2) : 1) + (blank_before ? 1 : 0);
+    if (room < needs) {
+      new_column();
+      if (row.kind == Kind::sheet) pages.back().back().push_back({Kind::heading, 0, true}), --room;
+      if (row.kind == Kind::type)
+        pages.back().back().push_back({Kind::heading, 1, true}),
+            pages.back().back().push_back({Kind::type_header, 0, true}), room -= 2;
+    }
+    if (row.kind == Kind::heading && !pages.back().back().empty()) {
+      pages.back().back().push_back({Kind::heading, -1});  // the blank line
+      --room;
+    }
+    pages.back().back().push_back(row);
+    --room;
+  }
+  return pages;
+}
+
+}  // namespace
+
 RegisterPages register_pages(const SetContext& set, const RegisterGeometry& g) {
   using Kind = RegisterRow::Kind;
   std::vector<RegisterRow> rows{{Kind::heading, 0}};
@@ -140,36 +179,15 @@ RegisterPages register_pages(const SetContext& set, const RegisterGeometry& g) {
   rows.push_back({Kind::heading, 1});
   rows.push_back({Kind::type_header, 0});
   for (size_t t = 0; t < set.package.types.size(); ++t) rows.push_back({Kind::type, static_cast<int>(t)});
-  RegisterPages pages(1);
-  int room = 0;  // rows left in the current column
-  const auto new_column = [&] {
-    const bool cover = pages.size() == 1;
-    if (static_cast<int>(pages.back().size()) == (cover ? g.columns - 1 : g.columns)) pages.emplace_back();
-    pages.back().emplace_back();
-    room = pages.size() == 1 ? g.cover_rows : g.sheet_rows;
-  };
-  new_column();
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const RegisterRow& row = rows[i];
-    // A heading keeps its table header and first row with it; a table row at a column's top gets
-    // its heading (and header) again.
-    const bool blank_before = row.kind == Kind::heading && !pages.back().back().empty();
-    const int needs = (row.kind == Kind::heading ? (row.index == 1 ? 3 : 2) : 1) + (blank_before ? 1 : 0);
-    if (room < needs) {
-      new_column();
-      if (row.kind == Kind::sheet) pages.back().back().push_back({Kind::heading, 0, true}), --room;
-      if (row.kind == Kind::type)
-        pages.back().back().push_back({Kind::heading, 1, true}), pages.back().back().push_back({Kind::type_header, 0, true}),
-            room -= 2;
-    }
-    if (row.kind == Kind::heading && !pages.back().back().empty()) {  // still so after a new column?
-      pages.back().back().push_back({Kind::heading, -1});  // a blank line before a new list
-      --room;
-    }
-    pages.back().back().push_back(row);
-    --room;
+  RegisterPages pages = flow(rows, g, g.cover_rows);
+  if (pages.size() > 1) return pages;
+  // All on the cover: columns balanced, the shortest column height that still holds it.
+  int low = 1, high = g.cover_rows;
+  while (low < high) {
+    const int mid = (low + high) / 2;
+    if (flow(rows, g, mid).size() == 1) high = mid; else low = mid + 1;
   }
-  return pages;
+  return flow(rows, g, low);
 }
 
 void draw_register_sheet(Canvas& canvas, const SetContext& set, int page) {

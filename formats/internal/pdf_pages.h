@@ -15,7 +15,8 @@ namespace tessella::internal {
 struct SetSheet {
   enum class Kind { cover, register_continued, key_overview, key_tile, types, cutting } kind = Kind::cover;
   /// register_continued: its page of the register (1, 2 …); key_overview: view index; key_tile:
-  /// key sheet index; types: its sheet of the type grid; cutting: type, sheet
+  /// key sheet index; types: its sheet of the type grid; cutting: the first stock sheet of the
+  /// page (into CuttingPlan::sheets) and how many the page holds
   int a = 0, b = 0;
   std::string number;  ///< "TS-001"
   std::string title;
@@ -32,6 +33,18 @@ struct RegisterRow {
 /// register sheet; each page a list of columns, each column its rows.
 using RegisterPages = std::vector<std::vector<std::vector<RegisterRow>>>;
 
+/// How the cutting pages hold the stock sheets: a grid of slots, one sheet each, at one scale.
+struct CuttingGrid {
+  int columns = 1, rows = 1;
+  int scale = 0;                        ///< 1:scale
+  double slot_w_mm = 0, slot_h_mm = 0;  ///< paper: the largest stock size and its header line
+};
+/// The grid of the plan's stock sheets on `area_w × area_h` paper mm: the smallest standard scale
+/// (1:10 … 1:500) at which the median part keeps a 2.5 mm panel ID (font size 0.36 of its inradius
+/// on paper) and the largest stock size fits, then as many slots as fit. One slot at 1:500 when
+/// nothing fits.
+CuttingGrid cutting_grid(const CuttingPlan& plan, const SheetFormat& format, double area_w, double area_h);
+
 /// What every page drawer reads: the package, its plans and the sheet geometry.
 struct SetContext {
   const Package& package;
@@ -41,6 +54,7 @@ struct SetContext {
   double area_x = 0, area_y = 0, area_w = 0, area_h = 0;  ///< drawing area, paper mm, y down
   std::vector<SetSheet> sheets;
   TypeGrid type_grid;        ///< which types each type sheet holds, at which scale
+  CuttingGrid cutting_grid;  ///< how many stock sheets a cutting sheet holds, at which scale
   RegisterPages register_pages;
   std::vector<int> sheet_of_type;  ///< index into sheets of the sheet that draws each type
 };
@@ -56,8 +70,10 @@ void draw_key_tile(Canvas& canvas, const SetContext& set, int key_sheet);
 /// A type sheet: grid sheet `sheet` of SetContext::type_grid, its types in cells at the sheet's
 /// scale, or one type filling the sheet (a grid of one cell). Returns the scale drawn at ("1:10").
 std::string draw_type_sheet(Canvas& canvas, const SetContext& set, int sheet);
-/// Returns the scale it drew at.
-std::string draw_cutting_sheet(Canvas& canvas, const SetContext& set, int type, int sheet);
+/// A cutting sheet: `count` stock sheets of the plan from `first`, side by side at one scale,
+/// each with its ID, size, yield, parts coloured by type with their panel IDs and the cuts.
+/// Returns the scale drawn at ("1:25").
+std::string draw_cutting_sheet(Canvas& canvas, const SetContext& set, int first, int count);
 
 /// The text size and room of a type cell on sheets of `format`: 3.5 mm text on A0 and A1 (cap
 /// height 2.5 mm, ISO 3098's least for those sizes), 2.5 mm on A2 and A3.
@@ -91,6 +107,10 @@ inline constexpr Rgb black{0, 0, 0}, grey{0.45, 0.45, 0.45}, red{0.85, 0.0, 0.0}
 
 /// The mirror policy in one sentence for every sheet and table.
 std::string mirror_policy(const JobInfo& job);
+/// The stock sizes as stated on drawings: "3210 x 6000 mm" or "3210 x 6000, 3210 x 2250 mm".
+std::string stock_sizes_text(const JobInfo& job);
+/// The `--sheet` stock sizes as stated on drawings: "3210 x 6000, 3210 x 2250 mm".
+std::string stock_sizes_text(const JobInfo& job);
 /// Glass make-up as stated on drawings: job.glass_makeup or "<t> mm monolithic glass".
 std::string glass_makeup(const JobInfo& job);
 

@@ -118,8 +118,12 @@ std::string pdf_text(const std::filesystem::path& pdf, int first, int last) {
   return r.out;
 }
 
+// The vault's few stock sheets share one cutting sheet (a page holds at least two stock sheets on
+// A1 and A3 at 1:25, the scale the vault's 1 m parts keep legible IDs at).
+int cutting_pages(const WrittenSet& w) { return w.plan.sheets.empty() ? 0 : 1; }
+
 // The sheets the set must have: the cover, per view an overview when it spans several sheets and
-// its sheets, `type_pages` type sheets, a sheet per stock sheet (the vault's register fits its cover).
+// its sheets, `type_pages` type sheets, the cutting sheets (the vault's register fits its cover).
 int expected_pages(const WrittenSet& w, int type_pages = 1) {
   int pages = 1 + type_pages + static_cast<int>(w.key.sheets.size());
   for (const KeyPlanView& v : w.key.views) {
@@ -127,15 +131,10 @@ int expected_pages(const WrittenSet& w, int type_pages = 1) {
     for (const KeyPlanSheet& s : w.key.sheets) tiles += s.view == v.view;
     pages += tiles > 1 ? 1 : 0;
   }
-  for (const TypeCuttingPlan& tp : w.plan.types) pages += tp.sheet_count;
-  return pages;
+  return pages + cutting_pages(w);
 }
 
-int key_pages(const WrittenSet& w) { return expected_pages(w, 0) - 1 - [&] {
-  int n = 0;
-  for (const TypeCuttingPlan& tp : w.plan.types) n += tp.sheet_count;
-  return n;
-}(); }
+int key_pages(const WrittenSet& w) { return expected_pages(w, 0) - 1 - cutting_pages(w); }
 
 TEST(DrawingSetPdf, has_every_sheet_on_iso_a1_with_a_full_title_block) {
   const WrittenSet w = written_set("DrawingSetPdf.a1", SheetSize::a1);
@@ -229,7 +228,7 @@ TEST(DrawingSetPdf, type_sheets_dimension_cut_edges_with_the_nominal_as_referenc
 TEST(DrawingSetPdf, a_membrane_of_150_types_takes_a_type_sheet_per_twelve_types_and_stays_readable) {
   const WrittenSet w = membrane_set("DrawingSetPdf.membrane_packed", 150, SheetSize::a1, TypeSheets::packed);
   const int types = static_cast<int>(w.package.types.size());
-  for (const TypeCuttingPlan& tp : w.plan.types) {
+  for (const TypeCutting& tp : w.plan.types) {
     double min_x = 1e300, max_x = -1e300, min_y = 1e300, max_y = -1e300, longest = 0;
     for (int k = 0; k < 3; ++k) {
       const auto& p = tp.cut.nominal_mm[k];
@@ -241,8 +240,19 @@ TEST(DrawingSetPdf, a_membrane_of_150_types_takes_a_type_sheet_per_twelve_types_
     ASSERT_LE(max_y - min_y, 1040.0) << tp.type_id;
     ASSERT_GE(longest, 600.0) << tp.type_id;
   }
-  int cutting = 0;
-  for (const TypeCuttingPlan& tp : w.plan.types) cutting += tp.sheet_count;
+  // Cutting sheets: at 1:25 a 3210 x 6000 jumbo takes 128 x 240 mm, 6 x 2 to an A1 sheet, where the
+  // median part keeps a 2.5 mm ID (0.36 of its inradius on paper) from a 174 mm cut inradius.
+  std::vector<double> radii;
+  for (const SheetLayout& sheet : w.plan.sheets)
+    for (const PlacedPart& part : sheet.parts) {
+      const auto& t = part.corners_mm;
+      const double a = (t[2] - t[1]).norm(), b = (t[0] - t[2]).norm(), c = (t[1] - t[0]).norm();
+      const Eigen::Vector2d e = t[1] - t[0], f = t[2] - t[0];
+      radii.push_back(std::abs(e.x() * f.y() - e.y() * f.x()) / (a + b + c));
+    }
+  std::sort(radii.begin(), radii.end());
+  ASSERT_GE(radii[radii.size() / 2], 2.5 / 0.36 * 25);
+  const int cutting = (static_cast<int>(w.plan.sheets.size()) + 11) / 12;
   double width = 0, height = 0;
   const int pages = pdf_pages(w.pdf, width, height);
   const std::vector<std::string> texts = page_texts(w.pdf, pages);
@@ -263,6 +273,21 @@ TEST(DrawingSetPdf, a_membrane_of_150_types_takes_a_type_sheet_per_twelve_types_
       EXPECT_GE(word.y1 - word.y0, 2.5 / 0.729 * 1.164 - 0.01) << "page " << page << ": " << word.text;
     }
   }
+  // Every stock sheet on one cutting sheet, with its ID, size and yield.
+  std::map<std::string, int> pages_of_stock;
+  int cutting_sheets = 0;
+  for (const std::string& text : texts) {
+    if (text.find("Cutting plan") == std::string::npos || text.find("Drawing list") != std::string::npos) continue;
+    ++cutting_sheets;
+    for (const SheetLayout& sheet : w.plan.sheets) {
+      char line[96];
+      std::snprintf(line, sizeof line, "%s %.0f x %.0f, %zu parts, yield %.1f %%", sheet.id.c_str(), sheet.width_mm,
+                    sheet.height_mm, sheet.parts.size(), sheet.yield_pct);
+      if (text.find(line) != std::string::npos) ++pages_of_stock[sheet.id];
+    }
+  }
+  for (const SheetLayout& sheet : w.plan.sheets) EXPECT_EQ(pages_of_stock[sheet.id], 1) << sheet.id;
+  EXPECT_LE(cutting_sheets, cutting);
   EXPECT_GE(type_pages, 1);
   EXPECT_LE(type_pages, (types + 11) / 12);
   EXPECT_LE(pages, 1 + register_pages + static_cast<int>(w.key.sheets.size()) + static_cast<int>(w.key.views.size()) +
@@ -271,9 +296,9 @@ TEST(DrawingSetPdf, a_membrane_of_150_types_takes_a_type_sheet_per_twelve_types_
 
 // Every sheet of the set (number and title) and every type (with the number of the sheet it is
 // drawn on) is in the register: on the cover, continued on register sheets — with a type per
-// sheet the membrane's set runs to hundreds of sheets.
+// A3 sheet the membrane's set runs to over a hundred sheets.
 TEST(DrawingSetPdf, the_register_lists_every_sheet_and_every_type_continued_on_register_sheets) {
-  const WrittenSet w = membrane_set("DrawingSetPdf.register", 150, SheetSize::a1, TypeSheets::one);
+  const WrittenSet w = membrane_set("DrawingSetPdf.register", 150, SheetSize::a3, TypeSheets::one);
   double width = 0, height = 0;
   const int pages = pdf_pages(w.pdf, width, height);
   const std::vector<std::string> texts = page_texts(w.pdf, pages);
@@ -283,7 +308,6 @@ TEST(DrawingSetPdf, the_register_lists_every_sheet_and_every_type_continued_on_r
     register_text += texts[i], ++continued;
   EXPECT_GE(continued, 1) << "a set of " << pages << " sheets needs more than the cover";
   EXPECT_NE(texts[0].find("This set: " + std::to_string(pages) + " sheets"), std::string::npos);
-  const std::regex number(R"(TS-[0-9]{3})");
   for (int page = 1; page <= pages; ++page) {
     char id[16];
     std::snprintf(id, sizeof id, "TS-%03d", page);
