@@ -100,6 +100,30 @@ TEST(FabricateCommand, the_project_file_fills_the_title_blocks_and_options_overr
     EXPECT_NE(text.find(field), std::string::npos) << field;
   EXPECT_NE(text.find("revision C"), std::string::npos) << "the option overrides the file";
 
+  // The revision history and status: in every title block, recorded in fabrication.json; with
+  // --type-sheets one each type has a sheet of its own, and audit rebuilds the package alike.
+  std::ofstream(dir / "history.json") << R"({"status": "FOR CONSTRUCTION", "revisions": [
+    {"revision": "A", "date": "2026-01-10", "description": "For tender"},
+    {"revision": "B", "date": "2026-02-28", "description": "For construction"}]})";
+  const testing::CommandResult history =
+      run_tessella("fabricate " + testing::quoted(run) + " --project-file " + testing::quoted(dir / "history.json") +
+                   " --type-sheets one -o " + testing::quoted(dir / "pkg-history"));
+  ASSERT_EQ(history.exit_code, 0) << history.err;
+  const fs::path history_pdf = dir / "pkg-history" / "drawings" / "set.pdf";
+  const auto last = testing::run_command("pdftotext " + testing::quoted(history_pdf) + " -").out;
+  for (const char* field : {"FOR CONSTRUCTION", "For tender", "2026-01-10", "For construction", "revision B"})
+    EXPECT_NE(last.find(field), std::string::npos) << field;
+  const std::string record = testing::read_file(dir / "pkg-history" / "fabrication.json");
+  EXPECT_NE(record.find("\"type_sheets\": \"one\""), std::string::npos);
+  EXPECT_NE(record.find("\"status\": \"FOR CONSTRUCTION\""), std::string::npos);
+  const testing::CommandResult audited = run_tessella("audit " + testing::quoted(dir / "pkg-history"));
+  EXPECT_EQ(audited.exit_code, 0) << audited.out << audited.err;
+  const testing::CommandResult bad_mode =
+      run_tessella("fabricate " + testing::quoted(run) + " --type-sheets two -o " + testing::quoted(dir / "pkg-mode"));
+  EXPECT_EQ(bad_mode.exit_code, 2);
+  EXPECT_NE(bad_mode.err.find("--type-sheets 'two' must be packed or one"), std::string::npos) << bad_mode.err;
+  EXPECT_FALSE(fs::exists(dir / "pkg-mode"));
+
   std::ofstream(dir / "typo.json") << R"({"projet": "x"})";
   const testing::CommandResult bad =
       run_tessella("fabricate " + testing::quoted(run) + " --project-file " + testing::quoted(dir / "typo.json") +
