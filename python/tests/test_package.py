@@ -96,6 +96,7 @@ def test_a_written_package_reads_back_and_audits_as_the_cli_audits_it(roof, tmp_
         ("sheet", "3210", "--sheet"),
         ("dxf_version", "r14", "--dxf-version"),
         ("sheet_size", "B2", "--sheet-size"),
+        ("type_sheets", "two", "--type-sheets"),
         ("date", "1st of May", "--date"),
         ("member_section", "60mm", "--member-section"),
         ("joint_min", "wide", "--joint-min"),
