@@ -131,8 +131,18 @@ void add_sheets(const KeyPlan& plan, const KeyPlanView& v, const KeyPlanOptions&
     std::array<double, 4> box{1e300, 1e300, -1e300, -1e300};
     for (const Vec2& q : plan.projected_mm[p])
       box = {std::min(box[0], q.x()), std::min(box[1], q.y()), std::max(box[2], q.x()), std::max(box[3], q.y())};
-    for (KeyPlanSheet& s : grid)
-      if (boxes_meet(box, s.window_mm)) s.drawn.push_back(p);
+    // The windows it touches: the tiles its box, grown by the windows' reach, overlaps.
+    const auto column = [&](double u) {
+      return std::clamp(static_cast<int>(std::floor((u - u0) / tile_w)), 0, v.tile_columns - 1);
+    };
+    const auto row_of = [&](double vv) {
+      return std::clamp(static_cast<int>(std::floor((v_top - vv) / tile_h)), 0, v.tile_rows - 1);
+    };
+    for (int row = row_of(box[3] + reach_v); row <= row_of(box[1] - reach_v); ++row)
+      for (int col = column(box[0] - reach_u); col <= column(box[2] + reach_u); ++col) {
+        KeyPlanSheet& s = grid[row * v.tile_columns + col];
+        if (boxes_meet(box, s.window_mm)) s.drawn.push_back(p);
+      }
   }
   for (KeyPlanSheet& s : grid) internal::label_sheet(s, plan, v.scale, zone_start, zone_of_panel);
   for (KeyPlanSheet& s : grid)
