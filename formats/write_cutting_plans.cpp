@@ -174,6 +174,7 @@ std::vector<std::filesystem::path> write_cutting_plans(const Package& package,
     // wide at that zoom (cutting software reads the geometry, not the stroke).
     SvgColours colours = options.colours;
     colours.cut_stroke_mm = std::max(colours.cut_stroke_mm, std::max(sheet.width_mm, sheet.height_mm) / 1500.0);
+    colours.stroke_mm = std::max(colours.stroke_mm, std::max(sheet.width_mm, sheet.height_mm) / 3000.0);
     write_file_atomically(svg, internal::svg_document(drawing, page, colours, "tessella " + sheet.id));
     internal::write_dxf_drawing(drawing, dxf, options.dxf_version);
     written.push_back(svg);

@@ -37,6 +37,7 @@ class CutSequence {
     cuts_.push_back({a - backward * u, b + forward * u});
   }
   int size() const { return static_cast<int>(cuts_.size()); }
+  const Segment& at(int i) const { return cuts_[i]; }
   std::vector<Segment> take() { return std::move(cuts_); }
 
  private:
@@ -55,38 +56,74 @@ class CutSequence {
 
 }  // namespace
 
+// x of the line through segment s at height v (the segment is not horizontal).
+double x_at(const Segment& s, double v) { return s.a.x() + (s.b.x() - s.a.x()) * (v - s.a.y()) / (s.b.y() - s.a.y()); }
+
 std::vector<Segment> sheet_cuts(const PackedSheet& sheet, const StripPacker& packer, double margin_mm) {
   const double L = sheet.length, B = sheet.band, m = margin_mm;
   CutSequence cuts(L, B);
-  std::vector<int> sheet_level;  // trims and strip lines: they bound every later cut
-  const auto add = [&](const Vec2& a, const Vec2& b, std::vector<int>& bounds) {
+  // Adds a cut bounded by `bounds`; returns its index, or -1 when the edge lay on a cut already.
+  const auto add = [&](const Vec2& a, const Vec2& b, const std::vector<int>& bounds) {
     const int before = cuts.size();
     cuts.cut(a, b, bounds);
-    if (cuts.size() > before) bounds.push_back(before);
+    return cuts.size() > before ? before : -1;
   };
+  std::vector<int> trims;
   if (m > 0) {
-    add(Vec2(L / 2, m), Vec2(L / 2 + 1, m), sheet_level);
-    add(Vec2(L / 2, B - m), Vec2(L / 2 + 1, B - m), sheet_level);
-    add(Vec2(m, B / 2), Vec2(m, B / 2 + 1), sheet_level);
-    add(Vec2(L - m, B / 2), Vec2(L - m, B / 2 + 1), sheet_level);
+    for (const auto& [a, b] : {std::pair{Vec2(L / 2, m), Vec2(L / 2 + 1, m)}, {Vec2(L / 2, B - m), Vec2(L / 2 + 1, B - m)},
+                               {Vec2(m, B / 2), Vec2(m, B / 2 + 1)}, {Vec2(L - m, B / 2), Vec2(L - m, B / 2 + 1)}})
+      if (const int i = add(a, b, trims); i >= 0) trims.push_back(i);
   }
-  const double u_mid = L / 2;
-  for (const PackedStrip& strip : sheet.strips)
-    for (const double v : {strip.v0, strip.v0 + strip.height})
-      if (v > 0 && v < B) add(Vec2(u_mid, v), Vec2(u_mid + 1, v), sheet_level);
+  // The strip lines run from trim to trim; a line on a trim, or on the previous strip's top line
+  // (no kerf), is that cut.
+  std::vector<std::array<int, 2>> lines;  // per strip: bottom, top (-1: the sheet edge)
+  std::vector<int> all_lines;
   for (const PackedStrip& strip : sheet.strips) {
-    std::vector<int> bounds = sheet_level;
+    std::array<int, 2> pair{-1, -1};
+    for (int k = 0; k < 2; ++k) {
+      const double v = strip.v0 + k * strip.height;
+      if (v <= 0 || v >= B) continue;
+      std::vector<int> bounds = trims;
+      bounds.insert(bounds.end(), all_lines.begin(), all_lines.end());
+      const int i = add(Vec2(L / 2, v), Vec2(L / 2 + 1, v), bounds);
+      if (i >= 0) {
+        pair[k] = i;
+        all_lines.push_back(i);
+        continue;
+      }
+      for (const int j : bounds)  // the line already cut: the trim or the previous top
+        if (std::abs(cuts.at(j).a.y() - v) < 1e-6 && std::abs(cuts.at(j).b.y() - v) < 1e-6) pair[k] = j;
+    }
+    lines.push_back(pair);
+  }
+  for (size_t s = 0; s < sheet.strips.size(); ++s) {
+    const PackedStrip& strip = sheet.strips[s];
+    std::vector<int> local = trims;
+    for (const int i : lines[s])
+      if (i >= 0 && std::find(local.begin(), local.end(), i) == local.end()) local.push_back(i);
+    // The right-edge cuts that still bound the rest of the strip: a cut whose ends both lie left
+    // of a later one's can no longer be reached.
+    std::vector<int> active;
+    const double v_bottom = strip.v0, v_top = strip.v0 + strip.height;
     for (const StripSlot& slot : strip.slots) {
       Rigid motion = packer.slot_motion(slot, strip.height);
       motion.t.y() += strip.v0;
       const Tri c = moved(packer.cut_triangle(slot.type), motion);
       const int e = slot.edge;
-      // Right edge first: it frees the part from the rest of the strip.
       const std::array<int, 2> right = slot.is_down ? std::array{(e + 2) % 3, e} : std::array{(e + 1) % 3, (e + 2) % 3};
       const std::array<int, 2> left = slot.is_down ? std::array{(e + 1) % 3, (e + 2) % 3} : std::array{(e + 2) % 3, e};
-      add(c[right[0]], c[right[1]], bounds);
-      add(c[left[0]], c[left[1]], bounds);
+      std::vector<int> bounds = local;
+      bounds.insert(bounds.end(), active.begin(), active.end());
+      // Right edge first: it frees the part from the rest of the strip.
+      const int r = add(c[right[0]], c[right[1]], bounds);
+      if (r >= 0) bounds.push_back(r);
+      if (const int l = add(c[left[0]], c[left[1]], bounds); l >= 0) bounds.push_back(l);
       add(c[e], c[(e + 1) % 3], bounds);  // the base: on its strip line, so normally nothing
+      if (r < 0) continue;
+      const Segment& cut = cuts.at(r);
+      const double rb = x_at(cut, v_bottom), rt = x_at(cut, v_top);
+      std::erase_if(active, [&](int i) { return x_at(cuts.at(i), v_bottom) <= rb && x_at(cuts.at(i), v_top) <= rt; });
+      active.push_back(r);
     }
   }
   return cuts.take();

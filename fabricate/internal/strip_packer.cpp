@@ -11,12 +11,16 @@ namespace {
 constexpr double slack_mm = 1e-7;  // rounding of placed corners, far below any tolerance
 // The strip heights tried for each new strip: every edge height of the types with most parts left
 // (a strip of one type alternating up and down wastes only the kerf), and the tallest part left
-// (so that tall parts find room before the sheet's band runs out). Three types measured as good
-// as ten on the demo and Neumünster at a third of the time.
+// (so that tall parts find room before the sheet's band runs out). Three types gave the same
+// sheets as six on the demo and Neumünster, in two thirds of the time.
 constexpr int strip_height_types = 3;
 // The next part of a strip is chosen among the types whose height on some edge is nearest below
-// the strip height, this many (type, edge) pairs, each tried up and down.
+// the strip height, this many (type, edge) pairs that fit, each tried up and down (16 gave the
+// same sheets as 8 on the demo and Neumünster).
+// At a strip's end, where the nearest no longer fit, smaller parts further down are tried, up to
+// this many pairs.
 constexpr int part_candidates = 8;
+constexpr int part_scan_limit = 64;
 
 /// The right edge of an orientation (the cut that separates the part from the rest of the strip):
 /// corner indices into the shape. Up: c_e+1 → c_e+2; down (turned by 180°): c_e+2 → c_e.
@@ -27,24 +31,33 @@ std::array<int, 2> right_edge(int edge, bool is_down) {
 /// x of the line through p and q at height y (p.y ≠ q.y).
 double line_x(const Vec2& p, const Vec2& q, double y) { return p.x() + (q.x() - p.x()) * (y - p.y()) / (q.y() - p.y()); }
 
-/// ∫₀ᴴ max_i (a_i + (b_i − a_i) y / H) dy for lines given by their x at y = 0 and y = H.
-double envelope_area(const std::vector<std::array<double, 2>>& lines, double H) {
-  std::vector<double> ys{0.0, 1.0};
-  for (size_t i = 0; i < lines.size(); ++i)
-    for (size_t j = i + 1; j < lines.size(); ++j) {
-      const double di = lines[i][1] - lines[i][0], dj = lines[j][1] - lines[j][0];
+/// A line across the strip by its x at y = 0 and y = height.
+using StripLine = std::array<double, 2>;
+
+/// ∫₀ᴴ max_i (a_i + (b_i − a_i) y / H) dy over `lines` and one more line `extra`: the strip area
+/// left of the cuts. The binding cuts of a strip are few (they cross pairwise), so this is exact
+/// over the breakpoints where two lines cross.
+double envelope_area(const std::vector<StripLine>& lines, const StripLine* extra, double H) {
+  const size_t n = lines.size() + (extra ? 1 : 0);
+  const auto line = [&](size_t i) -> const StripLine& { return i < lines.size() ? lines[i] : *extra; };
+  double ys[64];
+  size_t count = 0;
+  ys[count++] = 0.0, ys[count++] = 1.0;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n && count < 64; ++j) {
+      const double di = line(i)[1] - line(i)[0], dj = line(j)[1] - line(j)[0];
       if (std::abs(di - dj) < 1e-12) continue;
-      const double s = (lines[j][0] - lines[i][0]) / (di - dj);
-      if (s > 0.0 && s < 1.0) ys.push_back(s);
+      const double s = (line(j)[0] - line(i)[0]) / (di - dj);
+      if (s > 0.0 && s < 1.0) ys[count++] = s;
     }
-  std::sort(ys.begin(), ys.end());
+  std::sort(ys, ys + count);
   const auto envelope = [&](double s) {
     double x = -std::numeric_limits<double>::infinity();
-    for (const auto& l : lines) x = std::max(x, l[0] + (l[1] - l[0]) * s);
+    for (size_t i = 0; i < n; ++i) x = std::max(x, line(i)[0] + (line(i)[1] - line(i)[0]) * s);
     return x;
   };
   double area = 0.0;
-  for (size_t k = 0; k + 1 < ys.size(); ++k) area += (ys[k + 1] - ys[k]) * (envelope(ys[k]) + envelope(ys[k + 1])) / 2;
+  for (size_t k = 0; k + 1 < count; ++k) area += (ys[k + 1] - ys[k]) * (envelope(ys[k]) + envelope(ys[k + 1])) / 2;
   return area * H;
 }
 
@@ -56,13 +69,13 @@ struct StripPacker::StripState {
   double u0 = 0.0, u1 = 0.0;
   std::vector<int> orientation;           ///< per placed part: (type·3 + edge)·2 + is_down
   std::vector<double> x, prefix_right;    ///< reference x; largest x of the parts so far
-  std::vector<std::array<double, 2>> seps;  ///< the binding right-edge cuts: x at y = 0 and y = height
+  std::vector<StripLine> seps;            ///< the binding right-edge cuts: x at y = 0 and y = height
   double envelope = 0.0;                  ///< strip area left of the cuts so far
 };
 
 StripPacker::StripPacker(std::vector<Tri> cut, double kerf_mm) : cut_(std::move(cut)), kerf_(kerf_mm) {
   const size_t n = cut_.size();
-  area_.resize(n), level_.resize(n), height_.resize(n), extent_.resize(n);
+  area_.resize(n), level_.resize(n), up_.resize(n), height_.resize(n), extent_.resize(n);
   for (size_t t = 0; t < n; ++t) {
     area_[t] = triangle_area(cut_[t]);
     for (int e = 0; e < 3; ++e) {
@@ -70,6 +83,7 @@ StripPacker::StripPacker(std::vector<Tri> cut, double kerf_mm) : cut_(std::move(
       const double angle = -std::atan2(b.y() - a.y(), b.x() - a.x());
       level_[t][e] = Rigid{angle, -(rotation(angle) * a)};
       const Tri up = moved(cut_[t], level_[t][e]);
+      up_[t][e] = up;
       double top = 0, lo = 0, hi = 0;
       for (const Vec2& p : up) top = std::max(top, p.y()), lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
       height_[t][e] = top;
@@ -79,7 +93,7 @@ StripPacker::StripPacker(std::vector<Tri> cut, double kerf_mm) : cut_(std::move(
 }
 
 Tri StripPacker::shape(int type, int edge, bool is_down, double height) const {
-  Tri s = moved(cut_[type], level_[type][edge]);
+  Tri s = up_[type][edge];
   if (is_down)
     for (Vec2& p : s) p = Vec2(-p.x(), height - p.y());
   return s;
@@ -140,7 +154,7 @@ PackedStrip StripPacker::fill_strip(std::vector<int>& left, const std::vector<Ca
   strip.height_key = height_key;
   strip.u0 = u0, strip.u1 = u1;
   strip.seps = {{u0, u0}};
-  strip.envelope = envelope_area(strip.seps, strip.height);
+  strip.envelope = envelope_area(strip.seps, nullptr, strip.height);
   PackedStrip packed;
   packed.height = strip.height;
   area = 0.0;
@@ -150,24 +164,25 @@ PackedStrip StripPacker::fill_strip(std::vector<int>& left, const std::vector<Ca
   for (;;) {
     double best_score = std::numeric_limits<double>::infinity(), best_x = 0;
     StripSlot best{-1, 0, false, 0.0};
-    std::array<double, 2> best_sep{};
-    int tried = 0;
-    for (auto it = top; it != by_height.begin() && tried < part_candidates;) {
+    StripLine best_sep{};
+    int feasible = 0, tried = 0;
+    for (auto it = top; it != by_height.begin() && feasible < part_candidates && tried < part_scan_limit;) {
       --it;
       if (left[it->type] == 0) continue;
       ++tried;
+      bool fits_here = false;
       for (const bool is_down : {false, true}) {
         double x = 0;
         if (!place(strip, it->type, it->edge, is_down, x)) continue;
+        fits_here = true;
         const Tri s = shape(it->type, it->edge, is_down, strip.height);
         const auto [p, q] = right_edge(it->edge, is_down);
-        const std::array<double, 2> sep{x + line_x(s[p], s[q], 0.0), x + line_x(s[p], s[q], strip.height)};
-        auto lines = strip.seps;
-        lines.push_back(sep);
+        const StripLine sep{x + line_x(s[p], s[q], 0.0), x + line_x(s[p], s[q], strip.height)};
         // The strip area this part uses up beyond its own: less is better.
-        const double score = envelope_area(lines, strip.height) - strip.envelope - area_[it->type];
+        const double score = envelope_area(strip.seps, &sep, strip.height) - strip.envelope - area_[it->type];
         if (score < best_score) best_score = score, best = {it->type, it->edge, is_down, x}, best_x = x, best_sep = sep;
       }
+      feasible += fits_here ? 1 : 0;
     }
     if (best.type < 0) break;
     packed.slots.push_back(best);
@@ -182,7 +197,7 @@ PackedStrip StripPacker::fill_strip(std::vector<int>& left, const std::vector<Ca
     // A cut whose ends are both left of the new one's no longer bounds the piece left to fill.
     std::erase_if(strip.seps, [&](const auto& l) { return l[0] <= best_sep[0] && l[1] <= best_sep[1]; });
     strip.seps.push_back(best_sep);
-    strip.envelope = envelope_area(strip.seps, strip.height);
+    strip.envelope = envelope_area(strip.seps, nullptr, strip.height);
   }
   return packed;
 }

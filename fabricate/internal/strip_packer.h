@@ -74,6 +74,7 @@ class StripPacker {
   double kerf_;
   std::vector<double> area_;
   std::vector<std::array<Rigid, 3>> level_;     ///< per type and edge: edge on the x axis from 0, triangle above
+  std::vector<std::array<Tri, 3>> up_;          ///< the cut triangle so moved
   std::vector<std::array<double, 3>> height_;   ///< per type and edge
   std::vector<std::array<double, 3>> extent_;   ///< width along the edge
   std::unordered_map<std::uint64_t, double> contacts_;

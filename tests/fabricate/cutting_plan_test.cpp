@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <set>
@@ -116,11 +117,12 @@ TEST(CutTriangle, a_joint_as_wide_as_the_incircle_is_rejected_naming_the_type) {
 // The glass rule's tolerance (docs/design.md §8.5): a cutting table works to about 0.1 mm.
 constexpr double rule_tol_mm = 0.01;
 
-// Similar roof-like triangles, 0.8–1.3 m: `types` types of `per_type` panels (a few back ones).
+// Similar roof-like triangles of about 0.7 m, as a rationalized membrane has them: `types` types
+// of `per_type` panels (a few turned over), bases 0.70–0.82 m, apexes and heights spread apart.
 Package roof_like_package(int types, int per_type) {
   std::vector<testing::DrawTypeSpec> specs;
   for (int k = 0; k < types; ++k) {
-    const double x1 = 0.9 + 0.013 * k, x2 = 0.42 + 0.011 * ((k * 7) % types), y2 = 0.78 + 0.009 * ((k * 5) % types);
+    const double x1 = 0.70 + 0.004 * k, x2 = 0.30 + 0.004 * ((k * 7) % types), y2 = 0.58 + 0.003 * ((k * 5) % types);
     specs.push_back({{x1, x2, y2}, per_type - k % 3, k % 3});
   }
   return draw_package(specs);
@@ -209,6 +211,8 @@ TEST(CuttingPlan, a_few_hundred_similar_panels_share_sheets_at_80_percent_yield)
   const Package package = roof_like_package(30, 12);
   const CuttingPlan plan = cutting_plan(package);
   expect_valid_plan(package, plan, CuttingPlanOptions{}.edge_margin_mm);
+  std::printf("[yield] %zu panels of %zu types: %zu sheets (area bound %d), yield %.1f %%\n", package.panels.size(),
+              package.types.size(), plan.sheets.size(), plan.area_bound_sheets, plan.yield_pct);
   EXPECT_GE(plan.yield_pct, 80.0) << plan.sheets.size() << " sheets, bound " << plan.area_bound_sheets;
   // Within 10 % of the area bound (the target of issue 28), and types really share sheets.
   EXPECT_LE(plan.sheets.size(), std::ceil(1.1 * plan.area_bound_sheets));
@@ -218,15 +222,15 @@ TEST(CuttingPlan, a_few_hundred_similar_panels_share_sheets_at_80_percent_yield)
 }
 
 TEST(CuttingPlan, the_last_parts_go_on_the_smallest_stock_size_that_holds_them) {
-  Package package = roof_like_package(6, 10);
+  Package package = roof_like_package(6, 20);
   package.job.stock_sizes = {{3210.0, 6000.0}, {3210.0, 2250.0}};
   const CuttingPlan plan = cutting_plan(package);
   expect_valid_plan(package, plan, CuttingPlanOptions{}.edge_margin_mm);
-  // 60 parts of ≈ 0.4 m² fill about one and a half jumbo sheets: the rest fits a split sheet.
+  // 120 parts of ≈ 0.2 m² fill a jumbo sheet and a third: the rest fits a split sheet.
   ASSERT_GE(plan.sheets.size(), 2u);
   EXPECT_EQ(plan.sheets.front().stock, 0);
   EXPECT_EQ(plan.sheets.back().stock, 1);
-  const Package one_size = roof_like_package(6, 10);
+  const Package one_size = roof_like_package(6, 20);
   EXPECT_LT(plan.stock_area_mm2, cutting_plan(one_size).stock_area_mm2);
 }
 

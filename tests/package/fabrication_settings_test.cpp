@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "core/errors.h"
 #include "tests/support/fab_shapes.h"
@@ -106,6 +109,45 @@ TEST(FabricationSettings, the_record_takes_the_runs_figures_and_the_input_by_its
             0.001);
   const FabricationSettings bad = with([](FabricationSettings& s) { s.tolerance = "1"; });
   EXPECT_THROW(fabrication_record(run, bad, plan_fabrication(bad)), InvalidInput);
+}
+
+TEST(FabricationSettings, the_sheet_is_a_list_of_stock_sizes_jumbo_first_and_the_trim_defaults_to_20mm) {
+  const FabricationPlan plan = plan_fabrication(with([](FabricationSettings& s) { s.sheet = "3210x6000mm,3.21x2.25m"; }));
+  ASSERT_EQ(plan.job.stock_sizes.size(), 2u);
+  EXPECT_DOUBLE_EQ(plan.job.stock_sizes[0].height_mm, 6000.0);
+  EXPECT_DOUBLE_EQ(plan.job.stock_sizes[1].width_mm, 3210.0);
+  EXPECT_DOUBLE_EQ(plan.job.stock_sizes[1].height_mm, 2250.0);
+  EXPECT_DOUBLE_EQ(plan_fabrication({}).sheet_trim_mm, 20.0);
+  const std::string bad = message_of(with([](FabricationSettings& s) { s.sheet = "3210x6000mm,,3210x2250mm"; }));
+  EXPECT_NE(bad.find("--sheet '3210x6000mm,,3210x2250mm'"), std::string::npos) << bad;
+  EXPECT_NE(message_of(with([](FabricationSettings& s) { s.sheet = "3210x6000mm,0x2250mm"; })).find("--sheet"),
+            std::string::npos);
+}
+
+TEST(FabricationSettings, fabrication_json_keeps_the_stock_list_and_reads_an_older_single_sheet) {
+  const auto dir = std::filesystem::temp_directory_path() / "tessella_fabrication_record_stock";
+  std::filesystem::create_directories(dir);
+  FabricationRecord record;
+  record.build.job.stock_sizes = {{3210.0, 6000.0}, {3210.0, 2250.0}};
+  write_fabrication_record(dir / "fabrication.json", record);
+  const FabricationRecord back = read_fabrication_record(dir / "fabrication.json");
+  ASSERT_EQ(back.build.job.stock_sizes.size(), 2u);
+  EXPECT_EQ(back.build.job.stock_sizes[1].height_mm, 2250.0);
+  // An older file: one sheet_width_mm × sheet_height_mm and a guillotine depth.
+  std::ifstream in(dir / "fabrication.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find("\"stock_sizes\"");
+  ASSERT_NE(at, std::string::npos);
+  const size_t end = text.find(']', at);
+  text = text.substr(0, at) + "\"sheet_width_mm\": 2000.0, \"sheet_height_mm\": 4000.0" + text.substr(end + 1);
+  const size_t margin = text.find("\"edge_margin_mm\"");
+  text.insert(margin, "\"guillotine_depth\": 3, ");
+  std::ofstream(dir / "old.json") << text;
+  const FabricationRecord old = read_fabrication_record(dir / "old.json");
+  ASSERT_EQ(old.build.job.stock_sizes.size(), 1u);
+  EXPECT_EQ(old.build.job.stock_sizes[0].width_mm, 2000.0);
+  EXPECT_EQ(old.build.job.stock_sizes[0].height_mm, 4000.0);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(FabricationSettings, a_run_allows_mirroring_unless_its_options_say_otherwise) {
