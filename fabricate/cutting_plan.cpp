@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <numbers>
 
+#include <tbb/parallel_for.h>
+
 #include "core/errors.h"
 #include "fabricate/internal/plane_geometry.h"
 #include "fabricate/internal/sheet_cuts.h"
@@ -128,15 +130,29 @@ std::string layout_text(const internal::PackedSheet& packed, int types) {
          " parts of " + std::to_string(types) + " types";
 }
 
-/// The sheet layout of a packed sheet: parts handed their panels, cuts, figures.
+Rigid direction_to_sheet(const internal::PackedSheet& packed, const StockSize& size) {
+  // Sheet-direction frame → sheet: strips along y are the frame turned a quarter counter-clockwise.
+  return packed.along_y ? Rigid{std::numbers::pi / 2, Vec2(size.width_mm, 0.0)} : Rigid{};
+}
+
+/// The cut sequence of a packed sheet, in sheet mm.
+std::vector<Cut> sheet_cut_sequence(const internal::StripPacker& packer, const StockSheet& sheet,
+                                    const StockSize& size, double margin) {
+  const Rigid to_sheet = direction_to_sheet(sheet.packed, size);
+  std::vector<Cut> cuts;
+  for (const internal::Segment& s : internal::sheet_cuts(sheet.packed, packer, margin))
+    cuts.push_back({to_sheet(s.a), to_sheet(s.b)});
+  return cuts;
+}
+
+/// The sheet layout of a packed sheet: parts handed their panels, figures (the cuts come apart).
 SheetLayout sheet_layout(const Package& package, const internal::StripPacker& packer, const StockSheet& sheet,
                          const StockSize& size, double margin, std::vector<std::vector<int>>& queues,
                          std::vector<size_t>& next) {
   SheetLayout layout;
   layout.stock = sheet.stock;
   layout.width_mm = size.width_mm, layout.height_mm = size.height_mm;
-  // Sheet-direction frame → sheet: strips along y are the frame turned a quarter counter-clockwise.
-  const Rigid to_sheet = sheet.packed.along_y ? Rigid{std::numbers::pi / 2, Vec2(size.width_mm, 0.0)} : Rigid{};
+  const Rigid to_sheet = direction_to_sheet(sheet.packed, size);
   std::vector<bool> has_type(package.types.size(), false);
   for (const auto& strip : sheet.packed.strips)
     for (const auto& slot : strip.slots) {
@@ -158,8 +174,6 @@ SheetLayout sheet_layout(const Package& package, const internal::StripPacker& pa
       has_type[slot.type] = true;
       layout.parts.push_back(std::move(part));
     }
-  for (const internal::Segment& s : internal::sheet_cuts(sheet.packed, packer, margin))
-    layout.cuts.push_back({to_sheet(s.a), to_sheet(s.b)});
   layout.yield_pct = 100.0 * layout.used_area_mm2 / stock_area(size);
   layout.layout = layout_text(sheet.packed, static_cast<int>(std::count(has_type.begin(), has_type.end(), true)));
   return layout;
@@ -269,6 +283,10 @@ CuttingPlan cutting_plan(const Package& package, const CuttingPlanOptions& optio
     plan.stock_area_mm2 += stock_area(job.stock_sizes[sheet.stock]);
     plan.sheets.push_back(std::move(layout));
   }
+  // Each sheet's cuts depend on its own layout only.
+  tbb::parallel_for(size_t{0}, sheets.size(), [&](size_t i) {
+    plan.sheets[i].cuts = sheet_cut_sequence(packer, sheets[i], job.stock_sizes[sheets[i].stock], margin);
+  });
   if (plan.stock_area_mm2 > 0) plan.yield_pct = 100.0 * plan.glass_area_mm2 / plan.stock_area_mm2;
   const StockSize& jumbo = job.stock_sizes.front();
   const double trimmed = (jumbo.width_mm - 2 * margin) * (jumbo.height_mm - 2 * margin);

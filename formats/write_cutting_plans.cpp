@@ -4,6 +4,8 @@
 #include <map>
 #include <sstream>
 
+#include <tbb/parallel_for.h>
+
 #include "core/errors.h"
 #include "io/atomic_output.h"
 #include "formats/internal/draw_dxf.h"
@@ -70,12 +72,19 @@ void draw_parts(Drawing& d, const SheetLayout& sheet) {
   }
 }
 
+// Beyond this many cuts on a sheet (parts a few cm across) the numbers are unreadable at any zoom
+// a cutter uses and would double the file: the lines stay, in cutting order.
+constexpr size_t numbered_cuts_max = 2000;
+
+bool cuts_numbered(const SheetLayout& sheet) { return sheet.cuts.size() <= numbered_cuts_max; }
+
 // The cut sequence, numbered where each cut starts: cuts run from a sheet edge or an earlier cut.
 void draw_cuts(Drawing& d, const SheetLayout& sheet, double th) {
   const double number = std::clamp(0.3 * th, 4.0, 12.0);
   for (size_t i = 0; i < sheet.cuts.size(); ++i) {
     const Cut& cut = sheet.cuts[i];
     d.add_line(DrawLayer::score, cut.from_mm, cut.to_mm);
+    if (!cuts_numbered(sheet)) continue;
     const Vec along = (cut.to_mm - cut.from_mm);
     const double length = along.norm();
     if (length <= 0) continue;
@@ -111,8 +120,8 @@ Drawing sheet_drawing(const Package& package, const CuttingPlan& plan, const She
        (plan.edge_margin_mm > 0 ? ", edge trim " + fixed(plan.edge_margin_mm, 1) + " mm" : "") + ", kerf " +
        fixed(plan.kerf_mm, 1) + " mm, cut outline = nominal inset by " + fixed(package.job.joint_width_mm / 2, 1) +
        " mm");
-  line("Cuts (SCORE) numbered in cutting order, " + std::to_string(sheet.cuts.size()) +
-       ": each runs from the sheet edge or an earlier cut to the sheet edge or an earlier cut and crosses no part");
+  line("Cuts (SCORE) " + std::string(cuts_numbered(sheet) ? "numbered" : "listed") + " in cutting order, " +
+       std::to_string(sheet.cuts.size()) + ": each runs from the sheet edge or an earlier cut to the sheet edge or an earlier cut and crosses no part");
   line(backs == 0 ? "All parts cut front face up (ID etched on the front face) and installed front face out (F)"
                   : "All parts cut front face up (ID etched on the front face); " + std::to_string(backs) +
                         " parts marked B are installed turned over, back face out");
@@ -160,25 +169,29 @@ std::vector<std::filesystem::path> write_cutting_plans(const Package& package,
   std::filesystem::create_directories(folder, ec);
   if (!std::filesystem::is_directory(folder))
     throw IoError(folder.string() + ": cannot create the folder");
-  std::vector<std::filesystem::path> written;
   std::ostringstream csv;
   csv << "sheet,stock_width_mm,stock_height_mm,trim_mm,kerf_mm,joint_mm,type_id,parts,front_parts,back_parts,"
          "part_cut_area_mm2,cut_area_mm2,sheet_yield_pct,plan_yield_pct,panel_ids\n";
-  for (const SheetLayout& sheet : plan.sheets) {
+  // Sheets are independent files: written side by side, listed in sheet order.
+  tbb::parallel_for(size_t{0}, plan.sheets.size(), [&](size_t s) {
+    const SheetLayout& sheet = plan.sheets[s];
     const Drawing drawing = sheet_drawing(package, plan, sheet);
     auto page = drawing.extent();
     const double margin = 20.0;
     page = {page[0] - margin, page[1] - margin, page[2] + margin, page[3] + margin};
-    const auto svg = folder / (sheet.id + ".svg"), dxf = folder / (sheet.id + ".dxf");
     // A hairline vanishes when a 6 m sheet fits a screen: the SVG draws cut lines about a pixel
     // wide at that zoom (cutting software reads the geometry, not the stroke).
     SvgColours colours = options.colours;
     colours.cut_stroke_mm = std::max(colours.cut_stroke_mm, std::max(sheet.width_mm, sheet.height_mm) / 1500.0);
     colours.stroke_mm = std::max(colours.stroke_mm, std::max(sheet.width_mm, sheet.height_mm) / 3000.0);
-    write_file_atomically(svg, internal::svg_document(drawing, page, colours, "tessella " + sheet.id));
-    internal::write_dxf_drawing(drawing, dxf, options.dxf_version);
-    written.push_back(svg);
-    written.push_back(dxf);
+    write_file_atomically(folder / (sheet.id + ".svg"),
+                          internal::svg_document(drawing, page, colours, "tessella " + sheet.id));
+    internal::write_dxf_drawing(drawing, folder / (sheet.id + ".dxf"), options.dxf_version);
+  });
+  std::vector<std::filesystem::path> written;
+  for (const SheetLayout& sheet : plan.sheets) {
+    written.push_back(folder / (sheet.id + ".svg"));
+    written.push_back(folder / (sheet.id + ".dxf"));
     csv_rows(csv, package, plan, sheet);
   }
   const auto csv_path = folder / "plan.csv";

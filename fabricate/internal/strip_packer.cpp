@@ -4,6 +4,8 @@
 #include <limits>
 #include <numbers>
 
+#include <tbb/parallel_invoke.h>
+
 namespace tessella::internal {
 
 namespace {
@@ -38,26 +40,31 @@ using StripLine = std::array<double, 2>;
 /// left of the cuts. The binding cuts of a strip are few (they cross pairwise), so this is exact
 /// over the breakpoints where two lines cross.
 double envelope_area(const std::vector<StripLine>& lines, const StripLine* extra, double H) {
-  const size_t n = lines.size() + (extra ? 1 : 0);
-  const auto line = [&](size_t i) -> const StripLine& { return i < lines.size() ? lines[i] : *extra; };
-  double ys[64];
+  constexpr size_t most = 10;  // ≤ 10 lines: 45 crossings + both ends fit the breakpoint array
+  StripLine L[most];
+  size_t n = 0;
+  for (const StripLine& l : lines)
+    if (n < most) L[n++] = l;
+  if (extra && n < most) L[n++] = *extra;
+  double ys[2 + most * (most - 1) / 2];
   size_t count = 0;
   ys[count++] = 0.0, ys[count++] = 1.0;
   for (size_t i = 0; i < n; ++i)
-    for (size_t j = i + 1; j < n && count < 64; ++j) {
-      const double di = line(i)[1] - line(i)[0], dj = line(j)[1] - line(j)[0];
+    for (size_t j = i + 1; j < n; ++j) {
+      const double di = L[i][1] - L[i][0], dj = L[j][1] - L[j][0];
       if (std::abs(di - dj) < 1e-12) continue;
-      const double s = (line(j)[0] - line(i)[0]) / (di - dj);
+      const double s = (L[j][0] - L[i][0]) / (di - dj);
       if (s > 0.0 && s < 1.0) ys[count++] = s;
     }
-  std::sort(ys, ys + count);
-  const auto envelope = [&](double s) {
-    double x = -std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < n; ++i) x = std::max(x, line(i)[0] + (line(i)[1] - line(i)[0]) * s);
-    return x;
-  };
-  double area = 0.0;
-  for (size_t k = 0; k + 1 < count; ++k) area += (ys[k + 1] - ys[k]) * (envelope(ys[k]) + envelope(ys[k + 1])) / 2;
+  for (size_t k = 1; k < count; ++k)  // insertion sort: a handful of breakpoints
+    for (size_t m = k; m > 0 && ys[m] < ys[m - 1]; --m) std::swap(ys[m], ys[m - 1]);
+  double area = 0.0, previous = 0.0;
+  for (size_t k = 0; k < count; ++k) {
+    double x = L[0][0] + (L[0][1] - L[0][0]) * ys[k];
+    for (size_t i = 1; i < n; ++i) x = std::max(x, L[i][0] + (L[i][1] - L[i][0]) * ys[k]);
+    if (k > 0) area += (ys[k] - ys[k - 1]) * (previous + x) / 2;
+    previous = x;
+  }
   return area * H;
 }
 
@@ -71,6 +78,7 @@ struct StripPacker::StripState {
   std::vector<double> x, prefix_right;    ///< reference x; largest x of the parts so far
   std::vector<StripLine> seps;            ///< the binding right-edge cuts: x at y = 0 and y = height
   double envelope = 0.0;                  ///< strip area left of the cuts so far
+  bool along_y = false;                   ///< which contact memo
 };
 
 StripPacker::StripPacker(std::vector<Tri> cut, double kerf_mm) : cut_(std::move(cut)), kerf_(kerf_mm) {
@@ -117,15 +125,16 @@ bool StripPacker::fits(int type, double width_mm, double height_mm, double margi
 
 // The contact of B after A: B's reference x ≥ A's + this keeps B kerf clear of A. Depends only on
 // both orientations and, when one is up and the other down, the strip height.
-double StripPacker::contact(int a, int b, int height_key) {
+double StripPacker::contact(int a, int b, int height_key, bool along_y) {
+  auto& contacts = contacts_[along_y ? 1 : 0];
   const bool mixed = (a % 2) != (b % 2);
   const std::uint64_t n = 6 * cut_.size();
   const std::uint64_t key = (static_cast<std::uint64_t>(a) * n + b) * (3 * cut_.size()) + (mixed ? height_key : 0);
-  if (const auto it = contacts_.find(key); it != contacts_.end()) return it->second;
+  if (const auto it = contacts.find(key); it != contacts.end()) return it->second;
   const double H = height_[height_key / 3][height_key % 3];
   const Tri A = shape(a / 6, (a / 2) % 3, a % 2, H), B = shape(b / 6, (b / 2) % 3, b % 2, H);
   const double s = last_contact(A, B, Vec2::Zero(), Vec2::UnitX(), kerf_);
-  contacts_.emplace(key, s);
+  contacts.emplace(key, s);
   return s;
 }
 
@@ -141,15 +150,16 @@ bool StripPacker::place(StripState& strip, int type, int edge, bool is_down, dou
   auto* self = const_cast<StripPacker*>(this);  // the memo only
   for (int j = static_cast<int>(strip.x.size()) - 1; j >= 0; --j) {
     if (strip.prefix_right[j] + kerf_ <= x + lo - slack_mm) break;  // parts 0…j are all farther left
-    const double c = self->contact(strip.orientation[j], o, strip.height_key);
+    const double c = self->contact(strip.orientation[j], o, strip.height_key, strip.along_y);
     if (std::isfinite(c)) x = std::max(x, strip.x[j] + c);
   }
   return x + hi <= strip.u1 + slack_mm;
 }
 
 PackedStrip StripPacker::fill_strip(std::vector<int>& left, const std::vector<Candidate>& by_height, int height_key,
-                                    double u0, double u1, double& area) {
+                                    double u0, double u1, bool along_y, double& area) {
   StripState strip;
+  strip.along_y = along_y;
   strip.height = height_[height_key / 3][height_key % 3];
   strip.height_key = height_key;
   strip.u0 = u0, strip.u1 = u1;
@@ -245,7 +255,7 @@ PackedSheet StripPacker::fill_direction(const std::vector<int>& remaining, doubl
       if (std::find(keys.begin(), keys.begin() + k, keys[k]) != keys.begin() + k) continue;
       std::vector<int> trial = left;
       double area = 0.0;
-      PackedStrip strip = fill_strip(trial, by_height, keys[k], u0, u1, area);
+      PackedStrip strip = fill_strip(trial, by_height, keys[k], u0, u1, along_y, area);
       const double ratio = area / (strip.height + kerf_);
       if (!strip.slots.empty() && ratio > best_ratio)
         best_ratio = ratio, best_area = area, best = std::move(strip), best_left = std::move(trial);
@@ -262,8 +272,11 @@ PackedSheet StripPacker::fill_direction(const std::vector<int>& remaining, doubl
 }
 
 PackedSheet StripPacker::fill_sheet(std::vector<int>& remaining, double width_mm, double height_mm, double margin_mm) {
-  PackedSheet across = fill_direction(remaining, width_mm, height_mm, margin_mm, false);
-  PackedSheet along = fill_direction(remaining, height_mm, width_mm, margin_mm, true);
+  // Both directions side by side; each keeps its own contact memo, so neither waits on the other
+  // and the result does not depend on the order.
+  PackedSheet across, along;
+  tbb::parallel_invoke([&] { across = fill_direction(remaining, width_mm, height_mm, margin_mm, false); },
+                       [&] { along = fill_direction(remaining, height_mm, width_mm, margin_mm, true); });
   PackedSheet& best = along.area_mm2 > across.area_mm2 + slack_mm ? along : across;
   for (const PackedStrip& strip : best.strips)
     for (const StripSlot& slot : strip.slots) --remaining[slot.type];

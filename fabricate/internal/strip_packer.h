@@ -37,7 +37,7 @@ struct PackedSheet {
 /// before it to exactly the kerf (last_contact) and kept right of the cut along the previous
 /// parts' right edges, so that those cuts run from strip line to strip line, or to an earlier cut,
 /// without entering a part. The contact of two orientations in a strip of a given height is
-/// computed once (memo).
+/// computed once (memo). Not for concurrent use: fill_sheet runs the two directions in parallel itself.
 class StripPacker {
  public:
   /// `cut` holds every type's cut triangle (drawing frame, counter-clockwise), mm.
@@ -65,9 +65,9 @@ class StripPacker {
   PackedSheet fill_direction(const std::vector<int>& remaining, double length, double band, double margin,
                              bool along_y);
   PackedStrip fill_strip(std::vector<int>& left, const std::vector<Candidate>& by_height, int height_key,
-                         double u0, double u1, double& area);
+                         double u0, double u1, bool along_y, double& area);
   bool place(StripState& strip, int type, int edge, bool is_down, double& x) const;
-  double contact(int a, int b, int height_key);
+  double contact(int a, int b, int height_key, bool along_y);
   Tri shape(int type, int edge, bool is_down, double height) const;
 
   std::vector<Tri> cut_;
@@ -77,7 +77,7 @@ class StripPacker {
   std::vector<std::array<Tri, 3>> up_;          ///< the cut triangle so moved
   std::vector<std::array<double, 3>> height_;   ///< per type and edge
   std::vector<std::array<double, 3>> extent_;   ///< width along the edge
-  std::unordered_map<std::uint64_t, double> contacts_;
+  std::array<std::unordered_map<std::uint64_t, double>, 2> contacts_;  ///< per sheet direction
 };
 
 }  // namespace tessella::internal
