@@ -61,7 +61,7 @@ void draw_parts(Drawing& d, const SheetLayout& sheet) {
     const double label = std::clamp(0.2 * r, 1.0, 40.0), etch = std::clamp(0.18 * r, 2.0, 40.0);
     d.add_text({DrawLayer::label, c + Vec(0, 0.25 * label), label, part.panel_id, 0.0, TextAlign::centre});
     // The type, and B for a part installed back face out (the face mark of the key plans).
-    d.add_text({DrawLayer::label, c - Vec(0, 1.5 * etch + 1.1 * label), label,
+    d.add_text({DrawLayer::label, c - Vec(0, 2.1 * etch + 1.1 * label), label,
                 part.type_id + (part.is_back ? " B" : " F"), 0.0, TextAlign::centre});
     // The etched ID: single-stroke, read from above (every part is cut front face up).
     for (auto& stroke : internal::stroke_text(part.panel_id, c - Vec(0, 0.9 * etch), etch, true)) {

@@ -457,7 +457,7 @@ class ScheduleWriter {
   // the Summary counts the sheets of each stock size with SUMIF over the stock column.
   void write_cutting() {
     SheetWriter s(workbook_, "Cutting",
-                  {{"Sheet", nullptr}, {"Stock [mm]", nullptr, 14}, {"Stock width [mm]", f_.mm},
+                  {{"Sheet", nullptr}, {"Stock size", nullptr, 16}, {"Stock width [mm]", f_.mm},
                    {"Stock height [mm]", f_.mm}, {"Type ID", nullptr}, {"Parts", f_.integer}, {"Front", f_.integer},
                    {"Back", f_.integer}, {"Cut area per part [m²]", f_.area}, {"Cut area [m²]", f_.area},
                    {"Sheets", f_.integer}, {"Stock area [m²]", f_.area}, {"Sheet yield [%]", f_.percent},
@@ -496,7 +496,7 @@ class ScheduleWriter {
   }
 
   static std::string stock_name(double width_mm, double height_mm) {
-    return number_text(width_mm) + " x " + number_text(height_mm);
+    return number_text(width_mm) + " x " + number_text(height_mm) + " mm";
   }
 
   // The glass order: sheets of every stock size, glass and stock area and the yield, as formulas

@@ -60,7 +60,7 @@ std::vector<DrawLayer> file_layers(const Drawing& drawing) {
   const bool scored =
       std::any_of(drawing.paths().begin(), drawing.paths().end(), [](const DrawPath& p) { return p.layer == DrawLayer::score; }) ||
       std::any_of(drawing.texts().begin(), drawing.texts().end(), [](const DrawText& t) { return t.layer == DrawLayer::score; });
-  if (scored) layers.push_back(DrawLayer::score);
+  if (scored) layers.insert(layers.begin(), DrawLayer::score);  // first: drawn under the cut outlines
   return layers;
 }
 

@@ -78,7 +78,8 @@ class Drawing {
   std::set<Key> keys_;
 };
 
-/// The layers a drawing's file lists: draw_layers, and SCORE when a path or text is on it.
+/// The layers a drawing's file lists, in drawing order: SCORE first when a path or text is on it
+/// (so that the cut outlines are drawn over the cuts along them), then draw_layers.
 std::vector<DrawLayer> file_layers(const Drawing& drawing);
 
 /// Width of `text` at cap height `height_mm`, as the drawings estimate it (sans-serif).
