@@ -258,7 +258,7 @@ CuttingPlan cutting_plan(const Package& package, const CuttingPlanOptions& optio
       const auto& q = cuts[t];
       throw InvalidInput("type " + package.types[t].id + ": cut triangle with edges " + mm_text((q[1] - q[0]).norm()) +
                          " x " + mm_text((q[2] - q[1]).norm()) + " x " + mm_text((q[0] - q[2]).norm()) +
-                         " mm fits none of the stock sheets " + stock_text(job.stock_sizes) +
+                         " mm does not fit any of the stock sheets " + stock_text(job.stock_sizes) +
                          (margin > 0 ? " less their " + mm_text(margin) + " mm edge trim" : ""));
     }
   }
