@@ -28,11 +28,11 @@ struct CutTriangle {
 /// when the shape is degenerate or not finite.
 CutTriangle cut_triangle(const PanelType& type, const JobInfo& job);
 
-/// Whether the triangle `corners` (rows, model units), cut as cut_triangle cuts it, fits the sheet
-/// of `job` less `edge_margin_mm` on every side with one of its edges along a sheet side: the
-/// least a cutting plan needs. For checking an input before the long work (a face that does not
-/// fit now will not fit as a panel, which differs from it by about the joint tolerance). False
-/// also when the joint leaves nothing to cut.
+/// Whether the triangle `corners` (rows, model units), cut as cut_triangle cuts it, fits some stock
+/// size of `job` (JobInfo::stock_sizes) less `edge_margin_mm` on every side, standing on one of its
+/// edges across a strip in either sheet direction: the least a cutting plan needs. For checking an
+/// input before the long work (a face that does not fit now will not fit as a panel, which differs
+/// from it by about the joint tolerance). False also when the joint leaves nothing to cut.
 bool cut_triangle_fits_sheet(const Eigen::Matrix3d& corners, const JobInfo& job, double edge_margin_mm);
 
 struct CuttingPlanOptions {
@@ -94,8 +94,11 @@ struct CuttingPlan {
 /// Nests the parts of every type together on the stock sheets of job.stock_sizes (docs/design.md
 /// §8.5): guillotine strips in which triangles alternate up and down, each part's cut outline at
 /// least job.kerf_mm from every other part's and inside its sheet less the edge margin, every cut
-/// obeying the glass rule of Cut. Parts are rotated only, never mirrored. Deterministic. Throws
-/// InvalidInput naming the type and sizes when a cut triangle fits no stock size at all.
+/// obeying the glass rule of Cut (check_cut_rule holds on every sheet). Sheets are filled on the
+/// first stock size; the last sheet's parts move to the smallest smaller size that holds them on
+/// less stock area. Parts are rotated only, never mirrored. Deterministic. Throws InvalidInput
+/// naming the type and sizes when a cut triangle fits no stock size at all, and for no stock size,
+/// a size that is not positive, a negative kerf or a margin that leaves no room.
 CuttingPlan cutting_plan(const Package& package, const CuttingPlanOptions& options = {});
 
 }  // namespace tessella

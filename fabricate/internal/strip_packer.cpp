@@ -138,7 +138,7 @@ double StripPacker::contact(int a, int b, int height_key, bool along_y) {
   return s;
 }
 
-bool StripPacker::place(StripState& strip, int type, int edge, bool is_down, double& x) const {
+bool StripPacker::place(StripState& strip, int type, int edge, bool is_down, double& x) {
   const Tri s = shape(type, edge, is_down, strip.height);
   double lo = s[0].x(), hi = s[0].x();
   for (const Vec2& p : s) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
@@ -147,10 +147,9 @@ bool StripPacker::place(StripState& strip, int type, int edge, bool is_down, dou
   for (const auto& sep : strip.seps)
     for (const Vec2& p : s) x = std::max(x, sep[0] + (sep[1] - sep[0]) * p.y() / strip.height - p.x());
   const int o = (type * 3 + edge) * 2 + (is_down ? 1 : 0);
-  auto* self = const_cast<StripPacker*>(this);  // the memo only
   for (int j = static_cast<int>(strip.x.size()) - 1; j >= 0; --j) {
     if (strip.prefix_right[j] + kerf_ <= x + lo - slack_mm) break;  // parts 0…j are all farther left
-    const double c = self->contact(strip.orientation[j], o, strip.height_key, strip.along_y);
+    const double c = contact(strip.orientation[j], o, strip.height_key, strip.along_y);
     if (std::isfinite(c)) x = std::max(x, strip.x[j] + c);
   }
   return x + hi <= strip.u1 + slack_mm;

@@ -66,7 +66,7 @@ class StripPacker {
                              bool along_y);
   PackedStrip fill_strip(std::vector<int>& left, const std::vector<Candidate>& by_height, int height_key,
                          double u0, double u1, bool along_y, double& area);
-  bool place(StripState& strip, int type, int edge, bool is_down, double& x) const;
+  bool place(StripState& strip, int type, int edge, bool is_down, double& x);  ///< false: past the strip's end
   double contact(int a, int b, int height_key, bool along_y);
   Tri shape(int type, int edge, bool is_down, double height) const;
 
