@@ -78,6 +78,32 @@ std::vector<SetSheet> drawing_sheets(const Package& package, const CuttingPlan& 
   return sheets;
 }
 
+// Per type, the numbers of the key plan sheets that label its panels, runs of consecutive sheets
+// as "TS-003 to TS-006".
+std::vector<std::string> key_sheets_of_types(const SetContext& set) {
+  std::vector<std::vector<int>> sheets(set.package.types.size());
+  for (int i = 0; i < static_cast<int>(set.sheets.size()); ++i) {
+    if (set.sheets[i].kind != SetSheet::Kind::key_tile) continue;
+    for (const int p : set.key.sheets[set.sheets[i].a].panels) {
+      std::vector<int>& of_type = sheets[set.package.panels[p].type];
+      if (of_type.empty() || of_type.back() != i) of_type.push_back(i);
+    }
+  }
+  std::vector<std::string> texts;
+  for (const std::vector<int>& list : sheets) {
+    std::string text;
+    for (size_t j = 0; j < list.size();) {
+      size_t k = j;
+      while (k + 1 < list.size() && list[k + 1] == list[k] + 1) ++k;
+      text += (text.empty() ? "" : ", ") + set.sheets[list[j]].number +
+              (k > j ? (k > j + 1 ? " to " : ", ") + set.sheets[list[k]].number : "");
+      j = k + 1;
+    }
+    texts.push_back(text);
+  }
+  return texts;
+}
+
 // The register sheets the register needs after the cover: as many as its rows take, counting
 // their own rows (each sheet is a row of the drawing list).
 void add_register_sheets(SetContext& set) {
@@ -92,6 +118,7 @@ void add_register_sheets(SetContext& set) {
   }
   const int count = static_cast<int>(set.sheets.size());
   for (int i = 0; i < count; ++i) set.sheets[i].number = drawing_number(set.package.job, i + 1, count);
+  set.key_sheets_of_type = key_sheets_of_types(set);
   set.sheet_of_type.assign(set.package.types.size(), 0);
   for (int i = 0; i < count; ++i)
     if (set.sheets[i].kind == SetSheet::Kind::types)

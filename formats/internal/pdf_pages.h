@@ -57,6 +57,7 @@ struct SetContext {
   CuttingGrid cutting_grid;  ///< how many stock sheets a cutting sheet holds, at which scale
   RegisterPages register_pages;
   std::vector<int> sheet_of_type;  ///< index into sheets of the sheet that draws each type
+  std::vector<std::string> key_sheets_of_type;  ///< per type: the key plan sheets labelling its panels
 };
 
 /// Frame, title block and the notes strip left of the title block.

@@ -19,7 +19,7 @@ struct TypeGrid {
 struct TypeCellRoom {
   double text_mm = 3.5;                 ///< font size of every cell text (cap height ≈ 0.73 of it)
   double header_text = 2.4;             ///< header band above the drawing
-  double table_text = 5.2;              ///< edge and angle table below it
+  double table_text = 6.6;              ///< the table below it: CUT, NOMINAL, ANGLES, KEY PLANS
   double dimension_text = 5.8;          ///< the two dimension chains and their labels, each side
   double min_cell_w_text = 43.0, min_cell_h_text = 31.0;  ///< the table and header fit
   double min_longest_edge_text = 17.0;  ///< a type is drawn at least this long (60 mm at 3.5 mm text)

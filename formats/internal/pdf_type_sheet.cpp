@@ -136,7 +136,7 @@ std::string draw_single_type(Canvas& canvas, const SetContext& set, int t) {
            "etching reads mirrored.");
   col.para(mirror_policy(job));
   col.heading("Where they go");
-  col.para("Positions, face marks and sequence of every " + type.id + " panel: key plans " + key_plan_numbers(set) +
+  col.para("Positions, face marks and sequence of every " + type.id + " panel: key plans " + set.key_sheets_of_type[t] +
            "; the full list is the Panels sheet of schedule.xlsx.");
   const Strip strip = notes_strip(set);
   draw_wrapped(canvas, {strip.x + 3, strip.y + 6}, strip.w - 6, large ? 2.5 : 2.0,
@@ -178,7 +178,7 @@ void face_mark(Canvas& canvas, const std::string& id, const PaperPoint& centre, 
 
 // One type in its cell at the sheet's scale: header (ID, quantity, F/B), the outline with the
 // cut edges dimensioned CUT, the nominal edges as reference, corner names and angles, the face
-// mark, and a table of the same figures below.
+// mark, and a table of the same figures below with the key plan sheets its panels are on.
 void draw_type_cell(Canvas& canvas, const SetContext& set, int t, const CellBox& box, int scale,
                     const TypeCellRoom& room) {
   const double tx = room.text_mm, pad = 0.7 * tx, s = 1.0 / scale;
@@ -238,6 +238,15 @@ void draw_type_cell(Canvas& canvas, const SetContext& set, int t, const CellBox&
   row(cut_row, red);
   row(nominal_row, dim_colour);
   row(angle_row, black);
+  canvas.text({x, y}, tx, "KEY PLANS", Anchor::left, true);
+  // A type on more sheets than the cell's width lists: the first that fit, then "…" (the
+  // schedule's Panels sheet has every panel).
+  std::string sheets = set.key_sheets_of_type[t];
+  while (sheets.size() > 1 && canvas.text_width(sheets, tx) > (1.0 - at[1]) * w) {
+    const size_t cut = sheets.rfind(", ", sheets.size() - 5);
+    sheets = cut == std::string::npos ? sheets.substr(0, sheets.size() - 1) : sheets.substr(0, cut) + ", \u2026";
+  }
+  canvas.text({x + at[1] * w, y}, tx, sheets);
 }
 
 }  // namespace

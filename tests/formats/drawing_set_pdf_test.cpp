@@ -207,6 +207,7 @@ TEST(DrawingSetPdf, type_sheets_dimension_cut_edges_with_the_nominal_as_referenc
       std::snprintf(angle, sizeof angle, "%.2f\u00b0", type.angles_deg[0]);
       EXPECT_NE(text.find(angle), std::string::npos) << angle;
       if (mode == TypeSheets::packed) {
+        EXPECT_NE(text.find("KEY PLANS"), std::string::npos);
         EXPECT_NE(text.find(std::to_string(type.count) + " panels: " + std::to_string(type.front_count) + " F, " +
                             std::to_string(type.back_count) + " B"),
                   std::string::npos);
@@ -220,8 +221,8 @@ TEST(DrawingSetPdf, type_sheets_dimension_cut_edges_with_the_nominal_as_referenc
 }
 
 // A set of 150 types, each a panel of its own, on A1: the demo's triangles (0.8 m mean edge, the
-// longest 1.4 m) fit a 4 × 3 grid at 1:10 — its cells leave 159 × 105 mm of drawing room at
-// 3.5 mm text, so every type whose box fits 1.59 × 1.05 m is drawn at 1:10, at least 60 mm long
+// longest 1.4 m) fit a 4 × 3 grid at 1:10 — its cells leave 159 × 99 mm of drawing room at
+// 3.5 mm text, so every type whose box fits 1.59 × 0.99 m is drawn at 1:10, at least 60 mm long
 // when its longest edge is 0.6 m — so the type sheets are at most ⌈types / 12⌉, and every text on
 // them is at least 2.5 mm in cap height (DejaVu's cap height is 0.729 of the font size, pdftotext's
 // word box 1.164 of it).
@@ -237,7 +238,7 @@ TEST(DrawingSetPdf, a_membrane_of_150_types_takes_a_type_sheet_per_twelve_types_
       longest = std::max(longest, (tp.cut.nominal_mm[(k + 1) % 3] - p).norm());
     }
     ASSERT_LE(max_x - min_x, 1590.0) << tp.type_id;  // the premise of the bound
-    ASSERT_LE(max_y - min_y, 1040.0) << tp.type_id;
+    ASSERT_LE(max_y - min_y, 990.0) << tp.type_id;
     ASSERT_GE(longest, 600.0) << tp.type_id;
   }
   // Cutting sheets: at 1:25 a 3210 x 6000 jumbo takes 128 x 240 mm, 6 x 2 to an A1 sheet, where the
