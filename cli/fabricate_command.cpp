@@ -59,8 +59,8 @@ void check_input_fits_sheet(const FabricateOptions& options, const Mesh& mesh, L
   std::snprintf(edges, sizeof edges, "%.0f x %.0f x %.0f mm", (c.row(1) - c.row(0)).norm(),
                 (c.row(2) - c.row(1)).norm(), (c.row(0) - c.row(2)).norm());
   throw InvalidInput(input_path + ": " + std::to_string(misfits) + " faces (the first: face " + std::to_string(first) +
-                     ", edges " + edges + ") cannot be cut with a " + options.joint + " joint from a " + options.sheet +
-                     " sheet; " + fit_hint(units));
+                     ", edges " + edges + ") cannot be cut with a " + options.joint + " joint from any of the --sheet sizes " + options.sheet +
+                     " less the --sheet-trim; " + fit_hint(units));
 }
 
 void check_fabricate_options(const FabricateOptions& options) { plan_command(options); }
@@ -91,10 +91,14 @@ FabricateResult run_fabricate(const FabricateOptions& options) {
 
 void add_drawing_set_flags(CLI::App& command, FabricateOptions& options) {
   command.add_option("--sheet-size", options.sheet_size, "drawing set sheets: A0, A1, A2 or A3")->capture_default_str();
+  command.add_option("--type-sheets", options.type_sheets, "type sheets: packed (several types per sheet) or one")
+      ->capture_default_str();
   command.add_option("--project-file", options.project_file,
-                     "JSON: project, client, drawing_prefix, revision, date, drawn_by, checked_by, glass_makeup");
+                     "JSON: project, client, drawing_prefix, revision, date, status, drawn_by, checked_by, "
+                     "glass_makeup, revisions [{revision, date, description}]");
   command.add_option("--client", options.client, "client for title blocks");
   command.add_option("--revision", options.revision, "drawing revision (default A)");
+  command.add_option("--status", options.status, "issue status in title blocks (default PRELIMINARY)");
   command.add_option("--drawn-by", options.drawn_by, "title blocks: drawn by");
   command.add_option("--checked-by", options.checked_by, "title blocks: checked by");
   command.add_option("--drawing-prefix", options.drawing_prefix, "drawing numbers PREFIX-001 … (default TS)");
@@ -111,7 +115,7 @@ void add_package_flags(CLI::App& command, FabricateOptions& options) {
   command.add_option("--joint-min", options.joint_min, "least glass-to-glass joint width allowed (default: half --joint)");
   command.add_option("--joint-max", options.joint_max, "largest glass-to-glass joint width allowed (default: 1.5 × --joint)");
   command.add_option("--kerf", options.kerf, "saw kerf between parts on a sheet")->capture_default_str();
-  command.add_option("--sheet", options.sheet, "stock sheet WIDTHxHEIGHT")->capture_default_str();
+  command.add_option("--sheet", options.sheet, "stock sheet sizes WIDTHxHEIGHT[,WIDTHxHEIGHT…], jumbo first")->capture_default_str();
   command.add_option("--project", options.project, "project name for title blocks")->capture_default_str();
   command.add_option("--glass-thickness", options.glass_thickness, "glass thickness, for panel weights")->capture_default_str();
   command.add_option("--dxf-version", options.dxf_version, "DXF flavour: r2000 or r12")->capture_default_str();

@@ -116,6 +116,19 @@ struct AuditSummary {
   std::vector<JointRef> worst;  ///< up to 20, worst first
 };
 
+/// One issue of the drawings, as the project file lists it (`revisions`).
+struct Revision {
+  std::string revision;     ///< "A"
+  std::string date;         ///< ISO 8601 "YYYY-MM-DD"
+  std::string description;  ///< "For tender", "Joint width 12 mm" …
+};
+
+/// A stock size of the glass order, mm. The first of JobInfo::stock_sizes is the one parts are
+/// nested on first (the jumbo); a smaller one takes what is left where it holds it.
+struct StockSize {
+  double width_mm = 3210.0, height_mm = 6000.0;
+};
+
 /// Facts about the job that every export states.
 struct JobInfo {
   std::string input_path;
@@ -128,13 +141,15 @@ struct JobInfo {
   std::string revision = "A";
   std::string issue_date;             ///< ISO 8601 "YYYY-MM-DD"; the CLI resolves it deterministically
   std::string drawn_by, checked_by;
+  std::string status = "PRELIMINARY";  ///< issue status of the drawings ("FOR CONSTRUCTION")
+  std::vector<Revision> revisions;     ///< the revision history, oldest first; empty: this issue only
   std::string glass_makeup;           ///< e.g. "10 mm monolithic toughened, uncoated"; empty: from the thickness
   bool allow_mirror = true;           ///< the run let panels be turned over (no `--no-mirror`)
   LengthUnit units = LengthUnit::m;
   double joint_width_mm = 12.0;
   double kerf_mm = 3.0;
   double glass_thickness_mm = 10.0;
-  double sheet_width_mm = 3210.0, sheet_height_mm = 6000.0;
+  std::vector<StockSize> stock_sizes = {StockSize{}};  ///< the `--sheet` list, jumbo first
 };
 
 /// The options of build_package, kept in Package::options so that a package can be rebuilt and

@@ -15,16 +15,30 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
+Json revisions_json(const std::vector<Revision>& revisions) {
+  Json list = Json::array();
+  for (const Revision& r : revisions)
+    list.push_back({{"revision", r.revision}, {"date", r.date}, {"description", r.description}});
+  return list;
+}
+
+Json stock_json(const std::vector<StockSize>& sizes) {
+  Json list = Json::array();
+  for (const StockSize& s : sizes) list.push_back({{"width_mm", s.width_mm}, {"height_mm", s.height_mm}});
+  return list;
+}
+
 Json job_json(const JobInfo& job) {
   return {{"input_path", job.input_path},         {"input_sha256", job.input_sha256},
           {"tool_version", job.tool_version},     {"project_name", job.project_name},
           {"client", job.client},                 {"drawing_prefix", job.drawing_prefix},
           {"revision", job.revision},             {"issue_date", job.issue_date},
           {"drawn_by", job.drawn_by},             {"checked_by", job.checked_by},
+          {"status", job.status},                 {"revisions", revisions_json(job.revisions)},
           {"glass_makeup", job.glass_makeup},     {"allow_mirror", job.allow_mirror},
           {"units", unit_name(job.units)},        {"joint_width_mm", job.joint_width_mm},
           {"kerf_mm", job.kerf_mm},               {"glass_thickness_mm", job.glass_thickness_mm},
-          {"sheet_width_mm", job.sheet_width_mm}, {"sheet_height_mm", job.sheet_height_mm}};
+          {"stock_sizes", stock_json(job.stock_sizes)}};
 }
 
 const char* sheet_size_name(SheetSize size) { return sheet_format(size).name; }
@@ -70,6 +84,14 @@ JobInfo read_job(const Reader& r, const Json& j) {
   job.issue_date = r.text(j, "issue_date");
   job.drawn_by = r.text(j, "drawn_by");
   job.checked_by = r.text(j, "checked_by");
+  // Packages from before the issue status and the revision history: the defaults.
+  if (j.contains("status")) job.status = r.text(j, "status");
+  if (j.contains("revisions")) {
+    const Json& list = r.at(j, "revisions");
+    if (!list.is_array()) throw InvalidInput(r.path + ": 'revisions' is not a list");
+    for (const Json& entry : list)
+      job.revisions.push_back({r.text(entry, "revision"), r.text(entry, "date"), r.text(entry, "description")});
+  }
   job.glass_makeup = r.text(j, "glass_makeup");
   job.allow_mirror = r.flag(j, "allow_mirror");
   try {
@@ -80,8 +102,15 @@ JobInfo read_job(const Reader& r, const Json& j) {
   job.joint_width_mm = r.real(j, "joint_width_mm");
   job.kerf_mm = r.real(j, "kerf_mm");
   job.glass_thickness_mm = r.real(j, "glass_thickness_mm");
-  job.sheet_width_mm = r.real(j, "sheet_width_mm");
-  job.sheet_height_mm = r.real(j, "sheet_height_mm");
+  // A package from before the sheet list names one size.
+  if (j.contains("stock_sizes")) {
+    const Json& list = r.at(j, "stock_sizes");
+    if (!list.is_array() || list.empty()) throw InvalidInput(r.path + ": 'stock_sizes' is not a list of sizes");
+    job.stock_sizes.clear();
+    for (const Json& size : list) job.stock_sizes.push_back({r.real(size, "width_mm"), r.real(size, "height_mm")});
+  } else {
+    job.stock_sizes = {{r.real(j, "sheet_width_mm"), r.real(j, "sheet_height_mm")}};
+  }
   return job;
 }
 
@@ -89,6 +118,15 @@ SheetSize read_sheet_size(const Reader& r, const std::string& name) {
   for (SheetSize size : {SheetSize::a0, SheetSize::a1, SheetSize::a2, SheetSize::a3})
     if (name == sheet_size_name(size)) return size;
   throw InvalidInput(r.path + ": sheet_size '" + name + "' is not A0, A1, A2 or A3");
+}
+
+// A package from before `--type-sheets` drew one type per sheet.
+TypeSheets read_type_sheets(const Reader& r, const Json& exports) {
+  if (!exports.contains("type_sheets")) return TypeSheets::one;
+  const std::string name = r.text(exports, "type_sheets");
+  if (name == "packed") return TypeSheets::packed;
+  if (name == "one") return TypeSheets::one;
+  throw InvalidInput(r.path + ": type_sheets '" + name + "' is not packed or one");
 }
 
 }  // namespace
@@ -108,8 +146,7 @@ void write_fabrication_record(const fs::path& path, const FabricationRecord& rec
                    {"joint_max_mm", b.joint_max_mm},
                    {"max_zone_panels", b.max_zone_panels}};
   json["job"] = job_json(b.job);
-  json["cutting_plan"] = {{"edge_margin_mm", record.cutting.edge_margin_mm},
-                          {"guillotine_depth", record.cutting.guillotine_depth}};
+  json["cutting_plan"] = {{"edge_margin_mm", record.cutting.edge_margin_mm}};
   json["key_plan"] = {{"area_width_mm", record.key_plan.area_width_mm},
                       {"area_height_mm", record.key_plan.area_height_mm},
                       {"label_room_mm", record.key_plan.label_room_mm}};
@@ -120,7 +157,8 @@ void write_fabrication_record(const fs::path& path, const FabricationRecord& rec
                      {"member_width_mm", e.member_width_mm},
                      {"member_depth_mm", e.member_depth_mm},
                      {"timestamp_unix", e.timestamp_unix},
-                     {"sheet_size", sheet_size_name(e.sheet_size)}};
+                     {"sheet_size", sheet_size_name(e.sheet_size)},
+                     {"type_sheets", e.type_sheets == TypeSheets::one ? "one" : "packed"}};
   write_file_atomically(path, json.dump(1) + "\n");
 }
 
@@ -149,8 +187,7 @@ FabricationRecord read_fabrication_record(const fs::path& path) {
   record.build.max_zone_panels = static_cast<int>(r.integer(b, "max_zone_panels"));
   record.build.job = read_job(r, r.at(json, "job"));
   const Json& cutting = r.at(json, "cutting_plan");
-  record.cutting = {.edge_margin_mm = r.real(cutting, "edge_margin_mm"),
-                    .guillotine_depth = static_cast<int>(r.integer(cutting, "guillotine_depth"))};
+  record.cutting = {.edge_margin_mm = r.real(cutting, "edge_margin_mm")};  // an old file's guillotine_depth is unused
   const Json& key = r.at(json, "key_plan");
   record.key_plan = {.area_width_mm = r.real(key, "area_width_mm"),
                      .area_height_mm = r.real(key, "area_height_mm"),
@@ -164,7 +201,8 @@ FabricationRecord read_fabrication_record(const fs::path& path) {
                     .member_width_mm = r.real(e, "member_width_mm"),
                     .member_depth_mm = r.real(e, "member_depth_mm"),
                     .timestamp_unix = r.integer(e, "timestamp_unix"),
-                    .sheet_size = read_sheet_size(r, r.text(e, "sheet_size"))};
+                    .sheet_size = read_sheet_size(r, r.text(e, "sheet_size")),
+                    .type_sheets = read_type_sheets(r, e)};
   return record;
 }
 

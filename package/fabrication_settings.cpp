@@ -38,6 +38,25 @@ std::pair<double, double> parse_sheet_mm(const std::string& text) {
   return {w, h};
 }
 
+// "3210x6000mm,3210x2250mm" → the stock sizes, jumbo first.
+std::vector<StockSize> parse_stock_sizes(const std::string& text) {
+  std::vector<StockSize> sizes;
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    try {
+      const auto [w, h] = parse_sheet_mm(item);
+      sizes.push_back({w, h});
+    } catch (const InvalidInput& error) {
+      if (item == text) throw;
+      throw InvalidInput("--sheet '" + text + "': " + error.what());
+    }
+    if (comma == std::string::npos) return sizes;
+    start = comma + 1;
+  }
+}
+
 // "60x120mm" → {60, 120}: a member's width (across the surface) and depth (along its normal).
 std::pair<double, double> parse_member_section_mm(const std::string& text) {
   try {
@@ -57,6 +76,12 @@ SheetSize parse_sheet_size(const std::string& text) {
   throw InvalidInput("--sheet-size '" + text + "' must be A0, A1, A2 or A3");
 }
 
+TypeSheets parse_type_sheets(const std::string& text) {
+  if (text == "packed") return TypeSheets::packed;
+  if (text == "one") return TypeSheets::one;
+  throw InvalidInput("--type-sheets '" + text + "' must be packed or one");
+}
+
 // The issue date: the option, else the project file's, else SOURCE_DATE_EPOCH's (reproducible
 // builds), else today's in UTC — so reruns on one day, or with either set, give the same bytes.
 std::string resolve_date(const std::string& option, const std::optional<std::string>& from_file) {
@@ -74,6 +99,12 @@ std::string resolve_date(const std::string& option, const std::optional<std::str
   return iso_date_of_epoch(static_cast<long long>(std::time(nullptr)));
 }
 
+bool is_one_line(const std::string& text) {
+  for (const char c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return false;
+  return true;
+}
+
 void apply_title_block(const FabricationSettings& options, JobInfo& job) {
   ProjectFile file;
   if (!options.project_file.empty()) file = read_project_file(options.project_file);
@@ -83,7 +114,9 @@ void apply_title_block(const FabricationSettings& options, JobInfo& job) {
   };
   job.project_name = options.project != "tessella" ? options.project : file.project.value_or(options.project);
   job.client = pick(options.client, file.client, "");
-  job.revision = pick(options.revision, file.revision, "A");
+  job.revision = pick(options.revision, file.revision, file.revisions.empty() ? "A" : file.revisions.back().revision);
+  job.status = pick(options.status, file.status, "PRELIMINARY");
+  job.revisions = file.revisions;
   job.drawn_by = pick(options.drawn_by, file.drawn_by, "");
   job.checked_by = pick(options.checked_by, file.checked_by, "");
   job.drawing_prefix = pick(options.drawing_prefix, file.drawing_prefix, "TS");
@@ -93,10 +126,12 @@ void apply_title_block(const FabricationSettings& options, JobInfo& job) {
   for (const auto& [what, text] : {std::pair<const char*, const std::string&>{"--project", job.project_name},
                                    {"--client", job.client}, {"--revision", job.revision},
                                    {"--drawn-by", job.drawn_by}, {"--checked-by", job.checked_by},
+                                   {"--status", job.status},
                                    {"--drawing-prefix", job.drawing_prefix}, {"--glass-makeup", job.glass_makeup}})
-    for (const char c : text)
-      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-        throw InvalidInput(std::string(what) + " must be one line of text without control characters");
+    if (!is_one_line(text)) throw InvalidInput(std::string(what) + " must be one line of text without control characters");
+  for (const Revision& r : job.revisions)
+    if (!is_one_line(r.revision) || !is_one_line(r.description))
+      throw InvalidInput(options.project_file + ": revisions must be one line of text each, without control characters");
 }
 
 // Reproducible builds' convention (reproducible-builds.org): SOURCE_DATE_EPOCH, when set, is the
@@ -132,13 +167,14 @@ FabricationPlan plan_fabrication(const FabricationSettings& options) {
   job.joint_width_mm = parse_length_option("--joint", options.joint, true);
   job.kerf_mm = parse_length_option("--kerf", options.kerf, true);
   job.glass_thickness_mm = parse_length_option("--glass-thickness", options.glass_thickness, false);
-  std::tie(job.sheet_width_mm, job.sheet_height_mm) = parse_sheet_mm(options.sheet);
+  job.stock_sizes = parse_stock_sizes(options.sheet);
   plan.member_tolerance_mm = parse_length_option("--member-tolerance", options.member_tolerance, true);
   const auto [member_width_mm, member_depth_mm] = parse_member_section_mm(options.member_section);
   const std::int64_t timestamp = source_date_epoch();
   job.project_name = options.project;
   job.tool_version = TESSELLA_VERSION;
   const SheetSize sheet_size = parse_sheet_size(options.sheet_size);
+  const TypeSheets type_sheets = parse_type_sheets(options.type_sheets);
   plan.sheet_trim_mm = parse_length_option("--sheet-trim", options.sheet_trim, true);
   if (options.zone_size < 1) throw InvalidInput("--zone-size must be at least 1");
   if (!options.joint_min.empty()) plan.joint_min_mm = parse_length_option("--joint-min", options.joint_min, true);
@@ -150,7 +186,8 @@ FabricationPlan plan_fabrication(const FabricationSettings& options) {
                   .member_width_mm = member_width_mm,
                   .member_depth_mm = member_depth_mm,
                   .timestamp_unix = timestamp,
-                  .sheet_size = sheet_size};
+                  .sheet_size = sheet_size,
+                  .type_sheets = type_sheets};
   return plan;
 }
 

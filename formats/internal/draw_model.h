@@ -9,12 +9,13 @@
 
 namespace tessella::internal {
 
-/// The layers of every drawing and cutting plan (docs/architecture.md §5.12, issue 9), in output order.
-enum class DrawLayer { cut, outline, etch, label, dim };
+/// The layers of every drawing and cutting plan (docs/architecture.md §5.12, issue 9), in output order,
+/// and SCORE: the numbered cut sequence of a stock sheet, in a file only when something is on it.
+enum class DrawLayer { cut, outline, etch, label, dim, score };
 inline constexpr std::array<DrawLayer, 5> draw_layers{
     DrawLayer::cut, DrawLayer::outline, DrawLayer::etch, DrawLayer::label, DrawLayer::dim};
-const char* draw_layer_name(DrawLayer layer);  ///< "CUT", "OUTLINE", "ETCH", "LABEL", "DIM"
-int draw_layer_aci(DrawLayer layer);           ///< AutoCAD colour index: 1, 7, 5, 3, 2
+const char* draw_layer_name(DrawLayer layer);  ///< "CUT", "OUTLINE", "ETCH", "LABEL", "DIM", "SCORE"
+int draw_layer_aci(DrawLayer layer);           ///< AutoCAD colour index: 1, 7, 5, 3, 2, 6
 
 enum class TextAlign { left, centre, right };
 
@@ -37,16 +38,20 @@ struct DrawText {
   int dimension = -1;  ///< index of the DrawDimension it labels; -1: plain text
 };
 
-/// An aligned dimension between a and b: DXF writes it as one DIMENSION entity, SVG draws the
-/// paths and texts added inside its scope (Drawing::begin_dimension … end_dimension).
+/// An aligned dimension between a and b, or the angle at `vertex` from a to b: DXF writes it as
+/// one DIMENSION entity (aligned, or 3-point angular), SVG draws the paths and texts added inside
+/// its scope (Drawing::begin_dimension … end_dimension).
 struct DrawDimension {
   DrawLayer layer = DrawLayer::dim;
   Eigen::Vector2d a = Eigen::Vector2d::Zero(), b = Eigen::Vector2d::Zero();  ///< measured points
-  Eigen::Vector2d line_point = Eigen::Vector2d::Zero();  ///< where the dimension line meets the extension line of b
+  /// Aligned: where the dimension line meets the extension line of b; angular: a point on the arc.
+  Eigen::Vector2d line_point = Eigen::Vector2d::Zero();
   Eigen::Vector2d text_point = Eigen::Vector2d::Zero();  ///< middle of the text
   std::string text;        ///< as shown ("l0 800.0")
   double height_mm = 3.5;
   double text_angle_deg = 0.0;
+  bool is_angular = false;  ///< the angle at `vertex` between the rays to a and to b
+  Eigen::Vector2d vertex = Eigen::Vector2d::Zero();
 };
 
 /// A format-neutral 2D drawing in mm (y up) that the DXF and SVG writers both render, so the two
@@ -76,6 +81,10 @@ class Drawing {
   int scope_ = -1;
   std::set<Key> keys_;
 };
+
+/// The layers a drawing's file lists, in drawing order: SCORE first when a path or text is on it
+/// (so that the cut outlines are drawn over the cuts along them), then draw_layers.
+std::vector<DrawLayer> file_layers(const Drawing& drawing);
 
 /// Width of `text` at cap height `height_mm`, as the drawings estimate it (sans-serif).
 double estimated_text_width_mm(const std::string& text, double height_mm);
