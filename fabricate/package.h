@@ -53,6 +53,10 @@ struct Panel {
   std::vector<int> neighbours;    ///< indices into Package::panels across its edges
 };
 
+/// The installation face mark every output spells the same way (docs/design.md §8.3): "F", the
+/// type's front face out, or "B", turned over (back face out). Files name it `face_mark`.
+inline const char* face_mark(const Panel& panel) { return panel.is_back ? "B" : "F"; }
+
 /// One interior edge shared by two panels (docs/design.md §2). Separation d = B_x − A_x at each end is
 /// split into gap (across the joint, in the tangent plane: + opening, − overlap), slip (along the
 /// joint) and step (along the surface normal); the joint's figures are the larger-magnitude end.

@@ -16,6 +16,7 @@
 #include "io/atomic_output.h"
 #include "io/iso_date.h"
 #include "formats/internal/package_preconditions.h"
+#include "formats/internal/print_layout.h"
 #include "formats/internal/schedule_sheet_rows.h"
 
 namespace tessella {
@@ -70,24 +71,82 @@ struct Formats {
   lxw_format* share = nullptr;     // shares already in %, one decimal
   lxw_format* integer = nullptr;
   lxw_format* fail = nullptr;
+  lxw_format* wrap = nullptr;      // prose that wraps inside its column
+  lxw_format* spaced = nullptr;    // text after a right-aligned number: indented off it
   std::string print_header;  // page header of every sheet: project, sheet name, issue date
 };
 
 struct Column {
   std::string header;
   lxw_format* format = nullptr;
-  double width = 0.0;  // 0: from the header
+  double width = 0.0;         // 0: from the header's longest word and the format's numbers
+  bool is_reference = false;  // for software (coordinates, quaternions): collapsed, printed once expanded
+  bool starts_group = false;  // the first column of a group that prints on pages of its own
+  bool wraps = false;         // prose: wraps, and its row grows to show all of it
 };
+
+// Excel row height of one line of 11 pt Calibri, points.
+constexpr double kLineHeightPt = 15.0;
+
+// Widest number each format shows, in characters (a minus sign, survey coordinates in mm).
+double number_width(const lxw_format* format, const Formats& f) {
+  if (format == f.mm) return 11.0;
+  if (format == f.unitless) return 10.0;
+  if (format == f.area || format == f.weight || format == f.percent) return 9.0;
+  if (format == f.angle) return 8.5;
+  if (format == f.integer || format == f.share) return 7.0;
+  return 7.0;
+}
+
+// A header wraps at spaces: its column needs its longest word, and as many lines as it takes.
+double longest_word(const std::string& text) {
+  size_t longest = 0, run = 0;
+  for (const char c : text) {
+    run = c == ' ' ? 0 : run + ((static_cast<unsigned char>(c) & 0xC0) != 0x80);  // UTF-8 characters
+    longest = std::max(longest, run);
+  }
+  return static_cast<double>(longest);
+}
+
+// Lines a text takes wrapped at spaces in a column of `width` units: Calibri's letters average
+// about 0.85 of the digit width that sizes a column; a word longer than a line takes its own lines.
+int wrapped_lines(const std::string& text, double width) {
+  const double per_line = std::max(1.0, (width - 1.0) / 0.85);
+  int lines = 1;
+  double used = 0.0, word = 0.0;
+  const auto end_word = [&] {
+    if (word == 0.0) return;
+    if (used > 0.0 && used + 1.0 + word > per_line) ++lines, used = 0.0;
+    if (used > 0.0) used += 1.0;
+    for (used += word; used > per_line; used -= per_line) ++lines;
+    word = 0.0;
+  };
+  for (const char c : text) {
+    if (c == ' ')
+      end_word();
+    else
+      word += (static_cast<unsigned char>(c) & 0xC0) != 0x80;  // UTF-8 characters
+  }
+  end_word();
+  return lines;
+}
 
 // One table filled row by row: a worksheet, continued on "NAME (2)", "NAME (3)", … with the
 // header repeated when it outgrows `max_rows` (Excel's limit: 1,048,576 rows, header included).
 // Every libxlsxwriter error becomes an IoError naming the file.
 class SheetWriter {
  public:
+  // A reference sheet (`is_reference_sheet`: one row per joint, node or member, for software) is
+  // hidden, so printing the workbook prints the schedule a site reads; unhidden it prints as legibly.
   SheetWriter(lxw_workbook* workbook, const std::string& name, std::vector<Column> columns,
-              const Formats& formats, const std::string& path, long max_rows)
-      : workbook_(workbook), name_(name), columns_(std::move(columns)), header_format_(formats.header),
-        print_header_(formats.print_header), path_(path), max_rows_(max_rows) {
+              const Formats& formats, const std::string& path, long max_rows, bool is_reference_sheet = false)
+      : workbook_(workbook), name_(name), columns_(std::move(columns)), formats_(formats), path_(path),
+        max_rows_(max_rows), is_reference_sheet_(is_reference_sheet) {
+    for (Column& column : columns_) {
+      if (column.width <= 0.0)
+        column.width = std::max(number_width(column.format, formats_), longest_word(column.header) + 2.0);
+      has_prose_ = has_prose_ || column.wraps;
+    }
     open_sheet();
   }
 
@@ -103,7 +162,10 @@ class SheetWriter {
   void integer(int col, long value) { number(col, static_cast<double>(value)); }
   void text(int col, const std::string& value, lxw_format* format = nullptr) {
     make_room();
-    check(worksheet_write_string(sheet_, row_, col, value.c_str(), format));
+    const Column& column = columns_[col];
+    if (column.wraps) row_lines_ = std::max(row_lines_, wrapped_lines(value, column.width));
+    lxw_format* own = column.wraps ? formats_.wrap : column.format;
+    check(worksheet_write_string(sheet_, row_, col, value.c_str(), format ? format : own));
   }
   // A formula stored with the value it evaluates to, so readers that do not recalculate
   // (openpyxl, viewers, diff tools) see the number. Within-row references use row(), so a row's
@@ -113,7 +175,12 @@ class SheetWriter {
     check(worksheet_write_formula_num(sheet_, row_, col, formula.c_str(),
                                       format ? format : columns_[col].format, value));
   }
+  // A table with prose gives every row its height, so LibreOffice does not fit it taller than the
+  // print layout counted on.
   void next_row() {
+    if (has_prose_) check(worksheet_set_row(sheet_, row_, kLineHeightPt * row_lines_, nullptr));
+    data_height_pt_.back() += kLineHeightPt * row_lines_;
+    row_lines_ = 1;
     ++row_;
     ++data_rows_.back();
   }
@@ -146,26 +213,58 @@ class SheetWriter {
     sheet_ = workbook_add_worksheet(workbook_, title.c_str());
     if (sheet_ == nullptr) throw IoError(path_ + ": cannot add worksheet " + title);
     data_rows_.push_back(0);
+    data_height_pt_.push_back(0.0);
     row_ = 1;
+    header_lines_ = 1;
     for (size_t c = 0; c < columns_.size(); ++c) {
-      const double width = columns_[c].width > 0.0
-                               ? columns_[c].width
-                               : std::max(9.0, 1.1 * static_cast<double>(columns_[c].header.size()) + 2.0);
-      check(worksheet_set_column(sheet_, c, c, width, nullptr));
-      check(worksheet_write_string(sheet_, 0, c, columns_[c].header.c_str(), header_format_));
+      const Column& column = columns_[c];
+      // Reference columns sit in a collapsed outline group: a [+] above the sheet shows them.
+      lxw_row_col_options outline{.hidden = column.is_reference, .level = column.is_reference, .collapsed = 0};
+      check(worksheet_set_column_opt(sheet_, c, c, column.width, nullptr, &outline));
+      header_lines_ = std::max(header_lines_, wrapped_lines(column.header, column.width));
     }
+    for (size_t c = 0; c < columns_.size(); ++c) {
+      const bool ends_group = columns_[c].is_reference && (c + 1 == columns_.size() || !columns_[c + 1].is_reference);
+      if (!ends_group) continue;
+      lxw_row_col_options collapsed{.hidden = 0, .level = 0, .collapsed = 1};
+      const double width = c + 1 < columns_.size() ? columns_[c + 1].width : LXW_DEF_COL_WIDTH;
+      check(worksheet_set_column_opt(sheet_, c + 1, c + 1, width, nullptr, &collapsed));
+    }
+    check(worksheet_set_row(sheet_, 0, kLineHeightPt * header_lines_, nullptr));
+    for (size_t c = 0; c < columns_.size(); ++c)
+      check(worksheet_write_string(sheet_, 0, c, columns_[c].header.c_str(), formats_.header));
   }
 
-  // Prints landscape on A4, one page wide, the header row on every page, and says on each page
-  // what it is: 530 portrait pages of clipped columns helped nobody.
+  // Prints on A4 at one scale of at least kMinPrintScalePct (no text below 7 pt), orientation
+  // and scale chosen for fewest pages (internal/print_layout), a page break before each column
+  // group, the header row and the ID column on every page, and says on each page what it is.
   void page_setup() {
-    worksheet_set_landscape(sheet_);
+    std::vector<internal::PrintColumn> columns;
+    for (const Column& column : columns_) columns.push_back({column.width, !column.is_reference, column.starts_group});
+    const long rows = data_rows_.back();
+    const internal::PrintLayout layout = internal::print_layout(
+        columns, {.data_rows = rows,
+                  .header_height_pt = kLineHeightPt * header_lines_,
+                  .row_height_pt = rows > 0 ? data_height_pt_.back() / static_cast<double>(rows) : kLineHeightPt});
+    if (layout.is_landscape)
+      worksheet_set_landscape(sheet_);
+    else
+      worksheet_set_portrait(sheet_);
     worksheet_set_paper(sheet_, 9);  // A4
-    worksheet_fit_to_pages(sheet_, 1, 0);
+    worksheet_set_print_scale(sheet_, static_cast<uint16_t>(layout.scale_pct));
+    if (!layout.column_breaks.empty()) {
+      std::vector<lxw_col_t> breaks(layout.column_breaks.begin(), layout.column_breaks.end());
+      breaks.push_back(0);
+      check(worksheet_set_v_pagebreaks(sheet_, breaks.data()));
+    }
     check(worksheet_repeat_rows(sheet_, 0, 0));
-    worksheet_set_margins(sheet_, 0.5, 0.5, 0.75, 0.75);
-    check(worksheet_set_header(sheet_, print_header_.c_str()));
+    check(worksheet_repeat_columns(sheet_, 0, 0));
+    worksheet_outline_settings(sheet_, LXW_TRUE, LXW_TRUE, LXW_TRUE, LXW_FALSE);
+    worksheet_set_margins(sheet_, internal::kSideMarginIn, internal::kSideMarginIn, internal::kTopBottomMarginIn,
+                          internal::kTopBottomMarginIn);
+    check(worksheet_set_header(sheet_, formats_.print_header.c_str()));
     check(worksheet_set_footer(sheet_, "&CPage &P of &N"));
+    if (is_reference_sheet_) worksheet_hide(sheet_);
   }
 
   void finish_sheet() {
@@ -191,12 +290,16 @@ class SheetWriter {
   lxw_worksheet* sheet_ = nullptr;
   std::string name_;
   std::vector<Column> columns_;
-  lxw_format* header_format_;
-  std::string print_header_;
+  const Formats& formats_;
   std::string path_;
   long max_rows_;
-  std::vector<long> data_rows_;  // per sheet of the table
+  bool is_reference_sheet_;
+  bool has_prose_ = false;  // a column wraps
+  std::vector<long> data_rows_;         // per sheet of the table
+  std::vector<double> data_height_pt_;  // per sheet of the table: its data rows' heights
   int row_ = 1;
+  int row_lines_ = 1;     // lines of the row being written (wrapped prose)
+  int header_lines_ = 1;  // lines of the wrapped header row
   bool finished_ = false;
 };
 
@@ -249,7 +352,7 @@ class ScheduleWriter {
   void write() {
     // Summary first in the workbook, but its formulas read the other sheets: fill it last.
     // A score of rows: the Summary always stays on one sheet.
-    SheetWriter summary(workbook_, "Summary", {{"Item", nullptr, 36}, {"Value", nullptr, 68}}, f_, path_,
+    SheetWriter summary(workbook_, "Summary", {{"Item", nullptr, 36, false, false, true}, {"Value", nullptr, 68, false, false, true}}, f_, path_,
                         internal::kExcelMaxRows);
     write_types();
     write_panels();
@@ -271,6 +374,13 @@ class ScheduleWriter {
     format_set_bold(f_.header);
     format_set_bg_color(f_.header, 0xDDE4EE);
     format_set_bottom(f_.header, LXW_BORDER_THIN);
+    format_set_text_wrap(f_.header);  // headers wrap at spaces, so columns are as narrow as their numbers
+    format_set_align(f_.header, LXW_ALIGN_VERTICAL_TOP);
+    f_.spaced = workbook_add_format(workbook_);
+    format_set_indent(f_.spaced, 1);
+    f_.wrap = workbook_add_format(workbook_);
+    format_set_text_wrap(f_.wrap);
+    format_set_align(f_.wrap, LXW_ALIGN_VERTICAL_TOP);
     auto numeric = [&](const char* pattern) {
       lxw_format* format = workbook_add_format(workbook_);
       format_set_num_format(format, pattern);
@@ -287,19 +397,23 @@ class ScheduleWriter {
     f_.fail = workbook_add_format(workbook_);
     format_set_bold(f_.fail);
     format_set_font_color(f_.fail, 0xC00000);
+    format_set_indent(f_.fail, 1);
   }
 
   std::string status(bool pass) const { return pass ? "PASS" : "FAIL"; }
   lxw_format* status_format(bool pass) const { return pass ? nullptr : f_.fail; }
 
+  // The printable summary of types and quantities: widths from what the cells hold (panel edges
+  // under 10 m, angles, counts), so the printed columns fit portrait A4 — 74 types a page — and
+  // the drawing frame's coordinates x1, x2, y2 (for software) collapsed.
   void write_types() {
     SheetWriter s(workbook_, "Types",
-                  {{"Type ID", nullptr}, {"Count", f_.integer}, {"Front", f_.integer}, {"Back", f_.integer},
-                   {"Edge l0 [mm]", f_.mm}, {"Edge l1 [mm]", f_.mm}, {"Edge l2 [mm]", f_.mm},
-                   {"Angle a0 [°]", f_.angle}, {"Angle a1 [°]", f_.angle}, {"Angle a2 [°]", f_.angle},
-                   {"x1 [mm]", f_.mm}, {"x2 [mm]", f_.mm}, {"y2 [mm]", f_.mm},
-                   {"Panel area [m²]", f_.area}, {"Panel weight [kg]", f_.weight},
-                   {"Total area [m²]", f_.area}, {"Template deviation [mm]", f_.mm}},
+                  {{"Type ID", nullptr, 6}, {"Count", f_.integer, 6}, {"Front", f_.integer, 6}, {"Back", f_.integer, 6},
+                   {"Edge l0 [mm]", f_.mm, 8.5}, {"Edge l1 [mm]", f_.mm, 8.5}, {"Edge l2 [mm]", f_.mm, 8.5},
+                   {"Angle a0 [°]", f_.angle, 7.5}, {"Angle a1 [°]", f_.angle, 7.5}, {"Angle a2 [°]", f_.angle, 7.5},
+                   {"x1 [mm]", f_.mm, 0, true}, {"x2 [mm]", f_.mm, 0, true}, {"y2 [mm]", f_.mm, 0, true},
+                   {"Panel area [m²]", f_.area, 8}, {"Panel weight [kg]", f_.weight, 7},
+                   {"Total area [m²]", f_.area, 8}, {"Template deviation [mm]", f_.mm, 9}},
                   f_, path_, max_rows_);
     for (const PanelType& type : package_.types) {
       s.text(0, type.id);
@@ -323,52 +437,58 @@ class ScheduleWriter {
     s.finish();
   }
 
+  // The site's columns first and printed; the geometry for software after them, in two collapsed
+  // groups that print on pages of their own once expanded (set-out corners, placement).
   void write_panels() {
-    std::vector<Column> columns = {{"Panel ID", nullptr, 12}, {"Type", nullptr}, {"Hand", nullptr},
-                                   {"Zone", f_.integer}, {"Sequence", f_.integer}, {"Face", f_.integer}};
+    const double id_width = package_.panels.empty() ? 9.0 : static_cast<double>(package_.panels[0].id.size());
+    // Widths from what the cells hold (IDs of one width, deviations of a few mm), so the printed
+    // columns fit a portrait A4 page at the lowest scale.
+    std::vector<Column> columns = {{"Panel ID", nullptr, id_width + 1.0}, {"Type", nullptr, 6}, {"Face mark", nullptr, 6},
+                                   {"Zone", f_.integer, 6},  {"Sequence", f_.integer, 9.5},
+                                   {"Area [m²]", f_.area, 8}, {"Weight [kg]", f_.weight, 7.5},
+                                   // Three IDs and their spaces: a panel has at most three neighbours.
+                                   {"Neighbours", f_.spaced, 3.0 * id_width + 4.0},
+                                   {"Worst joint", nullptr, 7}, {"Worst joint dev [mm]", f_.mm, 7}, {"Status", f_.spaced, 7},
+                                   {"Mesh triangle", f_.integer, 0, true, true}};
     for (int k = 0; k < 3; ++k)
       for (const char* axis : {"X", "Y", "Z"})
-        columns.push_back({"Corner " + std::to_string(k) + " " + axis + " [mm]", f_.mm});
-    for (const char* axis : {"X", "Y", "Z"}) columns.push_back({std::string("Centroid ") + axis + " [mm]", f_.mm});
-    for (const char* axis : {"X", "Y", "Z"}) columns.push_back({std::string("Normal ") + axis + " [-]", f_.unitless});
-    for (const char* axis : {"W", "X", "Y", "Z"})
-      columns.push_back({std::string("Quaternion ") + axis + " [-]", f_.unitless});
+        columns.push_back({"Corner " + std::to_string(k) + " " + axis + " [mm]", f_.mm, 0, true});
     for (const char* axis : {"X", "Y", "Z"})
-      columns.push_back({std::string("Translation ") + axis + " [mm]", f_.mm});
-    columns.push_back({"Area [m²]", f_.area});
-    columns.push_back({"Weight [kg]", f_.weight});
-    columns.push_back({"Neighbours", nullptr, 30});
-    columns.push_back({"Worst joint", nullptr});
-    columns.push_back({"Worst joint dev [mm]", f_.mm});
-    columns.push_back({"Status", nullptr});
+      columns.push_back({std::string("Centroid ") + axis + " [mm]", f_.mm, 0, true});
+    for (const char* axis : {"X", "Y", "Z"})
+      columns.push_back({std::string("Normal ") + axis + " [-]", f_.unitless, 0, true, axis[0] == 'X'});
+    for (const char* axis : {"W", "X", "Y", "Z"})
+      columns.push_back({std::string("Quaternion ") + axis + " [-]", f_.unitless, 0, true});
+    for (const char* axis : {"X", "Y", "Z"})
+      columns.push_back({std::string("Translation ") + axis + " [mm]", f_.mm, 0, true});
     SheetWriter s(workbook_, "Panels", std::move(columns), f_, path_, max_rows_);
-    panel_area_col_ = 28;
-    panel_weight_col_ = 29;
+    panel_area_col_ = 5;
+    panel_weight_col_ = 6;
     for (int p : order_) {
       const Panel& panel = package_.panels[p];
       s.text(0, panel.id);
       s.text(1, package_.types[panel.type].id);
-      s.text(2, panel.is_back ? "back" : "front");
+      s.text(2, face_mark(panel));
       s.integer(3, panel.zone);
       s.integer(4, panel.sequence);
-      s.integer(5, panel.face);
-      for (int k = 0; k < 3; ++k)
-        for (int c = 0; c < 3; ++c) s.number(6 + 3 * k + c, panel.corners(k, c) * mm_);
-      for (int c = 0; c < 3; ++c) s.number(15 + c, panel.centroid[c] * mm_);
-      for (int c = 0; c < 3; ++c) s.number(18 + c, panel.normal[c]);
-      for (int c = 0; c < 4; ++c) s.number(21 + c, panel.quaternion_wxyz[c]);
-      for (int c = 0; c < 3; ++c) s.number(25 + c, panel.translation[c] * mm_);
       const double area_m2 = panel.area * m2_;
       s.number(panel_area_col_, area_m2);
       s.number(panel_weight_col_, area_m2 * kg_per_m2_);
-      s.text(30, joined_ids(panel.neighbours, package_.panels));
+      s.text(7, joined_ids(panel.neighbours, package_.panels));
       if (worst_joint_[p] >= 0) {
         const Joint& joint = package_.joints[worst_joint_[p]];
-        s.text(31, joint.id);
-        s.number(32, joint.dev * mm_);
+        s.text(8, joint.id);
+        s.number(9, joint.dev * mm_);
       }
       const bool pass = !panel_fails_[p];
-      s.text(33, status(pass), status_format(pass));
+      s.text(10, status(pass), status_format(pass));
+      s.integer(11, panel.face);
+      for (int k = 0; k < 3; ++k)
+        for (int c = 0; c < 3; ++c) s.number(12 + 3 * k + c, panel.corners(k, c) * mm_);
+      for (int c = 0; c < 3; ++c) s.number(21 + c, panel.centroid[c] * mm_);
+      for (int c = 0; c < 3; ++c) s.number(24 + c, panel.normal[c]);
+      for (int c = 0; c < 4; ++c) s.number(27 + c, panel.quaternion_wxyz[c]);
+      for (int c = 0; c < 3; ++c) s.number(31 + c, panel.translation[c] * mm_);
       total_area_m2_ += area_m2;
       total_weight_kg_ += area_m2 * kg_per_m2_;
       s.next_row();
@@ -385,7 +505,7 @@ class ScheduleWriter {
                    {"Dev U [mm]", f_.mm}, {"Dev V [mm]", f_.mm}, {"Dev [mm]", f_.mm},
                    {"Dev / tolerance [-]", f_.unitless}, {"Gap [mm]", f_.mm}, {"Slip [mm]", f_.mm},
                    {"Step [mm]", f_.mm}, {"Status", nullptr}},
-                  f_, path_, max_rows_);
+                  f_, path_, max_rows_, true);
     const double epsilon = package_.audit.tolerance_absolute;
     for (const Joint& joint : package_.joints) {
       s.text(0, joint.id);
@@ -417,7 +537,7 @@ class ScheduleWriter {
                   {{"Node", f_.integer}, {"X [mm]", f_.mm}, {"Y [mm]", f_.mm}, {"Z [mm]", f_.mm},
                    {"Valence", f_.integer}, {"Boundary", nullptr}, {"Panel count", f_.integer},
                    {"Panels", nullptr, 40}, {"Members", nullptr, 40}},
-                  f_, path_, max_rows_);
+                  f_, path_, max_rows_, true);
     for (const Node& node : package_.nodes) {
       s.integer(0, node.index);
       for (int c = 0; c < 3; ++c) s.number(1 + c, node.position[c] * mm_);
@@ -438,7 +558,7 @@ class ScheduleWriter {
                   {{"Member ID", nullptr}, {"Node U", f_.integer}, {"Node V", f_.integer},
                    {"Length [mm]", f_.mm}, {"Dihedral [°]", f_.angle}, {"Boundary", nullptr},
                    {"Member type", nullptr}},
-                  f_, path_, max_rows_);
+                  f_, path_, max_rows_, true);
     for (const Member& member : package_.members) {
       s.text(0, member.id);
       s.integer(1, member.node_u);
@@ -459,7 +579,7 @@ class ScheduleWriter {
                    {"Total cut area [m²]", f_.area}, {"Inset [mm]", f_.mm},
                    {"Sheet width [mm]", f_.mm}, {"Sheet height [mm]", f_.mm}, {"Kerf [mm]", f_.mm},
                    {"Parts per sheet", f_.integer}, {"Sheets", f_.integer}, {"Yield [%]", f_.percent},
-                   {"Full-sheet yield [%]", f_.percent}, {"Layout", nullptr, 60}},
+                   {"Full-sheet yield [%]", f_.percent}, {"Layout", nullptr, 60, false, false, true}},
                   f_, path_, max_rows_);
     for (const TypeCuttingPlan& type_plan : plan_.types) {
       const PanelType& type = package_.types.at(type_plan.type);
@@ -489,7 +609,9 @@ class ScheduleWriter {
 
   // Every column code a reader could not guess, once, with the unit policy.
   void write_legend() {
-    SheetWriter s(workbook_, "Legend", {{"Column", nullptr, 24}, {"Sheets", nullptr, 22}, {"Meaning", nullptr, 110}},
+    SheetWriter s(workbook_, "Legend",
+                  {{"Column", nullptr, 24, false, false, true}, {"Sheets", nullptr, 22, false, false, true},
+                   {"Meaning", nullptr, 100, false, false, true}},
                   f_, path_, max_rows_);
     const std::vector<std::array<std::string, 3>> rows{
         {"Units", "all", "Lengths in mm, areas in m², weights in kg, angles in degrees; the unit is in every "
