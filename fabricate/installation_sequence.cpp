@@ -1,8 +1,11 @@
 #include "fabricate/installation_sequence.h"
 
+#include <algorithm>
 #include <deque>
+#include <numeric>
 #include <queue>
 #include <limits>
+#include <set>
 #include <tuple>
 
 #include "core/errors.h"
@@ -65,6 +68,103 @@ int start_face(const Mesh& mesh, const Topology& topology,
   for (int f = 0; f < face_count; ++f)
     if (!done[f] && centroid_z(mesh, f) < lowest_z) lowest_z = centroid_z(mesh, f), best = f;
   return best;
+}
+
+// The installation as zones, each a run of the order: per zone its faces in order.
+struct Zones {
+  std::vector<std::vector<int>> faces;
+};
+
+// Whether laying `blocks` in this order sets every face of blocks first…last against a face placed
+// before it (or is its component's start). Faces outside that stretch keep what they had before.
+bool sets_against_placed(const Topology& topology, const std::vector<std::vector<int>>& blocks, size_t first,
+                         size_t last, const std::vector<char>& is_start, std::vector<long>& position) {
+  long next = 0;
+  for (size_t b = 0; b < first; ++b) next += static_cast<long>(blocks[b].size());
+  for (size_t b = first; b <= last; ++b)
+    for (const int f : blocks[b]) position[f] = next++;
+  for (size_t b = first; b <= last; ++b)
+    for (const int f : blocks[b]) {
+      if (is_start[f]) continue;
+      bool placed = false;
+      for (int k = 0; k < 3 && !placed; ++k) {
+        const int g = topology.face_neighbours(f, k);
+        placed = g >= 0 && position[g] < position[f];
+      }
+      if (!placed) return false;
+    }
+  return true;
+}
+
+// Zones smaller than half max_zone_panels — the leftovers at an edge a full zone leaves — join an
+// edge-adjacent zone of their component (docs/design.md §8.2): the smallest first, into a zone the
+// merged one stays under 1.5 × max_zone_panels with if one can, of those the zone that follows or
+// precedes it in the order (nothing moves), else the one giving the smallest merged zone, whose
+// panels, laid right after the earlier zone's, must each still be set against a placed panel. The merged zone is two edge-connected patches sharing an edge, so it is
+// edge-connected; a component smaller than half keeps its one zone.
+void merge_small_zones(const Topology& topology, int max_zone_panels, const std::vector<char>& is_start,
+                       Zones& zones) {
+  const int face_count = static_cast<int>(is_start.size());
+  std::vector<long> position(face_count, 0);
+  std::vector<int> zone_of(face_count, 0);
+  std::set<size_t> stuck;  // small zones no neighbour can take without breaking the order
+  for (;;) {
+    long next = 0;
+    for (size_t z = 0; z < zones.faces.size(); ++z)
+      for (const int f : zones.faces[z]) zone_of[f] = static_cast<int>(z), position[f] = next++;
+    size_t small = zones.faces.size();
+    for (size_t z = 0; z < zones.faces.size(); ++z)
+      if (2 * static_cast<long>(zones.faces[z].size()) < max_zone_panels && !stuck.count(z) &&
+          (small == zones.faces.size() || zones.faces[z].size() < zones.faces[small].size()))
+        small = z;
+    if (small == zones.faces.size()) return;
+    std::set<size_t> touching;
+    for (const int f : zones.faces[small])
+      for (int k = 0; k < 3; ++k) {
+        const int g = topology.face_neighbours(f, k);
+        if (g >= 0 && zone_of[g] != static_cast<int>(small)) touching.insert(zone_of[g]);
+      }
+    std::vector<size_t> candidates(touching.begin(), touching.end());
+    const auto rank = [&](size_t z) {
+      const bool adjacent_in_order = z + 1 == small || small + 1 == z;
+      const size_t merged_size = zones.faces[z].size() + zones.faces[small].size();
+      const bool oversized = 2 * static_cast<long>(merged_size) >= 3L * max_zone_panels;
+      return std::make_tuple(oversized, !adjacent_in_order, merged_size, z);
+    };
+    std::sort(candidates.begin(), candidates.end(), [&](size_t a, size_t b) { return rank(a) < rank(b); });
+    bool merged = false;
+    for (const size_t other : candidates) {
+      const size_t earlier = std::min(small, other), later = std::max(small, other);
+      std::vector<std::vector<int>> blocks = zones.faces;
+      blocks[earlier].insert(blocks[earlier].end(), blocks[later].begin(), blocks[later].end());
+      blocks.erase(blocks.begin() + static_cast<long>(later));
+      if (!sets_against_placed(topology, blocks, earlier, later - 1, is_start, position)) continue;
+      zones.faces = std::move(blocks);
+      std::set<size_t> renumbered;  // zones after `later` moved down by one
+      for (const size_t z : stuck) renumbered.insert(z > later ? z - 1 : z);
+      stuck = std::move(renumbered);
+      merged = true;
+      break;
+    }
+    if (!merged) stuck.insert(small);
+  }
+}
+
+// The sequence, zones and closing marks of the laid zones.
+void lay_out(const Topology& topology, const Zones& zones, InstallationSequence& result) {
+  result.order.clear();
+  std::vector<int> placed_count(result.zone.size(), 0);
+  for (size_t z = 0; z < zones.faces.size(); ++z)
+    for (const int f : zones.faces[z]) {
+      result.order.push_back(f);
+      result.zone[f] = static_cast<int>(z) + 1;
+      result.sequence[f] = static_cast<int>(result.order.size());
+      result.is_closing[f] = placed_count[f] == 3;
+      for (int k = 0; k < 3; ++k) {
+        const int g = topology.face_neighbours(f, k);
+        if (g >= 0) ++placed_count[g];
+      }
+    }
 }
 
 }  // namespace
@@ -150,6 +250,15 @@ InstallationSequence installation_sequence(const Mesh& mesh, const Topology& top
       for (const int f : queued) in_zone[f] = 0;
     }
   }
+  Zones zones;
+  std::vector<char> is_start(face_count, 0);
+  for (const int f : result.start_faces) is_start[f] = 1;
+  for (const int f : result.order) {
+    if (zones.faces.empty() || result.zone[f] != result.zone[zones.faces.back().front()]) zones.faces.emplace_back();
+    zones.faces.back().push_back(f);
+  }
+  merge_small_zones(topology, options.max_zone_panels, is_start, zones);
+  lay_out(topology, zones, result);
   return result;
 }
 

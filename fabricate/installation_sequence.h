@@ -7,7 +7,7 @@
 namespace tessella {
 
 struct InstallationSequenceOptions {
-  int max_zone_panels = 100;  ///< a zone is closed after this many panels and the next one begins
+  int max_zone_panels = 100;  ///< a zone is closed after this many panels and the next one begins (leftovers join it)
 };
 
 /// Installation order of the panels (docs/design.md §8.2).
@@ -28,7 +28,11 @@ struct InstallationSequence {
 /// neighbour of the placed panels nearest the start face (breadth-first distance; ties by index).
 /// So every panel but a component's first has an already placed neighbour (contiguous growth) and
 /// the work moves away from the start edge instead of closing in from the whole boundary. Panels
-/// whose three neighbours were all placed first are marked closing. Deterministic. Precondition:
+/// whose three neighbours were all placed first are marked closing. Zones below half max_zone_panels
+/// (leftovers at an edge) then join an edge-adjacent zone of their component, the merged zone laid
+/// as one run, so no zone holds fewer than half max_zone_panels panels except the one zone of a
+/// component smaller than that; a merged zone stays under 1.5 × max_zone_panels where a neighbour
+/// allows, under 2 × always; zones stay edge-connected and every panel keeps a placed neighbour. Deterministic. Precondition:
 /// topology built from mesh; throws InvalidInput when max_zone_panels < 1.
 InstallationSequence installation_sequence(const Mesh& mesh, const Topology& topology,
                                            const InstallationSequenceOptions& options = {});

@@ -281,10 +281,10 @@ void write_panel_node(JsonWriter<Sink>& j, const Package& package, const Assembl
     if (k > 0) j.raw(",");
     j.numbers(std::array<double, 3>{panel.corners(k, 0) * mm, panel.corners(k, 1) * mm, panel.corners(k, 2) * mm});
   }
-  j.raw("],").key("face").integer(panel.face).raw(",");
-  j.key("hand").string(panel.is_back ? "back" : "front").raw(",");
+  j.raw("],").key("face_mark").string(face_mark(panel)).raw(",");
   j.key("max_joint_dev").number(panel.max_joint_dev).raw(",");
   j.key("max_joint_dev_mm").number(panel.max_joint_dev * mm).raw(",");
+  j.key("mesh_triangle").integer(panel.face).raw(",");
   j.key("panel_id").string(panel.id).raw(",");
   j.key("sequence").integer(panel.sequence).raw(",");
   j.key("type_id").string(type.id).raw(",");

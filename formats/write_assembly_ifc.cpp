@@ -323,7 +323,7 @@ class IfcWriter {
     f_.begin("IFCSTYLEDITEM", 3).ref(item).refs({surface_style}).unset().end();
   }
 
-  // Properties whose values repeat over thousands of elements (a hand, a zone, a type ID) are
+  // Properties whose values repeat over thousands of elements (a face mark, a zone, a type ID) are
   // written once per distinct value and shared (a pset's properties are references); unique
   // values (IDs, lengths) are written straight, sparing the lookup.
   enum class Sharing { unique, shared };
@@ -580,8 +580,8 @@ StepRef IfcWriter::plate(const Panel& panel) {
   std::vector<StepRef> properties = {
       text_property("PanelId", "IFCIDENTIFIER", panel.id, Sharing::unique),
       text_property("TypeId", "IFCIDENTIFIER", type.id),
-      integer_property("Face", panel.face, Sharing::unique),
-      text_property("Hand", "IFCLABEL", panel.is_back ? "back" : "front"),
+      integer_property("MeshTriangle", panel.face, Sharing::unique),
+      text_property("FaceMark", "IFCLABEL", face_mark(panel)),
       integer_property("Zone", panel.zone),
       integer_property("Sequence", panel.sequence, Sharing::unique),
       real_property("MaxJointDeviation", "IFCLENGTHMEASURE", panel.max_joint_dev * m_),

@@ -29,7 +29,7 @@ struct IfcAssemblyOptions {
 /// half the joint) extruded by job.glass_thickness_mm; per panel an IfcPlate named and tagged by
 /// its ID, placed by its rotation and translation, the glass on the outward side of the surface (a
 /// turned-over panel's map is shifted by −thickness along its local z), with Pset_PlateCommon,
-/// Qto_PlateBaseQuantities (shared per type) and Tessella_Panel (IDs, face, hand, zone, sequence,
+/// Qto_PlateBaseQuantities (shared per type) and Tessella_Panel (IDs, FaceMark F/B, MeshTriangle, zone, sequence,
 /// worst joint deviation, edge lengths); the zones as IfcGroup. Per member an IfcMember
 /// (IfcMemberType per member_type, material Steel): a width × depth rectangle extruded from node_u
 /// to node_v, top face on the surface, oriented by the mean normal of the panels at the edge; per

@@ -620,8 +620,8 @@ class ScheduleWriter {
                                               "in installation order."},
         {"Type", "Panels, Types, Cutting", "Panel type T01, T02, …: panels of one type are congruent and cut "
                                            "alike; T01 has the most panels."},
-        {"Hand", "Panels", "front: installed front face out (face mark F on the drawings). back: the same part "
-                           "turned over, back face out (face mark B)."},
+        {"Face mark", "Panels", "F: installed with the type's front face out. B: the same part turned over, back "
+                                "face out. The drawings, the key plans and every file of the package use the same mark."},
         {"Front / Back", "Types, Cutting", "How many panels of the type are installed front face out / turned "
                                            "over."},
         {"Mirror policy", "all", mirror_policy_text()},
@@ -631,7 +631,16 @@ class ScheduleWriter {
                                "START Zn on the key plans (drawings/set.pdf)."},
         {"Sequence", "Panels", "Installation order over all panels, from 1. Every panel after a zone's first is "
                                "set against a panel already placed."},
-        {"Face", "Panels", "Face index of the triangle in surface.obj (0-based), for software; not a face mark."},
+        {"Mesh triangle", "Panels", "Index of the panel's triangle in surface.obj (0-based), for software; not a "
+                                    "face mark."},
+        {"[+] above the columns", "Panels, Types", "Reference columns for software (corners, centroid, normal, "
+                                                   "placement; the drawing frame x1, x2, y2) are grouped and "
+                                                   "collapsed: [+] shows them, and they then print on pages of their "
+                                                   "own with the ID column repeated."},
+        {"Joints, Nodes, Members", "hidden sheets", "One row per joint, node or member, for software and checks: "
+                                                    "hidden so that printing the workbook prints the schedule (unhide "
+                                                    "them to view or print; joints.csv, nodes.csv and members.csv "
+                                                    "hold the same)."},
         {"Corner k", "Panels", "Placed corner k (0, 1, 2) in model coordinates, mm."},
         {"Normal", "Panels", "Outward unit normal of the panel."},
         {"Quaternion / Translation", "Panels", "The rigid motion from the type's drawing frame to the model: "

@@ -103,11 +103,13 @@ struct PanelIndex {
 PanelIndex read_panels_table(const fs::path& path, Package& package) {
   const long face_count = package.panelization.surface.F.rows();
   const CsvTable panels = read_table(path);
+  // `mesh_triangle`; `face` in packages written before it.
+  const std::string triangle = panels.find_column("mesh_triangle") >= 0 ? "mesh_triangle" : "face";
   package.panels.resize(face_count);
   PanelIndex index;
   std::vector<size_t> row_of_face(face_count);
   for (size_t r = 0; r < panels.rows.size(); ++r) {
-    const int f = static_cast<int>(panels.integer(r, "face", 0, face_count - 1));
+    const int f = static_cast<int>(panels.integer(r, triangle, 0, face_count - 1));
     row_of_face[f] = r;
     read_panel_row(panels, r, f, package.panelization, package.panels[f]);
     if (!index.of_id.emplace(package.panels[f].id, f).second)

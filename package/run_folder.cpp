@@ -31,8 +31,9 @@
 // - type_id is the docs/design.md §8.1 name (T01 = most panels, then largest, see order_types) while the rows of
 //   types.csv keep the Panelization's type order, so write → read gives the same Panelization;
 // - panel_id is the §8.1 ID (Tnn-mmmm along the installation sequence), rows in face order;
-// - panels.csv carries hand,cx,cy,cz,nx,ny,nz,qw,qx,qy,qz,tx,ty,tz,area after the 12 fixed
-//   columns; of these only `hand` is read back (without it the hand is recovered from geometry);
+// - panels.csv carries face_mark,cx,cy,cz,nx,ny,nz,qw,qx,qy,qz,tx,ty,tz,area after the 12 fixed
+//   columns; of these only `face_mark` is read back (F/B; folders before it: `hand` front/back;
+//   without either the face is recovered from geometry); column 3 is `mesh_triangle` (before: `face`);
 // - rationalization.json: package/run_record_json.cpp (all keys: docs/architecture.md §4.5).
 
 namespace tessella {
@@ -40,8 +41,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<const char*, 12> kPanelColumns = {"panel_id", "type_id", "face", "x0", "y0", "z0",
-                                                      "x1",       "y1",      "z1",   "x2", "y2", "z2"};
+constexpr std::array<const char*, 12> kPanelColumns = {"panel_id", "type_id", "mesh_triangle", "x0", "y0", "z0",
+                                                      "x1",       "y1",      "z1",            "x2", "y2", "z2"};
+// What column 3 was called before `mesh_triangle` (a reader took it for a face mark).
+constexpr const char* kOldMeshTriangleColumn = "face";
 constexpr std::array<const char*, 14> kTypeColumns = {"type_id", "count", "front_count", "back_count", "x1",
                                                      "x2",      "y2",    "l0",          "l1",         "l2",
                                                      "a0",      "a1",    "a2",          "area"};
@@ -107,7 +110,7 @@ void write_panels_csv(const fs::path& path, const Panelization& p, const PanelTa
     std::vector<internal::UnitColumn> columns;
     for (size_t c = 0; c < kPanelColumns.size(); ++c)
       columns.push_back({kPanelColumns[c], c >= 3 ? ColumnUnit::length : ColumnUnit::none});
-    for (const char* name : {"hand", "cx", "cy", "cz", "nx", "ny", "nz", "qw", "qx", "qy", "qz", "tx", "ty", "tz", "area"})
+    for (const char* name : {"face_mark", "cx", "cy", "cz", "nx", "ny", "nz", "qw", "qx", "qy", "qz", "tx", "ty", "tz", "area"})
       columns.push_back({name, name[0] == 'c' || name[0] == 't' ? ColumnUnit::length
                                : name[0] == 'a'                 ? ColumnUnit::area
                                                                 : ColumnUnit::none});
@@ -119,7 +122,7 @@ void write_panels_csv(const fs::path& path, const Panelization& p, const PanelTa
       out << table.numbering.panel_id[f] << ',' << table.numbering.type_id[t] << ',' << f;
       for (int k = 0; k < 3; ++k)
         for (int i = 0; i < 3; ++i) out << ',' << number(corners(k, i));
-      out << ',' << (p.is_back[f] ? "back" : "front");
+      out << ',' << (p.is_back[f] ? "B" : "F");
       for (int i = 0; i < 3; ++i) out << ',' << number(placement.centroid[i]);
       for (int i = 0; i < 3; ++i) out << ',' << number(placement.normal[i]);
       for (int i = 0; i < 4; ++i) out << ',' << number(placement.quaternion_wxyz[i]);
@@ -220,14 +223,25 @@ bool check_congruent(const CsvTable& panels, size_t r, const Eigen::Matrix3d& co
   return cyclic;
 }
 
+// panels.csv's table with its fixed columns checked; column 3 may have its old name.
+CsvTable read_panels_table(const fs::path& path) {
+  CsvTable table = internal::read_csv_table(path);
+  std::vector<const char*> fixed(kPanelColumns.begin(), kPanelColumns.end());
+  if (table.header.size() > 2 && internal::bare_column_name(table.header[2]) == kOldMeshTriangleColumn)
+    fixed[2] = kOldMeshTriangleColumn;
+  internal::require_leading_columns(table, fixed);
+  return table;
+}
+
 // panels.csv: one row per face, any order.
 void read_panels_csv(const fs::path& path, const ReadTypes& types, Panelization& p) {
   const long face_count = p.surface.F.rows();
-  const CsvTable panels = read_table(path, kPanelColumns);
+  const CsvTable panels = read_panels_table(path);
   if (static_cast<long>(panels.rows.size()) != face_count)
     panels.fail(std::to_string(panels.rows.size()) + " panels, but surface.obj has " + std::to_string(face_count) +
                 " faces");
-  const int hand_column = panels.find_column("hand");
+  const int mark_column = panels.find_column("face_mark");
+  const int hand_column = panels.find_column("hand");  // folders written before face_mark
   p.type_of_face.assign(face_count, -1);
   p.is_back.assign(face_count, 0);
   p.panel_corners.setZero(face_count, 9);
@@ -246,7 +260,11 @@ void read_panels_csv(const fs::path& path, const ReadTypes& types, Panelization&
       for (int i = 0; i < 3; ++i) corners(k, i) = panels.real(r, 3 + 3 * k + i);
     for (int k = 0; k < 3; ++k) p.panel_corners.block<1, 3>(f, 3 * k) = corners.row(k);
     const bool cyclic = check_congruent(panels, r, corners, p.types[type->second], type->first);
-    if (hand_column >= 0) {
+    if (mark_column >= 0) {
+      const std::string& mark = panels.rows[r][mark_column];
+      if (mark != "F" && mark != "B") panels.fail_at(r, "face_mark is " + shown(mark) + ", expected F or B");
+      p.is_back[f] = mark == "B";
+    } else if (hand_column >= 0) {
       const std::string& hand = panels.rows[r][hand_column];
       if (hand != "front" && hand != "back") panels.fail_at(r, "hand is " + shown(hand) + ", expected front or back");
       p.is_back[f] = hand == "back";

@@ -74,12 +74,12 @@ void write_csv(const fs::path& path, const std::function<void(CsvOut&)>& rows) {
 
 void write_panels(const fs::path& path, const Package& package) {
   write_csv(path, [&](CsvOut& out) {
-    out << internal::units_header({{"panel_id"}, {"type_id"}, {"face"}, {"x0", internal::ColumnUnit::length}, {"y0", internal::ColumnUnit::length}, {"z0", internal::ColumnUnit::length}, {"x1", internal::ColumnUnit::length}, {"y1", internal::ColumnUnit::length}, {"z1", internal::ColumnUnit::length}, {"x2", internal::ColumnUnit::length}, {"y2", internal::ColumnUnit::length}, {"z2", internal::ColumnUnit::length}, {"hand"}, {"zone"}, {"sequence"}, {"cx", internal::ColumnUnit::length}, {"cy", internal::ColumnUnit::length}, {"cz", internal::ColumnUnit::length}, {"nx"}, {"ny"}, {"nz"}, {"qw"}, {"qx"}, {"qy"}, {"qz"}, {"tx", internal::ColumnUnit::length}, {"ty", internal::ColumnUnit::length}, {"tz", internal::ColumnUnit::length}, {"area", internal::ColumnUnit::area}, {"max_joint_dev", internal::ColumnUnit::length}, {"node0"}, {"node1"}, {"node2"}, {"dc0"}, {"dc1"}, {"dc2"}, {"neighbours"}}, package.job.units) << "\n";
+    out << internal::units_header({{"panel_id"}, {"type_id"}, {"mesh_triangle"}, {"x0", internal::ColumnUnit::length}, {"y0", internal::ColumnUnit::length}, {"z0", internal::ColumnUnit::length}, {"x1", internal::ColumnUnit::length}, {"y1", internal::ColumnUnit::length}, {"z1", internal::ColumnUnit::length}, {"x2", internal::ColumnUnit::length}, {"y2", internal::ColumnUnit::length}, {"z2", internal::ColumnUnit::length}, {"face_mark"}, {"zone"}, {"sequence"}, {"cx", internal::ColumnUnit::length}, {"cy", internal::ColumnUnit::length}, {"cz", internal::ColumnUnit::length}, {"nx"}, {"ny"}, {"nz"}, {"qw"}, {"qx"}, {"qy"}, {"qz"}, {"tx", internal::ColumnUnit::length}, {"ty", internal::ColumnUnit::length}, {"tz", internal::ColumnUnit::length}, {"area", internal::ColumnUnit::area}, {"max_joint_dev", internal::ColumnUnit::length}, {"node0"}, {"node1"}, {"node2"}, {"dc0"}, {"dc1"}, {"dc2"}, {"neighbours"}}, package.job.units) << "\n";
     for (const Panel& panel : package.panels) {
       out << panel.id << ',' << package.types[panel.type].id << ',' << panel.face;
       for (int k = 0; k < 3; ++k)
         for (int i = 0; i < 3; ++i) out.field(panel.corners(k, i));
-      out << ',' << (panel.is_back ? "back" : "front") << ',' << panel.zone << ',' << panel.sequence;
+      out << ',' << face_mark(panel) << ',' << panel.zone << ',' << panel.sequence;
       for (int i = 0; i < 3; ++i) out.field(panel.centroid[i]);
       for (int i = 0; i < 3; ++i) out.field(panel.normal[i]);
       for (int i = 0; i < 4; ++i) out.field(panel.quaternion_wxyz[i]);

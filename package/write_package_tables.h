@@ -7,7 +7,7 @@ namespace tessella {
 
 /// Writes the package tables of docs/architecture.md §5.1–§5.7 into `folder` (which must exist; callers stage it),
 /// each file atomically, numbers with round-trip precision (%.17g), lengths in model units:
-/// - panels.csv: the 12 fixed columns, then hand,zone,sequence,cx,cy,cz,nx,ny,nz,qw,qx,qy,qz,
+/// - panels.csv: the 12 fixed columns, then face_mark (F/B),zone,sequence,cx,cy,cz,nx,ny,nz,qw,qx,qy,qz,
 ///   tx,ty,tz,area,max_joint_dev,node0,node1,node2,dc0,dc1,dc2,neighbours (dcK: the drawing corner
 ///   0–2 of panel corner K; neighbours: panel IDs joined by ';'); rows in face order;
 /// - types.csv: the 14 columns of the run folder, then template_dev; joints.csv

@@ -242,7 +242,8 @@ py::dict package_dict(const PackageHolder& h) {
   for (const Panel& q : p.panels) {
     py::dict r;
     r["id"] = q.id;
-    r["face"] = q.face;
+    r["mesh_triangle"] = q.face;
+    r["face_mark"] = face_mark(q);
     r["type"] = p.types[q.type].id;
     r["is_back"] = q.is_back;
     r["zone"] = q.zone;

@@ -15,7 +15,9 @@ namespace {
 
 // The properties a site relies on, for any mesh: the sequence is a permutation; every panel but a
 // component's first has a neighbour placed before it (contiguous growth); zones never decrease
-// along the order, hold at most max_zone_panels panels each and begin again at each component;
+// along the order, begin again at each component, are edge-connected, and hold at least half
+// max_zone_panels panels (leftovers joined a neighbour; the one zone of a smaller component is the
+// exception) and under 2 × max_zone_panels (a full zone and leftovers, each under half);
 // is_closing says exactly that all three neighbours came earlier.
 void expect_site_sequence(const Mesh& mesh, const InstallationSequence& s, int max_zone_panels) {
   const Topology topology = build_topology(mesh);
@@ -48,7 +50,38 @@ void expect_site_sequence(const Mesh& mesh, const InstallationSequence& s, int m
     ASSERT_LE(s.zone[f], face_count);
     ++zone_size[s.zone[f]];
   }
-  for (int z = 1; z <= face_count; ++z) EXPECT_LE(zone_size[z], max_zone_panels) << "zone " << z;
+  std::vector<int> component_of_zone(face_count + 1, -1), zones_of_component;
+  for (int i = 0; i < face_count; ++i) {
+    const int f = s.order[i];
+    if (starts.count(f)) zones_of_component.push_back(0);
+    if (component_of_zone[s.zone[f]] < 0) {
+      component_of_zone[s.zone[f]] = static_cast<int>(zones_of_component.size()) - 1;
+      ++zones_of_component.back();
+    }
+  }
+  for (int z = 1; z <= face_count; ++z) {
+    if (zone_size[z] == 0) continue;
+    EXPECT_LT(zone_size[z], 2 * max_zone_panels) << "zone " << z;
+    if (zones_of_component[component_of_zone[z]] > 1) { EXPECT_GE(2 * zone_size[z], max_zone_panels) << "zone " << z; }
+    // Edge-connected: a walk over edges between the zone's panels reaches all of them.
+    std::vector<int> members;
+    for (int f = 0; f < face_count; ++f)
+      if (s.zone[f] == z) members.push_back(f);
+    std::vector<char> seen(face_count, 0);
+    std::vector<int> stack{members[0]};
+    seen[members[0]] = 1;
+    int reached = 0;
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      ++reached;
+      for (int k = 0; k < 3; ++k) {
+        const int g = topology.face_neighbours(f, k);
+        if (g >= 0 && !seen[g] && s.zone[g] == z) seen[g] = 1, stack.push_back(g);
+      }
+    }
+    EXPECT_EQ(reached, static_cast<int>(members.size())) << "zone " << z << " is not edge-connected";
+  }
 }
 
 bool on_edge_at_height(const Mesh& mesh, const Topology& topology, int f, double z) {
