@@ -110,7 +110,9 @@ TEST(AssemblyGlb, node_extras_carry_the_schedule_fields_of_each_panel) {
     ASSERT_TRUE(extras_of.count(panel.id)) << panel.id;
     const json& e = extras_of[panel.id];
     EXPECT_EQ(e["type_id"], package.types[panel.type].id);
-    EXPECT_EQ(e["hand"], panel.is_back ? "back" : "front");
+    EXPECT_EQ(e["face_mark"], panel.is_back ? "B" : "F");
+    EXPECT_EQ(e["mesh_triangle"].get<int>(), panel.face);
+    EXPECT_FALSE(e.contains("hand") || e.contains("face")) << "one name for the face mark";
     EXPECT_EQ(e["zone"].get<int>(), panel.zone);
     EXPECT_EQ(e["sequence"].get<int>(), panel.sequence);
     EXPECT_DOUBLE_EQ(e["max_joint_dev"].get<double>(), panel.max_joint_dev);

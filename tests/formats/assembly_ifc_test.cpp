@@ -92,10 +92,11 @@ TEST(AssemblyIfc, web_ifc_reads_one_typed_named_plate_per_panel_with_its_propert
     const json& own = plate["property_sets"]["Tessella_Panel"];
     EXPECT_EQ(own["PanelId"], panel.id);
     EXPECT_EQ(own["TypeId"], type.id);
-    EXPECT_EQ(own["Hand"], panel.is_back ? "back" : "front");
+    EXPECT_EQ(own["FaceMark"], panel.is_back ? "B" : "F");
+    EXPECT_FALSE(own.contains("Hand") || own.contains("Face")) << "one name for the face mark";
     EXPECT_EQ(own["Zone"].get<int>(), panel.zone);
     EXPECT_EQ(own["Sequence"].get<int>(), panel.sequence);
-    EXPECT_EQ(own["Face"].get<int>(), panel.face);
+    EXPECT_EQ(own["MeshTriangle"].get<int>(), panel.face);
     EXPECT_DOUBLE_EQ(own["MaxJointDeviation"].get<double>(), panel.max_joint_dev * m);
     for (int k = 0; k < 3; ++k)  // the placed panel's edges: the type's, up to the corner order
       EXPECT_NEAR(own["EdgeLength" + std::to_string(k + 1)].get<double>(),

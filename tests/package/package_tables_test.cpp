@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -265,6 +266,55 @@ TEST(PackageTables, read_package_derives_the_repeat_figures_an_older_audit_json_
   EXPECT_EQ(r.types_repeated, 3);
   EXPECT_EQ(r.unique_panels, 2);
   EXPECT_DOUBLE_EQ(r.repeat_share, 16.0 / 18.0);
+}
+
+// panels.csv names the installation face `face_mark` (F/B) and the surface.obj triangle
+// `mesh_triangle`; a package written before (issue 28: `face` the index, `hand` front/back) reads
+// as the same panels.
+TEST(PackageTables, panels_csv_has_one_name_for_the_face_mark_and_reads_the_old_names_too) {
+  const Package original = sample_package();
+  const fs::path dir = written_package("package_face_mark", original);
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(dir / "panels.csv");
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> fields;
+    std::stringstream in(line);
+    for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
+    return fields;
+  };
+  const std::vector<std::string> header = split(lines[0]);
+  ASSERT_EQ(header[2], "mesh_triangle");
+  ASSERT_EQ(header[12], "face_mark");
+  EXPECT_EQ(std::count(header.begin(), header.end(), "hand") + std::count(header.begin(), header.end(), "face"), 0);
+  int backs = 0;
+  std::ofstream old(dir / "panels.csv");
+  for (size_t l = 0; l < lines.size(); ++l) {
+    std::vector<std::string> fields = split(lines[l]);
+    if (l == 0) {
+      fields[2] = "face";
+      fields[12] = "hand";
+    } else {
+      EXPECT_TRUE(fields[12] == "F" || fields[12] == "B") << fields[12];
+      backs += fields[12] == "B";
+      fields[12] = fields[12] == "B" ? "back" : "front";
+    }
+    std::string line;
+    for (size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + fields[i];
+    if (lines[l].back() == ',') line += ',';  // an empty last field (no neighbours)
+    old << line << "\n";
+  }
+  old.close();
+  ASSERT_GT(backs, 0);
+  const Package read = read_package(dir.string());
+  ASSERT_EQ(read.panels.size(), original.panels.size());
+  for (size_t i = 0; i < read.panels.size(); ++i) {
+    EXPECT_EQ(read.panels[i].face, original.panels[i].face) << i;
+    EXPECT_EQ(read.panels[i].is_back, original.panels[i].is_back) << i;
+    EXPECT_EQ(read.panels[i].id, original.panels[i].id) << i;
+  }
 }
 
 TEST(PackageTables, joints_csv_has_the_contract_header_and_one_row_per_interior_edge) {

@@ -62,10 +62,10 @@ constexpr std::size_t kHuge = 1'000'000;
 
 TEST(RunFolderLimits, a_million_digit_cell_is_quoted_short) {
   const fs::path dir = written_run("RunFolderLimits.cell");
-  // The first panel row's face column (a number) becomes a million digits.
+  // The first panel row's mesh_triangle column (a number) becomes a million digits.
   replace_first(dir / "panels.csv", ",0,", "," + std::string(kHuge, '7') + ",");
   const std::string message = rejection(dir);
-  EXPECT_EQ(message.rfind((dir / "panels.csv").string() + ": line 2: column face is not an integer", 0), 0u)
+  EXPECT_EQ(message.rfind((dir / "panels.csv").string() + ": line 2: column mesh_triangle is not an integer", 0), 0u)
       << message.substr(0, 300);
   EXPECT_NE(message.find("(1000000 characters)"), std::string::npos) << message.substr(0, 300);
   EXPECT_LT(message.size(), dir.string().size() + 160);

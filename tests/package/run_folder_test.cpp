@@ -183,7 +183,7 @@ TEST(RunFolder, writing_is_deterministic_and_names_types_in_section_5_order) {
   EXPECT_EQ(fields_of(types[2])[0], "T01");
   EXPECT_EQ(fields_of(types[3])[0], "T02");
   const std::vector<std::string> panels = lines_of(first / "panels.csv");
-  EXPECT_EQ(panels[0].rfind("panel_id,type_id,face,x0_mm,y0_mm,z0_mm,x1_mm,y1_mm,z1_mm,x2_mm,y2_mm,z2_mm,hand,", 0), 0u);
+  EXPECT_EQ(panels[0].rfind("panel_id,type_id,mesh_triangle,x0_mm,y0_mm,z0_mm,x1_mm,y1_mm,z1_mm,x2_mm,y2_mm,z2_mm,face_mark,", 0), 0u);
   EXPECT_EQ(panels.size(), 30u + 1u);
 }
 
@@ -456,6 +456,39 @@ TEST(RunFolder, recovers_the_hand_from_geometry_without_a_hand_column) {
     }
   });
   EXPECT_EQ(read_run_folder(dir.string()).panelization.is_back, std::vector<char>{1});
+}
+
+// A run folder written before face_mark (issue 28): column 3 `face`, the face mark as `hand`
+// front/back. It reads as the same panelization, the turned-over panels where `hand` says back.
+TEST(RunFolder, reads_a_folder_written_with_face_and_hand_columns) {
+  RunFolder run;
+  run.panelization = testing::vault_package().panelization;  // half its panels turned over
+  run.info.input_faces = static_cast<int>(run.panelization.surface.F.rows());
+  const fs::path dir = testing::fresh_temp_dir("run_folder_face_and_hand");
+  write_run_folder(dir.string(), run, panel_table(run.panelization));
+  const RunFolder current = read_run_folder(dir.string());
+  int backs = 0;
+  edit_lines(dir / "panels.csv", [&](std::vector<std::string>& lines) {
+    for (size_t l = 0; l < lines.size(); ++l) {
+      std::vector<std::string> fields = fields_of(lines[l]);
+      if (l == 0) {
+        ASSERT_EQ(fields[2], "mesh_triangle");
+        ASSERT_EQ(fields[12], "face_mark");
+        fields[2] = "face";
+        fields[12] = "hand";
+      } else {
+        ASSERT_TRUE(fields[12] == "F" || fields[12] == "B") << fields[12];
+        backs += fields[12] == "B";
+        fields[12] = fields[12] == "B" ? "back" : "front";
+      }
+      lines[l] = joined(fields);
+    }
+  });
+  ASSERT_GT(backs, 0);  // the old file has turned-over panels to read
+  const RunFolder old = read_run_folder(dir.string());
+  EXPECT_EQ(old.panelization.is_back, current.panelization.is_back);
+  EXPECT_EQ(old.panelization.type_of_face, current.panelization.type_of_face);
+  EXPECT_EQ(old.panelization.panel_corners, current.panelization.panel_corners);
 }
 
 }  // namespace
