@@ -88,25 +88,97 @@ TEST_F(ScheduleXlsx, openpyxl_finds_every_sheet_with_frozen_header_and_id_column
   }
   const json& panels = *sheet(*book_, "Panels");
   EXPECT_EQ(panels["headers"][0], "Panel ID");
-  for (const char* header : {"Type", "Hand", "Zone", "Sequence", "Corner 0 X [mm]", "Corner 2 Z [mm]",
-                             "Centroid X [mm]", "Normal Z [-]", "Quaternion W [-]", "Area [m²]", "Weight [kg]",
-                             "Neighbours", "Worst joint", "Status"})
+  for (const char* header : {"Type", "Face mark", "Zone", "Sequence", "Mesh triangle", "Corner 0 X [mm]",
+                             "Corner 2 Z [mm]", "Centroid X [mm]", "Normal Z [-]", "Quaternion W [-]", "Area [m²]",
+                             "Weight [kg]", "Neighbours", "Worst joint", "Status"})
     column(panels, header);
+  // One name for the installation face (issue 28): F/B under "Face mark", the OBJ index apart.
+  for (const json& header : panels["headers"]) EXPECT_TRUE(header != "Hand" && header != "Face") << header;
+  for (const json& row : panels["rows"]) {
+    const std::string mark = row[column(panels, "Face mark")];
+    EXPECT_TRUE(mark == "F" || mark == "B") << mark;
+  }
 }
 
-TEST_F(ScheduleXlsx, every_sheet_prints_landscape_one_page_wide_with_its_header_row_repeated) {
+// The paper schedule is Summary, Types, Panels, Cutting and Legend; the tables of one row per
+// joint, node or member are hidden (printing the workbook leaves them out; unhidden they print
+// as legibly). Panels' geometry and Types' drawing-frame coordinates are collapsed columns.
+TEST_F(ScheduleXlsx, reference_sheets_are_hidden_and_software_columns_collapsed) {
+  ASSERT_FALSE(book_->is_null());
+  for (const json& s : (*book_)["sheets"]) {
+    const std::string name = s["name"];
+    const bool reference = name == "Joints" || name == "Nodes" || name == "Members";
+    EXPECT_EQ(s["state"], reference ? "hidden" : "visible") << name;
+  }
+  const json& panels = *sheet(*book_, "Panels");
+  const int first_reference = column(panels, "Mesh triangle");
+  EXPECT_EQ(first_reference, column(panels, "Status") + 1);  // the site's columns come first
+  for (int c = 0; c < panels["max_column"].get<int>(); ++c)
+    EXPECT_EQ(panels["columns"][c]["hidden"].get<bool>(), c >= first_reference) << panels["headers"][c];
+  const json& types = *sheet(*book_, "Types");
+  for (int c = 0; c < types["max_column"].get<int>(); ++c) {
+    const std::string header = types["headers"][c];
+    EXPECT_EQ(types["columns"][c]["hidden"].get<bool>(), header == "x1 [mm]" || header == "x2 [mm]" || header == "y2 [mm]")
+        << header;
+  }
+}
+
+// Every sheet prints on A4 at one scale of at least 65 %: the 11 pt text at 7.15 pt or more. Its
+// columns are split into pages across at the stored breaks, each page's printed (not hidden)
+// columns — and the repeated ID column — fit the paper between the margins at that scale, taking
+// a column's printed width as LibreOffice's, 7 pt per stored width unit (measured; Excel's is
+// narrower). Header row and ID column repeat on every page.
+TEST_F(ScheduleXlsx, every_sheet_prints_on_a4_at_7_pt_or_more_with_each_page_of_columns_fitting_the_paper) {
   ASSERT_FALSE(book_->is_null());
   for (const json& s : (*book_)["sheets"]) {
     SCOPED_TRACE(s["name"].get<std::string>());
-    EXPECT_EQ(s["orientation"], "landscape");
     EXPECT_EQ(s["paper_size"], 9);  // A4
-    EXPECT_TRUE(s["fit_to_page"].get<bool>());
-    // libxlsxwriter leaves out fitToWidth="1", the OOXML default; openpyxl then reads null.
-    EXPECT_TRUE(s["fit_to_width"].is_null() || s["fit_to_width"] == 1) << s["fit_to_width"];
-    EXPECT_EQ(s["fit_to_height"], 0);  // as many pages down as it takes
+    EXPECT_FALSE(s["fit_to_page"].get<bool>());  // an explicit scale: fit-to would drop the breaks
+    const int scale = s["scale"].is_null() ? 100 : s["scale"].get<int>();
+    EXPECT_GE(11.0 * scale / 100.0, 7.0) << scale;
+    EXPECT_LE(scale, 100);
     EXPECT_EQ(s["print_title_rows"], "$1:$1");
+    EXPECT_EQ(s["print_title_cols"], "$A:$A");
     EXPECT_EQ(s["header_left"], package_->job.project_name);
+    const double paper_across_pt = s["orientation"] == "landscape" ? 841.89 : 595.28;
+    const json& margins = s["margins"];
+    const double room_pt = (paper_across_pt - 72.0 * (margins[0].get<double>() + margins[1].get<double>())) * 100.0 / scale;
+    std::vector<int> starts{0};
+    for (const json& b : s["column_breaks"]) starts.push_back(b.get<int>());
+    starts.push_back(s["max_column"].get<int>());
+    const json& columns = s["columns"];
+    const auto printed_pt = [&](int c) {
+      return columns[c]["hidden"].get<bool>() ? 0.0 : 7.0 * columns[c]["width"].get<double>();
+    };
+    for (size_t page = 0; page + 1 < starts.size(); ++page) {
+      double width_pt = starts[page] > 0 ? printed_pt(0) : 0.0;
+      for (int c = starts[page]; c < starts[page + 1]; ++c) width_pt += printed_pt(c);
+      EXPECT_LE(width_pt, room_pt) << "page across " << page + 1;
+    }
   }
+}
+
+// LibreOffice prints the workbook as a contractor would: a 400-panel vault on at most
+// 1 (Summary) + 1 (Types) + ⌈400 / 70⌉ (Panels: a portrait page at 65–100 % holds 70 rows or more)
+// + 2 (Cutting) + 1 (Legend) = 11 A4 pages, no page blank, no text below 7 pt — and none of the
+// ~1,100 joint, node and member rows, which are hidden.
+TEST(ScheduleXlsxFile, libreoffice_prints_it_on_few_pages_with_no_text_below_7_pt) {
+  const Package package = vault_package({.columns = 40, .rows = 5});
+  ASSERT_EQ(package.panels.size(), 400u);
+  const auto dir = testing::fresh_temp_dir("schedule_xlsx_print");
+  write_schedule_xlsx((dir / "schedule.xlsx").string(), package, cutting_plan(package));
+  const auto r = testing::run_command("soffice --headless --norestore -env:UserInstallation=file://" +
+                                      (dir / "lo-profile").string() + " --convert-to pdf --outdir " +
+                                      testing::quoted(dir) + " " + testing::quoted(dir / "schedule.xlsx"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json pdf = testing::read_pdf_text_sizes(dir / "schedule.pdf");
+  ASSERT_FALSE(pdf.is_null());
+  EXPECT_FALSE(pdf["scaled_text"].get<bool>());  // so the Tf sizes are the printed sizes
+  EXPECT_GT(pdf["text_runs"].get<int>(), 400);
+  EXPECT_GE(pdf["min_font_pt"].get<double>(), 7.0);
+  EXPECT_GE(pdf["pages"].get<int>(), 1 + 1 + 6 + 1 + 1);
+  EXPECT_LE(pdf["pages"].get<int>(), 11);
+  EXPECT_EQ(pdf["blank_pages"], json::array());
 }
 
 TEST_F(ScheduleXlsx, the_document_date_is_the_issue_date) {
@@ -122,7 +194,8 @@ TEST_F(ScheduleXlsx, the_legend_explains_every_column_code_and_the_mirror_policy
   std::string text;
   for (const json& row : (*legend)["rows"])
     for (const json& cell : row) text += cell.is_string() ? cell.get<std::string>() + "\n" : "";
-  for (const char* code : {"Zone", "Sequence", "Face", "Hand", "Status", "Units", "Mirror policy", "--no-mirror"})
+  for (const char* code : {"Zone", "Sequence", "Face mark", "Mesh triangle", "Status", "Units", "Mirror policy",
+                           "--no-mirror", "Joints, Nodes, Members"})
     EXPECT_NE(text.find(code), std::string::npos) << code;
   for (const json& s : (*book_)["sheets"])
     for (const json& row : s["rows"])

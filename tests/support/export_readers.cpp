@@ -52,6 +52,11 @@ nlohmann::json read_xlsx(const std::filesystem::path& xlsx) {
                   shell_quote(xlsx.string()));
 }
 
+nlohmann::json read_pdf_text_sizes(const std::filesystem::path& pdf) {
+  const std::filesystem::path script = source_dir() / "tests/support/pdf_text_sizes.py";
+  return run_json(std::string(debian_python()) + " " + shell_quote(script.string()) + " " + shell_quote(pdf.string()));
+}
+
 nlohmann::json read_report(const std::filesystem::path& html, const std::filesystem::path& png) {
   const std::filesystem::path script = source_dir() / "tests/support/export_report_check.py";
   std::string command = std::string(debian_python()) + " " + shell_quote(script.string()) + " " +

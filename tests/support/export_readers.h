@@ -24,6 +24,10 @@ nlohmann::json read_ifc_with_ifcpp(const std::filesystem::path& ifc);
 /// The workbook as openpyxl reads it, from tests/support/xlsx_check.py.
 nlohmann::json read_xlsx(const std::filesystem::path& xlsx);
 
+/// A PDF's page count, blank pages and the smallest and largest text size in points, from
+/// tests/support/pdf_text_sizes.py (poppler's pdfinfo and pdftotext, the content streams' Tf sizes).
+nlohmann::json read_pdf_text_sizes(const std::filesystem::path& pdf);
+
 /// The report's embedded figures (and a screenshot's colour count), from
 /// tests/support/export_report_check.py.
 nlohmann::json read_report(const std::filesystem::path& html, const std::filesystem::path& png = {});

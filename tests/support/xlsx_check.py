@@ -1,6 +1,8 @@
 """Reads a workbook with openpyxl (Debian's /usr/bin/python3) and prints one JSON object:
   sheets: [{name, max_row, max_column, freeze_panes, auto_filter, tables, orientation, paper_size,
-            fit_to_page, fit_to_width, fit_to_height, print_title_rows, header_left, headers, rows}]
+            fit_to_page, fit_to_width, fit_to_height, print_title_rows, print_title_cols, state, scale,
+            margins [left, right, top, bottom] (inches), column_breaks (openpyxl's break ids: the
+            page's last column, 1-based), columns [{width, hidden}], header_left, headers, rows}]
     rows: the data rows below the header as cached values (data_only=True)
   formulas: [{sheet, cell, formula, cached, evaluated}] for every formula cell; `evaluated` is
     this script's own evaluation of the formula over the cached cell values (SUM, COUNTA, COUNTIF,
@@ -14,7 +16,7 @@ import re
 import sys
 
 import openpyxl
-from openpyxl.utils import range_boundaries
+from openpyxl.utils import get_column_letter, range_boundaries
 
 path = sys.argv[1]
 formulas_book = openpyxl.load_workbook(path, data_only=False)
@@ -130,6 +132,18 @@ for sheet in formulas_book.worksheets:
         "fit_to_width": sheet.page_setup.fitToWidth,
         "fit_to_height": sheet.page_setup.fitToHeight,
         "print_title_rows": sheet.print_title_rows,
+        "print_title_cols": sheet.print_title_cols,
+        "state": sheet.sheet_state,
+        "scale": sheet.page_setup.scale,
+        "margins": [sheet.page_margins.left, sheet.page_margins.right, sheet.page_margins.top,
+                    sheet.page_margins.bottom],
+        "column_breaks": [b.id for b in sheet.col_breaks.brk],
+        # Per column A, B, …: the stored width (None: Excel's default) and whether it is hidden.
+        "columns": [{"width": sheet.column_dimensions[get_column_letter(c)].width
+                     if get_column_letter(c) in sheet.column_dimensions else None,
+                     "hidden": bool(sheet.column_dimensions[get_column_letter(c)].hidden)
+                     if get_column_letter(c) in sheet.column_dimensions else False}
+                    for c in range(1, sheet.max_column + 1)],
         "header_left": sheet.oddHeader.left.text,
         "headers": headers,
         "rows": rows,
