@@ -67,6 +67,11 @@ def test_package_arrays_and_audit(roof):
     assert a.passed == package.passed and a.joints == len(package.joint_ids) == package.joint_dev.shape[0]
     assert a.dev_max == pytest.approx(package.joint_dev.max(), abs=0) and a.violations == int((~package.joint_pass).sum())
     assert json.loads(json.dumps(package.to_dict()))["audit"]["dev_max"] == a.dev_max
+    # One name for the installation face (issue 28): face_mark F/B, the OBJ triangle as mesh_triangle.
+    panels = package.to_dict()["panels"]
+    assert [p["face_mark"] for p in panels] == ["B" if b else "F" for b in package.panel_is_back]
+    assert [p["mesh_triangle"] for p in panels] == list(range(m))
+    assert not any("face" in p or "hand" in p for p in panels)
     recomputed = tessella.audit(package)  # written to a temporary folder, rebuilt and compared
     assert recomputed.matches_stored and recomputed.differences == [] and recomputed.files_compared > 10
     assert recomputed.summary.dev_max == a.dev_max
