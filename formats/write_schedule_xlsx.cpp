@@ -88,13 +88,13 @@ struct Column {
 // Excel row height of one line of 11 pt Calibri, points.
 constexpr double kLineHeightPt = 15.0;
 
-// Widest number each format shows, in characters (a minus sign, survey coordinates in mm).
+// Column width, in characters, for the widest number a format shows: "-1234567.890" mm (survey
+// coordinates), "-0.123456", "1234.5678"; counts, shares and text need no more than 7.
 double number_width(const lxw_format* format, const Formats& f) {
-  if (format == f.mm) return 11.0;
+  if (format == f.mm) return 12.0;
   if (format == f.unitless) return 10.0;
   if (format == f.area || format == f.weight || format == f.percent) return 9.0;
   if (format == f.angle) return 8.5;
-  if (format == f.integer || format == f.share) return 7.0;
   return 7.0;
 }
 

@@ -18,7 +18,11 @@ struct ScheduleOptions {
 /// panels, the share of panels that repeat in %) as formulas over the Types counts; a remeshed
 /// run's Summary has "Layout" and package.run.layout's note as its first row.
 /// Lengths in mm, areas in m², weights in kg, the unit in every header; numbers are numbers;
-/// header row and ID column frozen; one autofilter per sheet. Totals are formulas stored with
+/// header row and ID column frozen; one autofilter per sheet. Prints on A4 with no text below
+/// 7 pt (each sheet at one scale ≥ 65 %, orientation and scale for fewest pages, column groups
+/// split by page breaks, header row and ID column repeated); software columns are collapsed and
+/// Joints, Nodes and Members hidden, so printing the workbook prints the schedule a site reads.
+/// Panels name the installation face "Face mark" (F/B) and the OBJ index "Mesh triangle". Totals are formulas stored with
 /// their computed values; the document date is fixed, so the same package gives the same bytes.
 /// Written atomically. Throws InvalidInput when the package is inconsistent, IoError when
 /// libxlsxwriter or the file system fails.
