@@ -1,6 +1,7 @@
 #include "fabricate/installation_sequence.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -103,6 +104,35 @@ TEST(InstallationSequence, grows_contiguously_in_bounded_zones_on_every_example_
       expect_site_sequence(mesh, s, zone_size);
     }
   }
+}
+
+// Issue 28: on a 12 × 12 grid (288 panels) in zones of 100 every zone holds at least 50 (a
+// leftover joins a neighbour). A separate roof of 4 panels beside it is a component of its own:
+// its one zone stays at 4, the only zone below half.
+TEST(InstallationSequence, leftovers_join_a_neighbouring_zone_and_a_small_separate_roof_keeps_its_own) {
+  const Panelization grid = testing::flat_equilateral_grid(12, 12);
+  const Panelization small = testing::flat_equilateral_grid(2, 1);
+  Mesh roof;
+  const long nv = grid.surface.V.rows(), nf = grid.surface.F.rows();
+  roof.V.resize(nv + small.surface.V.rows(), 3);
+  roof.V << grid.surface.V, small.surface.V.rowwise() + Eigen::RowVector3d(100.0, 0.0, 0.0);
+  roof.F.resize(nf + small.surface.F.rows(), 3);
+  roof.F << grid.surface.F, small.surface.F.array() + static_cast<int>(nv);
+  ASSERT_EQ(small.surface.F.rows(), 4);
+  const InstallationSequence s = installation_sequence(roof, build_topology(roof), {.max_zone_panels = 100});
+  expect_site_sequence(roof, s, 100);
+  ASSERT_EQ(s.start_faces.size(), 2u);
+  std::map<int, int> size_of_zone;
+  for (int f = 0; f < static_cast<int>(roof.F.rows()); ++f) ++size_of_zone[s.zone[f]];
+  int small_zones = 0;
+  for (const auto& [zone, size] : size_of_zone) {
+    if (2 * size >= 100) continue;
+    ++small_zones;
+    EXPECT_EQ(size, 4) << "zone " << zone;  // the separate roof's
+  }
+  EXPECT_EQ(small_zones, 1);
+  for (int f = static_cast<int>(nf); f < static_cast<int>(roof.F.rows()); ++f)
+    EXPECT_EQ(s.zone[f], s.zone[static_cast<int>(nf)]);  // the 4 panels share one zone
 }
 
 TEST(InstallationSequence, starts_on_the_lowest_edge_of_the_lowest_loop) {
