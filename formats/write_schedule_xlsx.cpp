@@ -73,6 +73,7 @@ struct Formats {
   lxw_format* fail = nullptr;
   lxw_format* wrap = nullptr;      // prose that wraps inside its column
   lxw_format* spaced = nullptr;    // text after a right-aligned number: indented off it
+  std::map<const lxw_format*, lxw_format*> top;  // each format's top-aligned twin (nullptr: the default's)
   std::string print_header;  // page header of every sheet: project, sheet name, issue date
 };
 
@@ -157,7 +158,7 @@ class SheetWriter {
   void number(int col, double value, lxw_format* format = nullptr) {
     if (!std::isfinite(value)) return text(col, "n/a");
     make_room();
-    check(worksheet_write_number(sheet_, row_, col, value, format ? format : columns_[col].format));
+    check(worksheet_write_number(sheet_, row_, col, value, aligned(format ? format : columns_[col].format)));
   }
   void integer(int col, long value) { number(col, static_cast<double>(value)); }
   void text(int col, const std::string& value, lxw_format* format = nullptr) {
@@ -165,7 +166,7 @@ class SheetWriter {
     const Column& column = columns_[col];
     if (column.wraps) row_lines_ = std::max(row_lines_, wrapped_lines(value, column.width));
     lxw_format* own = column.wraps ? formats_.wrap : column.format;
-    check(worksheet_write_string(sheet_, row_, col, value.c_str(), format ? format : own));
+    check(worksheet_write_string(sheet_, row_, col, value.c_str(), aligned(format ? format : own)));
   }
   // A formula stored with the value it evaluates to, so readers that do not recalculate
   // (openpyxl, viewers, diff tools) see the number. Within-row references use row(), so a row's
@@ -173,7 +174,7 @@ class SheetWriter {
   void formula(int col, const std::string& formula, double value, lxw_format* format = nullptr) {
     make_room();
     check(worksheet_write_formula_num(sheet_, row_, col, formula.c_str(),
-                                      format ? format : columns_[col].format, value));
+                                      aligned(format ? format : columns_[col].format), value));
   }
   // A table with prose gives every row its height, so LibreOffice does not fit it taller than the
   // print layout counted on.
@@ -206,6 +207,14 @@ class SheetWriter {
   }
 
  private:
+  // In a table with wrapped prose every cell is top-aligned, so a row's figures stand beside the
+  // first line of its text.
+  lxw_format* aligned(lxw_format* format) const {
+    if (!has_prose_) return format;
+    const auto twin = formats_.top.find(format);
+    return twin == formats_.top.end() ? format : twin->second;
+  }
+
   std::string sheet_name(size_t part) const { return part == 0 ? name_ : name_ + " (" + std::to_string(part + 1) + ")"; }
 
   void open_sheet() {
@@ -376,15 +385,25 @@ class ScheduleWriter {
     format_set_bottom(f_.header, LXW_BORDER_THIN);
     format_set_text_wrap(f_.header);  // headers wrap at spaces, so columns are as narrow as their numbers
     format_set_align(f_.header, LXW_ALIGN_VERTICAL_TOP);
-    f_.spaced = workbook_add_format(workbook_);
-    format_set_indent(f_.spaced, 1);
+    // Each format with a top-aligned twin, for the rows of tables with wrapped prose.
+    const auto with_twin = [&](const auto& setup) {
+      lxw_format* format = workbook_add_format(workbook_);
+      setup(format);
+      lxw_format* top = workbook_add_format(workbook_);
+      setup(top);
+      format_set_align(top, LXW_ALIGN_VERTICAL_TOP);
+      f_.top[format] = top;
+      return format;
+    };
+    f_.top[nullptr] = f_.top[with_twin([](lxw_format*) {})];  // the default format's twin
+    f_.spaced = with_twin([](lxw_format* f) { format_set_indent(f, 1); });
     f_.wrap = workbook_add_format(workbook_);
     format_set_text_wrap(f_.wrap);
+    format_set_indent(f_.wrap, 1);  // off a number right-aligned in the column before
     format_set_align(f_.wrap, LXW_ALIGN_VERTICAL_TOP);
+    f_.top[f_.wrap] = f_.wrap;
     auto numeric = [&](const char* pattern) {
-      lxw_format* format = workbook_add_format(workbook_);
-      format_set_num_format(format, pattern);
-      return format;
+      return with_twin([pattern](lxw_format* f) { format_set_num_format(f, pattern); });
     };
     f_.mm = numeric("0.000");
     f_.unitless = numeric("0.000000");
@@ -394,10 +413,11 @@ class ScheduleWriter {
     f_.percent = numeric("0.0000");
     f_.share = numeric("0.0");
     f_.integer = numeric("0");
-    f_.fail = workbook_add_format(workbook_);
-    format_set_bold(f_.fail);
-    format_set_font_color(f_.fail, 0xC00000);
-    format_set_indent(f_.fail, 1);
+    f_.fail = with_twin([](lxw_format* f) {
+      format_set_bold(f);
+      format_set_font_color(f, 0xC00000);
+      format_set_indent(f, 1);
+    });
   }
 
   std::string status(bool pass) const { return pass ? "PASS" : "FAIL"; }
