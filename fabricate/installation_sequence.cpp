@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <deque>
-#include <numeric>
 #include <queue>
 #include <limits>
 #include <set>
@@ -100,18 +99,22 @@ bool sets_against_placed(const Topology& topology, const std::vector<std::vector
 // edge-adjacent zone of their component (docs/design.md §8.2): the smallest first, into a zone the
 // merged one stays under 1.5 × max_zone_panels with if one can, of those the zone that follows or
 // precedes it in the order (nothing moves), else the one giving the smallest merged zone, whose
-// panels, laid right after the earlier zone's, must each still be set against a placed panel. The merged zone is two edge-connected patches sharing an edge, so it is
-// edge-connected; a component smaller than half keeps its one zone.
+// panels, laid right after the earlier zone's, must each still be set against a placed panel. The
+// merged zone is two edge-connected patches sharing an edge, so it is edge-connected; a component
+// smaller than half keeps its one zone.
 void merge_small_zones(const Topology& topology, int max_zone_panels, const std::vector<char>& is_start,
                        Zones& zones) {
   const int face_count = static_cast<int>(is_start.size());
   std::vector<long> position(face_count, 0);
   std::vector<int> zone_of(face_count, 0);
   std::set<size_t> stuck;  // small zones no neighbour can take without breaking the order
-  for (;;) {
+  const auto number_faces = [&] {
     long next = 0;
     for (size_t z = 0; z < zones.faces.size(); ++z)
       for (const int f : zones.faces[z]) zone_of[f] = static_cast<int>(z), position[f] = next++;
+  };
+  for (;;) {
+    number_faces();
     size_t small = zones.faces.size();
     for (size_t z = 0; z < zones.faces.size(); ++z)
       if (2 * static_cast<long>(zones.faces[z].size()) < max_zone_panels && !stuck.count(z) &&
@@ -138,7 +141,10 @@ void merge_small_zones(const Topology& topology, int max_zone_panels, const std:
       std::vector<std::vector<int>> blocks = zones.faces;
       blocks[earlier].insert(blocks[earlier].end(), blocks[later].begin(), blocks[later].end());
       blocks.erase(blocks.begin() + static_cast<long>(later));
-      if (!sets_against_placed(topology, blocks, earlier, later - 1, is_start, position)) continue;
+      if (!sets_against_placed(topology, blocks, earlier, later - 1, is_start, position)) {
+        number_faces();  // the trial moved positions: back to the order as it stands
+        continue;
+      }
       zones.faces = std::move(blocks);
       std::set<size_t> renumbered;  // zones after `later` moved down by one
       for (const size_t z : stuck) renumbered.insert(z > later ? z - 1 : z);
