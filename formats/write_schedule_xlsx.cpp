@@ -86,6 +86,14 @@ struct Column {
   bool wraps = false;         // prose: wraps, and its row grows to show all of it
 };
 
+// A column for software, collapsed (`starts_group`: the first of a group printed on pages of its own).
+Column reference(const std::string& header, lxw_format* format, bool starts_group = false) {
+  return {.header = header, .format = format, .is_reference = true, .starts_group = starts_group};
+}
+
+// A column of prose that wraps.
+Column prose(const std::string& header, double width) { return {.header = header, .width = width, .wraps = true}; }
+
 // Excel row height of one line of 11 pt Calibri, points.
 constexpr double kLineHeightPt = 15.0;
 
@@ -361,7 +369,7 @@ class ScheduleWriter {
   void write() {
     // Summary first in the workbook, but its formulas read the other sheets: fill it last.
     // A score of rows: the Summary always stays on one sheet.
-    SheetWriter summary(workbook_, "Summary", {{"Item", nullptr, 36, false, false, true}, {"Value", nullptr, 68, false, false, true}}, f_, path_,
+    SheetWriter summary(workbook_, "Summary", {prose("Item", 36), prose("Value", 68)}, f_, path_,
                         internal::kExcelMaxRows);
     write_types();
     write_panels();
@@ -431,7 +439,7 @@ class ScheduleWriter {
                   {{"Type ID", nullptr, 6}, {"Count", f_.integer, 6}, {"Front", f_.integer, 6}, {"Back", f_.integer, 6},
                    {"Edge l0 [mm]", f_.mm, 8.5}, {"Edge l1 [mm]", f_.mm, 8.5}, {"Edge l2 [mm]", f_.mm, 8.5},
                    {"Angle a0 [°]", f_.angle, 7.5}, {"Angle a1 [°]", f_.angle, 7.5}, {"Angle a2 [°]", f_.angle, 7.5},
-                   {"x1 [mm]", f_.mm, 0, true}, {"x2 [mm]", f_.mm, 0, true}, {"y2 [mm]", f_.mm, 0, true},
+                   reference("x1 [mm]", f_.mm), reference("x2 [mm]", f_.mm), reference("y2 [mm]", f_.mm),
                    {"Panel area [m²]", f_.area, 8}, {"Panel weight [kg]", f_.weight, 7},
                    {"Total area [m²]", f_.area, 8}, {"Template deviation [mm]", f_.mm, 9}},
                   f_, path_, max_rows_);
@@ -469,18 +477,18 @@ class ScheduleWriter {
                                    // Three IDs and their spaces: a panel has at most three neighbours.
                                    {"Neighbours", f_.spaced, 3.0 * id_width + 4.0},
                                    {"Worst joint", nullptr, 7}, {"Worst joint dev [mm]", f_.mm, 7}, {"Status", f_.spaced, 7},
-                                   {"Mesh triangle", f_.integer, 0, true, true}};
+                                   reference("Mesh triangle", f_.integer, true)};
     for (int k = 0; k < 3; ++k)
       for (const char* axis : {"X", "Y", "Z"})
-        columns.push_back({"Corner " + std::to_string(k) + " " + axis + " [mm]", f_.mm, 0, true});
+        columns.push_back(reference("Corner " + std::to_string(k) + " " + axis + " [mm]", f_.mm));
     for (const char* axis : {"X", "Y", "Z"})
-      columns.push_back({std::string("Centroid ") + axis + " [mm]", f_.mm, 0, true});
+      columns.push_back(reference(std::string("Centroid ") + axis + " [mm]", f_.mm));
     for (const char* axis : {"X", "Y", "Z"})
-      columns.push_back({std::string("Normal ") + axis + " [-]", f_.unitless, 0, true, axis[0] == 'X'});
+      columns.push_back(reference(std::string("Normal ") + axis + " [-]", f_.unitless, axis[0] == 'X'));
     for (const char* axis : {"W", "X", "Y", "Z"})
-      columns.push_back({std::string("Quaternion ") + axis + " [-]", f_.unitless, 0, true});
+      columns.push_back(reference(std::string("Quaternion ") + axis + " [-]", f_.unitless));
     for (const char* axis : {"X", "Y", "Z"})
-      columns.push_back({std::string("Translation ") + axis + " [mm]", f_.mm, 0, true});
+      columns.push_back(reference(std::string("Translation ") + axis + " [mm]", f_.mm));
     SheetWriter s(workbook_, "Panels", std::move(columns), f_, path_, max_rows_);
     panel_area_col_ = 5;
     panel_weight_col_ = 6;
@@ -599,7 +607,7 @@ class ScheduleWriter {
                    {"Total cut area [m²]", f_.area}, {"Inset [mm]", f_.mm},
                    {"Sheet width [mm]", f_.mm}, {"Sheet height [mm]", f_.mm}, {"Kerf [mm]", f_.mm},
                    {"Parts per sheet", f_.integer}, {"Sheets", f_.integer}, {"Yield [%]", f_.percent},
-                   {"Full-sheet yield [%]", f_.percent}, {"Layout", nullptr, 60, false, false, true}},
+                   {"Full-sheet yield [%]", f_.percent}, prose("Layout", 60)},
                   f_, path_, max_rows_);
     for (const TypeCuttingPlan& type_plan : plan_.types) {
       const PanelType& type = package_.types.at(type_plan.type);
@@ -630,8 +638,7 @@ class ScheduleWriter {
   // Every column code a reader could not guess, once, with the unit policy.
   void write_legend() {
     SheetWriter s(workbook_, "Legend",
-                  {{"Column", nullptr, 24, false, false, true}, {"Sheets", nullptr, 22, false, false, true},
-                   {"Meaning", nullptr, 100, false, false, true}},
+                  {prose("Column", 24), prose("Sheets", 22), prose("Meaning", 100)},
                   f_, path_, max_rows_);
     const std::vector<std::array<std::string, 3>> rows{
         {"Units", "all", "Lengths in mm, areas in m², weights in kg, angles in degrees; the unit is in every "

@@ -248,9 +248,9 @@ void read_panels_csv(const fs::path& path, const ReadTypes& types, Panelization&
   for (size_t r = 0; r < panels.rows.size(); ++r) {
     const long f = panels.integer(r, 2);
     if (f < 0 || f >= face_count)
-      panels.fail_at(r, "face " + std::to_string(f) + " out of range (surface.obj has " + std::to_string(face_count) +
-                            " faces)");
-    if (p.type_of_face[f] >= 0) panels.fail_at(r, "face " + std::to_string(f) + " appears twice");
+      panels.fail_at(r, "mesh_triangle " + std::to_string(f) + " out of range (surface.obj has " +
+                            std::to_string(face_count) + " faces)");
+    if (p.type_of_face[f] >= 0) panels.fail_at(r, "mesh_triangle " + std::to_string(f) + " appears twice");
     const auto type = types.index.find(panels.rows[r][1]);
     if (type == types.index.end())
       panels.fail_at(r, "unknown type_id " + shown(panels.rows[r][1]) + " (not in types.csv)");

@@ -278,7 +278,7 @@ TEST(RunFolder, rejects_unknown_types_bad_numbers_and_mismatched_counts) {
     fields[2] = "0";  // face 0 twice, face 1 never
     lines[2] = joined(fields);
   });
-  expect_rejected(face_range, "panels.csv", "face 0 appears twice");
+  expect_rejected(face_range, "panels.csv", "mesh_triangle 0 appears twice");
 
   const fs::path counts = written_run("run_folder_type_counts");
   edit_lines(counts / "types.csv", [](std::vector<std::string>& lines) {
