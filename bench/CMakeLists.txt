@@ -29,18 +29,3 @@ endif()
 if(TARGET export_table)
   target_link_libraries(export_table PRIVATE tessella_cli)
 endif()
-
-# Issue 28's comparison with Debian's libnest2d (bench/nest_compare.cpp), only where it is installed
-# (libnest2d-dev, libpolyclipping-dev, libnlopt-cxx-dev). Its CMake config does not find Debian's
-# clipper, so the header-only library is used directly with the definitions that config sets.
-find_path(LIBNEST2D_INCLUDE_DIR libnest2d/libnest2d.hpp)
-find_library(POLYCLIPPING_LIBRARY polyclipping)
-find_library(NLOPT_LIBRARY nlopt)
-if(LIBNEST2D_INCLUDE_DIR AND POLYCLIPPING_LIBRARY AND NLOPT_LIBRARY)
-  add_executable(nest_compare EXCLUDE_FROM_ALL nest_compare.cpp nest_compare_libnest2d.cpp)
-  set_source_files_properties(nest_compare_libnest2d.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
-  target_compile_definitions(nest_compare PRIVATE LIBNEST2D_THREADING_std LIBNEST2D_GEOMETRIES_clipper
-                                                  LIBNEST2D_OPTIMIZER_nlopt)
-  target_link_libraries(nest_compare PRIVATE tessella_package ${POLYCLIPPING_LIBRARY} ${NLOPT_LIBRARY} Threads::Threads)
-  set_target_properties(nest_compare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
-endif()
