@@ -147,7 +147,7 @@ std::vector<Cut> sheet_cut_sequence(const internal::StripPacker& packer, const S
 
 /// The sheet layout of a packed sheet: parts handed their panels, figures (the cuts come apart).
 SheetLayout sheet_layout(const Package& package, const internal::StripPacker& packer, const StockSheet& sheet,
-                         const StockSize& size, double margin, std::vector<std::vector<int>>& queues,
+                         const StockSize& size, std::vector<std::vector<int>>& queues,
                          std::vector<size_t>& next) {
   SheetLayout layout;
   layout.stock = sheet.stock;
@@ -271,7 +271,7 @@ CuttingPlan cutting_plan(const Package& package, const CuttingPlanOptions& optio
   std::vector<size_t> next(queues.size(), 0);
   plan.sheets_per_stock.assign(job.stock_sizes.size(), 0);
   for (const StockSheet& sheet : sheets) {
-    SheetLayout layout = sheet_layout(package, packer, sheet, job.stock_sizes[sheet.stock], margin, queues, next);
+    SheetLayout layout = sheet_layout(package, packer, sheet, job.stock_sizes[sheet.stock], queues, next);
     layout.number = static_cast<int>(plan.sheets.size()) + 1;
     layout.id = sheet_id(layout.number);
     for (const PlacedPart& part : layout.parts) {

@@ -303,7 +303,7 @@ std::string mirror_policy(const JobInfo& job) {
 
 }  // namespace internal
 
-void write_drawing_set_pdf(const std::filesystem::path& path, const Package& package, const CuttingPlan& plan,
+int write_drawing_set_pdf(const std::filesystem::path& path, const Package& package, const CuttingPlan& plan,
                            const KeyPlan& key, const DrawingSetOptions& options) {
   const SheetFormat format = sheet_format(options.sheet);
   const auto area = drawing_area_mm(options.sheet);
@@ -313,7 +313,7 @@ void write_drawing_set_pdf(const std::filesystem::path& path, const Package& pac
                                                 internal::type_cell_room(format));
   const internal::CuttingGrid cutting = internal::cutting_grid(plan, format, area[0], area[1]);
   SetContext set{package, plan, key, format, frame_left_mm + clearance_mm, frame_mm + clearance_mm, area[0], area[1],
-                 drawing_sheets(package, plan, key, grid, cutting), std::move(grid), cutting, {}, {}};
+                 drawing_sheets(package, plan, key, grid, cutting), std::move(grid), cutting, {}, {}, {}};
   add_register_sheets(set);
   std::string bytes;
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
@@ -345,6 +345,7 @@ void write_drawing_set_pdf(const std::filesystem::path& path, const Package& pac
                   cairo_status_to_string(cairo_surface_status(surface.get())));
   surface.reset();
   write_file_atomically(path, bytes);
+  return static_cast<int>(set.sheets.size());
 }
 
 }  // namespace tessella

@@ -45,8 +45,9 @@ struct DrawingSetOptions {
 /// one scale, each with its ID, quantities, face mark and the cut outline dimensioned CUT, the
 /// nominal as reference and the angles; one: one type per sheet); the cutting sheets of `plan`.
 /// Text is real PDF text. The PDF's dates are job.issue_date, so the same package gives the same
-/// bytes. Written atomically. Throws IoError when cairo or the file system fails.
-void write_drawing_set_pdf(const std::filesystem::path& path, const Package& package,
+/// bytes. Written atomically. Returns the number of sheets written (the report states it). Throws
+/// IoError when cairo or the file system fails.
+int write_drawing_set_pdf(const std::filesystem::path& path, const Package& package,
                            const CuttingPlan& plan, const KeyPlan& key,
                            const DrawingSetOptions& options = {});
 

@@ -15,6 +15,7 @@
 #include "formats/internal/number_text.h"
 #include "formats/internal/package_preconditions.h"
 #include "formats/internal/report_convergence.h"
+#include "formats/internal/report_glass_order.h"
 #include "formats/internal/report_layouts.h"
 #include "formats/internal/report_text.h"
 #include "formats/internal/xml_text.h"
@@ -138,6 +139,7 @@ class ReportWriter {
     types(s);
     worst(s);
     internal::write_convergence_section(s, p_, units());
+    if (o_.cutting_plan) internal::write_glass_order_section(s, *o_.cutting_plan);
     drawings(s);
     sign_off(s);
     s << "<footer>tessella " << escape(p_.job.tool_version) << " · input SHA-256 "
@@ -270,10 +272,22 @@ table.layouts td.not-compared { text-align: center; vertical-align: middle; colo
     if (!job.client.empty()) rows += "<tr><th>Client</th><td data-key=\"client\">" + escape(job.client) + "</td></tr>\n";
     const std::string set = o_.drawings_folder + "/set.pdf";
     rows += "<tr><th>Drawing set</th><td><a data-key=\"drawing_set\" href=\"" + escape(set) + "\">" + escape(set) +
-            "</a>, drawings " + escape(job.drawing_prefix) + "-001 onward, revision <span data-key=\"revision\">" +
-            escape(job.revision) + "</span>, issued <span data-key=\"issue_date\">" + escape(job.issue_date) +
+            "</a>, " + sheet_range() + ", revision <span data-key=\"revision\">" + escape(job.revision) +
+            "</span>" + (job.status.empty() ? std::string() : ", " + escape(job.status)) + ", issued <span data-key=\"issue_date\">" + escape(job.issue_date) +
             "</span></td></tr>\n";
     return rows;
+  }
+
+  // "23 sheets TS-001 to TS-023", or the first number only when the count was not given.
+  std::string sheet_range() const {
+    const JobInfo& job = p_.job;
+    const std::string prefix = job.drawing_prefix.empty() ? "" : job.drawing_prefix + "-";
+    const int n = o_.drawing_set_sheets;
+    if (n <= 0) return "drawings " + escape(prefix) + "001 onward";
+    char last[16];
+    std::snprintf(last, sizeof last, n >= 1000 ? "%04d" : "%03d", n);
+    return "<span data-key=\"drawing_set_sheets\" data-value=\"" + std::to_string(n) + "\">" + std::to_string(n) +
+           "</span> sheets " + escape(prefix) + (n >= 1000 ? "0001" : "001") + " to " + escape(prefix) + last;
   }
 
   // A remeshed run says so on the first line under the title: its panels are not the architect's.

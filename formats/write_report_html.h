@@ -1,6 +1,7 @@
 #pragma once
 #include <string>
 
+#include "fabricate/cutting_plan.h"
 #include "fabricate/package.h"
 
 namespace tessella {
@@ -11,6 +12,9 @@ struct ReportOptions {
   int histogram_bins = 24;
   int worst_joints = 20;                 ///< rows in the worst-joint table
   bool links_ifc = false;                ///< the package holds assembly.ifc: link it too
+  /// The package's cutting plan: its glass order gets a section of its own. Null: none shown.
+  const CuttingPlan* cutting_plan = nullptr;
+  int drawing_set_sheets = 0;            ///< sheets of drawings/set.pdf, stated beside its link (0: not stated)
 };
 
 /// Writes report.html, the tolerance audit report an engineer signs off: one self-contained,

@@ -24,13 +24,15 @@ void write_package_exports(const std::filesystem::path& folder, const Package& p
         DrawingOptions drawing;
         drawing.dxf_version = settings.dxf_version;
         write_drawings(package, folder / "drawings", drawing);
-        write_drawing_set_pdf(folder / "drawings" / "set.pdf", package, plan, layouts.key_plan,
-                              {.sheet = settings.sheet_size, .type_sheets = settings.type_sheets});
+        const int set_sheets = write_drawing_set_pdf(folder / "drawings" / "set.pdf", package, plan, layouts.key_plan,
+                                                     {.sheet = settings.sheet_size, .type_sheets = settings.type_sheets});
         CuttingPlanFilesOptions sheets;
         sheets.dxf_version = settings.dxf_version;
         write_cutting_plans(package, plan, folder / "cutting", sheets);
         write_assembly_glb((folder / "assembly.glb").string(), package, {.gpu_instancing = settings.gpu_instancing});
-        write_report_html((folder / "report.html").string(), package, {.links_ifc = settings.ifc});
+        // After the set: the report states its sheet count, and the glass order of the plan.
+        write_report_html((folder / "report.html").string(), package,
+                          {.links_ifc = settings.ifc, .cutting_plan = &plan, .drawing_set_sheets = set_sheets});
       },
       [&] {
         if (!settings.ifc) return;

@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "fabricate/build_package.h"
+#include "fabricate/cutting_plan.h"
 #include "package/write_package_tables.h"
 #include "tests/support/export_readers.h"
 #include "tests/support/export_shapes.h"
@@ -81,6 +82,27 @@ TEST(ReportHtml, names_the_project_and_the_drawing_set_revision_and_issue_date_i
   EXPECT_NE(text.find("NA-001"), std::string::npos);
   const auto& links = report["links"];
   EXPECT_NE(std::find(links.begin(), links.end(), "drawings/set.pdf"), links.end());
+}
+
+// Issue 28: the report carries the glass order of the cutting plan — sheets per stock size, glass
+// and stock area, yield and the area bound — as the plan computes them, and the set's sheet count.
+TEST(ReportHtml, states_the_glass_order_and_the_drawing_set_s_sheet_count) {
+  const Package package = vault_package();
+  const CuttingPlan plan = cutting_plan(package);
+  const auto dir = testing::fresh_temp_dir("report_html_glass_order");
+  write_report_html((dir / "report.html").string(), package, {.cutting_plan = &plan, .drawing_set_sheets = 12});
+  const json report = testing::read_report(dir / "report.html");
+  ASSERT_FALSE(report.is_null());
+  int sheets = 0;
+  for (const int count : plan.sheets_per_stock) sheets += count;
+  EXPECT_EQ(value(report, "stock_sheets"), sheets);
+  EXPECT_EQ(value(report, "stock_sheets_1"), plan.sheets_per_stock.at(0));
+  EXPECT_NEAR(value(report, "glass_area_m2"), plan.glass_area_mm2 * 1e-6, 1e-9);
+  EXPECT_NEAR(value(report, "stock_area_m2"), plan.stock_area_mm2 * 1e-6, 1e-9);
+  EXPECT_NEAR(value(report, "glass_yield_pct"), 100.0 * plan.glass_area_mm2 / plan.stock_area_mm2, 1e-8);
+  EXPECT_EQ(value(report, "area_bound_sheets"), plan.area_bound_sheets);
+  EXPECT_EQ(value(report, "drawing_set_sheets"), 12);
+  EXPECT_NE(testing::file_bytes(dir / "report.html").find("TS-001 to TS-012"), std::string::npos);
 }
 
 TEST(ReportHtml, states_the_mirror_policy_and_the_option_that_avoids_turned_over_panels) {
