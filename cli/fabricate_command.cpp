@@ -112,8 +112,13 @@ void add_drawing_set_flags(CLI::App& command, FabricateOptions& options) {
 
 void add_package_flags(CLI::App& command, FabricateOptions& options) {
   command.add_option("--joint", options.joint, "joint width (cut outline inset by half)")->capture_default_str();
-  command.add_option("--joint-min", options.joint_min, "least glass-to-glass joint width allowed (default: half --joint)");
-  command.add_option("--joint-max", options.joint_max, "largest glass-to-glass joint width allowed (default: 1.5 × --joint)");
+  // Left out, they follow --joint; given empty (a script's unset variable), they are refused.
+  const CLI::Validator given_length([](std::string& text) { return text.empty() ? std::string("'' is not a length, e.g. 6mm") : std::string(); },
+                                    "LENGTH");
+  command.add_option("--joint-min", options.joint_min, "least glass-to-glass joint width allowed (default: half --joint)")
+      ->check(given_length);
+  command.add_option("--joint-max", options.joint_max, "largest glass-to-glass joint width allowed (default: 1.5 × --joint)")
+      ->check(given_length);
   command.add_option("--kerf", options.kerf, "saw kerf between parts on a sheet")->capture_default_str();
   command.add_option("--sheet", options.sheet, "stock sheet sizes WIDTHxHEIGHT[,WIDTHxHEIGHT…], jumbo first")->capture_default_str();
   command.add_option("--project", options.project, "project name for title blocks")->capture_default_str();

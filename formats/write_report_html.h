@@ -19,13 +19,14 @@ struct ReportOptions {
 
 /// Writes report.html, the tolerance audit report an engineer signs off: one self-contained,
 /// well-formed XHTML5 file (inline CSS and SVG, no scripts, no network) with, for a remeshed run
-/// (package.run.layout), its note as the first line under the title; the job header (the counts, and
+/// (package.run.layout), its note as the first line under the title; the job header (project,
+/// client, the drawing set with its sheet count, revision, status and issue date, the counts, and
 /// beside the type count the repeat figures of AuditSummary::repeat), PASS/FAIL banner, the checks,
 /// for a remeshed run "Layouts side by side" (the architect's and the remeshed layout's figures
 /// from the record, or "not compared"), definitions (docs/design.md §2), summary
 /// figures, histograms of joint deviation and gap against ε, a plan-view heat map of joint
-/// deviation, the per-type table, the worst joints, the rationalize convergence plot, links to the
-/// drawings and a sign-off block. Every figure carries its number as text and as
+/// deviation, the per-type table, the worst joints, the rationalize convergence plot, the glass
+/// order of options.cutting_plan, links to the drawings and a sign-off block. Every figure carries its number as text and as
 /// data-key/data-value attributes (lengths in mm). Deterministic: no dates, and no timings but the
 /// run's own, as recorded. Throws InvalidInput for an inconsistent package or a paper size other
 /// than A4/A3, IoError when writing fails. Written atomically.

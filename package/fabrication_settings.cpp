@@ -1,6 +1,8 @@
 #include "package/fabrication_settings.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <limits>
 #include <cctype>
 #include <cstdint>
 #include <cstdlib>
@@ -17,6 +19,18 @@
 
 namespace tessella {
 namespace {
+
+// Physical bounds (issue 31): a float-glass jumbo is at most 6–18 m long; a joint, kerf, trim,
+// glass, member section or tolerance past 10 m is a typo; title-block text is a line, not a file.
+constexpr double kMaxStockSideMm = 30'000.0;
+constexpr double kMaxPartLengthMm = 10'000.0;
+constexpr std::size_t kMaxTitleTextBytes = 200;
+
+std::string fixed_mm(double mm) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.6g mm", mm);
+  return text;
+}
 
 // "3210x6000mm" → {3210, 6000} mm; a unit on the second number applies to both.
 std::pair<double, double> parse_sheet_mm(const std::string& text) {
@@ -105,6 +119,41 @@ bool is_one_line(const std::string& text) {
   return true;
 }
 
+// Lengths that parse can still be no physical setting (issue 31): refused here, before any work,
+// naming the option, rather than turning a check off (`--joint 0mm` would pass clashing glass) or
+// writing NaN coordinates (`--kerf 1e308mm`).
+void check_physical_bounds(const FabricationSettings& options, const FabricationPlan& plan, double member_width_mm,
+                           double member_depth_mm) {
+  const JobInfo& job = plan.job;
+  double shortest_side = std::numeric_limits<double>::infinity();
+  for (const StockSize& size : job.stock_sizes) {
+    if (size.width_mm > kMaxStockSideMm || size.height_mm > kMaxStockSideMm)
+      throw InvalidInput("--sheet '" + options.sheet + "': a side above " + fixed_mm(kMaxStockSideMm) +
+                         " is no stock sheet");
+    shortest_side = std::min({shortest_side, size.width_mm, size.height_mm});
+  }
+  if (!(job.joint_width_mm > 0))
+    throw InvalidInput("--joint '" + options.joint + "' must be positive: the clash and joint-width checks need it");
+  const auto below_half_sheet = [&](const char* flag, const std::string& text, double mm) {
+    if (!(2 * mm < shortest_side))
+      throw InvalidInput(std::string(flag) + " '" + text + "' must be less than half the shortest stock-sheet side (" +
+                         fixed_mm(shortest_side) + ")");
+  };
+  below_half_sheet("--joint", options.joint, job.joint_width_mm);
+  below_half_sheet("--kerf", options.kerf, job.kerf_mm);
+  below_half_sheet("--sheet-trim", options.sheet_trim, plan.sheet_trim_mm);
+  const double joint_min = plan.joint_min_mm >= 0 ? plan.joint_min_mm : 0.5 * job.joint_width_mm;
+  const double joint_max = plan.joint_max_mm >= 0 ? plan.joint_max_mm : 1.5 * job.joint_width_mm;
+  if (!(joint_min <= job.joint_width_mm && job.joint_width_mm <= joint_max))
+    throw InvalidInput("--joint-min " + fixed_mm(joint_min) + ", --joint " + fixed_mm(job.joint_width_mm) + " and --joint-max " +
+                       fixed_mm(joint_max) + " must satisfy joint-min <= joint <= joint-max");
+  for (const auto& [flag, text, mm] : {std::tuple<const char*, const std::string&, double>{"--glass-thickness", options.glass_thickness, job.glass_thickness_mm},
+                                       {"--member-tolerance", options.member_tolerance, plan.member_tolerance_mm},
+                                       {"--member-section", options.member_section, std::max(member_width_mm, member_depth_mm)}})
+    if (!(mm <= kMaxPartLengthMm))
+      throw InvalidInput(std::string(flag) + " '" + text + "' must be at most " + fixed_mm(kMaxPartLengthMm));
+}
+
 void apply_title_block(const FabricationSettings& options, JobInfo& job) {
   ProjectFile file;
   if (!options.project_file.empty()) file = read_project_file(options.project_file);
@@ -129,6 +178,9 @@ void apply_title_block(const FabricationSettings& options, JobInfo& job) {
                                    {"--status", job.status},
                                    {"--drawing-prefix", job.drawing_prefix}, {"--glass-makeup", job.glass_makeup}})
     if (!is_one_line(text)) throw InvalidInput(std::string(what) + " must be one line of text without control characters");
+    else if (text.size() > kMaxTitleTextBytes)
+      throw InvalidInput(std::string(what) + ": " + std::to_string(text.size()) + " characters; at most " +
+                         std::to_string(kMaxTitleTextBytes) + " (it is printed in every title block)");
   for (const Revision& r : job.revisions)
     if (!is_one_line(r.revision) || !is_one_line(r.description))
       throw InvalidInput(options.project_file + ": revisions must be one line of text each, without control characters");
@@ -179,6 +231,7 @@ FabricationPlan plan_fabrication(const FabricationSettings& options) {
   if (options.zone_size < 1) throw InvalidInput("--zone-size must be at least 1");
   if (!options.joint_min.empty()) plan.joint_min_mm = parse_length_option("--joint-min", options.joint_min, true);
   if (!options.joint_max.empty()) plan.joint_max_mm = parse_length_option("--joint-max", options.joint_max, false);
+  check_physical_bounds(options, plan, member_width_mm, member_depth_mm);
   apply_title_block(options, job);
   plan.exports = {.dxf_version = options.dxf_version == "r12" ? DxfVersion::r12 : DxfVersion::r2000,
                   .gpu_instancing = options.gpu_instancing,

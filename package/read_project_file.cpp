@@ -41,6 +41,16 @@ Revision read_revision(const std::string& path, const nlohmann::json& entry, siz
 }  // namespace
 
 ProjectFile read_project_file(const std::filesystem::path& path) {
+  // A regular file of bounded size: /dev/zero or a FIFO would be read for ever.
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (!std::filesystem::exists(status)) throw InvalidInput(path.string() + ": the project file does not exist");
+  if (!std::filesystem::is_regular_file(status))
+    throw InvalidInput(path.string() + ": the project file must be a regular file (a JSON object)");
+  const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+  if (error || bytes > kMaxProjectFileBytes)
+    throw InvalidInput(path.string() + ": the project file is larger than " + std::to_string(kMaxProjectFileBytes / 1024) +
+                       " KiB; it holds title-block facts only");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path.string() + ": cannot read the project file");
   std::stringstream text;

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -21,8 +22,12 @@ struct ProjectFile {
   std::vector<Revision> revisions;
 };
 
+/// A project file holds a few lines of title-block text; anything larger is not one.
+inline constexpr std::uintmax_t kMaxProjectFileBytes = 256 * 1024;
+
 /// Reads and checks a project file. Throws IoError when it cannot be read, InvalidInput naming
-/// the file and key when it is not a JSON object, a value is not a string, a key is unknown, a
+/// the file and key when it is missing, not a regular file (a FIFO, /dev/zero), larger than
+/// kMaxProjectFileBytes, not a JSON object, a value is not a string, a key is unknown, a
 /// revision is not an object of the three strings, or a date is not a valid YYYY-MM-DD.
 ProjectFile read_project_file(const std::filesystem::path& path);
 

@@ -89,22 +89,22 @@ void refuse_output_over_input(const std::string& output, const std::string& inpu
                        ", which this call replaces; copy it elsewhere or write to another folder");
 }
 
-void write_package_binding(const PackageHolder& holder, const py::handle& path) {
+void write_package_binding(const PackageHolder& holder, const py::handle& path, bool force) {
   if (!holder.record)
     throw py::value_error("this Package was read from a folder without fabrication.json: the options it was made "
                           "with are unknown; fabricate its run again to write it");
   const std::string output = path_of(path);
   refuse_output_over_input(output, holder.package.run.input_path);
   py::gil_scoped_release release;
-  write_package(output, holder.package, holder.layouts, holder.record->exports);
+  write_package(output, holder.package, holder.layouts, holder.record->exports, force);
 }
 
-void write_run_folder_binding(const py::handle& run_object, const py::handle& path) {
+void write_run_folder_binding(const py::handle& run_object, const py::handle& path, bool force) {
   const std::shared_ptr<RunFolder> run = run_of(run_object);
   const std::string output = path_of(path);
   refuse_output_over_input(output, run->info.input_path);
   py::gil_scoped_release release;
-  write_run_output(output, run->panelization, run->info);
+  write_run_output(output, run->panelization, run->info, force);
 }
 
 // A folder with fabrication.json is the package its run files and options make (what `tessella
@@ -525,14 +525,17 @@ static void bind_fabricate(py::module_& m) {
 }
 
 static void bind_folders(py::module_& m) {
-  m.def("write_package", &write_package_binding, py::arg("package"), py::arg("path"),
+  m.def("write_package", &write_package_binding, py::arg("package"), py::arg("path"), py::kw_only(),
+        py::arg("force") = false,
         "Writes the package folder (drawings/, cutting/, assembly.glb/.ifc, schedule.xlsx, report.html, tables "
         "and run files, fabrication.json, tessella-manifest.json) as `tessella fabricate` does, byte for byte: staged "
         "beside `path` and swapped in whole only when complete. Refuses (ValueError) a path that is a file or a "
         "folder that is not tessella's (no tessella-manifest.json); an existing tessella folder is replaced, and "
-        "files a user added to it are kept. A package read from a folder without fabrication.json cannot be "
+        "files a user added to it are kept. A file of it that changed since tessella wrote it is refused "
+        "(ValueError naming it) unless force=True. A package read from a folder without fabrication.json cannot be "
         "written (ValueError).");
-  m.def("write_run_folder", &write_run_folder_binding, py::arg("run"), py::arg("path"),
+  m.def("write_run_folder", &write_run_folder_binding, py::arg("run"), py::arg("path"), py::kw_only(),
+        py::arg("force") = false,
         "Writes a run folder (surface.obj, panels.csv, types.csv, rationalization.json, surface_dev.csv) as "
         "`tessella rationalize` does, with its tessella-manifest.json, staged and swapped in whole; the same checks "
         "as write_package, and files a user added are kept.");

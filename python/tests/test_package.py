@@ -194,3 +194,25 @@ def test_audit_finds_a_changed_file_as_tessella_audit_does(roof, tmp_path):
     assert not changed.matches_stored and not cli["matches_stored"]
     assert changed.differences == cli["differences"]
     assert any("report.html" in line for line in changed.differences)
+
+
+def test_a_package_file_the_user_edited_is_replaced_only_with_force(roof_obj, tmp_path):
+    """Issue 31: a folder stays the user's where its files changed since tessella wrote them."""
+    result = tessella.rationalize(tessella.read_mesh(str(roof_obj)), tolerance="3mm")
+    package = tessella.fabricate(result, ifc=False)
+    out = tmp_path / "pkg"
+    tessella.write_package(package, str(out))
+    tessella.write_package(package, str(out))  # its own files, unchanged: replaced
+    report = out / "report.html"
+    report.write_text(report.read_text() + "<!-- checked -->")
+    with pytest.raises(ValueError, match="report.html: changed since tessella wrote it"):
+        tessella.write_package(package, str(out))
+    assert report.read_text().endswith("<!-- checked -->")
+    tessella.write_package(package, str(out), force=True)
+    assert not report.read_text().endswith("<!-- checked -->")
+    run = tmp_path / "run"
+    tessella.write_run_folder(result, str(run))
+    (run / "types.csv").write_text((run / "types.csv").read_text() + "\n")
+    with pytest.raises(ValueError, match="types.csv: changed since tessella wrote it"):
+        tessella.write_run_folder(result, str(run))
+    tessella.write_run_folder(result, str(run), force=True)

@@ -421,6 +421,19 @@ std::vector<Row> rows() {
                                 : std::vector<std::string>{"@run", "does not fit", "--units", "--sheet", "--joint"});
     option_row(command, "zone_size_zero", "--zone-size 0", {"--zone-size", "'0' must be at least 1"});
   }
+  // Issue 31: every length option of fabricate and run, given -1, 0 (where it must be positive),
+  // 1e308, nan, inf, nothing or a bad unit, is refused before any work, naming the option.
+  for (const std::string command : {"run", "fabricate"})
+    for (const std::string flag : {"--joint", "--kerf", "--glass-thickness", "--member-tolerance", "--sheet-trim",
+                                   "--joint-min", "--joint-max"}) {
+      std::string name = flag.substr(2);
+      std::replace(name.begin(), name.end(), '-', '_');
+      std::vector<std::pair<std::string, std::string>> values = {
+          {"minus_one", "-1mm"}, {"huge", "1e308m"}, {"nan", "nan"}, {"inf", "inf"}, {"empty", "''"}, {"bad_unit", "3MM"}};
+      if (flag == "--joint" || flag == "--glass-thickness" || flag == "--joint-max") values.push_back({"zero_length", "0mm"});
+      for (const auto& [label, value] : values)
+        option_row(command, name + "_" + label, flag + " " + value, {flag});
+    }
   option_row("fabricate", "threads_nan", "--threads nan", {"--threads", "'nan' is not a whole number"});
   // Issue 20: every numeric option refuses NaN, infinity and values out of range, naming the flag.
   for (const std::string command : {"run", "rationalize"}) {

@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "tests/support/fab_shapes.h"
+#include "tests/support/paths.h"
 
 namespace tessella {
 namespace {
@@ -85,6 +86,35 @@ TEST(FabricationSettings, bad_settings_are_refused_with_the_clis_message_first_b
               s.sheet = "3210";
             })).rfind("--joint", 0),
             0u);
+}
+
+// Issue 31: lengths that parse but are no physical setting are refused before any work, naming
+// the option; project files are regular files of bounded size, title text a bounded line.
+TEST(FabricationSettings, physical_bounds_are_refused_up_front_naming_the_option) {
+  const auto refused = [](auto edit, const std::string& start) {
+    const std::string message = message_of(with(edit));
+    EXPECT_EQ(message.rfind(start, 0), 0u) << message;
+  };
+  refused([](FabricationSettings& s) { s.joint = "0mm"; }, "--joint '0mm' must be positive");
+  refused([](FabricationSettings& s) { s.kerf = "1e308mm"; }, "--kerf '1e308mm' must be less than half");
+  refused([](FabricationSettings& s) { s.kerf = "1e308m"; }, "--kerf '1e308m' is too large to be a length");
+  refused([](FabricationSettings& s) { s.sheet_trim = "1.7m"; }, "--sheet-trim '1.7m' must be less than half");
+  refused([](FabricationSettings& s) { s.joint = "2m"; }, "--joint '2m' must be less than half");
+  refused(
+      [](FabricationSettings& s) {
+        s.joint_min = "20mm";
+        s.joint_max = "10mm";
+      },
+      "--joint-min 20 mm, --joint 12 mm and --joint-max 10 mm must satisfy");
+  refused([](FabricationSettings& s) { s.joint_max = "10mm"; }, "--joint-min 6 mm, --joint 12 mm and --joint-max 10 mm");
+  refused([](FabricationSettings& s) { s.glass_thickness = "20m"; }, "--glass-thickness '20m' must be at most");
+  refused([](FabricationSettings& s) { s.sheet = "3210x60000000mm"; }, "--sheet '3210x60000000mm': a side above");
+  refused([](FabricationSettings& s) { s.project = std::string(201, 'x'); }, "--project: 201 characters; at most 200");
+  refused([](FabricationSettings& s) { s.project_file = "/dev/zero"; }, "/dev/zero: the project file must be a regular file");
+  const auto dir = testing::fresh_temp_dir("fabrication_settings_big_project_file");
+  std::ofstream(dir / "big.json") << "{\"project\": \"" << std::string(300 * 1024, 'x') << "\"}";
+  refused([&](FabricationSettings& s) { s.project_file = (dir / "big.json").string(); }, (dir / "big.json").string() + ": the project file is larger than");
+  EXPECT_EQ(message_of(with([](FabricationSettings& s) { s.joint = "6mm"; s.joint_min = "6mm"; s.joint_max = "6mm"; })), "");
 }
 
 TEST(FabricationSettings, the_record_takes_the_runs_figures_and_the_input_by_its_file_name) {
