@@ -152,7 +152,7 @@ std::unique_ptr<PackageAudit> audit_binding(const py::handle& package_or_path,
   if (py::isinstance<PackageHolder>(package_or_path)) {
     const PackageHolder& holder = package_or_path.cast<const PackageHolder&>();
     const TemporaryFolder scratch;
-    write_package_binding(holder, py::str((scratch.path / "package").string()));
+    write_package_binding(holder, py::str((scratch.path / "package").string()), false);
     py::gil_scoped_release release;
     *result = audit_package({.package_folder = (scratch.path / "package").string(), .tolerance = tolerance.value_or("")});
     return result;
