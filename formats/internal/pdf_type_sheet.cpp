@@ -176,6 +176,19 @@ void face_mark(Canvas& canvas, const std::string& id, const PaperPoint& centre, 
   canvas.arrow(at + PaperPoint(-half, 0.75 * tx), at + PaperPoint(half, 0.75 * tx), 0.35, blue);
 }
 
+// The longest run of the ", "-separated `list`'s first items that fits `width` with ", …" after
+// it (all of it when it fits; "…" alone when not even the first does).
+std::string fitting_list(const Canvas& canvas, const std::string& list, double tx, double width) {
+  if (canvas.text_width(list, tx) <= width) return list;
+  std::string fitting = "\u2026";
+  for (size_t cut = list.find(", "); cut != std::string::npos; cut = list.find(", ", cut + 2)) {
+    const std::string shorter = list.substr(0, cut) + ", \u2026";
+    if (canvas.text_width(shorter, tx) > width) break;
+    fitting = shorter;
+  }
+  return fitting;
+}
+
 // One type in its cell at the sheet's scale: header (ID, quantity, F/B), the outline with the
 // cut edges dimensioned CUT, the nominal edges as reference, corner names and angles, the face
 // mark, and a table of the same figures below with the key plan sheets its panels are on.
@@ -241,12 +254,7 @@ void draw_type_cell(Canvas& canvas, const SetContext& set, int t, const CellBox&
   canvas.text({x, y}, tx, "KEY PLANS", Anchor::left, true);
   // A type on more sheets than the cell's width lists: the first that fit, then "…" (the
   // schedule's Panels sheet has every panel).
-  std::string sheets = set.key_sheets_of_type[t];
-  while (sheets.size() > 1 && canvas.text_width(sheets, tx) > (1.0 - at[1]) * w) {
-    const size_t cut = sheets.rfind(", ", sheets.size() - 5);
-    sheets = cut == std::string::npos ? sheets.substr(0, sheets.size() - 1) : sheets.substr(0, cut) + ", \u2026";
-  }
-  canvas.text({x + at[1] * w, y}, tx, sheets);
+  canvas.text({x + at[1] * w, y}, tx, fitting_list(canvas, set.key_sheets_of_type[t], tx, (1.0 - at[1]) * w));
 }
 
 }  // namespace
