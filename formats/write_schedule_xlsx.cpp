@@ -813,6 +813,10 @@ class ScheduleWriter {
     text_row("Cutting sheet", "cutting plan: every type nested on shared stock sheets, one row per sheet and type "
                               "(drawings/set.pdf, cutting/Snn), edge trim " + number_text(plan_.edge_margin_mm) +
                                   " mm, kerf " + number_text(job.kerf_mm) + " mm");
+    // The first sheet anyone reads says where the hidden tables are: a user must not think them missing.
+    text_row("Reference sheets", "Joints, Nodes and Members are hidden so that the schedule prints on few pages; "
+                                 "unhide them (right-click a sheet tab, Unhide) or read joints.csv, nodes.csv and "
+                                 "members.csv, which hold the same");
     s.finish();
   }
 
