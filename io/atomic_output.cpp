@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include "core/errors.h"
 #include "io/staging_registry.h"
@@ -67,6 +68,17 @@ bool carries_its_marker(const fs::path& folder) {
   return content == folder.filename().string() + "\n";
 }
 
+// Removes a marked staging folder so that it stays marked until only the marker is left: a process
+// killed half-way leaves a folder the next run can still prove tessella's and remove.
+void remove_marked(const fs::path& folder) {
+  std::error_code error;
+  std::vector<fs::path> entries;
+  for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error))
+    if (it->path().filename() != kStagingMarker) entries.push_back(it->path());
+  for (const fs::path& entry : entries) fs::remove_all(entry, error);
+  fs::remove_all(folder, error);
+}
+
 // Removes `.NAME<marker>PID-TOKEN…` folders beside `path` that a process no longer running made:
 // the name carries a pid and a token, and the folder the marker that names it. Nothing else is
 // touched — a user's `.pkg.old-2024` has no token, a stray file no marker.
@@ -83,8 +95,7 @@ void remove_stale(const fs::path& path, const std::string& marker) {
     if (ec != std::errc() || ptr == rest.data() || *ptr != '-') continue;
     const std::string_view token = std::string_view(ptr + 1, rest.data() + rest.size() - (ptr + 1)).substr(0, kStagingTokenLength);
     if (!is_token(token) || process_is_alive(pid) || !carries_its_marker(it->path())) continue;
-    std::error_code ignored;
-    fs::remove_all(it->path(), ignored);
+    remove_marked(it->path());
   }
 }
 
@@ -110,6 +121,16 @@ void mark_staging_folder(const fs::path& folder) {
   out << folder.filename().string() << "\n";
   if (!out) fail(folder, "cannot write in the folder just made");
 }
+
+namespace {
+
+// The old output, moved aside, is marked too; failing to mark it only means a kill now would leave it.
+void mark_old_folder(const fs::path& folder) {
+  std::ofstream out(folder / kStagingMarker, std::ios::binary | std::ios::trunc);
+  out << folder.filename().string() << "\n";
+}
+
+}  // namespace
 
 void remove_stale_staging(const fs::path& path) {
   remove_stale(path, ".tmp-");
@@ -192,9 +213,7 @@ StagedFolder::StagedFolder(const fs::path& path) : path_(path) {
 }
 
 StagedFolder::~StagedFolder() {
-  if (committed_) return;
-  std::error_code ignored;
-  fs::remove_all(staging_, ignored);
+  if (!committed_) remove_marked(staging_);
 }
 
 void StagedFolder::commit() {
@@ -216,7 +235,10 @@ void StagedFolder::commit() {
     if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, path_.c_str(), RENAME_EXCHANGE) == 0) {
       committed_ = true;
       lock.unlock();
-      fs::remove_all(staging_, error);  // the old folder, still registered under the staging name
+      // The old folder, now under the staging name: marked at once, so that a kill while it is
+      // removed (a large package takes seconds) leaves a folder the next run may remove.
+      mark_old_folder(staging_);
+      remove_marked(staging_);
       return;
     }
     if (errno != EINVAL && errno != ENOSYS && errno != EOPNOTSUPP)
@@ -226,6 +248,7 @@ void StagedFolder::commit() {
     fs::remove_all(old, error);
     if (std::rename(path_.c_str(), old.c_str()) != 0)
       fail(path_, std::string("cannot move the old folder aside (") + std::strerror(errno) + ")");
+    mark_old_folder(old);
   }
   if (std::rename(staging_.c_str(), path_.c_str()) != 0) {
     const int saved = errno;
@@ -234,7 +257,7 @@ void StagedFolder::commit() {
   }
   committed_ = true;
   lock.unlock();
-  if (replacing) fs::remove_all(old, error);
+  if (replacing) remove_marked(old);
 }
 
 StagedFiles::~StagedFiles() {
