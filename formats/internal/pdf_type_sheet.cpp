@@ -106,7 +106,7 @@ std::string draw_single_type(Canvas& canvas, const SetContext& set, int t) {
   const double text_mm = large ? 3.0 : 2.4;
   const int scale = draw_type_outline(canvas, set, t, text_mm);
 
-  // Right column: quantities, sizes, glass, face and hand.
+  // Right column: quantities, sizes, glass, the face mark.
   Column col{canvas, set.area_x + 0.62 * set.area_w, set.area_y + 2 * text_mm, 0.38 * set.area_w, text_mm};
   canvas.text({col.x, col.y + text_mm}, 2.4 * text_mm, "Type " + type.id, Anchor::left, true);
   col.y += 3.2 * text_mm;
@@ -130,7 +130,7 @@ std::string draw_single_type(Canvas& canvas, const SetContext& set, int t) {
            fixed(cut_m2 * job.glass_thickness_mm * 2.5, 1) + " kg per panel at 2500 kg/m3.");
   col.heading("Glass make-up");
   col.para(glass_makeup(job) + ".");
-  col.heading("Face and hand");
+  col.heading("Face mark");
   col.para("F panels: front face out; the etched ID reads correctly and its arrow points c0 to c1 when seen from "
            "outside. B panels: the same part turned over about c0-c1 before installation; seen from outside the "
            "etching reads mirrored.");
