@@ -29,16 +29,9 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 fs::path small_package(const fs::path& dir) {
-  RunFolder run;
-  run.panelization = testing::flat_equilateral_grid(4, 5, 1.0);
-  testing::jiggle_panels(run.panelization, 0.0002, 0.0002, 7);
-  run.info.input_faces = static_cast<int>(run.panelization.surface.F.rows());
-  run.info.input_diagonal = bounding_box_diagonal(run.panelization.surface);
-  run.info.input_sha256 = std::string(64, '2');
-  run.info.tolerance = {.value = 0.003, .is_relative = false};
-  testing::record_joint_figures(run);
-  fs::create_directories(dir / "run");
-  write_run_folder((dir / "run").string(), run, panel_table(run.panelization));
+  Panelization panelization = testing::flat_equilateral_grid(4, 5, 1.0);
+  testing::jiggle_panels(panelization, 0.0002, 0.0002, 7);
+  testing::write_hand_built_run(dir / "run", panelization);
   EXPECT_EQ(testing::run_tessella("fabricate " + testing::quoted(dir / "run") + " --quiet -o " +
                                   testing::quoted(dir / "pkg")).exit_code, 0);
   return dir / "pkg";

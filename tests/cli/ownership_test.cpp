@@ -8,7 +8,6 @@
 
 #include <gtest/gtest.h>
 
-#include "package/run_folder.h"
 #include "tests/support/consistent_run.h"
 #include "tests/support/fab_shapes.h"
 #include "tests/support/paths.h"
@@ -22,15 +21,7 @@ using testing::run_tessella;
 
 // dir/run: a hand-built run folder of a flat equilateral grid, ε 3 mm.
 fs::path small_run(const fs::path& dir) {
-  RunFolder run;
-  run.panelization = testing::flat_equilateral_grid(3, 4, 1.0);
-  run.info.input_faces = static_cast<int>(run.panelization.surface.F.rows());
-  run.info.input_diagonal = bounding_box_diagonal(run.panelization.surface);
-  run.info.input_sha256 = std::string(64, '1');
-  run.info.tolerance = {.value = 0.003, .is_relative = false};
-  fs::create_directories(dir / "run");
-  testing::record_joint_figures(run);
-  write_run_folder((dir / "run").string(), run, panel_table(run.panelization));
+  testing::write_hand_built_run(dir / "run", testing::flat_equilateral_grid(3, 4, 1.0));
   return dir / "run";
 }
 

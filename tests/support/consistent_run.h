@@ -1,6 +1,8 @@
 #pragma once
 // Header-only: it calls fabricate/, which only the tests of fabricate and the rooms above link.
 #include <algorithm>
+#include <filesystem>
+#include <string>
 
 #include "fabricate/build_package.h"
 #include "package/run_folder.h"
@@ -21,6 +23,20 @@ inline void record_joint_figures(RunFolder& run) {
       info.surface_tolerance.value <= 0 ||
       std::max(info.surface_dev_max, info.boundary_dev_max) <= info.surface_tolerance.absolute(info.input_diagonal);
   info.met_tolerance = info.met_joint_tolerance && info.met_surface_tolerance;
+}
+
+/// `panelization` written as a run folder at `folder` with a record like a real run's at ε 3 mm:
+/// the input's size and a placeholder checksum, the joint figures its panels give.
+inline void write_hand_built_run(const std::filesystem::path& folder, const Panelization& panelization) {
+  RunFolder run;
+  run.panelization = panelization;
+  run.info.input_faces = static_cast<int>(panelization.surface.F.rows());
+  run.info.input_diagonal = bounding_box_diagonal(panelization.surface);
+  run.info.input_sha256 = std::string(64, '1');
+  run.info.tolerance = {.value = 0.003, .is_relative = false};
+  record_joint_figures(run);
+  std::filesystem::create_directories(folder);
+  write_run_folder(folder.string(), run, panel_table(panelization));
 }
 
 }  // namespace tessella::testing
