@@ -117,13 +117,17 @@ JointAuditOptions joint_audit_options(const Mesh& surface, const PackageOptions&
   const double diagonal = options.diagonal > 0 ? options.diagonal : bounding_box_diagonal(surface);
   const double model_per_mm = 0.001 / metres_per_unit(options.job.units);
   const double joint_width = options.job.joint_width_mm * model_per_mm;
+  // In model units, each given bound converted first (the order of the arithmetic fixes the bytes).
+  const auto [joint_min, joint_max] =
+      allowed_joint_range(joint_width, options.joint_min_mm >= 0 ? options.joint_min_mm * model_per_mm : -1.0,
+                          options.joint_max_mm >= 0 ? options.joint_max_mm * model_per_mm : -1.0);
   return {.tolerance = options.tolerance,
           .diagonal = diagonal,
           .surface_dev_max = options.surface_dev_max,
           .surface_dev_mean = options.surface_dev_mean,
           .joint_width = joint_width,
-          .joint_min = options.joint_min_mm >= 0 ? options.joint_min_mm * model_per_mm : 0.5 * joint_width,
-          .joint_max = options.joint_max_mm >= 0 ? options.joint_max_mm * model_per_mm : 1.5 * joint_width,
+          .joint_min = joint_min,
+          .joint_max = joint_max,
           .surface_tolerance = options.surface_tolerance};
 }
 

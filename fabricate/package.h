@@ -172,6 +172,13 @@ struct PackageOptions {
   JobInfo job = {};                 ///< copied into the package; job.units converts member_tolerance_mm
 };
 
+/// The allowed glass-to-glass joint width {least, largest}, in the unit of its arguments:
+/// `joint_min` and `joint_max`, each where given (not negative), else half and one and a half
+/// times the joint width.
+inline std::array<double, 2> allowed_joint_range(double joint_width, double joint_min, double joint_max) {
+  return {joint_min >= 0 ? joint_min : 0.5 * joint_width, joint_max >= 0 ? joint_max : 1.5 * joint_width};
+}
+
 
 /// Everything the package folder holds, as plain data; formats/ writes it.
 struct Package {

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "core/shown_number.h"
 #include "core/units.h"
 #include "package/rationalize_settings.h"
 
@@ -25,11 +25,7 @@ double length_tolerance(const Package& package) {
   return 1e-9 + 64.0 * ulp;
 }
 
-std::string number(double value) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
+std::string number(double value) { return shown_number(value, 17); }
 
 struct Checker {
   std::vector<std::string>& lines;

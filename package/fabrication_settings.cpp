@@ -1,7 +1,6 @@
 #include "package/fabrication_settings.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <limits>
 #include <cctype>
 #include <cstdint>
@@ -14,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "core/shown_number.h"
 #include "package/read_project_file.h"
 #include "formats/write_drawing_set_pdf.h"
 
@@ -26,11 +26,7 @@ constexpr double kMaxStockSideMm = 30'000.0;
 constexpr double kMaxPartLengthMm = 10'000.0;
 constexpr std::size_t kMaxTitleTextBytes = 200;
 
-std::string fixed_mm(double mm) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.6g mm", mm);
-  return text;
-}
+std::string fixed_mm(double mm) { return shown_number(mm) + " mm"; }
 
 // "3210x6000mm" → {3210, 6000} mm; a unit on the second number applies to both.
 std::pair<double, double> parse_sheet_mm(const std::string& text) {
@@ -142,8 +138,7 @@ void check_physical_bounds(const FabricationSettings& options, const Fabrication
   below_half_sheet("--joint", options.joint, job.joint_width_mm);
   below_half_sheet("--kerf", options.kerf, job.kerf_mm);
   below_half_sheet("--sheet-trim", options.sheet_trim, plan.sheet_trim_mm);
-  const double joint_min = plan.joint_min_mm >= 0 ? plan.joint_min_mm : 0.5 * job.joint_width_mm;
-  const double joint_max = plan.joint_max_mm >= 0 ? plan.joint_max_mm : 1.5 * job.joint_width_mm;
+  const auto [joint_min, joint_max] = allowed_joint_range(job.joint_width_mm, plan.joint_min_mm, plan.joint_max_mm);
   if (!(joint_min <= job.joint_width_mm && job.joint_width_mm <= joint_max))
     throw InvalidInput("--joint-min " + fixed_mm(joint_min) + ", --joint " + fixed_mm(job.joint_width_mm) + " and --joint-max " +
                        fixed_mm(joint_max) + " must satisfy joint-min <= joint <= joint-max");

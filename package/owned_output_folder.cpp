@@ -6,7 +6,6 @@
 
 #include "core/errors.h"
 #include "io/atomic_output.h"
-#include "io/file_sha256.h"
 
 namespace tessella {
 namespace {
@@ -96,12 +95,8 @@ namespace {
 // or a manifest written by hand over the user's own files. A listed file that is gone is not one.
 std::string first_changed_file(const fs::path& folder, const FolderManifest& manifest) {
   for (const ManifestEntry& entry : manifest.files) {
-    const fs::path file = folder / entry.path;
-    std::error_code error;
-    if (!fs::exists(fs::symlink_status(file, error))) continue;
-    if (!fs::is_regular_file(fs::symlink_status(file, error)) || fs::file_size(file, error) != entry.bytes ||
-        file_sha256(file.string()) != entry.sha256)
-      return entry.path;
+    const ListedFileState state = listed_file_state(folder, entry);
+    if (state != ListedFileState::matches && state != ListedFileState::absent) return entry.path;
   }
   return "";
 }

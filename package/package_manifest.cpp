@@ -129,20 +129,26 @@ std::optional<FolderManifest> read_folder_manifest(const fs::path& folder) {
   return manifest;
 }
 
+ListedFileState listed_file_state(const fs::path& folder, const ManifestEntry& entry) {
+  const fs::path file = folder / entry.path;
+  std::error_code error;
+  const fs::file_status status = fs::symlink_status(file, error);
+  if (!fs::exists(status)) return ListedFileState::absent;
+  if (!fs::is_regular_file(status)) return ListedFileState::not_a_file;
+  if (fs::file_size(file, error) != entry.bytes || file_sha256(file.string()) != entry.sha256)
+    return ListedFileState::other_bytes;
+  return ListedFileState::matches;
+}
+
 std::vector<std::string> verify_folder_manifest(const fs::path& folder, const FolderManifest& manifest) {
   std::vector<std::string> differences;
   const std::string at = std::string(kManifestFileName) + ": ";
   for (const ManifestEntry& entry : manifest.files) {
-    const fs::path file = folder / entry.path;
-    std::error_code error;
-    if (!fs::is_regular_file(fs::symlink_status(file, error))) {
+    const ListedFileState state = listed_file_state(folder, entry);
+    if (state == ListedFileState::absent || state == ListedFileState::not_a_file)
       differences.push_back(at + entry.path + " is missing");
-      continue;
-    }
-    if (file_sha256(file.string()) != entry.sha256)
+    else if (state == ListedFileState::other_bytes)
       differences.push_back(at + "the SHA-256 of " + entry.path + " differs from the file");
-    else if (fs::file_size(file, error) != entry.bytes)
-      differences.push_back(at + "the size of " + entry.path + " differs from the file");
   }
   return differences;
 }

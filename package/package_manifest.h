@@ -42,6 +42,11 @@ FolderManifest write_folder_manifest(const std::filesystem::path& folder, Folder
 /// absolute, empty, has `.`/`..` parts or repeats, or a checksum that is not 64 hex digits.
 std::optional<FolderManifest> read_folder_manifest(const std::filesystem::path& folder);
 
+/// What stands at a file the manifest lists: the bytes it lists, nothing, something that is not a
+/// regular file, or other bytes (the size is compared first, the SHA-256 only when it agrees).
+enum class ListedFileState { matches, absent, not_a_file, other_bytes };
+ListedFileState listed_file_state(const std::filesystem::path& folder, const ManifestEntry& entry);
+
 /// The files of `folder` that disagree with `manifest`, one line each ("tessella-manifest.json:
 /// drawings/T001.svg is missing" / "…: the SHA-256 of X differs from the file"). Empty: all agree.
 std::vector<std::string> verify_folder_manifest(const std::filesystem::path& folder, const FolderManifest& manifest);

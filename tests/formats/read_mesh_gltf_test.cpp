@@ -113,6 +113,17 @@ Eigen::RowVector3d z_up(const Eigen::Vector4d& p) { return {p.x(), -p.z(), p.y()
 
 Mesh float_mesh() { return testing::rounded_to_float(testing::wavy_grid(5)); }
 
+// One node of `mesh` whose buffer is the file external.bin beside the glTF.
+tinygltf::Model external_buffer_model(const Mesh& mesh) {
+  tinygltf::Model model = empty_model();
+  tinygltf::Node node;
+  node.mesh = add_mesh(model, mesh, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+  model.buffers[0].uri = "external.bin";
+  model.nodes = {node};
+  model.scenes[0].nodes = {0};
+  return model;
+}
+
 TEST(ReadMeshGltf, glb_node_translation_rotation_scale_is_applied) {
   const auto dir = fresh_temp_dir("ReadMeshGltf.trs");
   const Mesh mesh = float_mesh();
@@ -262,13 +273,7 @@ TEST(ReadMeshGltf, split_vertices_are_welded_per_primitive_and_unindexed_primiti
 TEST(ReadMeshGltf, text_gltf_with_an_external_buffer_file) {
   const auto dir = fresh_temp_dir("ReadMeshGltf.external");
   const Mesh mesh = float_mesh();
-  tinygltf::Model model = empty_model();
-  tinygltf::Node node;
-  node.mesh = add_mesh(model, mesh, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
-  model.buffers[0].uri = "external.bin";
-  model.nodes = {node};
-  model.scenes[0].nodes = {0};
-  save(model, dir / "external.gltf", false, false);
+  save(external_buffer_model(mesh), dir / "external.gltf", false, false);
   ASSERT_TRUE(std::filesystem::exists(dir / "external.bin"));
   const Mesh read = read_mesh((dir / "external.gltf").string());
   ASSERT_EQ(read.V.rows(), mesh.V.rows());
@@ -290,13 +295,7 @@ TEST(ReadMeshGltf, buffers_reached_through_symlinks_that_leave_the_folder_are_re
   std::filesystem::create_directories(inside);
   std::filesystem::create_directories(outside / "sub");
   const Mesh mesh = float_mesh();
-  tinygltf::Model model = empty_model();
-  tinygltf::Node node;
-  node.mesh = add_mesh(model, mesh, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
-  model.buffers[0].uri = "external.bin";
-  model.nodes = {node};
-  model.scenes[0].nodes = {0};
-  save(model, outside / "roof.gltf", false, false);
+  save(external_buffer_model(mesh), outside / "roof.gltf", false, false);
   std::filesystem::copy_file(outside / "external.bin", outside / "sub" / "external.bin");
   ASSERT_EQ(read_mesh((outside / "roof.gltf").string()).F.rows(), mesh.F.rows());
 
