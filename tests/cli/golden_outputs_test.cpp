@@ -127,9 +127,11 @@ TEST_P(GoldenOutputs, every_file_is_the_recorded_bytes) {
   // (a remeshed run's note names it in every output).
   const std::string arguments = replaced(c.arguments, "{out}", testing::quoted(output));
   if (std::string(c.arguments).find("{out}/") != std::string::npos) fs::create_directories(output);
+  // The issue date is today's unless SOURCE_DATE_EPOCH fixes it: without it the hashes held for
+  // one day only (2026-01-01 here, as the Python tests use).
   const testing::CommandResult r = testing::run_command("cd " + testing::quoted(testing::source_dir() / "examples" / "obj") +
-                                                        " && " + testing::quoted(testing::build_dir() / "tessella") + " " +
-                                                        arguments);
+                                                        " && SOURCE_DATE_EPOCH=1767225600 " +
+                                                        testing::quoted(testing::build_dir() / "tessella") + " " + arguments);
   // 1: a tolerance not met; the files are written all the same and must be as they were.
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << arguments << ": " << r.err;
   const std::map<std::string, std::string> hashes = hashes_of(output, c.name, dir / "scratch");
