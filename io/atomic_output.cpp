@@ -68,6 +68,21 @@ bool carries_its_marker(const fs::path& folder) {
   return content == folder.filename().string() + "\n";
 }
 
+// Whether `folder` is what a process killed between making it and marking it leaves: empty, or
+// holding only a marker cut short (a prefix of the one naming it). It holds nothing of anyone's.
+bool is_unmarked_but_vacant(const fs::path& folder) {
+  std::error_code error;
+  if (!fs::is_directory(fs::symlink_status(folder, error))) return false;
+  for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
+    if (it->path().filename() != kStagingMarker || !fs::is_regular_file(fs::symlink_status(it->path(), error)))
+      return false;
+    std::ifstream in(it->path(), std::ios::binary);
+    const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if ((folder.filename().string() + "\n").rfind(content, 0) != 0) return false;
+  }
+  return !error;
+}
+
 // Removes a marked staging folder so that it stays marked until only the marker is left: a process
 // killed half-way leaves a folder the next run can still prove tessella's and remove.
 void remove_marked(const fs::path& folder) {
@@ -80,8 +95,9 @@ void remove_marked(const fs::path& folder) {
 }
 
 // Removes `.NAME<marker>PID-TOKEN…` folders beside `path` that a process no longer running made:
-// the name carries a pid and a token, and the folder the marker that names it. Nothing else is
-// touched — a user's `.pkg.old-2024` has no token, a stray file no marker.
+// the name carries a pid and a token, and the folder the marker that names it (or nothing at all,
+// when the kill came before the marker). Nothing else is touched — a user's `.pkg.old-2024` has no
+// token, a stray file no marker.
 void remove_stale(const fs::path& path, const std::string& marker) {
   const std::string prefix = "." + path.filename().string() + marker;
   std::error_code error;
@@ -94,8 +110,14 @@ void remove_stale(const fs::path& path, const std::string& marker) {
     const auto [ptr, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), pid);
     if (ec != std::errc() || ptr == rest.data() || *ptr != '-') continue;
     const std::string_view token = std::string_view(ptr + 1, rest.data() + rest.size() - (ptr + 1)).substr(0, kStagingTokenLength);
-    if (!is_token(token) || process_is_alive(pid) || !carries_its_marker(it->path())) continue;
-    remove_marked(it->path());
+    if (!is_token(token) || process_is_alive(pid)) continue;
+    if (carries_its_marker(it->path())) {
+      remove_marked(it->path());
+    } else if (is_unmarked_but_vacant(it->path())) {
+      std::error_code ignored;
+      fs::remove(it->path() / kStagingMarker, ignored);
+      fs::remove(it->path(), ignored);  // removes only a folder still empty
+    }
   }
 }
 

@@ -99,7 +99,8 @@ TEST(StagedFolder, without_commit_removes_what_it_staged_and_keeps_the_old_folde
 
 // Issue 31: only a staging folder tessella's records prove its own is removed: its name carries a
 // dead process's id and a token, and it holds the marker naming it. A user's backups under
-// look-alike names, a marker-less folder and a live process's folder are left alone.
+// look-alike names, a marker-less folder with anything in it and a live process's folder are left
+// alone.
 TEST(StagedFolder, creates_a_new_folder_and_removes_only_the_proven_staging_of_dead_processes) {
   const auto dir = fresh_temp_dir("StagedFolder.stale");
   const std::string token = "0123456789abcdef";
@@ -125,6 +126,12 @@ TEST(StagedFolder, creates_a_new_folder_and_removes_only_the_proven_staging_of_d
   made(kept[3], false);
   made(kept[4], true);
   made(kept[5], false);
+  // A dead process killed between making its folder and writing the marker left it empty, or with
+  // the marker half written: nothing of anyone's is in it, and it goes.
+  fs::create_directory(dir / (std::string(".run.tmp-") + kDeadPid + "-" + token + "-run"));
+  const std::string half_marked = std::string(".run.tmp-") + kDeadPid + "-" + token + "-0";
+  fs::create_directory(dir / half_marked);
+  write_bytes(dir / half_marked / kStagingMarker, ".run.tm");
   {
     StagedFolder staged(dir / "run");
     EXPECT_EQ(staged.staging().filename(), ".run.tmp-" + std::to_string(::getpid()) + "-" + staging_token());
