@@ -16,6 +16,8 @@ void add_fair_command(CLI::App& app);
 void add_remesh_command(CLI::App& app);
 void add_fabricate_command(CLI::App& app);
 void add_audit_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
+void add_sweep_variant_command(CLI::App& app);
 
 /// The exit code the last subcommand callback chose (0 success, 1 tolerance not met / audit failed).
 int& command_exit_code();

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   tessella::add_example_command(app);
   tessella::add_fabricate_command(app);
   tessella::add_audit_command(app);
+  tessella::add_sweep_command(app);
+  tessella::add_sweep_variant_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -4,7 +4,11 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <sys/wait.h>
+
 #include <cstring>
+#include <mutex>
+#include <set>
 #include <thread>
 
 #include "io/staging_registry.h"
@@ -21,10 +25,33 @@ sigset_t cleanup_signals() {
   return set;
 }
 
+std::mutex& children_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+std::set<pid_t>& tracked_children() {
+  static std::set<pid_t> children;
+  return children;
+}
+
+// Each child gets the signal and is waited for: it removes its own staging, and no child outlives
+// the sweep that started it.
+void stop_children(int signal_number) {
+  std::set<pid_t> children;
+  {
+    const std::lock_guard<std::mutex> lock(children_mutex());
+    children = tracked_children();
+  }
+  for (const pid_t child : children) ::kill(child, signal_number);
+  for (const pid_t child : children) ::waitpid(child, nullptr, 0);
+}
+
 [[noreturn]] void wait_and_clean_up(sigset_t set) {
   int signal_number = 0;
   while (sigwait(&set, &signal_number) != 0) {
   }
+  stop_children(signal_number);
   remove_staging_for_exit();
   const char* name = signal_number == SIGINT ? "SIGINT" : signal_number == SIGTERM ? "SIGTERM" : "SIGHUP";
   const std::string line = std::string("tessella: ") + name + ": stopped; unfinished output removed\n";
@@ -40,6 +67,16 @@ sigset_t cleanup_signals() {
 }
 
 }  // namespace
+
+void track_child_process(pid_t child) {
+  const std::lock_guard<std::mutex> lock(children_mutex());
+  tracked_children().insert(child);
+}
+
+void untrack_child_process(pid_t child) {
+  const std::lock_guard<std::mutex> lock(children_mutex());
+  tracked_children().erase(child);
+}
 
 void start_signal_cleanup() {
   const sigset_t set = cleanup_signals();

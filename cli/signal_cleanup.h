@@ -1,4 +1,5 @@
 #pragma once
+#include <sys/types.h>
 
 namespace tessella {
 
@@ -9,5 +10,11 @@ namespace tessella {
 /// sigwait, where removing files is safe (no async-signal-safety limits apply there). Call it first
 /// in main, before any other thread exists.
 void start_signal_cleanup();
+
+/// Child processes this process runs (`tessella sweep`'s variants): a stop signal taken by the
+/// thread above is passed on to each and waited for, so that each removes its own unfinished
+/// output before this process ends.
+void track_child_process(pid_t child);
+void untrack_child_process(pid_t child);
 
 }  // namespace tessella
