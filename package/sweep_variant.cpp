@@ -86,6 +86,8 @@ VariantOutcome run_sweep_variant(const SweepGrid& grid, int index, const fs::pat
   try {
     const LoadedInput input = load_input(grid.spec.input, grid.spec.load);
     RationalizedRun made = rationalize_input(input, variant.settings, "", grid.spec.load.max_faces, progress);
+    // A stopped run is not the variant's result: nothing is written, and a rerun runs it again.
+    if (made.result.stopped) return {.name = variant.name, .status = "stopped", .message = "stopped before it finished"};
     run = {std::move(made.result.panels), std::move(made.record)};
   } catch (const InvalidInput& error) {
     return failed_variant(variant, error.what());

@@ -13,7 +13,7 @@ namespace tessella {
 /// millimetres. sweep.json keeps one per variant.
 struct VariantOutcome {
   std::string name;
-  std::string status;   ///< "met", "not met" or "failed"
+  std::string status;   ///< "met", "not met", "failed", or "stopped" (progress.stop_requested: nothing written)
   std::string message;  ///< failed: the one-line error; not met: what fell short
   bool has_figures = false;  ///< false for a failed variant
   int panels = 0;

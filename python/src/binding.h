@@ -94,5 +94,6 @@ py::dict audit_dict(const AuditSummary& a);
 void bind_mesh(py::module_& m);
 void bind_optimize(py::module_& m);
 void bind_package(py::module_& m);
+void bind_sweep(py::module_& m);
 
 }  // namespace tessella::python

@@ -24,6 +24,7 @@ PYBIND11_MODULE(_tessella, m) {
   bind_mesh(m);
   bind_optimize(m);
   bind_package(m);
+  bind_sweep(m);
 }
 
 }  // namespace tessella::python

@@ -8,6 +8,7 @@ The library API over NumPy arrays, with the CLI's defaults and messages::
     result = tessella.rationalize(mesh, tolerance="3mm")
     package = tessella.fabricate(result, joint="12mm")
     tessella.write_package(package, "roof-package")
+    sweep = tessella.sweep("roof.obj", "roof-sweep", tolerance=["2mm", "3mm", "4mm"])  # tessella/sweep.py
 
 Lengths are in the model's units unless a name ends in _mm; tolerances and fabrication lengths are
 text with a unit ("3mm", "0.05%" of the bounding-box diagonal). Bad input raises ValueError with
@@ -41,6 +42,7 @@ from ._tessella import (
     write_package,
     write_run_folder,
 )
+from .sweep import SweepResult, sweep
 
 __all__ = [
     "AuditResult",
@@ -62,10 +64,12 @@ __all__ = [
     "fair",
     "remesh",
     "RemeshResult",
+    "SweepResult",
     "rationalize",
     "read_mesh",
     "read_package",
     "read_run_folder",
+    "sweep",
     "write_mesh",
     "write_package",
     "write_run_folder",

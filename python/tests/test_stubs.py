@@ -117,5 +117,6 @@ def test_every_class_attribute_is_stubbed():
 
 
 def test_the_package_exports_the_module():
-    assert set(tessella.__all__) == public(dir(native)) | {"__version__"}
+    # sweep and SweepResult are pure Python (tessella/sweep.py) over the compiled module's _sweep_* calls.
+    assert set(tessella.__all__) == public(dir(native)) | {"__version__", "sweep", "SweepResult"}
     assert re.fullmatch(r"\d+\.\d+\.\d+", tessella.__version__)
