@@ -42,6 +42,13 @@ struct SweepReport {
 /// marked), inline SVG plots of types against ε, surface deviation, unique panels and run time with
 /// the front's points marked, and the command that turns a variant into a package. Written
 /// atomically. Deterministic: the same report gives the same bytes.
+///
+/// For tools that read the page back: every table row is a <tr data-variant=NAME data-pareto="true|false"
+/// data-status data-types data-unique-panels data-panels data-tolerance-mm data-max-joint-dev-mm
+/// data-surface-dev-mm data-seconds> (numbers to 12 significant digits, empty for a failed variant),
+/// with class "pareto" on the front; the plots are <svg data-key> "types_vs_tolerance",
+/// "types_vs_surface_dev", "unique_panels_vs_tolerance" and "seconds_vs_types", one <circle
+/// data-variant> per variant with figures, class "pareto" on the front's.
 void write_sweep_html(const std::filesystem::path& path, const SweepReport& report);
 
 }  // namespace tessella

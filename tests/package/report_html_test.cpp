@@ -337,11 +337,9 @@ TEST(ReportHtml, renders_in_headless_chromium_to_a_non_blank_page) {
   const auto dir = testing::fresh_temp_dir("report_html_chromium");
   write_report_html((dir / "report.html").string(), package);
   const auto png = dir / "report.png";
-  const std::string command =
-      "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-      "--disable-background-networking --disable-component-update --disable-sync --user-data-dir=" +
-      shell_quote((dir / "profile").string()) + " --screenshot=" + shell_quote(png.string()) +
-      " --window-size=1240,1754 " + shell_quote("file://" + (dir / "report.html").string());
+  const std::string command = testing::headless_chromium(
+      dir / "profile", "--screenshot=" + shell_quote(png.string()) + " --window-size=1240,1754 " +
+                           shell_quote("file://" + (dir / "report.html").string()));
   const testing::CommandResult shot = testing::run_command(command);
   ASSERT_EQ(shot.exit_code, 0) << shot.err.substr(0, 2000);
   const json report = testing::read_report(dir / "report.html", png);

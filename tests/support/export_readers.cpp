@@ -65,6 +65,19 @@ nlohmann::json read_report(const std::filesystem::path& html, const std::filesys
   return run_json(command);
 }
 
+nlohmann::json read_sweep_dom(const std::filesystem::path& dom) {
+  const std::filesystem::path script = source_dir() / "tests/support/sweep_dom_check.py";
+  return run_json(std::string(debian_python()) + " " + shell_quote(script.string()) + " " + shell_quote(dom.string()));
+}
+
+bool chromium_installed() { return run_command("command -v chromium").exit_code == 0; }
+
+std::string headless_chromium(const std::filesystem::path& profile, const std::string& arguments) {
+  return "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+         "--disable-background-networking --disable-component-update --disable-sync --user-data-dir=" +
+         shell_quote(profile.string()) + " " + arguments;
+}
+
 std::string file_bytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream bytes;

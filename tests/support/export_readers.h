@@ -32,6 +32,18 @@ nlohmann::json read_pdf_text_sizes(const std::filesystem::path& pdf);
 /// tests/support/export_report_check.py.
 nlohmann::json read_report(const std::filesystem::path& html, const std::filesystem::path& png = {});
 
+/// The DOM of sweep.html as headless Chromium built it (its --dump-dom output, saved to `dom`),
+/// from tests/support/sweep_dom_check.py (see there): {rows, plots, scripts}.
+nlohmann::json read_sweep_dom(const std::filesystem::path& dom);
+
+/// Whether `chromium` is on PATH.
+bool chromium_installed();
+
+/// A headless Chromium command line ending in `arguments` (already shell-quoted): a profile folder
+/// of its own under `profile`, so that runs in parallel share nothing, no network services, and a
+/// time limit, so that a hung browser fails the test instead of the suite.
+std::string headless_chromium(const std::filesystem::path& profile, const std::string& arguments);
+
 /// A file's bytes ("" when missing).
 std::string file_bytes(const std::filesystem::path& path);
 
