@@ -50,15 +50,19 @@ ChildOutput run_this_executable(const std::vector<std::string>& arguments) {
   if (::pipe2(ends, O_CLOEXEC) != 0) throw IoError(std::string("cannot make a pipe (") + std::strerror(errno) + ")");
   pid_t pid = -1;
   try {
-    pid = spawn_with_stdout(arguments, ends[0], ends[1]);
+    pid = start_tracked_child([&] { return spawn_with_stdout(arguments, ends[0], ends[1]); });
   } catch (...) {
     ::close(ends[0]);
     ::close(ends[1]);
     throw;
   }
-  track_child_process(pid);
   ::close(ends[1]);
   ChildOutput output;
+  if (pid < 0) {  // this process is stopping: the child was never started
+    ::close(ends[0]);
+    output.signal = SIGTERM;
+    return output;
+  }
   char buffer[4096];
   for (ssize_t n; (n = ::read(ends[0], buffer, sizeof buffer)) != 0;) {
     if (n < 0 && errno == EINTR) continue;

@@ -7,7 +7,7 @@ namespace tessella {
 /// How a child process ended and what it printed on stdout (its stderr is this process's).
 struct ChildOutput {
   int exit_code = -1;  ///< when it exited; -1 otherwise
-  int signal = 0;      ///< the signal that ended it; 0 when it exited
+  int signal = 0;      ///< the signal that ended it (SIGTERM: not started, this process is stopping); 0 when it exited
   std::string out;
 };
 

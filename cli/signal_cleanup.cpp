@@ -35,12 +35,18 @@ std::set<pid_t>& tracked_children() {
   return children;
 }
 
+bool& stopping() {
+  static bool stop = false;
+  return stop;
+}
+
 // Each child gets the signal and is waited for: it removes its own staging, and no child outlives
 // the sweep that started it.
 void stop_children(int signal_number) {
   std::set<pid_t> children;
   {
     const std::lock_guard<std::mutex> lock(children_mutex());
+    stopping() = true;  // no child starts from now on
     children = tracked_children();
   }
   for (const pid_t child : children) ::kill(child, signal_number);
@@ -68,9 +74,12 @@ void stop_children(int signal_number) {
 
 }  // namespace
 
-void track_child_process(pid_t child) {
+pid_t start_tracked_child(const std::function<pid_t()>& start) {
   const std::lock_guard<std::mutex> lock(children_mutex());
+  if (stopping()) return -1;
+  const pid_t child = start();
   tracked_children().insert(child);
+  return child;
 }
 
 void untrack_child_process(pid_t child) {

@@ -1,6 +1,8 @@
 #pragma once
 #include <sys/types.h>
 
+#include <functional>
+
 namespace tessella {
 
 /// Makes SIGINT, SIGTERM and SIGHUP remove this process's unfinished output (the hidden staging
@@ -14,7 +16,9 @@ void start_signal_cleanup();
 /// Child processes this process runs (`tessella sweep`'s variants): a stop signal taken by the
 /// thread above is passed on to each and waited for, so that each removes its own unfinished
 /// output before this process ends.
-void track_child_process(pid_t child);
+/// `start` (which starts a child and returns its pid) is called and the child tracked in one step,
+/// unless a stop signal has been taken: then nothing is started and -1 returned.
+pid_t start_tracked_child(const std::function<pid_t()>& start);
 void untrack_child_process(pid_t child);
 
 }  // namespace tessella

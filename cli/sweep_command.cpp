@@ -1,5 +1,7 @@
 #include "cli/sweep_command.h"
 
+#include <signal.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -54,12 +56,17 @@ void check_sweep_folder(const SweepCommandOptions& o, const SweepGrid& grid) {
     for (const SweepVariant& v : grid.variants) check_replaceable_folder(variant_folder(out, v), o.common.force);
 }
 
-// One variant in its own process: the outcome it prints, or a failure saying how it ended.
-VariantOutcome run_in_worker(const SweepGrid& grid, int index, const SweepCommandOptions& o, int threads) {
+bool is_stop_signal(int signal) { return signal == SIGINT || signal == SIGTERM || signal == SIGHUP; }
+
+// One variant in its own process: the outcome it prints, or a failure saying how it ended; none
+// when a stop signal ended it (the sweep is being stopped: the variant is not run, not failed).
+std::optional<VariantOutcome> run_in_worker(const SweepGrid& grid, int index, const SweepCommandOptions& o,
+                                            int threads) {
   const ChildOutput child = run_this_executable({"sweep-variant", "--spec", sweep_spec_json(grid.spec), "--index",
                                                  std::to_string(index), "--threads", std::to_string(threads), "-o",
                                                  o.output});
   const SweepVariant& v = grid.variants[index];
+  if (is_stop_signal(child.signal)) return std::nullopt;
   if (child.signal != 0)
     return failed_variant(v, "its worker process ended by signal " + std::to_string(child.signal) + " (" +
                                  strsignal(child.signal) + ")");
@@ -89,11 +96,12 @@ void run_pending(SweepResult& result, const SweepCommandOptions& o, const std::v
         if (progress.next == pending.size()) return;
         index = pending[progress.next++];
       }
-      const VariantOutcome outcome = run_in_worker(result.grid, index, o, threads);
+      const std::optional<VariantOutcome> outcome = run_in_worker(result.grid, index, o, threads);
+      if (!outcome) return;  // stopping: this process ends by the signal once the workers are gone
       const std::lock_guard<std::mutex> lock(progress.mutex);
       result.outcomes[index] = outcome;
       write_sweep_record(o.output, result.grid, result.outcomes);
-      report(o.common, outcome_line(result.grid, result.grid.variants[index], outcome, false));
+      report(o.common, outcome_line(result.grid, result.grid.variants[index], *outcome, false));
     }
   };
   std::vector<std::thread> workers;

@@ -46,11 +46,12 @@ std::string status_class(const std::string& status) {
   if (status == "met") return "met";
   if (status == "not met") return "not-met";
   if (status == "failed") return "failed";
+  if (status == "not run") return "not-run";
   return "other";
 }
 
 struct StatusCounts {
-  int met = 0, not_met = 0, failed = 0;
+  int met = 0, not_met = 0, failed = 0, not_run = 0;
 };
 
 StatusCounts count_statuses(const SweepReport& report) {
@@ -59,6 +60,7 @@ StatusCounts count_statuses(const SweepReport& report) {
     counts.met += row.status == "met";
     counts.not_met += row.status == "not met";
     counts.failed += row.status == "failed";
+    counts.not_run += row.status == "not run";
   }
   return counts;
 }
@@ -132,8 +134,11 @@ void write_header(std::ostream& s, const SweepReport& report) {
     << "\">" << escape(short_sha) << "</span> · tessella <span data-key=\"tool_version\">"
     << escape(report.tool_version) << "</span> · <span data-key=\"variants\">" << report.rows.size()
     << "</span> variants: <span data-key=\"met\">" << counts.met << "</span> met · <span data-key=\"not_met\">"
-    << counts.not_met << "</span> not met · <span data-key=\"failed\">" << counts.failed
-    << "</span> failed</p>\n</header>\n";
+    << counts.not_met << "</span> not met · <span data-key=\"failed\">" << counts.failed << "</span> failed";
+  // A stopped sweep says so at the top: its front is of the variants that ran.
+  if (counts.not_run > 0)
+    s << " · <span data-key=\"not_run\">" << counts.not_run << "</span> not run (the sweep was stopped; run it again to finish)";
+  s << "</p>\n</header>\n";
 }
 
 // ---------------------------------------------------------------------------------------------

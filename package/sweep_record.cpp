@@ -67,7 +67,7 @@ std::string fabricate_example(const fs::path& sweep_folder, const SweepGrid& gri
     if (outcomes[i] && outcomes[i]->has_figures) chosen = static_cast<int>(i);
   if (chosen < 0) return "";
   const SweepVariant& v = grid.variants[chosen];
-  return "tessella fabricate " + (sweep_folder.filename() / v.name).string() +
+  return "tessella fabricate " + (sweep_folder / v.name).string() +
          (v.joint.empty() ? "" : " --joint " + v.joint) + " -o " + v.name + "-package";
 }
 
