@@ -356,15 +356,17 @@ void write_points(std::ostream& s, const std::vector<PlotPoint>& points, const P
     }
 }
 
-// The front as a staircase through its points sorted by x: along at one point's y to the next x,
-// then up or down to that point. Of points at one x the higher comes first, so the line steps down
-// through them and runs on from the lowest.
+// The front's best at each x (the fewest types at each ε): a staircase through the lowest front
+// point of each x, along at one point's y to the next x, then to that point. The front weighs
+// more than these two figures, so its other points lie above the line.
 void write_front_line(std::ostream& s, std::vector<PlotPoint> points, const PlotFrame& f) {
   points.erase(std::remove_if(points.begin(), points.end(), [](const PlotPoint& p) { return !p.row->pareto; }),
                points.end());
-  if (points.size() < 2) return;
   std::stable_sort(points.begin(), points.end(),
-                   [](const PlotPoint& a, const PlotPoint& b) { return a.x < b.x || (a.x == b.x && a.y > b.y); });
+                   [](const PlotPoint& a, const PlotPoint& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  points.erase(std::unique(points.begin(), points.end(), [](const PlotPoint& a, const PlotPoint& b) { return a.x == b.x; }),
+               points.end());
+  if (points.size() < 2) return;
   s << "<path class=\"front-line\" d=\"M" << px(f.px_x(points[0].x)) << ',' << px(f.px_y(points[0].y));
   for (std::size_t i = 1; i < points.size(); ++i)
     s << " H" << px(f.px_x(points[i].x)) << " V" << px(f.px_y(points[i].y));
@@ -389,7 +391,9 @@ void write_plot(std::ostream& s, const SweepReport& report, const PlotSpec& spec
 void write_plots(std::ostream& s, const SweepReport& report) {
   s << "<section id=\"plots\" class=\"plots-section\">\n<h2>Trade-off plots</h2>\n<p class=\"caption\">Filled "
        "points are on the front, hollow ones are not; failed variants are not plotted. The dashed line in the "
-       "first plot joins the front's points in order of ε.</p>\n<div class=\"plots\">\n";
+       "first plot joins, at each ε, the fewest types on the front: what each millimetre of joint costs. The "
+       "front also weighs surface deviation (and stock sheets), so some of its points lie above the line.</p>\n"
+       "<div class=\"plots\">\n";
   for (const PlotSpec& spec : kPlots) write_plot(s, report, spec);
   s << "</div>\n</section>\n";
 }
