@@ -6,6 +6,7 @@
 
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cstring>
 #include <mutex>
 #include <set>
@@ -85,6 +86,15 @@ pid_t start_tracked_child(const std::function<pid_t()>& start) {
 void untrack_child_process(pid_t child) {
   const std::lock_guard<std::mutex> lock(children_mutex());
   tracked_children().erase(child);
+}
+
+bool stop_signal_taken() {
+  const std::lock_guard<std::mutex> lock(children_mutex());
+  return stopping();
+}
+
+void wait_for_the_stop() {
+  while (true) std::this_thread::sleep_for(std::chrono::seconds(1));
 }
 
 void start_signal_cleanup() {

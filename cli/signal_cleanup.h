@@ -21,4 +21,12 @@ void start_signal_cleanup();
 pid_t start_tracked_child(const std::function<pid_t()>& start);
 void untrack_child_process(pid_t child);
 
+/// Whether a stop signal has been taken: this process is ending by it.
+bool stop_signal_taken();
+
+/// For a thread that found the process stopping (a child it waited for ended by the passed-on
+/// signal): waits for the signal thread to end the process, so that no thread exits it first
+/// with an exit code of its own. Never returns.
+[[noreturn]] void wait_for_the_stop();
+
 }  // namespace tessella

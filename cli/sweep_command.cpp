@@ -17,9 +17,9 @@
 #include "cli/commands.h"
 #include "cli/rationalize_command.h"
 #include "cli/run_child.h"
+#include "cli/signal_cleanup.h"
 #include "core/errors.h"
 #include "optimize/thread_limit.h"
-#include "package/owned_output_folder.h"
 #include "package/setting_ranges.h"
 #include "package/sweep_record.h"
 
@@ -44,29 +44,16 @@ std::string outcome_line(const SweepGrid& grid, const SweepVariant& v, const Var
   return line + (resumed ? " (kept from the last sweep)" : "");
 }
 
-// The sweep folder is made when missing; every variant's folder must be tessella's to replace.
-void check_sweep_folder(const SweepCommandOptions& o, const SweepGrid& grid) {
-  const fs::path out(o.output);
-  std::error_code error;
-  if (fs::exists(fs::symlink_status(out, error)) && !fs::is_directory(out, error))
-    throw InvalidInput(o.output + ": exists and is not a folder");
-  if (!out.parent_path().empty() && !fs::is_directory(out.parent_path(), error))
-    throw InvalidInput(o.output + ": its parent folder " + out.parent_path().string() + " does not exist");
-  if (fs::is_directory(out, error))
-    for (const SweepVariant& v : grid.variants) check_replaceable_folder(variant_folder(out, v), o.common.force);
-}
-
-bool is_stop_signal(int signal) { return signal == SIGINT || signal == SIGTERM || signal == SIGHUP; }
-
 // One variant in its own process: the outcome it prints, or a failure saying how it ended; none
-// when a stop signal ended it (the sweep is being stopped: the variant is not run, not failed).
+// when the sweep is being stopped (the variant is not run, not failed).
 std::optional<VariantOutcome> run_in_worker(const SweepGrid& grid, int index, const SweepCommandOptions& o,
                                             int threads) {
-  const ChildOutput child = run_this_executable({"sweep-variant", "--spec", sweep_spec_json(grid.spec), "--index",
-                                                 std::to_string(index), "--threads", std::to_string(threads), "-o",
-                                                 o.output});
+  std::vector<std::string> arguments = {"sweep-variant", "--spec", sweep_spec_json(grid.spec), "--index",
+                                        std::to_string(index), "--threads", std::to_string(threads), "-o", o.output};
+  if (o.common.force) arguments.push_back("--force");
+  const ChildOutput child = run_this_executable(arguments);
   const SweepVariant& v = grid.variants[index];
-  if (is_stop_signal(child.signal)) return std::nullopt;
+  if (child.signal != 0 && stop_signal_taken()) return std::nullopt;
   if (child.signal != 0)
     return failed_variant(v, "its worker process ended by signal " + std::to_string(child.signal) + " (" +
                                  strsignal(child.signal) + ")");
@@ -97,7 +84,7 @@ void run_pending(SweepResult& result, const SweepCommandOptions& o, const std::v
         index = pending[progress.next++];
       }
       const std::optional<VariantOutcome> outcome = run_in_worker(result.grid, index, o, threads);
-      if (!outcome) return;  // stopping: this process ends by the signal once the workers are gone
+      if (!outcome) wait_for_the_stop();  // the signal thread ends the sweep by the signal
       const std::lock_guard<std::mutex> lock(progress.mutex);
       result.outcomes[index] = outcome;
       write_sweep_record(o.output, result.grid, result.outcomes);
@@ -115,7 +102,7 @@ SweepResult run_sweep(const SweepCommandOptions& o) {
   SweepSpec spec = o.spec;
   spec.load = {o.common.units, o.common.triangulate, o.common.weld, o.common.seam_gap_mm, o.common.max_faces};
   SweepResult result{sweep_grid(spec), {}, 0};
-  check_sweep_folder(o, result.grid);
+  check_sweep_output(result.grid, o.output, o.common.force);
   load_input(spec.input, spec.load);  // a bad input is refused before any run
   std::error_code error;
   fs::create_directories(o.output, error);
@@ -185,18 +172,20 @@ void add_sweep_variant_command(CLI::App& app) {
   auto spec = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
   auto index = std::make_shared<int>(0), threads = std::make_shared<int>(0);
+  auto force = std::make_shared<bool>(false);
   CLI::App* command = app.add_subcommand("sweep-variant", "");  // hidden: run by tessella sweep
   command->group("");
   command->add_option("--spec", *spec)->required();
   command->add_option("--index", *index)->required();
   command->add_option("--threads", *threads);
   command->add_option("-o", *output)->required();
-  command->callback([spec, output, index, threads] {
+  command->add_flag("--force", *force);
+  command->callback([spec, output, index, threads, force] {
     const SweepGrid grid = sweep_grid(sweep_spec_from_json(*spec));
     if (*index < 0 || *index >= static_cast<int>(grid.variants.size()))
       throw InvalidInput("sweep-variant: --index " + std::to_string(*index) + " is not a variant of the grid");
     ThreadLimit limit(*threads);
-    std::cout << variant_outcome_json(run_sweep_variant(grid, *index, *output)) << '\n';
+    std::cout << variant_outcome_json(run_sweep_variant(grid, *index, *output, {}, *force)) << '\n';
   });
 }
 

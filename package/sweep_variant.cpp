@@ -10,6 +10,7 @@
 #include "fabricate/panel_table.h"
 #include "fabricate/repeat_share.h"
 #include "package/fabrication_settings.h"
+#include "package/owned_output_folder.h"
 #include "package/package_manifest.h"
 #include "package/write_run_output.h"
 
@@ -79,8 +80,20 @@ VariantOutcome failed_variant(const SweepVariant& variant, const std::string& me
   return {.name = variant.name, .status = "failed", .message = message};
 }
 
+void check_sweep_output(const SweepGrid& grid, const fs::path& sweep_folder, bool replace_changed) {
+  std::error_code error;
+  const std::string shown = sweep_folder.string();
+  if (fs::exists(fs::symlink_status(sweep_folder, error)) && !fs::is_directory(sweep_folder, error))
+    throw InvalidInput(shown + ": exists and is not a folder");
+  const fs::path parent = sweep_folder.parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, error))
+    throw InvalidInput(shown + ": its parent folder " + parent.string() + " does not exist");
+  if (fs::is_directory(sweep_folder, error))
+    for (const SweepVariant& v : grid.variants) check_replaceable_folder(variant_folder(sweep_folder, v), replace_changed);
+}
+
 VariantOutcome run_sweep_variant(const SweepGrid& grid, int index, const fs::path& sweep_folder,
-                                 const RunProgress& progress) {
+                                 const RunProgress& progress, bool replace_changed) {
   const SweepVariant& variant = grid.variants.at(index);
   RunFolder run;
   try {
@@ -92,7 +105,7 @@ VariantOutcome run_sweep_variant(const SweepGrid& grid, int index, const fs::pat
   } catch (const InvalidInput& error) {
     return failed_variant(variant, error.what());
   }
-  write_run_output(variant_folder(sweep_folder, variant), run.panelization, run.info);
+  write_run_output(variant_folder(sweep_folder, variant), run.panelization, run.info, replace_changed);
   try {
     return run_outcome(variant, run);
   } catch (const InvalidInput& error) {

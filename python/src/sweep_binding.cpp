@@ -27,7 +27,8 @@ py::tuple grid_binding(const std::string& spec_json) {
 }
 
 // Runs variant `index`; Ctrl-C (a pending SIGINT, seen between iterations) stops it unwritten.
-std::string run_variant_binding(const std::string& spec_json, int index, const std::string& folder, int threads) {
+std::string run_variant_binding(const std::string& spec_json, int index, const std::string& folder, int threads,
+                                bool force) {
   const SweepGrid grid = sweep_grid(sweep_spec_from_json(spec_json));
   if (index < 0 || index >= static_cast<int>(grid.variants.size()))
     throw py::index_error("variant index " + std::to_string(index) + " is not in the grid");
@@ -38,7 +39,7 @@ std::string run_variant_binding(const std::string& spec_json, int index, const s
     py::gil_scoped_acquire acquire;
     return PyErr_CheckSignals() != 0;
   };
-  const VariantOutcome outcome = run_sweep_variant(grid, index, folder, progress);
+  const VariantOutcome outcome = run_sweep_variant(grid, index, folder, progress, force);
   if (outcome.status == "stopped") {
     py::gil_scoped_acquire acquire;
     if (!PyErr_Occurred()) PyErr_SetNone(PyExc_KeyboardInterrupt);
@@ -76,7 +77,7 @@ std::vector<bool> front_binding(const std::vector<std::optional<std::string>>& o
 
 // A run folder a worker returned as {relative path: bytes}, written as write_run_output writes
 // one (staged, its manifest made here from the same bytes, swapped in whole).
-void write_run_files_binding(const std::string& folder, const std::map<std::string, py::bytes>& files) {
+void write_run_files_binding(const std::string& folder, const std::map<std::string, py::bytes>& files, bool force) {
   std::vector<std::pair<std::filesystem::path, std::string>> contents;
   for (const auto& [relative, bytes] : files) {
     const std::filesystem::path path(relative);
@@ -90,7 +91,7 @@ void write_run_files_binding(const std::string& folder, const std::map<std::stri
       std::filesystem::create_directories((staging / path).parent_path());
       write_file_atomically(staging / path, bytes);
     }
-  });
+  }, force);
 }
 
 }  // namespace
@@ -101,12 +102,20 @@ void bind_sweep(py::module_& m) {
   m.def("_sweep_grid", &grid_binding, py::arg("spec_json"),
         "(flags, [(name, values)]): the grid of a spec, every value checked (ValueError as the CLI's exit 2).");
   m.def("_run_sweep_variant", &run_variant_binding, py::arg("spec_json"), py::arg("index"), py::arg("folder"),
-        py::arg("threads") = 0, "Runs one variant into folder/NAME and returns its outcome JSON.");
+        py::arg("threads") = 0, py::arg("force") = false,
+        "Runs one variant into folder/NAME and returns its outcome JSON.");
+  m.def(
+      "_check_sweep_output",
+      [](const std::string& spec_json, const std::string& folder, bool force) {
+        check_sweep_output(sweep_grid(sweep_spec_from_json(spec_json)), folder, force);
+      },
+      py::arg("spec_json"), py::arg("folder"), py::arg("force") = false,
+      "Refuses (ValueError) a sweep folder whose variant folders are not tessella's to replace.");
   m.def("_finished_sweep_variant", &finished_variant_binding, py::arg("spec_json"), py::arg("index"),
         py::arg("folder"), "The outcome JSON of a whole run folder of this variant, or None.");
   m.def("_write_sweep_record", &write_record_binding, py::arg("folder"), py::arg("spec_json"), py::arg("outcomes"),
         "Writes sweep.json and sweep.html; outcomes: one JSON text (or None: not run) per variant.");
-  m.def("_write_run_files", &write_run_files_binding, py::arg("folder"), py::arg("files"),
+  m.def("_write_run_files", &write_run_files_binding, py::arg("folder"), py::arg("files"), py::arg("force") = false,
         "Writes a run folder a worker returned as {relative path: bytes} (its manifest made again).");
   m.def("_pareto_front", &front_binding, py::arg("outcomes"), "One flag per outcome JSON (None: not run).");
 }

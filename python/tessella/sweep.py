@@ -87,11 +87,11 @@ def _spec_json(input, axes, settings, load):
     return json.dumps(spec)
 
 
-def _variant_task(spec_json, index, folder, threads, write_runs):
+def _variant_task(spec_json, index, folder, threads, write_runs, force=False):
     """One variant, on whichever worker runs it: its outcome JSON, and with write_runs="caller" its
     run folder's files ({relative path: bytes}, the manifest left to the caller) instead of writing."""
     if write_runs == "worker":
-        return _tessella._run_sweep_variant(spec_json, index, folder, threads), None
+        return _tessella._run_sweep_variant(spec_json, index, folder, threads, force), None
     with tempfile.TemporaryDirectory(prefix="tessella-variant-") as scratch:
         outcome = _tessella._run_sweep_variant(spec_json, index, scratch, threads)
         run = os.path.join(scratch, json.loads(outcome)["name"])
@@ -113,13 +113,13 @@ def _failed(name, message):
 class _Recorder:
     """The outcomes so far, written to sweep.json/sweep.html after each variant."""
 
-    def __init__(self, folder, spec_json, count, write_runs):
-        self.folder, self.spec_json, self.write_runs = folder, spec_json, write_runs
+    def __init__(self, folder, spec_json, count, write_runs, force):
+        self.folder, self.spec_json, self.write_runs, self.force = folder, spec_json, write_runs, force
         self.outcomes = [None] * count
 
     def record(self, index, outcome_json, files):
         if files is not None and json.loads(outcome_json)["status"] != "failed":
-            _tessella._write_run_files(os.path.join(self.folder, json.loads(outcome_json)["name"]), files)
+            _tessella._write_run_files(os.path.join(self.folder, json.loads(outcome_json)["name"]), files, self.force)
         self.outcomes[index] = outcome_json
         self.write()
 
@@ -133,7 +133,7 @@ def _run_on_dask(client, recorder, pending, threads):
     futures = {}
     for index in pending:
         future = client.submit(_variant_task, recorder.spec_json, index, recorder.folder, threads,
-                               recorder.write_runs, pure=False, retries=1)
+                               recorder.write_runs, recorder.force, pure=False, retries=1)
         futures[future] = index
     try:
         for future in distributed.as_completed(list(futures)):
@@ -163,7 +163,7 @@ def _run_on_pool(max_workers, recorder, pending, threads):
             return
         with concurrent.futures.ProcessPoolExecutor(max_workers, mp_context=context) as pool:
             futures = {pool.submit(_variant_task, recorder.spec_json, i, recorder.folder, threads,
-                                   recorder.write_runs): i for i in pending}
+                                   recorder.write_runs, recorder.force): i for i in pending}
             broken = []
             try:
                 for future in concurrent.futures.as_completed(futures):
@@ -186,7 +186,7 @@ def _run_on_pool(max_workers, recorder, pending, threads):
 
 def sweep(input, output, *, tolerance=None, surface_tolerance=None, remesh=None, types=None, joint=None,
           units="m", triangulate=False, weld="0.0001%", client=None, max_workers=None, threads=None,
-          resume=True, write_runs="worker", **settings):
+          resume=True, write_runs="worker", force=False, **settings):
     """Rationalizes every variant of the grid (`tessella sweep`, same grid, files and record).
 
     tolerance, surface_tolerance ("none" allowed), remesh ("architect" for the input's own layout,
@@ -197,7 +197,9 @@ def sweep(input, output, *, tolerance=None, surface_tolerance=None, remesh=None,
     local process pool of max_workers). threads: each variant's worker threads (None: the cores
     shared out among the local workers; 0: all cores). resume: keep variants whose run folders are
     whole and were run for them. write_runs: "worker" (workers write into output, which they
-    must all see) or "caller" (workers return the files; this process writes them).
+    must all see) or "caller" (workers return the files; this process writes them). force: replace
+    run files of earlier variants that changed since tessella wrote them (`--force`); without it
+    such a sweep folder is refused before any run.
 
     Returns a SweepResult; raises ValueError for a bad grid or option before any run, and
     KeyboardInterrupt after recording what finished when stopped."""
@@ -207,8 +209,9 @@ def sweep(input, output, *, tolerance=None, surface_tolerance=None, remesh=None,
     spec_json = _spec_json(input, axes, settings, dict(units=units, triangulate=triangulate, weld=weld))
     flags, variants = _tessella._sweep_grid(spec_json)
     folder = os.fspath(output)
+    _tessella._check_sweep_output(spec_json, folder, force)
     os.makedirs(folder, exist_ok=True)
-    recorder = _Recorder(folder, spec_json, len(variants), write_runs)
+    recorder = _Recorder(folder, spec_json, len(variants), write_runs, force)
     if resume:
         for index in range(len(variants)):
             recorder.outcomes[index] = _tessella._finished_sweep_variant(spec_json, index, folder)

@@ -205,5 +205,34 @@ TEST(SweepCommand, ctrl_c_stops_every_worker_and_leaves_finished_variants_whole_
   EXPECT_EQ(hidden_entries(out), std::vector<std::string>{}) << "a stopped worker's staging is left";
 }
 
+TEST(SweepCommand, a_failed_variant_is_recorded_with_its_message_and_the_sweep_exits_1) {
+  const fs::path dir = testing::fresh_temp_dir("sweep_failed_variant"), input = hypar(dir), out = dir / "sweep";
+  const testing::CommandResult r = run_tessella("sweep " + quoted(input) + " --remesh architect,100m -o " + quoted(out));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const nlohmann::json record = nlohmann::json::parse(std::ifstream(out / "sweep.json"));
+  EXPECT_EQ(record["variants"][0]["outcome"]["status"], "met");
+  EXPECT_EQ(record["variants"][1]["outcome"]["status"], "failed");
+  const std::string message = record["variants"][1]["outcome"]["message"];
+  EXPECT_NE(message.find("hypar.obj"), std::string::npos) << message;  // the refusal, as rationalize --remesh gives it
+  EXPECT_FALSE(fs::exists(out / "variant-02"));
+  EXPECT_NE(r.err.find("variant-02 (--remesh 100m): failed"), std::string::npos) << r.err;
+}
+
+TEST(SweepCommand, a_run_file_edited_since_is_replaced_only_with_force) {
+  const fs::path dir = testing::fresh_temp_dir("sweep_force"), input = hypar(dir), out = dir / "sweep";
+  const std::string sweep = "sweep " + quoted(input) + " --tolerance 5mm,10mm --quiet -o " + quoted(out);
+  ASSERT_EQ(run_tessella(sweep).exit_code, 0);
+  std::ofstream(out / "variant-02" / "types.csv", std::ios::app) << "my note\n";
+  const testing::CommandResult refused = run_tessella(sweep);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("types.csv"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+  EXPECT_NE(testing::robust::read_file(out / "variant-02" / "types.csv").find("my note"), std::string::npos);
+  const testing::CommandResult forced = run_tessella(sweep + " --force");
+  EXPECT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_EQ(testing::robust::read_file(out / "variant-02" / "types.csv").find("my note"), std::string::npos);
+  EXPECT_TRUE(whole(out / "variant-02"));
+}
+
 }  // namespace
 }  // namespace tessella
