@@ -122,3 +122,35 @@ def test_workers_may_return_the_files_on_the_local_pool_too(hypar, tmp_path, ser
     result = tessella.sweep(hypar, tmp_path / "returned", max_workers=2, write_runs="caller", **GRID)
     assert [v["outcome"]["status"] for v in result.variants] == ["met"] * 4
     assert run_files(tmp_path / "returned") == run_files(serial_four)
+
+
+def independent_front(variants):
+    """The trade-off front recomputed from sweep.json's figures alone (docs/design.md §9.3)."""
+    def key(o):
+        return [o["types"], o["tolerance_mm"], o["surface_dev_max_mm"]] + ([o["stock_sheets"]] if "stock_sheets" in o else [])
+
+    met = [v for v in variants if v["outcome"]["status"] == "met"]
+    front = []
+    for v in met:
+        mine = key(v["outcome"])
+        dominated = any(all(a <= b for a, b in zip(key(w["outcome"]), mine)) and key(w["outcome"]) != mine
+                        for w in met if w is not v)
+        if not dominated:
+            front.append(v["name"])
+    return front
+
+
+def test_the_front_chromium_renders_is_the_front_of_the_variants_figures(hypar, tmp_path):
+    folder = tmp_path / "sweep"
+    tessella.sweep(hypar, folder, tolerance="3mm,5mm,10mm", surface_tolerance="20mm,50mm", max_workers=2)
+    record = json.loads((folder / "sweep.json").read_text())
+    front = independent_front(record["variants"])
+    assert 0 < len(front) < len(record["variants"])  # a real trade-off, not all or none
+    assert record["front"] == front
+    dom = subprocess.run(["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--dump-dom",
+                          (folder / "sweep.html").as_uri()], capture_output=True, text=True, timeout=120).stdout
+    source = os.path.join(os.environ["TESSELLA_SOURCE_DIR"], "tests", "support", "sweep_dom_check.py")
+    rows = json.loads(subprocess.run(["/usr/bin/python3", source, "/dev/stdin"], input=dom, capture_output=True,
+                                     text=True, check=True).stdout)["rows"]
+    assert [r["variant"] for r in rows if r["pareto"] == "true"] == front
+    assert [r["variant"] for r in rows] == [v["name"] for v in record["variants"]]
