@@ -294,4 +294,11 @@ CuttingPlan cutting_plan(const Package& package, const CuttingPlanOptions& optio
   return plan;
 }
 
+PartIncircle part_incircle(const PlacedPart& part) {
+  const auto& t = part.corners_mm;
+  const double a = (t[2] - t[1]).norm(), b = (t[0] - t[2]).norm(), c = (t[1] - t[0]).norm();
+  const double area = 0.5 * std::abs((t[1] - t[0]).x() * (t[2] - t[0]).y() - (t[1] - t[0]).y() * (t[2] - t[0]).x());
+  return {(a * t[0] + b * t[1] + c * t[2]) / (a + b + c), 2 * area / (a + b + c)};
+}
+
 }  // namespace tessella

@@ -51,6 +51,14 @@ struct PlacedPart {
   Eigen::Vector2d translation_mm = Eigen::Vector2d::Zero();
 };
 
+/// The incircle of a placed part's cut outline, sheet mm: where the writers put its ID and how
+/// large (the ID must fit the part's width at its incentre).
+struct PartIncircle {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+};
+PartIncircle part_incircle(const PlacedPart& part);
+
 /// One straight score-and-break cut, sheet mm, in the order the cuts are made. The glass rule
 /// (docs/design.md §8.5): each cut runs from the sheet edge or an earlier cut to the sheet edge
 /// or an earlier cut, and crosses no part.

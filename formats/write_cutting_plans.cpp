@@ -23,17 +23,6 @@ using internal::fixed;
 using internal::TextAlign;
 using Vec = Eigen::Vector2d;
 
-Vec incenter(const std::array<Vec, 3>& t) {
-  const double a = (t[2] - t[1]).norm(), b = (t[0] - t[2]).norm(), c = (t[1] - t[0]).norm();
-  return (a * t[0] + b * t[1] + c * t[2]) / (a + b + c);
-}
-
-double inradius(const std::array<Vec, 3>& t) {
-  const double a = (t[2] - t[1]).norm(), b = (t[0] - t[2]).norm(), c = (t[1] - t[0]).norm();
-  const double area = 0.5 * std::abs((t[1] - t[0]).x() * (t[2] - t[0]).y() - (t[1] - t[0]).y() * (t[2] - t[0]).x());
-  return 2 * area / (a + b + c);
-}
-
 void draw_sheet_frame(Drawing& d, const CuttingPlan& plan, const SheetLayout& sheet, double th) {
   const double W = sheet.width_mm, H = sheet.height_mm;
   d.add_path(DrawLayer::outline, {Vec(0, 0), Vec(W, 0), Vec(W, H), Vec(0, H)}, true);
@@ -56,8 +45,9 @@ void draw_sheet_frame(Drawing& d, const CuttingPlan& plan, const SheetLayout& sh
 void draw_parts(Drawing& d, const SheetLayout& sheet) {
   for (const PlacedPart& part : sheet.parts) {
     d.add_path(DrawLayer::cut, {part.corners_mm.begin(), part.corners_mm.end()}, true);
-    const Vec c = incenter(part.corners_mm);
-    const double r = inradius(part.corners_mm);
+    const PartIncircle circle = part_incircle(part);
+    const Vec c = circle.center;
+    const double r = circle.radius;
     const double label = std::clamp(0.2 * r, 1.0, 40.0), etch = std::clamp(0.18 * r, 2.0, 40.0);
     d.add_text({DrawLayer::label, c + Vec(0, 0.25 * label), label, part.panel_id, 0.0, TextAlign::centre});
     // The type, and B for a part installed back face out (the face mark of the key plans).

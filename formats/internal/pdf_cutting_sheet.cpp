@@ -20,17 +20,6 @@ constexpr double label_per_inradius = 0.36;
 constexpr double slot_gap_mm = 6.0;  // between stock sheets on a page
 constexpr std::array<int, 7> cutting_scales{10, 20, 25, 50, 100, 200, 500};
 
-Vec incenter(const std::array<Vec, 3>& t) {
-  const double a = (t[2] - t[1]).norm(), b = (t[0] - t[2]).norm(), c = (t[1] - t[0]).norm();
-  return (a * t[0] + b * t[1] + c * t[2]) / (a + b + c);
-}
-
-double inradius(const std::array<Vec, 3>& t) {
-  const double a = (t[2] - t[1]).norm(), b = (t[0] - t[2]).norm(), c = (t[1] - t[0]).norm();
-  const double area = 0.5 * std::abs((t[1] - t[0]).x() * (t[2] - t[0]).y() - (t[1] - t[0]).y() * (t[2] - t[0]).x());
-  return 2 * area / (a + b + c);
-}
-
 double header_mm(const SheetFormat& format) { return format.width_mm > 600 ? 9.0 : 7.0; }
 
 std::string order_text(const CuttingPlan& plan) {
@@ -64,8 +53,9 @@ void draw_stock_sheet(Canvas& canvas, const SetContext& set, const SheetLayout& 
   for (const PlacedPart& part : sheet.parts) {
     const std::vector<PaperPoint> tri{map(part.corners_mm[0]), map(part.corners_mm[1]), map(part.corners_mm[2])};
     canvas.stroke_polyline(tri, true, 0.2, red);
-    const double label = std::clamp(label_per_inradius * inradius(part.corners_mm) * s, 1.2, 3.5);
-    const PaperPoint c = map(incenter(part.corners_mm));
+    const PartIncircle circle = part_incircle(part);
+    const double label = std::clamp(label_per_inradius * circle.radius * s, 1.2, 3.5);
+    const PaperPoint c = map(circle.center);
     canvas.text(c + PaperPoint(0, 0.2 * label), label, part.panel_id, Anchor::centre, true);
     canvas.text(c + PaperPoint(0, 1.2 * label), 0.8 * label, part.is_back ? "B" : "F", Anchor::centre, false,
                 part.is_back ? blue : black);
@@ -88,7 +78,7 @@ CuttingGrid cutting_grid(const CuttingPlan& plan, const SheetFormat& format, dou
   std::vector<double> radii;
   for (const SheetLayout& sheet : plan.sheets) {
     W = std::max(W, sheet.width_mm), H = std::max(H, sheet.height_mm);
-    for (const PlacedPart& part : sheet.parts) radii.push_back(inradius(part.corners_mm));
+    for (const PlacedPart& part : sheet.parts) radii.push_back(part_incircle(part).radius);
   }
   std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
   const double median = radii.empty() ? 0.0 : radii[radii.size() / 2];
