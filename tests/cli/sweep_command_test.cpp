@@ -2,9 +2,7 @@
 // run files are what `tessella rationalize` writes for the same flags, a sweep killed outright and
 // run again keeps its whole variants and finishes the rest, and Ctrl-C stops every worker and
 // leaves the finished variants whole and recorded.
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
 #include <chrono>
@@ -16,9 +14,8 @@
 
 #include "package/package_manifest.h"
 #include "tests/support/paths.h"
+#include "tests/support/spawn_tessella.h"
 #include "tests/support/robust_files.h"
-
-extern char** environ;
 
 namespace tessella {
 namespace {
@@ -86,26 +83,7 @@ int variant_folders(const fs::path& sweep) {
 }
 
 // The sweep in a process group of its own (so that a kill can take its workers too).
-pid_t spawn_sweep(const std::vector<std::string>& arguments) {
-  const std::string binary = (testing::build_dir() / "tessella").string();
-  std::vector<std::string> all = {binary};
-  all.insert(all.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  posix_spawnattr_setpgroup(&attributes, 0);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  EXPECT_EQ(posix_spawn(&pid, binary.c_str(), &actions, &attributes, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attributes);
-  return pid;
-}
+pid_t spawn_sweep(const std::vector<std::string>& arguments) { return testing::spawn_tessella(arguments, {}, true); }
 
 void wait_for_variants(const fs::path& sweep, int count) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
