@@ -4,7 +4,6 @@
 #include <signal.h>
 #include <unistd.h>
 
-#include <sys/wait.h>
 
 #include <chrono>
 #include <cstring>
@@ -41,8 +40,17 @@ bool& stopping() {
   return stop;
 }
 
-// Each child gets the signal and is waited for: it removes its own staging, and no child outlives
-// the sweep that started it.
+int& deferrals() {  // live StopDeferral objects
+  static int count = 0;
+  return count;
+}
+
+// A stopped child that does not end in this long (stuck in the kernel) no longer holds the stop.
+constexpr auto kLongestStop = std::chrono::seconds(60);
+
+// Each child gets the signal; the threads that started them reap them and record what finished
+// (their StopDeferral holds the stop until then), so no child outlives the process that started
+// it and no finished variant goes unrecorded.
 void stop_children(int signal_number) {
   std::set<pid_t> children;
   {
@@ -51,8 +59,29 @@ void stop_children(int signal_number) {
     children = tracked_children();
   }
   for (const pid_t child : children) ::kill(child, signal_number);
-  for (const pid_t child : children) ::waitpid(child, nullptr, 0);
+  const auto deadline = std::chrono::steady_clock::now() + kLongestStop;
+  while (std::chrono::steady_clock::now() < deadline) {
+    {
+      const std::lock_guard<std::mutex> lock(children_mutex());
+      if (tracked_children().empty() && deferrals() == 0) return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
 }
+
+}  // namespace
+
+StopDeferral::StopDeferral() {
+  const std::lock_guard<std::mutex> lock(children_mutex());
+  ++deferrals();
+}
+
+StopDeferral::~StopDeferral() {
+  const std::lock_guard<std::mutex> lock(children_mutex());
+  --deferrals();
+}
+
+namespace {
 
 [[noreturn]] void wait_and_clean_up(sigset_t set) {
   int signal_number = 0;

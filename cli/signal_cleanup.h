@@ -14,12 +14,22 @@ namespace tessella {
 void start_signal_cleanup();
 
 /// Child processes this process runs (`tessella sweep`'s variants): a stop signal taken by the
-/// thread above is passed on to each and waited for, so that each removes its own unfinished
-/// output before this process ends.
+/// thread above is passed on to each, and the process ends only once each has been reaped (by the
+/// thread that started it), so that each removes its own unfinished output first.
 /// `start` (which starts a child and returns its pid) is called and the child tracked in one step,
 /// unless a stop signal has been taken: then nothing is started and -1 returned.
 pid_t start_tracked_child(const std::function<pid_t()>& start);
 void untrack_child_process(pid_t child);
+
+/// While one lives, a stop signal waits before it ends the process (at most a minute): a thread
+/// that waits for a child holds one until what the child finished is recorded.
+class StopDeferral {
+ public:
+  StopDeferral();
+  ~StopDeferral();
+  StopDeferral(const StopDeferral&) = delete;
+  StopDeferral& operator=(const StopDeferral&) = delete;
+};
 
 /// Whether a stop signal has been taken: this process is ending by it.
 bool stop_signal_taken();

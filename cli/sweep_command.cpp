@@ -80,11 +80,12 @@ void run_pending(SweepResult& result, const SweepCommandOptions& o, const std::v
       int index = -1;
       {
         const std::lock_guard<std::mutex> lock(progress.mutex);
-        if (progress.next == pending.size()) return;
+        if (progress.next == pending.size() || stop_signal_taken()) return;
         index = pending[progress.next++];
       }
+      const StopDeferral hold;  // a variant that finishes as the sweep stops is still recorded
       const std::optional<VariantOutcome> outcome = run_in_worker(result.grid, index, o, threads);
-      if (!outcome) wait_for_the_stop();  // the signal thread ends the sweep by the signal
+      if (!outcome) return;  // stopped: not run
       const std::lock_guard<std::mutex> lock(progress.mutex);
       result.outcomes[index] = outcome;
       write_sweep_record(o.output, result.grid, result.outcomes);
@@ -94,6 +95,7 @@ void run_pending(SweepResult& result, const SweepCommandOptions& o, const std::v
   std::vector<std::thread> workers;
   for (int j = 0; j < jobs; ++j) workers.emplace_back(work);
   for (std::thread& worker : workers) worker.join();
+  if (stop_signal_taken()) wait_for_the_stop();  // the signal thread ends the sweep by the signal
 }
 
 }  // namespace
