@@ -24,7 +24,8 @@ namespace fs = std::filesystem;
 using testing::quoted;
 using testing::run_tessella;
 
-const std::string kGrid = " --tolerance 3mm,5mm,10mm --surface-tolerance 20mm,50mm";
+// Four quick variants (the larger ε converge in a few hundred iterations, also under ASan).
+const std::string kGrid = " --tolerance 5mm,10mm --surface-tolerance 20mm,50mm";
 
 fs::path hypar(const fs::path& dir) {
   const fs::path input = dir / "hypar.obj";
@@ -141,18 +142,18 @@ TEST(SweepCommand, a_sweep_killed_outright_resumes_keeping_its_whole_variants) {
   const fs::path dir = testing::fresh_temp_dir("sweep_resume"), input = hypar(dir), out = dir / "sweep";
   const std::string args = "sweep " + quoted(input) + kGrid + " --jobs 1 -o ";
   ASSERT_EQ(run_tessella(args + quoted(dir / "uninterrupted")).exit_code, 0);
-  const pid_t sweep = spawn_sweep({"sweep", input.string(), "--tolerance", "3mm,5mm,10mm", "--surface-tolerance",
+  const pid_t sweep = spawn_sweep({"sweep", input.string(), "--tolerance", "5mm,10mm", "--surface-tolerance",
                                    "20mm,50mm", "--jobs", "1", "-o", out.string()});
   wait_for_variants(out, 2);
   ::kill(-sweep, SIGKILL);  // the sweep and its worker, as a power cut would
   ::waitpid(sweep, nullptr, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the orphaned worker, if any, is gone too
   const int finished = variant_folders(out);
-  ASSERT_LT(finished, 6) << "the kill came after the sweep ended";
+  ASSERT_LT(finished, 4) << "the kill came after the sweep ended";
   const testing::CommandResult rerun = run_tessella(args + quoted(out));
   ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
   EXPECT_NE(rerun.err.find("(" + std::to_string(finished) + " kept)"), std::string::npos) << rerun.err;
-  for (int i = 1; i <= 6; ++i) {
+  for (int i = 1; i <= 4; ++i) {
     const std::string name = "variant-0" + std::to_string(i);
     EXPECT_TRUE(whole(out / name)) << name;
     EXPECT_EQ(run_files(out / name), run_files(dir / "uninterrupted" / name)) << name;
