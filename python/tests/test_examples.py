@@ -36,3 +36,13 @@ def test_convergence_plots_or_tabulates_the_history(roof_obj, tmp_path):
         assert (tmp_path / "plot.png").stat().st_size > 1000
     except ImportError:
         assert "matplotlib is not installed" in done.stdout and "ε = 3.000 mm" in done.stdout
+
+
+def test_sweep_roof_prints_every_variant_and_the_front(roof_obj, tmp_path):
+    done = run("sweep_roof.py", roof_obj, tmp_path / "sweep", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    record = __import__("json").loads((tmp_path / "sweep" / "sweep.json").read_text())
+    assert len(record["variants"]) == 6
+    for v in record["variants"]:
+        assert v["name"] in done.stdout
+    assert "* on the trade-off front: " + ", ".join(record["front"]) in done.stdout
