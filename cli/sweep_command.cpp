@@ -65,9 +65,8 @@ std::optional<VariantOutcome> run_in_worker(const SweepGrid& grid, int index, co
 }
 
 struct SweepProgress {
-  std::mutex mutex;
-  size_t next = 0;
-  std::vector<int> pending;
+  std::mutex mutex;  ///< guards next, the outcomes and the record
+  size_t next = 0;   ///< into the pending variants
 };
 
 void run_pending(SweepResult& result, const SweepCommandOptions& o, const std::vector<int>& pending) {

@@ -9,6 +9,7 @@
 #include "fabricate/cutting_plan.h"
 #include "fabricate/panel_table.h"
 #include "fabricate/repeat_share.h"
+#include "io/file_sha256.h"
 #include "package/fabrication_settings.h"
 #include "package/owned_output_folder.h"
 #include "package/package_manifest.h"
@@ -121,9 +122,8 @@ std::optional<VariantOutcome> finished_sweep_variant(const SweepGrid& grid, int 
     if (!manifest || manifest->kind != FolderKind::run || !verify_folder_manifest(folder, *manifest).empty())
       return std::nullopt;
     const RunFolder run = read_run_folder(folder.string());
-    const LoadedInput input = load_input(grid.spec.input, grid.spec.load);
     const std::string options = rationalize_options_json(variant.settings, grid.spec.load.units);
-    if (run.info.input_sha256 != input.sha256 || run.info.options_json != options) return std::nullopt;
+    if (run.info.input_sha256 != file_sha256(grid.spec.input) || run.info.options_json != options) return std::nullopt;
     return run_outcome(variant, run);
   } catch (const InvalidInput&) {
     return std::nullopt;  // not a whole run folder of this variant: it runs again

@@ -105,12 +105,16 @@ void bind_sweep(py::module_& m) {
         py::arg("threads") = 0, py::arg("force") = false,
         "Runs one variant into folder/NAME and returns its outcome JSON.");
   m.def(
-      "_check_sweep_output",
+      "_check_sweep",
       [](const std::string& spec_json, const std::string& folder, bool force) {
-        check_sweep_output(sweep_grid(sweep_spec_from_json(spec_json)), folder, force);
+        const SweepGrid grid = sweep_grid(sweep_spec_from_json(spec_json));
+        check_sweep_output(grid, folder, force);
+        py::gil_scoped_release release;
+        load_input(grid.spec.input, grid.spec.load);  // a bad input is refused before any run, as the CLI does
       },
       py::arg("spec_json"), py::arg("folder"), py::arg("force") = false,
-      "Refuses (ValueError) a sweep folder whose variant folders are not tessella's to replace.");
+      "Before any run: ValueError/OSError for an input that cannot be read or is not a valid mesh, or a sweep "
+      "folder whose variant folders are not tessella's to replace.");
   m.def("_finished_sweep_variant", &finished_variant_binding, py::arg("spec_json"), py::arg("index"),
         py::arg("folder"), "The outcome JSON of a whole run folder of this variant, or None.");
   m.def("_write_sweep_record", &write_record_binding, py::arg("folder"), py::arg("spec_json"), py::arg("outcomes"),

@@ -209,7 +209,7 @@ def sweep(input, output, *, tolerance=None, surface_tolerance=None, remesh=None,
     spec_json = _spec_json(input, axes, settings, dict(units=units, triangulate=triangulate, weld=weld))
     flags, variants = _tessella._sweep_grid(spec_json)
     folder = os.fspath(output)
-    _tessella._check_sweep_output(spec_json, folder, force)
+    _tessella._check_sweep(spec_json, folder, force)
     os.makedirs(folder, exist_ok=True)
     recorder = _Recorder(folder, spec_json, len(variants), write_runs, force)
     if resume:

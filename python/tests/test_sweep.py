@@ -57,6 +57,15 @@ def test_bad_grids_raise_before_any_run(hypar, tmp_path, axes, message):
     assert not (tmp_path / "sweep").exists()
 
 
+def test_a_missing_or_bad_input_is_refused_before_any_run(tmp_path):
+    with pytest.raises(OSError, match="no-such.obj"):
+        tessella.sweep(tmp_path / "no-such.obj", tmp_path / "sweep", tolerance="3mm,5mm")
+    (tmp_path / "bad.obj").write_text("v 0 0 0\nf 1 2 3\n")
+    with pytest.raises(ValueError, match="bad.obj"):
+        tessella.sweep(tmp_path / "bad.obj", tmp_path / "sweep", tolerance="3mm,5mm")
+    assert not (tmp_path / "sweep").exists()
+
+
 def test_an_unknown_keyword_is_a_type_error(hypar, tmp_path):
     with pytest.raises(TypeError, match="tolerence"):
         tessella.sweep(hypar, tmp_path / "sweep", tolerence="3mm")
