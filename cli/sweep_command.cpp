@@ -104,7 +104,7 @@ SweepResult run_sweep(const SweepCommandOptions& o) {
   spec.load = {o.common.units, o.common.triangulate, o.common.weld, o.common.seam_gap_mm, o.common.max_faces};
   SweepResult result{sweep_grid(spec), {}, 0};
   check_sweep_output(result.grid, o.output, o.common.force);
-  load_input(spec.input, spec.load);  // a bad input is refused before any run
+  load_input(spec.input, o.common);  // a bad input is refused before any run; its warnings said once
   std::error_code error;
   fs::create_directories(o.output, error);
   if (error) throw IoError(o.output + ": cannot create the sweep folder (" + error.message() + ")");

@@ -34,7 +34,7 @@ constexpr std::size_t kLongestMessage = 400;
 
 struct Row {
   std::string name;     ///< the test's name: COMMAND_CASE
-  std::string command;  ///< run, rationalize, cluster, fair, fabricate or audit
+  std::string command;  ///< run, rationalize, cluster, fair, sweep, fabricate or audit
   std::string input;    ///< file or folder in the row's folder passed as INPUT / RUN / PKG
   Make make;            ///< writes the inputs into the row's folder
   std::string extra;    ///< further arguments
@@ -378,6 +378,8 @@ std::vector<Row> rows() {
   std::vector<Row> rows;
   for (const Case& c : mesh_cases())
     for (const std::string& command : kMeshCommands) rows.push_back(row_of(command, c));
+  // Issue 30: a sweep refuses a bad input as the commands do, before any variant runs.
+  for (const Case& c : mesh_cases()) rows.push_back(row_of("sweep", c));
   for (const Case& c : folder_cases("run")) rows.push_back(row_of("fabricate", c));
   for (const Case& c : folder_cases("pkg")) rows.push_back(row_of("audit", c));
 
