@@ -11,10 +11,16 @@ if(benchmark_FOUND AND bench_sources)
 endif()
 
 # Plain programs that print the README's results tables (bench/*_table.cpp); `make bench` runs them.
+# The sanitized build (make test-asan) runs no benchmark, so it builds them only when asked: their
+# compile under ASan is minutes of CI's cold run for nothing.
 file(GLOB table_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_table.cpp)
+set(table_build_flag "")
+if(TESSELLA_SANITIZE)
+  set(table_build_flag EXCLUDE_FROM_ALL)
+endif()
 foreach(source ${table_sources})
   get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
+  add_executable(${name} ${table_build_flag} ${source})
   target_link_libraries(${name} PRIVATE tessella_optimize tessella_examples)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
