@@ -1,5 +1,5 @@
 // Safe writes (issue 8): `tessella fabricate` and `tessella run` are killed with SIGKILL while they
-// write a large package (20 000 panels, ~70 MB) over an existing one. The previous package must
+// write a large package (20 000 panels, ~70 MB; 7 200 under the sanitizers) over an existing one. The previous package must
 // stay byte for byte as it was, and the next successful run must leave no temporary or staging
 // file behind (.NAME.tmp-*, .NAME.old-*, .NAME.run-*, *.tmp) for later runs to trip on.
 #include <fcntl.h>
@@ -74,10 +74,18 @@ std::set<std::string> entries(const fs::path& folder) {
   return names;
 }
 
+// The sheet's side in vertices: 20 000 triangles; under the sanitizers, whose writes are several
+// times slower, 7 200 give a write as long as the kills need (every kill point is a share of it).
+#ifdef TESSELLA_SANITIZED_BUILD
+constexpr int kSheetSide = 61;
+#else
+constexpr int kSheetSide = 101;
+#endif
+
 TEST(SafeWrites, a_package_killed_mid_write_leaves_the_previous_one_intact_and_the_next_run_cleans_up) {
   const fs::path dir = testing::fresh_temp_dir("safe_write");
   const fs::path input = dir / "sheet.obj", run = dir / "run", pkg = dir / "pkg";
-  write_file(input, wavy_sheet_obj(101));  // 20 000 triangles
+  write_file(input, wavy_sheet_obj(kSheetSide));
   ASSERT_EQ(testing::run_tessella("cluster '" + input.string() + "' --types 8 --quiet -o '" + run.string() + "'")
                 .exit_code,
             0);
