@@ -1,7 +1,7 @@
 // Safe writes (issue 8): `tessella fabricate` and `tessella run` are killed with SIGKILL while they
-// write a large package (20 000 panels, ~70 MB; 7 200 under the sanitizers) over an existing one. The previous package must
-// stay byte for byte as it was, and the next successful run must leave no temporary or staging
-// file behind (.NAME.tmp-*, .NAME.old-*, .NAME.run-*, *.tmp) for later runs to trip on.
+// write a large package (20 000 panels, ~70 MB; 7 200 under the sanitizers) over an existing one.
+// The previous package must stay byte for byte as it was, and the next successful run must leave
+// no temporary or staging file behind (.NAME.tmp-*, .NAME.old-*, .NAME.run-*, *.tmp) for later runs to trip on.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
