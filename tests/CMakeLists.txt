@@ -39,9 +39,11 @@ foreach(module core examples optimize fabricate io formats package cli)
       GTest::gtest_main)
     if(module STREQUAL "cli")
       add_dependencies(cli_tests tessella)
-      if(TESSELLA_SANITIZE)  # the golden outputs are the Release build's hashes
-        target_compile_definitions(cli_tests PRIVATE TESSELLA_SANITIZED_BUILD)
-      endif()
+    endif()
+    # The golden outputs are the Release build's hashes (cli), and the slowest loop comparisons run
+    # on fewer shapes under the sanitizers (optimize): tests say so with TESSELLA_SANITIZED_BUILD.
+    if(TESSELLA_SANITIZE AND module MATCHES "^(cli|optimize)$")
+      target_compile_definitions(${module}_tests PRIVATE TESSELLA_SANITIZED_BUILD)
     endif()
     if(module STREQUAL "formats")
       add_dependencies(formats_tests ifcpp_read)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -71,8 +72,16 @@ TEST(RationalizeSurface, the_corners_of_the_boundary_stay_where_they_are) {
   EXPECT_EQ(corners, 4);
 }
 
+// The shapes the loops are compared on; under the sanitizers (ten times slower) the dome, the
+// slowest by far, is left to the Release build.
+#ifdef TESSELLA_SANITIZED_BUILD
+const std::vector<const char*> kComparedShapes = {"hypar", "saddle"};
+#else
+const std::vector<const char*> kComparedShapes = {"dome", "hypar", "saddle"};
+#endif
+
 TEST(RationalizeSurface, the_accelerated_loop_meets_epsilon_wherever_the_plain_loop_does) {
-  for (const char* name : {"dome", "hypar", "saddle"}) {
+  for (const char* name : kComparedShapes) {
     const Mesh mesh = make_example(name);
     const Topology topology = build_topology(mesh);
     const RationalizeResult slow = rationalize(mesh, topology, held_options());
