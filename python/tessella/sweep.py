@@ -54,8 +54,15 @@ class SweepResult:
         return [v["name"] for v in self.variants if v["pareto"]]
 
     def outcome(self, name):
-        """The outcome dict of variant `name` (None: not run)."""
-        return next(v["outcome"] for v in self.variants if v["name"] == name)
+        """The outcome dict of variant `name` (None: not run); KeyError for a name not in the grid."""
+        for v in self.variants:
+            if v["name"] == name:
+                return v["outcome"]
+        raise KeyError(f"{name}: not a variant of this sweep ({self.variants[0]['name']} … {self.variants[-1]['name']})")
+
+    def to_dict(self):
+        """Plain Python values: json.dump()-able."""
+        return dict(folder=self.folder, flags=list(self.flags), variants=self.variants, front=self.front())
 
     def __repr__(self):
         done = sum(v["outcome"] is not None for v in self.variants)

@@ -38,6 +38,10 @@ def test_the_pool_sweep_writes_what_the_cli_sweep_writes(hypar, tmp_path):
     assert result.variants[2]["values"] == {"--tolerance": "10mm", "--surface-tolerance": "20mm"}
     cli = json.loads((tmp_path / "cli" / "sweep.json").read_text())
     assert result.front() == cli["front"]
+    assert json.loads(json.dumps(result.to_dict()))["front"] == cli["front"]
+    assert result.outcome("variant-02")["status"] == "met"
+    with pytest.raises(KeyError, match="variant-09"):
+        result.outcome("variant-09")
     for mine, theirs in zip(result.variants, cli["variants"]):
         assert mine["outcome"]["types"] == theirs["outcome"]["types"]
         assert mine["outcome"]["max_joint_dev_mm"] == theirs["outcome"]["max_joint_dev_mm"]
