@@ -392,7 +392,8 @@ void write_plots(std::ostream& s, const SweepReport& report) {
   s << "<section id=\"plots\" class=\"plots-section\">\n<h2>Trade-off plots</h2>\n<p class=\"caption\">Filled "
        "points are on the front, hollow ones are not; failed variants are not plotted. The dashed line in the "
        "first plot joins, at each ε, the fewest types on the front: what each millimetre of joint costs. The "
-       "front also weighs surface deviation (and stock sheets), so some of its points lie above the line.</p>\n"
+       "front also weighs surface deviation, panel count (and stock sheets), so some of its points lie above the "
+       "line.</p>\n"
        "<div class=\"plots\">\n";
   for (const PlotSpec& spec : kPlots) write_plot(s, report, spec);
   s << "</div>\n</section>\n";

@@ -11,9 +11,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// What the front weighs, each to be as small as possible; stock sheets only when nested.
+// What the front weighs, each to be as small as possible; stock sheets only when nested. The panel
+// count differs only between layouts (a remesh axis): fewer, larger panels cost less to install.
 std::vector<double> objectives(const VariantOutcome& o) {
-  std::vector<double> values = {static_cast<double>(o.types), o.tolerance_mm, o.surface_dev_max_mm};
+  std::vector<double> values = {static_cast<double>(o.types), o.tolerance_mm, o.surface_dev_max_mm,
+                                static_cast<double>(o.panels)};
   if (o.stock_sheets) values.push_back(*o.stock_sheets);
   return values;
 }

@@ -14,7 +14,8 @@ inline constexpr const char* kSweepReportName = "sweep.html";
 
 /// Which variants are on the trade-off front (docs/design.md §9.3): among the variants that met
 /// their tolerances, those no other met variant matches or beats on every one of types, ε,
-/// surface deviation and (when the sweep nested the glass) stock sheets while beating it on one.
+/// surface deviation, panels and (when the sweep nested the glass) stock sheets while beating it
+/// on one.
 /// Failed, not-met and not-run variants (nullopt) are never on it. One flag per outcome.
 std::vector<bool> pareto_front(const std::vector<std::optional<VariantOutcome>>& outcomes);
 

@@ -140,7 +140,8 @@ def test_workers_may_return_the_files_on_the_local_pool_too(hypar, tmp_path, ser
 def independent_front(variants):
     """The trade-off front recomputed from sweep.json's figures alone (docs/design.md §9.3)."""
     def key(o):
-        return [o["types"], o["tolerance_mm"], o["surface_dev_max_mm"]] + ([o["stock_sheets"]] if "stock_sheets" in o else [])
+        return ([o["types"], o["tolerance_mm"], o["surface_dev_max_mm"], o["panels"]] +
+                ([o["stock_sheets"]] if "stock_sheets" in o else []))
 
     met = [v for v in variants if v["outcome"]["status"] == "met"]
     front = []

@@ -48,6 +48,14 @@ TEST(SweepFront, equal_figures_are_both_on_it_and_stock_sheets_count_when_nested
   EXPECT_EQ(pareto_front({failed}), std::vector<bool>{false});
 }
 
+TEST(SweepFront, a_layout_with_fewer_larger_panels_is_on_it_beside_one_with_fewer_types) {
+  std::vector<std::optional<VariantOutcome>> outcomes = {met(5, 5, 39.4), met(30, 5, 40.2), met(31, 5, 41.0)};
+  outcomes[0]->panels = 968;  // the architect's layout
+  outcomes[1]->panels = 252;  // remeshed at 1.5 m: fewer panels, more types
+  outcomes[2]->panels = 252;  // the same layout, worse on types and deviation
+  EXPECT_EQ(pareto_front(outcomes), (std::vector<bool>{true, true, false}));
+}
+
 TEST(VariantOutcomeJson, round_trips_figures_and_a_failure) {
   VariantOutcome o = *met(7, 3.0, 21.25);
   o.name = "variant-07";
