@@ -87,7 +87,7 @@ void run_pending(SweepResult& result, const SweepCommandOptions& o, const std::v
       if (!outcome) return;  // stopped: not run
       const std::lock_guard<std::mutex> lock(progress.mutex);
       result.outcomes[index] = outcome;
-      write_sweep_record(o.output, result.grid, result.outcomes);
+      write_sweep_record(o.output, result.grid, result.outcomes, result.input_sha256);
       report(o.common, outcome_line(result.grid, result.grid.variants[index], *outcome, false));
     }
   };
@@ -102,16 +102,17 @@ void run_pending(SweepResult& result, const SweepCommandOptions& o, const std::v
 SweepResult run_sweep(const SweepCommandOptions& o) {
   SweepSpec spec = o.spec;
   spec.load = {o.common.units, o.common.triangulate, o.common.weld, o.common.seam_gap_mm, o.common.max_faces};
-  SweepResult result{sweep_grid(spec), {}, 0};
+  SweepResult result{sweep_grid(spec), {}, 0, ""};
   check_sweep_output(result.grid, o.output, o.common.force);
-  load_input(spec.input, o.common);  // a bad input is refused before any run; its warnings said once
+  // A bad input is refused before any run; its warnings are said once.
+  result.input_sha256 = load_input(spec.input, o.common).sha256;
   std::error_code error;
   fs::create_directories(o.output, error);
   if (error) throw IoError(o.output + ": cannot create the sweep folder (" + error.message() + ")");
   result.outcomes.resize(result.grid.variants.size());
   std::vector<int> pending;
   for (const SweepVariant& v : result.grid.variants) {
-    result.outcomes[v.index] = finished_sweep_variant(result.grid, v.index, o.output);
+    result.outcomes[v.index] = finished_sweep_variant(result.grid, v.index, o.output, result.input_sha256);
     if (!result.outcomes[v.index]) {
       pending.push_back(v.index);
       continue;
@@ -119,7 +120,7 @@ SweepResult run_sweep(const SweepCommandOptions& o) {
     ++result.resumed;
     report(o.common, outcome_line(result.grid, v, *result.outcomes[v.index], true));
   }
-  write_sweep_record(o.output, result.grid, result.outcomes);
+  write_sweep_record(o.output, result.grid, result.outcomes, result.input_sha256);
   if (!pending.empty()) run_pending(result, o, pending);
   return result;
 }
@@ -152,7 +153,7 @@ void add_sweep_command(CLI::App& app) {
                     rationalize_range::custom_share);
   command->add_flag("--no-mirror", base.no_mirror, "panels keep their front face outward");
   command->add_flag("!--no-compare", base.compare_layouts, "with --remesh: skip rationalizing the architect's layout beside each");
-  add_count_option(*command, "--jobs", o->jobs, "variants run at a time, each in its own process (0: one per core)", 0, 1024)
+  add_count_option(*command, "--jobs", o->jobs, "variants run at a time, each in its own process (0: one per core); the cores are shared out among them unless --threads says", 0, 1024)
       ->capture_default_str();
   add_common_options(*command, o->common);
   command->callback([o] {

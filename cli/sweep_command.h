@@ -22,6 +22,7 @@ struct SweepResult {
   SweepGrid grid;
   std::vector<std::optional<VariantOutcome>> outcomes;  ///< one per variant
   int resumed = 0;  ///< variants whose whole run folders a rerun kept
+  std::string input_sha256;  ///< hashed once, when the input is checked
 };
 
 /// Checks the grid and the input before any run (InvalidInput: exit 2), keeps every variant whose

@@ -4,7 +4,6 @@
 
 #include "formats/write_sweep_html.h"
 #include "io/atomic_output.h"
-#include "io/file_sha256.h"
 
 namespace tessella {
 namespace {
@@ -124,9 +123,8 @@ std::vector<bool> pareto_front(const std::vector<std::optional<VariantOutcome>>&
 }
 
 void write_sweep_record(const fs::path& sweep_folder, const SweepGrid& grid,
-                        const std::vector<std::optional<VariantOutcome>>& outcomes) {
+                        const std::vector<std::optional<VariantOutcome>>& outcomes, const std::string& sha256) {
   const std::vector<bool> front = pareto_front(outcomes);
-  const std::string sha256 = file_sha256(grid.spec.input);
   write_file_atomically(sweep_folder / kSweepRecordName, sweep_json(grid, sha256, outcomes, front));
   SweepReport report{.input = grid.spec.input, .input_sha256 = sha256, .tool_version = TESSELLA_VERSION};
   for (const SweepAxis& axis : grid.axes) report.axes.push_back(axis.flag);

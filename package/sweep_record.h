@@ -21,8 +21,9 @@ std::vector<bool> pareto_front(const std::vector<std::optional<VariantOutcome>>&
 
 /// Writes SWEEP/sweep.json (every variant's options, values, outcome or "not run", and the front)
 /// and SWEEP/sweep.html (formats/write_sweep_html.h), each atomically. `outcomes` is one per
-/// variant of `grid`, nullopt for a variant not run (a stopped sweep).
+/// variant of `grid`, nullopt for a variant not run (a stopped sweep). `input_sha256`: the input's,
+/// hashed once per sweep by the caller (the record is rewritten after every variant).
 void write_sweep_record(const std::filesystem::path& sweep_folder, const SweepGrid& grid,
-                        const std::vector<std::optional<VariantOutcome>>& outcomes);
+                        const std::vector<std::optional<VariantOutcome>>& outcomes, const std::string& input_sha256);
 
 }  // namespace tessella

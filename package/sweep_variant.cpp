@@ -9,7 +9,6 @@
 #include "fabricate/cutting_plan.h"
 #include "fabricate/panel_table.h"
 #include "fabricate/repeat_share.h"
-#include "io/file_sha256.h"
 #include "package/fabrication_settings.h"
 #include "package/owned_output_folder.h"
 #include "package/package_manifest.h"
@@ -114,7 +113,8 @@ VariantOutcome run_sweep_variant(const SweepGrid& grid, int index, const fs::pat
   }
 }
 
-std::optional<VariantOutcome> finished_sweep_variant(const SweepGrid& grid, int index, const fs::path& sweep_folder) {
+std::optional<VariantOutcome> finished_sweep_variant(const SweepGrid& grid, int index, const fs::path& sweep_folder,
+                                                     const std::string& input_sha256) {
   const SweepVariant& variant = grid.variants.at(index);
   const fs::path folder = variant_folder(sweep_folder, variant);
   try {
@@ -123,7 +123,7 @@ std::optional<VariantOutcome> finished_sweep_variant(const SweepGrid& grid, int 
       return std::nullopt;
     const RunFolder run = read_run_folder(folder.string());
     const std::string options = rationalize_options_json(variant.settings, grid.spec.load.units);
-    if (run.info.input_sha256 != file_sha256(grid.spec.input) || run.info.options_json != options) return std::nullopt;
+    if (run.info.input_sha256 != input_sha256 || run.info.options_json != options) return std::nullopt;
     return run_outcome(variant, run);
   } catch (const InvalidInput&) {
     return std::nullopt;  // not a whole run folder of this variant: it runs again

@@ -53,8 +53,10 @@ void check_sweep_output(const SweepGrid& grid, const std::filesystem::path& swee
 /// The outcome of `variant`'s run folder if it is whole (every file its manifest lists has the
 /// listed bytes) and was run for this variant (the same input bytes and the same options):
 /// what a resumed sweep keeps. nullopt otherwise (absent, killed, tampered, another grid's).
+/// `input_sha256`: the input's, hashed once by the caller for every variant.
 std::optional<VariantOutcome> finished_sweep_variant(const SweepGrid& grid, int index,
-                                                     const std::filesystem::path& sweep_folder);
+                                                     const std::filesystem::path& sweep_folder,
+                                                     const std::string& input_sha256);
 
 /// A failed variant's outcome.
 VariantOutcome failed_variant(const SweepVariant& variant, const std::string& message);

@@ -48,16 +48,17 @@ std::string run_variant_binding(const std::string& spec_json, int index, const s
   return variant_outcome_json(outcome);
 }
 
-std::optional<std::string> finished_variant_binding(const std::string& spec_json, int index, const std::string& folder) {
+std::optional<std::string> finished_variant_binding(const std::string& spec_json, int index, const std::string& folder,
+                                                    const std::string& input_sha256) {
   const SweepGrid grid = sweep_grid(sweep_spec_from_json(spec_json));
   py::gil_scoped_release release;
-  const std::optional<VariantOutcome> outcome = finished_sweep_variant(grid, index, folder);
+  const std::optional<VariantOutcome> outcome = finished_sweep_variant(grid, index, folder, input_sha256);
   if (!outcome) return std::nullopt;
   return variant_outcome_json(*outcome);
 }
 
 void write_record_binding(const std::string& folder, const std::string& spec_json,
-                          const std::vector<std::optional<std::string>>& outcome_texts) {
+                          const std::vector<std::optional<std::string>>& outcome_texts, const std::string& input_sha256) {
   const SweepGrid grid = sweep_grid(sweep_spec_from_json(spec_json));
   if (outcome_texts.size() != grid.variants.size())
     throw py::value_error("one outcome per variant: " + std::to_string(grid.variants.size()) + " expected");
@@ -65,7 +66,7 @@ void write_record_binding(const std::string& folder, const std::string& spec_jso
   for (const std::optional<std::string>& text : outcome_texts)
     outcomes.push_back(text ? std::optional<VariantOutcome>(variant_outcome_from_json(*text)) : std::nullopt);
   py::gil_scoped_release release;
-  write_sweep_record(folder, grid, outcomes);
+  write_sweep_record(folder, grid, outcomes, input_sha256);
 }
 
 std::vector<bool> front_binding(const std::vector<std::optional<std::string>>& outcome_texts) {
@@ -110,14 +111,14 @@ void bind_sweep(py::module_& m) {
         const SweepGrid grid = sweep_grid(sweep_spec_from_json(spec_json));
         check_sweep_output(grid, folder, force);
         py::gil_scoped_release release;
-        load_input(grid.spec.input, grid.spec.load);  // a bad input is refused before any run, as the CLI does
+        return load_input(grid.spec.input, grid.spec.load).sha256;  // refused before any run, as the CLI does
       },
       py::arg("spec_json"), py::arg("folder"), py::arg("force") = false,
       "Before any run: ValueError/OSError for an input that cannot be read or is not a valid mesh, or a sweep "
-      "folder whose variant folders are not tessella's to replace.");
+      "folder whose variant folders are not tessella's to replace. Returns the input's SHA-256.");
   m.def("_finished_sweep_variant", &finished_variant_binding, py::arg("spec_json"), py::arg("index"),
-        py::arg("folder"), "The outcome JSON of a whole run folder of this variant, or None.");
-  m.def("_write_sweep_record", &write_record_binding, py::arg("folder"), py::arg("spec_json"), py::arg("outcomes"),
+        py::arg("folder"), py::arg("input_sha256"), "The outcome JSON of a whole run folder of this variant, or None.");
+  m.def("_write_sweep_record", &write_record_binding, py::arg("folder"), py::arg("spec_json"), py::arg("outcomes"), py::arg("input_sha256"),
         "Writes sweep.json and sweep.html; outcomes: one JSON text (or None: not run) per variant.");
   m.def("_write_run_files", &write_run_files_binding, py::arg("folder"), py::arg("files"), py::arg("force") = false,
         "Writes a run folder a worker returned as {relative path: bytes} (its manifest made again).");

@@ -120,8 +120,9 @@ def _failed(name, message):
 class _Recorder:
     """The outcomes so far, written to sweep.json/sweep.html after each variant."""
 
-    def __init__(self, folder, spec_json, count, write_runs, force):
+    def __init__(self, folder, spec_json, count, write_runs, force, input_sha256):
         self.folder, self.spec_json, self.write_runs, self.force = folder, spec_json, write_runs, force
+        self.input_sha256 = input_sha256  # hashed once: the record is written after every variant
         self.outcomes = [None] * count
 
     def record(self, index, outcome_json, files):
@@ -131,7 +132,7 @@ class _Recorder:
         self.write()
 
     def write(self):
-        _tessella._write_sweep_record(self.folder, self.spec_json, self.outcomes)
+        _tessella._write_sweep_record(self.folder, self.spec_json, self.outcomes, self.input_sha256)
 
 
 def _run_on_dask(client, recorder, pending, threads):
@@ -216,12 +217,12 @@ def sweep(input, output, *, tolerance=None, surface_tolerance=None, remesh=None,
     spec_json = _spec_json(input, axes, settings, dict(units=units, triangulate=triangulate, weld=weld))
     flags, variants = _tessella._sweep_grid(spec_json)
     folder = os.fspath(output)
-    _tessella._check_sweep(spec_json, folder, force)
+    input_sha256 = _tessella._check_sweep(spec_json, folder, force)
     os.makedirs(folder, exist_ok=True)
-    recorder = _Recorder(folder, spec_json, len(variants), write_runs, force)
+    recorder = _Recorder(folder, spec_json, len(variants), write_runs, force, input_sha256)
     if resume:
         for index in range(len(variants)):
-            recorder.outcomes[index] = _tessella._finished_sweep_variant(spec_json, index, folder)
+            recorder.outcomes[index] = _tessella._finished_sweep_variant(spec_json, index, folder, input_sha256)
     recorder.write()
     pending = [i for i, outcome in enumerate(recorder.outcomes) if outcome is None]
     if client is not None:

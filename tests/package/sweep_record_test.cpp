@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "io/file_sha256.h"
 #include "tests/support/paths.h"
 #include "tests/support/robust_files.h"
 
@@ -97,8 +98,9 @@ TEST(FinishedSweepVariant, keeps_a_whole_folder_of_this_variant_and_nothing_else
   spec.tolerance = "3mm,5mm";
   spec.joint = "12mm";
   const SweepGrid grid = sweep_grid(spec);
+  const std::string sha = file_sha256(spec.input);
   fs::create_directories(sweep);
-  EXPECT_FALSE(finished_sweep_variant(grid, 0, sweep));  // not run yet
+  EXPECT_FALSE(finished_sweep_variant(grid, 0, sweep, sha));  // not run yet
   const VariantOutcome ran = run_sweep_variant(grid, 0, sweep);
   ASSERT_EQ(ran.status, "met") << ran.message;
   EXPECT_EQ(ran.types, 1);
@@ -106,18 +108,19 @@ TEST(FinishedSweepVariant, keeps_a_whole_folder_of_this_variant_and_nothing_else
   ASSERT_TRUE(ran.glass_m2 && ran.stock_sheets);
   EXPECT_GT(*ran.glass_m2, 0.0);
   EXPECT_LT(*ran.glass_m2, 14 * 0.4330127 + 1e-9);  // cut glass is less than the nominal triangles' 0.433 m² each
-  const std::optional<VariantOutcome> kept = finished_sweep_variant(grid, 0, sweep);
+  const std::optional<VariantOutcome> kept = finished_sweep_variant(grid, 0, sweep, sha);
   ASSERT_TRUE(kept);
   EXPECT_EQ(variant_outcome_json(*kept), variant_outcome_json(ran));
   // Another grid whose first variant has other options: not this folder's variant.
   SweepSpec other = spec;
   other.tolerance = "4mm,5mm";
-  EXPECT_FALSE(finished_sweep_variant(sweep_grid(other), 0, sweep));
+  EXPECT_FALSE(finished_sweep_variant(sweep_grid(other), 0, sweep, sha));
+  EXPECT_FALSE(finished_sweep_variant(grid, 0, sweep, std::string(64, '0')));  // another input's bytes
   // A run file changed since it was written: no longer whole.
   std::ofstream(sweep / "variant-01" / "NOTES.txt") << "checked";  // a user's file in the folder is harmless…
-  EXPECT_TRUE(finished_sweep_variant(grid, 0, sweep));
+  EXPECT_TRUE(finished_sweep_variant(grid, 0, sweep, sha));
   std::ofstream(sweep / "variant-01" / "types.csv", std::ios::app) << "\n";  // …a changed run file is not
-  EXPECT_FALSE(finished_sweep_variant(grid, 0, sweep));
+  EXPECT_FALSE(finished_sweep_variant(grid, 0, sweep, sha));
 }
 
 TEST(SweepRecord, lists_every_variant_with_its_values_outcome_or_not_run_and_the_front) {
@@ -129,7 +132,7 @@ TEST(SweepRecord, lists_every_variant_with_its_values_outcome_or_not_run_and_the
   const SweepGrid grid = sweep_grid(spec);
   std::vector<std::optional<VariantOutcome>> outcomes = {met(4, 3, 10), std::nullopt, met(4, 8, 10)};
   outcomes[0]->name = "variant-1";
-  write_sweep_record(dir, grid, outcomes);
+  write_sweep_record(dir, grid, outcomes, file_sha256(spec.input));
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / kSweepRecordName));
   EXPECT_EQ(j["format"], "tessella-sweep");
   ASSERT_EQ(j["variants"].size(), 3u);
