@@ -45,22 +45,26 @@ std::string outcome_line(const SweepGrid& grid, const SweepVariant& v, const Var
 }
 
 // One variant in its own process: the outcome it prints, or a failure saying how it ended; none
-// when the sweep is being stopped (the variant is not run, not failed).
-std::optional<VariantOutcome> run_in_worker(const SweepGrid& grid, int index, const SweepCommandOptions& o,
+// when the sweep is being stopped (the variant is not run, not failed). A worker that ends without
+// its outcome after its run folder was put in place (a stop signal between the two) has finished:
+// the folder is read back, as a resumed sweep would.
+std::optional<VariantOutcome> run_in_worker(const SweepResult& sweep, int index, const SweepCommandOptions& o,
                                             int threads) {
-  std::vector<std::string> arguments = {"sweep-variant", "--spec", sweep_spec_json(grid.spec), "--index",
+  std::vector<std::string> arguments = {"sweep-variant", "--spec", sweep_spec_json(sweep.grid.spec), "--index",
                                         std::to_string(index), "--threads", std::to_string(threads), "-o", o.output};
   if (o.common.force) arguments.push_back("--force");
   const ChildOutput child = run_this_executable(arguments);
-  const SweepVariant& v = grid.variants[index];
+  const SweepVariant& v = sweep.grid.variants[index];
+  try {
+    if (child.signal == 0 && child.exit_code == 0) return variant_outcome_from_json(child.out);
+  } catch (const InvalidInput&) {
+  }
+  if (std::optional<VariantOutcome> finished = finished_sweep_variant(sweep.grid, index, o.output, sweep.input_sha256))
+    return finished;
   if (child.signal != 0 && stop_signal_taken()) return std::nullopt;
   if (child.signal != 0)
     return failed_variant(v, "its worker process ended by signal " + std::to_string(child.signal) + " (" +
                                  strsignal(child.signal) + ")");
-  try {
-    if (child.exit_code == 0) return variant_outcome_from_json(child.out);
-  } catch (const InvalidInput&) {
-  }
   return failed_variant(v, "its worker process exited with code " + std::to_string(child.exit_code));
 }
 
@@ -83,7 +87,7 @@ void run_pending(SweepResult& result, const SweepCommandOptions& o, const std::v
         index = pending[progress.next++];
       }
       const StopDeferral hold;  // a variant that finishes as the sweep stops is still recorded
-      const std::optional<VariantOutcome> outcome = run_in_worker(result.grid, index, o, threads);
+      const std::optional<VariantOutcome> outcome = run_in_worker(result, index, o, threads);
       if (!outcome) return;  // stopped: not run
       const std::lock_guard<std::mutex> lock(progress.mutex);
       result.outcomes[index] = outcome;
