@@ -47,6 +47,7 @@ foreach(module core examples optimize fabricate io formats package cli)
     endif()
     if(module STREQUAL "formats")
       add_dependencies(formats_tests ifcpp_read)
+      target_link_libraries(formats_tests PRIVATE PkgConfig::CAIRO)  # the canvas test rasterises with cairo
     endif()
     gtest_discover_tests(${module}_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

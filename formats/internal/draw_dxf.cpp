@@ -32,12 +32,14 @@ class StringWriter : public DL_WriterA {
   explicit StringWriter(DL_Codes::version version) : DL_WriterA("", version), version_(version) {}
   mutable std::string text;
 
-  // "%.16f" (or "%.6f" for DL_Codes::AC1009_MIN) with the trailing zeros after the first
-  // decimal cut, as DL_WriterA::dxfReal does.
+  // Nine decimals (six for DL_Codes::AC1009_MIN) with the trailing zeros after the first decimal
+  // cut, as DL_WriterA::dxfReal cuts them (it writes 16 decimals). Drawings are in mm: 1e-9 mm is
+  // far below rounding of the model itself, and the 16 decimals of noise made a 10k-part
+  // cutting sheet a quarter longer to write and to read.
   void dxfReal(int gc, double value) const override {
     char str[400];
-    const auto result =
-        std::to_chars(str, str + sizeof str - 1, value, std::chars_format::fixed, version_ == DL_Codes::AC1009_MIN ? 6 : 16);
+    const auto result = std::to_chars(str, str + sizeof str - 1, value, std::chars_format::fixed,
+                                      version_ == DL_Codes::AC1009_MIN ? 6 : 9);
     *result.ptr = '\0';
     const int length = static_cast<int>(result.ptr - str);
     bool dot = false;
@@ -282,6 +284,9 @@ void write_dxf_drawing(const Drawing& drawing, const std::filesystem::path& path
   if (!version_only) throw IoError(path.string() + ": dxflib cannot open /dev/null");
   version_only.reset();
   StringWriter dw(code);
+  // About 240 bytes an entity (a LINE of 2 points with its attributes): one buffer, not a doubling
+  // series of copies of a file that reaches 80 MB on a sheet of 10k parts.
+  dw.text.reserve(4096 + 240 * (drawing.paths().size() + drawing.texts().size()));
   write_header(dxf, dw, drawing.extent(), r2000);
   write_tables(dxf, dw, drawing, r2000);
   write_blocks(dxf, dw, drawing, r2000);

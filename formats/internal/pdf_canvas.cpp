@@ -16,18 +16,9 @@ void Canvas::font(double size_mm, bool bold) const {
 
 void Canvas::stroke_polyline(const std::vector<PaperPoint>& points, bool closed, double width_mm,
                              Rgb colour, double dash_mm) {
-  if (points.size() < 2) return;
-  cairo_move_to(cr_, points[0].x(), points[0].y());
-  for (size_t i = 1; i < points.size(); ++i) cairo_line_to(cr_, points[i].x(), points[i].y());
-  if (closed) cairo_close_path(cr_);
-  cairo_set_source_rgb(cr_, colour.r, colour.g, colour.b);
-  cairo_set_line_width(cr_, width_mm);
-  if (dash_mm > 0) {
-    const double dashes[2] = {dash_mm, 0.6 * dash_mm};
-    cairo_set_dash(cr_, dashes, 2, 0.0);
-  }
-  cairo_stroke(cr_);
-  if (dash_mm > 0) cairo_set_dash(cr_, nullptr, 0, 0.0);
+  PathBatch one;
+  one.add(points, closed);
+  stroke(one, width_mm, colour, dash_mm);
 }
 
 void Canvas::line(const PaperPoint& a, const PaperPoint& b, double width_mm, Rgb colour, double dash_mm) {
@@ -36,11 +27,54 @@ void Canvas::line(const PaperPoint& a, const PaperPoint& b, double width_mm, Rgb
 
 void Canvas::fill_polygon(const std::vector<PaperPoint>& points, Rgb colour) {
   if (points.size() < 3) return;
-  cairo_move_to(cr_, points[0].x(), points[0].y());
-  for (size_t i = 1; i < points.size(); ++i) cairo_line_to(cr_, points[i].x(), points[i].y());
-  cairo_close_path(cr_);
+  PathBatch one;
+  one.add(points, true);
+  fill(one, colour);
+}
+
+void PathBatch::add(const std::vector<PaperPoint>& points, bool closed) {
+  if (points.size() < 2) return;
+  starts_.push_back(points_.size());
+  closed_.push_back(closed ? 1 : 0);
+  points_.insert(points_.end(), points.begin(), points.end());
+}
+
+void Canvas::trace(const PathBatch& batch, bool counter_clockwise) {
+  for (size_t i = 0; i < batch.starts_.size(); ++i) {
+    const size_t begin = batch.starts_[i], end = i + 1 < batch.starts_.size() ? batch.starts_[i + 1] : batch.points_.size();
+    double twice_area = 0.0;  // paper y runs down: counter-clockwise on paper is a negative sum here
+    for (size_t k = begin; k < end; ++k) {
+      const PaperPoint& a = batch.points_[k];
+      const PaperPoint& b = batch.points_[k + 1 < end ? k + 1 : begin];
+      twice_area += a.x() * b.y() - a.y() * b.x();
+    }
+    const bool reverse = counter_clockwise && twice_area > 0.0;
+    for (size_t n = 0; n < end - begin; ++n) {
+      const PaperPoint& p = batch.points_[reverse ? end - 1 - n : begin + n];
+      n == 0 ? cairo_move_to(cr_, p.x(), p.y()) : cairo_line_to(cr_, p.x(), p.y());
+    }
+    if (batch.closed_[i]) cairo_close_path(cr_);
+  }
+}
+
+void Canvas::fill(const PathBatch& polygons, Rgb colour) {
+  if (polygons.empty()) return;
+  trace(polygons, true);
   cairo_set_source_rgb(cr_, colour.r, colour.g, colour.b);
   cairo_fill(cr_);
+}
+
+void Canvas::stroke(const PathBatch& polylines, double width_mm, Rgb colour, double dash_mm) {
+  if (polylines.empty()) return;
+  trace(polylines, false);
+  cairo_set_source_rgb(cr_, colour.r, colour.g, colour.b);
+  cairo_set_line_width(cr_, width_mm);
+  if (dash_mm > 0) {
+    const double dashes[2] = {dash_mm, 0.6 * dash_mm};
+    cairo_set_dash(cr_, dashes, 2, 0.0);
+  }
+  cairo_stroke(cr_);
+  if (dash_mm > 0) cairo_set_dash(cr_, nullptr, 0, 0.0);
 }
 
 void Canvas::rectangle(double x, double y, double w, double h, double width_mm, Rgb colour) {

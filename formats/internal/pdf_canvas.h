@@ -17,6 +17,22 @@ struct Rgb {
   double r = 0, g = 0, b = 0;
 };
 
+/// Polygons or polylines gathered into one path, so that one fill or one stroke draws them all:
+/// a key plan or cutting sheet of 100k panels is otherwise hundreds of thousands of operations
+/// that cairo records and replays one by one when the page is shown.
+class PathBatch {
+ public:
+  void add(const std::vector<PaperPoint>& points, bool closed);
+  void add_line(const PaperPoint& a, const PaperPoint& b) { add({a, b}, false); }
+  bool empty() const { return starts_.empty(); }
+
+ private:
+  friend class Canvas;
+  std::vector<PaperPoint> points_;
+  std::vector<size_t> starts_;  ///< into points_, one per polyline
+  std::vector<char> closed_;
+};
+
 /// Thin drawing helpers over one cairo context whose user unit is the paper millimetre; every
 /// page of the drawing set draws through them, so line weights and lettering stay uniform.
 /// Text is real PDF text in DejaVu Sans Condensed (searchable, what pdftotext reads).
@@ -29,6 +45,11 @@ class Canvas {
                        double dash_mm = 0.0);
   void line(const PaperPoint& a, const PaperPoint& b, double width_mm, Rgb colour, double dash_mm = 0.0);
   void fill_polygon(const std::vector<PaperPoint>& points, Rgb colour);
+  /// Every polygon of the batch filled, as fill_polygon fills each: their union (each is laid
+  /// counter-clockwise, so that overlaps add up under the nonzero rule instead of cancelling).
+  void fill(const PathBatch& polygons, Rgb colour);
+  /// Every polyline of the batch stroked, as stroke_polyline strokes each.
+  void stroke(const PathBatch& polylines, double width_mm, Rgb colour, double dash_mm = 0.0);
   void rectangle(double x, double y, double w, double h, double width_mm, Rgb colour);
   /// Text with its baseline at y; `size_mm` is the font size (cap height ≈ 0.73 of it).
   void text(const PaperPoint& at, double size_mm, const std::string& text, Anchor anchor = Anchor::left,
@@ -42,6 +63,7 @@ class Canvas {
 
  private:
   void font(double size_mm, bool bold) const;
+  void trace(const PathBatch& batch, bool counter_clockwise);
   _cairo* cr_;
 };
 

@@ -45,14 +45,19 @@ void draw_stock_sheet(Canvas& canvas, const SetContext& set, const SheetLayout& 
   if (const double m = set.plan.edge_margin_mm; m > 0)
     canvas.stroke_polyline({map({m, m}), map({W - m, m}), map({W - m, H - m}), map({m, H - m})}, true, 0.18, grey,
                            3.0);
+  // Fills by type, then the cuts and the cut outlines, each in one operation; the IDs on top.
+  std::map<int, PathBatch> fills;
+  PathBatch cuts, outlines;
   for (const PlacedPart& part : sheet.parts) {
     const std::vector<PaperPoint> tri{map(part.corners_mm[0]), map(part.corners_mm[1]), map(part.corners_mm[2])};
-    canvas.fill_polygon(tri, type_colour(part.type));
+    fills[part.type].add(tri, true);
+    outlines.add(tri, true);
   }
-  for (const Cut& cut : sheet.cuts) canvas.line(map(cut.from_mm), map(cut.to_mm), 0.1, grey);
+  for (const auto& [type, batch] : fills) canvas.fill(batch, type_colour(type));
+  for (const Cut& cut : sheet.cuts) cuts.add_line(map(cut.from_mm), map(cut.to_mm));
+  canvas.stroke(cuts, 0.1, grey);
+  canvas.stroke(outlines, 0.2, red);
   for (const PlacedPart& part : sheet.parts) {
-    const std::vector<PaperPoint> tri{map(part.corners_mm[0]), map(part.corners_mm[1]), map(part.corners_mm[2])};
-    canvas.stroke_polyline(tri, true, 0.2, red);
     const PartIncircle circle = part_incircle(part);
     const double label = std::clamp(label_per_inradius * circle.radius * s, 1.2, 3.5);
     const PaperPoint c = map(circle.center);

@@ -143,21 +143,27 @@ void draw_key_tile(Canvas& canvas, const SetContext& set, int key_sheet) {
   for (const int p : ks.panels) labelled[p] = 1;
 
   canvas.clip_to(set.area_x, set.area_y, set.area_w, set.area_h);
+  // Fills by colour (the type's; greyed where the panel is labelled on another sheet), then the
+  // outlines, the heavy edges and the closing panels' outlines, each in one operation.
+  std::map<std::pair<int, bool>, PathBatch> fills;
+  PathBatch outlines, heavy, closing;
   for (const int p : ks.drawn) {
     const auto t = paper_triangle(map, set.key.projected_mm[p]);
-    const Rgb fill = type_colour(package.panels[p].type);
-    canvas.fill_polygon(t, labelled[p] ? fill : Rgb{0.5 + 0.5 * fill.r, 0.5 + 0.5 * fill.g, 0.5 + 0.5 * fill.b});
-    canvas.stroke_polyline(t, true, 0.13, grey);
+    fills[{package.panels[p].type, labelled[p] != 0}].add(t, true);
+    outlines.add(t, true);
+    for (const int k : heavy_edges(package, set.key, p)) heavy.add_line(t[k], t[(k + 1) % 3]);
   }
-  for (const int p : ks.drawn)
-    for (const int k : heavy_edges(package, set.key, p)) {
-      const auto t = paper_triangle(map, set.key.projected_mm[p]);
-      canvas.line(t[k], t[(k + 1) % 3], 0.6, black);
-    }
+  for (const auto& [key, batch] : fills) {
+    const Rgb fill = type_colour(key.first);
+    canvas.fill(batch, key.second ? fill : Rgb{0.5 + 0.5 * fill.r, 0.5 + 0.5 * fill.g, 0.5 + 0.5 * fill.b});
+  }
+  canvas.stroke(outlines, 0.13, grey);
+  canvas.stroke(heavy, 0.6, black);
+  for (const int p : ks.panels)
+    if (package.panels[p].is_closing) closing.add(paper_triangle(map, set.key.projected_mm[p]), true);
+  canvas.stroke(closing, 0.35, red);
   for (size_t i = 0; i < ks.panels.size(); ++i) {
     const int p = ks.panels[i];
-    if (package.panels[p].is_closing)
-      canvas.stroke_polyline(paper_triangle(map, set.key.projected_mm[p]), true, 0.35, red);
     panel_label(canvas, package, p, map(ks.label_mm[i]), paper_inradius(paper_triangle(map, set.key.projected_mm[p])));
   }
   for (const KeyPlanStart& start : ks.starts) start_mark(canvas, start, map);
@@ -195,18 +201,19 @@ void draw_key_overview(Canvas& canvas, const SetContext& set, int view_index) {
   const double cu = 0.5 * (view.extent_mm[0] + view.extent_mm[2]), cv = 0.5 * (view.extent_mm[1] + view.extent_mm[3]);
   const ViewToPaper map{cu - 0.5 * set.area_w / s, cv + 0.5 * set.area_h / s, s, set.area_x, set.area_y};
   std::map<int, std::pair<Eigen::Vector2d, int>> zone_centre;
+  std::map<int, PathBatch> fills;  // by zone: one fill per zone colour
+  PathBatch heavy;
   for (const int p : view.panels) {
     const Panel& panel = package.panels[p];
-    canvas.fill_polygon(paper_triangle(map, set.key.projected_mm[p]), zone_colour(panel.zone));
+    const auto t = paper_triangle(map, set.key.projected_mm[p]);
+    fills[panel.zone].add(t, true);
+    for (const int k : heavy_edges(package, set.key, p)) heavy.add_line(t[k], t[(k + 1) % 3]);
     auto& [sum, count] = zone_centre.try_emplace(panel.zone, Eigen::Vector2d::Zero(), 0).first->second;
     sum += set.key.label_mm[p];
     ++count;
   }
-  for (const int p : view.panels)
-    for (const int k : heavy_edges(package, set.key, p)) {
-      const auto t = paper_triangle(map, set.key.projected_mm[p]);
-      canvas.line(t[k], t[(k + 1) % 3], 0.35, black);
-    }
+  for (const auto& [zone, batch] : fills) canvas.fill(batch, zone_colour(zone));
+  canvas.stroke(heavy, 0.35, black);
   for (const auto& [zone, centre] : zone_centre)
     canvas.text(map(centre.first / centre.second) + PaperPoint(0, 1.2), 3.5, "Z" + std::to_string(zone),
                 Anchor::centre, true);
