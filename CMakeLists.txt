@@ -18,6 +18,10 @@ endif()
 
 option(TESSELLA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(TESSELLA_SANITIZE)
+  # Line tables only (-g1): the sanitizers' reports keep every function, file and line, and the
+  # build compiles a quarter faster than with full debug information (-g: 70 s against 52 s on
+  # three of its heaviest files); it is most of a cold CI run.
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   # Debian's static libceres.a carries unsanitized Eigen code; ASan changes Eigen's aligned-malloc

@@ -4,8 +4,8 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 # Paths under the checkout are hashed relative to it, so clones in other folders (CI) share ccache hits.
 export CCACHE_BASEDIR := $(CURDIR)
-# The sanitized build compiles with -g, for which ccache hashes the working directory unless told
-# not to: without this, every clone in a new folder recompiles the whole ASan build (~30 min).
+# The sanitized build compiles with debug line tables (-g1), for which ccache hashes the working
+# directory unless told not to: without this, every clone in a new folder recompiles the whole ASan build (~30 min).
 export CCACHE_NOHASHDIR := 1
 
 .PHONY: deps configure build test demo bench test-asan clean
