@@ -43,12 +43,12 @@ void Canvas::trace(const PathBatch& batch, bool counter_clockwise) {
   for (size_t i = 0; i < batch.starts_.size(); ++i) {
     const size_t begin = batch.starts_[i], end = i + 1 < batch.starts_.size() ? batch.starts_[i + 1] : batch.points_.size();
     double twice_area = 0.0;  // paper y runs down: counter-clockwise on paper is a negative sum here
-    for (size_t k = begin; k < end; ++k) {
+    for (size_t k = begin; counter_clockwise && k < end; ++k) {  // strokes keep their direction
       const PaperPoint& a = batch.points_[k];
       const PaperPoint& b = batch.points_[k + 1 < end ? k + 1 : begin];
       twice_area += a.x() * b.y() - a.y() * b.x();
     }
-    const bool reverse = counter_clockwise && twice_area > 0.0;
+    const bool reverse = twice_area > 0.0;
     for (size_t n = 0; n < end - begin; ++n) {
       const PaperPoint& p = batch.points_[reverse ? end - 1 - n : begin + n];
       n == 0 ? cairo_move_to(cr_, p.x(), p.y()) : cairo_line_to(cr_, p.x(), p.y());
