@@ -24,6 +24,11 @@ if(TESSELLA_SANITIZE)
   set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Position-dependent executables: a sanitized PIE carries 2.5 million load-time relocations (the
+  # sanitizers' metadata), so each process spent 0.37 s starting against 0.19 s without; the
+  # suite starts a process per test and the CLI tests start tessella thousands of times more.
+  add_compile_options(-fno-pie)
+  add_link_options(-no-pie)
   # Debian's static libceres.a carries unsanitized Eigen code; ASan changes Eigen's aligned-malloc
   # rule, so both sides must agree that malloc is already aligned (ASan's is, to 16 bytes).
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)

@@ -31,12 +31,17 @@ class StringWriter : public DL_WriterA {
  public:
   explicit StringWriter(DL_Codes::version version) : DL_WriterA("", version), version_(version) {}
   mutable std::string text;
+  // Set for the ENTITIES section. dxflib writes every entity's colour, lineweight, linetype scale
+  // and linetype even when they are the defaults (BYLAYER, BYLAYER, 1, BYLAYER), a fifth of a
+  // cutting file's bytes; readers take an absent group as its default, so those groups are left out.
+  bool omit_entity_defaults = false;
 
   // Nine decimals (six for DL_Codes::AC1009_MIN) with the trailing zeros after the first decimal
   // cut, as DL_WriterA::dxfReal cuts them (it writes 16 decimals). Drawings are in mm: 1e-9 mm is
   // far below rounding of the model itself, and the 16 decimals of noise made a 10k-part
   // cutting sheet a quarter longer to write and to read.
   void dxfReal(int gc, double value) const override {
+    if (omit_entity_defaults && gc == 48 && value == 1.0) return;
     char str[400];
     const auto result = std::to_chars(str, str + sizeof str - 1, value, std::chars_format::fixed,
                                       version_ == DL_Codes::AC1009_MIN ? 6 : 9);
@@ -56,6 +61,7 @@ class StringWriter : public DL_WriterA {
     dxfString(gc, str);
   }
   void dxfInt(int gc, int value) const override {
+    if (omit_entity_defaults && ((gc == 62 && value == by_layer) || (gc == 370 && value == -1))) return;
     group(gc);
     char digits[16];
     const auto result = std::to_chars(digits, digits + sizeof digits, value);
@@ -68,12 +74,13 @@ class StringWriter : public DL_WriterA {
     dxfString(gc, str);
   }
   void dxfString(int gc, const char* value) const override {
-    if (value == nullptr) return;
+    if (value == nullptr || (omit_entity_defaults && gc == 6 && std::strcmp(value, "BYLAYER") == 0)) return;
     group(gc);
     text += value;
     text += '\n';
   }
   void dxfString(int gc, const std::string& value) const override {
+    if (omit_entity_defaults && gc == 6 && value == "BYLAYER") return;
     group(gc);
     text += value;
     text += '\n';
@@ -224,13 +231,15 @@ void write_dimension_blocks(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing)
   }
 }
 
-void write_entities(DL_Dxf& dxf, DL_WriterA& dw, const Drawing& drawing, bool r2000) {
+void write_entities(DL_Dxf& dxf, StringWriter& dw, const Drawing& drawing, bool r2000) {
   dw.sectionEntities();
+  dw.omit_entity_defaults = true;
   for (const DrawPath& path : drawing.paths())
     if (path.dimension < 0) write_path(dxf, dw, path);
   for (size_t i = 0; i < drawing.dimensions().size(); ++i) write_dimension(dw, drawing.dimensions()[i], i, r2000);
   for (const DrawText& text : drawing.texts())
     if (text.dimension < 0) write_text(dxf, dw, text);
+  dw.omit_entity_defaults = false;
   dw.sectionEnd();
 }
 
@@ -295,7 +304,9 @@ void write_dxf_drawing(const Drawing& drawing, const std::filesystem::path& path
     const size_t objects = dw.text.size();
     dxf.writeObjects(dw);
     dxf.writeObjectsEnd(dw);
-    dw.text = dw.text.substr(0, objects) + with_object_owners(dw.text.substr(objects));
+    const std::string owned = with_object_owners(dw.text.substr(objects));  // a few kB: copy only it
+    dw.text.resize(objects);
+    dw.text += owned;
   }
   dw.dxfEOF();
   write_file_atomically(path, dw.text);

@@ -1,7 +1,8 @@
 #include "formats/internal/draw_model.h"
 
-#include <charconv>
 #include <algorithm>
+#include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 
@@ -62,6 +63,16 @@ std::vector<DrawLayer> file_layers(const Drawing& drawing) {
       std::any_of(drawing.texts().begin(), drawing.texts().end(), [](const DrawText& t) { return t.layer == DrawLayer::score; });
   if (scored) layers.insert(layers.begin(), DrawLayer::score);  // first: drawn under the cut outlines
   return layers;
+}
+
+size_t Drawing::KeyHash::operator()(const Key& key) const {
+  // FNV-1a over the key's fields: cheap, and only equal keys must collide.
+  std::uint64_t h = 1469598103934665603ull;
+  const auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 1099511628211ull; };
+  mix(static_cast<std::uint64_t>(std::get<0>(key))), mix(std::get<1>(key) ? 1 : 0);
+  for (const auto& [x, y] : std::get<2>(key)) mix(static_cast<std::uint64_t>(x)), mix(static_cast<std::uint64_t>(y));
+  mix(std::hash<std::string>{}(std::get<3>(key)));
+  return static_cast<size_t>(h);
 }
 
 void Drawing::add_path(DrawLayer layer, std::vector<Eigen::Vector2d> points, bool closed) {

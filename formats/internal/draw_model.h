@@ -2,7 +2,7 @@
 #include "formats/internal/number_text.h"  // fixed(): the drawings' numbers
 #include <Eigen/Core>
 #include <array>
-#include <set>
+#include <unordered_set>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -75,11 +75,14 @@ class Drawing {
 
  private:
   using Key = std::tuple<int, bool, std::vector<std::pair<long long, long long>>, std::string>;
+  struct KeyHash {
+    size_t operator()(const Key& key) const;
+  };
   std::vector<DrawPath> paths_;
   std::vector<DrawText> texts_;
   std::vector<DrawDimension> dimensions_;
   int scope_ = -1;
-  std::set<Key> keys_;
+  std::unordered_set<Key, KeyHash> keys_;  ///< only asked whether a key is in: no order needed
 };
 
 /// The layers a drawing's file lists, in drawing order: SCORE first when a path or text is on it

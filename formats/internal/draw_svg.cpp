@@ -68,7 +68,10 @@ std::string svg_document(const Drawing& drawing, const std::array<double, 4>& pa
   const auto X = [&](double x) { return num(x - page[0]); };
   const auto Y = [&](double y) { return num(page[3] - y); };  // y up in the drawing, down in SVG
   std::string out;
-  out.reserve(4096 + 48 * drawing.paths().size());
+  // About 20 bytes a point and 40 a path's markup: one buffer, not a doubling series of copies.
+  size_t expected = 4096 + 160 * drawing.texts().size();
+  for (const DrawPath& path : drawing.paths()) expected += 40 + 20 * path.points.size();
+  out.reserve(expected);
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
          "<!DOCTYPE svg PUBLIC \"-//W3C//DTD SVG 1.1//EN\" "
          "\"http://www.w3.org/Graphics/SVG/1.1/DTD/svg11.dtd\">\n";
