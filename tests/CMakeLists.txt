@@ -1,9 +1,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The tests' own code compiles at -O1 in every build: the work it checks runs in the libraries
+# (optimized as the build type says, and sanitized the same), and its heavy gtest/JSON files compile
+# a third faster (run_folder_test.cpp under the sanitizers: 74.8 s at -O2, 48.3 s at -O1); test
+# objects are 40 % of the sanitized build and 45 % of the Release one, most of a cold CI run.
+function(tessella_test_code_flags target)
+  target_compile_options(${target} PRIVATE -O1)
+endfunction()
+# At -O1 GCC 12 warns that std::regex's std::function members "may be used uninitialized" inside
+# libstdc++ (a false positive it does not reach at -O2), in the one test file that uses std::regex.
+set_source_files_properties(formats/cutting_plans_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+
 # Shapes and helpers shared by the tests; depends on core and the examples only.
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(tessella_test_support STATIC ${support_sources})
+tessella_test_code_flags(tessella_test_support)
 target_link_libraries(tessella_test_support PUBLIC tessella_examples GTest::gtest)
 # PRIVATE: only tests/support/paths.cpp reads them, and absolute paths in every test's flags would
 # keep ccache from sharing test objects between clones in different folders.
@@ -19,6 +31,7 @@ find_library(IFCPP_LIBRARY IfcPlusPlus REQUIRED)
 find_path(IFCPP_INCLUDE_DIR ifcpp/reader/ReaderSTEP.h REQUIRED)
 add_executable(ifcpp_read ${CMAKE_CURRENT_SOURCE_DIR}/support/ifcpp/ifcpp_read.cpp)
 target_link_libraries(ifcpp_read PRIVATE ${IFCPP_LIBRARY})
+tessella_test_code_flags(ifcpp_read)
 set_target_properties(ifcpp_read PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 # One test executable per library folder, each linking only its own library, so a folder's tests
@@ -35,6 +48,7 @@ foreach(module core examples optimize fabricate io formats package cli)
   file(GLOB module_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   if(module_tests)
     add_executable(${module}_tests ${module_tests})
+    tessella_test_code_flags(${module}_tests)
     target_link_libraries(${module}_tests PRIVATE ${module_library_${module}} tessella_test_support
       GTest::gtest_main)
     if(module STREQUAL "cli")

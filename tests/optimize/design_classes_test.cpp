@@ -82,7 +82,7 @@ TEST(DesignClasses, rationalize_returns_no_more_classes_than_the_unmoved_design_
   RationalizeOptions options{.tolerance = {0.003, false}, .max_types = 144};
   options.surface_tolerance = {0.05, false};
   const RationalizeResult merged =
-      internal::class_count_search(dome, topology, options, {.starts_below_design = false});
+      internal::class_count_search(dome, topology, options, {.loop = {}, .starts_below_design = false});
   ASSERT_TRUE(merged.met_tolerance);
   ASSERT_GT(merged.design_classes, 0);
   EXPECT_LE(merged.class_types, merged.design_classes);

@@ -110,7 +110,7 @@ TEST(RemeshSurface, a_polygonal_boundary_is_reproduced_edge_for_edge) {
     const Eigen::Vector3d mid = 0.5 * (r.mesh.V.row(layout.edges(e, 0)) + r.mesh.V.row(layout.edges(e, 1))).transpose();
     EXPECT_LT(design.boundary_distance(mid), 1e-9 * diagonal);
   }
-  for (const Eigen::Vector3d corner : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(0, 6, 0),
+  for (const Eigen::Vector3d& corner : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(0, 6, 0),
                                        Eigen::Vector3d(10, 6, 0)}) {
     double nearest = 1e300;
     for (int v = 0; v < r.mesh.V.rows(); ++v) nearest = std::min(nearest, (r.mesh.V.row(v).transpose() - corner).norm());

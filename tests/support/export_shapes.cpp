@@ -156,7 +156,9 @@ LayoutRecord remeshed_layout_record(int panels, bool compared) {
                       .offset = 0.25,
                       .estimated_classes = 11,
                       .flattening_area_ratio = {0.981, 1.017},
-                      .remesh_seconds = 0.29};
+                      .remesh_seconds = 0.29,
+                      .remeshed = {},
+                      .architect = std::nullopt};
   record.remeshed = {.quality = {.faces = panels,
                                  .vertices = panels / 2 + 4,
                                  .strip_faces = 10,
