@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -59,8 +60,11 @@ std::string command_line(const Row& row, const fs::path& dir) {
   return line;
 }
 
+// The bytes are shared, not copied: gtest copies every row several times while it registers the
+// 598 cases, in each of the 598 processes ctest starts, and some rows hold a megabyte.
 Make file(const std::string& name, std::string bytes) {
-  return [name, bytes](const fs::path& dir) { write_file(dir / name, bytes); };
+  auto shared = std::make_shared<const std::string>(std::move(bytes));
+  return [name, shared](const fs::path& dir) { write_file(dir / name, *shared); };
 }
 
 Make both(Make first, Make second) {

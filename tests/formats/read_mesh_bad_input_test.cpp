@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,8 +38,11 @@ struct BadInput {
 
 void PrintTo(const BadInput& row, std::ostream* out) { *out << row.name; }
 
+// Shared, not copied: gtest copies every case several times while it registers them, in each
+// process ctest starts, and some cases hold a megabyte.
 std::function<void(const fs::path&)> bytes(std::string content) {
-  return [content](const fs::path& path) { write_bytes(path, content); };
+  auto shared = std::make_shared<const std::string>(std::move(content));
+  return [shared](const fs::path& path) { write_bytes(path, *shared); };
 }
 
 std::string utf16_le(const std::string& text, bool bom) {
