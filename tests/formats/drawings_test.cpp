@@ -85,6 +85,14 @@ void check_type_dxf(const Package& package, const PanelType& type,
       {"CUT", 1}, {"OUTLINE", 7}, {"ETCH", 5}, {"LABEL", 3}, {"DIM", 2}};
   for (const auto& [layer, aci] : colours) EXPECT_EQ(dxf["layers"].value(layer, -1), aci) << layer;
   for (const auto& problem : testing::dxf_hygiene_problems(dxf)) ADD_FAILURE() << problem;
+  // Every entity takes colour, linetype, its scale and lineweight from its layer, as ezdxf reads
+  // them (the writer leaves those groups out at their defaults).
+  for (const auto& e : dxf["entities"]) {
+    EXPECT_EQ(e["color"], 256) << e.dump();
+    EXPECT_EQ(e["linetype"], "BYLAYER") << e.dump();
+    EXPECT_EQ(e["lineweight"], -1) << e.dump();
+    EXPECT_EQ(e["ltscale"], 1.0) << e.dump();
+  }
 
   const double mm = metres_per_unit(package.job.units) * 1000.0;
   const Tri nominal = nominal_mm(type, mm);
@@ -145,7 +153,9 @@ void check_type_dxf(const Package& package, const PanelType& type,
     const std::string number = text.substr(text.find(' ', is_cut ? 4 : 8) + 1);
     EXPECT_NEAR(std::stod(number), edge, 0.1) << text;
     EXPECT_EQ(text.find("l" + std::to_string(k) + " "), is_cut ? 4u : 8u) << text;
-    if (is_nominal) EXPECT_NE(text.find(" REF"), std::string::npos) << text;
+    if (is_nominal) {
+      EXPECT_NE(text.find(" REF"), std::string::npos) << text;
+    }
     (is_cut ? cut_dims : nominal_dims) += 1;
   }
   EXPECT_EQ(cut_dims, 3) << "one CUT DIMENSION per edge";

@@ -34,7 +34,10 @@ def read_dxf(path):
         "entities": [],
     }
     for e in doc.modelspace():
-        item = {"type": e.dxftype(), "layer": e.dxf.layer, "color": e.dxf.get("color", 256)}
+        # Absent groups read as their defaults (BYLAYER), as CAD takes them.
+        item = {"type": e.dxftype(), "layer": e.dxf.layer, "color": e.dxf.get("color", 256),
+                "linetype": e.dxf.get("linetype", "BYLAYER"), "lineweight": e.dxf.get("lineweight", -1),
+                "ltscale": e.dxf.get("ltscale", 1.0)}
         if e.dxftype() == "LINE":
             item["points"] = [[e.dxf.start.x, e.dxf.start.y], [e.dxf.end.x, e.dxf.end.y]]
             item["closed"] = False
