@@ -61,7 +61,8 @@ std::string command_line(const Row& row, const fs::path& dir) {
 }
 
 // The bytes are shared, not copied: gtest copies every row several times while it registers the
-// 598 cases, in each of the 598 processes ctest starts, and some rows hold a megabyte.
+// 598 cases, in each of the 735 cli_tests processes ctest starts (one per case), and some rows
+// hold a megabyte.
 Make file(const std::string& name, std::string bytes) {
   auto shared = std::make_shared<const std::string>(std::move(bytes));
   return [name, shared](const fs::path& dir) { write_file(dir / name, *shared); };

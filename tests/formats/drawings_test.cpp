@@ -93,6 +93,13 @@ void check_type_dxf(const Package& package, const PanelType& type,
     EXPECT_EQ(e["lineweight"], -1) << e.dump();
     EXPECT_EQ(e["ltscale"], 1.0) << e.dump();
   }
+  // …and the file does not spell those defaults out on each entity (a fifth of a cutting file).
+  const std::string text = testing::read_file(path);
+  const size_t entities = text.find("\nENTITIES\n"), end = text.find("\nENDSEC\n", entities);
+  ASSERT_NE(entities, std::string::npos);
+  const std::string section = text.substr(entities, end - entities);
+  for (const char* group : {"\n 62\n256\n", "\n370\n-1\n", "\n 48\n1.0\n", "\n  6\nBYLAYER\n"})
+    EXPECT_EQ(section.find(group), std::string::npos) << "a default group in ENTITIES: " << group;
 
   const double mm = metres_per_unit(package.job.units) * 1000.0;
   const Tri nominal = nominal_mm(type, mm);
