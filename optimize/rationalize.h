@@ -61,4 +61,19 @@ struct RationalizeResult {
 /// Throws InvalidInput for options out of range (check_rationalize_options).
 RationalizeResult rationalize(const Mesh& input, const Topology& topology, const RationalizeOptions& options = {});
 
+/// The design a run is held to when its input is another layout of it (a remeshed layout,
+/// optimize/remesh_surface.h, whose nodes lie on the design and whose flat faces sag off it): the
+/// surface tolerance then bounds every node and panel corner against this surface, its boundary and
+/// its creases, as the contract of docs/design.md §2 states it, and the result's surface figures
+/// are measured against it. The input's vertices, faces, boundary, corners and fold test stay the
+/// run's own; of its creases, those on the design's curves are held to them.
+struct HeldDesign {
+  const Mesh& mesh;
+  const Topology& topology;
+};
+
+/// rationalize() with the surface held to `design` instead of the input.
+RationalizeResult rationalize(const Mesh& input, const Topology& topology, const RationalizeOptions& options,
+                              const HeldDesign& design);
+
 }  // namespace tessella

@@ -60,14 +60,15 @@ SweepRecord sweep_record(const RationalizeResult& run, bool kept) {
           .kept = kept};
 }
 
-// One run per surface tolerance of the list; the first is the one the folder keeps.
+// One run per surface tolerance of the list; the first is the one the folder keeps. `design`
+// (optional): the surface a new layout is held to, the input's.
 RationalizeResult rationalize_each_bound(const Mesh& start, const Topology& topology, RationalizeOptions options,
-                                         const std::vector<Tolerance>& bounds, LengthUnit units,
+                                         const HeldDesign* design, const std::vector<Tolerance>& bounds, LengthUnit units,
                                          std::vector<SweepRecord>& sweep, const RunProgress& progress) {
   RationalizeResult kept;
   for (size_t i = 0; i < bounds.size(); ++i) {
     options.surface_tolerance = bounds[i];
-    RationalizeResult run = rationalize(start, topology, options);
+    RationalizeResult run = design ? rationalize(start, topology, options, *design) : rationalize(start, topology, options);
     if (bounds.size() > 1) {
       sweep.push_back(sweep_record(run, i == 0));
       tell(progress, sweep_line(sweep.back(), units));
@@ -101,14 +102,15 @@ RationalizedRun rationalize_input(const LoadedInput& input, const RationalizeSet
     tell(progress, "fair: skew-faired the input before rationalizing");
   }
   std::vector<SweepRecord> sweep;
-  run.result = rationalize_each_bound(start, run.topology, options, bounds, input.units, sweep, progress);
+  const HeldDesign design{input.mesh, input.topology};  // a remeshed layout is held to the design
+  run.result = rationalize_each_bound(start, run.topology, options, remeshed ? &design : nullptr, bounds, input.units,
+                                      sweep, progress);
   for (const std::string& warning : run.result.warnings) tell(progress, "warning: " + input.path + ": " + warning);
   std::optional<LayoutRecord> layout_kept;
   if (remeshed) {
-    options.surface_tolerance = bounds.front();
     const RationalizeOptions architect_options =
         rationalize_options(settings, tolerance, static_cast<int>(input.mesh.F.rows()), label);
-    layout_kept = finish_remeshed_run(input, *remeshed, options, architect_options, bounds.front(),
+    layout_kept = finish_remeshed_run(input, *remeshed, architect_options, bounds.front(),
                                       settings.compare_layouts, run.result, progress.report);
   }
   run.record = rationalize_run_info(make_run_info(input, rationalize_options_json(settings, unit_name(input.units)), tolerance),

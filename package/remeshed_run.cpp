@@ -59,41 +59,18 @@ LayoutRecord layout_record(const RemeshedStart& start, const LayoutOutcome& reme
           .architect = architect ? std::optional(*architect) : std::nullopt};
 }
 
-namespace {
-
-// Every vertex and placed panel corner of a run: what the surface tolerance bounds.
-Eigen::MatrixX3d bounded_points(const Panelization& p) {
-  Eigen::MatrixX3d points(p.surface.V.rows() + 3 * p.panel_corners.rows(), 3);
-  points.topRows(p.surface.V.rows()) = p.surface.V;
-  for (int f = 0; f < p.panel_corners.rows(); ++f)
-    for (int k = 0; k < 3; ++k) points.row(p.surface.V.rows() + 3 * f + k) = p.panel_corners.block<1, 3>(f, 3 * k);
-  return points;
-}
-
-}  // namespace
-
-LayoutRecord finish_remeshed_run(const LoadedInput& input, const RemeshedStart& start, RationalizeOptions layout_options,
-                                 RationalizeOptions architect_options, const Tolerance& surface_bound, bool compare,
-                                 RationalizeResult& result, const std::function<void(const std::string&)>& progress) {
+LayoutRecord finish_remeshed_run(const LoadedInput& input, const RemeshedStart& start, RationalizeOptions architect_options,
+                                 const Tolerance& surface_bound, bool compare, RationalizeResult& result,
+                                 const std::function<void(const std::string&)>& progress) {
   const auto say = [&](const std::string& line) {
     if (progress) progress(line);
   };
-  const double bound = surface_bound.absolute(bounding_box_diagonal(input.mesh));
-  const double sag = start.remesh.quality.surface_dev_max;
-  // The loop holds the surface within the bound of the layout; the design is up to the layout's
-  // sag further. A result that strays past the bound of the design is run again with the bound
-  // less the sag, which keeps it within the bound of the design whenever the loop meets it.
-  double to_design = max_distance_to_surface(bounded_points(result.panels), input.mesh, input.topology);
-  if (bound > 0.0 && sag < bound && to_design > bound) {
-    say("the result left the surface tolerance of the design; rationalizing again within it less the layout's sag");
-    layout_options.surface_tolerance = Tolerance{bound - sag, false};
-    result = rationalize(start.layout, start.topology, layout_options);
-    to_design = max_distance_to_surface(bounded_points(result.panels), input.mesh, input.topology);
-  }
-  result.surface_dev_max = to_design;
   result.layout_note = start.note;
+  // The loop measured the surface against the design, scaling a relative bound by the layout's
+  // diagonal: the verdict is restated against the design's, the user's bound.
+  const double bound = surface_bound.absolute(bounding_box_diagonal(input.mesh));
   if (bound > 0.0 && result.surface_dev_max > bound) result.met_surface_tolerance = result.met_tolerance = false;
-  result.surface_tolerance_absolute = bound;  // the user's bound, against the design (the loop may have had it less the sag)
+  result.surface_tolerance_absolute = bound;
   const LayoutOutcome outcome = layout_outcome(start.remesh.quality, result, result.surface_dev_max, start.remesh.seconds);
   if (!compare) return layout_record(start, outcome, nullptr);
   say("rationalizing the architect's layout at the same tolerances, for the side by side");

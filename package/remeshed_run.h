@@ -40,14 +40,13 @@ LayoutOutcome layout_outcome(const LayoutQuality& quality, const RationalizeResu
 /// note, the edge, the lattice, the remeshed layout's outcome and, when compared, the architect's.
 LayoutRecord layout_record(const RemeshedStart& start, const LayoutOutcome& remeshed, const LayoutOutcome* architect);
 
-/// What a remeshed run does after the loop has run on the layout (`tessella rationalize --remesh`
-/// and Python's rationalize(remesh=…) alike): `result`'s surface figures measured against the design
-/// (every node and placed corner); a result that strays past `surface_bound` there rationalized
-/// again within the bound less the layout's sag (`layout_options` as the first run had them); with
-/// `compare`, the architect's layout rationalized with `architect_options` for the side by side.
-/// `progress` (may be empty) receives one line per step. Returns the run's layout record.
-LayoutRecord finish_remeshed_run(const LoadedInput& input, const RemeshedStart& start, RationalizeOptions layout_options,
-                                 RationalizeOptions architect_options, const Tolerance& surface_bound, bool compare,
-                                 RationalizeResult& result, const std::function<void(const std::string&)>& progress);
+/// What a remeshed run does after the loop has run on the layout, held to the design
+/// (HeldDesign; `tessella rationalize --remesh` and Python's rationalize(remesh=…) alike): the
+/// result's layout note and, with `compare`, the architect's layout rationalized with
+/// `architect_options` at `surface_bound` for the side by side. `progress` (may be empty) receives
+/// one line per step. Returns the run's layout record.
+LayoutRecord finish_remeshed_run(const LoadedInput& input, const RemeshedStart& start, RationalizeOptions architect_options,
+                                 const Tolerance& surface_bound, bool compare, RationalizeResult& result,
+                                 const std::function<void(const std::string&)>& progress);
 
 }  // namespace tessella

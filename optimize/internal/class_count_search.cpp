@@ -37,15 +37,15 @@ constexpr int kMinStartClasses = 2;
 // Whole runs of the loop, and their time together: the search's time.
 class Runs {
  public:
-  Runs(const Mesh& input, const Topology& topology, const LoopTuning& tuning)
-      : input_(input), topology_(topology), tuning_(tuning) {}
+  Runs(const Mesh& input, const Topology& topology, const LoopTuning& tuning, const HeldDesign* design)
+      : input_(input), topology_(topology), tuning_(tuning), design_(design) {}
 
   RationalizeResult loop(const RationalizeOptions& options) {
-    return counted(run_loop(input_, topology_, options, tuning_));
+    return counted(run_loop(input_, topology_, options, tuning_, design_));
   }
 
   std::optional<RationalizeResult> from_design(const RationalizeOptions& options, int max_classes) {
-    std::optional<RationalizeResult> run = run_loop_from_design(input_, topology_, options, max_classes, tuning_);
+    std::optional<RationalizeResult> run = run_loop_from_design(input_, topology_, options, max_classes, tuning_, design_);
     if (run) seconds_ += run->seconds_total;
     return run;
   }
@@ -61,6 +61,7 @@ class Runs {
   const Mesh& input_;
   const Topology& topology_;
   const LoopTuning tuning_;
+  const HeldDesign* design_;  // nullptr: the input is its own surface
   double seconds_ = 0.0;
 };
 
@@ -210,8 +211,8 @@ RationalizeResult assembled(Kept best, std::vector<std::string> warnings, double
 }  // namespace
 
 RationalizeResult class_count_search(const Mesh& input, const Topology& topology, const RationalizeOptions& options,
-                                     const SearchTuning& tuning) {
-  Runs runs(input, topology, tuning.loop);
+                                     const SearchTuning& tuning, const HeldDesign* design) {
+  Runs runs(input, topology, tuning.loop, design);
   Kept best = best_start(runs, input, options, tuning.starts_below_design);
   std::vector<std::string> warnings = verdict_warnings(best.run, best.stopped);
   if (options.minimize_types && best.run.met_tolerance && best.run.class_types > 1 && !best.stopped)

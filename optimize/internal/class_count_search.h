@@ -25,6 +25,6 @@ struct SearchTuning {
 /// whole search's time, the start it came from, its warnings and the options' caps and weights.
 /// `options` must have passed check_rationalize_options.
 RationalizeResult class_count_search(const Mesh& input, const Topology& topology, const RationalizeOptions& options,
-                                     const SearchTuning& tuning = {});
+                                     const SearchTuning& tuning = {}, const HeldDesign* design = nullptr);
 
 }  // namespace tessella::internal

@@ -1,11 +1,16 @@
 #include "optimize/internal/feature_curves.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
 
 namespace tessella::internal {
 namespace {
+
+// A vertex this close to a curve of the design (a share of the diagonal) lies on it: the remesher
+// puts curve samples on the design's curves to rounding (docs/design.md §3.8).
+constexpr double kOnDesignCurve = 1e-7;
 
 Eigen::Vector3d face_normal(const Mesh& mesh, int f) {
   const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
@@ -42,15 +47,11 @@ std::vector<char> crease_lines(const Mesh& mesh, const Topology& topology, doubl
   return is_crease_edge;
 }
 
-}  // namespace
-
-FeatureCurves feature_curves(const Mesh& mesh, const Topology& topology, const FeatureCurveOptions& options) {
+// The curves of `mesh` made of its boundary and the edges `is_crease_edge` marks.
+FeatureCurves curves_of(const Mesh& mesh, const Topology& topology, const std::vector<char>& is_crease_edge,
+                        double corner_angle_deg) {
   FeatureCurves curves;
-  const double crease_cos = std::cos(options.crease_angle_deg * M_PI / 180.0);
-  const bool has_creases = options.crease_angle_deg < 180.0;
   const int n = static_cast<int>(mesh.V.rows());
-  const std::vector<char> is_crease_edge =
-      has_creases ? crease_lines(mesh, topology, crease_cos, options.min_crease_edges) : std::vector<char>(topology.edge_count(), 0);
   std::vector<std::vector<int>> neighbours(n);  // the other ends of each vertex's curve edges
   for (int e = 0; e < topology.edge_count(); ++e) {
     const bool boundary = topology.is_boundary_edge(e);
@@ -61,7 +62,7 @@ FeatureCurves feature_curves(const Mesh& mesh, const Topology& topology, const F
     neighbours[a].push_back(b);
     neighbours[b].push_back(a);
   }
-  const double corner_cos = std::cos(options.corner_angle_deg * M_PI / 180.0);
+  const double corner_cos = std::cos(corner_angle_deg * M_PI / 180.0);
   for (int v = 0; v < n; ++v) {
     if (neighbours[v].empty()) continue;
     curves.vertices.push_back(v);
@@ -76,6 +77,31 @@ FeatureCurves feature_curves(const Mesh& mesh, const Topology& topology, const F
     if (denominator > 0.0 && incoming.dot(outgoing) / denominator < corner_cos) curves.corners.push_back(v);
   }
   return curves;
+}
+
+std::vector<char> crease_edges(const Mesh& mesh, const Topology& topology, const FeatureCurveOptions& options) {
+  if (options.crease_angle_deg >= 180.0) return std::vector<char>(topology.edge_count(), 0);
+  return crease_lines(mesh, topology, std::cos(options.crease_angle_deg * M_PI / 180.0), options.min_crease_edges);
+}
+
+}  // namespace
+
+FeatureCurves feature_curves(const Mesh& mesh, const Topology& topology, const FeatureCurveOptions& options) {
+  return curves_of(mesh, topology, crease_edges(mesh, topology, options), options.corner_angle_deg);
+}
+
+FeatureCurves feature_curves_on(const Mesh& mesh, const Topology& topology, const FeatureCurveOptions& options,
+                                const SurfaceOracle& design) {
+  std::vector<char> is_crease_edge = crease_edges(mesh, topology, options);
+  if (!design.has_boundary()) std::fill(is_crease_edge.begin(), is_crease_edge.end(), 0);
+  const double diagonal = bounding_box_diagonal(mesh);
+  const auto on_design_curve = [&](int v) {
+    return design.boundary_distance(mesh.V.row(v).transpose()) <= kOnDesignCurve * diagonal;
+  };
+  for (int e = 0; e < topology.edge_count(); ++e)
+    if (is_crease_edge[e] && !(on_design_curve(topology.edges(e, 0)) && on_design_curve(topology.edges(e, 1))))
+      is_crease_edge[e] = 0;
+  return curves_of(mesh, topology, is_crease_edge, options.corner_angle_deg);
 }
 
 }  // namespace tessella::internal

@@ -3,6 +3,7 @@
 
 #include "core/mesh.h"
 #include "core/topology.h"
+#include "optimize/internal/surface_oracle.h"
 
 namespace tessella::internal {
 
@@ -26,5 +27,11 @@ struct FeatureCurves {
 };
 
 FeatureCurves feature_curves(const Mesh& mesh, const Topology& topology, const FeatureCurveOptions& options = {});
+
+/// The curves of a new layout of a design (a remeshed layout): its boundary, and of its creases
+/// those whose two ends lie on a curve of the design (`design`'s boundary queries answer for the
+/// design's curves). A fold of the layout where the design has none is no line the architect drew.
+FeatureCurves feature_curves_on(const Mesh& mesh, const Topology& topology, const FeatureCurveOptions& options,
+                                const SurfaceOracle& design);
 
 }  // namespace tessella::internal

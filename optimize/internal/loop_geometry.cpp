@@ -46,21 +46,41 @@ UnitFrame unit_frame(const Mesh& input, const RationalizeOptions& options) {
   return frame;
 }
 
-HeldSurface::HeldSurface(const Mesh& reference, const Topology& topology, double crease_angle_deg, double half_width,
-                         double fold_depth)
-    : curves(feature_curves(reference, topology, {.crease_angle_deg = crease_angle_deg})),
-      oracle(std::make_unique<SurfaceOracle>(reference, topology, &curves.edges)),
+Mesh in_frame(const UnitFrame& frame, const Mesh& mesh) {
+  return Mesh{.V = (mesh.V.rowwise() - frame.center.transpose()) / frame.diagonal, .F = mesh.F};
+}
+
+HeldSurface::HeldSurface(const Mesh& reference, const Topology& topology, const Design& design, double crease_angle_deg,
+                         double half_width, double fold_depth)
+    : held_to_design(design.mesh != nullptr),
+      surface_curves(held_to_design ? feature_curves(*design.mesh, *design.topology, {.crease_angle_deg = crease_angle_deg})
+                                    : feature_curves(reference, topology, {.crease_angle_deg = crease_angle_deg})),
+      oracle(std::make_unique<SurfaceOracle>(held_to_design ? *design.mesh : reference,
+                                             held_to_design ? *design.topology : topology, &surface_curves.edges)),
+      curves(held_to_design ? feature_curves_on(reference, topology, {.crease_angle_deg = crease_angle_deg}, *oracle)
+                            : surface_curves),
       band(std::make_unique<SurfaceBand>(reference, curves, *oracle,
-                                         SurfaceBandOptions{.half_width = half_width, .fold_depth = fold_depth})),
+                                         SurfaceBandOptions{.half_width = half_width, .fold_depth = fold_depth},
+                                         held_to_design)),
       boundary_vertices(band->boundary_vertices()) {}
 
 GlobalStep::GlobalStep(const Mesh& reference, const HeldSurface& surface, const Options& options)
     : surface_(surface), options_(options), system_(reference.F, static_cast<int>(reference.V.rows())) {
-  // Closest-point hints: each face's last answer; at first the face itself and its centroid.
+  // Closest-point hints: each face's last answer; at first the face itself and its centroid (on a
+  // design other than the reference, the centroid's closest point found without a hint).
   foot_face_.resize(reference.F.rows());
   std::iota(foot_face_.begin(), foot_face_.end(), 0);
   foot_point_.resize(reference.F.rows(), 3);
   for (int f = 0; f < reference.F.rows(); ++f) foot_point_.row(f) = face_corners(reference, f).colwise().mean();
+  if (!surface.held_to_design) return;
+  tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(reference.F.rows()), kFacesPerTask),
+                    [&](const tbb::blocked_range<int>& r) {
+                      for (int f = r.begin(); f < r.end(); ++f) {
+                        const SurfaceOracle::SurfacePoint foot = surface.oracle->closest_point(foot_point_.row(f).transpose());
+                        foot_face_[f] = foot.face;
+                        foot_point_.row(f) = foot.point.transpose();
+                      }
+                    });
 }
 
 double GlobalStep::take(Mesh& current, const Panelization& panels, double alpha, double beta, double distance_sum,

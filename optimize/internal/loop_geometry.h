@@ -28,20 +28,31 @@ struct UnitFrame {
 /// The frame of `input` with ε and the surface tolerance of `options`.
 UnitFrame unit_frame(const Mesh& input, const RationalizeOptions& options);
 
+/// `mesh` (model units) in `frame`: centred and scaled as the frame's input was.
+Mesh in_frame(const UnitFrame& frame, const Mesh& mesh);
+
 /// What the loop holds its iterates to: the input's boundary and, with a surface tolerance, its
 /// creases (feature_curves), closest points on the input, and the surface band of docs/design.md
-/// §3.3. Not movable: the oracle and the band keep pointers to the curves and to `reference`,
+/// §3.3 — or, given a design (HeldDesign, optimize/rationalize.h), closest points on the design and
+/// its curves, the input's boundary and those of its creases that lie on the design's curves. Not
+/// movable: the oracle and the band keep pointers to the curves, to `reference` and to the design,
 /// which must outlive it.
 struct HeldSurface {
+  struct Design {
+    const Mesh* mesh = nullptr;  ///< unit frame; nullptr: the reference is its own surface
+    const Topology* topology = nullptr;
+  };
   /// `crease_angle_deg` ≥ 180: no creases; `half_width` 0: no band; `fold_depth` as
   /// SurfaceBandOptions::fold_depth.
-  HeldSurface(const Mesh& reference, const Topology& topology, double crease_angle_deg, double half_width,
-              double fold_depth);
+  HeldSurface(const Mesh& reference, const Topology& topology, const Design& design, double crease_angle_deg,
+              double half_width, double fold_depth);
   HeldSurface(const HeldSurface&) = delete;
   HeldSurface& operator=(const HeldSurface&) = delete;
 
-  FeatureCurves curves;
+  bool held_to_design = false;  ///< the oracle answers for a design, not for the reference
+  FeatureCurves surface_curves;  ///< the curves the oracle answers boundary queries for
   std::unique_ptr<SurfaceOracle> oracle;
+  FeatureCurves curves;  ///< the reference's curves the band holds to them
   std::unique_ptr<SurfaceBand> band;
   std::vector<int> boundary_vertices;  ///< the band's
 };

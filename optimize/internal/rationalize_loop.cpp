@@ -199,13 +199,16 @@ int mark_custom_faces(const std::vector<double>& distance, int worst, int batch,
 // One run of the loop at a fixed configuration; class_count_search runs it for its starts.
 class Loop {
  public:
-  Loop(const Mesh& input, const Topology& topology, const RationalizeOptions& options, const LoopTuning& tuning)
+  Loop(const Mesh& input, const Topology& topology, const RationalizeOptions& options, const LoopTuning& tuning,
+       const HeldDesign* design)
       : options_(options),
         tuning_(tuning),
         topology_(topology),
         frame_(unit_frame(input, options)),
+        design_(design ? in_frame(frame_, design->mesh) : Mesh{}),
         // Creases are held only with a surface tolerance: without one the surface moves freely, as in the seed.
-        surface_(frame_.reference, topology, frame_.surface_tolerance > 0 ? options.crease_angle_deg : 180.0,
+        surface_(frame_.reference, topology, design ? HeldSurface::Design{&design_, &design->topology} : HeldSurface::Design{},
+                 frame_.surface_tolerance > 0 ? options.crease_angle_deg : 180.0,
                  band_half_width(frame_.surface_tolerance, frame_.epsilon), frame_.epsilon),
         step_(frame_.reference, surface_, {.fairness = options.fairness, .gradient_weights = options.gradient_weights}),
         classes_(options.allow_mirror),
@@ -499,6 +502,7 @@ class Loop {
   const LoopTuning tuning_;
   const Topology& topology_;
   const UnitFrame frame_;
+  const Mesh design_;  // the design the run is held to, unit frame (empty: the input is)
   const HeldSurface surface_;
   GlobalStep step_;
   CongruenceClasses classes_;
@@ -518,14 +522,14 @@ class Loop {
 }  // namespace
 
 RationalizeResult run_loop(const Mesh& input, const Topology& topology, const RationalizeOptions& options,
-                           const LoopTuning& tuning) {
-  return Loop(input, topology, options, tuning).run();
+                           const LoopTuning& tuning, const HeldDesign* design) {
+  return Loop(input, topology, options, tuning, design).run();
 }
 
 std::optional<RationalizeResult> run_loop_from_design(const Mesh& input, const Topology& topology,
                                                       const RationalizeOptions& options, int max_classes,
-                                                      const LoopTuning& tuning) {
-  Loop loop(input, topology, options, tuning);
+                                                      const LoopTuning& tuning, const HeldDesign* design) {
+  Loop loop(input, topology, options, tuning, design);
   const int design_classes = loop.start_from_design(max_classes);
   if (design_classes == 0) return std::nullopt;
   RationalizeResult result = loop.run();

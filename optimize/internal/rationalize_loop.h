@@ -18,9 +18,10 @@ struct LoopTuning {
 /// from `options.types` classes of the unmoved input: grow, merge once ε is met, polish stalled
 /// attempts, until the caps. Fills every field the loop measures; design_classes, start_classes,
 /// warnings, the options' caps and weights are the search's (class_count_search) and stay unset.
-/// `options` must have passed check_rationalize_options.
+/// `options` must have passed check_rationalize_options. `design` (optional): the surface the run
+/// is held to (HeldDesign, optimize/rationalize.h); nullptr: the input.
 RationalizeResult run_loop(const Mesh& input, const Topology& topology, const RationalizeOptions& options,
-                           const LoopTuning& tuning = {});
+                           const LoopTuning& tuning = {}, const HeldDesign* design = nullptr);
 
 /// The same loop started from the unmoved input's own classes, when at most `max_classes` of
 /// them meet ε on every joint (internal::cluster_unmoved_to_tolerance): merging then removes what
@@ -28,6 +29,7 @@ RationalizeResult run_loop(const Mesh& input, const Topology& topology, const Ra
 /// Returns the run with design_classes set to that count, or nothing when the classes miss ε.
 std::optional<RationalizeResult> run_loop_from_design(const Mesh& input, const Topology& topology,
                                                       const RationalizeOptions& options, int max_classes,
-                                                      const LoopTuning& tuning = {});
+                                                      const LoopTuning& tuning = {},
+                                                      const HeldDesign* design = nullptr);
 
 }  // namespace tessella::internal

@@ -12,7 +12,7 @@
 namespace tessella::internal {
 
 SurfaceBand::SurfaceBand(const Mesh& reference, const FeatureCurves& curves, const SurfaceOracle& oracle,
-                         const SurfaceBandOptions& options)
+                         const SurfaceBandOptions& options, bool oracle_on_other_surface)
     : reference_(reference), oracle_(oracle), options_(options) {
   const int n = static_cast<int>(reference.V.rows());
   boundary_vertices_ = curves.vertices;
@@ -22,6 +22,14 @@ SurfaceBand::SurfaceBand(const Mesh& reference, const FeatureCurves& curves, con
   for (int f = static_cast<int>(reference.F.rows()) - 1; f >= 0; --f)
     for (int k = 0; k < 3; ++k) foot_face_[reference.F(f, k)] = f, is_used_[reference.F(f, k)] = 1;  // the lowest face
   foot_point_ = reference.V;
+  if (oracle_on_other_surface)
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& r) {
+      for (int v = r.begin(); v < r.end(); ++v) {
+        const SurfaceOracle::SurfacePoint foot = oracle.closest_point(reference.V.row(v).transpose());
+        foot_face_[v] = foot.face;
+        foot_point_.row(v) = foot.point.transpose();
+      }
+    });
   foot_normal_ = Eigen::MatrixX3d::Zero(n, 3);
   if (enabled()) {
     input_area_normal_.resize(reference.F.rows(), 3);

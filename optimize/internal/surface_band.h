@@ -44,9 +44,11 @@ struct SurfaceBandOptions {
 class SurfaceBand {
  public:
   /// `curves` are those the oracle answers boundary queries for (its curve_edges); their vertices
-  /// are held across them and, with a band, their corners pinned.
+  /// are held across them and, with a band, their corners pinned. `oracle_on_other_surface`: the
+  /// oracle answers for a design other than `reference` (HeldSurface), so the first closest-point
+  /// hints are found on it rather than taken from the reference's own faces.
   SurfaceBand(const Mesh& reference, const FeatureCurves& curves, const SurfaceOracle& oracle,
-              const SurfaceBandOptions& options);
+              const SurfaceBandOptions& options, bool oracle_on_other_surface = false);
 
   bool enabled() const { return options_.half_width > 0; }
   /// Closest points of every vertex of V (#V × 3, unit frame) on the input and, for boundary

@@ -65,5 +65,31 @@ TEST(FeatureCurves, a_short_line_of_steep_edges_is_a_sliver_not_a_crease) {
   EXPECT_EQ(feature_curves(plate, topology, {.min_crease_edges = n + 1}).creases, 0);
 }
 
+// A new layout of a design keeps the creases that lie on the design's curves and drops folds of
+// its own: the band would otherwise drag their vertices onto the nearest line the architect drew.
+TEST(FeatureCurves, a_layout_keeps_the_designs_creases_and_drops_folds_of_its_own) {
+  const int n = 6;
+  const Mesh plate = folded_plate(n, 1.0);
+  const Topology topology = build_topology(plate);
+  const internal::FeatureCurves design_curves = feature_curves(plate, topology, {.crease_angle_deg = 30.0});
+  const internal::SurfaceOracle design(plate, topology, &design_curves.edges);
+  // The design laid out as itself: every crease is on the design's ridge.
+  const internal::FeatureCurves same = internal::feature_curves_on(plate, topology, {.crease_angle_deg = 30.0}, design);
+  EXPECT_EQ(same.creases, n);
+  EXPECT_EQ(same.edges, design_curves.edges);
+  EXPECT_EQ(same.corners, design_curves.corners);
+  // A flat design, and a layout folded along its middle column 0.4 above it: a fold of the layout
+  // only, whose edges have at most one end (on the boundary) on the design's curves.
+  const Mesh flat = testing::square_grid(n, n, 1.0);
+  const internal::FeatureCurves flat_curves = feature_curves(flat, topology);
+  const internal::SurfaceOracle flat_design(flat, topology, &flat_curves.edges);
+  Mesh tent = flat;
+  for (int j = 1; j < n; ++j) tent.V(j * (n + 1) + n / 2, 2) = 0.4 * n;
+  ASSERT_GT(feature_curves(tent, topology, {.crease_angle_deg = 30.0}).creases, 0);  // it folds more than 30°
+  const internal::FeatureCurves on_flat = internal::feature_curves_on(tent, topology, {.crease_angle_deg = 30.0}, flat_design);
+  EXPECT_EQ(on_flat.creases, 0);
+  EXPECT_EQ(on_flat.edges, flat_curves.edges);  // the boundary alone
+}
+
 }  // namespace
 }  // namespace tessella
