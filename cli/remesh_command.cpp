@@ -26,10 +26,11 @@ nlohmann::ordered_json quality_json(const LayoutQuality& q) {
           {"boundary_dev_max", q.boundary_dev_max}};
 }
 
-std::string symmetry_text(int order, bool mirrored) {
-  return order > 1 ? "one wedge of the design's " + std::to_string(order) + "-fold symmetry" + (mirrored ? ", halved at its mirror plane," : "") +
-                         " turned round;"
-                   : "laid out whole;";
+std::string symmetry_text(const RemeshResult& r) {
+  if (r.bays > 1) return "one of the design's " + std::to_string(r.bays) + " equal bays, moved on;";
+  return r.symmetry_order > 1 ? "one wedge of the design's " + std::to_string(r.symmetry_order) + "-fold symmetry" +
+                                    (r.mirror_symmetric ? ", halved at its mirror plane," : "") + " turned round;"
+                              : "laid out whole;";
 }
 
 }  // namespace
@@ -78,7 +79,7 @@ std::string remesh_summary_line(const RemeshCommandResult& r, const RemeshComman
                 remeshed_layout_note(r.edge_length, r.units, o.input).c_str(), q.faces, q.strip_faces,
                 r.input_quality.faces, q.edge_min, q.edge_max, unit.c_str(), q.edge_mean, q.min_angle_inside_deg,
                 q.min_angle_strip_deg, q.surface_dev_max, unit.c_str(), q.boundary_dev_max, unit.c_str(),
-                symmetry_text(r.remesh.symmetry_order, r.remesh.mirror_symmetric).c_str(), r.remesh.direction_deg, r.remesh.flattening.c_str(), r.remesh.offset, r.remesh.estimated_classes, r.remesh.seconds, o.output.c_str());
+                symmetry_text(r.remesh).c_str(), r.remesh.direction_deg, r.remesh.flattening.c_str(), r.remesh.offset, r.remesh.estimated_classes, r.remesh.seconds, o.output.c_str());
   return line;
 }
 
@@ -98,6 +99,7 @@ std::string remesh_summary_json(const RemeshCommandResult& r, const RemeshComman
                                     {"edge_length", r.edge_length},
                                     {"symmetry_order", r.remesh.symmetry_order},
                                     {"mirror_symmetric", r.remesh.mirror_symmetric},
+                                    {"bays", r.remesh.bays},
                                     {"direction_deg", r.remesh.direction_deg},
                                     {"offset", r.remesh.offset},
                                     {"estimated_classes", r.remesh.estimated_classes},

@@ -33,6 +33,7 @@ struct LayoutRecord {
   std::string flattening;           ///< the flattening the lattice was laid in (conformal, ARAP, plan)
   int symmetry_order = 1;           ///< the wedges the layout was turned round from (1: laid out whole)
   bool mirror_symmetric = false;    ///< each wedge also halved at a mirror plane and reflected
+  int bays = 0;                     ///< the equal bays the layout was moved on over (0: none)
   double direction_deg = 0.0;       ///< the lattice's direction in the flattening
   double offset = 0.0;              ///< the lattice's offset, in lattice steps
   int estimated_classes = 0;        ///< distinct shapes at ε of the lattice the search kept

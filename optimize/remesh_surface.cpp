@@ -16,7 +16,7 @@
 #include "optimize/internal/lattice_layout.h"
 #include "optimize/internal/surface_oracle.h"
 #include "optimize/internal/surface_parameterization.h"
-#include "optimize/internal/rotational_symmetry.h"
+#include "optimize/internal/design_symmetry.h"
 #include "core/weld_vertices.h"
 #include <functional>
 #include <Eigen/Geometry>
@@ -31,6 +31,15 @@ constexpr double default_estimate_share = 0.0005;
 constexpr double symmetry_tolerance_share = 1e-5;
 constexpr double cut_weld_share = 1e-9;
 constexpr int max_symmetry_order = 16;  // a dome turns by any angle: 16 wedges of 22.5°
+// A vault of equal bays is laid out on one bay when there are at least `min_bays` and at most
+// `max_bays` (more, shorter bays are tried first)… At fewer than six the loop does not start from
+// the bays' repeated classes (class_count_search's design path needs every shape six times over)
+// and the bays' cut strips cost classes: a test vault of 5 bays took 156 classes laid out by bays,
+// 126 whole; of 8 bays 61 by bays, 203 whole (3 mm / 50 mm).
+constexpr int min_bays = 6;
+constexpr int max_bays = 32;
+// …each at least this many edges long: a shorter bay is mostly the strips along its two ends.
+constexpr double min_bay_edges = 3.0;
 // Estimates of turned and whole layouts against the loop's classes at 3 mm / 50 mm: Xochimilco 48
 // against 521 (45 classes against ε missed), the dome 48 against 52 (32 against 35), Neumünster's
 // half-turn 93 against 96 (53 against 37): the cuts' strips cost more than the estimate sees, so
@@ -301,6 +310,88 @@ RemeshResult remesh_by_symmetry(const Mesh& design, const Topology& topology, co
   return result;
 }
 
+// A polyline whose every vertex lies within `tolerance` of the plane v·direction = offset.
+bool on_plane(const Mesh& part, const internal::FeaturePolyline& line, const Eigen::Vector3d& direction, double offset,
+              double tolerance) {
+  for (const int v : line.vertices)
+    if (std::abs(part.V.row(v).dot(direction) - offset) > tolerance) return false;
+  return true;
+}
+
+// The first bay's two ends — the design's own end and the cut a bay along — are one curve and its
+// image moved on: sampled alike, so that the moved copies of the bay meet node for node.
+std::vector<internal::LinkedLines> link_bay_ends(const Mesh& part, const std::vector<internal::FeaturePolyline>& lines,
+                                                 const internal::BaySymmetry& bays, double tolerance) {
+  std::vector<int> at_start, at_cut;
+  for (size_t l = 0; l < lines.size(); ++l) {
+    if (!lines[l].is_boundary) continue;
+    if (on_plane(part, lines[l], bays.direction, bays.start, tolerance)) at_start.push_back(static_cast<int>(l));
+    else if (on_plane(part, lines[l], bays.direction, bays.start + bays.length, tolerance)) at_cut.push_back(static_cast<int>(l));
+  }
+  if (at_start.size() != 1 || at_cut.size() != 1)
+    throw InvalidInput("the bay's ends are not one straight-across curve each (" + std::to_string(at_start.size()) + " and " +
+                       std::to_string(at_cut.size()) + " polylines)");
+  const internal::FeaturePolyline& lead = lines[at_start[0]];
+  const internal::FeaturePolyline& follow = lines[at_cut[0]];
+  const Eigen::Vector3d moved = part.V.row(lead.vertices.front()).transpose() + bays.length * bays.direction;
+  const bool reversed = (part.V.row(follow.vertices.back()).transpose() - moved).norm() <
+                        (part.V.row(follow.vertices.front()).transpose() - moved).norm();
+  return {{.leader = at_start[0], .follower = at_cut[0], .reversed = reversed}};
+}
+
+// The copies of the first bay's layout moved on bay by bay over the design.
+Mesh moved_copies(const Mesh& part, const internal::BaySymmetry& bays) {
+  const long nv = part.V.rows(), nf = part.F.rows();
+  Mesh whole;
+  whole.V.resize(nv * bays.bays, 3);
+  whole.F.resize(nf * bays.bays, 3);
+  for (int k = 0; k < bays.bays; ++k) {
+    whole.V.middleRows(k * nv, nv) = part.V.rowwise() + (k * bays.length * bays.direction).transpose();
+    whole.F.middleRows(k * nf, nf) = part.F.array() + static_cast<int>(k * nv);
+  }
+  return whole;
+}
+
+// Lays the lattice on the first bay of a design of equal bays and moves it on: every panel of the
+// bay repeats once per bay (docs/design.md §3.8).
+RemeshResult remesh_by_bays(const Mesh& design, const Topology& topology, const internal::BaySymmetry& bays,
+                            const RemeshOptions& options, double cell) {
+  const double diagonal = bounding_box_diagonal(design);
+  const double cut_weld = std::max(cut_weld_share * diagonal, 2.0 * bays.deviation);
+  const Mesh bay = internal::part_below_plane(design, bays.direction, bays.start + bays.length, cut_weld);
+  if (bay.F.rows() == 0) throw InvalidInput("the first bay is empty");
+  const Topology bay_topology = build_topology(bay);
+  const double plane_tolerance = std::max(10.0 * cut_weld, symmetry_tolerance_share * diagonal);
+  const LinkCurves links = [&](const Mesh& m, const auto& lines) { return link_bay_ends(m, lines, bays, plane_tolerance); };
+  RemeshResult part = best_lattice(bay, bay_topology, options, cell, links);
+  const Mesh whole = moved_copies(part.mesh, bays);
+  const double weld = std::max(cut_weld_share * diagonal, 4.0 * bays.deviation);
+  RemeshResult result = std::move(part);
+  result.mesh = weld_vertices(whole, {.tolerance = weld}).mesh;
+  const std::vector<char> strip = result.is_strip_face;
+  result.is_strip_face.clear();
+  for (int k = 0; k < bays.bays; ++k) result.is_strip_face.insert(result.is_strip_face.end(), strip.begin(), strip.end());
+  const internal::SurfaceOracle oracle(design, topology);  // moved nodes onto the design itself
+  for (long v = 0; v < result.mesh.V.rows(); ++v)
+    result.mesh.V.row(v) = oracle.closest_point(result.mesh.V.row(v).transpose()).point.transpose();
+  result.bays = bays.bays;
+  return result;
+}
+
+// The layout laid by a symmetry of the design (`lay_out`), kept when `keep` says so of it; a
+// symmetry that cannot be used is a warning in `unused`.
+void keep_if(RemeshResult& result, const std::function<RemeshResult()>& lay_out,
+             const std::function<bool(RemeshResult&)>& keep, const std::string& what, std::vector<std::string>& unused) {
+  try {
+    RemeshResult laid = lay_out();
+    if (!keep(laid)) return;
+    laid.candidates.insert(laid.candidates.end(), result.candidates.begin(), result.candidates.end());
+    result = std::move(laid);
+  } catch (const InvalidInput& why) {
+    unused.push_back("the design's " + what + " could not be used (" + why.what() + "): laid out without it");
+  }
+}
+
 }  // namespace
 
 RemeshResult remesh_surface(const Mesh& design, const Topology& topology, const RemeshOptions& options) {
@@ -312,24 +403,33 @@ RemeshResult remesh_surface(const Mesh& design, const Topology& topology, const 
                       (options.estimate_tolerance > 0.0 ? options.estimate_tolerance : default_estimate_share * bounding_box_diagonal(design));
   RemeshResult result = best_lattice(design, topology, options, cell, {});
   if (options.use_symmetry) {
-    const internal::RotationalSymmetry symmetry = internal::find_rotational_symmetry(
-        design, topology, symmetry_tolerance_share * bounding_box_diagonal(design), max_symmetry_order);
-    if (symmetry.order >= 2) {
-      // A wedge's cuts add strips of their own: the turned layout is kept only when its estimate
-      // (over the whole design, where the copies count once) is clearly lower than the whole
-      // layout's (turned_layout_margin).
-      try {
-        RemeshResult turned = remesh_by_symmetry(design, topology, symmetry, options, cell);
-        turned.estimated_classes = internal::distinct_shape_count(turned.mesh, cell);
-        if (turned.estimated_classes < turned_layout_margin * result.estimated_classes) {
-          turned.candidates.insert(turned.candidates.end(), result.candidates.begin(), result.candidates.end());
-          result = std::move(turned);
-        }
-      } catch (const InvalidInput& why) {
-        result.warnings.push_back(std::string("the design's ") + std::to_string(symmetry.order) +
-                                  "-fold symmetry could not be used (" + why.what() + "): laid out whole");
-      }
-    }
+    const double tolerance = symmetry_tolerance_share * bounding_box_diagonal(design);
+    std::vector<std::string> unused;
+    const internal::RotationalSymmetry symmetry =
+        internal::find_rotational_symmetry(design, topology, tolerance, max_symmetry_order);
+    // A wedge's cuts add strips of their own: the turned layout is kept only when its estimate
+    // (over the whole design, where the copies count once) is clearly lower (turned_layout_margin).
+    const double whole_estimate = result.estimated_classes;
+    if (symmetry.order >= 2)
+      keep_if(
+          result, [&] { return remesh_by_symmetry(design, topology, symmetry, options, cell); },
+          [&](RemeshResult& turned) {
+            turned.estimated_classes = internal::distinct_shape_count(turned.mesh, cell);
+            return turned.estimated_classes < turned_layout_margin * whole_estimate;
+          },
+          std::to_string(symmetry.order) + "-fold symmetry", unused);
+    // Bays are kept when there are enough for the loop to start from their repeated classes.
+    const internal::BaySymmetry bays =
+        internal::find_bay_symmetry(design, topology, tolerance, max_bays, min_bay_edges * options.edge_length);
+    if (bays.bays >= min_bays && result.symmetry_order == 1)
+      keep_if(
+          result, [&] { return remesh_by_bays(design, topology, bays, options, cell); },
+          [&](RemeshResult& moved) {
+            moved.estimated_classes = internal::distinct_shape_count(moved.mesh, cell);
+            return true;
+          },
+          std::to_string(bays.bays) + " equal bays", unused);
+    result.warnings.insert(result.warnings.end(), unused.begin(), unused.end());
   }
   const Topology layout_topology = build_topology(result.mesh);
   result.quality = layout_quality(result.mesh, layout_topology, design, topology, &result.is_strip_face);

@@ -44,6 +44,7 @@ struct RemeshResult {
   std::vector<char> is_strip_face;     ///< #F: 1 for faces of the strip along the boundary and creases
   std::string flattening;              ///< the flattening the chosen lattice was laid in
   int symmetry_order = 1;              ///< the wedges the layout was turned round from (1: laid out whole)
+  int bays = 0;                        ///< the bays the layout was moved on over (0: none; then symmetry_order is 1)
   bool mirror_symmetric = false;       ///< each wedge was also halved at a mirror plane and reflected
   double direction_deg = 0.0, offset = 0.0;
   int estimated_classes = 0;

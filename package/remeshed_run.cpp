@@ -50,6 +50,7 @@ LayoutRecord layout_record(const RemeshedStart& start, const LayoutOutcome& reme
           .flattening = start.remesh.flattening,
           .symmetry_order = start.remesh.symmetry_order,
           .mirror_symmetric = start.remesh.mirror_symmetric,
+          .bays = start.remesh.bays,
           .direction_deg = start.remesh.direction_deg,
           .offset = start.remesh.offset,
           .estimated_classes = start.remesh.estimated_classes,

@@ -121,6 +121,7 @@ void visit_layout_fields(Layout& r, Visit&& visit) {
   visit("flattening", r.flattening, Presence::required);
   visit("symmetry_order", r.symmetry_order, Presence::required);
   visit("mirror_symmetric", r.mirror_symmetric, Presence::required);
+  visit("bays", r.bays, Presence::when_positive);  // only layouts laid out by bays say it (since session 16)
   visit("direction_deg", r.direction_deg, Presence::required);
   visit("offset", r.offset, Presence::required);
   visit("estimated_classes", r.estimated_classes, Presence::required);

@@ -8,7 +8,7 @@
 
 #include "core/errors.h"
 #include "core/weld_vertices.h"
-#include "optimize/internal/rotational_symmetry.h"
+#include "optimize/internal/design_symmetry.h"
 
 namespace tessella::internal {
 namespace {
@@ -75,6 +75,16 @@ Mesh wedge_of_surface(const Mesh& mesh, const RotationalSymmetry& symmetry, cons
   };
   clip(n_start);
   if (symmetry.order > 2) clip(n_end);  // a half-turn's half is bounded by the one plane
+  return without_slivers(to_mesh(sm), weld);
+}
+
+Mesh part_below_plane(const Mesh& mesh, const Eigen::Vector3d& direction, double offset, double weld) {
+  SurfaceMesh sm = to_surface_mesh(mesh);
+  const Eigen::Vector3d n = direction.normalized();
+  const Eigen::Vector3d on_plane = offset * n;
+  // clip keeps the plane's negative side, where v·n < offset.
+  PMP::clip(sm, Kernel::Plane_3(Kernel::Point_3(on_plane.x(), on_plane.y(), on_plane.z()), Kernel::Vector_3(n.x(), n.y(), n.z())),
+            CGAL::parameters::clip_volume(false));
   return without_slivers(to_mesh(sm), weld);
 }
 

@@ -646,6 +646,8 @@ static void bind_remesh(py::module_& m) {
                              "the wedges the layout was turned round from (1: laid out whole)")
       .def_property_readonly("mirror_symmetric", [](const RemeshRun& r) { return r.result.mirror_symmetric; },
                              "each wedge was also halved at a mirror plane and reflected")
+      .def_property_readonly("bays", [](const RemeshRun& r) { return r.result.bays; },
+                             "the equal bays the layout was laid on one of and moved on over (0: none)")
       .def_property_readonly("flattening", [](const RemeshRun& r) { return r.result.flattening; })
       .def_property_readonly("offset", [](const RemeshRun& r) { return r.result.offset; })
       .def_property_readonly("estimated_classes", [](const RemeshRun& r) { return r.result.estimated_classes; },

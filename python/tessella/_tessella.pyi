@@ -286,6 +286,7 @@ class RemeshResult:
     direction_deg: float
     symmetry_order: int
     mirror_symmetric: bool
+    bays: int
     flattening: str
     offset: float
     estimated_classes: int

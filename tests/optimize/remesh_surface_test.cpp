@@ -13,6 +13,8 @@
 #include "core/errors.h"
 #include "examples/examples.h"
 #include "optimize/internal/boundary_corners.h"
+#include "optimize/internal/design_classes.h"
+#include "optimize/internal/design_symmetry.h"
 #include "optimize/internal/surface_oracle.h"
 #include "optimize/triangle_distance.h"
 #include "tests/support/random_geometry.h"
@@ -245,6 +247,60 @@ TEST(RemeshSurface, symmetry_can_be_turned_off) {
   const Mesh dome = make_example("dome");
   const RemeshResult r = remesh_surface(dome, build_topology(dome), {.edge_length = 1.6, .use_symmetry = false});
   EXPECT_EQ(r.symmetry_order, 1);
+}
+
+// A vault of `bays` equal bays along x: a barrel of rise `rise` across its width, undulating
+// `wave` along it once per bay and sloping `tilt` across (no half-turn, no mirror along y), so
+// that it is doubly curved (no flattening lifts one lattice to one shape) and moves onto itself
+// by one bay. Its grid repeats per bay, its ends are straight across.
+Mesh vault_in_bays(int bays, double bay_length, double width, double rise, double wave, double tilt) {
+  const int per_bay = 12, across = 16;
+  Mesh mesh = testing::square_grid(bays * per_bay, across, 1.0);
+  for (int v = 0; v < mesh.V.rows(); ++v) {
+    const double x = mesh.V(v, 0) * bay_length / per_bay, s = mesh.V(v, 1) / across - 0.5;
+    mesh.V.row(v) << x, s * width, rise * (1.0 - 4.0 * s * s) + wave * std::cos(2.0 * M_PI * x / bay_length) + tilt * s;
+  }
+  return mesh;
+}
+
+TEST(RemeshSurface, a_vault_of_equal_bays_is_laid_out_on_one_bay_and_moved_on_so_every_panel_repeats) {
+  const int bays = 8;
+  const double bay = 6.0;
+  const Mesh vault = vault_in_bays(bays, bay, 8.0, 2.0, 0.6, 1.0);
+  const Topology topology = build_topology(vault);
+  const RemeshResult r = remesh_surface(vault, topology, {.edge_length = 1.0});
+  ASSERT_EQ(r.bays, bays) << (r.warnings.empty() ? "" : r.warnings.front());
+  EXPECT_EQ(r.symmetry_order, 1);
+  const double diagonal = bounding_box_diagonal(vault);
+  // Moved on by a bay, every node short of the last bay is a node: each moved panel is a panel.
+  int unmatched = 0, moved = 0;
+  for (int v = 0; v < r.mesh.V.rows(); ++v) {
+    if (r.mesh.V(v, 0) > (bays - 1) * bay + 1e-9 * diagonal) continue;
+    const Eigen::Vector3d p = r.mesh.V.row(v).transpose() + Eigen::Vector3d(bay, 0.0, 0.0);
+    double nearest = 1e300;
+    for (int w = 0; w < r.mesh.V.rows(); ++w) nearest = std::min(nearest, (r.mesh.V.row(w).transpose() - p).norm());
+    unmatched += nearest > 1e-6 * diagonal;
+    ++moved;
+  }
+  EXPECT_GT(moved, 0);
+  EXPECT_EQ(unmatched, 0);
+  EXPECT_EQ(r.mesh.F.rows() % bays, 0);
+  // Every shape comes back once per bay at least.
+  EXPECT_LE(internal::distinct_shape_count(r.mesh, 1e-6 * diagonal), r.mesh.F.rows() / bays);
+  const internal::SurfaceOracle oracle(vault, topology);
+  const std::vector<double> d = oracle.distances(r.mesh.V);
+  EXPECT_LT(*std::max_element(d.begin(), d.end()), 1e-9 * diagonal);  // on the design
+  EXPECT_EQ(build_topology(r.mesh).boundary_loops.size(), 1u);          // the bays meet: one piece
+  EXPECT_EQ(remesh_surface(vault, topology, {.edge_length = 1.0, .use_symmetry = false}).bays, 0);
+}
+
+// Fewer than six bays: the loop would not start from their repeated classes, and their cuts' strips
+// cost more classes than the repetition saves (remesh_surface.cpp, min_bays).
+TEST(RemeshSurface, a_vault_of_few_bays_is_laid_out_whole) {
+  const Mesh vault = vault_in_bays(4, 6.0, 8.0, 2.0, 0.6, 1.0);
+  const Topology topology = build_topology(vault);
+  ASSERT_EQ(internal::find_bay_symmetry(vault, topology, 1e-5 * bounding_box_diagonal(vault), 32, 3.0).bays, 4);
+  EXPECT_EQ(remesh_surface(vault, topology, {.edge_length = 1.0}).bays, 0);
 }
 
 }  // namespace

@@ -390,6 +390,20 @@ TEST(RunFolder, a_remeshed_run_s_layout_record_is_said_first_and_reads_back_fiel
   EXPECT_EQ(a.flattening_area_ratio, b.flattening_area_ratio);
   EXPECT_EQ(a.remesh_seconds, b.remesh_seconds);
   expect_same_outcome(a.remeshed, b.remeshed);
+  EXPECT_EQ(a.bays, 0);
+  // A layout laid out by bays says how many, after the symmetry fields; it reads back.
+  run.info.layout->symmetry_order = 1;
+  run.info.layout->mirror_symmetric = false;
+  run.info.layout->bays = 6;
+  const fs::path bays_dir = testing::fresh_temp_dir("run_folder_layout_bays");
+  write_run_folder(bays_dir.string(), run, panel_table(run.panelization));
+  const nlohmann::ordered_json by_bays = nlohmann::ordered_json::parse(testing::read_file(bays_dir / "rationalization.json"));
+  std::vector<std::string> bay_keys;
+  for (const auto& [key, value] : by_bays["layout"].items()) bay_keys.push_back(key);
+  ASSERT_GE(bay_keys.size(), 7u);
+  EXPECT_EQ(bay_keys[6], "bays");
+  EXPECT_EQ(by_bays["layout"]["bays"], 6);
+  EXPECT_EQ(read_run_folder(bays_dir.string()).info.layout->bays, 6);
   ASSERT_TRUE(a.architect.has_value());
   expect_same_outcome(*a.architect, *b.architect);
   EXPECT_EQ(info.input_faces, faces + 6);
