@@ -243,8 +243,6 @@ Eigen::Vector3d cut_reference(const Mesh& design, const Topology& topology, cons
   return r.normalized();
 }
 
-// Lays the lattice on one wedge of a rotationally symmetric design and turns it round: every
-// panel of the wedge repeats `order` times (docs/design.md §3.8).
 // The copies of a wedge's layout that cover the design: turned round, and with mirrors each also
 // reflected in the wedge's far cut (a mirror image's faces reversed to face the same way).
 Mesh turned_copies(const Mesh& part, const internal::RotationalSymmetry& symmetry, const Eigen::Matrix3d* reflection) {
@@ -264,6 +262,21 @@ Mesh turned_copies(const Mesh& part, const internal::RotationalSymmetry& symmetr
       for (int j = 0; j < 3; ++j) whole.F(c * nf + f, j) = part.F(f, is_mirror_image ? (3 - j) % 3 : j) + static_cast<int>(c * nv);
   }
   return whole;
+}
+
+// A piece's layout as the whole: its `copies` (the piece's mesh `count` times over) welded at
+// `weld`, its strip flags repeated per copy, and every node put back onto the design itself (the
+// copies meet it only to rounding and the design's own asymmetry).
+RemeshResult joined_copies(RemeshResult piece, const Mesh& copies, int count, double weld, const Mesh& design,
+                           const Topology& topology) {
+  piece.mesh = weld_vertices(copies, {.tolerance = weld}).mesh;
+  const std::vector<char> strip = piece.is_strip_face;
+  piece.is_strip_face.clear();
+  for (int k = 0; k < count; ++k) piece.is_strip_face.insert(piece.is_strip_face.end(), strip.begin(), strip.end());
+  const internal::SurfaceOracle oracle(design, topology);
+  for (long v = 0; v < piece.mesh.V.rows(); ++v)
+    piece.mesh.V.row(v) = oracle.closest_point(piece.mesh.V.row(v).transpose()).point.transpose();
+  return piece;
 }
 
 // Lays the lattice on one wedge of a rotationally symmetric design and turns it round: every
@@ -297,14 +310,7 @@ RemeshResult remesh_by_symmetry(const Mesh& design, const Topology& topology, co
   const Mesh whole = turned_copies(part.mesh, symmetry, mirrored ? &reflection : nullptr);
   // The cuts' samples of neighbouring copies meet to rounding and the design's own asymmetry.
   const double weld = std::max(cut_weld_share * diagonal, 4.0 * symmetry.deviation);
-  RemeshResult result = std::move(part);
-  result.mesh = weld_vertices(whole, {.tolerance = weld}).mesh;
-  const std::vector<char> strip = result.is_strip_face;
-  result.is_strip_face.clear();
-  for (int k = 0; k < piece.order; ++k) result.is_strip_face.insert(result.is_strip_face.end(), strip.begin(), strip.end());
-  const internal::SurfaceOracle oracle(design, topology);  // turned nodes onto the design itself
-  for (long v = 0; v < result.mesh.V.rows(); ++v)
-    result.mesh.V.row(v) = oracle.closest_point(result.mesh.V.row(v).transpose()).point.transpose();
+  RemeshResult result = joined_copies(std::move(part), whole, piece.order, weld, design, topology);
   result.symmetry_order = symmetry.order;
   result.mirror_symmetric = mirrored;
   return result;
@@ -366,14 +372,7 @@ RemeshResult remesh_by_bays(const Mesh& design, const Topology& topology, const 
   RemeshResult part = best_lattice(bay, bay_topology, options, cell, links);
   const Mesh whole = moved_copies(part.mesh, bays);
   const double weld = std::max(cut_weld_share * diagonal, 4.0 * bays.deviation);
-  RemeshResult result = std::move(part);
-  result.mesh = weld_vertices(whole, {.tolerance = weld}).mesh;
-  const std::vector<char> strip = result.is_strip_face;
-  result.is_strip_face.clear();
-  for (int k = 0; k < bays.bays; ++k) result.is_strip_face.insert(result.is_strip_face.end(), strip.begin(), strip.end());
-  const internal::SurfaceOracle oracle(design, topology);  // moved nodes onto the design itself
-  for (long v = 0; v < result.mesh.V.rows(); ++v)
-    result.mesh.V.row(v) = oracle.closest_point(result.mesh.V.row(v).transpose()).point.transpose();
+  RemeshResult result = joined_copies(std::move(part), whole, bays.bays, weld, design, topology);
   result.bays = bays.bays;
   return result;
 }
