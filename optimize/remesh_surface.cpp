@@ -37,6 +37,9 @@ constexpr int max_symmetry_order = 16;  // a dome turns by any angle: 16 wedges 
 // and the bays' cut strips cost classes: a test vault of 5 bays took 156 classes laid out by bays,
 // 126 whole; of 8 bays 61 by bays, 203 whole (3 mm / 50 mm).
 constexpr int min_bays = 6;
+// …and the whole layout's flattening is no isometry: a developed vault's lattice lifts to one
+// shape already, and bays would only add the strips along their cuts.
+constexpr double developable_distortion = 1e-9;
 constexpr int max_bays = 32;
 // …each at least this many edges long: a shorter bay is mostly the strips along its two ends.
 constexpr double min_bay_edges = 3.0;
@@ -186,6 +189,7 @@ RemeshResult best_lattice(const Mesh& part, const Topology& topology, const Reme
   result.flattening = flat.parameterization.method;
   result.area_ratio_p05 = flat.parameterization.area_ratio_p05;
   result.area_ratio_p95 = flat.parameterization.area_ratio_p95;
+  result.flattening_distortion = flat.parameterization.distortion;
   if (flat.parameterization.flipped_faces > 0)
     result.warnings.push_back(std::to_string(flat.parameterization.flipped_faces) +
                               " faces of the design turned over in the flattening: the layout may fold there");
@@ -420,7 +424,7 @@ RemeshResult remesh_surface(const Mesh& design, const Topology& topology, const 
     // Bays are kept when there are enough for the loop to start from their repeated classes.
     const internal::BaySymmetry bays =
         internal::find_bay_symmetry(design, topology, tolerance, max_bays, min_bay_edges * options.edge_length);
-    if (bays.bays >= min_bays && result.symmetry_order == 1)
+    if (bays.bays >= min_bays && result.symmetry_order == 1 && result.flattening_distortion > developable_distortion)
       keep_if(
           result, [&] { return remesh_by_bays(design, topology, bays, options, cell); },
           [&](RemeshResult& moved) {

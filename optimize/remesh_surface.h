@@ -51,6 +51,7 @@ struct RemeshResult {
   std::vector<LayoutCandidate> candidates;  ///< every lattice tried, in order; the chosen is the first with the least estimate
   LayoutQuality quality;
   double area_ratio_p05 = 1.0, area_ratio_p95 = 1.0;  ///< the flattening's area distortion
+  double flattening_distortion = 0.0;  ///< its isometric distortion (surface_parameterization.h); 0: an isometry
   double seconds = 0.0;
   std::vector<std::string> warnings;
 };

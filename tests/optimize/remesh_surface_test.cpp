@@ -294,6 +294,19 @@ TEST(RemeshSurface, a_vault_of_equal_bays_is_laid_out_on_one_bay_and_moved_on_so
   EXPECT_EQ(remesh_surface(vault, topology, {.edge_length = 1.0, .use_symmetry = false}).bays, 0);
 }
 
+// A developable vault (a cylinder) moves onto itself by any bay, but its lattice lifts to one shape
+// laid out whole: bays would only add their cuts' strips.
+TEST(RemeshSurface, a_developable_vault_is_not_laid_out_by_bays) {
+  // A lopsided section (no turn maps it onto itself) drawn out along y: developable.
+  Mesh vault = cylinder_patch(6.0, 2.0, 40.0, 16, 40);
+  for (int v = 0; v < vault.V.rows(); ++v) vault.V(v, 2) += 0.05 * std::pow(vault.V(v, 0), 3);
+  const Topology topology = build_topology(vault);
+  ASSERT_GE(internal::find_bay_symmetry(vault, topology, 1e-5 * bounding_box_diagonal(vault), 32, 3.0).bays, 6);
+  const RemeshResult r = remesh_surface(vault, topology, {.edge_length = 1.0});
+  EXPECT_EQ(r.symmetry_order, 1);
+  EXPECT_EQ(r.bays, 0);
+}
+
 // Fewer than six bays: the loop would not start from their repeated classes, and their cuts' strips
 // cost more classes than the repetition saves (remesh_surface.cpp, min_bays).
 TEST(RemeshSurface, a_vault_of_few_bays_is_laid_out_whole) {
