@@ -107,13 +107,22 @@ std::vector<LayoutRow> layout_rows(double mm, double m2) {
   };
 }
 
+// How the lattice covers the design when a symmetry laid it (docs/design.md §3.8); empty otherwise.
+std::string symmetry_phrase(const LayoutRecord& record) {
+  if (record.bays > 1) return ", laid on one of the design's " + std::to_string(record.bays) + " equal bays and moved on";
+  if (record.symmetry_order > 1)
+    return ", laid on one wedge of the design's " + std::to_string(record.symmetry_order) + "-fold symmetry" +
+           (record.mirror_symmetric ? ", halved at its mirror plane," : "") + " and turned round";
+  return "";
+}
+
 void write_caption(std::ostream& s, const LayoutRecord& record, double surface_tolerance,
                    const ReportUnits& units) {
   s << "<p class=\"caption\">"
     << (record.architect ? "The architect's own triangles and the remeshed layout"
                          : "The remeshed layout")
     << " (edge " << fixed(record.edge_length * units.mm, 0) << " mm, lattice at "
-    << fixed(record.direction_deg, 1) << "°), " << (record.architect ? "each " : "")
+    << fixed(record.direction_deg, 1) << "°" << symmetry_phrase(record) << "), " << (record.architect ? "each " : "")
     << "rationalized at ε = " << fixed(units.eps_mm, 3) << " mm with the surface "
     << (surface_tolerance > 0
             ? "within " + fixed(surface_tolerance * units.mm, 1) + " mm of the design"

@@ -379,6 +379,17 @@ TEST(ReportHtml, a_remeshed_package_states_its_layout_first_and_sets_both_layout
   EXPECT_EQ(text.find("<p", title), text.find("<p class=\"layout-note\">"));  // the first paragraph under the title
   EXPECT_LT(note, text.find("<p class=\"lead\">"));
   EXPECT_LT(text.find("<h2>Checks</h2>"), text.find("<h2>Layouts side by side</h2>"));
+  // The record's 8-fold mirrored symmetry is named in the section's caption; a layout by bays says so.
+  EXPECT_NE(text.find("one wedge of the design's 8-fold symmetry, halved at its mirror plane, and turned round"),
+            std::string::npos);
+  Package by_bays = package;
+  by_bays.run.layout->symmetry_order = 1;
+  by_bays.run.layout->mirror_symmetric = false;
+  by_bays.run.layout->bays = 6;
+  ASSERT_FALSE(written_report(dir / "bays.html", by_bays).is_null());
+  const std::string bays_text = testing::file_bytes(dir / "bays.html");
+  EXPECT_NE(bays_text.find("laid on one of the design's 6 equal bays and moved on"), std::string::npos);
+  EXPECT_EQ(bays_text.find("-fold symmetry"), std::string::npos);
 
   const std::pair<std::string, LayoutOutcome> columns[] = {{"architect_", *record.architect},
                                                            {"remeshed_", record.remeshed}};
