@@ -31,18 +31,17 @@ constexpr double default_estimate_share = 0.0005;
 constexpr double symmetry_tolerance_share = 1e-5;
 constexpr double cut_weld_share = 1e-9;
 constexpr int max_symmetry_order = 16;  // a dome turns by any angle: 16 wedges of 22.5°
-// A vault of equal bays is laid out on one bay when there are at least `min_bays` and at most
-// `max_bays` (more, shorter bays are tried first)… At fewer than six the loop does not start from
-// the bays' repeated classes (class_count_search's design path needs every shape six times over)
-// and the bays' cut strips cost classes: a test vault of 5 bays took 156 classes laid out by bays,
-// 126 whole; of 8 bays 61 by bays, 203 whole (3 mm / 50 mm).
+// A vault of equal bays is laid out on one bay when there are at least `min_bays`: at fewer the
+// loop does not start from the bays' repeated classes (class_count_search's design path needs every
+// shape six times over) and the bays' cut strips cost classes — a test vault of 5 bays took 156
+// classes laid out by bays, 126 whole; of 8 bays 61 by bays, 203 whole (3 mm / 50 mm).
 constexpr int min_bays = 6;
-// …and the whole layout's flattening is no isometry: a developed vault's lattice lifts to one
-// shape already, and bays would only add the strips along their cuts.
-constexpr double developable_distortion = 1e-9;
-constexpr int max_bays = 32;
-// …each at least this many edges long: a shorter bay is mostly the strips along its two ends.
+constexpr int max_bays = 32;  // more, shorter bays are tried first
+// Each bay at least this many edges long: a shorter bay is mostly the strips along its two ends.
 constexpr double min_bay_edges = 3.0;
+// No bays where the whole layout's flattening is this close to an isometry: a developed vault's
+// lattice lifts to one shape already, and bays would only add the strips along their cuts.
+constexpr double developable_distortion = 1e-9;
 // Estimates of turned and whole layouts against the loop's classes at 3 mm / 50 mm: Xochimilco 48
 // against 521 (45 classes against ε missed), the dome 48 against 52 (32 against 35), Neumünster's
 // half-turn 93 against 96 (53 against 37): the cuts' strips cost more than the estimate sees, so
@@ -421,10 +420,13 @@ RemeshResult remesh_surface(const Mesh& design, const Topology& topology, const 
             return turned.estimated_classes < turned_layout_margin * whole_estimate;
           },
           std::to_string(symmetry.order) + "-fold symmetry", unused);
-    // Bays are kept when there are enough for the loop to start from their repeated classes.
+    // Bays, on a layout no turn laid and no isometry lifts to one shape, are kept when there are
+    // enough for the loop to start from their repeated classes.
+    const bool bays_may_help = result.symmetry_order == 1 && result.flattening_distortion > developable_distortion;
     const internal::BaySymmetry bays =
-        internal::find_bay_symmetry(design, topology, tolerance, max_bays, min_bay_edges * options.edge_length);
-    if (bays.bays >= min_bays && result.symmetry_order == 1 && result.flattening_distortion > developable_distortion)
+        bays_may_help ? internal::find_bay_symmetry(design, topology, tolerance, max_bays, min_bay_edges * options.edge_length)
+                      : internal::BaySymmetry{};
+    if (bays.bays >= min_bays)
       keep_if(
           result, [&] { return remesh_by_bays(design, topology, bays, options, cell); },
           [&](RemeshResult& moved) {

@@ -1,8 +1,8 @@
 #include "optimize/internal/design_symmetry.h"
 
 #include <array>
-#include <optional>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -63,7 +63,6 @@ double bay_deviation(const Mesh& mesh, const Topology& topology, const SurfaceOr
   }
   return worst;
 }
-
 
 // The bay the translation `shift` makes of the design, when it moves the design onto itself
 // within `tolerance`.
