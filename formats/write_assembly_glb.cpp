@@ -39,11 +39,10 @@ void check_package(const Package& package) {
     throw InvalidInput("assembly: package has " + std::to_string(package.panels.size()) +
                        " panels for " + std::to_string(faces) + " surface faces");
   internal::check_tolerance_positive(package, "assembly");
-  internal::check_panel_types(package, "assembly");
+  internal::check_package_references(package, "assembly");
   for (const Panel& panel : package.panels)
     if (!(panel.quaternion_wxyz.norm() > 0.5))
       throw InvalidInput("assembly: panel " + panel.id + " has no rotation quaternion");
-  internal::check_joint_nodes(package, "assembly");
 }
 
 // Per-vertex deviation ratio for the audit surface: the worst joint end at the vertex (dev_u at

@@ -39,16 +39,7 @@ void check_package(const Package& package, const CuttingPlan& plan,
     throw InvalidInput("assembly.ifc: glass_thickness_mm is not positive");
   if (!(options.member_width_mm > 0.0) || !(options.member_depth_mm > 0.0))
     throw InvalidInput("assembly.ifc: member_width_mm and member_depth_mm must be positive");
-  internal::check_panel_types(package, "assembly.ifc");
-  const int nodes = static_cast<int>(package.nodes.size());
-  for (const Member& member : package.members)
-    if (member.node_u < 0 || member.node_u >= nodes || member.node_v < 0 || member.node_v >= nodes)
-      throw InvalidInput("assembly.ifc: member " + member.id + " has a node out of range");
-  for (const Node& node : package.nodes)
-    for (int p : node.panels)
-      if (p < 0 || p >= static_cast<int>(package.panels.size()))
-        throw InvalidInput("assembly.ifc: node " + std::to_string(node.index) +
-                           " has a panel out of range");
+  internal::check_package_references(package, "assembly.ifc");
 }
 
 std::string shortest(double value) {
@@ -236,10 +227,7 @@ class IfcWriter {
                                 .string(gid("IfcProject", "project"))
                                 .unset()
                                 .string(package_.job.project_name)
-                                .unset()
-                                .unset()
-                                .unset()
-                                .unset()
+                                .unset(4)
                                 .refs({model_context_})
                                 .ref(unit_assignment_)
                                 .end();
@@ -249,19 +237,13 @@ class IfcWriter {
         site_origin_m_.isZero() ? s_.world : axis_placement(point(site_origin_m_), {}, {});
     const StepRef site_placement = f_.begin("IFCLOCALPLACEMENT", 2).unset().ref(site_axes).end();
     const StepRef site = begin_spatial_element("IFCSITE", 14, "IfcSite", "site", options_.site_name, site_placement)
-                             .unset()
-                             .unset()
-                             .unset()
-                             .unset()
-                             .unset()
+                             .unset(5)
                              .end();
     const StepRef building_placement =
         f_.begin("IFCLOCALPLACEMENT", 2).ref(site_placement).ref(s_.world).end();
     const StepRef building = begin_spatial_element("IFCBUILDING", 12, "IfcBuilding", "building",
                                                    options_.building_name, building_placement)
-                                 .unset()
-                                 .unset()
-                                 .unset()
+                                 .unset(3)
                                  .end();
     s_.storey_placement =
         f_.begin("IFCLOCALPLACEMENT", 2).ref(building_placement).ref(s_.world).end();
@@ -282,20 +264,16 @@ class IfcWriter {
         .string(gid(kind, key))
         .unset()
         .string(name)
-        .unset()
-        .unset()
+        .unset(2)
         .ref(placement)
-        .unset()
-        .unset()
+        .unset(2)
         .enumeration("ELEMENT");
   }
 
   void aggregate(std::string_view key, StepRef whole, StepRef part) {
     f_.begin("IFCRELAGGREGATES", 6)
         .string(gid("IfcRelAggregates", key))
-        .unset()
-        .unset()
-        .unset()
+        .unset(3)
         .ref(whole)
         .refs({part})
         .end();
@@ -314,7 +292,7 @@ class IfcWriter {
     const StepRef colour =
         f_.begin("IFCCOLOURRGB", 4).unset().real(rgb[0]).real(rgb[1]).real(rgb[2]).end();
     f_.begin("IFCSURFACESTYLERENDERING", 9).ref(colour).real(transparency);
-    for (int unset = 0; unset < 6; ++unset) f_.unset();
+    f_.unset(6);
     const StepRef rendering = f_.enumeration(reflectance).end();
     return f_.begin("IFCSURFACESTYLE", 3).string(name).enumeration("BOTH").refs({rendering}).end();
   }
@@ -567,8 +545,7 @@ StepRef IfcWriter::plate(const Panel& panel) {
                                 .string(gid("IfcPlate", panel.id))
                                 .unset()
                                 .string(panel.id)
-                                .unset()
-                                .unset()
+                                .unset(2)
                                 .ref(placement)
                                 .ref(shape_of_type_[panel.type][panel.is_back])
                                 .string(panel.id)
@@ -605,10 +582,7 @@ StepRef IfcWriter::member_type(const std::string& name) {
                            .string(gid("IfcMemberType", name))
                            .unset()
                            .string(name)
-                           .unset()
-                           .unset()
-                           .unset()
-                           .unset()
+                           .unset(4)
                            .string(name)
                            .string("Glazing bar")
                            .enumeration("MEMBER")
@@ -654,8 +628,7 @@ void IfcWriter::members() {
                                    .string(gid("IfcMember", member.id))
                                    .unset()
                                    .string(member.id)
-                                   .unset()
-                                   .unset()
+                                   .unset(2)
                                    .ref(placement)
                                    .ref(shape)
                                    .string(member.id)
@@ -739,9 +712,7 @@ void IfcWriter::node_types(const std::map<int, std::vector<StepRef>>& nodes_of_v
                              .unset()
                              .string(name)
                              .string("node taking " + std::to_string(valence) + " members")
-                             .unset()
-                             .unset()
-                             .unset()
+                             .unset(3)
                              .string(name)
                              .string("Node")
                              .enumeration("USERDEFINED")
@@ -765,9 +736,7 @@ void IfcWriter::zones(const std::map<int, std::vector<StepRef>>& plates_of_zone)
             .end();
     f_.begin("IFCRELASSIGNSTOGROUP", 7)
         .string(gid("IfcRelAssignsToGroup", name))
-        .unset()
-        .unset()
-        .unset()
+        .unset(3)
         .refs(plates)
         .enumeration("PRODUCT")
         .ref(group)

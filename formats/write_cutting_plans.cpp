@@ -11,6 +11,7 @@
 #include "formats/internal/draw_dxf.h"
 #include "formats/internal/draw_model.h"
 #include "formats/internal/draw_svg.h"
+#include "formats/internal/package_preconditions.h"
 #include "formats/internal/stroke_font.h"
 
 namespace tessella {
@@ -155,6 +156,7 @@ std::vector<std::filesystem::path> write_cutting_plans(const Package& package,
                                                        const CuttingPlan& plan,
                                                        const std::filesystem::path& folder,
                                                        const CuttingPlanFilesOptions& options) {
+  internal::check_package_references(package, "cutting plans");
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   if (!std::filesystem::is_directory(folder))

@@ -10,6 +10,7 @@
 #include "core/errors.h"
 #include "io/atomic_output.h"
 #include "formats/internal/draw_model.h"
+#include "formats/internal/package_preconditions.h"
 #include "formats/internal/pdf_pages.h"
 
 namespace tessella {
@@ -305,6 +306,7 @@ std::string mirror_policy(const JobInfo& job) {
 
 int write_drawing_set_pdf(const std::filesystem::path& path, const Package& package, const CuttingPlan& plan,
                            const KeyPlan& key, const DrawingSetOptions& options) {
+  internal::check_package_references(package, "drawing set");
   const SheetFormat format = sheet_format(options.sheet);
   const auto area = drawing_area_mm(options.sheet);
   std::vector<CutTriangle> cuts;

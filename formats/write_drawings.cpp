@@ -10,6 +10,7 @@
 #include "formats/internal/draw_dxf.h"
 #include "formats/internal/draw_model.h"
 #include "formats/internal/draw_svg.h"
+#include "formats/internal/package_preconditions.h"
 #include "formats/internal/stroke_font.h"
 
 namespace tessella {
@@ -271,6 +272,7 @@ std::array<double, 4> page_of(const Drawing& d, double margin) {
 std::vector<std::filesystem::path> write_drawings(const Package& package,
                                                   const std::filesystem::path& folder,
                                                   const DrawingOptions& options) {
+  internal::check_package_references(package, "drawings");
   // Every drawing is built before the first file is written: a bad type leaves no partial set.
   std::vector<Drawing> drawings;
   for (const PanelType& type : package.types)

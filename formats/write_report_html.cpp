@@ -785,7 +785,7 @@ void check_inputs(const Package& package, const ReportOptions& options) {
   if (options.histogram_bins < 2 || options.histogram_bins > 400)
     throw InvalidInput("report: histogram bins must be 2 to 400");
   internal::check_tolerance_positive(package, "report");
-  internal::check_joint_nodes(package, "report");
+  internal::check_package_references(package, "report");
 }
 
 }  // namespace

@@ -322,18 +322,7 @@ class SheetWriter {
 };
 
 void check_package(const Package& package) {
-  const int panels = static_cast<int>(package.panels.size());
-  internal::check_panel_types(package, "schedule");
-  for (const Panel& panel : package.panels)
-    for (int n : panel.neighbours)
-      if (n < 0 || n >= panels) throw InvalidInput("schedule: panel " + panel.id + " has a neighbour out of range");
-  for (const Joint& joint : package.joints)
-    if (joint.panel_a < 0 || joint.panel_a >= panels || joint.panel_b < 0 || joint.panel_b >= panels)
-      throw InvalidInput("schedule: joint " + joint.id + " has a panel out of range");
-  for (const Node& node : package.nodes)
-    for (int m : node.members)
-      if (m < 0 || m >= static_cast<int>(package.members.size()))
-        throw InvalidInput("schedule: node " + std::to_string(node.index) + " has a member out of range");
+  internal::check_package_references(package, "schedule");
   internal::check_tolerance_positive(package, "schedule");
 }
 

@@ -165,30 +165,18 @@ bool TextCursor::at_end() const {
   return true;
 }
 
-bool parse_stream_float(std::string_view token, double& value) {
-  DecimalParts parts;
-  if (token.empty() || !split_decimal(token, parts)) return false;
-  const char* first = parts.without_plus.data();
-  const char* last = first + parts.without_plus.size();
-  float narrow = 0.0f;
-  const auto result = std::from_chars(first, last, narrow);
-  if (result.ptr != last) return false;
-  if (result.ec == std::errc::result_out_of_range) {
-    if (parts.magnitude > 0) return false;  // overflow: the stream sets failbit
-    value = 0.0;                            // underflow: the stream yields 0 or a denormal
-    return true;
-  }
-  if (result.ec != std::errc()) return false;
-  value = narrow;
-  return true;
-}
+namespace {
 
-bool parse_decimal_double(std::string_view token, double& value) {
+// A decimal parsed at the precision `Real` (float for the ifstream-like reading, double for our
+// own files), widened into `value`: an overflow is refused, an underflow reads as 0 (as a stream
+// would yield 0 or a denormal).
+template <class Real>
+bool parse_decimal_as(std::string_view token, double& value) {
   DecimalParts parts;
   if (token.empty() || !split_decimal(token, parts)) return false;
   const char* first = parts.without_plus.data();
   const char* last = first + parts.without_plus.size();
-  double parsed = 0.0;
+  Real parsed = 0;
   const auto result = std::from_chars(first, last, parsed);
   if (result.ptr != last) return false;
   if (result.ec == std::errc::result_out_of_range) {
@@ -200,6 +188,12 @@ bool parse_decimal_double(std::string_view token, double& value) {
   value = parsed;
   return true;
 }
+
+}  // namespace
+
+bool parse_stream_float(std::string_view token, double& value) { return parse_decimal_as<float>(token, value); }
+
+bool parse_decimal_double(std::string_view token, double& value) { return parse_decimal_as<double>(token, value); }
 
 bool parse_integer(std::string_view token, long long min_value, long long max_value,
                    long long& value) {

@@ -162,6 +162,11 @@ StepFile& StepFile::unset() {
   return *this;
 }
 
+StepFile& StepFile::unset(int count) {
+  for (int i = 0; i < count; ++i) unset();
+  return *this;
+}
+
 StepFile& StepFile::derived() {
   separate();
   put("*");

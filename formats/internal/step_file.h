@@ -43,6 +43,7 @@ class StepFile {
   StepRef end();
 
   StepFile& unset();              ///< $
+  StepFile& unset(int count);     ///< count optional attributes in a row left $ (IFC has many)
   StepFile& derived();            ///< *: only where the schema redeclares the attribute DERIVE
   StepFile& ref(StepRef target);  ///< #n, or $ when target.id == 0
   StepFile& string(std::string_view text);
