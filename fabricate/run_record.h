@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/units.h"
+#include "fabricate/repeat_share.h"
 #include "optimize/layout_quality.h"
 #include "optimize/run_history.h"
 
@@ -15,8 +16,8 @@ namespace tessella {
 /// loop, and the loop's outcome. Lengths in model units.
 struct LayoutOutcome {
   LayoutQuality quality;            ///< the layout before rationalizing (angles, edges, areas, its own deviations)
-  int types = 0, types_repeated = 0, unique_panels = 0;
-  double repeat_share = 0.0;        ///< share of panels in a type of two or more, 0..1
+  int types = 0;
+  RepeatShare repeat;               ///< how many of its panels share their type
   bool met_tolerance = false;       ///< every joint within ε and the surface within its tolerance of the design
   double max_joint_dev = 0.0;
   double surface_dev_max = 0.0;     ///< the rationalized nodes and panel corners to the design surface
@@ -45,8 +46,9 @@ struct LayoutRecord {
 
 /// The record of one run: what rationalization.json holds (docs/architecture.md §4.5), defined once. The run
 /// folder, the package (Package::run) and the Python result embed it; package/run_record_json.cpp
-/// is its one reader and writer, by one field table.
-struct RunRecord {
+/// is its one reader and writer, by one field table. The run's figures are the loop's own
+/// (RunFigures): the record is one, not a copy of them.
+struct RunRecord : RunFigures {
   std::string options_json = "{}";  ///< the command's options as a JSON object, written verbatim
   /// A remeshed run's layout (docs/design.md §3.8, docs/architecture.md §4.5: "layout", rationalization.json's first
   /// key, its note first); none for the architect's layout.
@@ -58,21 +60,7 @@ struct RunRecord {
   LengthUnit units = LengthUnit::m;
   Tolerance tolerance;
   std::vector<IterationRecord> history;
-  bool met_tolerance = false;
-  int iterations = 0;
-  double seconds_total = 0.0;
-  int result_iteration = 0;         ///< the history entry whose panels the folder holds (0: unknown)
-  int design_classes = 0;           ///< the unmoved input met ε with this many classes and the run merged from them (0: grew from one)
-  int start_classes = 0;            ///< the kept run grew from this many k-means classes of the unmoved input (0: none)
-  int max_types = 0, max_iterations = 0;  ///< the caps the run had (status.max_types/max_iterations; 0: not recorded)
-  double max_joint_dev = 0.0;       ///< of the panels in the folder, model units
-  double mean_joint_dev = 0.0;
-  double surface_dev_max = 0.0;     ///< optimized surface to the input, model units
-  double surface_dev_mean = 0.0;
-  double boundary_dev_max = 0.0;    ///< boundary vertices to the input boundary curve, model units
   Tolerance surface_tolerance = {0.0, false};  ///< value 0: none
-  bool met_joint_tolerance = false; ///< every joint within ε (met_tolerance adds the surface tolerance)
-  bool met_surface_tolerance = true;
   std::vector<double> vertex_surface_dev;  ///< #V or empty; written to surface_dev.csv
   std::vector<SweepRecord> sweep;          ///< the surface-tolerance sweep, if one was run
   // What reading the input found (input.* in rationalization.json; 0 / empty in older folders).

@@ -396,6 +396,8 @@ class IfcWriter {
   std::array<StepRef, 2> hand_shapes(StepRef map);
   void plate_occurrence_sets(int t, StepRef type, const std::vector<StepRef>& plates);
   StepRef plate(const Panel& panel);
+  StepRef building_element(std::string_view entity, std::string_view ifc_class, const std::string& id,
+                           StepRef placement, StepRef shape, std::string_view predefined_type);
   StepRef member_type(const std::string& name);
   void members();
   void nodes();
@@ -537,21 +539,30 @@ void IfcWriter::plate_occurrence_sets(int t, StepRef type, const std::vector<Ste
   associate_material(panel_type.id, {type}, s_.glass);
 }
 
+// An IfcPlate or IfcMember (IfcBuildingElement's nine attributes): named and tagged by its ID, placed,
+// shaped, listed among the storey's elements.
+StepRef IfcWriter::building_element(std::string_view entity, std::string_view ifc_class, const std::string& id,
+                                    StepRef placement, StepRef shape, std::string_view predefined_type) {
+  const StepRef element = f_.begin(entity, 9)
+                              .string(gid(ifc_class, id))
+                              .unset()
+                              .string(id)
+                              .unset(2)
+                              .ref(placement)
+                              .ref(shape)
+                              .string(id)
+                              .enumeration(predefined_type)
+                              .end();
+  s_.elements.push_back(element);
+  return element;
+}
+
 StepRef IfcWriter::plate(const Panel& panel) {
   const PanelType& type = package_.types[panel.type];
   const StepRef placement =
       local_placement(panel.translation * m_, panel.rotation.col(2), panel.rotation.col(0));
-  const StepRef plate_ref = f_.begin("IFCPLATE", 9)
-                                .string(gid("IfcPlate", panel.id))
-                                .unset()
-                                .string(panel.id)
-                                .unset(2)
-                                .ref(placement)
-                                .ref(shape_of_type_[panel.type][panel.is_back])
-                                .string(panel.id)
-                                .enumeration("CURTAIN_PANEL")
-                                .end();
-  s_.elements.push_back(plate_ref);
+  const StepRef plate_ref = building_element("IFCPLATE", "IfcPlate", panel.id, placement,
+                                             shape_of_type_[panel.type][panel.is_back], "CURTAIN_PANEL");
   std::string nodes;
   for (int k = 0; k < 3; ++k) nodes += (k ? ";" : "") + std::to_string(panel.nodes[k]);
   std::vector<StepRef> properties = {
@@ -624,17 +635,7 @@ void IfcWriter::members() {
     const StepRef solid = extruded_solid(profile, s_.z_axis, length_m);
     style(solid, s_.steel_style);
     const StepRef shape = product_shape(body("SweptSolid", solid));
-    const StepRef member_ref = f_.begin("IFCMEMBER", 9)
-                                   .string(gid("IfcMember", member.id))
-                                   .unset()
-                                   .string(member.id)
-                                   .unset(2)
-                                   .ref(placement)
-                                   .ref(shape)
-                                   .string(member.id)
-                                   .enumeration("MEMBER")
-                                   .end();
-    s_.elements.push_back(member_ref);
+    const StepRef member_ref = building_element("IFCMEMBER", "IfcMember", member.id, placement, shape, "MEMBER");
     members_of_type[member.member_type].push_back(member_ref);
     const StepRef set = property_set(
         "IfcMember", member.id, "Tessella_Member",

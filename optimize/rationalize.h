@@ -7,45 +7,28 @@
 #include "optimize/panelization.h"
 #include "optimize/place_panels.h"
 #include "optimize/rationalize_options.h"
+#include "optimize/run_history.h"
 
 namespace tessella {
 
-struct RationalizeResult {
+/// The loop's result: its figures (RunFigures, what the run's record keeps) and what only the
+/// caller of the library sees.
+struct RationalizeResult : RunFigures {
   Panelization panels;                 ///< the best iterate (within the surface tolerance first, then the lowest max joint deviation)
   std::vector<IterationStats> history;
-  bool met_tolerance = false;          ///< every joint within ε (and, with a surface tolerance, the surface within it)
-  bool met_joint_tolerance = false;    ///< every joint within ε
-  bool met_surface_tolerance = true;   ///< the surface within its tolerance (true when there is none)
   double surface_tolerance_absolute = 0.0;  ///< model units; 0: none
-  int iterations = 0;
-  double seconds_total = 0.0;
   double tolerance_absolute = 0.0;     ///< ε in model units
   double diagonal = 0.0;               ///< input bounding-box diagonal, model units
-  double max_joint_dev = 0.0, mean_joint_dev = 0.0;  ///< of the result, model units
   CornerDeviations corner_dev;         ///< of the result, model units
-  double surface_dev_max = 0.0, surface_dev_mean = 0.0;  ///< result vertices and panel corners to the input
-  double boundary_dev_max = 0.0;       ///< result boundary vertices to the input boundary curve
   std::vector<double> vertex_surface_dev;  ///< #V: each result vertex's distance to the input, model units
   /// With a surface tolerance: faces turned over against their input orientation by more than ε
   /// (a corner past its opposite edge by more: the panels overlap their neighbours beyond the joint
   /// tolerance); any makes met_surface_tolerance false.
   int folded_faces = 0;
   int custom_panels = 0;
-  /// The iteration whose panels are returned: with merge_types, later iterations may be attempts
-  /// with fewer classes that did not meet ε, and the history lists them too.
-  int result_iteration = 0;
   double alpha_used = 0.0, beta_used = 0.0;  ///< the proximity weights of the returned run
   int class_types = 0;                 ///< types that are congruence classes (the rest are custom)
-  /// The class count at which the unmoved input already met ε, when the returned run started from
-  /// those classes; 0 when it grew from one class.
-  int design_classes = 0;
-  /// The k-means start (classes of the unmoved input) the returned run grew from, when a restart
-  /// below the design's count won (RationalizeOptions::start_from_design_classes); 0 otherwise.
-  int start_classes = 0;
   bool stopped = false;                ///< stop_requested ended the run early (the verdicts hold for the iterate returned)
-  /// The caps the run had (its options' max_types and max_iterations), so that a caller can say
-  /// which one ended a run that did not meet ε.
-  int max_types = 0, max_iterations = 0;
   std::vector<std::string> warnings;
   /// Set by the front ends when the input was a new layout of the design (package/remeshed_run.h):
   /// "layout: remeshed at 1.5 m from INPUT", what their summaries say first. Empty otherwise.

@@ -124,23 +124,9 @@ RunRecord rationalize_run_info(RunRecord info, const RationalizeResult& result, 
                              std::vector<SweepRecord> sweep) {
   for (const IterationStats& s : result.history)
     info.history.push_back({s.iteration, s.types, s.max_joint_dev, s.mean_joint_dev, s.energy, s.seconds});
-  info.met_tolerance = result.met_tolerance;
-  info.met_joint_tolerance = result.met_joint_tolerance;
-  info.met_surface_tolerance = result.met_surface_tolerance;
+  static_cast<RunFigures&>(info) = result;
   info.surface_tolerance = surface_tolerance;
-  info.iterations = result.iterations;
-  info.seconds_total = result.seconds_total;
-  info.result_iteration = result.result_iteration;
-  info.design_classes = result.design_classes;
-  info.start_classes = result.start_classes;
-  info.max_types = result.max_types;
-  info.max_iterations = result.max_iterations;
-  info.max_joint_dev = result.max_joint_dev;
-  info.mean_joint_dev = result.mean_joint_dev;
   // With a skew-faired start the deviation is measured to it, projected onto the input (on_surface).
-  info.surface_dev_max = result.surface_dev_max;
-  info.surface_dev_mean = result.surface_dev_mean;
-  info.boundary_dev_max = result.boundary_dev_max;
   info.vertex_surface_dev = result.vertex_surface_dev;
   info.sweep = std::move(sweep);
   return info;

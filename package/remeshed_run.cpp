@@ -32,10 +32,7 @@ LayoutOutcome layout_outcome(const LayoutQuality& quality, const RationalizeResu
   LayoutOutcome o;
   o.quality = quality;
   o.types = static_cast<int>(run.panels.types.size());
-  const RepeatShare share = repeat_share(run.panels.type_of_face, o.types);
-  o.types_repeated = share.types_repeated;
-  o.unique_panels = share.unique_panels;
-  o.repeat_share = share.repeat_share;
+  o.repeat = repeat_share(run.panels.type_of_face, o.types);
   o.met_tolerance = run.met_tolerance;
   o.max_joint_dev = run.max_joint_dev;
   o.surface_dev_max = surface_dev_to_design;

@@ -105,9 +105,9 @@ void visit_outcome_fields(Outcome& o, Visit&& visit) {
   visit("layout_surface_dev_max", o.quality.surface_dev_max, Presence::required);
   visit("boundary_dev_max", o.quality.boundary_dev_max, Presence::required);
   visit("types", o.types, Presence::required);
-  visit("types_repeated", o.types_repeated, Presence::required);
-  visit("unique_panels", o.unique_panels, Presence::required);
-  visit("repeat_share", o.repeat_share, Presence::required);
+  visit("types_repeated", o.repeat.types_repeated, Presence::required);
+  visit("unique_panels", o.repeat.unique_panels, Presence::required);
+  visit("repeat_share", o.repeat.repeat_share, Presence::required);
   visit("met_tolerance", o.met_tolerance, Presence::required);
   visit("max_joint_dev", o.max_joint_dev, Presence::required);
   visit("surface_dev_max", o.surface_dev_max, Presence::required);

@@ -1,6 +1,7 @@
 #include "formats/internal/draw_model.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -18,43 +19,20 @@ std::pair<long long, long long> grid(const Eigen::Vector2d& p) {
   return {std::llround(p.x() / same_point_mm), std::llround(p.y() / same_point_mm)};
 }
 
+// Each layer's name and AutoCAD colour index, in DrawLayer's order.
+struct LayerStyle {
+  const char* name;
+  int aci;
+};
+constexpr std::array<LayerStyle, 6> layer_styles{
+    {{"CUT", 1}, {"OUTLINE", 7}, {"ETCH", 5}, {"LABEL", 3}, {"DIM", 2}, {"SCORE", 6}}};
+static_assert(static_cast<size_t>(DrawLayer::score) + 1 == layer_styles.size(), "a style for every layer");
+
 }  // namespace
 
-const char* draw_layer_name(DrawLayer layer) {
-  switch (layer) {
-    case DrawLayer::cut:
-      return "CUT";
-    case DrawLayer::outline:
-      return "OUTLINE";
-    case DrawLayer::etch:
-      return "ETCH";
-    case DrawLayer::label:
-      return "LABEL";
-    case DrawLayer::dim:
-      return "DIM";
-    case DrawLayer::score:
-      return "SCORE";
-  }
-  return "LABEL";
-}
+const char* draw_layer_name(DrawLayer layer) { return layer_styles[static_cast<size_t>(layer)].name; }
 
-int draw_layer_aci(DrawLayer layer) {
-  switch (layer) {
-    case DrawLayer::cut:
-      return 1;
-    case DrawLayer::outline:
-      return 7;
-    case DrawLayer::etch:
-      return 5;
-    case DrawLayer::label:
-      return 3;
-    case DrawLayer::dim:
-      return 2;
-    case DrawLayer::score:
-      return 6;
-  }
-  return 7;
-}
+int draw_layer_aci(DrawLayer layer) { return layer_styles[static_cast<size_t>(layer)].aci; }
 
 std::vector<DrawLayer> file_layers(const Drawing& drawing) {
   std::vector<DrawLayer> layers(draw_layers.begin(), draw_layers.end());

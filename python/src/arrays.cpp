@@ -67,52 +67,33 @@ py::array corners_view(const Eigen::MatrixXd& corners, py::handle owner) {
 LengthUnit unit_from(const std::string& name) { return parse_length_unit(name); }
 
 
-py::dict stats_dict(const IterationStats& s) {
-  py::dict d;
-  d["iteration"] = s.iteration;
-  d["types"] = s.types;
-  d["max_joint_dev"] = s.max_joint_dev;
-  d["mean_joint_dev"] = s.mean_joint_dev;
-  d["energy"] = s.energy;
-  d["seconds"] = s.seconds;
-  d["solver_iterations"] = s.solver_iterations;
-  d["merging"] = s.merging;
-  d["surface_dev_max"] = s.surface_dev_max;
-  d["accelerated"] = s.accelerated;
-  d["polishing"] = s.polishing;
+py::dict attributes_dict(py::handle self, std::initializer_list<const char*> names, py::dict d) {
+  for (const char* name : names) {
+    py::object value = self.attr(name);
+    if (py::isinstance<py::array>(value)) value = value.attr("tolist")();
+    d[name] = value;
+  }
   return d;
 }
 
+py::dict properties_dict(py::handle self, py::dict d) {
+  const py::object property = py::module_::import("builtins").attr("property");
+  for (const auto item : py::type::of(self).attr("__dict__").attr("items")()) {
+    const py::tuple entry = py::reinterpret_borrow<py::tuple>(item);
+    if (!py::isinstance(entry[1], property)) continue;
+    const py::str name = entry[0];
+    if (!d.contains(name)) d[name] = self.attr(name);
+  }
+  return d;
+}
+
+py::dict stats_dict(const IterationStats& s) { return properties_dict(py::cast(s)); }
+
 py::dict audit_dict(const AuditSummary& a) {
   py::dict d;
-  d["pass"] = a.pass;
-  d["tolerance_absolute"] = a.tolerance_absolute;
-  d["tolerance_relative"] = a.tolerance_relative;
-  d["diagonal"] = a.diagonal;
-  d["panels"] = a.panels;
-  d["types"] = a.types;
-  d["joints"] = a.joints;
-  d["dev_max"] = a.dev_max;
-  d["dev_mean"] = a.dev_mean;
-  d["dev_rms"] = a.dev_rms;
-  d["dev_p95"] = a.dev_p95;
-  d["max_opening"] = a.max_opening;
-  d["max_overlap"] = a.max_overlap;
-  d["max_slip"] = a.max_slip;
-  d["max_step"] = a.max_step;
-  d["corner_dev_max"] = a.corner_dev_max;
-  d["corner_dev_mean"] = a.corner_dev_mean;
-  d["corner_dev_rms"] = a.corner_dev_rms;
-  d["surface_dev_max"] = a.surface_dev_max;
-  d["surface_dev_mean"] = a.surface_dev_mean;
-  d["violations"] = a.violations;
-  d["joint_width"] = a.joint_width;
-  d["joint_min"] = a.joint_min;
-  d["joint_max"] = a.joint_max;
-  d["clashes"] = a.clashes;
-  d["out_of_range"] = a.out_of_range;
-  d["surface_tolerance"] = a.surface_tolerance;
-  d["surface_pass"] = a.surface_pass;
+  d["pass"] = a.pass;  // the attribute is `passed`: `pass` is a Python keyword
+  d = properties_dict(py::cast(a), d);
+  d.attr("pop")("passed");
   py::list worst;
   for (const JointRef& j : a.worst) {
     py::dict w;

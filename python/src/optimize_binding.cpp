@@ -554,24 +554,12 @@ static void bind_fair(py::module_& m) {
       .def_property_readonly("face_error_after", [](py::object self) { return matrix_view(self.cast<FairRun&>().result.face_error_after, self); })
       .def_property_readonly("pinned_vertices", [](py::object self) { return vector_view(self.cast<FairRun&>().result.pinned_vertices, self); })
       .def_property_readonly("warnings", [](const FairRun& r) { return r.result.warnings; })
-      .def("to_dict", [](const FairRun& r) {
-        py::dict d;
-        d["energy_before"] = r.result.energy_before;
-        d["energy_after"] = r.result.energy_after;
-        d["ratio"] = r.result.ratio;
-        d["max_surface_deviation"] = r.result.max_surface_deviation;
-        d["mean_surface_deviation"] = r.result.mean_surface_deviation;
-        d["diagonal"] = r.result.diagonal;
-        d["units"] = unit_name(r.units);
-        d["iterations"] = r.result.iterations;
-        d["solves"] = r.result.solves;
-        d["seconds"] = r.result.seconds;
-        d["pinned_vertices"] = r.result.pinned_vertices;
-        d["surface_tolerance"] = r.result.surface_tolerance;
-        d["met_surface_tolerance"] = r.result.met_surface_tolerance;
-        d["warnings"] = r.result.warnings;
-        return d;
-      })
+      .def_property_readonly("units", [](const FairRun& r) { return unit_name(r.units); })
+      .def("to_dict", [](py::object self) {
+        return attributes_dict(self, {"energy_before", "energy_after", "ratio", "max_surface_deviation",
+                                      "mean_surface_deviation", "diagonal", "units", "iterations", "solves", "seconds",
+                                      "pinned_vertices", "surface_tolerance", "met_surface_tolerance", "warnings"});
+      }, "Plain Python values (lists, not arrays): json.dump()-able.")
       .def("__repr__", [](const FairRun& r) {
         return "<tessella.FairResult skew energy " + py::repr(py::float_(r.result.energy_before)).cast<std::string>() +
                " -> " + py::repr(py::float_(r.result.energy_after)).cast<std::string>() + ">";

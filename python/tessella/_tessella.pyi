@@ -242,6 +242,7 @@ class FairResult:
     max_surface_deviation: float
     mean_surface_deviation: float
     diagonal: float
+    units: str
     iterations: int
     solves: int
     seconds: float

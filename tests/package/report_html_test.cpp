@@ -397,11 +397,11 @@ TEST(ReportHtml, a_remeshed_package_states_its_layout_first_and_sets_both_layout
   for (const auto& [prefix, o] : columns) {
     SCOPED_TRACE(prefix);
     EXPECT_EQ(value(report, prefix + "types"), o.types);
-    EXPECT_EQ(value(report, prefix + "types_repeated"), o.types_repeated);
-    EXPECT_EQ(value(report, prefix + "unique_panels"), o.unique_panels);
+    EXPECT_EQ(value(report, prefix + "types_repeated"), o.repeat.types_repeated);
+    EXPECT_EQ(value(report, prefix + "unique_panels"), o.repeat.unique_panels);
     EXPECT_EQ(value(report, prefix + "panels"), o.quality.faces);
     EXPECT_EQ(value(report, prefix + "iterations"), o.iterations);
-    EXPECT_NEAR(value(report, prefix + "repeat_share_pct"), 100.0 * o.repeat_share, kDigits * 100.0);
+    EXPECT_NEAR(value(report, prefix + "repeat_share_pct"), 100.0 * o.repeat.repeat_share, kDigits * 100.0);
     // No wall-clock time: the same run must give the same report.
     EXPECT_FALSE(report["keys"].contains(prefix + "seconds"));
     EXPECT_EQ(report["keys"][prefix + "met_tolerance"], o.met_tolerance ? "true" : "false");

@@ -346,9 +346,9 @@ void expect_same_outcome(const LayoutOutcome& a, const LayoutOutcome& b) {
   EXPECT_EQ(a.quality.surface_dev_max, b.quality.surface_dev_max);
   EXPECT_EQ(a.quality.boundary_dev_max, b.quality.boundary_dev_max);
   EXPECT_EQ(a.types, b.types);
-  EXPECT_EQ(a.types_repeated, b.types_repeated);
-  EXPECT_EQ(a.unique_panels, b.unique_panels);
-  EXPECT_EQ(a.repeat_share, b.repeat_share);
+  EXPECT_EQ(a.repeat.types_repeated, b.repeat.types_repeated);
+  EXPECT_EQ(a.repeat.unique_panels, b.repeat.unique_panels);
+  EXPECT_EQ(a.repeat.repeat_share, b.repeat.repeat_share);
   EXPECT_EQ(a.met_tolerance, b.met_tolerance);
   EXPECT_EQ(a.max_joint_dev, b.max_joint_dev);
   EXPECT_EQ(a.surface_dev_max, b.surface_dev_max);
