@@ -34,11 +34,10 @@ ClusterSummary run_cluster(const ClusterCommandOptions& o) {
 void add_cluster_command(CLI::App& app) {
   auto o = std::make_shared<ClusterCommandOptions>();
   CLI::App* command = app.add_subcommand("cluster", "congruence classes of the faces, surface unchanged");
-  command->add_option("INPUT", o->input, "input mesh")->required();
+  add_source_and_output(*command, "INPUT", o->input, "input mesh", o->output, "run folder to write");
   add_count_option(*command, "--types", o->types, "number of classes", 1, std::numeric_limits<int>::max())->required();
   command->add_flag("--no-mirror", o->no_mirror, "panels keep their front face outward (no turning over)");
   command->add_option("--tolerance", o->tolerance, "ε recorded for the audit (3mm or 0.05%; a unit is required)")->capture_default_str();
-  command->add_option("-o,--output", o->output, "run folder to write")->required();
   add_common_options(*command, o->common);
   command->callback([o] {
     const ClusterSummary s = run_cluster(*o);

@@ -23,6 +23,12 @@
 
 namespace tessella {
 
+void add_source_and_output(CLI::App& command, const std::string& source_name, std::string& source,
+                           const std::string& source_help, std::string& output, const std::string& output_help) {
+  command.add_option(source_name, source, source_help)->required();
+  command.add_option("-o,--output", output, output_help)->required();
+}
+
 void add_common_options(CLI::App& command, CommonOptions& options) {
   command.add_option("--units", options.units, "model units of the input: m, mm, cm, in, ft (glTF is always m)")
       ->capture_default_str()

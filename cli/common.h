@@ -35,6 +35,11 @@ struct CommonOptions {
 
 void add_common_options(CLI::App& command, CommonOptions& options);
 
+/// The two required arguments of a command that turns one file or folder into another: the
+/// positional `source_name` (INPUT, RUN) and -o/--output.
+void add_source_and_output(CLI::App& command, const std::string& source_name, std::string& source,
+                           const std::string& source_help, std::string& output, const std::string& output_help);
+
 /// formats/load_input with the common options, its warnings reported on stderr (report) once the
 /// input is accepted, each starting with the path.
 LoadedInput load_input(const std::string& path, const CommonOptions& options);

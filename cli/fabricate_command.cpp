@@ -137,8 +137,8 @@ void add_fabricate_command(CLI::App& app) {
   auto options = std::make_shared<FabricateOptions>();
   auto json = std::make_shared<bool>(false);
   CLI::App* command = app.add_subcommand("fabricate", "write the fabrication package of a run folder");
-  command->add_option("RUN", options->run_folder, "run folder written by rationalize or cluster")->required();
-  command->add_option("-o,--output", options->output, "package folder to write")->required();
+  add_source_and_output(*command, "RUN", options->run_folder, "run folder written by rationalize or cluster",
+                        options->output, "package folder to write");
   add_package_flags(*command, *options);
   command->add_option("--tolerance", options->tolerance, "ε for the joint audit (default: the run's)");
   add_count_option(*command, "--threads", options->threads, "worker threads (0: all cores)", 0,

@@ -218,11 +218,8 @@ void add_fair_command(CLI::App& app) {
   auto o = std::make_shared<FairCommandOptions>();
   CLI::App* command =
       app.add_subcommand("fair", "skew fairing: make neighbouring triangles alike (seed Ch. IV)");
-  command->add_option("INPUT", o->input, "input mesh")->required();
-  command
-      ->add_option("-o,--output", o->output,
-                   "faired mesh (.obj or .ply); error CSV and PLYs beside it")
-      ->required();
+  add_source_and_output(*command, "INPUT", o->input, "input mesh", o->output,
+                        "faired mesh (.obj or .ply); error CSV and PLYs beside it");
   command
       ->add_option("--mapping", o->mapping, "min (default), reflection, rotation or parallelogram")
       ->capture_default_str()

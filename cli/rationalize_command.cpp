@@ -209,8 +209,7 @@ std::string rationalize_summary_json(const RationalizeResult& r, const std::stri
 void add_rationalize_command(CLI::App& app) {
   auto o = std::make_shared<RationalizeCommandOptions>();
   CLI::App* command = app.add_subcommand("rationalize", "few congruent panel types within ε on every joint");
-  command->add_option("INPUT", o->input, "input mesh")->required();
-  command->add_option("-o,--output", o->output, "run folder to write")->required();
+  add_source_and_output(*command, "INPUT", o->input, "input mesh", o->output, "run folder to write");
   add_rationalize_options(*command, *o);
   command->callback([o] {
     const RationalizeResult result = run_rationalize(*o);

@@ -115,8 +115,8 @@ std::string remesh_summary_json(const RemeshCommandResult& r, const RemeshComman
 void add_remesh_command(CLI::App& app) {
   auto o = std::make_shared<RemeshCommandOptions>();
   CLI::App* command = app.add_subcommand("remesh", "a new panel layout of the input's surface, built for repetition");
-  command->add_option("INPUT", o->input, "input mesh (the design surface)")->required();
-  command->add_option("-o,--output", o->output, "layout mesh (.obj or .ply)")->required();
+  add_source_and_output(*command, "INPUT", o->input, "input mesh (the design surface)", o->output,
+                        "layout mesh (.obj or .ply)");
   command->add_option("--edge", o->edge, "target panel edge: a length (1.5m, 1200mm), a share of the diagonal (2%) or mean (the input's mean edge)")
       ->capture_default_str();
   auto direction = std::make_shared<double>(0.0);

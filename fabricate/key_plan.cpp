@@ -1,6 +1,7 @@
 #include "fabricate/key_plan.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -152,21 +153,11 @@ void add_sheets(const KeyPlan& plan, const KeyPlanView& v, const KeyPlanOptions&
 }  // namespace
 
 const char* key_view_name(KeyView view) {
-  switch (view) {
-    case KeyView::plan:
-      return "Plan";
-    case KeyView::south:
-      return "South elevation";
-    case KeyView::east:
-      return "East elevation";
-    case KeyView::north:
-      return "North elevation";
-    case KeyView::west:
-      return "West elevation";
-    case KeyView::below:
-      return "View from below";
-  }
-  return "Plan";
+  // In KeyView's order.
+  static constexpr std::array<const char*, 6> names{"Plan",           "South elevation", "East elevation",
+                                                    "North elevation", "West elevation", "View from below"};
+  static_assert(static_cast<size_t>(KeyView::below) + 1 == names.size(), "a name for every view");
+  return names[static_cast<size_t>(view)];
 }
 
 KeyPlan key_plan(const Package& package, const KeyPlanOptions& options) {
