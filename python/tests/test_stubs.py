@@ -14,11 +14,12 @@ def stub_tree():
     return ast.parse(STUB.read_text())
 
 
-def runtime_parameters(function):
-    """Parameter names (and '*') from pybind11's signature line, e.g. 'f(a: int, *, b: str = 'x') -> None'."""
+def runtime_arguments(function):
+    """The parameters of pybind11's signature line ('f(a: int, *, b: str = 'x') -> None'), split at
+    the commas outside brackets: ['a: int', '*', "b: str = 'x'"]."""
     line = function.__doc__.splitlines()[0]
     inside = line[line.index("(") + 1 : line.rindex(") ->")]
-    names, depth, current = [], 0, ""
+    arguments, depth, current = [], 0, ""
     for c in inside + ",":
         if c in "([{":
             depth += 1
@@ -26,30 +27,25 @@ def runtime_parameters(function):
             depth -= 1
         if c == "," and depth == 0:
             if current.strip():
-                names.append(re.split(r"[:=]", current.strip())[0].strip())
+                arguments.append(current.strip())
             current = ""
         else:
             current += c
-    return names
+    return arguments
+
+
+def runtime_parameters(function):
+    """Parameter names (and '*') from pybind11's signature line."""
+    return [re.split(r"[:=]", argument)[0].strip() for argument in runtime_arguments(function)]
 
 
 def runtime_defaults(function):
     """{parameter: default} from pybind11's signature line, each default read as a Python literal."""
-    line = function.__doc__.splitlines()[0]
-    inside = line[line.index("(") + 1 : line.rindex(") ->")]
-    defaults, depth, current = {}, 0, ""
-    for c in inside + ",":
-        if c in "([{":
-            depth += 1
-        elif c in ")]}":
-            depth -= 1
-        if c == "," and depth == 0:
-            if "=" in current:
-                name, value = current.split("=", 1)
-                defaults[re.split(r":", name.strip())[0].strip()] = ast.literal_eval(value.strip())
-            current = ""
-        else:
-            current += c
+    defaults = {}
+    for argument in runtime_arguments(function):
+        if "=" in argument:
+            name, value = argument.split("=", 1)
+            defaults[re.split(r":", name.strip())[0].strip()] = ast.literal_eval(value.strip())
     return defaults
 
 
