@@ -1,208 +1,230 @@
 #include "package/fabrication_record.h"
 
-#include <fstream>
-#include <iterator>
+#include <array>
+#include <system_error>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
 #include "io/atomic_output.h"
-#include "package/internal/strict_json.h"
+#include "package/internal/json_fields.h"
+
+// fabrication.json by one field table, as rationalization.json and audit.json are: each section's
+// fields are listed once (visit_*), and the writer and the reader both walk the list
+// (package/internal/json_fields.h); this file adds the lists of records and the named choices.
 
 namespace tessella {
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
+using internal::FieldReader;
+using internal::FieldWriter;
+using internal::JsonReader;
+using internal::Presence;
+using internal::shown;
 
-Json revisions_json(const std::vector<Revision>& revisions) {
-  Json list = Json::array();
-  for (const Revision& r : revisions)
-    list.push_back({{"revision", r.revision}, {"date", r.date}, {"description", r.description}});
-  return list;
+/// An enum written by name; `names` lists every value.
+template <class Enum, size_t N>
+struct Choice {
+  Enum& value;
+  const std::array<std::pair<std::remove_const_t<Enum>, const char*>, N>& names;
+};
+
+constexpr std::array<std::pair<DxfVersion, const char*>, 2> dxf_names{{{DxfVersion::r2000, "r2000"},
+                                                                      {DxfVersion::r12, "r12"}}};
+constexpr std::array<std::pair<SheetSize, const char*>, 4> sheet_size_names{
+    {{SheetSize::a0, "A0"}, {SheetSize::a1, "A1"}, {SheetSize::a2, "A2"}, {SheetSize::a3, "A3"}}};
+constexpr std::array<std::pair<TypeSheets, const char*>, 2> type_sheet_names{{{TypeSheets::packed, "packed"},
+                                                                             {TypeSheets::one, "one"}}};
+
+template <class Options, class Visit>  // PackageOptions or const PackageOptions
+void visit_build(Options& b, Visit&& visit) {
+  visit("tolerance", b.tolerance, Presence::required);
+  visit("diagonal", b.diagonal, Presence::required);
+  visit("member_tolerance_mm", b.member_tolerance_mm, Presence::required);
+  visit("allow_mirror", b.allow_mirror, Presence::required);
+  visit("surface_dev_max", b.surface_dev_max, Presence::required);
+  visit("surface_dev_mean", b.surface_dev_mean, Presence::required);
+  visit("surface_tolerance", b.surface_tolerance, Presence::required);
+  visit("joint_min_mm", b.joint_min_mm, Presence::required);
+  visit("joint_max_mm", b.joint_max_mm, Presence::required);
+  visit("max_zone_panels", b.max_zone_panels, Presence::required);
 }
 
-Json stock_json(const std::vector<StockSize>& sizes) {
-  Json list = Json::array();
-  for (const StockSize& s : sizes) list.push_back({{"width_mm", s.width_mm}, {"height_mm", s.height_mm}});
-  return list;
+template <class Job, class Visit>  // JobInfo or const JobInfo
+void visit_job(Job& job, Visit&& visit) {
+  visit("input_path", job.input_path, Presence::required);
+  visit("input_sha256", job.input_sha256, Presence::required);
+  visit("tool_version", job.tool_version, Presence::required);
+  visit("project_name", job.project_name, Presence::required);
+  visit("client", job.client, Presence::required);
+  visit("drawing_prefix", job.drawing_prefix, Presence::required);
+  visit("revision", job.revision, Presence::required);
+  visit("issue_date", job.issue_date, Presence::required);
+  visit("drawn_by", job.drawn_by, Presence::required);
+  visit("checked_by", job.checked_by, Presence::required);
+  // Packages from before the issue status and the revision history lack them: the defaults.
+  visit("status", job.status, Presence::optional);
+  visit("revisions", job.revisions, Presence::optional);
+  visit("glass_makeup", job.glass_makeup, Presence::required);
+  visit("allow_mirror", job.allow_mirror, Presence::required);
+  visit("units", job.units, Presence::required);
+  visit("joint_width_mm", job.joint_width_mm, Presence::required);
+  visit("kerf_mm", job.kerf_mm, Presence::required);
+  visit("glass_thickness_mm", job.glass_thickness_mm, Presence::required);
+  visit("stock_sizes", job.stock_sizes, Presence::optional);  // older packages: one sheet_width/height_mm
 }
 
-Json job_json(const JobInfo& job) {
-  return {{"input_path", job.input_path},         {"input_sha256", job.input_sha256},
-          {"tool_version", job.tool_version},     {"project_name", job.project_name},
-          {"client", job.client},                 {"drawing_prefix", job.drawing_prefix},
-          {"revision", job.revision},             {"issue_date", job.issue_date},
-          {"drawn_by", job.drawn_by},             {"checked_by", job.checked_by},
-          {"status", job.status},                 {"revisions", revisions_json(job.revisions)},
-          {"glass_makeup", job.glass_makeup},     {"allow_mirror", job.allow_mirror},
-          {"units", unit_name(job.units)},        {"joint_width_mm", job.joint_width_mm},
-          {"kerf_mm", job.kerf_mm},               {"glass_thickness_mm", job.glass_thickness_mm},
-          {"stock_sizes", stock_json(job.stock_sizes)}};
+template <class Record, class Visit>  // FabricationRecord or const FabricationRecord
+void visit_layouts(Record& r, Visit&& visit_cutting, Visit&& visit_key_plan) {
+  visit_cutting("edge_margin_mm", r.cutting.edge_margin_mm, Presence::required);  // an old file's guillotine_depth is unused
+  visit_key_plan("area_width_mm", r.key_plan.area_width_mm, Presence::required);
+  visit_key_plan("area_height_mm", r.key_plan.area_height_mm, Presence::required);
+  visit_key_plan("label_room_mm", r.key_plan.label_room_mm, Presence::required);
 }
 
-const char* sheet_size_name(SheetSize size) { return sheet_format(size).name; }
+template <class Exports, class Visit>  // ExportSettings or const ExportSettings
+void visit_exports(Exports& e, Visit&& visit) {
+  visit("dxf_version", Choice{e.dxf_version, dxf_names}, Presence::required);
+  visit("gpu_instancing", e.gpu_instancing, Presence::required);
+  visit("ifc", e.ifc, Presence::required);
+  visit("member_width_mm", e.member_width_mm, Presence::required);
+  visit("member_depth_mm", e.member_depth_mm, Presence::required);
+  visit("timestamp_unix", e.timestamp_unix, Presence::required);
+  visit("sheet_size", Choice{e.sheet_size, sheet_size_names}, Presence::required);
+  visit("type_sheets", Choice{e.type_sheets, type_sheet_names}, Presence::optional);  // older: one per sheet
+}
 
-// Field access that names the file and the field in every message.
-struct Reader {
-  std::string path;
-  const Json& at(const Json& object, const char* key) const {
-    if (!object.is_object() || !object.contains(key)) throw InvalidInput(path + ": missing '" + key + "'");
-    return object[key];
+// --- writing --------------------------------------------------------------------------------
+
+struct RecordWriter : FieldWriter {
+  using FieldWriter::operator();
+  void operator()(const char* key, const Tolerance& t, Presence) const {
+    object[key] = {{"value", t.value}, {"is_relative", t.is_relative}};
   }
-  double real(const Json& object, const char* key) const {
-    const Json& value = at(object, key);
-    if (!value.is_number()) throw InvalidInput(path + ": '" + key + "' is not a number");
-    return value.get<double>();
+  void operator()(const char* key, const std::vector<Revision>& revisions, Presence) const {
+    Json list = Json::array();
+    for (const Revision& r : revisions)
+      list.push_back({{"revision", r.revision}, {"date", r.date}, {"description", r.description}});
+    object[key] = std::move(list);
   }
-  long long integer(const Json& object, const char* key) const {
-    const Json& value = at(object, key);
-    if (!value.is_number_integer()) throw InvalidInput(path + ": '" + key + "' is not a whole number");
-    return value.get<long long>();
+  void operator()(const char* key, const std::vector<StockSize>& sizes, Presence) const {
+    Json list = Json::array();
+    for (const StockSize& s : sizes) list.push_back({{"width_mm", s.width_mm}, {"height_mm", s.height_mm}});
+    object[key] = std::move(list);
   }
-  bool flag(const Json& object, const char* key) const {
-    const Json& value = at(object, key);
-    if (!value.is_boolean()) throw InvalidInput(path + ": '" + key + "' is not true or false");
-    return value.get<bool>();
-  }
-  std::string text(const Json& object, const char* key) const {
-    const Json& value = at(object, key);
-    if (!value.is_string()) throw InvalidInput(path + ": '" + key + "' is not text");
-    return value.get<std::string>();
+  template <class Enum, size_t N>
+  void operator()(const char* key, const Choice<Enum, N>& choice, Presence) const {
+    for (const auto& [value, name] : choice.names)
+      if (value == choice.value) object[key] = name;
   }
 };
 
-JobInfo read_job(const Reader& r, const Json& j) {
+template <class Fields>
+Json section_json(Fields&& visit_fields) {
+  Json j = Json::object();
+  visit_fields(RecordWriter{{j}});
+  return j;
+}
+
+// --- reading --------------------------------------------------------------------------------
+
+struct RecordReader : FieldReader {
+  using FieldReader::operator();
+  bool absent(const char* key, Presence presence) const {
+    return presence != Presence::required && !(object.is_object() && object.contains(key));
+  }
+  const Json& list(const char* key) const {
+    const Json& items = reader.at(object, key, where);
+    if (!items.is_array()) reader.fail("'" + where + key + "' is not a list");
+    return items;
+  }
+  RecordReader inside(const Json& item, const std::string& name) const { return {{reader, item, where + name + "."}}; }
+
+  void operator()(const char* key, Tolerance& t, Presence) const {
+    const RecordReader tolerance = inside(reader.at(object, key, where), key);
+    tolerance("value", t.value, Presence::required);
+    tolerance("is_relative", t.is_relative, Presence::required);
+  }
+  void operator()(const char* key, std::vector<Revision>& revisions, Presence presence) const {
+    if (absent(key, presence)) return;
+    for (const Json& item : list(key)) {
+      const RecordReader entry = inside(item, key);
+      Revision& r = revisions.emplace_back();
+      entry("revision", r.revision, Presence::required);
+      entry("date", r.date, Presence::required);
+      entry("description", r.description, Presence::required);
+    }
+  }
+  void operator()(const char* key, std::vector<StockSize>& sizes, Presence presence) const {
+    if (absent(key, presence)) return;
+    const Json& items = list(key);
+    if (items.empty()) reader.fail("'" + where + key + "' is not a list of sizes");
+    sizes.clear();
+    for (const Json& item : items) {
+      const RecordReader size = inside(item, key);
+      StockSize& s = sizes.emplace_back();
+      size("width_mm", s.width_mm, Presence::required);
+      size("height_mm", s.height_mm, Presence::required);
+    }
+  }
+  template <class Enum, size_t N>
+  void operator()(const char* key, Choice<Enum, N> choice, Presence presence) const {
+    if (absent(key, presence)) return;
+    const std::string name = reader.text(object, key, where);
+    std::string expected;
+    for (size_t i = 0; i < N; ++i) {
+      if (name == choice.names[i].second) return void(choice.value = choice.names[i].first);
+      expected += std::string(i == 0 ? "" : i + 1 == N ? " or " : ", ") + choice.names[i].second;
+    }
+    reader.fail("'" + where + key + "' is " + shown(name) + ", expected " + expected);
+  }
+};
+
+JobInfo read_job(const RecordReader& r) {
   JobInfo job;
-  job.input_path = r.text(j, "input_path");
-  job.input_sha256 = r.text(j, "input_sha256");
-  job.tool_version = r.text(j, "tool_version");
-  job.project_name = r.text(j, "project_name");
-  job.client = r.text(j, "client");
-  job.drawing_prefix = r.text(j, "drawing_prefix");
-  job.revision = r.text(j, "revision");
-  job.issue_date = r.text(j, "issue_date");
-  job.drawn_by = r.text(j, "drawn_by");
-  job.checked_by = r.text(j, "checked_by");
-  // Packages from before the issue status and the revision history: the defaults.
-  if (j.contains("status")) job.status = r.text(j, "status");
-  if (j.contains("revisions")) {
-    const Json& list = r.at(j, "revisions");
-    if (!list.is_array()) throw InvalidInput(r.path + ": 'revisions' is not a list");
-    for (const Json& entry : list)
-      job.revisions.push_back({r.text(entry, "revision"), r.text(entry, "date"), r.text(entry, "description")});
-  }
-  job.glass_makeup = r.text(j, "glass_makeup");
-  job.allow_mirror = r.flag(j, "allow_mirror");
-  try {
-    job.units = parse_length_unit(r.text(j, "units"));
-  } catch (const InvalidInput& error) {
-    throw InvalidInput(r.path + ": units: " + error.what());
-  }
-  job.joint_width_mm = r.real(j, "joint_width_mm");
-  job.kerf_mm = r.real(j, "kerf_mm");
-  job.glass_thickness_mm = r.real(j, "glass_thickness_mm");
-  // A package from before the sheet list names one size.
-  if (j.contains("stock_sizes")) {
-    const Json& list = r.at(j, "stock_sizes");
-    if (!list.is_array() || list.empty()) throw InvalidInput(r.path + ": 'stock_sizes' is not a list of sizes");
-    job.stock_sizes.clear();
-    for (const Json& size : list) job.stock_sizes.push_back({r.real(size, "width_mm"), r.real(size, "height_mm")});
-  } else {
-    job.stock_sizes = {{r.real(j, "sheet_width_mm"), r.real(j, "sheet_height_mm")}};
+  visit_job(job, r);
+  if (!r.object.contains("stock_sizes")) {  // a package from before the sheet list names one size
+    job.stock_sizes = {{}};
+    r("sheet_width_mm", job.stock_sizes[0].width_mm, Presence::required);
+    r("sheet_height_mm", job.stock_sizes[0].height_mm, Presence::required);
   }
   return job;
-}
-
-SheetSize read_sheet_size(const Reader& r, const std::string& name) {
-  for (SheetSize size : {SheetSize::a0, SheetSize::a1, SheetSize::a2, SheetSize::a3})
-    if (name == sheet_size_name(size)) return size;
-  throw InvalidInput(r.path + ": sheet_size '" + name + "' is not A0, A1, A2 or A3");
-}
-
-// A package from before `--type-sheets` drew one type per sheet.
-TypeSheets read_type_sheets(const Reader& r, const Json& exports) {
-  if (!exports.contains("type_sheets")) return TypeSheets::one;
-  const std::string name = r.text(exports, "type_sheets");
-  if (name == "packed") return TypeSheets::packed;
-  if (name == "one") return TypeSheets::one;
-  throw InvalidInput(r.path + ": type_sheets '" + name + "' is not packed or one");
 }
 
 }  // namespace
 
 void write_fabrication_record(const fs::path& path, const FabricationRecord& record) {
-  const PackageOptions& b = record.build;
   Json json;
   json["format_version"] = 1;
-  json["build"] = {{"tolerance", {{"value", b.tolerance.value}, {"is_relative", b.tolerance.is_relative}}},
-                   {"diagonal", b.diagonal},
-                   {"member_tolerance_mm", b.member_tolerance_mm},
-                   {"allow_mirror", b.allow_mirror},
-                   {"surface_dev_max", b.surface_dev_max},
-                   {"surface_dev_mean", b.surface_dev_mean},
-                   {"surface_tolerance", b.surface_tolerance},
-                   {"joint_min_mm", b.joint_min_mm},
-                   {"joint_max_mm", b.joint_max_mm},
-                   {"max_zone_panels", b.max_zone_panels}};
-  json["job"] = job_json(b.job);
-  json["cutting_plan"] = {{"edge_margin_mm", record.cutting.edge_margin_mm}};
-  json["key_plan"] = {{"area_width_mm", record.key_plan.area_width_mm},
-                      {"area_height_mm", record.key_plan.area_height_mm},
-                      {"label_room_mm", record.key_plan.label_room_mm}};
-  const ExportSettings& e = record.exports;
-  json["exports"] = {{"dxf_version", e.dxf_version == DxfVersion::r12 ? "r12" : "r2000"},
-                     {"gpu_instancing", e.gpu_instancing},
-                     {"ifc", e.ifc},
-                     {"member_width_mm", e.member_width_mm},
-                     {"member_depth_mm", e.member_depth_mm},
-                     {"timestamp_unix", e.timestamp_unix},
-                     {"sheet_size", sheet_size_name(e.sheet_size)},
-                     {"type_sheets", e.type_sheets == TypeSheets::one ? "one" : "packed"}};
+  json["build"] = section_json([&](auto&& visit) { visit_build(record.build, visit); });
+  json["job"] = section_json([&](auto&& visit) { visit_job(record.build.job, visit); });
+  Json cutting = Json::object(), key_plan = Json::object();
+  visit_layouts(record, RecordWriter{{cutting}}, RecordWriter{{key_plan}});
+  json["cutting_plan"] = std::move(cutting);
+  json["key_plan"] = std::move(key_plan);
+  json["exports"] = section_json([&](auto&& visit) { visit_exports(record.exports, visit); });
   write_file_atomically(path, json.dump(1) + "\n");
 }
 
 FabricationRecord read_fabrication_record(const fs::path& path) {
-  const Reader r{path.string()};
+  const JsonReader reader{path.string()};
   std::error_code error;
-  if (!fs::is_regular_file(path, error)) throw InvalidInput(r.path + ": missing");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(r.path + ": cannot open for reading");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const Json json = internal::parse_json_strictly(bytes, r.path);
-  if (!json.is_object()) throw InvalidInput(r.path + ": not a JSON object");
-  if (r.integer(json, "format_version") != 1) throw InvalidInput(r.path + ": format_version is not 1");
+  if (!fs::is_regular_file(path, error)) reader.fail("missing");
+  const Json json = reader.parse_file();
+  if (!json.is_object()) reader.fail("not a JSON object");
+  if (reader.int_value(json, "format_version", "") != 1) reader.fail("format_version is not 1");
+  const auto section = [&](const char* name) {
+    return RecordReader{{reader, reader.at(json, name, ""), std::string(name) + "."}};
+  };
   FabricationRecord record;
-  const Json& b = r.at(json, "build");
-  const Json& tolerance = r.at(b, "tolerance");
-  record.build.tolerance = {.value = r.real(tolerance, "value"), .is_relative = r.flag(tolerance, "is_relative")};
-  record.build.diagonal = r.real(b, "diagonal");
-  record.build.member_tolerance_mm = r.real(b, "member_tolerance_mm");
-  record.build.allow_mirror = r.flag(b, "allow_mirror");
-  record.build.surface_dev_max = r.real(b, "surface_dev_max");
-  record.build.surface_dev_mean = r.real(b, "surface_dev_mean");
-  record.build.surface_tolerance = r.real(b, "surface_tolerance");
-  record.build.joint_min_mm = r.real(b, "joint_min_mm");
-  record.build.joint_max_mm = r.real(b, "joint_max_mm");
-  record.build.max_zone_panels = static_cast<int>(r.integer(b, "max_zone_panels"));
-  record.build.job = read_job(r, r.at(json, "job"));
-  const Json& cutting = r.at(json, "cutting_plan");
-  record.cutting = {.edge_margin_mm = r.real(cutting, "edge_margin_mm")};  // an old file's guillotine_depth is unused
-  const Json& key = r.at(json, "key_plan");
-  record.key_plan = {.area_width_mm = r.real(key, "area_width_mm"),
-                     .area_height_mm = r.real(key, "area_height_mm"),
-                     .label_room_mm = r.real(key, "label_room_mm")};
-  const Json& e = r.at(json, "exports");
-  const std::string dxf = r.text(e, "dxf_version");
-  if (dxf != "r2000" && dxf != "r12") throw InvalidInput(r.path + ": dxf_version '" + dxf + "' is not r2000 or r12");
-  record.exports = {.dxf_version = dxf == "r12" ? DxfVersion::r12 : DxfVersion::r2000,
-                    .gpu_instancing = r.flag(e, "gpu_instancing"),
-                    .ifc = r.flag(e, "ifc"),
-                    .member_width_mm = r.real(e, "member_width_mm"),
-                    .member_depth_mm = r.real(e, "member_depth_mm"),
-                    .timestamp_unix = r.integer(e, "timestamp_unix"),
-                    .sheet_size = read_sheet_size(r, r.text(e, "sheet_size")),
-                    .type_sheets = read_type_sheets(r, e)};
+  visit_build(record.build, section("build"));
+  record.build.job = read_job(section("job"));
+  visit_layouts(record, section("cutting_plan"), section("key_plan"));
+  record.exports.type_sheets = TypeSheets::one;  // what a package from before --type-sheets drew
+  visit_exports(record.exports, section("exports"));
   return record;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -86,6 +87,7 @@ struct FieldReader {
   }
 
   void read(const char* key, int& value) const { value = reader.int_value(object, key, where); }
+  void read(const char* key, std::int64_t& value) const { value = reader.int64_value(object, key, where); }
   void read(const char* key, double& value) const { value = reader.real(object, key, where); }
   void read(const char* key, bool& value) const { value = reader.flag(object, key, where); }
   void read(const char* key, std::string& value) const { value = reader.text(object, key, where); }

@@ -52,6 +52,12 @@ struct JsonReader {
       fail("'" + where + key + "' is not an integer within ±2147483647");
     return static_cast<int>(value.get<std::int64_t>());
   }
+  std::int64_t int64_value(const Json& object, const std::string& key, const std::string& where) const {
+    const Json& value = at(object, key, where);
+    if (!value.is_number_integer() || (value.is_number_unsigned() && value.get<std::uint64_t>() > INT64_MAX))
+      fail("'" + where + key + "' is not a whole number within ±9223372036854775807");
+    return value.get<std::int64_t>();
+  }
   std::string text(const Json& object, const std::string& key, const std::string& where) const {
     const Json& value = at(object, key, where);
     if (!value.is_string()) fail("'" + where + key + "' is not a string");

@@ -527,14 +527,23 @@ static void bind_cluster(py::module_& m) {
 
 }
 
+// V and F as read-only views of the surface a result holds (no copy), and mesh, a Mesh copy in
+// the result's units: what every result that makes a new surface offers.
+template <class Holder, class SurfaceOf>
+void surface_properties(py::class_<Holder>& cls, SurfaceOf surface_of, const std::string& vertices,
+                        const char* mesh_name, const char* mesh_doc) {
+  cls.def_property_readonly("V", [surface_of](py::object self) { return matrix_view(surface_of(self.cast<Holder&>()).V, self); },
+                            ("(n, 3) float64 " + vertices).c_str())
+      .def_property_readonly("F", [surface_of](py::object self) { return matrix_view(surface_of(self.cast<Holder&>()).F, self); })
+      .def_property_readonly("mesh", [surface_of, mesh_name](const Holder& h) { return mesh_copy(surface_of(h), h.units, mesh_name); },
+                             mesh_doc);
+}
+
 static void bind_fair(py::module_& m) {
   py::class_<FairRun> fair(m, "FairResult", "Skew fairing's result (`tessella fair`); lengths in model units.");
-  fair.def_property_readonly("V", [](py::object self) { return matrix_view(self.cast<FairRun&>().result.surface.V, self); },
-                             "(n, 3) float64 faired vertices")
-      .def_property_readonly("F", [](py::object self) { return matrix_view(self.cast<FairRun&>().result.surface.F, self); })
-      .def_property_readonly("mesh", [](const FairRun& r) { return mesh_copy(r.result.surface, r.units, "faired mesh"); },
-                             "the faired surface as a Mesh (a copy), to pass on to rationalize")
-      .def_property_readonly("surface_tolerance", [](const FairRun& r) { return r.result.surface_tolerance; },
+  surface_properties(fair, [](const FairRun& r) -> const Mesh& { return r.result.surface; }, "faired vertices",
+                     "faired mesh", "the faired surface as a Mesh (a copy), to pass on to rationalize");
+  fair.def_property_readonly("surface_tolerance", [](const FairRun& r) { return r.result.surface_tolerance; },
                              "the bound every vertex was held within, model units (0: none)")
       .def_property_readonly("met_surface_tolerance", [](const FairRun& r) { return r.result.met_surface_tolerance; },
                              "every vertex within surface_tolerance (True when there is none)")
@@ -622,12 +631,10 @@ py::dict quality_dict(const LayoutQuality& q) {
 
 static void bind_remesh(py::module_& m) {
   py::class_<RemeshRun> remesh(m, "RemeshResult", "A new layout of the design surface (`tessella remesh`); lengths in model units.");
-  remesh.def_property_readonly("V", [](py::object self) { return matrix_view(self.cast<RemeshRun&>().result.mesh.V, self); },
-                               "(n, 3) float64 nodes, on the design surface")
-      .def_property_readonly("F", [](py::object self) { return matrix_view(self.cast<RemeshRun&>().result.mesh.F, self); })
-      .def_property_readonly("mesh", [](const RemeshRun& r) { return mesh_copy(r.result.mesh, r.units, "remeshed layout"); },
-                             "the layout as a Mesh (a copy), to pass on to rationalize")
-      .def_property_readonly("note", [](const RemeshRun& r) { return r.note; }, "\"layout: remeshed at 1.5 m from INPUT\"")
+  surface_properties(remesh, [](const RemeshRun& r) -> const Mesh& { return r.result.mesh; },
+                     "nodes, on the design surface", "remeshed layout",
+                     "the layout as a Mesh (a copy), to pass on to rationalize");
+  remesh.def_property_readonly("note", [](const RemeshRun& r) { return r.note; }, "\"layout: remeshed at 1.5 m from INPUT\"")
       .def_property_readonly("edge_length", [](const RemeshRun& r) { return r.edge_length; }, "the target edge, model units")
       .def_property_readonly("direction_deg", [](const RemeshRun& r) { return r.result.direction_deg; })
       .def_property_readonly("symmetry_order", [](const RemeshRun& r) { return r.result.symmetry_order; },
