@@ -362,13 +362,8 @@ static py::dict rationalize_result_dict(py::object self) {
   d["custom_panels"] = r.result.custom_panels;
   d["corner_dev"] = py::dict(py::arg("max") = r.result.corner_dev.max, py::arg("mean") = r.result.corner_dev.mean,
                              py::arg("rms") = r.result.corner_dev.rms);
-  d["stopped"] = r.result.stopped;
-  d["design_classes"] = r.result.design_classes;
-  d["start_classes"] = r.result.start_classes;
-  d["max_types"] = r.result.max_types;
-  d["max_iterations"] = r.result.max_iterations;
-  d["folded_faces"] = r.result.folded_faces;
-  d["warnings"] = r.result.warnings;
+  d = attributes_dict(self, {"stopped", "design_classes", "start_classes", "max_types", "max_iterations",
+                             "folded_faces", "warnings"}, d);
   py::list history;
   for (const IterationStats& s : r.result.history) history.append(stats_dict(s));
   d["history"] = history;
