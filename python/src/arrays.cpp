@@ -67,12 +67,18 @@ py::array corners_view(const Eigen::MatrixXd& corners, py::handle owner) {
 LengthUnit unit_from(const std::string& name) { return parse_length_unit(name); }
 
 
+namespace {
+
+// An attribute as plain Python (json.dump()-able): an array as a list.
+py::object plain_attribute(py::handle self, const char* name) {
+  py::object value = self.attr(name);
+  return py::isinstance<py::array>(value) ? value.attr("tolist")() : value;
+}
+
+}  // namespace
+
 py::dict attributes_dict(py::handle self, std::initializer_list<const char*> names, py::dict d) {
-  for (const char* name : names) {
-    py::object value = self.attr(name);
-    if (py::isinstance<py::array>(value)) value = value.attr("tolist")();
-    d[name] = value;
-  }
+  for (const char* name : names) d[name] = plain_attribute(self, name);
   return d;
 }
 
@@ -81,8 +87,8 @@ py::dict properties_dict(py::handle self, py::dict d) {
   for (const auto item : py::type::of(self).attr("__dict__").attr("items")()) {
     const py::tuple entry = py::reinterpret_borrow<py::tuple>(item);
     if (!py::isinstance(entry[1], property)) continue;
-    const py::str name = entry[0];
-    if (!d.contains(name)) d[name] = self.attr(name);
+    const std::string name = entry[0].cast<std::string>();
+    if (!d.contains(name)) d[name.c_str()] = plain_attribute(self, name.c_str());
   }
   return d;
 }

@@ -89,8 +89,9 @@ LengthUnit unit_from(const std::string& name);
 
 
 /// to_dict() from a bound object's own attributes, so that a dict and the attributes it mirrors are
-/// one list, not two copies: the named ones (arrays as lists), or every read-only property the class
-/// itself binds, in the order bound. Both add to `d` (keys already in `d` stay as they are).
+/// one list, not two copies, arrays as lists. attributes_dict sets the named ones in `d`;
+/// properties_dict adds every read-only property the class itself binds, in the order bound,
+/// keeping the keys `d` already has (a dict key that differs from its attribute, as `pass`).
 py::dict attributes_dict(py::handle self, std::initializer_list<const char*> names, py::dict d = {});
 py::dict properties_dict(py::handle self, py::dict d = {});
 py::dict stats_dict(const IterationStats& s);

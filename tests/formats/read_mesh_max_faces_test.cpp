@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "formats/read_mesh.h"
+#include "tests/support/invalid_input.h"
 #include "tests/support/mesh_files_io.h"
 #include "tests/support/paths.h"
 #include "tests/support/robust_files.h"
@@ -22,13 +23,9 @@ using namespace testing::robust;
 using testing::write_bytes;
 
 std::string rejection(const fs::path& path, const ReadMeshOptions& options) {
-  try {
-    read_mesh(path.string(), options);
-  } catch (const InvalidInput& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "read " << path << " with max_faces " << options.max_faces;
-  return "";
+  const std::string message = testing::invalid_input_message([&] { read_mesh(path.string(), options); });
+  if (message.empty()) ADD_FAILURE() << "read " << path << " with max_faces " << options.max_faces;
+  return message;
 }
 
 TEST(ReadMeshMaxFaces, every_format_refuses_one_face_too_many_and_reads_at_the_limit) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "tests/support/invalid_input.h"
 
 namespace tessella {
 namespace {
@@ -16,12 +17,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The message check_rationalize_options throws for `options`, or "" when it accepts them.
 std::string rejection(const RationalizeOptions& options, int faces = kFaces) {
-  try {
-    check_rationalize_options(options, faces);
-  } catch (const InvalidInput& error) {
-    return error.what();
-  }
-  return "";
+  return testing::invalid_input_message([&] { check_rationalize_options(options, faces); });
 }
 
 TEST(RationalizeOptions, the_defaults_are_what_users_get_and_pass_the_check) {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "tests/support/invalid_input.h"
 #include "tests/support/paths.h"
 
 namespace tessella {
@@ -78,12 +79,7 @@ TEST(FabricationRecord, a_record_read_back_writes_the_same_bytes) {
 }
 
 std::string refusal(const fs::path& path) {
-  try {
-    read_fabrication_record(path);
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "accepted";
+  return testing::invalid_input_message([&] { read_fabrication_record(path); });
 }
 
 // A bad field is refused in one line that names the file, the section and the field.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "tests/support/invalid_input.h"
 #include "tests/support/mesh_files_io.h"
 #include "tests/support/paths.h"
 
@@ -19,13 +20,9 @@ namespace fs = std::filesystem;
 using testing::write_bytes;
 
 std::string rejection(const fs::path& path, int vertex_count) {
-  try {
-    read_pin_file(path.string(), vertex_count);
-  } catch (const InvalidInput& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "accepted " << path;
-  return "";
+  const std::string message = testing::invalid_input_message([&] { read_pin_file(path.string(), vertex_count); });
+  if (message.empty()) ADD_FAILURE() << "accepted " << path;
+  return message;
 }
 
 TEST(ReadPinFile, reads_indices_separated_by_blanks_and_commas_with_comments) {

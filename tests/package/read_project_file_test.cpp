@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/errors.h"
+#include "tests/support/invalid_input.h"
 #include "tests/support/paths.h"
 
 namespace tessella {
@@ -19,12 +20,7 @@ fs::path project_file(const std::string& test, const std::string& text) {
 }
 
 std::string message_of(const fs::path& path) {
-  try {
-    read_project_file(path);
-  } catch (const InvalidInput& error) {
-    return error.what();
-  }
-  return "";
+  return testing::invalid_input_message([&] { read_project_file(path); });
 }
 
 TEST(ReadProjectFile, reads_the_status_and_the_revision_history_in_order) {

@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "package/run_folder.h"
 #include "tests/support/fab_shapes.h"
+#include "tests/support/invalid_input.h"
 #include "tests/support/mesh_files_io.h"
 #include "tests/support/paths.h"
 
@@ -31,13 +32,9 @@ fs::path written_run(const std::string& name) {
 
 // The message of read_run_folder's InvalidInput; fails the test when it does not throw one.
 std::string rejection(const fs::path& dir) {
-  try {
-    read_run_folder(dir.string());
-  } catch (const InvalidInput& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "accepted " << dir;
-  return "";
+  const std::string message = testing::invalid_input_message([&] { read_run_folder(dir.string()); });
+  if (message.empty()) ADD_FAILURE() << "accepted " << dir;
+  return message;
 }
 
 void replace_first(const fs::path& file, const std::string& from, const std::string& to) {

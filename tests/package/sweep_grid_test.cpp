@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "tests/support/invalid_input.h"
 
 namespace tessella {
 namespace {
@@ -18,12 +19,7 @@ SweepSpec spec_with(const std::function<void(SweepSpec&)>& edit) {
 
 // The message of the InvalidInput sweep_grid throws ("" when it does not throw).
 std::string refusal(const std::function<void(SweepSpec&)>& edit) {
-  try {
-    sweep_grid(spec_with(edit));
-  } catch (const InvalidInput& error) {
-    return error.what();
-  }
-  return "";
+  return testing::invalid_input_message([&] { sweep_grid(spec_with(edit)); });
 }
 
 TEST(SweepGrid, is_the_product_of_the_axes_with_the_first_axis_slowest) {
